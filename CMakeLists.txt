@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadowfit VERSION 0.1.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHADOWFIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHADOWFIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Every dependency is a Debian package (see scripts/debian-packages.txt); nothing is vendored.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(SHADOWFIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                       -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+
+if(SHADOWFIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/EmbedShaders.cmake)
+shadowfit_embed_shaders(
+  TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp
+  SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+
+add_library(shadowfit STATIC
+  src/util/log.cpp
+  src/version.cpp
+  src/gl/gl_context_egl.cpp
+  src/gl/gl_debug.cpp
+  src/gl/shader_library.cpp
+  src/scene/shapes.cpp
+  src/scene/skeleton.cpp
+  src/scene/camera_path.cpp
+  src/scene/scene.cpp
+  src/scene/default_scene.cpp
+  src/scene/builtin_scenes.cpp
+  src/scene/walker_character.cpp
+  src/shadow/light_fit.cpp
+  src/render/camera.cpp
+  src/render/scene_gpu.cpp
+  src/render/renderer.cpp
+  src/report/png_writer.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
+target_include_directories(shadowfit
+  PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shadowfit PUBLIC glm::glm PkgConfig::EPOXY PRIVATE PkgConfig::STB ${CMAKE_DL_LIBS})
+target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY
+  PRIVATE SHADOWFIT_VERSION_STRING="${PROJECT_VERSION}"
+          $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
+target_compile_options(shadowfit PRIVATE ${SHADOWFIT_WARNINGS})
+
+# The testbed's command-line front end; a thin layer over the library.
+add_library(shadowfit_cli_lib STATIC
+  src/cli/cli_main.cpp
+  src/cli/cli_common.cpp
+  src/cli/cli_info.cpp
+  src/cli/cli_render.cpp)
+target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit CLI11::CLI11)
+target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})
+
+add_executable(shadowfit_cli src/cli/main.cpp)
+set_target_properties(shadowfit_cli PROPERTIES OUTPUT_NAME shadowfit)
+target_link_libraries(shadowfit_cli PRIVATE shadowfit_cli_lib)
+target_compile_options(shadowfit_cli PRIVATE ${SHADOWFIT_WARNINGS})
+
+if(SHADOWFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

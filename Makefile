@@ -1,0 +1,27 @@
+# Thin wrapper over the CMake presets. `make demo`, `make test`; PRESET=debug|asan for the others.
+PRESET ?= release
+BUILD  := build/$(PRESET)
+JOBS   ?= $(shell nproc)
+DEMO_OUT ?= out/demo
+
+.PHONY: all configure build demo test clean
+
+all: build
+
+configure:
+	cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+# The main job: ten frames along the default scene's camera path (wide view to close-up and back),
+# sun light, 2048^2 shadow map, with the shadow map drawn as an inset.
+demo: build
+	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 2048 \
+	  --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+clean:
+	rm -rf build

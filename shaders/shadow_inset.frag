@@ -1,0 +1,20 @@
+#version 450 core
+// The shadow map's contents drawn into the lower-left corner (as in thesis Fig. 3-2): near depths
+// bright, far dark, with a thin frame. In: uv across the inset viewport. Texture unit 1 holds the
+// shadow map with comparison off.
+layout(binding = 1) uniform sampler2D shadowDepth;
+layout(location = 0) uniform vec2 insetSizePixels;
+
+in vec2 uv;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  vec2 pixel = uv * insetSizePixels;
+  if (any(lessThan(pixel, vec2(2.0))) || any(greaterThan(pixel, insetSizePixels - 2.0))) {
+    outColor = vec4(1.0, 1.0, 1.0, 1.0);
+    return;
+  }
+  float depth = texture(shadowDepth, uv).r;
+  float shade = depth >= 1.0 ? 0.0 : 0.1 + 0.9 * (1.0 - depth);
+  outColor = vec4(vec3(shade * shade), 1.0);  // squared: more contrast in the sRGB output
+}

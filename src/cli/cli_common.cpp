@@ -1,0 +1,118 @@
+#include "cli/cli_common.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace shadowfit::cli {
+namespace {
+
+constexpr int kMaxImageSide = 16384;
+
+std::string joined(const std::vector<std::string>& names, const char* separator) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> RenderOptions::frameTimes() const {
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i) times.push_back(time + static_cast<double>(i) / fps);
+  return times;
+}
+
+RenderSettings RenderOptions::renderSettings() const {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.shadowResolution = shadowResolution;
+  s.light = light == "spot" ? LightType::Spot : LightType::Sun;
+  s.inset = inset;
+  return s;
+}
+
+Scene RenderOptions::makeScene() const {
+  BuiltinSceneOptions sceneOptions;
+  sceneOptions.copies = copies;
+  std::optional<Scene> built = makeBuiltinScene(scene, sceneOptions);
+  if (!built) throw CommandError("unknown scene '" + scene + "'");
+  return std::move(*built);
+}
+
+void addRenderOptions(CLI::App& command, RenderOptions& o) {
+  command.add_option("--scene", o.scene, "Scene to render: " + joined(builtinSceneNames(), ", "))
+      ->check(CLI::IsMember(builtinSceneNames()))
+      ->capture_default_str();
+  command.add_option("--light", o.light, "Light that casts the shadow: sun (orthographic) or spot (perspective)")
+      ->check(CLI::IsMember({"sun", "spot"}))
+      ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          "--size",
+          [&o](const std::string& value) {
+            static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
+            std::smatch m;
+            if (!std::regex_match(value, m, pattern))
+              throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + value + "'");
+            const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+            if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+              throw CLI::ValidationError("--size", "width and height must be 1.." + std::to_string(kMaxImageSide) +
+                                                       ", got '" + value + "'");
+            o.width = w;
+            o.height = h;
+          },
+          "Image size WIDTHxHEIGHT")
+      ->default_str("1280x720");
+  command.add_option("--shadow-res", o.shadowResolution, "Shadow map size in texels per side: a power of two, 64..16384")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            long n = 0;
+            try {
+              n = std::stol(value);
+            } catch (...) {
+              return "expected a power of two, got '" + value + "'";
+            }
+            if (n < 64 || n > 16384 || (n & (n - 1)) != 0) return "must be a power of two in 64..16384, got " + value;
+            return {};
+          },
+          "POW2"))
+      ->capture_default_str();
+  command.add_option("--frames", o.frames, "Number of frames to render")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  command.add_option("--fps", o.fps, "Animation frames per second: frame i is at time T + i/F")
+      ->check(CLI::Range(1e-3, 1e4))
+      ->capture_default_str();
+  command.add_option("--time", o.time, "Time T of the first frame in seconds; alone it renders one frame at T")
+      ->check(CLI::Range(0.0, 1e7))
+      ->capture_default_str();
+  command.add_option("--copies", o.copies,
+                     "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 28)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command.add_flag("--inset", o.inset, "Draw the shadow map's contents in the lower-left corner");
+  command.add_option("--out", o.out, "Output folder")->capture_default_str();
+}
+
+void requireWritableFolder(const std::string& folder) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw CommandError("cannot create output folder '" + folder + "': " + error.message());
+  if (!std::filesystem::is_directory(folder, error))
+    throw CommandError("output folder '" + folder + "' is not a folder");
+  const std::filesystem::path probe = std::filesystem::path(folder) / ".shadowfit-write-test";
+  {
+    std::ofstream out(probe);
+    if (!out || !(out << "ok") || !out.flush())
+      throw CommandError("cannot write to output folder '" + folder + "'");
+  }
+  std::filesystem::remove(probe, error);
+}
+
+void printError(const std::string& message) { std::fprintf(stderr, "shadowfit: error: %s\n", message.c_str()); }
+
+}  // namespace shadowfit::cli

@@ -1,0 +1,56 @@
+// The shadowfit command: parsing, dispatch, and the error conventions (usage errors exit 2 with
+// one line; failures exit 1 with one line).
+#include "cli/cli_common.hpp"
+#include "cli/commands.hpp"
+
+#include "gl/shader_library.hpp"
+#include "report/image.hpp"
+
+#include <shadowfit/gl_context.hpp>
+#include <shadowfit/version.hpp>
+
+#include <map>
+
+namespace shadowfit::cli {
+
+int runMain(int argc, const char* const* argv) {
+  CLI::App app{"shadowfit: view-adaptive shadow mapping (Bhandare 2012) and its testbed", "shadowfit"};
+  app.set_version_flag("--version", std::string("shadowfit ") + version());
+  app.require_subcommand(1);
+  std::map<std::string, CommandRunner> runners;
+  runners["info"] = addInfoCommand(app);
+  runners["render"] = addRenderCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string command = "shadowfit";
+    for (const CLI::App* sub : app.get_subcommands()) command += " " + sub->get_name();
+    printError(std::string(e.what()) + " (see '" + command + " --help')");
+    return kExitUsage;
+  }
+
+  const std::string name = app.get_subcommands().front()->get_name();
+  try {
+    return runners.at(name)();
+  } catch (const ContextError& e) {
+    printError(e.what());
+  } catch (const CommandError& e) {
+    printError(e.what());
+  } catch (const IoError& e) {
+    printError(e.what());
+  } catch (const gl::ShaderError& e) {
+    printError(e.what());
+  } catch (const std::exception& e) {
+    printError(e.what());
+  }
+  return kExitFailure;
+}
+
+}  // namespace shadowfit::cli

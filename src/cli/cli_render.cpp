@@ -1,0 +1,88 @@
+// `shadowfit render`: a range of the animation to PNG files.
+#include "cli/cli_common.hpp"
+#include "cli/commands.hpp"
+
+#include <shadowfit/gl_context.hpp>
+
+#include <epoxy/gl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace shadowfit::cli {
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A progress bar on stderr, only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
+  void update(int done) const {
+    if (!enabled_) return;
+    constexpr int kWidth = 40;
+    const int filled = total_ > 0 ? done * kWidth / total_ : kWidth;
+    std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################", kWidth - filled, "",
+                 done, total_);
+    if (done == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool enabled_;
+};
+
+std::string withThousands(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+int runRender(const RenderOptions& options) {
+  requireWritableFolder(options.out);
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
+  Renderer renderer(scene, options.renderSettings());
+
+  const std::vector<double> times = options.frameTimes();
+  Progress progress(static_cast<int>(times.size()));
+  double renderMs = 0.0, outputMs = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.render(times[i]);
+    glFinish();
+    renderMs += millisecondsSince(start);
+    const auto outputStart = std::chrono::steady_clock::now();
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
+    writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
+    outputMs += millisecondsSince(outputStart);
+    progress.update(static_cast<int>(i + 1));
+  }
+  const double n = static_cast<double>(times.size());
+  std::printf("rendered %zu frame%s of '%s' (%s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
+              "mean %.1f ms/frame render, %.1f ms/frame readback + PNG\n",
+              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), options.light.c_str(), options.width,
+              options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
+              options.out.c_str(), renderMs / n, outputMs / n);
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner addRenderCommand(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
+  auto options = std::make_shared<RenderOptions>();
+  addRenderOptions(*command, *options);
+  return [options]() { return runRender(*options); };
+}
+
+}  // namespace shadowfit::cli

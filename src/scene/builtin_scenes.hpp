@@ -1,0 +1,31 @@
+// The scenes built into the testbed, by name.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadowfit {
+
+struct BuiltinSceneOptions {
+  // Copies of the default scene's architecture block, laid out on a grid around the first; the
+  // knob that scales the triangle count (~50k for 1, ~1M for 28).
+  int copies = 1;
+};
+
+// Thesis stand-in for Elephants Dream: a tiled plaza with a colonnade, an arch and a railing (long
+// thin shadows under a low sun), and a walking articulated character that the camera path closes
+// in on (where a scene-wide shadow map aliases badly) before pulling back to a wide view.
+Scene makeDefaultScene(const BuiltinSceneOptions& options = {});
+
+// A 1 m cube floating 1 m above a 10 m plane, the sun straight overhead, the camera looking down
+// at it: the shadow under the cube is known exactly from geometry.
+Scene makeBoxOverPlaneScene();
+
+std::vector<std::string> builtinSceneNames();
+std::optional<Scene> makeBuiltinScene(std::string_view name, const BuiltinSceneOptions& options = {});
+
+}  // namespace shadowfit

@@ -1,0 +1,61 @@
+// Thesis Ch. 2 baseline: the light frustum that holds the whole scene.
+#include <shadowfit/light_fit.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadowfit {
+
+const char* toString(LightType type) { return type == LightType::Sun ? "sun" : "spot"; }
+
+glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius) {
+  const glm::vec3 direction = glm::normalize(light.wsDirection);
+  // lookAt needs an up vector that is not parallel to the view direction.
+  const glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+  const glm::vec3 eye = light.type == LightType::Spot ? light.wsPosition : wsCenter - direction * radius;
+  return glm::lookAtRH(eye, eye + direction, up);
+}
+
+LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, int resolution) {
+  // An empty scene still gets a valid, finite frustum.
+  const Aabb bounds = wsSceneBounds.empty() ? Aabb{glm::vec3(-1.0f), glm::vec3(1.0f)} : wsSceneBounds;
+  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  const float texels = static_cast<float>(std::max(resolution, 1));
+  LightTransform fit;
+  fit.lightFromWorld = lightViewMatrix(light, bounds.center(), radius);
+  const Aabb lsBounds = bounds.transformed(fit.lightFromWorld);
+  // Keep every extent above a sliver of the scene size so a flat or empty box stays invertible.
+  const float minExtent = 1e-4f * radius;
+
+  if (light.type == LightType::Sun) {
+    glm::vec3 lo = lsBounds.min, hi = lsBounds.max;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (hi[axis] - lo[axis] < minExtent) {
+        const float mid = 0.5f * (lo[axis] + hi[axis]);
+        lo[axis] = mid - 0.5f * minExtent;
+        hi[axis] = mid + 0.5f * minExtent;
+      }
+    }
+    fit.nearPlane = -hi.z;
+    fit.farPlane = -lo.z;
+    fit.clipFromLight = glm::orthoRH_ZO(lo.x, hi.x, lo.y, hi.y, fit.nearPlane, fit.farPlane);
+    fit.texelSizeAt0 = std::max(hi.x - lo.x, hi.y - lo.y) / texels;
+    fit.texelSizePerDistance = 0.0f;
+  } else {
+    // Distances along the view axis (-z in light space).
+    const float farthest = -lsBounds.min.z;
+    const float nearest = -lsBounds.max.z;
+    fit.farPlane = std::max(farthest, 2.0f * minExtent);
+    // Near stays above far / 1000 so depth precision survives a light inside the bounds.
+    fit.nearPlane = std::clamp(nearest, fit.farPlane * 1e-3f, fit.farPlane - minExtent);
+    const float halfAngle = std::clamp(light.outerHalfAngle, 1e-3f, 1.5f);
+    fit.clipFromLight = glm::perspectiveRH_ZO(2.0f * halfAngle, 1.0f, fit.nearPlane, fit.farPlane);
+    fit.texelSizeAt0 = 0.0f;
+    fit.texelSizePerDistance = 2.0f * std::tan(halfAngle) / texels;
+  }
+  return fit;
+}
+
+}  // namespace shadowfit
