@@ -1,7 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
 add_executable(shadowfit_tests
-  test_main.cpp)
+  test_support.cpp
+  context_test.cpp
+  shader_library_test.cpp
+  light_fit_test.cpp
+  skeleton_test.cpp
+  scene_test.cpp
+  box_shadow_test.cpp
+  render_determinism_test.cpp
+  cli_test.cpp)
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib GTest::gtest_main)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-gtest_discover_tests(shadowfit_tests)
+target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>")
+target_compile_options(shadowfit_tests PRIVATE ${SHADOWFIT_WARNINGS})
+add_dependencies(shadowfit_tests shadowfit_cli)
+# Each test runs in its own process (its own GL context), so ctest -j spreads them over the cores.
+gtest_discover_tests(shadowfit_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 240)

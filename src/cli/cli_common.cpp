@@ -91,7 +91,7 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
   command.add_option("--copies", o.copies,
-                     "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 28)")
+                     "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   command.add_flag("--inset", o.inset, "Draw the shadow map's contents in the lower-left corner");

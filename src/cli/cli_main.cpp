@@ -21,6 +21,13 @@ int runMain(int argc, const char* const* argv) {
   runners["info"] = addInfoCommand(app);
   runners["render"] = addRenderCommand(app);
 
+  // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {
+    std::string known;
+    for (const auto& [name, runner] : runners) known += (known.empty() ? "" : ", ") + name;
+    printError(std::string("unknown command '") + argv[1] + "' (commands: " + known + "; see 'shadowfit --help')");
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -12,7 +12,7 @@ namespace shadowfit {
 
 struct BuiltinSceneOptions {
   // Copies of the default scene's architecture block, laid out on a grid around the first; the
-  // knob that scales the triangle count (~50k for 1, ~1M for 28).
+  // knob that scales the triangle count (~50k for 1, ~1M for 22).
   int copies = 1;
 };
 

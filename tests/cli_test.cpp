@@ -1,0 +1,109 @@
+// The shadowfit command as a user meets it: help, version, usage errors (exit 2, one line naming
+// the problem), failures (exit 1, one line) and the render job itself.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+int lineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"--help"}, {"render", "--help"}, {"info", "--help"}}) {
+    const test::CommandResult r = test::runShadowfit(args);
+    EXPECT_EQ(r.exitCode, 0) << args.front() << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  const test::CommandResult help = test::runShadowfit({"render", "--help"});
+  for (const char* option : {"--scene", "--light", "--size", "--shadow-res", "--frames", "--fps", "--time", "--inset", "--out"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  const test::CommandResult version = test::runShadowfit({"--version"});
+  EXPECT_EQ(version.exitCode, 0);
+  EXPECT_EQ(version.out.rfind("shadowfit 0.", 0), 0u) << version.out;
+}
+
+TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string named;
+  };
+  const std::vector<Case> cases = {
+      {{"render", "--size", "0x5"}, "--size"},
+      {{"render", "--size", "wide"}, "--size"},
+      {{"render", "--shadow-res", "7"}, "--shadow-res"},
+      {{"render", "--shadow-res", "1000"}, "--shadow-res"},
+      {{"render", "--frames", "-1"}, "--frames"},
+      {{"render", "--frames", "0"}, "--frames"},
+      {{"render", "--fps", "0"}, "--fps"},
+      {{"render", "--light", "moon"}, "--light"},
+      {{"render", "--scene", "nowhere"}, "--scene"},
+      {{"render", "--bogus"}, "--bogus"},
+      {{"frobnicate"}, "frobnicate"},
+      {{}, "subcommand"},
+  };
+  for (const Case& c : cases) {
+    const test::CommandResult r = test::runShadowfit(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.named << ": " << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << c.named << ": " << r.err;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.named << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(Cli, UnwritableOutputFolderExitsOne) {
+  const std::string folder = test::makeTempFolder("cli-unwritable");
+  const std::string file = folder + "/plain-file";
+  std::ofstream(file) << "not a folder";
+  const test::CommandResult r = test::runShadowfit({"render", "--size", "64x64", "--out", file + "/frames"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
+  std::filesystem::remove_all(folder);
+}
+
+TEST(Cli, InfoNamesRendererAndPlatform) {
+  const test::CommandResult r = test::runShadowfit({"info"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* field : {"GL vendor", "GL renderer", "GL version", "EGL platform"})
+    EXPECT_NE(r.out.find(field), std::string::npos) << r.out;
+}
+
+TEST(Cli, RenderWritesThreeDifferentFramesAndOneSummaryLine) {
+  const std::string folder = test::makeTempFolder("cli-render");
+  const test::CommandResult r = test::runShadowfit(
+      {"render", "--size", "192x108", "--shadow-res", "512", "--frames", "3", "--fps", "4", "--inset", "--out", folder});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineCount(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("3 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(folder), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ms/frame"), std::string::npos) << r.out;
+  std::vector<std::vector<char>> frames;
+  for (const char* name : {"frame_0000.png", "frame_0001.png", "frame_0002.png"}) {
+    frames.push_back(test::readFileBytes(folder + "/" + name));
+    EXPECT_GT(frames.back().size(), 1000u) << name;
+  }
+  EXPECT_NE(frames[0], frames[1]);
+  EXPECT_NE(frames[1], frames[2]);
+  EXPECT_FALSE(std::filesystem::exists(folder + "/frame_0003.png"));
+  std::filesystem::remove_all(folder);
+}
+
+TEST(Cli, NoGlContextIsOneLineAndExitOne) {
+  setenv("SHADOWFIT_EGL_PLATFORM", "none", 1);
+  const test::CommandResult r = test::runShadowfit({"info"});
+  unsetenv("SHADOWFIT_EGL_PLATFORM");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("install"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace shadowfit

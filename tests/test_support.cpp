@@ -1,0 +1,73 @@
+#include "test_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace shadowfit::test {
+
+HeadlessContext& glContext() {
+  static HeadlessContext context;
+  return context;
+}
+
+double srgbToLinear(std::uint8_t value) {
+  const double c = value / 255.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+namespace {
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+std::string makeTempFolder(const std::string& stem) {
+  static std::atomic<int> counter{0};
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+                                       ("shadowfit-test-" + stem + "-" + std::to_string(getpid()) + "-" +
+                                        std::to_string(counter++));
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+CommandResult runShadowfit(const std::vector<std::string>& arguments) {
+  const std::string folder = makeTempFolder("cmd");
+  std::string command = shellQuote(SHADOWFIT_EXECUTABLE);
+  // Appended piece by piece: GCC 12 warns (wrongly, -Wrestrict) on `" " + std::string`.
+  for (const std::string& a : arguments) command.append(" ").append(shellQuote(a));
+  command.append(" >").append(shellQuote(folder + "/out"));
+  command.append(" 2>").append(shellQuote(folder + "/err"));
+  command.append(" </dev/null");
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = readText(folder + "/out");
+  result.err = readText(folder + "/err");
+  std::filesystem::remove_all(folder);
+  return result;
+}
+
+std::vector<char> readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace shadowfit::test
