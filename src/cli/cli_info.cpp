@@ -25,6 +25,9 @@ CommandRunner addInfoCommand(CLI::App& app) {
     std::printf("GL renderer:      %s\n", info.renderer.c_str());
     std::printf("GL version:       %s\n", info.version.c_str());
     std::printf("max texture size: %d\n", maxTexture);
+    GLint flags = 0;
+    glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+    std::printf("debug context:    %s\n", (flags & GL_CONTEXT_FLAG_DEBUG_BIT) ? "yes (KHR_debug messages logged)" : "no");
     return kExitOk;
   };
 }
