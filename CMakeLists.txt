@@ -11,10 +11,13 @@ option(SHADOWFIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 # Every dependency is a Debian package (see scripts/debian-packages.txt); nothing is vendored.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 set(SHADOWFIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
@@ -46,12 +49,19 @@ add_library(shadowfit STATIC
   src/render/camera.cpp
   src/render/scene_gpu.cpp
   src/render/renderer.cpp
+  src/render/metrics_pass.cpp
+  src/reference/ray_scene.cpp
+  src/reference/shadow_metrics.cpp
   src/report/png_writer.cpp
+  src/report/drawing.cpp
+  src/report/metric_images.cpp
+  src/report/metrics_json.cpp
+  src/report/html_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
 target_include_directories(shadowfit
   PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit PUBLIC glm::glm PkgConfig::EPOXY PRIVATE PkgConfig::STB ${CMAKE_DL_LIBS})
+target_link_libraries(shadowfit PUBLIC glm::glm PkgConfig::EPOXY PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json embree Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY
   PRIVATE SHADOWFIT_VERSION_STRING="${PROJECT_VERSION}"
           $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
@@ -62,7 +72,9 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_main.cpp
   src/cli/cli_common.cpp
   src/cli/cli_info.cpp
-  src/cli/cli_render.cpp)
+  src/cli/cli_render.cpp
+  src/cli/cli_compare.cpp
+  src/cli/technique_list.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit CLI11::CLI11)
 target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # One-command set-up for a fresh Debian 12 machine: installs the Debian packages in
-# scripts/debian-packages.txt that are missing (only those), then runs a Makefile target.
+# scripts/debian-packages.txt (and, for `test`, scripts/debian-packages-test.txt) that are missing
+# (only those), then runs a Makefile target.
 #   bash scripts/bootstrap.sh demo   # build and render the default scene
 #   bash scripts/bootstrap.sh test   # build and run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-demo}
 
-wanted=$(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' scripts/debian-packages.txt)
+lists=(scripts/debian-packages.txt)
+[ "$target" = "test" ] && lists+=(scripts/debian-packages-test.txt)
+wanted=$(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "${lists[@]}")
 missing=()
 for pkg in $wanted; do
   status=$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null || true)

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <regex>
 
+#include <unistd.h>
+
 namespace shadowfit::cli {
 namespace {
 
@@ -19,23 +21,22 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
 
 }  // namespace
 
-std::vector<double> RenderOptions::frameTimes() const {
+std::vector<double> SceneOptions::frameTimes() const {
   std::vector<double> times;
   for (int i = 0; i < frames; ++i) times.push_back(time + static_cast<double>(i) / fps);
   return times;
 }
 
-RenderSettings RenderOptions::renderSettings() const {
+RenderSettings SceneOptions::renderSettings(int shadowResolution) const {
   RenderSettings s;
   s.width = width;
   s.height = height;
   s.shadowResolution = shadowResolution;
-  s.light = light == "spot" ? LightType::Spot : LightType::Sun;
-  s.inset = inset;
+  s.light = lightType();
   return s;
 }
 
-Scene RenderOptions::makeScene() const {
+Scene SceneOptions::makeScene() const {
   BuiltinSceneOptions sceneOptions;
   sceneOptions.copies = copies;
   std::optional<Scene> built = makeBuiltinScene(scene, sceneOptions);
@@ -43,7 +44,42 @@ Scene RenderOptions::makeScene() const {
   return std::move(*built);
 }
 
-void addRenderOptions(CLI::App& command, RenderOptions& o) {
+std::string checkShadowResolution(const std::string& text) {
+  long n = 0;
+  try {
+    std::size_t used = 0;
+    n = std::stol(text, &used);
+    if (used != text.size()) n = 0;
+  } catch (...) {
+    n = 0;
+  }
+  if (n < 64 || n > 16384 || (n & (n - 1)) != 0) return "must be a power of two in 64..16384, got " + text;
+  return {};
+}
+
+CLI::Option* addShadowResOption(CLI::App& command, int& resolution) {
+  return command.add_option("--shadow-res", resolution, "Shadow map size in texels per side: a power of two, 64..16384")
+      ->check(CLI::Validator([](std::string& value) { return checkShadowResolution(value); }, "POW2"))
+      ->capture_default_str();
+}
+
+void addOutOption(CLI::App& command, std::string& out) {
+  command.add_option("--out", out, "Output folder")->capture_default_str();
+}
+
+Progress::Progress(int total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
+
+void Progress::update(int done) const {
+  if (!enabled_) return;
+  constexpr int kWidth = 40;
+  const int filled = total_ > 0 ? done * kWidth / total_ : kWidth;
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################", kWidth - filled, "", done,
+               total_);
+  if (done == total_) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+void addSceneOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--scene", o.scene, "Scene to render: " + joined(builtinSceneNames(), ", "))
       ->check(CLI::IsMember(builtinSceneNames()))
       ->capture_default_str();
@@ -67,20 +103,6 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
           },
           "Image size WIDTHxHEIGHT")
       ->default_str("1280x720");
-  command.add_option("--shadow-res", o.shadowResolution, "Shadow map size in texels per side: a power of two, 64..16384")
-      ->check(CLI::Validator(
-          [](std::string& value) -> std::string {
-            long n = 0;
-            try {
-              n = std::stol(value);
-            } catch (...) {
-              return "expected a power of two, got '" + value + "'";
-            }
-            if (n < 64 || n > 16384 || (n & (n - 1)) != 0) return "must be a power of two in 64..16384, got " + value;
-            return {};
-          },
-          "POW2"))
-      ->capture_default_str();
   command.add_option("--frames", o.frames, "Number of frames to render")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
@@ -94,8 +116,6 @@ void addRenderOptions(CLI::App& command, RenderOptions& o) {
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  command.add_flag("--inset", o.inset, "Draw the shadow map's contents in the lower-left corner");
-  command.add_option("--out", o.out, "Output folder")->capture_default_str();
 }
 
 void requireWritableFolder(const std::string& folder) {

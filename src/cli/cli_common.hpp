@@ -23,27 +23,45 @@ class CommandError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct RenderOptions {
+// What to render: the scene, light, image size and the stretch of animation. Shared by render and
+// compare (and later bench).
+struct SceneOptions {
   std::string scene = "default";
   std::string light = "sun";
   int width = 1280;
   int height = 720;
-  int shadowResolution = 2048;
   int frames = 1;
   double fps = 30.0;
   double time = 0.0;
   int copies = 1;
-  bool inset = false;
-  std::string out = "out/render";
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
-  RenderSettings renderSettings() const;
+  LightType lightType() const { return light == "spot" ? LightType::Spot : LightType::Sun; }
+  // RenderSettings with this size and light.
+  RenderSettings renderSettings(int shadowResolution) const;
   Scene makeScene() const;
 };
 
-// Adds --scene, --light, --size, --shadow-res, --frames, --fps, --time, --copies, --inset, --out.
-void addRenderOptions(CLI::App& command, RenderOptions& options);
+// Adds --scene, --light, --size, --frames, --fps, --time, --copies.
+void addSceneOptions(CLI::App& command, SceneOptions& options);
+// Adds --out with the given default.
+void addOutOption(CLI::App& command, std::string& out);
+// Adds --shadow-res (a power of two in 64..16384).
+CLI::Option* addShadowResOption(CLI::App& command, int& resolution);
+// "must be a power of two in 64..16384, got N", or empty when `text` is one.
+std::string checkShadowResolution(const std::string& text);
+
+// A progress bar on stderr, drawn only when stderr is a terminal.
+class Progress {
+ public:
+  explicit Progress(int total);
+  void update(int done) const;
+
+ private:
+  int total_;
+  bool enabled_;
+};
 
 // Creates `folder` if needed and checks that a file can be written in it; throws CommandError.
 void requireWritableFolder(const std::string& folder);

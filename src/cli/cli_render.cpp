@@ -5,7 +5,6 @@
 #include <shadowfit/gl_context.hpp>
 
 #include <epoxy/gl.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -18,25 +17,6 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A progress bar on stderr, only when stderr is a terminal.
-class Progress {
- public:
-  explicit Progress(int total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
-  void update(int done) const {
-    if (!enabled_) return;
-    constexpr int kWidth = 40;
-    const int filled = total_ > 0 ? done * kWidth / total_ : kWidth;
-    std::fprintf(stderr, "\r[%.*s%*s] %d/%d", filled, "########################################", kWidth - filled, "",
-                 done, total_);
-    if (done == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  int total_;
-  bool enabled_;
-};
-
 std::string withThousands(std::size_t n) {
   std::string digits = std::to_string(n), out;
   for (std::size_t i = 0; i < digits.size(); ++i) {
@@ -46,11 +26,19 @@ std::string withThousands(std::size_t n) {
   return out;
 }
 
-int runRender(const RenderOptions& options) {
+struct RenderCommandOptions : SceneOptions {
+  int shadowResolution = 2048;
+  bool inset = false;
+  std::string out = "out/render";
+};
+
+int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
-  Renderer renderer(scene, options.renderSettings());
+  RenderSettings settings = options.renderSettings(options.shadowResolution);
+  settings.inset = options.inset;
+  Renderer renderer(scene, settings);
 
   const std::vector<double> times = options.frameTimes();
   Progress progress(static_cast<int>(times.size()));
@@ -80,8 +68,11 @@ int runRender(const RenderOptions& options) {
 
 CommandRunner addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
-  auto options = std::make_shared<RenderOptions>();
-  addRenderOptions(*command, *options);
+  auto options = std::make_shared<RenderCommandOptions>();
+  addSceneOptions(*command, *options);
+  addShadowResOption(*command, options->shadowResolution);
+  command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
+  addOutOption(*command, options->out);
   return [options]() { return runRender(*options); };
 }
 

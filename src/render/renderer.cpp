@@ -112,7 +112,6 @@ void Renderer::render(double time) {
                             settings_.bias.slopeTexels);
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
 
   // Clip space depth in [0, 1] for both the light and the camera (better float depth precision).
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
@@ -131,13 +130,22 @@ void Renderer::shadowPass() {
   glDepthMask(GL_TRUE);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(shadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
-  const glm::mat4 lightClipFromWorld = lightFit_.clipFromWorld();
-  glUseProgram(shadowStatic_.id());
-  glProgramUniformMatrix4fv(shadowStatic_.id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(lightClipFromWorld));
+  drawScene(shadowStatic_.id(), shadowSkinned_.id(), lightFit_.clipFromWorld());
+}
+
+void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const {
+  glUseProgram(staticProgram);
+  glProgramUniformMatrix4fv(staticProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   sceneGpu_.drawStatic();
-  glUseProgram(shadowSkinned_.id());
-  glProgramUniformMatrix4fv(shadowSkinned_.id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(lightClipFromWorld));
+  glUseProgram(skinnedProgram);
+  glProgramUniformMatrix4fv(skinnedProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   sceneGpu_.drawSkinned();
+}
+
+void Renderer::bindShadowLookup() const {
+  glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
+  glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
+  glBindSampler(kShadowMapUnit, compareSampler_.id());
 }
 
 void Renderer::cameraPass() {
@@ -149,14 +157,8 @@ void Renderer::cameraPass() {
   glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_COLOR, 0, kClearColor);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
-  glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
-  glBindSampler(kShadowMapUnit, compareSampler_.id());
-  glUseProgram(shadeStatic_.id());
-  glProgramUniformMatrix4fv(shadeStatic_.id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(camera_.clipFromWorld));
-  sceneGpu_.drawStatic();
-  glUseProgram(shadeSkinned_.id());
-  glProgramUniformMatrix4fv(shadeSkinned_.id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(camera_.clipFromWorld));
-  sceneGpu_.drawSkinned();
+  bindShadowLookup();
+  drawScene(shadeStatic_.id(), shadeSkinned_.id(), camera_.clipFromWorld);
 }
 
 void Renderer::insetPass() {

@@ -37,7 +37,14 @@ class Renderer {
   void render(double time);
   Image readColor() const;
 
+  // For passes that reuse the frame (the metrics pass): draws every mesh with the given programs
+  // (built from mesh.vert without and with SKINNED), and binds what common/shadow_lookup.glsl and
+  // common/frame.glsl read. Valid after render().
+  void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const;
+  void bindShadowLookup() const;
+
   const RenderSettings& settings() const { return settings_; }
+  const SceneFrame& frame() const { return frame_; }
   const LightTransform& lightTransform() const { return lightFit_; }
   const CameraMatrices& camera() const { return camera_; }
   GLuint shadowMapTexture() const { return shadowMap_.id(); }

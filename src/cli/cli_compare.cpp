@@ -1,0 +1,175 @@
+// `shadowfit compare`: each technique against ray-traced truth on the same frames; writes
+// metrics.json, report.html and per-technique images.
+#include "cli/cli_common.hpp"
+#include "cli/commands.hpp"
+#include "cli/technique_list.hpp"
+
+#include "reference/ray_scene.hpp"
+#include "reference/shadow_metrics.hpp"
+#include "render/metrics_pass.hpp"
+#include "report/compare_report.hpp"
+#include "report/metric_images.hpp"
+
+#include <shadowfit/gl_context.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace shadowfit::cli {
+namespace {
+
+struct CompareCommandOptions : SceneOptions {
+  std::string techniques = "basic@1024,basic@2048,basic@4096";
+  std::vector<TechniqueSpec> specs;
+  std::string out = "out/compare";
+};
+
+// One technique's renderer and metrics pass.
+struct TechniqueRun {
+  TechniqueResult result;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<MetricsPass> metrics;
+};
+
+// What the report's images are made from: the frame with the most errors so far.
+struct ReportFrame {
+  std::size_t index = 0;
+  std::int64_t errors = -1;
+  std::vector<Truth> truth;
+  std::vector<PixelSamples> samples;
+  std::vector<Image> images;
+};
+
+// Folder names must survive any file system: '@' and '/' become '-'.
+std::string folderName(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (c == '/' || c == '@') c = '-';
+  return out;
+}
+
+void writeTechniqueImages(const std::string& folder, Image frame, const PixelSamples& samples,
+                          const std::vector<Truth>& truth, const PixelRect& crop) {
+  std::filesystem::create_directories(folder);
+  const int magnify = 4;
+  writePng(folder + "/" + kCropPng, cropMagnified(frame, crop, magnify));
+  const int thickness = std::max(2, frame.width / 400);
+  strokeRect(frame, crop, {255, 40, 40, 255}, thickness);
+  writePng(folder + "/" + kFramePng, frame);
+  Image errors = errorMap(samples, truth);
+  strokeRect(errors, crop, {255, 255, 0, 255}, thickness);
+  writePng(folder + "/" + kErrorPng, errors);
+  writePng(folder + "/" + kTexelsPng, texelDensityMap(samples));
+}
+
+int runCompare(const CompareCommandOptions& options) {
+  requireWritableFolder(options.out);
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
+  const Light& light = scene.light(options.lightType());
+
+  std::vector<TechniqueRun> runs;
+  for (const TechniqueSpec& spec : options.specs) {
+    TechniqueRun run;
+    run.result.spec = spec;
+    run.result.imageFolder = folderName(spec.name);
+    run.renderer = std::make_unique<Renderer>(scene, options.renderSettings(spec.shadowResolution));
+    run.metrics = std::make_unique<MetricsPass>(*run.renderer);
+    runs.push_back(std::move(run));
+  }
+  RayScene rays(scene);
+
+  CompareResults results;
+  results.scene = scene.name;
+  results.light = options.light;
+  results.width = options.width;
+  results.height = options.height;
+  results.frameTimes = options.frameTimes();
+  ReportFrame best;
+  double truthMs = 0.0;
+  Progress progress(static_cast<int>(results.frameTimes.size()));
+  for (std::size_t f = 0; f < results.frameTimes.size(); ++f) {
+    std::vector<PixelSamples> samples;
+    std::vector<Image> images;
+    for (TechniqueRun& run : runs) {
+      run.renderer->render(results.frameTimes[f]);
+      images.push_back(run.renderer->readColor());
+      samples.push_back(run.metrics->run());
+    }
+    // Every technique sees the same camera, so one truth serves them all.
+    const auto start = std::chrono::steady_clock::now();
+    rays.update(runs.front().renderer->frame());
+    std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
+    truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::int64_t errors = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const ShadowMetrics m = measureShadows(samples[k], truth);
+      runs[k].result.perFrame.push_back(m);
+      errors += static_cast<std::int64_t>(std::llround(m.mismatch * static_cast<double>(m.receivers)));
+    }
+    if (errors > best.errors) best = {f, errors, std::move(truth), std::move(samples), std::move(images)};
+    progress.update(static_cast<int>(f + 1));
+  }
+  results.reportFrame = best.index;
+  results.truthMsPerFrame = truthMs / static_cast<double>(results.frameTimes.size());
+
+  std::vector<std::vector<ShadowError>> errorMaps;
+  for (const PixelSamples& s : best.samples) errorMaps.push_back(classifyErrors(s, best.truth));
+  const PixelRect crop = worstWindow(errorMaps, options.width, options.height, std::max(8, options.width / 8),
+                                     std::max(8, options.height / 8));
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    TechniqueResult& result = runs[k].result;
+    result.average = averageOverFrames(result.perFrame);
+    writeTechniqueImages((std::filesystem::path(options.out) / result.imageFolder).string(), best.images[k],
+                         best.samples[k], best.truth, crop);
+    results.techniques.push_back(result);
+  }
+  writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
+  writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
+
+  std::printf("%-22s %10s %9s %9s %9s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit", "false-shd",
+              "r p5", "r p50", "r<1");
+  for (const TechniqueResult& t : results.techniques)
+    std::printf("%-22s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%%\n", t.spec.name.c_str(),
+                static_cast<long long>(t.average.receivers), 100.0 * t.average.mismatch, 100.0 * t.average.falseLit,
+                100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
+                100.0 * t.average.undersampled);
+  std::printf("compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; "
+              "report: %s\n",
+              runs.size(), runs.size() == 1 ? "" : "s", results.frameTimes.size(),
+              results.frameTimes.size() == 1 ? "" : "s", scene.name.c_str(), options.light.c_str(), options.width,
+              options.height, results.truthMsPerFrame,
+              (std::filesystem::path(options.out) / "report.html").string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner addCompareCommand(CLI::App& app) {
+  CLI::App* command = app.add_subcommand(
+      "compare", "Measure techniques against ray-traced (Embree) truth; writes metrics.json and report.html");
+  auto options = std::make_shared<CompareCommandOptions>();
+  addSceneOptions(*command, *options);
+  command
+      ->add_option_function<std::string>(
+          "--techniques",
+          [options](const std::string& value) {
+            try {
+              options->specs = parseTechniqueList(value);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError("--techniques", e.what());
+            }
+            options->techniques = value;
+          },
+          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic; filters: point")
+      ->default_str(options->techniques);
+  addOutOption(*command, options->out);
+  return [options]() {
+    if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
+    return runCompare(*options);
+  };
+}
+
+}  // namespace shadowfit::cli

@@ -1,0 +1,168 @@
+#include "reference/ray_scene.hpp"
+
+#include "scene/skeleton.hpp"
+#include "util/log.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace shadowfit {
+namespace {
+
+void onEmbreeError(void* /*user*/, RTCError code, const char* message) {
+  log::warn(std::string("embree error ") + std::to_string(static_cast<int>(code)) + ": " + (message ? message : ""));
+}
+
+// A triangle geometry whose vertex buffer the caller fills; indices copied from the mesh.
+template <typename Vertex>
+RTCGeometry newTriangleGeometry(RTCDevice device, const MeshData<Vertex>& mesh) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                          mesh.vertices.size());
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangleCount()));
+  std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+  return geometry;
+}
+
+}  // namespace
+
+float rayOriginOffset(const glm::vec3& wsPosition) {
+  const float magnitude = std::max({std::abs(wsPosition.x), std::abs(wsPosition.y), std::abs(wsPosition.z), 1.0f});
+  return 2e-4f * magnitude;
+}
+
+RayScene::RayScene(const Scene& scene) : scene_(scene) {
+  device_ = rtcNewDevice(nullptr);
+  if (device_ == nullptr) throw std::runtime_error("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
+  top_ = rtcNewScene(device_);
+  rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
+
+  for (const StaticMeshSet& set : scene.staticMeshes) {
+    if (set.mesh.indices.empty() || set.worldFromModel.empty()) continue;
+    RTCScene meshScene = rtcNewScene(device_);
+    RTCGeometry geometry = newTriangleGeometry(device_, set.mesh);
+    auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
+    for (std::size_t i = 0; i < set.mesh.vertices.size(); ++i)
+      for (int a = 0; a < 3; ++a) vertices[3 * i + static_cast<std::size_t>(a)] = set.mesh.vertices[i].position[a];
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(meshScene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(meshScene);
+    meshScenes_.push_back(meshScene);
+    for (const glm::mat4& worldFromModel : set.worldFromModel) {
+      RTCGeometry instance = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+      rtcSetGeometryInstancedScene(instance, meshScene);
+      rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &worldFromModel[0][0]);
+      rtcCommitGeometry(instance);
+      rtcAttachGeometry(top_, instance);
+      rtcReleaseGeometry(instance);
+    }
+    triangles_ += set.triangleCount();
+  }
+  for (const Character& c : scene.characters) {
+    RTCGeometry geometry = newTriangleGeometry(device_, c.mesh);
+    rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);  // rebuilt every frame
+    characterGeometries_.push_back(rtcAttachGeometry(top_, geometry));
+    rtcReleaseGeometry(geometry);
+    triangles_ += c.mesh.triangleCount();
+  }
+  update(scene.evaluate(0.0));
+}
+
+RayScene::~RayScene() {
+  if (top_) rtcReleaseScene(top_);
+  for (RTCScene s : meshScenes_) rtcReleaseScene(s);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+void RayScene::update(const SceneFrame& frame) {
+  for (std::size_t i = 0; i < characterGeometries_.size() && i < frame.skinMatrices.size(); ++i) {
+    RTCGeometry geometry = rtcGetGeometry(top_, characterGeometries_[i]);
+    auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
+    const SkinnedMesh& mesh = scene_.characters[i].mesh;
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+      const glm::vec3 p = skinPosition(mesh.vertices[v], frame.skinMatrices[i]);
+      vertices[3 * v] = p.x;
+      vertices[3 * v + 1] = p.y;
+      vertices[3 * v + 2] = p.z;
+    }
+    rtcUpdateGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(geometry);
+  }
+  rtcCommitScene(top_);
+}
+
+std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Light& light) const {
+  const std::size_t count = samples.position.size();
+  std::vector<Truth> truth(count, Truth::NotReceiver);
+  const glm::vec3 toSun = -glm::normalize(light.wsDirection);
+  const bool isSun = light.type == LightType::Sun;
+  constexpr int kPacket = 8;
+
+  std::atomic<int> nextRow{0};
+  auto worker = [&]() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = isSun ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(32) RTCRay8 rays;
+    alignas(32) int valid[kPacket];
+    std::size_t lane[kPacket];
+    for (int y = nextRow.fetch_add(1); y < samples.height; y = nextRow.fetch_add(1)) {
+      for (int x0 = 0; x0 < samples.width; x0 += kPacket) {
+        bool any = false;
+        for (int k = 0; k < kPacket; ++k) {
+          valid[k] = 0;
+          const int x = x0 + k;
+          if (x >= samples.width) continue;
+          const std::size_t i = samples.index(x, y);
+          lane[k] = i;
+          if (!samples.isReceiver(i)) continue;
+          const glm::vec3 p = glm::vec3(samples.position[i]);
+          const glm::vec3 n = glm::vec3(samples.normal[i]);
+          const glm::vec3 origin = p + rayOriginOffset(p) * n;
+          glm::vec3 direction = toSun;
+          float far = std::numeric_limits<float>::infinity();
+          if (!isSun) {
+            const glm::vec3 toLight = light.wsPosition - origin;
+            far = glm::length(toLight) * (1.0f - 1e-4f);
+            direction = toLight / std::max(glm::length(toLight), 1e-12f);
+          }
+          rays.org_x[k] = origin.x;
+          rays.org_y[k] = origin.y;
+          rays.org_z[k] = origin.z;
+          rays.dir_x[k] = direction.x;
+          rays.dir_y[k] = direction.y;
+          rays.dir_z[k] = direction.z;
+          rays.tnear[k] = 0.0f;
+          rays.tfar[k] = far;
+          rays.time[k] = 0.0f;
+          rays.mask[k] = 0xFFFFFFFFu;
+          rays.id[k] = static_cast<unsigned>(k);
+          rays.flags[k] = 0;
+          valid[k] = -1;
+          any = true;
+        }
+        if (!any) continue;
+        rtcOccluded8(valid, top_, &context, &rays);
+        for (int k = 0; k < kPacket; ++k)
+          if (valid[k] != 0) truth[lane[k]] = rays.tfar[k] < 0.0f ? Truth::Shadowed : Truth::Lit;
+      }
+    }
+  };
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return truth;
+}
+
+}  // namespace shadowfit

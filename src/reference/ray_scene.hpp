@@ -1,0 +1,53 @@
+// Ground truth for hard shadows (the thesis' benchmark method): the scene's geometry in Embree 3,
+// and occlusion rays from every receiver pixel toward the light.
+#pragma once
+
+#include "render/metrics_pass.hpp"
+#include "scene/scene.hpp"
+
+#include <shadowfit/light.hpp>
+
+#include <cstdint>
+#include <vector>
+
+typedef struct RTCDeviceTy* RTCDevice;
+typedef struct RTCSceneTy* RTCScene;
+
+namespace shadowfit {
+
+enum class Truth : std::uint8_t { NotReceiver = 0, Lit = 1, Shadowed = 2 };
+
+class RayScene {
+ public:
+  // Builds one BVH per static mesh, instanced by its world transforms, and a triangle geometry per
+  // character that update() re-skins.
+  explicit RayScene(const Scene& scene);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  // Skins every character on the CPU with the frame's bone matrices (the mirror of the vertex
+  // shader, scene/skeleton.hpp) and recommits the scene.
+  void update(const SceneFrame& frame);
+
+  // For each pixel of `samples`: NotReceiver, or whether the light reaches p + eps * n (sun: a ray
+  // of unbounded length along -direction; spot: a segment to the light). 8-wide packets, rows
+  // shared over all hardware threads.
+  std::vector<Truth> traceShadows(const PixelSamples& samples, const Light& light) const;
+
+  std::size_t triangleCount() const { return triangles_; }
+
+ private:
+  const Scene& scene_;
+  RTCDevice device_ = nullptr;
+  RTCScene top_ = nullptr;
+  std::vector<RTCScene> meshScenes_;
+  std::vector<unsigned> characterGeometries_;
+  std::size_t triangles_ = 0;
+};
+
+// The offset along the normal that lifts a ray origin off its own surface: relative to the
+// position's magnitude so float rounding of the read-back position stays below it.
+float rayOriginOffset(const glm::vec3& wsPosition);
+
+}  // namespace shadowfit

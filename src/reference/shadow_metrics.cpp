@@ -1,0 +1,80 @@
+#include "reference/shadow_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadowfit {
+namespace {
+
+bool testSaysLit(const PixelSamples& samples, std::size_t i) { return samples.shadow[i].x > 0.5f; }
+
+double percentile(std::vector<float>& values, double q) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::floor(q * static_cast<double>(values.size() - 1)));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+}  // namespace
+
+std::vector<ShadowError> classifyErrors(const PixelSamples& samples, const std::vector<Truth>& truth) {
+  std::vector<ShadowError> errors(truth.size(), ShadowError::None);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] == Truth::NotReceiver || !samples.isReceiver(i)) continue;
+    const bool lit = testSaysLit(samples, i);
+    if (lit && truth[i] == Truth::Shadowed) errors[i] = ShadowError::FalseLit;
+    if (!lit && truth[i] == Truth::Lit) errors[i] = ShadowError::FalseShadow;
+  }
+  return errors;
+}
+
+ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth) {
+  ShadowMetrics m;
+  std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0;
+  std::vector<float> texelsPerPixel;
+  const std::vector<ShadowError> errors = classifyErrors(samples, truth);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] == Truth::NotReceiver || !samples.isReceiver(i)) continue;
+    ++m.receivers;
+    falseLit += errors[i] == ShadowError::FalseLit ? 1 : 0;
+    falseShadow += errors[i] == ShadowError::FalseShadow ? 1 : 0;
+    const float r = samples.shadow[i].y;
+    const float finite = std::isfinite(r) ? r : 0.0f;
+    texelsPerPixel.push_back(finite);
+    undersampled += finite < 1.0f ? 1 : 0;
+  }
+  if (m.receivers == 0) return m;
+  const auto n = static_cast<double>(m.receivers);
+  m.falseLit = static_cast<double>(falseLit) / n;
+  m.falseShadow = static_cast<double>(falseShadow) / n;
+  m.mismatch = static_cast<double>(falseLit + falseShadow) / n;
+  m.undersampled = static_cast<double>(undersampled) / n;
+  m.texelsPerPixelP05 = percentile(texelsPerPixel, 0.05);
+  m.texelsPerPixelP50 = percentile(texelsPerPixel, 0.50);
+  return m;
+}
+
+ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
+  ShadowMetrics sum;
+  for (const ShadowMetrics& f : frames) {
+    const auto w = static_cast<double>(f.receivers);
+    sum.receivers += f.receivers;
+    sum.mismatch += w * f.mismatch;
+    sum.falseLit += w * f.falseLit;
+    sum.falseShadow += w * f.falseShadow;
+    sum.undersampled += w * f.undersampled;
+    sum.texelsPerPixelP05 += w * f.texelsPerPixelP05;
+    sum.texelsPerPixelP50 += w * f.texelsPerPixelP50;
+  }
+  if (sum.receivers == 0) return ShadowMetrics{};
+  const auto n = static_cast<double>(sum.receivers);
+  sum.mismatch /= n;
+  sum.falseLit /= n;
+  sum.falseShadow /= n;
+  sum.undersampled /= n;
+  sum.texelsPerPixelP05 /= n;
+  sum.texelsPerPixelP50 /= n;
+  return sum;
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,37 @@
+// Quality of a shadow test against ray-traced truth, over the receivers R (geometry pixels with
+// N.L > 0 inside the light): mismatch split into false-lit and false-shadow, and the sampling
+// measure texels per pixel r = sqrt(|det J|) (Lloyd et al.): its 5th and 50th percentiles and the
+// share of R with r < 1 (magnified, undersampled shadow).
+#pragma once
+
+#include "reference/ray_scene.hpp"
+#include "render/metrics_pass.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shadowfit {
+
+struct ShadowMetrics {
+  std::int64_t receivers = 0;
+  double mismatch = 0.0;     // share of R where the point-sampled test disagrees with truth
+  double falseLit = 0.0;     // test lit, truth shadowed (leaks, peter-panning, missed casters)
+  double falseShadow = 0.0;  // test shadowed, truth lit (acne)
+  double texelsPerPixelP05 = 0.0;
+  double texelsPerPixelP50 = 0.0;
+  double undersampled = 0.0;  // share of R with r < 1
+};
+
+// One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.
+ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth);
+
+// Over frames: receivers summed, rates pooled (weighted by each frame's receivers), percentiles
+// the receiver-weighted mean of the per-frame percentiles.
+ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames);
+
+// Per pixel: 0 correct or not a receiver, 1 false-lit, 2 false-shadow.
+enum class ShadowError : std::uint8_t { None = 0, FalseLit = 1, FalseShadow = 2 };
+std::vector<ShadowError> classifyErrors(const PixelSamples& samples, const std::vector<Truth>& truth);
+
+}  // namespace shadowfit

@@ -1,0 +1,46 @@
+// The results of `shadowfit compare` and their two written forms: metrics.json (schema in the
+// README) and a self-contained report.html (relative links to the PNGs beside it).
+#pragma once
+
+#include "reference/shadow_metrics.hpp"
+
+#include <string>
+#include <vector>
+
+namespace shadowfit {
+
+struct TechniqueSpec {
+  std::string name;                // as given: "basic@2048"
+  std::string technique = "basic";
+  int shadowResolution = 2048;
+  std::string filter = "point";
+};
+
+struct TechniqueResult {
+  TechniqueSpec spec;
+  ShadowMetrics average;
+  std::vector<ShadowMetrics> perFrame;
+  std::string imageFolder;  // relative to the report, e.g. "basic@2048"
+};
+
+struct CompareResults {
+  std::string scene;
+  std::string light;
+  int width = 0;
+  int height = 0;
+  std::vector<double> frameTimes;
+  std::size_t reportFrame = 0;  // the frame the images show: the one with the most errors
+  double truthMsPerFrame = 0.0;
+  std::vector<TechniqueResult> techniques;
+};
+
+// File names inside each technique's image folder.
+inline constexpr const char* kFramePng = "frame.png";
+inline constexpr const char* kCropPng = "crop.png";
+inline constexpr const char* kErrorPng = "error.png";
+inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
+
+void writeMetricsJson(const std::string& path, const CompareResults& results);
+void writeHtmlReport(const std::string& path, const CompareResults& results);
+
+}  // namespace shadowfit

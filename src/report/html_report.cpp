@@ -1,0 +1,133 @@
+// report.html for `shadowfit compare`: one self-contained page (inline CSS and SVG, images by
+// relative path) that opens from disk.
+#include "report/compare_report.hpp"
+#include "report/image.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace shadowfit {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+std::string percent(double fraction) { return fixed(100.0 * fraction, 3) + "%"; }
+
+// One panel of horizontal bars, one per technique, with its own scale.
+void barPanel(std::ostringstream& svg, const CompareResults& r, double x0, const std::string& title,
+              double (*value)(const ShadowMetrics&), const char* color) {
+  const double width = 330.0, labelWidth = 120.0, barHeight = 22.0, top = 30.0;
+  double maximum = 0.0;
+  for (const TechniqueResult& t : r.techniques) maximum = std::max(maximum, value(t.average));
+  if (maximum <= 0.0) maximum = 1e-9;
+  svg << "<text x=\"" << x0 << "\" y=\"18\" font-weight=\"bold\">" << escape(title) << "</text>\n";
+  for (std::size_t i = 0; i < r.techniques.size(); ++i) {
+    const double v = value(r.techniques[i].average);
+    const double y = top + static_cast<double>(i) * (barHeight + 8.0);
+    const double w = (width - labelWidth - 70.0) * v / maximum;
+    svg << "<text x=\"" << x0 << "\" y=\"" << y + 16 << "\">" << escape(r.techniques[i].spec.name) << "</text>\n";
+    svg << "<rect x=\"" << x0 + labelWidth << "\" y=\"" << y << "\" width=\"" << w << "\" height=\"" << barHeight
+        << "\" fill=\"" << color << "\"/>\n";
+    svg << "<text x=\"" << x0 + labelWidth + w + 4 << "\" y=\"" << y + 16 << "\">" << percent(v) << "</text>\n";
+  }
+}
+
+}  // namespace
+
+void writeHtmlReport(const std::string& path, const CompareResults& r) {
+  std::ostringstream html;
+  const double reportTime = r.frameTimes.empty() ? 0.0 : r.frameTimes[r.reportFrame];
+  html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<title>shadowfit compare: " << escape(r.scene) << ", " << escape(r.light) << "</title>\n"
+       << "<style>\n"
+       << "body{font-family:sans-serif;margin:24px;color:#222;background:#fafafa}\n"
+       << "table{border-collapse:collapse;margin:12px 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}\n"
+       << "th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
+       << ".grid{display:grid;gap:10px;grid-template-columns:repeat(" << std::max<std::size_t>(1, r.techniques.size())
+       << ",minmax(0,1fr))}\n"
+       << ".grid img{width:100%;image-rendering:pixelated;border:1px solid #999;background:#000}\n"
+       << ".grid h3{margin:4px 0;font-size:15px}.kind{grid-column:1/-1;margin:14px 0 0;font-weight:bold}\n"
+       << "</style>\n</head>\n<body>\n";
+  html << "<h1>Shadow quality against ray-traced truth</h1>\n"
+       << "<p>Scene <b>" << escape(r.scene) << "</b>, " << escape(r.light) << " light, " << r.width << "&times;"
+       << r.height << ", " << r.frameTimes.size() << " frame(s). Truth: Embree occlusion rays from every receiver pixel ("
+       << fixed(r.truthMsPerFrame, 1) << " ms per frame). Images show frame " << r.reportFrame << " (t = "
+       << fixed(reportTime, 3) << " s), the frame with the most errors; the red rectangle marks the magnified area.</p>\n";
+
+  html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>receivers</th><th>mismatch</th>"
+       << "<th>false-lit</th><th>false-shadow</th><th>texels/pixel p5</th><th>texels/pixel p50</th>"
+       << "<th>undersampled (r &lt; 1)</th></tr>\n";
+  for (const TechniqueResult& t : r.techniques) {
+    const ShadowMetrics& m = t.average;
+    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << m.receivers << "</td><td>" << percent(m.mismatch)
+         << "</td><td>" << percent(m.falseLit) << "</td><td>" << percent(m.falseShadow) << "</td><td>"
+         << fixed(m.texelsPerPixelP05, 3) << "</td><td>" << fixed(m.texelsPerPixelP50, 3) << "</td><td>"
+         << percent(m.undersampled) << "</td></tr>\n";
+  }
+  html << "</table>\n";
+
+  std::ostringstream svg;
+  const double chartHeight = 40.0 + 30.0 * static_cast<double>(r.techniques.size());
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"" << chartHeight
+      << "\" font-family=\"sans-serif\" font-size=\"13\">\n";
+  barPanel(svg, r, 0.0, "mismatch", [](const ShadowMetrics& m) { return m.mismatch; }, "#d9534f");
+  barPanel(svg, r, 360.0, "undersampled (r < 1)", [](const ShadowMetrics& m) { return m.undersampled; }, "#337ab7");
+  svg << "</svg>\n";
+  html << "<h2>Chart</h2>\n" << svg.str();
+
+  html << "<h2>Images</h2>\n<div class=\"grid\">\n";
+  for (const TechniqueResult& t : r.techniques) html << "<h3>" << escape(t.spec.name) << "</h3>\n";
+  const std::pair<const char*, const char*> kinds[] = {
+      {kFramePng, "Rendered frame"},
+      {kCropPng, "Magnified crop (the marked area)"},
+      {kErrorPng, "Error map: false-lit red, false-shadow blue, correct grey"},
+      {kTexelsPng, "Texels per pixel"}};
+  for (const auto& [file, caption] : kinds) {
+    html << "<div class=\"kind\">" << caption << "</div>\n";
+    for (const TechniqueResult& t : r.techniques) {
+      const std::string src = escape(t.imageFolder + "/" + file);
+      html << "<a href=\"" << src << "\"><img src=\"" << src << "\" alt=\"" << escape(t.spec.name) << " " << caption
+           << "\"></a>\n";
+    }
+  }
+  html << "</div>\n";
+
+  html << "<h2>Per frame</h2>\n<table>\n<tr><th>technique</th><th>frame</th><th>t (s)</th><th>receivers</th>"
+       << "<th>mismatch</th><th>false-lit</th><th>false-shadow</th><th>p5</th><th>p50</th><th>undersampled</th></tr>\n";
+  for (const TechniqueResult& t : r.techniques)
+    for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
+      const ShadowMetrics& m = t.perFrame[f];
+      html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << f << "</td><td>" << fixed(r.frameTimes[f], 3)
+           << "</td><td>" << m.receivers << "</td><td>" << percent(m.mismatch) << "</td><td>" << percent(m.falseLit)
+           << "</td><td>" << percent(m.falseShadow) << "</td><td>" << fixed(m.texelsPerPixelP05, 3) << "</td><td>"
+           << fixed(m.texelsPerPixelP50, 3) << "</td><td>" << percent(m.undersampled) << "</td></tr>\n";
+    }
+  html << "</table>\n<p>Written by <code>shadowfit compare</code>; the numbers are also in "
+       << "<a href=\"metrics.json\">metrics.json</a>.</p>\n</body>\n</html>\n";
+
+  std::ofstream out(path);
+  out << html.str();
+  if (!out) throw IoError("cannot write " + path);
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,26 @@
+// The report's per-technique figures: an error map against truth, a texels-per-pixel heat map
+// with its legend, and the window with the most errors (for the magnified crop, thesis Fig. 3-2 D).
+#pragma once
+
+#include "reference/shadow_metrics.hpp"
+#include "report/drawing.hpp"
+
+#include <vector>
+
+namespace shadowfit {
+
+// False-lit red, false-shadow blue, correct in grey (lighter where truth is lit), non-receivers
+// dark, sky black.
+Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth);
+
+// r = texels per pixel on a log scale, 1/16 (red, undersampled) through 1 (white) to 16 (blue),
+// over receivers; other geometry dark grey; a legend bar with labels along the bottom.
+Image texelDensityMap(const PixelSamples& samples);
+glm::u8vec4 texelDensityColor(float texelsPerPixel);
+
+// The window of the given size with the most error pixels (summed over all `errorMaps`), clamped
+// to the image; the image centre when there are no errors.
+PixelRect worstWindow(const std::vector<std::vector<ShadowError>>& errorMaps, int width, int height, int windowWidth,
+                      int windowHeight);
+
+}  // namespace shadowfit

@@ -1,0 +1,59 @@
+// metrics.json for `shadowfit compare` (nlohmann-json).
+#include "report/compare_report.hpp"
+#include "report/image.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetrics& m) {
+  nlohmann::ordered_json j;
+  j["name"] = spec.name;
+  j["technique"] = spec.technique;
+  j["shadow_res"] = spec.shadowResolution;
+  j["filter"] = spec.filter;
+  j["receivers"] = m.receivers;
+  j["mismatch"] = m.mismatch;
+  j["false_lit"] = m.falseLit;
+  j["false_shadow"] = m.falseShadow;
+  j["texels_per_pixel_p05"] = m.texelsPerPixelP05;
+  j["texels_per_pixel_p50"] = m.texelsPerPixelP50;
+  j["undersampled"] = m.undersampled;
+  return j;
+}
+
+}  // namespace
+
+void writeMetricsJson(const std::string& path, const CompareResults& results) {
+  nlohmann::ordered_json root;
+  root["scene"] = results.scene;
+  root["light"] = results.light;
+  root["size"] = {results.width, results.height};
+  root["frames"] = results.frameTimes.size();
+  root["frame_times"] = results.frameTimes;
+  root["report_frame"] = results.reportFrame;
+  root["truth_ms_per_frame"] = results.truthMsPerFrame;
+  root["techniques"] = nlohmann::ordered_json::array();
+  for (const TechniqueResult& t : results.techniques) {
+    nlohmann::ordered_json j = metricsFields(t.spec, t.average);
+    j["images"] = {{"frame", t.imageFolder + "/" + kFramePng},
+                   {"crop", t.imageFolder + "/" + kCropPng},
+                   {"error", t.imageFolder + "/" + kErrorPng},
+                   {"texels_per_pixel", t.imageFolder + "/" + kTexelsPng}};
+    j["per_frame"] = nlohmann::ordered_json::array();
+    for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
+      nlohmann::ordered_json frame = metricsFields(t.spec, t.perFrame[f]);
+      frame["time"] = results.frameTimes[f];
+      j["per_frame"].push_back(std::move(frame));
+    }
+    root["techniques"].push_back(std::move(j));
+  }
+  std::ofstream out(path);
+  out << root.dump(2) << "\n";
+  if (!out) throw IoError("cannot write " + path);
+}
+
+}  // namespace shadowfit
