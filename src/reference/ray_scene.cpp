@@ -100,6 +100,24 @@ void RayScene::update(const SceneFrame& frame) {
   rtcCommitScene(top_);
 }
 
+float RayScene::firstHit(const glm::vec3& origin, const glm::vec3& direction) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit hit{};
+  hit.ray.org_x = origin.x;
+  hit.ray.org_y = origin.y;
+  hit.ray.org_z = origin.z;
+  hit.ray.dir_x = direction.x;
+  hit.ray.dir_y = direction.y;
+  hit.ray.dir_z = direction.z;
+  hit.ray.tnear = 0.0f;
+  hit.ray.tfar = std::numeric_limits<float>::infinity();
+  hit.ray.mask = 0xFFFFFFFFu;
+  hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(top_, &context, &hit);
+  return hit.hit.geomID == RTC_INVALID_GEOMETRY_ID ? -1.0f : hit.ray.tfar;
+}
+
 std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Light& light) const {
   const std::size_t count = samples.position.size();
   std::vector<Truth> truth(count, Truth::NotReceiver);

@@ -35,6 +35,9 @@ class RayScene {
   // shared over all hardware threads.
   std::vector<Truth> traceShadows(const PixelSamples& samples, const Light& light) const;
 
+  // Distance along the unit `direction` to the nearest surface, or a negative value for none.
+  float firstHit(const glm::vec3& origin, const glm::vec3& direction) const;
+
   std::size_t triangleCount() const { return triangles_; }
 
  private:

@@ -1,0 +1,109 @@
+// `shadowfit compare` end to end: the JSON schema, bad technique lists, and the HTML report as a
+// browser shows it (Debian's headless Chromium).
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb_image.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+// One small compare run shared by the tests of this file.
+const std::string& compareFolder() {
+  static const std::string folder = [] {
+    const std::string out = test::makeTempFolder("compare");
+    const test::CommandResult r = test::runShadowfit({"compare", "--size", "256x144", "--frames", "2", "--fps", "1",
+                                                      "--time", "11", "--techniques", "basic@512,basic@2048", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("report.html"), std::string::npos) << r.out;
+    return out;
+  }();
+  return folder;
+}
+
+void expectTechniqueFields(const nlohmann::json& t) {
+  for (const char* key : {"name", "technique", "filter"}) EXPECT_TRUE(t.at(key).is_string()) << key;
+  EXPECT_TRUE(t.at("shadow_res").is_number_integer());
+  EXPECT_TRUE(t.at("receivers").is_number_integer());
+  EXPECT_GT(t.at("receivers").get<long>(), 0);
+  for (const char* key : {"mismatch", "false_lit", "false_shadow", "undersampled"}) {
+    const double v = t.at(key).get<double>();
+    EXPECT_GE(v, 0.0) << key;
+    EXPECT_LE(v, 1.0) << key;
+  }
+  EXPECT_NEAR(t.at("mismatch").get<double>(), t.at("false_lit").get<double>() + t.at("false_shadow").get<double>(), 1e-12);
+  EXPECT_GT(t.at("texels_per_pixel_p05").get<double>(), 0.0);
+  EXPECT_GE(t.at("texels_per_pixel_p50").get<double>(), t.at("texels_per_pixel_p05").get<double>());
+}
+
+TEST(Compare, WritesMetricsJsonWithTheDocumentedSchema) {
+  std::ifstream in(compareFolder() + "/metrics.json");
+  ASSERT_TRUE(in) << "no metrics.json";
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("scene"), "default");
+  EXPECT_EQ(j.at("light"), "sun");
+  EXPECT_EQ(j.at("size"), nlohmann::json::array({256, 144}));
+  EXPECT_EQ(j.at("frames"), 2);
+  ASSERT_EQ(j.at("techniques").size(), 2u);
+  const nlohmann::json& low = j["techniques"][0];
+  const nlohmann::json& high = j["techniques"][1];
+  EXPECT_EQ(low.at("name"), "basic@512");
+  EXPECT_EQ(low.at("technique"), "basic");
+  EXPECT_EQ(low.at("shadow_res"), 512);
+  EXPECT_EQ(low.at("filter"), "point");
+  for (const nlohmann::json& t : j["techniques"]) {
+    expectTechniqueFields(t);
+    ASSERT_EQ(t.at("per_frame").size(), 2u);
+    for (const nlohmann::json& f : t["per_frame"]) expectTechniqueFields(f);
+    for (const auto& [kind, file] : t.at("images").items())
+      EXPECT_TRUE(std::filesystem::exists(compareFolder() + "/" + file.get<std::string>())) << file;
+  }
+  EXPECT_GT(low.at("mismatch").get<double>(), high.at("mismatch").get<double>());
+  EXPECT_EQ(low.at("receivers"), high.at("receivers"));
+}
+
+TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
+  for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", ""}) {
+    const test::CommandResult r = test::runShadowfit({"compare", "--techniques", list, "--out", "/tmp/unused"});
+    EXPECT_EQ(r.exitCode, 2) << list << ": " << r.err;
+    EXPECT_NE(r.err.find("--techniques"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(Compare, ReportLoadsInHeadlessChromiumAndShowsTheImages) {
+  const std::string folder = compareFolder();
+  const std::string shot = folder + "/screenshot.png";
+  const std::string profile = test::makeTempFolder("chromium-profile");
+  ASSERT_EQ(std::system("command -v chromium >/dev/null 2>&1"), 0)
+      << "chromium is missing: scripts/bootstrap.sh test installs it (Debian package chromium)";
+  const std::string command =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars "
+      "--user-data-dir='" + profile + "' --window-size=1200,1800 --screenshot='" + shot + "' 'file://" + folder +
+      "/report.html' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load(shot.c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(pixels, nullptr) << "no screenshot";
+  // The rendered frames' sky (the renderer's clear colour, sRGB ~ (188, 206, 231)) appears only
+  // if the images loaded; the page itself has none of it.
+  long sky = 0, nonBackground = 0;
+  for (long i = 0; i < static_cast<long>(w) * h; ++i) {
+    const unsigned char* p = pixels + 3 * i;
+    sky += (std::abs(p[0] - 188) < 10 && std::abs(p[1] - 206) < 10 && std::abs(p[2] - 231) < 10) ? 1 : 0;
+    nonBackground += (p[0] < 240 || p[1] < 240 || p[2] < 240) ? 1 : 0;
+  }
+  stbi_image_free(pixels);
+  EXPECT_GT(sky, 5000) << "the report's images did not show";
+  EXPECT_GT(nonBackground, static_cast<long>(w) * h / 10) << "the page looks blank";
+  std::filesystem::remove_all(profile);
+}
+
+}  // namespace
+}  // namespace shadowfit

@@ -1,0 +1,198 @@
+// Ground truth and metrics: Embree against geometry known by hand, the GPU's skinning against the
+// CPU mirror the ray tracer uses, texels per pixel by hand, and the resolution property.
+#include "gl/embedded_shaders.hpp"
+#include "gl/shader_library.hpp"
+#include "reference/ray_scene.hpp"
+#include "reference/shadow_metrics.hpp"
+#include "render/metrics_pass.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "test_support.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace shadowfit {
+namespace {
+
+struct FrameData {
+  PixelSamples samples;
+  std::vector<Truth> truth;
+  glm::vec3 eye;
+};
+
+FrameData renderAndTrace(const Scene& scene, LightType light, int width, int height, int shadowRes, double t) {
+  test::glContext();
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.shadowResolution = shadowRes;
+  settings.light = light;
+  Renderer renderer(scene, settings);
+  MetricsPass metrics(renderer);
+  RayScene rays(scene);
+  renderer.render(t);
+  FrameData data;
+  data.samples = metrics.run();
+  rays.update(renderer.frame());
+  data.truth = rays.traceShadows(data.samples, scene.light(light));
+  data.eye = renderer.camera().wsEye;
+  return data;
+}
+
+TEST(GroundTruth, EmbreeMaskMatchesTheBoxShadowExactlyAwayFromSilhouettes) {
+  const Scene scene = makeBoxOverPlaneScene();
+  const int size = 256;
+  const FrameData d = renderAndTrace(scene, LightType::Sun, size, size, 1024, 0.0);
+  // Analytic class of a pixel from its read-back position: 0 sky, 1 plane lit, 2 plane in the
+  // shadow square |x|, |z| < 0.5, 3 the cube's top face (lit), 4 the cube's sides (no N.L).
+  auto analytic = [&](int x, int y) {
+    const std::size_t i = d.samples.index(x, y);
+    if (!d.samples.isGeometry(i)) return 0;
+    const glm::vec3 p(d.samples.position[i]);
+    if (std::abs(p.y) < 1e-3f) return (std::abs(p.x) < 0.5f && std::abs(p.z) < 0.5f) ? 2 : 1;
+    return std::abs(p.y - 2.0f) < 1e-3f ? 3 : 4;
+  };
+  int checked = 0, shadowed = 0, wrong = 0;
+  for (int y = 1; y < size - 1; ++y)
+    for (int x = 1; x < size - 1; ++x) {
+      const int c = analytic(x, y);
+      bool band = false;  // one pixel around every silhouette and shadow outline
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) band = band || analytic(x + dx, y + dy) != c;
+      if (band || c == 0) continue;
+      const Truth truth = d.truth[d.samples.index(x, y)];
+      const Truth expected = c == 4 ? Truth::NotReceiver : (c == 2 ? Truth::Shadowed : Truth::Lit);
+      ++checked;
+      shadowed += expected == Truth::Shadowed ? 1 : 0;
+      wrong += truth != expected ? 1 : 0;
+    }
+  EXPECT_GT(checked, size * size / 2);
+  EXPECT_GT(shadowed, 150);
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(GroundTruth, RayTracedSurfaceIsTheRasterizedOneIncludingTheSkinnedWalker) {
+  // Close-up of the walker: every geometry pixel's read-back position lies on the Embree surface
+  // (the CPU-skinned walker included) within float precision.
+  const Scene scene = makeDefaultScene();
+  const FrameData d = renderAndTrace(scene, LightType::Sun, 240, 136, 512, 12.0);
+  RayScene rays(scene);
+  rays.update(scene.evaluate(12.0));
+  int geometry = 0, agree = 0;
+  for (std::size_t i = 0; i < d.samples.position.size(); ++i) {
+    if (!d.samples.isGeometry(i)) continue;
+    const glm::vec3 p(d.samples.position[i]);
+    const float distance = glm::length(p - d.eye);
+    const float hit = rays.firstHit(d.eye, (p - d.eye) / distance);
+    ++geometry;
+    agree += std::abs(hit - distance) < 1e-3f * distance ? 1 : 0;
+  }
+  EXPECT_GT(geometry, 240 * 136 / 2);
+  // Pixels on silhouettes may see a neighbouring triangle; nearly all must agree.
+  EXPECT_GT(agree, geometry * 99 / 100) << agree << " of " << geometry;
+}
+
+TEST(GroundTruth, GpuSkinningShaderMatchesTheCpuMirror) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  const Character& walker = scene.characters.front();
+  const std::vector<glm::mat4> skin = walker.skinMatrices(3.7);
+  std::map<std::string, std::string, std::less<>> sources;
+  for (const gl::EmbeddedShader& s : gl::embeddedShaders()) sources.emplace(s.path, s.source);
+  sources["skin_test.comp"] = R"(#version 450 core
+layout(local_size_x = 64) in;
+#include "common/skinning.glsl"
+struct SkinInput { vec4 position; uvec4 joints; vec4 weights; };
+layout(std430, binding = 3) readonly buffer Inputs { SkinInput inputs[]; };
+layout(std430, binding = 4) writeonly buffer Outputs { vec4 outputs[]; };
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= uint(inputs.length())) return;
+  outputs[i] = skinMatrix(inputs[i].joints, inputs[i].weights) * vec4(inputs[i].position.xyz, 1.0);
+}
+)";
+  const gl::Program program = gl::ShaderLibrary(sources).build({{GL_COMPUTE_SHADER, "skin_test.comp"}});
+  struct SkinInput {
+    glm::vec4 position;
+    glm::uvec4 joints;
+    glm::vec4 weights;
+  };
+  std::vector<SkinInput> inputs;
+  for (const SkinnedVertex& v : walker.mesh.vertices) inputs.push_back({glm::vec4(v.position, 1.0f), glm::uvec4(v.joints), v.weights});
+  gl::Buffer matrices = gl::createBuffer(), in = gl::createBuffer(), out = gl::createBuffer();
+  glNamedBufferStorage(matrices.id(), static_cast<GLsizeiptr>(skin.size() * sizeof(glm::mat4)), skin.data(), 0);
+  glNamedBufferStorage(in.id(), static_cast<GLsizeiptr>(inputs.size() * sizeof(SkinInput)), inputs.data(), 0);
+  glNamedBufferStorage(out.id(), static_cast<GLsizeiptr>(inputs.size() * sizeof(glm::vec4)), nullptr, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, matrices.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, in.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, out.id());
+  glUseProgram(program.id());
+  glDispatchCompute(static_cast<GLuint>((inputs.size() + 63) / 64), 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<glm::vec4> gpu(inputs.size());
+  glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(gpu.size() * sizeof(glm::vec4)), gpu.data());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < gpu.size(); ++i)
+    worst = std::max(worst, glm::length(glm::vec3(gpu[i]) - skinPosition(walker.mesh.vertices[i], skin)));
+  EXPECT_LT(worst, 1e-5f);  // metres, at ~3 m from the origin: float rounding only
+}
+
+TEST(Metrics, TexelsPerPixelOfAPlaneFacingCameraAndLightByHand) {
+  // A 10 m plane seen straight down from 5 m with a 60 degree field of view, the sun overhead:
+  // the camera maps the plane affinely, so r is the same everywhere:
+  // r = (2 * 5 * tan(30 deg) / 128 pixels) / (10 m / 512 texels) = 2.3094 texels per pixel.
+  Scene scene = makeBoxOverPlaneScene();
+  scene.staticMeshes.resize(1);  // the plane alone
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 5.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, glm::radians(60.0f)}}});
+  scene.finalize();
+  const FrameData d = renderAndTrace(scene, LightType::Sun, 128, 128, 512, 0.0);
+  const ShadowMetrics m = measureShadows(d.samples, d.truth);
+  const double expected = (2.0 * 5.0 * std::tan(glm::radians(30.0)) / 128.0) / (10.0 / 512.0);
+  EXPECT_EQ(m.receivers, 128 * 128);
+  EXPECT_NEAR(m.texelsPerPixelP05, expected, 0.01 * expected);
+  EXPECT_NEAR(m.texelsPerPixelP50, expected, 0.01 * expected);
+  EXPECT_EQ(m.undersampled, 0.0);
+  EXPECT_EQ(m.mismatch, 0.0);  // nothing casts a shadow, and no acne
+}
+
+TEST(Metrics, CountsAndRatesByHand) {
+  PixelSamples s;
+  s.width = 4;
+  s.height = 1;
+  s.position.assign(4, glm::vec4(0, 0, 0, 1));
+  s.normal.assign(4, glm::vec4(0, 1, 0, 1));
+  s.normal[3].w = 0.0f;  // not a receiver
+  s.shadow = {{1.0f, 0.5f}, {0.0f, 2.0f}, {1.0f, 4.0f}, {0.0f, 0.1f}};
+  const std::vector<Truth> truth = {Truth::Shadowed, Truth::Lit, Truth::Lit, Truth::NotReceiver};
+  const ShadowMetrics m = measureShadows(s, truth);
+  EXPECT_EQ(m.receivers, 3);
+  EXPECT_DOUBLE_EQ(m.falseLit, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.falseShadow, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.mismatch, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.undersampled, 1.0 / 3.0);
+  EXPECT_FLOAT_EQ(static_cast<float>(m.texelsPerPixelP50), 2.0f);
+  const ShadowMetrics none = measureShadows(PixelSamples{}, {});
+  EXPECT_EQ(none.receivers, 0);
+  EXPECT_EQ(none.mismatch, 0.0);
+  const ShadowMetrics frames[] = {m, none, m};
+  const ShadowMetrics avg = averageOverFrames(frames);
+  EXPECT_EQ(avg.receivers, 6);
+  EXPECT_DOUBLE_EQ(avg.mismatch, 2.0 / 3.0);
+}
+
+TEST(Metrics, HigherResolutionLowersMismatchOnTheDefaultScene) {
+  const Scene scene = makeDefaultScene();
+  for (LightType light : {LightType::Sun, LightType::Spot}) {
+    const FrameData low = renderAndTrace(scene, light, 320, 180, 1024, 12.0);
+    const FrameData high = renderAndTrace(scene, light, 320, 180, 4096, 12.0);
+    const ShadowMetrics a = measureShadows(low.samples, low.truth), b = measureShadows(high.samples, high.truth);
+    EXPECT_GT(a.mismatch, b.mismatch) << toString(light);
+    EXPECT_GT(b.texelsPerPixelP50, 3.0 * a.texelsPerPixelP50) << toString(light);
+    EXPECT_EQ(a.receivers, b.receivers) << toString(light);
+  }
+}
+
+}  // namespace
+}  // namespace shadowfit
