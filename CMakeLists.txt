@@ -46,6 +46,8 @@ add_library(shadowfit STATIC
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
   src/shadow/light_fit.cpp
+  src/shadow/light_crop.cpp
+  src/shadow/light_fitter.cpp
   src/render/camera.cpp
   src/render/scene_gpu.cpp
   src/render/renderer.cpp

@@ -1,7 +1,8 @@
 #version 450 core
-// Every mesh pass (shadow and camera). In: a static vertex drawn per instance (world matrices in
-// storage buffer binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl).
-// Out: world position, normal and albedo, and the position in the pass's clip space.
+// Every mesh pass. In: a static vertex drawn per instance (world matrices in storage buffer
+// binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl). Out: world
+// position, normal and albedo, and the clip position: the camera's, or with SHADOW_CASTER the
+// light's fitted one.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inAlbedo;
@@ -13,7 +14,23 @@ layout(location = 4) in vec4 inWeights;
 layout(std430, binding = 2) readonly buffer Instances { mat4 worldFromModel[]; };
 #endif
 
-layout(location = 0) uniform mat4 clipFromWorld;  // the camera's or the light's
+#if defined(SHADOW_CASTER) || defined(LIGHT_CLIP_VARYING)
+#include "shadowfit/light_space.glsl"
+#endif
+#ifdef LIGHT_CLIP_VARYING
+// The metrics pass differentiates light coordinates; interpolated varyings stay valid in helper
+// invocations, where llvmpipe's storage-buffer loads do not.
+out vec4 baseLightClip;
+#endif
+#ifdef SHADOW_CASTER
+// Shadow passes: the shadowfit light buffer's scene fit and crop T (thesis §3.1).
+out float fittedLightDepth;  // exact cropped linear depth, for LightDepth::Linear
+#else
+layout(location = 0) uniform mat4 clipFromWorld;  // the camera's
+#endif
+
+// The depth pre-pass and the camera pass must rasterize identical depths.
+invariant gl_Position;
 
 out VertexOut {
   vec3 wsPosition;
@@ -32,5 +49,12 @@ void main() {
   // Instances and joints are rigid (rotation + translation), so the 3x3 part moves normals.
   vout.wsNormal = mat3(worldFromVertex) * inNormal;
   vout.albedo = inAlbedo;
+#ifdef LIGHT_CLIP_VARYING
+  baseLightClip = shadowfitLight.lightClipFromView * (shadowfitLight.lightViewFromWorld * wsPosition);
+#endif
+#ifdef SHADOW_CASTER
+  gl_Position = shadowfitCasterClip(wsPosition.xyz, fittedLightDepth);
+#else
   gl_Position = clipFromWorld * wsPosition;
+#endif
 }

@@ -4,9 +4,11 @@
 //   outPosition: xyz world position, w = 1 on geometry (0 where the sky was cleared)
 //   outNormal:   xyz camera-facing normal, w = 1 for a receiver (N.L > 0 inside the light)
 //   outShadow:   x point-sampled visibility (1 lit, 0 shadowed), y texels per pixel
-//                r = sqrt(|det J|), J = d(shadow-map texel coordinates) / d(screen pixels)
+//                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels),
+//                z 1 where the fitted map served the lookup
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
+#include "shadowfit/light_space.glsl"
 #include "common/shadow_lookup.glsl"
 
 in VertexOut {
@@ -14,6 +16,7 @@ in VertexOut {
   vec3 wsNormal;
   vec3 albedo;
 } fin;
+in vec4 baseLightClip;
 
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outNormal;
@@ -23,13 +26,18 @@ void main() {
   vec3 N = cameraFacingNormal(fin.wsNormal, fin.wsPosition);
   LightSample light = sampleLight(fin.wsPosition, N);
   bool receiver = isReceiver(light);
-  float visibility = receiver ? shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL) : 0.0;
-  // Derivatives in uniform control flow, from the unbiased lookup position.
-  vec4 lightClip = frame.lightClipFromWorld * vec4(fin.wsPosition, 1.0);
-  vec2 texel = (lightClip.xy / lightClip.w * 0.5 + 0.5) * vec2(textureSize(shadowMap, 0));
-  vec2 dx = dFdx(texel), dy = dFdy(texel);
-  float texelsPerPixel = sqrt(abs(dx.x * dy.y - dx.y * dy.x));
+  // Derivatives of the scene-fit coordinates (from the vertex stage, valid in helper invocations);
+  // the crop is a scale per axis, so texel coordinates (fitted * 0.5 + 0.5) * res have
+  // det J = (res / 2)^2 * scale.x * scale.y * det J_base.
+  vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
+  vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
+  float halfResolution = 0.5 * float(textureSize(shadowMap, 0).x);
+  float cropArea = shadowfitLight.cropScale.x * shadowfitLight.cropScale.y;
+  float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
+  bool served = false;
+  float visibility = 0.0;
+  if (receiver) visibility = shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL, served);
   outPosition = vec4(fin.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);
-  outShadow = vec4(visibility, texelsPerPixel, 0.0, 0.0);
+  outShadow = vec4(visibility, texelsPerPixel, served ? 1.0 : 0.0, 0.0);
 }

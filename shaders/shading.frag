@@ -3,6 +3,7 @@
 // shadow map. In: mesh.vert's outputs. Out: linear colour (the target is sRGB-encoded).
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
+#include "shadowfit/light_space.glsl"
 #include "common/shadow_lookup.glsl"
 
 in VertexOut {
@@ -16,7 +17,8 @@ layout(location = 0) out vec4 outColor;
 void main() {
   vec3 N = cameraFacingNormal(fin.wsNormal, fin.wsPosition);
   LightSample light = sampleLight(fin.wsPosition, N);
-  float visibility = isReceiver(light) ? shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL) : 0.0;
+  bool served;
+  float visibility = isReceiver(light) ? shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL, served) : 0.0;
   vec3 ambient = frame.ambient.rgb * (0.75 + 0.25 * N.y);
   vec3 direct = frame.lightRadiance.rgb * (light.NdotL * light.cone * visibility);
   outColor = vec4(fin.albedo * (ambient + direct), 1.0);

@@ -164,7 +164,7 @@ TEST(Metrics, CountsAndRatesByHand) {
   s.position.assign(4, glm::vec4(0, 0, 0, 1));
   s.normal.assign(4, glm::vec4(0, 1, 0, 1));
   s.normal[3].w = 0.0f;  // not a receiver
-  s.shadow = {{1.0f, 0.5f}, {0.0f, 2.0f}, {1.0f, 4.0f}, {0.0f, 0.1f}};
+  s.shadow = {{1.0f, 0.5f, 1.0f}, {0.0f, 2.0f, 1.0f}, {1.0f, 4.0f, 1.0f}, {0.0f, 0.1f, 1.0f}};
   const std::vector<Truth> truth = {Truth::Shadowed, Truth::Lit, Truth::Lit, Truth::NotReceiver};
   const ShadowMetrics m = measureShadows(s, truth);
   EXPECT_EQ(m.receivers, 3);
@@ -173,6 +173,13 @@ TEST(Metrics, CountsAndRatesByHand) {
   EXPECT_DOUBLE_EQ(m.mismatch, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(m.undersampled, 1.0 / 3.0);
   EXPECT_FLOAT_EQ(static_cast<float>(m.texelsPerPixelP50), 2.0f);
+  EXPECT_DOUBLE_EQ(m.served, 1.0);
+  // Sampling figures cover only the receivers the fitted map served.
+  s.shadow[0].z = 0.0f;
+  const ShadowMetrics servedOnly = measureShadows(s, truth);
+  EXPECT_DOUBLE_EQ(servedOnly.served, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(servedOnly.undersampled, 0.0);
+  EXPECT_DOUBLE_EQ(servedOnly.mismatch, 2.0 / 3.0);
   const ShadowMetrics none = measureShadows(PixelSamples{}, {});
   EXPECT_EQ(none.receivers, 0);
   EXPECT_EQ(none.mismatch, 0.0);

@@ -22,6 +22,7 @@ struct LightTransform {
   // shading pass uses it to scale its bias with the fit.
   float texelSizeAt0 = 0.0f;
   float texelSizePerDistance = 0.0f;
+  bool perspective = false;  // spot: perspective projection; sun: orthographic
 
   glm::mat4 clipFromWorld() const { return clipFromLight * lightFromWorld; }
 };

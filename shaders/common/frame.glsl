@@ -1,14 +1,14 @@
 // Per-frame constants shared by the passes (uniform buffer binding 0). Mirrors
-// FrameUniforms in src/render/renderer.cpp; std140, so only vec4 and mat4 members.
+// FrameUniforms in src/render/renderer.cpp; std140, so only vec4 and mat4 members. The light's
+// matrices and crop live in the shadowfit light buffer (shadowfit/light_space.glsl).
 layout(std140, binding = 0) uniform Frame {
   mat4 cameraClipFromWorld;
-  mat4 lightClipFromWorld;
   vec4 wsCameraPosition;
   vec4 wsLightDirection;  // xyz: direction the light travels; w: 0 sun, 1 spot
   vec4 wsLightPosition;   // spot only
   vec4 lightRadiance;     // rgb: colour times intensity
   vec4 spotCosines;       // x: cos(inner half-angle), y: cos(outer half-angle)
-  vec4 shadowTexel;       // x: texel size at distance 0, y: per unit of light distance,
-                          // z: constant bias, w: slope bias (both in texels)
+  vec4 shadowBias;        // x: constant, y: slope (both in fitted texels); z: 1 = lookups outside
+                          // the fitted map fall back to S'; w: S' texel size over the fitted one
   vec4 ambient;           // rgb
 } frame;

@@ -30,7 +30,7 @@ std::vector<ShadowError> classifyErrors(const PixelSamples& samples, const std::
 
 ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth) {
   ShadowMetrics m;
-  std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0;
+  std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0, served = 0;
   std::vector<float> texelsPerPixel;
   const std::vector<ShadowError> errors = classifyErrors(samples, truth);
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -38,6 +38,8 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
     ++m.receivers;
     falseLit += errors[i] == ShadowError::FalseLit ? 1 : 0;
     falseShadow += errors[i] == ShadowError::FalseShadow ? 1 : 0;
+    if (!samples.isServed(i)) continue;
+    ++served;
     const float r = samples.shadow[i].y;
     const float finite = std::isfinite(r) ? r : 0.0f;
     texelsPerPixel.push_back(finite);
@@ -48,7 +50,8 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   m.falseLit = static_cast<double>(falseLit) / n;
   m.falseShadow = static_cast<double>(falseShadow) / n;
   m.mismatch = static_cast<double>(falseLit + falseShadow) / n;
-  m.undersampled = static_cast<double>(undersampled) / n;
+  m.served = static_cast<double>(served) / n;
+  m.undersampled = served > 0 ? static_cast<double>(undersampled) / static_cast<double>(served) : 0.0;
   m.texelsPerPixelP05 = percentile(texelsPerPixel, 0.05);
   m.texelsPerPixelP50 = percentile(texelsPerPixel, 0.50);
   return m;
@@ -63,6 +66,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
     sum.falseLit += w * f.falseLit;
     sum.falseShadow += w * f.falseShadow;
     sum.undersampled += w * f.undersampled;
+    sum.served += w * f.served;
     sum.texelsPerPixelP05 += w * f.texelsPerPixelP05;
     sum.texelsPerPixelP50 += w * f.texelsPerPixelP50;
   }
@@ -72,6 +76,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.falseLit /= n;
   sum.falseShadow /= n;
   sum.undersampled /= n;
+  sum.served /= n;
   sum.texelsPerPixelP05 /= n;
   sum.texelsPerPixelP50 /= n;
   return sum;

@@ -1,7 +1,8 @@
 // Quality of a shadow test against ray-traced truth, over the receivers R (geometry pixels with
 // N.L > 0 inside the light): mismatch split into false-lit and false-shadow, and the sampling
 // measure texels per pixel r = sqrt(|det J|) (Lloyd et al.): its 5th and 50th percentiles and the
-// share of R with r < 1 (magnified, undersampled shadow).
+// share with r < 1 (magnified, undersampled shadow), taken over the receivers the fitted map
+// serves (all of R unless fit-shadowed leaves some to S' or to "lit").
 #pragma once
 
 #include "reference/ray_scene.hpp"
@@ -20,7 +21,8 @@ struct ShadowMetrics {
   double falseShadow = 0.0;  // test shadowed, truth lit (acne)
   double texelsPerPixelP05 = 0.0;
   double texelsPerPixelP50 = 0.0;
-  double undersampled = 0.0;  // share of R with r < 1
+  double undersampled = 0.0;  // share of the served receivers with r < 1
+  double served = 0.0;        // share of R whose lookup the fitted map answered
 };
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.

@@ -33,8 +33,10 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   const gl::ShaderLibrary shaders;
-  static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}});
-  skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, "#define SKINNED 1\n");
+  const std::string defines = "#define LIGHT_CLIP_VARYING 1\n";
+  static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, defines);
+  skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}},
+                           defines + "#define SKINNED 1\n");
   const int w = renderer.settings().width, h = renderer.settings().height;
   position_ = makeTarget(GL_RGBA32F, w, h);
   normal_ = makeTarget(GL_RGBA32F, w, h);
@@ -57,7 +59,6 @@ PixelSamples MetricsPass::run() {
   const GLuint fb = framebuffer_.id();
   glBindFramebuffer(GL_FRAMEBUFFER, fb);
   glViewport(0, 0, w, h);
-  glDisable(GL_FRAMEBUFFER_SRGB);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -74,7 +75,7 @@ PixelSamples MetricsPass::run() {
   samples.height = h;
   samples.position = readTopDown<glm::vec4, 4>(position_.id(), w, h);
   samples.normal = readTopDown<glm::vec4, 4>(normal_.id(), w, h);
-  samples.shadow = readTopDown<glm::vec2, 2>(shadow_.id(), w, h);
+  samples.shadow = readTopDown<glm::vec3, 3>(shadow_.id(), w, h);
   return samples;
 }
 

@@ -12,20 +12,21 @@ namespace {
 constexpr GLuint kFrameUniformsBinding = 0;  // shaders/common/frame.glsl
 constexpr GLuint kShadowMapUnit = 0;         // shaders/common/shadow_lookup.glsl
 constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
+constexpr GLuint kCoarseMapUnit = 2;         // shaders/common/shadow_lookup.glsl (S' fallback)
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
+constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
 // Mirrors the Frame block of shaders/common/frame.glsl (std140).
 struct FrameUniforms {
   glm::mat4 cameraClipFromWorld;
-  glm::mat4 lightClipFromWorld;
   glm::vec4 wsCameraPosition;
   glm::vec4 wsLightDirection;
   glm::vec4 wsLightPosition;
   glm::vec4 lightRadiance;
   glm::vec4 spotCosines;
-  glm::vec4 shadowTexel;
+  glm::vec4 shadowBias;
   glm::vec4 ambient;
 };
 
@@ -41,6 +42,17 @@ void requireComplete(GLuint framebuffer, const char* what) {
     throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
 }
 
+gl::Sampler makeDepthSampler(bool compare) {
+  gl::Sampler sampler = gl::createSampler();
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_MODE, compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  return sampler;
+}
+
 }  // namespace
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
@@ -49,15 +61,29 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
   if (settings.shadowResolution > maxTexture || settings.width > maxTexture || settings.height > maxTexture)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
+  settings_.fit.shadowResolution = settings.shadowResolution;
+  fitter_ = std::make_unique<LightFitter>(settings_.fit);
+  const LightFitSettings& fit = settings_.fit;
+  const bool fitted = fit.technique != FitTechnique::SceneBounds;
 
   const gl::ShaderLibrary shaders;
-  shadowStatic_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "depth_only.frag"}});
-  shadowSkinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "depth_only.frag"}},
-                                 "#define SKINNED 1\n");
-  shadeStatic_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "shading.frag"}});
-  shadeSkinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "shading.frag"}},
-                                "#define SKINNED 1\n");
+  const std::string skinned = "#define SKINNED 1\n";
+  auto meshProgram = [&](const char* fragment, const std::string& defines) {
+    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, defines);
+  };
+  const std::string caster = std::string("#define SHADOW_CASTER 1\n") +
+                             (fit.lightDepth == LightDepth::Linear ? "#define SHADOWFIT_LINEAR_DEPTH 1\n" : "");
+  shadowStatic_ = meshProgram("depth_only.frag", caster);
+  shadowSkinned_ = meshProgram("depth_only.frag", caster + skinned);
+  shadeStatic_ = meshProgram("shading.frag", "");
+  shadeSkinned_ = meshProgram("shading.frag", skinned);
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
+  if (fitted) {
+    const bool control = fit.source == ControlSource::ControlTexture;
+    const std::string keep = fitter_->needsCoarsePass() ? "#define SHADOWFIT_FIT_SHADOWED 1\n" : "";
+    preStatic_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep);
+    preSkinned_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep + skinned);
+  }
 
   shadowMap_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution);
   shadowFramebuffer_ = gl::createFramebuffer();
@@ -72,20 +98,21 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_COLOR_ATTACHMENT0, colorTarget_.id(), 0);
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
   requireComplete(cameraFramebuffer_.id(), "camera");
-
-  // Point-sampled comparison (thesis Ch. 2); the inset reads raw depth through a second sampler.
-  compareSampler_ = gl::createSampler();
-  rawDepthSampler_ = gl::createSampler();
-  for (GLuint sampler : {compareSampler_.id(), rawDepthSampler_.id()}) {
-    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (fitted) {
+    // The pre-pass fills the camera depth the camera pass then reuses (and the control texture).
+    preFramebuffer_ = gl::createFramebuffer();
+    glNamedFramebufferTexture(preFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
+    if (fit.source == ControlSource::ControlTexture) {
+      controlTarget_ = makeTexture2D(GL_RGBA32F, settings.width, settings.height);
+      glNamedFramebufferTexture(preFramebuffer_.id(), GL_COLOR_ATTACHMENT0, controlTarget_.id(), 0);
+    } else {
+      glNamedFramebufferDrawBuffer(preFramebuffer_.id(), GL_NONE);
+    }
+    requireComplete(preFramebuffer_.id(), "pre-pass");
   }
-  glSamplerParameteri(compareSampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-  glSamplerParameteri(compareSampler_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glSamplerParameteri(rawDepthSampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
 
+  compareSampler_ = makeDepthSampler(true);
+  rawDepthSampler_ = makeDepthSampler(false);
   frameUniforms_ = gl::createBuffer();
   glNamedBufferStorage(frameUniforms_.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT);
   emptyVertexArray_ = gl::createVertexArray();
@@ -99,27 +126,69 @@ void Renderer::render(double time) {
   camera_ = cameraMatrices(frame_.camera, static_cast<float>(settings_.width) / static_cast<float>(settings_.height),
                            frame_.wsBounds);
   lightFit_ = fitToSceneBounds(light, frame_.wsBounds, settings_.shadowResolution);
+  fitter_->beginFrame(lightFit_, camera_.clipFromWorld);
 
   FrameUniforms u{};
   u.cameraClipFromWorld = camera_.clipFromWorld;
-  u.lightClipFromWorld = lightFit_.clipFromWorld();
   u.wsCameraPosition = glm::vec4(camera_.wsEye, 1.0f);
   u.wsLightDirection = glm::vec4(glm::normalize(light.wsDirection), light.type == LightType::Sun ? 0.0f : 1.0f);
   u.wsLightPosition = glm::vec4(light.wsPosition, 1.0f);
   u.lightRadiance = glm::vec4(light.color * light.intensity, 0.0f);
   u.spotCosines = glm::vec4(std::cos(light.innerHalfAngle), std::cos(light.outerHalfAngle), 0.0f, 0.0f);
-  u.shadowTexel = glm::vec4(lightFit_.texelSizeAt0, lightFit_.texelSizePerDistance, settings_.bias.constantTexels,
-                            settings_.bias.slopeTexels);
+  const bool coarseFallback = fitter_->needsCoarsePass() && settings_.fit.outside == OutsideFit::CoarseMap;
+  u.shadowBias = glm::vec4(settings_.bias.constantTexels, settings_.bias.slopeTexels, coarseFallback ? 1.0f : 0.0f,
+                           static_cast<float>(settings_.shadowResolution) / static_cast<float>(fitter_->coarseResolution()));
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 
   // Clip space depth in [0, 1] for both the light and the camera (better float depth precision).
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glDisable(GL_CULL_FACE);  // thin geometry (railing bars, arch faces) must cast from both sides
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  if (settings_.fit.technique != FitTechnique::SceneBounds) {
+    if (fitter_->needsCoarsePass()) coarsePass();
+    prePass();
+    fitter_->fit(settings_.fit.source == ControlSource::ControlTexture ? controlTarget_.id() : depthTarget_.id(),
+                 settings_.width, settings_.height);
+  }
   shadowPass();
   cameraPass();
   if (settings_.inset) insetPass();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::coarsePass() {
+  // S' (thesis §3.2): the scene fit, uncropped, at a quarter of the resolution.
+  glBindFramebuffer(GL_FRAMEBUFFER, fitter_->coarseFramebuffer());
+  glViewport(0, 0, fitter_->coarseResolution(), fitter_->coarseResolution());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  const float clearDepth = 1.0f;
+  glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
+  drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+}
+
+void Renderer::prePass() {
+  glBindFramebuffer(GL_FRAMEBUFFER, preFramebuffer_.id());
+  glViewport(0, 0, settings_.width, settings_.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  const float clearDepth = 1.0f;
+  glClearNamedFramebufferfv(preFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
+  if (controlTarget_) {
+    const float nothing[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearNamedFramebufferfv(preFramebuffer_.id(), GL_COLOR, 0, nothing);
+    fitter_->bindKeepTest();
+    const float coarseScale = static_cast<float>(settings_.shadowResolution) / static_cast<float>(fitter_->coarseResolution());
+    if (fitter_->needsCoarsePass()) {
+      glProgramUniform1f(preStatic_.id(), kCoarseTexelScaleLocation, coarseScale);
+      glProgramUniform1f(preSkinned_.id(), kCoarseTexelScaleLocation, coarseScale);
+    }
+  }
+  drawScene(preStatic_.id(), preSkinned_.id(), camera_.clipFromWorld);
 }
 
 void Renderer::shadowPass() {
@@ -128,12 +197,17 @@ void Renderer::shadowPass() {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+  // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
+  if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(shadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
-  drawScene(shadowStatic_.id(), shadowSkinned_.id(), lightFit_.clipFromWorld());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
+  drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+  glDisable(GL_DEPTH_CLAMP);
 }
 
 void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const {
+  // Programs built with SHADOW_CASTER have no clipFromWorld; setting a missing location is a no-op.
   glUseProgram(staticProgram);
   glProgramUniformMatrix4fv(staticProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   sceneGpu_.drawStatic();
@@ -144,8 +218,12 @@ void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm:
 
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
   glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
   glBindSampler(kShadowMapUnit, compareSampler_.id());
+  // Bound in every mode (an unused sampler still needs a complete texture): S', or the main map.
+  glBindTextureUnit(kCoarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
+  glBindSampler(kCoarseMapUnit, compareSampler_.id());
 }
 
 void Renderer::cameraPass() {
@@ -153,15 +231,24 @@ void Renderer::cameraPass() {
   glViewport(0, 0, settings_.width, settings_.height);
   glEnable(GL_FRAMEBUFFER_SRGB);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
   glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_COLOR, 0, kClearColor);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
+  if (preFramebuffer_) {
+    glDepthFunc(GL_LEQUAL);  // the pre-pass laid down depth: shade only the visible surface
+    glDepthMask(GL_FALSE);
+  } else {
+    glDepthFunc(GL_LESS);
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
+  }
   bindShadowLookup();
   drawScene(shadeStatic_.id(), shadeSkinned_.id(), camera_.clipFromWorld);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_FRAMEBUFFER_SRGB);
 }
 
 void Renderer::insetPass() {
+  glBindFramebuffer(GL_FRAMEBUFFER, cameraFramebuffer_.id());
+  glEnable(GL_FRAMEBUFFER_SRGB);
   const int side = std::max(16, std::min(settings_.width, settings_.height) / 3);
   glViewport(0, 0, side, side);
   glDisable(GL_DEPTH_TEST);
@@ -172,6 +259,7 @@ void Renderer::insetPass() {
   glBindVertexArray(emptyVertexArray_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glEnable(GL_DEPTH_TEST);
+  glDisable(GL_FRAMEBUFFER_SRGB);
 }
 
 Image Renderer::readColor() const {

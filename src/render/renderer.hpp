@@ -1,6 +1,8 @@
-// The testbed's renderer: per frame, animate (bone matrices), a shadow pass into a
-// DEPTH_COMPONENT32F map, a camera pass with Lambert + ambient shading and the shadow lookup, and
-// optionally the shadow map as an inset. Renders offscreen; read the result with readColor().
+// The testbed's renderer, built on the library's LightFitter like an engine would use it. Per frame:
+// animate (bone matrices); for the fitted techniques S' (fit-shadowed), a camera pre-pass (depth,
+// and the control texture in that mode) and the reduction + fit on the GPU; the shadow pass into a
+// DEPTH_COMPONENT32F map; the camera pass (Lambert + ambient, shadow lookup); optionally the shadow
+// map as an inset. Renders offscreen; read the result with readColor().
 #pragma once
 
 #include "gl/gl_handles.hpp"
@@ -11,6 +13,9 @@
 #include "scene/scene.hpp"
 
 #include <shadowfit/light_fit.hpp>
+#include <shadowfit/light_fitter.hpp>
+
+#include <memory>
 
 namespace shadowfit {
 
@@ -27,6 +32,8 @@ struct RenderSettings {
   LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
   ShadowBias bias;
+  // Technique and its options; fit.shadowResolution is taken from shadowResolution.
+  LightFitSettings fit;
 };
 
 class Renderer {
@@ -45,11 +52,18 @@ class Renderer {
 
   const RenderSettings& settings() const { return settings_; }
   const SceneFrame& frame() const { return frame_; }
+  // The scene fit of this frame (the crop T is on the GPU: fitter().readCrop() to see it).
   const LightTransform& lightTransform() const { return lightFit_; }
+  const LightFitter& fitter() const { return *fitter_; }
+  LightFitter& fitter() { return *fitter_; }
+  GLuint cameraDepthTexture() const { return depthTarget_.id(); }
+  GLuint controlTexture() const { return controlTarget_.id(); }
   const CameraMatrices& camera() const { return camera_; }
   GLuint shadowMapTexture() const { return shadowMap_.id(); }
 
  private:
+  void coarsePass();
+  void prePass();
   void shadowPass();
   void cameraPass();
   void insetPass();
@@ -57,9 +71,11 @@ class Renderer {
   const Scene& scene_;
   RenderSettings settings_;
   SceneGpu sceneGpu_;
-  gl::Program shadowStatic_, shadowSkinned_, shadeStatic_, shadeSkinned_, inset_;
-  gl::Texture shadowMap_, colorTarget_, depthTarget_;
-  gl::Framebuffer shadowFramebuffer_, cameraFramebuffer_;
+  std::unique_ptr<LightFitter> fitter_;
+  gl::Program shadowStatic_, shadowSkinned_, coarseStatic_, coarseSkinned_, preStatic_, preSkinned_;
+  gl::Program shadeStatic_, shadeSkinned_, inset_;
+  gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
+  gl::Framebuffer shadowFramebuffer_, cameraFramebuffer_, preFramebuffer_;
   gl::Sampler compareSampler_, rawDepthSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;

@@ -22,6 +22,7 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["texels_per_pixel_p05"] = m.texelsPerPixelP05;
   j["texels_per_pixel_p50"] = m.texelsPerPixelP50;
   j["undersampled"] = m.undersampled;
+  j["served"] = m.served;
   return j;
 }
 

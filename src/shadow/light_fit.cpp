@@ -1,5 +1,6 @@
 // Thesis Ch. 2 baseline: the light frustum that holds the whole scene.
 #include <shadowfit/light_fit.hpp>
+#include <shadowfit/light_fitter.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -9,6 +10,15 @@
 namespace shadowfit {
 
 const char* toString(LightType type) { return type == LightType::Sun ? "sun" : "spot"; }
+
+const char* toString(FitTechnique technique) {
+  switch (technique) {
+    case FitTechnique::SceneBounds: return "basic";
+    case FitTechnique::VisiblePixels: return "fit-visible";
+    case FitTechnique::ShadowedPixels: return "fit-shadowed";
+  }
+  return "?";
+}
 
 glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius) {
   const glm::vec3 direction = glm::normalize(light.wsDirection);
@@ -54,6 +64,7 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     fit.clipFromLight = glm::perspectiveRH_ZO(2.0f * halfAngle, 1.0f, fit.nearPlane, fit.farPlane);
     fit.texelSizeAt0 = 0.0f;
     fit.texelSizePerDistance = 2.0f * std::tan(halfAngle) / texels;
+    fit.perspective = true;
   }
   return fit;
 }

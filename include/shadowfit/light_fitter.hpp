@@ -1,0 +1,111 @@
+// The thesis' light frustum adjustment for an engine's own OpenGL 4.5 renderer (thesis Ch. 3-4):
+// from the camera's view of the scene, fit the shadow map to the visible (or visible and shadowed)
+// pixels, on the GPU, every frame, with nothing read back in the frame loop.
+//
+// Per frame:
+//   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
+//   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit at res / 4
+//     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
+//     bind fitter.coarseLightBuffer() at LightFitter::kLightBinding, draw the casters;
+//   }
+//   fitter.fit(cameraDepthTexture or controlTexture, width, height);  // reduce + crop, on the GPU
+//   shadow pass: bind fitter.lightBuffer() at kLightBinding, draw casters with
+//     gl_Position = shadowfitCasterClip(wsPosition, depth) (glEnable(GL_DEPTH_CLAMP) for tight depth);
+//   shading: the same buffer; shadowfitBaseLight + shadowfitFittedCoords give the lookup coordinates.
+// The GLSL these calls refer to is LightFitter::glslSource("shadowfit/light_space.glsl").
+#pragma once
+
+#include <shadowfit/light_crop.hpp>
+#include <shadowfit/light_fit.hpp>
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+
+namespace shadowfit {
+
+enum class FitTechnique {
+  SceneBounds,     // "basic": the thesis' Ch. 2 baseline, no reduction
+  VisiblePixels,   // "fit-visible", thesis §3.1
+  ShadowedPixels,  // "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
+};
+enum class ControlSource {
+  ControlTexture,  // the thesis' control texture of light coordinates, written by a camera pass
+  CameraDepth,     // positions reconstructed from the camera depth inside the reduction
+};
+enum class Reduction {
+  GpuMultiGroup,   // many pixels per invocation, shared-memory combine, one atomic per group
+  GpuSingleGroup,  // the thesis' single 1024-thread group (§4.2)
+  Cpu,             // read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
+};
+enum class DepthRange { Scene, Tight };             // thesis §3.4
+enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for the spot light)
+enum class OutsideFit { Lit, CoarseMap };           // fit-shadowed lookups outside the crop
+
+struct LightFitSettings {
+  FitTechnique technique = FitTechnique::SceneBounds;
+  ControlSource source = ControlSource::CameraDepth;
+  Reduction reduction = Reduction::GpuMultiGroup;
+  DepthRange depthRange = DepthRange::Scene;
+  LightDepth lightDepth = LightDepth::Projective;
+  OutsideFit outside = OutsideFit::CoarseMap;
+  int shadowResolution = 2048;
+  int coarseDivisor = 4;        // S' is shadowResolution / coarseDivisor per side
+  float paddingTexels = 2.0f;   // filter footprint + one texel, in fitted texels
+};
+
+const char* toString(FitTechnique technique);
+
+class LightFitter {
+ public:
+  static constexpr unsigned kLightBinding = 3;   // storage buffer: shadowfit/light_space.glsl
+  static constexpr unsigned kBoundsBinding = 4;  // storage buffer of the reduction
+  static constexpr unsigned kCoarseDepthUnit = 3;  // S', read raw by the fit-shadowed keep test
+  static constexpr unsigned kInputUnit = 4;        // the reduction's input texture
+
+  // Needs a current OpenGL 4.5 context; compiles what the settings need.
+  explicit LightFitter(const LightFitSettings& settings);
+  ~LightFitter();
+  LightFitter(const LightFitter&) = delete;
+  LightFitter& operator=(const LightFitter&) = delete;
+
+  // Uploads the scene fit and resets the crop to identity (what SceneBounds keeps).
+  void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
+  bool needsCoarsePass() const { return settings_.technique == FitTechnique::ShadowedPixels; }
+  // Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
+  // Does nothing for SceneBounds. For CameraDepth, `input` is a depth texture of the camera
+  // whose clip-from-world was given to beginFrame(); depth 1 is sky.
+  void fit(unsigned input, int width, int height);
+  // Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests).
+  void fitBounds(const LightBounds& bounds);
+  // Binds what control.frag / keep_pixel.glsl need when an engine writes the control texture itself.
+  void bindKeepTest() const;
+
+  unsigned lightBuffer() const;
+  unsigned coarseLightBuffer() const;
+  unsigned coarseFramebuffer() const;
+  unsigned coarseMap() const;
+  int coarseResolution() const;
+  unsigned boundsBuffer() const;
+  const LightFitSettings& settings() const { return settings_; }
+  CropSettings cropSettings() const;
+
+  // The reduction's result read back (tests and tools only: it waits for the GPU).
+  LightBounds readBounds() const;
+  LightCrop readCrop() const;
+  // CameraDepth source only: the per-pixel coordinates the reduction computed in its last fit(),
+  // as an RGBA32F texture (xyz coordinates, w 1 if kept). Requires keepControlCopy.
+  unsigned reconstructedControl() const;
+  void setKeepReconstructedControl(bool keep);
+
+  // The text of one of the library's GLSL files, e.g. "shadowfit/light_space.glsl".
+  static std::string glslSource(const std::string& path);
+
+ private:
+  struct Impl;
+  LightFitSettings settings_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace shadowfit

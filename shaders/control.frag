@@ -1,0 +1,18 @@
+#version 450 core
+// Camera pre-pass in control-texture mode (thesis §4.1): each visible pixel's scene-fit light
+// coordinates, w = 1 where the reduction keeps it (fit-shadowed asks S' first, §3.2).
+#include "shadowfit/light_space.glsl"
+#include "shadowfit/keep_pixel.glsl"
+
+in VertexOut {
+  vec3 wsPosition;
+  vec3 wsNormal;
+  vec3 albedo;
+} fin;
+
+layout(location = 0) out vec4 outControl;
+
+void main() {
+  ShadowfitBaseLight b = shadowfitBaseLight(fin.wsPosition);
+  outControl = vec4(b.coords, shadowfitKeepPixel(b) ? 1.0 : 0.0);
+}

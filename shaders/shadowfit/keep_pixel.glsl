@@ -1,0 +1,33 @@
+// Which camera pixels the reduction keeps (thesis §3.1, §3.2). Needs shadowfit/light_space.glsl.
+// Fit-shadowed (SHADOWFIT_FIT_SHADOWED) reads the coarse light pass S' raw (no comparison) on
+// texture unit 3: a pixel is left out only when every texel of its 3x3 S' neighbourhood says it is
+// lit, so S' texels at shadow boundaries never drop a pixel that may be shadowed.
+#ifdef SHADOWFIT_FIT_SHADOWED
+layout(binding = 3) uniform sampler2D shadowfitCoarseDepth;
+// Light passes S' when its depth is within this many S' texels (world size) behind the stored depth.
+const float kShadowfitCoarseTolerance = 2.0;
+// S' texel world size over the fitted map's scene-fit texel (its resolution divisor).
+layout(location = 20) uniform float shadowfitCoarseTexelScale;
+#endif
+
+// False for pixels the light cannot reach (behind a spot, outside its frustum) and, in
+// fit-shadowed, for pixels clearly lit in S'.
+bool shadowfitKeepPixel(ShadowfitBaseLight b) {
+  if (!b.inFront || any(isnan(b.coords)) || any(isinf(b.coords))) return false;
+  if (any(greaterThan(abs(b.coords.xy), vec2(1.0)))) return false;
+#ifdef SHADOWFIT_FIT_SHADOWED
+  ivec2 size = textureSize(shadowfitCoarseDepth, 0);
+  ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
+  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * b.distance) * shadowfitCoarseTexelScale;
+  float tolerance = kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(b.distance);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      float stored = texelFetch(shadowfitCoarseDepth, clamp(texel + ivec2(dx, dy), ivec2(0), size - 1), 0).r;
+      if (b.coords.z > stored + tolerance) return true;  // possibly shadowed here: keep
+    }
+  }
+  return false;
+#else
+  return true;
+#endif
+}

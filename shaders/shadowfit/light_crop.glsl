@@ -1,0 +1,46 @@
+// The crop transform T (thesis §3.1, §3.4) from the reduction's bounds. Mirrors
+// computeLightCrop() in src/shadow/light_crop.cpp operation for operation.
+struct ShadowfitCrop {
+  vec3 scale;
+  vec3 bias;
+  bool fitted;
+};
+
+ShadowfitCrop shadowfitComputeCrop(vec3 boundsMin, vec3 boundsMax, uint count, float resolution,
+                                   float paddingTexels, bool tightDepth, float minExtent) {
+  ShadowfitCrop crop;
+  crop.scale = vec3(1.0);
+  crop.bias = vec3(0.0);
+  crop.fitted = false;
+  if (count == 0u) return crop;
+  vec2 lo = clamp(boundsMin.xy, vec2(-1.0), vec2(1.0));
+  vec2 hi = clamp(boundsMax.xy, vec2(-1.0), vec2(1.0));
+  vec2 center = 0.5 * (lo + hi);
+  float padding = clamp(paddingTexels, 0.0, 0.25 * resolution);
+  vec2 size = max(hi - lo, vec2(minExtent)) * (resolution / (resolution - 2.0 * padding));
+  vec2 cropLo = max(center - 0.5 * size, vec2(-1.0));
+  vec2 cropHi = min(center + 0.5 * size, vec2(1.0));
+  vec2 extent = cropHi - cropLo;
+  crop.scale = vec3(2.0 / extent.x, 2.0 / extent.y, 1.0);
+  crop.bias = vec3(-(cropHi.x + cropLo.x) / extent.x, -(cropHi.y + cropLo.y) / extent.y, 0.0);
+  if (tightDepth) {
+    float range = max(boundsMax.z - boundsMin.z, 0.0);
+    float margin = 0.01 * range + 1e-6;
+    float zLo = max(boundsMin.z - margin, 0.0);
+    float zHi = min(boundsMax.z + margin, 1.0);
+    float zExtent = max(zHi - zLo, 1e-6);
+    crop.scale.z = 1.0 / zExtent;
+    crop.bias.z = -zLo / zExtent;
+  }
+  crop.fitted = true;
+  return crop;
+}
+
+uint shadowfitOrderedBits(float value) {
+  uint bits = floatBitsToUint(value);
+  return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);
+}
+
+float shadowfitFloatFromOrderedBits(uint bits) {
+  return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
+}
