@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 
 #include <unistd.h>
@@ -12,6 +13,13 @@ namespace shadowfit::cli {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
+
+float parseFiniteFloat(const std::string& text) {
+  std::size_t used = 0;
+  const float v = std::stof(text, &used);
+  if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+  return v;
+}
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
   std::string out;
@@ -27,13 +35,21 @@ std::vector<double> SceneOptions::frameTimes() const {
   return times;
 }
 
-RenderSettings SceneOptions::renderSettings(int shadowResolution) const {
+RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique) const {
   RenderSettings s;
   s.width = width;
   s.height = height;
   s.shadowResolution = shadowResolution;
   s.light = lightType();
+  s.fit = fit;
+  s.fit.technique = technique;
   return s;
+}
+
+std::optional<FitTechnique> parseTechnique(const std::string& name) {
+  for (FitTechnique t : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels})
+    if (name == toString(t)) return t;
+  return std::nullopt;
 }
 
 Scene SceneOptions::makeScene() const {
@@ -41,6 +57,8 @@ Scene SceneOptions::makeScene() const {
   sceneOptions.copies = copies;
   std::optional<Scene> built = makeBuiltinScene(scene, sceneOptions);
   if (!built) throw CommandError("unknown scene '" + scene + "'");
+  if (camera) built->cameraPath = CameraPath({CameraKey{0.0, *camera}});
+  if (sunDirection) built->sun.wsDirection = *sunDirection;
   return std::move(*built);
 }
 
@@ -112,6 +130,64 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--time", o.time, "Time T of the first frame in seconds; alone it renders one frame at T")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          "--camera",
+          [&o](const std::string& value) {
+            static const std::regex pattern(R"(([^,:]+),([^,:]+),([^,:]+):([^,:]+),([^,:]+),([^,:]+))");
+            std::smatch m;
+            CameraPose pose;
+            try {
+              if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
+              for (int k = 0; k < 3; ++k) {
+                pose.wsEye[k] = parseFiniteFloat(m[k + 1]);
+                pose.wsTarget[k] = parseFiniteFloat(m[k + 4]);
+              }
+            } catch (const std::exception&) {
+              throw CLI::ValidationError("--camera", "expected EX,EY,EZ:TX,TY,TZ (eye and target), got '" + value + "'");
+            }
+            if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f)
+              throw CLI::ValidationError("--camera", "eye and target must differ, got '" + value + "'");
+            o.camera = pose;
+          },
+          "Fixed camera instead of the scene's path: eye and target, EX,EY,EZ:TX,TY,TZ");
+  command
+      .add_option_function<std::string>(
+          "--light-dir",
+          [&o](const std::string& value) {
+            static const std::regex pattern(R"(([^,]+),([^,]+),([^,]+))");
+            std::smatch m;
+            glm::vec3 d(0.0f);
+            try {
+              if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
+              for (int k = 0; k < 3; ++k) d[k] = parseFiniteFloat(m[k + 1]);
+            } catch (const std::exception&) {
+              throw CLI::ValidationError("--light-dir", "expected X,Y,Z, got '" + value + "'");
+            }
+            if (glm::length(d) < 1e-6f) throw CLI::ValidationError("--light-dir", "the direction must not be zero");
+            o.sunDirection = glm::normalize(d);
+          },
+          "Direction the sun's light travels, X,Y,Z (e.g. 0,-1,0 straight down)");
+  auto choice = [&command](const char* name, const char* help, std::map<std::string, int> values, auto setter) {
+    std::vector<std::string> names;
+    for (const auto& [key, value] : values) names.push_back(key);
+    command.add_option_function<std::string>(name, [values, setter](const std::string& v) { setter(values.at(v)); }, help)
+        ->check(CLI::IsMember(names));
+  };
+  choice("--control", "Reduction input: texture (the thesis' control texture) or depth (camera depth; default)",
+         {{"texture", 0}, {"depth", 1}},
+         [&o](int v) { o.fit.source = v == 0 ? ControlSource::ControlTexture : ControlSource::CameraDepth; });
+  choice("--reduce", "Bounding-box reduction: gpu (default), gpu-single-group (the thesis' one group) or cpu",
+         {{"gpu", 0}, {"gpu-single-group", 1}, {"cpu", 2}}, [&o](int v) {
+           o.fit.reduction = v == 0 ? Reduction::GpuMultiGroup : v == 1 ? Reduction::GpuSingleGroup : Reduction::Cpu;
+         });
+  choice("--depth-range", "Light near/far: scene (default) or tight (kept pixels' z extent, casters pancaked)",
+         {{"scene", 0}, {"tight", 1}}, [&o](int v) { o.fit.depthRange = v == 0 ? DepthRange::Scene : DepthRange::Tight; });
+  choice("--light-depth", "Spot light depth: projective (default) or linear (the thesis' uniform depth)",
+         {{"projective", 0}, {"linear", 1}},
+         [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
+  choice("--outside", "fit-shadowed lookups outside the fitted map: coarse (ask S'; default) or lit",
+         {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(CLI::Range(1, 64))

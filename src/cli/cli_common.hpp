@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,17 +35,26 @@ struct SceneOptions {
   double fps = 30.0;
   double time = 0.0;
   int copies = 1;
+  // --camera EX,EY,EZ:TX,TY,TZ replaces the camera path by a fixed camera.
+  std::optional<CameraPose> camera;
+  // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
+  std::optional<glm::vec3> sunDirection;
+  // The fitting options (technique set per command).
+  LightFitSettings fit;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
   LightType lightType() const { return light == "spot" ? LightType::Spot : LightType::Sun; }
-  // RenderSettings with this size and light.
-  RenderSettings renderSettings(int shadowResolution) const;
+  // RenderSettings with this size, light and fitting options.
+  RenderSettings renderSettings(int shadowResolution, FitTechnique technique) const;
   Scene makeScene() const;
 };
 
-// Adds --scene, --light, --size, --frames, --fps, --time, --copies.
+// Adds --scene, --light, --size, --frames, --fps, --time, --copies, --camera, --light-dir and the
+// fitting options --control, --reduce, --depth-range, --light-depth, --outside.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
+// "basic" -> SceneBounds, "fit-visible", "fit-shadowed"; nullopt for anything else.
+std::optional<FitTechnique> parseTechnique(const std::string& name);
 // Adds --out with the given default.
 void addOutOption(CLI::App& command, std::string& out);
 // Adds --shadow-res (a power of two in 64..16384).

@@ -75,7 +75,7 @@ int runCompare(const CompareCommandOptions& options) {
     TechniqueRun run;
     run.result.spec = spec;
     run.result.imageFolder = folderName(spec.name);
-    run.renderer = std::make_unique<Renderer>(scene, options.renderSettings(spec.shadowResolution));
+    run.renderer = std::make_unique<Renderer>(scene, options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique)));
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);
     runs.push_back(std::move(run));
   }
@@ -129,13 +129,13 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
   writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
 
-  std::printf("%-22s %10s %9s %9s %9s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit", "false-shd",
-              "r p5", "r p50", "r<1");
+  std::printf("%-22s %10s %9s %9s %9s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
+              "false-shd", "r p5", "r p50", "r<1", "served");
   for (const TechniqueResult& t : results.techniques)
-    std::printf("%-22s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%%\n", t.spec.name.c_str(),
+    std::printf("%-22s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%%\n", t.spec.name.c_str(),
                 static_cast<long long>(t.average.receivers), 100.0 * t.average.mismatch, 100.0 * t.average.falseLit,
                 100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
-                100.0 * t.average.undersampled);
+                100.0 * t.average.undersampled, 100.0 * t.average.served);
   std::printf("compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; "
               "report: %s\n",
               runs.size(), runs.size() == 1 ? "" : "s", results.frameTimes.size(),
@@ -163,7 +163,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
             }
             options->techniques = value;
           },
-          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic; filters: point")
+          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic, fit-visible, fit-shadowed; filters: point")
       ->default_str(options->techniques);
   addOutOption(*command, options->out);
   return [options]() {

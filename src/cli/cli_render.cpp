@@ -27,6 +27,7 @@ std::string withThousands(std::size_t n) {
 }
 
 struct RenderCommandOptions : SceneOptions {
+  FitTechnique technique = FitTechnique::SceneBounds;
   int shadowResolution = 2048;
   bool inset = false;
   std::string out = "out/render";
@@ -36,7 +37,7 @@ int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
-  RenderSettings settings = options.renderSettings(options.shadowResolution);
+  RenderSettings settings = options.renderSettings(options.shadowResolution, options.technique);
   settings.inset = options.inset;
   Renderer renderer(scene, settings);
 
@@ -56,9 +57,10 @@ int runRender(const RenderCommandOptions& options) {
     progress.update(static_cast<int>(i + 1));
   }
   const double n = static_cast<double>(times.size());
-  std::printf("rendered %zu frame%s of '%s' (%s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
+  std::printf("rendered %zu frame%s of '%s' (%s, %s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
               "mean %.1f ms/frame render, %.1f ms/frame readback + PNG\n",
-              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), options.light.c_str(), options.width,
+              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), toString(options.technique),
+              options.light.c_str(), options.width,
               options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
               options.out.c_str(), renderMs / n, outputMs / n);
   return kExitOk;
@@ -70,6 +72,12 @@ CommandRunner addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
+  command
+      ->add_option_function<std::string>(
+          "--technique", [options](const std::string& v) { options->technique = *parseTechnique(v); },
+          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1) or fit-shadowed (thesis 3.2)")
+      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed"}))
+      ->default_str("basic");
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
   addOutOption(*command, options->out);

@@ -22,7 +22,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }  // namespace
 
 const std::vector<std::string>& knownTechniques() {
-  static const std::vector<std::string> names = {"basic"};
+  static const std::vector<std::string> names = {"basic", "fit-visible", "fit-shadowed"};
   return names;
 }
 
