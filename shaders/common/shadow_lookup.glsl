@@ -25,7 +25,10 @@ float shadowVisibility(vec3 wsPosition, vec3 wsToLight, float NdotL, out bool se
   if (all(lessThanEqual(abs(fitted.xy), vec2(1.0)))) {
     served = true;
     if (fitted.z > 1.0) return 1.0;
-    return texture(shadowMap, vec3(fitted.xy * 0.5 + 0.5, fitted.z));
+    // With a tight depth range the bias can carry a receiver in front of the near plane, where
+    // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
+    // still shadow and the receiver's own depth still lights it.
+    return texture(shadowMap, vec3(fitted.xy * 0.5 + 0.5, max(fitted.z, 1e-6)));
   }
   if (frame.shadowBias.z < 0.5) return 1.0;
   float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * frame.shadowBias.w;

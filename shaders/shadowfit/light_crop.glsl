@@ -25,10 +25,10 @@ ShadowfitCrop shadowfitComputeCrop(vec3 boundsMin, vec3 boundsMax, uint count, f
   crop.bias = vec3(-(cropHi.x + cropLo.x) / extent.x, -(cropHi.y + cropLo.y) / extent.y, 0.0);
   if (tightDepth) {
     float range = max(boundsMax.z - boundsMin.z, 0.0);
-    float margin = 0.01 * range + 1e-6;
-    float zLo = max(boundsMin.z - margin, 0.0);
-    float zHi = min(boundsMax.z + margin, 1.0);
-    float zExtent = max(zHi - zLo, 1e-6);
+    float margin = 0.01 * range + 1e-4;
+    float zLo = boundsMin.z - margin;
+    float zHi = boundsMax.z + margin;
+    float zExtent = zHi - zLo;
     crop.scale.z = 1.0 / zExtent;
     crop.bias.z = -zLo / zExtent;
   }

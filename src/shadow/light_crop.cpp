@@ -31,12 +31,14 @@ LightCrop computeLightCrop(const LightBounds& bounds, const CropSettings& settin
   crop.scale = glm::vec3(2.0f / extent.x, 2.0f / extent.y, 1.0f);
   crop.bias = glm::vec3(-(cropHi.x + cropLo.x) / extent.x, -(cropHi.y + cropLo.y) / extent.y, 0.0f);
   if (settings.tightDepth) {
-    // 1% of the range (and a sliver) beyond each end keeps the extreme receivers inside [0, 1].
+    // 1% of the range plus 1e-4 of the scene fit's depth beyond each end keeps the extreme
+    // receivers inside [0, 1]; no clamp to the scene fit's [0, 1], or receivers on its far
+    // plane (the ground) would sit on the edge of float precision.
     const float range = std::max(bounds.max.z - bounds.min.z, 0.0f);
-    const float margin = 0.01f * range + 1e-6f;
-    const float zLo = std::max(bounds.min.z - margin, 0.0f);
-    const float zHi = std::min(bounds.max.z + margin, 1.0f);
-    const float zExtent = std::max(zHi - zLo, 1e-6f);
+    const float margin = 0.01f * range + 1e-4f;
+    const float zLo = bounds.min.z - margin;
+    const float zHi = bounds.max.z + margin;
+    const float zExtent = zHi - zLo;
     crop.scale.z = 1.0f / zExtent;
     crop.bias.z = -zLo / zExtent;
   }

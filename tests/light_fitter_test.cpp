@@ -1,0 +1,284 @@
+// The thesis' frustum fitting (Ch. 3-4) through the LightFitter API: the reduction against a CPU
+// min/max bit for bit, the crop T in C++ and GLSL, pancaking, degenerate views, and quality.
+#include "reference/ray_scene.hpp"
+#include "reference/shadow_metrics.hpp"
+#include "render/metrics_pass.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/shapes.hpp"
+#include "test_support.hpp"
+
+#include <shadowfit/light_crop.hpp>
+#include <shadowfit/light_fitter.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace shadowfit {
+namespace {
+
+RenderSettings fitSettings(FitTechnique technique, ControlSource source, Reduction reduction, int w = 320, int h = 180) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.shadowResolution = 1024;
+  s.fit.technique = technique;
+  s.fit.source = source;
+  s.fit.reduction = reduction;
+  return s;
+}
+
+std::vector<glm::vec4> readRgba32f(GLuint texture, int w, int h) {
+  std::vector<glm::vec4> data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * sizeof(glm::vec4)), data.data());
+  return data;
+}
+
+// The CPU min/max over read-back per-pixel coordinates, in the GPU's own order-preserving bits.
+LightBounds cpuBounds(const std::vector<glm::vec4>& control) {
+  std::uint32_t lo[3] = {~0u, ~0u, ~0u}, hi[3] = {0u, 0u, 0u};
+  LightBounds b;
+  for (const glm::vec4& c : control) {
+    if (!(c.w > 0.5f)) continue;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], orderedBitsFromFloat(c[k]));
+      hi[k] = std::max(hi[k], orderedBitsFromFloat(c[k]));
+    }
+    ++b.count;
+  }
+  for (int k = 0; b.count > 0 && k < 3; ++k) {
+    b.min[k] = floatFromOrderedBits(lo[k]);
+    b.max[k] = floatFromOrderedBits(hi[k]);
+  }
+  return b;
+}
+
+void expectBitEqual(const LightBounds& a, const LightBounds& b, const std::string& what) {
+  EXPECT_EQ(a.count, b.count) << what;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(orderedBitsFromFloat(a.min[k]), orderedBitsFromFloat(b.min[k])) << what << " min " << k;
+    EXPECT_EQ(orderedBitsFromFloat(a.max[k]), orderedBitsFromFloat(b.max[k])) << what << " max " << k;
+  }
+}
+
+TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
+    for (double t : {3.0, 12.0}) {
+      std::vector<LightBounds> fromTexture, fromDepth;
+      for (Reduction reduction : {Reduction::GpuMultiGroup, Reduction::GpuSingleGroup, Reduction::Cpu}) {
+        const std::string what = std::string(toString(technique)) + " t " + std::to_string(t) + " reduction " +
+                                 std::to_string(static_cast<int>(reduction));
+        Renderer textureRenderer(scene, fitSettings(technique, ControlSource::ControlTexture, reduction));
+        textureRenderer.render(t);
+        const LightBounds gpu = textureRenderer.fitter().readBounds();
+        expectBitEqual(gpu, cpuBounds(readRgba32f(textureRenderer.controlTexture(), 320, 180)), "texture " + what);
+        fromTexture.push_back(gpu);
+
+        Renderer depthRenderer(scene, fitSettings(technique, ControlSource::CameraDepth, reduction));
+        depthRenderer.fitter().setKeepReconstructedControl(true);
+        depthRenderer.render(t);
+        const LightBounds gpuDepth = depthRenderer.fitter().readBounds();
+        expectBitEqual(gpuDepth, cpuBounds(readRgba32f(depthRenderer.fitter().reconstructedControl(), 320, 180)),
+                       "depth " + what);
+        fromDepth.push_back(gpuDepth);
+        EXPECT_GT(gpu.count, 1000u) << what;
+      }
+      // Every reduction of one source agrees exactly; the two sources agree up to float rounding
+      // (the depth source reconstructs positions from a 32-bit depth buffer).
+      for (std::size_t i = 1; i < fromTexture.size(); ++i) {
+        expectBitEqual(fromTexture[i], fromTexture[0], "texture reductions");
+        expectBitEqual(fromDepth[i], fromDepth[0], "depth reductions");
+      }
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(fromTexture[0].min[k], fromDepth[0].min[k], 2e-3f) << k;
+        EXPECT_NEAR(fromTexture[0].max[k], fromDepth[0].max[k], 2e-3f) << k;
+      }
+      const double countRatio = static_cast<double>(fromDepth[0].count) / static_cast<double>(fromTexture[0].count);
+      EXPECT_NEAR(countRatio, 1.0, 0.01);
+    }
+  }
+}
+
+TEST(LightCrop, MapsTheBoundsOntoTheWholeMapAndDepthOntoZeroOne) {
+  LightBounds b{{-0.3f, 0.1f, 0.25f}, {0.2f, 0.4f, 0.6f}, 100};
+  CropSettings settings;
+  settings.paddingTexels = 0.0f;
+  settings.tightDepth = true;
+  const LightCrop crop = computeLightCrop(b, settings);
+  ASSERT_TRUE(crop.fitted);
+  const glm::vec3 lo = b.min * crop.scale + crop.bias, hi = b.max * crop.scale + crop.bias;
+  EXPECT_NEAR(lo.x, -1.0f, 1e-5f);
+  EXPECT_NEAR(lo.y, -1.0f, 1e-5f);
+  EXPECT_NEAR(hi.x, 1.0f, 1e-5f);
+  EXPECT_NEAR(hi.y, 1.0f, 1e-5f);
+  // Depth keeps a 1% margin inside [0, 1].
+  EXPECT_GT(lo.z, 0.0f);
+  EXPECT_LT(lo.z, 0.02f);
+  EXPECT_LT(hi.z, 1.0f);
+  EXPECT_GT(hi.z, 0.98f);
+  // Padding: p texels of margin on each side of the box.
+  settings.paddingTexels = 4.0f;
+  const LightCrop padded = computeLightCrop(b, settings);
+  const float loX = b.min.x * padded.scale.x + padded.bias.x;
+  EXPECT_NEAR((loX + 1.0f) * 0.5f * static_cast<float>(settings.resolution), 4.0f, 1e-2f);
+  // No pixels: the identity, the scene fit.
+  const LightCrop none = computeLightCrop(LightBounds{}, settings);
+  EXPECT_FALSE(none.fitted);
+  EXPECT_EQ(none.scale, glm::vec3(1.0f));
+  EXPECT_EQ(none.bias, glm::vec3(0.0f));
+  // A box thinner than a texel is padded to the minimum extent; no infinity.
+  const LightCrop thin = computeLightCrop(LightBounds{glm::vec3(0.5f), glm::vec3(0.5f), 1}, settings);
+  EXPECT_TRUE(std::isfinite(thin.scale.x) && std::isfinite(thin.scale.z));
+  EXPECT_LE(thin.scale.x, 2.0f / settings.minExtent + 1e-3f);
+}
+
+TEST(LightCrop, GlslAndCppComputeTheSameCrop) {
+  test::glContext();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), z(0.0f, 1.0f);
+  for (bool tight : {false, true}) {
+    LightFitSettings fitSettings;
+    fitSettings.technique = FitTechnique::VisiblePixels;
+    fitSettings.depthRange = tight ? DepthRange::Tight : DepthRange::Scene;
+    fitSettings.shadowResolution = 2048;
+    LightFitter fitter(fitSettings);
+    for (int i = 0; i < 20; ++i) {
+      LightBounds b;
+      const glm::vec3 p(u(random), u(random), z(random)), q(u(random), u(random), z(random));
+      b.min = glm::min(p, q);
+      b.max = glm::max(p, q);
+      b.count = i == 0 ? 0u : static_cast<std::uint32_t>(i);
+      fitter.fitBounds(b);
+      const LightCrop gpu = fitter.readCrop();
+      const LightCrop cpu = computeLightCrop(b, fitter.cropSettings());
+      EXPECT_EQ(gpu.fitted, cpu.fitted);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(gpu.scale[k], cpu.scale[k], 1e-5f * std::abs(cpu.scale[k])) << i << " scale " << k;
+        EXPECT_NEAR(gpu.bias[k], cpu.bias[k], 1e-5f * std::max(1.0f, std::abs(cpu.bias[k]))) << i << " bias " << k;
+      }
+    }
+  }
+}
+
+struct Quality {
+  ShadowMetrics metrics;
+  LightCrop crop;
+};
+
+Quality measure(const Scene& scene, RenderSettings settings, const std::vector<double>& times) {
+  test::glContext();
+  Renderer renderer(scene, settings);
+  MetricsPass metrics(renderer);
+  RayScene rays(scene);
+  std::vector<ShadowMetrics> frames;
+  Quality q;
+  for (double t : times) {
+    renderer.render(t);
+    const PixelSamples samples = metrics.run();
+    rays.update(renderer.frame());
+    frames.push_back(measureShadows(samples, rays.traceShadows(samples, scene.light(settings.light))));
+  }
+  q.metrics = averageOverFrames(frames);
+  q.crop = renderer.fitter().readCrop();
+  return q;
+}
+
+TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
+  // Looking down at the ground under the cube from below it: the cube is out of view, so the
+  // tight depth range starts at the ground and the cube lies in front of the near plane.
+  const Scene scene = [] {
+    Scene s = makeBoxOverPlaneScene();
+    s.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 0.8f, 1.6f}, {0.0f, 0.0f, 0.0f}, glm::radians(40.0f)}}});
+    return s;
+  }();
+  RenderSettings settings = fitSettings(FitTechnique::VisiblePixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 200, 200);
+  settings.fit.depthRange = DepthRange::Tight;
+  test::glContext();
+  Renderer renderer(scene, settings);
+  MetricsPass metrics(renderer);
+  RayScene rays(scene);
+  renderer.render(0.0);
+  const PixelSamples samples = metrics.run();
+  const std::vector<Truth> truth = rays.traceShadows(samples, scene.sun);
+  const LightBounds bounds = renderer.fitter().readBounds();
+  EXPECT_LT(bounds.max.z - bounds.min.z, 0.05f) << "the visible depth range should be thin: only the ground";
+  int shadowed = 0, shadowedInTest = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] != Truth::Shadowed) continue;
+    ++shadowed;
+    shadowedInTest += samples.shadow[i].x < 0.5f ? 1 : 0;
+  }
+  EXPECT_GT(shadowed, 1000);
+  EXPECT_GT(shadowedInTest, shadowed * 97 / 100);
+  EXPECT_LT(measureShadows(samples, truth).mismatch, 0.01);
+}
+
+TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {
+  struct View {
+    const char* name;
+    CameraPose camera;
+    glm::vec3 sun;
+  };
+  const glm::vec3 lowSun = glm::normalize(glm::vec3(-0.75f, -0.5f, 0.35f));
+  const std::vector<View> views = {
+      {"sky only", {{0.0f, 2.0f, 0.0f}, {0.0f, 50.0f, 1.0f}, glm::radians(40.0f)}, lowSun},
+      {"open ground, nothing shadowed", {{60.0f, 1.5f, 60.0f}, {62.0f, 0.0f, 62.0f}, glm::radians(30.0f)}, lowSun},
+      {"light parallel to the view", {{10.0f, 10.0f, 10.0f}, {0.0f, 0.0f, 2.0f}, glm::radians(50.0f)},
+       glm::normalize(glm::vec3(-10.0f, -10.0f, -8.0f))},
+      {"camera inside the bounds, in a column", {{-3.75f, 2.0f, -6.0f}, {-3.75f, 2.0f, 0.0f}, glm::radians(50.0f)}, lowSun},
+      {"one pixel: the far tip of the scene", {{0.0f, 0.3f, 400.0f}, {0.0f, 0.3f, 0.0f}, glm::radians(0.2f)}, lowSun},
+  };
+  for (const View& v : views) {
+    Scene scene = makeDefaultScene();
+    scene.cameraPath = CameraPath({CameraKey{0.0, v.camera}});
+    scene.sun.wsDirection = v.sun;
+    for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
+      RenderSettings settings = fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 128, 72);
+      settings.fit.depthRange = DepthRange::Tight;
+      test::glContext();
+      Renderer renderer(scene, settings);
+      renderer.render(0.0);
+      const LightCrop crop = renderer.fitter().readCrop();
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_TRUE(std::isfinite(crop.scale[k]) && crop.scale[k] > 0.0f) << v.name << " scale " << k;
+        EXPECT_TRUE(std::isfinite(crop.bias[k])) << v.name << " bias " << k;
+      }
+      const LightBounds bounds = renderer.fitter().readBounds();
+      if (bounds.count == 0) {
+        EXPECT_FALSE(crop.fitted) << v.name << ": no pixels must mean the scene fit";
+      }
+      const Image image = renderer.readColor();
+      EXPECT_EQ(image.rgba.size(), static_cast<std::size_t>(128 * 72 * 4)) << v.name;
+    }
+  }
+}
+
+TEST(LightFitter, FitsImproveQualityOnTheDefaultSceneAsTheThesisClaims) {
+  const Scene scene = makeDefaultScene();
+  const std::vector<double> times = {2.0, 8.0, 12.0, 17.0};
+  for (LightType light : {LightType::Sun, LightType::Spot}) {
+    auto settings = [&](FitTechnique technique) {
+      RenderSettings s = fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 480, 270);
+      s.shadowResolution = 2048;
+      s.light = light;
+      return s;
+    };
+    const Quality basic = measure(scene, settings(FitTechnique::SceneBounds), times);
+    const Quality visible = measure(scene, settings(FitTechnique::VisiblePixels), times);
+    const Quality shadowed = measure(scene, settings(FitTechnique::ShadowedPixels), times);
+    const char* name = toString(light);
+    EXPECT_LT(visible.metrics.mismatch, basic.metrics.mismatch) << name;
+    EXPECT_LE(shadowed.metrics.mismatch, visible.metrics.mismatch) << name;
+    EXPECT_GT(visible.metrics.texelsPerPixelP50, basic.metrics.texelsPerPixelP50) << name;
+    EXPECT_GT(shadowed.metrics.texelsPerPixelP50, visible.metrics.texelsPerPixelP50) << name;
+    EXPECT_EQ(basic.metrics.served, 1.0) << name;
+    EXPECT_GT(shadowed.metrics.served, 0.0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace shadowfit
