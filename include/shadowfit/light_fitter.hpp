@@ -41,7 +41,11 @@ enum class Reduction {
 };
 enum class DepthRange { Scene, Tight };             // thesis §3.4
 enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for the spot light)
-enum class OutsideFit { Lit, CoarseMap };           // fit-shadowed lookups outside the crop
+// Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
+// not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
+// is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
+// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
+enum class OutsideFit { Lit, CoarseMap };
 
 struct LightFitSettings {
   FitTechnique technique = FitTechnique::SceneBounds;
@@ -49,7 +53,7 @@ struct LightFitSettings {
   Reduction reduction = Reduction::GpuMultiGroup;
   DepthRange depthRange = DepthRange::Scene;
   LightDepth lightDepth = LightDepth::Projective;
-  OutsideFit outside = OutsideFit::CoarseMap;
+  OutsideFit outside = OutsideFit::Lit;
   int shadowResolution = 2048;
   int coarseDivisor = 4;        // S' is shadowResolution / coarseDivisor per side
   float paddingTexels = 2.0f;   // filter footprint + one texel, in fitted texels

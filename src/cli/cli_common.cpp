@@ -186,7 +186,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   choice("--light-depth", "Spot light depth: projective (default) or linear (the thesis' uniform depth)",
          {{"projective", 0}, {"linear", 1}},
          [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
-  choice("--outside", "fit-shadowed lookups outside the fitted map: coarse (ask S'; default) or lit",
+  choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
