@@ -21,6 +21,7 @@ namespace shadowfit::cli {
 namespace {
 
 struct CompareCommandOptions : SceneOptions {
+  bool inset = false;
   std::string techniques = "basic@1024,basic@2048,basic@4096";
   std::vector<TechniqueSpec> specs;
   std::string out = "out/compare";
@@ -50,11 +51,14 @@ std::string folderName(const std::string& name) {
   return out;
 }
 
-void writeTechniqueImages(const std::string& folder, Image frame, const PixelSamples& samples,
-                          const std::vector<Truth>& truth, const PixelRect& crop) {
+constexpr int kMagnify = 4;
+
+// Writes the technique's figures; returns its marked frame and crop for the strip.
+std::pair<Image, Image> writeTechniqueImages(const std::string& folder, Image frame, const PixelSamples& samples,
+                                             const std::vector<Truth>& truth, const PixelRect& crop) {
   std::filesystem::create_directories(folder);
-  const int magnify = 4;
-  writePng(folder + "/" + kCropPng, cropMagnified(frame, crop, magnify));
+  Image magnified = cropMagnified(frame, crop, kMagnify);
+  writePng(folder + "/" + kCropPng, magnified);
   const int thickness = std::max(2, frame.width / 400);
   strokeRect(frame, crop, {255, 40, 40, 255}, thickness);
   writePng(folder + "/" + kFramePng, frame);
@@ -62,6 +66,27 @@ void writeTechniqueImages(const std::string& folder, Image frame, const PixelSam
   strokeRect(errors, crop, {255, 255, 0, 255}, thickness);
   writePng(folder + "/" + kErrorPng, errors);
   writePng(folder + "/" + kTexelsPng, texelDensityMap(samples));
+  return {std::move(frame), std::move(magnified)};
+}
+
+// Thesis Fig. 3-2: the techniques side by side, each frame over its magnified crop, labelled.
+void writeStrip(const std::string& path, const std::vector<std::string>& names,
+                const std::vector<std::pair<Image, Image>>& panels) {
+  if (panels.empty()) return;
+  const int shrink = panels.front().first.width > 800 ? 2 : 1;
+  const int cellW = panels.front().first.width / shrink, cellH = panels.front().first.height / shrink;
+  const int label = 28, gap = 6;
+  const int cols = static_cast<int>(panels.size());
+  Image strip = makeImage(cols * (cellW + gap) + gap, label + 2 * cellH + 3 * gap, {255, 255, 255, 255});
+  for (int i = 0; i < cols; ++i) {
+    const int x = gap + i * (cellW + gap);
+    const std::string caption = std::string(1, static_cast<char>('A' + i)) + ") " + names[static_cast<std::size_t>(i)];
+    drawText(strip, x, 6, caption, {0, 0, 0, 255}, 2);
+    blit(strip, downsample(panels[static_cast<std::size_t>(i)].first, shrink), x, label);
+    const Image& crop = panels[static_cast<std::size_t>(i)].second;
+    blit(strip, downsample(crop, std::max(1, crop.width / cellW)), x, label + cellH + gap);
+  }
+  writePng(path, strip);
 }
 
 int runCompare(const CompareCommandOptions& options) {
@@ -75,7 +100,9 @@ int runCompare(const CompareCommandOptions& options) {
     TechniqueRun run;
     run.result.spec = spec;
     run.result.imageFolder = folderName(spec.name);
-    run.renderer = std::make_unique<Renderer>(scene, options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique)));
+    RenderSettings settings = options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique));
+    settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
+    run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);
     runs.push_back(std::move(run));
   }
@@ -119,13 +146,17 @@ int runCompare(const CompareCommandOptions& options) {
   for (const PixelSamples& s : best.samples) errorMaps.push_back(classifyErrors(s, best.truth));
   const PixelRect crop = worstWindow(errorMaps, options.width, options.height, std::max(8, options.width / 8),
                                      std::max(8, options.height / 8));
+  std::vector<std::pair<Image, Image>> panels;
+  std::vector<std::string> names;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     TechniqueResult& result = runs[k].result;
     result.average = averageOverFrames(result.perFrame);
-    writeTechniqueImages((std::filesystem::path(options.out) / result.imageFolder).string(), best.images[k],
-                         best.samples[k], best.truth, crop);
+    panels.push_back(writeTechniqueImages((std::filesystem::path(options.out) / result.imageFolder).string(),
+                                          best.images[k], best.samples[k], best.truth, crop));
+    names.push_back(result.spec.name);
     results.techniques.push_back(result);
   }
+  writeStrip((std::filesystem::path(options.out) / kStripPng).string(), names, panels);
   writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
   writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
 
@@ -165,6 +196,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
           },
           "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic, fit-visible, fit-shadowed; filters: point")
       ->default_str(options->techniques);
+  command->add_flag("--inset", options->inset, "Draw each technique's shadow map in its frames' lower-left corner");
   addOutOption(*command, options->out);
   return [options]() {
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);

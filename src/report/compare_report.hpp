@@ -39,6 +39,8 @@ inline constexpr const char* kFramePng = "frame.png";
 inline constexpr const char* kCropPng = "crop.png";
 inline constexpr const char* kErrorPng = "error.png";
 inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
+// In the output folder: every technique's frame in a row over its magnified crop (thesis Fig. 3-2).
+inline constexpr const char* kStripPng = "strip.png";
 
 void writeMetricsJson(const std::string& path, const CompareResults& results);
 void writeHtmlReport(const std::string& path, const CompareResults& results);

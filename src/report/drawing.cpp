@@ -83,6 +83,25 @@ Image cropMagnified(const Image& image, const PixelRect& rect, int factor) {
   return out;
 }
 
+Image downsample(const Image& image, int factor) {
+  factor = std::max(1, factor);
+  Image out = makeImage(image.width / factor, image.height / factor, {0, 0, 0, 255});
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      int sum[4] = {0, 0, 0, 0};
+      for (int j = 0; j < factor; ++j)
+        for (int i = 0; i < factor; ++i) {
+          const std::uint8_t* p = image.pixel(x * factor + i, y * factor + j);
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+        }
+      const int n = factor * factor;
+      setPixel(out, x, y,
+               {static_cast<std::uint8_t>(sum[0] / n), static_cast<std::uint8_t>(sum[1] / n),
+                static_cast<std::uint8_t>(sum[2] / n), static_cast<std::uint8_t>(sum[3] / n)});
+    }
+  return out;
+}
+
 void blit(Image& image, const Image& inset, int x, int y) {
   for (int j = 0; j < inset.height; ++j)
     for (int i = 0; i < inset.width; ++i) {

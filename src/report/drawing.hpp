@@ -23,6 +23,8 @@ void drawText(Image& image, int x, int y, const std::string& text, glm::u8vec4 c
 int textWidth(const std::string& text, int scale);
 // The part of `image` under `rect`, each pixel repeated `factor` times along both axes.
 Image cropMagnified(const Image& image, const PixelRect& rect, int factor);
+// The image shrunk by an integer factor, each output pixel the mean of a factor x factor block.
+Image downsample(const Image& image, int factor);
 // `inset` copied into `image` with its top-left at (x, y), clipped.
 void blit(Image& image, const Image& inset, int x, int y);
 
