@@ -3,7 +3,7 @@
 // inputs, receivers and shadow test (bias included) as shading.frag.
 //   outPosition: xyz world position, w = 1 on geometry (0 where the sky was cleared)
 //   outNormal:   xyz camera-facing normal, w = 1 for a receiver (N.L > 0 inside the light)
-//   outShadow:   x point-sampled visibility (1 lit, 0 shadowed), y texels per pixel
+//   outShadow:   x the shadow factor (1 lit, 0 shadowed; filtered in between), y texels per pixel
 //                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels),
 //                z 1 where the fitted map served the lookup
 #include "common/frame.glsl"
@@ -36,7 +36,7 @@ void main() {
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
   bool served = false;
   float visibility = 0.0;
-  if (receiver) visibility = shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL, served);
+  if (receiver) visibility = shadowVisibility(fin.wsPosition, N, light.wsToLight, light.NdotL, served);
   outPosition = vec4(fin.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);
   outShadow = vec4(visibility, texelsPerPixel, served ? 1.0 : 0.0, 0.0);

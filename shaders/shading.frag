@@ -18,7 +18,7 @@ void main() {
   vec3 N = cameraFacingNormal(fin.wsNormal, fin.wsPosition);
   LightSample light = sampleLight(fin.wsPosition, N);
   bool served;
-  float visibility = isReceiver(light) ? shadowVisibility(fin.wsPosition, light.wsToLight, light.NdotL, served) : 0.0;
+  float visibility = isReceiver(light) ? shadowVisibility(fin.wsPosition, N, light.wsToLight, light.NdotL, served) : 0.0;
   vec3 ambient = frame.ambient.rgb * (0.75 + 0.25 * N.y);
   vec3 direct = frame.lightRadiance.rgb * (light.NdotL * light.cone * visibility);
   outColor = vec4(fin.albedo * (ambient + direct), 1.0);

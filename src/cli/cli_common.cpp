@@ -35,8 +35,11 @@ std::vector<double> SceneOptions::frameTimes() const {
   return times;
 }
 
-RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique) const {
+RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique,
+                                            const ShadowFilter& filter) const {
   RenderSettings s;
+  s.filter = filter;
+  s.bias = bias;
   s.width = width;
   s.height = height;
   s.shadowResolution = shadowResolution;
@@ -188,6 +191,15 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
+  command.add_option("--bias-constant", o.bias.constantTexels, "Depth bias toward the light, in fitted texels")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  command.add_option("--bias-slope", o.bias.slopeTexels, "Slope-scaled depth bias, in fitted texels per tan(N, L)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  command.add_option("--normal-offset", o.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(CLI::Range(1, 64))

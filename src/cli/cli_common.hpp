@@ -39,19 +39,22 @@ struct SceneOptions {
   std::optional<CameraPose> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
   std::optional<glm::vec3> sunDirection;
-  // The fitting options (technique set per command).
+  // The fitting options (technique set per command) and the bias.
   LightFitSettings fit;
+  ShadowBias bias;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
   LightType lightType() const { return light == "spot" ? LightType::Spot : LightType::Sun; }
   // RenderSettings with this size, light and fitting options.
-  RenderSettings renderSettings(int shadowResolution, FitTechnique technique) const;
+  RenderSettings renderSettings(int shadowResolution, FitTechnique technique,
+                                const ShadowFilter& filter = ShadowFilter{}) const;
   Scene makeScene() const;
 };
 
 // Adds --scene, --light, --size, --frames, --fps, --time, --copies, --camera, --light-dir and the
-// fitting options --control, --reduce, --depth-range, --light-depth, --outside.
+// fitting options --control, --reduce, --depth-range, --light-depth, --outside, and the bias
+// --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
 // "basic" -> SceneBounds, "fit-visible", "fit-shadowed"; nullopt for anything else.
 std::optional<FitTechnique> parseTechnique(const std::string& name);

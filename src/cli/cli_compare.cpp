@@ -100,7 +100,8 @@ int runCompare(const CompareCommandOptions& options) {
     TechniqueRun run;
     run.result.spec = spec;
     run.result.imageFolder = folderName(spec.name);
-    RenderSettings settings = options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique));
+    RenderSettings settings =
+        options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter));
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
     run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);
@@ -160,13 +161,13 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
   writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
 
-  std::printf("%-22s %10s %9s %9s %9s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
-              "false-shd", "r p5", "r p50", "r<1", "served");
+  std::printf("%-26s %10s %9s %9s %9s %8s %8s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
+              "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae", "edge-mae");
   for (const TechniqueResult& t : results.techniques)
-    std::printf("%-22s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%%\n", t.spec.name.c_str(),
+    std::printf("%-26s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f\n", t.spec.name.c_str(),
                 static_cast<long long>(t.average.receivers), 100.0 * t.average.mismatch, 100.0 * t.average.falseLit,
                 100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
-                100.0 * t.average.undersampled, 100.0 * t.average.served);
+                100.0 * t.average.undersampled, 100.0 * t.average.served, t.average.factorMae, t.average.edgeMae);
   std::printf("compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; "
               "report: %s\n",
               runs.size(), runs.size() == 1 ? "" : "s", results.frameTimes.size(),
@@ -194,7 +195,8 @@ CommandRunner addCompareCommand(CLI::App& app) {
             }
             options->techniques = value;
           },
-          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic, fit-visible, fit-shadowed; filters: point")
+          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic, fit-visible, fit-shadowed; filters: point, "
+          "bilinear, pcf3..pcf9, gauss3..gauss9")
       ->default_str(options->techniques);
   command->add_flag("--inset", options->inset, "Draw each technique's shadow map in its frames' lower-left corner");
   addOutOption(*command, options->out);

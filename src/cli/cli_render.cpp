@@ -28,6 +28,7 @@ std::string withThousands(std::size_t n) {
 
 struct RenderCommandOptions : SceneOptions {
   FitTechnique technique = FitTechnique::SceneBounds;
+  ShadowFilter filter;
   int shadowResolution = 2048;
   bool inset = false;
   std::string out = "out/render";
@@ -37,7 +38,7 @@ int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
-  RenderSettings settings = options.renderSettings(options.shadowResolution, options.technique);
+  RenderSettings settings = options.renderSettings(options.shadowResolution, options.technique, options.filter);
   settings.inset = options.inset;
   Renderer renderer(scene, settings);
 
@@ -57,9 +58,9 @@ int runRender(const RenderCommandOptions& options) {
     progress.update(static_cast<int>(i + 1));
   }
   const double n = static_cast<double>(times.size());
-  std::printf("rendered %zu frame%s of '%s' (%s, %s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
+  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
               "mean %.1f ms/frame render, %.1f ms/frame readback + PNG\n",
-              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), toString(options.technique),
+              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), toString(options.technique), options.filter.name().c_str(),
               options.light.c_str(), options.width,
               options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
               options.out.c_str(), renderMs / n, outputMs / n);
@@ -78,6 +79,12 @@ CommandRunner addRenderCommand(CLI::App& app) {
           "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1) or fit-shadowed (thesis 3.2)")
       ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed"}))
       ->default_str("basic");
+  command
+      ->add_option_function<std::string>(
+          "--filter", [options](const std::string& v) { options->filter = *ShadowFilter::parse(v); },
+          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9")
+      ->check(CLI::IsMember(ShadowFilter::names()))
+      ->default_str("point");
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
   addOutOption(*command, options->out);

@@ -2,6 +2,8 @@
 
 #include "cli/cli_common.hpp"
 
+#include <shadowfit/shadow_filter.hpp>
+
 #include <algorithm>
 #include <set>
 #include <stdexcept>
@@ -27,7 +29,7 @@ const std::vector<std::string>& knownTechniques() {
 }
 
 const std::vector<std::string>& knownFilters() {
-  static const std::vector<std::string> names = {"point"};
+  static const std::vector<std::string> names = ShadowFilter::names();
   return names;
 }
 

@@ -6,7 +6,8 @@
 namespace shadowfit {
 namespace {
 
-bool testSaysLit(const PixelSamples& samples, std::size_t i) { return samples.shadow[i].x > 0.5f; }
+// A filtered factor counts as lit from 1/2 up; point sampling gives 0 or 1.
+bool testSaysLit(const PixelSamples& samples, std::size_t i) { return samples.shadow[i].x >= 0.5f; }
 
 double percentile(std::vector<float>& values, double q) {
   if (values.empty()) return 0.0;
@@ -28,14 +29,47 @@ std::vector<ShadowError> classifyErrors(const PixelSamples& samples, const std::
   return errors;
 }
 
+std::vector<std::uint8_t> nearTruthBoundary(const PixelSamples& samples, const std::vector<Truth>& truth, int radius) {
+  const int w = samples.width, h = samples.height;
+  std::vector<std::uint8_t> boundary(truth.size(), 0), near(truth.size(), 0);
+  auto receiverTruth = [&](int x, int y) {
+    return (x < 0 || y < 0 || x >= w || y >= h) ? Truth::NotReceiver : truth[samples.index(x, y)];
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Truth t = receiverTruth(x, y);
+      if (t == Truth::NotReceiver) continue;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+        const Truth n = receiverTruth(x + dx, y + dy);
+        if (n != Truth::NotReceiver && n != t) boundary[samples.index(x, y)] = 1;
+      }
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!boundary[samples.index(x, y)]) continue;
+      for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx)
+          if (receiverTruth(x + dx, y + dy) != Truth::NotReceiver) near[samples.index(x + dx, y + dy)] = 1;
+    }
+  return near;
+}
+
 ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth) {
   ShadowMetrics m;
+  const std::vector<std::uint8_t> nearEdge = nearTruthBoundary(samples, truth, 2);
+  double factorError = 0.0, edgeError = 0.0;
   std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0, served = 0;
   std::vector<float> texelsPerPixel;
   const std::vector<ShadowError> errors = classifyErrors(samples, truth);
   for (std::size_t i = 0; i < truth.size(); ++i) {
     if (truth[i] == Truth::NotReceiver || !samples.isReceiver(i)) continue;
     ++m.receivers;
+    const double error = std::abs(static_cast<double>(samples.shadow[i].x) - (truth[i] == Truth::Lit ? 1.0 : 0.0));
+    factorError += error;
+    if (nearEdge[i]) {
+      ++m.edgeReceivers;
+      edgeError += error;
+    }
     falseLit += errors[i] == ShadowError::FalseLit ? 1 : 0;
     falseShadow += errors[i] == ShadowError::FalseShadow ? 1 : 0;
     if (!samples.isServed(i)) continue;
@@ -51,6 +85,8 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   m.falseShadow = static_cast<double>(falseShadow) / n;
   m.mismatch = static_cast<double>(falseLit + falseShadow) / n;
   m.served = static_cast<double>(served) / n;
+  m.factorMae = factorError / n;
+  m.edgeMae = m.edgeReceivers > 0 ? edgeError / static_cast<double>(m.edgeReceivers) : 0.0;
   m.undersampled = served > 0 ? static_cast<double>(undersampled) / static_cast<double>(served) : 0.0;
   m.texelsPerPixelP05 = percentile(texelsPerPixel, 0.05);
   m.texelsPerPixelP50 = percentile(texelsPerPixel, 0.50);
@@ -67,6 +103,9 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
     sum.falseShadow += w * f.falseShadow;
     sum.undersampled += w * f.undersampled;
     sum.served += w * f.served;
+    sum.factorMae += w * f.factorMae;
+    sum.edgeMae += static_cast<double>(f.edgeReceivers) * f.edgeMae;
+    sum.edgeReceivers += f.edgeReceivers;
     sum.texelsPerPixelP05 += w * f.texelsPerPixelP05;
     sum.texelsPerPixelP50 += w * f.texelsPerPixelP50;
   }
@@ -77,6 +116,8 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.falseShadow /= n;
   sum.undersampled /= n;
   sum.served /= n;
+  sum.factorMae /= n;
+  sum.edgeMae = sum.edgeReceivers > 0 ? sum.edgeMae / static_cast<double>(sum.edgeReceivers) : 0.0;
   sum.texelsPerPixelP05 /= n;
   sum.texelsPerPixelP50 /= n;
   return sum;

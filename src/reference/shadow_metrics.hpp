@@ -16,13 +16,16 @@ namespace shadowfit {
 
 struct ShadowMetrics {
   std::int64_t receivers = 0;
-  double mismatch = 0.0;     // share of R where the point-sampled test disagrees with truth
+  double mismatch = 0.0;     // share of R where the shadow test (factor >= 1/2 is lit) disagrees with truth
   double falseLit = 0.0;     // test lit, truth shadowed (leaks, peter-panning, missed casters)
   double falseShadow = 0.0;  // test shadowed, truth lit (acne)
   double texelsPerPixelP05 = 0.0;
   double texelsPerPixelP50 = 0.0;
   double undersampled = 0.0;  // share of the served receivers with r < 1
   double served = 0.0;        // share of R whose lookup the fitted map answered
+  double factorMae = 0.0;     // mean |shadow factor - truth| over R (truth 1 lit, 0 shadowed)
+  double edgeMae = 0.0;       // the same over the receivers within 2 pixels of a truth shadow boundary
+  std::int64_t edgeReceivers = 0;
 };
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.
@@ -31,6 +34,9 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
 // Over frames: receivers summed, rates pooled (weighted by each frame's receivers), percentiles
 // the receiver-weighted mean of the per-frame percentiles.
 ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames);
+
+// Receivers within `radius` pixels (Chebyshev) of a receiver whose truth differs from a 4-neighbour's.
+std::vector<std::uint8_t> nearTruthBoundary(const PixelSamples& samples, const std::vector<Truth>& truth, int radius);
 
 // Per pixel: 0 correct or not a receiver, 1 false-lit, 2 false-shadow.
 enum class ShadowError : std::uint8_t { None = 0, FalseLit = 1, FalseShadow = 2 };

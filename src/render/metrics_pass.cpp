@@ -33,7 +33,7 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   const gl::ShaderLibrary shaders;
-  const std::string defines = "#define LIGHT_CLIP_VARYING 1\n";
+  const std::string defines = "#define LIGHT_CLIP_VARYING 1\n" + renderer.settings().filter.glslDefines();
   static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, defines);
   skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}},
                            defines + "#define SKINNED 1\n");

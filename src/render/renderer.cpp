@@ -27,6 +27,7 @@ struct FrameUniforms {
   glm::vec4 lightRadiance;
   glm::vec4 spotCosines;
   glm::vec4 shadowBias;
+  glm::vec4 shadowNormalOffset;
   glm::vec4 ambient;
 };
 
@@ -62,6 +63,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   if (settings.shadowResolution > maxTexture || settings.width > maxTexture || settings.height > maxTexture)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
   settings_.fit.shadowResolution = settings.shadowResolution;
+  // The crop keeps the filter's footprint plus one texel around the kept pixels.
+  settings_.fit.paddingTexels = std::max(settings_.fit.paddingTexels, settings_.filter.radiusTexels() + 1.0f);
   fitter_ = std::make_unique<LightFitter>(settings_.fit);
   const LightFitSettings& fit = settings_.fit;
   const bool fitted = fit.technique != FitTechnique::SceneBounds;
@@ -75,8 +78,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
                              (fit.lightDepth == LightDepth::Linear ? "#define SHADOWFIT_LINEAR_DEPTH 1\n" : "");
   shadowStatic_ = meshProgram("depth_only.frag", caster);
   shadowSkinned_ = meshProgram("depth_only.frag", caster + skinned);
-  shadeStatic_ = meshProgram("shading.frag", "");
-  shadeSkinned_ = meshProgram("shading.frag", skinned);
+  shadeStatic_ = meshProgram("shading.frag", settings_.filter.glslDefines());
+  shadeSkinned_ = meshProgram("shading.frag", settings_.filter.glslDefines() + skinned);
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
   if (fitted) {
     const bool control = fit.source == ControlSource::ControlTexture;
@@ -138,6 +141,7 @@ void Renderer::render(double time) {
   const bool coarseFallback = fitter_->needsCoarsePass() && settings_.fit.outside == OutsideFit::CoarseMap;
   u.shadowBias = glm::vec4(settings_.bias.constantTexels, settings_.bias.slopeTexels, coarseFallback ? 1.0f : 0.0f,
                            static_cast<float>(settings_.shadowResolution) / static_cast<float>(fitter_->coarseResolution()));
+  u.shadowNormalOffset = glm::vec4(settings_.bias.normalOffsetTexels, 0.0f, 0.0f, 0.0f);
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 

@@ -14,15 +14,18 @@
 
 #include <shadowfit/light_fit.hpp>
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/shadow_filter.hpp>
 
 #include <memory>
 
 namespace shadowfit {
 
-// Bias in units of the fitted shadow-map texel's world size (see shaders/common/shadow_lookup.glsl).
+// Bias in units of the fitted shadow-map texel's world size, times the filter footprint
+// (see shaders/common/shadow_lookup.glsl).
 struct ShadowBias {
   float constantTexels = 0.5f;
   float slopeTexels = 1.0f;
+  float normalOffsetTexels = 1.0f;  // along the normal, scaled by (1 - N.L)
 };
 
 struct RenderSettings {
@@ -32,6 +35,7 @@ struct RenderSettings {
   LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
   ShadowBias bias;
+  ShadowFilter filter;  // point, bilinear, PCF or Gaussian PCF (thesis §4.3)
   // Technique and its options; fit.shadowResolution is taken from shadowResolution.
   LightFitSettings fit;
 };

@@ -23,6 +23,8 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["texels_per_pixel_p50"] = m.texelsPerPixelP50;
   j["undersampled"] = m.undersampled;
   j["served"] = m.served;
+  j["factor_mae"] = m.factorMae;
+  j["edge_mae"] = m.edgeMae;
   return j;
 }
 

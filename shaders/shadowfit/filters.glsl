@@ -1,0 +1,64 @@
+// Post-filtering of shadow-map comparisons (thesis §4.3): bilinear through one gather-compare,
+// N x N PCF (a box of N bilinear taps) and its Gaussian-weighted variant, all built from
+// textureGather on a sampler2DShadow (the GLSL GatherCmp): ((N + 1) / 2)^2 gathers cover the
+// (N + 1) x (N + 1) texels of the footprint, instead of N^2 separate taps.
+
+// Weight of footprint column k (texel base + k) for a sample at fraction f past texel `base`.
+// Box: N bilinear taps at offsets -r..r give (1 - f), 1, ..., 1, f. Gaussian: exp(-d^2 / 2s^2)
+// of the distance d = k - f from the sample to the texel centre, s = N / 4.
+float shadowfitFilterWeight(int k, float f, int r, bool gaussian, float sigma) {
+  if (gaussian) {
+    float d = float(k) - f;
+    return exp(-d * d / (2.0 * sigma * sigma));
+  }
+  if (k == -r) return 1.0 - f;
+  if (k == r + 1) return f;
+  return 1.0;
+}
+
+// The filtered fraction of the footprint that passes the depth test (1 lit, 0 shadowed) for
+// `n` odd: 1 is bilinear, 3..9 PCF. `uv` in [0, 1], `reference` the receiver's depth.
+float shadowfitFilteredShadow(sampler2DShadow map, vec2 uv, float reference, int n, bool gaussian) {
+  vec2 size = vec2(textureSize(map, 0));
+  vec2 t = uv * size - 0.5;  // in texel-centre coordinates
+  vec2 base = floor(t);
+  vec2 f = t - base;
+  int r = (n - 1) / 2;
+  float sigma = float(n) / 4.0;
+  float sum = 0.0, total = 0.0;
+  for (int j = -r; j <= r; j += 2) {
+    float wy0 = shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
+    float wy1 = shadowfitFilterWeight(j + 1, f.y, r, gaussian, sigma);
+    for (int i = -r; i <= r; i += 2) {
+      float wx0 = shadowfitFilterWeight(i, f.x, r, gaussian, sigma);
+      float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma);
+      // Sampled at the shared corner of texels (base + (i, j)) .. (base + (i + 1, j + 1)); the
+      // components are (i, j+1), (i+1, j+1), (i+1, j), (i, j).
+      vec4 c = textureGather(map, (base + vec2(i, j) + 1.0) / size, reference);
+      sum += c.w * wx0 * wy0 + c.z * wx1 * wy0 + c.x * wx0 * wy1 + c.y * wx1 * wy1;
+      total += (wx0 + wx1) * (wy0 + wy1);
+    }
+  }
+  return sum / total;
+}
+
+// The same filter from one texelFetch per footprint texel and explicit comparisons (LEQUAL): the
+// reference the tests hold the gather version to.
+float shadowfitFilteredShadowByFetch(sampler2D depth, vec2 uv, float reference, int n, bool gaussian) {
+  ivec2 isize = textureSize(depth, 0);
+  vec2 t = uv * vec2(isize) - 0.5;
+  vec2 base = floor(t);
+  vec2 f = t - base;
+  int r = (n - 1) / 2;
+  float sigma = float(n) / 4.0;
+  float sum = 0.0, total = 0.0;
+  for (int j = -r; j <= r + 1; ++j) {
+    for (int i = -r; i <= r + 1; ++i) {
+      float w = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
+      ivec2 texel = clamp(ivec2(base) + ivec2(i, j), ivec2(0), isize - 1);
+      sum += w * (reference <= texelFetch(depth, texel, 0).r ? 1.0 : 0.0);
+      total += w;
+    }
+  }
+  return sum / total;
+}

@@ -1,0 +1,48 @@
+#include <shadowfit/shadow_filter.hpp>
+
+namespace shadowfit {
+
+std::string ShadowFilter::name() const {
+  switch (kind) {
+    case Kind::Point: return "point";
+    case Kind::Bilinear: return "bilinear";
+    case Kind::Pcf: return "pcf" + std::to_string(size);
+    case Kind::Gaussian: return "gauss" + std::to_string(size);
+  }
+  return "?";
+}
+
+std::vector<std::string> ShadowFilter::names() {
+  std::vector<std::string> out = {"point", "bilinear"};
+  for (const char* prefix : {"pcf", "gauss"})
+    for (int n = 3; n <= 9; n += 2) out.push_back(prefix + std::to_string(n));
+  return out;
+}
+
+std::optional<ShadowFilter> ShadowFilter::parse(const std::string& name) {
+  if (name == "point") return ShadowFilter{Kind::Point, 1};
+  if (name == "bilinear") return ShadowFilter{Kind::Bilinear, 1};
+  for (int n = 3; n <= 9; n += 2) {
+    if (name == "pcf" + std::to_string(n)) return ShadowFilter{Kind::Pcf, n};
+    if (name == "gauss" + std::to_string(n)) return ShadowFilter{Kind::Gaussian, n};
+  }
+  return std::nullopt;
+}
+
+float ShadowFilter::radiusTexels() const {
+  switch (kind) {
+    case Kind::Point: return 0.0f;
+    case Kind::Bilinear: return 1.0f;
+    case Kind::Pcf:
+    case Kind::Gaussian: return 0.5f * static_cast<float>(size + 1);
+  }
+  return 0.0f;
+}
+
+std::string ShadowFilter::glslDefines() const {
+  const int n = kind == Kind::Point ? 0 : (kind == Kind::Bilinear ? 1 : size);
+  return "#define SHADOWFIT_FILTER_SIZE " + std::to_string(n) + "\n#define SHADOWFIT_FILTER_GAUSSIAN " +
+         (kind == Kind::Gaussian ? "1" : "0") + "\n";
+}
+
+}  // namespace shadowfit
