@@ -2,8 +2,8 @@
 // post-filters of §4.3): a depth comparison, point-sampled or filtered, with a bias that follows
 // the fit. Needs common/frame.glsl and shadowfit/light_space.glsl. The fitted map is on texture
 // unit 0 and S' (fit-shadowed) on unit 2, both depth textures with GL_COMPARE_REF_TO_TEXTURE and
-// nearest filtering. SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with
-// SHADOWFIT_FILTER_GAUSSIAN 1).
+// nearest filtering, and the fitted map again on unit 5 without comparison for the filters.
+// SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with SHADOWFIT_FILTER_GAUSSIAN 1).
 #include "shadowfit/filters.glsl"
 #ifndef SHADOWFIT_FILTER_SIZE
 #define SHADOWFIT_FILTER_SIZE 0
@@ -12,27 +12,41 @@
 
 layout(binding = 0) uniform sampler2DShadow shadowMap;
 layout(binding = 2) uniform sampler2DShadow shadowfitCoarseMap;
-
-// Texels the filter footprint reaches beyond the sample's own texel.
-const float kShadowFilterRadius = SHADOWFIT_FILTER_SIZE == 0 ? 0.0 : (SHADOWFIT_FILTER_SIZE == 1 ? 1.0 : 0.5 * float(SHADOWFIT_FILTER_SIZE + 1));
+layout(binding = 5) uniform sampler2D shadowMapDepth;
 
 // The receiver moved to where it is compared: along its normal by normalOffset * (1 - N.L)
-// texels, then toward the light by constant + slope * tan(theta) texels, both times the
-// footprint (1 + radius) and the map's texel size at the receiver under the current fit, since a
-// sample compares against depths up to radius + 1/2 texels away.
+// texels, then toward the light by constant + slope * tan(theta) texels, in the map's texel
+// size at the receiver under the current fit (a point sample can sit half a texel from the texel
+// centre that recorded the depth). Filters add the receiver plane per texel (filters.glsl).
 vec3 shadowBiasedPosition(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float texelSize) {
   float tanTheta = min(sqrt(max(1.0 - NdotL * NdotL, 0.0)) / max(NdotL, 1e-3), 10.0);
-  float footprint = 1.0 + kShadowFilterRadius;
-  vec3 offsetNormal = wsNormal * (texelSize * frame.shadowNormalOffset.x * (1.0 - NdotL) * footprint);
-  float towardLight = texelSize * (frame.shadowBias.x + frame.shadowBias.y * tanTheta) * footprint;
+  vec3 offsetNormal = wsNormal * (texelSize * frame.shadowNormalOffset.x * (1.0 - NdotL));
+  float towardLight = texelSize * (frame.shadowBias.x + frame.shadowBias.y * tanTheta);
   return wsPosition + offsetNormal + wsToLight * towardLight;
 }
 
-float shadowCompare(sampler2DShadow map, vec2 uv, float reference) {
+// d(fitted depth) / d(fitted texel) along the receiver's plane, from the fitted coordinates of two
+// tangent steps (exact for both projections and linear depth); 0 where the plane is edge-on.
+vec2 shadowReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelSize, vec3 fittedAtPosition) {
+  vec3 t1 = normalize(cross(wsNormal, abs(wsNormal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+  vec3 t2 = cross(wsNormal, t1);
+  float halfResolution = 0.5 * float(textureSize(shadowMapDepth, 0).x);
+  vec3 a = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t1 * texelSize).coords) - fittedAtPosition;
+  vec3 b = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t2 * texelSize).coords) - fittedAtPosition;
+  vec2 au = a.xy * halfResolution, bu = b.xy * halfResolution;
+  float det = au.x * bu.y - au.y * bu.x;
+  if (abs(det) < 1e-6) return vec2(0.0);
+  return vec2(a.z * bu.y - b.z * au.y, b.z * au.x - a.z * bu.x) / det;
+}
+
+// The comparison at the fitted map's uv: point-sampled, or filtered along the receiver plane.
+float shadowCompare(vec2 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
 #if SHADOWFIT_FILTER_SIZE == 0
-  return texture(map, vec3(uv, reference));
+  return texture(shadowMap, vec3(uv, reference));
 #else
-  return shadowfitFilteredShadow(map, uv, reference, SHADOWFIT_FILTER_SIZE, SHADOWFIT_FILTER_GAUSSIAN != 0);
+  vec2 gradient = shadowReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted);
+  return shadowfitFilteredShadow(shadowMapDepth, uv, reference, gradient, SHADOWFIT_FILTER_SIZE,
+                                 SHADOWFIT_FILTER_GAUSSIAN != 0);
 #endif
 }
 
@@ -42,7 +56,8 @@ float shadowVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float Ndo
   served = false;
   float distance = shadowfitBaseLight(wsPosition).distance;
   float texel = shadowfitTexelSize(distance);
-  ShadowfitBaseLight b = shadowfitBaseLight(shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel));
+  vec3 wsBiased = shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
+  ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
   if (!b.inFront) return 1.0;
   vec3 fitted = shadowfitFittedCoords(b.coords);
   if (all(lessThanEqual(abs(fitted.xy), vec2(1.0)))) {
@@ -51,11 +66,11 @@ float shadowVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float Ndo
     // With a tight depth range the bias can carry a receiver in front of the near plane, where
     // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
     // still shadow and the receiver's own depth still lights it.
-    return shadowCompare(shadowMap, fitted.xy * 0.5 + 0.5, max(fitted.z, 1e-6));
+    return shadowCompare(fitted.xy * 0.5 + 0.5, max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
   }
   if (frame.shadowBias.z < 0.5) return 1.0;
   float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * frame.shadowBias.w;
   vec3 coarse = shadowfitBaseLight(shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, coarseTexel)).coords;
   if (any(greaterThan(abs(coarse.xy), vec2(1.0))) || coarse.z > 1.0) return 1.0;
-  return shadowCompare(shadowfitCoarseMap, coarse.xy * 0.5 + 0.5, coarse.z);
+  return texture(shadowfitCoarseMap, vec3(coarse.xy * 0.5 + 0.5, coarse.z));  // S': point-sampled
 }

@@ -1,7 +1,11 @@
-// Post-filtering of shadow-map comparisons (thesis §4.3): bilinear through one gather-compare,
-// N x N PCF (a box of N bilinear taps) and its Gaussian-weighted variant, all built from
-// textureGather on a sampler2DShadow (the GLSL GatherCmp): ((N + 1) / 2)^2 gathers cover the
-// (N + 1) x (N + 1) texels of the footprint, instead of N^2 separate taps.
+// Post-filtering of shadow-map comparisons (thesis §4.3): bilinear from one gather, N x N PCF (a
+// box of N bilinear taps) and its Gaussian-weighted variant, all built from textureGather:
+// ((N + 1) / 2)^2 gathers cover the (N + 1) x (N + 1) texels of the footprint, instead of N^2
+// separate taps. Each texel is compared against the receiver's plane continued under that texel
+// (receiver-plane depth bias, `depthPerTexel` = d depth / d texel), so a wide footprint needs no
+// wider bias: a flat receiver compares equal to itself everywhere in the footprint, and a caster
+// touching it (a contact line) still shadows. Gather of raw depth (component 0) then four
+// comparisons is the GLSL form of the thesis' Gather + compare.
 
 // Weight of footprint column k (texel base + k) for a sample at fraction f past texel `base`.
 // Box: N bilinear taps at offsets -r..r give (1 - f), 1, ..., 1, f. Gaussian: exp(-d^2 / 2s^2)
@@ -16,10 +20,15 @@ float shadowfitFilterWeight(int k, float f, int r, bool gaussian, float sigma) {
   return 1.0;
 }
 
+// 1 if the texel at `offset` texels from the sample is not in front of the receiver plane there.
+float shadowfitPasses(float stored, float reference, vec2 depthPerTexel, vec2 offset) {
+  return reference + dot(depthPerTexel, offset) <= stored ? 1.0 : 0.0;
+}
+
 // The filtered fraction of the footprint that passes the depth test (1 lit, 0 shadowed) for
-// `n` odd: 1 is bilinear, 3..9 PCF. `uv` in [0, 1], `reference` the receiver's depth.
-float shadowfitFilteredShadow(sampler2DShadow map, vec2 uv, float reference, int n, bool gaussian) {
-  vec2 size = vec2(textureSize(map, 0));
+// `n` odd: 1 is bilinear, 3..9 PCF. `uv` in [0, 1], `reference` the receiver's depth at uv.
+float shadowfitFilteredShadow(sampler2D depthMap, vec2 uv, float reference, vec2 depthPerTexel, int n, bool gaussian) {
+  vec2 size = vec2(textureSize(depthMap, 0));
   vec2 t = uv * size - 0.5;  // in texel-centre coordinates
   vec2 base = floor(t);
   vec2 f = t - base;
@@ -34,18 +43,23 @@ float shadowfitFilteredShadow(sampler2DShadow map, vec2 uv, float reference, int
       float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma);
       // Sampled at the shared corner of texels (base + (i, j)) .. (base + (i + 1, j + 1)); the
       // components are (i, j+1), (i+1, j+1), (i+1, j), (i, j).
-      vec4 c = textureGather(map, (base + vec2(i, j) + 1.0) / size, reference);
-      sum += c.w * wx0 * wy0 + c.z * wx1 * wy0 + c.x * wx0 * wy1 + c.y * wx1 * wy1;
+      vec4 d = textureGather(depthMap, (base + vec2(i, j) + 1.0) / size, 0);
+      vec2 o = vec2(i, j) - f;  // offset of texel (i, j) from the sample
+      sum += shadowfitPasses(d.w, reference, depthPerTexel, o) * wx0 * wy0 +
+             shadowfitPasses(d.z, reference, depthPerTexel, o + vec2(1.0, 0.0)) * wx1 * wy0 +
+             shadowfitPasses(d.x, reference, depthPerTexel, o + vec2(0.0, 1.0)) * wx0 * wy1 +
+             shadowfitPasses(d.y, reference, depthPerTexel, o + vec2(1.0, 1.0)) * wx1 * wy1;
       total += (wx0 + wx1) * (wy0 + wy1);
     }
   }
   return sum / total;
 }
 
-// The same filter from one texelFetch per footprint texel and explicit comparisons (LEQUAL): the
-// reference the tests hold the gather version to.
-float shadowfitFilteredShadowByFetch(sampler2D depth, vec2 uv, float reference, int n, bool gaussian) {
-  ivec2 isize = textureSize(depth, 0);
+// The same filter from one texelFetch per footprint texel: the reference the tests hold the
+// gather version to.
+float shadowfitFilteredShadowByFetch(sampler2D depthMap, vec2 uv, float reference, vec2 depthPerTexel, int n,
+                                     bool gaussian) {
+  ivec2 isize = textureSize(depthMap, 0);
   vec2 t = uv * vec2(isize) - 0.5;
   vec2 base = floor(t);
   vec2 f = t - base;
@@ -56,7 +70,7 @@ float shadowfitFilteredShadowByFetch(sampler2D depth, vec2 uv, float reference, 
     for (int i = -r; i <= r + 1; ++i) {
       float w = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
       ivec2 texel = clamp(ivec2(base) + ivec2(i, j), ivec2(0), isize - 1);
-      sum += w * (reference <= texelFetch(depth, texel, 0).r ? 1.0 : 0.0);
+      sum += w * shadowfitPasses(texelFetch(depthMap, texel, 0).r, reference, depthPerTexel, vec2(i, j) - f);
       total += w;
     }
   }

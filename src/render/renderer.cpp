@@ -13,6 +13,7 @@ constexpr GLuint kFrameUniformsBinding = 0;  // shaders/common/frame.glsl
 constexpr GLuint kShadowMapUnit = 0;         // shaders/common/shadow_lookup.glsl
 constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
 constexpr GLuint kCoarseMapUnit = 2;         // shaders/common/shadow_lookup.glsl (S' fallback)
+constexpr GLuint kShadowDepthRawUnit = 5;    // shaders/common/shadow_lookup.glsl (filters)
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
@@ -225,6 +226,8 @@ void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
   glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
   glBindSampler(kShadowMapUnit, compareSampler_.id());
+  glBindTextureUnit(kShadowDepthRawUnit, shadowMap_.id());
+  glBindSampler(kShadowDepthRawUnit, rawDepthSampler_.id());
   // Bound in every mode (an unused sampler still needs a complete texture): S', or the main map.
   glBindTextureUnit(kCoarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
   glBindSampler(kCoarseMapUnit, compareSampler_.id());
