@@ -25,7 +25,7 @@ namespace shadowfit {
 struct ShadowBias {
   float constantTexels = 0.5f;
   float slopeTexels = 1.0f;
-  float normalOffsetTexels = 1.0f;  // along the normal, scaled by (1 - N.L)
+  float normalOffsetTexels = 0.0f;  // along the normal, scaled by (1 - N.L)
 };
 
 struct RenderSettings {
