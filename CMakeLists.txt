@@ -53,6 +53,7 @@ add_library(shadowfit STATIC
   src/render/scene_gpu.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp
+  src/render/pass_timers.cpp
   src/reference/ray_scene.cpp
   src/reference/shadow_metrics.cpp
   src/report/png_writer.cpp
@@ -77,6 +78,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_info.cpp
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp
+  src/cli/cli_bench.cpp
   src/cli/technique_list.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit CLI11::CLI11)

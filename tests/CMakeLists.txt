@@ -14,7 +14,8 @@ add_executable(shadowfit_tests
   reference_test.cpp
   compare_test.cpp
   light_fitter_test.cpp
-  filter_test.cpp)
+  filter_test.cpp
+  bench_test.cpp)
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>")

@@ -123,9 +123,12 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 }
 
 void Renderer::render(double time) {
+  timers_.beginFrame();
   // Animate: the scene at t, bone matrices to the GPU.
+  timers_.begin(Pass::Animate);
   frame_ = scene_.evaluate(time);
   sceneGpu_.uploadSkinning(frame_);
+  timers_.end(Pass::Animate);
   const Light& light = scene_.light(settings_.light);
   camera_ = cameraMatrices(frame_.camera, static_cast<float>(settings_.width) / static_cast<float>(settings_.height),
                            frame_.wsBounds);
@@ -151,15 +154,29 @@ void Renderer::render(double time) {
   glDisable(GL_CULL_FACE);  // thin geometry (railing bars, arch faces) must cast from both sides
   glDisable(GL_FRAMEBUFFER_SRGB);
   if (settings_.fit.technique != FitTechnique::SceneBounds) {
-    if (fitter_->needsCoarsePass()) coarsePass();
+    if (fitter_->needsCoarsePass()) {
+      timers_.begin(Pass::Coarse);
+      coarsePass();
+      timers_.end(Pass::Coarse);
+    }
+    timers_.begin(Pass::PrePass);
     prePass();
+    timers_.end(Pass::PrePass);
+    // The reduce and fit dispatches (and for --reduce cpu the readback stall) together.
+    timers_.begin(Pass::Reduce);
     fitter_->fit(settings_.fit.source == ControlSource::ControlTexture ? controlTarget_.id() : depthTarget_.id(),
                  settings_.width, settings_.height);
+    timers_.end(Pass::Reduce);
   }
+  timers_.begin(Pass::Shadow);
   shadowPass();
+  timers_.end(Pass::Shadow);
+  timers_.begin(Pass::Shading);
   cameraPass();
   if (settings_.inset) insetPass();
+  timers_.end(Pass::Shading);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  timers_.endFrame();
 }
 
 void Renderer::coarsePass() {

@@ -8,6 +8,7 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 #include "render/camera.hpp"
+#include "render/pass_timers.hpp"
 #include "render/scene_gpu.hpp"
 #include "report/image.hpp"
 #include "scene/scene.hpp"
@@ -54,6 +55,9 @@ class Renderer {
   void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const;
   void bindShadowLookup() const;
 
+  // GPU time per pass, read a few frames late (never stalls).
+  PassTimers& timers() { return timers_; }
+
   const RenderSettings& settings() const { return settings_; }
   const SceneFrame& frame() const { return frame_; }
   // The scene fit of this frame (the crop T is on the GPU: fitter().readCrop() to see it).
@@ -83,6 +87,7 @@ class Renderer {
   gl::Sampler compareSampler_, rawDepthSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;
+  PassTimers timers_;
   SceneFrame frame_;
   CameraMatrices camera_;
   LightTransform lightFit_;

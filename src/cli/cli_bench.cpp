@@ -1,0 +1,239 @@
+// `shadowfit bench`: per-pass GPU timings and frame times of several configurations, run frame by
+// frame in alternation (A B A B ..., the order reversed every other frame) so that machine drift
+// cancels in the ratios; the thesis' Tables 3-1 and 4-1 as presets; the reduction's bandwidth
+// against a plain copy of the same texture.
+#include "cli/cli_common.hpp"
+#include "cli/commands.hpp"
+#include "cli/technique_list.hpp"
+
+#include <shadowfit/gl_context.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace shadowfit::cli {
+namespace {
+
+struct BenchCommandOptions : SceneOptions {
+  std::string techniques = "basic@2048,fit-visible@2048,fit-shadowed@2048";
+  std::string table;
+  int warmup = 3;
+  int shadowResolution = 2048;
+  std::string json;
+};
+
+struct Config {
+  std::string name;
+  RenderSettings settings;
+};
+
+struct Series {
+  std::vector<double> frameMs, cpuMs;
+  std::array<std::vector<double>, kPassCount> passMs;
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double position = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(position);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (position - static_cast<double>(lo));
+}
+
+std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
+  std::vector<Config> configs;
+  auto add = [&](const std::string& name, FitTechnique technique, const ShadowFilter& filter, int res,
+                 std::optional<Reduction> reduction) {
+    Config c{name, o.renderSettings(res, technique, filter)};
+    if (reduction) c.settings.fit.reduction = *reduction;
+    configs.push_back(c);
+  };
+  const std::string res = std::to_string(o.shadowResolution);
+  if (o.table == "3-1") {
+    // Thesis Table 3-1: basic, frustum 1 (visible pixels), frustum 2 (shadowed pixels).
+    add("basic@" + res, FitTechnique::SceneBounds, {}, o.shadowResolution, std::nullopt);
+    add("fit-visible@" + res, FitTechnique::VisiblePixels, {}, o.shadowResolution, std::nullopt);
+    add("fit-shadowed@" + res, FitTechnique::ShadowedPixels, {}, o.shadowResolution, std::nullopt);
+  } else if (o.table == "4-1") {
+    // Thesis Table 4-1: bounding rectangle disabled, computed on the CPU, on the GPU.
+    add("rectangle off (basic@" + res + ")", FitTechnique::SceneBounds, {}, o.shadowResolution, std::nullopt);
+    add("rectangle on CPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::Cpu);
+    add("rectangle on GPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuMultiGroup);
+    add("GPU, single group (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuSingleGroup);
+  } else {
+    for (const TechniqueSpec& spec : parseTechniqueList(o.techniques))
+      add(spec.name, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter), spec.shadowResolution,
+          std::nullopt);
+  }
+  return configs;
+}
+
+// GPU time of copying `texture` (RGBA32F or DEPTH32F) into a twin, median of a few runs.
+double copyMilliseconds(GLuint texture, GLenum format, int width, int height) {
+  gl::Texture twin = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(twin.id(), 1, format, width, height);
+  std::vector<double> ms;
+  for (int i = 0; i < 9; ++i) {
+    gl::TimerQuery query;
+    query.begin();
+    glCopyImageSubData(texture, GL_TEXTURE_2D, 0, 0, 0, 0, twin.id(), GL_TEXTURE_2D, 0, 0, 0, 0, width, height, 1);
+    query.end();
+    glFinish();
+    ms.push_back(static_cast<double>(query.resultNs()) * 1e-6);
+  }
+  return percentile(ms, 0.5);
+}
+
+int runBench(const BenchCommandOptions& options) {
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
+  const std::vector<Config> configs = makeConfigs(options);
+  std::vector<std::unique_ptr<Renderer>> renderers;
+  for (const Config& c : configs) renderers.push_back(std::make_unique<Renderer>(scene, c.settings));
+  std::vector<Series> series(configs.size());
+
+  const std::vector<double> times = options.frameTimes();
+  const int total = options.warmup + static_cast<int>(times.size());
+  Progress progress(total);
+  for (int f = 0; f < total; ++f) {
+    const double t = times[static_cast<std::size_t>(std::max(0, f - options.warmup)) % times.size()];
+    for (std::size_t n = 0; n < configs.size(); ++n) {
+      const std::size_t k = (f % 2 == 0) ? n : configs.size() - 1 - n;
+      const auto start = std::chrono::steady_clock::now();
+      renderers[k]->render(t);
+      const auto submitted = std::chrono::steady_clock::now();
+      glFinish();
+      const auto done = std::chrono::steady_clock::now();
+      if (f >= options.warmup) {
+        series[k].frameMs.push_back(std::chrono::duration<double, std::milli>(done - start).count());
+        series[k].cpuMs.push_back(std::chrono::duration<double, std::milli>(submitted - start).count());
+      }
+      for (const PassTimes& p : renderers[k]->timers().collect()) {
+        if (p.frame < static_cast<std::uint64_t>(options.warmup)) continue;
+        for (std::size_t pass = 0; pass < kPassCount; ++pass)
+          if (p.ms[pass]) series[k].passMs[pass].push_back(*p.ms[pass]);
+      }
+    }
+    progress.update(f + 1);
+  }
+  for (std::size_t k = 0; k < configs.size(); ++k)
+    for (const PassTimes& p : renderers[k]->timers().drain())
+      if (p.frame >= static_cast<std::uint64_t>(options.warmup))
+        for (std::size_t pass = 0; pass < kPassCount; ++pass)
+          if (p.ms[pass]) series[k].passMs[pass].push_back(*p.ms[pass]);
+
+  nlohmann::ordered_json root;
+  root["scene"] = scene.name;
+  root["light"] = options.light;
+  root["size"] = {options.width, options.height};
+  root["frames"] = times.size();
+  root["warmup"] = options.warmup;
+  root["renderer"] = context.info().renderer;
+  root["gl_version"] = context.info().version;
+  root["configs"] = nlohmann::ordered_json::array();
+
+  std::printf("%-34s %9s %9s %8s %7s", "configuration", "frame p50", "frame p95", "fps", "ratio");
+  for (std::size_t pass = 0; pass < kPassCount; ++pass) std::printf(" %10s", toString(static_cast<Pass>(pass)));
+  std::printf("\n");
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const Series& s = series[k];
+    // The ratio is the median of per-frame ratios to the first configuration on the same frame.
+    std::vector<double> paired;
+    for (std::size_t i = 0; i < s.frameMs.size() && i < series[0].frameMs.size(); ++i)
+      paired.push_back(s.frameMs[i] / series[0].frameMs[i]);
+    const double p50 = percentile(s.frameMs, 0.5), p95 = percentile(s.frameMs, 0.95);
+    const double ratio = percentile(paired, 0.5);
+    std::printf("%-34s %8.2fms %8.2fms %8.1f %7.3f", configs[k].name.c_str(), p50, p95, p50 > 0 ? 1000.0 / p50 : 0.0,
+                ratio);
+    nlohmann::ordered_json c;
+    c["name"] = configs[k].name;
+    c["technique"] = toString(configs[k].settings.fit.technique);
+    c["shadow_res"] = configs[k].settings.shadowResolution;
+    c["frame_ms"] = {{"median", p50}, {"p95", p95}};
+    c["cpu_ms"] = {{"median", percentile(s.cpuMs, 0.5)}, {"p95", percentile(s.cpuMs, 0.95)}};
+    c["fps"] = p50 > 0 ? 1000.0 / p50 : 0.0;
+    c["ratio_to_first"] = ratio;
+    c["passes"] = nlohmann::ordered_json::object();
+    for (std::size_t pass = 0; pass < kPassCount; ++pass) {
+      if (s.passMs[pass].empty()) {
+        std::printf(" %10s", "-");
+        continue;
+      }
+      const double m = percentile(s.passMs[pass], 0.5);
+      std::printf(" %8.3fms", m);
+      c["passes"][toString(static_cast<Pass>(pass))] = {{"median", m}, {"p95", percentile(s.passMs[pass], 0.95)}};
+    }
+    c["per_frame"] = {{"frame_ms", s.frameMs}, {"ratio_to_first", paired}};
+    c["frames_untimed"] = renderers[k]->timers().framesUntimed();
+    std::printf("\n");
+    root["configs"].push_back(std::move(c));
+  }
+
+  // Reduction efficiency: bytes the reduction reads over its GPU time, against a copy of the same
+  // texture (the reduce+fit pass includes the one-invocation fit dispatch).
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const LightFitSettings& fit = renderers[k]->settings().fit;
+    if (fit.technique == FitTechnique::SceneBounds || fit.reduction == Reduction::Cpu ||
+        series[k].passMs[static_cast<std::size_t>(Pass::Reduce)].empty())
+      continue;
+    const bool control = fit.source == ControlSource::ControlTexture;
+    const double bytes = static_cast<double>(options.width) * options.height * (control ? 16.0 : 4.0);
+    const double reduceMs = percentile(series[k].passMs[static_cast<std::size_t>(Pass::Reduce)], 0.5);
+    const double copyMs = copyMilliseconds(control ? renderers[k]->controlTexture() : renderers[k]->cameraDepthTexture(),
+                                           control ? GL_RGBA32F : GL_DEPTH_COMPONENT32F, options.width, options.height);
+    const double reduceGBs = bytes / (reduceMs * 1e6), copyGBs = bytes / (copyMs * 1e6);
+    std::printf("reduction (%s, %s): %.1f MB read in %.3f ms = %.2f GB/s; copy of the same texture %.3f ms = %.2f GB/s; "
+                "ratio %.2f\n",
+                configs[k].name.c_str(), control ? "control texture" : "depth", bytes / 1e6, reduceMs, reduceGBs, copyMs,
+                copyGBs, reduceGBs / copyGBs);
+    root["reduction_efficiency"] = {{"config", configs[k].name}, {"bytes", bytes}, {"reduce_ms", reduceMs},
+                                    {"reduce_gb_per_s", reduceGBs}, {"copy_ms", copyMs}, {"copy_gb_per_s", copyGBs},
+                                    {"ratio", reduceGBs / copyGBs}};
+    break;
+  }
+  if (!options.json.empty()) {
+    std::ofstream out(options.json);
+    out << root.dump(2) << "\n";
+    if (!out) throw CommandError("cannot write " + options.json);
+    std::printf("wrote %s\n", options.json.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+CommandRunner addBenchCommand(CLI::App& app) {
+  CLI::App* command = app.add_subcommand("bench", "Time every pass of several configurations, alternating frame by frame");
+  auto options = std::make_shared<BenchCommandOptions>();
+  options->frames = 24;  // the whole camera path at one frame per second
+  options->fps = 1.0;
+  addSceneOptions(*command, *options);
+  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@RES[/FILTER] (as compare)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            try {
+              parseTechniqueList(v);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "LIST"))
+      ->capture_default_str();
+  command->add_option("--table", options->table, "A preset: 3-1 (basic, fit-visible, fit-shadowed) or 4-1 (rectangle off, CPU, GPU)")
+      ->check(CLI::IsMember({"3-1", "4-1"}));
+  addShadowResOption(*command, options->shadowResolution)->description("Shadow map size for the --table presets");
+  command->add_option("--warmup", options->warmup, "Frames rendered before timing starts")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  command->add_option("--json", options->json, "Write the results as JSON to this file");
+  return [options]() { return runBench(*options); };
+}
+
+}  // namespace shadowfit::cli
