@@ -4,7 +4,7 @@ BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 DEMO_OUT ?= out/demo
 
-.PHONY: all configure build demo test clean
+.PHONY: all configure build demo test bundle gpu-bench clean
 
 all: build
 
@@ -22,6 +22,13 @@ demo: build
 
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)
+
+# A self-contained Release binary + libraries for machines without packages (see bench/gpu.sh).
+bundle: build
+	bash bench/make_bundle.sh $(BUILD) bundle
+
+gpu-bench: bundle
+	bash bench/gpu.sh
 
 clean:
 	rm -rf build

@@ -38,6 +38,25 @@ ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
   return b;
 }
 
+// The same from a camera clip-space position (x, y, depth, 1), with the matrices premultiplied on
+// the CPU (thesis §4.2's reduction in --control depth mode reconstructs every pixel, so the
+// three matrix products of camera clip -> world -> light view -> light clip become one):
+// lightClipFromCameraClip = clipFromView * viewFromWorld * worldFromCameraClip, and the rows of
+// viewFromWorld * worldFromCameraClip (z) and worldFromCameraClip (w) that give view depth and
+// the homogeneous scale.
+ShadowfitBaseLight shadowfitBaseLightFromCameraClip(vec4 cameraClip, mat4 lightClipFromCameraClip, vec4 lightViewZRow,
+                                                    vec4 worldWRow) {
+  vec4 clip = lightClipFromCameraClip * cameraClip;
+  float worldW = dot(worldWRow, cameraClip);
+  ShadowfitBaseLight b;
+  b.distance = -dot(lightViewZRow, cameraClip) / worldW;
+  b.inFront = clip.w * worldW > 0.0;
+  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
+  float depth = shadowfitLight.baseParams.z > 0.5 ? (b.distance - near) / (far - near) : clip.z / clip.w;
+  b.coords = vec3(clip.xy / clip.w, depth);
+  return b;
+}
+
 // Light coordinates in the fitted map: T applied to the scene-fit coordinates. Inside the map
 // when x and y are in [-1, 1]; z is the depth to compare.
 vec3 shadowfitFittedCoords(vec3 baseCoords) {

@@ -22,7 +22,10 @@ layout(std430, binding = 4) buffer ShadowfitBounds {
 } bounds;
 
 layout(binding = 4) uniform sampler2D shadowfitInput;   // control texture, or camera depth
-layout(location = 0) uniform mat4 worldFromCameraClip;  // SHADOWFIT_SOURCE_DEPTH
+// SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightFromCameraClip.
+layout(location = 0) uniform mat4 lightClipFromCameraClip;
+layout(location = 2) uniform vec4 lightViewZRow;
+layout(location = 3) uniform vec4 worldWRow;
 layout(location = 1) uniform ivec2 tilePixels;
 #ifdef SHADOWFIT_WRITE_CONTROL
 layout(rgba32f, binding = 0) uniform writeonly image2D shadowfitControlOut;
@@ -38,8 +41,8 @@ bool pixelCoords(ivec2 pixel, ivec2 size, out vec3 coords) {
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
   if (depth >= 1.0) return false;  // sky
   vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-  vec4 ws = worldFromCameraClip * vec4(ndc, depth, 1.0);
-  ShadowfitBaseLight b = shadowfitBaseLight(ws.xyz / ws.w);
+  ShadowfitBaseLight b =
+      shadowfitBaseLightFromCameraClip(vec4(ndc, depth, 1.0), lightClipFromCameraClip, lightViewZRow, worldWRow);
   coords = b.coords;
   return shadowfitKeepPixel(b);
 #else

@@ -74,18 +74,31 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   return configs;
 }
 
-// GPU time of copying `texture` (RGBA32F or DEPTH32F) into a twin, median of a few runs.
+// Time of copying `texture` (RGBA32F or DEPTH32F) into a twin, median of a few runs: the GPU
+// time from a GL_TIME_ELAPSED query, or, where the driver does the copy outside the timed GPU
+// work (llvmpipe copies on the CPU inside the call), the wall time of copy + glFinish less that
+// of glFinish alone, whichever is larger. One texel of the twin is read back inside the timing so
+// a driver that defers the copy must have done it.
 double copyMilliseconds(GLuint texture, GLenum format, int width, int height) {
   gl::Texture twin = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(twin.id(), 1, format, width, height);
   std::vector<double> ms;
   for (int i = 0; i < 9; ++i) {
+    glFinish();
+    const auto idleStart = std::chrono::steady_clock::now();
+    glFinish();
+    const double idle = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - idleStart).count();
     gl::TimerQuery query;
+    const auto start = std::chrono::steady_clock::now();
     query.begin();
     glCopyImageSubData(texture, GL_TEXTURE_2D, 0, 0, 0, 0, twin.id(), GL_TEXTURE_2D, 0, 0, 0, 0, width, height, 1);
     query.end();
-    glFinish();
-    ms.push_back(static_cast<double>(query.resultNs()) * 1e-6);
+    float texel[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const bool depth = format == GL_DEPTH_COMPONENT32F;
+    glGetTextureSubImage(twin.id(), 0, width / 2, height / 2, 0, 1, 1, 1, depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_FLOAT,
+                         sizeof(texel), texel);
+    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ms.push_back(std::max(static_cast<double>(query.resultNs()) * 1e-6, wall - idle));
   }
   return percentile(ms, 0.5);
 }

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
+# 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps. Writes the
+# JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
+#   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bundle=${BUNDLE:-$root/bundle}
+out=${OUT:-$root/out/gpu}
+frames=${FRAMES:-24}
+mkdir -p "$out"
+[ -x "$bundle/shadowfit" ] || { echo "gpu.sh: no bundle at $bundle (run: make bundle)" >&2; exit 1; }
+{
+  echo "# shadowfit GPU bench, $(date -u +%Y-%m-%dT%H:%M:%SZ), $(uname -n)"
+  "$bundle/shadowfit" info
+  for res in 2048 4096; do
+    for table in 3-1 4-1; do
+      echo
+      echo "## Table $table, 1920x1080, shadow map ${res}^2, $frames frames after 5 warm-up"
+      "$bundle/shadowfit" bench --table "$table" --size 1920x1080 --shadow-res "$res" --frames "$frames" \
+        --fps 1 --warmup 5 --json "$out/table${table}_${res}.json"
+    done
+  done
+} 2>&1 | tee "$out/gpu.log"
