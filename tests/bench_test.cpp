@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 
 namespace shadowfit {
 namespace {
@@ -103,6 +104,36 @@ TEST(Bench, Table41RunsTheCpuAndGpuReductions) {
   EXPECT_NE(j["configs"][1].at("name").get<std::string>().find("CPU"), std::string::npos);
   EXPECT_NE(j["configs"][2].at("name").get<std::string>().find("GPU"), std::string::npos);
   for (std::size_t k = 1; k < 4; ++k) EXPECT_TRUE(j["configs"][k].at("passes").contains("reduce+fit")) << k;
+}
+
+}  // namespace
+}  // namespace shadowfit
+
+namespace shadowfit {
+namespace {
+
+TEST(Bench, SweepWritesOneSeriesPerConfigurationAndAPlotEach) {
+  const std::string folder = test::makeTempFolder("sweep");
+  const test::CommandResult r =
+      test::runShadowfit({"bench", "--sweep", "shadow-res", "--techniques", "basic@512,fit-visible@512", "--size", "96x54",
+                          "--frames", "1", "--warmup", "0", "--json", folder + "/sweep.json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(folder + "/sweep.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("sweep"), "shadow-res");
+  EXPECT_EQ(j.at("values"), nlohmann::json::array({"1024^2", "2048^2", "4096^2", "8192^2"}));
+  ASSERT_EQ(j.at("configs").size(), 2u);
+  for (const nlohmann::json& c : j["configs"]) {
+    EXPECT_EQ(c.at("frame_ms").size(), 4u);
+    EXPECT_EQ(c.at("passes").at("shadow").size(), 4u);
+    const std::string plot = folder + "/" + c.at("plot").get<std::string>();
+    std::ifstream svg(plot);
+    std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("<svg"), std::string::npos) << plot;
+    EXPECT_NE(text.find("<polyline"), std::string::npos) << plot;
+  }
+  EXPECT_EQ(j["configs"][0].at("name"), "basic");
+  EXPECT_TRUE(j["configs"][1].at("passes").contains("reduce+fit"));
 }
 
 }  // namespace

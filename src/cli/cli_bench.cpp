@@ -8,11 +8,14 @@
 
 #include <shadowfit/gl_context.hpp>
 
+#include "report/svg_plot.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -25,6 +28,7 @@ struct BenchCommandOptions : SceneOptions {
   int warmup = 3;
   int shadowResolution = 2048;
   std::string json;
+  std::string sweep;  // triangles | size | shadow-res
 };
 
 struct Config {
@@ -103,14 +107,23 @@ double copyMilliseconds(GLuint texture, GLenum format, int width, int height) {
   return percentile(ms, 0.5);
 }
 
-int runBench(const BenchCommandOptions& options) {
-  const Scene scene = options.makeScene();
-  HeadlessContext context;
-  const std::vector<Config> configs = makeConfigs(options);
+struct Measurement {
   std::vector<std::unique_ptr<Renderer>> renderers;
-  for (const Config& c : configs) renderers.push_back(std::make_unique<Renderer>(scene, c.settings));
-  std::vector<Series> series(configs.size());
+  std::vector<Series> series;
+};
 
+// Renders the frames for every configuration, alternating (A B C, then C B A, ...).
+Measurement measure(const Scene& scene, const std::vector<Config>& configs, const BenchCommandOptions& options) {
+  Measurement m;
+  for (const Config& c : configs) m.renderers.push_back(std::make_unique<Renderer>(scene, c.settings));
+  m.series.resize(configs.size());
+  auto record = [&](std::size_t k, const std::vector<PassTimes>& arrived) {
+    for (const PassTimes& p : arrived) {
+      if (p.frame < static_cast<std::uint64_t>(options.warmup)) continue;
+      for (std::size_t pass = 0; pass < kPassCount; ++pass)
+        if (p.ms[pass]) m.series[k].passMs[pass].push_back(*p.ms[pass]);
+    }
+  };
   const std::vector<double> times = options.frameTimes();
   const int total = options.warmup + static_cast<int>(times.size());
   Progress progress(total);
@@ -119,27 +132,126 @@ int runBench(const BenchCommandOptions& options) {
     for (std::size_t n = 0; n < configs.size(); ++n) {
       const std::size_t k = (f % 2 == 0) ? n : configs.size() - 1 - n;
       const auto start = std::chrono::steady_clock::now();
-      renderers[k]->render(t);
+      m.renderers[k]->render(t);
       const auto submitted = std::chrono::steady_clock::now();
       glFinish();
       const auto done = std::chrono::steady_clock::now();
       if (f >= options.warmup) {
-        series[k].frameMs.push_back(std::chrono::duration<double, std::milli>(done - start).count());
-        series[k].cpuMs.push_back(std::chrono::duration<double, std::milli>(submitted - start).count());
+        m.series[k].frameMs.push_back(std::chrono::duration<double, std::milli>(done - start).count());
+        m.series[k].cpuMs.push_back(std::chrono::duration<double, std::milli>(submitted - start).count());
       }
-      for (const PassTimes& p : renderers[k]->timers().collect()) {
-        if (p.frame < static_cast<std::uint64_t>(options.warmup)) continue;
-        for (std::size_t pass = 0; pass < kPassCount; ++pass)
-          if (p.ms[pass]) series[k].passMs[pass].push_back(*p.ms[pass]);
-      }
+      record(k, m.renderers[k]->timers().collect());
     }
     progress.update(f + 1);
   }
-  for (std::size_t k = 0; k < configs.size(); ++k)
-    for (const PassTimes& p : renderers[k]->timers().drain())
-      if (p.frame >= static_cast<std::uint64_t>(options.warmup))
-        for (std::size_t pass = 0; pass < kPassCount; ++pass)
-          if (p.ms[pass]) series[k].passMs[pass].push_back(*p.ms[pass]);
+  for (std::size_t k = 0; k < configs.size(); ++k) record(k, m.renderers[k]->timers().drain());
+  return m;
+}
+
+// --sweep: the configurations' per-pass medians against triangles, image size or map size.
+int runSweep(const BenchCommandOptions& options) {
+  HeadlessContext context;
+  struct Point {
+    std::string label;
+    BenchCommandOptions options;
+  };
+  std::vector<Point> points;
+  if (options.sweep == "triangles") {
+    for (int copies : {1, 2, 5, 10, 22}) {
+      Point p{"", options};
+      p.options.copies = copies;
+      points.push_back(p);
+    }
+  } else if (options.sweep == "size") {
+    for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{3840, 2160}}) {
+      Point p{std::to_string(w) + "x" + std::to_string(h), options};
+      p.options.width = w;
+      p.options.height = h;
+      points.push_back(p);
+    }
+  } else {
+    for (int res : {1024, 2048, 4096, 8192}) {
+      Point p{std::to_string(res) + "^2", options};
+      p.options.shadowResolution = res;
+      p.options.techniques.clear();
+      for (const TechniqueSpec& spec : parseTechniqueList(options.techniques))
+        p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.technique + "@" + std::to_string(res) +
+                                (spec.filter == "point" ? "" : "/" + spec.filter);
+      points.push_back(p);
+    }
+  }
+  nlohmann::ordered_json root;
+  root["sweep"] = options.sweep;
+  root["renderer"] = context.info().renderer;
+  root["values"] = nlohmann::ordered_json::array();
+  std::vector<std::string> labels, names;
+  std::vector<std::vector<double>> frameMs;                              // [config][point]
+  std::vector<std::array<std::vector<double>, kPassCount>> passMs;       // [config][pass][point]
+  for (Point& point : points) {
+    const Scene scene = point.options.makeScene();
+    if (point.label.empty()) point.label = std::to_string(scene.triangleCount() / 1000) + "k";
+    labels.push_back(point.label);
+    root["values"].push_back(point.label);
+    const std::vector<Config> configs = makeConfigs(point.options);
+    const Measurement m = measure(scene, configs, point.options);
+    if (names.empty()) {
+      // Named without the swept resolution, which differs from point to point.
+      for (const Config& c : configs)
+        names.push_back(options.sweep == "shadow-res" ? c.name.substr(0, c.name.find('@')) + (c.settings.filter.kind == ShadowFilter::Kind::Point ? "" : "/" + c.settings.filter.name())
+                                                      : c.name);
+      frameMs.resize(configs.size());
+      passMs.resize(configs.size());
+    }
+    std::printf("%s = %s\n", options.sweep.c_str(), point.label.c_str());
+    for (std::size_t k = 0; k < configs.size() && k < names.size(); ++k) {
+      frameMs[k].push_back(percentile(m.series[k].frameMs, 0.5));
+      std::printf("  %-28s frame %8.2f ms", configs[k].name.c_str(), frameMs[k].back());
+      for (std::size_t pass = 0; pass < kPassCount; ++pass) {
+        const bool has = !m.series[k].passMs[pass].empty();
+        passMs[k][pass].push_back(has ? percentile(m.series[k].passMs[pass], 0.5) : -1.0);
+        if (has) std::printf("  %s %.2f", toString(static_cast<Pass>(pass)), passMs[k][pass].back());
+      }
+      std::printf("\n");
+    }
+  }
+  const std::filesystem::path jsonPath = options.json.empty() ? std::filesystem::path("out/bench/sweep_" + options.sweep + ".json")
+                                                              : std::filesystem::path(options.json);
+  if (jsonPath.has_parent_path()) std::filesystem::create_directories(jsonPath.parent_path());
+  root["configs"] = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    nlohmann::ordered_json c;
+    c["name"] = names[k];
+    c["frame_ms"] = frameMs[k];
+    std::vector<PlotSeries> plot = {{"frame (wall)", frameMs[k]}};
+    for (std::size_t pass = 0; pass < kPassCount; ++pass) {
+      if (std::all_of(passMs[k][pass].begin(), passMs[k][pass].end(), [](double v) { return v < 0.0; })) continue;
+      c["passes"][toString(static_cast<Pass>(pass))] = passMs[k][pass];
+      plot.push_back({toString(static_cast<Pass>(pass)), passMs[k][pass]});
+    }
+    std::string stem = names[k];
+    for (char& ch : stem)
+      if (ch == '@' || ch == '/' || ch == ' ' || ch == '(' || ch == ')') ch = '-';
+    const std::filesystem::path svg = jsonPath.parent_path() / (jsonPath.stem().string() + "_" + stem + ".svg");
+    writeLinePlot(svg.string(), names[k] + ": median ms per pass", options.sweep, "ms", labels, plot);
+    c["plot"] = svg.filename().string();
+    root["configs"].push_back(std::move(c));
+  }
+  std::ofstream out(jsonPath);
+  out << root.dump(2) << "\n";
+  if (!out) throw CommandError("cannot write " + jsonPath.string());
+  std::printf("wrote %s and %zu plot%s beside it\n", jsonPath.string().c_str(), names.size(), names.size() == 1 ? "" : "s");
+  return kExitOk;
+}
+
+int runBench(const BenchCommandOptions& options) {
+  if (!options.sweep.empty()) return runSweep(options);
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
+  const std::vector<Config> configs = makeConfigs(options);
+  Measurement measurement = measure(scene, configs, options);
+  std::vector<std::unique_ptr<Renderer>>& renderers = measurement.renderers;
+  const std::vector<Series>& series = measurement.series;
+  const std::vector<double> times = options.frameTimes();
 
   nlohmann::ordered_json root;
   root["scene"] = scene.name;
@@ -246,6 +358,11 @@ CommandRunner addBenchCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   command->add_option("--json", options->json, "Write the results as JSON to this file");
+  command->add_option("--sweep", options->sweep,
+                      "Scale one dimension: triangles (copies 1..22: ~50k to ~1M), size (720p, 1080p, 2160p) or "
+                      "shadow-res (1024^2..8192^2); writes JSON (--json, default out/bench/sweep_KIND.json) and an "
+                      "SVG plot per configuration")
+      ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
   return [options]() { return runBench(*options); };
 }
 
