@@ -6,6 +6,7 @@
 
 #include <epoxy/gl.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -45,6 +46,18 @@ int runRender(const RenderCommandOptions& options) {
   const std::vector<double> times = options.frameTimes();
   Progress progress(static_cast<int>(times.size()));
   double renderMs = 0.0, outputMs = 0.0;
+  std::array<double, kPassCount> gpuMs{};
+  std::array<int, kPassCount> gpuFrames{};
+  // GPU means leave out frame 0: it pays for the driver's lazy shader compiles (and llvmpipe's
+  // first query of a fresh context can report garbage).
+  auto addTimes = [&](const std::vector<PassTimes>& arrived) {
+    for (const PassTimes& t : arrived)
+      for (std::size_t p = 0; t.frame > 0 && p < kPassCount; ++p)
+        if (t.ms[p]) {
+          gpuMs[p] += *t.ms[p];
+          ++gpuFrames[p];
+        }
+  };
   for (std::size_t i = 0; i < times.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     renderer.render(times[i]);
@@ -55,15 +68,26 @@ int runRender(const RenderCommandOptions& options) {
     std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
     writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
     outputMs += millisecondsSince(outputStart);
+    addTimes(renderer.timers().collect());
     progress.update(static_cast<int>(i + 1));
+  }
+  addTimes(renderer.timers().drain());
+  std::string gpu;
+  for (std::size_t p = 0; p < kPassCount; ++p) {
+    if (gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;
+    char part[64];
+    std::snprintf(part, sizeof(part), "%s%s %.1f", gpu.empty() ? "" : ", ", toString(static_cast<Pass>(p)),
+                  gpuMs[p] / gpuFrames[p]);
+    gpu += part;
   }
   const double n = static_cast<double>(times.size());
   std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
-              "mean %.1f ms/frame render, %.1f ms/frame readback + PNG\n",
+              "mean %.1f ms/frame render%s%s%s, %.1f ms/frame readback + PNG\n",
               times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), toString(options.technique), options.filter.name().c_str(),
               options.light.c_str(), options.width,
               options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
-              options.out.c_str(), renderMs / n, outputMs / n);
+              options.out.c_str(), renderMs / n, gpu.empty() ? "" : " (GPU ms after frame 0: ", gpu.c_str(),
+              gpu.empty() ? "" : ")", outputMs / n);
   return kExitOk;
 }
 
