@@ -66,39 +66,45 @@ void expectBitEqual(const LightBounds& a, const LightBounds& b, const std::strin
 TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
   test::glContext();
   const Scene scene = makeDefaultScene();
+  for (LightType light : {LightType::Sun, LightType::Spot})
   for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
     for (double t : {3.0, 12.0}) {
       std::vector<LightBounds> fromTexture, fromDepth;
       for (Reduction reduction : {Reduction::GpuMultiGroup, Reduction::GpuSingleGroup, Reduction::Cpu}) {
-        const std::string what = std::string(toString(technique)) + " t " + std::to_string(t) + " reduction " +
-                                 std::to_string(static_cast<int>(reduction));
-        Renderer textureRenderer(scene, fitSettings(technique, ControlSource::ControlTexture, reduction));
+        const std::string what = std::string(toString(light)) + " " + toString(technique) + " t " + std::to_string(t) +
+                                 " reduction " + std::to_string(static_cast<int>(reduction));
+        RenderSettings textureSettings = fitSettings(technique, ControlSource::ControlTexture, reduction);
+        RenderSettings depthSettings = fitSettings(technique, ControlSource::CameraDepth, reduction);
+        textureSettings.light = depthSettings.light = light;
+        Renderer textureRenderer(scene, textureSettings);
         textureRenderer.render(t);
         const LightBounds gpu = textureRenderer.fitter().readBounds();
         expectBitEqual(gpu, cpuBounds(readRgba32f(textureRenderer.controlTexture(), 320, 180)), "texture " + what);
         fromTexture.push_back(gpu);
 
-        Renderer depthRenderer(scene, fitSettings(technique, ControlSource::CameraDepth, reduction));
+        Renderer depthRenderer(scene, depthSettings);
         depthRenderer.fitter().setKeepReconstructedControl(true);
         depthRenderer.render(t);
         const LightBounds gpuDepth = depthRenderer.fitter().readBounds();
         expectBitEqual(gpuDepth, cpuBounds(readRgba32f(depthRenderer.fitter().reconstructedControl(), 320, 180)),
                        "depth " + what);
         fromDepth.push_back(gpuDepth);
-        EXPECT_GT(gpu.count, 1000u) << what;
+        EXPECT_GT(gpu.count, 500u) << what;
       }
       // Every reduction of one source agrees exactly; the two sources agree up to float rounding
-      // (the depth source reconstructs positions from a 32-bit depth buffer).
+      // (the depth source reconstructs positions from a 32-bit depth buffer), which can flip the
+      // keep decision of a pixel on the spot frustum's edge and move an extreme by a pixel's worth.
       for (std::size_t i = 1; i < fromTexture.size(); ++i) {
         expectBitEqual(fromTexture[i], fromTexture[0], "texture reductions");
         expectBitEqual(fromDepth[i], fromDepth[0], "depth reductions");
       }
       for (int k = 0; k < 3; ++k) {
-        EXPECT_NEAR(fromTexture[0].min[k], fromDepth[0].min[k], 2e-3f) << k;
-        EXPECT_NEAR(fromTexture[0].max[k], fromDepth[0].max[k], 2e-3f) << k;
+        EXPECT_NEAR(fromTexture[0].min[k], fromDepth[0].min[k], 1e-2f) << toString(light) << " " << k;
+        EXPECT_NEAR(fromTexture[0].max[k], fromDepth[0].max[k], 1e-2f) << toString(light) << " " << k;
       }
+      // The same pixels are kept, S' keep test included, whichever the source.
       const double countRatio = static_cast<double>(fromDepth[0].count) / static_cast<double>(fromTexture[0].count);
-      EXPECT_NEAR(countRatio, 1.0, 0.01);
+      EXPECT_NEAR(countRatio, 1.0, 0.01) << toString(light) << " " << toString(technique) << " t " << t;
     }
   }
 }

@@ -38,22 +38,22 @@ ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
   return b;
 }
 
-// The same from a camera clip-space position (x, y, depth, 1), with the matrices premultiplied on
-// the CPU (thesis §4.2's reduction in --control depth mode reconstructs every pixel, so the
-// three matrix products of camera clip -> world -> light view -> light clip become one):
-// lightClipFromCameraClip = clipFromView * viewFromWorld * worldFromCameraClip, and the rows of
-// viewFromWorld * worldFromCameraClip (z) and worldFromCameraClip (w) that give view depth and
-// the homogeneous scale.
-ShadowfitBaseLight shadowfitBaseLightFromCameraClip(vec4 cameraClip, mat4 lightClipFromCameraClip, vec4 lightViewZRow,
-                                                    vec4 worldWRow) {
-  vec4 clip = lightClipFromCameraClip * cameraClip;
-  float worldW = dot(worldWRow, cameraClip);
+// The same from a camera clip-space position (x, y, depth, 1), for the reduction in --control depth
+// mode: world = worldFromCameraClip * p (divided by w), then the light's clip from world with the
+// projection and view premultiplied on the CPU (two matrix products instead of three; folding the
+// camera's inverse in as well loses the depth precision the spot's keep test needs).
+ShadowfitBaseLight shadowfitBaseLightFromCameraClip(vec4 cameraClip, mat4 worldFromCameraClip, mat4 lightClipFromWorld,
+                                                    vec4 lightViewZRow) {
+  vec4 world = worldFromCameraClip * cameraClip;
+  vec4 wsPosition = vec4(world.xyz / world.w, 1.0);
+  vec4 clip = lightClipFromWorld * wsPosition;
   ShadowfitBaseLight b;
-  b.distance = -dot(lightViewZRow, cameraClip) / worldW;
-  b.inFront = clip.w * worldW > 0.0;
+  b.distance = -dot(lightViewZRow, wsPosition);
+  b.inFront = clip.w > 0.0;
+  float w = b.inFront ? clip.w : 1.0;
   float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  float depth = shadowfitLight.baseParams.z > 0.5 ? (b.distance - near) / (far - near) : clip.z / clip.w;
-  b.coords = vec3(clip.xy / clip.w, depth);
+  float depth = shadowfitLight.baseParams.z > 0.5 ? (b.distance - near) / (far - near) : clip.z / w;
+  b.coords = vec3(clip.xy / w, depth);
   return b;
 }
 

@@ -23,9 +23,9 @@ layout(std430, binding = 4) buffer ShadowfitBounds {
 
 layout(binding = 4) uniform sampler2D shadowfitInput;   // control texture, or camera depth
 // SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightFromCameraClip.
-layout(location = 0) uniform mat4 lightClipFromCameraClip;
-layout(location = 2) uniform vec4 lightViewZRow;
-layout(location = 3) uniform vec4 worldWRow;
+layout(location = 0) uniform mat4 worldFromCameraClip;
+layout(location = 2) uniform mat4 lightClipFromWorld;
+layout(location = 3) uniform vec4 lightViewZRow;
 layout(location = 1) uniform ivec2 tilePixels;
 #ifdef SHADOWFIT_WRITE_CONTROL
 layout(rgba32f, binding = 0) uniform writeonly image2D shadowfitControlOut;
@@ -42,7 +42,7 @@ bool pixelCoords(ivec2 pixel, ivec2 size, out vec3 coords) {
   if (depth >= 1.0) return false;  // sky
   vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
   ShadowfitBaseLight b =
-      shadowfitBaseLightFromCameraClip(vec4(ndc, depth, 1.0), lightClipFromCameraClip, lightViewZRow, worldWRow);
+      shadowfitBaseLightFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip, lightClipFromWorld, lightViewZRow);
   coords = b.coords;
   return shadowfitKeepPixel(b);
 #else

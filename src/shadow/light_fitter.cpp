@@ -34,10 +34,10 @@ struct BoundsGpu {
 };
 
 constexpr BoundsGpu kEmptyBounds = {{0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu}, {0u, 0u, 0u}, 0u};
-constexpr GLint kLightClipFromCameraClipLocation = 0;  // reduce.comp
-constexpr GLint kTilePixelsLocation = 1;               // reduce.comp
-constexpr GLint kLightViewZRowLocation = 2;            // reduce.comp
-constexpr GLint kWorldWRowLocation = 3;                // reduce.comp
+constexpr GLint kWorldFromCameraClipLocation = 0;  // reduce.comp
+constexpr GLint kTilePixelsLocation = 1;           // reduce.comp
+constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
+constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
 constexpr GLint kCoarseTexelScaleLocation = 20;    // keep_pixel.glsl
 constexpr GLuint kControlImageUnit = 0;            // reduce.comp with SHADOWFIT_WRITE_CONTROL
@@ -74,9 +74,9 @@ struct LightFitter::Impl {
   gl::Program reduce, reduceWriting, fit;
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
-  // Camera clip -> scene-fit light, premultiplied in double (see shadowfitBaseLightFromCameraClip).
-  glm::mat4 lightClipFromCameraClip{1.0f};
-  glm::vec4 lightViewZRow{0.0f}, worldWRow{0.0f};
+  // Camera clip -> world -> scene-fit light (see shadowfitBaseLightFromCameraClip).
+  glm::mat4 worldFromCameraClip{1.0f}, lightClipFromWorld{1.0f};
+  glm::vec4 lightViewZRow{0.0f};
 };
 
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
@@ -145,12 +145,10 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   // S' is the same scene fit at a coarser resolution: texels `coarseDivisor` times larger.
   g.baseTexel *= static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
   glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(g), &g);
-  const glm::dmat4 worldFromCameraClip = glm::inverse(glm::dmat4(cameraClipFromWorld));
-  const glm::dmat4 viewFromCameraClip = glm::dmat4(sceneFit.lightFromWorld) * worldFromCameraClip;
-  impl_->lightClipFromCameraClip = glm::mat4(glm::dmat4(sceneFit.clipFromLight) * viewFromCameraClip);
-  auto row = [](const glm::dmat4& m, int r) { return glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
-  impl_->lightViewZRow = row(viewFromCameraClip, 2);
-  impl_->worldWRow = row(worldFromCameraClip, 3);
+  impl_->worldFromCameraClip = glm::mat4(glm::inverse(glm::dmat4(cameraClipFromWorld)));
+  impl_->lightClipFromWorld = glm::mat4(glm::dmat4(sceneFit.clipFromLight) * glm::dmat4(sceneFit.lightFromWorld));
+  const glm::mat4& view = sceneFit.lightFromWorld;
+  impl_->lightViewZRow = glm::vec4(view[0][2], view[1][2], view[2][2], view[3][2]);
 }
 
 void LightFitter::bindKeepTest() const {
@@ -184,10 +182,9 @@ void LightFitter::fit(unsigned input, int width, int height) {
   const bool gpuReduce = settings_.reduction != Reduction::Cpu;
   if (gpuReduce || fromDepth) {
     glUseProgram(program);
-    glProgramUniformMatrix4fv(program, kLightClipFromCameraClipLocation, 1, GL_FALSE,
-                              glm::value_ptr(s.lightClipFromCameraClip));
+    glProgramUniformMatrix4fv(program, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
+    glProgramUniformMatrix4fv(program, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
     glProgramUniform4fv(program, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
-    glProgramUniform4fv(program, kWorldWRowLocation, 1, glm::value_ptr(s.worldWRow));
     glProgramUniform2i(program, kTilePixelsLocation, tile.x, tile.y);
     if (needsCoarsePass())
       glProgramUniform1f(program, kCoarseTexelScaleLocation,
