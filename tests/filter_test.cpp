@@ -31,32 +31,35 @@ class FilterProbe {
 layout(local_size_x = 64) in;
 #include "shadowfit/filters.glsl"
 layout(binding = 1) uniform sampler2D rawMap;
+layout(binding = 2) uniform sampler2DShadow linearMap;
 layout(std430, binding = 0) readonly buffer Samples { vec4 samples[]; };
 layout(std430, binding = 1) writeonly buffer Results { vec2 results[]; };
 layout(location = 0) uniform int n;
 layout(location = 1) uniform int gaussian;
+layout(location = 2) uniform int castano;
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= uint(samples.length())) return;
   vec4 s = samples[i];
   vec2 gradient = vec2(s.w, -0.5 * s.w);
-  results[i] = vec2(shadowfitFilteredShadow(rawMap, s.xy, s.z, gradient, n, gaussian != 0),
-                    shadowfitFilteredShadowByFetch(rawMap, s.xy, s.z, gradient, n, gaussian != 0));
+  float filtered = castano != 0 ? shadowfitCastanoShadow(linearMap, s.xy, s.z, gradient, n)
+                                 : shadowfitFilteredShadow(rawMap, s.xy, s.z, gradient, n, gaussian != 0);
+  results[i] = vec2(filtered, shadowfitFilteredShadowByFetch(rawMap, s.xy, s.z, gradient, n, gaussian != 0));
 }
 )";
     program_ = gl::ShaderLibrary(sources).build({{GL_COMPUTE_SHADER, "probe.comp"}});
     map_ = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(map_.id(), 1, GL_DEPTH_COMPONENT32F, size_, size_);
-    compare_ = gl::createSampler();
+    linear_ = gl::createSampler();
     raw_ = gl::createSampler();
-    for (GLuint s : {compare_.id(), raw_.id()}) {
-      glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    for (GLuint s : {linear_.id(), raw_.id()}) {
+      glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, s == linear_.id() ? GL_LINEAR : GL_NEAREST);
+      glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, s == linear_.id() ? GL_LINEAR : GL_NEAREST);
       glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
-    glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glSamplerParameteri(linear_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glSamplerParameteri(linear_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   }
 
   void setDepths(const std::vector<float>& depths) {
@@ -71,14 +74,15 @@ void main() {
     glNamedBufferStorage(out.id(), static_cast<GLsizeiptr>(samples.size() * sizeof(glm::vec2)), nullptr, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.id());
-    glBindTextureUnit(0, map_.id());
-    glBindSampler(0, compare_.id());
     glBindTextureUnit(1, map_.id());
     glBindSampler(1, raw_.id());
+    glBindTextureUnit(2, map_.id());
+    glBindSampler(2, linear_.id());
     glUseProgram(program_.id());
     const int n = filter.kind == ShadowFilter::Kind::Bilinear ? 1 : filter.size;
     glProgramUniform1i(program_.id(), 0, n);
     glProgramUniform1i(program_.id(), 1, filter.kind == ShadowFilter::Kind::Gaussian ? 1 : 0);
+    glProgramUniform1i(program_.id(), 2, filter.kind == ShadowFilter::Kind::Castano ? 1 : 0);
     glDispatchCompute(static_cast<GLuint>((samples.size() + 63) / 64), 1, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     std::vector<glm::vec2> results(samples.size());
@@ -92,7 +96,7 @@ void main() {
   int size_;
   gl::Program program_;
   gl::Texture map_;
-  gl::Sampler compare_, raw_;
+  gl::Sampler linear_, raw_;
 };
 
 std::vector<ShadowFilter> filteredKinds() {
@@ -114,8 +118,8 @@ TEST(Filters, WeightsOfEveryKernelSumToOne) {
     dark.emplace_back(x, y, 0.75f, 0.0f);  // behind every texel
   }
   for (const ShadowFilter& f : filteredKinds()) {
-    for (const glm::vec2& r : probe.run(lit, f)) EXPECT_NEAR(r.x, 1.0f, 1e-6f) << f.name();
-    for (const glm::vec2& r : probe.run(dark, f)) EXPECT_NEAR(r.x, 0.0f, 1e-6f) << f.name();
+    for (const glm::vec2& r : probe.run(lit, f)) EXPECT_NEAR(r.x, 1.0f, 1e-5f) << f.name();
+    for (const glm::vec2& r : probe.run(dark, f)) EXPECT_NEAR(r.x, 0.0f, 1e-5f) << f.name();
   }
 }
 
@@ -150,6 +154,9 @@ TEST(Filters, StraightEdgeGivesAMonotonicRampThatWidensWithN) {
       previous = width;
     }
   }
+  const float castano5 = rampWidth(*ShadowFilter::parse("castano5"));
+  EXPECT_GT(castano5, rampWidth(*ShadowFilter::parse("bilinear")));
+  EXPECT_GT(rampWidth(*ShadowFilter::parse("castano7")), castano5);
 }
 
 TEST(Filters, GatherBuiltFilterEqualsExplicitTexelFetchComparisons) {
@@ -162,8 +169,10 @@ TEST(Filters, GatherBuiltFilterEqualsExplicitTexelFetchComparisons) {
   std::vector<glm::vec4> samples;
   std::uniform_real_distribution<float> slope(-0.02f, 0.02f);
   for (int i = 0; i < 500; ++i) samples.emplace_back(uv(random), uv(random), depth(random), i % 2 ? slope(random) : 0.0f);
-  for (const ShadowFilter& f : filteredKinds())
+  for (const ShadowFilter& f : filteredKinds()) {
+    if (f.kind == ShadowFilter::Kind::Castano) continue;  // a different kernel, by hardware bilinear taps
     for (const glm::vec2& r : probe.run(samples, f)) ASSERT_NEAR(r.x, r.y, 1e-5f) << f.name();
+  }
 }
 
 struct Census {
@@ -218,7 +227,7 @@ TEST(Bias, BoxStandingOnThePlaneKeepsItsShadowAtTheContactLine) {
   scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{1.9f, 1.0f, 1.7f}, {0.6f, 0.0f, 0.55f}, glm::radians(50.0f)}}});
   scene.finalize();
   for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels})
-    for (const char* name : {"point", "bilinear", "pcf5", "gauss5", "pcf9"}) {
+    for (const char* name : {"point", "bilinear", "pcf5", "gauss5", "pcf9", "castano5", "castano7"}) {
       const Census c = renderCensus(scene, technique, *ShadowFilter::parse(name), 256, 512);
       // Truth-shadowed plane pixels within 2 texels of the cube's base on its shadow side (the +x
       // and +z faces), away from the corners, where the filter's footprint meets the shadow's

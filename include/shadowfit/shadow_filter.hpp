@@ -9,17 +9,19 @@
 namespace shadowfit {
 
 struct ShadowFilter {
-  enum class Kind { Point, Bilinear, Pcf, Gaussian };
+  // Castano: the hardware-bilinear kernels of The Witness, 5 x 5 from 9 taps, 7 x 7 from 16.
+  enum class Kind { Point, Bilinear, Pcf, Gaussian, Castano };
   Kind kind = Kind::Point;
-  int size = 1;  // N of an N x N footprint (odd, 3..9) for Pcf and Gaussian; 1 otherwise
+  int size = 1;  // N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
 
-  // "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9".
+  // "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7".
   std::string name() const;
   static std::optional<ShadowFilter> parse(const std::string& name);
   static std::vector<std::string> names();
   // Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with it.
   float radiusTexels() const;
-  // GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point) and SHADOWFIT_FILTER_GAUSSIAN.
+  // GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point), SHADOWFIT_FILTER_GAUSSIAN and
+  // SHADOWFIT_FILTER_CASTANO.
   std::string glslDefines() const;
 };
 

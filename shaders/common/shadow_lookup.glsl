@@ -3,16 +3,22 @@
 // the fit. Needs common/frame.glsl and shadowfit/light_space.glsl. The fitted map is on texture
 // unit 0 and S' (fit-shadowed) on unit 2, both depth textures with GL_COMPARE_REF_TO_TEXTURE and
 // nearest filtering, and the fitted map again on unit 5 without comparison for the filters.
-// SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with SHADOWFIT_FILTER_GAUSSIAN 1).
+// SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with SHADOWFIT_FILTER_GAUSSIAN 1,
+// Castaño's hardware-bilinear kernels with SHADOWFIT_FILTER_CASTANO 1, the map with GL_LINEAR
+// comparison on unit 6).
 #include "shadowfit/filters.glsl"
 #ifndef SHADOWFIT_FILTER_SIZE
 #define SHADOWFIT_FILTER_SIZE 0
 #define SHADOWFIT_FILTER_GAUSSIAN 0
 #endif
+#ifndef SHADOWFIT_FILTER_CASTANO
+#define SHADOWFIT_FILTER_CASTANO 0
+#endif
 
 layout(binding = 0) uniform sampler2DShadow shadowMap;
 layout(binding = 2) uniform sampler2DShadow shadowfitCoarseMap;
 layout(binding = 5) uniform sampler2D shadowMapDepth;
+layout(binding = 6) uniform sampler2DShadow shadowMapLinear;
 
 // The receiver moved to where it is compared: along its normal by normalOffset * (1 - N.L)
 // texels, then toward the light by constant + slope * tan(theta) texels, in the map's texel
@@ -45,8 +51,12 @@ float shadowCompare(vec2 uv, float reference, vec3 wsBiased, vec3 wsNormal, floa
   return texture(shadowMap, vec3(uv, reference));
 #else
   vec2 gradient = shadowReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted);
+#if SHADOWFIT_FILTER_CASTANO
+  return shadowfitCastanoShadow(shadowMapLinear, uv, reference, gradient, SHADOWFIT_FILTER_SIZE);
+#else
   return shadowfitFilteredShadow(shadowMapDepth, uv, reference, gradient, SHADOWFIT_FILTER_SIZE,
                                  SHADOWFIT_FILTER_GAUSSIAN != 0);
+#endif
 #endif
 }
 

@@ -76,3 +76,48 @@ float shadowfitFilteredShadowByFetch(sampler2D depthMap, vec2 uv, float referenc
   }
   return sum / total;
 }
+
+// Castaño's kernels (The Witness; MJP's "OptimizedPCF"): a smooth 5x5 or 7x7 filter from 9 or 16
+// hardware-bilinear comparisons (a sampler2DShadow with GL_LINEAR), each tap placed and weighted
+// so the bilinear weights add up to the kernel. Each tap compares against the receiver plane at
+// the tap's centre. `n` is 5 or 7.
+float shadowfitCastanoTap(sampler2DShadow linearMap, vec2 baseTexel, vec2 offset, vec2 sampleTexel, float reference,
+                          vec2 depthPerTexel, vec2 size) {
+  vec2 texel = baseTexel + offset;  // in texel units, centres at +0.5
+  float planeReference = reference + dot(depthPerTexel, texel - sampleTexel);
+  return texture(linearMap, vec3(texel / size, planeReference));
+}
+
+float shadowfitCastanoShadow(sampler2DShadow linearMap, vec2 uv, float reference, vec2 depthPerTexel, int n) {
+  vec2 size = vec2(textureSize(linearMap, 0));
+  vec2 sampleTexel = uv * size;
+  vec2 base = floor(sampleTexel + 0.5);
+  vec2 st = sampleTexel + 0.5 - base;
+  base -= 0.5;
+  float sum = 0.0;
+  if (n == 5) {
+    vec3 w[2], o[2];
+    for (int a = 0; a < 2; ++a) {
+      float s = st[a];
+      w[a] = vec3(4.0 - 3.0 * s, 7.0, 1.0 + 3.0 * s);
+      o[a] = vec3((3.0 - 2.0 * s) / w[a].x - 2.0, (3.0 + s) / w[a].y, s / w[a].z + 2.0);
+    }
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        sum += w[0][i] * w[1][j] *
+               shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, reference, depthPerTexel, size);
+    return sum / 144.0;
+  }
+  vec4 w[2], o[2];
+  for (int a = 0; a < 2; ++a) {
+    float s = st[a];
+    w[a] = vec4(5.0 * s - 6.0, 11.0 * s - 28.0, -(11.0 * s + 17.0), -(5.0 * s + 1.0));
+    o[a] = vec4((4.0 * s - 5.0) / w[a].x - 3.0, (4.0 * s - 16.0) / w[a].y - 1.0, -(7.0 * s + 5.0) / w[a].z + 1.0,
+                -s / w[a].w + 3.0);
+  }
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      sum += w[0][i] * w[1][j] *
+             shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, reference, depthPerTexel, size);
+  return sum / 2704.0;
+}

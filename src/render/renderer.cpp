@@ -14,6 +14,7 @@ constexpr GLuint kShadowMapUnit = 0;         // shaders/common/shadow_lookup.gls
 constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
 constexpr GLuint kCoarseMapUnit = 2;         // shaders/common/shadow_lookup.glsl (S' fallback)
 constexpr GLuint kShadowDepthRawUnit = 5;    // shaders/common/shadow_lookup.glsl (filters)
+constexpr GLuint kShadowLinearUnit = 6;      // shaders/common/shadow_lookup.glsl (Castaño's kernels)
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
@@ -44,10 +45,10 @@ void requireComplete(GLuint framebuffer, const char* what) {
     throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
 }
 
-gl::Sampler makeDepthSampler(bool compare) {
+gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
   gl::Sampler sampler = gl::createSampler();
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, filter);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER, filter);
   glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_MODE, compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
@@ -117,6 +118,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 
   compareSampler_ = makeDepthSampler(true);
   rawDepthSampler_ = makeDepthSampler(false);
+  linearCompareSampler_ = makeDepthSampler(true, GL_LINEAR);
   frameUniforms_ = gl::createBuffer();
   glNamedBufferStorage(frameUniforms_.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT);
   emptyVertexArray_ = gl::createVertexArray();
@@ -245,6 +247,8 @@ void Renderer::bindShadowLookup() const {
   glBindSampler(kShadowMapUnit, compareSampler_.id());
   glBindTextureUnit(kShadowDepthRawUnit, shadowMap_.id());
   glBindSampler(kShadowDepthRawUnit, rawDepthSampler_.id());
+  glBindTextureUnit(kShadowLinearUnit, shadowMap_.id());
+  glBindSampler(kShadowLinearUnit, linearCompareSampler_.id());
   // Bound in every mode (an unused sampler still needs a complete texture): S', or the main map.
   glBindTextureUnit(kCoarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
   glBindSampler(kCoarseMapUnit, compareSampler_.id());

@@ -84,7 +84,7 @@ class Renderer {
   gl::Program shadeStatic_, shadeSkinned_, inset_;
   gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
   gl::Framebuffer shadowFramebuffer_, cameraFramebuffer_, preFramebuffer_;
-  gl::Sampler compareSampler_, rawDepthSampler_;
+  gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;
   PassTimers timers_;

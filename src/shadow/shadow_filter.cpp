@@ -8,6 +8,7 @@ std::string ShadowFilter::name() const {
     case Kind::Bilinear: return "bilinear";
     case Kind::Pcf: return "pcf" + std::to_string(size);
     case Kind::Gaussian: return "gauss" + std::to_string(size);
+    case Kind::Castano: return "castano" + std::to_string(size);
   }
   return "?";
 }
@@ -16,6 +17,8 @@ std::vector<std::string> ShadowFilter::names() {
   std::vector<std::string> out = {"point", "bilinear"};
   for (const char* prefix : {"pcf", "gauss"})
     for (int n = 3; n <= 9; n += 2) out.push_back(prefix + std::to_string(n));
+  out.push_back("castano5");
+  out.push_back("castano7");
   return out;
 }
 
@@ -26,6 +29,8 @@ std::optional<ShadowFilter> ShadowFilter::parse(const std::string& name) {
     if (name == "pcf" + std::to_string(n)) return ShadowFilter{Kind::Pcf, n};
     if (name == "gauss" + std::to_string(n)) return ShadowFilter{Kind::Gaussian, n};
   }
+  if (name == "castano5") return ShadowFilter{Kind::Castano, 5};
+  if (name == "castano7") return ShadowFilter{Kind::Castano, 7};
   return std::nullopt;
 }
 
@@ -34,7 +39,8 @@ float ShadowFilter::radiusTexels() const {
     case Kind::Point: return 0.0f;
     case Kind::Bilinear: return 1.0f;
     case Kind::Pcf:
-    case Kind::Gaussian: return 0.5f * static_cast<float>(size + 1);
+    case Kind::Gaussian:
+    case Kind::Castano: return 0.5f * static_cast<float>(size + 1);
   }
   return 0.0f;
 }
@@ -42,7 +48,8 @@ float ShadowFilter::radiusTexels() const {
 std::string ShadowFilter::glslDefines() const {
   const int n = kind == Kind::Point ? 0 : (kind == Kind::Bilinear ? 1 : size);
   return "#define SHADOWFIT_FILTER_SIZE " + std::to_string(n) + "\n#define SHADOWFIT_FILTER_GAUSSIAN " +
-         (kind == Kind::Gaussian ? "1" : "0") + "\n";
+         (kind == Kind::Gaussian ? "1" : "0") + "\n#define SHADOWFIT_FILTER_CASTANO " +
+         (kind == Kind::Castano ? "1" : "0") + "\n";
 }
 
 }  // namespace shadowfit
