@@ -1,6 +1,5 @@
 // Thesis Ch. 2 baseline: the light frustum that holds the whole scene.
 #include <shadowfit/light_fit.hpp>
-#include <shadowfit/light_fitter.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -10,15 +9,6 @@
 namespace shadowfit {
 
 const char* toString(LightType type) { return type == LightType::Sun ? "sun" : "spot"; }
-
-const char* toString(FitTechnique technique) {
-  switch (technique) {
-    case FitTechnique::SceneBounds: return "basic";
-    case FitTechnique::VisiblePixels: return "fit-visible";
-    case FitTechnique::ShadowedPixels: return "fit-shadowed";
-  }
-  return "?";
-}
 
 glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius) {
   const glm::vec3 direction = glm::normalize(light.wsDirection);

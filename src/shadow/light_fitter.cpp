@@ -66,6 +66,15 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 
 }  // namespace
 
+const char* toString(FitTechnique technique) {
+  switch (technique) {
+    case FitTechnique::SceneBounds: return "basic";
+    case FitTechnique::VisiblePixels: return "fit-visible";
+    case FitTechnique::ShadowedPixels: return "fit-shadowed";
+  }
+  return "?";
+}
+
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
   gl::Texture coarseMap, controlCopy;
