@@ -107,6 +107,8 @@ class LightFitter {
   static std::string glslSource(const std::string& path);
 
  private:
+  void runFitPass();  // bounds buffer -> crop in the light buffer (fit.comp)
+
   struct Impl;
   LightFitSettings settings_;
   std::unique_ptr<Impl> impl_;

@@ -213,14 +213,21 @@ void LightFitter::fit(unsigned input, int width, int height) {
     glNamedBufferSubData(s.bounds.id(), 0, sizeof(BoundsGpu), &b);
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  runFitPass();
+}
+
+void LightFitter::runFitPass() {
+  Impl& s = *impl_;
+  if (!s.fit) s.fit = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, s.bounds.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, s.light.id());
   glUseProgram(s.fit.id());
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
                      c.tightDepth ? 1.0f : 0.0f, c.minExtent);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, s.light.id());
   glDispatchCompute(1, 1, 1);
   // The shadow pass's vertex shader and the lookups read the crop from the storage buffer.
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
 void LightFitter::fitBounds(const LightBounds& bounds) {
@@ -231,15 +238,7 @@ void LightFitter::fitBounds(const LightBounds& bounds) {
   }
   b.count = bounds.count;
   glNamedBufferSubData(impl_->bounds.id(), 0, sizeof(BoundsGpu), &b);
-  if (!impl_->fit) impl_->fit = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, impl_->bounds.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, impl_->light.id());
-  glUseProgram(impl_->fit.id());
-  const CropSettings c = cropSettings();
-  glProgramUniform4f(impl_->fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
-                     c.tightDepth ? 1.0f : 0.0f, c.minExtent);
-  glDispatchCompute(1, 1, 1);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  runFitPass();
 }
 
 LightBounds LightFitter::readBounds() const {
