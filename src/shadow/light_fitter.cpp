@@ -41,7 +41,9 @@ constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
 constexpr GLint kCoarseTexelScaleLocation = 20;    // keep_pixel.glsl
 constexpr GLuint kControlImageUnit = 0;            // reduce.comp with SHADOWFIT_WRITE_CONTROL
-constexpr int kTile = 4;                           // pixels per invocation per axis (multi-group)
+// Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
+// pixel tiles; on llvmpipe 8 beat 4 (13.4 against 17.3 ms at 720p) and 2 (29.4 ms).
+constexpr int kTile = 8;
 
 gl::Buffer makeBuffer(GLsizeiptr size) {
   gl::Buffer buffer = gl::createBuffer();
