@@ -31,7 +31,8 @@ void expectTechniqueFields(const nlohmann::json& t) {
   EXPECT_TRUE(t.at("shadow_res").is_number_integer());
   EXPECT_TRUE(t.at("receivers").is_number_integer());
   EXPECT_GT(t.at("receivers").get<long>(), 0);
-  for (const char* key : {"mismatch", "false_lit", "false_shadow", "undersampled"}) {
+  for (const char* key : {"mismatch", "false_lit", "false_shadow", "undersampled", "served", "factor_mae", "edge_mae",
+                          "temporal_flips"}) {
     const double v = t.at(key).get<double>();
     EXPECT_GE(v, 0.0) << key;
     EXPECT_LE(v, 1.0) << key;

@@ -189,6 +189,50 @@ TEST(Metrics, CountsAndRatesByHand) {
   EXPECT_DOUBLE_EQ(avg.mismatch, 2.0 / 3.0);
 }
 
+TEST(Metrics, TemporalFlipsCountOnlyUnchangedSamplesWithUnchangedTruth) {
+  PixelSamples a;
+  a.width = 4;
+  a.height = 1;
+  a.position = {glm::vec4(0, 0, 0, 1), glm::vec4(1, 0, 0, 1), glm::vec4(2, 0, 0, 1), glm::vec4(3, 0, 0, 1)};
+  a.normal.assign(4, glm::vec4(0, 1, 0, 1));
+  a.shadow.assign(4, glm::vec3(1.0f, 1.0f, 1.0f));
+  PixelSamples b = a;
+  b.shadow[0].x = 0.0f;                    // flipped, same place, same truth: counts
+  b.shadow[1].x = 0.0f;                    // flipped, but truth changed: not comparable
+  b.position[2] = glm::vec4(2, 0.5f, 0, 1);  // another surface point: not comparable
+  const std::vector<Truth> before = {Truth::Lit, Truth::Lit, Truth::Lit, Truth::Lit};
+  const std::vector<Truth> after = {Truth::Lit, Truth::Shadowed, Truth::Lit, Truth::Lit};
+  ShadowMetrics m;
+  measureTemporalFlips(m, a, before, b, after);
+  EXPECT_EQ(m.temporalComparable, 2);
+  EXPECT_DOUBLE_EQ(m.temporalFlips, 0.5);
+}
+
+TEST(Metrics, AStaticViewOfAStaticSceneHasNoTemporalFlips) {
+  const Scene scene = makeBoxOverPlaneScene();
+  test::glContext();
+  for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
+    RenderSettings settings;
+    settings.width = 128;
+    settings.height = 128;
+    settings.shadowResolution = 512;
+    settings.fit.technique = technique;
+    Renderer renderer(scene, settings);
+    MetricsPass metrics(renderer);
+    RayScene rays(scene);
+    renderer.render(0.0);
+    const PixelSamples first = metrics.run();
+    const std::vector<Truth> firstTruth = rays.traceShadows(first, scene.sun);
+    renderer.render(0.5);
+    const PixelSamples second = metrics.run();
+    const std::vector<Truth> secondTruth = rays.traceShadows(second, scene.sun);
+    ShadowMetrics m = measureShadows(second, secondTruth);
+    measureTemporalFlips(m, first, firstTruth, second, secondTruth);
+    EXPECT_GT(m.temporalComparable, 5000) << toString(technique);
+    EXPECT_EQ(m.temporalFlips, 0.0) << toString(technique);
+  }
+}
+
 TEST(Metrics, HigherResolutionLowersMismatchOnTheDefaultScene) {
   const Scene scene = makeDefaultScene();
   for (LightType light : {LightType::Sun, LightType::Spot}) {

@@ -116,6 +116,8 @@ int runCompare(const CompareCommandOptions& options) {
   results.height = options.height;
   results.frameTimes = options.frameTimes();
   ReportFrame best;
+  std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
+  std::vector<Truth> previousTruth;
   double truthMs = 0.0;
   Progress progress(static_cast<int>(results.frameTimes.size()));
   for (std::size_t f = 0; f < results.frameTimes.size(); ++f) {
@@ -133,9 +135,14 @@ int runCompare(const CompareCommandOptions& options) {
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::int64_t errors = 0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      const ShadowMetrics m = measureShadows(samples[k], truth);
+      ShadowMetrics m = measureShadows(samples[k], truth);
+      if (f > 0) measureTemporalFlips(m, previousSamples[k], previousTruth, samples[k], truth);
       runs[k].result.perFrame.push_back(m);
       errors += static_cast<std::int64_t>(std::llround(m.mismatch * static_cast<double>(m.receivers)));
+    }
+    if (f + 1 < results.frameTimes.size()) {
+      previousSamples = samples;
+      previousTruth = truth;
     }
     if (errors > best.errors) best = {f, errors, std::move(truth), std::move(samples), std::move(images)};
     progress.update(static_cast<int>(f + 1));
@@ -161,13 +168,14 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
   writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
 
-  std::printf("%-26s %10s %9s %9s %9s %8s %8s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
-              "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae", "edge-mae");
+  std::printf("%-26s %10s %9s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
+              "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae", "edge-mae", "flips");
   for (const TechniqueResult& t : results.techniques)
-    std::printf("%-26s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f\n", t.spec.name.c_str(),
+    std::printf("%-26s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f %7.4f%%\n", t.spec.name.c_str(),
                 static_cast<long long>(t.average.receivers), 100.0 * t.average.mismatch, 100.0 * t.average.falseLit,
                 100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
-                100.0 * t.average.undersampled, 100.0 * t.average.served, t.average.factorMae, t.average.edgeMae);
+                100.0 * t.average.undersampled, 100.0 * t.average.served, t.average.factorMae, t.average.edgeMae,
+                100.0 * t.average.temporalFlips);
   std::printf("compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; "
               "report: %s\n",
               runs.size(), runs.size() == 1 ? "" : "s", results.frameTimes.size(),

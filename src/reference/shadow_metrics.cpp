@@ -93,6 +93,23 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   return m;
 }
 
+void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
+                          const PixelSamples& current, const std::vector<Truth>& currentTruth) {
+  if (previous.position.size() != current.position.size() || previousTruth.size() != currentTruth.size()) return;
+  std::int64_t comparable = 0, flips = 0;
+  for (std::size_t i = 0; i < currentTruth.size(); ++i) {
+    if (currentTruth[i] == Truth::NotReceiver || currentTruth[i] != previousTruth[i]) continue;
+    if (!current.isReceiver(i) || !previous.isReceiver(i)) continue;
+    const glm::vec3 p(current.position[i]), q(previous.position[i]);
+    const float tolerance = 1e-5f * (1.0f + glm::length(p));
+    if (glm::length(p - q) > tolerance) continue;  // a moving camera or object: not the same sample
+    ++comparable;
+    flips += testSaysLit(current, i) != testSaysLit(previous, i) ? 1 : 0;
+  }
+  metrics.temporalComparable = comparable;
+  metrics.temporalFlips = comparable > 0 ? static_cast<double>(flips) / static_cast<double>(comparable) : 0.0;
+}
+
 ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   ShadowMetrics sum;
   for (const ShadowMetrics& f : frames) {
@@ -106,6 +123,8 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
     sum.factorMae += w * f.factorMae;
     sum.edgeMae += static_cast<double>(f.edgeReceivers) * f.edgeMae;
     sum.edgeReceivers += f.edgeReceivers;
+    sum.temporalFlips += static_cast<double>(f.temporalComparable) * f.temporalFlips;
+    sum.temporalComparable += f.temporalComparable;
     sum.texelsPerPixelP05 += w * f.texelsPerPixelP05;
     sum.texelsPerPixelP50 += w * f.texelsPerPixelP50;
   }
@@ -118,6 +137,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.served /= n;
   sum.factorMae /= n;
   sum.edgeMae = sum.edgeReceivers > 0 ? sum.edgeMae / static_cast<double>(sum.edgeReceivers) : 0.0;
+  sum.temporalFlips = sum.temporalComparable > 0 ? sum.temporalFlips / static_cast<double>(sum.temporalComparable) : 0.0;
   sum.texelsPerPixelP05 /= n;
   sum.texelsPerPixelP50 /= n;
   return sum;

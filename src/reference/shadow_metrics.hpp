@@ -26,10 +26,19 @@ struct ShadowMetrics {
   double factorMae = 0.0;     // mean |shadow factor - truth| over R (truth 1 lit, 0 shadowed)
   double edgeMae = 0.0;       // the same over the receivers within 2 pixels of a truth shadow boundary
   std::int64_t edgeReceivers = 0;
+  // Shimmering: share of the receivers seen at the same place in the previous frame, with the
+  // same truth, whose shadow test (factor >= 1/2) changed. 0 for a first frame.
+  double temporalFlips = 0.0;
+  std::int64_t temporalComparable = 0;
 };
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.
 ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth);
+
+// Adds the temporal flips against the previous frame (same camera pixel, same world position
+// within float rounding, same truth) to `metrics`.
+void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
+                          const PixelSamples& current, const std::vector<Truth>& currentTruth);
 
 // Over frames: receivers summed, rates pooled (weighted by each frame's receivers), percentiles
 // the receiver-weighted mean of the per-frame percentiles.

@@ -76,14 +76,14 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
 
   html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>receivers</th><th>mismatch</th>"
        << "<th>false-lit</th><th>false-shadow</th><th>texels/pixel p5</th><th>texels/pixel p50</th>"
-       << "<th>undersampled (r &lt; 1)</th><th>served</th><th>factor MAE</th><th>edge MAE</th></tr>\n";
+       << "<th>undersampled (r &lt; 1)</th><th>served</th><th>factor MAE</th><th>edge MAE</th><th>temporal flips</th></tr>\n";
   for (const TechniqueResult& t : r.techniques) {
     const ShadowMetrics& m = t.average;
     html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << m.receivers << "</td><td>" << percent(m.mismatch)
          << "</td><td>" << percent(m.falseLit) << "</td><td>" << percent(m.falseShadow) << "</td><td>"
          << fixed(m.texelsPerPixelP05, 3) << "</td><td>" << fixed(m.texelsPerPixelP50, 3) << "</td><td>"
          << percent(m.undersampled) << "</td><td>" << percent(m.served) << "</td><td>" << fixed(m.factorMae, 5)
-         << "</td><td>" << fixed(m.edgeMae, 4) << "</td></tr>\n";
+         << "</td><td>" << fixed(m.edgeMae, 4) << "</td><td>" << percent(m.temporalFlips) << "</td></tr>\n";
   }
   html << "</table>\n";
 

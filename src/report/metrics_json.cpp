@@ -25,6 +25,7 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["served"] = m.served;
   j["factor_mae"] = m.factorMae;
   j["edge_mae"] = m.edgeMae;
+  j["temporal_flips"] = m.temporalFlips;
   return j;
 }
 
