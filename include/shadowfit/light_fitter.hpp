@@ -6,10 +6,10 @@
 //   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
 //   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit at res / 4
 //     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
-//     bind fitter.coarseLightBuffer() at LightFitter::kLightBinding, draw the casters;
+//     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at LightFitter::kLightBinding, draw the casters;
 //   }
 //   fitter.fit(cameraDepthTexture or controlTexture, width, height);  // reduce + crop, on the GPU
-//   shadow pass: bind fitter.lightBuffer() at kLightBinding, draw casters with
+//   shadow pass: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at kLightBinding, draw casters with
 //     gl_Position = shadowfitCasterClip(wsPosition, depth) (glEnable(GL_DEPTH_CLAMP) for tight depth);
 //   shading: the same buffer; shadowfitBaseLight + shadowfitFittedCoords give the lookup coordinates.
 // The GLSL these calls refer to is LightFitter::glslSource("shadowfit/light_space.glsl").
@@ -63,7 +63,7 @@ const char* toString(FitTechnique technique);
 
 class LightFitter {
  public:
-  static constexpr unsigned kLightBinding = 3;   // storage buffer: shadowfit/light_space.glsl
+  static constexpr unsigned kLightBinding = 3;   // uniform buffer: shadowfit/light_space.glsl
   static constexpr unsigned kBoundsBinding = 4;  // storage buffer of the reduction
   static constexpr unsigned kCoarseDepthUnit = 3;  // S', read raw by the fit-shadowed keep test
   static constexpr unsigned kInputUnit = 4;        // the reduction's input texture

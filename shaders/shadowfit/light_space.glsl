@@ -1,11 +1,14 @@
-// shadowfit's light buffer (storage buffer binding 3) and the light-space functions that the
-// shadow pass, the lookups and the reduction share. The buffer holds the scene fit (written by the
-// CPU each frame) and the crop T (written by the fit pass on the GPU, thesis §3.1): an engine binds
-// LightFitter::lightBuffer() and calls these. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp.
+// shadowfit's light buffer and the light-space functions that the shadow pass, the lookups and
+// the reduction share. The buffer holds the scene fit (written by the CPU each frame) and the crop
+// T (written by the fit pass on the GPU, thesis §3.1): an engine binds LightFitter::lightBuffer()
+// as a uniform buffer at binding 3 and calls these. Only the fit pass writes it, as a storage
+// buffer; everything else reads it as a uniform block, which is far cheaper per fragment than
+// storage-buffer loads (twice the shading time on llvmpipe). Both layouts are the same here: only
+// vec4 and mat4 members. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp.
 #ifdef SHADOWFIT_LIGHT_WRITABLE
 layout(std430, binding = 3) buffer ShadowfitLight {
 #else
-layout(std430, binding = 3) readonly buffer ShadowfitLight {
+layout(std140, binding = 3) uniform ShadowfitLight {
 #endif
   mat4 lightViewFromWorld;  // scene fit: the light's view
   mat4 lightClipFromView;   // scene fit: orthographic (sun) or perspective (spot), depth in [0, 1]

@@ -117,9 +117,11 @@ Measurement measure(const Scene& scene, const std::vector<Config>& configs, cons
   Measurement m;
   for (const Config& c : configs) m.renderers.push_back(std::make_unique<Renderer>(scene, c.settings));
   m.series.resize(configs.size());
+  // Every frame index renders twice per configuration (untimed, then timed): renderer frames
+  // 0 .. 2 * warmup - 1 are the warm-up.
   auto record = [&](std::size_t k, const std::vector<PassTimes>& arrived) {
     for (const PassTimes& p : arrived) {
-      if (p.frame < static_cast<std::uint64_t>(options.warmup)) continue;
+      if (p.frame < 2 * static_cast<std::uint64_t>(options.warmup)) continue;
       for (std::size_t pass = 0; pass < kPassCount; ++pass)
         if (p.ms[pass]) m.series[k].passMs[pass].push_back(*p.ms[pass]);
     }
@@ -129,18 +131,23 @@ Measurement measure(const Scene& scene, const std::vector<Config>& configs, cons
   Progress progress(total);
   for (int f = 0; f < total; ++f) {
     const double t = times[static_cast<std::size_t>(std::max(0, f - options.warmup)) % times.size()];
-    for (std::size_t n = 0; n < configs.size(); ++n) {
-      const std::size_t k = (f % 2 == 0) ? n : configs.size() - 1 - n;
-      const auto start = std::chrono::steady_clock::now();
-      m.renderers[k]->render(t);
-      const auto submitted = std::chrono::steady_clock::now();
-      glFinish();
-      const auto done = std::chrono::steady_clock::now();
-      if (f >= options.warmup) {
-        m.series[k].frameMs.push_back(std::chrono::duration<double, std::milli>(done - start).count());
-        m.series[k].cpuMs.push_back(std::chrono::duration<double, std::milli>(submitted - start).count());
+    // Each frame twice per configuration: untimed for the wall and CPU times (queries can cost
+    // frame time themselves), then with the pass queries for the GPU times.
+    for (bool timed : {false, true}) {
+      for (std::size_t n = 0; n < configs.size(); ++n) {
+        const std::size_t k = (f % 2 == 0) ? n : configs.size() - 1 - n;
+        m.renderers[k]->timers().setEnabled(timed);
+        const auto start = std::chrono::steady_clock::now();
+        m.renderers[k]->render(t);
+        const auto submitted = std::chrono::steady_clock::now();
+        glFinish();
+        const auto done = std::chrono::steady_clock::now();
+        if (!timed && f >= options.warmup) {
+          m.series[k].frameMs.push_back(std::chrono::duration<double, std::milli>(done - start).count());
+          m.series[k].cpuMs.push_back(std::chrono::duration<double, std::milli>(submitted - start).count());
+        }
+        if (timed) record(k, m.renderers[k]->timers().collect());
       }
-      record(k, m.renderers[k]->timers().collect());
     }
     progress.update(f + 1);
   }

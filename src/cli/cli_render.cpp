@@ -29,6 +29,7 @@ std::string withThousands(std::size_t n) {
 
 struct RenderCommandOptions : SceneOptions {
   FitTechnique technique = FitTechnique::SceneBounds;
+  bool gpuTimes = false;
   ShadowFilter filter;
   int shadowResolution = 2048;
   bool inset = false;
@@ -42,6 +43,7 @@ int runRender(const RenderCommandOptions& options) {
   RenderSettings settings = options.renderSettings(options.shadowResolution, options.technique, options.filter);
   settings.inset = options.inset;
   Renderer renderer(scene, settings);
+  renderer.timers().setEnabled(options.gpuTimes);
 
   const std::vector<double> times = options.frameTimes();
   Progress progress(static_cast<int>(times.size()));
@@ -111,6 +113,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
       ->default_str("point");
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
+  command->add_flag("--gpu-times", options->gpuTimes,
+                    "Time every pass with GL queries and add the means to the summary (the queries can slow "
+                    "llvmpipe's frames)");
   addOutOption(*command, options->out);
   return [options]() { return runRender(*options); };
 }

@@ -27,6 +27,10 @@ PassTimers::PassTimers(std::size_t ringFrames) : ring_(std::max<std::size_t>(rin
 
 void PassTimers::beginFrame() {
   Slot& slot = ring_[current_];
+  if (!enabled_) {
+    slot.timing = false;
+    return;
+  }
   // Reuse a slot only once its previous frame has been read; otherwise this frame goes untimed.
   slot.timing = !slot.pending;
   if (!slot.timing) {
@@ -56,8 +60,9 @@ void PassTimers::endFrame() {
   Slot& slot = ring_[current_];
   if (slot.timing) slot.pending = true;
   slot.timing = false;
-  current_ = (current_ + 1) % ring_.size();
   ++frame_;
+  if (!enabled_) return;  // an untimed frame keeps its slot for the next timed one
+  current_ = (current_ + 1) % ring_.size();
 }
 
 bool PassTimers::slotReady(const Slot& slot) const {

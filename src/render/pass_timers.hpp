@@ -28,6 +28,11 @@ class PassTimers {
  public:
   explicit PassTimers(std::size_t ringFrames = 4);
 
+  // Disabled timers issue no queries (on llvmpipe the queries themselves can double a frame's time,
+  // so `bench` times frames without them and passes with them).
+  void setEnabled(bool enabled) { enabled_ = enabled; }
+  bool enabled() const { return enabled_; }
+
   void beginFrame();
   void begin(Pass pass);
   void end(Pass pass);
@@ -58,6 +63,7 @@ class PassTimers {
   std::uint64_t untimed_ = 0;
   std::uint64_t premature_ = 0;
   std::optional<Pass> open_;
+  bool enabled_ = true;
 };
 
 }  // namespace shadowfit

@@ -190,7 +190,7 @@ void Renderer::coarsePass() {
   glDepthMask(GL_TRUE);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
+  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
   drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
 }
 
@@ -225,7 +225,7 @@ void Renderer::shadowPass() {
   if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(shadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
+  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
   drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
   glDisable(GL_DEPTH_CLAMP);
 }
@@ -242,7 +242,7 @@ void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm:
 
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
+  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
   glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
   glBindSampler(kShadowMapUnit, compareSampler_.id());
   glBindTextureUnit(kShadowDepthRawUnit, shadowMap_.id());

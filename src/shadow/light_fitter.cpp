@@ -163,7 +163,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
 }
 
 void LightFitter::bindKeepTest() const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, impl_->light.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, kLightBinding, impl_->light.id());
   if (!needsCoarsePass()) return;
   glBindTextureUnit(kCoarseDepthUnit, impl_->coarseMap.id());
   glBindSampler(kCoarseDepthUnit, impl_->rawNearest.id());
@@ -222,7 +222,7 @@ void LightFitter::runFitPass() {
   Impl& s = *impl_;
   if (!s.fit) s.fit = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, s.bounds.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, s.light.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, s.light.id());  // fit.comp writes it
   glUseProgram(s.fit.id());
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
