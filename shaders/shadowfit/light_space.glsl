@@ -27,18 +27,22 @@ struct ShadowfitBaseLight {
   bool inFront;    // in front of the light (always, for the sun)
 };
 
-// Scene-fit light coordinates of a world position: what the control texture stores.
-ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
-  vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
-  vec4 clip = shadowfitLight.lightClipFromView * view;
+// Scene-fit light coordinates from the scene fit's clip position and the light-view distance.
+ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   ShadowfitBaseLight b;
-  b.distance = -view.z;
+  b.distance = distance;
   b.inFront = clip.w > 0.0;
   float w = b.inFront ? clip.w : 1.0;
   float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  float depth = shadowfitLight.baseParams.z > 0.5 ? (b.distance - near) / (far - near) : clip.z / w;
+  float depth = shadowfitLight.baseParams.z > 0.5 ? (distance - near) / (far - near) : clip.z / w;
   b.coords = vec3(clip.xy / w, depth);
   return b;
+}
+
+// Scene-fit light coordinates of a world position: what the control texture stores.
+ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
+  vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
+  return shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
 }
 
 // The same from a camera clip-space position (x, y, depth, 1), for the reduction in --control depth
@@ -49,15 +53,7 @@ ShadowfitBaseLight shadowfitBaseLightFromCameraClip(vec4 cameraClip, mat4 worldF
                                                     vec4 lightViewZRow) {
   vec4 world = worldFromCameraClip * cameraClip;
   vec4 wsPosition = vec4(world.xyz / world.w, 1.0);
-  vec4 clip = lightClipFromWorld * wsPosition;
-  ShadowfitBaseLight b;
-  b.distance = -dot(lightViewZRow, wsPosition);
-  b.inFront = clip.w > 0.0;
-  float w = b.inFront ? clip.w : 1.0;
-  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  float depth = shadowfitLight.baseParams.z > 0.5 ? (b.distance - near) / (far - near) : clip.z / w;
-  b.coords = vec3(clip.xy / w, depth);
-  return b;
+  return shadowfitBaseLightFromClip(lightClipFromWorld * wsPosition, -dot(lightViewZRow, wsPosition));
 }
 
 // Light coordinates in the fitted map: T applied to the scene-fit coordinates. Inside the map
