@@ -91,6 +91,9 @@ class LightFitter {
   unsigned coarseFramebuffer() const;
   unsigned coarseMap() const;
   int coarseResolution() const;
+  // S' texel size over the fitted map's scene-fit texel size (what keep_pixel.glsl's
+  // shadowfitCoarseTexelScale uniform, location 20, must hold in an engine's control pass).
+  float coarseTexelScale() const;
   unsigned boundsBuffer() const;
   const LightFitSettings& settings() const { return settings_; }
   CropSettings cropSettings() const;

@@ -2,7 +2,6 @@
 // FrameUniforms in src/render/renderer.cpp; std140, so only vec4 and mat4 members. The light's
 // matrices and crop live in the shadowfit light buffer (shadowfit/light_space.glsl).
 layout(std140, binding = 0) uniform Frame {
-  mat4 cameraClipFromWorld;
   vec4 wsCameraPosition;
   vec4 wsLightDirection;  // xyz: direction the light travels; w: 0 sun, 1 spot
   vec4 wsLightPosition;   // spot only

@@ -22,7 +22,6 @@ constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
 // Mirrors the Frame block of shaders/common/frame.glsl (std140).
 struct FrameUniforms {
-  glm::mat4 cameraClipFromWorld;
   glm::vec4 wsCameraPosition;
   glm::vec4 wsLightDirection;
   glm::vec4 wsLightPosition;
@@ -88,6 +87,9 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     const std::string keep = fitter_->needsCoarsePass() ? "#define SHADOWFIT_FIT_SHADOWED 1\n" : "";
     preStatic_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep);
     preSkinned_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep + skinned);
+    if (control && fitter_->needsCoarsePass())
+      for (GLuint program : {preStatic_.id(), preSkinned_.id()})
+        glProgramUniform1f(program, kCoarseTexelScaleLocation, fitter_->coarseTexelScale());
   }
 
   shadowMap_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution);
@@ -138,7 +140,6 @@ void Renderer::render(double time) {
   fitter_->beginFrame(lightFit_, camera_.clipFromWorld);
 
   FrameUniforms u{};
-  u.cameraClipFromWorld = camera_.clipFromWorld;
   u.wsCameraPosition = glm::vec4(camera_.wsEye, 1.0f);
   u.wsLightDirection = glm::vec4(glm::normalize(light.wsDirection), light.type == LightType::Sun ? 0.0f : 1.0f);
   u.wsLightPosition = glm::vec4(light.wsPosition, 1.0f);
@@ -146,7 +147,7 @@ void Renderer::render(double time) {
   u.spotCosines = glm::vec4(std::cos(light.innerHalfAngle), std::cos(light.outerHalfAngle), 0.0f, 0.0f);
   const bool coarseFallback = fitter_->needsCoarsePass() && settings_.fit.outside == OutsideFit::CoarseMap;
   u.shadowBias = glm::vec4(settings_.bias.constantTexels, settings_.bias.slopeTexels, coarseFallback ? 1.0f : 0.0f,
-                           static_cast<float>(settings_.shadowResolution) / static_cast<float>(fitter_->coarseResolution()));
+                           fitter_->coarseTexelScale());
   u.shadowNormalOffset = glm::vec4(settings_.bias.normalOffsetTexels, 0.0f, 0.0f, 0.0f);
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
@@ -206,11 +207,6 @@ void Renderer::prePass() {
     const float nothing[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(preFramebuffer_.id(), GL_COLOR, 0, nothing);
     fitter_->bindKeepTest();
-    const float coarseScale = static_cast<float>(settings_.shadowResolution) / static_cast<float>(fitter_->coarseResolution());
-    if (fitter_->needsCoarsePass()) {
-      glProgramUniform1f(preStatic_.id(), kCoarseTexelScaleLocation, coarseScale);
-      glProgramUniform1f(preSkinned_.id(), kCoarseTexelScaleLocation, coarseScale);
-    }
   }
   drawScene(preStatic_.id(), preSkinned_.id(), camera_.clipFromWorld);
 }

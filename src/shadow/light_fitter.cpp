@@ -122,11 +122,17 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (settings.source == ControlSource::CameraDepth)
     s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
   s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
+  if (needsCoarsePass())
+    for (const gl::Program* program : {&s.reduce, &s.reduceWriting})
+      if (*program) glProgramUniform1f(program->id(), kCoarseTexelScaleLocation, coarseTexelScale());
 }
 
 LightFitter::~LightFitter() = default;
 
 int LightFitter::coarseResolution() const { return std::max(16, settings_.shadowResolution / settings_.coarseDivisor); }
+float LightFitter::coarseTexelScale() const {
+  return static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
+}
 unsigned LightFitter::lightBuffer() const { return impl_->light.id(); }
 unsigned LightFitter::coarseLightBuffer() const { return impl_->coarseLight.id(); }
 unsigned LightFitter::coarseFramebuffer() const { return impl_->coarseFramebuffer.id(); }
@@ -154,7 +160,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   g.cropBias = glm::vec4(0.0f);
   glNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
   // S' is the same scene fit at a coarser resolution: texels `coarseDivisor` times larger.
-  g.baseTexel *= static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
+  g.baseTexel *= coarseTexelScale();
   glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(g), &g);
   impl_->worldFromCameraClip = glm::mat4(glm::inverse(glm::dmat4(cameraClipFromWorld)));
   impl_->lightClipFromWorld = glm::mat4(glm::dmat4(sceneFit.clipFromLight) * glm::dmat4(sceneFit.lightFromWorld));
@@ -197,9 +203,6 @@ void LightFitter::fit(unsigned input, int width, int height) {
     glProgramUniformMatrix4fv(program, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
     glProgramUniform4fv(program, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
     glProgramUniform2i(program, kTilePixelsLocation, tile.x, tile.y);
-    if (needsCoarsePass())
-      glProgramUniform1f(program, kCoarseTexelScaleLocation,
-                         static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution()));
     if (writeControl) glBindImageTexture(kControlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     const GLuint groupsX = single ? 1u : static_cast<GLuint>((width + groupSide * kTile - 1) / (groupSide * kTile));
     const GLuint groupsY = single ? 1u : static_cast<GLuint>((height + groupSide * kTile - 1) / (groupSide * kTile));
