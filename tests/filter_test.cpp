@@ -183,23 +183,20 @@ struct Census {
 };
 
 Census renderCensus(const Scene& scene, FitTechnique technique, const ShadowFilter& filter, int size, int shadowRes) {
-  test::glContext();
   RenderSettings settings;
   settings.width = size;
   settings.height = size;
   settings.shadowResolution = shadowRes;
   settings.filter = filter;
   settings.fit.technique = technique;
-  Renderer renderer(scene, settings);
-  MetricsPass metrics(renderer);
-  RayScene rays(scene);
-  renderer.render(0.0);
+  test::TracedRenderer traced(scene, settings);
+  test::TracedFrame f = traced.frame(0.0);
   Census c;
-  c.samples = metrics.run();
-  c.truth = rays.traceShadows(c.samples, scene.sun);
-  c.metrics = measureShadows(c.samples, c.truth);
-  const LightCrop crop = renderer.fitter().readCrop();
-  c.texelSize = renderer.lightTransform().texelSizeAt0 / std::min(crop.scale.x, crop.scale.y);
+  c.metrics = measureShadows(f.samples, f.truth);
+  c.samples = std::move(f.samples);
+  c.truth = std::move(f.truth);
+  const LightCrop crop = traced.renderer().fitter().readCrop();
+  c.texelSize = traced.renderer().lightTransform().texelSizeAt0 / std::min(crop.scale.x, crop.scale.y);
   return c;
 }
 

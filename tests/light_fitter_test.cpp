@@ -176,21 +176,13 @@ struct Quality {
 };
 
 Quality measure(const Scene& scene, RenderSettings settings, const std::vector<double>& times) {
-  test::glContext();
-  Renderer renderer(scene, settings);
-  MetricsPass metrics(renderer);
-  RayScene rays(scene);
+  test::TracedRenderer traced(scene, settings);
   std::vector<ShadowMetrics> frames;
-  Quality q;
   for (double t : times) {
-    renderer.render(t);
-    const PixelSamples samples = metrics.run();
-    rays.update(renderer.frame());
-    frames.push_back(measureShadows(samples, rays.traceShadows(samples, scene.light(settings.light))));
+    const test::TracedFrame f = traced.frame(t);
+    frames.push_back(measureShadows(f.samples, f.truth));
   }
-  q.metrics = averageOverFrames(frames);
-  q.crop = renderer.fitter().readCrop();
-  return q;
+  return Quality{averageOverFrames(frames), traced.renderer().fitter().readCrop()};
 }
 
 TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
@@ -203,14 +195,11 @@ TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
   }();
   RenderSettings settings = fitSettings(FitTechnique::VisiblePixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 200, 200);
   settings.fit.depthRange = DepthRange::Tight;
-  test::glContext();
-  Renderer renderer(scene, settings);
-  MetricsPass metrics(renderer);
-  RayScene rays(scene);
-  renderer.render(0.0);
-  const PixelSamples samples = metrics.run();
-  const std::vector<Truth> truth = rays.traceShadows(samples, scene.sun);
-  const LightBounds bounds = renderer.fitter().readBounds();
+  test::TracedRenderer traced(scene, settings);
+  const test::TracedFrame f = traced.frame(0.0);
+  const PixelSamples& samples = f.samples;
+  const std::vector<Truth>& truth = f.truth;
+  const LightBounds bounds = traced.renderer().fitter().readBounds();
   EXPECT_LT(bounds.max.z - bounds.min.z, 0.05f) << "the visible depth range should be thin: only the ground";
   int shadowed = 0, shadowedInTest = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {

@@ -23,22 +23,14 @@ struct FrameData {
 };
 
 FrameData renderAndTrace(const Scene& scene, LightType light, int width, int height, int shadowRes, double t) {
-  test::glContext();
   RenderSettings settings;
   settings.width = width;
   settings.height = height;
   settings.shadowResolution = shadowRes;
   settings.light = light;
-  Renderer renderer(scene, settings);
-  MetricsPass metrics(renderer);
-  RayScene rays(scene);
-  renderer.render(t);
-  FrameData data;
-  data.samples = metrics.run();
-  rays.update(renderer.frame());
-  data.truth = rays.traceShadows(data.samples, scene.light(light));
-  data.eye = renderer.camera().wsEye;
-  return data;
+  test::TracedRenderer traced(scene, settings);
+  test::TracedFrame f = traced.frame(t);
+  return FrameData{std::move(f.samples), std::move(f.truth), traced.renderer().camera().wsEye};
 }
 
 TEST(GroundTruth, EmbreeMaskMatchesTheBoxShadowExactlyAwayFromSilhouettes) {
@@ -210,24 +202,17 @@ TEST(Metrics, TemporalFlipsCountOnlyUnchangedSamplesWithUnchangedTruth) {
 
 TEST(Metrics, AStaticViewOfAStaticSceneHasNoTemporalFlips) {
   const Scene scene = makeBoxOverPlaneScene();
-  test::glContext();
   for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
     RenderSettings settings;
     settings.width = 128;
     settings.height = 128;
     settings.shadowResolution = 512;
     settings.fit.technique = technique;
-    Renderer renderer(scene, settings);
-    MetricsPass metrics(renderer);
-    RayScene rays(scene);
-    renderer.render(0.0);
-    const PixelSamples first = metrics.run();
-    const std::vector<Truth> firstTruth = rays.traceShadows(first, scene.sun);
-    renderer.render(0.5);
-    const PixelSamples second = metrics.run();
-    const std::vector<Truth> secondTruth = rays.traceShadows(second, scene.sun);
-    ShadowMetrics m = measureShadows(second, secondTruth);
-    measureTemporalFlips(m, first, firstTruth, second, secondTruth);
+    test::TracedRenderer traced(scene, settings);
+    const test::TracedFrame first = traced.frame(0.0);
+    const test::TracedFrame second = traced.frame(0.5);
+    ShadowMetrics m = measureShadows(second.samples, second.truth);
+    measureTemporalFlips(m, first.samples, first.truth, second.samples, second.truth);
     EXPECT_GT(m.temporalComparable, 5000) << toString(technique);
     EXPECT_EQ(m.temporalFlips, 0.0) << toString(technique);
   }

@@ -18,6 +18,18 @@ HeadlessContext& glContext() {
   return context;
 }
 
+TracedRenderer::TracedRenderer(const Scene& scene, const RenderSettings& settings)
+    : context_(glContext()), scene_(scene), renderer_(scene, settings), metrics_(renderer_), rays_(scene) {}
+
+TracedFrame TracedRenderer::frame(double t) {
+  renderer_.render(t);
+  TracedFrame f;
+  f.samples = metrics_.run();
+  rays_.update(renderer_.frame());
+  f.truth = rays_.traceShadows(f.samples, scene_.light(renderer_.settings().light));
+  return f;
+}
+
 double srgbToLinear(std::uint8_t value) {
   const double c = value / 255.0;
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);

@@ -2,6 +2,10 @@
 // running the shadowfit executable.
 #pragma once
 
+#include "reference/ray_scene.hpp"
+#include "render/metrics_pass.hpp"
+#include "render/renderer.hpp"
+
 #include <shadowfit/gl_context.hpp>
 
 #include <cstdint>
@@ -14,6 +18,28 @@ namespace shadowfit::test {
 HeadlessContext& glContext();
 
 double srgbToLinear(std::uint8_t value);
+
+// One frame's metrics-pass samples and the ray-traced truth for them.
+struct TracedFrame {
+  PixelSamples samples;
+  std::vector<Truth> truth;
+};
+
+// A renderer, its metrics pass and the Embree scene, for tests that hold a frame against truth.
+class TracedRenderer {
+ public:
+  TracedRenderer(const Scene& scene, const RenderSettings& settings);
+  // Renders t, reads the metrics pass and traces the settings' light from every receiver.
+  TracedFrame frame(double t);
+  Renderer& renderer() { return renderer_; }
+
+ private:
+  HeadlessContext& context_;  // first: the GL objects below need it current
+  const Scene& scene_;
+  Renderer renderer_;
+  MetricsPass metrics_;
+  RayScene rays_;
+};
 
 struct CommandResult {
   int exitCode = -1;
