@@ -13,8 +13,8 @@ gl::Texture makeTarget(GLenum format, int width, int height) {
   return texture;
 }
 
-// Reads an RGBA32F target and flips it to top-down rows, keeping `Components` channels.
-template <typename Vec, int Components>
+// Reads an RGBA32F target and flips it to top-down rows, keeping Vec's leading channels.
+template <typename Vec>
 std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   std::vector<glm::vec4> bottomUp(count);
@@ -25,7 +25,6 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
       const glm::vec4& v = bottomUp[static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
       out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] = Vec(v);
     }
-  static_assert(Components == Vec::length());
   return out;
 }
 
@@ -73,9 +72,9 @@ PixelSamples MetricsPass::run() {
   PixelSamples samples;
   samples.width = w;
   samples.height = h;
-  samples.position = readTopDown<glm::vec4, 4>(position_.id(), w, h);
-  samples.normal = readTopDown<glm::vec4, 4>(normal_.id(), w, h);
-  samples.shadow = readTopDown<glm::vec3, 3>(shadow_.id(), w, h);
+  samples.position = readTopDown<glm::vec4>(position_.id(), w, h);
+  samples.normal = readTopDown<glm::vec4>(normal_.id(), w, h);
+  samples.shadow = readTopDown<glm::vec3>(shadow_.id(), w, h);
   return samples;
 }
 
