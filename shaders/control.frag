@@ -4,15 +4,11 @@
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/keep_pixel.glsl"
 
-in VertexOut {
-  vec3 wsPosition;
-  vec3 wsNormal;
-  vec3 albedo;
-} fin;
+#include "common/mesh_varyings.glsl"
 
 layout(location = 0) out vec4 outControl;
 
 void main() {
-  ShadowfitBaseLight b = shadowfitBaseLight(fin.wsPosition);
+  ShadowfitBaseLight b = shadowfitBaseLight(mesh.wsPosition);
   outControl = vec4(b.coords, shadowfitKeepPixel(b) ? 1.0 : 0.0);
 }

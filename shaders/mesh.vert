@@ -1,11 +1,12 @@
 #version 450 core
 // Every mesh pass. In: a static vertex drawn per instance (world matrices in storage buffer
 // binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl). Out: world
-// position, normal and albedo, and the clip position: the camera's, or with SHADOW_CASTER the
+// position, normal, albedo and texture coordinate, and the clip position: the camera's, or with SHADOW_CASTER the
 // light's fitted one.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inAlbedo;
+layout(location = 5) in vec2 inTexcoord;
 #ifdef SKINNED
 layout(location = 3) in uvec4 inJoints;
 layout(location = 4) in vec4 inWeights;
@@ -32,11 +33,8 @@ layout(location = 0) uniform mat4 clipFromWorld;  // the camera's
 // The depth pre-pass and the camera pass must rasterize identical depths.
 invariant gl_Position;
 
-out VertexOut {
-  vec3 wsPosition;
-  vec3 wsNormal;
-  vec3 albedo;
-} vout;
+#define MESH_VERTEX_STAGE 1
+#include "common/mesh_varyings.glsl"
 
 void main() {
 #ifdef SKINNED
@@ -45,10 +43,11 @@ void main() {
   mat4 worldFromVertex = worldFromModel[gl_InstanceID];
 #endif
   vec4 wsPosition = worldFromVertex * vec4(inPosition, 1.0);
-  vout.wsPosition = wsPosition.xyz;
+  mesh.wsPosition = wsPosition.xyz;
   // Instances and joints are rigid (rotation + translation), so the 3x3 part moves normals.
-  vout.wsNormal = mat3(worldFromVertex) * inNormal;
-  vout.albedo = inAlbedo;
+  mesh.wsNormal = mat3(worldFromVertex) * inNormal;
+  mesh.albedo = inAlbedo;
+  mesh.texcoord = inTexcoord;
 #ifdef LIGHT_CLIP_VARYING
   baseLightClip = shadowfitLight.lightClipFromView * (shadowfitLight.lightViewFromWorld * wsPosition);
 #endif

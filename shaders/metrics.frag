@@ -11,11 +11,7 @@
 #include "shadowfit/light_space.glsl"
 #include "common/shadow_lookup.glsl"
 
-in VertexOut {
-  vec3 wsPosition;
-  vec3 wsNormal;
-  vec3 albedo;
-} fin;
+#include "common/mesh_varyings.glsl"
 in vec4 baseLightClip;
 
 layout(location = 0) out vec4 outPosition;
@@ -23,8 +19,8 @@ layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outShadow;
 
 void main() {
-  vec3 N = cameraFacingNormal(fin.wsNormal, fin.wsPosition);
-  LightSample light = sampleLight(fin.wsPosition, N);
+  vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
+  LightSample light = sampleLight(mesh.wsPosition, N);
   bool receiver = isReceiver(light);
   // Derivatives of the scene-fit coordinates (from the vertex stage, valid in helper invocations);
   // the crop is a scale per axis, so texel coordinates (fitted * 0.5 + 0.5) * res have
@@ -36,8 +32,8 @@ void main() {
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
   bool served = false;
   float visibility = 0.0;
-  if (receiver) visibility = shadowVisibility(fin.wsPosition, N, light.wsToLight, light.NdotL, served);
-  outPosition = vec4(fin.wsPosition, 1.0);
+  if (receiver) visibility = shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, served);
+  outPosition = vec4(mesh.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);
   outShadow = vec4(visibility, texelsPerPixel, served ? 1.0 : 0.0, 0.0);
 }

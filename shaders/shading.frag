@@ -1,25 +1,26 @@
 #version 450 core
-// Camera pass: Lambert + hemispherical ambient with per-vertex albedo, shadowed by the light's
-// shadow map. In: mesh.vert's outputs. Out: linear colour (the target is sRGB-encoded).
+// Camera pass: Lambert + hemispherical ambient, shadowed by the light's shadow map. Albedo is the
+// vertex albedo times the material's base colour (factor and sRGB texture, bound per draw by
+// SceneGpu). In: mesh.vert's outputs. Out: linear colour (the target is sRGB-encoded).
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
 #include "common/shadow_lookup.glsl"
 
-in VertexOut {
-  vec3 wsPosition;
-  vec3 wsNormal;
-  vec3 albedo;
-} fin;
+#include "common/mesh_varyings.glsl"
+
+layout(location = 10) uniform vec4 baseColorFactor;      // src/render/scene_gpu.cpp
+layout(binding = 7) uniform sampler2D baseColorTexture;  // sRGB; 1x1 white without a texture
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  vec3 N = cameraFacingNormal(fin.wsNormal, fin.wsPosition);
-  LightSample light = sampleLight(fin.wsPosition, N);
+  vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
+  LightSample light = sampleLight(mesh.wsPosition, N);
   bool served;
-  float visibility = isReceiver(light) ? shadowVisibility(fin.wsPosition, N, light.wsToLight, light.NdotL, served) : 0.0;
+  float visibility = isReceiver(light) ? shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, served) : 0.0;
   vec3 ambient = frame.ambient.rgb * (0.75 + 0.25 * N.y);
   vec3 direct = frame.lightRadiance.rgb * (light.NdotL * light.cone * visibility);
-  outColor = vec4(fin.albedo * (ambient + direct), 1.0);
+  vec3 albedo = mesh.albedo * baseColorFactor.rgb * texture(baseColorTexture, mesh.texcoord).rgb;
+  outColor = vec4(albedo * (ambient + direct), 1.0);
 }

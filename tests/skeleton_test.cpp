@@ -59,7 +59,7 @@ TEST(Skeleton, WalkerMovesAndStaysInsideItsConservativeBounds) {
   const Scene scene = makeDefaultScene();
   ASSERT_EQ(scene.characters.size(), 1u);
   const Character& walker = scene.characters.front();
-  EXPECT_GE(walker.skeleton.size(), 10u);
+  EXPECT_GE(walker.jointCount(), 10u);
   for (double t : {0.0, 0.37, 5.2, 12.0, 19.9}) {
     const std::vector<glm::mat4> skin = walker.skinMatrices(t);
     const Aabb bounds = skinnedBounds(walker.influenceBounds, skin);
@@ -74,7 +74,7 @@ TEST(Skeleton, WalkerMovesAndStaysInsideItsConservativeBounds) {
   }
   // The limbs move relative to the body over a step, not only the whole figure.
   const std::vector<glm::mat4> a = walker.skinMatrices(0.0), b = walker.skinMatrices(0.4);
-  const int thigh = walker.skeleton.find("thigh.l"), hips = walker.skeleton.find("hips");
+  const int thigh = walker.findJoint("thigh.l"), hips = walker.findJoint("hips");
   ASSERT_GE(thigh, 0);
   const glm::mat4 relA = glm::inverse(a[static_cast<std::size_t>(hips)]) * a[static_cast<std::size_t>(thigh)];
   const glm::mat4 relB = glm::inverse(b[static_cast<std::size_t>(hips)]) * b[static_cast<std::size_t>(thigh)];

@@ -226,14 +226,15 @@ void Renderer::shadowPass() {
   glDisable(GL_DEPTH_CLAMP);
 }
 
-void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const {
+void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,
+                         bool materials) const {
   // Programs built with SHADOW_CASTER have no clipFromWorld; setting a missing location is a no-op.
   glUseProgram(staticProgram);
   glProgramUniformMatrix4fv(staticProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-  sceneGpu_.drawStatic();
+  sceneGpu_.drawStatic(materials);
   glUseProgram(skinnedProgram);
   glProgramUniformMatrix4fv(skinnedProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-  sceneGpu_.drawSkinned();
+  sceneGpu_.drawSkinned(materials);
 }
 
 void Renderer::bindShadowLookup() const {
@@ -265,7 +266,7 @@ void Renderer::cameraPass() {
     glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
   }
   bindShadowLookup();
-  drawScene(shadeStatic_.id(), shadeSkinned_.id(), camera_.clipFromWorld);
+  drawScene(shadeStatic_.id(), shadeSkinned_.id(), camera_.clipFromWorld, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_FRAMEBUFFER_SRGB);
 }

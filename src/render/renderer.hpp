@@ -51,8 +51,10 @@ class Renderer {
 
   // For passes that reuse the frame (the metrics pass): draws every mesh with the given programs
   // (built from mesh.vert without and with SKINNED), and binds what common/shadow_lookup.glsl and
-  // common/frame.glsl read. Valid after render().
-  void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld) const;
+  // common/frame.glsl read. Valid after render(). `materials` binds each draw's base colour
+  // (for programs built from shading.frag).
+  void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,
+                 bool materials = false) const;
   void bindShadowLookup() const;
 
   // GPU time per pass, read a few frames late (never stalls).

@@ -1,12 +1,18 @@
 #include "render/scene_gpu.hpp"
 
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace shadowfit {
 namespace {
 
-constexpr GLuint kSkinMatricesBinding = 1;  // shaders/common/skinning.glsl
-constexpr GLuint kInstancesBinding = 2;     // shaders/mesh.vert
+constexpr GLuint kSkinMatricesBinding = 1;        // shaders/common/skinning.glsl
+constexpr GLuint kInstancesBinding = 2;           // shaders/mesh.vert
+constexpr GLint kBaseColorFactorLocation = 10;    // shaders/shading.frag
+constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/shading.frag
 
 template <typename T>
 gl::Buffer immutableBuffer(const std::vector<T>& data, GLbitfield flags = 0) {
@@ -15,21 +21,43 @@ gl::Buffer immutableBuffer(const std::vector<T>& data, GLbitfield flags = 0) {
   return buffer;
 }
 
-// Attributes 0-2 (position, normal, albedo) sit at the same offsets in both vertex types.
+// Attributes 0-2 (position, normal, albedo) and 5 (texture coordinate), in both vertex types.
 template <typename Vertex>
 void describeCommonAttributes(GLuint vao) {
   glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
   glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
   glVertexArrayAttribFormat(vao, 2, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, albedo));
-  for (GLuint a = 0; a < 3; ++a) {
+  glVertexArrayAttribFormat(vao, 5, 2, GL_FLOAT, GL_FALSE, offsetof(Vertex, texcoord));
+  for (GLuint a : {0u, 1u, 2u, 5u}) {
     glEnableVertexArrayAttrib(vao, a);
     glVertexArrayAttribBinding(vao, a, 0);
   }
 }
 
+// Mipmapped sRGB texture of an RGBA8 image stored top row first; glTF's texture coordinates put
+// (0, 0) at the image's top-left, which is GL's first row, so no flip.
+gl::Texture uploadTexture(const TextureImage& image) {
+  gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
+  const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
+  glTextureStorage2D(texture.id(), levels, GL_SRGB8_ALPHA8, image.width, image.height);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glGenerateTextureMipmap(texture.id());
+  return texture;
+}
+
 }  // namespace
 
 SceneGpu::SceneGpu(const Scene& scene) {
+  const TextureImage white{"white", 1, 1, {255, 255, 255, 255}};
+  white_ = uploadTexture(white);
+  for (const TextureImage& image : scene.textures) textures_.push_back(uploadTexture(image));
+  textureSampler_ = gl::createSampler();
+  glSamplerParameteri(textureSampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glSamplerParameteri(textureSampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(textureSampler_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glSamplerParameteri(textureSampler_.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+
   for (const StaticMeshSet& set : scene.staticMeshes) {
     if (set.mesh.indices.empty() || set.worldFromModel.empty()) continue;
     StaticDraw d;
@@ -38,6 +66,7 @@ SceneGpu::SceneGpu(const Scene& scene) {
     d.instances = immutableBuffer(set.worldFromModel);
     d.indexCount = static_cast<GLsizei>(set.mesh.indices.size());
     d.instanceCount = static_cast<GLsizei>(set.worldFromModel.size());
+    d.material = material(scene, set.material);
     d.vertexArray = gl::createVertexArray();
     const GLuint vao = d.vertexArray.id();
     glVertexArrayVertexBuffer(vao, 0, d.vertices.id(), 0, sizeof(StaticVertex));
@@ -45,12 +74,15 @@ SceneGpu::SceneGpu(const Scene& scene) {
     describeCommonAttributes<StaticVertex>(vao);
     static_.push_back(std::move(d));
   }
+  // Every character gets a draw (and a skin-matrix buffer), even an empty one, so draw i always
+  // takes SceneFrame::skinMatrices[i].
   for (const Character& c : scene.characters) {
     SkinnedDraw d;
     d.vertices = immutableBuffer(c.mesh.vertices);
     d.indices = immutableBuffer(c.mesh.indices);
     d.indexCount = static_cast<GLsizei>(c.mesh.indices.size());
-    d.jointCount = static_cast<GLsizeiptr>(c.skeleton.size());
+    d.jointCount = static_cast<GLsizeiptr>(std::max<std::size_t>(c.jointCount(), 1));
+    d.material = material(scene, c.material);
     d.skinMatrices = gl::createBuffer();
     glNamedBufferStorage(d.skinMatrices.id(), d.jointCount * static_cast<GLsizeiptr>(sizeof(glm::mat4)), nullptr,
                          GL_DYNAMIC_STORAGE_BIT);
@@ -69,6 +101,23 @@ SceneGpu::SceneGpu(const Scene& scene) {
   }
 }
 
+SceneGpu::MaterialGpu SceneGpu::material(const Scene& scene, int index) const {
+  MaterialGpu m;
+  m.texture = white_.id();
+  if (index < 0 || static_cast<std::size_t>(index) >= scene.materials.size()) return m;
+  const Material& source = scene.materials[static_cast<std::size_t>(index)];
+  m.baseColorFactor = source.baseColorFactor;
+  if (source.baseColorTexture >= 0 && static_cast<std::size_t>(source.baseColorTexture) < textures_.size())
+    m.texture = textures_[static_cast<std::size_t>(source.baseColorTexture)].id();
+  return m;
+}
+
+void SceneGpu::bindMaterial(const MaterialGpu& material) const {
+  glUniform4fv(kBaseColorFactorLocation, 1, glm::value_ptr(material.baseColorFactor));
+  glBindTextureUnit(kBaseColorTextureUnit, material.texture);
+  glBindSampler(kBaseColorTextureUnit, textureSampler_.id());
+}
+
 void SceneGpu::uploadSkinning(const SceneFrame& frame) {
   for (std::size_t i = 0; i < skinned_.size() && i < frame.skinMatrices.size(); ++i) {
     const std::vector<glm::mat4>& m = frame.skinMatrices[i];
@@ -77,16 +126,19 @@ void SceneGpu::uploadSkinning(const SceneFrame& frame) {
   }
 }
 
-void SceneGpu::drawStatic() const {
+void SceneGpu::drawStatic(bool materials) const {
   for (const StaticDraw& d : static_) {
+    if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, d.instances.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount);
   }
 }
 
-void SceneGpu::drawSkinned() const {
+void SceneGpu::drawSkinned(bool materials) const {
   for (const SkinnedDraw& d : skinned_) {
+    if (d.indexCount == 0) continue;
+    if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
     glDrawElements(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr);

@@ -1,6 +1,7 @@
 // A Scene's geometry on the GPU: vertex and index buffers per mesh, instance matrices for static
 // meshes (storage buffer binding 2) and bone matrices for skinned characters (binding 1), the
-// latter re-uploaded once per frame.
+// latter re-uploaded once per frame; and each material's base colour (factor and mipmapped sRGB
+// texture), bound per draw in the passes that shade.
 #pragma once
 
 #include "gl/gl_handles.hpp"
@@ -16,23 +17,36 @@ class SceneGpu {
 
   void uploadSkinning(const SceneFrame& frame);
   // Draw calls for the currently bound program: built from mesh.vert without SKINNED for
-  // drawStatic(), with SKINNED for drawSkinned().
-  void drawStatic() const;
-  void drawSkinned() const;
+  // drawStatic(), with SKINNED for drawSkinned(). With `materials`, each draw first sets the
+  // base-colour factor (uniform location 10) and texture (unit 7) that shading.frag reads.
+  void drawStatic(bool materials = false) const;
+  void drawSkinned(bool materials = false) const;
 
  private:
+  struct MaterialGpu {
+    glm::vec4 baseColorFactor{1.0f};
+    GLuint texture = 0;
+  };
   struct StaticDraw {
     gl::VertexArray vertexArray;
     gl::Buffer vertices, indices, instances;
     GLsizei indexCount = 0;
     GLsizei instanceCount = 0;
+    MaterialGpu material;
   };
   struct SkinnedDraw {
     gl::VertexArray vertexArray;
     gl::Buffer vertices, indices, skinMatrices;
     GLsizei indexCount = 0;
     GLsizeiptr jointCount = 0;
+    MaterialGpu material;
   };
+  MaterialGpu material(const Scene& scene, int index) const;
+  void bindMaterial(const MaterialGpu& material) const;
+
+  std::vector<gl::Texture> textures_;
+  gl::Texture white_;  // for materials without a texture
+  gl::Sampler textureSampler_;
   std::vector<StaticDraw> static_;
   std::vector<SkinnedDraw> skinned_;
 };

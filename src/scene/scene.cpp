@@ -9,12 +9,14 @@ Aabb StaticMeshSet::bounds() const {
   return world;
 }
 
-std::vector<glm::mat4> Character::skinMatrices(double t) const {
-  return skeleton.skinMatrices(pose(t), worldFromModel(t));
+int Character::findJoint(const std::string& jointName) const {
+  for (std::size_t i = 0; i < jointNames.size(); ++i)
+    if (jointNames[i] == jointName) return static_cast<int>(i);
+  return -1;
 }
 
 void Scene::finalize() {
-  for (Character& c : characters) c.influenceBounds = jointInfluenceBounds(c.mesh, c.skeleton.size());
+  for (Character& c : characters) c.influenceBounds = jointInfluenceBounds(c.mesh, c.jointCount());
   wsStaticBounds_ = Aabb{};
   for (const StaticMeshSet& set : staticMeshes) wsStaticBounds_.extend(set.bounds());
 }

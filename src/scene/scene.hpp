@@ -20,21 +20,26 @@ namespace shadowfit {
 struct StaticMeshSet {
   std::string name;
   StaticMesh mesh;
-  std::vector<glm::mat4> worldFromModel;
+  std::vector<glm::mat4> worldFromModel;  // rotation, translation and uniform scale only
+  int material = -1;                      // index into Scene::materials, -1 for plain albedo
 
   Aabb bounds() const;
   std::size_t triangleCount() const { return mesh.triangleCount() * worldFromModel.size(); }
 };
 
+// A mesh that moves: linear-blend skinned by up to four joints per vertex. Rigidly animated
+// meshes are characters with one joint.
 struct Character {
   std::string name;
   SkinnedMesh mesh;  // bind pose, model space
-  Skeleton skeleton;
-  std::function<std::vector<JointPose>(double t)> pose;  // local joint poses at t
-  std::function<glm::mat4(double t)> worldFromModel;     // placement at t
-  std::vector<Aabb> influenceBounds;                     // filled by Scene::finalize()
+  int material = -1;
+  std::vector<std::string> jointNames;  // one per skin matrix
+  // world-from-bind-pose-model for each joint at t: what the skinning shader multiplies by.
+  std::function<std::vector<glm::mat4>(double t)> skinMatrices;
+  std::vector<Aabb> influenceBounds;  // filled by Scene::finalize()
 
-  std::vector<glm::mat4> skinMatrices(double t) const;
+  std::size_t jointCount() const { return jointNames.size(); }
+  int findJoint(const std::string& jointName) const;  // -1 when absent
 };
 
 // What changes with t, evaluated once per frame.
@@ -49,6 +54,8 @@ struct Scene {
   std::string name;
   std::vector<StaticMeshSet> staticMeshes;
   std::vector<Character> characters;
+  std::vector<Material> materials;
+  std::vector<TextureImage> textures;
   CameraPath cameraPath;
   Light sun;
   Light spot;

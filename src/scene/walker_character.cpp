@@ -41,7 +41,7 @@ glm::quat aroundZ(float angle) { return glm::angleAxis(angle, glm::vec3(0, 0, 1)
 Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double metersPerSecond) {
   Character c;
   c.name = "walker";
-  Skeleton& s = c.skeleton;
+  Skeleton s;
   const int hips = s.addJoint("hips", -1, {0.0f, 0.95f, 0.0f});
   const int spine = s.addJoint("spine", hips, {0.0f, 0.12f, 0.0f});
   const int chest = s.addJoint("chest", spine, {0.0f, 0.25f, 0.0f});
@@ -98,7 +98,7 @@ Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double me
   // Walk cycle: one stride (two steps) per 1.4 m walked.
   const double strideLength = 1.4;
   const std::vector<JointPose> rest = s.restPose();
-  c.pose = [=](double t) {
+  auto walkPose = [=](double t) {
     std::vector<JointPose> pose = rest;
     const float phase = static_cast<float>(glm::two_pi<double>() * std::fmod(t * metersPerSecond / strideLength, 1.0));
     const float swing = std::sin(phase);
@@ -118,7 +118,8 @@ Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double me
     pose[rFore].rotation = aroundX(-0.35f - 0.15f * swing);
     return pose;
   };
-  c.worldFromModel = std::move(path);
+  for (const Joint& joint : s.joints()) c.jointNames.push_back(joint.name);
+  c.skinMatrices = [s, walkPose, path = std::move(path)](double t) { return s.skinMatrices(walkPose(t), path(t)); };
   return c;
 }
 
