@@ -18,6 +18,8 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # only for its header: src/asset/tinygltf_impl.cpp compiles the parser
+get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 
 set(SHADOWFIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
@@ -32,16 +34,27 @@ shadowfit_embed_shaders(
   TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp
   SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 
-add_library(shadowfit STATIC
+# Asset loading and the scene model: no OpenGL, so the fuzzer (fuzz/) builds them alone.
+set(SHADOWFIT_ASSET_SOURCES
   src/util/log.cpp
-  src/version.cpp
-  src/gl/gl_context_egl.cpp
-  src/gl/gl_debug.cpp
-  src/gl/shader_library.cpp
   src/scene/shapes.cpp
   src/scene/skeleton.cpp
   src/scene/camera_path.cpp
   src/scene/scene.cpp
+  src/asset/tinygltf_impl.cpp
+  src/asset/gltf_document.cpp
+  src/asset/gltf_accessor.cpp
+  src/asset/gltf_animation.cpp
+  src/asset/gltf_import.cpp
+  src/asset/scene_file.cpp)
+set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+add_library(shadowfit STATIC
+  ${SHADOWFIT_ASSET_SOURCES}
+  src/version.cpp
+  src/gl/gl_context_egl.cpp
+  src/gl/gl_debug.cpp
+  src/gl/shader_library.cpp
   src/scene/default_scene.cpp
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
@@ -65,9 +78,9 @@ add_library(shadowfit STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
 target_include_directories(shadowfit
   PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(shadowfit PUBLIC glm::glm PkgConfig::EPOXY PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json embree Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY
+target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
   PRIVATE SHADOWFIT_VERSION_STRING="${PROJECT_VERSION}"
           $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
 target_compile_options(shadowfit PRIVATE ${SHADOWFIT_WARNINGS})

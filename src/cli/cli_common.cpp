@@ -1,11 +1,17 @@
 #include "cli/cli_common.hpp"
 
+#include "asset/asset_error.hpp"
+#include "asset/scene_file.hpp"
+#include "util/log.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 
 #include <unistd.h>
 
@@ -56,10 +62,27 @@ std::optional<FitTechnique> parseTechnique(const std::string& name) {
 }
 
 Scene SceneOptions::makeScene() const {
-  BuiltinSceneOptions sceneOptions;
-  sceneOptions.copies = copies;
-  std::optional<Scene> built = makeBuiltinScene(scene, sceneOptions);
-  if (!built) throw CommandError("unknown scene '" + scene + "'");
+  std::optional<Scene> built;
+  if (isSceneFilePath(scene)) {
+    if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + scene);
+    try {
+      LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground});
+      static std::set<std::string> printed;  // bench loads the scene once per configuration
+      for (const std::string& note : loaded.notes)
+        if (printed.insert(note).second) log::warn(note);
+      for (const std::string& line : loaded.animations)
+        if (printed.insert(line).second) log::info(line);
+      built = std::move(loaded.scene);
+    } catch (const AssetError& e) {
+      throw CommandError(e.what());
+    }
+  } else {
+    if (!animation.empty() || ground) throw CommandError("--animation and --ground apply to scene files only");
+    BuiltinSceneOptions sceneOptions;
+    sceneOptions.copies = copies;
+    built = makeBuiltinScene(scene, sceneOptions);
+    if (!built) throw CommandError("unknown scene '" + scene + "'");
+  }
   if (camera) built->cameraPath = CameraPath({CameraKey{0.0, *camera}});
   if (sunDirection) built->sun.wsDirection = *sunDirection;
   return std::move(*built);
@@ -101,9 +124,24 @@ void Progress::update(int done) const {
 }
 
 void addSceneOptions(CLI::App& command, SceneOptions& o) {
-  command.add_option("--scene", o.scene, "Scene to render: " + joined(builtinSceneNames(), ", "))
-      ->check(CLI::IsMember(builtinSceneNames()))
+  const std::vector<std::string> builtins = builtinSceneNames();
+  command
+      .add_option("--scene", o.scene,
+                  "Scene to render: " + joined(builtins, ", ") + ", or a FILE.gltf, FILE.glb or scene FILE.json")
+      ->check(
+          [builtins](const std::string& value) -> std::string {
+            if (isSceneFilePath(value) || std::find(builtins.begin(), builtins.end(), value) != builtins.end()) return {};
+            return "unknown scene '" + value + "': expected " + joined(builtins, ", ") + " or a .gltf, .glb or .json file";
+          },
+          "SCENE")
       ->capture_default_str();
+  command.add_option("--animation", o.animation,
+                     "Scene files: the animation to play, by name or index, or none (default: the first)");
+  command
+      .add_option_function<std::string>(
+          "--ground", [&o](const std::string& v) { o.ground = v == "on"; },
+          "Scene files: a ground plane under the models, on (default) or off")
+      ->check(CLI::IsMember({"on", "off"}));
   command.add_option("--light", o.light, "Light that casts the shadow: sun (orthographic) or spot (perspective)")
       ->check(CLI::IsMember({"sun", "spot"}))
       ->capture_default_str();

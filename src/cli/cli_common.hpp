@@ -35,6 +35,9 @@ struct SceneOptions {
   double fps = 30.0;
   double time = 0.0;
   int copies = 1;
+  // Loaded scenes (.gltf, .glb, .json): --animation NAME|INDEX|none and --ground on|off.
+  std::string animation;
+  std::optional<bool> ground;
   // --camera EX,EY,EZ:TX,TY,TZ replaces the camera path by a fixed camera.
   std::optional<CameraPose> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
@@ -49,10 +52,13 @@ struct SceneOptions {
   // RenderSettings with this size, light and fitting options.
   RenderSettings renderSettings(int shadowResolution, FitTechnique technique,
                                 const ShadowFilter& filter = ShadowFilter{}) const;
+  // The built-in scene or the scene file, with --camera and --light-dir applied; a bad file throws
+  // CommandError naming it. A loaded file's notes (unsupported features) go to stderr once.
   Scene makeScene() const;
 };
 
-// Adds --scene, --light, --size, --frames, --fps, --time, --copies, --camera, --light-dir and the
+// Adds --scene, --light, --size, --frames, --fps, --time, --copies, --animation, --ground,
+// --camera, --light-dir and the
 // fitting options --control, --reduce, --depth-range, --light-depth, --outside, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);

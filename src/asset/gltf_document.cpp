@@ -1,0 +1,242 @@
+#include "asset/gltf_document.hpp"
+
+#include <nlohmann/json.hpp>
+#include <stb_image.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <sys/stat.h>
+
+namespace shadowfit {
+namespace {
+
+using nlohmann::json;
+
+// Extensions a file may list as required: only those whose data we read correctly.
+const std::set<std::string> kSupportedRequiredExtensions = {"KHR_mesh_quantization"};
+
+std::string firstLine(const std::string& text) {
+  std::string line = text.substr(0, text.find('\n'));
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+  return line;
+}
+
+// The whole of a regular file, refusing devices, pipes and oversized files (which would hang or
+// exhaust memory).
+std::vector<std::uint8_t> readRegularFile(const std::string& path, std::uint64_t maxBytes) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) throw AssetError("cannot open '" + path + "': " + std::strerror(errno));
+  if (!S_ISREG(info.st_mode)) throw AssetError("'" + path + "' is not a regular file");
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  if (size > maxBytes)
+    throw AssetError("'" + path + "' is " + std::to_string(size) + " bytes, over the limit of " +
+                     std::to_string(maxBytes));
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (!in || !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    throw AssetError("cannot read '" + path + "'");
+  return bytes;
+}
+
+struct CallbackState {
+  const GltfLoadLimits* limits;
+};
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  const auto* state = static_cast<const CallbackState*>(user);
+  try {
+    if (!state->limits->externalFiles) throw AssetError("external file '" + path + "' not allowed here");
+    *out = readRegularFile(path, state->limits->maxFileBytes);
+    return true;
+  } catch (const AssetError& e) {
+    if (err) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
+bool fileExists(const std::string& path, void* user) {
+  const auto* state = static_cast<const CallbackState*>(user);
+  struct stat info {};
+  return state->limits->externalFiles && ::stat(path.c_str(), &info) == 0;
+}
+
+std::string expandFilePath(const std::string& path, void*) { return path; }
+
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "writing files is not allowed while loading\n";
+  return false;
+}
+
+// tinygltf's image callback: checks the encoded image's dimensions before stb_image allocates.
+bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                 const unsigned char* bytes, int size, void* user) {
+  const auto* state = static_cast<const CallbackState*>(user);
+  const std::string which = "image " + std::to_string(index);
+  int width = 0, height = 0, channels = 0;
+  if (size <= 0 || !stbi_info_from_memory(bytes, size, &width, &height, &channels)) {
+    if (err) *err += which + " is not an image stb_image can read (PNG, JPEG, ...)\n";
+    return false;
+  }
+  if (width <= 0 || height <= 0 ||
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > state->limits->maxImagePixels) {
+    if (err) *err += which + " is " + std::to_string(width) + "x" + std::to_string(height) + ", over the pixel limit\n";
+    return false;
+  }
+  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
+  if (!pixels) {
+    if (err) *err += which + " could not be decoded: " + (stbi_failure_reason() ? stbi_failure_reason() : "") + "\n";
+    return false;
+  }
+  image->width = width;
+  image->height = height;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(pixels, pixels + static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  stbi_image_free(pixels);
+  return true;
+}
+
+std::uint64_t unsignedField(const json& object, const char* key, const std::string& where, std::uint64_t fallback) {
+  const auto it = object.find(key);
+  if (it == object.end()) return fallback;
+  if (!it->is_number_unsigned() && !(it->is_number_integer() && it->get<std::int64_t>() >= 0))
+    throw AssetError(where + "." + key + " is not a non-negative integer");
+  return it->get<std::uint64_t>();
+}
+
+const json& arrayField(const json& root, const char* key) {
+  static const json empty = json::array();
+  const auto it = root.find(key);
+  if (it == root.end()) return empty;
+  if (!it->is_array()) throw AssetError(std::string("'") + key + "' is not an array");
+  return *it;
+}
+
+// What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
+// views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
+void precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
+  json root;
+  try {
+    const int maxDepth = limits.maxJsonDepth;
+    root = json::parse(text, text + length, [maxDepth](int depth, json::parse_event_t, json&) {
+      if (depth > maxDepth) throw AssetError("JSON nested deeper than " + std::to_string(maxDepth) + " levels");
+      return true;
+    });
+  } catch (const json::exception& e) {
+    throw AssetError(std::string("not valid JSON: ") + e.what());
+  }
+  if (!root.is_object()) throw AssetError("the JSON is not an object");
+  const auto asset = root.find("asset");
+  if (asset == root.end() || !asset->is_object() || !asset->contains("version") || !(*asset)["version"].is_string())
+    throw AssetError("no asset.version: not a glTF 2.0 file");
+  const std::string version = (*asset)["version"].get<std::string>();
+  if (version.rfind("2.", 0) != 0) throw AssetError("asset.version is '" + version + "', only glTF 2.x is supported");
+
+  for (const json& name : arrayField(root, "extensionsRequired"))
+    if (!name.is_string() || !kSupportedRequiredExtensions.count(name.get<std::string>()))
+      throw AssetError("the file requires extension " + name.dump() + ", which shadowfit does not support");
+
+  std::vector<std::uint64_t> bufferBytes;
+  const json& buffers = arrayField(root, "buffers");
+  for (std::size_t i = 0; i < buffers.size(); ++i) {
+    const std::string where = "buffers[" + std::to_string(i) + "]";
+    if (!buffers[i].is_object()) throw AssetError(where + " is not an object");
+    const std::uint64_t bytes = unsignedField(buffers[i], "byteLength", where, 0);
+    if (bytes > limits.maxFileBytes) throw AssetError(where + ".byteLength " + std::to_string(bytes) + " is over the limit");
+    if (!buffers[i].contains("uri")) {
+      if (binChunkBytes < 0) throw AssetError(where + " has no uri");
+      if (i != 0) throw AssetError(where + " has no uri; only buffer 0 may use the GLB's BIN chunk");
+      if (bytes > static_cast<std::uint64_t>(binChunkBytes))
+        throw AssetError(where + ".byteLength " + std::to_string(bytes) + " is past the GLB's BIN chunk (" +
+                         std::to_string(binChunkBytes) + " bytes)");
+    }
+    bufferBytes.push_back(bytes);
+  }
+  const json& views = arrayField(root, "bufferViews");
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const std::string where = "bufferViews[" + std::to_string(i) + "]";
+    if (!views[i].is_object()) throw AssetError(where + " is not an object");
+    const std::uint64_t buffer = unsignedField(views[i], "buffer", where, bufferBytes.size());
+    if (buffer >= bufferBytes.size()) throw AssetError(where + ".buffer is not a buffer of the file");
+    const std::uint64_t offset = unsignedField(views[i], "byteOffset", where, 0);
+    const std::uint64_t bytes = unsignedField(views[i], "byteLength", where, 0);
+    if (offset > bufferBytes[buffer] || bytes > bufferBytes[buffer] - offset)
+      throw AssetError(where + " (bytes " + std::to_string(offset) + "+" + std::to_string(bytes) + ") is past buffer " +
+                       std::to_string(buffer) + " (" + std::to_string(bufferBytes[buffer]) + " bytes)");
+  }
+  const json& images = arrayField(root, "images");
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const std::string where = "images[" + std::to_string(i) + "]";
+    if (!images[i].is_object()) throw AssetError(where + " is not an object");
+    if (images[i].contains("bufferView") && unsignedField(images[i], "bufferView", where, 0) >= views.size())
+      throw AssetError(where + ".bufferView is not a buffer view of the file");
+  }
+}
+
+std::uint32_t readU32(const std::uint8_t* p) {
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+}  // namespace
+
+GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const std::string& baseDir,
+                            const GltfLoadLimits& limits) {
+  if (size > limits.maxFileBytes || size > 0xFFFFFFFFu) throw AssetError("file is over the size limit");
+  const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
+  if (binary) {
+    // GLB: 12-byte header, then a JSON chunk and an optional BIN chunk (8-byte chunk headers).
+    if (size < 20) throw AssetError("truncated GLB: " + std::to_string(size) + " bytes, shorter than its header");
+    const std::uint32_t version = readU32(bytes + 4), total = readU32(bytes + 8);
+    const std::uint32_t jsonBytes = readU32(bytes + 12), jsonType = readU32(bytes + 16);
+    if (version != 2) throw AssetError("GLB version " + std::to_string(version) + ", only 2 is supported");
+    if (total > size)
+      throw AssetError("truncated GLB: header says " + std::to_string(total) + " bytes, file has " + std::to_string(size));
+    if (jsonType != 0x4E4F534Au) throw AssetError("GLB's first chunk is not JSON");
+    if (jsonBytes > total - 20) throw AssetError("truncated GLB: JSON chunk runs past the end of the file");
+    std::int64_t binBytes = -1;
+    const std::uint64_t binHeader = 20ull + jsonBytes;
+    if (binHeader + 8 <= total && readU32(bytes + binHeader + 4) == 0x004E4942u) {
+      const std::uint32_t chunk = readU32(bytes + binHeader);
+      if (chunk > total - binHeader - 8) throw AssetError("truncated GLB: BIN chunk runs past the end of the file");
+      binBytes = chunk;
+    }
+    precheckJson(reinterpret_cast<const char*>(bytes + 20), jsonBytes, binBytes < 0 ? 0 : binBytes, limits);
+  } else {
+    if (size == 0) throw AssetError("empty file");
+    if (bytes[0] != '{' && bytes[0] != ' ' && bytes[0] != '\n' && bytes[0] != '\r' && bytes[0] != '\t' &&
+        bytes[0] != 0xEF)
+      throw AssetError("neither glTF JSON nor GLB (bad magic)");
+    precheckJson(reinterpret_cast<const char*>(bytes), size, -1, limits);
+  }
+
+  CallbackState state{&limits};
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(decodeImage, &state);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandFilePath, readWholeFile, refuseWrite, &state});
+  GltfDocument document;
+  std::string err, warn;
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&document.model, &err, &warn, bytes,
+                                                       static_cast<unsigned>(size), baseDir)
+                         : loader.LoadASCIIFromString(&document.model, &err, &warn,
+                                                      reinterpret_cast<const char*>(bytes),
+                                                      static_cast<unsigned>(size), baseDir);
+  if (!ok) throw AssetError(err.empty() ? "tinygltf could not parse the file" : firstLine(err));
+  std::istringstream lines(warn);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) document.warnings.push_back(line);
+  return document;
+}
+
+GltfDocument loadGltfFile(const std::string& path, const GltfLoadLimits& limits) {
+  const std::vector<std::uint8_t> bytes = readRegularFile(path, limits.maxFileBytes);
+  const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  return loadGltfMemory(bytes.data(), bytes.size(), baseDir.empty() ? "." : baseDir, limits);
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,36 @@
+// Reading a glTF 2.0 file (.gltf with its external or data-URI buffers and images, or .glb) into
+// tinygltf's model, defensively: the file, every buffer and image are size-limited, the JSON is
+// checked for depth and for buffer views that leave their buffer before tinygltf sees it (it
+// trusts them), and images are decoded only after their dimensions are checked. What this does not
+// check (accessor ranges, indices, joints, hierarchy) gltf_import.cpp checks as it reads.
+#pragma once
+
+#include "asset/asset_error.hpp"
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shadowfit {
+
+struct GltfLoadLimits {
+  std::uint64_t maxFileBytes = std::uint64_t{2} << 30;  // the file and each external buffer or image
+  std::uint64_t maxImagePixels = std::uint64_t{8192} * 8192;
+  int maxJsonDepth = 64;
+  bool externalFiles = true;  // false: any uri that is not a data URI is an error (the fuzzer)
+};
+
+struct GltfDocument {
+  tinygltf::Model model;
+  std::vector<std::string> warnings;  // tinygltf's, one per line
+};
+
+// Throws AssetError naming the problem (without the file name; callers add it).
+GltfDocument loadGltfFile(const std::string& path, const GltfLoadLimits& limits = {});
+// `baseDir` resolves relative uris; a .glb is recognised by its magic.
+GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const std::string& baseDir,
+                            const GltfLoadLimits& limits = {});
+
+}  // namespace shadowfit

@@ -1,0 +1,309 @@
+#include "asset/scene_file.hpp"
+
+#include "asset/asset_error.hpp"
+#include "asset/gltf_document.hpp"
+#include "asset/gltf_import.hpp"
+#include "scene/shapes.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace shadowfit {
+namespace {
+
+using nlohmann::json;
+constexpr double kCameraLoopSeconds = 20.0;
+constexpr float kDefaultFovDegrees = 50.0f;
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Field readers that name the field in their errors ("models[1].scale must be ...").
+class Fields {
+ public:
+  Fields(const json& object, std::string where, std::set<std::string> allowed) : object_(object), where_(std::move(where)) {
+    if (!object.is_object()) throw AssetError(where_ + " must be an object");
+    for (const auto& [key, value] : object.items()) {
+      (void)value;
+      if (!allowed.count(key)) throw AssetError(field(key) + " is not a known field");
+    }
+  }
+  bool has(const char* key) const { return object_.contains(key); }
+  std::string field(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  const json& at(const char* key) const { return object_.at(key); }
+
+  double number(const char* key, double fallback, double min, double max) const {
+    if (!has(key)) return fallback;
+    const json& v = object_.at(key);
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < min || v.get<double>() > max)
+      throw AssetError(field(key) + " must be a number in [" + trim(min) + ", " + trim(max) + "]");
+    return v.get<double>();
+  }
+  std::string string(const char* key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    if (!object_.at(key).is_string()) throw AssetError(field(key) + " must be a string");
+    return object_.at(key).get<std::string>();
+  }
+  bool boolean(const char* key, bool fallback) const {
+    if (!has(key)) return fallback;
+    if (!object_.at(key).is_boolean()) throw AssetError(field(key) + " must be true or false");
+    return object_.at(key).get<bool>();
+  }
+  template <int N>
+  glm::vec<N, float> vector(const char* key, glm::vec<N, float> fallback, float limit = 1.0e6f) const {
+    if (!has(key)) return fallback;
+    const json& v = object_.at(key);
+    glm::vec<N, float> out;
+    const bool ok = v.is_array() && v.size() == N && std::all_of(v.begin(), v.end(), [&](const json& x) {
+                      return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= limit;
+                    });
+    if (!ok) throw AssetError(field(key) + " must be an array of " + std::to_string(N) + " finite numbers");
+    for (int i = 0; i < N; ++i) out[i] = v[static_cast<std::size_t>(i)].get<float>();
+    return out;
+  }
+
+ private:
+  static std::string trim(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+  const json& object_;
+  std::string where_;
+};
+
+glm::vec3 direction(const Fields& f, const char* key, const glm::vec3& fallback) {
+  const glm::vec3 d = f.vector<3>(key, fallback);
+  if (glm::length(d) < 1e-6f) throw AssetError(f.field(key) + " must not be zero");
+  return glm::normalize(d);
+}
+
+glm::mat4 modelPlacement(const Fields& f) {
+  const glm::vec3 translation = f.vector<3>("translation", glm::vec3(0.0f));
+  const auto scale = static_cast<float>(f.number("scale", 1.0, 1e-6, 1e6));
+  glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
+  if (f.has("rotation") && f.has("rotationDegrees"))
+    throw AssetError(f.field("rotation") + " and rotationDegrees are exclusive");
+  if (f.has("rotation")) {
+    const glm::vec4 q = f.vector<4>("rotation", glm::vec4(0, 0, 0, 1));
+    if (glm::length(q) < 1e-6f) throw AssetError(f.field("rotation") + " must be a non-zero quaternion [x, y, z, w]");
+    rotation.x = q.x, rotation.y = q.y, rotation.z = q.z, rotation.w = q.w;
+    rotation = glm::normalize(rotation);
+  } else if (f.has("rotationDegrees")) {
+    const glm::vec3 e = glm::radians(f.vector<3>("rotationDegrees", glm::vec3(0.0f), 1e5f));
+    rotation = glm::angleAxis(e.z, glm::vec3(0, 0, 1)) * glm::angleAxis(e.y, glm::vec3(0, 1, 0)) *
+               glm::angleAxis(e.x, glm::vec3(1, 0, 0));
+  }
+  return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) *
+         glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+}
+
+// An error inside a model file; its message already starts with that file's path.
+class ModelFileError : public AssetError {
+ public:
+  using AssetError::AssetError;
+};
+
+// Appends one glTF file to the scene; notes and animation names prefixed with the file.
+void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options) {
+  try {
+    const GltfDocument document = loadGltfFile(path);
+    const GltfImportResult imported = importGltf(document.model, options, scene);
+    for (const std::string& w : document.warnings) out.notes.push_back(path + ": " + w);
+    for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
+    if (!imported.animation.empty()) {
+      std::ostringstream line;
+      line << path << ": animation '" << imported.animation << "' (" << imported.animationSeconds << " s)";
+      out.animations.push_back(line.str());
+      out.animationSeconds = std::max(out.animationSeconds, imported.animationSeconds);
+    }
+  } catch (const AssetError& e) {
+    throw ModelFileError(path + ": " + e.what());
+  }
+}
+
+void requireTriangles(const Scene& scene, const std::string& path) {
+  if (scene.triangleCount() == 0) throw AssetError(path + ": no triangles to draw");
+}
+
+}  // namespace
+
+bool isSceneFilePath(const std::string& name) {
+  const std::string ext = lowerExtension(name);
+  return ext == ".gltf" || ext == ".glb" || ext == ".json";
+}
+
+Aabb animatedBounds(const Scene& scene, double seconds) {
+  Aabb bounds = scene.staticBounds();
+  const int samples = scene.characters.empty() || seconds <= 0.0 ? 1 : 48;
+  for (int i = 0; i < samples; ++i) bounds.extend(scene.evaluate(seconds * i / std::max(1, samples - 1)).wsBounds);
+  return bounds;
+}
+
+void addGroundPlane(Scene& scene, const Aabb& bounds) {
+  const glm::vec3 size = bounds.size();
+  const float extent = std::max({size.x, size.z, 0.5f * size.y, 1e-3f});
+  const float half = 2.0f * extent;  // room for a low sun's long shadows
+  const glm::vec2 center(bounds.center().x, bounds.center().z);
+  StaticMeshSet ground{"ground", {}, {glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, bounds.min.y - 1e-3f * extent, 0.0f))}};
+  shapes::addTiledGround(ground.mesh, center - half, center + half, 16, 16, {0.55f, 0.52f, 0.47f}, {0.62f, 0.60f, 0.55f});
+  scene.staticMeshes.push_back(std::move(ground));
+}
+
+void placeLights(Scene& scene, const Aabb& bounds) {
+  const glm::vec3 center = bounds.center();
+  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  // The default scene's low sun (about 30 degrees up): long shadows across the ground.
+  scene.sun.type = LightType::Sun;
+  scene.sun.wsDirection = glm::normalize(glm::vec3(-0.75f, -0.5f, 0.35f));
+  scene.sun.color = {1.0f, 0.95f, 0.85f};
+  scene.sun.intensity = 2.2f;
+  // A spot light up and to the side, its cone a little wider than the model.
+  scene.spot.type = LightType::Spot;
+  scene.spot.wsPosition = center + radius * glm::vec3(1.2f, 2.4f, 1.6f);
+  scene.spot.wsDirection = glm::normalize(center - scene.spot.wsPosition);
+  const float distance = glm::length(center - scene.spot.wsPosition);
+  scene.spot.outerHalfAngle = std::min(1.2f, 1.3f * std::atan(radius / distance));
+  scene.spot.innerHalfAngle = 0.8f * scene.spot.outerHalfAngle;
+  scene.spot.color = {1.0f, 0.9f, 0.75f};
+  scene.spot.intensity = 1.8f;
+}
+
+CameraPath framingCameraPath(const Aabb& bounds) {
+  const glm::vec3 center = bounds.center();
+  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  const float fov = glm::radians(kDefaultFovDegrees);
+  const float fit = radius / std::sin(0.5f * fov);  // the whole bounding sphere in view
+  const float low = bounds.min.y + 0.1f * bounds.size().y;
+  auto key = [&](double t, float azimuthDegrees, float elevationDegrees, float distance, glm::vec3 target) {
+    const float az = glm::radians(azimuthDegrees), el = glm::radians(elevationDegrees);
+    const glm::vec3 offset = distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    return CameraKey{t, CameraPose{target + offset, target, fov}};
+  };
+  // Wide, round to the side, a close-up low on the model and its shadow, wide again; the last
+  // key repeats the first (azimuth + 360) so the loop is seamless.
+  const glm::vec3 feet(center.x, low, center.z);
+  return CameraPath({
+      key(0.0, 30.0f, 28.0f, 1.5f * fit, center),
+      key(5.0, 95.0f, 22.0f, 1.1f * fit, center),
+      key(10.0, 160.0f, 14.0f, 0.55f * fit, feet),
+      key(14.0, 215.0f, 20.0f, 0.8f * fit, feet),
+      key(kCameraLoopSeconds, 390.0f, 28.0f, 1.5f * fit, center),
+  });
+}
+
+LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options) {
+  LoadedSceneFile out;
+  Scene& scene = out.scene;
+  scene.name = std::filesystem::path(path).filename().string();
+  bool ground = true;
+  std::optional<CameraPath> cameraPath;
+  const json* sunJson = nullptr;
+  const json* spotJson = nullptr;
+  json root;
+
+  if (lowerExtension(path) == ".json") {
+    std::ifstream in(path);
+    if (!in) throw AssetError(path + ": cannot open");
+    try {
+      root = json::parse(in);
+    } catch (const json::exception& e) {
+      throw AssetError(path + ": not valid JSON: " + e.what());
+    }
+    try {
+      const Fields top(root, "", {"models", "ground", "sun", "spot", "camera"});
+      if (!top.has("models") || !top.at("models").is_array() || top.at("models").empty())
+        throw AssetError("models must be a non-empty array");
+      ground = top.boolean("ground", true);
+      const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+      const json& models = top.at("models");
+      for (std::size_t i = 0; i < models.size(); ++i) {
+        const Fields model(models[i], "models[" + std::to_string(i) + "]",
+                           {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
+        const std::string file = model.string("file", "");
+        if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf or .glb file");
+        GltfImportOptions import;
+        import.placement = modelPlacement(model);
+        import.animation = model.string("animation", options.animation);
+        import.label = std::filesystem::path(file).stem().string();
+        const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
+        addModel(scene, out, resolved.lexically_normal().string(), import);
+      }
+      if (top.has("sun")) sunJson = &top.at("sun");
+      if (top.has("spot")) spotJson = &top.at("spot");
+      if (top.has("camera")) {
+        const json& keys = top.at("camera");
+        if (!keys.is_array() || keys.empty()) throw AssetError("camera must be a non-empty array of keys");
+        std::vector<CameraKey> path_;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+          const Fields k(keys[i], "camera[" + std::to_string(i) + "]", {"time", "eye", "target", "fovDegrees"});
+          const double previous = path_.empty() ? -1.0 : path_.back().time;
+          const double t = k.number("time", i == 0 ? 0.0 : previous + 1.0, 0.0, 1e6);
+          if (i == 0 && t != 0.0) throw AssetError(k.field("time") + " must be 0 for the first key");
+          if (i > 0 && t <= previous) throw AssetError(k.field("time") + " must increase");
+          if (!k.has("eye") || !k.has("target")) throw AssetError(k.field("eye") + " and target are required");
+          CameraPose pose{k.vector<3>("eye", {}), k.vector<3>("target", {}),
+                          glm::radians(static_cast<float>(k.number("fovDegrees", kDefaultFovDegrees, 1.0, 170.0)))};
+          if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f) throw AssetError(k.field("target") + " must differ from eye");
+          path_.push_back(CameraKey{t, pose});
+        }
+        cameraPath = CameraPath(std::move(path_));
+      }
+    } catch (const ModelFileError&) {
+      throw;
+    } catch (const AssetError& e) {
+      throw AssetError(path + ": " + e.what());
+    }
+  } else {
+    GltfImportOptions import;
+    import.animation = options.animation;
+    import.label = std::filesystem::path(path).stem().string();
+    addModel(scene, out, path, import);
+  }
+  if (options.ground) ground = *options.ground;
+  requireTriangles(scene, path);
+
+  scene.finalize();
+  const Aabb bounds = animatedBounds(scene, out.animationSeconds);
+  if (ground) addGroundPlane(scene, bounds);
+  placeLights(scene, bounds);
+  scene.cameraPath = cameraPath ? *cameraPath : framingCameraPath(bounds);
+  try {
+    if (sunJson) {
+      const Fields sun(*sunJson, "sun", {"direction", "color", "intensity"});
+      scene.sun.wsDirection = direction(sun, "direction", scene.sun.wsDirection);
+      scene.sun.color = sun.vector<3>("color", scene.sun.color, 1e3f);
+      scene.sun.intensity = static_cast<float>(sun.number("intensity", scene.sun.intensity, 0.0, 1e3));
+    }
+    if (spotJson) {
+      const Fields spot(*spotJson, "spot", {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
+      scene.spot.wsPosition = spot.vector<3>("position", scene.spot.wsPosition);
+      const glm::vec3 target = spot.vector<3>("target", scene.spot.wsPosition + scene.spot.wsDirection);
+      if (glm::length(target - scene.spot.wsPosition) < 1e-6f) throw AssetError("spot.target must differ from spot.position");
+      scene.spot.wsDirection = glm::normalize(target - scene.spot.wsPosition);
+      scene.spot.outerHalfAngle = glm::radians(static_cast<float>(
+          spot.number("outerAngleDegrees", glm::degrees(scene.spot.outerHalfAngle), 1.0, 80.0)));
+      scene.spot.innerHalfAngle = glm::radians(static_cast<float>(
+          spot.number("innerAngleDegrees", glm::degrees(scene.spot.innerHalfAngle), 0.0, glm::degrees(scene.spot.outerHalfAngle))));
+      scene.spot.color = spot.vector<3>("color", scene.spot.color, 1e3f);
+      scene.spot.intensity = static_cast<float>(spot.number("intensity", scene.spot.intensity, 0.0, 1e3));
+    }
+  } catch (const AssetError& e) {
+    throw AssetError(path + ": " + e.what());
+  }
+  scene.finalize();
+  return out;
+}
+
+}  // namespace shadowfit

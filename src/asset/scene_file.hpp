@@ -1,0 +1,39 @@
+// Scenes from files: one glTF model (.gltf / .glb) framed automatically, or a JSON scene file
+// (.json) composing several models with transforms, the lights, the ground and a camera path
+// (schema in the README, "Scene files"). Loaded models get a tiled ground plane under them, a
+// low sun for long shadows, a spot light aimed at them and a looping camera path that orbits
+// from a wide view to a close-up of the shadows and back; each is overridable.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadowfit {
+
+struct SceneFileOptions {
+  std::string animation;       // for every model that does not name one ("" the first, "none")
+  std::optional<bool> ground;  // overrides the file's choice (default on)
+};
+
+struct LoadedSceneFile {
+  Scene scene;
+  std::vector<std::string> notes;  // "FILE: unsupported thing ...", one each
+  std::vector<std::string> animations;  // "FILE: animation 'NAME' (S s)" per animated model
+  double animationSeconds = 0.0;         // the longest
+};
+
+bool isSceneFilePath(const std::string& name);  // ends in .gltf, .glb or .json
+// Throws AssetError whose message starts with the offending file's path.
+LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options = {});
+
+// The automatic parts, for scenes built in code too: bounds of everything the scene shows over
+// [0, seconds] (sampled), and the ground, lights and camera path fitted to them.
+Aabb animatedBounds(const Scene& scene, double seconds);
+void addGroundPlane(Scene& scene, const Aabb& bounds);
+void placeLights(Scene& scene, const Aabb& bounds);
+CameraPath framingCameraPath(const Aabb& bounds);
+
+}  // namespace shadowfit
