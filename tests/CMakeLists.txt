@@ -1,8 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# glTF files made in code: the tests' samples, the fuzzer's seed corpus, the load-time file.
+add_library(shadowfit_gltf_builder STATIC gltf/gltf_builder.cpp gltf/gltf_samples.cpp)
+target_include_directories(shadowfit_gltf_builder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shadowfit_gltf_builder PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
+target_compile_options(shadowfit_gltf_builder PRIVATE ${SHADOWFIT_WARNINGS})
+
 add_executable(shadowfit_tests
   test_support.cpp
+  gltf_test.cpp
   context_test.cpp
   shader_library_test.cpp
   light_fit_test.cpp
@@ -16,7 +23,7 @@ add_executable(shadowfit_tests
   light_fitter_test.cpp
   filter_test.cpp
   bench_test.cpp)
-target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>")
 target_compile_options(shadowfit_tests PRIVATE ${SHADOWFIT_WARNINGS})

@@ -1,0 +1,219 @@
+// glTF scenes: files made here in code (tests/gltf/gltf_samples.cpp) load with their skins,
+// animations (LINEAR, STEP, CUBICSPLINE) and textures; the skinned pose matches positions computed
+// by hand; loaded scenes render, compare against ray-traced truth on the same skinned surface, and
+// compose through JSON scene files.
+#include "asset/asset_error.hpp"
+#include "asset/gltf_document.hpp"
+#include "asset/gltf_import.hpp"
+#include "asset/scene_file.hpp"
+#include "gltf/gltf_builder.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb_image.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+using test::GltfBuilder;
+
+Scene importBytes(const std::vector<std::uint8_t>& bytes, const std::string& animation = "",
+                  GltfImportResult* result = nullptr) {
+  const GltfDocument document = loadGltfMemory(bytes.data(), bytes.size(), ".");
+  Scene scene;
+  GltfImportOptions options;
+  options.animation = animation;
+  const GltfImportResult r = importGltf(document.model, options, scene);
+  if (result) *result = r;
+  scene.finalize();
+  return scene;
+}
+
+std::vector<glm::vec3> skinnedPositions(const Scene& scene, double t) {
+  const Character& c = scene.characters.at(0);
+  const std::vector<glm::mat4> skin = c.skinMatrices(t);
+  std::vector<glm::vec3> out;
+  for (const SkinnedVertex& v : c.mesh.vertices) out.push_back(skinPosition(v, skin));
+  return out;
+}
+
+void expectNear(const glm::vec3& a, const glm::vec3& b, const std::string& what) {
+  EXPECT_NEAR(a.x, b.x, 1e-5f) << what;
+  EXPECT_NEAR(a.y, b.y, 1e-5f) << what;
+  EXPECT_NEAR(a.z, b.z, 1e-5f) << what;
+}
+
+TEST(Gltf, SkinnedStripBendsAsComputedByHand) {
+  GltfImportResult result;
+  const Scene scene = importBytes(test::skinnedStrip().glb(), "bend", &result);
+  ASSERT_EQ(scene.characters.size(), 1u);
+  EXPECT_EQ(result.animation, "bend");
+  EXPECT_DOUBLE_EQ(result.animationSeconds, 2.0);
+  ASSERT_EQ(result.animationNames.size(), 3u);
+  const Character& strip = scene.characters[0];
+  EXPECT_EQ(strip.jointNames, (std::vector<std::string>{"root", "tip"}));
+  ASSERT_EQ(strip.mesh.vertices.size(), 18u);
+  EXPECT_EQ(strip.mesh.triangleCount(), 16u);
+
+  // t = 0.5: the tip joint (at y = 1) has turned 45 degrees about z (LINEAR slerp, half way).
+  const float a = glm::radians(45.0f), c = std::cos(a), s = std::sin(a);
+  const std::vector<glm::vec3> p = skinnedPositions(scene, 0.5);
+  for (int column = 0; column < 2; ++column) {
+    const float x = column == 0 ? -0.1f : 0.1f;
+    // Row 2 (y = 0.5) follows the root, which does not move.
+    expectNear(p[2 * 2 + column], {x, 0.5f, 0.0f}, "row y=0.5");
+    // Row 8 (y = 2) follows the tip: (0, 1) + R(45) (x, 1).
+    expectNear(p[2 * 8 + column], {x * c - 1.0f * s, 1.0f + x * s + 1.0f * c, 0.0f}, "row y=2");
+    // Row 4 (y = 1) is half root (x, 1) and half tip (0, 1) + R(45) (x, 0).
+    expectNear(p[2 * 4 + column], {0.5f * x + 0.5f * x * c, 1.0f + 0.5f * x * s, 0.0f}, "row y=1");
+  }
+  // t = 1: 90 degrees; t = 2 (and the loop's t = 0): straight again.
+  const std::vector<glm::vec3> q = skinnedPositions(scene, 1.0);
+  expectNear(q[2 * 8 + 1], {-1.0f, 1.1f, 0.0f}, "t=1 tip");
+  expectNear(skinnedPositions(scene, 2.0)[2 * 8 + 1], {0.1f, 2.0f, 0.0f}, "t=2 loops to rest");
+}
+
+TEST(Gltf, StepAndCubicSplineSamplersByHand) {
+  const Scene slide = importBytes(test::skinnedStrip().glb(), "1");  // by index
+  expectNear(skinnedPositions(slide, 0.5)[0], {-0.1f, 0.0f, 0.0f}, "STEP holds key 0");
+  expectNear(skinnedPositions(slide, 1.5)[0], {0.9f, 0.0f, 0.0f}, "STEP jumps to key 1");
+
+  // Hermite at s = 0.5 over dt = 2: 0.125 * 2 * 4 (out-tangent) + 0.5 * 2 + (-0.125) * 2 * 1 = 1.75.
+  const Scene cubic = importBytes(test::skinnedStrip().glb(), "cubic");
+  expectNear(skinnedPositions(cubic, 1.0)[0], {1.65f, 0.0f, 0.0f}, "CUBICSPLINE mid-way");
+  expectNear(skinnedPositions(cubic, 0.0)[0], {-0.1f, 0.0f, 0.0f}, "CUBICSPLINE at key 0");
+
+  const Scene rest = importBytes(test::skinnedStrip().glb(), "none");
+  expectNear(skinnedPositions(rest, 1.0)[2 * 8 + 1], {0.1f, 2.0f, 0.0f}, "no animation: bind pose");
+}
+
+TEST(Gltf, UnknownAnimationNamesTheOnesThereAre) {
+  try {
+    importBytes(test::skinnedStrip().glb(), "walk");
+    FAIL() << "no error";
+  } catch (const AssetError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'walk'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'bend'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'cubic'"), std::string::npos) << m;
+  }
+}
+
+TEST(Gltf, GlbDataUriAndExternalBufferLoadTheSame) {
+  const GltfBuilder strip = test::skinnedStrip();
+  const std::string folder = test::makeTempFolder("gltf-forms");
+  strip.writeGlb(folder + "/strip.glb");
+  const std::string text = strip.gltfWithDataUri();
+  test::writeBytes(folder + "/embedded.gltf", std::vector<std::uint8_t>(text.begin(), text.end()));
+  strip.writeGltf(folder + "/external.gltf", "external.bin");
+  std::vector<std::vector<glm::vec3>> poses;
+  for (const char* name : {"strip.glb", "embedded.gltf", "external.gltf"}) {
+    const LoadedSceneFile loaded = loadSceneFile(folder + "/" + name, SceneFileOptions{"bend", false});
+    ASSERT_EQ(loaded.scene.characters.size(), 1u) << name;
+    poses.push_back(skinnedPositions(loaded.scene, 0.7));
+  }
+  for (std::size_t v = 0; v < poses[0].size(); ++v) {
+    expectNear(poses[1][v], poses[0][v], "data URI");
+    expectNear(poses[2][v], poses[0][v], "external .bin");
+  }
+}
+
+TEST(Gltf, TextureIsDecodedAndAttachedToTheMaterial) {
+  const Scene scene = importBytes(test::texturedQuad().glb());
+  ASSERT_EQ(scene.staticMeshes.size(), 1u);
+  ASSERT_EQ(scene.textures.size(), 1u);
+  const TextureImage& image = scene.textures[0];
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(image.height, 2);
+  EXPECT_EQ(image.rgba, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255}));
+  const int material = scene.staticMeshes[0].material;
+  ASSERT_GE(material, 0);
+  EXPECT_EQ(scene.materials[static_cast<std::size_t>(material)].baseColorTexture, 0);
+  EXPECT_EQ(scene.staticMeshes[0].mesh.vertices[3].texcoord, glm::vec2(0.0f, 0.0f));  // top-left corner
+}
+
+TEST(Gltf, TexturedQuadRendersItsFourColours) {
+  const std::string folder = test::makeTempFolder("gltf-texture");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  // Looking straight at the quad, the sun behind the camera: each quadrant shows its texel.
+  const test::CommandResult r = test::runShadowfit({"render", "--scene", folder + "/quad.glb", "--ground", "off",
+                                                    "--camera", "0,0,2.2:0,0,0", "--light-dir", "0,-0.2,-1",
+                                                    "--size", "96x96", "--shadow-res", "256", "--out", folder});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::string png;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".png") png = entry.path().string();
+  ASSERT_FALSE(png.empty());
+  int w = 0, h = 0, channels = 0;
+  unsigned char* pixels = stbi_load(png.c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(pixels, nullptr);
+  auto at = [&](int x, int y) {
+    const unsigned char* p = pixels + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x));
+    return glm::ivec3(p[0], p[1], p[2]);
+  };
+  // The quadrants' centres are the texel centres (the quad just fills the view).
+  const glm::ivec3 tl = at(w / 4, h / 4), tr = at(3 * w / 4, h / 4);
+  const glm::ivec3 bl = at(w / 4, 3 * h / 4), br = at(3 * w / 4, 3 * h / 4);
+  stbi_image_free(pixels);
+  EXPECT_GT(tl.x, 2 * std::max(tl.y, tl.z) + 20) << "top-left red";
+  EXPECT_GT(tr.y, 2 * std::max(tr.x, tr.z) + 20) << "top-right green";
+  EXPECT_GT(bl.z, 2 * std::max(bl.x, bl.y) + 20) << "bottom-left blue";
+  EXPECT_GT(std::min({br.x, br.y, br.z}), 100) << "bottom-right white";
+}
+
+TEST(Gltf, LoadedSkinnedModelRendersAndComparesAgainstTruth) {
+  const std::string folder = test::makeTempFolder("gltf-cli");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  const test::CommandResult render = test::runShadowfit({"render", "--scene", folder + "/strip.glb", "--frames", "2",
+                                                         "--fps", "2", "--size", "160x90", "--shadow-res", "256",
+                                                         "--technique", "fit-shadowed", "--out", folder + "/render"});
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_TRUE(std::filesystem::exists(folder + "/render/frame_0001.png")) << render.out;
+  const test::CommandResult compare = test::runShadowfit({"compare", "--scene", folder + "/strip.glb", "--frames", "2",
+                                                          "--size", "160x90", "--techniques", "basic@256,fit-shadowed@256",
+                                                          "--out", folder + "/compare"});
+  ASSERT_EQ(compare.exitCode, 0) << compare.err;
+  std::ifstream in(folder + "/compare/metrics.json");
+  const nlohmann::json metrics = nlohmann::json::parse(in);
+  ASSERT_EQ(metrics["techniques"].size(), 2u);
+  for (const nlohmann::json& t : metrics["techniques"]) EXPECT_GT(t["receivers"].get<double>(), 0.0) << t.dump();
+}
+
+TEST(Gltf, TruthTracesTheSameSkinnedSurfaceTheGpuDraws) {
+  const std::string folder = test::makeTempFolder("gltf-truth");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/strip.glb", SceneFileOptions{"bend", true});
+  const Scene& scene = loaded.scene;
+  RenderSettings settings;
+  settings.width = 200;
+  settings.height = 200;
+  settings.shadowResolution = 512;
+  const double t = 0.6;  // mid-bend
+  // A camera close on the bent strip, so most pixels are the skinned mesh.
+  const glm::vec3 eye = glm::vec3(0.0f, 1.5f, 2.2f);
+  Scene closeUp = scene;
+  closeUp.cameraPath = CameraPath({CameraKey{0.0, CameraPose{eye, glm::vec3(0.0f, 1.4f, 0.0f), 0.8f}}});
+  test::TracedRenderer close(closeUp, settings);
+  const test::TracedFrame frame = close.frame(t);
+  RayScene rays(closeUp);
+  rays.update(closeUp.evaluate(t));
+  int strip = 0, agree = 0;
+  for (std::size_t i = 0; i < frame.samples.position.size(); ++i) {
+    if (!frame.samples.isGeometry(i)) continue;
+    const glm::vec3 p(frame.samples.position[i]);
+    if (std::abs(p.z) > 0.05f) continue;  // the strip lies in z = 0 (the ground does not)
+    const float distance = glm::length(p - eye);
+    ++strip;
+    agree += std::abs(rays.firstHit(eye, (p - eye) / distance) - distance) < 1e-3f * distance ? 1 : 0;
+  }
+  EXPECT_GT(strip, 500);
+  EXPECT_GT(agree, strip * 98 / 100) << agree << " of " << strip;
+}
+
+}  // namespace
+}  // namespace shadowfit
