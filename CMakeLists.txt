@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHADOWFIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHADOWFIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SHADOWFIT_FUZZ "Build only the glTF loader's libFuzzer target (needs clang++)" OFF)
 
 # Every dependency is a Debian package (see scripts/debian-packages.txt); nothing is vendored.
 find_package(PkgConfig REQUIRED)
@@ -48,6 +49,19 @@ set(SHADOWFIT_ASSET_SOURCES
   src/asset/gltf_import.cpp
   src/asset/scene_file.cpp)
 set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+
+if(SHADOWFIT_FUZZ)
+  # The loader alone (no OpenGL), instrumented for coverage, ASan and UBSan; tinygltf included.
+  add_executable(fuzz_gltf_loader fuzz/gltf_loader_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
+  target_include_directories(fuzz_gltf_loader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                     ${TINYGLTF_INCLUDE_DIR})
+  target_link_libraries(fuzz_gltf_loader PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
+  target_compile_definitions(fuzz_gltf_loader PRIVATE GLM_FORCE_XYZW_ONLY TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
+  target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined)
+  return()
+endif()
 
 add_library(shadowfit STATIC
   ${SHADOWFIT_ASSET_SOURCES}

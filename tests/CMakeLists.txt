@@ -6,10 +6,14 @@ add_library(shadowfit_gltf_builder STATIC gltf/gltf_builder.cpp gltf/gltf_sample
 target_include_directories(shadowfit_gltf_builder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shadowfit_gltf_builder PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB)
 target_compile_options(shadowfit_gltf_builder PRIVATE ${SHADOWFIT_WARNINGS})
+add_executable(shadowfit_gltf_samples gltf/gltf_samples_main.cpp)
+target_link_libraries(shadowfit_gltf_samples PRIVATE shadowfit_gltf_builder)
+target_compile_options(shadowfit_gltf_samples PRIVATE ${SHADOWFIT_WARNINGS})
 
 add_executable(shadowfit_tests
   test_support.cpp
   gltf_test.cpp
+  gltf_bad_files_test.cpp
   context_test.cpp
   shader_library_test.cpp
   light_fit_test.cpp

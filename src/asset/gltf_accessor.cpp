@@ -120,6 +120,10 @@ std::vector<Out> readAccessor(const tinygltf::Model& model, int index, int compo
         out[e * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)] =
             convert(src.data + e * src.stride + static_cast<std::size_t>(c * bytes), a.componentType, a.normalized);
   } else {
+    // Zeros (sparse substitutions follow): no data bounds the count, so cap it separately.
+    if (count > kMaxZeroAccessorElements)
+      throw AssetError(what + ": accessor " + std::to_string(index) + " without a buffer view claims " +
+                       std::to_string(count) + " elements, over the limit of " + std::to_string(kMaxZeroAccessorElements));
     out.assign(static_cast<std::size_t>(count * static_cast<std::uint64_t>(components)), Out{});
   }
   if (a.sparse.isSparse) {

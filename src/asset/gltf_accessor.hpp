@@ -14,6 +14,8 @@ namespace shadowfit {
 
 // The most elements one accessor may hold (2^28, ~268M): more is an absurd count.
 constexpr std::uint64_t kMaxAccessorElements = std::uint64_t{1} << 28;
+// An accessor without a buffer view (all zeros until sparse substitutions) may hold 2^24.
+constexpr std::uint64_t kMaxZeroAccessorElements = std::uint64_t{1} << 24;
 
 // `components` values per element, as float. `what` names the accessor's use in errors
 // ("POSITION of mesh 2 primitive 0"). Throws AssetError.

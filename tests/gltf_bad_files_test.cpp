@@ -1,0 +1,149 @@
+// Broken and hostile glTF files: each one is refused by `shadowfit render` with exit code 1 and
+// one line on stderr that names the file and the problem; never a crash, hang or huge allocation.
+#include "gltf/gltf_builder.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+
+namespace shadowfit {
+namespace {
+
+using test::GltfBuilder;
+using nlohmann::json;
+
+struct BadFile {
+  std::string name;    // file name, its extension picks the format
+  std::string expect;  // a phrase the error line must contain
+  std::function<std::vector<std::uint8_t>(const std::string& folder)> make;
+};
+
+std::vector<std::uint8_t> bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
+
+// The skinned strip with its JSON changed by `edit`, as .glb.
+std::function<std::vector<std::uint8_t>(const std::string&)> stripWith(std::function<void(GltfBuilder&)> edit) {
+  return [edit](const std::string&) {
+    GltfBuilder b = test::skinnedStrip();
+    edit(b);
+    return b.glb();
+  };
+}
+
+// A PNG that is only a header claiming width x height (no pixel data); stb_image itself refuses
+// images over 2^30 bytes, so the loader's own limit (8192^2 pixels) is what 9000^2 meets.
+std::vector<std::uint8_t> pngHeader(std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  for (std::uint32_t v : {width, height})
+    for (int s = 24; s >= 0; s -= 8) png.push_back(static_cast<std::uint8_t>(v >> s));
+  png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});  // 8-bit RGBA, then a (wrong) CRC
+  return png;
+}
+
+std::vector<BadFile> badFiles() {
+  return {
+      {"truncated.glb", "truncated GLB", [](const std::string&) {
+         std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
+         glb.resize(glb.size() / 2);
+         return glb;
+       }},
+      {"magic.glb", "bad magic", [](const std::string&) {
+         std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
+         glb[3] = 'X';
+         return glb;
+       }},
+      {"notjson.glb", "not valid JSON", [](const std::string&) {
+         std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
+         std::uint32_t jsonBytes = 0;
+         std::memcpy(&jsonBytes, glb.data() + 12, 4);
+         std::fill_n(glb.begin() + 20, jsonBytes, static_cast<std::uint8_t>('#'));
+         return glb;
+       }},
+      {"accessor-past-view.glb", "past the end of buffer view",
+       stripWith([](GltfBuilder& b) { b.json["accessors"][0]["count"] = 1000; })},
+      {"view-past-buffer.glb", "past buffer 0", stripWith([](GltfBuilder& b) {
+         b.json["bufferViews"][0]["byteLength"] = b.bin.size() + 64;
+       })},
+      {"index-past-vertices.glb", "past the vertex count", stripWith([](GltfBuilder& b) {
+         const int bad = b.addIntegers(std::vector<std::uint16_t>{0, 1, 99}, "SCALAR");
+         b.json["meshes"][0]["primitives"][0]["indices"] = bad;
+       })},
+      {"joint-past-skin.glb", "past the skin's 2 joints", stripWith([](GltfBuilder& b) {
+         std::vector<std::uint8_t> joints(18 * 4, 0);
+         joints[4 * 7] = 5;
+         b.json["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = b.addIntegers(joints, "VEC4");
+       })},
+      {"nan-position.glb", "not finite", stripWith([](GltfBuilder& b) {
+         std::vector<float> p(18 * 3, 0.0f);
+         p[4] = std::nanf("");
+         b.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = b.addFloats(p, "VEC3");
+       })},
+      {"huge-position.glb", "beyond", stripWith([](GltfBuilder& b) {
+         std::vector<float> p(18 * 3, 0.0f);
+         p[9] = 1e9f;
+         b.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = b.addFloats(p, "VEC3");
+       })},
+      {"absurd-count.glb", "over the limit", stripWith([](GltfBuilder& b) { b.json["accessors"][0]["count"] = 1000000000; })},
+      {"absurd-buffer.gltf", "over the limit", [](const std::string&) {
+         json doc = test::skinnedStrip().json;
+         doc["buffers"] = {{{"byteLength", 1000000000000LL}, {"uri", "big.bin"}}};
+         return bytesOf(doc.dump());
+       }},
+      {"cycle.glb", "cycle", stripWith([](GltfBuilder& b) { b.json["nodes"][1]["children"] = {0}; })},
+      {"deep.glb", "nested deeper", stripWith([](GltfBuilder& b) {
+         json deep = json::array();
+         for (int i = 0; i < 5000; ++i) deep = json::array({deep});
+         b.json["extras"] = deep;
+       })},
+      {"missing-buffer.gltf", "missing.bin", [](const std::string&) {
+         json doc = test::skinnedStrip().json;
+         doc["buffers"] = {{{"byteLength", test::skinnedStrip().bin.size()}, {"uri", "missing.bin"}}};
+         return bytesOf(doc.dump());
+       }},
+      {"missing-image.gltf", "could not be loaded", [](const std::string& folder) {
+         GltfBuilder b = test::texturedQuad();
+         b.json["images"][0] = {{"uri", "missing.png"}};
+         b.writeGltf(folder + "/missing-image.gltf", "missing-image.bin");  // with its .bin
+         const std::vector<char> text = test::readFileBytes(folder + "/missing-image.gltf");
+         return std::vector<std::uint8_t>(text.begin(), text.end());
+       }},
+      {"huge-image.glb", "over the pixel limit", [](const std::string&) {
+         GltfBuilder b = test::texturedQuad();
+         const std::vector<std::uint8_t> png = pngHeader(9000, 9000);
+         b.json["images"][0] = {{"bufferView", b.addView(png.data(), png.size())}, {"mimeType", "image/png"}};
+         return b.glb();
+       }},
+      {"required-extension.glb", "KHR_draco_mesh_compression", stripWith([](GltfBuilder& b) {
+         b.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+       })},
+      {"empty.gltf", "empty file", [](const std::string&) { return std::vector<std::uint8_t>{}; }},
+  };
+}
+
+void PrintTo(const BadFile& bad, std::ostream* os) { *os << bad.name; }
+
+class GltfBadFile : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(GltfBadFile, IsRefusedWithOneLineNamingFileAndProblem) {
+  const BadFile& bad = GetParam();
+  const std::string folder = test::makeTempFolder("gltf-bad");
+  const std::string path = folder + "/" + bad.name;
+  test::writeBytes(path, bad.make(folder));
+  const test::CommandResult r = test::runShadowfit(
+      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad.expect), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GltfBadFile, ::testing::ValuesIn(badFiles()), [](const ::testing::TestParamInfo<BadFile>& param) {
+  std::string name = param.param.name;
+  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return name;
+});
+
+}  // namespace
+}  // namespace shadowfit
