@@ -4,7 +4,9 @@ BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 DEMO_OUT ?= out/demo
 
-.PHONY: all configure build demo test bundle gpu-bench clean
+FUZZ_SECONDS ?= 600
+
+.PHONY: all configure build demo test fuzz bundle gpu-bench clean
 
 all: build
 
@@ -23,6 +25,15 @@ demo: build
 
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)
+
+# The glTF loader's libFuzzer target (clang, ASan + UBSan) for FUZZ_SECONDS on the seed corpus
+# fuzz/corpus; new inputs collect in build/fuzz/work, findings in build/fuzz/crash-* etc.
+fuzz:
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j $(JOBS)
+	mkdir -p build/fuzz/work
+	build/fuzz/fuzz_gltf_loader -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/gltf.dict -rss_limit_mb=2048 \
+	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/ build/fuzz/work fuzz/corpus
 
 # A self-contained Release binary + libraries for machines without packages (see bench/gpu.sh).
 bundle: build

@@ -4,12 +4,14 @@
 # (only those), then runs a Makefile target.
 #   bash scripts/bootstrap.sh demo   # build and render the default scene
 #   bash scripts/bootstrap.sh test   # build and run the whole test suite
+#   bash scripts/bootstrap.sh fuzz   # build and run the glTF loader's fuzzer (FUZZ_SECONDS, 600)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-demo}
 
 lists=(scripts/debian-packages.txt)
 [ "$target" = "test" ] && lists+=(scripts/debian-packages-test.txt)
+[ "$target" = "fuzz" ] && lists+=(scripts/debian-packages-fuzz.txt)
 wanted=$(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "${lists[@]}")
 missing=()
 for pkg in $wanted; do

@@ -49,6 +49,11 @@ std::vector<BadFile> badFiles() {
          glb.resize(glb.size() / 2);
          return glb;
        }},
+      {"short-length.glb", "less than a header", [](const std::string&) {  // found by the fuzzer
+         std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
+         glb[8] = 11, glb[9] = glb[10] = glb[11] = 0;  // total length 11, JSON chunk still long
+         return glb;
+       }},
       {"magic.glb", "bad magic", [](const std::string&) {
          std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
          glb[3] = 'X';

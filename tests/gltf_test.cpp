@@ -215,5 +215,89 @@ TEST(Gltf, TruthTracesTheSameSkinnedSurfaceTheGpuDraws) {
   EXPECT_GT(agree, strip * 98 / 100) << agree << " of " << strip;
 }
 
+TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
+  const std::string folder = test::makeTempFolder("scene-file");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  std::ofstream(folder + "/scene.json") << R"({
+    "models": [
+      {"file": "strip.glb", "translation": [2, 0, 0], "animation": "slide"},
+      {"file": "quad.glb", "scale": 0.5, "rotationDegrees": [0, 90, 0]}
+    ],
+    "ground": false,
+    "sun": {"direction": [0, -1, -1], "intensity": 3},
+    "camera": [{"time": 0, "eye": [0, 2, 6], "target": [0, 1, 0]}, {"time": 4, "eye": [6, 2, 0], "target": [0, 1, 0]}]
+  })";
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/scene.json");
+  const Scene& scene = loaded.scene;
+  ASSERT_EQ(scene.characters.size(), 1u);
+  ASSERT_EQ(scene.staticMeshes.size(), 1u);  // the quad; no ground
+  EXPECT_EQ(scene.triangleCount(), 18u);
+  expectNear(skinnedPositions(scene, 1.5)[0], {2.9f, 0.0f, 0.0f}, "placed strip, STEP key 1");
+  // The quad turned 90 degrees about y and halved: its corner (1, 1, 0) lands at (0, 0.5, -0.5).
+  const glm::mat4& quad = scene.staticMeshes[0].worldFromModel.at(0);
+  expectNear(glm::vec3(quad * glm::vec4(1.0f, 1.0f, 0.0f, 1.0f)), {0.0f, 0.5f, -0.5f}, "quad corner");
+  expectNear(scene.sun.wsDirection, glm::normalize(glm::vec3(0.0f, -1.0f, -1.0f)), "sun");
+  EXPECT_FLOAT_EQ(scene.sun.intensity, 3.0f);
+  ASSERT_EQ(scene.cameraPath.keys().size(), 2u);
+  expectNear(scene.cameraPath.evaluate(0.0).wsEye, {0.0f, 2.0f, 6.0f}, "camera key 0");
+  expectNear(scene.cameraPath.keys()[1].pose.wsEye, {6.0f, 2.0f, 0.0f}, "camera key 1");
+}
+
+TEST(SceneFile, ErrorsNameTheFileAndTheField) {
+  const std::string folder = test::makeTempFolder("scene-file-bad");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"models": [{"file": "strip.glb", "scale": -1}]})", "models[0].scale must be a number"},
+      {R"({"modles": []})", "modles is not a known field"},
+      {R"({"models": []})", "models must be a non-empty array"},
+      {R"({"models": [{"file": "strip.glb"}], "sun": {"direction": [0, 0, 0]}})", "sun.direction must not be zero"},
+      {R"({"models": [{"file": "strip.glb"}], "camera": [{"time": 1, "eye": [0,1,2], "target": [0,0,0]}]})",
+       "camera[0].time must be 0"},
+      {R"({"models": [{"file": "strip.glb", "animation": "run"}]})", "strip.glb: no animation 'run'"},
+      {R"({"models": [{"file": "gone.glb"}]})", "gone.glb: cannot open"},
+      {R"({"models": [)", "not valid JSON"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = folder + "/scene" + std::to_string(i) + ".json";
+    std::ofstream(path) << cases[i].first;
+    const test::CommandResult r = test::runShadowfit({"info", "--scene", path});
+    EXPECT_EQ(r.exitCode, 1) << cases[i].first;
+    EXPECT_NE(r.err.find(cases[i].second), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(SceneFile, InfoDescribesALoadedScene) {
+  const std::string folder = test::makeTempFolder("scene-info");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  const test::CommandResult r = test::runShadowfit({"info", "--scene", folder + "/strip.glb"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("characters:       1 (2 joints)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("triangles:        528"), std::string::npos) << r.out;  // 16 + the 16x16-tile ground
+  EXPECT_NE(r.out.find("load time:"), std::string::npos) << r.out;
+}
+
+TEST(SceneFile, UnsupportedFeaturesAreReportedOnce) {
+  GltfBuilder b = test::skinnedStrip();
+  b.json["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+  b.json["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", 0}}};
+  b.add("meshes", b.json["meshes"][0]);
+  b.add("nodes", {{"mesh", 1}, {"skin", 0}});
+  b.json["scenes"][0]["nodes"].push_back(3);
+  const std::string folder = test::makeTempFolder("gltf-notes");
+  b.writeGlb(folder + "/notes.glb");
+  const test::CommandResult r = test::runShadowfit({"info", "--scene", folder + "/notes.glb"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto count = [&](const std::string& phrase) {
+    std::size_t n = 0;
+    for (std::size_t at = r.err.find(phrase); at != std::string::npos; at = r.err.find(phrase, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("morph targets were ignored"), 1u) << r.err;  // two primitives have them
+  EXPECT_EQ(count("cameras were ignored"), 1u) << r.err;
+  EXPECT_NE(r.err.find(folder + "/notes.glb: "), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace shadowfit

@@ -197,8 +197,9 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
     if (version != 2) throw AssetError("GLB version " + std::to_string(version) + ", only 2 is supported");
     if (total > size)
       throw AssetError("truncated GLB: header says " + std::to_string(total) + " bytes, file has " + std::to_string(size));
+    if (total < 20) throw AssetError("truncated GLB: header says " + std::to_string(total) + " bytes, less than a header");
     if (jsonType != 0x4E4F534Au) throw AssetError("GLB's first chunk is not JSON");
-    if (jsonBytes > total - 20) throw AssetError("truncated GLB: JSON chunk runs past the end of the file");
+    if (std::uint64_t{jsonBytes} + 20 > total) throw AssetError("truncated GLB: JSON chunk runs past the end of the file");
     std::int64_t binBytes = -1;
     const std::uint64_t binHeader = 20ull + jsonBytes;
     if (binHeader + 8 <= total && readU32(bytes + binHeader + 4) == 0x004E4942u) {

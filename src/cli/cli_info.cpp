@@ -1,4 +1,5 @@
-// `shadowfit info`: which OpenGL the testbed gets and how.
+// `shadowfit info`: which OpenGL the testbed gets and how; with --scene, what a scene holds and
+// how long it took to load (no OpenGL needed).
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 
@@ -7,14 +8,51 @@
 
 #include <epoxy/gl.h>
 
+#include <chrono>
 #include <cstdio>
 
 namespace shadowfit::cli {
+namespace {
+
+int printSceneInfo(const SceneOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scene scene = options.makeScene();
+  const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::size_t instances = 0, joints = 0;
+  for (const StaticMeshSet& set : scene.staticMeshes) instances += set.worldFromModel.size();
+  for (const Character& c : scene.characters) joints += c.jointCount();
+  const Aabb bounds = scene.staticBounds();
+  std::printf("scene:            %s\n", scene.name.c_str());
+  std::printf("triangles:        %zu\n", scene.triangleCount());
+  std::printf("static meshes:    %zu (%zu instances)\n", scene.staticMeshes.size(), instances);
+  std::printf("characters:       %zu (%zu joints)\n", scene.characters.size(), joints);
+  std::printf("materials:        %zu (%zu textures)\n", scene.materials.size(), scene.textures.size());
+  std::printf("static bounds:    (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g)\n", bounds.min.x, bounds.min.y, bounds.min.z,
+              bounds.max.x, bounds.max.y, bounds.max.z);
+  std::printf("camera path:      %.1f s, %zu keys\n", scene.cameraPath.duration(), scene.cameraPath.keys().size());
+  std::printf("load time:        %.1f ms\n", loadMs);
+  return kExitOk;
+}
+
+}  // namespace
 
 CommandRunner addInfoCommand(CLI::App& app) {
-  CLI::App* command = app.add_subcommand("info", "Print the OpenGL vendor, renderer, version and EGL platform");
-  return [command]() {
+  CLI::App* command = app.add_subcommand(
+      "info", "Print the OpenGL vendor, renderer, version and EGL platform; with --scene, what the scene holds");
+  auto options = std::make_shared<SceneOptions>();
+  auto scene = std::make_shared<std::string>();
+  command->add_option("--scene", *scene, "Describe this scene (built-in name or .gltf/.glb/.json file) and its load time");
+  command->add_option("--animation", options->animation, "Scene files: the animation to play (name, index or none)");
+  command
+      ->add_option_function<std::string>(
+          "--ground", [options](const std::string& v) { options->ground = v == "on"; }, "Scene files: ground plane on|off")
+      ->check(CLI::IsMember({"on", "off"}));
+  return [command, options, scene]() {
     (void)command;
+    if (!scene->empty()) {
+      options->scene = *scene;
+      return printSceneInfo(*options);
+    }
     HeadlessContext context;
     const ContextInfo& info = context.info();
     GLint maxTexture = 0;
