@@ -47,7 +47,8 @@ set(SHADOWFIT_ASSET_SOURCES
   src/asset/gltf_accessor.cpp
   src/asset/gltf_animation.cpp
   src/asset/gltf_import.cpp
-  src/asset/scene_file.cpp)
+  src/asset/scene_file.cpp
+  src/asset/gltf_export.cpp)
 set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 if(SHADOWFIT_FUZZ)
@@ -107,6 +108,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp
   src/cli/cli_bench.cpp
+  src/cli/cli_export.cpp
   src/cli/technique_list.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include "asset/gltf_import.hpp"
 #include "asset/scene_file.hpp"
 #include "gltf/gltf_builder.hpp"
+#include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -213,6 +214,30 @@ TEST(Gltf, TruthTracesTheSameSkinnedSurfaceTheGpuDraws) {
   }
   EXPECT_GT(strip, 500);
   EXPECT_GT(agree, strip * 98 / 100) << agree << " of " << strip;
+}
+
+TEST(GltfExport, TheWalkerRoundTripsAsASkinnedAnimatedAsset) {
+  const std::string folder = test::makeTempFolder("gltf-export");
+  const test::CommandResult r = test::runShadowfit({"export", "--scene", "default", "--what", "characters",
+                                                    "--out", folder + "/walker.glb"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Scene original = makeDefaultScene();
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/walker.glb", SceneFileOptions{"", false});
+  ASSERT_EQ(loaded.scene.characters.size(), 1u);
+  EXPECT_TRUE(loaded.scene.staticMeshes.empty());
+  const Character& a = original.characters[0];
+  const Character& b = loaded.scene.characters[0];
+  ASSERT_EQ(b.mesh.vertices.size(), a.mesh.vertices.size());
+  EXPECT_EQ(b.jointNames, a.jointNames);
+  // At key times (30 per second) the pose is the original's; between keys LINEAR is close to it.
+  for (double t : {0.0, 1.0 / 3.0, 12.0, 0.51, 7.25}) {
+    const std::vector<glm::mat4> sa = a.skinMatrices(t), sb = b.skinMatrices(t);
+    const bool key = std::abs(t * 30.0 - std::round(t * 30.0)) < 1e-9;
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < a.mesh.vertices.size(); ++v)
+      worst = std::max(worst, glm::length(skinPosition(a.mesh.vertices[v], sa) - skinPosition(b.mesh.vertices[v], sb)));
+    EXPECT_LT(worst, key ? 1e-4f : 2e-2f) << "t " << t;
+  }
 }
 
 TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {

@@ -180,27 +180,36 @@ void placeLights(Scene& scene, const Aabb& bounds) {
   scene.spot.intensity = 1.8f;
 }
 
-CameraPath framingCameraPath(const Aabb& bounds) {
-  const glm::vec3 center = bounds.center();
-  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds) {
   const float fov = glm::radians(kDefaultFovDegrees);
-  const float fit = radius / std::sin(0.5f * fov);  // the whole bounding sphere in view
-  const float low = bounds.min.y + 0.1f * bounds.size().y;
-  auto key = [&](double t, float azimuthDegrees, float elevationDegrees, float distance, glm::vec3 target) {
-    const float az = glm::radians(azimuthDegrees), el = glm::radians(elevationDegrees);
-    const glm::vec3 offset = distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-    return CameraKey{t, CameraPose{target + offset, target, fov}};
+  auto fitDistance = [fov](const Aabb& box) {  // the whole bounding sphere in view
+    return std::max(0.5f * glm::length(box.size()), 1e-3f) / std::sin(0.5f * fov);
   };
-  // Wide, round to the side, a close-up low on the model and its shadow, wide again; the last
-  // key repeats the first (azimuth + 360) so the loop is seamless.
-  const glm::vec3 feet(center.x, low, center.z);
-  return CameraPath({
-      key(0.0, 30.0f, 28.0f, 1.5f * fit, center),
-      key(5.0, 95.0f, 22.0f, 1.1f * fit, center),
-      key(10.0, 160.0f, 14.0f, 0.55f * fit, feet),
-      key(14.0, 215.0f, 20.0f, 0.8f * fit, feet),
-      key(kCameraLoopSeconds, 390.0f, 28.0f, 1.5f * fit, center),
-  });
+  // Closeness over the loop: wide at the start and end, a close-up low on the moving figures and
+  // their shadows around t = 10..12.5. Keys every 2.5 s orbit once; targets follow the figures.
+  const double step = 2.5;
+  const float closeness[] = {0.0f, 0.35f, 0.7f, 0.9f, 1.0f, 1.0f, 0.6f, 0.3f, 0.0f};
+  std::vector<CameraKey> keys;
+  for (int k = 0; k <= 8; ++k) {
+    const double t = k * step;
+    Aabb focus;
+    if (!scene.characters.empty()) {
+      const SceneFrame frame = scene.evaluate(t);
+      for (std::size_t c = 0; c < scene.characters.size(); ++c)
+        focus.extend(skinnedBounds(scene.characters[c].influenceBounds, frame.skinMatrices[c]));
+    }
+    if (focus.empty()) focus = bounds;
+    const float w = closeness[k];
+    const glm::vec3 low(focus.center().x, focus.min.y + 0.3f * focus.size().y, focus.center().z);
+    const glm::vec3 target = glm::mix(bounds.center(), low, w);
+    const float distance = glm::mix(1.4f * fitDistance(bounds), 1.1f * fitDistance(focus), w);
+    const float az = glm::radians(30.0f + 360.0f * static_cast<float>(t / kCameraLoopSeconds));
+    const float el = glm::radians(glm::mix(28.0f, 12.0f, w));
+    const glm::vec3 offset = distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    keys.push_back(CameraKey{t, CameraPose{target + offset, target, fov}});
+  }
+  keys.back().pose = keys.front().pose;  // seamless loop
+  return CameraPath(std::move(keys));
 }
 
 LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options) {
@@ -278,7 +287,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   const Aabb bounds = animatedBounds(scene, out.animationSeconds);
   if (ground) addGroundPlane(scene, bounds);
   placeLights(scene, bounds);
-  scene.cameraPath = cameraPath ? *cameraPath : framingCameraPath(bounds);
+  scene.cameraPath = cameraPath ? *cameraPath : framingCameraPath(scene, bounds);
   try {
     if (sunJson) {
       const Fields sun(*sunJson, "sun", {"direction", "color", "intensity"});

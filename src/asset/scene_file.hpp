@@ -34,6 +34,8 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
 Aabb animatedBounds(const Scene& scene, double seconds);
 void addGroundPlane(Scene& scene, const Aabb& bounds);
 void placeLights(Scene& scene, const Aabb& bounds);
-CameraPath framingCameraPath(const Aabb& bounds);
+// Orbits once in 20 s: wide on `bounds`, closing in on the characters (their bounds at each key)
+// around t = 10..12.5, wide again. Needs scene.finalize().
+CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds);
 
 }  // namespace shadowfit
