@@ -102,6 +102,16 @@ std::vector<BadFile> badFiles() {
          for (int i = 0; i < 5000; ++i) deep = json::array({deep});
          b.json["extras"] = deep;
        })},
+      {"bad-base64.gltf", "not valid base64", [](const std::string&) {
+         json doc = test::skinnedStrip().json;
+         doc["buffers"] = {{{"byteLength", 8}, {"uri", "data:application/octet-stream;base64,AAAA*AAA"}}};
+         return bytesOf(doc.dump());
+       }},
+      {"short-data-uri.gltf", "byteLength says", [](const std::string&) {
+         json doc = test::skinnedStrip().json;
+         doc["buffers"] = {{{"byteLength", 1000}, {"uri", "data:application/octet-stream;base64,AAAAAAAA"}}};
+         return bytesOf(doc.dump());
+       }},
       {"missing-buffer.gltf", "missing.bin", [](const std::string&) {
          json doc = test::skinnedStrip().json;
          doc["buffers"] = {{{"byteLength", test::skinnedStrip().bin.size()}, {"uri", "missing.bin"}}};

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <stb_image.h>
 
+#include <array>
 #include <cstring>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -119,7 +121,7 @@ const json& arrayField(const json& root, const char* key) {
 
 // What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
 // views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
-void precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
+json precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
   json root;
   try {
     const int maxDepth = limits.maxJsonDepth;
@@ -176,6 +178,98 @@ void precheckJson(const char* text, std::size_t length, std::int64_t binChunkByt
     if (images[i].contains("bufferView") && unsignedField(images[i], "bufferView", where, 0) >= views.size())
       throw AssetError(where + ".bufferView is not a buffer view of the file");
   }
+  return root;
+}
+
+// base64 (RFC 4648, padding optional); nullopt on any other character.
+std::optional<std::vector<std::uint8_t>> decodeBase64(const char* text, std::size_t length) {
+  static const auto table = [] {
+    std::array<std::int8_t, 256> t{};
+    t.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i) t[static_cast<unsigned char>(alphabet[i])] = static_cast<std::int8_t>(i);
+    return t;
+  }();
+  while (length > 0 && text[length - 1] == '=') --length;
+  std::vector<std::uint8_t> out;
+  out.reserve(length / 4 * 3 + 3);
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < length; ++i) {
+    const std::int8_t v = table[static_cast<unsigned char>(text[i])];
+    if (v < 0) return std::nullopt;
+    bits = (bits << 6) | static_cast<std::uint32_t>(v);
+    if (++count == 4) {
+      out.insert(out.end(), {static_cast<std::uint8_t>(bits >> 16), static_cast<std::uint8_t>(bits >> 8), static_cast<std::uint8_t>(bits)});
+      bits = 0;
+      count = 0;
+    }
+  }
+  if (count == 1) return std::nullopt;
+  if (count == 2) out.push_back(static_cast<std::uint8_t>(bits >> 4));
+  if (count == 3) out.insert(out.end(), {static_cast<std::uint8_t>(bits >> 10), static_cast<std::uint8_t>(bits >> 2)});
+  return out;
+}
+
+void appendU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+// A .gltf whose largest buffer is a base64 data URI, rewritten as the equivalent GLB (that buffer
+// decoded into the BIN chunk, moved to index 0): tinygltf then skips copying and decoding a
+// string of tens of megabytes, which made a 1M-triangle embedded .gltf take ~2.7 s instead of
+// ~0.4 s. Nullopt when the file has no data-URI buffer.
+std::optional<std::vector<std::uint8_t>> embeddedBufferAsGlb(json root) {
+  if (!root.contains("buffers")) return std::nullopt;
+  json& buffers = root["buffers"];
+  std::optional<std::size_t> largest;
+  std::size_t largestLength = 0;
+  for (std::size_t i = 0; i < buffers.size(); ++i) {
+    const auto uri = buffers[i].find("uri");
+    if (uri == buffers[i].end() || !uri->is_string()) continue;
+    const std::string& text = uri->get_ref<const std::string&>();
+    if (text.rfind("data:", 0) == 0 && text.find(";base64,") != std::string::npos && text.size() > largestLength) {
+      largest = i;
+      largestLength = text.size();
+    }
+  }
+  if (!largest) return std::nullopt;
+  const std::string& uri = buffers[*largest]["uri"].get_ref<const std::string&>();
+  const std::size_t start = uri.find(";base64,") + 8;
+  std::optional<std::vector<std::uint8_t>> data = decodeBase64(uri.data() + start, uri.size() - start);
+  const std::string where = "buffers[" + std::to_string(*largest) + "]";
+  if (!data) throw AssetError(where + ": the data URI is not valid base64");
+  const std::uint64_t declared = buffers[*largest].value("byteLength", std::uint64_t{0});
+  if (data->size() < declared)
+    throw AssetError(where + ": the data URI holds " + std::to_string(data->size()) + " bytes, byteLength says " +
+                     std::to_string(declared));
+  data->resize(static_cast<std::size_t>(declared));
+  // Move the buffer to index 0 (only buffer 0 may live in the BIN chunk) and renumber the views.
+  const auto moved = static_cast<std::uint64_t>(*largest);
+  std::swap(buffers[0], buffers[*largest]);
+  buffers[0].erase("uri");
+  if (root.contains("bufferViews"))
+    for (json& view : root["bufferViews"]) {
+      const std::uint64_t b = view.value("buffer", std::uint64_t{0});
+      if (b == moved) view["buffer"] = 0;
+      else if (b == 0) view["buffer"] = moved;
+    }
+  std::string text = root.dump();
+  while (text.size() % 4) text += ' ';
+  while (data->size() % 4) data->push_back(0);
+  std::vector<std::uint8_t> glb = {'g', 'l', 'T', 'F'};
+  const std::uint64_t total = 12 + 8 + text.size() + 8 + data->size();
+  if (total > 0xFFFFFFFFu) return std::nullopt;  // leave it to tinygltf's own path
+  glb.reserve(static_cast<std::size_t>(total));
+  appendU32(glb, 2);
+  appendU32(glb, static_cast<std::uint32_t>(total));
+  appendU32(glb, static_cast<std::uint32_t>(text.size()));
+  appendU32(glb, 0x4E4F534Au);
+  glb.insert(glb.end(), text.begin(), text.end());
+  appendU32(glb, static_cast<std::uint32_t>(data->size()));
+  appendU32(glb, 0x004E4942u);
+  glb.insert(glb.end(), data->begin(), data->end());
+  return glb;
 }
 
 std::uint32_t readU32(const std::uint8_t* p) {
@@ -213,7 +307,9 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
     if (bytes[0] != '{' && bytes[0] != ' ' && bytes[0] != '\n' && bytes[0] != '\r' && bytes[0] != '\t' &&
         bytes[0] != 0xEF)
       throw AssetError("neither glTF JSON nor GLB (bad magic)");
-    precheckJson(reinterpret_cast<const char*>(bytes), size, -1, limits);
+    json root = precheckJson(reinterpret_cast<const char*>(bytes), size, -1, limits);
+    if (const std::optional<std::vector<std::uint8_t>> glb = embeddedBufferAsGlb(std::move(root)))
+      return loadGltfMemory(glb->data(), glb->size(), baseDir, limits);
   }
 
   CallbackState state{&limits};

@@ -1,6 +1,7 @@
 // shadowfit_gltf_samples: writes the sample glTF files of gltf_builder.hpp to disk.
 //   corpus DIR             the fuzzer's seed corpus (fuzz/corpus is generated with this)
-//   grid TRIANGLES FILE    a static grid of about TRIANGLES triangles (.glb), for load timing
+//   grid TRIANGLES FILE    a static grid of about TRIANGLES triangles, for load timing: FILE.glb, or
+//                          FILE.gltf with the buffer in a base64 data URI
 //   strip FILE / quad FILE the skinned strip and the textured quad (.glb)
 #include "gltf/gltf_builder.hpp"
 
@@ -25,7 +26,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (what == "grid" && argc == 4) {
-      grid(std::strtoull(argv[2], nullptr, 10)).writeGlb(argv[3]);
+      const GltfBuilder b = grid(std::strtoull(argv[2], nullptr, 10));
+      const std::string file = argv[3];
+      if (file.size() > 5 && file.substr(file.size() - 5) == ".gltf") {
+        const std::string text = b.gltfWithDataUri();
+        writeBytes(file, std::vector<std::uint8_t>(text.begin(), text.end()));
+      } else {
+        b.writeGlb(file);
+      }
       return 0;
     }
     if ((what == "strip" || what == "quad") && argc == 3) {
