@@ -103,12 +103,12 @@ std::vector<BadFile> badFiles() {
          b.json["extras"] = deep;
        })},
       {"bad-base64.gltf", "not valid base64", [](const std::string&) {
-         json doc = test::skinnedStrip().json;
+         json doc = {{"asset", {{"version", "2.0"}}}};
          doc["buffers"] = {{{"byteLength", 8}, {"uri", "data:application/octet-stream;base64,AAAA*AAA"}}};
          return bytesOf(doc.dump());
        }},
       {"short-data-uri.gltf", "byteLength says", [](const std::string&) {
-         json doc = test::skinnedStrip().json;
+         json doc = {{"asset", {{"version", "2.0"}}}};
          doc["buffers"] = {{{"byteLength", 1000}, {"uri", "data:application/octet-stream;base64,AAAAAAAA"}}};
          return bytesOf(doc.dump());
        }},
