@@ -15,6 +15,8 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a includes the GLFW and OpenGL 3 backends
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -100,6 +102,15 @@ target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY TINYGLTF_NO_STB_
           $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
 target_compile_options(shadowfit PRIVATE ${SHADOWFIT_WARNINGS})
 
+# The interactive viewer: GLFW window + Dear ImGui over the testbed renderer.
+add_library(shadowfit_view STATIC
+  src/view/camera_controller.cpp
+  src/view/input_script.cpp
+  src/view/viewer.cpp)
+target_include_directories(shadowfit_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shadowfit_view PUBLIC shadowfit PRIVATE PkgConfig::GLFW PkgConfig::IMGUI embree)
+target_compile_options(shadowfit_view PRIVATE ${SHADOWFIT_WARNINGS})
+
 # The testbed's command-line front end; a thin layer over the library.
 add_library(shadowfit_cli_lib STATIC
   src/cli/cli_main.cpp
@@ -109,9 +120,10 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_compare.cpp
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp
+  src/cli/cli_view.cpp
   src/cli/technique_list.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit CLI11::CLI11)
+target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit shadowfit_view CLI11::CLI11)
 target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})
 
 add_executable(shadowfit_cli src/cli/main.cpp)

@@ -14,6 +14,7 @@ add_executable(shadowfit_tests
   test_support.cpp
   gltf_test.cpp
   gltf_bad_files_test.cpp
+  view_test.cpp
   context_test.cpp
   shader_library_test.cpp
   light_fit_test.cpp
@@ -27,7 +28,7 @@ add_executable(shadowfit_tests
   light_fitter_test.cpp
   filter_test.cpp
   bench_test.cpp)
-target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>")
 target_compile_options(shadowfit_tests PRIVATE ${SHADOWFIT_WARNINGS})

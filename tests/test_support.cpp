@@ -60,9 +60,11 @@ std::string makeTempFolder(const std::string& stem) {
   return folder.string();
 }
 
-CommandResult runShadowfit(const std::vector<std::string>& arguments) {
+CommandResult runShadowfit(const std::vector<std::string>& arguments, const std::vector<std::string>& prefix) {
   const std::string folder = makeTempFolder("cmd");
-  std::string command = shellQuote(SHADOWFIT_EXECUTABLE);
+  std::string command;
+  for (const std::string& p : prefix) command.append(shellQuote(p)).append(" ");
+  command.append(shellQuote(SHADOWFIT_EXECUTABLE));
   // Appended piece by piece: GCC 12 warns (wrongly, -Wrestrict) on `" " + std::string`.
   for (const std::string& a : arguments) command.append(" ").append(shellQuote(a));
   command.append(" >").append(shellQuote(folder + "/out"));

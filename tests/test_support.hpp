@@ -47,8 +47,9 @@ struct CommandResult {
   std::string err;
 };
 
-// Runs the shadowfit executable built alongside the tests with `arguments` (shell-quoted here).
-CommandResult runShadowfit(const std::vector<std::string>& arguments);
+// Runs the shadowfit executable built alongside the tests with `arguments` (shell-quoted here),
+// after `prefix` (e.g. {"xvfb-run", "-a"}, or {"env", "-u", "DISPLAY"}).
+CommandResult runShadowfit(const std::vector<std::string>& arguments, const std::vector<std::string>& prefix = {});
 
 // A fresh empty folder under the system temp folder.
 std::string makeTempFolder(const std::string& stem);

@@ -88,6 +88,25 @@ Scene SceneOptions::makeScene() const {
   return std::move(*built);
 }
 
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, const std::string& defaultName) {
+  technique = *parseTechnique(defaultName);
+  command
+      .add_option_function<std::string>(
+          "--technique", [&technique](const std::string& v) { technique = *parseTechnique(v); },
+          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1) or fit-shadowed (thesis 3.2)")
+      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed"}))
+      ->default_str(defaultName);
+}
+
+void addFilterOption(CLI::App& command, ShadowFilter& filter) {
+  command
+      .add_option_function<std::string>(
+          "--filter", [&filter](const std::string& v) { filter = *ShadowFilter::parse(v); },
+          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7")
+      ->check(CLI::IsMember(ShadowFilter::names()))
+      ->default_str("point");
+}
+
 std::string checkShadowResolution(const std::string& text) {
   long n = 0;
   try {

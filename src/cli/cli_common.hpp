@@ -64,6 +64,9 @@ struct SceneOptions {
 void addSceneOptions(CLI::App& command, SceneOptions& options);
 // "basic" -> SceneBounds, "fit-visible", "fit-shadowed"; nullopt for anything else.
 std::optional<FitTechnique> parseTechnique(const std::string& name);
+// Adds --technique (basic, fit-visible, fit-shadowed) and --filter (ShadowFilter::names()).
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, const std::string& defaultName);
+void addFilterOption(CLI::App& command, ShadowFilter& filter);
 // Adds --out with the given default.
 void addOutOption(CLI::App& command, std::string& out);
 // Adds --shadow-res (a power of two in 64..16384).

@@ -23,6 +23,7 @@ int runMain(int argc, const char* const* argv) {
   runners["compare"] = addCompareCommand(app);
   runners["bench"] = addBenchCommand(app);
   runners["export"] = addExportCommand(app);
+  runners["view"] = addViewCommand(app);
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {

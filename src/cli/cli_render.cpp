@@ -99,18 +99,8 @@ CommandRunner addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
-  command
-      ->add_option_function<std::string>(
-          "--technique", [options](const std::string& v) { options->technique = *parseTechnique(v); },
-          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1) or fit-shadowed (thesis 3.2)")
-      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed"}))
-      ->default_str("basic");
-  command
-      ->add_option_function<std::string>(
-          "--filter", [options](const std::string& v) { options->filter = *ShadowFilter::parse(v); },
-          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9")
-      ->check(CLI::IsMember(ShadowFilter::names()))
-      ->default_str("point");
+  addTechniqueOption(*command, options->technique, "basic");
+  addFilterOption(*command, options->filter);
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
   command->add_flag("--gpu-times", options->gpuTimes,

@@ -15,6 +15,7 @@ CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addCompareCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
 CommandRunner addExportCommand(CLI::App& app);
+CommandRunner addViewCommand(CLI::App& app);
 
 // Parses argv and runs the chosen subcommand; the whole command line tool. Returns the exit code.
 int runMain(int argc, const char* const* argv);

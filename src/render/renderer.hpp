@@ -70,6 +70,8 @@ class Renderer {
   GLuint controlTexture() const { return controlTarget_.id(); }
   const CameraMatrices& camera() const { return camera_; }
   GLuint shadowMapTexture() const { return shadowMap_.id(); }
+  // The finished frame (sRGB colour): blit it to show it (the viewer does).
+  GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
 
  private:
   void coarsePass();

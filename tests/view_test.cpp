@@ -1,0 +1,172 @@
+// `shadowfit view` without a person: scripts parse (and bad lines are named), the camera
+// controller moves as dragged, there is a clear error without a display, and under Xvfb a script
+// that switches technique and moves the camera yields screenshots that show the scene and the
+// panel and change with the technique.
+#include "test_support.hpp"
+#include "view/camera_controller.hpp"
+#include "view/input_script.hpp"
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include <GLFW/glfw3.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+TEST(ViewScript, ParsesEventsInFrameOrder) {
+  const std::vector<ScriptEvent> events = parseInputScript(
+      "# comment\n"
+      "5 key 3\n"
+      "2 mouse-down left 10 20   # drag\n"
+      "3 mouse-move 30 40\n"
+      "4 mouse-up left 30 40\n"
+      "6 key-down w\n7 key-up w\n8 scroll -1.5\n9 screenshot out/a.png\n10 quit\n",
+      "s.txt");
+  ASSERT_EQ(events.size(), 9u);
+  EXPECT_EQ(events[0].type, ScriptEvent::Type::MouseDown);
+  EXPECT_EQ(events[0].button, GLFW_MOUSE_BUTTON_LEFT);
+  EXPECT_EQ(events[0].position, glm::vec2(10, 20));
+  EXPECT_EQ(events[3].type, ScriptEvent::Type::Key);
+  EXPECT_EQ(events[3].key, GLFW_KEY_3);
+  EXPECT_EQ(events[4].key, GLFW_KEY_W);
+  EXPECT_FLOAT_EQ(events[6].scroll, -1.5f);
+  EXPECT_EQ(events[7].file, "out/a.png");
+  EXPECT_EQ(events[8].type, ScriptEvent::Type::Quit);
+}
+
+TEST(ViewScript, BadLinesAreNamedWithFileAndLine) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"1 key 3\nx key 3\n", "s.txt:2: expected a frame number, got 'x'"},
+      {"1 jump\n", "s.txt:1: unknown event 'jump'"},
+      {"1 key ctrl\n", "s.txt:1: unknown key 'ctrl'"},
+      {"1 mouse-down side 1 2\n", "s.txt:1: unknown mouse button 'side'"},
+      {"1 mouse-move 1\n", "s.txt:1: expected X Y"},
+      {"1 quit now\n", "s.txt:1: unexpected 'now'"},
+      {"-1 quit\n", "s.txt:1: expected a frame number"},
+  };
+  for (const auto& [text, message] : cases) {
+    try {
+      parseInputScript(text, "s.txt");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ViewCamera, OrbitKeepsItsDistanceAndFlyMovesAlongTheView) {
+  CameraController c;
+  c.mode = CameraMode::Orbit;
+  c.startFrom(CameraPose{{0.0f, 2.0f, 8.0f}, {0.0f, 1.0f, 0.0f}, 0.9f});
+  const float distance = glm::length(c.pose().wsEye - c.pose().wsTarget);
+  c.drag({200.0f, -50.0f});
+  EXPECT_NEAR(glm::length(c.pose().wsEye - c.pose().wsTarget), distance, 1e-4f);
+  EXPECT_GT(glm::length(c.pose().wsEye - glm::vec3(0.0f, 2.0f, 8.0f)), 1.0f);  // it turned
+  EXPECT_EQ(c.pose().wsTarget, glm::vec3(0.0f, 1.0f, 0.0f));
+  c.scroll(3.0f);
+  EXPECT_LT(glm::length(c.pose().wsEye - c.pose().wsTarget), distance);  // scrolling in: closer
+
+  CameraController fly;
+  fly.mode = CameraMode::Fly;
+  fly.startFrom(CameraPose{{0.0f, 1.0f, 5.0f}, {0.0f, 1.0f, 0.0f}, 0.9f});
+  fly.move({1.0f, 0.0f, 0.0f}, 1.0f);  // forward for a second
+  const CameraPose p = fly.pose();
+  EXPECT_NEAR(p.wsEye.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(p.wsEye.y, 1.0f, 1e-5f);
+  EXPECT_NEAR(p.wsEye.z, 5.0f - fly.flySpeed(), 1e-4f);
+}
+
+TEST(View, WithoutADisplaySaysWhatToDo) {
+  const test::CommandResult r = test::runShadowfit({"view", "--frames", "1"}, {"env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("shadowfit render"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+}
+
+TEST(View, BadScriptIsRefusedBeforeAWindowOpens) {
+  const std::string folder = test::makeTempFolder("view-bad-script");
+  std::ofstream(folder + "/s.txt") << "1 key 3\n2 dance\n";
+  const test::CommandResult r = test::runShadowfit({"view", "--script", folder + "/s.txt"}, {"env", "-u", "DISPLAY"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(folder + "/s.txt:2: unknown event 'dance'"), std::string::npos) << r.err;
+}
+
+struct Rgb {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+  // Standard deviation of the luminance in the rectangle: 0 for a blank region.
+  double contrast(int x0, int y0, int x1, int y1) const {
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const unsigned char* p = &pixels[3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x))];
+        const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+        sum += l, sum2 += l * l, ++n;
+      }
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  }
+};
+
+Rgb load(const std::string& path) {
+  Rgb image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (!data) return image;
+  image.pixels.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  stbi_image_free(data);
+  return image;
+}
+
+double meanDifference(const Rgb& a, const Rgb& b, int x0, int y0, int x1, int y1) {
+  double sum = 0.0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width) + static_cast<std::size_t>(x)) + static_cast<std::size_t>(c);
+        sum += std::abs(static_cast<int>(a.pixels[i]) - static_cast<int>(b.pixels[i]));
+      }
+  return sum / (3.0 * (x1 - x0) * (y1 - y0));
+}
+
+TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-xvfb");
+  // Close-up of the walker (t = 12): basic, then fit-shadowed, then the camera dragged round.
+  std::ofstream(folder + "/script.txt") << "0 key space          # pause the animation\n"
+                                           "0 key 1\n"
+                                           "3 screenshot " << folder << "/basic.png\n"
+                                           "4 key 3\n"
+                                           "7 screenshot " << folder << "/fit.png\n"
+                                           "8 mouse-down left 500 200\n"
+                                           "9 mouse-move 560 210\n"
+                                           "10 mouse-up left 560 210\n"
+                                           "12 quit\n";
+  const test::CommandResult r = test::runShadowfit(
+      {"view", "--size", "640x360", "--time", "12", "--shadow-res", "512", "--script", folder + "/script.txt",
+       "--screenshot", folder + "/last.png"},
+      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("viewed 13 frames"), std::string::npos) << r.out;
+  const Rgb basic = load(folder + "/basic.png"), fit = load(folder + "/fit.png"), moved = load(folder + "/last.png");
+  for (const Rgb* image : {&basic, &fit, &moved}) {
+    ASSERT_EQ(image->width, 640);
+    ASSERT_EQ(image->height, 360);
+  }
+  // The panel (top left) and the scene (right of it) both hold a picture, not a flat colour.
+  EXPECT_GT(basic.contrast(10, 10, 200, 120), 20.0) << "panel";
+  EXPECT_GT(basic.contrast(360, 40, 630, 350), 8.0) << "scene";
+  // The technique changes the scene's shadows (and the panel's technique line); the drag moves it.
+  EXPECT_GT(meanDifference(basic, fit, 360, 40, 630, 350), 0.2);
+  EXPECT_GT(meanDifference(fit, moved, 360, 40, 630, 350), 2.0);
+}
+
+}  // namespace
+}  // namespace shadowfit
