@@ -97,11 +97,16 @@ std::vector<BadFile> badFiles() {
          return bytesOf(doc.dump());
        }},
       {"cycle.glb", "cycle", stripWith([](GltfBuilder& b) { b.json["nodes"][1]["children"] = {0}; })},
-      {"deep.glb", "nested deeper", stripWith([](GltfBuilder& b) {
-         json deep = json::array();
-         for (int i = 0; i < 5000; ++i) deep = json::array({deep});
-         b.json["extras"] = deep;
-       })},
+      {"deep.glb", "nested deeper", [](const std::string&) {
+         // Made as text: a nlohmann::json this deep would overflow the test's own stack on copy.
+         const GltfBuilder b = test::skinnedStrip();
+         json doc = b.json;
+         doc["buffers"] = {{{"byteLength", b.bin.size()}}};
+         std::string text = doc.dump();
+         text.pop_back();  // the closing brace
+         text += ",\"extras\":" + std::string(5000, '[') + std::string(5000, ']') + "}";
+         return test::packGlb(text, b.bin);
+       }},
       {"bad-base64.gltf", "not valid base64", [](const std::string&) {
          json doc = {{"asset", {{"version", "2.0"}}}};
          doc["buffers"] = {{{"byteLength", 8}, {"uri", "data:application/octet-stream;base64,AAAA*AAA"}}};

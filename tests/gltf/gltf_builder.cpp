@@ -99,10 +99,13 @@ template int GltfBuilder::addIntegers(const std::vector<std::int16_t>&, const ch
 
 std::vector<std::uint8_t> GltfBuilder::glb() const {
   nlohmann::json document = json;
+  if (!bin.empty()) document["buffers"] = {{{"byteLength", bin.size()}}};
+  return packGlb(document.dump(), bin);
+}
+
+std::vector<std::uint8_t> packGlb(std::string text, const std::vector<std::uint8_t>& bin) {
   std::vector<std::uint8_t> payload = bin;
   while (payload.size() % 4) payload.push_back(0);
-  if (!payload.empty()) document["buffers"] = {{{"byteLength", bin.size()}}};
-  std::string text = document.dump();
   while (text.size() % 4) text += ' ';
   const std::size_t total = 12 + 8 + text.size() + (payload.empty() ? 0 : 8 + payload.size());
   std::vector<std::uint8_t> out = {'g', 'l', 'T', 'F'};
