@@ -145,9 +145,9 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
                                            "3 screenshot " << folder << "/basic.png\n"
                                            "4 key 3\n"
                                            "7 screenshot " << folder << "/fit.png\n"
-                                           "8 mouse-down left 500 200\n"
-                                           "9 mouse-move 560 210\n"
-                                           "10 mouse-up left 560 210\n"
+                                           "8 mouse-down left 100 200\n"
+                                           "9 mouse-move 160 210\n"
+                                           "10 mouse-up left 160 210\n"
                                            "12 quit\n";
   const test::CommandResult r = test::runShadowfit(
       {"view", "--size", "640x360", "--time", "12", "--shadow-res", "512", "--script", folder + "/script.txt",
@@ -160,12 +160,12 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
     ASSERT_EQ(image->width, 640);
     ASSERT_EQ(image->height, 360);
   }
-  // The panel (top left) and the scene (right of it) both hold a picture, not a flat colour.
-  EXPECT_GT(basic.contrast(10, 10, 200, 120), 20.0) << "panel";
-  EXPECT_GT(basic.contrast(360, 40, 630, 350), 8.0) << "scene";
+  // The panel (top right) and the scene (left of it) both hold a picture, not a flat colour.
+  EXPECT_GT(basic.contrast(440, 10, 630, 120), 20.0) << "panel";
+  EXPECT_GT(basic.contrast(10, 40, 280, 350), 8.0) << "scene";
   // The technique changes the scene's shadows (and the panel's technique line); the drag moves it.
-  EXPECT_GT(meanDifference(basic, fit, 360, 40, 630, 350), 0.2);
-  EXPECT_GT(meanDifference(fit, moved, 360, 40, 630, 350), 2.0);
+  EXPECT_GT(meanDifference(basic, fit, 10, 40, 280, 350), 0.2);
+  EXPECT_GT(meanDifference(fit, moved, 10, 40, 280, 350), 2.0);
 }
 
 }  // namespace

@@ -122,6 +122,7 @@ class Viewer {
   bool leftDown_ = false, rightDown_ = false;
   std::array<bool, GLFW_KEY_LAST + 1> held_{};
   bool quit_ = false;
+  bool scripted_ = false;  // handling a script's event
 
   std::deque<float> frameMs_;
   std::array<double, kPassCount> passMs_{};  // smoothed
@@ -194,7 +195,7 @@ void Viewer::setTechnique(FitTechnique t) {
 void Viewer::onKey(int key, int action, int mods) {
   if (key < 0 || key > GLFW_KEY_LAST) return;
   if (action == GLFW_RELEASE) held_[static_cast<std::size_t>(key)] = false;
-  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard) return;
+  if (!scripted_ && ImGui::GetIO().WantCaptureKeyboard) return;
   if (action == GLFW_PRESS) held_[static_cast<std::size_t>(key)] = true;
   if (action != GLFW_PRESS) return;
   const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
@@ -244,7 +245,7 @@ void Viewer::onKey(int key, int action, int mods) {
 
 void Viewer::onMouseButton(int button, int action) {
   const bool down = action == GLFW_PRESS;
-  if (down && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  if (down && !scripted_ && ImGui::GetIO().WantCaptureMouse) return;
   if (button == GLFW_MOUSE_BUTTON_LEFT) {
     if (down && camera_.mode == CameraMode::Path) {  // dragging the view leaves the path for an orbit
       camera_.mode = CameraMode::Orbit;
@@ -266,7 +267,7 @@ void Viewer::onCursor(const glm::vec2& position) {
 }
 
 void Viewer::onScroll(float steps) {
-  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
+  if (!scripted_ && ImGui::GetIO().WantCaptureMouse) return;
   if (camera_.mode == CameraMode::Path) {
     camera_.mode = CameraMode::Orbit;
     camera_.startFrom(scene_.cameraPath.evaluate(time_));
@@ -276,6 +277,7 @@ void Viewer::onScroll(float steps) {
 
 void Viewer::applyScript(long frame, std::vector<std::string>& screenshots) {
   const std::vector<ScriptEvent>& script = options_.script;
+  scripted_ = true;  // aimed at the view: the panel's capture of the real pointer does not apply
   for (; scriptNext_ < script.size() && script[scriptNext_].frame <= frame; ++scriptNext_) {
     const ScriptEvent& e = script[scriptNext_];
     switch (e.type) {
@@ -290,6 +292,7 @@ void Viewer::applyScript(long frame, std::vector<std::string>& screenshots) {
       case ScriptEvent::Type::Quit: quit_ = true; break;
     }
   }
+  scripted_ = false;
 }
 
 void Viewer::rebuildIfNeeded(int width, int height) {
@@ -352,7 +355,8 @@ void Viewer::drawLightView() {
 
 void Viewer::drawPanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(6, 6), ImGuiCond_Once);
+  // Top right: the in-frame shadow-map inset sits in the lower left.
+  ImGui::SetNextWindowPos(ImVec2(display.x - 6.0f, 6.0f), ImGuiCond_Once, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(200, 60), ImVec2(300, std::max(60.0f, display.y - 12.0f)));
   ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, 0.45f * display.x), 0), ImGuiCond_Once);
   ImGui::SetNextWindowBgAlpha(0.85f);
