@@ -93,6 +93,77 @@ TEST(Gltf, StepAndCubicSplineSamplersByHand) {
   expectNear(skinnedPositions(rest, 1.0)[2 * 8 + 1], {0.1f, 2.0f, 0.0f}, "no animation: bind pose");
 }
 
+TEST(Gltf, StripsFansNonIndexedAndMissingNormals) {
+  // One quad four ways: a triangle strip and a fan (both non-indexed), an indexed list, and a
+  // list without normals (flat normals, so three vertices per triangle).
+  GltfBuilder b;
+  const int strip = b.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3");  // zig-zag order
+  const int fan = b.addFloats({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, "VEC3");    // around the corner
+  const int normals = b.addFloats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+  const int indices = b.addIntegers(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3}, "SCALAR");
+  b.add("meshes", {{"primitives",
+                    {{{"attributes", {{"POSITION", strip}, {"NORMAL", normals}}}, {"mode", 5}},
+                     {{"attributes", {{"POSITION", fan}, {"NORMAL", normals}}}, {"mode", 6}},
+                     {{"attributes", {{"POSITION", fan}, {"NORMAL", normals}}}, {"indices", indices}},
+                     {{"attributes", {{"POSITION", fan}}}, {"indices", indices}}}}});
+  b.add("nodes", {{"mesh", 0}});
+  const Scene scene = importBytes(b.glb());
+  ASSERT_EQ(scene.staticMeshes.size(), 4u);
+  for (const StaticMeshSet& set : scene.staticMeshes) {
+    ASSERT_EQ(set.mesh.triangleCount(), 2u) << set.name;
+    float area = 0.0f;
+    for (std::size_t t = 0; t < 6; t += 3) {
+      const glm::vec3 a = set.mesh.vertices[set.mesh.indices[t]].position, c = set.mesh.vertices[set.mesh.indices[t + 1]].position,
+                      d = set.mesh.vertices[set.mesh.indices[t + 2]].position;
+      area += 0.5f * glm::length(glm::cross(c - a, d - a));
+    }
+    EXPECT_NEAR(area, 1.0f, 1e-6f) << set.name << ": the two triangles tile the unit quad";
+  }
+  const StaticMesh& flat = scene.staticMeshes[3].mesh;
+  EXPECT_EQ(flat.vertices.size(), 6u);
+  for (const StaticVertex& v : flat.vertices) EXPECT_NEAR(std::abs(v.normal.z), 1.0f, 1e-6f);
+}
+
+TEST(Gltf, SparseAccessorSubstitutesItsValues) {
+  // POSITION is a dense accessor of three vertices with vertex 2 replaced by a sparse substitution.
+  GltfBuilder b;
+  const int dense = b.addFloats({0, 0, 0, 1, 0, 0, 9, 9, 9}, "VEC3");
+  const std::vector<std::uint8_t> which = {2};
+  const std::vector<float> value = {0, 1, 0};
+  const int whichView = b.addView(which.data(), which.size());
+  const int valueView = b.addView(value.data(), value.size() * sizeof(float));
+  b.json["accessors"][static_cast<std::size_t>(dense)]["sparse"] = {{"count", 1},
+                                          {"indices", {{"bufferView", whichView}, {"componentType", 5121}}},
+                                          {"values", {{"bufferView", valueView}}}};
+  b.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", dense}}}}}}});
+  b.add("nodes", {{"mesh", 0}});
+  const Scene scene = importBytes(b.glb());
+  ASSERT_EQ(scene.staticMeshes.size(), 1u);
+  const StaticMesh& mesh = scene.staticMeshes[0].mesh;
+  ASSERT_EQ(mesh.vertices.size(), 3u);  // flat normals: one triangle
+  EXPECT_EQ(mesh.vertices[2].position, glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+TEST(Gltf, TwoSkinsInOneFileMoveIndependently) {
+  // A second rig (nodes 3, 4) 2 m to the side binds a second copy of the strip; "bend" animates
+  // only the first rig's tip.
+  GltfBuilder b = test::skinnedStrip();
+  b.add("nodes", {{"name", "root2"}, {"translation", {2.0, 0.0, 0.0}}, {"children", {4}}});
+  b.add("nodes", {{"name", "tip2"}, {"translation", {0.0, 1.0, 0.0}}});
+  nlohmann::json skin = b.json["skins"][0];
+  skin["joints"] = {3, 4};
+  b.add("skins", skin);
+  b.add("nodes", {{"name", "strip2"}, {"mesh", 0}, {"skin", 1}});
+  b.json["scenes"][0]["nodes"] = {0, 2, 3, 5};
+  const Scene scene = importBytes(b.glb(), "bend");
+  ASSERT_EQ(scene.characters.size(), 2u);
+  const std::vector<glm::vec3> first = skinnedPositions(scene, 1.0);
+  const Character& second = scene.characters[1];
+  const std::vector<glm::mat4> skin2 = second.skinMatrices(1.0);
+  expectNear(first[2 * 8 + 1], {-1.0f, 1.1f, 0.0f}, "first rig bent");
+  expectNear(skinPosition(second.mesh.vertices[2 * 8 + 1], skin2), {2.1f, 2.0f, 0.0f}, "second rig at rest, moved");
+}
+
 TEST(Gltf, UnknownAnimationNamesTheOnesThereAre) {
   try {
     importBytes(test::skinnedStrip().glb(), "walk");
