@@ -1,5 +1,6 @@
 #include "view/viewer.hpp"
 
+#include "gl/shader_library.hpp"
 #include "reference/ray_scene.hpp"
 #include "reference/shadow_metrics.hpp"
 #include "render/metrics_pass.hpp"
@@ -70,6 +71,45 @@ struct Overlay {
 
 enum class OverlayMode { None, TexelDensity, Error };
 
+// A depth map drawn into a small RGBA8 texture for the panel (shaders/shadow_inset.frag).
+class DepthThumbnail {
+ public:
+  static constexpr int kSide = 128;
+  DepthThumbnail() {
+    program_ = gl::ShaderLibrary().build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
+    texture_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture_.id(), 1, GL_RGBA8, kSide, kSide);
+    framebuffer_ = gl::createFramebuffer();
+    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0);
+    sampler_ = gl::createSampler();
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    vertexArray_ = gl::createVertexArray();
+  }
+  void draw(GLuint depthTexture) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, kSide, kSide);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glBindTextureUnit(1, depthTexture);  // shadow_inset.frag's unit
+    glBindSampler(1, sampler_.id());
+    glUseProgram(program_.id());
+    glProgramUniform2f(program_.id(), 0, static_cast<float>(kSide), static_cast<float>(kSide));
+    glBindVertexArray(vertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindSampler(1, 0);
+  }
+  GLuint texture() const { return texture_.id(); }
+
+ private:
+  gl::Program program_;
+  gl::Texture texture_;
+  gl::Framebuffer framebuffer_;
+  gl::Sampler sampler_;
+  gl::VertexArray vertexArray_;
+};
+
 class Viewer {
  public:
   Viewer(Scene scene, const ViewerOptions& options);
@@ -116,6 +156,8 @@ class Viewer {
   Overlay overlay_;
   std::optional<ShadowMetrics> errorMetrics_;
   std::optional<LightCrop> crop_;
+  std::unique_ptr<DepthThumbnail> thumbnail_;  // the scene fit's map (S' or basic's) for the light view
+  bool thumbnailValid_ = false;
 
   // Input state (real or scripted).
   glm::vec2 cursor_{0.0f};
@@ -173,6 +215,7 @@ Viewer::Viewer(Scene scene, const ViewerOptions& options)
 
 Viewer::~Viewer() {
   overlay_.texture = {};
+  thumbnail_.reset();
   metrics_.reset();
   renderer_.reset();
   ImGui_ImplOpenGL3_Shutdown();
@@ -328,11 +371,16 @@ void Viewer::updateOverlay() {
 }
 
 void Viewer::drawLightView() {
-  // The scene fit's light space as a square, the fitted rectangle (crop T) outlined in it.
+  // The scene fit's light space as a square (its depth map where one exists), the fitted
+  // rectangle (crop T) outlined in it.
   const float side = 120.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(40, 40, 48, 255));
+  if (thumbnailValid_)  // the thumbnail's row 0 is the map's bottom: flip v
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(thumbnail_->texture())), origin,
+                   ImVec2(origin.x + side, origin.y + side), ImVec2(0, 1), ImVec2(1, 0));
+  else
+    draw->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(40, 40, 48, 255));
   draw->AddRect(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(160, 160, 160, 255));
   if (crop_ && crop_->fitted) {
     // fitted = scale * base + bias, so the crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
@@ -508,7 +556,18 @@ ViewerSummary Viewer::run() {
           passSeen_[p] = true;
         }
     crop_.reset();
-    if (settings_.inset && settings_.fit.technique != FitTechnique::SceneBounds) crop_ = renderer_->fitter().readCrop();
+    thumbnailValid_ = false;
+    if (settings_.inset) {
+      if (settings_.fit.technique != FitTechnique::SceneBounds) crop_ = renderer_->fitter().readCrop();
+      // Behind the rectangle, a map of the whole scene fit where one exists: S' (fit-shadowed) or
+      // basic's own map; fit-visible renders none.
+      const bool coarse = renderer_->fitter().needsCoarsePass();
+      if (coarse || settings_.fit.technique == FitTechnique::SceneBounds) {
+        if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
+        thumbnail_->draw(coarse ? renderer_->fitter().coarseMap() : renderer_->shadowMapTexture());
+        thumbnailValid_ = true;
+      }
+    }
     updateOverlay();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
