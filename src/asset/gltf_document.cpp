@@ -27,8 +27,8 @@ std::string firstLine(const std::string& text) {
   return line;
 }
 
-// The whole of a regular file, refusing devices, pipes and oversized files (which would hang or
-// exhaust memory).
+}  // namespace
+
 std::vector<std::uint8_t> readRegularFile(const std::string& path, std::uint64_t maxBytes) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) throw AssetError("cannot open '" + path + "': " + std::strerror(errno));
@@ -43,6 +43,8 @@ std::vector<std::uint8_t> readRegularFile(const std::string& path, std::uint64_t
     throw AssetError("cannot read '" + path + "'");
   return bytes;
 }
+
+namespace {
 
 struct CallbackState {
   const GltfLoadLimits* limits;

@@ -27,6 +27,10 @@ struct GltfDocument {
   std::vector<std::string> warnings;  // tinygltf's, one per line
 };
 
+// The whole of a regular file, refusing devices, pipes and files over `maxBytes` (which would hang
+// or exhaust memory). Throws AssetError.
+std::vector<std::uint8_t> readRegularFile(const std::string& path, std::uint64_t maxBytes);
+
 // Throws AssetError naming the problem (without the file name; callers add it).
 GltfDocument loadGltfFile(const std::string& path, const GltfLoadLimits& limits = {});
 // `baseDir` resolves relative uris; a .glb is recognised by its magic.

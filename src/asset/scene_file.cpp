@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -223,12 +222,19 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   json root;
 
   if (lowerExtension(path) == ".json") {
-    std::ifstream in(path);
-    if (!in) throw AssetError(path + ": cannot open");
+    constexpr std::uint64_t kMaxSceneFileBytes = 16u << 20;
+    constexpr int kMaxDepth = 16;  // the schema nests 4 deep
+    std::vector<std::uint8_t> text;
     try {
-      root = json::parse(in);
+      text = readRegularFile(path, kMaxSceneFileBytes);
+      root = json::parse(text.begin(), text.end(), [](int depth, json::parse_event_t, json&) {
+        if (depth > kMaxDepth) throw AssetError("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        return true;
+      });
     } catch (const json::exception& e) {
       throw AssetError(path + ": not valid JSON: " + e.what());
+    } catch (const AssetError& e) {
+      throw AssetError(path + ": " + e.what());
     }
     try {
       const Fields top(root, "", {"models", "ground", "sun", "spot", "camera"});
@@ -254,10 +260,10 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
       if (top.has("camera")) {
         const json& keys = top.at("camera");
         if (!keys.is_array() || keys.empty()) throw AssetError("camera must be a non-empty array of keys");
-        std::vector<CameraKey> path_;
+        std::vector<CameraKey> cameraKeys;
         for (std::size_t i = 0; i < keys.size(); ++i) {
           const Fields k(keys[i], "camera[" + std::to_string(i) + "]", {"time", "eye", "target", "fovDegrees"});
-          const double previous = path_.empty() ? -1.0 : path_.back().time;
+          const double previous = cameraKeys.empty() ? -1.0 : cameraKeys.back().time;
           const double t = k.number("time", i == 0 ? 0.0 : previous + 1.0, 0.0, 1e6);
           if (i == 0 && t != 0.0) throw AssetError(k.field("time") + " must be 0 for the first key");
           if (i > 0 && t <= previous) throw AssetError(k.field("time") + " must increase");
@@ -265,9 +271,9 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
           CameraPose pose{k.vector<3>("eye", {}), k.vector<3>("target", {}),
                           glm::radians(static_cast<float>(k.number("fovDegrees", kDefaultFovDegrees, 1.0, 170.0)))};
           if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f) throw AssetError(k.field("target") + " must differ from eye");
-          path_.push_back(CameraKey{t, pose});
+          cameraKeys.push_back(CameraKey{t, pose});
         }
-        cameraPath = CameraPath(std::move(path_));
+        cameraPath = CameraPath(std::move(cameraKeys));
       }
     } catch (const ModelFileError&) {
       throw;
