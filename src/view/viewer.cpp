@@ -455,46 +455,46 @@ void Viewer::drawPanel() {
   }
 
   if (ImGui::CollapsingHeader("animation, camera, sun")) {
-  if (ImGui::Button(playing_ ? "pause (space)" : "play (space)")) playing_ = !playing_;
-  ImGui::SameLine();
-  ImGui::SliderFloat("speed", &speed_, 0.0f, 4.0f, "%.2fx");
-  float t = static_cast<float>(time_);
-  if (ImGui::SliderFloat("time (<- ->)", &t, 0.0f, static_cast<float>(std::max(20.0, scenePath_.duration())), "%.2f s"))
-    time_ = t;
-  int mode = static_cast<int>(camera_.mode);
-  const char* modes[] = {"path", "orbit (drag)", "fly (drag + WASD, Q/Z)"};
-  if (ImGui::Combo("camera (C)", &mode, modes, 3)) {
-    const CameraPose now = scene_.cameraPath.evaluate(time_);
-    camera_.mode = static_cast<CameraMode>(mode);
-    if (camera_.mode != CameraMode::Path) camera_.startFrom(now);
-  }
-  float azimuth = glm::degrees(sunAzimuth_), elevation = glm::degrees(sunElevation_);
-  if (ImGui::SliderFloat("sun azimuth", &azimuth, -180.0f, 180.0f, "%.0f deg")) sunAzimuth_ = glm::radians(azimuth);
-  if (ImGui::SliderFloat("sun elevation", &elevation, 1.0f, 89.0f, "%.0f deg")) sunElevation_ = glm::radians(elevation);
+    if (ImGui::Button(playing_ ? "pause (space)" : "play (space)")) playing_ = !playing_;
+    ImGui::SameLine();
+    ImGui::SliderFloat("speed", &speed_, 0.0f, 4.0f, "%.2fx");
+    float t = static_cast<float>(time_);
+    if (ImGui::SliderFloat("time (<- ->)", &t, 0.0f, static_cast<float>(std::max(20.0, scenePath_.duration())), "%.2f s"))
+      time_ = t;
+    int mode = static_cast<int>(camera_.mode);
+    const char* modes[] = {"path", "orbit (drag)", "fly (drag + WASD, Q/Z)"};
+    if (ImGui::Combo("camera (C)", &mode, modes, 3)) {
+      const CameraPose now = scene_.cameraPath.evaluate(time_);
+      camera_.mode = static_cast<CameraMode>(mode);
+      if (camera_.mode != CameraMode::Path) camera_.startFrom(now);
+    }
+    float azimuth = glm::degrees(sunAzimuth_), elevation = glm::degrees(sunElevation_);
+    if (ImGui::SliderFloat("sun azimuth", &azimuth, -180.0f, 180.0f, "%.0f deg")) sunAzimuth_ = glm::radians(azimuth);
+    if (ImGui::SliderFloat("sun elevation", &elevation, 1.0f, 89.0f, "%.0f deg")) sunElevation_ = glm::radians(elevation);
   }
 
   if (ImGui::CollapsingHeader("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
-  ImGui::Checkbox("timers (T)", &gpuTimers_);
-  if (gpuTimers_) {
-    double total = 0.0;
-    for (std::size_t p = 0; p < kPassCount; ++p)
-      if (passSeen_[p]) {
-        ImGui::Text("  %-10s %7.2f ms", toString(static_cast<Pass>(p)), passMs_[p]);
-        total += passMs_[p];
-      }
-    ImGui::Text("  %-10s %7.2f ms", "GPU total", total);
-  }
+    ImGui::Checkbox("timers (T)", &gpuTimers_);
+    if (gpuTimers_) {
+      double total = 0.0;
+      for (std::size_t p = 0; p < kPassCount; ++p)
+        if (passSeen_[p]) {
+          ImGui::Text("  %-10s %7.2f ms", toString(static_cast<Pass>(p)), passMs_[p]);
+          total += passMs_[p];
+        }
+      ImGui::Text("  %-10s %7.2f ms", "GPU total", total);
+    }
   }
   if (ImGui::CollapsingHeader("overlays", ImGuiTreeNodeFlags_DefaultOpen)) {
-  bool inset = settings_.inset;
-  if (ImGui::Checkbox("shadow-map inset (I)", &inset)) settings_.inset = inset, dirty_ = true;
-  if (settings_.inset) drawLightView();
-  bool heat = overlayMode_ == OverlayMode::TexelDensity;
-  if (ImGui::Checkbox("texels per pixel (H)", &heat)) overlayMode_ = heat ? OverlayMode::TexelDensity : OverlayMode::None;
-  if (ImGui::Button("error map vs ray-traced truth (E)")) errorRequested_ = true;
-  if (overlayMode_ == OverlayMode::Error && errorMetrics_)
-    ImGui::Text("mismatch %.3f%% (false lit %.3f%%, false shadow %.3f%%)", 100.0 * errorMetrics_->mismatch,
-                100.0 * errorMetrics_->falseLit, 100.0 * errorMetrics_->falseShadow);
+    bool inset = settings_.inset;
+    if (ImGui::Checkbox("shadow-map inset (I)", &inset)) settings_.inset = inset, dirty_ = true;
+    if (settings_.inset) drawLightView();
+    bool heat = overlayMode_ == OverlayMode::TexelDensity;
+    if (ImGui::Checkbox("texels per pixel (H)", &heat)) overlayMode_ = heat ? OverlayMode::TexelDensity : OverlayMode::None;
+    if (ImGui::Button("error map vs ray-traced truth (E)")) errorRequested_ = true;
+    if (overlayMode_ == OverlayMode::Error && errorMetrics_)
+      ImGui::Text("mismatch %.3f%% (false lit %.3f%%, false shadow %.3f%%)", 100.0 * errorMetrics_->mismatch,
+                  100.0 * errorMetrics_->falseLit, 100.0 * errorMetrics_->falseShadow);
   }
   ImGui::TextDisabled("Tab hides this panel; right-drag moves the sun");
   ImGui::End();
