@@ -14,6 +14,7 @@ add_executable(shadowfit_tests
   test_support.cpp
   gltf_test.cpp
   gltf_bad_files_test.cpp
+  gltf_corpus_test.cpp
   view_test.cpp
   context_test.cpp
   shader_library_test.cpp
@@ -30,7 +31,8 @@ add_executable(shadowfit_tests
   bench_test.cpp)
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>")
+target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>"
+                                                  SHADOWFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(shadowfit_tests PRIVATE ${SHADOWFIT_WARNINGS})
 add_dependencies(shadowfit_tests shadowfit_cli)
 # Each test runs in its own process (its own GL context), so ctest -j spreads them over the cores.
