@@ -146,9 +146,9 @@ PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primit
         d.colors[v][c] = std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 1.0f;
       }
   }
-  for (const auto& [name, index] : primitive.attributes) {
-    (void)index;
-    if (name == "TEXCOORD_1" || name.rfind("TEXCOORD_", 0) == 0) {
+  for (const auto& attributeEntry : primitive.attributes) {
+    const std::string& name = attributeEntry.first;
+    if (name.rfind("TEXCOORD_", 0) == 0) {
       if (name != "TEXCOORD_0") notes.add("texture coordinate sets other than TEXCOORD_0 were ignored");
     } else if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) {
       if (name != "JOINTS_0" && name != "WEIGHTS_0")

@@ -33,10 +33,8 @@ class Fields {
  public:
   Fields(const json& object, std::string where, std::set<std::string> allowed) : object_(object), where_(std::move(where)) {
     if (!object.is_object()) throw AssetError(where_ + " must be an object");
-    for (const auto& [key, value] : object.items()) {
-      (void)value;
-      if (!allowed.count(key)) throw AssetError(field(key) + " is not a known field");
-    }
+    for (const auto& item : object.items())
+      if (!allowed.count(item.key())) throw AssetError(field(item.key()) + " is not a known field");
   }
   bool has(const char* key) const { return object_.contains(key); }
   std::string field(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
