@@ -17,7 +17,7 @@ int lineCount(const std::string& text) {
 
 TEST(Cli, HelpAndVersionExitZero) {
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--help"}, {"render", "--help"}, {"info", "--help"}}) {
+           {"--help"}, {"render", "--help"}, {"info", "--help"}, {"view", "--help"}, {"export", "--help"}}) {
     const test::CommandResult r = test::runShadowfit(args);
     EXPECT_EQ(r.exitCode, 0) << args.front() << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;

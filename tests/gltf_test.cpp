@@ -311,6 +311,21 @@ TEST(GltfExport, TheWalkerRoundTripsAsASkinnedAnimatedAsset) {
   }
 }
 
+TEST(GltfExport, TheWholeDefaultSceneRoundTripsWithItsInstances) {
+  const std::string folder = test::makeTempFolder("gltf-export-all");
+  const test::CommandResult r = test::runShadowfit({"export", "--scene", "default", "--out", folder + "/default.glb"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Scene original = makeDefaultScene();
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/default.glb", SceneFileOptions{"", false});
+  EXPECT_EQ(loaded.scene.triangleCount(), original.triangleCount());
+  ASSERT_EQ(loaded.scene.staticMeshes.size(), original.staticMeshes.size());
+  for (std::size_t i = 0; i < original.staticMeshes.size(); ++i) {
+    const Aabb a = original.staticMeshes[i].bounds(), b = loaded.scene.staticMeshes[i].bounds();
+    expectNear(b.min, a.min, original.staticMeshes[i].name + " min");
+    expectNear(b.max, a.max, original.staticMeshes[i].name + " max");
+  }
+}
+
 TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
   const std::string folder = test::makeTempFolder("scene-file");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");
