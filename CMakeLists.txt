@@ -49,8 +49,7 @@ set(SHADOWFIT_ASSET_SOURCES
   src/asset/gltf_accessor.cpp
   src/asset/gltf_animation.cpp
   src/asset/gltf_import.cpp
-  src/asset/scene_file.cpp
-  src/asset/gltf_export.cpp)
+  src/asset/scene_file.cpp)
 set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 if(SHADOWFIT_FUZZ)
@@ -68,6 +67,7 @@ endif()
 
 add_library(shadowfit STATIC
   ${SHADOWFIT_ASSET_SOURCES}
+  src/asset/gltf_export.cpp
   src/version.cpp
   src/gl/gl_context_egl.cpp
   src/gl/gl_debug.cpp

@@ -1,5 +1,6 @@
 // Broken and hostile glTF files: each one is refused by `shadowfit render` with exit code 1 and
 // one line on stderr that names the file and the problem; never a crash, hang or huge allocation.
+#include "asset/gltf_document.hpp"
 #include "gltf/gltf_builder.hpp"
 #include "test_support.hpp"
 
@@ -105,7 +106,7 @@ std::vector<BadFile> badFiles() {
          std::string text = doc.dump();
          text.pop_back();  // the closing brace
          text += ",\"extras\":" + std::string(5000, '[') + std::string(5000, ']') + "}";
-         return test::packGlb(text, b.bin);
+         return packGlb(text, b.bin);
        }},
       {"bad-base64.gltf", "not valid base64", [](const std::string&) {
          json doc = {{"asset", {{"version", "2.0"}}}};

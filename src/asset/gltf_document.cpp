@@ -213,10 +213,6 @@ std::optional<std::vector<std::uint8_t>> decodeBase64(const char* text, std::siz
   return out;
 }
 
-void appendU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-}
-
 // A .gltf whose largest buffer is a base64 data URI, rewritten as the equivalent GLB (that buffer
 // decoded into the BIN chunk, moved to index 0): tinygltf then skips copying and decoding a
 // string of tens of megabytes, which made a 1M-triangle embedded .gltf take ~2.7 s instead of
@@ -257,21 +253,9 @@ std::optional<std::vector<std::uint8_t>> embeddedBufferAsGlb(json root) {
       else if (b == 0) view["buffer"] = moved;
     }
   std::string text = root.dump();
-  while (text.size() % 4) text += ' ';
-  while (data->size() % 4) data->push_back(0);
-  std::vector<std::uint8_t> glb = {'g', 'l', 'T', 'F'};
-  const std::uint64_t total = 12 + 8 + text.size() + 8 + data->size();
-  if (total > 0xFFFFFFFFu) return std::nullopt;  // leave it to tinygltf's own path
-  glb.reserve(static_cast<std::size_t>(total));
-  appendU32(glb, 2);
-  appendU32(glb, static_cast<std::uint32_t>(total));
-  appendU32(glb, static_cast<std::uint32_t>(text.size()));
-  appendU32(glb, 0x4E4F534Au);
-  glb.insert(glb.end(), text.begin(), text.end());
-  appendU32(glb, static_cast<std::uint32_t>(data->size()));
-  appendU32(glb, 0x004E4942u);
-  glb.insert(glb.end(), data->begin(), data->end());
-  return glb;
+  // Headers (28 bytes) and padding (up to 6) included, a GLB must stay under 4 GiB; else tinygltf's own path.
+  if (std::uint64_t{text.size()} + data->size() + 34 > 0xFFFFFFFFu) return std::nullopt;
+  return packGlb(std::move(text), *data);
 }
 
 std::uint32_t readU32(const std::uint8_t* p) {
@@ -280,6 +264,29 @@ std::uint32_t readU32(const std::uint8_t* p) {
 }
 
 }  // namespace
+
+std::vector<std::uint8_t> packGlb(std::string json, const std::vector<std::uint8_t>& bin) {
+  auto appendU32 = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  while (json.size() % 4) json += ' ';
+  const std::size_t binBytes = (bin.size() + 3) / 4 * 4;
+  const std::size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + binBytes);
+  std::vector<std::uint8_t> glb = {'g', 'l', 'T', 'F'};
+  glb.reserve(total);
+  appendU32(glb, 2);
+  appendU32(glb, static_cast<std::uint32_t>(total));
+  appendU32(glb, static_cast<std::uint32_t>(json.size()));
+  appendU32(glb, 0x4E4F534Au);  // "JSON"
+  glb.insert(glb.end(), json.begin(), json.end());
+  if (!bin.empty()) {
+    appendU32(glb, static_cast<std::uint32_t>(binBytes));
+    appendU32(glb, 0x004E4942u);  // "BIN\0"
+    glb.insert(glb.end(), bin.begin(), bin.end());
+    glb.resize(total, 0);
+  }
+  return glb;
+}
 
 GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const std::string& baseDir,
                             const GltfLoadLimits& limits) {

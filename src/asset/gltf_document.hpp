@@ -33,6 +33,10 @@ std::vector<std::uint8_t> readRegularFile(const std::string& path, std::uint64_t
 
 // Throws AssetError naming the problem (without the file name; callers add it).
 GltfDocument loadGltfFile(const std::string& path, const GltfLoadLimits& limits = {});
+// A GLB (glTF binary) of this JSON text and BIN payload (no BIN chunk when empty), padded as the
+// spec asks. Under 4 GiB in all.
+std::vector<std::uint8_t> packGlb(std::string json, const std::vector<std::uint8_t>& bin);
+
 // `baseDir` resolves relative uris; a .glb is recognised by its magic.
 GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const std::string& baseDir,
                             const GltfLoadLimits& limits = {});

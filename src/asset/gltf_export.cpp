@@ -7,7 +7,7 @@
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/matrix_decompose.hpp>
 
-#include <stb_image_write.h>
+#include "report/image.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -23,17 +23,8 @@ class BufferWriter {
 
   template <typename T>
   int add(const std::vector<T>& elements, int componentType, int type, bool withBounds = false) {
-    std::vector<unsigned char>& data = model_.buffers[0].data;
-    while (data.size() % 4) data.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data.size();
-    view.byteLength = elements.size() * sizeof(T);
-    data.resize(data.size() + view.byteLength);
-    if (!elements.empty()) std::memcpy(data.data() + view.byteOffset, elements.data(), view.byteLength);
-    model_.bufferViews.push_back(view);
     tinygltf::Accessor accessor;
-    accessor.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
+    accessor.bufferView = addView(elements.data(), elements.size() * sizeof(T));
     accessor.componentType = componentType;
     accessor.type = type;
     accessor.count = elements.size();
@@ -59,14 +50,16 @@ class BufferWriter {
     }
   }
 
-  int addView(const std::vector<unsigned char>& bytes) {
+  // A buffer view over a copy of `bytes`, 4-byte aligned in buffer 0.
+  int addView(const void* bytes, std::size_t size) {
     std::vector<unsigned char>& data = model_.buffers[0].data;
     while (data.size() % 4) data.push_back(0);
     tinygltf::BufferView view;
     view.buffer = 0;
     view.byteOffset = data.size();
-    view.byteLength = bytes.size();
-    data.insert(data.end(), bytes.begin(), bytes.end());
+    view.byteLength = size;
+    data.resize(data.size() + size);
+    if (size) std::memcpy(data.data() + view.byteOffset, bytes, size);
     model_.bufferViews.push_back(view);
     return static_cast<int>(model_.bufferViews.size()) - 1;
   }
@@ -103,17 +96,6 @@ std::vector<double> columnMajor(const glm::mat4& m) {
   return out;
 }
 
-std::vector<unsigned char> encodePng(const TextureImage& image) {
-  std::vector<unsigned char> png;
-  stbi_write_png_to_func(
-      [](void* context, void* data, int size) {
-        auto* out = static_cast<std::vector<unsigned char>*>(context);
-        out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
-      },
-      &png, image.width, image.height, 4, image.rgba.data(), image.width * 4);
-  return png;
-}
-
 }  // namespace
 
 void exportGltf(const Scene& scene, const std::string& path, const GltfExportOptions& options) {
@@ -127,7 +109,8 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
     tinygltf::Image out;
     out.name = image.name;
     out.mimeType = "image/png";
-    out.bufferView = writer.addView(encodePng(image));
+    const std::vector<std::uint8_t> png = encodePng(Image{image.width, image.height, image.rgba});
+    out.bufferView = writer.addView(png.data(), png.size());
     model.images.push_back(out);
     tinygltf::Texture texture;
     texture.source = static_cast<int>(model.images.size()) - 1;

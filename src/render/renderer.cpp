@@ -288,19 +288,11 @@ void Renderer::insetPass() {
 }
 
 Image Renderer::readColor() const {
-  Image image;
-  image.width = settings_.width;
-  image.height = settings_.height;
-  const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 4;
-  std::vector<std::uint8_t> bottomUp(rowBytes * static_cast<std::size_t>(image.height));
+  std::vector<std::uint8_t> bottomUp(static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(colorTarget_.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(bottomUp.size()),
                     bottomUp.data());
-  image.rgba.resize(bottomUp.size());
-  for (int y = 0; y < image.height; ++y)
-    std::copy_n(&bottomUp[static_cast<std::size_t>(image.height - 1 - y) * rowBytes], rowBytes,
-                &image.rgba[static_cast<std::size_t>(y) * rowBytes]);
-  return image;
+  return imageFromBottomUpRows(settings_.width, settings_.height, bottomUp);
 }
 
 }  // namespace shadowfit

@@ -23,5 +23,9 @@ class IoError : public std::runtime_error {
 
 // Throws IoError (one line naming the path) when the file cannot be written.
 void writePng(const std::string& path, const Image& image);
+// The PNG file's bytes (for embedding, e.g. a glTF image).
+std::vector<std::uint8_t> encodePng(const Image& image);
+// An image from RGBA8 rows read back from OpenGL, which come bottom row first.
+Image imageFromBottomUpRows(int width, int height, const std::vector<std::uint8_t>& bottomUp);
 
 }  // namespace shadowfit

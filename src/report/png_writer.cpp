@@ -1,8 +1,10 @@
-// PNG output through stb_image_write (Debian libstb-dev); deterministic for identical pixels.
+// PNG output through stb_image_write (Debian libstb-dev); deterministic for identical pixels. And
+// the row flip every GL readback needs.
 #include "report/image.hpp"
 
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -11,20 +13,38 @@ namespace shadowfit {
 namespace {
 
 void appendBytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<char>*>(context);
-  const char* bytes = static_cast<const char*>(data);
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
   out->insert(out->end(), bytes, bytes + size);
 }
 
 }  // namespace
 
-void writePng(const std::string& path, const Image& image) {
-  std::vector<char> png;
+std::vector<std::uint8_t> encodePng(const Image& image) {
+  std::vector<std::uint8_t> png;
   if (stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 4, image.rgba.data(), image.width * 4) == 0)
-    throw IoError("cannot encode PNG for " + path);
+    png.clear();
+  return png;
+}
+
+void writePng(const std::string& path, const Image& image) {
+  const std::vector<std::uint8_t> png = encodePng(image);
+  if (png.empty()) throw IoError("cannot encode PNG for " + path);
   std::ofstream out(path, std::ios::binary);
-  if (out) out.write(png.data(), static_cast<std::streamsize>(png.size()));
+  if (out) out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   if (!out) throw IoError("cannot write " + path + ": " + std::strerror(errno));
+}
+
+Image imageFromBottomUpRows(int width, int height, const std::vector<std::uint8_t>& bottomUp) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
+  image.rgba.resize(bottomUp.size());
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&bottomUp[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes,
+                &image.rgba[static_cast<std::size_t>(y) * rowBytes]);
+  return image;
 }
 
 }  // namespace shadowfit

@@ -501,19 +501,13 @@ void Viewer::drawPanel() {
 }
 
 void Viewer::saveScreenshot(const std::string& path, int width, int height) const {
-  Image image;
-  image.width = width;
-  image.height = height;
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  std::vector<std::uint8_t> bottomUp(row * static_cast<std::size_t>(height));
+  std::vector<std::uint8_t> bottomUp(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
-  image.rgba.resize(bottomUp.size());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(&bottomUp[static_cast<std::size_t>(height - 1 - y) * row], row, &image.rgba[static_cast<std::size_t>(y) * row]);
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  Image image = imageFromBottomUpRows(width, height, bottomUp);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // the window's alpha means nothing
   writePng(path, image);
 }
 

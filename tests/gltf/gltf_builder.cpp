@@ -1,5 +1,7 @@
 #include "gltf/gltf_builder.hpp"
 
+#include "asset/gltf_document.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <fstream>
@@ -40,10 +42,6 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
     out += i + 2 < bytes.size() ? table[v & 63] : '=';
   }
   return out;
-}
-
-void appendU32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
 }
 
 }  // namespace
@@ -101,26 +99,6 @@ std::vector<std::uint8_t> GltfBuilder::glb() const {
   nlohmann::json document = json;
   if (!bin.empty()) document["buffers"] = {{{"byteLength", bin.size()}}};
   return packGlb(document.dump(), bin);
-}
-
-std::vector<std::uint8_t> packGlb(std::string text, const std::vector<std::uint8_t>& bin) {
-  std::vector<std::uint8_t> payload = bin;
-  while (payload.size() % 4) payload.push_back(0);
-  while (text.size() % 4) text += ' ';
-  const std::size_t total = 12 + 8 + text.size() + (payload.empty() ? 0 : 8 + payload.size());
-  std::vector<std::uint8_t> out = {'g', 'l', 'T', 'F'};
-  out.reserve(total);
-  appendU32(out, 2);
-  appendU32(out, static_cast<std::uint32_t>(total));
-  appendU32(out, static_cast<std::uint32_t>(text.size()));
-  appendU32(out, 0x4E4F534Au);
-  out.insert(out.end(), text.begin(), text.end());
-  if (!payload.empty()) {
-    appendU32(out, static_cast<std::uint32_t>(payload.size()));
-    appendU32(out, 0x004E4942u);
-    out.insert(out.end(), payload.begin(), payload.end());
-  }
-  return out;
 }
 
 std::string GltfBuilder::gltfWithDataUri() const {

@@ -37,8 +37,6 @@ class GltfBuilder {
 };
 
 void writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
-// A GLB of this JSON text (padded here) and BIN payload (none when empty).
-std::vector<std::uint8_t> packGlb(std::string jsonText, const std::vector<std::uint8_t>& bin);
 
 // The sample models (tests/gltf/gltf_samples.cpp).
 // Two joints: "root" at the origin and "tip" 1 m above it; a vertical strip x in [-0.1, 0.1],

@@ -1,25 +1,11 @@
 // The sample models of gltf_builder.hpp.
 #include "gltf/gltf_builder.hpp"
 
-#include <stb_image_write.h>
+#include "report/image.hpp"
 
 #include <cmath>
 
 namespace shadowfit::test {
-namespace {
-
-std::vector<std::uint8_t> encodePng(int width, int height, const std::vector<std::uint8_t>& rgba) {
-  std::vector<std::uint8_t> png;
-  stbi_write_png_to_func(
-      [](void* context, void* data, int size) {
-        auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-        out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
-      },
-      &png, width, height, 4, rgba.data(), width * 4);
-  return png;
-}
-
-}  // namespace
 
 GltfBuilder skinnedStrip() {
   GltfBuilder b;
@@ -83,7 +69,7 @@ GltfBuilder skinnedStrip() {
 GltfBuilder texturedQuad() {
   GltfBuilder b;
   const std::vector<std::uint8_t> texels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
-  const std::vector<std::uint8_t> png = encodePng(2, 2, texels);
+  const std::vector<std::uint8_t> png = encodePng(Image{2, 2, texels});
   const int imageView = b.addView(png.data(), png.size());
   const int pos = b.addFloats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3");
   const int nrm = b.addFloats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
