@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <type_traits>
 
 namespace shadowfit {
 namespace {
@@ -235,32 +236,22 @@ void addFlatNormals(PrimitiveData& d) {
   d = std::move(flat);
 }
 
-StaticMesh staticMesh(const PrimitiveData& d) {
-  StaticMesh mesh;
+// The primitive as testbed vertices. Skinned ones without joints (a rigid mesh under an animated
+// node) all follow joint 0.
+template <typename Vertex>
+MeshData<Vertex> meshOf(const PrimitiveData& d) {
+  MeshData<Vertex> mesh;
   mesh.vertices.resize(d.positions.size());
   for (std::size_t v = 0; v < d.positions.size(); ++v) {
-    StaticVertex& out = mesh.vertices[v];
+    Vertex& out = mesh.vertices[v];
     out.position = d.positions[v];
     out.normal = d.normals[v];
     out.albedo = d.colors.empty() ? glm::vec3(1.0f) : d.colors[v];
     out.texcoord = d.texcoords.empty() ? glm::vec2(0.0f) : d.texcoords[v];
-  }
-  mesh.indices = d.indices;
-  return mesh;
-}
-
-// Skinned vertices; without joints (a rigid mesh under an animated node) all follow joint 0.
-SkinnedMesh skinnedMesh(const PrimitiveData& d) {
-  SkinnedMesh mesh;
-  mesh.vertices.resize(d.positions.size());
-  for (std::size_t v = 0; v < d.positions.size(); ++v) {
-    SkinnedVertex& out = mesh.vertices[v];
-    out.position = d.positions[v];
-    out.normal = d.normals[v];
-    out.albedo = d.colors.empty() ? glm::vec3(1.0f) : d.colors[v];
-    out.texcoord = d.texcoords.empty() ? glm::vec2(0.0f) : d.texcoords[v];
-    out.joints = d.joints.empty() ? glm::u16vec4(0) : d.joints[v];
-    out.weights = d.weights.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 0.0f) : d.weights[v];
+    if constexpr (std::is_same_v<Vertex, SkinnedVertex>) {
+      out.joints = d.joints.empty() ? glm::u16vec4(0) : d.joints[v];
+      out.weights = d.weights.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 0.0f) : d.weights[v];
+    }
   }
   mesh.indices = d.indices;
   return mesh;
@@ -491,7 +482,7 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
         if (d.indices.empty()) continue;
         Character c;
         c.name = name;
-        c.mesh = skinnedMesh(d);
+        c.mesh = meshOf<SkinnedVertex>(d);
         c.material = material;
         if (!joints.empty()) {
           for (int j : joints) c.jointNames.push_back(model.nodes[static_cast<std::size_t>(j)].name);
@@ -512,21 +503,22 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
       }
 
       const glm::mat4& world = restGlobals[i];
+      const bool instanced = isSimilarity(world);  // else baked: normals need the inverse transpose
       const auto key = std::make_pair(n.mesh, static_cast<int>(p));
       const auto it = instancedSet.find(key);
-      if (isSimilarity(world) && it != instancedSet.end()) {
+      if (instanced && it != instancedSet.end()) {
         scene.staticMeshes[it->second].worldFromModel.push_back(world);
         continue;
       }
       PrimitiveData d = readPrimitive(model, primitive, what, 0, notes);
       if (d.normals.empty()) addFlatNormals(d);
       if (d.indices.empty()) continue;
-      StaticMeshSet set{name, staticMesh(d), {}, material};
-      if (isSimilarity(world)) {
+      StaticMeshSet set{name, meshOf<StaticVertex>(d), {}, material};
+      if (instanced) {
         set.worldFromModel.push_back(world);
         instancedSet[key] = scene.staticMeshes.size();
       } else {
-        set.mesh = bakedInto(set.mesh, world);  // shear or non-uniform scale: normals need the inverse transpose
+        set.mesh = bakedInto(set.mesh, world);
         set.worldFromModel.push_back(glm::mat4(1.0f));
       }
       scene.staticMeshes.push_back(std::move(set));
