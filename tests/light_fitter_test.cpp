@@ -212,6 +212,23 @@ TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
   EXPECT_LT(measureShadows(samples, truth).mismatch, 0.01);
 }
 
+TEST(LightFitter, RecentCropTrailsTheFramesWithoutWaitingAndCatchesUp) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  Renderer renderer(scene, fitSettings(FitTechnique::ShadowedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup));
+  renderer.render(12.0);
+  // The first call only queues a copy (nothing finished earlier); once the GPU is done with it the
+  // next call returns that frame's crop, the one readCrop() reads with a wait.
+  EXPECT_FALSE(renderer.fitter().recentCrop().has_value());
+  glFinish();
+  const std::optional<LightCrop> recent = renderer.fitter().recentCrop();
+  ASSERT_TRUE(recent.has_value());
+  const LightCrop exact = renderer.fitter().readCrop();
+  EXPECT_TRUE(recent->fitted);
+  EXPECT_EQ(recent->scale, exact.scale);
+  EXPECT_EQ(recent->bias, exact.bias);
+}
+
 TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {
   struct View {
     const char* name;

@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace shadowfit {
@@ -101,6 +102,10 @@ class LightFitter {
   // The reduction's result read back (tests and tools only: it waits for the GPU).
   LightBounds readBounds() const;
   LightCrop readCrop() const;
+  // For a display in a frame loop (the viewer's): copies this frame's crop aside on the GPU and
+  // returns the newest earlier copy the GPU has finished, a frame or two late, never waiting;
+  // empty until one has finished. Call after fit().
+  std::optional<LightCrop> recentCrop();
   // CameraDepth source only: the per-pixel coordinates the reduction computed in its last fit(),
   // as an RGBA32F texture (xyz coordinates, w 1 if kept). Requires keepControlCopy.
   unsigned reconstructedControl() const;

@@ -106,6 +106,9 @@ glm::mat4 modelPlacement(const Fields& f) {
          glm::scale(glm::mat4(1.0f), glm::vec3(scale));
 }
 
+// Radius of the sphere around the box, never 0 (a single point still gets a view and a cone).
+float boundingRadius(const Aabb& box) { return std::max(0.5f * glm::length(box.size()), 1e-3f); }
+
 // An error inside a model file; its message already starts with that file's path.
 class ModelFileError : public AssetError {
  public:
@@ -160,7 +163,7 @@ void addGroundPlane(Scene& scene, const Aabb& bounds) {
 
 void placeLights(Scene& scene, const Aabb& bounds) {
   const glm::vec3 center = bounds.center();
-  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  const float radius = boundingRadius(bounds);
   // The default scene's low sun (about 30 degrees up): long shadows across the ground.
   scene.sun.type = LightType::Sun;
   scene.sun.wsDirection = glm::normalize(glm::vec3(-0.75f, -0.5f, 0.35f));
@@ -180,7 +183,7 @@ void placeLights(Scene& scene, const Aabb& bounds) {
 CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds) {
   const float fov = glm::radians(kDefaultFovDegrees);
   auto fitDistance = [fov](const Aabb& box) {  // the whole bounding sphere in view
-    return std::max(0.5f * glm::length(box.size()), 1e-3f) / std::sin(0.5f * fov);
+    return boundingRadius(box) / std::sin(0.5f * fov);
   };
   // Closeness over the loop: wide at the start and end, a close-up low on the moving figures and
   // their shadows around t = 10..12.5. Keys every 2.5 s orbit once; targets follow the figures.

@@ -8,6 +8,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -88,7 +90,32 @@ struct LightFitter::Impl {
   // Camera clip -> world -> scene-fit light (see shadowfitBaseLightFromCameraClip).
   glm::mat4 worldFromCameraClip{1.0f}, lightClipFromWorld{1.0f};
   glm::vec4 lightViewZRow{0.0f};
+  // recentCrop(): copies of the light buffer, each with the fence of the frame that wrote it.
+  struct CropCopy {
+    gl::Buffer buffer;
+    GLsync fence = nullptr;
+  };
+  std::array<CropCopy, 3> cropCopies;
+  std::size_t nextCropCopy = 0;
+  std::optional<LightCrop> latestCrop;
+
+  ~Impl() {
+    for (CropCopy& c : cropCopies)
+      if (c.fence) glDeleteSync(c.fence);
+  }
 };
+
+namespace {
+
+LightCrop cropOf(const FittedLightGpu& g) {
+  LightCrop crop;
+  crop.scale = glm::vec3(g.cropScale);
+  crop.bias = glm::vec3(g.cropBias);
+  crop.fitted = g.cropBias.w > 0.5f;
+  return crop;
+}
+
+}  // namespace
 
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
   if (settings.shadowResolution < 16 || settings.coarseDivisor < 1)
@@ -264,11 +291,32 @@ LightCrop LightFitter::readCrop() const {
   FittedLightGpu g{};
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glGetNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
-  LightCrop crop;
-  crop.scale = glm::vec3(g.cropScale);
-  crop.bias = glm::vec3(g.cropBias);
-  crop.fitted = g.cropBias.w > 0.5f;
-  return crop;
+  return cropOf(g);
+}
+
+std::optional<LightCrop> LightFitter::recentCrop() {
+  Impl& s = *impl_;
+  // Oldest first: take every copy the GPU has finished, newest last.
+  for (std::size_t k = 0; k < s.cropCopies.size(); ++k) {
+    Impl::CropCopy& c = s.cropCopies[(s.nextCropCopy + k) % s.cropCopies.size()];
+    if (!c.fence) continue;
+    const GLenum state = glClientWaitSync(c.fence, 0, 0);
+    if (state != GL_ALREADY_SIGNALED && state != GL_CONDITION_SATISFIED) continue;
+    FittedLightGpu g{};
+    glGetNamedBufferSubData(c.buffer.id(), 0, sizeof(g), &g);  // finished: no wait
+    s.latestCrop = cropOf(g);
+    glDeleteSync(c.fence);
+    c.fence = nullptr;
+  }
+  Impl::CropCopy& c = s.cropCopies[s.nextCropCopy];
+  if (!c.fence) {  // else this slot is still in flight: skip this frame's copy
+    if (!c.buffer) c.buffer = makeBuffer(sizeof(FittedLightGpu));
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glCopyNamedBufferSubData(s.light.id(), c.buffer.id(), 0, 0, sizeof(FittedLightGpu));
+    c.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    s.nextCropCopy = (s.nextCropCopy + 1) % s.cropCopies.size();
+  }
+  return s.latestCrop;
 }
 
 std::string LightFitter::glslSource(const std::string& path) {

@@ -345,7 +345,6 @@ void Viewer::rebuildIfNeeded(int width, int height) {
   settings_.width = width;
   settings_.height = height;
   renderer_ = std::make_unique<Renderer>(scene_, settings_);
-  metrics_ = std::make_unique<MetricsPass>(*renderer_);
   rendererWidth_ = width;
   rendererHeight_ = height;
   dirty_ = false;
@@ -355,10 +354,14 @@ void Viewer::rebuildIfNeeded(int width, int height) {
 }
 
 void Viewer::updateOverlay() {
-  if (overlayMode_ == OverlayMode::TexelDensity) overlay_.upload(texelDensityMap(metrics_->run()));
-  if (errorRequested_) {
+  if (overlayMode_ != OverlayMode::TexelDensity && !errorRequested_) return;
+  // The metrics pass (built on first use: most sessions never need it), once per frame.
+  if (!metrics_) metrics_ = std::make_unique<MetricsPass>(*renderer_);
+  const PixelSamples samples = metrics_->run();
+  if (!errorRequested_) {
+    overlay_.upload(texelDensityMap(samples));
+  } else {
     // Ray-traced truth for this frame only: it costs far more than the frame.
-    const PixelSamples samples = metrics_->run();
     if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
     rays_->update(renderer_->frame());
     const std::vector<Truth> truth = rays_->traceShadows(samples, scene_.light(settings_.light));
@@ -551,8 +554,8 @@ ViewerSummary Viewer::run() {
         }
     crop_.reset();
     thumbnailValid_ = false;
-    if (settings_.inset) {
-      if (settings_.fit.technique != FitTechnique::SceneBounds) crop_ = renderer_->fitter().readCrop();
+    if (settings_.inset && panel_) {  // the light view lives in the panel
+      if (settings_.fit.technique != FitTechnique::SceneBounds) crop_ = renderer_->fitter().recentCrop();
       // Behind the rectangle, a map of the whole scene fit where one exists: S' (fit-shadowed) or
       // basic's own map; fit-visible renders none.
       const bool coarse = renderer_->fitter().needsCoarsePass();
