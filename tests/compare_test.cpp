@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -89,9 +88,10 @@ TEST(Compare, ReportLoadsInHeadlessChromiumAndShowsTheImages) {
       "--user-data-dir='" + profile + "' --window-size=1200,1800 --screenshot='" + shot + "' 'file://" + folder +
       "/report.html' >/dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  int w = 0, h = 0, channels = 0;
-  unsigned char* pixels = stbi_load(shot.c_str(), &w, &h, &channels, 3);
-  ASSERT_NE(pixels, nullptr) << "no screenshot";
+  const test::RgbImage page = test::readRgb(shot);
+  ASSERT_GT(page.width, 0) << "no screenshot";
+  const int w = page.width, h = page.height;
+  const unsigned char* pixels = page.pixels.data();
   // The rendered frames' sky (the renderer's clear colour, sRGB ~ (188, 206, 231)) appears only
   // if the images loaded; the page itself has none of it.
   long sky = 0, nonBackground = 0;
@@ -100,7 +100,6 @@ TEST(Compare, ReportLoadsInHeadlessChromiumAndShowsTheImages) {
     sky += (std::abs(p[0] - 188) < 10 && std::abs(p[1] - 206) < 10 && std::abs(p[2] - 231) < 10) ? 1 : 0;
     nonBackground += (p[0] < 240 || p[1] < 240 || p[2] < 240) ? 1 : 0;
   }
-  stbi_image_free(pixels);
   EXPECT_GT(sky, 5000) << "the report's images did not show";
   EXPECT_GT(nonBackground, static_cast<long>(w) * h / 10) << "the page looks blank";
   std::filesystem::remove_all(profile);

@@ -12,7 +12,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <stb_image.h>
 
 #include <cmath>
 #include <filesystem>
@@ -221,17 +220,16 @@ TEST(Gltf, TexturedQuadRendersItsFourColours) {
   for (const auto& entry : std::filesystem::directory_iterator(folder))
     if (entry.path().extension() == ".png") png = entry.path().string();
   ASSERT_FALSE(png.empty());
-  int w = 0, h = 0, channels = 0;
-  unsigned char* pixels = stbi_load(png.c_str(), &w, &h, &channels, 3);
-  ASSERT_NE(pixels, nullptr);
+  const test::RgbImage image = test::readRgb(png);
+  ASSERT_GT(image.width, 0);
+  const int w = image.width, h = image.height;
   auto at = [&](int x, int y) {
-    const unsigned char* p = pixels + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x));
+    const unsigned char* p = image.at(x, y);
     return glm::ivec3(p[0], p[1], p[2]);
   };
   // The quadrants' centres are the texel centres (the quad just fills the view).
   const glm::ivec3 tl = at(w / 4, h / 4), tr = at(3 * w / 4, h / 4);
   const glm::ivec3 bl = at(w / 4, 3 * h / 4), br = at(3 * w / 4, 3 * h / 4);
-  stbi_image_free(pixels);
   EXPECT_GT(tl.x, 2 * std::max(tl.y, tl.z) + 20) << "top-left red";
   EXPECT_GT(tr.y, 2 * std::max(tr.x, tr.z) + 20) << "top-right green";
   EXPECT_GT(bl.z, 2 * std::max(bl.x, bl.y) + 20) << "bottom-left blue";

@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include <stb_image.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,6 +79,16 @@ CommandResult runShadowfit(const std::vector<std::string>& arguments, const std:
   result.err = readText(folder + "/err");
   std::filesystem::remove_all(folder);
   return result;
+}
+
+RgbImage readRgb(const std::string& path) {
+  RgbImage image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+  if (!data) return RgbImage{};
+  image.pixels.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  stbi_image_free(data);
+  return image;
 }
 
 std::vector<char> readFileBytes(const std::string& path) {

@@ -56,4 +56,14 @@ std::string makeTempFolder(const std::string& stem);
 
 std::vector<char> readFileBytes(const std::string& path);
 
+// A PNG (or any image stb_image reads) as 8-bit RGB, top row first; empty (width 0) if unreadable.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+  const unsigned char* at(int x, int y) const {
+    return &pixels[3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x))];
+  }
+};
+RgbImage readRgb(const std::string& path);
+
 }  // namespace shadowfit::test

@@ -7,7 +7,6 @@
 #include "view/input_script.hpp"
 
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <GLFW/glfw3.h>
 
@@ -97,35 +96,21 @@ TEST(View, BadScriptIsRefusedBeforeAWindowOpens) {
   EXPECT_NE(r.err.find(folder + "/s.txt:2: unknown event 'dance'"), std::string::npos) << r.err;
 }
 
-struct Rgb {
-  int width = 0, height = 0;
-  std::vector<unsigned char> pixels;
-  // Standard deviation of the luminance in the rectangle: 0 for a blank region.
-  double contrast(int x0, int y0, int x1, int y1) const {
-    double sum = 0.0, sum2 = 0.0;
-    int n = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const unsigned char* p = &pixels[3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x))];
-        const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
-        sum += l, sum2 += l * l, ++n;
-      }
-    const double mean = sum / n;
-    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
-  }
-};
-
-Rgb load(const std::string& path) {
-  Rgb image;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-  if (!data) return image;
-  image.pixels.assign(data, data + static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
-  stbi_image_free(data);
-  return image;
+// Standard deviation of the luminance in the rectangle: 0 for a blank region.
+double contrast(const test::RgbImage& image, int x0, int y0, int x1, int y1) {
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* p = image.at(x, y);
+      const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      sum += l, sum2 += l * l, ++n;
+    }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
-double meanDifference(const Rgb& a, const Rgb& b, int x0, int y0, int x1, int y1) {
+double meanDifference(const test::RgbImage& a, const test::RgbImage& b, int x0, int y0, int x1, int y1) {
   double sum = 0.0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x)
@@ -155,14 +140,15 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
       {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("viewed 13 frames"), std::string::npos) << r.out;
-  const Rgb basic = load(folder + "/basic.png"), fit = load(folder + "/fit.png"), moved = load(folder + "/last.png");
-  for (const Rgb* image : {&basic, &fit, &moved}) {
+  const test::RgbImage basic = test::readRgb(folder + "/basic.png"), fit = test::readRgb(folder + "/fit.png"),
+                       moved = test::readRgb(folder + "/last.png");
+  for (const test::RgbImage* image : {&basic, &fit, &moved}) {
     ASSERT_EQ(image->width, 640);
     ASSERT_EQ(image->height, 360);
   }
   // The panel (top right) and the scene (left of it) both hold a picture, not a flat colour.
-  EXPECT_GT(basic.contrast(440, 10, 630, 120), 20.0) << "panel";
-  EXPECT_GT(basic.contrast(10, 40, 280, 350), 8.0) << "scene";
+  EXPECT_GT(contrast(basic, 440, 10, 630, 120), 20.0) << "panel";
+  EXPECT_GT(contrast(basic, 10, 40, 280, 350), 8.0) << "scene";
   // The technique changes the scene's shadows (and the panel's technique line); the drag moves it.
   EXPECT_GT(meanDifference(basic, fit, 10, 40, 280, 350), 0.2);
   EXPECT_GT(meanDifference(fit, moved, 10, 40, 280, 350), 2.0);
