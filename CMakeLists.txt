@@ -78,6 +78,7 @@ add_library(shadowfit STATIC
   src/shadow/light_fit.cpp
   src/shadow/light_crop.cpp
   src/shadow/light_fitter.cpp
+  src/shadow/partitions.cpp
   src/shadow/shadow_filter.cpp
   src/render/camera.cpp
   src/render/scene_gpu.cpp

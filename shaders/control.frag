@@ -1,6 +1,7 @@
 #version 450 core
 // Camera pre-pass in control-texture mode (thesis §4.1): each visible pixel's scene-fit light
-// coordinates, w = 1 where the reduction keeps it (fit-shadowed asks S' first, §3.2).
+// coordinates, and in w its view depth, signed by the keep test (shadowfitControlW; fit-shadowed
+// asks S' first, §3.2).
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/keep_pixel.glsl"
 
@@ -10,5 +11,5 @@ layout(location = 0) out vec4 outControl;
 
 void main() {
   ShadowfitBaseLight b = shadowfitBaseLight(mesh.wsPosition);
-  outControl = vec4(b.coords, shadowfitKeepPixel(b) ? 1.0 : 0.0);
+  outControl = vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(mesh.wsPosition)));
 }

@@ -24,8 +24,10 @@ layout(std430, binding = 2) readonly buffer Instances { mat4 worldFromModel[]; }
 out vec4 baseLightClip;
 #endif
 #ifdef SHADOW_CASTER
-// Shadow passes: the shadowfit light buffer's scene fit and crop T (thesis §3.1).
+// Shadow passes: the shadowfit light buffer's scene fit and the crop T of the layer being drawn
+// (thesis §3.1).
 out float fittedLightDepth;  // exact cropped linear depth, for LightDepth::Linear
+layout(location = 21) uniform int casterLayer;
 #else
 layout(location = 0) uniform mat4 clipFromWorld;  // the camera's
 #endif
@@ -52,7 +54,7 @@ void main() {
   baseLightClip = shadowfitLight.lightClipFromView * (shadowfitLight.lightViewFromWorld * wsPosition);
 #endif
 #ifdef SHADOW_CASTER
-  gl_Position = shadowfitCasterClip(wsPosition.xyz, fittedLightDepth);
+  gl_Position = shadowfitCasterClip(wsPosition.xyz, casterLayer, fittedLightDepth);
 #else
   gl_Position = clipFromWorld * wsPosition;
 #endif

@@ -4,8 +4,9 @@
 //   outPosition: xyz world position, w = 1 on geometry (0 where the sky was cleared)
 //   outNormal:   xyz camera-facing normal, w = 1 for a receiver (N.L > 0 inside the light)
 //   outShadow:   x the shadow factor (1 lit, 0 shadowed; filtered in between), y texels per pixel
-//                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels),
-//                z 1 where the fitted map served the lookup
+//                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels)
+//                in the layer that served the lookup, z 1 where a layer served it, w that layer
+//                (-1 for none)
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
@@ -22,18 +23,19 @@ void main() {
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
   bool receiver = isReceiver(light);
+  int layer = -1;
+  float visibility = 0.0;
+  if (receiver) visibility = shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer);
   // Derivatives of the scene-fit coordinates (from the vertex stage, valid in helper invocations);
   // the crop is a scale per axis, so texel coordinates (fitted * 0.5 + 0.5) * res have
   // det J = (res / 2)^2 * scale.x * scale.y * det J_base.
   vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
   vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
   float halfResolution = 0.5 * float(textureSize(shadowMap, 0).x);
-  float cropArea = shadowfitLight.cropScale.x * shadowfitLight.cropScale.y;
+  int densityLayer = max(layer, 0);
+  float cropArea = shadowfitLight.cropScale[densityLayer].x * shadowfitLight.cropScale[densityLayer].y;
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
-  bool served = false;
-  float visibility = 0.0;
-  if (receiver) visibility = shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, served);
   outPosition = vec4(mesh.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);
-  outShadow = vec4(visibility, texelsPerPixel, served ? 1.0 : 0.0, 0.0);
+  outShadow = vec4(visibility, texelsPerPixel, layer >= 0 ? 1.0 : 0.0, float(layer));
 }

@@ -17,8 +17,8 @@ layout(location = 0) out vec4 outColor;
 void main() {
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
-  bool served;
-  float visibility = isReceiver(light) ? shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, served) : 0.0;
+  int layer;
+  float visibility = isReceiver(light) ? shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer) : 0.0;
   vec3 ambient = frame.ambient.rgb * (0.75 + 0.25 * N.y);
   vec3 direct = frame.lightRadiance.rgb * (light.NdotL * light.cone * visibility);
   vec3 albedo = mesh.albedo * baseColorFactor.rgb * texture(baseColorTexture, mesh.texcoord).rgb;

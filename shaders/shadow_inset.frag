@@ -1,8 +1,14 @@
 #version 450 core
 // The shadow map's contents drawn into the lower-left corner (as in thesis Fig. 3-2): near depths
 // bright, far dark, with a thin frame. In: uv across the inset viewport. Texture unit 1 holds the
-// shadow map with comparison off.
+// shadow map with comparison off: layer `insetLayer` of the fitted set, or with SINGLE_MAP a plain
+// 2D map (S').
+#ifdef SINGLE_MAP
 layout(binding = 1) uniform sampler2D shadowDepth;
+#else
+layout(binding = 1) uniform sampler2DArray shadowDepth;
+layout(location = 1) uniform int insetLayer;
+#endif
 layout(location = 0) uniform vec2 insetSizePixels;
 
 in vec2 uv;
@@ -14,7 +20,11 @@ void main() {
     outColor = vec4(1.0, 1.0, 1.0, 1.0);
     return;
   }
+#ifdef SINGLE_MAP
   float depth = texture(shadowDepth, uv).r;
+#else
+  float depth = texture(shadowDepth, vec3(uv, float(insetLayer))).r;
+#endif
   float shade = depth >= 1.0 ? 0.0 : 0.1 + 0.9 * (1.0 - depth);
   outColor = vec4(vec3(shade * shade), 1.0);  // squared: more contrast in the sRGB output
 }

@@ -30,8 +30,8 @@ class FilterProbe {
     sources["probe.comp"] = R"(#version 450 core
 layout(local_size_x = 64) in;
 #include "shadowfit/filters.glsl"
-layout(binding = 1) uniform sampler2D rawMap;
-layout(binding = 2) uniform sampler2DShadow linearMap;
+layout(binding = 1) uniform sampler2DArray rawMap;
+layout(binding = 2) uniform sampler2DArrayShadow linearMap;
 layout(std430, binding = 0) readonly buffer Samples { vec4 samples[]; };
 layout(std430, binding = 1) writeonly buffer Results { vec2 results[]; };
 layout(location = 0) uniform int n;
@@ -42,14 +42,15 @@ void main() {
   if (i >= uint(samples.length())) return;
   vec4 s = samples[i];
   vec2 gradient = vec2(s.w, -0.5 * s.w);
-  float filtered = castano != 0 ? shadowfitCastanoShadow(linearMap, s.xy, s.z, gradient, n)
-                                 : shadowfitFilteredShadow(rawMap, s.xy, s.z, gradient, n, gaussian != 0);
-  results[i] = vec2(filtered, shadowfitFilteredShadowByFetch(rawMap, s.xy, s.z, gradient, n, gaussian != 0));
+  vec3 uv = vec3(s.xy, 0.0);
+  float filtered = castano != 0 ? shadowfitCastanoShadow(linearMap, uv, s.z, gradient, n)
+                                 : shadowfitFilteredShadow(rawMap, uv, s.z, gradient, n, gaussian != 0);
+  results[i] = vec2(filtered, shadowfitFilteredShadowByFetch(rawMap, uv, s.z, gradient, n, gaussian != 0));
 }
 )";
     program_ = gl::ShaderLibrary(sources).build({{GL_COMPUTE_SHADER, "probe.comp"}});
-    map_ = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(map_.id(), 1, GL_DEPTH_COMPONENT32F, size_, size_);
+    map_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);  // a set of one layer, as the renderer's
+    glTextureStorage3D(map_.id(), 1, GL_DEPTH_COMPONENT32F, size_, size_, 1);
     linear_ = gl::createSampler();
     raw_ = gl::createSampler();
     for (GLuint s : {linear_.id(), raw_.id()}) {
@@ -63,7 +64,7 @@ void main() {
   }
 
   void setDepths(const std::vector<float>& depths) {
-    glTextureSubImage2D(map_.id(), 0, 0, 0, size_, size_, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
+    glTextureSubImage3D(map_.id(), 0, 0, 0, 0, size_, size_, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depths.data());
   }
 
   // Returns (gather, fetch) per sample (u, v, reference, receiver-plane slope g: the gradient is

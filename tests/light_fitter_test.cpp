@@ -41,7 +41,7 @@ LightBounds cpuBounds(const std::vector<glm::vec4>& control) {
   std::uint32_t lo[3] = {~0u, ~0u, ~0u}, hi[3] = {0u, 0u, 0u};
   LightBounds b;
   for (const glm::vec4& c : control) {
-    if (!(c.w > 0.5f)) continue;
+    if (!(c.w > 0.0f)) continue;
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], orderedBitsFromFloat(c[k]));
       hi[k] = std::max(hi[k], orderedBitsFromFloat(c[k]));
@@ -212,21 +212,22 @@ TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
   EXPECT_LT(measureShadows(samples, truth).mismatch, 0.01);
 }
 
-TEST(LightFitter, RecentCropTrailsTheFramesWithoutWaitingAndCatchesUp) {
+TEST(LightFitter, RecentLayersTrailTheFramesWithoutWaitingAndCatchUp) {
   test::glContext();
   const Scene scene = makeDefaultScene();
   Renderer renderer(scene, fitSettings(FitTechnique::ShadowedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup));
   renderer.render(12.0);
   // The first call only queues a copy (nothing finished earlier); once the GPU is done with it the
   // next call returns that frame's crop, the one readCrop() reads with a wait.
-  EXPECT_FALSE(renderer.fitter().recentCrop().has_value());
+  EXPECT_FALSE(renderer.fitter().recentLayers().has_value());
   glFinish();
-  const std::optional<LightCrop> recent = renderer.fitter().recentCrop();
+  const std::optional<std::vector<LightLayer>> recent = renderer.fitter().recentLayers();
   ASSERT_TRUE(recent.has_value());
+  ASSERT_EQ(recent->size(), 1u);
   const LightCrop exact = renderer.fitter().readCrop();
-  EXPECT_TRUE(recent->fitted);
-  EXPECT_EQ(recent->scale, exact.scale);
-  EXPECT_EQ(recent->bias, exact.bias);
+  EXPECT_TRUE(recent->front().crop.fitted);
+  EXPECT_EQ(recent->front().crop.scale, exact.scale);
+  EXPECT_EQ(recent->front().crop.bias, exact.bias);
 }
 
 TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {

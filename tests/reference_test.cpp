@@ -156,7 +156,7 @@ TEST(Metrics, CountsAndRatesByHand) {
   s.position.assign(4, glm::vec4(0, 0, 0, 1));
   s.normal.assign(4, glm::vec4(0, 1, 0, 1));
   s.normal[3].w = 0.0f;  // not a receiver
-  s.shadow = {{1.0f, 0.5f, 1.0f}, {0.0f, 2.0f, 1.0f}, {1.0f, 4.0f, 1.0f}, {0.0f, 0.1f, 1.0f}};
+  s.shadow = {{1.0f, 0.5f, 1.0f, 0.0f}, {0.0f, 2.0f, 1.0f, 0.0f}, {1.0f, 4.0f, 1.0f, 0.0f}, {0.0f, 0.1f, 1.0f, 0.0f}};
   const std::vector<Truth> truth = {Truth::Shadowed, Truth::Lit, Truth::Lit, Truth::NotReceiver};
   const ShadowMetrics m = measureShadows(s, truth);
   EXPECT_EQ(m.receivers, 3);
@@ -187,7 +187,7 @@ TEST(Metrics, TemporalFlipsCountOnlyUnchangedSamplesWithUnchangedTruth) {
   a.height = 1;
   a.position = {glm::vec4(0, 0, 0, 1), glm::vec4(1, 0, 0, 1), glm::vec4(2, 0, 0, 1), glm::vec4(3, 0, 0, 1)};
   a.normal.assign(4, glm::vec4(0, 1, 0, 1));
-  a.shadow.assign(4, glm::vec3(1.0f, 1.0f, 1.0f));
+  a.shadow.assign(4, glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));
   PixelSamples b = a;
   b.shadow[0].x = 0.0f;                    // flipped, same place, same truth: counts
   b.shadow[1].x = 0.0f;                    // flipped, but truth changed: not comparable

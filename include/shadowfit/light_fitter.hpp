@@ -2,6 +2,10 @@
 // from the camera's view of the scene, fit the shadow map to the visible (or visible and shadowed)
 // pixels, on the GPU, every frame, with nothing read back in the frame loop.
 //
+// A fitter serves a shadow-map set of settings.partitions layers (one GL_TEXTURE_2D_ARRAY of K
+// layers of res^2; K = 1 is the thesis' single map): every layer has its own crop T in the light
+// buffer (include/shadowfit/partitions.hpp says how the view is split among them).
+//
 // Per frame:
 //   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
 //   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit at res / 4
@@ -9,20 +13,25 @@
 //     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at LightFitter::kLightBinding, draw the casters;
 //   }
 //   fitter.fit(cameraDepthTexture or controlTexture, width, height);  // reduce + crop, on the GPU
-//   shadow pass: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at kLightBinding, draw casters with
-//     gl_Position = shadowfitCasterClip(wsPosition, depth) (glEnable(GL_DEPTH_CLAMP) for tight depth);
-//   shading: the same buffer; shadowfitBaseLight + shadowfitFittedCoords give the lookup coordinates.
+//   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at kLightBinding,
+//     draw casters into layer k with gl_Position = shadowfitCasterClip(wsPosition, k, depth)
+//     (glEnable(GL_DEPTH_CLAMP) for tight depth); a layer the fit switched off has a crop that
+//     throws every caster outside the map;
+//   shading: the same buffer; shadowfitBaseLight, then shadowfitChooseLayer picks the layer and
+//     gives the lookup coordinates in it.
 // The GLSL these calls refer to is LightFitter::glslSource("shadowfit/light_space.glsl").
 #pragma once
 
 #include <shadowfit/light_crop.hpp>
 #include <shadowfit/light_fit.hpp>
+#include <shadowfit/partitions.hpp>
 
 #include <glm/glm.hpp>
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace shadowfit {
 
@@ -30,6 +39,7 @@ enum class FitTechnique {
   SceneBounds,     // "basic": the thesis' Ch. 2 baseline, no reduction
   VisiblePixels,   // "fit-visible", thesis §3.1
   ShadowedPixels,  // "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
+  Cascades,        // "csm": stable cascades over the camera's depth range, no reduction
 };
 enum class ControlSource {
   ControlTexture,  // the thesis' control texture of light coordinates, written by a camera pass
@@ -58,6 +68,18 @@ struct LightFitSettings {
   int shadowResolution = 2048;
   int coarseDivisor = 4;        // S' is shadowResolution / coarseDivisor per side
   float paddingTexels = 2.0f;   // filter footprint + one texel, in fitted texels
+  // Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
+  // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
+  int partitions = 1;
+  float splitLambda = 0.5f;  // Cascades: the practical split's blend of log and uniform
+};
+
+// One layer of the set as the fit left it (read back for tests and tools).
+struct LightLayer {
+  LightCrop crop;
+  bool used = true;        // false: no kept pixel fell in this partition; it draws nothing
+  LightBounds bounds;      // the reduced box of its kept pixels
+  float farSplit = 0.0f;   // depth partitions and cascades: the far end of its slice, in view depth
 };
 
 const char* toString(FitTechnique technique);
@@ -69,7 +91,9 @@ class LightFitter {
   static constexpr unsigned kCoarseDepthUnit = 3;  // S', read raw by the fit-shadowed keep test
   static constexpr unsigned kInputUnit = 4;        // the reduction's input texture
 
-  // Needs a current OpenGL 4.5 context; compiles what the settings need.
+  // Needs a current OpenGL 4.5 context; compiles what the settings need. Throws
+  // std::invalid_argument for settings it cannot serve (partitions outside 1..kMaxLayers, or
+  // more than one with SceneBounds or the CPU reduction).
   explicit LightFitter(const LightFitSettings& settings);
   ~LightFitter();
   LightFitter(const LightFitter&) = delete;
@@ -78,8 +102,12 @@ class LightFitter {
   // Uploads the scene fit and resets the crop to identity (what SceneBounds keeps).
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
   bool needsCoarsePass() const { return settings_.technique == FitTechnique::ShadowedPixels; }
+  // Whether fit() reduces anything: false for SceneBounds and Cascades (crops set in beginFrame).
+  bool analysesView() const {
+    return settings_.technique == FitTechnique::VisiblePixels || settings_.technique == FitTechnique::ShadowedPixels;
+  }
   // Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
-  // Does nothing for SceneBounds. For CameraDepth, `input` is a depth texture of the camera
+  // Does nothing unless analysesView(). For CameraDepth, `input` is a depth texture of the camera
   // whose clip-from-world was given to beginFrame(); depth 1 is sky.
   void fit(unsigned input, int width, int height);
   // Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests).
@@ -99,15 +127,21 @@ class LightFitter {
   const LightFitSettings& settings() const { return settings_; }
   CropSettings cropSettings() const;
 
-  // The reduction's result read back (tests and tools only: it waits for the GPU).
-  LightBounds readBounds() const;
-  LightCrop readCrop() const;
-  // For a display in a frame loop (the viewer's): copies this frame's crop aside on the GPU and
+  int layerCount() const { return settings_.partitions; }
+  // The reduction's result read back (tests and tools only: they wait for the GPU).
+  LightBounds readBounds(int layer = 0) const;
+  // Depth partitions: the reduced view-depth range that was split (count 0 if none).
+  LightBounds readDepthRange() const;
+  LightCrop readCrop(int layer = 0) const;
+  std::vector<LightLayer> readLayers() const;
+  // For a display in a frame loop (the viewer's): copies this frame's layers aside on the GPU and
   // returns the newest earlier copy the GPU has finished, a frame or two late, never waiting;
   // empty until one has finished. Call after fit().
-  std::optional<LightCrop> recentCrop();
-  // CameraDepth source only: the per-pixel coordinates the reduction computed in its last fit(),
-  // as an RGBA32F texture (xyz coordinates, w 1 if kept). Requires keepControlCopy.
+  std::optional<std::vector<LightLayer>> recentLayers();
+  // CameraDepth source only: the per-pixel control texels the reduction computed in its last
+  // fit(), as an RGBA32F texture (xyz coordinates, w the view depth: positive if kept, negative
+  // if the light reaches it but the keep test left it out, 0 neither; as control.frag writes).
+  // Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
   void setKeepReconstructedControl(bool keep);
 

@@ -1,8 +1,10 @@
 // Shadow-map lookup (thesis Ch. 2, with the crop T of §3.1 applied to every lookup and the
 // post-filters of §4.3): a depth comparison, point-sampled or filtered, with a bias that follows
-// the fit. Needs common/frame.glsl and shadowfit/light_space.glsl. The fitted map is on texture
-// unit 0 and S' (fit-shadowed) on unit 2, both depth textures with GL_COMPARE_REF_TO_TEXTURE and
-// nearest filtering, and the fitted map again on unit 5 without comparison for the filters.
+// the fit. Needs common/frame.glsl and shadowfit/light_space.glsl. The fitted set (an array
+// texture, one layer per partition or cascade) is on texture unit 0 and S' (fit-shadowed) on unit
+// 2, both depth textures with GL_COMPARE_REF_TO_TEXTURE and nearest filtering, and the set again
+// on unit 5 without comparison for the filters. The layer that serves a receiver is the first
+// whose rectangle, less the filter's footprint, holds it (shadowfitChooseLayer).
 // SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with SHADOWFIT_FILTER_GAUSSIAN 1,
 // Castaño's hardware-bilinear kernels with SHADOWFIT_FILTER_CASTANO 1, the map with GL_LINEAR
 // comparison on unit 6).
@@ -15,10 +17,13 @@
 #define SHADOWFIT_FILTER_CASTANO 0
 #endif
 
-layout(binding = 0) uniform sampler2DShadow shadowMap;
+layout(binding = 0) uniform sampler2DArrayShadow shadowMap;
 layout(binding = 2) uniform sampler2DShadow shadowfitCoarseMap;
-layout(binding = 5) uniform sampler2D shadowMapDepth;
-layout(binding = 6) uniform sampler2DShadow shadowMapLinear;
+layout(binding = 5) uniform sampler2DArray shadowMapDepth;
+layout(binding = 6) uniform sampler2DArrayShadow shadowMapLinear;
+
+// The footprint a layer must hold around a lookup: the filter's reach plus one texel.
+const float kShadowFootprintTexels = SHADOWFIT_FILTER_SIZE == 0 ? 1.0 : float(SHADOWFIT_FILTER_SIZE / 2) + 2.0;
 
 // The receiver moved to where it is compared: along its normal by normalOffset * (1 - N.L)
 // texels, then toward the light by constant + slope * tan(theta) texels, in the map's texel
@@ -33,24 +38,25 @@ vec3 shadowBiasedPosition(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float 
 
 // d(fitted depth) / d(fitted texel) along the receiver's plane, from the fitted coordinates of two
 // tangent steps (exact for both projections and linear depth); 0 where the plane is edge-on.
-vec2 shadowReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelSize, vec3 fittedAtPosition) {
+vec2 shadowReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelSize, vec3 fittedAtPosition, int layer) {
   vec3 t1 = normalize(cross(wsNormal, abs(wsNormal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
   vec3 t2 = cross(wsNormal, t1);
   float halfResolution = 0.5 * float(textureSize(shadowMapDepth, 0).x);
-  vec3 a = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t1 * texelSize).coords) - fittedAtPosition;
-  vec3 b = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t2 * texelSize).coords) - fittedAtPosition;
+  vec3 a = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t1 * texelSize).coords, layer) - fittedAtPosition;
+  vec3 b = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t2 * texelSize).coords, layer) - fittedAtPosition;
   vec2 au = a.xy * halfResolution, bu = b.xy * halfResolution;
   float det = au.x * bu.y - au.y * bu.x;
   if (abs(det) < 1e-6) return vec2(0.0);
   return vec2(a.z * bu.y - b.z * au.y, b.z * au.x - a.z * bu.x) / det;
 }
 
-// The comparison at the fitted map's uv: point-sampled, or filtered along the receiver plane.
-float shadowCompare(vec2 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
+// The comparison at uv (u, v, layer) of the fitted set: point-sampled, or filtered along the
+// receiver plane.
+float shadowCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
 #if SHADOWFIT_FILTER_SIZE == 0
-  return texture(shadowMap, vec3(uv, reference));
+  return texture(shadowMap, vec4(uv, reference));
 #else
-  vec2 gradient = shadowReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted);
+  vec2 gradient = shadowReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
 #if SHADOWFIT_FILTER_CASTANO
   return shadowfitCastanoShadow(shadowMapLinear, uv, reference, gradient, SHADOWFIT_FILTER_SIZE);
 #else
@@ -60,24 +66,28 @@ float shadowCompare(vec2 uv, float reference, vec3 wsBiased, vec3 wsNormal, floa
 #endif
 }
 
-// The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `served` tells whether the
-// fitted map answered; receivers outside it count as lit, or ask S' when frame.shadowBias.z says so.
-float shadowVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out bool served) {
-  served = false;
-  float distance = shadowfitBaseLight(wsPosition).distance;
-  float texel = shadowfitTexelSize(distance);
-  vec3 wsBiased = shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
-  ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
-  if (!b.inFront) return 1.0;
-  vec3 fitted = shadowfitFittedCoords(b.coords);
-  if (all(lessThanEqual(abs(fitted.xy), vec2(1.0)))) {
-    served = true;
+// The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
+// answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
+// the footprint the choice kept), -1 where none did: receivers outside every layer count as lit,
+// or ask S' when frame.shadowBias.z says so.
+float shadowVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
+  ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
+  vec3 fitted;
+  layer = unbiased.inFront ? shadowfitChooseLayer(unbiased.coords, kShadowFootprintTexels, fitted) : -1;
+  float distance = unbiased.distance;
+  if (layer >= 0) {
+    float texel = shadowfitTexelSize(distance, layer);
+    vec3 wsBiased = shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
+    ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
+    if (!b.inFront) return 1.0;
+    fitted = shadowfitFittedCoords(b.coords, layer);
     if (fitted.z > 1.0) return 1.0;
     // With a tight depth range the bias can carry a receiver in front of the near plane, where
     // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
     // still shadow and the receiver's own depth still lights it.
-    return shadowCompare(fitted.xy * 0.5 + 0.5, max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
+    return shadowCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
   }
+  if (!unbiased.inFront) return 1.0;
   if (frame.shadowBias.z < 0.5) return 1.0;
   float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * frame.shadowBias.w;
   vec3 coarse = shadowfitBaseLight(shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, coarseTexel)).coords;

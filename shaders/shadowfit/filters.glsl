@@ -5,7 +5,8 @@
 // (receiver-plane depth bias, `depthPerTexel` = d depth / d texel), so a wide footprint needs no
 // wider bias: a flat receiver compares equal to itself everywhere in the footprint, and a caster
 // touching it (a contact line) still shadows. Gather of raw depth (component 0) then four
-// comparisons is the GLSL form of the thesis' Gather + compare.
+// comparisons is the GLSL form of the thesis' Gather + compare. Maps are layers of array textures
+// (a single map is a set of one layer): `uv` is (u, v, layer).
 
 // Weight of footprint column k (texel base + k) for a sample at fraction f past texel `base`.
 // Box: N bilinear taps at offsets -r..r give (1 - f), 1, ..., 1, f. Gaussian: exp(-d^2 / 2s^2)
@@ -26,10 +27,10 @@ float shadowfitPasses(float stored, float reference, vec2 depthPerTexel, vec2 of
 }
 
 // The filtered fraction of the footprint that passes the depth test (1 lit, 0 shadowed) for
-// `n` odd: 1 is bilinear, 3..9 PCF. `uv` in [0, 1], `reference` the receiver's depth at uv.
-float shadowfitFilteredShadow(sampler2D depthMap, vec2 uv, float reference, vec2 depthPerTexel, int n, bool gaussian) {
-  vec2 size = vec2(textureSize(depthMap, 0));
-  vec2 t = uv * size - 0.5;  // in texel-centre coordinates
+// `n` odd: 1 is bilinear, 3..9 PCF. `uv.xy` in [0, 1], `reference` the receiver's depth at uv.
+float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference, vec2 depthPerTexel, int n, bool gaussian) {
+  vec2 size = vec2(textureSize(depthMap, 0).xy);
+  vec2 t = uv.xy * size - 0.5;  // in texel-centre coordinates
   vec2 base = floor(t);
   vec2 f = t - base;
   int r = (n - 1) / 2;
@@ -43,7 +44,7 @@ float shadowfitFilteredShadow(sampler2D depthMap, vec2 uv, float reference, vec2
       float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma);
       // Sampled at the shared corner of texels (base + (i, j)) .. (base + (i + 1, j + 1)); the
       // components are (i, j+1), (i+1, j+1), (i+1, j), (i, j).
-      vec4 d = textureGather(depthMap, (base + vec2(i, j) + 1.0) / size, 0);
+      vec4 d = textureGather(depthMap, vec3((base + vec2(i, j) + 1.0) / size, uv.z), 0);
       vec2 o = vec2(i, j) - f;  // offset of texel (i, j) from the sample
       sum += shadowfitPasses(d.w, reference, depthPerTexel, o) * wx0 * wy0 +
              shadowfitPasses(d.z, reference, depthPerTexel, o + vec2(1.0, 0.0)) * wx1 * wy0 +
@@ -57,10 +58,11 @@ float shadowfitFilteredShadow(sampler2D depthMap, vec2 uv, float reference, vec2
 
 // The same filter from one texelFetch per footprint texel: the reference the tests hold the
 // gather version to.
-float shadowfitFilteredShadowByFetch(sampler2D depthMap, vec2 uv, float reference, vec2 depthPerTexel, int n,
+float shadowfitFilteredShadowByFetch(sampler2DArray depthMap, vec3 uv, float reference, vec2 depthPerTexel, int n,
                                      bool gaussian) {
-  ivec2 isize = textureSize(depthMap, 0);
-  vec2 t = uv * vec2(isize) - 0.5;
+  ivec2 isize = textureSize(depthMap, 0).xy;
+  int layer = int(uv.z);
+  vec2 t = uv.xy * vec2(isize) - 0.5;
   vec2 base = floor(t);
   vec2 f = t - base;
   int r = (n - 1) / 2;
@@ -70,7 +72,7 @@ float shadowfitFilteredShadowByFetch(sampler2D depthMap, vec2 uv, float referenc
     for (int i = -r; i <= r + 1; ++i) {
       float w = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
       ivec2 texel = clamp(ivec2(base) + ivec2(i, j), ivec2(0), isize - 1);
-      sum += w * shadowfitPasses(texelFetch(depthMap, texel, 0).r, reference, depthPerTexel, vec2(i, j) - f);
+      sum += w * shadowfitPasses(texelFetch(depthMap, ivec3(texel, layer), 0).r, reference, depthPerTexel, vec2(i, j) - f);
       total += w;
     }
   }
@@ -81,16 +83,16 @@ float shadowfitFilteredShadowByFetch(sampler2D depthMap, vec2 uv, float referenc
 // hardware-bilinear comparisons (a sampler2DShadow with GL_LINEAR), each tap placed and weighted
 // so the bilinear weights add up to the kernel. Each tap compares against the receiver plane at
 // the tap's centre. `n` is 5 or 7.
-float shadowfitCastanoTap(sampler2DShadow linearMap, vec2 baseTexel, vec2 offset, vec2 sampleTexel, float reference,
-                          vec2 depthPerTexel, vec2 size) {
+float shadowfitCastanoTap(sampler2DArrayShadow linearMap, vec2 baseTexel, vec2 offset, vec2 sampleTexel, float layer,
+                          float reference, vec2 depthPerTexel, vec2 size) {
   vec2 texel = baseTexel + offset;  // in texel units, centres at +0.5
   float planeReference = reference + dot(depthPerTexel, texel - sampleTexel);
-  return texture(linearMap, vec3(texel / size, planeReference));
+  return texture(linearMap, vec4(texel / size, layer, planeReference));
 }
 
-float shadowfitCastanoShadow(sampler2DShadow linearMap, vec2 uv, float reference, vec2 depthPerTexel, int n) {
-  vec2 size = vec2(textureSize(linearMap, 0));
-  vec2 sampleTexel = uv * size;
+float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float reference, vec2 depthPerTexel, int n) {
+  vec2 size = vec2(textureSize(linearMap, 0).xy);
+  vec2 sampleTexel = uv.xy * size;
   vec2 base = floor(sampleTexel + 0.5);
   vec2 st = sampleTexel + 0.5 - base;
   base -= 0.5;
@@ -105,7 +107,7 @@ float shadowfitCastanoShadow(sampler2DShadow linearMap, vec2 uv, float reference
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i)
         sum += w[0][i] * w[1][j] *
-               shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, reference, depthPerTexel, size);
+               shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference, depthPerTexel, size);
     return sum / 144.0;
   }
   vec4 w[2], o[2];
@@ -118,6 +120,6 @@ float shadowfitCastanoShadow(sampler2DShadow linearMap, vec2 uv, float reference
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i)
       sum += w[0][i] * w[1][j] *
-             shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, reference, depthPerTexel, size);
+             shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference, depthPerTexel, size);
   return sum / 2704.0;
 }

@@ -10,11 +10,16 @@ const float kShadowfitCoarseTolerance = 2.0;
 layout(location = 20) uniform float shadowfitCoarseTexelScale;
 #endif
 
-// False for pixels the light cannot reach (behind a spot, outside its frustum) and, in
-// fit-shadowed, for pixels clearly lit in S'.
-bool shadowfitKeepPixel(ShadowfitBaseLight b) {
+// False for pixels the light cannot reach: behind a spot, outside the scene fit's frustum.
+bool shadowfitLightReaches(ShadowfitBaseLight b) {
   if (!b.inFront || any(isnan(b.coords)) || any(isinf(b.coords))) return false;
-  if (any(greaterThan(abs(b.coords.xy), vec2(1.0)))) return false;
+  return all(lessThanEqual(abs(b.coords.xy), vec2(1.0)));
+}
+
+// What the reduction keeps: pixels the light reaches and, in fit-shadowed, that S' does not call
+// clearly lit.
+bool shadowfitKeepPixel(ShadowfitBaseLight b) {
+  if (!shadowfitLightReaches(b)) return false;
 #ifdef SHADOWFIT_FIT_SHADOWED
   ivec2 size = textureSize(shadowfitCoarseDepth, 0);
   ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
@@ -30,4 +35,13 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
 #else
   return true;
 #endif
+}
+
+// What a control texture texel holds in w (control.frag, and the reduction's control copy): the
+// pixel's view depth, positive where the reduction keeps the pixel, negative where the light
+// reaches it but the keep test leaves it out (it still counts for the partitions' depth range),
+// 0 for sky and pixels the light cannot reach.
+float shadowfitControlW(ShadowfitBaseLight b, float viewDepth) {
+  if (!shadowfitLightReaches(b)) return 0.0;
+  return shadowfitKeepPixel(b) ? viewDepth : -viewDepth;
 }

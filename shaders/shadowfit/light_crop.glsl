@@ -36,6 +36,15 @@ ShadowfitCrop shadowfitComputeCrop(vec3 boundsMin, vec3 boundsMax, uint count, f
   return crop;
 }
 
+// Depth partitions (SDSM): the far end, in view depth, of partition k of `count` that split the
+// view-depth range [lo, hi] logarithmically (each partition's far/near ratio the same). Mirrors
+// logPartitionSplit() in src/shadow/partitions.cpp.
+float shadowfitPartitionSplit(float lo, float hi, int k, int count) {
+  if (k + 1 >= count) return hi;
+  float near = max(lo, 1e-6);
+  return near * pow(max(hi, near) / near, float(k + 1) / float(count));
+}
+
 uint shadowfitOrderedBits(float value) {
   uint bits = floatBitsToUint(value);
   return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);

@@ -1,10 +1,12 @@
 // shadowfit's light buffer and the light-space functions that the shadow pass, the lookups and
-// the reduction share. The buffer holds the scene fit (written by the CPU each frame) and the crop
-// T (written by the fit pass on the GPU, thesis §3.1): an engine binds LightFitter::lightBuffer()
+// the reduction share. The buffer holds the scene fit (written by the CPU each frame) and up to
+// SHADOWFIT_MAX_LAYERS crops T, one per layer of the shadow-map array (written by the fit pass on
+// the GPU, thesis §3.1, or by the CPU for cascades): an engine binds LightFitter::lightBuffer()
 // as a uniform buffer at binding 3 and calls these. Only the fit pass writes it, as a storage
 // buffer; everything else reads it as a uniform block, which is far cheaper per fragment than
 // storage-buffer loads (twice the shading time on llvmpipe). Both layouts are the same here: only
-// vec4 and mat4 members. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp.
+// vec4 and mat4 members and vec4 arrays. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp.
+#define SHADOWFIT_MAX_LAYERS 8
 #ifdef SHADOWFIT_LIGHT_WRITABLE
 layout(std430, binding = 3) buffer ShadowfitLight {
 #else
@@ -15,10 +17,13 @@ layout(std140, binding = 3) uniform ShadowfitLight {
   vec4 baseParams;          // x near, y far, z 1 = linear depth (thesis §3.3), w 1 = perspective
   vec4 baseTexel;           // world texel size of the scene fit at this map's resolution:
                             // x at distance 0, y per unit of light distance
-  vec4 cropScale;           // xyz: T's scale
-  vec4 cropBias;            // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
-  vec4 boundsMin;           // the reduced box (xyz) and the count of kept pixels (w)
-  vec4 boundsMax;
+  vec4 cameraDepthRow;      // the camera's clip-space w row: view depth of a world position
+  vec4 layerParams;         // x layer count K, y map resolution per layer, zw the reduced view-depth
+                            // range the partitions split (fit pass; 0 when K = 1 or cascades)
+  vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
+  vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
+  vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)
+  vec4 boundsMax[SHADOWFIT_MAX_LAYERS];  // xyz; w the layer's far split in view depth (0 if none)
 } shadowfitLight;
 
 struct ShadowfitBaseLight {
@@ -45,41 +50,73 @@ ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
   return shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
 }
 
-// The same from a camera clip-space position (x, y, depth, 1), for the reduction in --control depth
-// mode: world = worldFromCameraClip * p (divided by w), then the light's clip from world with the
-// projection and view premultiplied on the CPU (two matrix products instead of three; folding the
-// camera's inverse in as well loses the depth precision the spot's keep test needs).
-ShadowfitBaseLight shadowfitBaseLightFromCameraClip(vec4 cameraClip, mat4 worldFromCameraClip, mat4 lightClipFromWorld,
-                                                    vec4 lightViewZRow) {
+// The world position of a camera clip-space position (x, y, depth, 1).
+vec3 shadowfitWorldFromCameraClip(vec4 cameraClip, mat4 worldFromCameraClip) {
   vec4 world = worldFromCameraClip * cameraClip;
-  vec4 wsPosition = vec4(world.xyz / world.w, 1.0);
-  return shadowfitBaseLightFromClip(lightClipFromWorld * wsPosition, -dot(lightViewZRow, wsPosition));
+  return world.xyz / world.w;
 }
 
-// Light coordinates in the fitted map: T applied to the scene-fit coordinates. Inside the map
-// when x and y are in [-1, 1]; z is the depth to compare.
-vec3 shadowfitFittedCoords(vec3 baseCoords) {
-  return baseCoords * shadowfitLight.cropScale.xyz + shadowfitLight.cropBias.xyz;
+// Scene-fit light coordinates of a world position, with the light's clip from world premultiplied
+// on the CPU (for the reduction in --control depth mode: two matrix products from the camera's clip
+// instead of three; folding the camera's inverse in as well loses the depth precision the spot's
+// keep test needs).
+ShadowfitBaseLight shadowfitBaseLightPremultiplied(vec3 wsPosition, mat4 lightClipFromWorld, vec4 lightViewZRow) {
+  vec4 p = vec4(wsPosition, 1.0);
+  return shadowfitBaseLightFromClip(lightClipFromWorld * p, -dot(lightViewZRow, p));
 }
 
-// The shadow pass's clip position: the scene fit's projection, then T post-projection. With
-// linear depth the rasterized z is z_l * w (thesis §3.3), and `fittedDepth` carries the exact,
-// perspective-correct value for gl_FragDepth (the rasterizer interpolates z/w linearly in screen
-// space, which bends z_l across large triangles).
-vec4 shadowfitCasterClip(vec3 wsPosition, out float fittedDepth) {
+// Light coordinates in layer `layer` of the fitted map: its T applied to the scene-fit
+// coordinates. Inside the layer when x and y are in [-1, 1]; z is the depth to compare.
+vec3 shadowfitFittedCoords(vec3 baseCoords, int layer) {
+  return baseCoords * shadowfitLight.cropScale[layer].xyz + shadowfitLight.cropBias[layer].xyz;
+}
+
+int shadowfitLayerCount() { return int(shadowfitLight.layerParams.x); }
+bool shadowfitLayerUsed(int layer) { return shadowfitLight.cropScale[layer].w > 0.5; }
+
+// The camera's view depth of a world position (what depth partitions split).
+float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDepthRow, vec4(wsPosition, 1.0)); }
+
+// The layer that serves scene-fit coordinates `baseCoords`: the first layer in use whose
+// rectangle, less `marginTexels` fitted texels on every side (the filter's footprint), and whose
+// depth range hold them; failing that, the first whose whole rectangle holds them (x, y only, as
+// a single map serves); -1 when none does. Layers are ordered near to far, so the first is the
+// finest that holds the point. `fitted` receives the coordinates in the chosen layer.
+int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
+  int count = shadowfitLayerCount();
+  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
+  for (int k = 0; k < count; ++k) {
+    if (!shadowfitLayerUsed(k)) continue;
+    fitted = shadowfitFittedCoords(baseCoords, k);
+    if (all(lessThanEqual(abs(fitted.xy), vec2(inner))) && fitted.z <= 1.0) return k;
+  }
+  for (int k = 0; k < count; ++k) {
+    if (!shadowfitLayerUsed(k)) continue;
+    fitted = shadowfitFittedCoords(baseCoords, k);
+    if (all(lessThanEqual(abs(fitted.xy), vec2(1.0)))) return k;
+  }
+  fitted = baseCoords;
+  return -1;
+}
+
+// The shadow pass's clip position in layer `layer`: the scene fit's projection, then that layer's
+// T post-projection. With linear depth the rasterized z is z_l * w (thesis §3.3), and
+// `fittedDepth` carries the exact, perspective-correct value for gl_FragDepth (the rasterizer
+// interpolates z/w linearly in screen space, which bends z_l across large triangles).
+vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
   vec4 clip = shadowfitLight.lightClipFromView * view;
   float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
   if (shadowfitLight.baseParams.z > 0.5) clip.z = (-view.z - near) / (far - near) * clip.w;
-  clip.xyz = clip.xyz * shadowfitLight.cropScale.xyz + shadowfitLight.cropBias.xyz * clip.w;
-  fittedDepth = ((-view.z - near) / (far - near)) * shadowfitLight.cropScale.z + shadowfitLight.cropBias.z;
+  clip.xyz = clip.xyz * shadowfitLight.cropScale[layer].xyz + shadowfitLight.cropBias[layer].xyz * clip.w;
+  fittedDepth = ((-view.z - near) / (far - near)) * shadowfitLight.cropScale[layer].z + shadowfitLight.cropBias[layer].z;
   return clip;
 }
 
-// World size of one fitted texel at the given light distance (the bias scales with it).
-float shadowfitTexelSize(float distance) {
+// World size of one fitted texel of layer `layer` at the given light distance (the bias scales with it).
+float shadowfitTexelSize(float distance, int layer) {
   float base = shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * max(distance, 0.0);
-  return base / min(shadowfitLight.cropScale.x, shadowfitLight.cropScale.y);
+  return base / min(shadowfitLight.cropScale[layer].x, shadowfitLight.cropScale[layer].y);
 }
 
 // How much the scene-fit depth coordinate changes per unit of light distance at `distance`.

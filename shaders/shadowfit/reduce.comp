@@ -1,28 +1,32 @@
 #version 450 core
-// The bounding box of the kept camera pixels in scene-fit light coordinates (thesis §4.2), as
-// order-preserving uints so that atomicMin/atomicMax give float min/max. Each invocation covers
-// tilePixels pixels, strided so neighbouring invocations read neighbouring pixels; the work group
-// combines in shared memory; one atomic per group and component reaches the bounds buffer.
+// The bounding boxes of the kept camera pixels in scene-fit light coordinates (thesis §4.2), one
+// per layer of the shadow-map set, as order-preserving uints so that atomicMin/atomicMax give
+// float min/max. Each invocation covers tilePixels pixels, strided so neighbouring invocations
+// read neighbouring pixels; the work group combines in shared memory; one atomic per group, layer
+// and component reaches the bounds buffer.
+// With K = SHADOWFIT_LAYERS > 1 the layers are depth partitions (SDSM, Lauritzen et al. 2010): a
+// first dispatch (SHADOWFIT_REDUCE_RANGE) reduces the view-depth range of the pixels the light
+// reaches, the second splits that range logarithmically (shadowfitPartitionSplit) and sends each
+// kept pixel to its partition's box. The range counts every pixel the light reaches, not only
+// kept ones, so fit-visible and fit-shadowed at the same K split the view identically.
 // Defines: SHADOWFIT_SOURCE_DEPTH (reconstruct from camera depth; else read the control
 // texture), SHADOWFIT_SINGLE_GROUP (the thesis' one 1024-thread group), SHADOWFIT_FIT_SHADOWED,
-// SHADOWFIT_WRITE_CONTROL (also store each pixel's coordinates: the CPU path and tests read them).
+// SHADOWFIT_WRITE_CONTROL (also store each pixel's control texel: the CPU path and tests read them).
 #ifdef SHADOWFIT_SINGLE_GROUP
 layout(local_size_x = 32, local_size_y = 32) in;
 #else
 layout(local_size_x = 16, local_size_y = 16) in;
 #endif
+#ifndef SHADOWFIT_LAYERS
+#define SHADOWFIT_LAYERS 1
+#endif
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/keep_pixel.glsl"
 #include "shadowfit/light_crop.glsl"
-
-layout(std430, binding = 4) buffer ShadowfitBounds {
-  uint minBits[3];
-  uint maxBits[3];
-  uint count;
-} bounds;
+#include "shadowfit/bounds_buffer.glsl"
 
 layout(binding = 4) uniform sampler2D shadowfitInput;   // control texture, or camera depth
-// SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightFromCameraClip.
+// SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightPremultiplied.
 layout(location = 0) uniform mat4 worldFromCameraClip;
 layout(location = 2) uniform mat4 lightClipFromWorld;
 layout(location = 3) uniform vec4 lightViewZRow;
@@ -31,70 +35,112 @@ layout(location = 1) uniform ivec2 tilePixels;
 layout(rgba32f, binding = 0) uniform writeonly image2D shadowfitControlOut;
 #endif
 
-shared uint sharedMin[3];
-shared uint sharedMax[3];
-shared uint sharedCount;
+#ifdef SHADOWFIT_REDUCE_RANGE
+#define REDUCED 1
+#else
+#define REDUCED SHADOWFIT_LAYERS
+#endif
+shared uint sharedMin[REDUCED * 3];
+shared uint sharedMax[REDUCED * 3];
+shared uint sharedCount[REDUCED];
 
-bool pixelCoords(ivec2 pixel, ivec2 size, out vec3 coords) {
-  coords = vec3(0.0);
+// The pixel's control texel: scene-fit coordinates and shadowfitControlW's signed view depth.
+// The range pass leaves S' out (it only needs to know that the light reaches the pixel).
+vec4 pixelControl(ivec2 pixel, ivec2 size) {
 #ifdef SHADOWFIT_SOURCE_DEPTH
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
-  if (depth >= 1.0) return false;  // sky
+  if (depth >= 1.0) return vec4(0.0);  // sky
   vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-  ShadowfitBaseLight b =
-      shadowfitBaseLightFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip, lightClipFromWorld, lightViewZRow);
-  coords = b.coords;
-  return shadowfitKeepPixel(b);
+  vec3 wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+  ShadowfitBaseLight b = shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
+#ifdef SHADOWFIT_REDUCE_RANGE
+  return vec4(b.coords, shadowfitLightReaches(b) ? shadowfitViewDepth(wsPosition) : 0.0);
 #else
-  vec4 control = texelFetch(shadowfitInput, pixel, 0);
-  coords = control.xyz;
-  return control.w > 0.5;
+  return vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(wsPosition)));
+#endif
+#else
+  return texelFetch(shadowfitInput, pixel, 0);
 #endif
 }
 
 void main() {
   if (gl_LocalInvocationIndex == 0u) {
-    for (int k = 0; k < 3; ++k) {
-      sharedMin[k] = 0xFFFFFFFFu;
-      sharedMax[k] = 0u;
+    for (int i = 0; i < REDUCED * 3; ++i) {
+      sharedMin[i] = 0xFFFFFFFFu;
+      sharedMax[i] = 0u;
     }
-    sharedCount = 0u;
+    for (int k = 0; k < REDUCED; ++k) sharedCount[k] = 0u;
   }
   barrier();
+#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+  // The far end of every partition but the last, from the range the first dispatch reduced.
+  float rangeLo = shadowfitFloatFromOrderedBits(bounds.rangeMinBits);
+  float rangeHi = shadowfitFloatFromOrderedBits(bounds.rangeMaxBits);
+  float splits[SHADOWFIT_LAYERS];
+  for (int k = 0; k < SHADOWFIT_LAYERS; ++k) splits[k] = shadowfitPartitionSplit(rangeLo, rangeHi, k, SHADOWFIT_LAYERS);
+#endif
   ivec2 size = textureSize(shadowfitInput, 0);
   ivec2 groupSize = ivec2(gl_WorkGroupSize.xy);
   ivec2 origin = ivec2(gl_WorkGroupID.xy) * groupSize * tilePixels + ivec2(gl_LocalInvocationID.xy);
-  uvec3 lo = uvec3(0xFFFFFFFFu), hi = uvec3(0u);
-  uint n = 0u;
+  uvec3 lo[REDUCED], hi[REDUCED];
+  uint n[REDUCED];
+  for (int k = 0; k < REDUCED; ++k) {
+    lo[k] = uvec3(0xFFFFFFFFu);
+    hi[k] = uvec3(0u);
+    n[k] = 0u;
+  }
   for (int j = 0; j < tilePixels.y; ++j) {
     for (int i = 0; i < tilePixels.x; ++i) {
       ivec2 pixel = origin + ivec2(i, j) * groupSize;
       if (any(greaterThanEqual(pixel, size))) continue;
-      vec3 coords;
-      bool keep = pixelCoords(pixel, size, coords);
+      vec4 control = pixelControl(pixel, size);
 #ifdef SHADOWFIT_WRITE_CONTROL
-      imageStore(shadowfitControlOut, pixel, vec4(coords, keep ? 1.0 : 0.0));
+      imageStore(shadowfitControlOut, pixel, control);
 #endif
-      if (!keep) continue;
-      uvec3 bits = uvec3(shadowfitOrderedBits(coords.x), shadowfitOrderedBits(coords.y), shadowfitOrderedBits(coords.z));
-      lo = min(lo, bits);
-      hi = max(hi, bits);
-      ++n;
+#ifdef SHADOWFIT_REDUCE_RANGE
+      if (control.w == 0.0) continue;
+      uint depthBits = shadowfitOrderedBits(abs(control.w));
+      lo[0].x = min(lo[0].x, depthBits);
+      hi[0].x = max(hi[0].x, depthBits);
+      ++n[0];
+#else
+      if (!(control.w > 0.0)) continue;
+      int layer = 0;
+#if SHADOWFIT_LAYERS > 1
+      for (int k = 0; k + 1 < SHADOWFIT_LAYERS; ++k)
+        if (control.w >= splits[k]) layer = k + 1;
+#endif
+      uvec3 bits = uvec3(shadowfitOrderedBits(control.x), shadowfitOrderedBits(control.y), shadowfitOrderedBits(control.z));
+      lo[layer] = min(lo[layer], bits);
+      hi[layer] = max(hi[layer], bits);
+      ++n[layer];
+#endif
     }
   }
-  if (n > 0u) {
-    for (int k = 0; k < 3; ++k) {
-      atomicMin(sharedMin[k], lo[k]);
-      atomicMax(sharedMax[k], hi[k]);
+  for (int k = 0; k < REDUCED; ++k) {
+    if (n[k] == 0u) continue;
+    for (int c = 0; c < 3; ++c) {
+      atomicMin(sharedMin[k * 3 + c], lo[k][c]);
+      atomicMax(sharedMax[k * 3 + c], hi[k][c]);
     }
-    atomicAdd(sharedCount, n);
+    atomicAdd(sharedCount[k], n[k]);
   }
   barrier();
-  if (gl_LocalInvocationIndex == 0u && sharedCount > 0u) {
-    for (int k = 0; k < 3; ++k) {
-      atomicMin(bounds.minBits[k], sharedMin[k]);
-      atomicMax(bounds.maxBits[k], sharedMax[k]);
-    }
-    atomicAdd(bounds.count, sharedCount);
+  if (gl_LocalInvocationIndex != 0u) return;
+#ifdef SHADOWFIT_REDUCE_RANGE
+  if (sharedCount[0] > 0u) {
+    atomicMin(bounds.rangeMinBits, sharedMin[0]);
+    atomicMax(bounds.rangeMaxBits, sharedMax[0]);
+    atomicAdd(bounds.rangeCount, sharedCount[0]);
   }
+#else
+  for (int k = 0; k < REDUCED; ++k) {
+    if (sharedCount[k] == 0u) continue;
+    for (int c = 0; c < 3; ++c) {
+      atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 3 + c]);
+      atomicMax(bounds.layers[k].maxBits[c], sharedMax[k * 3 + c]);
+    }
+    atomicAdd(bounds.layers[k].count, sharedCount[k]);
+  }
+#endif
 }

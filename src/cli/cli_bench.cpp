@@ -53,8 +53,8 @@ double percentile(std::vector<double> v, double q) {
 std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   std::vector<Config> configs;
   auto add = [&](const std::string& name, FitTechnique technique, const ShadowFilter& filter, int res,
-                 std::optional<Reduction> reduction) {
-    Config c{name, o.renderSettings(res, technique, filter)};
+                 std::optional<Reduction> reduction, int partitions = 1) {
+    Config c{name, o.renderSettings(res, technique, filter, partitions)};
     if (reduction) c.settings.fit.reduction = *reduction;
     configs.push_back(c);
   };
@@ -73,7 +73,7 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   } else {
     for (const TechniqueSpec& spec : parseTechniqueList(o.techniques))
       add(spec.name, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter), spec.shadowResolution,
-          std::nullopt);
+          std::nullopt, spec.partitions);
   }
   return configs;
 }
@@ -182,7 +182,8 @@ int runSweep(const BenchCommandOptions& options) {
       p.options.shadowResolution = res;
       p.options.techniques.clear();
       for (const TechniqueSpec& spec : parseTechniqueList(options.techniques))
-        p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.technique + "@" + std::to_string(res) +
+        p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.technique + "@" +
+                                (spec.partitions > 1 ? std::to_string(spec.partitions) + "x" : "") + std::to_string(res) +
                                 (spec.filter == "point" ? "" : "/" + spec.filter);
       points.push_back(p);
     }
@@ -311,7 +312,7 @@ int runBench(const BenchCommandOptions& options) {
   // texture (the reduce+fit pass includes the one-invocation fit dispatch).
   for (std::size_t k = 0; k < configs.size(); ++k) {
     const LightFitSettings& fit = renderers[k]->settings().fit;
-    if (fit.technique == FitTechnique::SceneBounds || fit.reduction == Reduction::Cpu ||
+    if (!renderers[k]->fitter().analysesView() || fit.reduction == Reduction::Cpu ||
         series[k].passMs[static_cast<std::size_t>(Pass::Reduce)].empty())
       continue;
     const bool control = fit.source == ControlSource::ControlTexture;
@@ -346,7 +347,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
   options->frames = 24;  // the whole camera path at one frame per second
   options->fps = 1.0;
   addSceneOptions(*command, *options);
-  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@RES[/FILTER] (as compare)")
+  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@[Kx]RES[/FILTER] (as compare)")
       ->check(CLI::Validator(
           [](std::string& v) {
             try {
@@ -370,6 +371,9 @@ CommandRunner addBenchCommand(CLI::App& app) {
                       "shadow-res (1024^2..8192^2); writes JSON (--json, default out/bench/sweep_KIND.json) and an "
                       "SVG plot per configuration")
       ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
+  command->parse_complete_callback([options]() {
+    if (options->table.empty()) checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction);
+  });
   return [options]() { return runBench(*options); };
 }
 

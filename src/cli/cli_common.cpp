@@ -41,8 +41,8 @@ std::vector<double> SceneOptions::frameTimes() const {
   return times;
 }
 
-RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique,
-                                            const ShadowFilter& filter) const {
+RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter,
+                                            int partitions) const {
   RenderSettings s;
   s.filter = filter;
   s.bias = bias;
@@ -52,13 +52,25 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
+  s.fit.partitions = partitions;
   return s;
 }
 
 std::optional<FitTechnique> parseTechnique(const std::string& name) {
-  for (FitTechnique t : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels})
+  for (FitTechnique t : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels,
+                         FitTechnique::Cascades})
     if (name == toString(t)) return t;
   return std::nullopt;
+}
+
+std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction) {
+  if (partitions < 1 || partitions > kMaxLayers)
+    return "partitions must be 1.." + std::to_string(kMaxLayers) + ", got " + std::to_string(partitions);
+  if (partitions == 1) return {};
+  if (technique == FitTechnique::SceneBounds) return "basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed";
+  if (reduction == Reduction::Cpu && technique != FitTechnique::Cascades)
+    return "--reduce cpu serves one layer; partitions need the GPU reduction";
+  return {};
 }
 
 Scene SceneOptions::makeScene() const {
@@ -88,14 +100,25 @@ Scene SceneOptions::makeScene() const {
   return std::move(*built);
 }
 
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, const std::string& defaultName) {
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, const std::string& defaultName) {
   technique = *parseTechnique(defaultName);
   command
       .add_option_function<std::string>(
           "--technique", [&technique](const std::string& v) { technique = *parseTechnique(v); },
-          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1) or fit-shadowed (thesis 3.2)")
-      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed"}))
+          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1; SDSM with --partitions), fit-shadowed (thesis "
+          "3.2) or csm (stable cascades)")
+      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed", "csm"}))
       ->default_str(defaultName);
+  command
+      .add_option("--partitions", options.fit.partitions,
+                  "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm)")
+      ->check(CLI::Range(1, kMaxLayers))
+      ->capture_default_str();
+  command.parse_complete_callback([&technique, &options]() {
+    if (const std::string problem = partitionProblem(technique, options.fit.partitions, options.fit.reduction);
+        !problem.empty())
+      throw CLI::ValidationError("--partitions", problem);
+  });
 }
 
 void addFilterOption(CLI::App& command, ShadowFilter& filter) {
@@ -246,6 +269,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   choice("--light-depth", "Spot light depth: projective (default) or linear (the thesis' uniform depth)",
          {{"projective", 0}, {"linear", 1}},
          [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
+  command.add_option("--split-lambda", o.fit.splitLambda,
+                     "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
   command.add_option("--bias-constant", o.bias.constantTexels, "Depth bias toward the light, in fitted texels")

@@ -49,9 +49,9 @@ struct SceneOptions {
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
   LightType lightType() const { return light == "spot" ? LightType::Spot : LightType::Sun; }
-  // RenderSettings with this size, light and fitting options.
-  RenderSettings renderSettings(int shadowResolution, FitTechnique technique,
-                                const ShadowFilter& filter = ShadowFilter{}) const;
+  // RenderSettings with this size, light and fitting options, for a set of `partitions` layers.
+  RenderSettings renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter = ShadowFilter{},
+                                int partitions = 1) const;
   // The built-in scene or the scene file, with --camera and --light-dir applied; a bad file throws
   // CommandError naming it. A loaded file's notes (unsupported features) go to stderr once.
   Scene makeScene() const;
@@ -59,13 +59,18 @@ struct SceneOptions {
 
 // Adds --scene, --light, --size, --frames, --fps, --time, --copies, --animation, --ground,
 // --camera, --light-dir and the
-// fitting options --control, --reduce, --depth-range, --light-depth, --outside, and the bias
+// fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
-// "basic" -> SceneBounds, "fit-visible", "fit-shadowed"; nullopt for anything else.
+// "basic" -> SceneBounds, "fit-visible", "fit-shadowed", "csm"; nullopt for anything else.
 std::optional<FitTechnique> parseTechnique(const std::string& name);
-// Adds --technique (basic, fit-visible, fit-shadowed) and --filter (ShadowFilter::names()).
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, const std::string& defaultName);
+// Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
+// reduction serves one), or empty when they can.
+std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
+// Adds --technique (basic, fit-visible, fit-shadowed, csm) and --partitions K (1..8), checked
+// together with the scene options' --reduce when the command line is parsed.
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, const std::string& defaultName);
+// Adds --filter (ShadowFilter::names()).
 void addFilterOption(CLI::App& command, ShadowFilter& filter);
 // Adds --out with the given default.
 void addOutOption(CLI::App& command, std::string& out);

@@ -101,7 +101,8 @@ int runCompare(const CompareCommandOptions& options) {
     run.result.spec = spec;
     run.result.imageFolder = folderName(spec.name);
     RenderSettings settings =
-        options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter));
+        options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter),
+                               spec.partitions);
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
     run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);
@@ -203,10 +204,14 @@ CommandRunner addCompareCommand(CLI::App& app) {
             }
             options->techniques = value;
           },
-          "Comma-separated TECHNIQUE@RES[/FILTER]; techniques: basic, fit-visible, fit-shadowed; filters: point, "
-          "bilinear, pcf3..pcf9, gauss3..gauss9")
+          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER] (K layers of RES^2); techniques: basic, fit-visible, "
+          "fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7")
       ->default_str(options->techniques);
-  command->add_flag("--inset", options->inset, "Draw each technique's shadow map in its frames' lower-left corner");
+  command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
+  command->parse_complete_callback([options]() {
+    checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
+                        options->fit.reduction);
+  });
   addOutOption(*command, options->out);
   return [options]() {
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);

@@ -40,7 +40,8 @@ int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
-  RenderSettings settings = options.renderSettings(options.shadowResolution, options.technique, options.filter);
+  RenderSettings settings =
+      options.renderSettings(options.shadowResolution, options.technique, options.filter, options.fit.partitions);
   settings.inset = options.inset;
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
@@ -99,7 +100,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
-  addTechniqueOption(*command, options->technique, "basic");
+  addTechniqueOption(*command, options->technique, *options, "basic");
   addFilterOption(*command, options->filter);
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");

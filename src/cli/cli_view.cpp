@@ -24,7 +24,7 @@ CommandRunner addViewCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   addSceneOptions(*command, *o);
-  addTechniqueOption(*command, o->technique, "fit-shadowed");
+  addTechniqueOption(*command, o->technique, *o, "fit-shadowed");
   addFilterOption(*command, o->filter);
   addShadowResOption(*command, o->shadowResolution);
   command->add_flag("--inset", o->inset, "Start with the shadow-map inset shown");
@@ -36,7 +36,7 @@ CommandRunner addViewCommand(CLI::App& app) {
     ViewerOptions options;
     options.width = o->width;
     options.height = o->height;
-    options.render = o->renderSettings(o->shadowResolution, o->technique, o->filter);
+    options.render = o->renderSettings(o->shadowResolution, o->technique, o->filter, o->fit.partitions);
     options.render.inset = o->inset;
     options.startTime = o->time;
     options.frames = command->count("--frames") ? o->frames : -1;

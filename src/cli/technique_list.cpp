@@ -24,7 +24,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }  // namespace
 
 const std::vector<std::string>& knownTechniques() {
-  static const std::vector<std::string> names = {"basic", "fit-visible", "fit-shadowed"};
+  static const std::vector<std::string> names = {"basic", "fit-visible", "fit-shadowed", "csm"};
   return names;
 }
 
@@ -43,12 +43,22 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     start = comma + 1;
     const std::size_t at = entry.find('@');
     if (entry.empty() || at == std::string::npos)
-      throw std::invalid_argument("expected TECHNIQUE@RES[/FILTER], got '" + entry + "'");
+      throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER], got '" + entry + "'");
     TechniqueSpec spec;
     spec.name = entry;
     spec.technique = entry.substr(0, at);
     const std::size_t slash = entry.find('/', at);
-    const std::string resolution = entry.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);
+    std::string resolution = entry.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);
+    if (const std::size_t x = resolution.find('x'); x != std::string::npos) {
+      const std::string count = resolution.substr(0, x);
+      resolution = resolution.substr(x + 1);
+      const bool digits = !count.empty() && count.size() <= 2 &&
+                          std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
+      spec.partitions = digits ? std::stoi(count) : 0;
+      if (spec.partitions < 1 || spec.partitions > kMaxLayers)
+        throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxLayers) + ", got '" +
+                                    count + "'");
+    }
     if (slash != std::string::npos) spec.filter = entry.substr(slash + 1);
     if (!contains(knownTechniques(), spec.technique))
       throw std::invalid_argument("unknown technique '" + spec.technique + "' in '" + entry + "' (known: " +
@@ -56,6 +66,9 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     if (const std::string problem = checkShadowResolution(resolution); !problem.empty())
       throw std::invalid_argument("shadow resolution in '" + entry + "' " + problem);
     spec.shadowResolution = std::stoi(resolution);
+    if (spec.partitions > 1 && spec.technique == "basic")
+      throw std::invalid_argument("'" + entry + "': basic (the scene fit) has one layer; partitions need csm, "
+                                  "fit-visible or fit-shadowed");
     if (!contains(knownFilters(), spec.filter))
       throw std::invalid_argument("unknown filter '" + spec.filter + "' in '" + entry + "' (known: " +
                                   joined(knownFilters()) + ")");
@@ -63,6 +76,13 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     specs.push_back(spec);
   }
   return specs;
+}
+
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction) {
+  for (const TechniqueSpec& spec : specs)
+    if (const std::string problem = partitionProblem(*parseTechnique(spec.technique), spec.partitions, reduction);
+        !problem.empty())
+      throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
 }
 
 }  // namespace shadowfit::cli

@@ -1,8 +1,10 @@
-// The technique lists of `compare` (and later `bench`): TECHNIQUE@RES[/FILTER],... e.g.
-// "basic@1024,basic@2048". Techniques and filters that later issues add join the same syntax.
+// The technique lists of `compare` and `bench`: TECHNIQUE@[Kx]RES[/FILTER],... e.g.
+// "basic@2048,csm@4x1024,fit-shadowed@4x1024/pcf5": K layers of RES^2 (K = 1 when left out).
 #pragma once
 
 #include "report/compare_report.hpp"
+
+#include <shadowfit/light_fitter.hpp>
 
 #include <string>
 #include <vector>
@@ -11,6 +13,10 @@ namespace shadowfit::cli {
 
 // Throws std::invalid_argument with a one-line message naming the bad entry.
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
+
+// Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
+// `reduction` (see partitionProblem).
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction);
 
 const std::vector<std::string>& knownTechniques();
 const std::vector<std::string>& knownFilters();

@@ -74,7 +74,7 @@ PixelSamples MetricsPass::run() {
   samples.height = h;
   samples.position = readTopDown<glm::vec4>(position_.id(), w, h);
   samples.normal = readTopDown<glm::vec4>(normal_.id(), w, h);
-  samples.shadow = readTopDown<glm::vec3>(shadow_.id(), w, h);
+  samples.shadow = readTopDown<glm::vec4>(shadow_.id(), w, h);
   return samples;
 }
 

@@ -17,12 +17,13 @@ struct PixelSamples {
   int height = 0;
   std::vector<glm::vec4> position;  // xyz world, w = 1 on geometry
   std::vector<glm::vec4> normal;    // xyz camera-facing normal, w = 1 for a receiver
-  std::vector<glm::vec3> shadow;    // x point-sampled visibility, y texels per pixel, z 1 if served
+  std::vector<glm::vec4> shadow;    // x point-sampled visibility, y texels per pixel, z 1 if served, w the layer (-1 none)
 
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
   bool isGeometry(std::size_t i) const { return position[i].w > 0.5f; }
   bool isReceiver(std::size_t i) const { return normal[i].w > 0.5f; }
   bool isServed(std::size_t i) const { return shadow[i].z > 0.5f; }
+  int layer(std::size_t i) const { return static_cast<int>(shadow[i].w); }
 };
 
 class MetricsPass {

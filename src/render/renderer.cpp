@@ -17,6 +17,8 @@ constexpr GLuint kShadowDepthRawUnit = 5;    // shaders/common/shadow_lookup.gls
 constexpr GLuint kShadowLinearUnit = 6;      // shaders/common/shadow_lookup.glsl (Castaño's kernels)
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
+constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
+constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
 constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
@@ -68,7 +70,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   settings_.fit.paddingTexels = std::max(settings_.fit.paddingTexels, settings_.filter.radiusTexels() + 1.0f);
   fitter_ = std::make_unique<LightFitter>(settings_.fit);
   const LightFitSettings& fit = settings_.fit;
-  const bool fitted = fit.technique != FitTechnique::SceneBounds;
+  const bool fitted = fitter_->analysesView();
 
   const gl::ShaderLibrary shaders;
   const std::string skinned = "#define SKINNED 1\n";
@@ -92,12 +94,18 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
         glProgramUniform1f(program, kCoarseTexelScaleLocation, fitter_->coarseTexelScale());
   }
 
-  shadowMap_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution);
-  shadowFramebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferTexture(shadowFramebuffer_.id(), GL_DEPTH_ATTACHMENT, shadowMap_.id(), 0);
-  glNamedFramebufferDrawBuffer(shadowFramebuffer_.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(shadowFramebuffer_.id(), GL_NONE);
-  requireComplete(shadowFramebuffer_.id(), "shadow map");
+  // The shadow-map set: one array texture, a framebuffer per layer.
+  shadowMap_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(shadowMap_.id(), 1, GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution,
+                     fitter_->layerCount());
+  for (int k = 0; k < fitter_->layerCount(); ++k) {
+    gl::Framebuffer framebuffer = gl::createFramebuffer();
+    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, shadowMap_.id(), 0, k);
+    glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
+    requireComplete(framebuffer.id(), "shadow map");
+    shadowFramebuffers_.push_back(std::move(framebuffer));
+  }
 
   colorTarget_ = makeTexture2D(GL_SRGB8_ALPHA8, settings.width, settings.height);
   depthTarget_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.width, settings.height);
@@ -156,7 +164,7 @@ void Renderer::render(double time) {
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glDisable(GL_CULL_FACE);  // thin geometry (railing bars, arch faces) must cast from both sides
   glDisable(GL_FRAMEBUFFER_SRGB);
-  if (settings_.fit.technique != FitTechnique::SceneBounds) {
+  if (fitter_->analysesView()) {
     if (fitter_->needsCoarsePass()) {
       timers_.begin(Pass::Coarse);
       coarsePass();
@@ -192,6 +200,7 @@ void Renderer::coarsePass() {
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
   glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
+  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()}) glProgramUniform1i(program, kCasterLayerLocation, 0);
   drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
 }
 
@@ -212,17 +221,25 @@ void Renderer::prePass() {
 }
 
 void Renderer::shadowPass() {
-  glBindFramebuffer(GL_FRAMEBUFFER, shadowFramebuffer_.id());
   glViewport(0, 0, settings_.shadowResolution, settings_.shadowResolution);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
   if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(shadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
   glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
-  drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+  // Every caster into every layer: each layer's crop clips what cannot cast into it, and a layer
+  // the fit switched off throws every vertex outside the map (the CPU never learns which layers
+  // are in use: nothing is read back).
+  for (std::size_t k = 0; k < shadowFramebuffers_.size(); ++k) {
+    const GLuint framebuffer = shadowFramebuffers_[k].id();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    const float clearDepth = 1.0f;
+    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+    for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()})
+      glProgramUniform1i(program, kCasterLayerLocation, static_cast<GLint>(k));
+    drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+  }
   glDisable(GL_DEPTH_CLAMP);
 }
 
@@ -274,15 +291,21 @@ void Renderer::cameraPass() {
 void Renderer::insetPass() {
   glBindFramebuffer(GL_FRAMEBUFFER, cameraFramebuffer_.id());
   glEnable(GL_FRAMEBUFFER_SRGB);
-  const int side = std::max(16, std::min(settings_.width, settings_.height) / 3);
-  glViewport(0, 0, side, side);
+  // The layers side by side along the bottom edge, each a third of the image's short side (or
+  // less, so that all fit across).
+  const int layers = fitter_->layerCount();
+  const int side = std::max(16, std::min(std::min(settings_.width, settings_.height) / 3, settings_.width / layers));
   glDisable(GL_DEPTH_TEST);
   glBindTextureUnit(kShadowDepthUnit, shadowMap_.id());
   glBindSampler(kShadowDepthUnit, rawDepthSampler_.id());
   glUseProgram(inset_.id());
   glProgramUniform2f(inset_.id(), kInsetSizeLocation, static_cast<float>(side), static_cast<float>(side));
   glBindVertexArray(emptyVertexArray_.id());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  for (int k = 0; k < layers; ++k) {
+    glViewport(k * side, 0, side, side);
+    glProgramUniform1i(inset_.id(), kInsetLayerLocation, k);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_FRAMEBUFFER_SRGB);
 }

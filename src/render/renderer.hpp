@@ -1,8 +1,9 @@
 // The testbed's renderer, built on the library's LightFitter like an engine would use it. Per frame:
 // animate (bone matrices); for the fitted techniques S' (fit-shadowed), a camera pre-pass (depth,
 // and the control texture in that mode) and the reduction + fit on the GPU; the shadow pass into a
-// DEPTH_COMPONENT32F map; the camera pass (Lambert + ambient, shadow lookup); optionally the shadow
-// map as an inset. Renders offscreen; read the result with readColor().
+// DEPTH_COMPONENT32F map set (one layer per partition or cascade); the camera pass (Lambert +
+// ambient, shadow lookup); optionally the layers as an inset. Renders offscreen; read the result
+// with readColor().
 #pragma once
 
 #include "gl/gl_handles.hpp"
@@ -18,6 +19,7 @@
 #include <shadowfit/shadow_filter.hpp>
 
 #include <memory>
+#include <vector>
 
 namespace shadowfit {
 
@@ -62,13 +64,14 @@ class Renderer {
 
   const RenderSettings& settings() const { return settings_; }
   const SceneFrame& frame() const { return frame_; }
-  // The scene fit of this frame (the crop T is on the GPU: fitter().readCrop() to see it).
+  // The scene fit of this frame (the crops T are on the GPU: fitter().readLayers() to see them).
   const LightTransform& lightTransform() const { return lightFit_; }
   const LightFitter& fitter() const { return *fitter_; }
   LightFitter& fitter() { return *fitter_; }
   GLuint cameraDepthTexture() const { return depthTarget_.id(); }
   GLuint controlTexture() const { return controlTarget_.id(); }
   const CameraMatrices& camera() const { return camera_; }
+  // The shadow-map set: a GL_TEXTURE_2D_ARRAY of fitter().layerCount() layers.
   GLuint shadowMapTexture() const { return shadowMap_.id(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
@@ -87,7 +90,8 @@ class Renderer {
   gl::Program shadowStatic_, shadowSkinned_, coarseStatic_, coarseSkinned_, preStatic_, preSkinned_;
   gl::Program shadeStatic_, shadeSkinned_, inset_;
   gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
-  gl::Framebuffer shadowFramebuffer_, cameraFramebuffer_, preFramebuffer_;
+  std::vector<gl::Framebuffer> shadowFramebuffers_;  // one per layer of the shadow-map set
+  gl::Framebuffer cameraFramebuffer_, preFramebuffer_;
   gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;

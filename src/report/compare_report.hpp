@@ -10,10 +10,16 @@
 namespace shadowfit {
 
 struct TechniqueSpec {
-  std::string name;                // as given: "basic@2048"
+  std::string name;                // as given: "basic@2048", "fit-shadowed@4x1024/pcf5"
   std::string technique = "basic";
-  int shadowResolution = 2048;
+  int shadowResolution = 2048;     // per layer
+  int partitions = 1;              // layers of the set (K)
   std::string filter = "point";
+
+  // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
+  long long texelBudget() const {
+    return static_cast<long long>(partitions) * shadowResolution * shadowResolution;
+  }
 };
 
 struct TechniqueResult {

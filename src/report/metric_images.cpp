@@ -72,6 +72,42 @@ Image texelDensityMap(const PixelSamples& samples) {
   return image;
 }
 
+const glm::u8vec4 kLayerColors[8] = {{230, 60, 60, 255},  {70, 190, 70, 255},  {70, 110, 235, 255},
+                                     {235, 200, 50, 255}, {200, 80, 220, 255}, {60, 200, 210, 255},
+                                     {240, 140, 40, 255}, {160, 160, 240, 255}};
+
+Image partitionMap(const PixelSamples& samples, int layers) {
+  const int legendHeight = std::max(36, samples.height / 10);
+  Image image = makeImage(samples.width, samples.height + legendHeight, {0, 0, 0, 255});
+  for (std::size_t i = 0; i < samples.position.size(); ++i) {
+    glm::u8vec4 c{0, 0, 0, 255};
+    const int layer = samples.layer(i);
+    if (samples.isReceiver(i) && layer >= 0 && layer < 8) {
+      c = kLayerColors[layer];
+      if (samples.shadow[i].x < 0.5f) c = glm::u8vec4(glm::vec4(c) * glm::vec4(0.55f, 0.55f, 0.55f, 1.0f));
+    } else if (samples.isReceiver(i)) {
+      c = {120, 120, 120, 255};
+    } else if (samples.isGeometry(i)) {
+      c = {50, 50, 50, 255};
+    }
+    put(image, i, c);
+  }
+  const int scale = std::max(1, legendHeight / 26);
+  int x = 8;
+  const int y = samples.height + legendHeight / 3;
+  drawText(image, x, y, "layer:", {255, 255, 255, 255}, scale);
+  x += textWidth("layer:", scale) + 8 * scale;
+  for (int k = 0; k < std::clamp(layers, 0, 8); ++k) {
+    fillRect(image, {x, y, 10 * scale, 8 * scale}, kLayerColors[k]);
+    x += 12 * scale;
+    const std::string label = std::to_string(k);
+    drawText(image, x, y, label, {255, 255, 255, 255}, scale);
+    x += textWidth(label, scale) + 10 * scale;
+  }
+  drawText(image, x, y, "grey: no layer", {255, 255, 255, 255}, scale);
+  return image;
+}
+
 PixelRect worstWindow(const std::vector<std::vector<ShadowError>>& errorMaps, int width, int height, int ww, int wh) {
   ww = std::clamp(ww, 1, width);
   wh = std::clamp(wh, 1, height);

@@ -1,5 +1,5 @@
 // The report's per-technique figures: an error map against truth, a texels-per-pixel heat map
-// with its legend, and the window with the most errors (for the magnified crop, thesis Fig. 3-2 D).
+// with its legend, the layer that served each pixel, and the window with the most errors (for the magnified crop, thesis Fig. 3-2 D).
 #pragma once
 
 #include "reference/shadow_metrics.hpp"
@@ -16,6 +16,12 @@ Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth);
 // r = texels per pixel on a log scale, 1/16 (red, undersampled) through 1 (white) to 16 (blue),
 // over receivers; other geometry dark grey; a legend bar with labels along the bottom.
 Image texelDensityMap(const PixelSamples& samples);
+
+// The layer that served each receiver (partitions and cascades, as MJP's cascade view): one colour
+// per layer (kLayerColors), darker where the receiver is in shadow; receivers no layer served in
+// grey, other geometry dark grey; a legend along the bottom.
+Image partitionMap(const PixelSamples& samples, int layers);
+extern const glm::u8vec4 kLayerColors[8];
 glm::u8vec4 texelDensityColor(float texelsPerPixel);
 
 // The window of the given size with the most error pixels (summed over all `errorMaps`), clamped

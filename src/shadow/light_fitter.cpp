@@ -1,4 +1,5 @@
-// LightFitter: the reduction (thesis §4.2) and the fit (§3.1-3.4) on the GPU.
+// LightFitter: the reduction (thesis §4.2) and the fit (§3.1-3.4) on the GPU, for one map or a
+// set of K layers (depth partitions; cascades are set from the CPU).
 #include <shadowfit/light_fitter.hpp>
 
 #include "gl/embedded_shaders.hpp"
@@ -22,20 +23,33 @@ struct FittedLightGpu {
   glm::mat4 lightClipFromView;
   glm::vec4 baseParams;
   glm::vec4 baseTexel;
-  glm::vec4 cropScale;
-  glm::vec4 cropBias;
-  glm::vec4 boundsMin;
-  glm::vec4 boundsMax;
+  glm::vec4 cameraDepthRow;
+  glm::vec4 layerParams;
+  glm::vec4 cropScale[kMaxLayers];
+  glm::vec4 cropBias[kMaxLayers];
+  glm::vec4 boundsMin[kMaxLayers];
+  glm::vec4 boundsMax[kMaxLayers];
 };
 
-// Mirrors ShadowfitBounds in shaders/shadowfit/reduce.comp.
-struct BoundsGpu {
+// Mirrors ShadowfitBounds in shaders/shadowfit/bounds_buffer.glsl.
+struct LayerBoundsGpu {
   std::uint32_t minBits[3];
   std::uint32_t maxBits[3];
   std::uint32_t count;
+  std::uint32_t unused;
+};
+struct BoundsGpu {
+  std::uint32_t rangeMinBits, rangeMaxBits, rangeCount, rangeUnused;
+  LayerBoundsGpu layers[kMaxLayers];
 };
 
-constexpr BoundsGpu kEmptyBounds = {{0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu}, {0u, 0u, 0u}, 0u};
+constexpr LayerBoundsGpu kEmptyLayerBounds = {{0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu}, {0u, 0u, 0u}, 0u, 0u};
+
+BoundsGpu emptyBounds() {
+  BoundsGpu b{0xFFFFFFFFu, 0u, 0u, 0u, {}};
+  for (LayerBoundsGpu& layer : b.layers) layer = kEmptyLayerBounds;
+  return b;
+}
 constexpr GLint kWorldFromCameraClipLocation = 0;  // reduce.comp
 constexpr GLint kTilePixelsLocation = 1;           // reduce.comp
 constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
@@ -53,11 +67,13 @@ gl::Buffer makeBuffer(GLsizeiptr size) {
   return buffer;
 }
 
-// Min/max over the kept pixels of a control image, exactly as the GPU does it (ordered bits).
+// Min/max over the kept pixels of a control image, exactly as the GPU does it (ordered bits);
+// one layer (the CPU path serves K = 1 only).
 BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
-  BoundsGpu b = kEmptyBounds;
+  BoundsGpu out = emptyBounds();
+  LayerBoundsGpu& b = out.layers[0];
   for (const glm::vec4& c : control) {
-    if (!(c.w > 0.5f)) continue;
+    if (!(c.w > 0.0f)) continue;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t bits = orderedBitsFromFloat(c[k]);
       b.minBits[k] = std::min(b.minBits[k], bits);
@@ -65,7 +81,7 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
     }
     ++b.count;
   }
-  return b;
+  return out;
 }
 
 }  // namespace
@@ -75,6 +91,7 @@ const char* toString(FitTechnique technique) {
     case FitTechnique::SceneBounds: return "basic";
     case FitTechnique::VisiblePixels: return "fit-visible";
     case FitTechnique::ShadowedPixels: return "fit-shadowed";
+    case FitTechnique::Cascades: return "csm";
   }
   return "?";
 }
@@ -84,20 +101,20 @@ struct LightFitter::Impl {
   gl::Texture coarseMap, controlCopy;
   gl::Framebuffer coarseFramebuffer;
   gl::Sampler rawNearest;
-  gl::Program reduce, reduceWriting, fit;
+  gl::Program reduce, reduceWriting, reduceRange, fit;
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
   // Camera clip -> world -> scene-fit light (see shadowfitBaseLightFromCameraClip).
   glm::mat4 worldFromCameraClip{1.0f}, lightClipFromWorld{1.0f};
   glm::vec4 lightViewZRow{0.0f};
-  // recentCrop(): copies of the light buffer, each with the fence of the frame that wrote it.
+  // recentLayers(): copies of the light buffer, each with the fence of the frame that wrote it.
   struct CropCopy {
     gl::Buffer buffer;
     GLsync fence = nullptr;
   };
   std::array<CropCopy, 3> cropCopies;
   std::size_t nextCropCopy = 0;
-  std::optional<LightCrop> latestCrop;
+  std::optional<std::vector<LightLayer>> latestLayers;
 
   ~Impl() {
     for (CropCopy& c : cropCopies)
@@ -107,12 +124,50 @@ struct LightFitter::Impl {
 
 namespace {
 
-LightCrop cropOf(const FittedLightGpu& g) {
-  LightCrop crop;
-  crop.scale = glm::vec3(g.cropScale);
-  crop.bias = glm::vec3(g.cropBias);
-  crop.fitted = g.cropBias.w > 0.5f;
-  return crop;
+LightLayer layerOf(const FittedLightGpu& g, int k) {
+  const auto i = static_cast<std::size_t>(k);
+  LightLayer layer;
+  layer.crop.scale = glm::vec3(g.cropScale[i]);
+  layer.crop.bias = glm::vec3(g.cropBias[i]);
+  layer.crop.fitted = g.cropBias[i].w > 0.5f;
+  layer.used = g.cropScale[i].w > 0.5f;
+  layer.bounds.min = glm::vec3(g.boundsMin[i]);
+  layer.bounds.max = glm::vec3(g.boundsMax[i]);
+  layer.bounds.count = static_cast<std::uint32_t>(g.boundsMin[i].w);
+  layer.farSplit = g.boundsMax[i].w;
+  return layer;
+}
+
+std::vector<LightLayer> layersOf(const FittedLightGpu& g) {
+  std::vector<LightLayer> layers;
+  for (int k = 0; k < static_cast<int>(g.layerParams.x); ++k) layers.push_back(layerOf(g, k));
+  return layers;
+}
+
+FittedLightGpu readLight(GLuint buffer) {
+  FittedLightGpu g{};
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glGetNamedBufferSubData(buffer, 0, sizeof(g), &g);
+  return g;
+}
+
+// The light buffer of the scene fit with `layers` layers: layer 0 the identity crop, in use;
+// the others switched off until a fit or the cascades set them.
+FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld, int layers,
+                             int resolution, bool linearDepth) {
+  FittedLightGpu g{};
+  g.lightViewFromWorld = sceneFit.lightFromWorld;
+  g.lightClipFromView = sceneFit.clipFromLight;
+  g.baseParams = glm::vec4(sceneFit.nearPlane, sceneFit.farPlane, linearDepth ? 1.0f : 0.0f, sceneFit.perspective ? 1.0f : 0.0f);
+  g.baseTexel = glm::vec4(sceneFit.texelSizeAt0, sceneFit.texelSizePerDistance, 0.0f, 0.0f);
+  const glm::mat4& c = cameraClipFromWorld;
+  g.cameraDepthRow = glm::vec4(c[0][3], c[1][3], c[2][3], c[3][3]);
+  g.layerParams = glm::vec4(static_cast<float>(layers), static_cast<float>(resolution), 0.0f, 0.0f);
+  for (std::size_t k = 0; k < kMaxLayers; ++k) {
+    g.cropScale[k] = k == 0 ? glm::vec4(1.0f) : glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+    g.cropBias[k] = k == 0 ? glm::vec4(0.0f) : glm::vec4(2.0f, 2.0f, 0.0f, 0.0f);
+  }
+  return g;
 }
 
 }  // namespace
@@ -120,10 +175,20 @@ LightCrop cropOf(const FittedLightGpu& g) {
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
   if (settings.shadowResolution < 16 || settings.coarseDivisor < 1)
     throw std::invalid_argument("LightFitter: bad shadow resolution or coarse divisor");
+  if (settings.partitions < 1 || settings.partitions > kMaxLayers)
+    throw std::invalid_argument("LightFitter: partitions must be 1.." + std::to_string(kMaxLayers));
+  if (settings.partitions > 1 && settings.technique == FitTechnique::SceneBounds)
+    throw std::invalid_argument("LightFitter: basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed");
+  if (settings.partitions > 1 && settings.reduction == Reduction::Cpu && analysesView())
+    throw std::invalid_argument("LightFitter: the CPU reduction serves one layer; use the GPU reduction for partitions");
   Impl& s = *impl_;
   s.light = makeBuffer(sizeof(FittedLightGpu));
   s.coarseLight = makeBuffer(sizeof(FittedLightGpu));
   s.bounds = makeBuffer(sizeof(BoundsGpu));
+  // Valid before the first beginFrame (fitBounds may come first): an identity scene fit.
+  const FittedLightGpu initial = sceneFitLight(LightTransform{}, glm::mat4(1.0f), settings.partitions,
+                                               settings.shadowResolution, settings.lightDepth == LightDepth::Linear);
+  glNamedBufferSubData(s.light.id(), 0, sizeof(initial), &initial);
   s.rawNearest = gl::createSampler();
   glSamplerParameteri(s.rawNearest.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glSamplerParameteri(s.rawNearest.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -138,9 +203,9 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     glNamedFramebufferDrawBuffer(s.coarseFramebuffer.id(), GL_NONE);
     glNamedFramebufferReadBuffer(s.coarseFramebuffer.id(), GL_NONE);
   }
-  if (settings.technique == FitTechnique::SceneBounds) return;
+  if (!analysesView()) return;
 
-  std::string defines;
+  std::string defines = "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
@@ -148,6 +213,8 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
   if (settings.source == ControlSource::CameraDepth)
     s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
+  if (settings.partitions > 1)
+    s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
   s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
   if (needsCoarsePass())
     for (const gl::Program* program : {&s.reduce, &s.reduceWriting})
@@ -177,18 +244,25 @@ CropSettings LightFitter::cropSettings() const {
 }
 
 void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
-  FittedLightGpu g{};
-  g.lightViewFromWorld = sceneFit.lightFromWorld;
-  g.lightClipFromView = sceneFit.clipFromLight;
-  g.baseParams = glm::vec4(sceneFit.nearPlane, sceneFit.farPlane,
-                           settings_.lightDepth == LightDepth::Linear ? 1.0f : 0.0f, sceneFit.perspective ? 1.0f : 0.0f);
-  g.baseTexel = glm::vec4(sceneFit.texelSizeAt0, sceneFit.texelSizePerDistance, 0.0f, 0.0f);
-  g.cropScale = glm::vec4(1.0f);
-  g.cropBias = glm::vec4(0.0f);
+  const bool linear = settings_.lightDepth == LightDepth::Linear;
+  FittedLightGpu g = sceneFitLight(sceneFit, cameraClipFromWorld, settings_.partitions, settings_.shadowResolution, linear);
+  if (settings_.technique == FitTechnique::Cascades) {
+    CascadeSettings cascade;
+    cascade.count = settings_.partitions;
+    cascade.resolution = settings_.shadowResolution;
+    cascade.lambda = settings_.splitLambda;
+    const std::vector<Cascade> cascades = cascadeCrops(sceneFit, cameraClipFromWorld, cascade);
+    for (std::size_t k = 0; k < cascades.size(); ++k) {
+      g.cropScale[k] = glm::vec4(cascades[k].crop.scale, 1.0f);
+      g.cropBias[k] = glm::vec4(cascades[k].crop.bias, 1.0f);
+      g.boundsMax[k].w = cascades[k].farDepth;
+    }
+  }
   glNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
-  // S' is the same scene fit at a coarser resolution: texels `coarseDivisor` times larger.
-  g.baseTexel *= coarseTexelScale();
-  glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(g), &g);
+  // S' is the same scene fit, one layer, at a coarser resolution: texels `coarseDivisor` times larger.
+  FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), linear);
+  coarse.baseTexel *= coarseTexelScale();
+  glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(coarse), &coarse);
   impl_->worldFromCameraClip = glm::mat4(glm::inverse(glm::dmat4(cameraClipFromWorld)));
   impl_->lightClipFromWorld = glm::mat4(glm::dmat4(sceneFit.clipFromLight) * glm::dmat4(sceneFit.lightFromWorld));
   const glm::mat4& view = sceneFit.lightFromWorld;
@@ -203,9 +277,10 @@ void LightFitter::bindKeepTest() const {
 }
 
 void LightFitter::fit(unsigned input, int width, int height) {
-  if (settings_.technique == FitTechnique::SceneBounds) return;
+  if (!analysesView()) return;
   Impl& s = *impl_;
-  glNamedBufferSubData(s.bounds.id(), 0, sizeof(BoundsGpu), &kEmptyBounds);
+  const BoundsGpu empty = emptyBounds();
+  glNamedBufferSubData(s.bounds.id(), 0, sizeof(BoundsGpu), &empty);
   bindKeepTest();
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, s.bounds.id());
   glBindTextureUnit(kInputUnit, input);
@@ -233,6 +308,18 @@ void LightFitter::fit(unsigned input, int width, int height) {
     if (writeControl) glBindImageTexture(kControlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     const GLuint groupsX = single ? 1u : static_cast<GLuint>((width + groupSide * kTile - 1) / (groupSide * kTile));
     const GLuint groupsY = single ? 1u : static_cast<GLuint>((height + groupSide * kTile - 1) / (groupSide * kTile));
+    if (s.reduceRange) {
+      // Depth partitions: the view-depth range first, then the bounds pass splits it.
+      const GLuint range = s.reduceRange.id();
+      glUseProgram(range);
+      glProgramUniformMatrix4fv(range, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
+      glProgramUniformMatrix4fv(range, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
+      glProgramUniform4fv(range, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
+      glProgramUniform2i(range, kTilePixelsLocation, tile.x, tile.y);
+      glDispatchCompute(groupsX, groupsY, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      glUseProgram(program);
+    }
     glDispatchCompute(groupsX, groupsY, 1);
   }
   if (!gpuReduce) {
@@ -257,44 +344,62 @@ void LightFitter::runFitPass() {
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
                      c.tightDepth ? 1.0f : 0.0f, c.minExtent);
-  glDispatchCompute(1, 1, 1);
+  glDispatchCompute(1, 1, 1);  // one group of kMaxLayers invocations, one per layer
   // The shadow pass's vertex shader and the lookups read the crop from the storage buffer.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
 void LightFitter::fitBounds(const LightBounds& bounds) {
-  BoundsGpu b = kEmptyBounds;
+  BoundsGpu b = emptyBounds();
   for (int k = 0; k < 3; ++k) {
-    b.minBits[k] = orderedBitsFromFloat(bounds.min[k]);
-    b.maxBits[k] = orderedBitsFromFloat(bounds.max[k]);
+    b.layers[0].minBits[k] = orderedBitsFromFloat(bounds.min[k]);
+    b.layers[0].maxBits[k] = orderedBitsFromFloat(bounds.max[k]);
   }
-  b.count = bounds.count;
+  b.layers[0].count = bounds.count;
   glNamedBufferSubData(impl_->bounds.id(), 0, sizeof(BoundsGpu), &b);
   runFitPass();
 }
 
-LightBounds LightFitter::readBounds() const {
+namespace {
+
+BoundsGpu readBoundsBuffer(GLuint buffer) {
   BoundsGpu b{};
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  glGetNamedBufferSubData(impl_->bounds.id(), 0, sizeof(b), &b);
+  glGetNamedBufferSubData(buffer, 0, sizeof(b), &b);
+  return b;
+}
+
+LightBounds boundsOf(const std::uint32_t* minBits, const std::uint32_t* maxBits, std::uint32_t count, int components) {
   LightBounds out;
-  out.count = b.count;
-  if (b.count == 0) return out;
-  for (int k = 0; k < 3; ++k) {
-    out.min[k] = floatFromOrderedBits(b.minBits[k]);
-    out.max[k] = floatFromOrderedBits(b.maxBits[k]);
+  out.count = count;
+  if (count == 0) return out;
+  for (int k = 0; k < components; ++k) {
+    out.min[k] = floatFromOrderedBits(minBits[k]);
+    out.max[k] = floatFromOrderedBits(maxBits[k]);
   }
   return out;
 }
 
-LightCrop LightFitter::readCrop() const {
-  FittedLightGpu g{};
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-  glGetNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
-  return cropOf(g);
+}  // namespace
+
+LightBounds LightFitter::readBounds(int layer) const {
+  const BoundsGpu b = readBoundsBuffer(impl_->bounds.id());
+  const LayerBoundsGpu& l = b.layers[static_cast<std::size_t>(std::clamp(layer, 0, kMaxLayers - 1))];
+  return boundsOf(l.minBits, l.maxBits, l.count, 3);
 }
 
-std::optional<LightCrop> LightFitter::recentCrop() {
+LightBounds LightFitter::readDepthRange() const {
+  const BoundsGpu b = readBoundsBuffer(impl_->bounds.id());
+  return boundsOf(&b.rangeMinBits, &b.rangeMaxBits, b.rangeCount, 1);
+}
+
+LightCrop LightFitter::readCrop(int layer) const {
+  return layerOf(readLight(impl_->light.id()), std::clamp(layer, 0, kMaxLayers - 1)).crop;
+}
+
+std::vector<LightLayer> LightFitter::readLayers() const { return layersOf(readLight(impl_->light.id())); }
+
+std::optional<std::vector<LightLayer>> LightFitter::recentLayers() {
   Impl& s = *impl_;
   // Oldest first: take every copy the GPU has finished, newest last.
   for (std::size_t k = 0; k < s.cropCopies.size(); ++k) {
@@ -304,7 +409,7 @@ std::optional<LightCrop> LightFitter::recentCrop() {
     if (state != GL_ALREADY_SIGNALED && state != GL_CONDITION_SATISFIED) continue;
     FittedLightGpu g{};
     glGetNamedBufferSubData(c.buffer.id(), 0, sizeof(g), &g);  // finished: no wait
-    s.latestCrop = cropOf(g);
+    s.latestLayers = layersOf(g);
     glDeleteSync(c.fence);
     c.fence = nullptr;
   }
@@ -316,7 +421,7 @@ std::optional<LightCrop> LightFitter::recentCrop() {
     c.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     s.nextCropCopy = (s.nextCropCopy + 1) % s.cropCopies.size();
   }
-  return s.latestCrop;
+  return s.latestLayers;
 }
 
 std::string LightFitter::glslSource(const std::string& path) {

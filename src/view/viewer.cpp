@@ -31,8 +31,9 @@ namespace shadowfit {
 namespace {
 
 constexpr std::array<int, 5> kShadowResolutions = {256, 512, 1024, 2048, 4096};
-constexpr std::array<FitTechnique, 3> kTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
-                                                     FitTechnique::ShadowedPixels};
+constexpr std::array<FitTechnique, 4> kTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
+                                                     FitTechnique::ShadowedPixels, FitTechnique::Cascades};
+constexpr std::array<int, 4> kPartitionCounts = {1, 2, 4, 8};
 constexpr std::size_t kGraphFrames = 180;
 
 std::string lastGlfwError;
@@ -69,14 +70,18 @@ struct Overlay {
   }
 };
 
-enum class OverlayMode { None, TexelDensity, Error };
+enum class OverlayMode { None, TexelDensity, Partition, Error };
 
-// A depth map drawn into a small RGBA8 texture for the panel (shaders/shadow_inset.frag).
+// A depth map drawn into a small RGBA8 texture for the panel (shaders/shadow_inset.frag): a plain
+// 2D map (S') or layer 0 of a shadow-map set (basic's).
 class DepthThumbnail {
  public:
   static constexpr int kSide = 128;
   DepthThumbnail() {
-    program_ = gl::ShaderLibrary().build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
+    const gl::ShaderLibrary shaders;
+    program_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
+    single_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}},
+                            "#define SINGLE_MAP 1\n");
     texture_ = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(texture_.id(), 1, GL_RGBA8, kSide, kSide);
     framebuffer_ = gl::createFramebuffer();
@@ -87,15 +92,17 @@ class DepthThumbnail {
     glSamplerParameteri(sampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
     vertexArray_ = gl::createVertexArray();
   }
-  void draw(GLuint depthTexture) {
+  void draw(GLuint depthTexture, bool singleMap) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, kSide, kSide);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB);
     glBindTextureUnit(1, depthTexture);  // shadow_inset.frag's unit
     glBindSampler(1, sampler_.id());
-    glUseProgram(program_.id());
-    glProgramUniform2f(program_.id(), 0, static_cast<float>(kSide), static_cast<float>(kSide));
+    const GLuint program = singleMap ? single_.id() : program_.id();
+    glUseProgram(program);
+    glProgramUniform2f(program, 0, static_cast<float>(kSide), static_cast<float>(kSide));
+    if (!singleMap) glProgramUniform1i(program, 1, 0);  // layer 0
     glBindVertexArray(vertexArray_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindSampler(1, 0);
@@ -103,7 +110,7 @@ class DepthThumbnail {
   GLuint texture() const { return texture_.id(); }
 
  private:
-  gl::Program program_;
+  gl::Program program_, single_;
   gl::Texture texture_;
   gl::Framebuffer framebuffer_;
   gl::Sampler sampler_;
@@ -126,6 +133,7 @@ class Viewer {
   void onScroll(float steps);
   void applyScript(long frame, std::vector<std::string>& screenshots);
   void setTechnique(FitTechnique t);
+  void setPartitions(int count);
   void rebuildIfNeeded(int width, int height);
   void updateOverlay();
   void drawPanel();
@@ -155,7 +163,7 @@ class Viewer {
   bool errorRequested_ = false;
   Overlay overlay_;
   std::optional<ShadowMetrics> errorMetrics_;
-  std::optional<LightCrop> crop_;
+  std::optional<std::vector<LightLayer>> layers_;  // a frame or two late (recentLayers)
   std::unique_ptr<DepthThumbnail> thumbnail_;  // the scene fit's map (S' or basic's) for the light view
   bool thumbnailValid_ = false;
 
@@ -233,6 +241,14 @@ glm::vec3 Viewer::sunDirection() const {
 
 void Viewer::setTechnique(FitTechnique t) {
   if (settings_.fit.technique != t) settings_.fit.technique = t, dirty_ = true;
+  // The scene fit has one layer; the others keep the count the user chose for them.
+  if (t == FitTechnique::SceneBounds) settings_.fit.partitions = 1;
+  else if (settings_.fit.partitions == 1 && t == FitTechnique::Cascades) settings_.fit.partitions = 4;
+}
+
+void Viewer::setPartitions(int count) {
+  if (settings_.fit.technique == FitTechnique::SceneBounds) count = 1;
+  if (settings_.fit.partitions != count) settings_.fit.partitions = count, dirty_ = true;
 }
 
 void Viewer::onKey(int key, int action, int mods) {
@@ -246,6 +262,13 @@ void Viewer::onKey(int key, int action, int mods) {
     case GLFW_KEY_1: setTechnique(kTechniques[0]); break;
     case GLFW_KEY_2: setTechnique(kTechniques[1]); break;
     case GLFW_KEY_3: setTechnique(kTechniques[2]); break;
+    case GLFW_KEY_4: setTechnique(kTechniques[3]); break;
+    case GLFW_KEY_K: {
+      const std::size_t at = indexOf(kPartitionCounts, settings_.fit.partitions);
+      setPartitions(kPartitionCounts[(at + (shift ? kPartitionCounts.size() - 1 : 1)) % kPartitionCounts.size()]);
+      break;
+    }
+    case GLFW_KEY_P: overlayMode_ = overlayMode_ == OverlayMode::Partition ? OverlayMode::None : OverlayMode::Partition; break;
     case GLFW_KEY_F: {
       const std::vector<std::string> names = ShadowFilter::names();
       const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), settings_.filter.name()) - names.begin());
@@ -354,12 +377,13 @@ void Viewer::rebuildIfNeeded(int width, int height) {
 }
 
 void Viewer::updateOverlay() {
-  if (overlayMode_ != OverlayMode::TexelDensity && !errorRequested_) return;
+  if (overlayMode_ != OverlayMode::TexelDensity && overlayMode_ != OverlayMode::Partition && !errorRequested_) return;
   // The metrics pass (built on first use: most sessions never need it), once per frame.
   if (!metrics_) metrics_ = std::make_unique<MetricsPass>(*renderer_);
   const PixelSamples samples = metrics_->run();
   if (!errorRequested_) {
-    overlay_.upload(texelDensityMap(samples));
+    overlay_.upload(overlayMode_ == OverlayMode::Partition ? partitionMap(samples, settings_.fit.partitions)
+                                                           : texelDensityMap(samples));
   } else {
     // Ray-traced truth for this frame only: it costs far more than the frame.
     if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
@@ -385,18 +409,32 @@ void Viewer::drawLightView() {
   else
     draw->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(40, 40, 48, 255));
   draw->AddRect(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(160, 160, 160, 255));
-  if (crop_ && crop_->fitted) {
-    // fitted = scale * base + bias, so the crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
+  const bool anyFitted =
+      layers_ && std::any_of(layers_->begin(), layers_->end(), [](const LightLayer& l) { return l.used && l.crop.fitted; });
+  if (anyFitted) {
+    // fitted = scale * base + bias, so a crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
     auto toPanel = [&](float ndc, bool vertical) {
       const float u = std::clamp(0.5f * ndc + 0.5f, 0.0f, 1.0f);
       return vertical ? origin.y + (1.0f - u) * side : origin.x + u * side;
     };
-    const float x0 = (-1.0f - crop_->bias.x) / crop_->scale.x, x1 = (1.0f - crop_->bias.x) / crop_->scale.x;
-    const float y0 = (-1.0f - crop_->bias.y) / crop_->scale.y, y1 = (1.0f - crop_->bias.y) / crop_->scale.y;
-    draw->AddRect(ImVec2(toPanel(x0, false), toPanel(y1, true)), ImVec2(toPanel(x1, false), toPanel(y0, true)),
-                  IM_COL32(255, 210, 60, 255), 0.0f, 0, 2.0f);
+    std::string shares;
+    for (std::size_t k = 0; k < layers_->size(); ++k) {
+      const LightLayer& layer = (*layers_)[k];
+      char share[32];
+      std::snprintf(share, sizeof(share), "%s%s", shares.empty() ? "" : " ", layer.used ? "" : "-");
+      shares += share;
+      if (!layer.used || !layer.crop.fitted) continue;
+      const LightCrop& crop = layer.crop;
+      const float x0 = (-1.0f - crop.bias.x) / crop.scale.x, x1 = (1.0f - crop.bias.x) / crop.scale.x;
+      const float y0 = (-1.0f - crop.bias.y) / crop.scale.y, y1 = (1.0f - crop.bias.y) / crop.scale.y;
+      const glm::u8vec4 c = layers_->size() == 1 ? glm::u8vec4(255, 210, 60, 255) : kLayerColors[k % 8];
+      draw->AddRect(ImVec2(toPanel(x0, false), toPanel(y1, true)), ImVec2(toPanel(x1, false), toPanel(y0, true)),
+                    IM_COL32(c.x, c.y, c.z, 255), 0.0f, 0, 2.0f);
+      std::snprintf(share, sizeof(share), "%.2f%%", 100.0 / (crop.scale.x * crop.scale.y));
+      shares += share;
+    }
     ImGui::Dummy(ImVec2(side, side));
-    ImGui::Text("fitted rectangle: %.2f%% of the scene fit", 100.0 / (crop_->scale.x * crop_->scale.y));
+    ImGui::Text("%s of the scene fit: %s", layers_->size() == 1 ? "fitted rectangle" : "layers", shares.c_str());
   } else {
     ImGui::Dummy(ImVec2(side, side));
     ImGui::TextUnformatted(settings_.fit.technique == FitTechnique::SceneBounds ? "basic: the whole scene fit"
@@ -420,8 +458,12 @@ void Viewer::drawPanel() {
                    ImVec2(260, 50));  // a fixed width: -1 collapses in an auto-resizing window
 
   int technique = static_cast<int>(indexOf(kTechniques, settings_.fit.technique));
-  const char* techniques[] = {"basic (1)", "fit-visible (2)", "fit-shadowed (3)"};
-  if (ImGui::Combo("technique", &technique, techniques, 3)) setTechnique(kTechniques[static_cast<std::size_t>(technique)]);
+  const char* techniques[] = {"basic (1)", "fit-visible (2)", "fit-shadowed (3)", "csm (4)"};
+  if (ImGui::Combo("technique", &technique, techniques, 4)) setTechnique(kTechniques[static_cast<std::size_t>(technique)]);
+  int partitions = static_cast<int>(indexOf(kPartitionCounts, settings_.fit.partitions));
+  const char* partitionNames[] = {"1", "2", "4", "8"};
+  if (ImGui::Combo("layers (K)", &partitions, partitionNames, 4))
+    setPartitions(kPartitionCounts[static_cast<std::size_t>(partitions)]);
   const std::vector<std::string> filters = ShadowFilter::names();
   int filter = static_cast<int>(std::find(filters.begin(), filters.end(), settings_.filter.name()) - filters.begin());
   if (ImGui::Combo("filter (F)", &filter, [](void* data, int i, const char** out) {
@@ -494,6 +536,8 @@ void Viewer::drawPanel() {
     if (settings_.inset) drawLightView();
     bool heat = overlayMode_ == OverlayMode::TexelDensity;
     if (ImGui::Checkbox("texels per pixel (H)", &heat)) overlayMode_ = heat ? OverlayMode::TexelDensity : OverlayMode::None;
+    bool layers = overlayMode_ == OverlayMode::Partition;
+    if (ImGui::Checkbox("layer per pixel (P)", &layers)) overlayMode_ = layers ? OverlayMode::Partition : OverlayMode::None;
     if (ImGui::Button("error map vs ray-traced truth (E)")) errorRequested_ = true;
     if (overlayMode_ == OverlayMode::Error && errorMetrics_)
       ImGui::Text("mismatch %.3f%% (false lit %.3f%%, false shadow %.3f%%)", 100.0 * errorMetrics_->mismatch,
@@ -552,16 +596,16 @@ ViewerSummary Viewer::run() {
           passMs_[p] = passSeen_[p] ? 0.9 * passMs_[p] + 0.1 * *times.ms[p] : *times.ms[p];
           passSeen_[p] = true;
         }
-    crop_.reset();
+    layers_.reset();
     thumbnailValid_ = false;
     if (settings_.inset && panel_) {  // the light view lives in the panel
-      if (settings_.fit.technique != FitTechnique::SceneBounds) crop_ = renderer_->fitter().recentCrop();
+      if (settings_.fit.technique != FitTechnique::SceneBounds) layers_ = renderer_->fitter().recentLayers();
       // Behind the rectangle, a map of the whole scene fit where one exists: S' (fit-shadowed) or
       // basic's own map; fit-visible renders none.
       const bool coarse = renderer_->fitter().needsCoarsePass();
       if (coarse || settings_.fit.technique == FitTechnique::SceneBounds) {
         if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
-        thumbnail_->draw(coarse ? renderer_->fitter().coarseMap() : renderer_->shadowMapTexture());
+        thumbnail_->draw(coarse ? renderer_->fitter().coarseMap() : renderer_->shadowMapTexture(), coarse);
         thumbnailValid_ = true;
       }
     }
