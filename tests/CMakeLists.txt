@@ -27,6 +27,7 @@ add_executable(shadowfit_tests
   reference_test.cpp
   compare_test.cpp
   light_fitter_test.cpp
+  partition_test.cpp
   filter_test.cpp
   bench_test.cpp)
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)

@@ -66,7 +66,7 @@ struct LightFitSettings {
   LightDepth lightDepth = LightDepth::Projective;
   OutsideFit outside = OutsideFit::Lit;
   int shadowResolution = 2048;
-  int coarseDivisor = 4;        // S' is shadowResolution / coarseDivisor per side
+  int coarseDivisor = 4;        // S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
   float paddingTexels = 2.0f;   // filter footprint + one texel, in fitted texels
   // Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
   // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.

@@ -77,26 +77,30 @@ bool shadowfitLayerUsed(int layer) { return shadowfitLight.cropScale[layer].w > 
 // The camera's view depth of a world position (what depth partitions split).
 float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDepthRow, vec4(wsPosition, 1.0)); }
 
-// The layer that serves scene-fit coordinates `baseCoords`: the first layer in use whose
-// rectangle, less `marginTexels` fitted texels on every side (the filter's footprint), and whose
-// depth range hold them; failing that, the first whose whole rectangle holds them (x, y only, as
-// a single map serves); -1 when none does. Layers are ordered near to far, so the first is the
-// finest that holds the point. `fitted` receives the coordinates in the chosen layer.
+// The layer that serves scene-fit coordinates `baseCoords`: the first layer in use that holds
+// them with `marginTexels` fitted texels to spare on every side (the filter's footprint); failing
+// that, the first that holds them at all; -1 when none does. A layer holds a point inside its
+// rectangle and its depth range: with tight depth (thesis §3.4) a point in front of a layer's near
+// plane is one its fit left out (S' calls it lit, or another partition's), and comparing it with
+// the casters pancaked there would shadow it wrongly. Layers are ordered near to far, so the first
+// is the finest that holds the point. `fitted` receives the coordinates in the chosen layer.
 int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
   int count = shadowfitLayerCount();
   float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
+  int fallback = -1;
   for (int k = 0; k < count; ++k) {
     if (!shadowfitLayerUsed(k)) continue;
-    fitted = shadowfitFittedCoords(baseCoords, k);
-    if (all(lessThanEqual(abs(fitted.xy), vec2(inner))) && fitted.z <= 1.0) return k;
+    vec3 c = shadowfitFittedCoords(baseCoords, k);
+    float reach = max(abs(c.x), abs(c.y));
+    if (reach > 1.0 || c.z < 0.0 || c.z > 1.0) continue;
+    if (reach <= inner) {
+      fitted = c;
+      return k;
+    }
+    if (fallback < 0) fallback = k;
   }
-  for (int k = 0; k < count; ++k) {
-    if (!shadowfitLayerUsed(k)) continue;
-    fitted = shadowfitFittedCoords(baseCoords, k);
-    if (all(lessThanEqual(abs(fitted.xy), vec2(1.0)))) return k;
-  }
-  fitted = baseCoords;
-  return -1;
+  fitted = fallback >= 0 ? shadowfitFittedCoords(baseCoords, fallback) : baseCoords;
+  return fallback;
 }
 
 // The shadow pass's clip position in layer `layer`: the scene fit's projection, then that layer's

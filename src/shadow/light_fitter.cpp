@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <optional>
 #include <stdexcept>
@@ -223,7 +224,13 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
 
 LightFitter::~LightFitter() = default;
 
-int LightFitter::coarseResolution() const { return std::max(16, settings_.shadowResolution / settings_.coarseDivisor); }
+// S' holds 1/divisor^2 of the whole set's texels, so a set of K layers of RES^2 gets the S' of one
+// map of the same memory (sqrt(K) RES per side): S' decides which pixels a layer serves, and a
+// coarser one leaves more shadowed pixels to no layer.
+int LightFitter::coarseResolution() const {
+  const double side = static_cast<double>(settings_.shadowResolution) * std::sqrt(static_cast<double>(settings_.partitions));
+  return std::max(16, static_cast<int>(std::lround(side / settings_.coarseDivisor)));
+}
 float LightFitter::coarseTexelScale() const {
   return static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
 }
