@@ -1,6 +1,12 @@
 #version 450 core
+#ifdef SHADOW_CASTER_LAYERED
+#extension GL_ARB_shader_viewport_layer_array : require
+#endif
 // Every mesh pass. In: a static vertex drawn per instance (world matrices in storage buffer
-// binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl). Out: world
+// binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl). With
+// SHADOW_CASTER_LAYERED the shadow pass draws every layer of the set in one draw: each instance
+// (and each skinned draw) is drawn casterLayerCount times, gl_InstanceID % count picking the layer
+// written through gl_Layer from the vertex stage. Out: world
 // position, normal, albedo and texture coordinate, and the clip position: the camera's, or with SHADOW_CASTER the
 // light's fitted one.
 layout(location = 0) in vec3 inPosition;
@@ -27,7 +33,8 @@ out vec4 baseLightClip;
 // Shadow passes: the shadowfit light buffer's scene fit and the crop T of the layer being drawn
 // (thesis §3.1).
 out float fittedLightDepth;  // exact cropped linear depth, for LightDepth::Linear
-layout(location = 21) uniform int casterLayer;
+layout(location = 21) uniform int casterLayer;       // one layer per draw
+layout(location = 22) uniform int casterLayerCount;  // SHADOW_CASTER_LAYERED: every layer in one draw
 #else
 layout(location = 0) uniform mat4 clipFromWorld;  // the camera's
 #endif
@@ -39,10 +46,20 @@ invariant gl_Position;
 #include "common/mesh_varyings.glsl"
 
 void main() {
+#ifdef SHADOW_CASTER_LAYERED
+  int layer = gl_InstanceID % casterLayerCount;
+  int instance = gl_InstanceID / casterLayerCount;
+  gl_Layer = layer;
+#elif defined(SHADOW_CASTER)
+  int layer = casterLayer;
+  int instance = gl_InstanceID;
+#else
+  int instance = gl_InstanceID;
+#endif
 #ifdef SKINNED
   mat4 worldFromVertex = skinMatrix(inJoints, inWeights);
 #else
-  mat4 worldFromVertex = worldFromModel[gl_InstanceID];
+  mat4 worldFromVertex = worldFromModel[instance];
 #endif
   vec4 wsPosition = worldFromVertex * vec4(inPosition, 1.0);
   mesh.wsPosition = wsPosition.xyz;
@@ -54,7 +71,7 @@ void main() {
   baseLightClip = shadowfitLight.lightClipFromView * (shadowfitLight.lightViewFromWorld * wsPosition);
 #endif
 #ifdef SHADOW_CASTER
-  gl_Position = shadowfitCasterClip(wsPosition.xyz, casterLayer, fittedLightDepth);
+  gl_Position = shadowfitCasterClip(wsPosition.xyz, layer, fittedLightDepth);
 #else
   gl_Position = clipFromWorld * wsPosition;
 #endif

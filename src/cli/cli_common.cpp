@@ -53,6 +53,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit = fit;
   s.fit.technique = technique;
   s.fit.partitions = partitions;
+  s.casterPass = casterPass;
   return s;
 }
 
@@ -273,6 +274,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  choice("--caster-pass", "Shadow pass over K layers: per-layer (K passes; default) or layered (one pass, gl_Layer)",
+         {{"per-layer", 0}, {"layered", 1}},
+         [&o](int v) { o.casterPass = v == 0 ? CasterPass::PerLayer : CasterPass::Layered; });
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
   command.add_option("--bias-constant", o.bias.constantTexels, "Depth bias toward the light, in fitted texels")

@@ -45,6 +45,7 @@ struct SceneOptions {
   // The fitting options (technique set per command) and the bias.
   LightFitSettings fit;
   ShadowBias bias;
+  CasterPass casterPass = CasterPass::PerLayer;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
@@ -59,7 +60,7 @@ struct SceneOptions {
 
 // Adds --scene, --light, --size, --frames, --fps, --time, --copies, --animation, --ground,
 // --camera, --light-dir and the
-// fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, and the bias
+// fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, --caster-pass, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
 // "basic" -> SceneBounds, "fit-visible", "fit-shadowed", "csm"; nullopt for anything else.

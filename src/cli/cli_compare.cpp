@@ -55,7 +55,7 @@ constexpr int kMagnify = 4;
 
 // Writes the technique's figures; returns its marked frame and crop for the strip.
 std::pair<Image, Image> writeTechniqueImages(const std::string& folder, Image frame, const PixelSamples& samples,
-                                             const std::vector<Truth>& truth, const PixelRect& crop) {
+                                             const std::vector<Truth>& truth, const PixelRect& crop, int layers) {
   std::filesystem::create_directories(folder);
   Image magnified = cropMagnified(frame, crop, kMagnify);
   writePng(folder + "/" + kCropPng, magnified);
@@ -66,6 +66,7 @@ std::pair<Image, Image> writeTechniqueImages(const std::string& folder, Image fr
   strokeRect(errors, crop, {255, 255, 0, 255}, thickness);
   writePng(folder + "/" + kErrorPng, errors);
   writePng(folder + "/" + kTexelsPng, texelDensityMap(samples));
+  writePng(folder + "/" + kLayersPng, partitionMap(samples, layers));
   return {std::move(frame), std::move(magnified)};
 }
 
@@ -161,7 +162,7 @@ int runCompare(const CompareCommandOptions& options) {
     TechniqueResult& result = runs[k].result;
     result.average = averageOverFrames(result.perFrame);
     panels.push_back(writeTechniqueImages((std::filesystem::path(options.out) / result.imageFolder).string(),
-                                          best.images[k], best.samples[k], best.truth, crop));
+                                          best.images[k], best.samples[k], best.truth, crop, result.spec.partitions));
     names.push_back(result.spec.name);
     results.techniques.push_back(result);
   }
@@ -169,11 +170,14 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
   writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
 
-  std::printf("%-26s %10s %9s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "receivers", "mismatch", "false-lit",
-              "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae", "edge-mae", "flips");
+  std::printf("%-26s %6s %10s %9s %9s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "texels", "receivers",
+              "mismatch", "worst", ">0.1%", "false-lit", "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae",
+              "edge-mae", "flips");
   for (const TechniqueResult& t : results.techniques)
-    std::printf("%-26s %10lld %8.4f%% %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f %7.4f%%\n", t.spec.name.c_str(),
-                static_cast<long long>(t.average.receivers), 100.0 * t.average.mismatch, 100.0 * t.average.falseLit,
+    std::printf("%-26s %5lldM %10lld %8.4f%% %8.4f%% %6d %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f %7.4f%%\n",
+                t.spec.name.c_str(), t.spec.texelBudget() / (1024 * 1024), static_cast<long long>(t.average.receivers),
+                100.0 * t.average.mismatch, 100.0 * t.worstFrameMismatch(), t.framesAbove(kBadFrameMismatch),
+                100.0 * t.average.falseLit,
                 100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
                 100.0 * t.average.undersampled, 100.0 * t.average.served, t.average.factorMae, t.average.edgeMae,
                 100.0 * t.average.temporalFlips);

@@ -19,6 +19,7 @@ constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
+constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
@@ -79,8 +80,14 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   };
   const std::string caster = std::string("#define SHADOW_CASTER 1\n") +
                              (fit.lightDepth == LightDepth::Linear ? "#define SHADOWFIT_LINEAR_DEPTH 1\n" : "");
-  shadowStatic_ = meshProgram("depth_only.frag", caster);
-  shadowSkinned_ = meshProgram("depth_only.frag", caster + skinned);
+  const std::string layered = layeredCasters() ? "#define SHADOW_CASTER_LAYERED 1\n" : "";
+  shadowStatic_ = meshProgram("depth_only.frag", caster + layered);
+  shadowSkinned_ = meshProgram("depth_only.frag", caster + layered + skinned);
+  // S' is one map: its pass always draws one layer.
+  if (fitter_->needsCoarsePass()) {
+    coarseStatic_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster);
+    coarseSkinned_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster + skinned);
+  }
   shadeStatic_ = meshProgram("shading.frag", settings_.filter.glslDefines());
   shadeSkinned_ = meshProgram("shading.frag", settings_.filter.glslDefines() + skinned);
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
@@ -105,6 +112,13 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
     requireComplete(framebuffer.id(), "shadow map");
     shadowFramebuffers_.push_back(std::move(framebuffer));
+  }
+  if (layeredCasters()) {
+    layeredShadowFramebuffer_ = gl::createFramebuffer();
+    glNamedFramebufferTexture(layeredShadowFramebuffer_.id(), GL_DEPTH_ATTACHMENT, shadowMap_.id(), 0);
+    glNamedFramebufferDrawBuffer(layeredShadowFramebuffer_.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(layeredShadowFramebuffer_.id(), GL_NONE);
+    requireComplete(layeredShadowFramebuffer_.id(), "layered shadow map");
   }
 
   colorTarget_ = makeTexture2D(GL_SRGB8_ALPHA8, settings.width, settings.height);
@@ -200,8 +214,10 @@ void Renderer::coarsePass() {
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
   glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
-  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()}) glProgramUniform1i(program, kCasterLayerLocation, 0);
-  drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+  const GLuint coarseStatic = coarseStatic_ ? coarseStatic_.id() : shadowStatic_.id();
+  const GLuint coarseSkinned = coarseSkinned_ ? coarseSkinned_.id() : shadowSkinned_.id();
+  for (GLuint program : {coarseStatic, coarseSkinned}) glProgramUniform1i(program, kCasterLayerLocation, 0);
+  drawScene(coarseStatic, coarseSkinned, glm::mat4(1.0f));
 }
 
 void Renderer::prePass() {
@@ -231,16 +247,31 @@ void Renderer::shadowPass() {
   // Every caster into every layer: each layer's crop clips what cannot cast into it, and a layer
   // the fit switched off throws every vertex outside the map (the CPU never learns which layers
   // are in use: nothing is read back).
-  for (std::size_t k = 0; k < shadowFramebuffers_.size(); ++k) {
-    const GLuint framebuffer = shadowFramebuffers_[k].id();
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    const float clearDepth = 1.0f;
-    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
-    for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()})
-      glProgramUniform1i(program, kCasterLayerLocation, static_cast<GLint>(k));
-    drawScene(shadowStatic_.id(), shadowSkinned_.id(), glm::mat4(1.0f));
+  const float clearDepth = 1.0f;
+  if (layeredCasters()) {
+    glBindFramebuffer(GL_FRAMEBUFFER, layeredShadowFramebuffer_.id());
+    glClearNamedFramebufferfv(layeredShadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);  // every layer
+    drawCasters(0, fitter_->layerCount());
+  } else {
+    for (std::size_t k = 0; k < shadowFramebuffers_.size(); ++k) {
+      const GLuint framebuffer = shadowFramebuffers_[k].id();
+      glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+      glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
+      drawCasters(static_cast<int>(k), 1);
+    }
   }
   glDisable(GL_DEPTH_CLAMP);
+}
+
+void Renderer::drawCasters(int layer, int copies) const {
+  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()}) {
+    glProgramUniform1i(program, kCasterLayerLocation, layer);
+    glProgramUniform1i(program, kCasterLayerCountLocation, copies);
+  }
+  glUseProgram(shadowStatic_.id());
+  sceneGpu_.drawStatic(false, copies);
+  glUseProgram(shadowSkinned_.id());
+  sceneGpu_.drawSkinned(false, copies);
 }
 
 void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,

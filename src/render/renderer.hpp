@@ -31,6 +31,13 @@ struct ShadowBias {
   float normalOffsetTexels = 0.0f;  // along the normal, scaled by (1 - N.L)
 };
 
+// How the shadow pass draws the casters into a set of K layers (both stay GPU-resident; see
+// README "Casters per layer" for what each costs).
+enum class CasterPass {
+  PerLayer,  // K passes, each every caster into one layer (its crop clips the rest)
+  Layered,   // one pass: every caster drawn K times, gl_Layer from the vertex stage
+};
+
 struct RenderSettings {
   int width = 1280;
   int height = 720;
@@ -41,6 +48,7 @@ struct RenderSettings {
   ShadowFilter filter;  // point, bilinear, PCF or Gaussian PCF (thesis §4.3)
   // Technique and its options; fit.shadowResolution is taken from shadowResolution.
   LightFitSettings fit;
+  CasterPass casterPass = CasterPass::PerLayer;
 };
 
 class Renderer {
@@ -63,6 +71,7 @@ class Renderer {
   PassTimers& timers() { return timers_; }
 
   const RenderSettings& settings() const { return settings_; }
+  bool layeredCasters() const { return settings_.casterPass == CasterPass::Layered && settings_.fit.partitions > 1; }
   const SceneFrame& frame() const { return frame_; }
   // The scene fit of this frame (the crops T are on the GPU: fitter().readLayers() to see them).
   const LightTransform& lightTransform() const { return lightFit_; }
@@ -80,6 +89,7 @@ class Renderer {
   void coarsePass();
   void prePass();
   void shadowPass();
+  void drawCasters(int layer, int copies) const;
   void cameraPass();
   void insetPass();
 
@@ -91,6 +101,7 @@ class Renderer {
   gl::Program shadeStatic_, shadeSkinned_, inset_;
   gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
   std::vector<gl::Framebuffer> shadowFramebuffers_;  // one per layer of the shadow-map set
+  gl::Framebuffer layeredShadowFramebuffer_;           // all layers (CasterPass::Layered)
   gl::Framebuffer cameraFramebuffer_, preFramebuffer_;
   gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
   gl::Buffer frameUniforms_;

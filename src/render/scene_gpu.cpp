@@ -126,22 +126,22 @@ void SceneGpu::uploadSkinning(const SceneFrame& frame) {
   }
 }
 
-void SceneGpu::drawStatic(bool materials) const {
+void SceneGpu::drawStatic(bool materials, int copies) const {
   for (const StaticDraw& d : static_) {
     if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, d.instances.id());
-    glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount);
+    glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount * copies);
   }
 }
 
-void SceneGpu::drawSkinned(bool materials) const {
+void SceneGpu::drawSkinned(bool materials, int copies) const {
   for (const SkinnedDraw& d : skinned_) {
     if (d.indexCount == 0) continue;
     if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
-    glDrawElements(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, copies);
   }
 }
 

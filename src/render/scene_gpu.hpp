@@ -19,8 +19,10 @@ class SceneGpu {
   // Draw calls for the currently bound program: built from mesh.vert without SKINNED for
   // drawStatic(), with SKINNED for drawSkinned(). With `materials`, each draw first sets the
   // base-colour factor (uniform location 10) and texture (unit 7) that shading.frag reads.
-  void drawStatic(bool materials = false) const;
-  void drawSkinned(bool materials = false) const;
+  // `copies` draws every instance (and every character) that many times over, instance IDs
+  // copy-minor: the layered shadow pass's one draw for all layers.
+  void drawStatic(bool materials = false, int copies = 1) const;
+  void drawSkinned(bool materials = false, int copies = 1) const;
 
  private:
   struct MaterialGpu {

@@ -4,6 +4,7 @@
 
 #include "reference/shadow_metrics.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,21 @@ struct TechniqueResult {
   ShadowMetrics average;
   std::vector<ShadowMetrics> perFrame;
   std::string imageFolder;  // relative to the report, e.g. "basic@2048"
+
+  // The spread over frames that an average hides.
+  double worstFrameMismatch() const {
+    double worst = 0.0;
+    for (const ShadowMetrics& m : perFrame) worst = std::max(worst, m.mismatch);
+    return worst;
+  }
+  int framesAbove(double mismatch) const {
+    return static_cast<int>(std::count_if(perFrame.begin(), perFrame.end(),
+                                          [mismatch](const ShadowMetrics& m) { return m.mismatch > mismatch; }));
+  }
 };
+
+// The mismatch above which a frame counts as a bad one in the report (0.1%).
+inline constexpr double kBadFrameMismatch = 0.001;
 
 struct CompareResults {
   std::string scene;
@@ -45,6 +60,7 @@ inline constexpr const char* kFramePng = "frame.png";
 inline constexpr const char* kCropPng = "crop.png";
 inline constexpr const char* kErrorPng = "error.png";
 inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
+inline constexpr const char* kLayersPng = "layers.png";  // the layer that served each receiver
 // In the output folder: every technique's frame in a row over its magnified crop (thesis Fig. 3-2).
 inline constexpr const char* kStripPng = "strip.png";
 

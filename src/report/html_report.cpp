@@ -74,12 +74,16 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
        << fixed(r.truthMsPerFrame, 1) << " ms per frame). Images show frame " << r.reportFrame << " (t = "
        << fixed(reportTime, 3) << " s), the frame with the most errors; the red rectangle marks the magnified area.</p>\n";
 
-  html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>receivers</th><th>mismatch</th>"
+  html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>texels (K &times; RES&sup2;)</th>"
+       << "<th>receivers</th><th>mismatch</th><th>worst frame</th><th>frames &gt; 0.1%</th>"
        << "<th>false-lit</th><th>false-shadow</th><th>texels/pixel p5</th><th>texels/pixel p50</th>"
        << "<th>undersampled (r &lt; 1)</th><th>served</th><th>factor MAE</th><th>edge MAE</th><th>temporal flips</th></tr>\n";
   for (const TechniqueResult& t : r.techniques) {
     const ShadowMetrics& m = t.average;
-    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << m.receivers << "</td><td>" << percent(m.mismatch)
+    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << t.spec.partitions << " &times; " << t.spec.shadowResolution
+         << "&sup2; = " << fixed(static_cast<double>(t.spec.texelBudget()) / (1024.0 * 1024.0), 0) << "M</td><td>"
+         << m.receivers << "</td><td>" << percent(m.mismatch) << "</td><td>" << percent(t.worstFrameMismatch())
+         << "</td><td>" << t.framesAbove(kBadFrameMismatch) << " / " << t.perFrame.size()
          << "</td><td>" << percent(m.falseLit) << "</td><td>" << percent(m.falseShadow) << "</td><td>"
          << fixed(m.texelsPerPixelP05, 3) << "</td><td>" << fixed(m.texelsPerPixelP50, 3) << "</td><td>"
          << percent(m.undersampled) << "</td><td>" << percent(m.served) << "</td><td>" << fixed(m.factorMae, 5)
@@ -102,7 +106,8 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
       {kFramePng, "Rendered frame"},
       {kCropPng, "Magnified crop (the marked area)"},
       {kErrorPng, "Error map: false-lit red, false-shadow blue, correct grey"},
-      {kTexelsPng, "Texels per pixel"}};
+      {kTexelsPng, "Texels per pixel"},
+      {kLayersPng, "Layer that served each receiver (darker: shadowed; grey: none)"}};
   for (const auto& [file, caption] : kinds) {
     html << "<div class=\"kind\">" << caption << "</div>\n";
     for (const TechniqueResult& t : r.techniques) {

@@ -14,6 +14,8 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["name"] = spec.name;
   j["technique"] = spec.technique;
   j["shadow_res"] = spec.shadowResolution;
+  j["partitions"] = spec.partitions;
+  j["texel_budget"] = spec.texelBudget();
   j["filter"] = spec.filter;
   j["receivers"] = m.receivers;
   j["mismatch"] = m.mismatch;
@@ -43,10 +45,13 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["techniques"] = nlohmann::ordered_json::array();
   for (const TechniqueResult& t : results.techniques) {
     nlohmann::ordered_json j = metricsFields(t.spec, t.average);
+    j["worst_frame_mismatch"] = t.worstFrameMismatch();
+    j["frames_above_0.1pct"] = t.framesAbove(kBadFrameMismatch);
     j["images"] = {{"frame", t.imageFolder + "/" + kFramePng},
                    {"crop", t.imageFolder + "/" + kCropPng},
                    {"error", t.imageFolder + "/" + kErrorPng},
-                   {"texels_per_pixel", t.imageFolder + "/" + kTexelsPng}};
+                   {"texels_per_pixel", t.imageFolder + "/" + kTexelsPng},
+                   {"layers", t.imageFolder + "/" + kLayersPng}};
     j["per_frame"] = nlohmann::ordered_json::array();
     for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
       nlohmann::ordered_json frame = metricsFields(t.spec, t.perFrame[f]);
