@@ -331,6 +331,9 @@ int runBench(const BenchCommandOptions& options) {
     break;
   }
   if (!options.json.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(options.json).parent_path();
+    std::error_code ignored;  // a folder that cannot be made shows as the write failing below
+    if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
     std::ofstream out(options.json);
     out << root.dump(2) << "\n";
     if (!out) throw CommandError("cannot write " + options.json);
