@@ -99,7 +99,7 @@ Image partitionMap(const PixelSamples& samples, int layers) {
   x += textWidth("layer:", scale) + 8 * scale;
   for (int k = 0; k < std::clamp(layers, 0, 8); ++k) {
     fillRect(image, {x, y, 10 * scale, 8 * scale}, kLayerColors[k]);
-    x += 12 * scale;
+    x += 16 * scale;
     const std::string label = std::to_string(k);
     drawText(image, x, y, label, {255, 255, 255, 255}, scale);
     x += textWidth(label, scale) + 10 * scale;
