@@ -84,9 +84,11 @@ int runRender(const RenderCommandOptions& options) {
     gpu += part;
   }
   const double n = static_cast<double>(times.size());
-  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2, %s triangles) to %s: "
+  const int layers = options.fit.partitions;
+  const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
+  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
               "mean %.1f ms/frame render%s%s%s, %.1f ms/frame readback + PNG\n",
-              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), toString(options.technique), options.filter.name().c_str(),
+              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), technique.c_str(), options.filter.name().c_str(),
               options.light.c_str(), options.width,
               options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
               options.out.c_str(), renderMs / n, gpu.empty() ? "" : " (GPU ms after frame 0: ", gpu.c_str(),

@@ -47,6 +47,20 @@ void requireComplete(GLuint framebuffer, const char* what) {
     throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
 }
 
+// A depth-only framebuffer on layer `layer` of an array texture, or on all its layers (layered
+// rendering) for -1.
+gl::Framebuffer depthFramebuffer(GLuint arrayTexture, int layer) {
+  gl::Framebuffer framebuffer = gl::createFramebuffer();
+  if (layer < 0)
+    glNamedFramebufferTexture(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0);
+  else
+    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0, layer);
+  glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
+  glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
+  requireComplete(framebuffer.id(), layer < 0 ? "layered shadow map" : "shadow map");
+  return framebuffer;
+}
+
 gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
   gl::Sampler sampler = gl::createSampler();
   glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, filter);
@@ -105,21 +119,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   shadowMap_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(shadowMap_.id(), 1, GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution,
                      fitter_->layerCount());
-  for (int k = 0; k < fitter_->layerCount(); ++k) {
-    gl::Framebuffer framebuffer = gl::createFramebuffer();
-    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, shadowMap_.id(), 0, k);
-    glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
-    requireComplete(framebuffer.id(), "shadow map");
-    shadowFramebuffers_.push_back(std::move(framebuffer));
-  }
-  if (layeredCasters()) {
-    layeredShadowFramebuffer_ = gl::createFramebuffer();
-    glNamedFramebufferTexture(layeredShadowFramebuffer_.id(), GL_DEPTH_ATTACHMENT, shadowMap_.id(), 0);
-    glNamedFramebufferDrawBuffer(layeredShadowFramebuffer_.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(layeredShadowFramebuffer_.id(), GL_NONE);
-    requireComplete(layeredShadowFramebuffer_.id(), "layered shadow map");
-  }
+  for (int k = 0; k < fitter_->layerCount(); ++k) shadowFramebuffers_.push_back(depthFramebuffer(shadowMap_.id(), k));
+  if (layeredCasters()) layeredShadowFramebuffer_ = depthFramebuffer(shadowMap_.id(), -1);
 
   colorTarget_ = makeTexture2D(GL_SRGB8_ALPHA8, settings.width, settings.height);
   depthTarget_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.width, settings.height);

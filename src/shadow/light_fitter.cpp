@@ -304,30 +304,25 @@ void LightFitter::fit(unsigned input, int width, int height) {
   const bool single = settings_.reduction == Reduction::GpuSingleGroup;
   const int groupSide = single ? 32 : 16;
   const glm::ivec2 tile = single ? glm::ivec2((width + 31) / 32, (height + 31) / 32) : glm::ivec2(kTile);
-  const GLuint program = writeControl ? s.reduceWriting.id() : s.reduce.id();
   const bool gpuReduce = settings_.reduction != Reduction::Cpu;
   if (gpuReduce || fromDepth) {
-    glUseProgram(program);
-    glProgramUniformMatrix4fv(program, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
-    glProgramUniformMatrix4fv(program, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
-    glProgramUniform4fv(program, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
-    glProgramUniform2i(program, kTilePixelsLocation, tile.x, tile.y);
-    if (writeControl) glBindImageTexture(kControlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     const GLuint groupsX = single ? 1u : static_cast<GLuint>((width + groupSide * kTile - 1) / (groupSide * kTile));
     const GLuint groupsY = single ? 1u : static_cast<GLuint>((height + groupSide * kTile - 1) / (groupSide * kTile));
-    if (s.reduceRange) {
-      // Depth partitions: the view-depth range first, then the bounds pass splits it.
-      const GLuint range = s.reduceRange.id();
-      glUseProgram(range);
-      glProgramUniformMatrix4fv(range, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
-      glProgramUniformMatrix4fv(range, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
-      glProgramUniform4fv(range, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
-      glProgramUniform2i(range, kTilePixelsLocation, tile.x, tile.y);
+    auto dispatch = [&](GLuint reduction) {
+      glUseProgram(reduction);
+      glProgramUniformMatrix4fv(reduction, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
+      glProgramUniformMatrix4fv(reduction, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
+      glProgramUniform4fv(reduction, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
+      glProgramUniform2i(reduction, kTilePixelsLocation, tile.x, tile.y);
       glDispatchCompute(groupsX, groupsY, 1);
+    };
+    // Depth partitions: the view-depth range first, then the bounds pass splits it.
+    if (s.reduceRange) {
+      dispatch(s.reduceRange.id());
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-      glUseProgram(program);
     }
-    glDispatchCompute(groupsX, groupsY, 1);
+    if (writeControl) glBindImageTexture(kControlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    dispatch(writeControl ? s.reduceWriting.id() : s.reduce.id());
   }
   if (!gpuReduce) {
     // Table 4-1's CPU column: the frame waits here for the GPU, then uploads the result.
