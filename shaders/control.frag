@@ -1,7 +1,7 @@
 #version 450 core
 // Camera pre-pass in control-texture mode (thesis §4.1): each visible pixel's scene-fit light
-// coordinates, and in w its view depth, signed by the keep test (shadowfitControlW; fit-shadowed
-// asks S' first, §3.2).
+// coordinates, and in w its view depth where the reduction keeps it, else 0 (shadowfitControlW;
+// fit-shadowed asks S' first, §3.2).
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/keep_pixel.glsl"
 

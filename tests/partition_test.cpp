@@ -9,6 +9,7 @@
 
 #include <shadowfit/light_fitter.hpp>
 #include <shadowfit/partitions.hpp>
+#include <shadowfit/shadow_filter.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -62,15 +63,14 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
       const std::vector<LightLayer> layers = renderer.fitter().readLayers();
       ASSERT_EQ(layers.size(), static_cast<std::size_t>(partitions)) << what;
 
-      // The range: every pixel the light reaches (w != 0), kept or not.
+      // The range: the view depths of the kept pixels (w > 0).
       std::uint32_t rangeLo = ~0u, rangeHi = 0u, rangeCount = 0u;
       std::vector<std::array<std::uint32_t, 7>> cpu(layers.size(), {~0u, ~0u, ~0u, 0u, 0u, 0u, 0u});
       for (const glm::vec4& c : control) {
-        if (c.w == 0.0f) continue;
-        rangeLo = std::min(rangeLo, orderedBitsFromFloat(std::abs(c.w)));
-        rangeHi = std::max(rangeHi, orderedBitsFromFloat(std::abs(c.w)));
-        ++rangeCount;
         if (!(c.w > 0.0f)) continue;
+        rangeLo = std::min(rangeLo, orderedBitsFromFloat(c.w));
+        rangeHi = std::max(rangeHi, orderedBitsFromFloat(c.w));
+        ++rangeCount;
         std::array<std::uint32_t, 7>& b = cpu[static_cast<std::size_t>(partitionOf(c.w, layers))];
         for (int k = 0; k < 3; ++k) {
           b[static_cast<std::size_t>(k)] = std::min(b[static_cast<std::size_t>(k)], orderedBitsFromFloat(c[k]));
@@ -167,6 +167,33 @@ TEST(Partitions, EveryKeptReceiverIsServedByOneLayerThatHoldsIt) {
     EXPECT_GT(served, technique == FitTechnique::ShadowedPixels ? 2000 : 10000) << what;
     if (technique != FitTechnique::ShadowedPixels) EXPECT_EQ(unserved, 0) << what;
   }
+}
+
+TEST(Partitions, BlendBandMixesLayersOnlyNearALayersEdge) {
+  const Scene scene = makeDefaultScene();
+  RenderSettings settings = setSettings(FitTechnique::Cascades, 4);
+  settings.filter = *ShadowFilter::parse("pcf3");
+  test::TracedRenderer plain(scene, settings);
+  const test::TracedFrame a = plain.frame(8.0);
+  settings.partitionBlend = 0.3f;
+  test::TracedRenderer blended(scene, settings);
+  const test::TracedFrame b = blended.frame(8.0);
+  const std::vector<LightLayer> layers = blended.renderer().fitter().readLayers();
+  const glm::mat4 clipFromWorld = blended.renderer().lightTransform().clipFromWorld();
+  const float inner = 1.0f - 2.0f * 4.0f / 512.0f;  // pcf3's footprint (shadow_lookup.glsl) at 512^2
+  int changed = 0, changedInside = 0;
+  for (std::size_t i = 0; i < a.samples.position.size(); ++i) {
+    if (!a.samples.isReceiver(i)) continue;
+    ASSERT_EQ(a.samples.layer(i), b.samples.layer(i)) << "the blend does not change which layer serves";
+    if (a.samples.shadow[i].x == b.samples.shadow[i].x) continue;
+    ++changed;
+    const glm::vec4 clip = clipFromWorld * glm::vec4(glm::vec3(b.samples.position[i]), 1.0f);
+    const LightCrop& crop = layers[static_cast<std::size_t>(b.samples.layer(i))].crop;
+    const glm::vec3 fitted = glm::vec3(clip) / clip.w * crop.scale + crop.bias;
+    if (std::max(std::abs(fitted.x), std::abs(fitted.y)) < inner * 0.7f - 0.01f) ++changedInside;
+  }
+  EXPECT_GT(changed, 50) << "some receivers near layer edges are mixed";
+  EXPECT_EQ(changedInside, 0) << "receivers well inside their layer keep its answer";
 }
 
 TEST(Partitions, CasterInFrontOfAPartitionsNearPlaneStillShadows) {

@@ -154,5 +154,32 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
   EXPECT_GT(meanDifference(fit, moved, 10, 40, 280, 350), 2.0);
 }
 
+TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-layers");
+  // csm (key 4) starts at four layers; P colours each receiver by its layer (MJP's cascade view).
+  std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 4\n2 key p\n4 screenshot " << folder
+                                        << "/layers.png\n5 quit\n";
+  const test::CommandResult r = test::runShadowfit(
+      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "256", "--script", folder + "/script.txt"},
+      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const test::RgbImage image = test::readRgb(folder + "/layers.png");
+  ASSERT_EQ(image.width, 480);
+  // Pixels in the first two layers' colours (lit or shadowed shade), both present in the view.
+  auto near = [](const unsigned char* p, int r, int g, int b) {
+    auto close = [](int a, int c) { return std::abs(a - c) < 30 || std::abs(a - c * 55 / 100) < 20; };
+    return close(p[0], r) && close(p[1], g) && close(p[2], b);
+  };
+  int first = 0, second = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      first += near(image.at(x, y), 230, 60, 60) ? 1 : 0;
+      second += near(image.at(x, y), 70, 190, 70) ? 1 : 0;
+    }
+  EXPECT_GT(first, 500);
+  EXPECT_GT(second, 500);
+}
+
 }  // namespace
 }  // namespace shadowfit

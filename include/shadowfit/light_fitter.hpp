@@ -139,8 +139,8 @@ class LightFitter {
   // empty until one has finished. Call after fit().
   std::optional<std::vector<LightLayer>> recentLayers();
   // CameraDepth source only: the per-pixel control texels the reduction computed in its last
-  // fit(), as an RGBA32F texture (xyz coordinates, w the view depth: positive if kept, negative
-  // if the light reaches it but the keep test left it out, 0 neither; as control.frag writes).
+  // fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
+  // control.frag writes).
   // Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
   void setKeepReconstructedControl(bool keep);

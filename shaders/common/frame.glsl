@@ -9,6 +9,7 @@ layout(std140, binding = 0) uniform Frame {
   vec4 spotCosines;       // x: cos(inner half-angle), y: cos(outer half-angle)
   vec4 shadowBias;        // x: constant, y: slope (both in fitted texels); z: 1 = lookups outside
                           // the fitted map fall back to S'; w: S' texel size over the fitted one
-  vec4 shadowNormalOffset;  // x: normal offset in fitted texels (scaled by 1 - N.L)
+  vec4 shadowNormalOffset;  // x: normal offset in fitted texels (scaled by 1 - N.L); y: the blend
+                            // band between layers (a fraction of a layer's half width; 0 off)
   vec4 ambient;           // rgb
 } frame;

@@ -66,26 +66,40 @@ float shadowCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, floa
 #endif
 }
 
+// The shadow factor in layer `layer` of the set (which holds the receiver).
+float shadowVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float distance, int layer) {
+  float texel = shadowfitTexelSize(distance, layer);
+  vec3 wsBiased = shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
+  ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
+  if (!b.inFront) return 1.0;
+  vec3 fitted = shadowfitFittedCoords(b.coords, layer);
+  if (fitted.z > 1.0) return 1.0;
+  // With a tight depth range the bias can carry a receiver in front of the near plane, where
+  // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
+  // still shadow and the receiver's own depth still lights it.
+  return shadowCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
+}
+
 // The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
 // answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
 // the footprint the choice kept), -1 where none did: receivers outside every layer count as lit,
-// or ask S' when frame.shadowBias.z says so.
+// or ask S' when frame.shadowBias.z says so. With a blend band (frame.shadowNormalOffset.y),
+// receivers near their layer's edge mix in the next finest layer that holds them.
 float shadowVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
   ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
   vec3 fitted;
   layer = unbiased.inFront ? shadowfitChooseLayer(unbiased.coords, kShadowFootprintTexels, fitted) : -1;
   float distance = unbiased.distance;
   if (layer >= 0) {
-    float texel = shadowfitTexelSize(distance, layer);
-    vec3 wsBiased = shadowBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
-    ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
-    if (!b.inFront) return 1.0;
-    fitted = shadowfitFittedCoords(b.coords, layer);
-    if (fitted.z > 1.0) return 1.0;
-    // With a tight depth range the bias can carry a receiver in front of the near plane, where
-    // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
-    // still shadow and the receiver's own depth still lights it.
-    return shadowCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
+    float visibility = shadowVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, layer);
+    float edge = shadowfitLayerEdgeWeight(fitted, kShadowFootprintTexels, frame.shadowNormalOffset.y);
+    if (edge > 0.0) {
+      vec3 nextFitted;
+      int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowFootprintTexels, layer, nextFitted);
+      if (next >= 0)
+        visibility = mix(visibility, shadowVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, next), edge);
+    }
+    return visibility;
   }
   if (!unbiased.inFront) return 1.0;
   if (frame.shadowBias.z < 0.5) return 1.0;

@@ -38,10 +38,8 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
 }
 
 // What a control texture texel holds in w (control.frag, and the reduction's control copy): the
-// pixel's view depth, positive where the reduction keeps the pixel, negative where the light
-// reaches it but the keep test leaves it out (it still counts for the partitions' depth range),
-// 0 for sky and pixels the light cannot reach.
+// pixel's view depth where the reduction keeps the pixel (depth partitions split it), 0 where it
+// does not (sky, pixels the light cannot reach, and in fit-shadowed pixels S' calls lit).
 float shadowfitControlW(ShadowfitBaseLight b, float viewDepth) {
-  if (!shadowfitLightReaches(b)) return 0.0;
-  return shadowfitKeepPixel(b) ? viewDepth : -viewDepth;
+  return shadowfitKeepPixel(b) ? viewDepth : 0.0;
 }

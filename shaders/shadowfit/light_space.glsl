@@ -77,30 +77,53 @@ bool shadowfitLayerUsed(int layer) { return shadowfitLight.cropScale[layer].w > 
 // The camera's view depth of a world position (what depth partitions split).
 float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDepthRow, vec4(wsPosition, 1.0)); }
 
-// The layer that serves scene-fit coordinates `baseCoords`: the first layer in use that holds
-// them with `marginTexels` fitted texels to spare on every side (the filter's footprint); failing
-// that, the first that holds them at all; -1 when none does. A layer holds a point inside its
-// rectangle and its depth range: with tight depth (thesis §3.4) a point in front of a layer's near
-// plane is one its fit left out (S' calls it lit, or another partition's), and comparing it with
-// the casters pancaked there would shadow it wrongly. Layers are ordered near to far, so the first
-// is the finest that holds the point. `fitted` receives the coordinates in the chosen layer.
-int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
+// The layer that serves scene-fit coordinates `baseCoords`: of the layers in use that hold them
+// with `marginTexels` fitted texels to spare on every side (the filter's footprint), the finest
+// (the smallest rectangle: most texels per unit of light space); failing that, the finest that
+// holds them at all; -1 when none does. A layer holds a point inside its rectangle and its depth
+// range: with tight depth (thesis §3.4) a point in front of a layer's near plane is one its fit
+// left out (S' calls it lit, or another partition's), and comparing it with the casters pancaked
+// there would shadow it wrongly. The finest rather than the first: a near partition's rectangle
+// can be large (its pixels span the whole width of the view) and also hold far pixels that a
+// far partition's smaller rectangle samples more densely. `fitted` receives the coordinates in
+// the chosen layer.
+int shadowfitChooseLayerExcept(vec3 baseCoords, float marginTexels, int excluded, out vec3 fitted) {
   int count = shadowfitLayerCount();
   float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
-  int fallback = -1;
+  int best = -1, fallback = -1;
+  float bestDensity = 0.0, fallbackDensity = 0.0;
   for (int k = 0; k < count; ++k) {
-    if (!shadowfitLayerUsed(k)) continue;
+    if (!shadowfitLayerUsed(k) || k == excluded) continue;
     vec3 c = shadowfitFittedCoords(baseCoords, k);
     float reach = max(abs(c.x), abs(c.y));
     if (reach > 1.0 || c.z < 0.0 || c.z > 1.0) continue;
-    if (reach <= inner) {
-      fitted = c;
-      return k;
+    float density = shadowfitLight.cropScale[k].x * shadowfitLight.cropScale[k].y;
+    if (reach <= inner && density > bestDensity) {
+      best = k;
+      bestDensity = density;
     }
-    if (fallback < 0) fallback = k;
+    if (density > fallbackDensity) {
+      fallback = k;
+      fallbackDensity = density;
+    }
   }
-  fitted = fallback >= 0 ? shadowfitFittedCoords(baseCoords, fallback) : baseCoords;
-  return fallback;
+  int layer = best >= 0 ? best : fallback;
+  fitted = layer >= 0 ? shadowfitFittedCoords(baseCoords, layer) : baseCoords;
+  return layer;
+}
+
+int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
+  return shadowfitChooseLayerExcept(baseCoords, marginTexels, -1, fitted);
+}
+
+// For a blend band between layers: 0 inside a layer, rising to 1 at the edge of the part of it
+// that keeps `marginTexels` to spare, over the outer `band` (a fraction of the layer's half
+// width) of that part. Where it is above 0, a lookup mixes in the next finest layer.
+float shadowfitLayerEdgeWeight(vec3 fitted, float marginTexels, float band) {
+  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
+  float reach = max(abs(fitted.x), abs(fitted.y));
+  float start = inner * (1.0 - clamp(band, 0.0, 1.0));
+  return band > 0.0 ? clamp((reach - start) / max(inner - start, 1e-6), 0.0, 1.0) : 0.0;
 }
 
 // The shadow pass's clip position in layer `layer`: the scene fit's projection, then that layer's

@@ -54,6 +54,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit.technique = technique;
   s.fit.partitions = partitions;
   s.casterPass = casterPass;
+  s.partitionBlend = partitionBlend;
   return s;
 }
 
@@ -272,6 +273,11 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command.add_option("--partition-blend", o.partitionBlend,
+                     "Blend band between layers, a fraction of a layer's half width (0 = off): near a layer's edge "
+                     "the lookup mixes in the next finest layer")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   choice("--caster-pass", "Shadow pass over K layers: per-layer (K passes; default) or layered (one pass, gl_Layer)",

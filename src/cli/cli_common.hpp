@@ -46,6 +46,7 @@ struct SceneOptions {
   LightFitSettings fit;
   ShadowBias bias;
   CasterPass casterPass = CasterPass::PerLayer;
+  float partitionBlend = 0.0f;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;

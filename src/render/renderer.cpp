@@ -171,7 +171,7 @@ void Renderer::render(double time) {
   const bool coarseFallback = fitter_->needsCoarsePass() && settings_.fit.outside == OutsideFit::CoarseMap;
   u.shadowBias = glm::vec4(settings_.bias.constantTexels, settings_.bias.slopeTexels, coarseFallback ? 1.0f : 0.0f,
                            fitter_->coarseTexelScale());
-  u.shadowNormalOffset = glm::vec4(settings_.bias.normalOffsetTexels, 0.0f, 0.0f, 0.0f);
+  u.shadowNormalOffset = glm::vec4(settings_.bias.normalOffsetTexels, settings_.partitionBlend, 0.0f, 0.0f);
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 

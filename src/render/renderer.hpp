@@ -49,6 +49,9 @@ struct RenderSettings {
   // Technique and its options; fit.shadowResolution is taken from shadowResolution.
   LightFitSettings fit;
   CasterPass casterPass = CasterPass::PerLayer;
+  // Blend band between layers, a fraction of a layer's half width (0: off): near a layer's edge
+  // the lookup mixes in the next finest layer that holds the pixel, hiding the seam.
+  float partitionBlend = 0.0f;
 };
 
 class Renderer {

@@ -218,7 +218,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
   s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
   if (needsCoarsePass())
-    for (const gl::Program* program : {&s.reduce, &s.reduceWriting})
+    for (const gl::Program* program : {&s.reduce, &s.reduceWriting, &s.reduceRange})
       if (*program) glProgramUniform1f(program->id(), kCoarseTexelScaleLocation, coarseTexelScale());
 }
 
