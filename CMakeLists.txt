@@ -81,6 +81,7 @@ add_library(shadowfit STATIC
   src/shadow/partitions.cpp
   src/shadow/shadow_filter.cpp
   src/render/camera.cpp
+  src/render/caster_culling.cpp
   src/render/scene_gpu.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp

@@ -6,7 +6,9 @@
 // binding 2), or with SKINNED defined a skinned vertex (common/skinning.glsl). With
 // SHADOW_CASTER_LAYERED the shadow pass draws every layer of the set in one draw: each instance
 // (and each skinned draw) is drawn casterLayerCount times, gl_InstanceID % count picking the layer
-// written through gl_Layer from the vertex stage. Out: world
+// written through gl_Layer from the vertex stage. With CULLED_CASTERS a static draw's instances
+// are those the cull pass (cull_casters.comp) listed for this layer: gl_InstanceID indexes the
+// list from visibleBase. Out: world
 // position, normal, albedo and texture coordinate, and the clip position: the camera's, or with SHADOW_CASTER the
 // light's fitted one.
 layout(location = 0) in vec3 inPosition;
@@ -19,6 +21,10 @@ layout(location = 4) in vec4 inWeights;
 #include "common/skinning.glsl"
 #else
 layout(std430, binding = 2) readonly buffer Instances { mat4 worldFromModel[]; };
+#ifdef CULLED_CASTERS
+layout(std430, binding = 10) readonly buffer VisibleInstances { uint visibleInstances[]; };
+layout(location = 23) uniform int visibleBase;
+#endif
 #endif
 
 #if defined(SHADOW_CASTER) || defined(LIGHT_CLIP_VARYING)
@@ -52,7 +58,11 @@ void main() {
   gl_Layer = layer;
 #elif defined(SHADOW_CASTER)
   int layer = casterLayer;
+#if defined(CULLED_CASTERS) && !defined(SKINNED)
+  int instance = int(visibleInstances[visibleBase + gl_InstanceID]);
+#else
   int instance = gl_InstanceID;
+#endif
 #else
   int instance = gl_InstanceID;
 #endif

@@ -53,8 +53,9 @@ double percentile(std::vector<double> v, double q) {
 std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   std::vector<Config> configs;
   auto add = [&](const std::string& name, FitTechnique technique, const ShadowFilter& filter, int res,
-                 std::optional<Reduction> reduction, int partitions = 1) {
+                 std::optional<Reduction> reduction, int partitions = 1, const std::string& casterPass = {}) {
     Config c{name, o.renderSettings(res, technique, filter, partitions)};
+    if (!casterPass.empty()) c.settings.casterPass = *parseCasterPass(casterPass);
     if (reduction) c.settings.fit.reduction = *reduction;
     configs.push_back(c);
   };
@@ -73,7 +74,7 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   } else {
     for (const TechniqueSpec& spec : parseTechniqueList(o.techniques))
       add(spec.name, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter), spec.shadowResolution,
-          std::nullopt, spec.partitions);
+          std::nullopt, spec.partitions, spec.casterPass);
   }
   return configs;
 }
@@ -184,7 +185,8 @@ int runSweep(const BenchCommandOptions& options) {
       for (const TechniqueSpec& spec : parseTechniqueList(options.techniques))
         p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.technique + "@" +
                                 (spec.partitions > 1 ? std::to_string(spec.partitions) + "x" : "") + std::to_string(res) +
-                                (spec.filter == "point" ? "" : "/" + spec.filter);
+                                (spec.filter == "point" ? "" : "/" + spec.filter) +
+                                (spec.casterPass.empty() ? "" : "+" + spec.casterPass);
       points.push_back(p);
     }
   }

@@ -65,6 +65,18 @@ std::optional<FitTechnique> parseTechnique(const std::string& name) {
   return std::nullopt;
 }
 
+const std::vector<std::string>& knownCasterPasses() {
+  static const std::vector<std::string> names = {"per-layer", "layered", "culled"};
+  return names;
+}
+
+std::optional<CasterPass> parseCasterPass(const std::string& name) {
+  if (name == "per-layer") return CasterPass::PerLayer;
+  if (name == "layered") return CasterPass::Layered;
+  if (name == "culled") return CasterPass::Culled;
+  return std::nullopt;
+}
+
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction) {
   if (partitions < 1 || partitions > kMaxLayers)
     return "partitions must be 1.." + std::to_string(kMaxLayers) + ", got " + std::to_string(partitions);
@@ -280,9 +292,12 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "the lookup mixes in the next finest layer")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  choice("--caster-pass", "Shadow pass over K layers: per-layer (K passes; default) or layered (one pass, gl_Layer)",
-         {{"per-layer", 0}, {"layered", 1}},
-         [&o](int v) { o.casterPass = v == 0 ? CasterPass::PerLayer : CasterPass::Layered; });
+  command
+      .add_option_function<std::string>(
+          "--caster-pass", [&o](const std::string& v) { o.casterPass = *parseCasterPass(v); },
+          "Shadow pass over K layers: per-layer (K passes; default), layered (one pass, gl_Layer) or culled (K "
+          "passes of the instances a GPU cull kept per layer)")
+      ->check(CLI::IsMember(knownCasterPasses()));
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
   command.add_option("--bias-constant", o.bias.constantTexels, "Depth bias toward the light, in fitted texels")

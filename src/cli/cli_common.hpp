@@ -66,6 +66,9 @@ struct SceneOptions {
 void addSceneOptions(CLI::App& command, SceneOptions& options);
 // "basic" -> SceneBounds, "fit-visible", "fit-shadowed", "csm"; nullopt for anything else.
 std::optional<FitTechnique> parseTechnique(const std::string& name);
+// "per-layer", "layered", "culled" (--caster-pass and the "+PASS" suffix of a technique entry).
+const std::vector<std::string>& knownCasterPasses();
+std::optional<CasterPass> parseCasterPass(const std::string& name);
 // Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
 // reduction serves one), or empty when they can.
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);

@@ -104,6 +104,7 @@ int runCompare(const CompareCommandOptions& options) {
     RenderSettings settings =
         options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter),
                                spec.partitions);
+    if (!spec.casterPass.empty()) settings.casterPass = *parseCasterPass(spec.casterPass);
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
     run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);

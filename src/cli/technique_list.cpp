@@ -43,12 +43,21 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     start = comma + 1;
     const std::size_t at = entry.find('@');
     if (entry.empty() || at == std::string::npos)
-      throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER], got '" + entry + "'");
+      throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER][+PASS], got '" + entry + "'");
     TechniqueSpec spec;
     spec.name = entry;
     spec.technique = entry.substr(0, at);
-    const std::size_t slash = entry.find('/', at);
-    std::string resolution = entry.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);
+    // "+PASS" at the end: this entry's caster pass (what bench compares within one run).
+    std::string body = entry;
+    if (const std::size_t plus = entry.find('+', at); plus != std::string::npos) {
+      spec.casterPass = entry.substr(plus + 1);
+      body = entry.substr(0, plus);
+      if (!contains(knownCasterPasses(), spec.casterPass))
+        throw std::invalid_argument("unknown caster pass '" + spec.casterPass + "' in '" + entry + "' (known: " +
+                                    joined(knownCasterPasses()) + ")");
+    }
+    const std::size_t slash = body.find('/', at);
+    std::string resolution = body.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);
     if (const std::size_t x = resolution.find('x'); x != std::string::npos) {
       const std::string count = resolution.substr(0, x);
       resolution = resolution.substr(x + 1);
@@ -59,7 +68,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
         throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxLayers) + ", got '" +
                                     count + "'");
     }
-    if (slash != std::string::npos) spec.filter = entry.substr(slash + 1);
+    if (slash != std::string::npos) spec.filter = body.substr(slash + 1);
     if (!contains(knownTechniques(), spec.technique))
       throw std::invalid_argument("unknown technique '" + spec.technique + "' in '" + entry + "' (known: " +
                                   joined(knownTechniques()) + ")");

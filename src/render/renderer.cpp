@@ -97,6 +97,10 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   const std::string layered = layeredCasters() ? "#define SHADOW_CASTER_LAYERED 1\n" : "";
   shadowStatic_ = meshProgram("depth_only.frag", caster + layered);
   shadowSkinned_ = meshProgram("depth_only.frag", caster + layered + skinned);
+  if (culledCasters()) {
+    shadowCulled_ = meshProgram("depth_only.frag", caster + "#define CULLED_CASTERS 1\n");
+    culling_ = std::make_unique<CasterCulling>(scene, fitter_->layerCount());
+  }
   // S' is one map: its pass always draws one layer.
   if (fitter_->needsCoarsePass()) {
     coarseStatic_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster);
@@ -249,6 +253,7 @@ void Renderer::shadowPass() {
   // the fit switched off throws every vertex outside the map (the CPU never learns which layers
   // are in use: nothing is read back).
   const float clearDepth = 1.0f;
+  if (culling_) culling_->cull(fitter_->lightBuffer());
   if (layeredCasters()) {
     glBindFramebuffer(GL_FRAMEBUFFER, layeredShadowFramebuffer_.id());
     glClearNamedFramebufferfv(layeredShadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);  // every layer
@@ -265,12 +270,18 @@ void Renderer::shadowPass() {
 }
 
 void Renderer::drawCasters(int layer, int copies) const {
-  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id()}) {
+  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id(), shadowCulled_.id()}) {
+    if (program == 0) continue;
     glProgramUniform1i(program, kCasterLayerLocation, layer);
     glProgramUniform1i(program, kCasterLayerCountLocation, copies);
   }
-  glUseProgram(shadowStatic_.id());
-  sceneGpu_.drawStatic(false, copies);
+  if (culling_) {
+    glUseProgram(shadowCulled_.id());
+    sceneGpu_.drawStaticCulled(*culling_, layer, shadowCulled_.id());
+  } else {
+    glUseProgram(shadowStatic_.id());
+    sceneGpu_.drawStatic(false, copies);
+  }
   glUseProgram(shadowSkinned_.id());
   sceneGpu_.drawSkinned(false, copies);
 }

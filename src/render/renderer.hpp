@@ -9,6 +9,7 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 #include "render/camera.hpp"
+#include "render/caster_culling.hpp"
 #include "render/pass_timers.hpp"
 #include "render/scene_gpu.hpp"
 #include "report/image.hpp"
@@ -36,6 +37,7 @@ struct ShadowBias {
 enum class CasterPass {
   PerLayer,  // K passes, each every caster into one layer (its crop clips the rest)
   Layered,   // one pass: every caster drawn K times, gl_Layer from the vertex stage
+  Culled,    // K passes, each drawing only the static instances a GPU cull pass kept for it
 };
 
 struct RenderSettings {
@@ -75,6 +77,7 @@ class Renderer {
 
   const RenderSettings& settings() const { return settings_; }
   bool layeredCasters() const { return settings_.casterPass == CasterPass::Layered && settings_.fit.partitions > 1; }
+  bool culledCasters() const { return settings_.casterPass == CasterPass::Culled; }
   const SceneFrame& frame() const { return frame_; }
   // The scene fit of this frame (the crops T are on the GPU: fitter().readLayers() to see them).
   const LightTransform& lightTransform() const { return lightFit_; }
@@ -105,6 +108,8 @@ class Renderer {
   gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
   std::vector<gl::Framebuffer> shadowFramebuffers_;  // one per layer of the shadow-map set
   gl::Framebuffer layeredShadowFramebuffer_;           // all layers (CasterPass::Layered)
+  std::unique_ptr<CasterCulling> culling_;            // CasterPass::Culled
+  gl::Program shadowCulled_;                          // static casters drawn from the cull lists
   gl::Framebuffer cameraFramebuffer_, preFramebuffer_;
   gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
   gl::Buffer frameUniforms_;

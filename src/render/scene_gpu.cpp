@@ -1,5 +1,7 @@
 #include "render/scene_gpu.hpp"
 
+#include "render/caster_culling.hpp"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -13,6 +15,8 @@ constexpr GLuint kSkinMatricesBinding = 1;        // shaders/common/skinning.gls
 constexpr GLuint kInstancesBinding = 2;           // shaders/mesh.vert
 constexpr GLint kBaseColorFactorLocation = 10;    // shaders/shading.frag
 constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/shading.frag
+constexpr GLuint kVisibleInstancesBinding = 10;   // shaders/mesh.vert (CULLED_CASTERS)
+constexpr GLint kVisibleBaseLocation = 23;        // shaders/mesh.vert (CULLED_CASTERS)
 
 template <typename T>
 gl::Buffer immutableBuffer(const std::vector<T>& data, GLbitfield flags = 0) {
@@ -133,6 +137,19 @@ void SceneGpu::drawStatic(bool materials, int copies) const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, d.instances.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount * copies);
   }
+}
+
+void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint program) const {
+  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culling.commands());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVisibleInstancesBinding, culling.visible());
+  for (std::size_t d = 0; d < static_.size(); ++d) {
+    glBindVertexArray(static_[d].vertexArray.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, static_[d].instances.id());
+    glProgramUniform1i(program, kVisibleBaseLocation, culling.visibleBase(layer, static_cast<int>(d)));
+    glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(culling.commandOffset(layer, static_cast<int>(d))));
+  }
+  glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
 }
 
 void SceneGpu::drawSkinned(bool materials, int copies) const {

@@ -23,6 +23,9 @@ class SceneGpu {
   // copy-minor: the layered shadow pass's one draw for all layers.
   void drawStatic(bool materials = false, int copies = 1) const;
   void drawSkinned(bool materials = false, int copies = 1) const;
+  // The static draws of one layer as CasterCulling listed them, with `program` (current, built
+  // from mesh.vert with SHADOW_CASTER and CULLED_CASTERS).
+  void drawStaticCulled(const class CasterCulling& culling, int layer, GLuint program) const;
 
  private:
   struct MaterialGpu {

@@ -16,6 +16,7 @@ struct TechniqueSpec {
   int shadowResolution = 2048;     // per layer
   int partitions = 1;              // layers of the set (K)
   std::string filter = "point";
+  std::string casterPass;          // "+PASS" of the entry, empty for the command's --caster-pass
 
   // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
   long long texelBudget() const {
