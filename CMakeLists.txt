@@ -93,6 +93,7 @@ add_library(shadowfit STATIC
   src/report/metric_images.cpp
   src/report/metrics_json.cpp
   src/report/html_report.cpp
+  src/report/compare_table.cpp
   src/report/svg_plot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
 target_include_directories(shadowfit

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace shadowfit::cli {
 namespace {
@@ -253,85 +254,121 @@ int runSweep(const BenchCommandOptions& options) {
   return kExitOk;
 }
 
+// One configuration's numbers: what the table prints and the JSON holds.
+struct ConfigStats {
+  const Config* config = nullptr;
+  double frameP50 = 0.0, frameP95 = 0.0, cpuP50 = 0.0, cpuP95 = 0.0;
+  double ratio = 1.0;           // median of the per-frame ratios to the first configuration
+  std::vector<double> paired;   // those ratios
+  std::array<std::optional<std::pair<double, double>>, kPassCount> passes;  // median, p95
+  std::uint64_t framesUntimed = 0;
+};
+
+std::vector<ConfigStats> summarize(const std::vector<Config>& configs, const Measurement& m) {
+  std::vector<ConfigStats> stats;
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    const Series& s = m.series[k];
+    ConfigStats c;
+    c.config = &configs[k];
+    for (std::size_t i = 0; i < s.frameMs.size() && i < m.series[0].frameMs.size(); ++i)
+      c.paired.push_back(s.frameMs[i] / m.series[0].frameMs[i]);
+    c.frameP50 = percentile(s.frameMs, 0.5);
+    c.frameP95 = percentile(s.frameMs, 0.95);
+    c.cpuP50 = percentile(s.cpuMs, 0.5);
+    c.cpuP95 = percentile(s.cpuMs, 0.95);
+    c.ratio = percentile(c.paired, 0.5);
+    for (std::size_t pass = 0; pass < kPassCount; ++pass)
+      if (!s.passMs[pass].empty()) c.passes[pass] = {percentile(s.passMs[pass], 0.5), percentile(s.passMs[pass], 0.95)};
+    c.framesUntimed = m.renderers[k]->timers().framesUntimed();
+    stats.push_back(std::move(c));
+  }
+  return stats;
+}
+
+void printTable(const std::vector<ConfigStats>& stats) {
+  std::printf("%-34s %9s %9s %8s %7s", "configuration", "frame p50", "frame p95", "fps", "ratio");
+  for (std::size_t pass = 0; pass < kPassCount; ++pass) std::printf(" %10s", toString(static_cast<Pass>(pass)));
+  std::printf("\n");
+  for (const ConfigStats& c : stats) {
+    std::printf("%-34s %8.2fms %8.2fms %8.1f %7.3f", c.config->name.c_str(), c.frameP50, c.frameP95,
+                c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0, c.ratio);
+    for (const auto& pass : c.passes)
+      if (pass) std::printf(" %8.3fms", pass->first);
+      else std::printf(" %10s", "-");
+    std::printf("\n");
+  }
+}
+
+nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
+  const RenderSettings& settings = c.config->settings;
+  nlohmann::ordered_json j;
+  j["name"] = c.config->name;
+  j["technique"] = toString(settings.fit.technique);
+  j["shadow_res"] = settings.shadowResolution;
+  j["partitions"] = settings.fit.partitions;
+  j["caster_pass"] = settings.casterPass == CasterPass::PerLayer  ? "per-layer"
+                     : settings.casterPass == CasterPass::Layered ? "layered"
+                                                                  : "culled";
+  j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
+  j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
+  j["fps"] = c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0;
+  j["ratio_to_first"] = c.ratio;
+  j["passes"] = nlohmann::ordered_json::object();
+  for (std::size_t pass = 0; pass < kPassCount; ++pass)
+    if (c.passes[pass])
+      j["passes"][toString(static_cast<Pass>(pass))] = {{"median", c.passes[pass]->first}, {"p95", c.passes[pass]->second}};
+  j["per_frame"] = {{"frame_ms", series.frameMs}, {"ratio_to_first", c.paired}};
+  j["frames_untimed"] = c.framesUntimed;
+  return j;
+}
+
+// Reduction efficiency: bytes the reduction reads over its GPU time, against a copy of the same
+// texture (the reduce+fit pass includes the fit dispatch), for the first configuration that
+// reduces on the GPU; null when none does.
+nlohmann::ordered_json reductionEfficiency(const std::vector<ConfigStats>& stats, const Measurement& m,
+                                           const BenchCommandOptions& options) {
+  for (std::size_t k = 0; k < stats.size(); ++k) {
+    const Renderer& renderer = *m.renderers[k];
+    const LightFitSettings& fit = renderer.settings().fit;
+    const auto& reduce = stats[k].passes[static_cast<std::size_t>(Pass::Reduce)];
+    if (!renderer.fitter().analysesView() || fit.reduction == Reduction::Cpu || !reduce) continue;
+    const bool control = fit.source == ControlSource::ControlTexture;
+    const double bytes = static_cast<double>(options.width) * options.height * (control ? 16.0 : 4.0);
+    const double reduceMs = reduce->first;
+    const double copyMs = copyMilliseconds(control ? renderer.controlTexture() : renderer.cameraDepthTexture(),
+                                           control ? GL_RGBA32F : GL_DEPTH_COMPONENT32F, options.width, options.height);
+    const double reduceGBs = bytes / (reduceMs * 1e6), copyGBs = bytes / (copyMs * 1e6);
+    std::printf("reduction (%s, %s): %.1f MB read in %.3f ms = %.2f GB/s; copy of the same texture %.3f ms = %.2f GB/s; "
+                "ratio %.2f\n",
+                stats[k].config->name.c_str(), control ? "control texture" : "depth", bytes / 1e6, reduceMs, reduceGBs,
+                copyMs, copyGBs, reduceGBs / copyGBs);
+    return {{"config", stats[k].config->name}, {"bytes", bytes}, {"reduce_ms", reduceMs}, {"reduce_gb_per_s", reduceGBs},
+            {"copy_ms", copyMs}, {"copy_gb_per_s", copyGBs}, {"ratio", reduceGBs / copyGBs}};
+  }
+  return nullptr;
+}
+
 int runBench(const BenchCommandOptions& options) {
   if (!options.sweep.empty()) return runSweep(options);
   const Scene scene = options.makeScene();
   HeadlessContext context;
   const std::vector<Config> configs = makeConfigs(options);
-  Measurement measurement = measure(scene, configs, options);
-  std::vector<std::unique_ptr<Renderer>>& renderers = measurement.renderers;
-  const std::vector<Series>& series = measurement.series;
-  const std::vector<double> times = options.frameTimes();
+  const Measurement measurement = measure(scene, configs, options);
+  const std::vector<ConfigStats> stats = summarize(configs, measurement);
+  printTable(stats);
 
   nlohmann::ordered_json root;
   root["scene"] = scene.name;
   root["light"] = options.light;
   root["size"] = {options.width, options.height};
-  root["frames"] = times.size();
+  root["frames"] = options.frameTimes().size();
   root["warmup"] = options.warmup;
   root["renderer"] = context.info().renderer;
   root["gl_version"] = context.info().version;
   root["configs"] = nlohmann::ordered_json::array();
-
-  std::printf("%-34s %9s %9s %8s %7s", "configuration", "frame p50", "frame p95", "fps", "ratio");
-  for (std::size_t pass = 0; pass < kPassCount; ++pass) std::printf(" %10s", toString(static_cast<Pass>(pass)));
-  std::printf("\n");
-  for (std::size_t k = 0; k < configs.size(); ++k) {
-    const Series& s = series[k];
-    // The ratio is the median of per-frame ratios to the first configuration on the same frame.
-    std::vector<double> paired;
-    for (std::size_t i = 0; i < s.frameMs.size() && i < series[0].frameMs.size(); ++i)
-      paired.push_back(s.frameMs[i] / series[0].frameMs[i]);
-    const double p50 = percentile(s.frameMs, 0.5), p95 = percentile(s.frameMs, 0.95);
-    const double ratio = percentile(paired, 0.5);
-    std::printf("%-34s %8.2fms %8.2fms %8.1f %7.3f", configs[k].name.c_str(), p50, p95, p50 > 0 ? 1000.0 / p50 : 0.0,
-                ratio);
-    nlohmann::ordered_json c;
-    c["name"] = configs[k].name;
-    c["technique"] = toString(configs[k].settings.fit.technique);
-    c["shadow_res"] = configs[k].settings.shadowResolution;
-    c["frame_ms"] = {{"median", p50}, {"p95", p95}};
-    c["cpu_ms"] = {{"median", percentile(s.cpuMs, 0.5)}, {"p95", percentile(s.cpuMs, 0.95)}};
-    c["fps"] = p50 > 0 ? 1000.0 / p50 : 0.0;
-    c["ratio_to_first"] = ratio;
-    c["passes"] = nlohmann::ordered_json::object();
-    for (std::size_t pass = 0; pass < kPassCount; ++pass) {
-      if (s.passMs[pass].empty()) {
-        std::printf(" %10s", "-");
-        continue;
-      }
-      const double m = percentile(s.passMs[pass], 0.5);
-      std::printf(" %8.3fms", m);
-      c["passes"][toString(static_cast<Pass>(pass))] = {{"median", m}, {"p95", percentile(s.passMs[pass], 0.95)}};
-    }
-    c["per_frame"] = {{"frame_ms", s.frameMs}, {"ratio_to_first", paired}};
-    c["frames_untimed"] = renderers[k]->timers().framesUntimed();
-    std::printf("\n");
-    root["configs"].push_back(std::move(c));
-  }
-
-  // Reduction efficiency: bytes the reduction reads over its GPU time, against a copy of the same
-  // texture (the reduce+fit pass includes the one-invocation fit dispatch).
-  for (std::size_t k = 0; k < configs.size(); ++k) {
-    const LightFitSettings& fit = renderers[k]->settings().fit;
-    if (!renderers[k]->fitter().analysesView() || fit.reduction == Reduction::Cpu ||
-        series[k].passMs[static_cast<std::size_t>(Pass::Reduce)].empty())
-      continue;
-    const bool control = fit.source == ControlSource::ControlTexture;
-    const double bytes = static_cast<double>(options.width) * options.height * (control ? 16.0 : 4.0);
-    const double reduceMs = percentile(series[k].passMs[static_cast<std::size_t>(Pass::Reduce)], 0.5);
-    const double copyMs = copyMilliseconds(control ? renderers[k]->controlTexture() : renderers[k]->cameraDepthTexture(),
-                                           control ? GL_RGBA32F : GL_DEPTH_COMPONENT32F, options.width, options.height);
-    const double reduceGBs = bytes / (reduceMs * 1e6), copyGBs = bytes / (copyMs * 1e6);
-    std::printf("reduction (%s, %s): %.1f MB read in %.3f ms = %.2f GB/s; copy of the same texture %.3f ms = %.2f GB/s; "
-                "ratio %.2f\n",
-                configs[k].name.c_str(), control ? "control texture" : "depth", bytes / 1e6, reduceMs, reduceGBs, copyMs,
-                copyGBs, reduceGBs / copyGBs);
-    root["reduction_efficiency"] = {{"config", configs[k].name}, {"bytes", bytes}, {"reduce_ms", reduceMs},
-                                    {"reduce_gb_per_s", reduceGBs}, {"copy_ms", copyMs}, {"copy_gb_per_s", copyGBs},
-                                    {"ratio", reduceGBs / copyGBs}};
-    break;
-  }
+  for (std::size_t k = 0; k < stats.size(); ++k) root["configs"].push_back(configJson(stats[k], measurement.series[k]));
+  if (nlohmann::ordered_json efficiency = reductionEfficiency(stats, measurement, options); !efficiency.is_null())
+    root["reduction_efficiency"] = std::move(efficiency);
   if (!options.json.empty()) {
     const std::filesystem::path folder = std::filesystem::path(options.json).parent_path();
     std::error_code ignored;  // a folder that cannot be made shows as the write failing below

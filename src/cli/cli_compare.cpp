@@ -90,12 +90,16 @@ void writeStrip(const std::string& path, const std::vector<std::string>& names,
   writePng(path, strip);
 }
 
-int runCompare(const CompareCommandOptions& options) {
-  requireWritableFolder(options.out);
-  const Scene scene = options.makeScene();
-  HeadlessContext context;
-  const Light& light = scene.light(options.lightType());
+// What the measurement hands the writers: the results, and the frame the images show.
+struct CompareMeasurement {
+  CompareResults results;
+  ReportFrame worst;
+};
 
+// Renders every technique on every frame, traces the truth once per frame (every technique sees
+// the same camera), measures each against it and keeps the frame with the most errors.
+CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOptions& options) {
+  const Light& light = scene.light(options.lightType());
   std::vector<TechniqueRun> runs;
   for (const TechniqueSpec& spec : options.specs) {
     TechniqueRun run;
@@ -112,13 +116,13 @@ int runCompare(const CompareCommandOptions& options) {
   }
   RayScene rays(scene);
 
-  CompareResults results;
+  CompareMeasurement m;
+  CompareResults& results = m.results;
   results.scene = scene.name;
   results.light = options.light;
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
-  ReportFrame best;
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
   std::vector<Truth> previousTruth;
   double truthMs = 0.0;
@@ -131,63 +135,61 @@ int runCompare(const CompareCommandOptions& options) {
       images.push_back(run.renderer->readColor());
       samples.push_back(run.metrics->run());
     }
-    // Every technique sees the same camera, so one truth serves them all.
     const auto start = std::chrono::steady_clock::now();
     rays.update(runs.front().renderer->frame());
     std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::int64_t errors = 0;
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      ShadowMetrics m = measureShadows(samples[k], truth);
-      if (f > 0) measureTemporalFlips(m, previousSamples[k], previousTruth, samples[k], truth);
-      runs[k].result.perFrame.push_back(m);
-      errors += static_cast<std::int64_t>(std::llround(m.mismatch * static_cast<double>(m.receivers)));
+      ShadowMetrics metrics = measureShadows(samples[k], truth);
+      if (f > 0) measureTemporalFlips(metrics, previousSamples[k], previousTruth, samples[k], truth);
+      runs[k].result.perFrame.push_back(metrics);
+      errors += static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
     }
     if (f + 1 < results.frameTimes.size()) {
       previousSamples = samples;
       previousTruth = truth;
     }
-    if (errors > best.errors) best = {f, errors, std::move(truth), std::move(samples), std::move(images)};
+    if (errors > m.worst.errors) m.worst = {f, errors, std::move(truth), std::move(samples), std::move(images)};
     progress.update(static_cast<int>(f + 1));
   }
-  results.reportFrame = best.index;
+  results.reportFrame = m.worst.index;
   results.truthMsPerFrame = truthMs / static_cast<double>(results.frameTimes.size());
+  for (TechniqueRun& run : runs) {
+    run.result.average = averageOverFrames(run.result.perFrame);
+    results.techniques.push_back(std::move(run.result));
+  }
+  return m;
+}
 
+// Each technique's figures of the worst frame, and the strip of all of them.
+void writeImages(const std::string& out, const CompareMeasurement& m) {
+  const CompareResults& results = m.results;
   std::vector<std::vector<ShadowError>> errorMaps;
-  for (const PixelSamples& s : best.samples) errorMaps.push_back(classifyErrors(s, best.truth));
-  const PixelRect crop = worstWindow(errorMaps, options.width, options.height, std::max(8, options.width / 8),
-                                     std::max(8, options.height / 8));
+  for (const PixelSamples& s : m.worst.samples) errorMaps.push_back(classifyErrors(s, m.worst.truth));
+  const PixelRect crop = worstWindow(errorMaps, results.width, results.height, std::max(8, results.width / 8),
+                                     std::max(8, results.height / 8));
   std::vector<std::pair<Image, Image>> panels;
   std::vector<std::string> names;
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    TechniqueResult& result = runs[k].result;
-    result.average = averageOverFrames(result.perFrame);
-    panels.push_back(writeTechniqueImages((std::filesystem::path(options.out) / result.imageFolder).string(),
-                                          best.images[k], best.samples[k], best.truth, crop, result.spec.partitions));
+  for (std::size_t k = 0; k < results.techniques.size(); ++k) {
+    const TechniqueResult& result = results.techniques[k];
+    panels.push_back(writeTechniqueImages((std::filesystem::path(out) / result.imageFolder).string(), m.worst.images[k],
+                                          m.worst.samples[k], m.worst.truth, crop, result.spec.partitions));
     names.push_back(result.spec.name);
-    results.techniques.push_back(result);
   }
-  writeStrip((std::filesystem::path(options.out) / kStripPng).string(), names, panels);
-  writeMetricsJson((std::filesystem::path(options.out) / "metrics.json").string(), results);
-  writeHtmlReport((std::filesystem::path(options.out) / "report.html").string(), results);
+  writeStrip((std::filesystem::path(out) / kStripPng).string(), names, panels);
+}
 
-  std::printf("%-26s %6s %10s %9s %9s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "texels", "receivers",
-              "mismatch", "worst", ">0.1%", "false-lit", "false-shd", "r p5", "r p50", "r<1", "served", "fac-mae",
-              "edge-mae", "flips");
-  for (const TechniqueResult& t : results.techniques)
-    std::printf("%-26s %5lldM %10lld %8.4f%% %8.4f%% %6d %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f %7.4f%%\n",
-                t.spec.name.c_str(), t.spec.texelBudget() / (1024 * 1024), static_cast<long long>(t.average.receivers),
-                100.0 * t.average.mismatch, 100.0 * t.worstFrameMismatch(), t.framesAbove(kBadFrameMismatch),
-                100.0 * t.average.falseLit,
-                100.0 * t.average.falseShadow, t.average.texelsPerPixelP05, t.average.texelsPerPixelP50,
-                100.0 * t.average.undersampled, 100.0 * t.average.served, t.average.factorMae, t.average.edgeMae,
-                100.0 * t.average.temporalFlips);
-  std::printf("compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; "
-              "report: %s\n",
-              runs.size(), runs.size() == 1 ? "" : "s", results.frameTimes.size(),
-              results.frameTimes.size() == 1 ? "" : "s", scene.name.c_str(), options.light.c_str(), options.width,
-              options.height, results.truthMsPerFrame,
-              (std::filesystem::path(options.out) / "report.html").string().c_str());
+int runCompare(const CompareCommandOptions& options) {
+  requireWritableFolder(options.out);
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
+  const CompareMeasurement m = measureTechniques(scene, options);
+  const std::filesystem::path out(options.out);
+  writeImages(options.out, m);
+  writeMetricsJson((out / "metrics.json").string(), m.results);
+  writeHtmlReport((out / "report.html").string(), m.results);
+  printCompareTable(stdout, m.results, (out / "report.html").string());
   return kExitOk;
 }
 

@@ -1,10 +1,12 @@
-// The results of `shadowfit compare` and their two written forms: metrics.json (schema in the
-// README) and a self-contained report.html (relative links to the PNGs beside it).
+// The results of `shadowfit compare` and their written forms: metrics.json (schema in the
+// README), a self-contained report.html (relative links to the PNGs beside it) and the console
+// table.
 #pragma once
 
 #include "reference/shadow_metrics.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -66,6 +68,8 @@ inline constexpr const char* kLayersPng = "layers.png";  // the layer that serve
 inline constexpr const char* kStripPng = "strip.png";
 
 void writeMetricsJson(const std::string& path, const CompareResults& results);
+// The console summary: a row per technique, then one line naming the frames and the report.
+void printCompareTable(std::FILE* out, const CompareResults& results, const std::string& reportPath);
 void writeHtmlReport(const std::string& path, const CompareResults& results);
 
 }  // namespace shadowfit

@@ -1,0 +1,26 @@
+// The console table of `shadowfit compare`.
+#include "report/compare_report.hpp"
+
+namespace shadowfit {
+
+void printCompareTable(std::FILE* out, const CompareResults& results, const std::string& reportPath) {
+  std::fprintf(out, "%-26s %6s %10s %9s %9s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "texels",
+               "receivers", "mismatch", "worst", ">0.1%", "false-lit", "false-shd", "r p5", "r p50", "r<1", "served",
+               "fac-mae", "edge-mae", "flips");
+  for (const TechniqueResult& t : results.techniques) {
+    const ShadowMetrics& m = t.average;
+    std::fprintf(out,
+                 "%-26s %5lldM %10lld %8.4f%% %8.4f%% %6d %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f "
+                 "%7.4f%%\n",
+                 t.spec.name.c_str(), t.spec.texelBudget() / (1024 * 1024), static_cast<long long>(m.receivers),
+                 100.0 * m.mismatch, 100.0 * t.worstFrameMismatch(), t.framesAbove(kBadFrameMismatch), 100.0 * m.falseLit,
+                 100.0 * m.falseShadow, m.texelsPerPixelP05, m.texelsPerPixelP50, 100.0 * m.undersampled,
+                 100.0 * m.served, m.factorMae, m.edgeMae, 100.0 * m.temporalFlips);
+  }
+  const std::size_t techniques = results.techniques.size(), frames = results.frameTimes.size();
+  std::fprintf(out, "compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; report: %s\n",
+               techniques, techniques == 1 ? "" : "s", frames, frames == 1 ? "" : "s", results.scene.c_str(),
+               results.light.c_str(), results.width, results.height, results.truthMsPerFrame, reportPath.c_str());
+}
+
+}  // namespace shadowfit
