@@ -109,7 +109,9 @@ target_compile_options(shadowfit PRIVATE ${SHADOWFIT_WARNINGS})
 add_library(shadowfit_view STATIC
   src/view/camera_controller.cpp
   src/view/input_script.cpp
-  src/view/viewer.cpp)
+  src/view/viewer.cpp
+  src/view/viewer_panel.cpp
+  src/view/viewer_window.cpp)
 target_include_directories(shadowfit_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(shadowfit_view PUBLIC shadowfit PRIVATE PkgConfig::GLFW PkgConfig::IMGUI embree)
 target_compile_options(shadowfit_view PRIVATE ${SHADOWFIT_WARNINGS})

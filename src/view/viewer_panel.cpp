@@ -1,0 +1,236 @@
+#include "view/viewer_panel.hpp"
+
+#include "gl/gl_handles.hpp"
+#include "gl/shader_library.hpp"
+#include "report/metric_images.hpp"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <numeric>
+#include <string>
+
+namespace shadowfit {
+
+// A depth map drawn into a small RGBA8 texture for the panel (shaders/shadow_inset.frag): a plain
+// 2D map (S') or layer 0 of a shadow-map set (basic's).
+class DepthThumbnail {
+ public:
+  static constexpr int kSide = 128;
+  DepthThumbnail() {
+    const gl::ShaderLibrary shaders;
+    program_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
+    single_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}},
+                            "#define SINGLE_MAP 1\n");
+    texture_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture_.id(), 1, GL_RGBA8, kSide, kSide);
+    framebuffer_ = gl::createFramebuffer();
+    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, texture_.id(), 0);
+    sampler_ = gl::createSampler();
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler_.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    vertexArray_ = gl::createVertexArray();
+  }
+  void draw(GLuint depthTexture, bool singleMap) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, kSide, kSide);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glBindTextureUnit(1, depthTexture);  // shadow_inset.frag's unit
+    glBindSampler(1, sampler_.id());
+    const GLuint program = singleMap ? single_.id() : program_.id();
+    glUseProgram(program);
+    glProgramUniform2f(program, 0, static_cast<float>(kSide), static_cast<float>(kSide));
+    if (!singleMap) glProgramUniform1i(program, 1, 0);  // layer 0
+    glBindVertexArray(vertexArray_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindSampler(1, 0);
+  }
+  GLuint texture() const { return texture_.id(); }
+
+ private:
+  gl::Program program_, single_;
+  gl::Texture texture_;
+  gl::Framebuffer framebuffer_;
+  gl::Sampler sampler_;
+  gl::VertexArray vertexArray_;
+};
+
+
+void ViewerPanel::drawLightView(const ViewerState& state) {
+  // The scene fit's light space as a square (its depth map where one exists), the fitted
+  // rectangle (crop T) outlined in it.
+  const float side = 120.0f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  if (thumbnailValid_)  // the thumbnail's row 0 is the map's bottom: flip v
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(thumbnail_->texture())), origin,
+                   ImVec2(origin.x + side, origin.y + side), ImVec2(0, 1), ImVec2(1, 0));
+  else
+    draw->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(40, 40, 48, 255));
+  draw->AddRect(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(160, 160, 160, 255));
+  const bool anyFitted =
+      layers_ && std::any_of(layers_->begin(), layers_->end(), [](const LightLayer& l) { return l.used && l.crop.fitted; });
+  if (anyFitted) {
+    // fitted = scale * base + bias, so a crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
+    auto toPanel = [&](float ndc, bool vertical) {
+      const float u = std::clamp(0.5f * ndc + 0.5f, 0.0f, 1.0f);
+      return vertical ? origin.y + (1.0f - u) * side : origin.x + u * side;
+    };
+    std::string shares;
+    for (std::size_t k = 0; k < layers_->size(); ++k) {
+      const LightLayer& layer = (*layers_)[k];
+      char share[32];
+      std::snprintf(share, sizeof(share), "%s%s", shares.empty() ? "" : " ", layer.used ? "" : "-");
+      shares += share;
+      if (!layer.used || !layer.crop.fitted) continue;
+      const LightCrop& crop = layer.crop;
+      const float x0 = (-1.0f - crop.bias.x) / crop.scale.x, x1 = (1.0f - crop.bias.x) / crop.scale.x;
+      const float y0 = (-1.0f - crop.bias.y) / crop.scale.y, y1 = (1.0f - crop.bias.y) / crop.scale.y;
+      const glm::u8vec4 c = layers_->size() == 1 ? glm::u8vec4(255, 210, 60, 255) : kLayerColors[k % 8];
+      draw->AddRect(ImVec2(toPanel(x0, false), toPanel(y1, true)), ImVec2(toPanel(x1, false), toPanel(y0, true)),
+                    IM_COL32(c.x, c.y, c.z, 255), 0.0f, 0, 2.0f);
+      std::snprintf(share, sizeof(share), "%.2f%%", 100.0 / (crop.scale.x * crop.scale.y));
+      shares += share;
+    }
+    ImGui::Dummy(ImVec2(side, side));
+    ImGui::Text("%s of the scene fit: %s", layers_->size() == 1 ? "fitted rectangle" : "layers", shares.c_str());
+  } else {
+    ImGui::Dummy(ImVec2(side, side));
+    ImGui::TextUnformatted(state.settings.fit.technique == FitTechnique::SceneBounds ? "basic: the whole scene fit"
+                                                                                 : "no fit this frame (fallback)");
+  }
+}
+
+
+void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath& scenePath, glm::ivec2 rendererSize) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  // Top right: the in-frame shadow-map inset sits in the lower left.
+  ImGui::SetNextWindowPos(ImVec2(display.x - 6.0f, 6.0f), ImGuiCond_Once, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(200, 60), ImVec2(300, std::max(60.0f, display.y - 12.0f)));
+  ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, 0.45f * display.x), 0), ImGuiCond_Once);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("shadowfit", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
+  const float mean = state.frameMs.empty() ? 0.0f : std::accumulate(state.frameMs.begin(), state.frameMs.end(), 0.0f) / static_cast<float>(state.frameMs.size());
+  ImGui::Text("%s  %dx%d  %zu triangles", scene.name.c_str(), rendererSize.x, rendererSize.y, scene.triangleCount());
+  ImGui::Text("frame %.1f ms (%.1f fps)", mean, mean > 0.0f ? 1000.0f / mean : 0.0f);
+  std::vector<float> graph(state.frameMs.begin(), state.frameMs.end());
+  ImGui::PlotLines("##frames", graph.data(), static_cast<int>(graph.size()), 0, "frame ms", 0.0f, std::max(1.0f, 2.0f * mean),
+                   ImVec2(260, 50));  // a fixed width: -1 collapses in an auto-resizing window
+
+  int technique = static_cast<int>(indexOf(kViewerTechniques, state.settings.fit.technique));
+  const char* techniques[] = {"basic (1)", "fit-visible (2)", "fit-shadowed (3)", "csm (4)"};
+  if (ImGui::Combo("technique", &technique, techniques, 4)) state.setTechnique(kViewerTechniques[static_cast<std::size_t>(technique)]);
+  int partitions = static_cast<int>(indexOf(kViewerLayerCounts, state.settings.fit.partitions));
+  const char* partitionNames[] = {"1", "2", "4", "8"};
+  if (ImGui::Combo("layers (K)", &partitions, partitionNames, 4))
+    state.setLayers(kViewerLayerCounts[static_cast<std::size_t>(partitions)]);
+  const std::vector<std::string> filters = ShadowFilter::names();
+  int filter = static_cast<int>(std::find(filters.begin(), filters.end(), state.settings.filter.name()) - filters.begin());
+  if (ImGui::Combo("filter (F)", &filter, [](void* data, int i, const char** out) {
+        *out = (*static_cast<const std::vector<std::string>*>(data))[static_cast<std::size_t>(i)].c_str();
+        return true;
+      }, const_cast<std::vector<std::string>*>(&filters), static_cast<int>(filters.size()))) {
+    state.settings.filter = *ShadowFilter::parse(filters[static_cast<std::size_t>(filter)]);
+    state.dirty = true;
+  }
+  int resolution = static_cast<int>(indexOf(kViewerShadowResolutions, state.settings.shadowResolution));
+  const char* resolutions[] = {"256", "512", "1024", "2048", "4096"};
+  if (ImGui::Combo("shadow map (R)", &resolution, resolutions, 5))
+    state.settings.shadowResolution = kViewerShadowResolutions[static_cast<std::size_t>(resolution)], state.dirty = true;
+  int light = state.settings.light == LightType::Sun ? 0 : 1;
+  const char* lights[] = {"sun", "spot"};
+  if (ImGui::Combo("light (L)", &light, lights, 2)) state.settings.light = light == 0 ? LightType::Sun : LightType::Spot, state.dirty = true;
+  if (ImGui::CollapsingHeader("fitting options and bias")) {
+    auto choice = [&state](const char* label, int current, std::initializer_list<const char*> names, auto apply) {
+      std::vector<const char*> items(names);
+      if (ImGui::Combo(label, &current, items.data(), static_cast<int>(items.size()))) apply(current), state.dirty = true;
+    };
+    choice("control", state.settings.fit.source == ControlSource::ControlTexture ? 1 : 0, {"depth", "texture"},
+           [&state](int v) { state.settings.fit.source = v ? ControlSource::ControlTexture : ControlSource::CameraDepth; });
+    choice("reduce", static_cast<int>(state.settings.fit.reduction), {"gpu", "gpu-single-group", "cpu"},
+           [&state](int v) { state.settings.fit.reduction = static_cast<Reduction>(v); });
+    choice("depth range", state.settings.fit.depthRange == DepthRange::Tight ? 1 : 0, {"scene", "tight"},
+           [&state](int v) { state.settings.fit.depthRange = v ? DepthRange::Tight : DepthRange::Scene; });
+    choice("light depth", state.settings.fit.lightDepth == LightDepth::Linear ? 1 : 0, {"projective", "linear"},
+           [&state](int v) { state.settings.fit.lightDepth = v ? LightDepth::Linear : LightDepth::Projective; });
+    ImGui::SliderFloat("bias constant", &state.settings.bias.constantTexels, 0.0f, 4.0f);
+    if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
+    ImGui::SliderFloat("bias slope", &state.settings.bias.slopeTexels, 0.0f, 8.0f);
+    if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
+  }
+
+  if (ImGui::CollapsingHeader("animation, camera, sun")) {
+    if (ImGui::Button(state.playing ? "pause (space)" : "play (space)")) state.playing = !state.playing;
+    ImGui::SameLine();
+    ImGui::SliderFloat("speed", &state.speed, 0.0f, 4.0f, "%.2fx");
+    float t = static_cast<float>(state.time);
+    if (ImGui::SliderFloat("time (<- ->)", &t, 0.0f, static_cast<float>(std::max(20.0, scenePath.duration())), "%.2f s"))
+      state.time = t;
+    int mode = static_cast<int>(state.camera.mode);
+    const char* modes[] = {"path", "orbit (drag)", "fly (drag + WASD, Q/Z)"};
+    if (ImGui::Combo("camera (C)", &mode, modes, 3)) {
+      const CameraPose now = scenePath.evaluate(state.time);
+      state.camera.mode = static_cast<CameraMode>(mode);
+      if (state.camera.mode != CameraMode::Path) state.camera.startFrom(now);
+    }
+    float azimuth = glm::degrees(state.sunAzimuth), elevation = glm::degrees(state.sunElevation);
+    if (ImGui::SliderFloat("sun azimuth", &azimuth, -180.0f, 180.0f, "%.0f deg")) state.sunAzimuth = glm::radians(azimuth);
+    if (ImGui::SliderFloat("sun elevation", &elevation, 1.0f, 89.0f, "%.0f deg")) state.sunElevation = glm::radians(elevation);
+  }
+
+  if (ImGui::CollapsingHeader("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::Checkbox("timers (T)", &state.gpuTimers);
+    if (state.gpuTimers) {
+      double total = 0.0;
+      for (std::size_t p = 0; p < kPassCount; ++p)
+        if (state.passSeen[p]) {
+          ImGui::Text("  %-10s %7.2f ms", toString(static_cast<Pass>(p)), state.passMs[p]);
+          total += state.passMs[p];
+        }
+      ImGui::Text("  %-10s %7.2f ms", "GPU total", total);
+    }
+  }
+  if (ImGui::CollapsingHeader("overlays", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool inset = state.settings.inset;
+    if (ImGui::Checkbox("shadow-map inset (I)", &inset)) state.settings.inset = inset, state.dirty = true;
+    if (state.settings.inset) drawLightView(state);
+    bool heat = state.overlay == OverlayMode::TexelDensity;
+    if (ImGui::Checkbox("texels per pixel (H)", &heat)) state.overlay = heat ? OverlayMode::TexelDensity : OverlayMode::None;
+    bool layers = state.overlay == OverlayMode::Partition;
+    if (ImGui::Checkbox("layer per pixel (P)", &layers)) state.overlay = layers ? OverlayMode::Partition : OverlayMode::None;
+    if (ImGui::Button("error map vs ray-traced truth (E)")) state.errorRequested = true;
+    if (state.overlay == OverlayMode::Error && state.errorMetrics)
+      ImGui::Text("mismatch %.3f%% (false lit %.3f%%, false shadow %.3f%%)", 100.0 * state.errorMetrics->mismatch,
+                  100.0 * state.errorMetrics->falseLit, 100.0 * state.errorMetrics->falseShadow);
+  }
+  ImGui::TextDisabled("Tab hides this panel; right-drag moves the sun");
+  ImGui::End();
+}
+
+
+ViewerPanel::ViewerPanel() = default;
+ViewerPanel::~ViewerPanel() = default;
+
+void ViewerPanel::prepare(Renderer& renderer, const ViewerState& state) {
+  layers_.reset();
+  thumbnailValid_ = false;
+  if (!state.settings.inset || !state.panel) return;  // the light view lives in the panel
+  if (state.settings.fit.technique != FitTechnique::SceneBounds) layers_ = renderer.fitter().recentLayers();
+  // Behind the rectangles, a map of the whole scene fit where one exists: S' (fit-shadowed) or
+  // basic's own map; fit-visible and csm render none.
+  const bool coarse = renderer.fitter().needsCoarsePass();
+  if (coarse || state.settings.fit.technique == FitTechnique::SceneBounds) {
+    if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
+    thumbnail_->draw(coarse ? renderer.fitter().coarseMap() : renderer.shadowMapTexture(), coarse);
+    thumbnailValid_ = true;
+  }
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,73 @@
+// What the viewer's frame loop, its input handling and its panel share: the settings being
+// edited, the animation clock, the camera and sun, which overlays are on, and the measurements
+// the panel shows. Plain state, no window and no GL.
+#pragma once
+
+#include "reference/shadow_metrics.hpp"
+#include "render/pass_timers.hpp"
+#include "render/renderer.hpp"
+#include "view/camera_controller.hpp"
+
+#include <array>
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace shadowfit {
+
+inline constexpr std::array<int, 5> kViewerShadowResolutions = {256, 512, 1024, 2048, 4096};
+inline constexpr std::array<FitTechnique, 4> kViewerTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
+                                                                 FitTechnique::ShadowedPixels, FitTechnique::Cascades};
+inline constexpr std::array<int, 4> kViewerLayerCounts = {1, 2, 4, 8};
+inline constexpr std::size_t kViewerGraphFrames = 180;
+
+enum class OverlayMode { None, TexelDensity, Partition, Error };
+
+// The index of `value` in `values` (0 when absent).
+template <typename T, std::size_t N>
+std::size_t indexOf(const std::array<T, N>& values, const T& value) {
+  return static_cast<std::size_t>(std::find(values.begin(), values.end(), value) - values.begin()) % N;
+}
+
+struct ViewerState {
+  RenderSettings settings;
+  bool dirty = true;  // the renderer must be rebuilt for `settings`
+
+  double time = 0.0;
+  bool playing = true;
+  float speed = 1.0f;
+  CameraController camera;
+  float sunAzimuth = 0.0f, sunElevation = 0.5f;  // radians
+
+  bool panel = true;
+  bool gpuTimers = true;
+  OverlayMode overlay = OverlayMode::None;
+  bool errorRequested = false;
+  bool quit = false;
+
+  // Measured, for the panel.
+  std::deque<float> frameMs;
+  std::array<double, kPassCount> passMs{};  // smoothed
+  std::array<bool, kPassCount> passSeen{};
+  std::optional<ShadowMetrics> errorMetrics;
+  std::optional<std::vector<LightLayer>> layers;  // a frame or two late (LightFitter::recentLayers)
+
+  void setTechnique(FitTechnique t) {
+    if (settings.fit.technique != t) settings.fit.technique = t, dirty = true;
+    // The scene fit has one layer; cascades start at four.
+    if (t == FitTechnique::SceneBounds) settings.fit.partitions = 1;
+    else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
+  }
+  void setLayers(int count) {
+    if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
+    if (settings.fit.partitions != count) settings.fit.partitions = count, dirty = true;
+  }
+  // The way the sun's light travels, from its azimuth and elevation.
+  glm::vec3 sunDirection() const {
+    const glm::vec3 toSun(std::cos(sunElevation) * std::sin(sunAzimuth), std::sin(sunElevation),
+                          std::cos(sunElevation) * std::cos(sunAzimuth));
+    return -toSun;
+  }
+};
+
+}  // namespace shadowfit
