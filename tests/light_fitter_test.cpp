@@ -30,12 +30,6 @@ RenderSettings fitSettings(FitTechnique technique, ControlSource source, Reducti
   return s;
 }
 
-std::vector<glm::vec4> readRgba32f(GLuint texture, int w, int h) {
-  std::vector<glm::vec4> data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * sizeof(glm::vec4)), data.data());
-  return data;
-}
-
 // The CPU min/max over read-back per-pixel coordinates, in the GPU's own order-preserving bits.
 LightBounds cpuBounds(const std::vector<glm::vec4>& control) {
   std::uint32_t lo[3] = {~0u, ~0u, ~0u}, hi[3] = {0u, 0u, 0u};
@@ -79,14 +73,14 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
         Renderer textureRenderer(scene, textureSettings);
         textureRenderer.render(t);
         const LightBounds gpu = textureRenderer.fitter().readBounds();
-        expectBitEqual(gpu, cpuBounds(readRgba32f(textureRenderer.controlTexture(), 320, 180)), "texture " + what);
+        expectBitEqual(gpu, cpuBounds(test::readRgba32f(textureRenderer.controlTexture(), 320, 180)), "texture " + what);
         fromTexture.push_back(gpu);
 
         Renderer depthRenderer(scene, depthSettings);
         depthRenderer.fitter().setKeepReconstructedControl(true);
         depthRenderer.render(t);
         const LightBounds gpuDepth = depthRenderer.fitter().readBounds();
-        expectBitEqual(gpuDepth, cpuBounds(readRgba32f(depthRenderer.fitter().reconstructedControl(), 320, 180)),
+        expectBitEqual(gpuDepth, cpuBounds(test::readRgba32f(depthRenderer.fitter().reconstructedControl(), 320, 180)),
                        "depth " + what);
         fromDepth.push_back(gpuDepth);
         EXPECT_GT(gpu.count, 500u) << what;

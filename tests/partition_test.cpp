@@ -29,12 +29,6 @@ RenderSettings setSettings(FitTechnique technique, int partitions, int w = 320, 
   return s;
 }
 
-std::vector<glm::vec4> readControl(GLuint texture, int w, int h) {
-  std::vector<glm::vec4> data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * sizeof(glm::vec4)), data.data());
-  return data;
-}
-
 // The partition of a kept control texel with view depth `depth`, from the splits the GPU used.
 int partitionOf(float depth, const std::vector<LightLayer>& layers) {
   int layer = 0;
@@ -59,7 +53,7 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
       Renderer renderer(scene, setSettings(technique, partitions));
       renderer.fitter().setKeepReconstructedControl(true);
       renderer.render(8.0);
-      const std::vector<glm::vec4> control = readControl(renderer.fitter().reconstructedControl(), 320, 180);
+      const std::vector<glm::vec4> control = test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180);
       const std::vector<LightLayer> layers = renderer.fitter().readLayers();
       ASSERT_EQ(layers.size(), static_cast<std::size_t>(partitions)) << what;
 
@@ -137,7 +131,7 @@ TEST(Partitions, EveryKeptReceiverIsServedByOneLayerThatHoldsIt) {
     const test::TracedFrame f = traced.frame(8.0);
     const std::vector<LightLayer> layers = traced.renderer().fitter().readLayers();
     const std::vector<glm::vec4> control =
-        traced.renderer().fitter().analysesView() ? readControl(traced.renderer().fitter().reconstructedControl(), 320, 180)
+        traced.renderer().fitter().analysesView() ? test::readRgba32f(traced.renderer().fitter().reconstructedControl(), 320, 180)
                                                   : std::vector<glm::vec4>();
     const LightTransform& sceneFit = traced.renderer().lightTransform();
     const glm::mat4 clipFromWorld = sceneFit.clipFromWorld();

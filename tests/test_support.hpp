@@ -56,6 +56,9 @@ std::string makeTempFolder(const std::string& stem);
 
 std::vector<char> readFileBytes(const std::string& path);
 
+// An RGBA32F texture's level 0 read back, bottom row first (GL's order).
+std::vector<glm::vec4> readRgba32f(GLuint texture, int width, int height);
+
 // A PNG (or any image stb_image reads) as 8-bit RGB, top row first; empty (width 0) if unreadable.
 struct RgbImage {
   int width = 0, height = 0;
