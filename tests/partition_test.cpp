@@ -50,7 +50,9 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
   for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
     for (int partitions : {2, 4, 8}) {
       const std::string what = std::string(toString(technique)) + " K=" + std::to_string(partitions);
-      Renderer renderer(scene, setSettings(technique, partitions));
+      RenderSettings settings = setSettings(technique, partitions);
+      settings.fit.layout = PartitionLayout::Depth;  // the tiles' boxes are checked below
+      Renderer renderer(scene, settings);
       renderer.fitter().setKeepReconstructedControl(true);
       renderer.render(8.0);
       const std::vector<glm::vec4> control = test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180);
@@ -89,6 +91,53 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
         }
       }
       EXPECT_GE(nonEmpty, technique == FitTechnique::VisiblePixels ? partitions : 1) << what;
+    }
+  }
+}
+
+TEST(Partitions, LightSpaceTilesSplitTheKeptBoxAndTheAdaptiveFitUsesOneLayout) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  for (double t : {5.0, 17.0}) {
+    for (int partitions : {2, 4, 8}) {
+      const std::string what = "t=" + std::to_string(t) + " K=" + std::to_string(partitions);
+      RenderSettings settings = setSettings(FitTechnique::ShadowedPixels, partitions);
+      Renderer renderer(scene, settings);
+      renderer.fitter().setKeepReconstructedControl(true);
+      renderer.render(t);
+      const std::vector<glm::vec4> control = test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180);
+      // The kept box, bit for bit against the CPU.
+      Aabb cpu;
+      std::uint32_t kept = 0;
+      for (const glm::vec4& c : control)
+        if (c.w > 0.0f) cpu.extend(glm::vec3(c)), ++kept;
+      const LightBounds box = renderer.fitter().readKeptBounds();
+      ASSERT_EQ(box.count, kept) << what;
+      EXPECT_EQ(box.min, cpu.min) << what;
+      EXPECT_EQ(box.max, cpu.max) << what;
+      // The tiles hold every kept pixel once, inside the kept box, and together span it.
+      Aabb tiles;
+      std::uint32_t inTiles = 0;
+      for (int k = 0; k < partitions; ++k) {
+        const LightBounds tile = renderer.fitter().readTileBounds(k);
+        inTiles += tile.count;
+        if (tile.count == 0) continue;
+        EXPECT_TRUE(glm::all(glm::greaterThanEqual(tile.min, box.min)) && glm::all(glm::lessThanEqual(tile.max, box.max)))
+            << what << " tile " << k;
+        tiles.extend(tile.min);
+        tiles.extend(tile.max);
+      }
+      EXPECT_EQ(inTiles, kept) << what;
+      EXPECT_EQ(tiles.min, box.min) << what;
+      EXPECT_EQ(tiles.max, box.max) << what;
+      // The crops are those of the layout the fit chose, box for box.
+      const bool usesTiles = renderer.fitter().readUsesTiles();
+      const std::vector<LightLayer> layers = renderer.fitter().readLayers();
+      for (int k = 0; k < partitions; ++k) {
+        const LightBounds chosen = usesTiles ? renderer.fitter().readTileBounds(k) : renderer.fitter().readBounds(k);
+        EXPECT_EQ(layers[static_cast<std::size_t>(k)].bounds.count, chosen.count) << what << " layer " << k;
+        EXPECT_EQ(layers[static_cast<std::size_t>(k)].used, chosen.count > 0) << what << " layer " << k;
+      }
     }
   }
 }

@@ -51,6 +51,11 @@ enum class Reduction {
   Cpu,             // read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
 };
 enum class DepthRange { Scene, Tight };             // thesis §3.4
+// How a set of K > 1 layers splits the kept pixels (include/shadowfit/partitions.hpp): by view
+// depth (SDSM's partitions), into a grid of light-space tiles over their box, or, per frame,
+// whichever promises the smaller worst undersampling (shaders/shadowfit/fit.comp). Values are
+// the fit pass's.
+enum class PartitionLayout { Depth = 0, LightTiles = 1, Adaptive = 2 };
 enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for the spot light)
 // Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
 // not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
@@ -72,6 +77,7 @@ struct LightFitSettings {
   // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
   float splitLambda = 0.5f;  // Cascades: the practical split's blend of log and uniform
+  PartitionLayout layout = PartitionLayout::Adaptive;  // fit-visible / fit-shadowed with partitions > 1
 };
 
 // One layer of the set as the fit left it (read back for tests and tools).
@@ -130,8 +136,12 @@ class LightFitter {
   int layerCount() const { return settings_.partitions; }
   // The reduction's result read back (tests and tools only: they wait for the GPU).
   LightBounds readBounds(int layer = 0) const;
-  // Depth partitions: the reduced view-depth range that was split (count 0 if none).
+  // Sets of K > 1: the box of every kept pixel, its view-depth range (in min.x, max.x), a tile's
+  // box, and whether this frame's layers are the tiles (else the depth partitions).
+  LightBounds readKeptBounds() const;
   LightBounds readDepthRange() const;
+  LightBounds readTileBounds(int tile) const;
+  bool readUsesTiles() const;
   LightCrop readCrop(int layer = 0) const;
   std::vector<LightLayer> readLayers() const;
   // For a display in a frame loop (the viewer's): copies this frame's layers aside on the GPU and

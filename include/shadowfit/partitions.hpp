@@ -1,9 +1,13 @@
-// Shadow-map sets: K layers of one light, each with its own crop T of the scene fit. Two ways to
+// Shadow-map sets: K layers of one light, each with its own crop T of the scene fit. Ways to
 // split a view among the layers:
-//  - depth partitions (SDSM, Lauritzen et al. 2010): the view-depth range of the visible samples,
+//  - depth partitions (SDSM, Lauritzen et al. 2010): the view-depth range of the kept samples,
 //    reduced on the GPU, split logarithmically; each layer's crop is fitted to the samples in its
 //    partition (fit-visible) or to those S' may shadow (fit-shadowed, thesis §3.2). The GPU does
 //    this in LightFitter; logPartitionSplit() is its CPU mirror.
+//  - light-space tiles: a grid over the kept samples' box in the light's view, each cell's crop
+//    fitted to its samples (never coarser than one map of the same memory over the whole box);
+//    LightFitter's adaptive layout takes, per frame, the one of the two that promises the smaller
+//    worst undersampling (PartitionLayout, shaders/shadowfit/fit.comp).
 //  - cascades (CSM): the practical split scheme over the camera's near/far (Zhang et al. 2006),
 //    one bounding sphere per slice of the camera frustum, its size quantised and its origin
 //    snapped to whole texels so that a moving camera does not make shadow edges crawl (the

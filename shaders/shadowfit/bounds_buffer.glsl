@@ -1,17 +1,15 @@
-// The reduction's output (reduce.comp) and the fit pass's input (fit.comp): the view-depth range
-// of the pixels the light reaches (depth partitions only) and one light-space box per layer, all
-// as order-preserving uints. Mirrors BoundsGpu in src/shadow/light_fitter.cpp.
-struct ShadowfitLayerBounds {
-  uint minBits[3];
-  uint maxBits[3];
+// The reduction's output (reduce.comp) and the fit pass's input (fit.comp), all as
+// order-preserving uints: boxes of light coordinates x, y, z and, as a fourth component, the
+// camera's view depth. Mirrors BoundsGpu in src/shadow/light_fitter.cpp.
+struct ShadowfitBox {
+  uint minBits[4];
+  uint maxBits[4];
   uint count;
-  uint unused;
+  uint unused[3];
 };
 
 layout(std430, binding = 4) buffer ShadowfitBounds {
-  uint rangeMinBits;
-  uint rangeMaxBits;
-  uint rangeCount;
-  uint rangeUnused;
-  ShadowfitLayerBounds layers[SHADOWFIT_MAX_LAYERS];
+  ShadowfitBox kept;                          // every kept pixel (sets of K > 1 only: the first dispatch)
+  ShadowfitBox layers[SHADOWFIT_MAX_LAYERS];  // per depth partition (K = 1: the one map)
+  ShadowfitBox tiles[SHADOWFIT_MAX_LAYERS];   // per light-space tile (SHADOWFIT_LIGHT_TILES)
 } bounds;

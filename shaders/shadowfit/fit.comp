@@ -1,8 +1,12 @@
 #version 450 core
-// One invocation per layer: the reduction's bounds to the layer's crop T in the light buffer
+// One invocation per layer: the reduction's boxes to the layer's crop T in the light buffer
 // (thesis §3.1, §3.4). A layer with no kept pixel is switched off, its crop set to throw every
 // caster outside the map; when no layer has any, layer 0 falls back to the scene fit (the
 // identity crop), as the single map always has.
+// A set of K > 1 layers has two layouts to choose from (layout uniform): depth partitions or,
+// reduced with SHADOWFIT_LIGHT_TILES, light-space tiles; `adaptive` takes whichever promises the
+// smaller worst undersampling: the largest over its boxes of the crop's extent (texel size at a
+// given resolution) over the box's nearest view depth (a pixel's footprint grows with it).
 layout(local_size_x = 8) in;
 #define SHADOWFIT_LIGHT_WRITABLE
 #include "shadowfit/light_space.glsl"
@@ -11,33 +15,65 @@ layout(local_size_x = 8) in;
 
 // x: fitted map resolution, y: padding in texels, z: 1 for tight depth, w: minimum extent.
 layout(location = 0) uniform vec4 cropSettings;
+// 0: depth partitions, 1: light-space tiles, 2: adaptive.
+layout(location = 1) uniform int partitionLayout;
+
+ShadowfitCrop cropOf(ShadowfitBox box, out vec4 lo, out vec4 hi) {
+  lo = vec4(0.0);
+  hi = vec4(0.0);
+  if (box.count > 0u) {
+    for (int c = 0; c < 4; ++c) {
+      lo[c] = shadowfitFloatFromOrderedBits(box.minBits[c]);
+      hi[c] = shadowfitFloatFromOrderedBits(box.maxBits[c]);
+    }
+  }
+  return shadowfitComputeCrop(lo.xyz, hi.xyz, box.count, cropSettings.x, cropSettings.y, cropSettings.z > 0.5,
+                              cropSettings.w);
+}
+
+// The worst undersampling a layout promises (smaller is better).
+float layoutScore(bool tiles, int count) {
+  float worst = 0.0;
+  for (int i = 0; i < count; ++i) {
+    ShadowfitBox box = tiles ? bounds.tiles[i] : bounds.layers[i];
+    if (box.count == 0u) continue;
+    vec4 lo, hi;
+    ShadowfitCrop crop = cropOf(box, lo, hi);
+    float extent = 2.0 / min(crop.scale.x, crop.scale.y);
+    worst = max(worst, extent / max(lo.w, 1e-6));
+  }
+  return worst;
+}
 
 void main() {
   int k = int(gl_GlobalInvocationID.x);
   int count = shadowfitLayerCount();
   if (k >= count) return;
-  uint kept = bounds.layers[k].count;
+  bool tiles = false;
+  float depthScore = 0.0, tileScore = 0.0;
+  if (count > 1 && partitionLayout != 0) {
+    depthScore = layoutScore(false, count);
+    tileScore = layoutScore(true, count);
+    tiles = partitionLayout == 1 || tileScore < depthScore;
+  }
+  ShadowfitBox box = tiles ? bounds.tiles[k] : bounds.layers[k];
   uint anyKept = 0u;
   for (int i = 0; i < count; ++i) anyKept += bounds.layers[i].count;
-  vec3 lo = vec3(0.0), hi = vec3(0.0);
-  if (kept > 0u) {
-    for (int c = 0; c < 3; ++c) {
-      lo[c] = shadowfitFloatFromOrderedBits(bounds.layers[k].minBits[c]);
-      hi[c] = shadowfitFloatFromOrderedBits(bounds.layers[k].maxBits[c]);
-    }
-  }
-  ShadowfitCrop crop = shadowfitComputeCrop(lo, hi, kept, cropSettings.x, cropSettings.y, cropSettings.z > 0.5,
-                                            cropSettings.w);
-  bool used = kept > 0u || (k == 0 && anyKept == 0u);
+  vec4 lo, hi;
+  ShadowfitCrop crop = cropOf(box, lo, hi);
+  bool used = box.count > 0u || (k == 0 && anyKept == 0u);
   shadowfitLight.cropScale[k] = used ? vec4(crop.scale, 1.0) : vec4(0.0, 0.0, 1.0, 0.0);
   shadowfitLight.cropBias[k] = used ? vec4(crop.bias, crop.fitted ? 1.0 : 0.0) : vec4(2.0, 2.0, 0.0, 0.0);
   float split = 0.0;
-  if (count > 1 && bounds.rangeCount > 0u) {
-    float rangeLo = shadowfitFloatFromOrderedBits(bounds.rangeMinBits);
-    float rangeHi = shadowfitFloatFromOrderedBits(bounds.rangeMaxBits);
-    split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
-    if (k == 0) shadowfitLight.layerParams.zw = vec2(rangeLo, rangeHi);
+  if (count > 1 && bounds.kept.count > 0u) {
+    float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
+    float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
+    if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
+    if (k == 0) {
+      shadowfitLight.layerParams.zw = vec2(rangeLo, rangeHi);
+      shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, depthScore, tileScore, 0.0);
+    }
   }
-  shadowfitLight.boundsMin[k] = vec4(lo, float(kept));
-  shadowfitLight.boundsMax[k] = vec4(hi, split);
+  shadowfitLight.boundsMin[k] = vec4(lo.xyz, float(box.count));
+  shadowfitLight.boundsMax[k] = vec4(hi.xyz, split);
 }

@@ -45,6 +45,22 @@ float shadowfitPartitionSplit(float lo, float hi, int k, int count) {
   return near * pow(max(hi, near) / near, float(k + 1) / float(count));
 }
 
+// Light-space tiles: a grid of `count` cells over the kept pixels' box [lo, hi] (x, y of the scene
+// fit), more cells along its longer side: 2 and 3 side by side, 4 as 2 x 2, 8 as 4 x 2 (a count
+// the grid cannot fill leaves its last layers unused). The cell of point p, row-major.
+ivec2 shadowfitTileGrid(int count, vec2 extent) {
+  int rows = count >= 4 ? int(floor(sqrt(float(count)))) : 1;
+  int columns = count / rows;
+  return extent.x >= extent.y ? ivec2(columns, rows) : ivec2(rows, columns);
+}
+
+int shadowfitTileOf(vec2 p, vec2 lo, vec2 hi, int count) {
+  ivec2 grid = shadowfitTileGrid(count, hi - lo);
+  vec2 t = (p - lo) / max(hi - lo, vec2(1e-12));
+  ivec2 cell = clamp(ivec2(floor(t * vec2(grid))), ivec2(0), grid - 1);
+  return cell.y * grid.x + cell.x;
+}
+
 uint shadowfitOrderedBits(float value) {
   uint bits = floatBitsToUint(value);
   return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);

@@ -1,16 +1,19 @@
 #version 450 core
 // The bounding boxes of the kept camera pixels in scene-fit light coordinates (thesis §4.2), one
 // per layer of the shadow-map set, as order-preserving uints so that atomicMin/atomicMax give
-// float min/max. Each invocation covers tilePixels pixels, strided so neighbouring invocations
-// read neighbouring pixels; the work group combines in shared memory; one atomic per group, layer
-// and component reaches the bounds buffer.
-// With K = SHADOWFIT_LAYERS > 1 the layers are depth partitions (SDSM, Lauritzen et al. 2010): a
-// first dispatch (SHADOWFIT_REDUCE_RANGE) reduces the view-depth range of the pixels the reduction
-// keeps, the second splits that range logarithmically (shadowfitPartitionSplit) and sends each
-// kept pixel to its partition's box. Fit-shadowed splits the depths of the pixels S' may shadow,
-// not of all visible ones: on the default path that lowered fit-shadowed@4x1024's mismatch from
-// 0.100% to 0.092% and its undersampled share from 8.4% to 6.5% (no partition is spent on a depth
-// band without shadow), for a second keep test in the range pass.
+// float min/max. Each box also bounds the pixels' view depth (its fourth component). Each
+// invocation covers tilePixels pixels, strided so neighbouring invocations read neighbouring
+// pixels; the work group combines in shared memory; one atomic per group, box and component
+// reaches the bounds buffer (shadowfit/bounds_buffer.glsl).
+// With K = SHADOWFIT_LAYERS > 1, a first dispatch (SHADOWFIT_REDUCE_RANGE) reduces the box of
+// every kept pixel, and the second sends each kept pixel to
+//  - its depth partition (SDSM, Lauritzen et al. 2010): the kept view-depth range split
+//    logarithmically (shadowfitPartitionSplit). Fit-shadowed splits the depths of the pixels S'
+//    may shadow, not of all visible ones: on the default path that lowered fit-shadowed@4x1024's
+//    mismatch from 0.100% to 0.092% and its undersampled share from 8.4% to 6.5% (no partition
+//    is spent on a depth band without shadow);
+//  - and with SHADOWFIT_LIGHT_TILES also to its light-space tile: a grid over the kept box
+//    (shadowfitTileOf). The fit pass then chooses one of the two layouts per frame.
 // Defines: SHADOWFIT_SOURCE_DEPTH (reconstruct from camera depth; else read the control
 // texture), SHADOWFIT_SINGLE_GROUP (the thesis' one 1024-thread group), SHADOWFIT_FIT_SHADOWED,
 // SHADOWFIT_WRITE_CONTROL (also store each pixel's control texel: the CPU path and tests read them).
@@ -37,16 +40,19 @@ layout(location = 1) uniform ivec2 tilePixels;
 layout(rgba32f, binding = 0) uniform writeonly image2D shadowfitControlOut;
 #endif
 
+// Boxes this dispatch reduces: the kept box; or the depth partitions, then the tiles.
 #ifdef SHADOWFIT_REDUCE_RANGE
-#define REDUCED 1
+#define BOXES 1
+#elif defined(SHADOWFIT_LIGHT_TILES)
+#define BOXES (2 * SHADOWFIT_LAYERS)
 #else
-#define REDUCED SHADOWFIT_LAYERS
+#define BOXES SHADOWFIT_LAYERS
 #endif
-shared uint sharedMin[REDUCED * 3];
-shared uint sharedMax[REDUCED * 3];
-shared uint sharedCount[REDUCED];
+shared uint sharedMin[BOXES * 4];
+shared uint sharedMax[BOXES * 4];
+shared uint sharedCount[BOXES];
 
-// The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth.
+// The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth (0: not kept).
 vec4 pixelControl(ivec2 pixel, ivec2 size) {
 #ifdef SHADOWFIT_SOURCE_DEPTH
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
@@ -62,28 +68,32 @@ vec4 pixelControl(ivec2 pixel, ivec2 size) {
 
 void main() {
   if (gl_LocalInvocationIndex == 0u) {
-    for (int i = 0; i < REDUCED * 3; ++i) {
+    for (int i = 0; i < BOXES * 4; ++i) {
       sharedMin[i] = 0xFFFFFFFFu;
       sharedMax[i] = 0u;
     }
-    for (int k = 0; k < REDUCED; ++k) sharedCount[k] = 0u;
+    for (int k = 0; k < BOXES; ++k) sharedCount[k] = 0u;
   }
   barrier();
 #if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
-  // The far end of every partition but the last, from the range the first dispatch reduced.
-  float rangeLo = shadowfitFloatFromOrderedBits(bounds.rangeMinBits);
-  float rangeHi = shadowfitFloatFromOrderedBits(bounds.rangeMaxBits);
+  // The far end of every depth partition, and the kept box for the tiles, from the first dispatch.
   float splits[SHADOWFIT_LAYERS];
+  float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
+  float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
   for (int k = 0; k < SHADOWFIT_LAYERS; ++k) splits[k] = shadowfitPartitionSplit(rangeLo, rangeHi, k, SHADOWFIT_LAYERS);
+#ifdef SHADOWFIT_LIGHT_TILES
+  vec2 keptLo = vec2(shadowfitFloatFromOrderedBits(bounds.kept.minBits[0]), shadowfitFloatFromOrderedBits(bounds.kept.minBits[1]));
+  vec2 keptHi = vec2(shadowfitFloatFromOrderedBits(bounds.kept.maxBits[0]), shadowfitFloatFromOrderedBits(bounds.kept.maxBits[1]));
+#endif
 #endif
   ivec2 size = textureSize(shadowfitInput, 0);
   ivec2 groupSize = ivec2(gl_WorkGroupSize.xy);
   ivec2 origin = ivec2(gl_WorkGroupID.xy) * groupSize * tilePixels + ivec2(gl_LocalInvocationID.xy);
-  uvec3 lo[REDUCED], hi[REDUCED];
-  uint n[REDUCED];
-  for (int k = 0; k < REDUCED; ++k) {
-    lo[k] = uvec3(0xFFFFFFFFu);
-    hi[k] = uvec3(0u);
+  uvec4 lo[BOXES], hi[BOXES];
+  uint n[BOXES];
+  for (int k = 0; k < BOXES; ++k) {
+    lo[k] = uvec4(0xFFFFFFFFu);
+    hi[k] = uvec4(0u);
     n[k] = 0u;
   }
   for (int j = 0; j < tilePixels.y; ++j) {
@@ -94,50 +104,56 @@ void main() {
 #ifdef SHADOWFIT_WRITE_CONTROL
       imageStore(shadowfitControlOut, pixel, control);
 #endif
-#ifdef SHADOWFIT_REDUCE_RANGE
       if (!(control.w > 0.0)) continue;
-      uint depthBits = shadowfitOrderedBits(control.w);
-      lo[0].x = min(lo[0].x, depthBits);
-      hi[0].x = max(hi[0].x, depthBits);
-      ++n[0];
-#else
-      if (!(control.w > 0.0)) continue;
-      int layer = 0;
-#if SHADOWFIT_LAYERS > 1
+      uvec4 bits = uvec4(shadowfitOrderedBits(control.x), shadowfitOrderedBits(control.y),
+                         shadowfitOrderedBits(control.z), shadowfitOrderedBits(control.w));
+      int box = 0;
+#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
       for (int k = 0; k + 1 < SHADOWFIT_LAYERS; ++k)
-        if (control.w >= splits[k]) layer = k + 1;
+        if (control.w >= splits[k]) box = k + 1;
 #endif
-      uvec3 bits = uvec3(shadowfitOrderedBits(control.x), shadowfitOrderedBits(control.y), shadowfitOrderedBits(control.z));
-      lo[layer] = min(lo[layer], bits);
-      hi[layer] = max(hi[layer], bits);
-      ++n[layer];
+      lo[box] = min(lo[box], bits);
+      hi[box] = max(hi[box], bits);
+      ++n[box];
+#if defined(SHADOWFIT_LIGHT_TILES) && SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+      int tile = SHADOWFIT_LAYERS + shadowfitTileOf(control.xy, keptLo, keptHi, SHADOWFIT_LAYERS);
+      lo[tile] = min(lo[tile], bits);
+      hi[tile] = max(hi[tile], bits);
+      ++n[tile];
 #endif
     }
   }
-  for (int k = 0; k < REDUCED; ++k) {
+  for (int k = 0; k < BOXES; ++k) {
     if (n[k] == 0u) continue;
-    for (int c = 0; c < 3; ++c) {
-      atomicMin(sharedMin[k * 3 + c], lo[k][c]);
-      atomicMax(sharedMax[k * 3 + c], hi[k][c]);
+    for (int c = 0; c < 4; ++c) {
+      atomicMin(sharedMin[k * 4 + c], lo[k][c]);
+      atomicMax(sharedMax[k * 4 + c], hi[k][c]);
     }
     atomicAdd(sharedCount[k], n[k]);
   }
   barrier();
   if (gl_LocalInvocationIndex != 0u) return;
-#ifdef SHADOWFIT_REDUCE_RANGE
-  if (sharedCount[0] > 0u) {
-    atomicMin(bounds.rangeMinBits, sharedMin[0]);
-    atomicMax(bounds.rangeMaxBits, sharedMax[0]);
-    atomicAdd(bounds.rangeCount, sharedCount[0]);
-  }
-#else
-  for (int k = 0; k < REDUCED; ++k) {
+  for (int k = 0; k < BOXES; ++k) {
     if (sharedCount[k] == 0u) continue;
-    for (int c = 0; c < 3; ++c) {
-      atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 3 + c]);
-      atomicMax(bounds.layers[k].maxBits[c], sharedMax[k * 3 + c]);
-    }
-    atomicAdd(bounds.layers[k].count, sharedCount[k]);
-  }
+    for (int c = 0; c < 4; ++c) {
+#ifdef SHADOWFIT_REDUCE_RANGE
+      atomicMin(bounds.kept.minBits[c], sharedMin[k * 4 + c]);
+      atomicMax(bounds.kept.maxBits[c], sharedMax[k * 4 + c]);
+#else
+      if (k < SHADOWFIT_LAYERS) {
+        atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 4 + c]);
+        atomicMax(bounds.layers[k].maxBits[c], sharedMax[k * 4 + c]);
+      } else {
+        atomicMin(bounds.tiles[k - SHADOWFIT_LAYERS].minBits[c], sharedMin[k * 4 + c]);
+        atomicMax(bounds.tiles[k - SHADOWFIT_LAYERS].maxBits[c], sharedMax[k * 4 + c]);
+      }
 #endif
+    }
+#ifdef SHADOWFIT_REDUCE_RANGE
+    atomicAdd(bounds.kept.count, sharedCount[k]);
+#else
+    if (k < SHADOWFIT_LAYERS) atomicAdd(bounds.layers[k].count, sharedCount[k]);
+    else atomicAdd(bounds.tiles[k - SHADOWFIT_LAYERS].count, sharedCount[k]);
+#endif
+  }
 }

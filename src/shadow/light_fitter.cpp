@@ -26,36 +26,35 @@ struct FittedLightGpu {
   glm::vec4 baseTexel;
   glm::vec4 cameraDepthRow;
   glm::vec4 layerParams;
+  glm::vec4 layoutParams;
   glm::vec4 cropScale[kMaxLayers];
   glm::vec4 cropBias[kMaxLayers];
   glm::vec4 boundsMin[kMaxLayers];
   glm::vec4 boundsMax[kMaxLayers];
 };
 
-// Mirrors ShadowfitBounds in shaders/shadowfit/bounds_buffer.glsl.
-struct LayerBoundsGpu {
-  std::uint32_t minBits[3];
-  std::uint32_t maxBits[3];
-  std::uint32_t count;
-  std::uint32_t unused;
+// Mirrors ShadowfitBox and ShadowfitBounds in shaders/shadowfit/bounds_buffer.glsl: light x, y,
+// z and view depth.
+struct BoxGpu {
+  std::uint32_t minBits[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
+  std::uint32_t maxBits[4] = {0u, 0u, 0u, 0u};
+  std::uint32_t count = 0;
+  std::uint32_t unused[3] = {0u, 0u, 0u};
 };
 struct BoundsGpu {
-  std::uint32_t rangeMinBits, rangeMaxBits, rangeCount, rangeUnused;
-  LayerBoundsGpu layers[kMaxLayers];
+  BoxGpu kept;
+  BoxGpu layers[kMaxLayers];
+  BoxGpu tiles[kMaxLayers];
 };
+static_assert(sizeof(BoxGpu) == 48 && sizeof(BoundsGpu) == 48 * (1 + 2 * kMaxLayers));
 
-constexpr LayerBoundsGpu kEmptyLayerBounds = {{0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu}, {0u, 0u, 0u}, 0u, 0u};
-
-BoundsGpu emptyBounds() {
-  BoundsGpu b{0xFFFFFFFFu, 0u, 0u, 0u, {}};
-  for (LayerBoundsGpu& layer : b.layers) layer = kEmptyLayerBounds;
-  return b;
-}
+BoundsGpu emptyBounds() { return BoundsGpu{}; }
 constexpr GLint kWorldFromCameraClipLocation = 0;  // reduce.comp
 constexpr GLint kTilePixelsLocation = 1;           // reduce.comp
 constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
 constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
+constexpr GLint kPartitionLayoutLocation = 1;      // fit.comp
 constexpr GLint kCoarseTexelScaleLocation = 20;    // keep_pixel.glsl
 constexpr GLuint kControlImageUnit = 0;            // reduce.comp with SHADOWFIT_WRITE_CONTROL
 // Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
@@ -72,10 +71,10 @@ gl::Buffer makeBuffer(GLsizeiptr size) {
 // one layer (the CPU path serves K = 1 only).
 BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
   BoundsGpu out = emptyBounds();
-  LayerBoundsGpu& b = out.layers[0];
+  BoxGpu& b = out.layers[0];
   for (const glm::vec4& c : control) {
     if (!(c.w > 0.0f)) continue;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 4; ++k) {
       const std::uint32_t bits = orderedBitsFromFloat(c[k]);
       b.minBits[k] = std::min(b.minBits[k], bits);
       b.maxBits[k] = std::max(b.maxBits[k], bits);
@@ -207,6 +206,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (!analysesView()) return;
 
   std::string defines = "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
+  if (settings.partitions > 1 && settings.layout != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
@@ -346,6 +346,7 @@ void LightFitter::runFitPass() {
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
                      c.tightDepth ? 1.0f : 0.0f, c.minExtent);
+  glProgramUniform1i(s.fit.id(), kPartitionLayoutLocation, static_cast<GLint>(settings_.layout));
   glDispatchCompute(1, 1, 1);  // one group of kMaxLayers invocations, one per layer
   // The shadow pass's vertex shader and the lookups read the crop from the storage buffer.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -371,13 +372,14 @@ BoundsGpu readBoundsBuffer(GLuint buffer) {
   return b;
 }
 
-LightBounds boundsOf(const std::uint32_t* minBits, const std::uint32_t* maxBits, std::uint32_t count, int components) {
+// Components [first, first + n) of a box as a LightBounds' x, y, z.
+LightBounds boundsOf(const BoxGpu& box, int first = 0, int n = 3) {
   LightBounds out;
-  out.count = count;
-  if (count == 0) return out;
-  for (int k = 0; k < components; ++k) {
-    out.min[k] = floatFromOrderedBits(minBits[k]);
-    out.max[k] = floatFromOrderedBits(maxBits[k]);
+  out.count = box.count;
+  if (box.count == 0) return out;
+  for (int k = 0; k < n; ++k) {
+    out.min[k] = floatFromOrderedBits(box.minBits[first + k]);
+    out.max[k] = floatFromOrderedBits(box.maxBits[first + k]);
   }
   return out;
 }
@@ -385,15 +387,18 @@ LightBounds boundsOf(const std::uint32_t* minBits, const std::uint32_t* maxBits,
 }  // namespace
 
 LightBounds LightFitter::readBounds(int layer) const {
-  const BoundsGpu b = readBoundsBuffer(impl_->bounds.id());
-  const LayerBoundsGpu& l = b.layers[static_cast<std::size_t>(std::clamp(layer, 0, kMaxLayers - 1))];
-  return boundsOf(l.minBits, l.maxBits, l.count, 3);
+  return boundsOf(readBoundsBuffer(impl_->bounds.id()).layers[static_cast<std::size_t>(std::clamp(layer, 0, kMaxLayers - 1))]);
 }
 
-LightBounds LightFitter::readDepthRange() const {
-  const BoundsGpu b = readBoundsBuffer(impl_->bounds.id());
-  return boundsOf(&b.rangeMinBits, &b.rangeMaxBits, b.rangeCount, 1);
+LightBounds LightFitter::readTileBounds(int tile) const {
+  return boundsOf(readBoundsBuffer(impl_->bounds.id()).tiles[static_cast<std::size_t>(std::clamp(tile, 0, kMaxLayers - 1))]);
 }
+
+LightBounds LightFitter::readKeptBounds() const { return boundsOf(readBoundsBuffer(impl_->bounds.id()).kept); }
+
+LightBounds LightFitter::readDepthRange() const { return boundsOf(readBoundsBuffer(impl_->bounds.id()).kept, 3, 1); }
+
+bool LightFitter::readUsesTiles() const { return readLight(impl_->light.id()).layoutParams.x > 0.5f; }
 
 LightCrop LightFitter::readCrop(int layer) const {
   return layerOf(readLight(impl_->light.id()), std::clamp(layer, 0, kMaxLayers - 1)).crop;
