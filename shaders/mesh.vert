@@ -8,9 +8,8 @@
 // (and each skinned draw) is drawn casterLayerCount times, gl_InstanceID % count picking the layer
 // written through gl_Layer from the vertex stage. With CULLED_CASTERS a static draw's instances
 // are those the cull pass (cull_casters.comp) listed for this layer: gl_InstanceID indexes the
-// list from visibleBase. Out: world
-// position, normal, albedo and texture coordinate, and the clip position: the camera's, or with SHADOW_CASTER the
-// light's fitted one.
+// list from visibleBase. Out: world position, normal, albedo and texture coordinate, and the clip
+// position: the camera's, or with SHADOW_CASTER the light's fitted one in the layer drawn.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inAlbedo;

@@ -1,6 +1,6 @@
 #version 450 core
-// The shadow map's contents drawn into the lower-left corner (as in thesis Fig. 3-2): near depths
-// bright, far dark, with a thin frame. In: uv across the inset viewport. Texture unit 1 holds the
+// A shadow map's contents drawn into a corner viewport (as in thesis Fig. 3-2; a set's layers side
+// by side along the bottom edge): near depths bright, far dark, with a thin frame. In: uv across the inset viewport. Texture unit 1 holds the
 // shadow map with comparison off: layer `insetLayer` of the fitted set, or with SINGLE_MAP a plain
 // 2D map (S').
 #ifdef SINGLE_MAP

@@ -3,7 +3,7 @@
 // the fit. Needs common/frame.glsl and shadowfit/light_space.glsl. The fitted set (an array
 // texture, one layer per partition or cascade) is on texture unit 0 and S' (fit-shadowed) on unit
 // 2, both depth textures with GL_COMPARE_REF_TO_TEXTURE and nearest filtering, and the set again
-// on unit 5 without comparison for the filters. The layer that serves a receiver is the first
+// on unit 5 without comparison for the filters. The layer that serves a receiver is the finest
 // whose rectangle, less the filter's footprint, holds it (shadowfitChooseLayer).
 // SHADOWFIT_FILTER_SIZE: 0 point, 1 bilinear, 3..9 PCF (Gaussian with SHADOWFIT_FILTER_GAUSSIAN 1,
 // Castaño's hardware-bilinear kernels with SHADOWFIT_FILTER_CASTANO 1, the map with GL_LINEAR
