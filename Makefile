@@ -17,11 +17,11 @@ build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
 # The main job: ten frames along the default scene's camera path (wide view to close-up and back),
-# sun light, the thesis' fit to the visible shadowed pixels with 5x5 PCF on a 2048^2 map, the
-# fitted map drawn as an inset.
+# sun light, the thesis' fit to the visible shadowed pixels inside four 1024^2 layers (the memory
+# of one 2048^2 map) with 5x5 PCF, the fitted layers drawn as an inset.
 demo: build
-	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 2048 \
-	  --technique fit-shadowed --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
+	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
+	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
-# 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps. Writes the
+# 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
+# shadow-map sets at equal memory and the three caster passes. Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
 #   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
 set -euo pipefail
@@ -21,4 +22,15 @@ mkdir -p "$out"
         --fps 1 --warmup 5 --json "$out/table${table}_${res}.json"
     done
   done
+  # Shadow-map sets at equal memory (README "Shadow-map sets"), and the three caster passes.
+  echo
+  echo "## Sets at 4M texels, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques basic@2048,csm@4x1024,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@4x1024 \
+    --json "$out/sets_4M.json"
+  echo
+  echo "## Caster passes, 1920x1080, ~500k triangles (--copies 10)"
+  "$bundle/shadowfit" bench --size 1920x1080 --copies 10 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques csm@4x1024,csm@4x1024+layered,csm@4x1024+culled,fit-shadowed@4x1024,fit-shadowed@4x1024+layered,fit-shadowed@4x1024+culled \
+    --json "$out/caster_passes.json"
 } 2>&1 | tee "$out/gpu.log"
