@@ -150,8 +150,7 @@ class LightFitter {
   std::optional<std::vector<LightLayer>> recentLayers();
   // CameraDepth source only: the per-pixel control texels the reduction computed in its last
   // fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
-  // control.frag writes).
-  // Requires setKeepReconstructedControl(true).
+  // control.frag writes). Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
   void setKeepReconstructedControl(bool keep);
 
