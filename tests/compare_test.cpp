@@ -67,6 +67,36 @@ TEST(Compare, WritesMetricsJsonWithTheDocumentedSchema) {
   EXPECT_EQ(low.at("receivers"), high.at("receivers"));
 }
 
+TEST(Compare, SetsStateTheirLayersBudgetWorstFrameAndLayout) {
+  const std::string out = test::makeTempFolder("compare-sets");
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "192x108", "--frames", "2", "--fps", "1",
+                                                    "--time", "5", "--techniques", "basic@512,fit-shadowed@4x256",
+                                                    "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json& single = j["techniques"][0];
+  const nlohmann::json& set = j["techniques"][1];
+  EXPECT_EQ(single.at("partitions"), 1);
+  EXPECT_EQ(set.at("partitions"), 4);
+  EXPECT_EQ(set.at("shadow_res"), 256);
+  EXPECT_EQ(set.at("texel_budget"), single.at("texel_budget")) << "4 x 256^2 = 1 x 512^2";
+  for (const nlohmann::json& t : j["techniques"]) {
+    double worst = 0.0;
+    int above = 0;
+    for (const nlohmann::json& f : t.at("per_frame")) {
+      worst = std::max(worst, f.at("mismatch").get<double>());
+      above += f.at("mismatch").get<double>() > 0.001 ? 1 : 0;
+    }
+    EXPECT_EQ(t.at("worst_frame_mismatch").get<double>(), worst);
+    EXPECT_EQ(t.at("frames_above_0.1pct").get<int>(), above);
+  }
+  for (const nlohmann::json& f : set.at("per_frame"))
+    EXPECT_TRUE(f.at("layout") == "depth" || f.at("layout") == "tiles") << f;
+  EXPECT_FALSE(single["per_frame"][0].contains("layout"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/fit-shadowed-4x256/layers.png"));
+}
+
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
   for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", ""}) {
     const test::CommandResult r = test::runShadowfit({"compare", "--techniques", list, "--out", "/tmp/unused"});

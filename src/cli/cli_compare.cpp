@@ -144,6 +144,8 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
       ShadowMetrics metrics = measureShadows(samples[k], truth);
       if (f > 0) measureTemporalFlips(metrics, previousSamples[k], previousTruth, samples[k], truth);
       runs[k].result.perFrame.push_back(metrics);
+      const LightFitter& fitter = runs[k].renderer->fitter();
+      if (fitter.analysesView() && fitter.layerCount() > 1) runs[k].result.tilesPerFrame.push_back(fitter.readUsesTiles());
       errors += static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
     }
     if (f + 1 < results.frameTimes.size()) {

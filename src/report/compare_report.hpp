@@ -30,6 +30,9 @@ struct TechniqueResult {
   TechniqueSpec spec;
   ShadowMetrics average;
   std::vector<ShadowMetrics> perFrame;
+  // Sets of K > 1 fitted layers: per frame, whether the fit chose light-space tiles (else depth
+  // partitions); empty otherwise.
+  std::vector<bool> tilesPerFrame;
   std::string imageFolder;  // relative to the report, e.g. "basic@2048"
 
   // The spread over frames that an average hides.

@@ -56,6 +56,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
     for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
       nlohmann::ordered_json frame = metricsFields(t.spec, t.perFrame[f]);
       frame["time"] = results.frameTimes[f];
+      if (f < t.tilesPerFrame.size()) frame["layout"] = t.tilesPerFrame[f] ? "tiles" : "depth";
       j["per_frame"].push_back(std::move(frame));
     }
     root["techniques"].push_back(std::move(j));

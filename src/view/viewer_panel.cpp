@@ -160,6 +160,12 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
            [&state](int v) { state.settings.fit.depthRange = v ? DepthRange::Tight : DepthRange::Scene; });
     choice("light depth", state.settings.fit.lightDepth == LightDepth::Linear ? 1 : 0, {"projective", "linear"},
            [&state](int v) { state.settings.fit.lightDepth = v ? LightDepth::Linear : LightDepth::Projective; });
+    choice("layer layout", static_cast<int>(state.settings.fit.layout), {"depth", "tiles", "adaptive"},
+           [&state](int v) { state.settings.fit.layout = static_cast<PartitionLayout>(v); });
+    choice("caster pass", static_cast<int>(state.settings.casterPass), {"per-layer", "layered", "culled"},
+           [&state](int v) { state.settings.casterPass = static_cast<CasterPass>(v); });
+    ImGui::SliderFloat("layer blend", &state.settings.partitionBlend, 0.0f, 0.5f);
+    if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
     ImGui::SliderFloat("bias constant", &state.settings.bias.constantTexels, 0.0f, 4.0f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
     ImGui::SliderFloat("bias slope", &state.settings.bias.slopeTexels, 0.0f, 8.0f);
