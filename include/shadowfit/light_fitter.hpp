@@ -52,10 +52,14 @@ enum class Reduction {
 };
 enum class DepthRange { Scene, Tight };             // thesis §3.4
 // How a set of K > 1 layers splits the kept pixels (include/shadowfit/partitions.hpp): by view
-// depth (SDSM's partitions), into a grid of light-space tiles over their box, or, per frame,
-// whichever promises the smaller worst undersampling (shaders/shadowfit/fit.comp). Values are
-// the fit pass's.
-enum class PartitionLayout { Depth = 0, LightTiles = 1, Adaptive = 2 };
+// depth (SDSM's partitions), into a grid of light-space tiles over their box, or per frame one of
+// the two: tiles when the depth partitions' rectangles together cover more than the kept box
+// (they overlap: depth slices are long bands across the light's view), else depth partitions
+// (shaders/shadowfit/fit.comp). Auto: Adaptive for fit-shadowed, Depth for
+// fit-visible, whose near ground needs the depth partitions' density (tiles raised its mismatch
+// on the default path from 0.137% to 0.170%). Depth, LightTiles and Adaptive are the fit pass's
+// values.
+enum class PartitionLayout { Depth = 0, LightTiles = 1, Adaptive = 2, Auto = 3 };
 enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for the spot light)
 // Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
 // not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
@@ -77,7 +81,7 @@ struct LightFitSettings {
   // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
   float splitLambda = 0.5f;  // Cascades: the practical split's blend of log and uniform
-  PartitionLayout layout = PartitionLayout::Adaptive;  // fit-visible / fit-shadowed with partitions > 1
+  PartitionLayout layout = PartitionLayout::Auto;  // fit-visible / fit-shadowed with partitions > 1
 };
 
 // One layer of the set as the fit left it (read back for tests and tools).
@@ -134,6 +138,8 @@ class LightFitter {
   CropSettings cropSettings() const;
 
   int layerCount() const { return settings_.partitions; }
+  // settings().layout with Auto resolved for the technique.
+  PartitionLayout layout() const;
   // The reduction's result read back (tests and tools only: they wait for the GPU).
   LightBounds readBounds(int layer = 0) const;
   // Sets of K > 1: the box of every kept pixel, its view-depth range (in min.x, max.x), a tile's

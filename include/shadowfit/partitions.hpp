@@ -6,8 +6,8 @@
 //    this in LightFitter; logPartitionSplit() is its CPU mirror.
 //  - light-space tiles: a grid over the kept samples' box in the light's view, each cell's crop
 //    fitted to its samples (never coarser than one map of the same memory over the whole box);
-//    LightFitter's adaptive layout takes, per frame, the one of the two that promises the smaller
-//    worst undersampling (PartitionLayout, shaders/shadowfit/fit.comp).
+//    LightFitter's adaptive layout takes the tiles in the frames where the depth partitions'
+//    rectangles overlap (PartitionLayout, shaders/shadowfit/fit.comp).
 //  - cascades (CSM): the practical split scheme over the camera's near/far (Zhang et al. 2006),
 //    one bounding sphere per slice of the camera frustum, its size quantised and its origin
 //    snapped to whole texels so that a moving camera does not make shadow edges crawl (the

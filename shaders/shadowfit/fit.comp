@@ -3,10 +3,14 @@
 // (thesis §3.1, §3.4). A layer with no kept pixel is switched off, its crop set to throw every
 // caster outside the map; when no layer has any, layer 0 falls back to the scene fit (the
 // identity crop), as the single map always has.
-// A set of K > 1 layers has two layouts to choose from (layout uniform): depth partitions or,
-// reduced with SHADOWFIT_LIGHT_TILES, light-space tiles; `adaptive` takes whichever promises the
-// smaller worst undersampling: the largest over its boxes of the crop's extent (texel size at a
-// given resolution) over the box's nearest view depth (a pixel's footprint grows with it).
+// A set of K > 1 layers has two layouts to choose from (partitionLayout): depth partitions or,
+// reduced with SHADOWFIT_LIGHT_TILES, light-space tiles; `adaptive` takes the tiles when the depth
+// partitions' rectangles together cover more than the kept box: they then overlap (each slice of
+// view depth a long band across the light's view) and spend texels twice, while the tiles cover
+// the box once. (A margin for the depth partitions' perspective gain, 1.25 or 2 instead of 1,
+// measured worse mismatch on the default path; README "Shadow-map sets". Scores of texel size
+// over view depth, worst box or summed over pixels, preferred the tiles in close-ups where they
+// measure worse.)
 layout(local_size_x = 8) in;
 #define SHADOWFIT_LIGHT_WRITABLE
 #include "shadowfit/light_space.glsl"
@@ -31,18 +35,19 @@ ShadowfitCrop cropOf(ShadowfitBox box, out vec4 lo, out vec4 hi) {
                               cropSettings.w);
 }
 
-// The worst undersampling a layout promises (smaller is better).
-float layoutScore(bool tiles, int count) {
-  float worst = 0.0;
+const float kTilesAboveCoverage = 1.0;
+
+// How many times over the depth partitions' crops cover the kept box's crop.
+float depthCoverage(int count) {
+  float covered = 0.0;
+  vec4 lo, hi;
   for (int i = 0; i < count; ++i) {
-    ShadowfitBox box = tiles ? bounds.tiles[i] : bounds.layers[i];
-    if (box.count == 0u) continue;
-    vec4 lo, hi;
-    ShadowfitCrop crop = cropOf(box, lo, hi);
-    float extent = 2.0 / min(crop.scale.x, crop.scale.y);
-    worst = max(worst, extent / max(lo.w, 1e-6));
+    if (bounds.layers[i].count == 0u) continue;
+    ShadowfitCrop c = cropOf(bounds.layers[i], lo, hi);
+    covered += 4.0 / (c.scale.x * c.scale.y);
   }
-  return worst;
+  ShadowfitCrop whole = cropOf(bounds.kept, lo, hi);
+  return covered / (4.0 / (whole.scale.x * whole.scale.y));
 }
 
 void main() {
@@ -50,11 +55,10 @@ void main() {
   int count = shadowfitLayerCount();
   if (k >= count) return;
   bool tiles = false;
-  float depthScore = 0.0, tileScore = 0.0;
+  float coverage = 0.0;
   if (count > 1 && partitionLayout != 0) {
-    depthScore = layoutScore(false, count);
-    tileScore = layoutScore(true, count);
-    tiles = partitionLayout == 1 || tileScore < depthScore;
+    coverage = depthCoverage(count);
+    tiles = partitionLayout == 1 || coverage > kTilesAboveCoverage;
   }
   ShadowfitBox box = tiles ? bounds.tiles[k] : bounds.layers[k];
   uint anyKept = 0u;
@@ -71,7 +75,7 @@ void main() {
     if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
     if (k == 0) {
       shadowfitLight.layerParams.zw = vec2(rangeLo, rangeHi);
-      shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, depthScore, tileScore, 0.0);
+      shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, coverage, 0.0, 0.0);
     }
   }
   shadowfitLight.boundsMin[k] = vec4(lo.xyz, float(box.count));

@@ -21,7 +21,7 @@ layout(std140, binding = 3) uniform ShadowfitLight {
   vec4 layerParams;         // x layer count K, y map resolution per layer, zw the reduced view-depth
                             // range the partitions split (fit pass; 0 when K = 1 or cascades)
   vec4 layoutParams;        // fit pass, K > 1: x 1 when the layers are light-space tiles (0: depth
-                            // partitions), y and z the two layouts' scores (fit.comp)
+                            // partitions), y how many times the depth partitions cover the kept box
   vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
   vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
   vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)

@@ -285,8 +285,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
   choice("--partition-layout",
          "How fit-visible / fit-shadowed split K > 1 layers: depth (view-depth partitions, SDSM), tiles (a grid "
-         "of light-space tiles over the kept pixels) or adaptive (per frame, the smaller worst undersampling)",
-         {{"depth", 0}, {"tiles", 1}, {"adaptive", 2}}, [&o](int v) { o.fit.layout = static_cast<PartitionLayout>(v); });
+         "of light-space tiles over the kept pixels), adaptive (tiles where the depth partitions overlap) or auto "
+         "(default: adaptive for fit-shadowed, depth for fit-visible)",
+         {{"depth", 0}, {"tiles", 1}, {"adaptive", 2}, {"auto", 3}},
+         [&o](int v) { o.fit.layout = static_cast<PartitionLayout>(v); });
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(CLI::Range(0.0, 1.0))

@@ -206,7 +206,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (!analysesView()) return;
 
   std::string defines = "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
-  if (settings.partitions > 1 && settings.layout != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
+  if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
@@ -227,6 +227,11 @@ LightFitter::~LightFitter() = default;
 // S' holds 1/divisor^2 of the whole set's texels, so a set of K layers of RES^2 gets the S' of one
 // map of the same memory (sqrt(K) RES per side): S' decides which pixels a layer serves, and a
 // coarser one leaves more shadowed pixels to no layer.
+PartitionLayout LightFitter::layout() const {
+  if (settings_.layout != PartitionLayout::Auto) return settings_.layout;
+  return settings_.technique == FitTechnique::ShadowedPixels ? PartitionLayout::Adaptive : PartitionLayout::Depth;
+}
+
 int LightFitter::coarseResolution() const {
   const double side = static_cast<double>(settings_.shadowResolution) * std::sqrt(static_cast<double>(settings_.partitions));
   return std::max(16, static_cast<int>(std::lround(side / settings_.coarseDivisor)));
@@ -346,7 +351,7 @@ void LightFitter::runFitPass() {
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
                      c.tightDepth ? 1.0f : 0.0f, c.minExtent);
-  glProgramUniform1i(s.fit.id(), kPartitionLayoutLocation, static_cast<GLint>(settings_.layout));
+  glProgramUniform1i(s.fit.id(), kPartitionLayoutLocation, static_cast<GLint>(layout()));
   glDispatchCompute(1, 1, 1);  // one group of kMaxLayers invocations, one per layer
   // The shadow pass's vertex shader and the lookups read the crop from the storage buffer.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

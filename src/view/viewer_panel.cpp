@@ -160,7 +160,7 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
            [&state](int v) { state.settings.fit.depthRange = v ? DepthRange::Tight : DepthRange::Scene; });
     choice("light depth", state.settings.fit.lightDepth == LightDepth::Linear ? 1 : 0, {"projective", "linear"},
            [&state](int v) { state.settings.fit.lightDepth = v ? LightDepth::Linear : LightDepth::Projective; });
-    choice("layer layout", static_cast<int>(state.settings.fit.layout), {"depth", "tiles", "adaptive"},
+    choice("layer layout", static_cast<int>(state.settings.fit.layout), {"depth", "tiles", "adaptive", "auto"},
            [&state](int v) { state.settings.fit.layout = static_cast<PartitionLayout>(v); });
     choice("caster pass", static_cast<int>(state.settings.casterPass), {"per-layer", "layered", "culled"},
            [&state](int v) { state.settings.casterPass = static_cast<CasterPass>(v); });
