@@ -249,7 +249,8 @@ void Renderer::shadowPass() {
   // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
   if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
   glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
-  // Every caster into every layer: each layer's crop clips what cannot cast into it, and a layer
+  // Every caster into every layer (CasterPass::Culled: the static ones the cull dispatch, timed
+  // with this pass, kept for it): each layer's crop clips what cannot cast into it, and a layer
   // the fit switched off throws every vertex outside the map (the CPU never learns which layers
   // are in use: nothing is read back).
   const float clearDepth = 1.0f;
