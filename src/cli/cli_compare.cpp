@@ -213,8 +213,9 @@ CommandRunner addCompareCommand(CLI::App& app) {
             }
             options->techniques = value;
           },
-          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER] (K layers of RES^2); techniques: basic, fit-visible, "
-          "fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7")
+          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+PASS] (K layers of RES^2; PASS: this entry's --caster-pass); "
+          "techniques: basic, fit-visible, fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
+          "castano5, castano7")
       ->default_str(options->techniques);
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
