@@ -73,10 +73,7 @@ void main() {
     float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
     float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
     if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
-    if (k == 0) {
-      shadowfitLight.layerParams.zw = vec2(rangeLo, rangeHi);
-      shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, coverage, 0.0, 0.0);
-    }
+    if (k == 0) shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, coverage, 0.0, 0.0);
   }
   shadowfitLight.boundsMin[k] = vec4(lo.xyz, float(box.count));
   shadowfitLight.boundsMax[k] = vec4(hi.xyz, split);

@@ -18,8 +18,7 @@ layout(std140, binding = 3) uniform ShadowfitLight {
   vec4 baseTexel;           // world texel size of the scene fit at this map's resolution:
                             // x at distance 0, y per unit of light distance
   vec4 cameraDepthRow;      // the camera's clip-space w row: view depth of a world position
-  vec4 layerParams;         // x layer count K, y map resolution per layer, zw the reduced view-depth
-                            // range the partitions split (fit pass; 0 when K = 1 or cascades)
+  vec4 layerParams;         // x layer count K, y map resolution per layer
   vec4 layoutParams;        // fit pass, K > 1: x 1 when the layers are light-space tiles (0: depth
                             // partitions), y how many times the depth partitions cover the kept box
   vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use

@@ -8,7 +8,9 @@
 #include "render/renderer.hpp"
 #include "view/camera_controller.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <optional>
 #include <vector>
