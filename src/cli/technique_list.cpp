@@ -75,9 +75,6 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     if (const std::string problem = checkShadowResolution(resolution); !problem.empty())
       throw std::invalid_argument("shadow resolution in '" + entry + "' " + problem);
     spec.shadowResolution = std::stoi(resolution);
-    if (spec.partitions > 1 && spec.technique == "basic")
-      throw std::invalid_argument("'" + entry + "': basic (the scene fit) has one layer; partitions need csm, "
-                                  "fit-visible or fit-shadowed");
     if (!contains(knownFilters(), spec.filter))
       throw std::invalid_argument("unknown filter '" + spec.filter + "' in '" + entry + "' (known: " +
                                   joined(knownFilters()) + ")");

@@ -16,7 +16,7 @@ namespace shadowfit::cli {
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 
 // Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
-// `reduction` (see partitionProblem).
+// `reduction` (see partitionProblem: basic with K > 1, the CPU reduction with K > 1).
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction);
 
 const std::vector<std::string>& knownTechniques();
