@@ -20,11 +20,7 @@ namespace shadowfit {
 namespace {
 
 RenderSettings fitSettings(FitTechnique technique, ControlSource source, Reduction reduction, int w = 320, int h = 180) {
-  RenderSettings s;
-  s.width = w;
-  s.height = h;
-  s.shadowResolution = 1024;
-  s.fit.technique = technique;
+  RenderSettings s = test::smallFrame(technique, w, h, 1024);
   s.fit.source = source;
   s.fit.reduction = reduction;
   return s;

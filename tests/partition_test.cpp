@@ -20,11 +20,7 @@ namespace shadowfit {
 namespace {
 
 RenderSettings setSettings(FitTechnique technique, int partitions, int w = 320, int h = 180) {
-  RenderSettings s;
-  s.width = w;
-  s.height = h;
-  s.shadowResolution = 512;
-  s.fit.technique = technique;
+  RenderSettings s = test::smallFrame(technique, w, h, 512);
   s.fit.partitions = partitions;
   return s;
 }
@@ -164,8 +160,12 @@ TEST(Partitions, SplitsAreMonotonicAndCoverTheReducedRange) {
       ASSERT_EQ(splits.size(), static_cast<std::size_t>(count));
       for (std::size_t k = 1; k < splits.size(); ++k) EXPECT_GT(splits[k], splits[k - 1]);
       EXPECT_EQ(splits.back(), 100.0f);
-      if (lambda == 0.0f) EXPECT_NEAR(splits.front(), 0.1f + 99.9f / static_cast<float>(count), 1e-3f);
-      if (lambda == 1.0f) EXPECT_NEAR(splits.front(), 0.1f * std::pow(1000.0f, 1.0f / static_cast<float>(count)), 1e-3f);
+      if (lambda == 0.0f) {
+        EXPECT_NEAR(splits.front(), 0.1f + 99.9f / static_cast<float>(count), 1e-3f);
+      }
+      if (lambda == 1.0f) {
+        EXPECT_NEAR(splits.front(), 0.1f * std::pow(1000.0f, 1.0f / static_cast<float>(count)), 1e-3f);
+      }
     }
   }
 }
@@ -208,7 +208,9 @@ TEST(Partitions, EveryKeptReceiverIsServedByOneLayerThatHoldsIt) {
       EXPECT_LE(std::max(std::abs(fitted.x), std::abs(fitted.y)), 1.0f + 1e-3f) << what << " layer " << layer;
     }
     EXPECT_GT(served, technique == FitTechnique::ShadowedPixels ? 2000 : 10000) << what;
-    if (technique != FitTechnique::ShadowedPixels) EXPECT_EQ(unserved, 0) << what;
+    if (technique != FitTechnique::ShadowedPixels) {
+      EXPECT_EQ(unserved, 0) << what;
+    }
   }
 }
 
@@ -292,7 +294,9 @@ TEST(Cascades, OriginMovesByWholeTexelsWhenTheCameraMovesSlightly) {
     const glm::vec2 moved = (b[k].lsCorner - a[k].lsCorner) / a[k].texelSize;
     EXPECT_NEAR(moved.x, std::round(moved.x), 1e-3f) << "cascade " << k;
     EXPECT_NEAR(moved.y, std::round(moved.y), 1e-3f) << "cascade " << k;
-    if (k > 0) EXPECT_GT(a[k].farDepth, a[k - 1].farDepth);
+    if (k > 0) {
+      EXPECT_GT(a[k].farDepth, a[k - 1].farDepth);
+    }
   }
 }
 

@@ -96,6 +96,15 @@ std::vector<char> readFileBytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+RenderSettings smallFrame(FitTechnique technique, int width, int height, int shadowResolution) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.shadowResolution = shadowResolution;
+  s.fit.technique = technique;
+  return s;
+}
+
 std::vector<glm::vec4> readRgba32f(GLuint texture, int width, int height) {
   std::vector<glm::vec4> data(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(data.size() * sizeof(glm::vec4)), data.data());

@@ -19,6 +19,9 @@ HeadlessContext& glContext();
 
 double srgbToLinear(std::uint8_t value);
 
+// Renderer settings for a small test frame: the technique at w x h with a res^2 map (per layer).
+RenderSettings smallFrame(FitTechnique technique, int width, int height, int shadowResolution);
+
 // One frame's metrics-pass samples and the ray-traced truth for them.
 struct TracedFrame {
   PixelSamples samples;

@@ -167,9 +167,9 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   const test::RgbImage image = test::readRgb(folder + "/layers.png");
   ASSERT_EQ(image.width, 480);
   // Pixels in the first two layers' colours (lit or shadowed shade), both present in the view.
-  auto near = [](const unsigned char* p, int r, int g, int b) {
+  auto near = [](const unsigned char* p, int red, int green, int blue) {
     auto close = [](int a, int c) { return std::abs(a - c) < 30 || std::abs(a - c * 55 / 100) < 20; };
-    return close(p[0], r) && close(p[1], g) && close(p[2], b);
+    return close(p[0], red) && close(p[1], green) && close(p[2], blue);
   };
   int first = 0, second = 0;
   for (int y = 0; y < image.height; ++y)
