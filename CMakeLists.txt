@@ -1,28 +1,22 @@
 cmake_minimum_required(VERSION 3.25)
-project(shadowfit VERSION 0.1.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
+project(shadowfit VERSION 0.2.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
-option(SHADOWFIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHADOWFIT_BUILD_TESTBED "Build the testbed (scenes, Embree truth, reports, CLI, viewer) on top of the core" ON)
+option(SHADOWFIT_BUILD_TESTS "Build the GoogleTest suite (needs the testbed)" ON)
 option(SHADOWFIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SHADOWFIT_FUZZ "Build only the glTF loader's libFuzzer target (needs clang++)" OFF)
 
 # Every dependency is a Debian package (see scripts/debian-packages.txt); nothing is vendored.
+# The core library needs only glm and an OpenGL loader (libepoxy).
 find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a includes the GLFW and OpenGL 3 backends
 find_package(glm REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(embree 3 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(TinyGLTF REQUIRED)  # only for its header: src/asset/tinygltf_impl.cpp compiles the parser
-get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 set(SHADOWFIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
@@ -33,9 +27,53 @@ if(SHADOWFIT_SANITIZE)
 endif()
 
 include(cmake/EmbedShaders.cmake)
-shadowfit_embed_shaders(
-  TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp
-  SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+
+# ---- shadowfit::core: the fit (thesis Ch. 3-4) for an engine's own OpenGL 4.5 renderer ----------
+# Public headers in include/shadowfit/, private sources in src/shadow/ (and the shader library in
+# src/gl/), its GLSL in shaders/shadowfit/ (embedded, and installed for an engine's own #include).
+set(SHADOWFIT_CORE_GLSL_ENTRIES shadowfit/gpu_contract.h ${CMAKE_CURRENT_SOURCE_DIR}/include/shadowfit/gpu_contract.h)
+shadowfit_shader_entries(SHADOWFIT_CORE_GLSL_ENTRIES ${CMAKE_CURRENT_SOURCE_DIR}/shaders ONLY shadowfit)
+shadowfit_embed_shaders(TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp FUNCTION coreShaders
+                        ENTRIES ${SHADOWFIT_CORE_GLSL_ENTRIES})
+add_library(shadowfit_core STATIC
+  src/version.cpp
+  src/gl/shader_library.cpp
+  src/shadow/light_fit.cpp
+  src/shadow/light_crop.cpp
+  src/shadow/light_fitter.cpp
+  src/shadow/partitions.cpp
+  src/shadow/shadow_filter.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)
+add_library(shadowfit::core ALIAS shadowfit_core)
+set_target_properties(shadowfit_core PROPERTIES OUTPUT_NAME shadowfit EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(shadowfit_core
+  PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(shadowfit_core PUBLIC glm::glm PkgConfig::EPOXY)
+target_compile_definitions(shadowfit_core PRIVATE SHADOWFIT_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_options(shadowfit_core PRIVATE ${SHADOWFIT_WARNINGS})
+target_compile_features(shadowfit_core PUBLIC cxx_std_20)
+include(cmake/InstallCore.cmake)
+
+if(NOT SHADOWFIT_BUILD_TESTBED)
+  return()
+endif()
+
+# ---- The testbed on top: scenes and assets, renderer, Embree truth, reports, CLI, viewer ---------
+find_package(Threads REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a includes the GLFW and OpenGL 3 backends
+find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # only for its header: src/asset/tinygltf_impl.cpp compiles the parser
+get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+
+set(SHADOWFIT_TESTBED_GLSL_ENTRIES "")
+shadowfit_shader_entries(SHADOWFIT_TESTBED_GLSL_ENTRIES ${CMAKE_CURRENT_SOURCE_DIR}/shaders EXCEPT shadowfit)
+shadowfit_embed_shaders(TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp FUNCTION testbedShaders
+                        ENTRIES ${SHADOWFIT_TESTBED_GLSL_ENTRIES})
 
 # Asset loading and the scene model: no OpenGL, so the fuzzer (fuzz/) builds them alone.
 set(SHADOWFIT_ASSET_SOURCES
@@ -51,6 +89,7 @@ set(SHADOWFIT_ASSET_SOURCES
   src/asset/gltf_import.cpp
   src/asset/scene_file.cpp)
 set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+set(SHADOWFIT_TINYGLTF_DEFINITIONS TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 
 if(SHADOWFIT_FUZZ)
   # The loader alone (no OpenGL), instrumented for coverage, ASan and UBSan; tinygltf included.
@@ -58,34 +97,29 @@ if(SHADOWFIT_FUZZ)
   target_include_directories(fuzz_gltf_loader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
                                                      ${TINYGLTF_INCLUDE_DIR})
   target_link_libraries(fuzz_gltf_loader PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
-  target_compile_definitions(fuzz_gltf_loader PRIVATE GLM_FORCE_XYZW_ONLY TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
+  target_compile_definitions(fuzz_gltf_loader PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
   target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
   target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined)
   return()
 endif()
 
-add_library(shadowfit STATIC
+# The testbed library: everything the CLI, the viewer and the tests share, on the core.
+add_library(shadowfit_testbed STATIC
   ${SHADOWFIT_ASSET_SOURCES}
   src/asset/gltf_export.cpp
-  src/version.cpp
   src/gl/gl_context_egl.cpp
   src/gl/gl_debug.cpp
-  src/gl/shader_library.cpp
   src/scene/default_scene.cpp
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
-  src/shadow/light_fit.cpp
-  src/shadow/light_crop.cpp
-  src/shadow/light_fitter.cpp
-  src/shadow/partitions.cpp
-  src/shadow/shadow_filter.cpp
   src/render/camera.cpp
   src/render/caster_culling.cpp
   src/render/scene_gpu.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp
   src/render/pass_timers.cpp
+  src/render/testbed_shaders.cpp
   src/reference/ray_scene.cpp
   src/reference/shadow_metrics.cpp
   src/report/png_writer.cpp
@@ -95,15 +129,12 @@ add_library(shadowfit STATIC
   src/report/html_report.cpp
   src/report/compare_table.cpp
   src/report/svg_plot.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
-target_include_directories(shadowfit
-  PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(shadowfit PUBLIC glm::glm PkgConfig::EPOXY PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json embree Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(shadowfit PUBLIC GLM_FORCE_XYZW_ONLY TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
-  PRIVATE SHADOWFIT_VERSION_STRING="${PROJECT_VERSION}"
-          $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
-target_compile_options(shadowfit PRIVATE ${SHADOWFIT_WARNINGS})
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)
+target_include_directories(shadowfit_testbed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(shadowfit_testbed PUBLIC shadowfit_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json embree
+                                                                        Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(shadowfit_testbed PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS} $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
+target_compile_options(shadowfit_testbed PRIVATE ${SHADOWFIT_WARNINGS})
 
 # The interactive viewer: GLFW window + Dear ImGui over the testbed renderer.
 add_library(shadowfit_view STATIC
@@ -113,7 +144,7 @@ add_library(shadowfit_view STATIC
   src/view/viewer_panel.cpp
   src/view/viewer_window.cpp)
 target_include_directories(shadowfit_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit_view PUBLIC shadowfit PRIVATE PkgConfig::GLFW PkgConfig::IMGUI embree)
+target_link_libraries(shadowfit_view PUBLIC shadowfit_testbed PRIVATE PkgConfig::GLFW PkgConfig::IMGUI embree)
 target_compile_options(shadowfit_view PRIVATE ${SHADOWFIT_WARNINGS})
 
 # The testbed's command-line front end; a thin layer over the library.
@@ -128,7 +159,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_view.cpp
   src/cli/technique_list.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit shadowfit_view CLI11::CLI11)
+target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit_testbed shadowfit_view CLI11::CLI11)
 target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})
 
 add_executable(shadowfit_cli src/cli/main.cpp)

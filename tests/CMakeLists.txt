@@ -4,7 +4,7 @@ include(GoogleTest)
 # glTF files made in code: the tests' samples, the fuzzer's seed corpus, the load-time file.
 add_library(shadowfit_gltf_builder STATIC gltf/gltf_builder.cpp gltf/gltf_samples.cpp)
 target_include_directories(shadowfit_gltf_builder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit_gltf_builder PUBLIC nlohmann_json::nlohmann_json PRIVATE shadowfit)
+target_link_libraries(shadowfit_gltf_builder PUBLIC nlohmann_json::nlohmann_json PRIVATE shadowfit_testbed)
 target_compile_options(shadowfit_gltf_builder PRIVATE ${SHADOWFIT_WARNINGS})
 add_executable(shadowfit_gltf_samples gltf/gltf_samples_main.cpp)
 target_link_libraries(shadowfit_gltf_samples PRIVATE shadowfit_gltf_builder)

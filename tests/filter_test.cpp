@@ -26,7 +26,7 @@ class FilterProbe {
   explicit FilterProbe(int mapSize) : size_(mapSize) {
     test::glContext();
     std::map<std::string, std::string, std::less<>> sources;
-    for (const gl::EmbeddedShader& s : gl::embeddedShaders()) sources.emplace(s.path, s.source);
+    for (const gl::EmbeddedShader& s : gl::coreShaders()) sources.emplace(s.path, s.source);
     sources["probe.comp"] = R"(#version 450 core
 layout(local_size_x = 64) in;
 #include "shadowfit/filters.glsl"

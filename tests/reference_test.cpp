@@ -1,6 +1,7 @@
 // Ground truth and metrics: Embree against geometry known by hand, the GPU's skinning against the
 // CPU mirror the ray tracer uses, texels per pixel by hand, and the resolution property.
 #include "gl/embedded_shaders.hpp"
+#include "render/testbed_shaders.hpp"
 #include "gl/shader_library.hpp"
 #include "reference/ray_scene.hpp"
 #include "reference/shadow_metrics.hpp"
@@ -92,7 +93,8 @@ TEST(GroundTruth, GpuSkinningShaderMatchesTheCpuMirror) {
   const Character& walker = scene.characters.front();
   const std::vector<glm::mat4> skin = walker.skinMatrices(3.7);
   std::map<std::string, std::string, std::less<>> sources;
-  for (const gl::EmbeddedShader& s : gl::embeddedShaders()) sources.emplace(s.path, s.source);
+  for (const gl::EmbeddedShader& s : gl::coreShaders()) sources.emplace(s.path, s.source);
+  for (const gl::EmbeddedShader& s : gl::testbedShaders()) sources.emplace(s.path, s.source);
   sources["skin_test.comp"] = R"(#version 450 core
 layout(local_size_x = 64) in;
 #include "common/skinning.glsl"

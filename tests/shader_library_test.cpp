@@ -1,5 +1,6 @@
 // Shader files: includes, #line bookkeeping, and errors that name the file and line.
 #include "gl/shader_library.hpp"
+#include "render/testbed_shaders.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -58,7 +59,7 @@ TEST(ShaderLibrary, TranslatesDriverLogFormats) {
 
 TEST(ShaderLibrary, EveryEmbeddedProgramBuilds) {
   test::glContext();
-  const ShaderLibrary library;
+  const ShaderLibrary library = testbedShaderLibrary();
   for (const char* defines : {"", "#define SKINNED 1\n"}) {
     EXPECT_NO_THROW(library.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "shading.frag"}}, defines));
     EXPECT_NO_THROW(library.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "depth_only.frag"}}, defines));

@@ -6,7 +6,7 @@
 #include "render/metrics_pass.hpp"
 #include "render/renderer.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 
 #include <cstdint>
 #include <string>

@@ -6,7 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/technique_list.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 
 #include "report/svg_plot.hpp"
 

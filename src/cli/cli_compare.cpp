@@ -10,7 +10,7 @@
 #include "report/compare_report.hpp"
 #include "report/metric_images.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 
 #include <chrono>
 #include <cstdio>

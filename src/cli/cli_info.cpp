@@ -3,7 +3,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 #include <shadowfit/version.hpp>
 
 #include <epoxy/gl.h>

@@ -6,7 +6,7 @@
 #include "gl/shader_library.hpp"
 #include "report/image.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 #include <shadowfit/version.hpp>
 
 #include <map>

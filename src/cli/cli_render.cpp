@@ -2,7 +2,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 
 #include <epoxy/gl.h>
 

@@ -1,4 +1,4 @@
-// The shader files under shaders/, embedded at build time by cmake/EmbedShaders.cmake.
+// GLSL files embedded at build time by cmake/EmbedShaders.cmake.
 #pragma once
 
 #include <span>
@@ -6,10 +6,12 @@
 namespace shadowfit::gl {
 
 struct EmbeddedShader {
-  const char* path;    // relative to shaders/, e.g. "common/frame.glsl"
+  const char* path;    // its name for #include, e.g. "shadowfit/light_space.glsl"
   const char* source;
 };
 
-std::span<const EmbeddedShader> embeddedShaders();
+// The core library's files: shaders/shadowfit/ and include/shadowfit/gpu_contract.h, under
+// "shadowfit/".
+std::span<const EmbeddedShader> coreShaders();
 
 }  // namespace shadowfit::gl

@@ -1,7 +1,7 @@
 // Headless OpenGL 4.5 core context through EGL (see include/shadowfit/gl_context.hpp).
 // libepoxy resolves both the EGL and the GL entry points; it aborts when it cannot open the EGL or
 // GL library, so we look for those first and turn their absence into a ContextError.
-#include <shadowfit/gl_context.hpp>
+#include "gl/gl_context.hpp"
 
 #include "gl/gl_debug.hpp"
 #include "util/log.hpp"

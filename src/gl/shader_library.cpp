@@ -86,8 +86,11 @@ Shader compileStage(const ShaderLibrary& library, const ShaderStage& stage, std:
 
 }  // namespace
 
-ShaderLibrary::ShaderLibrary() {
-  for (const EmbeddedShader& shader : embeddedShaders()) sources_.emplace(shader.path, shader.source);
+ShaderLibrary::ShaderLibrary() : ShaderLibrary({coreShaders()}) {}
+
+ShaderLibrary::ShaderLibrary(std::initializer_list<std::span<const EmbeddedShader>> tables) {
+  for (std::span<const EmbeddedShader> table : tables)
+    for (const EmbeddedShader& shader : table) sources_.emplace(shader.path, shader.source);
 }
 
 ShaderLibrary::ShaderLibrary(std::map<std::string, std::string, std::less<>> sources)

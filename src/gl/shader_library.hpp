@@ -4,10 +4,12 @@
 // numbers true, and compile logs are rewritten to name the file and line: "shading.frag:12(5): ...".
 #pragma once
 
+#include "gl/embedded_shaders.hpp"
 #include "gl/gl_handles.hpp"
 
 #include <initializer_list>
 #include <map>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -32,8 +34,10 @@ struct PreprocessedShader {
 
 class ShaderLibrary {
  public:
-  // The shaders embedded in the binary.
+  // The core library's embedded files (coreShaders()).
   ShaderLibrary();
+  // Several embedded tables (the testbed adds its own to the core's).
+  explicit ShaderLibrary(std::initializer_list<std::span<const EmbeddedShader>> tables);
   // Any other set of files, keyed by path (tests use this).
   explicit ShaderLibrary(std::map<std::string, std::string, std::less<>> sources);
 

@@ -1,3 +1,4 @@
+#include "render/testbed_shaders.hpp"
 #include "render/caster_culling.hpp"
 
 #include "gl/shader_library.hpp"
@@ -47,7 +48,7 @@ CasterCulling::CasterCulling(const Scene& scene, int layers) : layers_(layers) {
   firstsBuffer_ = storage(firsts_, 0);
   commands_ = storage(reset_, GL_DYNAMIC_STORAGE_BIT);
   visible_ = storage(std::vector<GLuint>(static_cast<std::size_t>(instanceCount_) * static_cast<std::size_t>(layers_)), 0);
-  program_ = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "cull_casters.comp"}});
+  program_ = gl::testbedShaderLibrary().build({{GL_COMPUTE_SHADER, "cull_casters.comp"}});
 }
 
 void CasterCulling::cull(GLuint lightBuffer) {

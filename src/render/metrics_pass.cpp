@@ -1,3 +1,4 @@
+#include "render/testbed_shaders.hpp"
 #include "render/metrics_pass.hpp"
 
 #include "gl/shader_library.hpp"
@@ -31,7 +32,7 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
 }  // namespace
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
-  const gl::ShaderLibrary shaders;
+  const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
   const std::string defines = "#define LIGHT_CLIP_VARYING 1\n" + renderer.settings().filter.glslDefines();
   static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, defines);
   skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}},

@@ -1,3 +1,4 @@
+#include "render/testbed_shaders.hpp"
 #include "render/renderer.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -87,7 +88,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   const LightFitSettings& fit = settings_.fit;
   const bool fitted = fitter_->analysesView();
 
-  const gl::ShaderLibrary shaders;
+  const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
   const std::string skinned = "#define SKINNED 1\n";
   auto meshProgram = [&](const char* fragment, const std::string& defines) {
     return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, defines);

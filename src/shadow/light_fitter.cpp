@@ -437,7 +437,7 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() {
 }
 
 std::string LightFitter::glslSource(const std::string& path) {
-  for (const gl::EmbeddedShader& shader : gl::embeddedShaders())
+  for (const gl::EmbeddedShader& shader : gl::coreShaders())
     if (path == shader.path) return shader.source;
   throw std::invalid_argument("no shadowfit GLSL file named " + path);
 }

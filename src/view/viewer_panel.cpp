@@ -1,3 +1,4 @@
+#include "render/testbed_shaders.hpp"
 #include "view/viewer_panel.hpp"
 
 #include "gl/gl_handles.hpp"
@@ -23,7 +24,7 @@ class DepthThumbnail {
  public:
   static constexpr int kSide = 128;
   DepthThumbnail() {
-    const gl::ShaderLibrary shaders;
+    const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
     program_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
     single_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}},
                             "#define SINGLE_MAP 1\n");
