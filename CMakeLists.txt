@@ -41,6 +41,7 @@ add_library(shadowfit_core STATIC
   src/shadow/light_fit.cpp
   src/shadow/light_crop.cpp
   src/shadow/light_fitter.cpp
+  src/shadow/gl_binding_guard.cpp
   src/shadow/partitions.cpp
   src/shadow/shadow_filter.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)

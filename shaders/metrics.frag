@@ -10,7 +10,7 @@
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
-#include "common/shadow_lookup.glsl"
+#include "shadowfit/lookup.glsl"
 
 #include "common/mesh_varyings.glsl"
 in vec4 baseLightClip;
@@ -25,13 +25,13 @@ void main() {
   bool receiver = isReceiver(light);
   int layer = -1;
   float visibility = 0.0;
-  if (receiver) visibility = shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer);
+  if (receiver) visibility = shadowfitVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer);
   // Derivatives of the scene-fit coordinates (from the vertex stage, valid in helper invocations);
   // the crop is a scale per axis, so texel coordinates (fitted * 0.5 + 0.5) * res have
   // det J = (res / 2)^2 * scale.x * scale.y * det J_base.
   vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
   vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
-  float halfResolution = 0.5 * float(textureSize(shadowMap, 0).x);
+  float halfResolution = 0.5 * float(textureSize(shadowfitShadowMap, 0).x);
   int densityLayer = max(layer, 0);
   float cropArea = shadowfitLight.cropScale[densityLayer].x * shadowfitLight.cropScale[densityLayer].y;
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);

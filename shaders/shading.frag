@@ -5,7 +5,7 @@
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
-#include "common/shadow_lookup.glsl"
+#include "shadowfit/lookup.glsl"
 
 #include "common/mesh_varyings.glsl"
 
@@ -18,7 +18,7 @@ void main() {
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
   int layer;
-  float visibility = isReceiver(light) ? shadowVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer) : 0.0;
+  float visibility = isReceiver(light) ? shadowfitVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer) : 0.0;
   vec3 ambient = frame.ambient.rgb * (0.75 + 0.25 * N.y);
   vec3 direct = frame.lightRadiance.rgb * (light.NdotL * light.cone * visibility);
   vec3 albedo = mesh.albedo * baseColorFactor.rgb * texture(baseColorTexture, mesh.texcoord).rgb;

@@ -21,7 +21,7 @@ TEST(PassTimers, RingReadsOnlyAvailableResultsAndSkipsInsteadOfWaiting) {
   RenderSettings settings;
   settings.width = 160;
   settings.height = 90;
-  settings.shadowResolution = 512;
+  settings.fit.shadowResolution = 512;
   settings.fit.technique = FitTechnique::ShadowedPixels;
   Renderer renderer(scene, settings);
   std::vector<PassTimes> collected;

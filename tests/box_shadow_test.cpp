@@ -40,7 +40,7 @@ Census classifyPlane(LightType light, float shadowHalfSize, float litRadius) {
   RenderSettings settings;
   settings.width = kSize;
   settings.height = kSize;
-  settings.shadowResolution = 512;
+  settings.fit.shadowResolution = 512;
   settings.light = light;
   Renderer renderer(scene, settings);
   renderer.render(0.0);

@@ -187,8 +187,8 @@ Census renderCensus(const Scene& scene, FitTechnique technique, const ShadowFilt
   RenderSettings settings;
   settings.width = size;
   settings.height = size;
-  settings.shadowResolution = shadowRes;
-  settings.filter = filter;
+  settings.fit.shadowResolution = shadowRes;
+  settings.fit.filter = filter;
   settings.fit.technique = technique;
   test::TracedRenderer traced(scene, settings);
   test::TracedFrame f = traced.frame(0.0);

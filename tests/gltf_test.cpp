@@ -262,7 +262,7 @@ TEST(Gltf, TruthTracesTheSameSkinnedSurfaceTheGpuDraws) {
   RenderSettings settings;
   settings.width = 200;
   settings.height = 200;
-  settings.shadowResolution = 512;
+  settings.fit.shadowResolution = 512;
   const double t = 0.6;  // mid-bend
   // A camera close on the bent strip, so most pixels are the skinned mesh.
   const glm::vec3 eye = glm::vec3(0.0f, 1.5f, 2.2f);

@@ -266,7 +266,7 @@ TEST(LightFitter, FitsImproveQualityOnTheDefaultSceneAsTheThesisClaims) {
   for (LightType light : {LightType::Sun, LightType::Spot}) {
     auto settings = [&](FitTechnique technique) {
       RenderSettings s = fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 480, 270);
-      s.shadowResolution = 2048;
+      s.fit.shadowResolution = 2048;
       s.light = light;
       return s;
     };

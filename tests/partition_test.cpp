@@ -217,10 +217,10 @@ TEST(Partitions, EveryKeptReceiverIsServedByOneLayerThatHoldsIt) {
 TEST(Partitions, BlendBandMixesLayersOnlyNearALayersEdge) {
   const Scene scene = makeDefaultScene();
   RenderSettings settings = setSettings(FitTechnique::Cascades, 4);
-  settings.filter = *ShadowFilter::parse("pcf3");
+  settings.fit.filter = *ShadowFilter::parse("pcf3");
   test::TracedRenderer plain(scene, settings);
   const test::TracedFrame a = plain.frame(8.0);
-  settings.partitionBlend = 0.3f;
+  settings.fit.layerBlend = 0.3f;
   test::TracedRenderer blended(scene, settings);
   const test::TracedFrame b = blended.frame(8.0);
   const std::vector<LightLayer> layers = blended.renderer().fitter().readLayers();
@@ -343,7 +343,7 @@ TEST(Partitions, OnTheDefaultSceneShadowedBeatsVisibleBeatsCascadesAtFourLayers)
   const std::vector<double> times = {2.0, 6.0, 10.0, 14.0, 18.0};
   auto mismatch = [&](FitTechnique technique) {
     RenderSettings settings = setSettings(technique, 4, 480, 270);
-    settings.shadowResolution = 1024;
+    settings.fit.shadowResolution = 1024;
     test::TracedRenderer traced(scene, settings);
     std::vector<ShadowMetrics> frames;
     for (double t : times) {

@@ -27,7 +27,7 @@ FrameData renderAndTrace(const Scene& scene, LightType light, int width, int hei
   RenderSettings settings;
   settings.width = width;
   settings.height = height;
-  settings.shadowResolution = shadowRes;
+  settings.fit.shadowResolution = shadowRes;
   settings.light = light;
   test::TracedRenderer traced(scene, settings);
   test::TracedFrame f = traced.frame(t);
@@ -208,7 +208,7 @@ TEST(Metrics, AStaticViewOfAStaticSceneHasNoTemporalFlips) {
     RenderSettings settings;
     settings.width = 128;
     settings.height = 128;
-    settings.shadowResolution = 512;
+    settings.fit.shadowResolution = 512;
     settings.fit.technique = technique;
     test::TracedRenderer traced(scene, settings);
     const test::TracedFrame first = traced.frame(0.0);

@@ -12,7 +12,7 @@ std::vector<char> renderPng(const Scene& scene, LightType light, double t, const
   RenderSettings settings;
   settings.width = 256;
   settings.height = 144;
-  settings.shadowResolution = 512;
+  settings.fit.shadowResolution = 512;
   settings.light = light;
   settings.inset = true;
   Renderer renderer(scene, settings);
@@ -42,7 +42,7 @@ TEST(RenderDeterminism, ShadowsAreVisibleInTheDefaultScene) {
   RenderSettings settings;
   settings.width = 256;
   settings.height = 144;
-  settings.shadowResolution = 1024;
+  settings.fit.shadowResolution = 1024;
   Renderer renderer(scene, settings);
   renderer.render(12.0);
   const Image image = renderer.readColor();

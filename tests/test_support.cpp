@@ -100,7 +100,7 @@ RenderSettings smallFrame(FitTechnique technique, int width, int height, int sha
   RenderSettings s;
   s.width = width;
   s.height = height;
-  s.shadowResolution = shadowResolution;
+  s.fit.shadowResolution = shadowResolution;
   s.fit.technique = technique;
   return s;
 }

@@ -3,28 +3,31 @@
 // pixels, on the GPU, every frame, with nothing read back in the frame loop.
 //
 // A fitter serves a shadow-map set of settings.partitions layers (one GL_TEXTURE_2D_ARRAY of K
-// layers of res^2; K = 1 is the thesis' single map): every layer has its own crop T in the light
-// buffer (include/shadowfit/partitions.hpp says how the view is split among them).
+// layers of res^2, which the engine owns; K = 1 is the thesis' single map): every layer has its
+// own crop T in the light buffer (include/shadowfit/partitions.hpp says how the view is split).
 //
-// Per frame:
+// Per frame (README, "Using the library in an engine"):
 //   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
-//   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit at res / 4
+//   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit, coarser
 //     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
-//     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at LightFitter::kLightBinding, draw the casters;
+//     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at bindings().lightBlock, draw the casters;
 //   }
-//   fitter.fit(cameraDepthTexture or controlTexture, width, height);  // reduce + crop, on the GPU
-//   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at kLightBinding,
-//     draw casters into layer k with gl_Position = shadowfitCasterClip(wsPosition, k, depth)
-//     (glEnable(GL_DEPTH_CLAMP) for tight depth); a layer the fit switched off has a crop that
-//     throws every caster outside the map;
-//   shading: the same buffer; shadowfitBaseLight, then shadowfitChooseLayer picks the layer and
-//     gives the lookup coordinates in it.
-// The GLSL these calls refer to is LightFitter::glslSource("shadowfit/light_space.glsl").
+//   fitter.fit(cameraDepthTexture, width, height);  // reduce + crop, on the GPU
+//   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at
+//     bindings().lightBlock, draw casters into layer k with gl_Position = shadowfitCasterClip(
+//     wsPosition, k, depth) and shadowfitWriteCasterDepth(depth) (glEnable(GL_DEPTH_CLAMP) for
+//     tight depth); a layer the fit switched off has a crop that throws every caster off the map;
+//   shading: the same buffer, the set on bindings().shadowMapUnit (and the units the filter
+//     needs), and shadowfitVisibility() from shadowfit/lookup.glsl.
+// The engine's shaders start with #version 450, then glslDefines(), then #include the library's
+// GLSL (installed under share/shadowfit/glsl, or the text from glslSource()).
 #pragma once
 
+#include <shadowfit/gpu_contract.h>
 #include <shadowfit/light_crop.hpp>
 #include <shadowfit/light_fit.hpp>
 #include <shadowfit/partitions.hpp>
+#include <shadowfit/shadow_filter.hpp>
 
 #include <glm/glm.hpp>
 
@@ -67,6 +70,31 @@ enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for
 // default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
 enum class OutsideFit { Lit, CoarseMap };
 
+// Where the library's blocks, textures and images bind: its own dispatches use these, and
+// LightFitter::glslDefines() hands them to the engine's shaders. Defaults in
+// shadowfit/gpu_contract.h; change any that collide with the engine's.
+struct GpuBindings {
+  unsigned lightBlock = SHADOWFIT_DEFAULT_LIGHT_BINDING;            // uniform (readers) / storage (fit pass)
+  unsigned boundsBlock = SHADOWFIT_DEFAULT_BOUNDS_BINDING;          // storage, the reduction's output
+  unsigned inputUnit = SHADOWFIT_DEFAULT_INPUT_UNIT;                // texture: fit()'s input
+  unsigned coarseDepthUnit = SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT;   // texture: S' raw, the keep test
+  unsigned controlImageUnit = SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT; // image: setKeepReconstructedControl
+  // The lookup's textures (shadowfit/lookup.glsl), bound by the engine.
+  unsigned shadowMapUnit = SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT;       // the set, with comparison
+  unsigned shadowDepthUnit = SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT;   // the set, raw (filters)
+  unsigned shadowLinearUnit = SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT; // the set, GL_LINEAR comparison (Castano)
+  unsigned coarseMapUnit = SHADOWFIT_DEFAULT_COARSE_MAP_UNIT;       // S', with comparison (OutsideFit::CoarseMap)
+};
+
+// The lookup's bias (shadowfit/lookup.glsl), in units of the fitted texel's world size at the
+// receiver, so it follows the fit: the receiver moves along its normal by normalOffset * (1 - N.L)
+// texels, then toward the light by constant + slope * tan(theta) texels.
+struct ShadowBias {
+  float constantTexels = 0.5f;
+  float slopeTexels = 1.0f;
+  float normalOffsetTexels = 0.0f;
+};
+
 struct LightFitSettings {
   FitTechnique technique = FitTechnique::SceneBounds;
   ControlSource source = ControlSource::CameraDepth;
@@ -74,9 +102,16 @@ struct LightFitSettings {
   DepthRange depthRange = DepthRange::Scene;
   LightDepth lightDepth = LightDepth::Projective;
   OutsideFit outside = OutsideFit::Lit;
-  int shadowResolution = 2048;
+  int shadowResolution = 2048;  // texels per side of every layer of the set (the one owner)
   int coarseDivisor = 4;        // S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
-  float paddingTexels = 2.0f;   // filter footprint + one texel, in fitted texels
+  // Texels kept around the kept pixels: at least the filter's footprint plus one.
+  float paddingTexels = 2.0f;
+  ShadowFilter filter;          // the lookup's post-filter (thesis §4.3)
+  ShadowBias bias;
+  // The blend band between layers, a fraction of a layer's half width (0: off): near a layer's
+  // edge the lookup mixes in the next finest layer that holds the receiver, hiding the seam.
+  float layerBlend = 0.0f;
+  GpuBindings bindings;
   // Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
   // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
@@ -96,11 +131,6 @@ const char* toString(FitTechnique technique);
 
 class LightFitter {
  public:
-  static constexpr unsigned kLightBinding = 3;   // uniform buffer: shadowfit/light_space.glsl
-  static constexpr unsigned kBoundsBinding = 4;  // storage buffer of the reduction
-  static constexpr unsigned kCoarseDepthUnit = 3;  // S', read raw by the fit-shadowed keep test
-  static constexpr unsigned kInputUnit = 4;        // the reduction's input texture
-
   // Needs a current OpenGL 4.5 context; compiles what the settings need. Throws
   // std::invalid_argument for settings it cannot serve (partitions outside 1..kMaxLayers, or
   // more than one with SceneBounds or the CPU reduction).
@@ -117,12 +147,20 @@ class LightFitter {
     return settings_.technique == FitTechnique::VisiblePixels || settings_.technique == FitTechnique::ShadowedPixels;
   }
   // Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
-  // Does nothing unless analysesView(). For CameraDepth, `input` is a depth texture of the camera
-  // whose clip-from-world was given to beginFrame(); depth 1 is sky.
+  // Does nothing unless analysesView(). For CameraDepth, `input` is a GL_TEXTURE_2D depth texture
+  // of the camera whose clip-from-world was given to beginFrame(); depth 1 is sky.
+  // GL state: it dispatches compute work, issues the memory barriers its readers need
+  // (storage, uniform and buffer-update), and leaves every binding as it found it: the current
+  // program, the uniform and storage buffers at bindings().lightBlock / boundsBlock (indexed and
+  // generic), the 2D texture and sampler on inputUnit and coarseDepthUnit, and the image on
+  // controlImageUnit. beginFrame() and the read* functions use direct state access only.
   void fit(unsigned input, int width, int height);
-  // Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests).
+  // Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests);
+  // restores the GL state as fit() does.
   void fitBounds(const LightBounds& bounds);
-  // Binds what control.frag / keep_pixel.glsl need when an engine writes the control texture itself.
+  // Binds what a control pass (shadowfit/keep_pixel.glsl) needs when an engine writes the control
+  // texture itself: the light buffer at bindings().lightBlock and, for fit-shadowed, S' raw on
+  // coarseDepthUnit. Those bindings stay: that is its purpose.
   void bindKeepTest() const;
 
   unsigned lightBuffer() const;
@@ -130,11 +168,12 @@ class LightFitter {
   unsigned coarseFramebuffer() const;
   unsigned coarseMap() const;
   int coarseResolution() const;
-  // S' texel size over the fitted map's scene-fit texel size (what keep_pixel.glsl's
-  // shadowfitCoarseTexelScale uniform, location 20, must hold in an engine's control pass).
+  // S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
   unsigned boundsBuffer() const;
   const LightFitSettings& settings() const { return settings_; }
+  const GpuBindings& bindings() const { return settings_.bindings; }
+  // The padding is at least the filter's footprint plus one texel.
   CropSettings cropSettings() const;
 
   int layerCount() const { return settings_.partitions; }
@@ -160,8 +199,17 @@ class LightFitter {
   unsigned reconstructedControl() const;
   void setKeepReconstructedControl(bool keep);
 
-  // The text of one of the library's GLSL files, e.g. "shadowfit/light_space.glsl".
+  // The #define lines an engine's shaders put after #version, before including the library's
+  // GLSL: the filter (SHADOWFIT_FILTER_*), linear light depth (SHADOWFIT_LINEAR_DEPTH), the keep
+  // test's S' (SHADOWFIT_FIT_SHADOWED) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
+  std::string glslDefines() const;
+
+  // The text of one of the library's GLSL files, e.g. "shadowfit/lookup.glsl" (throws
+  // std::invalid_argument for another name), for an engine's own #include handling; the same
+  // files are installed under share/shadowfit/glsl.
   static std::string glslSource(const std::string& path);
+  // The names of all of them.
+  static std::vector<std::string> glslFiles();
 
  private:
   void runFitPass();  // bounds buffer -> crop in the light buffer (fit.comp)

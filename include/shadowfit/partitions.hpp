@@ -14,6 +14,7 @@
 //    "stable" cascades of MJP's Shadows and Filament). No scene analysis: computed on the CPU.
 #pragma once
 
+#include <shadowfit/gpu_contract.h>
 #include <shadowfit/light_crop.hpp>
 #include <shadowfit/light_fit.hpp>
 
@@ -23,7 +24,8 @@
 
 namespace shadowfit {
 
-inline constexpr int kMaxLayers = 8;
+// Layers of a set at most (the light buffer's arrays; shadowfit/gpu_contract.h).
+inline constexpr int kMaxLayers = SHADOWFIT_MAX_LAYERS;
 
 // The far end, in view depth, of partition k of `count` splitting [lo, hi] logarithmically.
 // Mirrors shadowfitPartitionSplit() in shaders/shadowfit/light_crop.glsl.

@@ -1,6 +1,8 @@
 // The reduction's output (reduce.comp) and the fit pass's input (fit.comp), all as
 // order-preserving uints: boxes of light coordinates x, y, z and, as a fourth component, the
 // camera's view depth. Mirrors BoundsGpu in src/shadow/light_fitter.cpp.
+#include "shadowfit/bindings.glsl"
+
 struct ShadowfitBox {
   uint minBits[4];
   uint maxBits[4];
@@ -8,7 +10,7 @@ struct ShadowfitBox {
   uint unused[3];
 };
 
-layout(std430, binding = 4) buffer ShadowfitBounds {
+layout(std430, binding = SHADOWFIT_BOUNDS_BINDING) buffer ShadowfitBounds {
   ShadowfitBox kept;                          // every kept pixel (sets of K > 1 only: the first dispatch)
   ShadowfitBox layers[SHADOWFIT_MAX_LAYERS];  // per depth partition (K = 1: the one map)
   ShadowfitBox tiles[SHADOWFIT_MAX_LAYERS];   // per light-space tile (SHADOWFIT_LIGHT_TILES)

@@ -1,13 +1,12 @@
 // Which camera pixels the reduction keeps (thesis §3.1, §3.2). Needs shadowfit/light_space.glsl.
 // Fit-shadowed (SHADOWFIT_FIT_SHADOWED) reads the coarse light pass S' raw (no comparison) on
-// texture unit 3: a pixel is left out only when every texel of its 3x3 S' neighbourhood says it is
+// texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is left out only when every texel of its 3x3 S' neighbourhood says it is
 // lit, so S' texels at shadow boundaries never drop a pixel that may be shadowed.
+#include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_FIT_SHADOWED
-layout(binding = 3) uniform sampler2D shadowfitCoarseDepth;
+layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
 // Light passes S' when its depth is within this many S' texels (world size) behind the stored depth.
 const float kShadowfitCoarseTolerance = 2.0;
-// S' texel world size over the fitted map's scene-fit texel (its resolution divisor).
-layout(location = 20) uniform float shadowfitCoarseTexelScale;
 #endif
 
 // False for pixels the light cannot reach: behind a spot, outside the scene fit's frustum.
@@ -23,7 +22,7 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
 #ifdef SHADOWFIT_FIT_SHADOWED
   ivec2 size = textureSize(shadowfitCoarseDepth, 0);
   ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
-  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * b.distance) * shadowfitCoarseTexelScale;
+  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * b.distance) * shadowfitLight.lookupParams.y;
   float tolerance = kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(b.distance);
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {

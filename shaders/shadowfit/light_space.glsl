@@ -1,16 +1,19 @@
 // shadowfit's light buffer and the light-space functions that the shadow pass, the lookups and
-// the reduction share. The buffer holds the scene fit (written by the CPU each frame) and up to
-// SHADOWFIT_MAX_LAYERS crops T, one per layer of the shadow-map array (written by the fit pass on
-// the GPU, thesis §3.1, or by the CPU for cascades): an engine binds LightFitter::lightBuffer()
-// as a uniform buffer at binding 3 and calls these. Only the fit pass writes it, as a storage
+// the reduction share. The buffer holds the scene fit and the lookup's parameters (written by the
+// CPU each frame) and up to SHADOWFIT_MAX_LAYERS crops T, one per layer of the shadow-map array
+// (written by the fit pass on the GPU, thesis §3.1, or by the CPU for cascades): an engine binds
+// LightFitter::lightBuffer() as a uniform buffer at SHADOWFIT_LIGHT_BINDING and calls these. Only the fit pass writes it, as a storage
 // buffer; everything else reads it as a uniform block, which is far cheaper per fragment than
 // storage-buffer loads (twice the shading time on llvmpipe). Both layouts are the same here: only
-// vec4 and mat4 members and vec4 arrays. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp.
-#define SHADOWFIT_MAX_LAYERS 8
+// vec4 and mat4 members and vec4 arrays. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp (whose static_asserts pin
+// every offset).
+#ifndef SHADOWFIT_LIGHT_SPACE_GLSL
+#define SHADOWFIT_LIGHT_SPACE_GLSL
+#include "shadowfit/bindings.glsl"
 #ifdef SHADOWFIT_LIGHT_WRITABLE
-layout(std430, binding = 3) buffer ShadowfitLight {
+layout(std430, binding = SHADOWFIT_LIGHT_BINDING) buffer ShadowfitLight {
 #else
-layout(std140, binding = 3) uniform ShadowfitLight {
+layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
 #endif
   mat4 lightViewFromWorld;  // scene fit: the light's view
   mat4 lightClipFromView;   // scene fit: orthographic (sun) or perspective (spot), depth in [0, 1]
@@ -21,6 +24,11 @@ layout(std140, binding = 3) uniform ShadowfitLight {
   vec4 layerParams;         // x layer count K, y map resolution per layer
   vec4 layoutParams;        // fit pass, K > 1: x 1 when the layers are light-space tiles (0: depth
                             // partitions), y how many times the depth partitions cover the kept box
+  vec4 lookupBias;          // lookup.glsl, in fitted texels: x constant, y slope (per tan theta),
+                            // z normal offset (times 1 - N.L); w the blend band between layers
+                            // (a fraction of a layer's half width; 0 off)
+  vec4 lookupParams;        // x 1 = lookups outside every layer ask S' (OutsideFit::CoarseMap);
+                            // y S' texel size over the fitted map's scene-fit texel (keep test)
   vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
   vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
   vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)
@@ -153,3 +161,4 @@ float shadowfitDepthPerDistance(float distance) {
   bool projectivePerspective = shadowfitLight.baseParams.w > 0.5 && shadowfitLight.baseParams.z < 0.5;
   return projectivePerspective ? far * near / ((far - near) * max(distance * distance, 1e-12)) : 1.0 / (far - near);
 }
+#endif

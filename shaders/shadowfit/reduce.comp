@@ -30,14 +30,14 @@ layout(local_size_x = 16, local_size_y = 16) in;
 #include "shadowfit/light_crop.glsl"
 #include "shadowfit/bounds_buffer.glsl"
 
-layout(binding = 4) uniform sampler2D shadowfitInput;   // control texture, or camera depth
+layout(binding = SHADOWFIT_INPUT_UNIT) uniform sampler2D shadowfitInput;   // control texture, or camera depth
 // SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightPremultiplied.
 layout(location = 0) uniform mat4 worldFromCameraClip;
 layout(location = 2) uniform mat4 lightClipFromWorld;
 layout(location = 3) uniform vec4 lightViewZRow;
 layout(location = 1) uniform ivec2 tilePixels;
 #ifdef SHADOWFIT_WRITE_CONTROL
-layout(rgba32f, binding = 0) uniform writeonly image2D shadowfitControlOut;
+layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitControlOut;
 #endif
 
 // Boxes this dispatch reduces: the kept box; or the depth partitions, then the tiles.

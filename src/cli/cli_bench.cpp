@@ -208,7 +208,7 @@ int runSweep(const BenchCommandOptions& options) {
     if (names.empty()) {
       // Named without the swept resolution, which differs from point to point.
       for (const Config& c : configs)
-        names.push_back(options.sweep == "shadow-res" ? c.name.substr(0, c.name.find('@')) + (c.settings.filter.kind == ShadowFilter::Kind::Point ? "" : "/" + c.settings.filter.name())
+        names.push_back(options.sweep == "shadow-res" ? c.name.substr(0, c.name.find('@')) + (c.settings.fit.filter.kind == ShadowFilter::Kind::Point ? "" : "/" + c.settings.fit.filter.name())
                                                       : c.name);
       frameMs.resize(configs.size());
       passMs.resize(configs.size());
@@ -304,7 +304,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   nlohmann::ordered_json j;
   j["name"] = c.config->name;
   j["technique"] = toString(settings.fit.technique);
-  j["shadow_res"] = settings.shadowResolution;
+  j["shadow_res"] = settings.fit.shadowResolution;
   j["partitions"] = settings.fit.partitions;
   j["caster_pass"] = settings.casterPass == CasterPass::PerLayer  ? "per-layer"
                      : settings.casterPass == CasterPass::Layered ? "layered"

@@ -44,17 +44,15 @@ std::vector<double> SceneOptions::frameTimes() const {
 RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter,
                                             int partitions) const {
   RenderSettings s;
-  s.filter = filter;
-  s.bias = bias;
   s.width = width;
   s.height = height;
-  s.shadowResolution = shadowResolution;
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
   s.fit.partitions = partitions;
+  s.fit.shadowResolution = shadowResolution;
+  s.fit.filter = filter;
   s.casterPass = casterPass;
-  s.partitionBlend = partitionBlend;
   return s;
 }
 
@@ -293,7 +291,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  command.add_option("--partition-blend", o.partitionBlend,
+  command.add_option("--partition-blend", o.fit.layerBlend,
                      "Blend band between layers, a fraction of a layer's half width (0 = off): near a layer's edge "
                      "the lookup mixes in the next finest layer")
       ->check(CLI::Range(0.0, 1.0))
@@ -306,13 +304,13 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       ->check(CLI::IsMember(knownCasterPasses()));
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
          {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
-  command.add_option("--bias-constant", o.bias.constantTexels, "Depth bias toward the light, in fitted texels")
+  command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  command.add_option("--bias-slope", o.bias.slopeTexels, "Slope-scaled depth bias, in fitted texels per tan(N, L)")
+  command.add_option("--bias-slope", o.fit.bias.slopeTexels, "Slope-scaled depth bias, in fitted texels per tan(N, L)")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  command.add_option("--normal-offset", o.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
+  command.add_option("--normal-offset", o.fit.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   command.add_option("--copies", o.copies,

@@ -42,11 +42,10 @@ struct SceneOptions {
   std::optional<CameraPose> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
   std::optional<glm::vec3> sunDirection;
-  // The fitting options (technique set per command) and the bias.
+  // The fitting options, the bias and the layer blend (technique, layers, resolution and filter
+  // are set per command or per technique entry).
   LightFitSettings fit;
-  ShadowBias bias;
   CasterPass casterPass = CasterPass::PerLayer;
-  float partitionBlend = 0.0f;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;

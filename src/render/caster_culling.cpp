@@ -1,5 +1,5 @@
-#include "render/testbed_shaders.hpp"
 #include "render/caster_culling.hpp"
+#include "render/testbed_shaders.hpp"
 
 #include "gl/shader_library.hpp"
 
@@ -11,7 +11,6 @@ constexpr GLuint kCommandsBinding = 9;
 constexpr GLuint kVisibleBinding = 10;
 constexpr GLuint kFirstsBinding = 11;
 constexpr GLint kCountsLocation = 0;
-constexpr GLuint kLightBinding = 3;       // shadowfit/light_space.glsl (uniform block)
 
 struct InstanceBoundsGpu {
   glm::vec4 wsMin, wsMax;
@@ -27,7 +26,8 @@ gl::Buffer storage(const std::vector<T>& data, GLbitfield flags) {
 
 }  // namespace
 
-CasterCulling::CasterCulling(const Scene& scene, int layers) : layers_(layers) {
+CasterCulling::CasterCulling(const Scene& scene, const LightFitter& fitter)
+    : layers_(fitter.layerCount()), lightBinding_(fitter.bindings().lightBlock) {
   std::vector<InstanceBoundsGpu> bounds;
   std::vector<Command> commands;
   for (const StaticMeshSet& set : scene.staticMeshes) {
@@ -48,13 +48,13 @@ CasterCulling::CasterCulling(const Scene& scene, int layers) : layers_(layers) {
   firstsBuffer_ = storage(firsts_, 0);
   commands_ = storage(reset_, GL_DYNAMIC_STORAGE_BIT);
   visible_ = storage(std::vector<GLuint>(static_cast<std::size_t>(instanceCount_) * static_cast<std::size_t>(layers_)), 0);
-  program_ = gl::testbedShaderLibrary().build({{GL_COMPUTE_SHADER, "cull_casters.comp"}});
+  program_ = gl::testbedShaderLibrary().build({{GL_COMPUTE_SHADER, "cull_casters.comp"}}, fitter.glslDefines());
 }
 
 void CasterCulling::cull(GLuint lightBuffer) {
   if (reset_.empty()) return;
   glNamedBufferSubData(commands_.id(), 0, static_cast<GLsizeiptr>(reset_.size() * sizeof(Command)), reset_.data());
-  glBindBufferBase(GL_UNIFORM_BUFFER, kLightBinding, lightBuffer);
+  glBindBufferBase(GL_UNIFORM_BUFFER, lightBinding_, lightBuffer);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, instances_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommandsBinding, commands_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVisibleBinding, visible_.id());

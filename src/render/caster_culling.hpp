@@ -9,6 +9,8 @@
 #include "gl/gl_handles.hpp"
 #include "scene/scene.hpp"
 
+#include <shadowfit/light_fitter.hpp>
+
 #include <vector>
 
 namespace shadowfit {
@@ -16,8 +18,8 @@ namespace shadowfit {
 class CasterCulling {
  public:
   // For the scene's static mesh sets (in SceneGpu's draw order: those with triangles and
-  // instances) and `layers` layers. Needs a current OpenGL 4.5 context.
-  CasterCulling(const Scene& scene, int layers);
+  // instances) and the fitter's layers and bindings. Needs a current OpenGL 4.5 context.
+  CasterCulling(const Scene& scene, const LightFitter& fitter);
 
   // Resets the commands and culls against the crops in `lightBuffer` (LightFitter::lightBuffer()).
   void cull(GLuint lightBuffer);
@@ -37,6 +39,7 @@ class CasterCulling {
     GLuint baseInstance;
   };
   int layers_ = 1;
+  GLuint lightBinding_ = 0;
   int instanceCount_ = 0;
   std::vector<Command> reset_;     // every command with instanceCount 0, uploaded per frame
   std::vector<GLuint> firsts_;     // the first instance of each draw in the flat list

@@ -1,5 +1,5 @@
-#include "render/testbed_shaders.hpp"
 #include "render/metrics_pass.hpp"
+#include "render/testbed_shaders.hpp"
 
 #include "gl/shader_library.hpp"
 
@@ -33,7 +33,7 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
-  const std::string defines = "#define LIGHT_CLIP_VARYING 1\n" + renderer.settings().filter.glslDefines();
+  const std::string defines = renderer.fitter().glslDefines() + "#define LIGHT_CLIP_VARYING 1\n";
   static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, defines);
   skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}},
                            defines + "#define SKINNED 1\n");

@@ -1,5 +1,5 @@
-#include "render/testbed_shaders.hpp"
 #include "render/renderer.hpp"
+#include "render/testbed_shaders.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -10,18 +10,15 @@
 namespace shadowfit {
 namespace {
 
+// The testbed's own bindings; the library's (the light buffer, the lookup's textures) come from
+// fitter().bindings() and reach the shaders through fitter().glslDefines().
 constexpr GLuint kFrameUniformsBinding = 0;  // shaders/common/frame.glsl
-constexpr GLuint kShadowMapUnit = 0;         // shaders/common/shadow_lookup.glsl
 constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
-constexpr GLuint kCoarseMapUnit = 2;         // shaders/common/shadow_lookup.glsl (S' fallback)
-constexpr GLuint kShadowDepthRawUnit = 5;    // shaders/common/shadow_lookup.glsl (filters)
-constexpr GLuint kShadowLinearUnit = 6;      // shaders/common/shadow_lookup.glsl (Castaño's kernels)
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
-constexpr GLint kCoarseTexelScaleLocation = 20;  // shaders/shadowfit/keep_pixel.glsl
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
 // Mirrors the Frame block of shaders/common/frame.glsl (std140).
@@ -31,8 +28,6 @@ struct FrameUniforms {
   glm::vec4 wsLightPosition;
   glm::vec4 lightRadiance;
   glm::vec4 spotCosines;
-  glm::vec4 shadowBias;
-  glm::vec4 shadowNormalOffset;
   glm::vec4 ambient;
 };
 
@@ -79,50 +74,46 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene) {
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-  if (settings.shadowResolution > maxTexture || settings.width > maxTexture || settings.height > maxTexture)
+  const int resolution = settings.fit.shadowResolution;
+  if (resolution > maxTexture || settings.width > maxTexture || settings.height > maxTexture)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
-  settings_.fit.shadowResolution = settings.shadowResolution;
-  // The crop keeps the filter's footprint plus one texel around the kept pixels.
-  settings_.fit.paddingTexels = std::max(settings_.fit.paddingTexels, settings_.filter.radiusTexels() + 1.0f);
   fitter_ = std::make_unique<LightFitter>(settings_.fit);
   const LightFitSettings& fit = settings_.fit;
   const bool fitted = fitter_->analysesView();
 
+  // Every program starts with the library's defines (filter, linear depth, keep test, bindings),
+  // as an engine's would.
   const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
+  const std::string library = fitter_->glslDefines();
   const std::string skinned = "#define SKINNED 1\n";
   auto meshProgram = [&](const char* fragment, const std::string& defines) {
-    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, defines);
+    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, library + defines);
   };
-  const std::string caster = std::string("#define SHADOW_CASTER 1\n") +
-                             (fit.lightDepth == LightDepth::Linear ? "#define SHADOWFIT_LINEAR_DEPTH 1\n" : "");
+  const std::string caster = "#define SHADOW_CASTER 1\n";
   const std::string layered = layeredCasters() ? "#define SHADOW_CASTER_LAYERED 1\n" : "";
   shadowStatic_ = meshProgram("depth_only.frag", caster + layered);
   shadowSkinned_ = meshProgram("depth_only.frag", caster + layered + skinned);
   if (culledCasters()) {
     shadowCulled_ = meshProgram("depth_only.frag", caster + "#define CULLED_CASTERS 1\n");
-    culling_ = std::make_unique<CasterCulling>(scene, fitter_->layerCount());
+    culling_ = std::make_unique<CasterCulling>(scene, *fitter_);
   }
   // S' is one map: its pass always draws one layer.
   if (fitter_->needsCoarsePass()) {
     coarseStatic_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster);
     coarseSkinned_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster + skinned);
   }
-  shadeStatic_ = meshProgram("shading.frag", settings_.filter.glslDefines());
-  shadeSkinned_ = meshProgram("shading.frag", settings_.filter.glslDefines() + skinned);
+  shadeStatic_ = meshProgram("shading.frag", "");
+  shadeSkinned_ = meshProgram("shading.frag", skinned);
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
   if (fitted) {
     const bool control = fit.source == ControlSource::ControlTexture;
-    const std::string keep = fitter_->needsCoarsePass() ? "#define SHADOWFIT_FIT_SHADOWED 1\n" : "";
-    preStatic_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep);
-    preSkinned_ = meshProgram(control ? "control.frag" : "depth_only.frag", keep + skinned);
-    if (control && fitter_->needsCoarsePass())
-      for (GLuint program : {preStatic_.id(), preSkinned_.id()})
-        glProgramUniform1f(program, kCoarseTexelScaleLocation, fitter_->coarseTexelScale());
+    preStatic_ = meshProgram(control ? "control.frag" : "depth_only.frag", "");
+    preSkinned_ = meshProgram(control ? "control.frag" : "depth_only.frag", skinned);
   }
 
   // The shadow-map set: one array texture, a framebuffer per layer.
   shadowMap_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
-  glTextureStorage3D(shadowMap_.id(), 1, GL_DEPTH_COMPONENT32F, settings.shadowResolution, settings.shadowResolution,
+  glTextureStorage3D(shadowMap_.id(), 1, GL_DEPTH_COMPONENT32F, resolution, resolution,
                      fitter_->layerCount());
   for (int k = 0; k < fitter_->layerCount(); ++k) shadowFramebuffers_.push_back(depthFramebuffer(shadowMap_.id(), k));
   if (layeredCasters()) layeredShadowFramebuffer_ = depthFramebuffer(shadowMap_.id(), -1);
@@ -164,7 +155,7 @@ void Renderer::render(double time) {
   const Light& light = scene_.light(settings_.light);
   camera_ = cameraMatrices(frame_.camera, static_cast<float>(settings_.width) / static_cast<float>(settings_.height),
                            frame_.wsBounds);
-  lightFit_ = fitToSceneBounds(light, frame_.wsBounds, settings_.shadowResolution);
+  lightFit_ = fitToSceneBounds(light, frame_.wsBounds, settings_.fit.shadowResolution);
   fitter_->beginFrame(lightFit_, camera_.clipFromWorld);
 
   FrameUniforms u{};
@@ -173,10 +164,6 @@ void Renderer::render(double time) {
   u.wsLightPosition = glm::vec4(light.wsPosition, 1.0f);
   u.lightRadiance = glm::vec4(light.color * light.intensity, 0.0f);
   u.spotCosines = glm::vec4(std::cos(light.innerHalfAngle), std::cos(light.outerHalfAngle), 0.0f, 0.0f);
-  const bool coarseFallback = fitter_->needsCoarsePass() && settings_.fit.outside == OutsideFit::CoarseMap;
-  u.shadowBias = glm::vec4(settings_.bias.constantTexels, settings_.bias.slopeTexels, coarseFallback ? 1.0f : 0.0f,
-                           fitter_->coarseTexelScale());
-  u.shadowNormalOffset = glm::vec4(settings_.bias.normalOffsetTexels, settings_.partitionBlend, 0.0f, 0.0f);
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 
@@ -219,7 +206,7 @@ void Renderer::coarsePass() {
   glDepthMask(GL_TRUE);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
-  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->coarseLightBuffer());
+  glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->coarseLightBuffer());
   const GLuint coarseStatic = coarseStatic_ ? coarseStatic_.id() : shadowStatic_.id();
   const GLuint coarseSkinned = coarseSkinned_ ? coarseSkinned_.id() : shadowSkinned_.id();
   for (GLuint program : {coarseStatic, coarseSkinned}) glProgramUniform1i(program, kCasterLayerLocation, 0);
@@ -243,13 +230,13 @@ void Renderer::prePass() {
 }
 
 void Renderer::shadowPass() {
-  glViewport(0, 0, settings_.shadowResolution, settings_.shadowResolution);
+  glViewport(0, 0, settings_.fit.shadowResolution, settings_.fit.shadowResolution);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
   if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
-  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
+  glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->lightBuffer());
   // Every caster into every layer (CasterPass::Culled: the static ones the cull dispatch, timed
   // with this pass, kept for it): each layer's crop clips what cannot cast into it, and a layer
   // the fit switched off throws every vertex outside the map (the CPU never learns which layers
@@ -301,16 +288,17 @@ void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm:
 
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, LightFitter::kLightBinding, fitter_->lightBuffer());
-  glBindTextureUnit(kShadowMapUnit, shadowMap_.id());
-  glBindSampler(kShadowMapUnit, compareSampler_.id());
-  glBindTextureUnit(kShadowDepthRawUnit, shadowMap_.id());
-  glBindSampler(kShadowDepthRawUnit, rawDepthSampler_.id());
-  glBindTextureUnit(kShadowLinearUnit, shadowMap_.id());
-  glBindSampler(kShadowLinearUnit, linearCompareSampler_.id());
+  const GpuBindings& b = fitter_->bindings();
+  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, fitter_->lightBuffer());
+  glBindTextureUnit(b.shadowMapUnit, shadowMap_.id());
+  glBindSampler(b.shadowMapUnit, compareSampler_.id());
+  glBindTextureUnit(b.shadowDepthUnit, shadowMap_.id());
+  glBindSampler(b.shadowDepthUnit, rawDepthSampler_.id());
+  glBindTextureUnit(b.shadowLinearUnit, shadowMap_.id());
+  glBindSampler(b.shadowLinearUnit, linearCompareSampler_.id());
   // Bound in every mode (an unused sampler still needs a complete texture): S', or the main map.
-  glBindTextureUnit(kCoarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
-  glBindSampler(kCoarseMapUnit, compareSampler_.id());
+  glBindTextureUnit(b.coarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
+  glBindSampler(b.coarseMapUnit, compareSampler_.id());
 }
 
 void Renderer::cameraPass() {

@@ -17,20 +17,11 @@
 
 #include <shadowfit/light_fit.hpp>
 #include <shadowfit/light_fitter.hpp>
-#include <shadowfit/shadow_filter.hpp>
 
 #include <memory>
 #include <vector>
 
 namespace shadowfit {
-
-// Bias in units of the fitted shadow-map texel's world size, times the filter footprint
-// (see shaders/common/shadow_lookup.glsl).
-struct ShadowBias {
-  float constantTexels = 0.5f;
-  float slopeTexels = 1.0f;
-  float normalOffsetTexels = 0.0f;  // along the normal, scaled by (1 - N.L)
-};
 
 // How the shadow pass draws the casters into a set of K layers (both stay GPU-resident; see
 // README "Casters per layer" for what each costs).
@@ -43,17 +34,11 @@ enum class CasterPass {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  int shadowResolution = 2048;
   LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
-  ShadowBias bias;
-  ShadowFilter filter;  // point, bilinear, PCF or Gaussian PCF (thesis §4.3)
-  // Technique and its options; fit.shadowResolution is taken from shadowResolution.
+  // Technique and everything the library owns: shadow resolution, filter, bias, layers.
   LightFitSettings fit;
   CasterPass casterPass = CasterPass::PerLayer;
-  // Blend band between layers, a fraction of a layer's half width (0: off): near a layer's edge
-  // the lookup mixes in the next finest layer that holds the pixel, hiding the seam.
-  float partitionBlend = 0.0f;
 };
 
 class Renderer {
@@ -65,7 +50,7 @@ class Renderer {
   Image readColor() const;
 
   // For passes that reuse the frame (the metrics pass): draws every mesh with the given programs
-  // (built from mesh.vert without and with SKINNED), and binds what common/shadow_lookup.glsl and
+  // (built from mesh.vert without and with SKINNED), and binds what shadowfit/lookup.glsl and
   // common/frame.glsl read. Valid after render(). `materials` binds each draw's base colour
   // (for programs built from shading.frag).
   void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,

@@ -3,14 +3,16 @@
 #include <shadowfit/light_fitter.hpp>
 
 #include "gl/embedded_shaders.hpp"
+#include "shadow/gl_binding_guard.hpp"
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -18,7 +20,8 @@
 namespace shadowfit {
 namespace {
 
-// Mirrors the ShadowfitLight block of shaders/shadowfit/light_space.glsl (std430).
+// Mirrors the ShadowfitLight block of shaders/shadowfit/light_space.glsl: std140 for its readers,
+// std430 for the fit pass, the same offsets since it holds only mat4, vec4 and vec4 arrays.
 struct FittedLightGpu {
   glm::mat4 lightViewFromWorld;
   glm::mat4 lightClipFromView;
@@ -27,11 +30,23 @@ struct FittedLightGpu {
   glm::vec4 cameraDepthRow;
   glm::vec4 layerParams;
   glm::vec4 layoutParams;
+  glm::vec4 lookupBias;
+  glm::vec4 lookupParams;
   glm::vec4 cropScale[kMaxLayers];
   glm::vec4 cropBias[kMaxLayers];
   glm::vec4 boundsMin[kMaxLayers];
   glm::vec4 boundsMax[kMaxLayers];
 };
+// The std140 offsets of the GLSL block, member by member.
+static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::mat4) == 64 && alignof(glm::vec4) <= 16);
+static_assert(offsetof(FittedLightGpu, lightClipFromView) == 64 && offsetof(FittedLightGpu, baseParams) == 128);
+static_assert(offsetof(FittedLightGpu, baseTexel) == 144 && offsetof(FittedLightGpu, cameraDepthRow) == 160);
+static_assert(offsetof(FittedLightGpu, layerParams) == 176 && offsetof(FittedLightGpu, layoutParams) == 192);
+static_assert(offsetof(FittedLightGpu, lookupBias) == 208 && offsetof(FittedLightGpu, lookupParams) == 224);
+static_assert(offsetof(FittedLightGpu, cropScale) == 240 && offsetof(FittedLightGpu, cropBias) == 240 + 16 * kMaxLayers);
+static_assert(offsetof(FittedLightGpu, boundsMin) == 240 + 32 * kMaxLayers &&
+              offsetof(FittedLightGpu, boundsMax) == 240 + 48 * kMaxLayers);
+static_assert(sizeof(FittedLightGpu) == 240 + 64 * kMaxLayers);
 
 // Mirrors ShadowfitBox and ShadowfitBounds in shaders/shadowfit/bounds_buffer.glsl: light x, y,
 // z and view depth.
@@ -46,17 +61,35 @@ struct BoundsGpu {
   BoxGpu layers[kMaxLayers];
   BoxGpu tiles[kMaxLayers];
 };
-static_assert(sizeof(BoxGpu) == 48 && sizeof(BoundsGpu) == 48 * (1 + 2 * kMaxLayers));
+// std430: uint arrays are tightly packed, so each box is 12 uints; a box array has no padding.
+static_assert(offsetof(BoxGpu, maxBits) == 16 && offsetof(BoxGpu, count) == 32 && sizeof(BoxGpu) == 48);
+static_assert(offsetof(BoundsGpu, layers) == 48 && offsetof(BoundsGpu, tiles) == 48 * (1 + kMaxLayers) &&
+              sizeof(BoundsGpu) == 48 * (1 + 2 * kMaxLayers));
 
 BoundsGpu emptyBounds() { return BoundsGpu{}; }
+
+// Every binding as the #defines shadowfit/bindings.glsl reads (the defaults included, so that
+// what a program was built with is visible in its source).
+std::string bindingDefines(const GpuBindings& b) {
+  std::string out;
+  auto add = [&](const char* name, unsigned value) { out += std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
+  add("SHADOWFIT_LIGHT_BINDING", b.lightBlock);
+  add("SHADOWFIT_BOUNDS_BINDING", b.boundsBlock);
+  add("SHADOWFIT_INPUT_UNIT", b.inputUnit);
+  add("SHADOWFIT_COARSE_DEPTH_UNIT", b.coarseDepthUnit);
+  add("SHADOWFIT_CONTROL_IMAGE_UNIT", b.controlImageUnit);
+  add("SHADOWFIT_SHADOW_MAP_UNIT", b.shadowMapUnit);
+  add("SHADOWFIT_SHADOW_DEPTH_UNIT", b.shadowDepthUnit);
+  add("SHADOWFIT_SHADOW_LINEAR_UNIT", b.shadowLinearUnit);
+  add("SHADOWFIT_COARSE_MAP_UNIT", b.coarseMapUnit);
+  return out;
+}
 constexpr GLint kWorldFromCameraClipLocation = 0;  // reduce.comp
 constexpr GLint kTilePixelsLocation = 1;           // reduce.comp
 constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
 constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
 constexpr GLint kPartitionLayoutLocation = 1;      // fit.comp
-constexpr GLint kCoarseTexelScaleLocation = 20;    // keep_pixel.glsl
-constexpr GLuint kControlImageUnit = 0;            // reduce.comp with SHADOWFIT_WRITE_CONTROL
 // Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
 // pixel tiles; on llvmpipe 8 beat 4 (13.4 against 17.3 ms at 720p) and 2 (29.4 ms).
 constexpr int kTile = 8;
@@ -152,10 +185,16 @@ FittedLightGpu readLight(GLuint buffer) {
 }
 
 // The light buffer of the scene fit with `layers` layers: layer 0 the identity crop, in use;
-// the others switched off until a fit or the cascades set them.
+// the others switched off until a fit or the cascades set them. The lookup's parameters from
+// `settings`; `coarseTexelScale` S' texel over the fitted one.
 FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld, int layers,
-                             int resolution, bool linearDepth) {
+                             int resolution, const LightFitSettings& settings, float coarseTexelScale) {
+  const bool linearDepth = settings.lightDepth == LightDepth::Linear;
+  const bool coarseFallback = settings.technique == FitTechnique::ShadowedPixels && settings.outside == OutsideFit::CoarseMap;
   FittedLightGpu g{};
+  g.lookupBias = glm::vec4(settings.bias.constantTexels, settings.bias.slopeTexels, settings.bias.normalOffsetTexels,
+                           settings.layerBlend);
+  g.lookupParams = glm::vec4(coarseFallback ? 1.0f : 0.0f, coarseTexelScale, 0.0f, 0.0f);
   g.lightViewFromWorld = sceneFit.lightFromWorld;
   g.lightClipFromView = sceneFit.clipFromLight;
   g.baseParams = glm::vec4(sceneFit.nearPlane, sceneFit.farPlane, linearDepth ? 1.0f : 0.0f, sceneFit.perspective ? 1.0f : 0.0f);
@@ -170,6 +209,27 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   return g;
 }
 
+// Throws std::invalid_argument for bindings this context does not have, or that two of the
+// library's own dispatches would share.
+void checkBindings(const GpuBindings& b) {
+  auto limit = [](GLenum what) {
+    GLint value = 0;
+    glGetIntegerv(what, &value);
+    return static_cast<unsigned>(std::max(value, 0));
+  };
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("LightFitter: " + what);
+  };
+  const unsigned blocks = std::min(limit(GL_MAX_UNIFORM_BUFFER_BINDINGS), limit(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS));
+  const unsigned units = limit(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+  require(b.lightBlock < blocks && b.boundsBlock < blocks, "buffer bindings must be below " + std::to_string(blocks));
+  require(b.lightBlock != b.boundsBlock, "the light and bounds blocks need different bindings (the fit pass reads both)");
+  for (unsigned unit : {b.inputUnit, b.coarseDepthUnit, b.shadowMapUnit, b.shadowDepthUnit, b.shadowLinearUnit, b.coarseMapUnit})
+    require(unit < units, "texture units must be below " + std::to_string(units));
+  require(b.inputUnit != b.coarseDepthUnit, "the reduction's input and S' need different texture units");
+  require(b.controlImageUnit < limit(GL_MAX_IMAGE_UNITS), "the control image unit is beyond GL_MAX_IMAGE_UNITS");
+}
+
 }  // namespace
 
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
@@ -181,13 +241,14 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     throw std::invalid_argument("LightFitter: basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed");
   if (settings.partitions > 1 && settings.reduction == Reduction::Cpu && analysesView())
     throw std::invalid_argument("LightFitter: the CPU reduction serves one layer; use the GPU reduction for partitions");
+  checkBindings(settings.bindings);
   Impl& s = *impl_;
   s.light = makeBuffer(sizeof(FittedLightGpu));
   s.coarseLight = makeBuffer(sizeof(FittedLightGpu));
   s.bounds = makeBuffer(sizeof(BoundsGpu));
   // Valid before the first beginFrame (fitBounds may come first): an identity scene fit.
   const FittedLightGpu initial = sceneFitLight(LightTransform{}, glm::mat4(1.0f), settings.partitions,
-                                               settings.shadowResolution, settings.lightDepth == LightDepth::Linear);
+                                               settings.shadowResolution, settings, coarseTexelScale());
   glNamedBufferSubData(s.light.id(), 0, sizeof(initial), &initial);
   s.rawNearest = gl::createSampler();
   glSamplerParameteri(s.rawNearest.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -205,7 +266,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   }
   if (!analysesView()) return;
 
-  std::string defines = "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
+  std::string defines = bindingDefines(settings.bindings) + "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
   if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
@@ -216,10 +277,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
   if (settings.partitions > 1)
     s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
-  s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
-  if (needsCoarsePass())
-    for (const gl::Program* program : {&s.reduce, &s.reduceWriting, &s.reduceRange})
-      if (*program) glProgramUniform1f(program->id(), kCoarseTexelScaleLocation, coarseTexelScale());
+  s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}}, bindingDefines(settings.bindings));
 }
 
 LightFitter::~LightFitter() = default;
@@ -250,14 +308,14 @@ void LightFitter::setKeepReconstructedControl(bool keep) { impl_->keepControl = 
 CropSettings LightFitter::cropSettings() const {
   CropSettings c;
   c.resolution = settings_.shadowResolution;
-  c.paddingTexels = settings_.paddingTexels;
+  c.paddingTexels = std::max(settings_.paddingTexels, settings_.filter.radiusTexels() + 1.0f);
   c.tightDepth = settings_.depthRange == DepthRange::Tight;
   return c;
 }
 
 void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
-  const bool linear = settings_.lightDepth == LightDepth::Linear;
-  FittedLightGpu g = sceneFitLight(sceneFit, cameraClipFromWorld, settings_.partitions, settings_.shadowResolution, linear);
+  FittedLightGpu g = sceneFitLight(sceneFit, cameraClipFromWorld, settings_.partitions, settings_.shadowResolution,
+                                   settings_, coarseTexelScale());
   if (settings_.technique == FitTechnique::Cascades) {
     CascadeSettings cascade;
     cascade.count = settings_.partitions;
@@ -272,7 +330,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   }
   glNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
   // S' is the same scene fit, one layer, at a coarser resolution: texels `coarseDivisor` times larger.
-  FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), linear);
+  FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), settings_, coarseTexelScale());
   coarse.baseTexel *= coarseTexelScale();
   glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(coarse), &coarse);
   impl_->worldFromCameraClip = glm::mat4(glm::inverse(glm::dmat4(cameraClipFromWorld)));
@@ -282,21 +340,24 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
 }
 
 void LightFitter::bindKeepTest() const {
-  glBindBufferBase(GL_UNIFORM_BUFFER, kLightBinding, impl_->light.id());
+  const GpuBindings& b = settings_.bindings;
+  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, impl_->light.id());
   if (!needsCoarsePass()) return;
-  glBindTextureUnit(kCoarseDepthUnit, impl_->coarseMap.id());
-  glBindSampler(kCoarseDepthUnit, impl_->rawNearest.id());
+  glBindTextureUnit(b.coarseDepthUnit, impl_->coarseMap.id());
+  glBindSampler(b.coarseDepthUnit, impl_->rawNearest.id());
 }
 
 void LightFitter::fit(unsigned input, int width, int height) {
   if (!analysesView()) return;
   Impl& s = *impl_;
+  const GpuBindings& bindings = settings_.bindings;
+  const GlBindingGuard restore(bindings);
   const BoundsGpu empty = emptyBounds();
   glNamedBufferSubData(s.bounds.id(), 0, sizeof(BoundsGpu), &empty);
   bindKeepTest();
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, s.bounds.id());
-  glBindTextureUnit(kInputUnit, input);
-  glBindSampler(kInputUnit, s.rawNearest.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings.boundsBlock, s.bounds.id());
+  glBindTextureUnit(bindings.inputUnit, input);
+  glBindSampler(bindings.inputUnit, s.rawNearest.id());
 
   const bool fromDepth = settings_.source == ControlSource::CameraDepth;
   const bool writeControl = fromDepth && (s.keepControl || settings_.reduction == Reduction::Cpu);
@@ -326,7 +387,8 @@ void LightFitter::fit(unsigned input, int width, int height) {
       dispatch(s.reduceRange.id());
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
-    if (writeControl) glBindImageTexture(kControlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    if (writeControl)
+      glBindImageTexture(bindings.controlImageUnit, s.controlCopy.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     dispatch(writeControl ? s.reduceWriting.id() : s.reduce.id());
   }
   if (!gpuReduce) {
@@ -344,9 +406,9 @@ void LightFitter::fit(unsigned input, int width, int height) {
 
 void LightFitter::runFitPass() {
   Impl& s = *impl_;
-  if (!s.fit) s.fit = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}});
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoundsBinding, s.bounds.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLightBinding, s.light.id());  // fit.comp writes it
+  if (!s.fit) s.fit = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}}, bindingDefines(settings_.bindings));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, settings_.bindings.boundsBlock, s.bounds.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, settings_.bindings.lightBlock, s.light.id());  // fit.comp writes it
   glUseProgram(s.fit.id());
   const CropSettings c = cropSettings();
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
@@ -365,6 +427,7 @@ void LightFitter::fitBounds(const LightBounds& bounds) {
   }
   b.layers[0].count = bounds.count;
   glNamedBufferSubData(impl_->bounds.id(), 0, sizeof(BoundsGpu), &b);
+  const GlBindingGuard restore(settings_.bindings);
   runFitPass();
 }
 
@@ -436,10 +499,24 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() {
   return s.latestLayers;
 }
 
+std::string LightFitter::glslDefines() const {
+  const LightFitSettings& s = settings_;
+  std::string defines = s.filter.glslDefines();
+  if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
+  if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  return defines + bindingDefines(s.bindings);
+}
+
 std::string LightFitter::glslSource(const std::string& path) {
   for (const gl::EmbeddedShader& shader : gl::coreShaders())
     if (path == shader.path) return shader.source;
   throw std::invalid_argument("no shadowfit GLSL file named " + path);
+}
+
+std::vector<std::string> LightFitter::glslFiles() {
+  std::vector<std::string> names;
+  for (const gl::EmbeddedShader& shader : gl::coreShaders()) names.emplace_back(shader.path);
+  return names;
 }
 
 }  // namespace shadowfit

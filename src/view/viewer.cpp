@@ -128,14 +128,14 @@ void Viewer::onKey(int key, int action, int mods) {
     case GLFW_KEY_P: state_.overlay = state_.overlay == OverlayMode::Partition ? OverlayMode::None : OverlayMode::Partition; break;
     case GLFW_KEY_F: {
       const std::vector<std::string> names = ShadowFilter::names();
-      const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), state_.settings.filter.name()) - names.begin());
-      state_.settings.filter = *ShadowFilter::parse(names[(at + (shift ? names.size() - 1 : 1)) % names.size()]);
+      const auto at = static_cast<std::size_t>(std::find(names.begin(), names.end(), state_.settings.fit.filter.name()) - names.begin());
+      state_.settings.fit.filter = *ShadowFilter::parse(names[(at + (shift ? names.size() - 1 : 1)) % names.size()]);
       state_.dirty = true;
       break;
     }
     case GLFW_KEY_R: {
-      const std::size_t at = indexOf(kViewerShadowResolutions, state_.settings.shadowResolution);
-      state_.settings.shadowResolution = kViewerShadowResolutions[(at + (shift ? kViewerShadowResolutions.size() - 1 : 1)) % kViewerShadowResolutions.size()];
+      const std::size_t at = indexOf(kViewerShadowResolutions, state_.settings.fit.shadowResolution);
+      state_.settings.fit.shadowResolution = kViewerShadowResolutions[(at + (shift ? kViewerShadowResolutions.size() - 1 : 1)) % kViewerShadowResolutions.size()];
       state_.dirty = true;
       break;
     }

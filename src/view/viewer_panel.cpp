@@ -1,5 +1,5 @@
-#include "render/testbed_shaders.hpp"
 #include "view/viewer_panel.hpp"
+#include "render/testbed_shaders.hpp"
 
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
@@ -133,18 +133,18 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   if (ImGui::Combo("layers (K)", &partitions, partitionNames, 4))
     state.setLayers(kViewerLayerCounts[static_cast<std::size_t>(partitions)]);
   const std::vector<std::string> filters = ShadowFilter::names();
-  int filter = static_cast<int>(std::find(filters.begin(), filters.end(), state.settings.filter.name()) - filters.begin());
+  int filter = static_cast<int>(std::find(filters.begin(), filters.end(), state.settings.fit.filter.name()) - filters.begin());
   if (ImGui::Combo("filter (F)", &filter, [](void* data, int i, const char** out) {
         *out = (*static_cast<const std::vector<std::string>*>(data))[static_cast<std::size_t>(i)].c_str();
         return true;
       }, const_cast<std::vector<std::string>*>(&filters), static_cast<int>(filters.size()))) {
-    state.settings.filter = *ShadowFilter::parse(filters[static_cast<std::size_t>(filter)]);
+    state.settings.fit.filter = *ShadowFilter::parse(filters[static_cast<std::size_t>(filter)]);
     state.dirty = true;
   }
-  int resolution = static_cast<int>(indexOf(kViewerShadowResolutions, state.settings.shadowResolution));
+  int resolution = static_cast<int>(indexOf(kViewerShadowResolutions, state.settings.fit.shadowResolution));
   const char* resolutions[] = {"256", "512", "1024", "2048", "4096"};
   if (ImGui::Combo("shadow map (R)", &resolution, resolutions, 5))
-    state.settings.shadowResolution = kViewerShadowResolutions[static_cast<std::size_t>(resolution)], state.dirty = true;
+    state.settings.fit.shadowResolution = kViewerShadowResolutions[static_cast<std::size_t>(resolution)], state.dirty = true;
   int light = state.settings.light == LightType::Sun ? 0 : 1;
   const char* lights[] = {"sun", "spot"};
   if (ImGui::Combo("light (L)", &light, lights, 2)) state.settings.light = light == 0 ? LightType::Sun : LightType::Spot, state.dirty = true;
@@ -165,11 +165,11 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
            [&state](int v) { state.settings.fit.layout = static_cast<PartitionLayout>(v); });
     choice("caster pass", static_cast<int>(state.settings.casterPass), {"per-layer", "layered", "culled"},
            [&state](int v) { state.settings.casterPass = static_cast<CasterPass>(v); });
-    ImGui::SliderFloat("layer blend", &state.settings.partitionBlend, 0.0f, 0.5f);
+    ImGui::SliderFloat("layer blend", &state.settings.fit.layerBlend, 0.0f, 0.5f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
-    ImGui::SliderFloat("bias constant", &state.settings.bias.constantTexels, 0.0f, 4.0f);
+    ImGui::SliderFloat("bias constant", &state.settings.fit.bias.constantTexels, 0.0f, 4.0f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
-    ImGui::SliderFloat("bias slope", &state.settings.bias.slopeTexels, 0.0f, 8.0f);
+    ImGui::SliderFloat("bias slope", &state.settings.fit.bias.slopeTexels, 0.0f, 8.0f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
   }
 

@@ -1,0 +1,116 @@
+// The shadow lookup an engine's shading includes (thesis Ch. 2, with the crop T of §3.1 applied to
+// every lookup and the post-filters of §4.3): a depth comparison, point-sampled or filtered, with
+// a bias in fitted texels that follows the fit, the receiver plane, the layer choice of a set and
+// the policy outside the fit. It reads the light buffer the library fills (light_space.glsl: the
+// bias and options come from LightFitSettings) and the engine's textures: the shadow-map set (a
+// depth GL_TEXTURE_2D_ARRAY, one layer per partition or cascade) on SHADOWFIT_SHADOW_MAP_UNIT with
+// GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL and nearest filtering; the same texture without comparison
+// on SHADOWFIT_SHADOW_DEPTH_UNIT (the filters); with comparison and GL_LINEAR on
+// SHADOWFIT_SHADOW_LINEAR_UNIT (Castaño's kernels); and for OutsideFit::CoarseMap S' with
+// comparison on SHADOWFIT_COARSE_MAP_UNIT. Compile with LightFitter::glslDefines() after #version:
+// it sets the filter (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
+// SHADOWFIT_FILTER_CASTANO) and the bindings. The entry point is shadowfitVisibility().
+#ifndef SHADOWFIT_LOOKUP_GLSL
+#define SHADOWFIT_LOOKUP_GLSL
+#include "shadowfit/light_space.glsl"
+#include "shadowfit/filters.glsl"
+#ifndef SHADOWFIT_FILTER_SIZE
+#define SHADOWFIT_FILTER_SIZE 0
+#define SHADOWFIT_FILTER_GAUSSIAN 0
+#endif
+#ifndef SHADOWFIT_FILTER_CASTANO
+#define SHADOWFIT_FILTER_CASTANO 0
+#endif
+
+layout(binding = SHADOWFIT_SHADOW_MAP_UNIT) uniform sampler2DArrayShadow shadowfitShadowMap;
+layout(binding = SHADOWFIT_COARSE_MAP_UNIT) uniform sampler2DShadow shadowfitCoarseMap;
+layout(binding = SHADOWFIT_SHADOW_DEPTH_UNIT) uniform sampler2DArray shadowfitShadowMapDepth;
+layout(binding = SHADOWFIT_SHADOW_LINEAR_UNIT) uniform sampler2DArrayShadow shadowfitShadowMapLinear;
+
+// The footprint a layer must hold around a lookup: the filter's reach plus one texel.
+const float kShadowfitFootprintTexels = SHADOWFIT_FILTER_SIZE == 0 ? 1.0 : float(SHADOWFIT_FILTER_SIZE / 2) + 2.0;
+
+// The receiver moved to where it is compared: along its normal by normalOffset * (1 - N.L)
+// texels, then toward the light by constant + slope * tan(theta) texels, in the map's texel
+// size at the receiver under the current fit (a point sample can sit half a texel from the texel
+// centre that recorded the depth). Filters add the receiver plane per texel (filters.glsl).
+vec3 shadowfitBiasedPosition(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float texelSize) {
+  float tanTheta = min(sqrt(max(1.0 - NdotL * NdotL, 0.0)) / max(NdotL, 1e-3), 10.0);
+  vec3 offsetNormal = wsNormal * (texelSize * shadowfitLight.lookupBias.z * (1.0 - NdotL));
+  float towardLight = texelSize * (shadowfitLight.lookupBias.x + shadowfitLight.lookupBias.y * tanTheta);
+  return wsPosition + offsetNormal + wsToLight * towardLight;
+}
+
+// d(fitted depth) / d(fitted texel) along the receiver's plane, from the fitted coordinates of two
+// tangent steps (exact for both projections and linear depth); 0 where the plane is edge-on.
+vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelSize, vec3 fittedAtPosition, int layer) {
+  vec3 t1 = normalize(cross(wsNormal, abs(wsNormal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+  vec3 t2 = cross(wsNormal, t1);
+  float halfResolution = 0.5 * float(textureSize(shadowfitShadowMapDepth, 0).x);
+  vec3 a = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t1 * texelSize).coords, layer) - fittedAtPosition;
+  vec3 b = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t2 * texelSize).coords, layer) - fittedAtPosition;
+  vec2 au = a.xy * halfResolution, bu = b.xy * halfResolution;
+  float det = au.x * bu.y - au.y * bu.x;
+  if (abs(det) < 1e-6) return vec2(0.0);
+  return vec2(a.z * bu.y - b.z * au.y, b.z * au.x - a.z * bu.x) / det;
+}
+
+// The comparison at uv (u, v, layer) of the fitted set: point-sampled, or filtered along the
+// receiver plane.
+float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
+#if SHADOWFIT_FILTER_SIZE == 0
+  return texture(shadowfitShadowMap, vec4(uv, reference));
+#else
+  vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
+#if SHADOWFIT_FILTER_CASTANO
+  return shadowfitCastanoShadow(shadowfitShadowMapLinear, uv, reference, gradient, SHADOWFIT_FILTER_SIZE);
+#else
+  return shadowfitFilteredShadow(shadowfitShadowMapDepth, uv, reference, gradient, SHADOWFIT_FILTER_SIZE,
+                                 SHADOWFIT_FILTER_GAUSSIAN != 0);
+#endif
+#endif
+}
+
+// The shadow factor in layer `layer` of the set (which holds the receiver).
+float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float distance, int layer) {
+  float texel = shadowfitTexelSize(distance, layer);
+  vec3 wsBiased = shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
+  ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
+  if (!b.inFront) return 1.0;
+  vec3 fitted = shadowfitFittedCoords(b.coords, layer);
+  if (fitted.z > 1.0) return 1.0;
+  // With a tight depth range the bias can carry a receiver in front of the near plane, where
+  // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
+  // still shadow and the receiver's own depth still lights it.
+  return shadowfitCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
+}
+
+// The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
+// answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
+// the footprint the choice kept), -1 where none did: receivers outside every layer count as lit,
+// or ask S' with OutsideFit::CoarseMap. With a blend band (LightFitSettings::layerBlend),
+// receivers near their layer's edge mix in the next finest layer that holds them.
+float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
+  ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
+  vec3 fitted;
+  layer = unbiased.inFront ? shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted) : -1;
+  float distance = unbiased.distance;
+  if (layer >= 0) {
+    float visibility = shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, layer);
+    float edge = shadowfitLayerEdgeWeight(fitted, kShadowfitFootprintTexels, shadowfitLight.lookupBias.w);
+    if (edge > 0.0) {
+      vec3 nextFitted;
+      int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowfitFootprintTexels, layer, nextFitted);
+      if (next >= 0)
+        visibility = mix(visibility, shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, next), edge);
+    }
+    return visibility;
+  }
+  if (!unbiased.inFront) return 1.0;
+  if (shadowfitLight.lookupParams.x < 0.5) return 1.0;
+  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
+  vec3 coarse = shadowfitBaseLight(shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, coarseTexel)).coords;
+  if (any(greaterThan(abs(coarse.xy), vec2(1.0))) || coarse.z > 1.0) return 1.0;
+  return texture(shadowfitCoarseMap, vec3(coarse.xy * 0.5 + 0.5, coarse.z));  // S': point-sampled
+}
+#endif
