@@ -55,6 +55,10 @@ target_compile_definitions(shadowfit_core PRIVATE SHADOWFIT_VERSION_STRING="${PR
 target_compile_options(shadowfit_core PRIVATE ${SHADOWFIT_WARNINGS})
 target_compile_features(shadowfit_core PUBLIC cxx_std_20)
 include(cmake/InstallCore.cmake)
+if(SHADOWFIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/core)
+endif()
 
 if(NOT SHADOWFIT_BUILD_TESTBED)
   return()
