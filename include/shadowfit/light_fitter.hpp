@@ -201,7 +201,8 @@ class LightFitter {
 
   // The #define lines an engine's shaders put after #version, before including the library's
   // GLSL: the filter (SHADOWFIT_FILTER_*), linear light depth (SHADOWFIT_LINEAR_DEPTH), the keep
-  // test's S' (SHADOWFIT_FIT_SHADOWED) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
+  // test's S' (SHADOWFIT_FIT_SHADOWED), the S' fallback of OutsideFit::CoarseMap
+  // (SHADOWFIT_OUTSIDE_COARSE_MAP) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
   std::string glslDefines() const;
 
   // The text of one of the library's GLSL files, e.g. "shadowfit/lookup.glsl" (throws

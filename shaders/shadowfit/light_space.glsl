@@ -27,7 +27,8 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   vec4 lookupBias;          // lookup.glsl, in fitted texels: x constant, y slope (per tan theta),
                             // z normal offset (times 1 - N.L); w the blend band between layers
                             // (a fraction of a layer's half width; 0 off)
-  vec4 lookupParams;        // x 1 = lookups outside every layer ask S' (OutsideFit::CoarseMap);
+  vec4 lookupParams;        // x 1 = lookups outside every layer ask S' (OutsideFit::CoarseMap; the
+                            // lookup compiles that in with SHADOWFIT_OUTSIDE_COARSE_MAP);
                             // y S' texel size over the fitted map's scene-fit texel (keep test)
   vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
   vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback

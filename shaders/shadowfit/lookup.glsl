@@ -7,7 +7,8 @@
 // GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL and nearest filtering; the same texture without comparison
 // on SHADOWFIT_SHADOW_DEPTH_UNIT (the filters); with comparison and GL_LINEAR on
 // SHADOWFIT_SHADOW_LINEAR_UNIT (Castaño's kernels); and for OutsideFit::CoarseMap S' with
-// comparison on SHADOWFIT_COARSE_MAP_UNIT. Compile with LightFitter::glslDefines() after #version:
+// comparison on SHADOWFIT_COARSE_MAP_UNIT. Samplers a setting does not use are not declared, so an
+// engine binds only what its settings use. Compile with LightFitter::glslDefines() after #version:
 // it sets the filter (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
 // SHADOWFIT_FILTER_CASTANO) and the bindings. The entry point is shadowfitVisibility().
 #ifndef SHADOWFIT_LOOKUP_GLSL
@@ -23,7 +24,9 @@
 #endif
 
 layout(binding = SHADOWFIT_SHADOW_MAP_UNIT) uniform sampler2DArrayShadow shadowfitShadowMap;
+#ifdef SHADOWFIT_OUTSIDE_COARSE_MAP
 layout(binding = SHADOWFIT_COARSE_MAP_UNIT) uniform sampler2DShadow shadowfitCoarseMap;
+#endif
 layout(binding = SHADOWFIT_SHADOW_DEPTH_UNIT) uniform sampler2DArray shadowfitShadowMapDepth;
 layout(binding = SHADOWFIT_SHADOW_LINEAR_UNIT) uniform sampler2DArrayShadow shadowfitShadowMapLinear;
 
@@ -107,10 +110,13 @@ float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float 
     return visibility;
   }
   if (!unbiased.inFront) return 1.0;
-  if (shadowfitLight.lookupParams.x < 0.5) return 1.0;
+#ifndef SHADOWFIT_OUTSIDE_COARSE_MAP
+  return 1.0;
+#else
   float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
   vec3 coarse = shadowfitBaseLight(shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, coarseTexel)).coords;
   if (any(greaterThan(abs(coarse.xy), vec2(1.0))) || coarse.z > 1.0) return 1.0;
   return texture(shadowfitCoarseMap, vec3(coarse.xy * 0.5 + 0.5, coarse.z));  // S': point-sampled
+#endif
 }
 #endif

@@ -5,11 +5,13 @@
 #include "gl/gl_context.hpp"
 
 #include <epoxy/gl.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace shadowfit::cli {
 namespace {
@@ -24,6 +26,17 @@ std::string withThousands(std::size_t n) {
     if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
     out += digits[i];
   }
+  return out;
+}
+
+// One frame's layers as layers.json holds them (the engine example writes the same).
+nlohmann::json layersJson(double time, const std::vector<LightLayer>& layers) {
+  nlohmann::json out = {{"time", time}, {"layers", nlohmann::json::array()}};
+  for (const LightLayer& layer : layers)
+    out["layers"].push_back({{"used", layer.used},
+                             {"fitted", layer.crop.fitted},
+                             {"scale", {layer.crop.scale.x, layer.crop.scale.y, layer.crop.scale.z}},
+                             {"bias", {layer.crop.bias.x, layer.crop.bias.y, layer.crop.bias.z}}});
   return out;
 }
 
@@ -61,12 +74,14 @@ int runRender(const RenderCommandOptions& options) {
           ++gpuFrames[p];
         }
   };
+  nlohmann::json frames = nlohmann::json::array();
   for (std::size_t i = 0; i < times.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     renderer.render(times[i]);
     glFinish();
     renderMs += millisecondsSince(start);
     const auto outputStart = std::chrono::steady_clock::now();
+    frames.push_back(layersJson(times[i], renderer.fitter().readLayers()));
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
     writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
@@ -75,6 +90,10 @@ int runRender(const RenderCommandOptions& options) {
     progress.update(static_cast<int>(i + 1));
   }
   addTimes(renderer.timers().drain());
+  const std::filesystem::path layersPath = std::filesystem::path(options.out) / "layers.json";
+  std::ofstream layersFile(layersPath);
+  layersFile << nlohmann::json{{"frames", frames}}.dump(1) << '\n';
+  if (!layersFile.flush()) throw IoError("cannot write " + layersPath.string());
   std::string gpu;
   for (std::size_t p = 0; p < kPassCount; ++p) {
     if (gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;
@@ -99,7 +118,8 @@ int runRender(const RenderCommandOptions& options) {
 }  // namespace
 
 CommandRunner addRenderCommand(CLI::App& app) {
-  CLI::App* command = app.add_subcommand("render", "Render frames of the animation to PNG files (frame_NNNN.png)");
+  CLI::App* command = app.add_subcommand(
+      "render", "Render frames of the animation to PNG files (frame_NNNN.png) and each frame's fitted layers to layers.json");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
   addTechniqueOption(*command, options->technique, *options, "basic");

@@ -504,6 +504,7 @@ std::string LightFitter::glslDefines() const {
   std::string defines = s.filter.glslDefines();
   if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (needsCoarsePass() && s.outside == OutsideFit::CoarseMap) defines += "#define SHADOWFIT_OUTSIDE_COARSE_MAP 1\n";
   return defines + bindingDefines(s.bindings);
 }
 

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The core as an engine gets it: installs BUILD's shadowfit::core to a temporary prefix, builds
+# examples/engine out of tree against it with find_package, runs it, and checks its fitted layers
+# against the testbed's `shadowfit render` of the same scene (the built-in "box"), camera and sun;
+# then makes the Debian package and lists what it installs.
+#   bash scripts/check_engine_example.sh [BUILD]   # default build/release
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+echo "check_engine_example: installed prefix:"
+(cd "$work/prefix" && find . -type f | sort | sed 's|^\./|  |')
+cmake -S examples/engine -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/example" >/dev/null
+for spec in "fit-visible 1" "fit-shadowed 2"; do
+  read -r technique layers <<<"$spec"
+  "$work/example/engine_example" --technique "$technique" --partitions "$layers" --filter pcf3 --out "$work"
+  mkdir -p "$work/testbed"
+  "$build/shadowfit" render --scene box --light sun --light-dir 0.35,-1,0.25 --technique "$technique" \
+    --partitions "$layers" --filter pcf3 --size 320x180 --shadow-res 512 --out "$work/testbed" >/dev/null
+  python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json"
+done
+
+# The Debian package of the same files.
+(cd "$build" && cpack -G DEB -B "$work/package" >/dev/null)
+deb=$(ls "$work"/package/libshadowfit-dev_*.deb)
+echo "check_engine_example: $(basename "$deb") installs:"
+dpkg-deb -c "$deb" | awk '$1 !~ /^d/ {print "  " $6}'
