@@ -6,7 +6,7 @@ DEMO_OUT ?= out/demo
 
 FUZZ_SECONDS ?= 600
 
-.PHONY: all configure build demo test fuzz bundle gpu-bench clean
+.PHONY: all configure build demo test package docs fuzz bundle gpu-bench clean
 
 all: build
 
@@ -23,8 +23,25 @@ demo: build
 	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
 	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
+# The suite (every shader it compiles is kept for glslangValidator), then the core as an engine gets
+# it: installed, the example built out of tree with find_package and checked against the testbed;
+# then the API reference, whose documentation errors fail.
 test: build
-	ctest --preset $(PRESET) -j $(JOBS)
+	rm -rf $(BUILD)/glsl
+	SHADOWFIT_DUMP_SHADERS=$(CURDIR)/$(BUILD)/glsl ctest --preset $(PRESET) -j $(JOBS)
+	bash scripts/check_glsl.sh $(BUILD)/glsl
+	bash scripts/check_engine_example.sh $(BUILD)
+	$(MAKE) --no-print-directory docs
+
+# The Debian package of the core (libshadowfit-dev: headers, static library, GLSL, CMake and
+# pkg-config files) in $(BUILD)/package; install it with dpkg -i.
+package: build
+	cd $(BUILD) && cpack -G DEB -B $(CURDIR)/$(BUILD)/package
+
+# The API reference of the public headers (Doxygen) in $(BUILD)/docs/html; warnings are errors.
+docs: configure
+	mkdir -p $(BUILD)/docs
+	SHADOWFIT_DOCS_OUT=$(CURDIR)/$(BUILD)/docs doxygen docs/Doxyfile
 
 # The glTF loader's libFuzzer target (clang, ASan + UBSan) for FUZZ_SECONDS on the seed corpus
 # fuzz/corpus; new inputs collect in build/fuzz/work, findings in build/fuzz/crash-* etc.

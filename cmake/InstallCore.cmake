@@ -26,6 +26,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shadowfitConfig.cmake ${CMAKE_CURRENT_
 
 # Relocatable: the prefix is found from the .pc file's own folder (cmake --install --prefix anywhere).
 file(RELATIVE_PATH SHADOWFIT_PC_TO_PREFIX /root/${CMAKE_INSTALL_LIBDIR}/pkgconfig /root)
+string(REGEX REPLACE "/$" "" SHADOWFIT_PC_TO_PREFIX "${SHADOWFIT_PC_TO_PREFIX}")
 configure_file(cmake/shadowfit.pc.in ${CMAKE_CURRENT_BINARY_DIR}/shadowfit.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/shadowfit.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 

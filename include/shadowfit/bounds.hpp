@@ -1,4 +1,5 @@
-// Axis-aligned bounding boxes, the currency of every light fit.
+/// @file
+/// Axis-aligned bounding boxes, the currency of every light fit.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -31,7 +32,7 @@ struct Aabb {
             glm::vec3{min.x, min.y, max.z}, glm::vec3{max.x, min.y, max.z},
             glm::vec3{min.x, max.y, max.z}, glm::vec3{max.x, max.y, max.z}};
   }
-  // The box that holds this one after transforming it by m (an affine map).
+  /// The box that holds this one after transforming it by m (an affine map).
   Aabb transformed(const glm::mat4& m) const {
     Aabb out;
     if (empty()) return out;
@@ -40,4 +41,4 @@ struct Aabb {
   }
 };
 
-}  // namespace shadowfit
+}  ///< namespace shadowfit

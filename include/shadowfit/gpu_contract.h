@@ -1,11 +1,12 @@
-/* shadowfit's GPU contract, written once for both languages: C++ includes this file
+/** @file
+ * shadowfit's GPU contract, written once for both languages: C++ includes this file
  * (<shadowfit/gpu_contract.h>) and so does every GLSL file of the library
- * (#include "shadowfit/gpu_contract.h"). Only #define lines, so it is valid C, C++ and GLSL.
+ * (`#include "shadowfit/gpu_contract.h"`). Only `#define` lines, so it is valid C, C++ and GLSL.
  *
  * The defaults of every binding point the library's blocks, textures and images use. An engine
  * whose own bindings collide sets LightFitSettings::bindings (include/shadowfit/light_fitter.hpp):
  * the library builds its own programs with those, and LightFitter::glslDefines() gives the same
- * #defines to the engine's shaders, which then include shadowfit/lookup.glsl. The GLSL names
+ * `#defines` to the engine's shaders, which then include shadowfit/lookup.glsl. The GLSL names
  * without _DEFAULT (SHADOWFIT_LIGHT_BINDING, ...) are the ones in use; they fall back to these.
  */
 #ifndef SHADOWFIT_GPU_CONTRACT_H

@@ -1,5 +1,6 @@
-// The two light types the thesis' techniques serve: a directional sun (orthographic shadow map)
-// and a spot light (perspective shadow map).
+/// @file
+/// The two light types the thesis' techniques serve: a directional sun (orthographic shadow map)
+/// and a spot light (perspective shadow map).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,10 +11,10 @@ enum class LightType { Sun, Spot };
 
 struct Light {
   LightType type = LightType::Sun;
-  // Direction the light travels (from the light into the scene), world space, unit length.
+  /// Direction the light travels (from the light into the scene), world space, unit length.
   glm::vec3 wsDirection{0.0f, -1.0f, 0.0f};
-  // Spot only: the light's position, and the half-angle of its cone in radians (the light falls
-  // off smoothly from innerHalfAngle to outerHalfAngle; the shadow frustum covers the outer cone).
+  /// Spot only: the light's position, and the half-angle of its cone in radians (the light falls
+  /// off smoothly from innerHalfAngle to outerHalfAngle; the shadow frustum covers the outer cone).
   glm::vec3 wsPosition{0.0f, 10.0f, 0.0f};
   float innerHalfAngle = 0.45f;
   float outerHalfAngle = 0.55f;
@@ -23,4 +24,4 @@ struct Light {
 
 const char* toString(LightType type);
 
-}  // namespace shadowfit
+}  ///< namespace shadowfit

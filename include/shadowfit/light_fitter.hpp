@@ -1,26 +1,27 @@
-// The thesis' light frustum adjustment for an engine's own OpenGL 4.5 renderer (thesis Ch. 3-4):
-// from the camera's view of the scene, fit the shadow map to the visible (or visible and shadowed)
-// pixels, on the GPU, every frame, with nothing read back in the frame loop.
-//
-// A fitter serves a shadow-map set of settings.partitions layers (one GL_TEXTURE_2D_ARRAY of K
-// layers of res^2, which the engine owns; K = 1 is the thesis' single map): every layer has its
-// own crop T in the light buffer (include/shadowfit/partitions.hpp says how the view is split).
-//
-// Per frame (README, "Using the library in an engine"):
-//   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
-//   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit, coarser
-//     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
-//     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at bindings().lightBlock, draw the casters;
-//   }
-//   fitter.fit(cameraDepthTexture, width, height);  // reduce + crop, on the GPU
-//   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at
-//     bindings().lightBlock, draw casters into layer k with gl_Position = shadowfitCasterClip(
-//     wsPosition, k, depth) and shadowfitWriteCasterDepth(depth) (glEnable(GL_DEPTH_CLAMP) for
-//     tight depth); a layer the fit switched off has a crop that throws every caster off the map;
-//   shading: the same buffer, the set on bindings().shadowMapUnit (and the units the filter
-//     needs), and shadowfitVisibility() from shadowfit/lookup.glsl.
-// The engine's shaders start with #version 450, then glslDefines(), then #include the library's
-// GLSL (installed under share/shadowfit/glsl, or the text from glslSource()).
+/// @file
+/// The thesis' light frustum adjustment for an engine's own OpenGL 4.5 renderer (thesis Ch. 3-4):
+/// from the camera's view of the scene, fit the shadow map to the visible (or visible and shadowed)
+/// pixels, on the GPU, every frame, with nothing read back in the frame loop.
+///
+/// A fitter serves a shadow-map set of settings.partitions layers (one GL_TEXTURE_2D_ARRAY of K
+/// layers of res^2, which the engine owns; K = 1 is the thesis' single map): every layer has its
+/// own crop T in the light buffer (include/shadowfit/partitions.hpp says how the view is split).
+///
+/// Per frame (README, "Using the library in an engine"):
+///   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
+///   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit, coarser
+///     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
+///     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at bindings().lightBlock, draw the casters;
+///   }
+///   fitter.fit(cameraDepthTexture, width, height);  // reduce + crop, on the GPU
+///   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at
+///     bindings().lightBlock, draw casters into layer k with gl_Position = shadowfitCasterClip(
+///     wsPosition, k, depth) and shadowfitWriteCasterDepth(depth) (glEnable(GL_DEPTH_CLAMP) for
+///     tight depth); a layer the fit switched off has a crop that throws every caster off the map;
+///   shading: the same buffer, the set on bindings().shadowMapUnit (and the units the filter
+///     needs), and shadowfitVisibility() from shadowfit/lookup.glsl.
+/// The engine's shaders start with `#version 450`, then glslDefines(), then `#include` the library's
+/// GLSL (installed under share/shadowfit/glsl, or the text from glslSource()).
 #pragma once
 
 #include <shadowfit/gpu_contract.h>
@@ -39,56 +40,56 @@
 namespace shadowfit {
 
 enum class FitTechnique {
-  SceneBounds,     // "basic": the thesis' Ch. 2 baseline, no reduction
-  VisiblePixels,   // "fit-visible", thesis §3.1
-  ShadowedPixels,  // "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
-  Cascades,        // "csm": stable cascades over the camera's depth range, no reduction
+  SceneBounds,     ///< "basic": the thesis' Ch. 2 baseline, no reduction
+  VisiblePixels,   ///< "fit-visible", thesis §3.1
+  ShadowedPixels,  ///< "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
+  Cascades,        ///< "csm": stable cascades over the camera's depth range, no reduction
 };
 enum class ControlSource {
-  ControlTexture,  // the thesis' control texture of light coordinates, written by a camera pass
-  CameraDepth,     // positions reconstructed from the camera depth inside the reduction
+  ControlTexture,  ///< the thesis' control texture of light coordinates, written by a camera pass
+  CameraDepth,     ///< positions reconstructed from the camera depth inside the reduction
 };
 enum class Reduction {
-  GpuMultiGroup,   // many pixels per invocation, shared-memory combine, one atomic per group
-  GpuSingleGroup,  // the thesis' single 1024-thread group (§4.2)
-  Cpu,             // read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
+  GpuMultiGroup,   ///< many pixels per invocation, shared-memory combine, one atomic per group
+  GpuSingleGroup,  ///< the thesis' single 1024-thread group (§4.2)
+  Cpu,             ///< read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
 };
-enum class DepthRange { Scene, Tight };             // thesis §3.4
-// How a set of K > 1 layers splits the kept pixels (include/shadowfit/partitions.hpp): by view
-// depth (SDSM's partitions), into a grid of light-space tiles over their box, or per frame one of
-// the two: tiles when the depth partitions' rectangles together cover more than the kept box
-// (they overlap: depth slices are long bands across the light's view), else depth partitions
-// (shaders/shadowfit/fit.comp). Auto: Adaptive for fit-shadowed, Depth for
-// fit-visible, whose near ground needs the depth partitions' density (tiles raised its mismatch
-// on the default path from 0.137% to 0.170%). Depth, LightTiles and Adaptive are the fit pass's
-// values.
+enum class DepthRange { Scene, Tight };             ///< thesis §3.4
+/// How a set of K > 1 layers splits the kept pixels (include/shadowfit/partitions.hpp): by view
+/// depth (SDSM's partitions), into a grid of light-space tiles over their box, or per frame one of
+/// the two: tiles when the depth partitions' rectangles together cover more than the kept box
+/// (they overlap: depth slices are long bands across the light's view), else depth partitions
+/// (shaders/shadowfit/fit.comp). Auto: Adaptive for fit-shadowed, Depth for
+/// fit-visible, whose near ground needs the depth partitions' density (tiles raised its mismatch
+/// on the default path from 0.137% to 0.170%). Depth, LightTiles and Adaptive are the fit pass's
+/// values.
 enum class PartitionLayout { Depth = 0, LightTiles = 1, Adaptive = 2, Auto = 3 };
-enum class LightDepth { Projective, Linear };       // thesis §3.3 (matters for the spot light)
-// Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
-// not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
-// is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
-// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
+enum class LightDepth { Projective, Linear };       ///< thesis §3.3 (matters for the spot light)
+/// Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
+/// not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
+/// is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
+/// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
 enum class OutsideFit { Lit, CoarseMap };
 
-// Where the library's blocks, textures and images bind: its own dispatches use these, and
-// LightFitter::glslDefines() hands them to the engine's shaders. Defaults in
-// shadowfit/gpu_contract.h; change any that collide with the engine's.
+/// Where the library's blocks, textures and images bind: its own dispatches use these, and
+/// LightFitter::glslDefines() hands them to the engine's shaders. Defaults in
+/// shadowfit/gpu_contract.h; change any that collide with the engine's.
 struct GpuBindings {
-  unsigned lightBlock = SHADOWFIT_DEFAULT_LIGHT_BINDING;            // uniform (readers) / storage (fit pass)
-  unsigned boundsBlock = SHADOWFIT_DEFAULT_BOUNDS_BINDING;          // storage, the reduction's output
-  unsigned inputUnit = SHADOWFIT_DEFAULT_INPUT_UNIT;                // texture: fit()'s input
-  unsigned coarseDepthUnit = SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT;   // texture: S' raw, the keep test
-  unsigned controlImageUnit = SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT; // image: setKeepReconstructedControl
-  // The lookup's textures (shadowfit/lookup.glsl), bound by the engine.
-  unsigned shadowMapUnit = SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT;       // the set, with comparison
-  unsigned shadowDepthUnit = SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT;   // the set, raw (filters)
-  unsigned shadowLinearUnit = SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT; // the set, GL_LINEAR comparison (Castano)
-  unsigned coarseMapUnit = SHADOWFIT_DEFAULT_COARSE_MAP_UNIT;       // S', with comparison (OutsideFit::CoarseMap)
+  unsigned lightBlock = SHADOWFIT_DEFAULT_LIGHT_BINDING;            ///< uniform (readers) / storage (fit pass)
+  unsigned boundsBlock = SHADOWFIT_DEFAULT_BOUNDS_BINDING;          ///< storage, the reduction's output
+  unsigned inputUnit = SHADOWFIT_DEFAULT_INPUT_UNIT;                ///< texture: fit()'s input
+  unsigned coarseDepthUnit = SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT;   ///< texture: S' raw, the keep test
+  unsigned controlImageUnit = SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT; ///< image: setKeepReconstructedControl
+  /// The lookup's textures (shadowfit/lookup.glsl), bound by the engine.
+  unsigned shadowMapUnit = SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT;       ///< the set, with comparison
+  unsigned shadowDepthUnit = SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT;   ///< the set, raw (filters)
+  unsigned shadowLinearUnit = SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT; ///< the set, GL_LINEAR comparison (Castano)
+  unsigned coarseMapUnit = SHADOWFIT_DEFAULT_COARSE_MAP_UNIT;       ///< S', with comparison (OutsideFit::CoarseMap)
 };
 
-// The lookup's bias (shadowfit/lookup.glsl), in units of the fitted texel's world size at the
-// receiver, so it follows the fit: the receiver moves along its normal by normalOffset * (1 - N.L)
-// texels, then toward the light by constant + slope * tan(theta) texels.
+/// The lookup's bias (shadowfit/lookup.glsl), in units of the fitted texel's world size at the
+/// receiver, so it follows the fit: the receiver moves along its normal by normalOffset * (1 - N.L)
+/// texels, then toward the light by constant + slope * tan(theta) texels.
 struct ShadowBias {
   float constantTexels = 0.5f;
   float slopeTexels = 1.0f;
@@ -102,65 +103,65 @@ struct LightFitSettings {
   DepthRange depthRange = DepthRange::Scene;
   LightDepth lightDepth = LightDepth::Projective;
   OutsideFit outside = OutsideFit::Lit;
-  int shadowResolution = 2048;  // texels per side of every layer of the set (the one owner)
-  int coarseDivisor = 4;        // S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
-  // Texels kept around the kept pixels: at least the filter's footprint plus one.
+  int shadowResolution = 2048;  ///< texels per side of every layer of the set (the one owner)
+  int coarseDivisor = 4;        ///< S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
+  /// Texels kept around the kept pixels: at least the filter's footprint plus one.
   float paddingTexels = 2.0f;
-  ShadowFilter filter;          // the lookup's post-filter (thesis §4.3)
+  ShadowFilter filter;          ///< the lookup's post-filter (thesis §4.3)
   ShadowBias bias;
-  // The blend band between layers, a fraction of a layer's half width (0: off): near a layer's
-  // edge the lookup mixes in the next finest layer that holds the receiver, hiding the seam.
+  /// The blend band between layers, a fraction of a layer's half width (0: off): near a layer's
+  /// edge the lookup mixes in the next finest layer that holds the receiver, hiding the seam.
   float layerBlend = 0.0f;
   GpuBindings bindings;
-  // Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
-  // partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
+  /// Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
+  /// partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
-  float splitLambda = 0.5f;  // Cascades: the practical split's blend of log and uniform
-  PartitionLayout layout = PartitionLayout::Auto;  // fit-visible / fit-shadowed with partitions > 1
+  float splitLambda = 0.5f;  ///< Cascades: the practical split's blend of log and uniform
+  PartitionLayout layout = PartitionLayout::Auto;  ///< fit-visible / fit-shadowed with partitions > 1
 };
 
-// One layer of the set as the fit left it (read back for tests and tools).
+/// One layer of the set as the fit left it (read back for tests and tools).
 struct LightLayer {
   LightCrop crop;
-  bool used = true;        // false: no kept pixel fell in this partition; it draws nothing
-  LightBounds bounds;      // the reduced box of its kept pixels
-  float farSplit = 0.0f;   // depth partitions and cascades: the far end of its slice, in view depth
+  bool used = true;        ///< false: no kept pixel fell in this partition; it draws nothing
+  LightBounds bounds;      ///< the reduced box of its kept pixels
+  float farSplit = 0.0f;   ///< depth partitions and cascades: the far end of its slice, in view depth
 };
 
 const char* toString(FitTechnique technique);
 
 class LightFitter {
  public:
-  // Needs a current OpenGL 4.5 context; compiles what the settings need. Throws
-  // std::invalid_argument for settings it cannot serve (partitions outside 1..kMaxLayers, or
-  // more than one with SceneBounds or the CPU reduction).
+  /// Needs a current OpenGL 4.5 context; compiles what the settings need. Throws
+  /// std::invalid_argument for settings it cannot serve (partitions outside 1..kMaxLayers, or
+  /// more than one with SceneBounds or the CPU reduction).
   explicit LightFitter(const LightFitSettings& settings);
   ~LightFitter();
   LightFitter(const LightFitter&) = delete;
   LightFitter& operator=(const LightFitter&) = delete;
 
-  // Uploads the scene fit and resets the crop to identity (what SceneBounds keeps).
+  /// Uploads the scene fit and resets the crop to identity (what SceneBounds keeps).
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
   bool needsCoarsePass() const { return settings_.technique == FitTechnique::ShadowedPixels; }
-  // Whether fit() reduces anything: false for SceneBounds and Cascades (crops set in beginFrame).
+  /// Whether fit() reduces anything: false for SceneBounds and Cascades (crops set in beginFrame).
   bool analysesView() const {
     return settings_.technique == FitTechnique::VisiblePixels || settings_.technique == FitTechnique::ShadowedPixels;
   }
-  // Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
-  // Does nothing unless analysesView(). For CameraDepth, `input` is a GL_TEXTURE_2D depth texture
-  // of the camera whose clip-from-world was given to beginFrame(); depth 1 is sky.
-  // GL state: it dispatches compute work, issues the memory barriers its readers need
-  // (storage, uniform and buffer-update), and leaves every binding as it found it: the current
-  // program, the uniform and storage buffers at bindings().lightBlock / boundsBlock (indexed and
-  // generic), the 2D texture and sampler on inputUnit and coarseDepthUnit, and the image on
-  // controlImageUnit. beginFrame() and the read* functions use direct state access only.
+  /// Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
+  /// Does nothing unless analysesView(). For CameraDepth, `input` is a GL_TEXTURE_2D depth texture
+  /// of the camera whose clip-from-world was given to beginFrame(); depth 1 is sky.
+  /// GL state: it dispatches compute work, issues the memory barriers its readers need
+  /// (storage, uniform and buffer-update), and leaves every binding as it found it: the current
+  /// program, the uniform and storage buffers at bindings().lightBlock / boundsBlock (indexed and
+  /// generic), the 2D texture and sampler on inputUnit and coarseDepthUnit, and the image on
+  /// controlImageUnit. beginFrame() and the read* functions use direct state access only.
   void fit(unsigned input, int width, int height);
-  // Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests);
-  // restores the GL state as fit() does.
+  /// Runs only the fit pass on bounds computed elsewhere (an engine's own reduction, or tests);
+  /// restores the GL state as fit() does.
   void fitBounds(const LightBounds& bounds);
-  // Binds what a control pass (shadowfit/keep_pixel.glsl) needs when an engine writes the control
-  // texture itself: the light buffer at bindings().lightBlock and, for fit-shadowed, S' raw on
-  // coarseDepthUnit. Those bindings stay: that is its purpose.
+  /// Binds what a control pass (shadowfit/keep_pixel.glsl) needs when an engine writes the control
+  /// texture itself: the light buffer at bindings().lightBlock and, for fit-shadowed, S' raw on
+  /// coarseDepthUnit. Those bindings stay: that is its purpose.
   void bindKeepTest() const;
 
   unsigned lightBuffer() const;
@@ -168,56 +169,56 @@ class LightFitter {
   unsigned coarseFramebuffer() const;
   unsigned coarseMap() const;
   int coarseResolution() const;
-  // S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
+  /// S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
   unsigned boundsBuffer() const;
   const LightFitSettings& settings() const { return settings_; }
   const GpuBindings& bindings() const { return settings_.bindings; }
-  // The padding is at least the filter's footprint plus one texel.
+  /// The padding is at least the filter's footprint plus one texel.
   CropSettings cropSettings() const;
 
   int layerCount() const { return settings_.partitions; }
-  // settings().layout with Auto resolved for the technique.
+  /// settings().layout with Auto resolved for the technique.
   PartitionLayout layout() const;
-  // The reduction's result read back (tests and tools only: they wait for the GPU).
+  /// The reduction's result read back (tests and tools only: they wait for the GPU).
   LightBounds readBounds(int layer = 0) const;
-  // Sets of K > 1: the box of every kept pixel, its view-depth range (in min.x, max.x), a tile's
-  // box, and whether this frame's layers are the tiles (else the depth partitions).
+  /// Sets of K > 1: the box of every kept pixel, its view-depth range (in min.x, max.x), a tile's
+  /// box, and whether this frame's layers are the tiles (else the depth partitions).
   LightBounds readKeptBounds() const;
   LightBounds readDepthRange() const;
   LightBounds readTileBounds(int tile) const;
   bool readUsesTiles() const;
   LightCrop readCrop(int layer = 0) const;
   std::vector<LightLayer> readLayers() const;
-  // For a display in a frame loop (the viewer's): copies this frame's layers aside on the GPU and
-  // returns the newest earlier copy the GPU has finished, a frame or two late, never waiting;
-  // empty until one has finished. Call after fit().
+  /// For a display in a frame loop (the viewer's): copies this frame's layers aside on the GPU and
+  /// returns the newest earlier copy the GPU has finished, a frame or two late, never waiting;
+  /// empty until one has finished. Call after fit().
   std::optional<std::vector<LightLayer>> recentLayers();
-  // CameraDepth source only: the per-pixel control texels the reduction computed in its last
-  // fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
-  // control.frag writes). Requires setKeepReconstructedControl(true).
+  /// CameraDepth source only: the per-pixel control texels the reduction computed in its last
+  /// fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
+  /// control.frag writes). Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
   void setKeepReconstructedControl(bool keep);
 
-  // The #define lines an engine's shaders put after #version, before including the library's
-  // GLSL: the filter (SHADOWFIT_FILTER_*), linear light depth (SHADOWFIT_LINEAR_DEPTH), the keep
-  // test's S' (SHADOWFIT_FIT_SHADOWED), the S' fallback of OutsideFit::CoarseMap
-  // (SHADOWFIT_OUTSIDE_COARSE_MAP) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
+  /// The `#define` lines an engine's shaders put after `#version`, before including the library's
+  /// GLSL: the filter (SHADOWFIT_FILTER_*), linear light depth (SHADOWFIT_LINEAR_DEPTH), the keep
+  /// test's S' (SHADOWFIT_FIT_SHADOWED), the S' fallback of OutsideFit::CoarseMap
+  /// (SHADOWFIT_OUTSIDE_COARSE_MAP) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
   std::string glslDefines() const;
 
-  // The text of one of the library's GLSL files, e.g. "shadowfit/lookup.glsl" (throws
-  // std::invalid_argument for another name), for an engine's own #include handling; the same
-  // files are installed under share/shadowfit/glsl.
+  /// The text of one of the library's GLSL files, e.g. "shadowfit/lookup.glsl" (throws
+  /// std::invalid_argument for another name), for an engine's own `#include` handling; the same
+  /// files are installed under share/shadowfit/glsl.
   static std::string glslSource(const std::string& path);
-  // The names of all of them.
+  /// The names of all of them.
   static std::vector<std::string> glslFiles();
 
  private:
-  void runFitPass();  // bounds buffer -> crop in the light buffer (fit.comp)
+  void runFitPass();  ///< bounds buffer -> crop in the light buffer (fit.comp)
 
   struct Impl;
   LightFitSettings settings_;
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace shadowfit
+}  ///< namespace shadowfit

@@ -1,5 +1,6 @@
-// Post-filters of the shadow comparison (thesis §4.3), as the lookup GLSL
-// (shaders/shadowfit/filters.glsl) implements them.
+/// @file
+/// Post-filters of the shadow comparison (thesis §4.3), as the lookup GLSL
+/// (shaders/shadowfit/filters.glsl) implements them.
 #pragma once
 
 #include <optional>
@@ -9,20 +10,20 @@
 namespace shadowfit {
 
 struct ShadowFilter {
-  // Castano: the hardware-bilinear kernels of The Witness, 5 x 5 from 9 taps, 7 x 7 from 16.
+  /// Castano: the hardware-bilinear kernels of The Witness, 5 x 5 from 9 taps, 7 x 7 from 16.
   enum class Kind { Point, Bilinear, Pcf, Gaussian, Castano };
   Kind kind = Kind::Point;
-  int size = 1;  // N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
+  int size = 1;  ///< N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
 
-  // "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7".
+  /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7".
   std::string name() const;
   static std::optional<ShadowFilter> parse(const std::string& name);
   static std::vector<std::string> names();
-  // Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with it.
+  /// Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with it.
   float radiusTexels() const;
-  // GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point), SHADOWFIT_FILTER_GAUSSIAN and
-  // SHADOWFIT_FILTER_CASTANO.
+  /// GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point), SHADOWFIT_FILTER_GAUSSIAN and
+  /// SHADOWFIT_FILTER_CASTANO.
   std::string glslDefines() const;
 };
 
-}  // namespace shadowfit
+}  ///< namespace shadowfit

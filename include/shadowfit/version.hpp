@@ -1,9 +1,10 @@
-// shadowfit's version, as set in CMakeLists.txt.
+/// @file
+/// shadowfit's version, as set in CMakeLists.txt.
 #pragma once
 
 namespace shadowfit {
 
-// "MAJOR.MINOR.PATCH"
+/// "MAJOR.MINOR.PATCH"
 const char* version();
 
-}  // namespace shadowfit
+}  ///< namespace shadowfit

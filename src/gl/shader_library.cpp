@@ -2,6 +2,13 @@
 
 #include "gl/embedded_shaders.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <regex>
 #include <set>
@@ -65,6 +72,30 @@ struct Expander {
   }
 };
 
+// With SHADOWFIT_DUMP_SHADERS=DIR every stage the driver compiled is also written there, preprocessed, as
+// FILE-<hash>.<stage> (the same text and defines once), for scripts/check_glsl.sh to run through the
+// Khronos reference compiler: Mesa accepts things other drivers reject.
+void dumpStage(const ShaderStage& stage, const std::string& text) {
+  const char* dir = std::getenv("SHADOWFIT_DUMP_SHADERS");
+  if (dir == nullptr || *dir == '\0') return;
+  // e.g. shadowfit_reduce-0123456789abcdef.comp: the file it came from, a hash of the text.
+  std::string stem = stage.path, extension = ".glsl";
+  if (const std::size_t dot = stem.rfind('.'); dot != std::string::npos) {
+    extension = stem.substr(dot);
+    stem.resize(dot);
+  }
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  char hash[20];
+  std::snprintf(hash, sizeof(hash), "-%016zx", std::hash<std::string>{}(text));
+  const std::filesystem::path path = std::filesystem::path(dir) / (stem + hash + extension);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (std::filesystem::exists(path, error)) return;
+  const std::filesystem::path temporary = path.string() + ".tmp" + std::to_string(getpid());
+  std::ofstream(temporary) << text;
+  std::filesystem::rename(temporary, path, error);  // atomic: test processes run side by side
+}
+
 Shader compileStage(const ShaderLibrary& library, const ShaderStage& stage, std::string_view defines) {
   const PreprocessedShader pre = library.preprocess(stage.path, defines);
   Shader shader(glCreateShader(stage.type));
@@ -81,6 +112,7 @@ Shader compileStage(const ShaderLibrary& library, const ShaderStage& stage, std:
     throw ShaderError("cannot compile " + std::string(stageName(stage.type)) + " shader " + stage.path +
                       ":\n" + ShaderLibrary::translateLog(log.c_str(), pre.files));
   }
+  dumpStage(stage, pre.text);
   return shader;
 }
 
