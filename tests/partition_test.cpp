@@ -225,7 +225,7 @@ TEST(Partitions, BlendBandMixesLayersOnlyNearALayersEdge) {
   const test::TracedFrame b = blended.frame(8.0);
   const std::vector<LightLayer> layers = blended.renderer().fitter().readLayers();
   const glm::mat4 clipFromWorld = blended.renderer().lightTransform().clipFromWorld();
-  const float inner = 1.0f - 2.0f * 4.0f / 512.0f;  // pcf3's footprint (shadow_lookup.glsl) at 512^2
+  const float inner = 1.0f - 2.0f * 4.0f / 512.0f;  // pcf3's footprint (shadowfit/lookup.glsl) at 512^2
   int changed = 0, changedInside = 0;
   for (std::size_t i = 0; i < a.samples.position.size(); ++i) {
     if (!a.samples.isReceiver(i)) continue;
