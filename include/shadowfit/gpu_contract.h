@@ -12,28 +12,28 @@
 #ifndef SHADOWFIT_GPU_CONTRACT_H
 #define SHADOWFIT_GPU_CONTRACT_H
 
-/* Layers of a shadow-map set: the arrays of the light buffer and of the bounds buffer. */
+/** Layers of a shadow-map set at most: the arrays of the light buffer and of the bounds buffer. */
 #define SHADOWFIT_MAX_LAYERS 8
 
-/* The light buffer (ShadowfitLight in shadowfit/light_space.glsl): a uniform block for every
+/** The light buffer (ShadowfitLight in shadowfit/light_space.glsl): a uniform block for every
  * reader, a storage block for the fit pass that writes it. */
 #define SHADOWFIT_DEFAULT_LIGHT_BINDING 3
-/* The reduction's bounds (shadowfit/bounds_buffer.glsl), a storage block. */
+/** The reduction's bounds (shadowfit/bounds_buffer.glsl), a storage block. */
 #define SHADOWFIT_DEFAULT_BOUNDS_BINDING 4
-/* The reduction's input: the camera depth or the control texture. */
+/** The reduction's input: the camera depth or the control texture. */
 #define SHADOWFIT_DEFAULT_INPUT_UNIT 4
-/* S' read raw by the fit-shadowed keep test (shadowfit/keep_pixel.glsl). */
+/** S' read raw by the fit-shadowed keep test (shadowfit/keep_pixel.glsl). */
 #define SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT 3
-/* The reduction's copy of the control texels (LightFitter::setKeepReconstructedControl). */
+/** The reduction's copy of the control texels (LightFitter::setKeepReconstructedControl). */
 #define SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT 0
 
 /* The lookup (shadowfit/lookup.glsl), bound by the engine: the shadow-map set as a
  * sampler2DArrayShadow (GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL, nearest), the same texture without
  * comparison for the filters, with comparison and GL_LINEAR for Castano's kernels, and S' with
  * comparison where lookups outside the fit ask it (OutsideFit::CoarseMap). */
-#define SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT 0
-#define SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT 5
-#define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 6
-#define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 2
+#define SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT 0     /**< the set, with comparison */
+#define SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT 5   /**< the set, raw (filters) */
+#define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 6  /**< the set, GL_LINEAR comparison (Castano) */
+#define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 2     /**< S', with comparison (OutsideFit::CoarseMap) */
 
 #endif

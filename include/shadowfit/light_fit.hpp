@@ -16,15 +16,16 @@ namespace shadowfit {
 struct LightTransform {
   glm::mat4 lightFromWorld{1.0f};  ///< the light's view: looks down -z
   glm::mat4 clipFromLight{1.0f};   ///< orthographic (sun) or perspective (spot) projection
-  float nearPlane = 0.0f;          ///< distances along the light's view axis
-  float farPlane = 1.0f;
+  float nearPlane = 0.0f;          ///< distance of the near plane along the light's view axis
+  float farPlane = 1.0f;           ///< distance of the far plane along the light's view axis
   /// World-space size of one shadow-map texel at light-view distance d is
   /// texelSizeAt0 + texelSizePerDistance * d, for a map of `resolution` texels per side. The
   /// shading pass uses it to scale its bias with the fit.
-  float texelSizeAt0 = 0.0f;
-  float texelSizePerDistance = 0.0f;
+  float texelSizeAt0 = 0.0f;          ///< the texel size at distance 0 (the sun's only term)
+  float texelSizePerDistance = 0.0f;  ///< its growth per unit of distance (the spot's)
   bool perspective = false;  ///< spot: perspective projection; sun: orthographic
 
+  /// The scene fit's clip from world: clipFromLight * lightFromWorld.
   glm::mat4 clipFromWorld() const { return clipFromLight * lightFromWorld; }
 };
 
@@ -39,4 +40,4 @@ glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float r
 /// inside the bounds). `resolution` is the shadow map's size in texels per side.
 LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, int resolution);
 
-}  ///< namespace shadowfit
+}  // namespace shadowfit

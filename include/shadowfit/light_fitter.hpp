@@ -39,22 +39,29 @@
 
 namespace shadowfit {
 
+/// Which pixels the shadow map is fitted to (the technique).
 enum class FitTechnique {
   SceneBounds,     ///< "basic": the thesis' Ch. 2 baseline, no reduction
   VisiblePixels,   ///< "fit-visible", thesis §3.1
   ShadowedPixels,  ///< "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
   Cascades,        ///< "csm": stable cascades over the camera's depth range, no reduction
 };
+/// Where the reduction reads the camera's pixels from (thesis §4.1).
 enum class ControlSource {
   ControlTexture,  ///< the thesis' control texture of light coordinates, written by a camera pass
   CameraDepth,     ///< positions reconstructed from the camera depth inside the reduction
 };
+/// How the bounding box of the kept pixels is reduced (thesis §4.2, Table 4-1).
 enum class Reduction {
   GpuMultiGroup,   ///< many pixels per invocation, shared-memory combine, one atomic per group
   GpuSingleGroup,  ///< the thesis' single 1024-thread group (§4.2)
   Cpu,             ///< read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
 };
-enum class DepthRange { Scene, Tight };             ///< thesis §3.4
+/// The light's near/far planes (thesis §3.4).
+enum class DepthRange {
+  Scene,  ///< the scene fit's near/far
+  Tight,  ///< the kept pixels' depth extent; casters in front are pancaked (GL_DEPTH_CLAMP)
+};
 /// How a set of K > 1 layers splits the kept pixels (include/shadowfit/partitions.hpp): by view
 /// depth (SDSM's partitions), into a grid of light-space tiles over their box, or per frame one of
 /// the two: tiles when the depth partitions' rectangles together cover more than the kept box
@@ -63,13 +70,25 @@ enum class DepthRange { Scene, Tight };             ///< thesis §3.4
 /// fit-visible, whose near ground needs the depth partitions' density (tiles raised its mismatch
 /// on the default path from 0.137% to 0.170%). Depth, LightTiles and Adaptive are the fit pass's
 /// values.
-enum class PartitionLayout { Depth = 0, LightTiles = 1, Adaptive = 2, Auto = 3 };
-enum class LightDepth { Projective, Linear };       ///< thesis §3.3 (matters for the spot light)
+enum class PartitionLayout {
+  Depth = 0,       ///< SDSM's log split of the kept view-depth range
+  LightTiles = 1,  ///< a grid of light-space tiles over the kept box
+  Adaptive = 2,    ///< per frame, tiles where the depth partitions overlap
+  Auto = 3,        ///< Adaptive for fit-shadowed, Depth for fit-visible
+};
+/// The light depth stored in the map (thesis §3.3; matters for the spot light).
+enum class LightDepth {
+  Projective,  ///< the projection's z / w
+  Linear,      ///< distance along the light's axis, uniform over [near, far] (gl_FragDepth)
+};
 /// Fit-shadowed lookups outside the crop. Lit is the default: the crop holds every pixel S' did
 /// not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
 /// is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
 /// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
-enum class OutsideFit { Lit, CoarseMap };
+enum class OutsideFit {
+  Lit,        ///< outside every layer is lit
+  CoarseMap,  ///< outside every layer asks S'
+};
 
 /// Where the library's blocks, textures and images bind: its own dispatches use these, and
 /// LightFitter::glslDefines() hands them to the engine's shaders. Defaults in
@@ -91,28 +110,29 @@ struct GpuBindings {
 /// receiver, so it follows the fit: the receiver moves along its normal by normalOffset * (1 - N.L)
 /// texels, then toward the light by constant + slope * tan(theta) texels.
 struct ShadowBias {
-  float constantTexels = 0.5f;
-  float slopeTexels = 1.0f;
-  float normalOffsetTexels = 0.0f;
+  float constantTexels = 0.5f;      ///< toward the light, in fitted texels
+  float slopeTexels = 1.0f;         ///< toward the light, in fitted texels per tan(theta)
+  float normalOffsetTexels = 0.0f;  ///< along the normal, in fitted texels times (1 - N.L)
 };
 
+/// Everything a LightFitter serves: the technique, the set, the lookup and the bindings.
 struct LightFitSettings {
-  FitTechnique technique = FitTechnique::SceneBounds;
-  ControlSource source = ControlSource::CameraDepth;
-  Reduction reduction = Reduction::GpuMultiGroup;
-  DepthRange depthRange = DepthRange::Scene;
-  LightDepth lightDepth = LightDepth::Projective;
-  OutsideFit outside = OutsideFit::Lit;
+  FitTechnique technique = FitTechnique::SceneBounds;  ///< the fit
+  ControlSource source = ControlSource::CameraDepth;   ///< what fit() reads
+  Reduction reduction = Reduction::GpuMultiGroup;      ///< how it reduces
+  DepthRange depthRange = DepthRange::Scene;           ///< near/far of the crop
+  LightDepth lightDepth = LightDepth::Projective;      ///< depth stored in the map
+  OutsideFit outside = OutsideFit::Lit;                ///< fit-shadowed lookups outside every layer
   int shadowResolution = 2048;  ///< texels per side of every layer of the set (the one owner)
   int coarseDivisor = 4;        ///< S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
   /// Texels kept around the kept pixels: at least the filter's footprint plus one.
   float paddingTexels = 2.0f;
   ShadowFilter filter;          ///< the lookup's post-filter (thesis §4.3)
-  ShadowBias bias;
+  ShadowBias bias;              ///< the lookup's bias
   /// The blend band between layers, a fraction of a layer's half width (0: off): near a layer's
   /// edge the lookup mixes in the next finest layer that holds the receiver, hiding the seam.
   float layerBlend = 0.0f;
-  GpuBindings bindings;
+  GpuBindings bindings;  ///< where the blocks, textures and images bind
   /// Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
   /// partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
@@ -122,14 +142,16 @@ struct LightFitSettings {
 
 /// One layer of the set as the fit left it (read back for tests and tools).
 struct LightLayer {
-  LightCrop crop;
+  LightCrop crop;          ///< its crop T
   bool used = true;        ///< false: no kept pixel fell in this partition; it draws nothing
   LightBounds bounds;      ///< the reduced box of its kept pixels
   float farSplit = 0.0f;   ///< depth partitions and cascades: the far end of its slice, in view depth
 };
 
+/// "basic", "fit-visible", "fit-shadowed" or "csm".
 const char* toString(FitTechnique technique);
 
+/// The fit on the GPU for one light and one shadow-map set (see the file's description).
 class LightFitter {
  public:
   /// Needs a current OpenGL 4.5 context; compiles what the settings need. Throws
@@ -142,6 +164,7 @@ class LightFitter {
 
   /// Uploads the scene fit and resets the crop to identity (what SceneBounds keeps).
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
+  /// Whether the engine must draw S' (fit-shadowed) before fit().
   bool needsCoarsePass() const { return settings_.technique == FitTechnique::ShadowedPixels; }
   /// Whether fit() reduces anything: false for SceneBounds and Cascades (crops set in beginFrame).
   bool analysesView() const {
@@ -164,31 +187,45 @@ class LightFitter {
   /// coarseDepthUnit. Those bindings stay: that is its purpose.
   void bindKeepTest() const;
 
+  /// The light buffer (ShadowfitLight): bind it at bindings().lightBlock for the shadow pass and
+  /// the lookups.
   unsigned lightBuffer() const;
+  /// S''s light buffer: the scene fit, uncropped, for the coarse pass.
   unsigned coarseLightBuffer() const;
+  /// S''s depth-only framebuffer (fit-shadowed; 0 otherwise).
   unsigned coarseFramebuffer() const;
+  /// S''s depth texture (GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F).
   unsigned coarseMap() const;
+  /// S''s side in texels.
   int coarseResolution() const;
   /// S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
+  /// The reduction's storage buffer (ShadowfitBounds).
   unsigned boundsBuffer() const;
+  /// The settings it was made with.
   const LightFitSettings& settings() const { return settings_; }
+  /// settings().bindings.
   const GpuBindings& bindings() const { return settings_.bindings; }
   /// The padding is at least the filter's footprint plus one texel.
   CropSettings cropSettings() const;
 
+  /// Layers of the set (settings().partitions).
   int layerCount() const { return settings_.partitions; }
   /// settings().layout with Auto resolved for the technique.
   PartitionLayout layout() const;
   /// The reduction's result read back (tests and tools only: they wait for the GPU).
   LightBounds readBounds(int layer = 0) const;
-  /// Sets of K > 1: the box of every kept pixel, its view-depth range (in min.x, max.x), a tile's
-  /// box, and whether this frame's layers are the tiles (else the depth partitions).
+  /// Sets of K > 1: the box of every kept pixel.
   LightBounds readKeptBounds() const;
+  /// Sets of K > 1: the kept pixels' view-depth range, in min.x and max.x.
   LightBounds readDepthRange() const;
+  /// The box of light-space tile `tile` (sets of K > 1 with tiles).
   LightBounds readTileBounds(int tile) const;
+  /// Whether this frame's layers are the light-space tiles (else the depth partitions).
   bool readUsesTiles() const;
+  /// The crop of one layer.
   LightCrop readCrop(int layer = 0) const;
+  /// Every layer of the set.
   std::vector<LightLayer> readLayers() const;
   /// For a display in a frame loop (the viewer's): copies this frame's layers aside on the GPU and
   /// returns the newest earlier copy the GPU has finished, a frame or two late, never waiting;
@@ -198,6 +235,7 @@ class LightFitter {
   /// fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
   /// control.frag writes). Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
+  /// Keep (or stop keeping) reconstructedControl() in fit().
   void setKeepReconstructedControl(bool keep);
 
   /// The `#define` lines an engine's shaders put after `#version`, before including the library's
@@ -221,4 +259,4 @@ class LightFitter {
   std::unique_ptr<Impl> impl_;
 };
 
-}  ///< namespace shadowfit
+}  // namespace shadowfit

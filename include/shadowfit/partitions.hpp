@@ -37,21 +37,23 @@ float logPartitionSplit(float lo, float hi, int k, int count);
 /// farPlane.
 std::vector<float> practicalSplits(float nearPlane, float farPlane, int count, float lambda);
 
+/// What cascadeCrops() splits and how.
 struct CascadeSettings {
-  int count = 4;
+  int count = 4;          ///< cascades (layers), 1..kMaxLayers
   int resolution = 1024;  ///< texels per side of each layer
   float lambda = 0.5f;    ///< the practical split's blend (GPU Gems 3 ch. 10's default)
 };
 
+/// One cascade of cascadeCrops().
 struct Cascade {
   LightCrop crop;         ///< of the scene fit, as the fitted techniques' crops
   float nearDepth = 0.0f;  ///< the slice of the camera frustum, in view depth
-  float farDepth = 0.0f;
+  float farDepth = 0.0f;   ///< the far end of the slice, in view depth
   /// Sun: the texel grid in the light's rotation frame (light view without its translation, so
   /// it does not move when the scene fit's origin does): texel size, and the map's lower-left
   /// corner, a whole number of texels from the frame's origin.
   float texelSize = 0.0f;
-  glm::vec2 lsCorner{0.0f};
+  glm::vec2 lsCorner{0.0f};  ///< sun: the lower-left corner in the rotation frame (see texelSize)
 };
 
 /// One cascade per practical split of the camera frustum given by `cameraClipFromWorld` (a
@@ -62,4 +64,4 @@ struct Cascade {
 std::vector<Cascade> cascadeCrops(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld,
                                   const CascadeSettings& settings);
 
-}  ///< namespace shadowfit
+}  // namespace shadowfit

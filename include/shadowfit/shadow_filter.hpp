@@ -9,15 +9,24 @@
 
 namespace shadowfit {
 
+/// The lookup's post-filter: a kind and a footprint (LightFitSettings::filter).
 struct ShadowFilter {
   /// Castano: the hardware-bilinear kernels of The Witness, 5 x 5 from 9 taps, 7 x 7 from 16.
-  enum class Kind { Point, Bilinear, Pcf, Gaussian, Castano };
-  Kind kind = Kind::Point;
+  enum class Kind {
+    Point,     ///< one comparison
+    Bilinear,  ///< 2 x 2 comparisons, bilinearly weighted (textureGather)
+    Pcf,       ///< N x N comparisons, box-weighted
+    Gaussian,  ///< N x N comparisons, Gaussian-weighted
+    Castano,   ///< N x N from hardware-filtered comparisons
+  };
+  Kind kind = Kind::Point;  ///< which filter
   int size = 1;  ///< N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
 
   /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7".
   std::string name() const;
+  /// The filter of a name(); nullopt for any other text.
   static std::optional<ShadowFilter> parse(const std::string& name);
+  /// Every name parse() accepts.
   static std::vector<std::string> names();
   /// Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with it.
   float radiusTexels() const;
@@ -26,4 +35,4 @@ struct ShadowFilter {
   std::string glslDefines() const;
 };
 
-}  ///< namespace shadowfit
+}  // namespace shadowfit

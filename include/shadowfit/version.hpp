@@ -7,4 +7,4 @@ namespace shadowfit {
 /// "MAJOR.MINOR.PATCH"
 const char* version();
 
-}  ///< namespace shadowfit
+}  // namespace shadowfit
