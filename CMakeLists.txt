@@ -42,6 +42,7 @@ add_library(shadowfit_core STATIC
   src/shadow/light_crop.cpp
   src/shadow/light_fitter.cpp
   src/shadow/gl_binding_guard.cpp
+  src/shadow/names.cpp
   src/shadow/partitions.cpp
   src/shadow/shadow_filter.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)
@@ -119,6 +120,7 @@ add_library(shadowfit_testbed STATIC
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
   src/render/camera.cpp
+  src/render/caster_pass.cpp
   src/render/caster_culling.cpp
   src/render/scene_gpu.cpp
   src/render/renderer.cpp

@@ -148,7 +148,7 @@ struct LightLayer {
   float farSplit = 0.0f;   ///< depth partitions and cascades: the far end of its slice, in view depth
 };
 
-/// "basic", "fit-visible", "fit-shadowed" or "csm".
+/// "basic", "fit-visible", "fit-shadowed" or "csm" (the other names: include/shadowfit/names.hpp).
 const char* toString(FitTechnique technique);
 
 /// The fit on the GPU for one light and one shadow-map set (see the file's description).

@@ -54,9 +54,8 @@ double percentile(std::vector<double> v, double q) {
 std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   std::vector<Config> configs;
   auto add = [&](const std::string& name, FitTechnique technique, const ShadowFilter& filter, int res,
-                 std::optional<Reduction> reduction, int partitions = 1, const std::string& casterPass = {}) {
-    Config c{name, o.renderSettings(res, technique, filter, partitions)};
-    if (!casterPass.empty()) c.settings.casterPass = *parseCasterPass(casterPass);
+                 std::optional<Reduction> reduction) {
+    Config c{name, o.renderSettings(res, technique, filter)};
     if (reduction) c.settings.fit.reduction = *reduction;
     configs.push_back(c);
   };
@@ -73,9 +72,7 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
     add("rectangle on GPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuMultiGroup);
     add("GPU, single group (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuSingleGroup);
   } else {
-    for (const TechniqueSpec& spec : parseTechniqueList(o.techniques))
-      add(spec.name, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter), spec.shadowResolution,
-          std::nullopt, spec.partitions, spec.casterPass);
+    for (const TechniqueSpec& spec : parseTechniqueList(o.techniques)) configs.push_back({spec.name, o.renderSettings(spec)});
   }
   return configs;
 }
@@ -183,11 +180,10 @@ int runSweep(const BenchCommandOptions& options) {
       Point p{std::to_string(res) + "^2", options};
       p.options.shadowResolution = res;
       p.options.techniques.clear();
-      for (const TechniqueSpec& spec : parseTechniqueList(options.techniques))
-        p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.technique + "@" +
-                                (spec.partitions > 1 ? std::to_string(spec.partitions) + "x" : "") + std::to_string(res) +
-                                (spec.filter == "point" ? "" : "/" + spec.filter) +
-                                (spec.casterPass.empty() ? "" : "+" + spec.casterPass);
+      for (TechniqueSpec spec : parseTechniqueList(options.techniques)) {
+        spec.shadowResolution = res;
+        p.options.techniques += (p.options.techniques.empty() ? "" : ",") + spec.text();
+      }
       points.push_back(p);
     }
   }
@@ -306,9 +302,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["technique"] = toString(settings.fit.technique);
   j["shadow_res"] = settings.fit.shadowResolution;
   j["partitions"] = settings.fit.partitions;
-  j["caster_pass"] = settings.casterPass == CasterPass::PerLayer  ? "per-layer"
-                     : settings.casterPass == CasterPass::Layered ? "layered"
-                                                                  : "culled";
+  j["caster_pass"] = toString(settings.casterPass);
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
   j["fps"] = c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0;

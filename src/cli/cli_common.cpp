@@ -56,23 +56,10 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   return s;
 }
 
-std::optional<FitTechnique> parseTechnique(const std::string& name) {
-  for (FitTechnique t : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels,
-                         FitTechnique::Cascades})
-    if (name == toString(t)) return t;
-  return std::nullopt;
-}
-
-const std::vector<std::string>& knownCasterPasses() {
-  static const std::vector<std::string> names = {"per-layer", "layered", "culled"};
-  return names;
-}
-
-std::optional<CasterPass> parseCasterPass(const std::string& name) {
-  if (name == "per-layer") return CasterPass::PerLayer;
-  if (name == "layered") return CasterPass::Layered;
-  if (name == "culled") return CasterPass::Culled;
-  return std::nullopt;
+RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
+  RenderSettings s = renderSettings(spec.shadowResolution, spec.technique, spec.filter, spec.partitions);
+  if (spec.casterPass) s.casterPass = *spec.casterPass;
+  return s;
 }
 
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction) {
@@ -112,15 +99,15 @@ Scene SceneOptions::makeScene() const {
   return std::move(*built);
 }
 
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, const std::string& defaultName) {
-  technique = *parseTechnique(defaultName);
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial) {
+  technique = initial;
   command
       .add_option_function<std::string>(
-          "--technique", [&technique](const std::string& v) { technique = *parseTechnique(v); },
+          "--technique", [&technique](const std::string& v) { technique = *fromString<FitTechnique>(v); },
           "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1; SDSM with --partitions), fit-shadowed (thesis "
           "3.2) or csm (stable cascades)")
-      ->check(CLI::IsMember({"basic", "fit-visible", "fit-shadowed", "csm"}))
-      ->default_str(defaultName);
+      ->check(CLI::IsMember(namesOf<FitTechnique>()))
+      ->default_str(toString(initial));
   command
       .add_option("--partitions", options.fit.partitions,
                   "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm)")
@@ -263,30 +250,25 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             o.sunDirection = glm::normalize(d);
           },
           "Direction the sun's light travels, X,Y,Z (e.g. 0,-1,0 straight down)");
-  auto choice = [&command](const char* name, const char* help, std::map<std::string, int> values, auto setter) {
-    std::vector<std::string> names;
-    for (const auto& [key, value] : values) names.push_back(key);
-    command.add_option_function<std::string>(name, [values, setter](const std::string& v) { setter(values.at(v)); }, help)
-        ->check(CLI::IsMember(names));
+  // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
+  auto choice = [&command](const char* name, const char* help, auto& target) {
+    using Enum = std::remove_reference_t<decltype(target)>;
+    command.add_option_function<std::string>(name, [&target](const std::string& v) { target = *fromString<Enum>(v); }, help)
+        ->check(CLI::IsMember(namesOf<Enum>()));
   };
   choice("--control", "Reduction input: texture (the thesis' control texture) or depth (camera depth; default)",
-         {{"texture", 0}, {"depth", 1}},
-         [&o](int v) { o.fit.source = v == 0 ? ControlSource::ControlTexture : ControlSource::CameraDepth; });
+         o.fit.source);
   choice("--reduce", "Bounding-box reduction: gpu (default), gpu-single-group (the thesis' one group) or cpu",
-         {{"gpu", 0}, {"gpu-single-group", 1}, {"cpu", 2}}, [&o](int v) {
-           o.fit.reduction = v == 0 ? Reduction::GpuMultiGroup : v == 1 ? Reduction::GpuSingleGroup : Reduction::Cpu;
-         });
+         o.fit.reduction);
   choice("--depth-range", "Light near/far: scene (default) or tight (kept pixels' z extent, casters pancaked)",
-         {{"scene", 0}, {"tight", 1}}, [&o](int v) { o.fit.depthRange = v == 0 ? DepthRange::Scene : DepthRange::Tight; });
+         o.fit.depthRange);
   choice("--light-depth", "Spot light depth: projective (default) or linear (the thesis' uniform depth)",
-         {{"projective", 0}, {"linear", 1}},
-         [&o](int v) { o.fit.lightDepth = v == 0 ? LightDepth::Projective : LightDepth::Linear; });
+         o.fit.lightDepth);
   choice("--partition-layout",
          "How fit-visible / fit-shadowed split K > 1 layers: depth (view-depth partitions, SDSM), tiles (a grid "
          "of light-space tiles over the kept pixels), adaptive (tiles where the depth partitions overlap) or auto "
          "(default: adaptive for fit-shadowed, depth for fit-visible)",
-         {{"depth", 0}, {"tiles", 1}, {"adaptive", 2}, {"auto", 3}},
-         [&o](int v) { o.fit.layout = static_cast<PartitionLayout>(v); });
+         o.fit.layout);
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(CLI::Range(0.0, 1.0))
@@ -301,9 +283,8 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "--caster-pass", [&o](const std::string& v) { o.casterPass = *parseCasterPass(v); },
           "Shadow pass over K layers: per-layer (K passes; default), layered (one pass, gl_Layer) or culled (K "
           "passes of the instances a GPU cull kept per layer)")
-      ->check(CLI::IsMember(knownCasterPasses()));
-  choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')",
-         {{"coarse", 0}, {"lit", 1}}, [&o](int v) { o.fit.outside = v == 0 ? OutsideFit::CoarseMap : OutsideFit::Lit; });
+      ->check(CLI::IsMember(casterPassNames()));
+  choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.outside);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();

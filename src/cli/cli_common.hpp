@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render/renderer.hpp"
+#include "render/technique_spec.hpp"
 #include "scene/builtin_scenes.hpp"
 
 #include <CLI/CLI.hpp>
@@ -53,6 +54,8 @@ struct SceneOptions {
   // RenderSettings with this size, light and fitting options, for a set of `partitions` layers.
   RenderSettings renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter = ShadowFilter{},
                                 int partitions = 1) const;
+  // ... for one entry of a technique list (its caster pass, if it names one, over --caster-pass).
+  RenderSettings renderSettings(const TechniqueSpec& spec) const;
   // The built-in scene or the scene file, with --camera and --light-dir applied; a bad file throws
   // CommandError naming it. A loaded file's notes (unsupported features) go to stderr once.
   Scene makeScene() const;
@@ -63,17 +66,12 @@ struct SceneOptions {
 // fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, --caster-pass, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
-// "basic" -> SceneBounds, "fit-visible", "fit-shadowed", "csm"; nullopt for anything else.
-std::optional<FitTechnique> parseTechnique(const std::string& name);
-// "per-layer", "layered", "culled" (--caster-pass and the "+PASS" suffix of a technique entry).
-const std::vector<std::string>& knownCasterPasses();
-std::optional<CasterPass> parseCasterPass(const std::string& name);
 // Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
 // reduction serves one), or empty when they can.
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, const std::string& defaultName);
+void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);
 // Adds --filter (ShadowFilter::names()).
 void addFilterOption(CLI::App& command, ShadowFilter& filter);
 // Adds --out with the given default.

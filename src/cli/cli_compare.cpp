@@ -105,10 +105,7 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     TechniqueRun run;
     run.result.spec = spec;
     run.result.imageFolder = folderName(spec.name);
-    RenderSettings settings =
-        options.renderSettings(spec.shadowResolution, *parseTechnique(spec.technique), *ShadowFilter::parse(spec.filter),
-                               spec.partitions);
-    if (!spec.casterPass.empty()) settings.casterPass = *parseCasterPass(spec.casterPass);
+    RenderSettings settings = options.renderSettings(spec);
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
     run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);

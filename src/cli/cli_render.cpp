@@ -122,7 +122,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
       "render", "Render frames of the animation to PNG files (frame_NNNN.png) and each frame's fitted layers to layers.json");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
-  addTechniqueOption(*command, options->technique, *options, "basic");
+  addTechniqueOption(*command, options->technique, *options, FitTechnique::SceneBounds);
   addFilterOption(*command, options->filter);
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");

@@ -24,7 +24,7 @@ CommandRunner addViewCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   addSceneOptions(*command, *o);
-  addTechniqueOption(*command, o->technique, *o, "fit-shadowed");
+  addTechniqueOption(*command, o->technique, *o, FitTechnique::ShadowedPixels);
   addFilterOption(*command, o->filter);
   addShadowResOption(*command, o->shadowResolution);
   command->add_flag("--inset", o->inset, "Start with the shadow-map inset shown");

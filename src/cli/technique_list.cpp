@@ -17,21 +17,7 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 }  // namespace
-
-const std::vector<std::string>& knownTechniques() {
-  static const std::vector<std::string> names = {"basic", "fit-visible", "fit-shadowed", "csm"};
-  return names;
-}
-
-const std::vector<std::string>& knownFilters() {
-  static const std::vector<std::string> names = ShadowFilter::names();
-  return names;
-}
 
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   std::vector<TechniqueSpec> specs;
@@ -46,15 +32,16 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
       throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER][+PASS], got '" + entry + "'");
     TechniqueSpec spec;
     spec.name = entry;
-    spec.technique = entry.substr(0, at);
+    const std::string technique = entry.substr(0, at);
     // "+PASS" at the end: this entry's caster pass (what bench compares within one run).
     std::string body = entry;
     if (const std::size_t plus = entry.find('+', at); plus != std::string::npos) {
-      spec.casterPass = entry.substr(plus + 1);
+      const std::string pass = entry.substr(plus + 1);
       body = entry.substr(0, plus);
-      if (!contains(knownCasterPasses(), spec.casterPass))
-        throw std::invalid_argument("unknown caster pass '" + spec.casterPass + "' in '" + entry + "' (known: " +
-                                    joined(knownCasterPasses()) + ")");
+      spec.casterPass = parseCasterPass(pass);
+      if (!spec.casterPass)
+        throw std::invalid_argument("unknown caster pass '" + pass + "' in '" + entry + "' (known: " +
+                                    joined(casterPassNames()) + ")");
     }
     const std::size_t slash = body.find('/', at);
     std::string resolution = body.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);
@@ -68,16 +55,20 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
         throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxLayers) + ", got '" +
                                     count + "'");
     }
-    if (slash != std::string::npos) spec.filter = body.substr(slash + 1);
-    if (!contains(knownTechniques(), spec.technique))
-      throw std::invalid_argument("unknown technique '" + spec.technique + "' in '" + entry + "' (known: " +
-                                  joined(knownTechniques()) + ")");
+    const std::string filter = slash != std::string::npos ? body.substr(slash + 1) : "point";
+    if (const std::optional<FitTechnique> t = fromString<FitTechnique>(technique))
+      spec.technique = *t;
+    else
+      throw std::invalid_argument("unknown technique '" + technique + "' in '" + entry + "' (known: " +
+                                  joined(namesOf<FitTechnique>()) + ")");
     if (const std::string problem = checkShadowResolution(resolution); !problem.empty())
       throw std::invalid_argument("shadow resolution in '" + entry + "' " + problem);
     spec.shadowResolution = std::stoi(resolution);
-    if (!contains(knownFilters(), spec.filter))
-      throw std::invalid_argument("unknown filter '" + spec.filter + "' in '" + entry + "' (known: " +
-                                  joined(knownFilters()) + ")");
+    if (const std::optional<ShadowFilter> f = ShadowFilter::parse(filter))
+      spec.filter = *f;
+    else
+      throw std::invalid_argument("unknown filter '" + filter + "' in '" + entry + "' (known: " +
+                                  joined(ShadowFilter::names()) + ")");
     if (!seen.insert(entry).second) throw std::invalid_argument("'" + entry + "' is listed twice");
     specs.push_back(spec);
   }
@@ -86,7 +77,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
 
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction) {
   for (const TechniqueSpec& spec : specs)
-    if (const std::string problem = partitionProblem(*parseTechnique(spec.technique), spec.partitions, reduction);
+    if (const std::string problem = partitionProblem(spec.technique, spec.partitions, reduction);
         !problem.empty())
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
 }

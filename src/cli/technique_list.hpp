@@ -3,7 +3,7 @@
 // "+PASS" for an entry's own caster pass (csm@4x1024+culled).
 #pragma once
 
-#include "report/compare_report.hpp"
+#include "render/technique_spec.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 
@@ -18,8 +18,5 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 // Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
 // `reduction` (see partitionProblem: basic with K > 1, the CPU reduction with K > 1).
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction);
-
-const std::vector<std::string>& knownTechniques();
-const std::vector<std::string>& knownFilters();
 
 }  // namespace shadowfit::cli

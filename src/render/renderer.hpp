@@ -9,6 +9,7 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 #include "render/camera.hpp"
+#include "render/caster_pass.hpp"
 #include "render/caster_culling.hpp"
 #include "render/pass_timers.hpp"
 #include "render/scene_gpu.hpp"
@@ -23,13 +24,6 @@
 
 namespace shadowfit {
 
-// How the shadow pass draws the casters into a set of K layers (both stay GPU-resident; see
-// README "Casters per layer" for what each costs).
-enum class CasterPass {
-  PerLayer,  // K passes, each every caster into one layer (its crop clips the rest)
-  Layered,   // one pass: every caster drawn K times, gl_Layer from the vertex stage
-  Culled,    // K passes, each drawing only the static instances a GPU cull pass kept for it
-};
 
 struct RenderSettings {
   int width = 1280;

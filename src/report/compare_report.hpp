@@ -4,6 +4,7 @@
 #pragma once
 
 #include "reference/shadow_metrics.hpp"
+#include "render/technique_spec.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,20 +12,6 @@
 #include <vector>
 
 namespace shadowfit {
-
-struct TechniqueSpec {
-  std::string name;                // as given: "basic@2048", "fit-shadowed@4x1024/pcf5"
-  std::string technique = "basic";
-  int shadowResolution = 2048;     // per layer
-  int partitions = 1;              // layers of the set (K)
-  std::string filter = "point";
-  std::string casterPass;          // "+PASS" of the entry, empty for the command's --caster-pass
-
-  // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
-  long long texelBudget() const {
-    return static_cast<long long>(partitions) * shadowResolution * shadowResolution;
-  }
-};
 
 struct TechniqueResult {
   TechniqueSpec spec;

@@ -12,11 +12,11 @@ namespace {
 nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetrics& m) {
   nlohmann::ordered_json j;
   j["name"] = spec.name;
-  j["technique"] = spec.technique;
+  j["technique"] = toString(spec.technique);
   j["shadow_res"] = spec.shadowResolution;
   j["partitions"] = spec.partitions;
   j["texel_budget"] = spec.texelBudget();
-  j["filter"] = spec.filter;
+  j["filter"] = spec.filter.name();
   j["receivers"] = m.receivers;
   j["mismatch"] = m.mismatch;
   j["false_lit"] = m.falseLit;

@@ -119,16 +119,6 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 
 }  // namespace
 
-const char* toString(FitTechnique technique) {
-  switch (technique) {
-    case FitTechnique::SceneBounds: return "basic";
-    case FitTechnique::VisiblePixels: return "fit-visible";
-    case FitTechnique::ShadowedPixels: return "fit-shadowed";
-    case FitTechnique::Cascades: return "csm";
-  }
-  return "?";
-}
-
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
   gl::Texture coarseMap, controlCopy;

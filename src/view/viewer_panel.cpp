@@ -7,6 +7,7 @@
 
 #include <epoxy/gl.h>
 #include <imgui.h>
+#include <shadowfit/names.hpp>
 
 #include <glm/gtc/constants.hpp>
 
@@ -15,6 +16,8 @@
 #include <cstdio>
 #include <numeric>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace shadowfit {
 
@@ -126,8 +129,13 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
                    ImVec2(260, 50));  // a fixed width: -1 collapses in an auto-resizing window
 
   int technique = static_cast<int>(indexOf(kViewerTechniques, state.settings.fit.technique));
-  const char* techniques[] = {"basic (1)", "fit-visible (2)", "fit-shadowed (3)", "csm (4)"};
-  if (ImGui::Combo("technique", &technique, techniques, 4)) state.setTechnique(kViewerTechniques[static_cast<std::size_t>(technique)]);
+  std::vector<std::string> labels;  // "fit-visible (2)": the name and its key
+  std::vector<const char*> techniques;
+  for (std::size_t i = 0; i < kViewerTechniques.size(); ++i)
+    labels.push_back(std::string(toString(kViewerTechniques[i])) + " (" + std::to_string(i + 1) + ")");
+  for (const std::string& label : labels) techniques.push_back(label.c_str());
+  if (ImGui::Combo("technique", &technique, techniques.data(), static_cast<int>(techniques.size())))
+    state.setTechnique(kViewerTechniques[static_cast<std::size_t>(technique)]);
   int partitions = static_cast<int>(indexOf(kViewerLayerCounts, state.settings.fit.partitions));
   const char* partitionNames[] = {"1", "2", "4", "8"};
   if (ImGui::Combo("layers (K)", &partitions, partitionNames, 4))
@@ -149,22 +157,24 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   const char* lights[] = {"sun", "spot"};
   if (ImGui::Combo("light (L)", &light, lights, 2)) state.settings.light = light == 0 ? LightType::Sun : LightType::Spot, state.dirty = true;
   if (ImGui::CollapsingHeader("fitting options and bias")) {
-    auto choice = [&state](const char* label, int current, std::initializer_list<const char*> names, auto apply) {
-      std::vector<const char*> items(names);
-      if (ImGui::Combo(label, &current, items.data(), static_cast<int>(items.size()))) apply(current), state.dirty = true;
+    // A combo over the names of an enum's values (the same names as the command line's).
+    auto choice = [&state](const char* label, auto& target, const std::vector<std::string>& names, auto parse) {
+      using Enum = std::remove_reference_t<decltype(target)>;
+      std::vector<const char*> items;
+      for (const std::string& n : names) items.push_back(n.c_str());
+      int current = static_cast<int>(std::find(names.begin(), names.end(), toString(target)) - names.begin());
+      if (ImGui::Combo(label, &current, items.data(), static_cast<int>(items.size()))) {
+        target = Enum(*parse(names[static_cast<std::size_t>(current)]));
+        state.dirty = true;
+      }
     };
-    choice("control", state.settings.fit.source == ControlSource::ControlTexture ? 1 : 0, {"depth", "texture"},
-           [&state](int v) { state.settings.fit.source = v ? ControlSource::ControlTexture : ControlSource::CameraDepth; });
-    choice("reduce", static_cast<int>(state.settings.fit.reduction), {"gpu", "gpu-single-group", "cpu"},
-           [&state](int v) { state.settings.fit.reduction = static_cast<Reduction>(v); });
-    choice("depth range", state.settings.fit.depthRange == DepthRange::Tight ? 1 : 0, {"scene", "tight"},
-           [&state](int v) { state.settings.fit.depthRange = v ? DepthRange::Tight : DepthRange::Scene; });
-    choice("light depth", state.settings.fit.lightDepth == LightDepth::Linear ? 1 : 0, {"projective", "linear"},
-           [&state](int v) { state.settings.fit.lightDepth = v ? LightDepth::Linear : LightDepth::Projective; });
-    choice("layer layout", static_cast<int>(state.settings.fit.layout), {"depth", "tiles", "adaptive", "auto"},
-           [&state](int v) { state.settings.fit.layout = static_cast<PartitionLayout>(v); });
-    choice("caster pass", static_cast<int>(state.settings.casterPass), {"per-layer", "layered", "culled"},
-           [&state](int v) { state.settings.casterPass = static_cast<CasterPass>(v); });
+    LightFitSettings& fit = state.settings.fit;
+    choice("control", fit.source, namesOf<ControlSource>(), fromString<ControlSource>);
+    choice("reduce", fit.reduction, namesOf<Reduction>(), fromString<Reduction>);
+    choice("depth range", fit.depthRange, namesOf<DepthRange>(), fromString<DepthRange>);
+    choice("light depth", fit.lightDepth, namesOf<LightDepth>(), fromString<LightDepth>);
+    choice("layer layout", fit.layout, namesOf<PartitionLayout>(), fromString<PartitionLayout>);
+    choice("caster pass", state.settings.casterPass, casterPassNames(), parseCasterPass);
     ImGui::SliderFloat("layer blend", &state.settings.fit.layerBlend, 0.0f, 0.5f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
     ImGui::SliderFloat("bias constant", &state.settings.fit.bias.constantTexels, 0.0f, 4.0f);

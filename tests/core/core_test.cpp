@@ -5,6 +5,7 @@
 #include "gl/gl_context.hpp"  // the test's headless context (an engine brings its own)
 
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/names.hpp>
 
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -336,6 +337,31 @@ TEST(Core, LookupCompilesInAnEngineShaderWithTheBindingsItWasGiven) {
     glDeleteProgram(program);
     glDeleteShader(shader);
   }
+}
+
+template <typename Enum>
+void expectNamesRoundTrip(std::size_t count) {
+  const std::vector<std::string> names = namesOf<Enum>();
+  EXPECT_EQ(names.size(), count);
+  for (const std::string& name : names) {
+    const std::optional<Enum> value = fromString<Enum>(name);
+    ASSERT_TRUE(value.has_value()) << name;
+    EXPECT_EQ(toString(*value), name);
+  }
+  EXPECT_FALSE(fromString<Enum>("nope").has_value());
+  EXPECT_FALSE(fromString<Enum>("").has_value());
+}
+
+TEST(Core, EveryValueHasOneNameThatParsesBack) {
+  expectNamesRoundTrip<FitTechnique>(4);
+  expectNamesRoundTrip<ControlSource>(2);
+  expectNamesRoundTrip<Reduction>(3);
+  expectNamesRoundTrip<DepthRange>(2);
+  expectNamesRoundTrip<LightDepth>(2);
+  expectNamesRoundTrip<OutsideFit>(2);
+  expectNamesRoundTrip<PartitionLayout>(4);
+  EXPECT_EQ(*fromString<Reduction>("gpu-single-group"), Reduction::GpuSingleGroup);
+  EXPECT_STREQ(toString(FitTechnique::ShadowedPixels), "fit-shadowed");
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+/// @file
+/// The names of the settings' values, written once: the testbed's command line, viewer, bench and
+/// JSON all spell them from here (and an engine's config files may too).
+///
+///   FitTechnique     basic, fit-visible, fit-shadowed, csm
+///   ControlSource    texture, depth
+///   Reduction        gpu, gpu-single-group, cpu
+///   DepthRange       scene, tight
+///   LightDepth       projective, linear
+///   OutsideFit       lit, coarse
+///   PartitionLayout  depth, tiles, adaptive, auto
+///
+/// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
+#pragma once
+
+#include <shadowfit/light_fitter.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadowfit {
+
+/// The name of a value (toString(FitTechnique) is declared with the enum).
+const char* toString(ControlSource value);
+/// The name of a value.
+const char* toString(Reduction value);
+/// The name of a value.
+const char* toString(DepthRange value);
+/// The name of a value.
+const char* toString(LightDepth value);
+/// The name of a value.
+const char* toString(OutsideFit value);
+/// The name of a value.
+const char* toString(PartitionLayout value);
+
+/// The value named `name` (one of namesOf<Enum>()); nullopt for anything else. Enum is one of
+/// the enums listed above.
+template <typename Enum>
+std::optional<Enum> fromString(std::string_view name);
+
+/// Every name of Enum, in the enum's order.
+template <typename Enum>
+std::vector<std::string> namesOf();
+
+}  // namespace shadowfit

@@ -1,0 +1,24 @@
+// How the shadow pass draws the casters into a set of K layers (both stay GPU-resident; see
+// README "Casters per layer" for what each costs), and the names the CLI, the viewer and bench
+// JSON give them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shadowfit {
+
+enum class CasterPass {
+  PerLayer,  // K passes, each every caster into one layer (its crop clips the rest)
+  Layered,   // one pass: every caster drawn K times, gl_Layer from the vertex stage
+  Culled,    // K passes, each drawing only the static instances a GPU cull pass kept for it
+};
+
+// "per-layer", "layered", "culled" (--caster-pass, the "+PASS" of a technique entry).
+const char* toString(CasterPass pass);
+std::optional<CasterPass> parseCasterPass(std::string_view name);
+std::vector<std::string> casterPassNames();
+
+}  // namespace shadowfit

@@ -1,0 +1,36 @@
+// One entry of the technique lists of `compare` and `bench`, TECHNIQUE@[Kx]RES[/FILTER][+PASS]
+// (e.g. "fit-shadowed@4x1024/pcf5+culled"), parsed once (cli/technique_list.cpp) into typed values
+// that the renderer settings, the reports and the JSON read. GL-free.
+#pragma once
+
+#include "render/caster_pass.hpp"
+
+#include <shadowfit/light_fitter.hpp>
+#include <shadowfit/names.hpp>
+
+#include <optional>
+#include <string>
+
+namespace shadowfit {
+
+struct TechniqueSpec {
+  std::string name;  // as given (or text() for generated entries): names the images and rows
+  FitTechnique technique = FitTechnique::SceneBounds;
+  int shadowResolution = 2048;          // per layer
+  int partitions = 1;                   // layers of the set (K)
+  ShadowFilter filter;
+  std::optional<CasterPass> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
+
+  // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
+  long long texelBudget() const {
+    return static_cast<long long>(partitions) * shadowResolution * shadowResolution;
+  }
+  // The entry in its canonical spelling (K and the filter only when not 1 / point).
+  std::string text() const {
+    return std::string(toString(technique)) + "@" + (partitions > 1 ? std::to_string(partitions) + "x" : "") +
+           std::to_string(shadowResolution) + (filter.kind == ShadowFilter::Kind::Point ? "" : "/" + filter.name()) +
+           (casterPass ? std::string("+") + toString(*casterPass) : "");
+  }
+};
+
+}  // namespace shadowfit
