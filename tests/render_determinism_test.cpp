@@ -1,5 +1,6 @@
 // A frame is a function of t: rendering it twice gives the same PNG bytes, other times differ.
 #include "render/renderer.hpp"
+#include "report/image.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 

@@ -1,6 +1,7 @@
 // `shadowfit render`: a range of the animation to PNG files.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "report/image.hpp"
 
 #include "gl/gl_context.hpp"
 

@@ -2,7 +2,7 @@
 // and occlusion rays from every receiver pixel toward the light.
 #pragma once
 
-#include "render/metrics_pass.hpp"
+#include "reference/pixel_samples.hpp"
 #include "scene/scene.hpp"
 
 #include <shadowfit/light.hpp>

@@ -6,7 +6,6 @@
 #pragma once
 
 #include "reference/ray_scene.hpp"
-#include "render/metrics_pass.hpp"
 
 #include <cstdint>
 #include <span>

@@ -13,8 +13,8 @@
 #include "render/caster_culling.hpp"
 #include "render/pass_timers.hpp"
 #include "render/scene_gpu.hpp"
-#include "report/image.hpp"
 #include "scene/scene.hpp"
+#include "util/image.hpp"
 
 #include <shadowfit/light_fit.hpp>
 #include <shadowfit/light_fitter.hpp>

@@ -1,5 +1,7 @@
-// An 8-bit RGBA image, rows top to bottom, and PNG output.
+// PNG output of Images (util/image.hpp).
 #pragma once
+
+#include "util/image.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -7,14 +9,6 @@
 #include <vector>
 
 namespace shadowfit {
-
-struct Image {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;  // width * height * 4
-
-  const std::uint8_t* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
-};
 
 class IoError : public std::runtime_error {
  public:
@@ -25,7 +19,5 @@ class IoError : public std::runtime_error {
 void writePng(const std::string& path, const Image& image);
 // The PNG file's bytes (for embedding, e.g. a glTF image).
 std::vector<std::uint8_t> encodePng(const Image& image);
-// An image from RGBA8 rows read back from OpenGL, which come bottom row first.
-Image imageFromBottomUpRows(int width, int height, const std::vector<std::uint8_t>& bottomUp);
 
 }  // namespace shadowfit

@@ -35,16 +35,4 @@ void writePng(const std::string& path, const Image& image) {
   if (!out) throw IoError("cannot write " + path + ": " + std::strerror(errno));
 }
 
-Image imageFromBottomUpRows(int width, int height, const std::vector<std::uint8_t>& bottomUp) {
-  Image image;
-  image.width = width;
-  image.height = height;
-  const std::size_t rowBytes = static_cast<std::size_t>(width) * 4;
-  image.rgba.resize(bottomUp.size());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(&bottomUp[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes,
-                &image.rgba[static_cast<std::size_t>(y) * rowBytes]);
-  return image;
-}
-
 }  // namespace shadowfit
