@@ -2,7 +2,8 @@
 # The core as an engine gets it: installs BUILD's shadowfit::core to a temporary prefix, builds
 # examples/engine out of tree against it with find_package, runs it, and checks its fitted layers
 # against the testbed's `shadowfit render` of the same scene (the built-in "box"), camera and sun;
-# then makes the Debian package and lists what it installs.
+# runs its shaders through glslangValidator; then makes the Debian package and lists what it
+# installs.
 #   bash scripts/check_engine_example.sh [BUILD]   # default build/release
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,14 +16,20 @@ echo "check_engine_example: installed prefix:"
 (cd "$work/prefix" && find . -type f | sort | sed 's|^\./|  |')
 cmake -S examples/engine -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
+mkdir -p "$work/glsl"
 for spec in "fit-visible 1" "fit-shadowed 2"; do
   read -r technique layers <<<"$spec"
-  "$work/example/engine_example" --technique "$technique" --partitions "$layers" --filter pcf3 --out "$work"
+  SHADOWFIT_DUMP_SHADERS="$work/glsl" \
+    "$work/example/engine_example" --technique "$technique" --partitions "$layers" --filter pcf3 --out "$work"
   mkdir -p "$work/testbed"
   "$build/shadowfit" render --scene box --light sun --light-dir 0.35,-1,0.25 --technique "$technique" \
     --partitions "$layers" --filter pcf3 --size 320x180 --shadow-res 512 --out "$work/testbed" >/dev/null
   python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json"
 done
+
+# The example's shaders as it expanded them, and the library's dispatches it built, through the
+# reference compiler too.
+bash scripts/check_glsl.sh "$work/glsl"
 
 # The Debian package of the same files.
 (cd "$build" && cpack -G DEB -B "$work/package" >/dev/null)

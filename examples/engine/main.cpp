@@ -11,8 +11,10 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -75,6 +77,8 @@ GLuint buildProgram(const std::string& vertex, const std::string& fragment, cons
     const std::size_t body = text.find('\n') + 1;  // after #version
     std::set<std::string> included;
     text = text.substr(0, body) + defines + expandIncludes(text.substr(body), included);
+    if (const char* dump = std::getenv("SHADOWFIT_DUMP_SHADERS"))  // for a reference-compiler check
+      std::ofstream(std::string(dump) + "/example-" + std::to_string(std::hash<std::string>{}(text)) + "-" + name) << text;
     const GLuint shader = glCreateShader(type);
     const char* source = text.c_str();
     glShaderSource(shader, 1, &source, nullptr);
