@@ -9,6 +9,7 @@
 
 #include <shadowfit/light_crop.hpp>
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/names.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -97,6 +98,41 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
       EXPECT_NEAR(countRatio, 1.0, 0.01) << toString(light) << " " << toString(technique) << " t " << t;
     }
   }
+}
+
+// KeepTest::MinMap (one fetch of S''s 3x3 minimum) against the nine-fetch test it replaces, on
+// both sources and lights: it may keep more pixels (at the map's very edge its neighbourhood is
+// clamped wider), never fewer; and in practice the same ones.
+TEST(LightFitter, MinMapKeepTestKeepsEveryPixelTheNineFetchTestKeeps) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  for (LightType light : {LightType::Sun, LightType::Spot})
+    for (ControlSource source : {ControlSource::CameraDepth, ControlSource::ControlTexture})
+      for (double t : {3.0, 12.0}) {
+        const std::string what = std::string(toString(light)) + " " + toString(source) + " t " + std::to_string(t);
+        std::vector<glm::vec4> kept[2];
+        for (KeepTest test : {KeepTest::Neighbourhood, KeepTest::MinMap}) {
+          RenderSettings settings = fitSettings(FitTechnique::ShadowedPixels, source, Reduction::GpuMultiGroup);
+          settings.light = light;
+          settings.fit.keepTest = test;
+          Renderer renderer(scene, settings);
+          renderer.fitter().setKeepReconstructedControl(true);
+          renderer.render(t);
+          const GLuint control = source == ControlSource::CameraDepth ? renderer.fitter().reconstructedControl()
+                                                                       : renderer.controlTexture();
+          kept[test == KeepTest::MinMap] = test::readRgba32f(control, 320, 180);
+        }
+        std::size_t nine = 0, minMap = 0, lost = 0;
+        for (std::size_t i = 0; i < kept[0].size(); ++i) {
+          const bool a = kept[0][i].w > 0.0f, b = kept[1][i].w > 0.0f;
+          nine += a;
+          minMap += b;
+          lost += a && !b;
+        }
+        EXPECT_EQ(lost, 0u) << what;
+        EXPECT_GT(nine, 500u) << what;
+        EXPECT_LE(minMap, nine + nine / 100) << what;  // the same pixels, but for the map's edge
+      }
 }
 
 TEST(LightCrop, MapsTheBoundsOntoTheWholeMapAndDepthOntoZeroOne) {

@@ -85,6 +85,13 @@ enum class LightDepth {
 /// not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside it
 /// is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
 /// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
+/// How fit-shadowed's keep test reads S' (thesis §3.2): a pixel is kept when some S' texel of
+/// the 3 x 3 around it is in front of it by more than a 2-texel tolerance.
+enum class KeepTest {
+  Neighbourhood,  ///< nine S' fetches per camera pixel
+  MinMap,         ///< one: a pass at S' resolution first stores each texel's 3 x 3 minimum
+};
+/// Fit-shadowed lookups outside the crop (see the comment above OutsideFit).
 enum class OutsideFit {
   Lit,        ///< outside every layer is lit
   CoarseMap,  ///< outside every layer asks S'
@@ -123,6 +130,7 @@ struct LightFitSettings {
   DepthRange depthRange = DepthRange::Scene;           ///< near/far of the crop
   LightDepth lightDepth = LightDepth::Projective;      ///< depth stored in the map
   OutsideFit outside = OutsideFit::Lit;                ///< fit-shadowed lookups outside every layer
+  KeepTest keepTest = KeepTest::MinMap;                ///< fit-shadowed: how the keep test reads S'
   int shadowResolution = 2048;  ///< texels per side of every layer of the set (the one owner)
   int coarseDivisor = 4;        ///< S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
   /// Texels kept around the kept pixels: at least the filter's footprint plus one.
@@ -183,8 +191,10 @@ class LightFitter {
   /// restores the GL state as fit() does.
   void fitBounds(const LightBounds& bounds);
   /// Binds what a control pass (shadowfit/keep_pixel.glsl) needs when an engine writes the control
-  /// texture itself: the light buffer at bindings().lightBlock and, for fit-shadowed, S' raw on
-  /// coarseDepthUnit. Those bindings stay: that is its purpose.
+  /// texture itself: the light buffer at bindings().lightBlock and, for fit-shadowed, S' raw (or,
+  /// with KeepTest::MinMap, its 3 x 3 minimum, computed here once per frame after S' is drawn) on
+  /// coarseDepthUnit. Those bindings stay: that is its purpose (the min pass also leaves its
+  /// program and image unit bound).
   void bindKeepTest() const;
 
   /// The light buffer (ShadowfitLight): bind it at bindings().lightBlock for the shadow pass and
@@ -240,7 +250,7 @@ class LightFitter {
 
   /// The `#define` lines an engine's shaders put after `#version`, before including the library's
   /// GLSL: the filter (SHADOWFIT_FILTER_*), linear light depth (SHADOWFIT_LINEAR_DEPTH), the keep
-  /// test's S' (SHADOWFIT_FIT_SHADOWED), the S' fallback of OutsideFit::CoarseMap
+  /// test's S' (SHADOWFIT_FIT_SHADOWED, SHADOWFIT_KEEP_MIN_MAP), the S' fallback of OutsideFit::CoarseMap
   /// (SHADOWFIT_OUTSIDE_COARSE_MAP) and every binding (SHADOWFIT_*_BINDING, SHADOWFIT_*_UNIT).
   std::string glslDefines() const;
 

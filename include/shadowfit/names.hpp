@@ -8,6 +8,7 @@
 ///   DepthRange       scene, tight
 ///   LightDepth       projective, linear
 ///   OutsideFit       lit, coarse
+///   KeepTest         nine, min-map
 ///   PartitionLayout  depth, tiles, adaptive, auto
 ///
 /// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
@@ -34,6 +35,8 @@ const char* toString(LightDepth value);
 const char* toString(OutsideFit value);
 /// The name of a value.
 const char* toString(PartitionLayout value);
+/// The name of a value.
+const char* toString(KeepTest value);
 
 /// The value named `name` (one of namesOf<Enum>()); nullopt for anything else. Enum is one of
 /// the enums listed above.

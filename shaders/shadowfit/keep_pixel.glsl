@@ -1,7 +1,9 @@
-// Which camera pixels the reduction keeps (thesis §3.1, §3.2). Needs shadowfit/light_space.glsl.
+// Which camera pixels the reduction keeps (thesis §3.1, §3.2).
 // Fit-shadowed (SHADOWFIT_FIT_SHADOWED) reads the coarse light pass S' raw (no comparison) on
-// texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is left out only when every texel of its 3x3 S' neighbourhood says it is
-// lit, so S' texels at shadow boundaries never drop a pixel that may be shadowed.
+// texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is left out only when every texel of its 3x3
+// S' neighbourhood says it is lit, so S' texels at shadow boundaries never drop a pixel that may
+// be shadowed. With SHADOWFIT_KEEP_MIN_MAP (KeepTest::MinMap) the unit holds instead S''s 3x3
+// minimum (coarse_min.comp, once per frame at S' resolution): one fetch per pixel, the same test.
 #include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
@@ -24,6 +26,10 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
   ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
   float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * b.distance) * shadowfitLight.lookupParams.y;
   float tolerance = kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(b.distance);
+#ifdef SHADOWFIT_KEEP_MIN_MAP
+  float nearest = texelFetch(shadowfitCoarseDepth, clamp(texel, ivec2(0), size - 1), 0).r;
+  return b.coords.z > nearest + tolerance;  // something within a texel is in front: keep
+#else
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       float stored = texelFetch(shadowfitCoarseDepth, clamp(texel + ivec2(dx, dy), ivec2(0), size - 1), 0).r;
@@ -31,6 +37,7 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
     }
   }
   return false;
+#endif
 #else
   return true;
 #endif

@@ -285,6 +285,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "passes of the instances a GPU cull kept per layer)")
       ->check(CLI::IsMember(casterPassNames()));
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.outside);
+  choice("--keep-test",
+         "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
+         "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
+         o.fit.keepTest);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();

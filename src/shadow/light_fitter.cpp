@@ -121,10 +121,11 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
-  gl::Texture coarseMap, controlCopy;
+  gl::Texture coarseMap, coarseMin, controlCopy;
   gl::Framebuffer coarseFramebuffer;
   gl::Sampler rawNearest;
-  gl::Program reduce, reduceWriting, reduceRange, fit;
+  gl::Program reduce, reduceWriting, reduceRange, fit, coarseMinPass;
+  bool coarseMinReady = false;  // KeepTest::MinMap: this frame's S' minimum is computed
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
   // Camera clip -> world -> scene-fit light (see shadowfitBaseLightFromCameraClip).
@@ -253,6 +254,12 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     glNamedFramebufferTexture(s.coarseFramebuffer.id(), GL_DEPTH_ATTACHMENT, s.coarseMap.id(), 0);
     glNamedFramebufferDrawBuffer(s.coarseFramebuffer.id(), GL_NONE);
     glNamedFramebufferReadBuffer(s.coarseFramebuffer.id(), GL_NONE);
+    if (settings.keepTest == KeepTest::MinMap) {
+      s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
+      glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
+      s.coarseMinPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
+                                                  bindingDefines(settings.bindings));
+    }
   }
   if (!analysesView()) return;
 
@@ -261,6 +268,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (s.coarseMin) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
   const gl::ShaderLibrary shaders;
   s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
   if (settings.source == ControlSource::CameraDepth)
@@ -323,6 +331,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), settings_, coarseTexelScale());
   coarse.baseTexel *= coarseTexelScale();
   glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(coarse), &coarse);
+  impl_->coarseMinReady = false;  // S' is about to be redrawn
   impl_->worldFromCameraClip = glm::mat4(glm::inverse(glm::dmat4(cameraClipFromWorld)));
   impl_->lightClipFromWorld = glm::mat4(glm::dmat4(sceneFit.clipFromLight) * glm::dmat4(sceneFit.lightFromWorld));
   const glm::mat4& view = sceneFit.lightFromWorld;
@@ -331,10 +340,21 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
 
 void LightFitter::bindKeepTest() const {
   const GpuBindings& b = settings_.bindings;
-  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, impl_->light.id());
+  Impl& s = *impl_;
+  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, s.light.id());
   if (!needsCoarsePass()) return;
-  glBindTextureUnit(b.coarseDepthUnit, impl_->coarseMap.id());
-  glBindSampler(b.coarseDepthUnit, impl_->rawNearest.id());
+  glBindTextureUnit(b.coarseDepthUnit, s.coarseMap.id());
+  glBindSampler(b.coarseDepthUnit, s.rawNearest.id());
+  if (!s.coarseMin) return;
+  if (!s.coarseMinReady) {  // S' is drawn by now: its 3 x 3 minimum, once per frame
+    const auto groups = static_cast<GLuint>((coarseResolution() + 7) / 8);
+    glBindImageTexture(b.controlImageUnit, s.coarseMin.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+    glUseProgram(s.coarseMinPass.id());
+    glDispatchCompute(groups, groups, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    s.coarseMinReady = true;
+  }
+  glBindTextureUnit(b.coarseDepthUnit, s.coarseMin.id());
 }
 
 void LightFitter::fit(unsigned input, int width, int height) {
@@ -494,6 +514,7 @@ std::string LightFitter::glslDefines() const {
   std::string defines = s.filter.glslDefines();
   if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
   if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (needsCoarsePass() && s.keepTest == KeepTest::MinMap) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
   if (needsCoarsePass() && s.outside == OutsideFit::CoarseMap) defines += "#define SHADOWFIT_OUTSIDE_COARSE_MAP 1\n";
   return defines + bindingDefines(s.bindings);
 }

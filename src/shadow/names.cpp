@@ -24,6 +24,7 @@ constexpr Named<Reduction> kReductions[] = {{Reduction::GpuMultiGroup, "gpu"},
 constexpr Named<DepthRange> kDepthRanges[] = {{DepthRange::Scene, "scene"}, {DepthRange::Tight, "tight"}};
 constexpr Named<LightDepth> kLightDepths[] = {{LightDepth::Projective, "projective"}, {LightDepth::Linear, "linear"}};
 constexpr Named<OutsideFit> kOutside[] = {{OutsideFit::Lit, "lit"}, {OutsideFit::CoarseMap, "coarse"}};
+constexpr Named<KeepTest> kKeepTests[] = {{KeepTest::Neighbourhood, "nine"}, {KeepTest::MinMap, "min-map"}};
 constexpr Named<PartitionLayout> kLayouts[] = {{PartitionLayout::Depth, "depth"},
                                                {PartitionLayout::LightTiles, "tiles"},
                                                {PartitionLayout::Adaptive, "adaptive"},
@@ -36,6 +37,7 @@ std::span<const Named<DepthRange>> table(DepthRange) { return kDepthRanges; }
 std::span<const Named<LightDepth>> table(LightDepth) { return kLightDepths; }
 std::span<const Named<OutsideFit>> table(OutsideFit) { return kOutside; }
 std::span<const Named<PartitionLayout>> table(PartitionLayout) { return kLayouts; }
+std::span<const Named<KeepTest>> table(KeepTest) { return kKeepTests; }
 
 template <typename Enum>
 const char* nameOf(Enum value) {
@@ -53,6 +55,7 @@ const char* toString(DepthRange value) { return nameOf(value); }
 const char* toString(LightDepth value) { return nameOf(value); }
 const char* toString(OutsideFit value) { return nameOf(value); }
 const char* toString(PartitionLayout value) { return nameOf(value); }
+const char* toString(KeepTest value) { return nameOf(value); }
 
 template <typename Enum>
 std::optional<Enum> fromString(std::string_view name) {
@@ -78,6 +81,7 @@ SHADOWFIT_NAMED_ENUM(DepthRange)
 SHADOWFIT_NAMED_ENUM(LightDepth)
 SHADOWFIT_NAMED_ENUM(OutsideFit)
 SHADOWFIT_NAMED_ENUM(PartitionLayout)
+SHADOWFIT_NAMED_ENUM(KeepTest)
 #undef SHADOWFIT_NAMED_ENUM
 
 }  // namespace shadowfit

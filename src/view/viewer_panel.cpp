@@ -174,6 +174,7 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     choice("depth range", fit.depthRange, namesOf<DepthRange>(), fromString<DepthRange>);
     choice("light depth", fit.lightDepth, namesOf<LightDepth>(), fromString<LightDepth>);
     choice("layer layout", fit.layout, namesOf<PartitionLayout>(), fromString<PartitionLayout>);
+    choice("keep test", fit.keepTest, namesOf<KeepTest>(), fromString<KeepTest>);
     choice("caster pass", state.settings.casterPass, casterPassNames(), parseCasterPass);
     ImGui::SliderFloat("layer blend", &state.settings.fit.layerBlend, 0.0f, 0.5f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
