@@ -45,6 +45,10 @@ enum class FitTechnique {
   VisiblePixels,   ///< "fit-visible", thesis §3.1
   ShadowedPixels,  ///< "fit-shadowed", thesis §3.2: pixels clearly lit in S' are left out
   Cascades,        ///< "csm": stable cascades over the camera's depth range, no reduction
+  /// "fit-counted", thesis §3.2's counting buffer: no S'; the visible pixels' light depths,
+  /// scattered into a light-space grid, say which pixels have a caster the camera sees in front.
+  /// Needs ControlSource::CameraDepth.
+  CountedPixels,
 };
 /// Where the reduction reads the camera's pixels from (thesis §4.1).
 enum class ControlSource {
@@ -156,7 +160,8 @@ struct LightLayer {
   float farSplit = 0.0f;   ///< depth partitions and cascades: the far end of its slice, in view depth
 };
 
-/// "basic", "fit-visible", "fit-shadowed" or "csm" (the other names: include/shadowfit/names.hpp).
+/// "basic", "fit-visible", "fit-shadowed", "csm" or "fit-counted" (the other names:
+/// include/shadowfit/names.hpp).
 const char* toString(FitTechnique technique);
 
 /// The fit on the GPU for one light and one shadow-map set (see the file's description).
@@ -174,9 +179,13 @@ class LightFitter {
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
   /// Whether the engine must draw S' (fit-shadowed) before fit().
   bool needsCoarsePass() const { return settings_.technique == FitTechnique::ShadowedPixels; }
+  /// Whether the keep test leaves out pixels with nothing in front (fit-shadowed, fit-counted).
+  bool keepsShadowedOnly() const {
+    return settings_.technique == FitTechnique::ShadowedPixels || settings_.technique == FitTechnique::CountedPixels;
+  }
   /// Whether fit() reduces anything: false for SceneBounds and Cascades (crops set in beginFrame).
   bool analysesView() const {
-    return settings_.technique == FitTechnique::VisiblePixels || settings_.technique == FitTechnique::ShadowedPixels;
+    return settings_.technique == FitTechnique::VisiblePixels || keepsShadowedOnly();
   }
   /// Reduces `input` (settings().source says which) and writes the crop into lightBuffer().
   /// Does nothing unless analysesView(). For CameraDepth, `input` is a GL_TEXTURE_2D depth texture
@@ -206,7 +215,7 @@ class LightFitter {
   unsigned coarseFramebuffer() const;
   /// S''s depth texture (GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F).
   unsigned coarseMap() const;
-  /// S''s side in texels.
+  /// S''s side in texels (also fit-counted's grid's).
   int coarseResolution() const;
   /// S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
@@ -263,6 +272,7 @@ class LightFitter {
 
  private:
   void runFitPass();  ///< bounds buffer -> crop in the light buffer (fit.comp)
+  void scatterCasterGrid(unsigned input, int width, int height);  ///< fit-counted (caster_grid.comp)
 
   struct Impl;
   LightFitSettings settings_;

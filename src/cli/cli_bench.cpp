@@ -306,6 +306,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["shadow_res"] = settings.fit.shadowResolution;
   j["partitions"] = settings.fit.partitions;
   j["caster_pass"] = toString(settings.casterPass);
+  j["keep_test"] = toString(settings.fit.keepTest);  // what fit-shadowed's keep test read (others: unused)
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
   j["fps"] = c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0;
@@ -411,7 +412,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
                       "SVG plot per configuration")
       ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
   command->parse_complete_callback([options]() {
-    if (options->table.empty()) checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction);
+    if (options->table.empty()) checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction, options->fit.source);
   });
   return [options]() { return runBench(*options); };
 }

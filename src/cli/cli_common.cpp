@@ -72,6 +72,12 @@ std::string partitionProblem(FitTechnique technique, int partitions, Reduction r
   return {};
 }
 
+std::string sourceProblem(FitTechnique technique, ControlSource source) {
+  if (technique == FitTechnique::CountedPixels && source == ControlSource::ControlTexture)
+    return "fit-counted reduces the camera depth; --control texture serves fit-visible and fit-shadowed";
+  return {};
+}
+
 Scene SceneOptions::makeScene() const {
   std::optional<Scene> built;
   if (isSceneFilePath(scene)) {
@@ -105,7 +111,7 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       .add_option_function<std::string>(
           "--technique", [&technique](const std::string& v) { technique = *fromString<FitTechnique>(v); },
           "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1; SDSM with --partitions), fit-shadowed (thesis "
-          "3.2) or csm (stable cascades)")
+          "3.2), csm (stable cascades) or fit-counted (thesis 3.2's counting buffer: no S' pass)")
       ->check(CLI::IsMember(namesOf<FitTechnique>()))
       ->default_str(toString(initial));
   command
@@ -117,6 +123,8 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
     if (const std::string problem = partitionProblem(technique, options.fit.partitions, options.fit.reduction);
         !problem.empty())
       throw CLI::ValidationError("--partitions", problem);
+    if (const std::string problem = sourceProblem(technique, options.fit.source); !problem.empty())
+      throw CLI::ValidationError("--control", problem);
   });
 }
 

@@ -69,7 +69,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& options);
 // Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
 // reduction serves one), or empty when they can.
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
-// Adds --technique (basic, fit-visible, fit-shadowed, csm) and --partitions K (1..8), checked
+// Why `technique` cannot read `source` (fit-counted needs the camera depth), or empty.
+std::string sourceProblem(FitTechnique technique, ControlSource source);
+// Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.
 void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);
 // Adds --filter (ShadowFilter::names()).

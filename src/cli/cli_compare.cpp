@@ -217,7 +217,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
-                        options->fit.reduction);
+                        options->fit.reduction, options->fit.source);
   });
   addOutOption(*command, options->out);
   return [options]() {

@@ -75,11 +75,14 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   return specs;
 }
 
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction) {
-  for (const TechniqueSpec& spec : specs)
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source) {
+  for (const TechniqueSpec& spec : specs) {
+    if (const std::string problem = sourceProblem(spec.technique, source); !problem.empty())
+      throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
     if (const std::string problem = partitionProblem(spec.technique, spec.partitions, reduction);
         !problem.empty())
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
+  }
 }
 
 }  // namespace shadowfit::cli

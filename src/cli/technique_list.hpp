@@ -17,6 +17,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 
 // Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
 // `reduction` (see partitionProblem: basic with K > 1, the CPU reduction with K > 1).
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction);
+// ... and when fit-counted is listed with --control texture.
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source);
 
 }  // namespace shadowfit::cli

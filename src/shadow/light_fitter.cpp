@@ -121,10 +121,10 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
-  gl::Texture coarseMap, coarseMin, controlCopy;
+  gl::Texture coarseMap, coarseMin, casterGrid, controlCopy;
   gl::Framebuffer coarseFramebuffer;
   gl::Sampler rawNearest;
-  gl::Program reduce, reduceWriting, reduceRange, fit, coarseMinPass;
+  gl::Program reduce, reduceWriting, reduceRange, fit, coarseMinPass, casterGridPass;
   bool coarseMinReady = false;  // KeepTest::MinMap: this frame's S' minimum is computed
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
@@ -230,6 +230,8 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     throw std::invalid_argument("LightFitter: partitions must be 1.." + std::to_string(kMaxLayers));
   if (settings.partitions > 1 && settings.technique == FitTechnique::SceneBounds)
     throw std::invalid_argument("LightFitter: basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed");
+  if (settings.technique == FitTechnique::CountedPixels && settings.source != ControlSource::CameraDepth)
+    throw std::invalid_argument("LightFitter: fit-counted reduces the camera depth (ControlSource::CameraDepth)");
   if (settings.partitions > 1 && settings.reduction == Reduction::Cpu && analysesView())
     throw std::invalid_argument("LightFitter: the CPU reduction serves one layer; use the GPU reduction for partitions");
   checkBindings(settings.bindings);
@@ -254,12 +256,22 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     glNamedFramebufferTexture(s.coarseFramebuffer.id(), GL_DEPTH_ATTACHMENT, s.coarseMap.id(), 0);
     glNamedFramebufferDrawBuffer(s.coarseFramebuffer.id(), GL_NONE);
     glNamedFramebufferReadBuffer(s.coarseFramebuffer.id(), GL_NONE);
-    if (settings.keepTest == KeepTest::MinMap) {
-      s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
-      glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
-      s.coarseMinPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
-                                                  bindingDefines(settings.bindings));
-    }
+  }
+  // The keep test's one-fetch map: S''s 3 x 3 minimum (fit-shadowed with KeepTest::MinMap), or the
+  // caster grid's (fit-counted, always).
+  const bool counted = settings.technique == FitTechnique::CountedPixels;
+  if ((needsCoarsePass() && settings.keepTest == KeepTest::MinMap) || counted) {
+    s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
+    s.coarseMinPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
+                                                bindingDefines(settings.bindings) +
+                                                    (counted ? "#define SHADOWFIT_MIN_FROM_GRID 1\n" : ""));
+  }
+  if (counted) {
+    s.casterGrid = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(s.casterGrid.id(), 1, GL_R32UI, coarseResolution(), coarseResolution());
+    s.casterGridPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/caster_grid.comp"}},
+                                                 bindingDefines(settings.bindings));
   }
   if (!analysesView()) return;
 
@@ -267,7 +279,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
-  if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
   if (s.coarseMin) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
   const gl::ShaderLibrary shaders;
   s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
@@ -285,7 +297,7 @@ LightFitter::~LightFitter() = default;
 // coarser one leaves more shadowed pixels to no layer.
 PartitionLayout LightFitter::layout() const {
   if (settings_.layout != PartitionLayout::Auto) return settings_.layout;
-  return settings_.technique == FitTechnique::ShadowedPixels ? PartitionLayout::Adaptive : PartitionLayout::Depth;
+  return keepsShadowedOnly() ? PartitionLayout::Adaptive : PartitionLayout::Depth;
 }
 
 int LightFitter::coarseResolution() const {
@@ -342,11 +354,12 @@ void LightFitter::bindKeepTest() const {
   const GpuBindings& b = settings_.bindings;
   Impl& s = *impl_;
   glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, s.light.id());
-  if (!needsCoarsePass()) return;
-  glBindTextureUnit(b.coarseDepthUnit, s.coarseMap.id());
+  if (!keepsShadowedOnly()) return;
+  // S' raw, or (fit-counted) the caster grid fit() scattered.
+  glBindTextureUnit(b.coarseDepthUnit, s.casterGrid ? s.casterGrid.id() : s.coarseMap.id());
   glBindSampler(b.coarseDepthUnit, s.rawNearest.id());
   if (!s.coarseMin) return;
-  if (!s.coarseMinReady) {  // S' is drawn by now: its 3 x 3 minimum, once per frame
+  if (!s.coarseMinReady) {  // S' (or the grid) is complete by now: its 3 x 3 minimum, once per frame
     const auto groups = static_cast<GLuint>((coarseResolution() + 7) / 8);
     glBindImageTexture(b.controlImageUnit, s.coarseMin.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
     glUseProgram(s.coarseMinPass.id());
@@ -364,6 +377,7 @@ void LightFitter::fit(unsigned input, int width, int height) {
   const GlBindingGuard restore(bindings);
   const BoundsGpu empty = emptyBounds();
   glNamedBufferSubData(s.bounds.id(), 0, sizeof(BoundsGpu), &empty);
+  if (s.casterGrid) scatterCasterGrid(input, width, height);
   bindKeepTest();
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings.boundsBlock, s.bounds.id());
   glBindTextureUnit(bindings.inputUnit, input);
@@ -412,6 +426,26 @@ void LightFitter::fit(unsigned input, int width, int height) {
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
   runFitPass();
+}
+
+// fit-counted: every visible pixel's light depth into the caster grid (caster_grid.comp), nearest
+// per cell; bindKeepTest() then takes its 3 x 3 minimum for the keep test.
+void LightFitter::scatterCasterGrid(unsigned input, int width, int height) {
+  Impl& s = *impl_;
+  const GpuBindings& b = settings_.bindings;
+  const GLuint nothing = 0xFFFFFFFFu;  // empty: no caster in the cell
+  glClearTexImage(s.casterGrid.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing);
+  glBindTextureUnit(b.inputUnit, input);
+  glBindSampler(b.inputUnit, s.rawNearest.id());
+  glBindImageTexture(b.controlImageUnit, s.casterGrid.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
+  const GLuint program = s.casterGridPass.id();
+  glUseProgram(program);
+  glProgramUniformMatrix4fv(program, kWorldFromCameraClipLocation, 1, GL_FALSE, glm::value_ptr(s.worldFromCameraClip));
+  glProgramUniformMatrix4fv(program, kLightClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(s.lightClipFromWorld));
+  glProgramUniform4fv(program, kLightViewZRowLocation, 1, glm::value_ptr(s.lightViewZRow));
+  glDispatchCompute(static_cast<GLuint>((width + 15) / 16), static_cast<GLuint>((height + 15) / 16), 1);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  s.coarseMinReady = false;  // the minimum is taken from this grid
 }
 
 void LightFitter::runFitPass() {
@@ -513,8 +547,9 @@ std::string LightFitter::glslDefines() const {
   const LightFitSettings& s = settings_;
   std::string defines = s.filter.glslDefines();
   if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
-  if (needsCoarsePass()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
-  if (needsCoarsePass() && s.keepTest == KeepTest::MinMap) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if ((needsCoarsePass() && s.keepTest == KeepTest::MinMap) || s.technique == FitTechnique::CountedPixels)
+    defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
   if (needsCoarsePass() && s.outside == OutsideFit::CoarseMap) defines += "#define SHADOWFIT_OUTSIDE_COARSE_MAP 1\n";
   return defines + bindingDefines(s.bindings);
 }

@@ -15,7 +15,8 @@ struct Named {
 constexpr Named<FitTechnique> kTechniques[] = {{FitTechnique::SceneBounds, "basic"},
                                                {FitTechnique::VisiblePixels, "fit-visible"},
                                                {FitTechnique::ShadowedPixels, "fit-shadowed"},
-                                               {FitTechnique::Cascades, "csm"}};
+                                               {FitTechnique::Cascades, "csm"},
+                                               {FitTechnique::CountedPixels, "fit-counted"}};
 constexpr Named<ControlSource> kSources[] = {{ControlSource::ControlTexture, "texture"},
                                              {ControlSource::CameraDepth, "depth"}};
 constexpr Named<Reduction> kReductions[] = {{Reduction::GpuMultiGroup, "gpu"},

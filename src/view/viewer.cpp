@@ -120,6 +120,7 @@ void Viewer::onKey(int key, int action, int mods) {
     case GLFW_KEY_2: state_.setTechnique(kViewerTechniques[1]); break;
     case GLFW_KEY_3: state_.setTechnique(kViewerTechniques[2]); break;
     case GLFW_KEY_4: state_.setTechnique(kViewerTechniques[3]); break;
+    case GLFW_KEY_5: state_.setTechnique(kViewerTechniques[4]); break;
     case GLFW_KEY_K: {
       const std::size_t at = indexOf(kViewerLayerCounts, state_.settings.fit.partitions);
       state_.setLayers(kViewerLayerCounts[(at + (shift ? kViewerLayerCounts.size() - 1 : 1)) % kViewerLayerCounts.size()]);

@@ -18,8 +18,9 @@
 namespace shadowfit {
 
 inline constexpr std::array<int, 5> kViewerShadowResolutions = {256, 512, 1024, 2048, 4096};
-inline constexpr std::array<FitTechnique, 4> kViewerTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
-                                                                 FitTechnique::ShadowedPixels, FitTechnique::Cascades};
+inline constexpr std::array<FitTechnique, 5> kViewerTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
+                                                                 FitTechnique::ShadowedPixels, FitTechnique::Cascades,
+                                                                 FitTechnique::CountedPixels};
 inline constexpr std::array<int, 4> kViewerLayerCounts = {1, 2, 4, 8};
 inline constexpr std::size_t kViewerGraphFrames = 180;
 

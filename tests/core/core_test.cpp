@@ -353,7 +353,7 @@ void expectNamesRoundTrip(std::size_t count) {
 }
 
 TEST(Core, EveryValueHasOneNameThatParsesBack) {
-  expectNamesRoundTrip<FitTechnique>(4);
+  expectNamesRoundTrip<FitTechnique>(5);
   expectNamesRoundTrip<ControlSource>(2);
   expectNamesRoundTrip<Reduction>(3);
   expectNamesRoundTrip<DepthRange>(2);

@@ -1,0 +1,30 @@
+#version 450 core
+// fit-counted (thesis §3.2's counting buffer, built with compute atomics): every visible camera
+// pixel scatters its light depth into a light-space grid at S' resolution, keeping each cell's
+// nearest (imageAtomicMin on the float's bits: light depths are >= 0, where the bits order as the
+// values do). The grid then stands in for S' in the keep test: a pixel behind its cell's nearest
+// visible sample by more than the tolerance has a caster the camera sees in front of it. No light
+// pass; casters the camera does not see are not in the grid (README "fit-counted").
+layout(local_size_x = 16, local_size_y = 16) in;
+#include "shadowfit/light_space.glsl"
+
+layout(binding = SHADOWFIT_INPUT_UNIT) uniform sampler2D shadowfitInput;  // the camera depth
+layout(location = 0) uniform mat4 worldFromCameraClip;
+layout(location = 2) uniform mat4 lightClipFromWorld;
+layout(location = 3) uniform vec4 lightViewZRow;
+layout(r32ui, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform uimage2D shadowfitCasterGrid;
+
+void main() {
+  ivec2 size = textureSize(shadowfitInput, 0);
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(pixel, size))) return;
+  float depth = texelFetch(shadowfitInput, pixel, 0).r;
+  if (depth >= 1.0) return;  // sky
+  vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+  vec3 wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+  ShadowfitBaseLight b = shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
+  if (!b.inFront || any(isnan(b.coords)) || any(greaterThan(abs(b.coords.xy), vec2(1.0)))) return;
+  ivec2 cells = imageSize(shadowfitCasterGrid);
+  ivec2 cell = clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(cells))), ivec2(0), cells - 1);
+  imageAtomicMin(shadowfitCasterGrid, cell, floatBitsToUint(max(b.coords.z, 0.0)));
+}
