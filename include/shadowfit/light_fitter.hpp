@@ -254,6 +254,10 @@ class LightFitter {
   /// fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
   /// control.frag writes). Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
+  /// fit-counted: the caster grid of the last fit() (GL_R32UI, coarseResolution()^2): per cell the
+  /// nearest light depth's float bits of the visible pixels in it, 0xFFFFFFFF where none; 0
+  /// for the other techniques.
+  unsigned casterGrid() const;
   /// Keep (or stop keeping) reconstructedControl() in fit().
   void setKeepReconstructedControl(bool keep);
 

@@ -313,6 +313,7 @@ unsigned LightFitter::coarseFramebuffer() const { return impl_->coarseFramebuffe
 unsigned LightFitter::coarseMap() const { return impl_->coarseMap.id(); }
 unsigned LightFitter::boundsBuffer() const { return impl_->bounds.id(); }
 unsigned LightFitter::reconstructedControl() const { return impl_->controlCopy.id(); }
+unsigned LightFitter::casterGrid() const { return impl_->casterGrid.id(); }
 void LightFitter::setKeepReconstructedControl(bool keep) { impl_->keepControl = keep; }
 
 CropSettings LightFitter::cropSettings() const {
