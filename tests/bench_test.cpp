@@ -69,13 +69,15 @@ TEST(Bench, Table31JsonHasPassesFramesAndPairedRatios) {
   const nlohmann::json j = runBench({"--table", "3-1"});
   EXPECT_EQ(j.at("scene"), "default");
   EXPECT_EQ(j.at("frames"), 4);
-  ASSERT_EQ(j.at("configs").size(), 4u);
+  ASSERT_EQ(j.at("configs").size(), 5u);
   EXPECT_EQ(j["configs"][0].at("technique"), "basic");
   EXPECT_EQ(j["configs"][1].at("technique"), "fit-visible");
   EXPECT_EQ(j["configs"][2].at("technique"), "fit-shadowed");
   EXPECT_EQ(j["configs"][2].at("keep_test"), "min-map");
   EXPECT_EQ(j["configs"][3].at("technique"), "fit-shadowed");  // the keep test as it was, paired
   EXPECT_EQ(j["configs"][3].at("keep_test"), "nine");
+  EXPECT_EQ(j["configs"][4].at("technique"), "fit-counted");
+  EXPECT_FALSE(j["configs"][4].at("passes").contains("coarse"));  // no S' pass
   EXPECT_TRUE(j["configs"][1].at("passes").contains("reduce+fit"));
   EXPECT_TRUE(j["configs"][2].at("passes").contains("coarse"));
   EXPECT_FALSE(j["configs"][0].at("passes").contains("reduce+fit"));

@@ -214,8 +214,9 @@ Quality measure(const Scene& scene, RenderSettings settings, const std::vector<d
 }
 
 // fit-counted's grid against a CPU scatter of the same pixels' light coordinates (the reduction's
-// read-back control texels: sky texels are all zero): per cell the nearest depth, bit for bit.
-TEST(LightFitter, CasterGridHoldsTheNearestVisibleDepthPerCellAsACpuScatter) {
+// read-back control texels: sky texels are all zero): per cell the nearest and the farthest
+// depth, bit for bit.
+TEST(LightFitter, CasterGridHoldsTheNearestAndFarthestVisibleDepthPerCellAsACpuScatter) {
   test::glContext();
   const Scene scene = makeDefaultScene();
   for (LightType light : {LightType::Sun, LightType::Spot}) {
@@ -225,23 +226,28 @@ TEST(LightFitter, CasterGridHoldsTheNearestVisibleDepthPerCellAsACpuScatter) {
     renderer.fitter().setKeepReconstructedControl(true);
     renderer.render(12.0);
     const int n = renderer.fitter().coarseResolution();
-    std::vector<std::uint32_t> grid(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    const auto cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+    std::vector<std::uint32_t> grid(2 * cells);  // rows of n nearest, then n farthest
     glGetTextureImage(renderer.fitter().casterGrid(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
                       static_cast<GLsizei>(grid.size() * sizeof(std::uint32_t)), grid.data());
-    std::vector<std::uint32_t> cpu(grid.size(), 0xFFFFFFFFu);
+    std::vector<std::uint32_t> cpuNearest(cells, 0xFFFFFFFFu), cpuFarthest(cells, 0u);
     for (const glm::vec4& c : test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180)) {
       if (c.x == 0.0f && c.y == 0.0f && c.z == 0.0f) continue;  // sky
       if (!(std::abs(c.x) <= 1.0f && std::abs(c.y) <= 1.0f)) continue;  // outside the light
       const int cx = std::clamp(static_cast<int>(std::floor((c.x * 0.5f + 0.5f) * static_cast<float>(n))), 0, n - 1);
       const int cy = std::clamp(static_cast<int>(std::floor((c.y * 0.5f + 0.5f) * static_cast<float>(n))), 0, n - 1);
-      std::uint32_t& cell = cpu[static_cast<std::size_t>(cy) * static_cast<std::size_t>(n) + static_cast<std::size_t>(cx)];
-      cell = std::min(cell, std::bit_cast<std::uint32_t>(std::max(c.z, 0.0f)));
+      const std::size_t cell = static_cast<std::size_t>(cy) * static_cast<std::size_t>(n) + static_cast<std::size_t>(cx);
+      const std::uint32_t bits = std::bit_cast<std::uint32_t>(std::max(c.z, 0.0f));
+      cpuNearest[cell] = std::min(cpuNearest[cell], bits);
+      cpuFarthest[cell] = std::max(cpuFarthest[cell], bits);
     }
     std::size_t filled = 0, differ = 0;
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-      filled += grid[i] != 0xFFFFFFFFu;
-      differ += grid[i] != cpu[i];
-    }
+    for (std::size_t y = 0; y < static_cast<std::size_t>(n); ++y)
+      for (std::size_t x = 0; x < static_cast<std::size_t>(n); ++x) {
+        const std::size_t cell = y * static_cast<std::size_t>(n) + x, row = y * 2 * static_cast<std::size_t>(n);
+        filled += grid[row + x] != 0xFFFFFFFFu;
+        differ += grid[row + x] != cpuNearest[cell] || grid[row + static_cast<std::size_t>(n) + x] != cpuFarthest[cell];
+      }
     EXPECT_GT(filled, 1000u) << toString(light);
     EXPECT_EQ(differ, 0u) << toString(light) << ": of " << filled << " filled cells";
   }
@@ -249,26 +255,28 @@ TEST(LightFitter, CasterGridHoldsTheNearestVisibleDepthPerCellAsACpuScatter) {
 
 // A caster and its receiver both in the camera's view, the caster's light-facing side too (the box
 // over the plane, its top lit by the sun straight above and seen by the camera): fit-counted keeps
-// the same receivers as fit-shadowed, so its rectangle is S''s to within an S' texel. (With the sun
-// at an angle the box's lit sides face away from the camera: the grid misses them and the
-// rectangle loses the receivers they shadow; README "fit-counted".)
+// every receiver fit-shadowed keeps, so its rectangle holds S''s to within an S' texel; and it
+// reaches beyond by at most the spread of its pair cells (casterSpreadCells(), plus a texel).
 TEST(LightFitter, CountedFitMatchesShadowedFitWhenTheCameraSeesTheCaster) {
   test::glContext();
   const Scene scene = makeBoxOverPlaneScene();
   LightBounds bounds[2];
-  int coarse = 0;
+  int coarse = 0, spread = 0;
   for (FitTechnique technique : {FitTechnique::ShadowedPixels, FitTechnique::CountedPixels}) {
     Renderer renderer(scene, fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup));
     renderer.render(0.0);
     bounds[technique == FitTechnique::CountedPixels] = renderer.fitter().readBounds();
     coarse = renderer.fitter().coarseResolution();
+    spread = renderer.fitter().casterSpreadCells();
   }
   const float texel = 2.0f / static_cast<float>(coarse);  // one S' texel in scene-fit NDC
   ASSERT_GT(bounds[0].count, 100u);
-  ASSERT_GT(bounds[1].count, 100u);
+  ASSERT_GT(bounds[1].count, bounds[0].count / 2);
   for (int k = 0; k < 2; ++k) {
-    EXPECT_NEAR(bounds[1].min[k], bounds[0].min[k], texel) << k;
-    EXPECT_NEAR(bounds[1].max[k], bounds[0].max[k], texel) << k;
+    EXPECT_LE(bounds[1].min[k], bounds[0].min[k] + texel) << k;
+    EXPECT_GE(bounds[1].max[k], bounds[0].max[k] - texel) << k;
+    EXPECT_GE(bounds[1].min[k], bounds[0].min[k] - static_cast<float>(spread + 1) * texel) << k;
+    EXPECT_LE(bounds[1].max[k], bounds[0].max[k] + static_cast<float>(spread + 1) * texel) << k;
   }
 }
 

@@ -217,6 +217,9 @@ class LightFitter {
   unsigned coarseMap() const;
   /// S''s side in texels (also fit-counted's grid's).
   int coarseResolution() const;
+  /// fit-counted: how many grid cells a pair cell's nearest depth reaches (coarseResolution() / 32,
+  /// a square of that radius: the camera sees about half of each caster's light-space footprint).
+  int casterSpreadCells() const;
   /// S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
   /// The reduction's storage buffer (ShadowfitBounds).
@@ -254,8 +257,9 @@ class LightFitter {
   /// fit(), as an RGBA32F texture (xyz coordinates, w the view depth if kept, else 0; as
   /// control.frag writes). Requires setKeepReconstructedControl(true).
   unsigned reconstructedControl() const;
-  /// fit-counted: the caster grid of the last fit() (GL_R32UI, coarseResolution()^2): per cell the
-  /// nearest light depth's float bits of the visible pixels in it, 0xFFFFFFFF where none; 0
+  /// fit-counted: the caster grid of the last fit() (GL_R32UI, 2 coarseResolution() x
+  /// coarseResolution()): per cell the float bits of the nearest light depth of the visible pixels
+  /// in it (left half; 0xFFFFFFFF where none) and of the farthest (right half; 0 where none); 0
   /// for the other techniques.
   unsigned casterGrid() const;
   /// Keep (or stop keeping) reconstructedControl() in fit().

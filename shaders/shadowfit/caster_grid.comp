@@ -1,10 +1,12 @@
 #version 450 core
 // fit-counted (thesis §3.2's counting buffer, built with compute atomics): every visible camera
 // pixel scatters its light depth into a light-space grid at S' resolution, keeping each cell's
-// nearest (imageAtomicMin on the float's bits: light depths are >= 0, where the bits order as the
-// values do). The grid then stands in for S' in the keep test: a pixel behind its cell's nearest
-// visible sample by more than the tolerance has a caster the camera sees in front of it. No light
-// pass; casters the camera does not see are not in the grid (README "fit-counted").
+// nearest and farthest (image atomics on the float's bits: light depths are >= 0, where the bits
+// order as the values do; the grid is 2N x N, the nearest in its left half). A cell whose samples
+// lie further apart in depth than the keep test's tolerance holds a caster over a receiver, the
+// thesis' pair; coarse_min.comp spreads those cells' nearest depths to their neighbours, and the
+// keep test reads that instead of S'. No light pass; casters the camera does not see are not in
+// the grid (README "fit-counted").
 layout(local_size_x = 16, local_size_y = 16) in;
 #include "shadowfit/light_space.glsl"
 
@@ -24,7 +26,9 @@ void main() {
   vec3 wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
   ShadowfitBaseLight b = shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
   if (!b.inFront || any(isnan(b.coords)) || any(greaterThan(abs(b.coords.xy), vec2(1.0)))) return;
-  ivec2 cells = imageSize(shadowfitCasterGrid);
+  ivec2 cells = imageSize(shadowfitCasterGrid) / ivec2(2, 1);  // the nearest depths, then the farthest
   ivec2 cell = clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(cells))), ivec2(0), cells - 1);
-  imageAtomicMin(shadowfitCasterGrid, cell, floatBitsToUint(max(b.coords.z, 0.0)));
+  uint bits = floatBitsToUint(max(b.coords.z, 0.0));
+  imageAtomicMin(shadowfitCasterGrid, cell, bits);
+  imageAtomicMax(shadowfitCasterGrid, cell + ivec2(cells.x, 0), bits);
 }

@@ -1,21 +1,40 @@
 #version 450 core
-// The keep test's S' made cheap (fit-shadowed, KeepTest::MinMap): one pass at S' resolution
-// writes, per S' texel, the nearest stored depth of its 3 x 3 neighbourhood. A camera pixel then
-// needs one fetch instead of nine: "some texel of the neighbourhood is in front of the pixel by
-// more than the tolerance" is "the nearest of them is" (keep_pixel.glsl), the same pixels kept.
-// fit-counted runs it on its caster grid (SHADOWFIT_MIN_FROM_GRID).
+// The keep test's one-fetch map (keep_pixel.glsl with SHADOWFIT_KEEP_MIN_MAP), at S' resolution.
+//  - fit-shadowed (KeepTest::MinMap): per S' texel the nearest stored depth of its 3 x 3
+//    neighbourhood. A camera pixel then needs one fetch instead of nine: "some texel of the
+//    neighbourhood is in front of the pixel by more than the tolerance" is "the nearest of them
+//    is", the same pixels kept.
+//  - fit-counted, three passes: SHADOWFIT_MIN_FROM_GRID takes the caster grid (caster_grid.comp)
+//    to each pair cell's nearest depth (1 elsewhere), then SHADOWFIT_MIN_AXIS 1 and 2 spread it
+//    over SHADOWFIT_MIN_RADIUS cells along x, then y (a square minimum, in two cheap passes): the
+//    camera sees about half of a caster's light-space footprint (its side facing the camera),
+//    and the spread lets the nearest visible part stand for the rest.
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "shadowfit/bindings.glsl"
+#ifndef SHADOWFIT_MIN_RADIUS
+#define SHADOWFIT_MIN_RADIUS 1
+#endif
+#ifndef SHADOWFIT_MIN_AXIS
+#define SHADOWFIT_MIN_AXIS 0  // 0: the square, 1: along x, 2: along y
+#endif
 
 #ifdef SHADOWFIT_MIN_FROM_GRID
-// fit-counted: the caster grid (caster_grid.comp) instead of S'; an empty cell holds no caster.
+// Pair cells only: those whose nearest and farthest visible samples lie apart by more than the
+// tolerance (a caster over a receiver); the others (empty, or one surface however sloped) hold
+// no caster.
+#include "shadowfit/light_space.glsl"
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform usampler2D shadowfitCasterGrid;
 float storedDepth(ivec2 texel) {
-  uint bits = texelFetch(shadowfitCasterGrid, texel, 0).r;
-  return bits == 0xFFFFFFFFu ? 1.0 : uintBitsToFloat(bits);
+  int cells = textureSize(shadowfitCasterGrid, 0).x / 2;
+  uint nearestBits = texelFetch(shadowfitCasterGrid, texel, 0).r;
+  if (nearestBits == 0xFFFFFFFFu) return 1.0;
+  float nearest = uintBitsToFloat(nearestBits);
+  float farthest = uintBitsToFloat(texelFetch(shadowfitCasterGrid, texel + ivec2(cells, 0), 0).r);
+  return farthest - nearest > shadowfitKeepTolerance(shadowfitDistanceFromDepth(nearest)) ? nearest : 1.0;
 }
 #else
-layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;  // S', raw
+// S' raw, or the previous pass of fit-counted's spread.
+layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
 float storedDepth(ivec2 texel) { return texelFetch(shadowfitCoarseDepth, texel, 0).r; }
 #endif
 layout(r32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitCoarseMinOut;
@@ -24,9 +43,11 @@ void main() {
   ivec2 size = imageSize(shadowfitCoarseMinOut);
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(texel, size))) return;
+  const int rx = SHADOWFIT_MIN_AXIS == 2 ? 0 : SHADOWFIT_MIN_RADIUS;
+  const int ry = SHADOWFIT_MIN_AXIS == 1 ? 0 : SHADOWFIT_MIN_RADIUS;
   float nearest = 1.0;
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
+  for (int dy = -ry; dy <= ry; ++dy)
+    for (int dx = -rx; dx <= rx; ++dx)
       nearest = min(nearest, storedDepth(clamp(texel + ivec2(dx, dy), ivec2(0), size - 1)));
   imageStore(shadowfitCoarseMinOut, texel, vec4(nearest));
 }

@@ -7,8 +7,6 @@
 #include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
-// Light passes S' when its depth is within this many S' texels (world size) behind the stored depth.
-const float kShadowfitCoarseTolerance = 2.0;
 #endif
 
 // False for pixels the light cannot reach: behind a spot, outside the scene fit's frustum.
@@ -24,8 +22,7 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
 #ifdef SHADOWFIT_FIT_SHADOWED
   ivec2 size = textureSize(shadowfitCoarseDepth, 0);
   ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
-  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * b.distance) * shadowfitLight.lookupParams.y;
-  float tolerance = kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(b.distance);
+  float tolerance = shadowfitKeepTolerance(b.distance);
 #ifdef SHADOWFIT_KEEP_MIN_MAP
   float nearest = texelFetch(shadowfitCoarseDepth, clamp(texel, ivec2(0), size - 1), 0).r;
   return b.coords.z > nearest + tolerance;  // something within a texel is in front: keep

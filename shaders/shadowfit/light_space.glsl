@@ -156,10 +156,26 @@ float shadowfitTexelSize(float distance, int layer) {
   return base / min(shadowfitLight.cropScale[layer].x, shadowfitLight.cropScale[layer].y);
 }
 
+// The light distance of a scene-fit depth coordinate (the inverse of shadowfitBaseLight's depth).
+float shadowfitDistanceFromDepth(float depth) {
+  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
+  bool projectivePerspective = shadowfitLight.baseParams.w > 0.5 && shadowfitLight.baseParams.z < 0.5;
+  return projectivePerspective ? near / max(1.0 - depth * (far - near) / far, 1e-6) : near + depth * (far - near);
+}
+
 // How much the scene-fit depth coordinate changes per unit of light distance at `distance`.
 float shadowfitDepthPerDistance(float distance) {
   float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
   bool projectivePerspective = shadowfitLight.baseParams.w > 0.5 && shadowfitLight.baseParams.z < 0.5;
   return projectivePerspective ? far * near / ((far - near) * max(distance * distance, 1e-12)) : 1.0 / (far - near);
+}
+
+// The keep test's tolerance (keep_pixel.glsl), in scene-fit depth at light distance `distance`:
+// light passes S' (or fit-counted's grid) when its depth is within this many S' texels (world
+// size) behind the stored depth.
+const float kShadowfitCoarseTolerance = 2.0;
+float shadowfitKeepTolerance(float distance) {
+  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
+  return kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(distance);
 }
 #endif

@@ -68,6 +68,8 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
     // The keep test as it was (nine S' fetches per pixel), paired with today's in the same run.
     add("fit-shadowed@" + res + " keep nine", FitTechnique::ShadowedPixels, {}, o.shadowResolution, std::nullopt);
     configs.back().settings.fit.keepTest = KeepTest::Neighbourhood;
+    // The thesis' counting buffer (§3.2): no S' pass.
+    add("fit-counted@" + res, FitTechnique::CountedPixels, {}, o.shadowResolution, std::nullopt);
   } else if (o.table == "4-1") {
     // Thesis Table 4-1: bounding rectangle disabled, computed on the CPU, on the GPU.
     add("rectangle off (basic@" + res + ")", FitTechnique::SceneBounds, {}, o.shadowResolution, std::nullopt);
@@ -399,7 +401,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
           },
           "LIST"))
       ->capture_default_str();
-  command->add_option("--table", options->table, "A preset: 3-1 (basic, fit-visible, fit-shadowed, and fit-shadowed with the nine-fetch keep test) or 4-1 (rectangle off, CPU, GPU)")
+  command->add_option("--table", options->table, "A preset: 3-1 (basic, fit-visible, fit-shadowed, fit-shadowed with the nine-fetch keep test, fit-counted) or 4-1 (rectangle off, CPU, GPU)")
       ->check(CLI::IsMember({"3-1", "4-1"}));
   addShadowResOption(*command, options->shadowResolution)->description("Shadow map size for the --table presets");
   command->add_option("--warmup", options->warmup, "Frames rendered before timing starts")

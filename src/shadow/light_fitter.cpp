@@ -122,9 +122,11 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
   gl::Texture coarseMap, coarseMin, casterGrid, controlCopy;
+  gl::Texture spreadScratch[2];  // fit-counted: the pair cells, then spread along x
   gl::Framebuffer coarseFramebuffer;
   gl::Sampler rawNearest;
   gl::Program reduce, reduceWriting, reduceRange, fit, coarseMinPass, casterGridPass;
+  gl::Program spreadRows, spreadColumns;  // fit-counted: coarseMinPass takes the grid's pair cells
   bool coarseMinReady = false;  // KeepTest::MinMap: this frame's S' minimum is computed
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
@@ -263,13 +265,24 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if ((needsCoarsePass() && settings.keepTest == KeepTest::MinMap) || counted) {
     s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
-    s.coarseMinPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
-                                                bindingDefines(settings.bindings) +
-                                                    (counted ? "#define SHADOWFIT_MIN_FROM_GRID 1\n" : ""));
+    const gl::ShaderLibrary shaders;
+    const std::string bindings = bindingDefines(settings.bindings);
+    const gl::ShaderStage minPass{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"};
+    s.coarseMinPass = shaders.build({minPass}, bindings + (counted ? "#define SHADOWFIT_MIN_FROM_GRID 1\n"
+                                                                     "#define SHADOWFIT_MIN_RADIUS 0\n" : ""));
+    if (counted) {
+      const std::string radius = "#define SHADOWFIT_MIN_RADIUS " + std::to_string(casterSpreadCells()) + "\n";
+      s.spreadRows = shaders.build({minPass}, bindings + radius + "#define SHADOWFIT_MIN_AXIS 1\n");
+      s.spreadColumns = shaders.build({minPass}, bindings + radius + "#define SHADOWFIT_MIN_AXIS 2\n");
+      for (gl::Texture& t : s.spreadScratch) {
+        t = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(t.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
+      }
+    }
   }
   if (counted) {
     s.casterGrid = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(s.casterGrid.id(), 1, GL_R32UI, coarseResolution(), coarseResolution());
+    glTextureStorage2D(s.casterGrid.id(), 1, GL_R32UI, 2 * coarseResolution(), coarseResolution());
     s.casterGridPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/caster_grid.comp"}},
                                                  bindingDefines(settings.bindings));
   }
@@ -304,6 +317,8 @@ int LightFitter::coarseResolution() const {
   const double side = static_cast<double>(settings_.shadowResolution) * std::sqrt(static_cast<double>(settings_.partitions));
   return std::max(16, static_cast<int>(std::lround(side / settings_.coarseDivisor)));
 }
+int LightFitter::casterSpreadCells() const { return std::max(1, coarseResolution() / 32); }
+
 float LightFitter::coarseTexelScale() const {
   return static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
 }
@@ -360,12 +375,23 @@ void LightFitter::bindKeepTest() const {
   glBindTextureUnit(b.coarseDepthUnit, s.casterGrid ? s.casterGrid.id() : s.coarseMap.id());
   glBindSampler(b.coarseDepthUnit, s.rawNearest.id());
   if (!s.coarseMin) return;
-  if (!s.coarseMinReady) {  // S' (or the grid) is complete by now: its 3 x 3 minimum, once per frame
+  if (!s.coarseMinReady) {  // S' (or the grid) is complete by now: the map, once per frame
     const auto groups = static_cast<GLuint>((coarseResolution() + 7) / 8);
-    glBindImageTexture(b.controlImageUnit, s.coarseMin.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-    glUseProgram(s.coarseMinPass.id());
-    glDispatchCompute(groups, groups, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    auto pass = [&](GLuint program, GLuint output) {
+      glBindImageTexture(b.controlImageUnit, output, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+      glUseProgram(program);
+      glDispatchCompute(groups, groups, 1);
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+    };
+    if (s.casterGrid) {  // fit-counted: pair cells, spread along x, then along y
+      pass(s.coarseMinPass.id(), s.spreadScratch[0].id());
+      glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[0].id());
+      pass(s.spreadRows.id(), s.spreadScratch[1].id());
+      glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[1].id());
+      pass(s.spreadColumns.id(), s.coarseMin.id());
+    } else {
+      pass(s.coarseMinPass.id(), s.coarseMin.id());
+    }
     s.coarseMinReady = true;
   }
   glBindTextureUnit(b.coarseDepthUnit, s.coarseMin.id());
@@ -434,8 +460,10 @@ void LightFitter::fit(unsigned input, int width, int height) {
 void LightFitter::scatterCasterGrid(unsigned input, int width, int height) {
   Impl& s = *impl_;
   const GpuBindings& b = settings_.bindings;
-  const GLuint nothing = 0xFFFFFFFFu;  // empty: no caster in the cell
-  glClearTexImage(s.casterGrid.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing);
+  const GLuint nothing[2] = {0xFFFFFFFFu, 0u};  // empty: nearest above, farthest below every depth
+  const int n = coarseResolution();
+  glClearTexSubImage(s.casterGrid.id(), 0, 0, 0, 0, n, n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing[0]);
+  glClearTexSubImage(s.casterGrid.id(), 0, n, 0, 0, n, n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing[1]);
   glBindTextureUnit(b.inputUnit, input);
   glBindSampler(b.inputUnit, s.rawNearest.id());
   glBindImageTexture(b.controlImageUnit, s.casterGrid.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
