@@ -464,6 +464,7 @@ void LightFitter::scatterCasterGrid(unsigned input, int width, int height) {
   const int n = coarseResolution();
   glClearTexSubImage(s.casterGrid.id(), 0, 0, 0, 0, n, n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing[0]);
   glClearTexSubImage(s.casterGrid.id(), 0, n, 0, 0, n, n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing[1]);
+  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, s.light.id());  // the scene fit's depth mapping
   glBindTextureUnit(b.inputUnit, input);
   glBindSampler(b.inputUnit, s.rawNearest.id());
   glBindImageTexture(b.controlImageUnit, s.casterGrid.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
