@@ -256,7 +256,8 @@ TEST(LightFitter, CasterGridHoldsTheNearestAndFarthestVisibleDepthPerCellAsACpuS
 // A caster and its receiver both in the camera's view, the caster's light-facing side too (the box
 // over the plane, its top lit by the sun straight above and seen by the camera): fit-counted keeps
 // every receiver fit-shadowed keeps, so its rectangle holds S''s to within an S' texel; and it
-// reaches beyond by at most the spread of its pair cells (casterSpreadCells(), plus a texel).
+// reaches beyond by at most the spread of its pair cells (casterSpreadCells(), plus a spread
+// block of 4 cells for the blocks' alignment, plus a texel).
 TEST(LightFitter, CountedFitMatchesShadowedFitWhenTheCameraSeesTheCaster) {
   test::glContext();
   const Scene scene = makeBoxOverPlaneScene();
@@ -275,8 +276,8 @@ TEST(LightFitter, CountedFitMatchesShadowedFitWhenTheCameraSeesTheCaster) {
   for (int k = 0; k < 2; ++k) {
     EXPECT_LE(bounds[1].min[k], bounds[0].min[k] + texel) << k;
     EXPECT_GE(bounds[1].max[k], bounds[0].max[k] - texel) << k;
-    EXPECT_GE(bounds[1].min[k], bounds[0].min[k] - static_cast<float>(spread + 1) * texel) << k;
-    EXPECT_LE(bounds[1].max[k], bounds[0].max[k] + static_cast<float>(spread + 1) * texel) << k;
+    EXPECT_GE(bounds[1].min[k], bounds[0].min[k] - static_cast<float>(spread + 5) * texel) << k;
+    EXPECT_LE(bounds[1].max[k], bounds[0].max[k] + static_cast<float>(spread + 5) * texel) << k;
   }
 }
 

@@ -220,6 +220,8 @@ class LightFitter {
   /// fit-counted: how many grid cells a pair cell's nearest depth reaches (coarseResolution() / 32,
   /// a square of that radius: the camera sees about half of each caster's light-space footprint).
   int casterSpreadCells() const;
+  /// fit-counted: the side of its keep-test map, one texel per block of 4 x 4 grid cells.
+  int spreadBlocks() const;
   /// S' texel size over the fitted map's scene-fit texel size (the light buffer carries it).
   float coarseTexelScale() const;
   /// The reduction's storage buffer (ShadowfitBounds).

@@ -4,11 +4,13 @@
 //    neighbourhood. A camera pixel then needs one fetch instead of nine: "some texel of the
 //    neighbourhood is in front of the pixel by more than the tolerance" is "the nearest of them
 //    is", the same pixels kept.
-//  - fit-counted, three passes: SHADOWFIT_MIN_FROM_GRID takes the caster grid (caster_grid.comp)
-//    to each pair cell's nearest depth (1 elsewhere), then SHADOWFIT_MIN_AXIS 1 and 2 spread it
-//    over SHADOWFIT_MIN_RADIUS cells along x, then y (a square minimum, in two cheap passes): the
-//    camera sees about half of a caster's light-space footprint (its side facing the camera),
-//    and the spread lets the nearest visible part stand for the rest.
+//  - fit-counted, four passes: SHADOWFIT_MIN_FROM_GRID takes the caster grid (caster_grid.comp)
+//    to each pair cell's nearest depth (1 elsewhere); SHADOWFIT_MIN_BLOCK B takes the minimum of
+//    each B x B block (the spread is coarse anyway: 1/B^2 of the cells to spread); then
+//    SHADOWFIT_MIN_AXIS 1 and 2 spread it over SHADOWFIT_MIN_RADIUS blocks along x, then y (a
+//    square minimum in two cheap passes): the camera sees about half of a caster's light-space
+//    footprint (its side facing the camera), and the spread lets the nearest visible part stand
+//    for the rest.
 layout(local_size_x = 8, local_size_y = 8) in;
 #include "shadowfit/bindings.glsl"
 #ifndef SHADOWFIT_MIN_RADIUS
@@ -43,11 +45,18 @@ void main() {
   ivec2 size = imageSize(shadowfitCoarseMinOut);
   ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(texel, size))) return;
+  float nearest = 1.0;
+#ifdef SHADOWFIT_MIN_BLOCK
+  ivec2 inputSize = textureSize(shadowfitCoarseDepth, 0);
+  for (int dy = 0; dy < SHADOWFIT_MIN_BLOCK; ++dy)
+    for (int dx = 0; dx < SHADOWFIT_MIN_BLOCK; ++dx)
+      nearest = min(nearest, storedDepth(min(texel * SHADOWFIT_MIN_BLOCK + ivec2(dx, dy), inputSize - 1)));
+#else
   const int rx = SHADOWFIT_MIN_AXIS == 2 ? 0 : SHADOWFIT_MIN_RADIUS;
   const int ry = SHADOWFIT_MIN_AXIS == 1 ? 0 : SHADOWFIT_MIN_RADIUS;
-  float nearest = 1.0;
   for (int dy = -ry; dy <= ry; ++dy)
     for (int dx = -rx; dx <= rx; ++dx)
       nearest = min(nearest, storedDepth(clamp(texel + ivec2(dx, dy), ivec2(0), size - 1)));
+#endif
   imageStore(shadowfitCoarseMinOut, texel, vec4(nearest));
 }

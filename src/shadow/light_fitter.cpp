@@ -90,6 +90,8 @@ constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
 constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
 constexpr GLint kPartitionLayoutLocation = 1;      // fit.comp
+// fit-counted spreads its pair cells over blocks of this many grid cells per side (coarse_min.comp).
+constexpr int kSpreadBlock = 4;
 // Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
 // pixel tiles; on llvmpipe 8 beat 4 (13.4 against 17.3 ms at 720p) and 2 (29.4 ms).
 constexpr int kTile = 8;
@@ -122,11 +124,11 @@ BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
 struct LightFitter::Impl {
   gl::Buffer light, coarseLight, bounds;
   gl::Texture coarseMap, coarseMin, casterGrid, controlCopy;
-  gl::Texture spreadScratch[2];  // fit-counted: the pair cells, then spread along x
+  gl::Texture spreadScratch[3];  // fit-counted: the pair cells, their block minima, spread along x
   gl::Framebuffer coarseFramebuffer;
   gl::Sampler rawNearest;
   gl::Program reduce, reduceWriting, reduceRange, fit, coarseMinPass, casterGridPass;
-  gl::Program spreadRows, spreadColumns;  // fit-counted: coarseMinPass takes the grid's pair cells
+  gl::Program spreadBlocks, spreadRows, spreadColumns;  // fit-counted: coarseMinPass takes the pair cells
   bool coarseMinReady = false;  // KeepTest::MinMap: this frame's S' minimum is computed
   int controlWidth = 0, controlHeight = 0;
   bool keepControl = false;
@@ -263,20 +265,24 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   // caster grid's (fit-counted, always).
   const bool counted = settings.technique == FitTechnique::CountedPixels;
   if ((needsCoarsePass() && settings.keepTest == KeepTest::MinMap) || counted) {
+    // fit-counted's map is one texel per spread block; the keep test reads either size.
+    const int mapSide = counted ? spreadBlocks() : coarseResolution();
     s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
+    glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, mapSide, mapSide);
     const gl::ShaderLibrary shaders;
     const std::string bindings = bindingDefines(settings.bindings);
     const gl::ShaderStage minPass{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"};
     s.coarseMinPass = shaders.build({minPass}, bindings + (counted ? "#define SHADOWFIT_MIN_FROM_GRID 1\n"
                                                                      "#define SHADOWFIT_MIN_RADIUS 0\n" : ""));
     if (counted) {
-      const std::string radius = "#define SHADOWFIT_MIN_RADIUS " + std::to_string(casterSpreadCells()) + "\n";
+      const std::string radius = "#define SHADOWFIT_MIN_RADIUS " + std::to_string(casterSpreadCells() / kSpreadBlock) + "\n";
+      s.spreadBlocks = shaders.build({minPass}, bindings + "#define SHADOWFIT_MIN_BLOCK " + std::to_string(kSpreadBlock) + "\n");
       s.spreadRows = shaders.build({minPass}, bindings + radius + "#define SHADOWFIT_MIN_AXIS 1\n");
       s.spreadColumns = shaders.build({minPass}, bindings + radius + "#define SHADOWFIT_MIN_AXIS 2\n");
-      for (gl::Texture& t : s.spreadScratch) {
-        t = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(t.id(), 1, GL_R32F, coarseResolution(), coarseResolution());
+      for (std::size_t k = 0; k < std::size(s.spreadScratch); ++k) {
+        const int side = k == 0 ? coarseResolution() : spreadBlocks();
+        s.spreadScratch[k] = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(s.spreadScratch[k].id(), 1, GL_R32F, side, side);
       }
     }
   }
@@ -317,7 +323,8 @@ int LightFitter::coarseResolution() const {
   const double side = static_cast<double>(settings_.shadowResolution) * std::sqrt(static_cast<double>(settings_.partitions));
   return std::max(16, static_cast<int>(std::lround(side / settings_.coarseDivisor)));
 }
-int LightFitter::casterSpreadCells() const { return std::max(1, coarseResolution() / 32); }
+int LightFitter::casterSpreadCells() const { return std::max(kSpreadBlock, coarseResolution() / 32); }
+int LightFitter::spreadBlocks() const { return (coarseResolution() + kSpreadBlock - 1) / kSpreadBlock; }
 
 float LightFitter::coarseTexelScale() const {
   return static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
@@ -376,21 +383,23 @@ void LightFitter::bindKeepTest() const {
   glBindSampler(b.coarseDepthUnit, s.rawNearest.id());
   if (!s.coarseMin) return;
   if (!s.coarseMinReady) {  // S' (or the grid) is complete by now: the map, once per frame
-    const auto groups = static_cast<GLuint>((coarseResolution() + 7) / 8);
-    auto pass = [&](GLuint program, GLuint output) {
+    auto pass = [&](GLuint program, GLuint output, int side) {
+      const auto groups = static_cast<GLuint>((side + 7) / 8);
       glBindImageTexture(b.controlImageUnit, output, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
       glUseProgram(program);
       glDispatchCompute(groups, groups, 1);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     };
-    if (s.casterGrid) {  // fit-counted: pair cells, spread along x, then along y
-      pass(s.coarseMinPass.id(), s.spreadScratch[0].id());
+    if (s.casterGrid) {  // fit-counted: pair cells, block minima, spread along x, then along y
+      pass(s.coarseMinPass.id(), s.spreadScratch[0].id(), coarseResolution());
       glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[0].id());
-      pass(s.spreadRows.id(), s.spreadScratch[1].id());
+      pass(s.spreadBlocks.id(), s.spreadScratch[1].id(), spreadBlocks());
       glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[1].id());
-      pass(s.spreadColumns.id(), s.coarseMin.id());
+      pass(s.spreadRows.id(), s.spreadScratch[2].id(), spreadBlocks());
+      glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[2].id());
+      pass(s.spreadColumns.id(), s.coarseMin.id(), spreadBlocks());
     } else {
-      pass(s.coarseMinPass.id(), s.coarseMin.id());
+      pass(s.coarseMinPass.id(), s.coarseMin.id(), coarseResolution());
     }
     s.coarseMinReady = true;
   }
