@@ -3,7 +3,8 @@
 // texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is left out only when every texel of its 3x3
 // S' neighbourhood says it is lit, so S' texels at shadow boundaries never drop a pixel that may
 // be shadowed. With SHADOWFIT_KEEP_MIN_MAP (KeepTest::MinMap) the unit holds instead S''s 3x3
-// minimum (coarse_min.comp, once per frame at S' resolution): one fetch per pixel, the same test.
+// minimum (coarse_min.comp, once per frame at S' resolution): one fetch per pixel, the same test;
+// fit-counted (also SHADOWFIT_FIT_SHADOWED) puts its caster grid's spread pair cells there.
 #include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
