@@ -3,6 +3,7 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -111,6 +112,30 @@ TEST(Cli, RenderWritesThreeDifferentFramesAndOneSummaryLine) {
   EXPECT_NE(frames[0], frames[1]);
   EXPECT_NE(frames[1], frames[2]);
   EXPECT_FALSE(std::filesystem::exists(folder + "/frame_0003.png"));
+  std::filesystem::remove_all(folder);
+}
+
+// --shadow-samples counts the depth writes of the shadow pass: the scene fit leaves much of its map
+// empty (the light's box around the scene), the fit to the shadowed pixels fills its crop with
+// casters over receivers; render also writes each frame's layers.
+TEST(Cli, RenderCountsShadowSamplesPerTexelAndWritesLayers) {
+  const std::string folder = test::makeTempFolder("cli-samples");
+  double perTexel[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    const test::CommandResult r = test::runShadowfit({"render", "--size", "192x108", "--shadow-res", "512", "--time", "12",
+                                                      "--technique", k == 0 ? "basic" : "fit-shadowed",
+                                                      "--shadow-samples", "--out", folder});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::size_t at = r.out.find("shadow pass: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    perTexel[k] = std::stod(r.out.substr(at + 13));
+    const std::vector<char> text = test::readFileBytes(folder + "/layers.json");
+    const nlohmann::json layers = nlohmann::json::parse(text.begin(), text.end());
+    EXPECT_EQ(layers.at("frames").size(), 1u);
+    EXPECT_EQ(layers["frames"][0].at("layers").size(), 1u);
+  }
+  EXPECT_GT(perTexel[0], 0.1);
+  EXPECT_GT(perTexel[1], perTexel[0]);
   std::filesystem::remove_all(folder);
 }
 

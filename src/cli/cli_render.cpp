@@ -44,6 +44,7 @@ nlohmann::json layersJson(double time, const std::vector<LightLayer>& layers) {
 struct RenderCommandOptions : SceneOptions {
   FitTechnique technique = FitTechnique::SceneBounds;
   bool gpuTimes = false;
+  bool shadowSamples = false;
   ShadowFilter filter;
   int shadowResolution = 2048;
   bool inset = false;
@@ -59,6 +60,10 @@ int runRender(const RenderCommandOptions& options) {
   settings.inset = options.inset;
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
+  renderer.setCountShadowSamples(options.shadowSamples);
+  double samplesPerTexel = 0.0;  // summed over frames
+  const double texels = static_cast<double>(settings.fit.shadowResolution) * settings.fit.shadowResolution *
+                        static_cast<double>(renderer.fitter().layerCount());
 
   const std::vector<double> times = options.frameTimes();
   Progress progress(static_cast<int>(times.size()));
@@ -83,6 +88,7 @@ int runRender(const RenderCommandOptions& options) {
     renderMs += millisecondsSince(start);
     const auto outputStart = std::chrono::steady_clock::now();
     frames.push_back(layersJson(times[i], renderer.fitter().readLayers()));
+    if (options.shadowSamples) samplesPerTexel += static_cast<double>(renderer.lastShadowSamples()) / texels;
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
     writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
@@ -104,6 +110,9 @@ int runRender(const RenderCommandOptions& options) {
     gpu += part;
   }
   const double n = static_cast<double>(times.size());
+  if (options.shadowSamples)
+    std::printf("shadow pass: %.2f depth samples written per shadow-map texel (mean of %zu frames)\n",
+                samplesPerTexel / n, times.size());
   const int layers = options.fit.partitions;
   const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
   std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
@@ -127,6 +136,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
   addFilterOption(*command, options->filter);
   addShadowResOption(*command, options->shadowResolution);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
+  command->add_flag("--shadow-samples", options->shadowSamples,
+                    "Count the shadow pass's samples that pass the depth test, per shadow-map texel (a "
+                    "query read back each frame: the depth writes the map's texels take)");
   command->add_flag("--gpu-times", options->gpuTimes,
                     "Time every pass with GL queries and add the means to the summary (the queries can slow "
                     "llvmpipe's frames)");

@@ -229,7 +229,18 @@ void Renderer::prePass() {
   drawScene(preStatic_.id(), preSkinned_.id(), camera_.clipFromWorld);
 }
 
+void Renderer::setCountShadowSamples(bool count) {
+  shadowSamples_ = count ? gl::createQuery(GL_SAMPLES_PASSED) : gl::Query{};
+}
+
+std::uint64_t Renderer::lastShadowSamples() const {
+  GLuint64 samples = 0;
+  if (shadowSamples_) glGetQueryObjectui64v(shadowSamples_.id(), GL_QUERY_RESULT, &samples);
+  return samples;
+}
+
 void Renderer::shadowPass() {
+  if (shadowSamples_) glBeginQuery(GL_SAMPLES_PASSED, shadowSamples_.id());
   glViewport(0, 0, settings_.fit.shadowResolution, settings_.fit.shadowResolution);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -256,6 +267,7 @@ void Renderer::shadowPass() {
     }
   }
   glDisable(GL_DEPTH_CLAMP);
+  if (shadowSamples_) glEndQuery(GL_SAMPLES_PASSED);
 }
 
 void Renderer::drawCasters(int layer, int copies) const {

@@ -53,6 +53,12 @@ class Renderer {
 
   // GPU time per pass, read a few frames late (never stalls).
   PassTimers& timers() { return timers_; }
+  // Diagnostics (waits for the GPU): the samples of the last frame's shadow pass that passed the
+  // depth test (GL_SAMPLES_PASSED: the depth fragments written, over every layer), counted from
+  // the next render() once enabled. (GL_FRAGMENT_SHADER_INVOCATIONS counts 0 on llvmpipe for the
+  // depth-only pass.)
+  void setCountShadowSamples(bool count);
+  std::uint64_t lastShadowSamples() const;
 
   const RenderSettings& settings() const { return settings_; }
   bool layeredCasters() const { return settings_.casterPass == CasterPass::Layered && settings_.fit.partitions > 1; }
@@ -93,6 +99,7 @@ class Renderer {
   gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;
+  gl::Query shadowSamples_;  // setCountShadowSamples
   PassTimers timers_;
   SceneFrame frame_;
   CameraMatrices camera_;
