@@ -283,6 +283,7 @@ class LightFitter {
  private:
   void runFitPass();  ///< bounds buffer -> crop in the light buffer (fit.comp)
   void scatterCasterGrid(unsigned input, int width, int height);  ///< fit-counted (caster_grid.comp)
+  void createKeepMaps();  ///< the keep test's min map and fit-counted's grid (constructor)
 
   struct Impl;
   LightFitSettings settings_;

@@ -261,16 +261,38 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     glNamedFramebufferDrawBuffer(s.coarseFramebuffer.id(), GL_NONE);
     glNamedFramebufferReadBuffer(s.coarseFramebuffer.id(), GL_NONE);
   }
-  // The keep test's one-fetch map: S''s 3 x 3 minimum (fit-shadowed with KeepTest::MinMap), or the
-  // caster grid's (fit-counted, always).
-  const bool counted = settings.technique == FitTechnique::CountedPixels;
-  if ((needsCoarsePass() && settings.keepTest == KeepTest::MinMap) || counted) {
+  createKeepMaps();
+  if (!analysesView()) return;
+
+  std::string defines = bindingDefines(settings.bindings) + "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
+  if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
+  if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
+  if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
+  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (s.coarseMin) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  const gl::ShaderLibrary shaders;
+  s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
+  if (settings.source == ControlSource::CameraDepth)
+    s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
+  if (settings.partitions > 1)
+    s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
+  s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}}, bindingDefines(settings.bindings));
+}
+
+LightFitter::~LightFitter() = default;
+
+// The keep test's one-fetch map: S''s 3 x 3 minimum (fit-shadowed with KeepTest::MinMap), or
+// fit-counted's caster grid and the passes that spread its pair cells.
+void LightFitter::createKeepMaps() {
+  Impl& s = *impl_;
+  const bool counted = settings_.technique == FitTechnique::CountedPixels;
+  if ((needsCoarsePass() && settings_.keepTest == KeepTest::MinMap) || counted) {
     // fit-counted's map is one texel per spread block; the keep test reads either size.
     const int mapSide = counted ? spreadBlocks() : coarseResolution();
     s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, mapSide, mapSide);
     const gl::ShaderLibrary shaders;
-    const std::string bindings = bindingDefines(settings.bindings);
+    const std::string bindings = bindingDefines(settings_.bindings);
     const gl::ShaderStage minPass{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"};
     s.coarseMinPass = shaders.build({minPass}, bindings + (counted ? "#define SHADOWFIT_MIN_FROM_GRID 1\n"
                                                                      "#define SHADOWFIT_MIN_RADIUS 0\n" : ""));
@@ -290,26 +312,9 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     s.casterGrid = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(s.casterGrid.id(), 1, GL_R32UI, 2 * coarseResolution(), coarseResolution());
     s.casterGridPass = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/caster_grid.comp"}},
-                                                 bindingDefines(settings.bindings));
+                                                 bindingDefines(settings_.bindings));
   }
-  if (!analysesView()) return;
-
-  std::string defines = bindingDefines(settings.bindings) + "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
-  if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
-  if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
-  if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
-  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
-  if (s.coarseMin) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
-  const gl::ShaderLibrary shaders;
-  s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
-  if (settings.source == ControlSource::CameraDepth)
-    s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
-  if (settings.partitions > 1)
-    s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
-  s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}}, bindingDefines(settings.bindings));
 }
-
-LightFitter::~LightFitter() = default;
 
 // S' holds 1/divisor^2 of the whole set's texels, so a set of K layers of RES^2 gets the S' of one
 // map of the same memory (sqrt(K) RES per side): S' decides which pixels a layer serves, and a
