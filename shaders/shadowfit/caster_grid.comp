@@ -22,9 +22,9 @@ void main() {
   if (any(greaterThanEqual(pixel, size))) return;
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
   if (depth >= 1.0) return;  // sky
-  vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-  vec3 wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
-  ShadowfitBaseLight b = shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
+  vec3 wsPosition;
+  ShadowfitBaseLight b = shadowfitBaseLightOfCameraPixel(pixel, size, depth, worldFromCameraClip, lightClipFromWorld,
+                                                         lightViewZRow, wsPosition);
   if (!b.inFront || any(isnan(b.coords)) || any(greaterThan(abs(b.coords.xy), vec2(1.0)))) return;
   ivec2 cells = imageSize(shadowfitCasterGrid) / ivec2(2, 1);  // the nearest depths, then the farthest
   ivec2 cell = clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(cells))), ivec2(0), cells - 1);

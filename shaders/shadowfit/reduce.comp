@@ -57,9 +57,9 @@ vec4 pixelControl(ivec2 pixel, ivec2 size) {
 #ifdef SHADOWFIT_SOURCE_DEPTH
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
   if (depth >= 1.0) return vec4(0.0);  // sky
-  vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-  vec3 wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
-  ShadowfitBaseLight b = shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
+  vec3 wsPosition;
+  ShadowfitBaseLight b = shadowfitBaseLightOfCameraPixel(pixel, size, depth, worldFromCameraClip, lightClipFromWorld,
+                                                         lightViewZRow, wsPosition);
   return vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(wsPosition)));
 #else
   return texelFetch(shadowfitInput, pixel, 0);
