@@ -284,6 +284,8 @@ class LightFitter {
   void runFitPass();  ///< bounds buffer -> crop in the light buffer (fit.comp)
   void scatterCasterGrid(unsigned input, int width, int height);  ///< fit-counted (caster_grid.comp)
   void createKeepMaps();  ///< the keep test's min map and fit-counted's grid (constructor)
+  bool usesKeepMinMap() const;  ///< the keep test reads a one-fetch map (min-map S', or fit-counted)
+  std::string keepTestDefines() const;  ///< SHADOWFIT_FIT_SHADOWED, SHADOWFIT_KEEP_MIN_MAP as they apply
 
   struct Impl;
   LightFitSettings settings_;

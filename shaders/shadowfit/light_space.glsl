@@ -27,9 +27,9 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   vec4 lookupBias;          // lookup.glsl, in fitted texels: x constant, y slope (per tan theta),
                             // z normal offset (times 1 - N.L); w the blend band between layers
                             // (a fraction of a layer's half width; 0 off)
-  vec4 lookupParams;        // x 1 = lookups outside every layer ask S' (OutsideFit::CoarseMap; the
-                            // lookup compiles that in with SHADOWFIT_OUTSIDE_COARSE_MAP);
-                            // y S' texel size over the fitted map's scene-fit texel (keep test)
+  vec4 lookupParams;        // y S' texel size over the fitted map's scene-fit texel (keep test,
+                            // S' fallback); x, z, w unused (OutsideFit is the define
+                            // SHADOWFIT_OUTSIDE_COARSE_MAP)
   vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
   vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
   vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)
@@ -183,8 +183,11 @@ float shadowfitDepthPerDistance(float distance) {
 // light passes S' (or fit-counted's grid) when its depth is within this many S' texels (world
 // size) behind the stored depth.
 const float kShadowfitCoarseTolerance = 2.0;
+// World size of one S' texel at light distance `distance` (fit-counted's grid cells are the same).
+float shadowfitCoarseTexelSize(float distance) {
+  return (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
+}
 float shadowfitKeepTolerance(float distance) {
-  float coarseTexel = (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
-  return kShadowfitCoarseTolerance * coarseTexel * shadowfitDepthPerDistance(distance);
+  return kShadowfitCoarseTolerance * shadowfitCoarseTexelSize(distance) * shadowfitDepthPerDistance(distance);
 }
 #endif

@@ -185,11 +185,10 @@ FittedLightGpu readLight(GLuint buffer) {
 FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld, int layers,
                              int resolution, const LightFitSettings& settings, float coarseTexelScale) {
   const bool linearDepth = settings.lightDepth == LightDepth::Linear;
-  const bool coarseFallback = settings.technique == FitTechnique::ShadowedPixels && settings.outside == OutsideFit::CoarseMap;
   FittedLightGpu g{};
   g.lookupBias = glm::vec4(settings.bias.constantTexels, settings.bias.slopeTexels, settings.bias.normalOffsetTexels,
                            settings.layerBlend);
-  g.lookupParams = glm::vec4(coarseFallback ? 1.0f : 0.0f, coarseTexelScale, 0.0f, 0.0f);
+  g.lookupParams = glm::vec4(0.0f, coarseTexelScale, 0.0f, 0.0f);
   g.lightViewFromWorld = sceneFit.lightFromWorld;
   g.lightClipFromView = sceneFit.clipFromLight;
   g.baseParams = glm::vec4(sceneFit.nearPlane, sceneFit.farPlane, linearDepth ? 1.0f : 0.0f, sceneFit.perspective ? 1.0f : 0.0f);
@@ -268,8 +267,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
-  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
-  if (s.coarseMin) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  defines += keepTestDefines();
   const gl::ShaderLibrary shaders;
   s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
   if (settings.source == ControlSource::CameraDepth)
@@ -286,7 +284,7 @@ LightFitter::~LightFitter() = default;
 void LightFitter::createKeepMaps() {
   Impl& s = *impl_;
   const bool counted = settings_.technique == FitTechnique::CountedPixels;
-  if ((needsCoarsePass() && settings_.keepTest == KeepTest::MinMap) || counted) {
+  if (usesKeepMinMap()) {
     // fit-counted's map is one texel per spread block; the keep test reads either size.
     const int mapSide = counted ? spreadBlocks() : coarseResolution();
     s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
@@ -587,13 +585,22 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() {
   return s.latestLayers;
 }
 
+bool LightFitter::usesKeepMinMap() const {
+  return (needsCoarsePass() && settings_.keepTest == KeepTest::MinMap) || settings_.technique == FitTechnique::CountedPixels;
+}
+
+std::string LightFitter::keepTestDefines() const {
+  std::string defines;
+  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (usesKeepMinMap()) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  return defines;
+}
+
 std::string LightFitter::glslDefines() const {
   const LightFitSettings& s = settings_;
   std::string defines = s.filter.glslDefines();
   if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
-  if (keepsShadowedOnly()) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
-  if ((needsCoarsePass() && s.keepTest == KeepTest::MinMap) || s.technique == FitTechnique::CountedPixels)
-    defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  defines += keepTestDefines();
   if (needsCoarsePass() && s.outside == OutsideFit::CoarseMap) defines += "#define SHADOWFIT_OUTSIDE_COARSE_MAP 1\n";
   return defines + bindingDefines(s.bindings);
 }
