@@ -9,7 +9,8 @@
 // written through gl_Layer from the vertex stage. With CULLED_CASTERS a static draw's instances
 // are those the cull pass (cull_casters.comp) listed for this layer: gl_InstanceID indexes the
 // list from visibleBase. Out: world position, normal, albedo and texture coordinate, and the clip
-// position: the camera's, or with SHADOW_CASTER the light's fitted one in the layer drawn.
+// position: the camera's, or with SHADOW_CASTER the light's fitted one in the layer drawn. With
+// PREVIOUS_POSE (the metrics pass) also where the vertex was in the previous frame.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inAlbedo;
@@ -33,6 +34,12 @@ layout(location = 23) uniform int visibleBase;
 // The metrics pass differentiates light coordinates; interpolated varyings stay valid in helper
 // invocations, where llvmpipe's storage-buffer loads do not.
 out vec4 baseLightClip;
+#endif
+#ifdef PREVIOUS_POSE
+// The temporal flips compare the shadow at a surface point between frames: static geometry never
+// moves, a skinned vertex takes the previous frame's bone matrices (common/skinning.glsl).
+out vec3 previousWsPosition;
+out vec3 previousWsNormal;
 #endif
 #ifdef SHADOW_CASTER
 // Shadow passes: the shadowfit light buffer's scene fit and the crop T of the layer being drawn
@@ -76,6 +83,15 @@ void main() {
   mesh.wsNormal = mat3(worldFromVertex) * inNormal;
   mesh.albedo = inAlbedo;
   mesh.texcoord = inTexcoord;
+#ifdef PREVIOUS_POSE
+#ifdef SKINNED
+  mat4 previousWorldFromVertex = previousSkinMatrix(inJoints, inWeights);
+#else
+  mat4 previousWorldFromVertex = worldFromVertex;
+#endif
+  previousWsPosition = (previousWorldFromVertex * vec4(inPosition, 1.0)).xyz;
+  previousWsNormal = mat3(previousWorldFromVertex) * inNormal;
+#endif
 #ifdef LIGHT_CLIP_VARYING
   baseLightClip = shadowfitLight.lightClipFromView * (shadowfitLight.lightViewFromWorld * wsPosition);
 #endif

@@ -7,6 +7,7 @@
 //                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels)
 //                in the layer that served the lookup, z 1 where a layer served it, w that layer
 //                (-1 for none)
+//   outPrevious: xyz the surface point's world position in the previous frame (PREVIOUS_POSE)
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
@@ -14,10 +15,12 @@
 
 #include "common/mesh_varyings.glsl"
 in vec4 baseLightClip;
+in vec3 previousWsPosition;
 
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec4 outShadow;
+layout(location = 3) out vec4 outPrevious;
 
 void main() {
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
@@ -38,4 +41,5 @@ void main() {
   outPosition = vec4(mesh.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);
   outShadow = vec4(visibility, texelsPerPixel, layer >= 0 ? 1.0 : 0.0, float(layer));
+  outPrevious = vec4(previousWsPosition, 1.0);
 }

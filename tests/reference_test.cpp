@@ -12,6 +12,7 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace shadowfit {
@@ -183,41 +184,134 @@ TEST(Metrics, CountsAndRatesByHand) {
   EXPECT_DOUBLE_EQ(avg.mismatch, 2.0 / 3.0);
 }
 
-TEST(Metrics, TemporalFlipsCountOnlyUnchangedSamplesWithUnchangedTruth) {
-  PixelSamples a;
-  a.width = 4;
-  a.height = 1;
-  a.position = {glm::vec4(0, 0, 0, 1), glm::vec4(1, 0, 0, 1), glm::vec4(2, 0, 0, 1), glm::vec4(3, 0, 0, 1)};
-  a.normal.assign(4, glm::vec4(0, 1, 0, 1));
-  a.shadow.assign(4, glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));
-  PixelSamples b = a;
-  b.shadow[0].x = 0.0f;                    // flipped, same place, same truth: counts
-  b.shadow[1].x = 0.0f;                    // flipped, but truth changed: not comparable
-  b.position[2] = glm::vec4(2, 0.5f, 0, 1);  // another surface point: not comparable
+// Two 4 x 1 frames seen by the same camera, clip = (x, y, 0, 1 + z): a point at z = 0.5 and
+// x = 1.5 ndc lands on the pixel of that NDC x at view depth 1.5.
+TEST(Metrics, TemporalFlipsNeedAPointSeenBeforeWithUnchangedTruth) {
+  glm::mat4 clipFromWorld(1.0f);
+  clipFromWorld[2][2] = 0.0f;
+  clipFromWorld[2][3] = 1.0f;
+  auto pointOfPixel = [](int x) { return glm::vec4(1.5f * ((x + 0.5f) / 2.0f - 1.0f), 0.0f, 0.5f, 1.0f); };
+  PixelSamples previous;
+  previous.width = 4;
+  previous.height = 1;
+  previous.clipFromWorld = clipFromWorld;
+  for (int x = 0; x < 4; ++x) previous.position.push_back(pointOfPixel(x));
+  previous.normal.assign(4, glm::vec4(0, 1, 0, 1));
+  previous.shadow.assign(4, glm::vec4(1.0f, 1.0f, 1.0f, 0.0f));
+  PixelSamples current = previous;
+  current.previousPosition = previous.position;
+  current.previousShadow.assign(4, glm::vec4(1.0f, 1.0f, 0.0f, 1.0f));  // lit before, a receiver then
+  current.shadow[0].x = 0.0f;  // flipped, same point, same truth: counts
+  current.shadow[1].x = 0.0f;  // flipped, but the truth changed: not comparable
+  current.previousPosition[2].x = 5.0f;  // was off screen: not comparable
+  // pixel 3: steady
   const std::vector<Truth> before = {Truth::Lit, Truth::Lit, Truth::Lit, Truth::Lit};
   const std::vector<Truth> after = {Truth::Lit, Truth::Shadowed, Truth::Lit, Truth::Lit};
-  ShadowMetrics m;
-  measureTemporalFlips(m, a, before, b, after);
+  ShadowMetrics m = measureShadows(current, after);
+  measureTemporalFlips(m, previous, before, current, after);
   EXPECT_EQ(m.temporalComparable, 2);
   EXPECT_DOUBLE_EQ(m.temporalFlips, 0.5);
+  EXPECT_DOUBLE_EQ(m.temporalComparableShare, 0.5);
+  // Hidden in the previous frame: its pixel saw a nearer surface (depth 1, not 1.5).
+  previous.position[0].z = 0.0f;
+  measureTemporalFlips(m, previous, before, current, after);
+  EXPECT_EQ(m.temporalComparable, 1);
+  EXPECT_DOUBLE_EQ(m.temporalFlips, 0.0);
+  // No previous frame: nothing to compare.
+  current.previousShadow.clear();
+  measureTemporalFlips(m, previous, before, current, after);
+  EXPECT_EQ(m.temporalComparable, 0);
+}
+
+// A scene with the camera of `keys` and a slanted sun, so shadow edges run across the texel grid.
+Scene boxSceneWithCamera(std::vector<CameraKey> keys) {
+  Scene scene = makeBoxOverPlaneScene();
+  scene.cameraPath = CameraPath(std::move(keys));
+  scene.sun.wsDirection = glm::normalize(glm::vec3(0.45f, -1.0f, 0.3f));
+  return scene;
+}
+
+ShadowMetrics flipsBetween(const Scene& scene, const RenderSettings& settings, double t0, double t1) {
+  test::TracedRenderer traced(scene, settings);
+  const test::TracedFrame first = traced.frame(t0);
+  const test::TracedFrame second = traced.frame(t1);
+  ShadowMetrics m = measureShadows(second.samples, second.truth);
+  measureTemporalFlips(m, first.samples, first.truth, second.samples, second.truth);
+  return m;
 }
 
 TEST(Metrics, AStaticViewOfAStaticSceneHasNoTemporalFlips) {
-  const Scene scene = makeBoxOverPlaneScene();
+  const Scene scene = boxSceneWithCamera({CameraKey{0.0, CameraPose{{0.0f, 9.0f, 5.0f}, {0.0f, 0.0f, 0.0f}, 0.87f}}});
   for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
-    RenderSettings settings;
-    settings.width = 128;
-    settings.height = 128;
-    settings.fit.shadowResolution = 512;
-    settings.fit.technique = technique;
-    test::TracedRenderer traced(scene, settings);
-    const test::TracedFrame first = traced.frame(0.0);
-    const test::TracedFrame second = traced.frame(0.5);
-    ShadowMetrics m = measureShadows(second.samples, second.truth);
-    measureTemporalFlips(m, first.samples, first.truth, second.samples, second.truth);
-    EXPECT_GT(m.temporalComparable, 5000) << toString(technique);
+    const ShadowMetrics m = flipsBetween(scene, test::smallFrame(technique, 128, 128, 512), 0.0, 0.5);
+    EXPECT_GT(m.temporalComparableShare, 0.99) << toString(technique);
     EXPECT_EQ(m.temporalFlips, 0.0) << toString(technique);
   }
+}
+
+// The camera, close enough that the view holds part of the ground, turns by one pixel's angle
+// between t = 0 and t = 1 (and back by t = 2: the path loops).
+Scene boxSceneWithOnePixelPan(int height) {
+  const glm::vec3 eye(1.0f, 4.0f, 3.5f), target(0.3f, 0.0f, 0.0f);
+  const float fov = 0.87f;
+  const float angle = fov / static_cast<float>(height);
+  const glm::vec3 toTarget = target - eye;
+  const glm::vec3 turned(std::cos(angle) * toTarget.x - std::sin(angle) * toTarget.z, toTarget.y,
+                         std::sin(angle) * toTarget.x + std::cos(angle) * toTarget.z);
+  return boxSceneWithCamera({CameraKey{0.0, CameraPose{eye, target, fov}}, CameraKey{1.0, CameraPose{eye, eye + turned, fov}},
+                             CameraKey{2.0, CameraPose{eye, target, fov}}});
+}
+
+TEST(Metrics, AOnePixelPanFlipsNothingUnderAStillMapAndSomethingUnderAMovingCrop) {
+  const Scene scene = boxSceneWithOnePixelPan(128);
+  // basic: the scene fit does not depend on the camera, so the map holds still.
+  const ShadowMetrics still = flipsBetween(scene, test::smallFrame(FitTechnique::SceneBounds, 128, 128, 512), 0.0, 1.0);
+  EXPECT_GT(still.temporalComparableShare, 0.9);
+  EXPECT_EQ(still.temporalFlips, 0.0);
+  // fit-visible: the crop follows the view, and its texel grid slides by a fraction of a texel.
+  const ShadowMetrics moving = flipsBetween(scene, test::smallFrame(FitTechnique::VisiblePixels, 128, 128, 512), 0.0, 1.0);
+  EXPECT_GT(moving.temporalComparableShare, 0.9);
+  EXPECT_GT(moving.temporalFlips, 0.0);
+}
+
+// Skinned geometry moves between frames: its previous positions follow the previous pose, and
+// reprojected into the previous frame they land on what that frame saw there.
+TEST(Metrics, PreviousPositionsFollowTheSkinning) {
+  Scene scene = makeDefaultScene();
+  const CameraPose pose = scene.cameraPath.evaluate(2.0);
+  scene.cameraPath = CameraPath({CameraKey{0.0, pose}});
+  test::TracedRenderer traced(scene, test::smallFrame(FitTechnique::SceneBounds, 640, 360, 1024));
+  const test::TracedFrame first = traced.frame(2.0);
+  const test::TracedFrame second = traced.frame(2.1);
+  const PixelSamples& s = second.samples;
+  // How far from `p` the surface the previous frame saw where p projects.
+  auto missBy = [&](const glm::vec3& p) {
+    const glm::vec4 clip = first.samples.clipFromWorld * glm::vec4(p, 1.0f);
+    const int x = static_cast<int>((0.5f + 0.5f * clip.x / clip.w) * static_cast<float>(s.width));
+    const int y = static_cast<int>((0.5f - 0.5f * clip.y / clip.w) * static_cast<float>(s.height));
+    if (x < 0 || y < 0 || x >= s.width || y >= s.height) return 1e9f;
+    return glm::length(glm::vec3(first.samples.position[first.samples.index(x, y)]) - p);
+  };
+  int staticPixels = 0;
+  std::vector<float> misses, missesUnmoved;
+  for (std::size_t i = 0; i < s.position.size(); ++i) {
+    if (!s.isGeometry(i)) continue;
+    const glm::vec3 now(s.position[i]), before(s.previousPosition[i]);
+    const float shift = glm::length(now - before);
+    if (shift == 0.0f) ++staticPixels;
+    if (shift < 0.05f) continue;
+    misses.push_back(missBy(before));
+    missesUnmoved.push_back(missBy(now));  // what ignoring the motion would give
+  }
+  EXPECT_GT(staticPixels, s.width * s.height / 2);
+  ASSERT_GT(misses.size(), 50u);  // the walker is in view
+  auto median = [](std::vector<float> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  // Within about a pixel's footprint there (a few centimetres), and far better than no motion.
+  EXPECT_LT(median(misses), 0.04f);
+  EXPECT_LT(median(misses), 0.5f * median(missesUnmoved));
 }
 
 TEST(Metrics, HigherResolutionLowersMismatchOnTheDefaultScene) {

@@ -32,6 +32,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -209,6 +210,8 @@ class LightFitter {
   /// The light buffer (ShadowfitLight): bind it at bindings().lightBlock for the shadow pass and
   /// the lookups.
   unsigned lightBuffer() const;
+  /// The light buffer's size in bytes (both light buffers have it), e.g. to copy it aside.
+  static std::size_t lightBufferSize();
   /// S''s light buffer: the scene fit, uncropped, for the coarse pass.
   unsigned coarseLightBuffer() const;
   /// S''s depth-only framebuffer (fit-shadowed; 0 otherwise).

@@ -244,7 +244,7 @@ int runSweep(const BenchCommandOptions& options) {
     for (char& ch : stem)
       if (ch == '@' || ch == '/' || ch == ' ' || ch == '(' || ch == ')') ch = '-';
     const std::filesystem::path svg = jsonPath.parent_path() / (jsonPath.stem().string() + "_" + stem + ".svg");
-    writeLinePlot(svg.string(), names[k] + ": median ms per pass", options.sweep, "ms", labels, plot);
+    writeLinePlot(svg.string(), {names[k] + ": median ms per pass", options.sweep, "ms", labels, plot});
     c["plot"] = svg.filename().string();
     root["configs"].push_back(std::move(c));
   }

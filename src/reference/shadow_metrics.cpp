@@ -93,21 +93,43 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   return m;
 }
 
+std::vector<TemporalState> classifyTemporal(const PixelSamples& previous, const std::vector<Truth>& previousTruth,
+                                            const PixelSamples& current, const std::vector<Truth>& currentTruth) {
+  std::vector<TemporalState> states(currentTruth.size(), TemporalState::NotComparable);
+  const std::size_t n = currentTruth.size();
+  if (!current.hasPrevious() || current.previousShadow.size() != n || current.previousPosition.size() != n ||
+      previousTruth.size() != previous.position.size() || previous.position.empty())
+    return states;
+  const int w = previous.width, h = previous.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (currentTruth[i] == Truth::NotReceiver || !current.isReceiver(i) || current.previousShadow[i].y < 0.5f) continue;
+    // Where the previous camera saw this surface point.
+    const glm::vec4 clip = previous.clipFromWorld * glm::vec4(glm::vec3(current.previousPosition[i]), 1.0f);
+    if (!(clip.w > 0.0f)) continue;
+    const float px = (0.5f + 0.5f * clip.x / clip.w) * static_cast<float>(w);
+    const float py = (0.5f - 0.5f * clip.y / clip.w) * static_cast<float>(h);  // rows top-down
+    if (!(px >= 0.0f && py >= 0.0f && px < static_cast<float>(w) && py < static_cast<float>(h))) continue;
+    const std::size_t j = previous.index(static_cast<int>(px), static_cast<int>(py));
+    if (!previous.isGeometry(j) || previousTruth[j] != currentTruth[i]) continue;
+    const float seenDepth = (previous.clipFromWorld * glm::vec4(glm::vec3(previous.position[j]), 1.0f)).w;
+    if (std::abs(seenDepth - clip.w) > kTemporalDepthTolerance * clip.w) continue;  // hidden then
+    const bool litNow = testSaysLit(current, i), litBefore = current.previousShadow[i].x >= 0.5f;
+    states[i] = litNow == litBefore ? TemporalState::Steady : TemporalState::Flipped;
+  }
+  return states;
+}
+
 void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
                           const PixelSamples& current, const std::vector<Truth>& currentTruth) {
-  if (previous.position.size() != current.position.size() || previousTruth.size() != currentTruth.size()) return;
   std::int64_t comparable = 0, flips = 0;
-  for (std::size_t i = 0; i < currentTruth.size(); ++i) {
-    if (currentTruth[i] == Truth::NotReceiver || currentTruth[i] != previousTruth[i]) continue;
-    if (!current.isReceiver(i) || !previous.isReceiver(i)) continue;
-    const glm::vec3 p(current.position[i]), q(previous.position[i]);
-    const float tolerance = 1e-5f * (1.0f + glm::length(p));
-    if (glm::length(p - q) > tolerance) continue;  // a moving camera or object: not the same sample
-    ++comparable;
-    flips += testSaysLit(current, i) != testSaysLit(previous, i) ? 1 : 0;
+  for (TemporalState s : classifyTemporal(previous, previousTruth, current, currentTruth)) {
+    comparable += s != TemporalState::NotComparable ? 1 : 0;
+    flips += s == TemporalState::Flipped ? 1 : 0;
   }
   metrics.temporalComparable = comparable;
   metrics.temporalFlips = comparable > 0 ? static_cast<double>(flips) / static_cast<double>(comparable) : 0.0;
+  metrics.temporalComparableShare =
+      metrics.receivers > 0 ? static_cast<double>(comparable) / static_cast<double>(metrics.receivers) : 0.0;
 }
 
 ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
@@ -138,6 +160,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.factorMae /= n;
   sum.edgeMae = sum.edgeReceivers > 0 ? sum.edgeMae / static_cast<double>(sum.edgeReceivers) : 0.0;
   sum.temporalFlips = sum.temporalComparable > 0 ? sum.temporalFlips / static_cast<double>(sum.temporalComparable) : 0.0;
+  sum.temporalComparableShare = static_cast<double>(sum.temporalComparable) / n;
   sum.texelsPerPixelP05 /= n;
   sum.texelsPerPixelP50 /= n;
   return sum;

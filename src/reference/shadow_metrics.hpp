@@ -25,17 +25,30 @@ struct ShadowMetrics {
   double factorMae = 0.0;     // mean |shadow factor - truth| over R (truth 1 lit, 0 shadowed)
   double edgeMae = 0.0;       // the same over the receivers within 2 pixels of a truth shadow boundary
   std::int64_t edgeReceivers = 0;
-  // Shimmering: share of the receivers seen at the same place in the previous frame, with the
-  // same truth, whose shadow test (factor >= 1/2) changed. 0 for a first frame.
+  // Shimmering (see measureTemporalFlips): the share of the comparable receivers whose shadow
+  // test (factor >= 1/2) changed since the previous frame. 0 for a first frame.
   double temporalFlips = 0.0;
-  std::int64_t temporalComparable = 0;
+  std::int64_t temporalComparable = 0;  // receivers compared with the previous frame
+  double temporalComparableShare = 0.0;  // temporalComparable over the receivers
 };
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.
 ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth);
 
-// Adds the temporal flips against the previous frame (same camera pixel, same world position
-// within float rounding, same truth) to `metrics`.
+// Temporal flips on a moving camera. A receiver of the current frame is comparable when the
+// previous frame saw its surface point: the point's previous position (PixelSamples::
+// previousPosition, which follows skinning) projects into the previous camera onto a pixel whose
+// view depth agrees within kTemporalDepthTolerance (not hidden there, not off screen), whose truth
+// equals the current one (the truth did not change) and where the point was a receiver. It flips
+// when the previous frame's shadow test at that very point (previousShadow, the previous light
+// buffer and maps looked up at it) disagrees with the current test. Evaluating both tests at the
+// same point, not at the nearest previous pixel, means a still shadow map flips nothing however
+// the camera moves.
+inline constexpr float kTemporalDepthTolerance = 0.02f;  // relative view depth
+enum class TemporalState : std::uint8_t { NotComparable = 0, Steady = 1, Flipped = 2 };
+std::vector<TemporalState> classifyTemporal(const PixelSamples& previous, const std::vector<Truth>& previousTruth,
+                                            const PixelSamples& current, const std::vector<Truth>& currentTruth);
+// Sets metrics' temporal figures from classifyTemporal (all 0 without a previous frame).
 void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
                           const PixelSamples& current, const std::vector<Truth>& currentTruth);
 

@@ -29,29 +29,75 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
   return out;
 }
 
+void requireComplete(GLuint framebuffer) {
+  if (glCheckNamedFramebufferStatus(framebuffer, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("metrics framebuffer incomplete");
+}
+
+GLint textureLevelInt(GLuint texture, GLenum what) {
+  GLint value = 0;
+  glGetTextureLevelParameteriv(texture, 0, what, &value);
+  return value;
+}
+
+// An empty texture shaped like `source` (a depth 2D texture or 2D array), for glCopyImageSubData.
+gl::Texture sameShapeAs(GLuint source, GLenum target) {
+  const GLint w = textureLevelInt(source, GL_TEXTURE_WIDTH), h = textureLevelInt(source, GL_TEXTURE_HEIGHT);
+  gl::Texture texture = gl::createTexture(target);
+  if (target == GL_TEXTURE_2D_ARRAY)
+    glTextureStorage3D(texture.id(), 1, GL_DEPTH_COMPONENT32F, w, h, textureLevelInt(source, GL_TEXTURE_DEPTH));
+  else
+    glTextureStorage2D(texture.id(), 1, GL_DEPTH_COMPONENT32F, w, h);
+  return texture;
+}
+
+void copyWhole(GLuint source, GLuint destination, GLenum target) {
+  const GLint w = textureLevelInt(source, GL_TEXTURE_WIDTH), h = textureLevelInt(source, GL_TEXTURE_HEIGHT);
+  const GLint d = target == GL_TEXTURE_2D_ARRAY ? textureLevelInt(source, GL_TEXTURE_DEPTH) : 1;
+  glCopyImageSubData(source, target, 0, 0, 0, 0, destination, target, 0, 0, 0, 0, w, h, d);
+}
+
 }  // namespace
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
-  const std::string defines = renderer.fitter().glslDefines() + "#define LIGHT_CLIP_VARYING 1\n";
-  static_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}}, defines);
-  skinned_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "metrics.frag"}},
-                           defines + "#define SKINNED 1\n");
+  const std::string defines = renderer.fitter().glslDefines() + "#define PREVIOUS_POSE 1\n";
+  const std::string skinned = "#define SKINNED 1\n";
+  auto build = [&](const char* fragment, const std::string& extra) {
+    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, defines + extra);
+  };
+  const std::string lightClip = "#define LIGHT_CLIP_VARYING 1\n";
+  static_ = build("metrics.frag", lightClip);
+  skinned_ = build("metrics.frag", lightClip + skinned);
+  previousStatic_ = build("metrics_previous.frag", "");
+  previousSkinned_ = build("metrics_previous.frag", skinned);
   const int w = renderer.settings().width, h = renderer.settings().height;
   position_ = makeTarget(GL_RGBA32F, w, h);
   normal_ = makeTarget(GL_RGBA32F, w, h);
   shadow_ = makeTarget(GL_RGBA32F, w, h);
+  previousPosition_ = makeTarget(GL_RGBA32F, w, h);
+  previousShadow_ = makeTarget(GL_RGBA32F, w, h);
   depth_ = makeTarget(GL_DEPTH_COMPONENT32F, w, h);
   framebuffer_ = gl::createFramebuffer();
   const GLuint fb = framebuffer_.id();
   glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, position_.id(), 0);
   glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT1, normal_.id(), 0);
   glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT2, shadow_.id(), 0);
+  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT3, previousPosition_.id(), 0);
   glNamedFramebufferTexture(fb, GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glNamedFramebufferDrawBuffers(fb, 3, buffers);
-  if (glCheckNamedFramebufferStatus(fb, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("metrics framebuffer incomplete");
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+  glNamedFramebufferDrawBuffers(fb, 4, buffers);
+  requireComplete(fb);
+  // The second draw: the same depth, one target.
+  previousFramebuffer_ = gl::createFramebuffer();
+  glNamedFramebufferTexture(previousFramebuffer_.id(), GL_COLOR_ATTACHMENT0, previousShadow_.id(), 0);
+  glNamedFramebufferTexture(previousFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+  requireComplete(previousFramebuffer_.id());
+
+  keptLight_ = gl::createBuffer();
+  glNamedBufferStorage(keptLight_.id(), renderer.fitter().lightBufferSize(), nullptr, 0);
+  keptShadowMap_ = sameShapeAs(renderer.shadowMapTexture(), GL_TEXTURE_2D_ARRAY);
+  if (renderer.fitter().needsCoarsePass()) keptCoarseMap_ = sameShapeAs(renderer.fitter().coarseMap(), GL_TEXTURE_2D);
 }
 
 PixelSamples MetricsPass::run() {
@@ -63,20 +109,51 @@ PixelSamples MetricsPass::run() {
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  for (GLint i = 0; i < 3; ++i) glClearNamedFramebufferfv(fb, GL_COLOR, i, zero);
+  for (GLint i = 0; i < 4; ++i) glClearNamedFramebufferfv(fb, GL_COLOR, i, zero);
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &clearDepth);
   renderer_.bindShadowLookup();
   renderer_.drawScene(static_.id(), skinned_.id(), renderer_.camera().clipFromWorld);
+  if (hasPrevious_) drawPreviousLookup();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
   PixelSamples samples;
   samples.width = w;
   samples.height = h;
+  samples.clipFromWorld = renderer_.camera().clipFromWorld;
   samples.position = readTopDown<glm::vec4>(position_.id(), w, h);
   samples.normal = readTopDown<glm::vec4>(normal_.id(), w, h);
   samples.shadow = readTopDown<glm::vec4>(shadow_.id(), w, h);
+  samples.previousPosition = readTopDown<glm::vec4>(previousPosition_.id(), w, h);
+  if (hasPrevious_) samples.previousShadow = readTopDown<glm::vec4>(previousShadow_.id(), w, h);
+  keepThisFrame();
   return samples;
+}
+
+// The kept frame's light buffer and maps on the lookup's bindings, over this frame's depth.
+void MetricsPass::drawPreviousLookup() {
+  const GLuint fb = previousFramebuffer_.id();
+  glBindFramebuffer(GL_FRAMEBUFFER, fb);
+  const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  glClearNamedFramebufferfv(fb, GL_COLOR, 0, zero);
+  glDepthFunc(GL_EQUAL);  // mesh.vert's gl_Position is invariant: the same depths as the first draw
+  glDepthMask(GL_FALSE);
+  const GpuBindings& b = renderer_.fitter().bindings();
+  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, keptLight_.id());
+  for (unsigned unit : {b.shadowMapUnit, b.shadowDepthUnit, b.shadowLinearUnit}) glBindTextureUnit(unit, keptShadowMap_.id());
+  glBindTextureUnit(b.coarseMapUnit, keptCoarseMap_ ? keptCoarseMap_.id() : keptShadowMap_.id());
+  renderer_.drawScene(previousStatic_.id(), previousSkinned_.id(), renderer_.camera().clipFromWorld);
+  renderer_.bindShadowLookup();  // this frame's again
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+}
+
+void MetricsPass::keepThisFrame() {
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glCopyNamedBufferSubData(renderer_.fitter().lightBuffer(), keptLight_.id(), 0, 0, renderer_.fitter().lightBufferSize());
+  copyWhole(renderer_.shadowMapTexture(), keptShadowMap_.id(), GL_TEXTURE_2D_ARRAY);
+  if (keptCoarseMap_) copyWhole(renderer_.fitter().coarseMap(), keptCoarseMap_.id(), GL_TEXTURE_2D);
+  hasPrevious_ = true;
 }
 
 }  // namespace shadowfit

@@ -1,5 +1,7 @@
 // The metrics pass (testbed only): re-draws the renderer's current frame from the camera with
-// shaders/metrics.frag and reads back, per pixel, what the ground-truth comparison needs.
+// shaders/metrics.frag and reads back, per pixel, what the ground-truth comparison needs. It keeps
+// a copy of each frame's light buffer and shadow-map set, so that the next run() can also ask the
+// previous frame's shadow test about every surface point it shows (the temporal flips).
 #pragma once
 
 #include "gl/gl_handles.hpp"
@@ -14,13 +16,22 @@ class MetricsPass {
   explicit MetricsPass(const Renderer& renderer);
 
   // Call after renderer.render(t). Reads back from the GPU: testbed use only, never a frame loop.
+  // "Previous" is the frame of the last run() (none for the first, or after forgetPrevious()).
   PixelSamples run();
+  void forgetPrevious() { hasPrevious_ = false; }
 
  private:
+  void drawPreviousLookup();
+  void keepThisFrame();
+
   const Renderer& renderer_;
-  gl::Program static_, skinned_;
-  gl::Texture position_, normal_, shadow_, depth_;
-  gl::Framebuffer framebuffer_;
+  gl::Program static_, skinned_, previousStatic_, previousSkinned_;
+  gl::Texture position_, normal_, shadow_, previousPosition_, previousShadow_, depth_;
+  gl::Framebuffer framebuffer_, previousFramebuffer_;
+  // The last run()'s frame: its light buffer, its shadow-map set and S' (fit-shadowed).
+  gl::Buffer keptLight_;
+  gl::Texture keptShadowMap_, keptCoarseMap_;
+  bool hasPrevious_ = false;
 };
 
 }  // namespace shadowfit

@@ -13,6 +13,7 @@ namespace {
 
 constexpr GLuint kSkinMatricesBinding = 1;        // shaders/common/skinning.glsl
 constexpr GLuint kInstancesBinding = 2;           // shaders/mesh.vert
+constexpr GLuint kPreviousSkinMatricesBinding = 11;  // shaders/common/skinning.glsl (PREVIOUS_POSE)
 constexpr GLint kBaseColorFactorLocation = 10;    // shaders/shading.frag
 constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/shading.frag
 constexpr GLuint kVisibleInstancesBinding = 10;   // shaders/mesh.vert (CULLED_CASTERS)
@@ -87,9 +88,11 @@ SceneGpu::SceneGpu(const Scene& scene) {
     d.indexCount = static_cast<GLsizei>(c.mesh.indices.size());
     d.jointCount = static_cast<GLsizeiptr>(std::max<std::size_t>(c.jointCount(), 1));
     d.material = material(scene, c.material);
-    d.skinMatrices = gl::createBuffer();
-    glNamedBufferStorage(d.skinMatrices.id(), d.jointCount * static_cast<GLsizeiptr>(sizeof(glm::mat4)), nullptr,
-                         GL_DYNAMIC_STORAGE_BIT);
+    for (gl::Buffer* buffer : {&d.skinMatrices, &d.previousSkinMatrices}) {
+      *buffer = gl::createBuffer();
+      glNamedBufferStorage(buffer->id(), d.jointCount * static_cast<GLsizeiptr>(sizeof(glm::mat4)), nullptr,
+                           GL_DYNAMIC_STORAGE_BIT);
+    }
     d.vertexArray = gl::createVertexArray();
     const GLuint vao = d.vertexArray.id();
     glVertexArrayVertexBuffer(vao, 0, d.vertices.id(), 0, sizeof(SkinnedVertex));
@@ -125,9 +128,17 @@ void SceneGpu::bindMaterial(const MaterialGpu& material) const {
 void SceneGpu::uploadSkinning(const SceneFrame& frame) {
   for (std::size_t i = 0; i < skinned_.size() && i < frame.skinMatrices.size(); ++i) {
     const std::vector<glm::mat4>& m = frame.skinMatrices[i];
-    const GLsizeiptr count = std::min(skinned_[i].jointCount, static_cast<GLsizeiptr>(m.size()));
-    glNamedBufferSubData(skinned_[i].skinMatrices.id(), 0, count * static_cast<GLsizeiptr>(sizeof(glm::mat4)), m.data());
+    const GLsizeiptr bytes = std::min(skinned_[i].jointCount, static_cast<GLsizeiptr>(m.size())) *
+                             static_cast<GLsizeiptr>(sizeof(glm::mat4));
+    if (bytes == 0) continue;
+    // The pose drawn last becomes the previous one (the first upload is its own previous pose).
+    if (uploaded_)
+      glCopyNamedBufferSubData(skinned_[i].skinMatrices.id(), skinned_[i].previousSkinMatrices.id(), 0, 0, bytes);
+    else
+      glNamedBufferSubData(skinned_[i].previousSkinMatrices.id(), 0, bytes, m.data());
+    glNamedBufferSubData(skinned_[i].skinMatrices.id(), 0, bytes, m.data());
   }
+  uploaded_ = true;
 }
 
 void SceneGpu::drawStatic(bool materials, int copies) const {
@@ -158,6 +169,7 @@ void SceneGpu::drawSkinned(bool materials, int copies) const {
     if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousSkinMatricesBinding, d.previousSkinMatrices.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, copies);
   }
 }

@@ -1,6 +1,7 @@
 // A Scene's geometry on the GPU: vertex and index buffers per mesh, instance matrices for static
 // meshes (storage buffer binding 2) and bone matrices for skinned characters (binding 1), the
-// latter re-uploaded once per frame; and each material's base colour (factor and mipmapped sRGB
+// latter re-uploaded once per frame, the pose of the frame before kept beside them (binding 11,
+// for the metrics pass's temporal comparison); and each material's base colour (factor and mipmapped sRGB
 // texture), bound per draw in the passes that shade.
 #pragma once
 
@@ -15,6 +16,7 @@ class SceneGpu {
  public:
   explicit SceneGpu(const Scene& scene);
 
+  // The frame's bone matrices; the ones uploaded last become the previous pose.
   void uploadSkinning(const SceneFrame& frame);
   // Draw calls for the currently bound program: built from mesh.vert without SKINNED for
   // drawStatic(), with SKINNED for drawSkinned(). With `materials`, each draw first sets the
@@ -41,7 +43,7 @@ class SceneGpu {
   };
   struct SkinnedDraw {
     gl::VertexArray vertexArray;
-    gl::Buffer vertices, indices, skinMatrices;
+    gl::Buffer vertices, indices, skinMatrices, previousSkinMatrices;
     GLsizei indexCount = 0;
     GLsizeiptr jointCount = 0;
     MaterialGpu material;
@@ -54,6 +56,7 @@ class SceneGpu {
   gl::Sampler textureSampler_;
   std::vector<StaticDraw> static_;
   std::vector<SkinnedDraw> skinned_;
+  bool uploaded_ = false;  // uploadSkinning() has run: the previous pose is a real one
 };
 
 }  // namespace shadowfit

@@ -28,6 +28,7 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["factor_mae"] = m.factorMae;
   j["edge_mae"] = m.edgeMae;
   j["temporal_flips"] = m.temporalFlips;
+  j["temporal_comparable"] = m.temporalComparableShare;
   return j;
 }
 

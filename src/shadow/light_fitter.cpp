@@ -333,6 +333,7 @@ float LightFitter::coarseTexelScale() const {
   return static_cast<float>(settings_.shadowResolution) / static_cast<float>(coarseResolution());
 }
 unsigned LightFitter::lightBuffer() const { return impl_->light.id(); }
+std::size_t LightFitter::lightBufferSize() { return sizeof(FittedLightGpu); }
 unsigned LightFitter::coarseLightBuffer() const { return impl_->coarseLight.id(); }
 unsigned LightFitter::coarseFramebuffer() const { return impl_->coarseFramebuffer.id(); }
 unsigned LightFitter::coarseMap() const { return impl_->coarseMap.id(); }
