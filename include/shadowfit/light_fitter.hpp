@@ -102,6 +102,19 @@ enum class OutsideFit {
   CoarseMap,  ///< outside every layer asks S'
 };
 
+/// Whether a fitted crop may move freely between frames (shaders/shadowfit/fit.comp). A crop
+/// recomputed every frame slides and rescales the texel grid under the scene, so shadow edges
+/// crawl while the camera moves. Snap quantises each axis of the crop's texel size to a ladder of
+/// steps of 2^(1/8) (in world units for the sun, in the projection's NDC for the spot), with
+/// hysteresis (it coarsens at once, refines only when two steps finer fit), and puts the crop's
+/// corner on a whole texel of that grid, counted from a fixed origin: between two frames the grid
+/// stays put or jumps by whole texels. Cascades are snapped their own way (partitions.hpp) and
+/// the scene fit does not follow the camera: neither is affected.
+enum class Stabilize {
+  Off,   ///< the thesis' crop, recomputed freely every frame
+  Snap,  ///< the crop's texel size on a ladder, its corner on whole texels
+};
+
 /// Where the library's blocks, textures and images bind: its own dispatches use these, and
 /// LightFitter::glslDefines() hands them to the engine's shaders. Defaults in
 /// shadowfit/gpu_contract.h; change any that collide with the engine's.
@@ -136,6 +149,7 @@ struct LightFitSettings {
   LightDepth lightDepth = LightDepth::Projective;      ///< depth stored in the map
   OutsideFit outside = OutsideFit::Lit;                ///< fit-shadowed lookups outside every layer
   KeepTest keepTest = KeepTest::MinMap;                ///< fit-shadowed: how the keep test reads S'
+  Stabilize stabilize = Stabilize::Off;                ///< fitted crops: free, or snapped to a stable grid
   int shadowResolution = 2048;  ///< texels per side of every layer of the set (the one owner)
   int coarseDivisor = 4;        ///< S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
   /// Texels kept around the kept pixels: at least the filter's footprint plus one.

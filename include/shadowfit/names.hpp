@@ -10,6 +10,7 @@
 ///   OutsideFit       lit, coarse
 ///   KeepTest         nine, min-map
 ///   PartitionLayout  depth, tiles, adaptive, auto
+///   Stabilize        off, snap
 ///
 /// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
 #pragma once
@@ -37,6 +38,8 @@ const char* toString(OutsideFit value);
 const char* toString(PartitionLayout value);
 /// The name of a value.
 const char* toString(KeepTest value);
+/// The name of a value.
+const char* toString(Stabilize value);
 
 /// The value named `name` (one of namesOf<Enum>()); nullopt for anything else. Enum is one of
 /// the enums listed above.

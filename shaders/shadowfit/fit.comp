@@ -21,6 +21,8 @@ layout(local_size_x = 8) in;
 layout(location = 0) uniform vec4 cropSettings;
 // 0: depth partitions, 1: light-space tiles, 2: adaptive.
 layout(location = 1) uniform int partitionLayout;
+// 1: Stabilize::Snap.
+layout(location = 2) uniform int stabilize;
 
 ShadowfitCrop cropOf(ShadowfitBox box, out vec4 lo, out vec4 hi) {
   lo = vec4(0.0);
@@ -50,6 +52,41 @@ float depthCoverage(int count) {
   return covered / (4.0 / (whole.scale.x * whole.scale.y));
 }
 
+// Stabilize::Snap (include/shadowfit/light_fitter.hpp). The grid lives in a frame that does not
+// follow the scene fit: for the sun the light's view without its translation, in world units
+// (the scene fit's origin and extent move with the scene's bounds), for the spot the projection's
+// NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 8).
+const float kStepsPerOctave = 8.0;
+
+// One axis: the crop's scale and bias (fitted = scale * n + bias) moved onto the grid; `step` is
+// last frame's ladder step on entry (with `hasStep`), this frame's on return.
+void snapAxis(inout float scale, inout float bias, float A, float B, float resolution, bool hasStep, inout float step) {
+  float extent = 2.0 / (scale * A);     // the crop's width in the grid's frame
+  float center = (-bias / scale - B) / A;
+  // Two texels to spare: the corner moves by up to one when it snaps.
+  float needed = ceil(kStepsPerOctave * log2(extent / (resolution - 2.0)));
+  // Coarser at once; finer only when two steps finer fit (no toggling on a boundary).
+  step = hasStep && step >= needed && step <= needed + 1.0 ? step : needed;
+  float texel = exp2(step / kStepsPerOctave);
+  float corner = (floor(center / texel) - 0.5 * resolution) * texel;
+  scale = 2.0 / (A * resolution * texel);
+  bias = -2.0 / (resolution * texel) * (B / A + corner) - 1.0;
+}
+
+void snapCrop(inout ShadowfitCrop crop, int k) {
+  float resolution = cropSettings.x;
+  bool perspective = shadowfitLight.baseParams.w > 0.5;
+  mat4 P = shadowfitLight.lightClipFromView, V = shadowfitLight.lightViewFromWorld;
+  vec2 A = perspective ? vec2(1.0) : vec2(P[0][0], P[1][1]);
+  vec2 B = perspective ? vec2(0.0) : vec2(P[0][0] * V[3][0] + P[3][0], P[1][1] * V[3][1] + P[3][1]);
+  vec4 previous = shadowfitLight.stableSteps[k];
+  bool hasStep = previous.z > 0.5;
+  vec2 step = previous.xy;
+  snapAxis(crop.scale.x, crop.bias.x, A.x, B.x, resolution, hasStep, step.x);
+  snapAxis(crop.scale.y, crop.bias.y, A.y, B.y, resolution, hasStep, step.y);
+  shadowfitLight.stableSteps[k] = vec4(step, 1.0, 0.0);
+}
+
 void main() {
   int k = int(gl_GlobalInvocationID.x);
   int count = shadowfitLayerCount();
@@ -66,6 +103,8 @@ void main() {
   vec4 lo, hi;
   ShadowfitCrop crop = cropOf(box, lo, hi);
   bool used = box.count > 0u || (k == 0 && anyKept == 0u);
+  if (stabilize == 1 && crop.fitted) snapCrop(crop, k);
+  else shadowfitLight.stableSteps[k] = vec4(0.0);
   shadowfitLight.cropScale[k] = used ? vec4(crop.scale, 1.0) : vec4(0.0, 0.0, 1.0, 0.0);
   shadowfitLight.cropBias[k] = used ? vec4(crop.bias, crop.fitted ? 1.0 : 0.0) : vec4(2.0, 2.0, 0.0, 0.0);
   float split = 0.0;

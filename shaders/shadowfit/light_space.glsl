@@ -34,6 +34,8 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
   vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)
   vec4 boundsMax[SHADOWFIT_MAX_LAYERS];  // xyz; w the layer's far split in view depth (0 if none)
+  vec4 stableSteps[SHADOWFIT_MAX_LAYERS];  // fit pass, Stabilize::Snap: xy the layer's ladder steps,
+                                           // z 1 when set (kept from frame to frame)
 } shadowfitLight;
 
 struct ShadowfitBaseLight {

@@ -389,7 +389,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
   options->frames = 24;  // the whole camera path at one frame per second
   options->fps = 1.0;
   addSceneOptions(*command, *options);
-  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+PASS] (as compare)")
+  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (as compare)")
       ->check(CLI::Validator(
           [](std::string& v) {
             try {

@@ -59,6 +59,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
 RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   RenderSettings s = renderSettings(spec.shadowResolution, spec.technique, spec.filter, spec.partitions);
   if (spec.casterPass) s.casterPass = *spec.casterPass;
+  if (spec.stabilize) s.fit.stabilize = *spec.stabilize;
   return s;
 }
 
@@ -297,6 +298,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
          "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
          o.fit.keepTest);
+  choice("--stabilize",
+         "Fitted crops between frames: off (default: recomputed freely) or snap (texel size on a 2^(1/8) ladder "
+         "with hysteresis, corner on whole texels: the grid holds still or jumps by whole texels)",
+         o.fit.stabilize);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();

@@ -210,7 +210,8 @@ CommandRunner addCompareCommand(CLI::App& app) {
             }
             options->techniques = value;
           },
-          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+PASS] (K layers of RES^2; PASS: this entry's --caster-pass); "
+          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (K layers of RES^2; OPTION: this entry's "
+          "--caster-pass or --stabilize, e.g. +culled, +snap); "
           "techniques: basic, fit-visible, fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
           "castano5, castano7")
       ->default_str(options->techniques);

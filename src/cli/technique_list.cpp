@@ -29,19 +29,28 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     start = comma + 1;
     const std::size_t at = entry.find('@');
     if (entry.empty() || at == std::string::npos)
-      throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER][+PASS], got '" + entry + "'");
+      throw std::invalid_argument("expected TECHNIQUE@[Kx]RES[/FILTER][+OPTION...], got '" + entry + "'");
     TechniqueSpec spec;
     spec.name = entry;
     const std::string technique = entry.substr(0, at);
-    // "+PASS" at the end: this entry's caster pass (what bench compares within one run).
+    // "+OPTION"s at the end: this entry's caster pass or stabilisation (what bench and compare
+    // set side by side within one run).
     std::string body = entry;
     if (const std::size_t plus = entry.find('+', at); plus != std::string::npos) {
-      const std::string pass = entry.substr(plus + 1);
       body = entry.substr(0, plus);
-      spec.casterPass = parseCasterPass(pass);
-      if (!spec.casterPass)
-        throw std::invalid_argument("unknown caster pass '" + pass + "' in '" + entry + "' (known: " +
-                                    joined(casterPassNames()) + ")");
+      std::size_t from = plus + 1;
+      while (from <= entry.size()) {
+        const std::size_t next = std::min(entry.find('+', from), entry.size());
+        const std::string option = entry.substr(from, next - from);
+        from = next + 1;
+        if (const std::optional<CasterPass> pass = parseCasterPass(option); pass && !spec.casterPass)
+          spec.casterPass = pass;
+        else if (const std::optional<Stabilize> stabilize = fromString<Stabilize>(option); stabilize && !spec.stabilize)
+          spec.stabilize = stabilize;
+        else
+          throw std::invalid_argument("unknown or repeated option '" + option + "' in '" + entry + "' (known: caster passes " +
+                                      joined(casterPassNames()) + ", stabilize " + joined(namesOf<Stabilize>()) + ")");
+      }
     }
     const std::size_t slash = body.find('/', at);
     std::string resolution = body.substr(at + 1, slash == std::string::npos ? std::string::npos : slash - at - 1);

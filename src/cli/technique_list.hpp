@@ -1,6 +1,6 @@
 // The technique lists of `compare` and `bench`: TECHNIQUE@[Kx]RES[/FILTER],... e.g.
 // "basic@2048,csm@4x1024,fit-shadowed@4x1024/pcf5": K layers of RES^2 (K = 1 when left out), and
-// "+PASS" for an entry's own caster pass (csm@4x1024+culled).
+// "+OPTION"s for an entry's own caster pass or stabilisation (csm@4x1024+culled, fit-shadowed@2048+snap).
 #pragma once
 
 #include "render/technique_spec.hpp"

@@ -1,5 +1,5 @@
-// One entry of the technique lists of `compare` and `bench`, TECHNIQUE@[Kx]RES[/FILTER][+PASS]
-// (e.g. "fit-shadowed@4x1024/pcf5+culled"), parsed once (cli/technique_list.cpp) into typed values
+// One entry of the technique lists of `compare` and `bench`, TECHNIQUE@[Kx]RES[/FILTER][+OPTION...]
+// with OPTION a caster pass or a stabilisation (e.g. "fit-shadowed@4x1024/pcf5+culled+snap"), parsed once (cli/technique_list.cpp) into typed values
 // that the renderer settings, the reports and the JSON read. GL-free.
 #pragma once
 
@@ -20,6 +20,7 @@ struct TechniqueSpec {
   int partitions = 1;                   // layers of the set (K)
   ShadowFilter filter;
   std::optional<CasterPass> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
+  std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
 
   // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
   long long texelBudget() const {
@@ -29,7 +30,8 @@ struct TechniqueSpec {
   std::string text() const {
     return std::string(toString(technique)) + "@" + (partitions > 1 ? std::to_string(partitions) + "x" : "") +
            std::to_string(shadowResolution) + (filter.kind == ShadowFilter::Kind::Point ? "" : "/" + filter.name()) +
-           (casterPass ? std::string("+") + toString(*casterPass) : "");
+           (casterPass ? std::string("+") + toString(*casterPass) : "") +
+           (stabilize ? std::string("+") + toString(*stabilize) : "");
   }
 };
 

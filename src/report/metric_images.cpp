@@ -21,7 +21,7 @@ void put(Image& image, std::size_t i, glm::u8vec4 c) {
 
 }  // namespace
 
-Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth) {
+Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth, const std::vector<TemporalState>& temporal) {
   Image image = makeImage(samples.width, samples.height, {0, 0, 0, 255});
   const std::vector<ShadowError> errors = classifyErrors(samples, truth);
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -31,6 +31,7 @@ Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth) {
     else if (errors[i] == ShadowError::FalseLit) c = {230, 30, 30, 255};
     else if (errors[i] == ShadowError::FalseShadow) c = {40, 80, 240, 255};
     else c = truth[i] == Truth::Lit ? glm::u8vec4{190, 190, 190, 255} : glm::u8vec4{110, 110, 110, 255};
+    if (i < temporal.size() && temporal[i] == TemporalState::Flipped) c = kFlippedColor;
     put(image, i, c);
   }
   return image;

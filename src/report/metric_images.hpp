@@ -10,8 +10,11 @@
 namespace shadowfit {
 
 // False-lit red, false-shadow blue, correct in grey (lighter where truth is lit), non-receivers
-// dark, sky black.
-Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth);
+// dark, sky black; with `temporal` (classifyTemporal against the previous frame), receivers whose
+// shadow test flipped since then in yellow, over the rest.
+inline constexpr glm::u8vec4 kFlippedColor{255, 210, 0, 255};
+Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth,
+               const std::vector<TemporalState>& temporal = {});
 
 // r = texels per pixel on a log scale, 1/16 (red, undersampled) through 1 (white) to 16 (blue),
 // over receivers; other geometry dark grey; a legend bar with labels along the bottom.

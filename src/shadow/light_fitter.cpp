@@ -36,6 +36,7 @@ struct FittedLightGpu {
   glm::vec4 cropBias[kMaxLayers];
   glm::vec4 boundsMin[kMaxLayers];
   glm::vec4 boundsMax[kMaxLayers];
+  glm::vec4 stableSteps[kMaxLayers];  // written by the fit pass only; last, so beginFrame() leaves it
 };
 // The std140 offsets of the GLSL block, member by member.
 static_assert(sizeof(glm::vec4) == 16 && sizeof(glm::mat4) == 64 && alignof(glm::vec4) <= 16);
@@ -46,7 +47,10 @@ static_assert(offsetof(FittedLightGpu, lookupBias) == 208 && offsetof(FittedLigh
 static_assert(offsetof(FittedLightGpu, cropScale) == 240 && offsetof(FittedLightGpu, cropBias) == 240 + 16 * kMaxLayers);
 static_assert(offsetof(FittedLightGpu, boundsMin) == 240 + 32 * kMaxLayers &&
               offsetof(FittedLightGpu, boundsMax) == 240 + 48 * kMaxLayers);
-static_assert(sizeof(FittedLightGpu) == 240 + 64 * kMaxLayers);
+static_assert(offsetof(FittedLightGpu, stableSteps) == 240 + 64 * kMaxLayers);
+static_assert(sizeof(FittedLightGpu) == 240 + 80 * kMaxLayers);
+// What the CPU writes each frame: everything before the fit pass's own state.
+constexpr std::size_t kCpuWrittenLightBytes = offsetof(FittedLightGpu, stableSteps);
 
 // Mirrors ShadowfitBox and ShadowfitBounds in shaders/shadowfit/bounds_buffer.glsl: light x, y,
 // z and view depth.
@@ -90,6 +94,7 @@ constexpr GLint kLightClipFromWorldLocation = 2;   // reduce.comp
 constexpr GLint kLightViewZRowLocation = 3;        // reduce.comp
 constexpr GLint kCropSettingsLocation = 0;         // fit.comp
 constexpr GLint kPartitionLayoutLocation = 1;      // fit.comp
+constexpr GLint kStabilizeLocation = 2;            // fit.comp
 // fit-counted spreads its pair cells over blocks of this many grid cells per side (coarse_min.comp).
 constexpr int kSpreadBlock = 4;
 // Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
@@ -365,7 +370,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
       g.boundsMax[k].w = cascades[k].farDepth;
     }
   }
-  glNamedBufferSubData(impl_->light.id(), 0, sizeof(g), &g);
+  glNamedBufferSubData(impl_->light.id(), 0, kCpuWrittenLightBytes, &g);
   // S' is the same scene fit, one layer, at a coarser resolution: texels `coarseDivisor` times larger.
   FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), settings_, coarseTexelScale());
   coarse.baseTexel *= coarseTexelScale();
@@ -501,6 +506,7 @@ void LightFitter::runFitPass() {
   glProgramUniform4f(s.fit.id(), kCropSettingsLocation, static_cast<float>(c.resolution), c.paddingTexels,
                      c.tightDepth ? 1.0f : 0.0f, c.minExtent);
   glProgramUniform1i(s.fit.id(), kPartitionLayoutLocation, static_cast<GLint>(layout()));
+  glProgramUniform1i(s.fit.id(), kStabilizeLocation, settings_.stabilize == Stabilize::Snap ? 1 : 0);
   glDispatchCompute(1, 1, 1);  // one group of kMaxLayers invocations, one per layer
   // The shadow pass's vertex shader and the lookups read the crop from the storage buffer.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

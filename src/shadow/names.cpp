@@ -26,6 +26,7 @@ constexpr Named<DepthRange> kDepthRanges[] = {{DepthRange::Scene, "scene"}, {Dep
 constexpr Named<LightDepth> kLightDepths[] = {{LightDepth::Projective, "projective"}, {LightDepth::Linear, "linear"}};
 constexpr Named<OutsideFit> kOutside[] = {{OutsideFit::Lit, "lit"}, {OutsideFit::CoarseMap, "coarse"}};
 constexpr Named<KeepTest> kKeepTests[] = {{KeepTest::Neighbourhood, "nine"}, {KeepTest::MinMap, "min-map"}};
+constexpr Named<Stabilize> kStabilize[] = {{Stabilize::Off, "off"}, {Stabilize::Snap, "snap"}};
 constexpr Named<PartitionLayout> kLayouts[] = {{PartitionLayout::Depth, "depth"},
                                                {PartitionLayout::LightTiles, "tiles"},
                                                {PartitionLayout::Adaptive, "adaptive"},
@@ -39,6 +40,7 @@ std::span<const Named<LightDepth>> table(LightDepth) { return kLightDepths; }
 std::span<const Named<OutsideFit>> table(OutsideFit) { return kOutside; }
 std::span<const Named<PartitionLayout>> table(PartitionLayout) { return kLayouts; }
 std::span<const Named<KeepTest>> table(KeepTest) { return kKeepTests; }
+std::span<const Named<Stabilize>> table(Stabilize) { return kStabilize; }
 
 template <typename Enum>
 const char* nameOf(Enum value) {
@@ -57,6 +59,7 @@ const char* toString(LightDepth value) { return nameOf(value); }
 const char* toString(OutsideFit value) { return nameOf(value); }
 const char* toString(PartitionLayout value) { return nameOf(value); }
 const char* toString(KeepTest value) { return nameOf(value); }
+const char* toString(Stabilize value) { return nameOf(value); }
 
 template <typename Enum>
 std::optional<Enum> fromString(std::string_view name) {
@@ -83,6 +86,7 @@ SHADOWFIT_NAMED_ENUM(LightDepth)
 SHADOWFIT_NAMED_ENUM(OutsideFit)
 SHADOWFIT_NAMED_ENUM(PartitionLayout)
 SHADOWFIT_NAMED_ENUM(KeepTest)
+SHADOWFIT_NAMED_ENUM(Stabilize)
 #undef SHADOWFIT_NAMED_ENUM
 
 }  // namespace shadowfit

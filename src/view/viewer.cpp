@@ -238,21 +238,34 @@ void Viewer::updateOverlay() {
   if (state_.overlay != OverlayMode::TexelDensity && state_.overlay != OverlayMode::Partition && !state_.errorRequested) return;
   // The metrics pass (built on first use: most sessions never need it), once per frame.
   if (!metrics_) metrics_ = std::make_unique<MetricsPass>(*renderer_);
-  const PixelSamples samples = metrics_->run();
   if (!state_.errorRequested) {
+    const PixelSamples samples = metrics_->run();
     overlay_.upload(state_.overlay == OverlayMode::Partition ? partitionMap(samples, state_.settings.fit.partitions)
                                                            : texelDensityMap(samples));
-  } else {
-    // Ray-traced truth for this frame only: it costs far more than the frame.
-    if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
-    rays_->update(renderer_->frame());
-    const std::vector<Truth> truth = rays_->traceShadows(samples, scene_.light(state_.settings.light));
-    overlay_.upload(errorMap(samples, truth));
-    state_.errorMetrics = measureShadows(samples, truth);
-    state_.overlay = OverlayMode::Error;
-    state_.errorRequested = false;
-    state_.playing = false;  // the map belongs to this moment
+    return;
   }
+  // Ray-traced truth for this frame and for the one a step before (the temporal flips, on the
+  // same camera path): it costs far more than the frame. The renderer ends on this frame again.
+  if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
+  const Light& light = scene_.light(state_.settings.light);
+  auto traced = [&](double t) {
+    renderer_->render(t);
+    PixelSamples samples = metrics_->run();
+    rays_->update(renderer_->frame());
+    std::vector<Truth> truth = rays_->traceShadows(samples, light);
+    return std::pair{std::move(samples), std::move(truth)};
+  };
+  metrics_->forgetPrevious();
+  const auto [before, beforeTruth] = traced(state_.time - options_.stepSeconds);
+  const auto [samples, truth] = traced(state_.time);
+  const std::vector<TemporalState> temporal = classifyTemporal(before, beforeTruth, samples, truth);
+  overlay_.upload(errorMap(samples, truth, temporal));
+  ShadowMetrics metrics = measureShadows(samples, truth);
+  measureTemporalFlips(metrics, before, beforeTruth, samples, truth);
+  state_.errorMetrics = metrics;
+  state_.overlay = OverlayMode::Error;
+  state_.errorRequested = false;
+  state_.playing = false;  // the map belongs to this moment
 }
 
 // The clock and the camera: driven runs step 1/fps per frame, interactive ones follow the wall

@@ -175,6 +175,7 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     choice("light depth", fit.lightDepth, namesOf<LightDepth>(), fromString<LightDepth>);
     choice("layer layout", fit.layout, namesOf<PartitionLayout>(), fromString<PartitionLayout>);
     choice("keep test", fit.keepTest, namesOf<KeepTest>(), fromString<KeepTest>);
+    choice("stabilize", fit.stabilize, namesOf<Stabilize>(), fromString<Stabilize>);
     choice("caster pass", state.settings.casterPass, casterPassNames(), parseCasterPass);
     ImGui::SliderFloat("layer blend", &state.settings.fit.layerBlend, 0.0f, 0.5f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
@@ -227,6 +228,9 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     if (state.overlay == OverlayMode::Error && state.errorMetrics)
       ImGui::Text("mismatch %.3f%% (false lit %.3f%%, false shadow %.3f%%)", 100.0 * state.errorMetrics->mismatch,
                   100.0 * state.errorMetrics->falseLit, 100.0 * state.errorMetrics->falseShadow);
+    if (state.overlay == OverlayMode::Error && state.errorMetrics)
+      ImGui::Text("flips %.3f%% since a step before (yellow; %.0f%% comparable)", 100.0 * state.errorMetrics->temporalFlips,
+                  100.0 * state.errorMetrics->temporalComparableShare);
   }
   ImGui::TextDisabled("Tab hides this panel; right-drag moves the sun");
   ImGui::End();
