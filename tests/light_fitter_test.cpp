@@ -198,6 +198,122 @@ TEST(LightCrop, GlslAndCppComputeTheSameCrop) {
   }
 }
 
+// Stabilize::Snap: the snapped crop's texel grid in the frame it is fixed in (the sun's rotation
+// frame in world units, the spot's NDC): texel size and the map's lower-left corner per axis.
+struct SnappedGrid {
+  glm::dvec2 texel, corner;
+};
+
+SnappedGrid gridOf(const LightCrop& crop, const LightTransform& sceneFit, int resolution) {
+  const glm::dmat4 P(sceneFit.clipFromLight), V(sceneFit.lightFromWorld);
+  SnappedGrid g;
+  for (int a = 0; a < 2; ++a) {
+    const double A = sceneFit.perspective ? 1.0 : P[a][a];
+    const double B = sceneFit.perspective ? 0.0 : P[a][a] * V[3][a] + P[3][a];
+    const double n = (-1.0 - static_cast<double>(crop.bias[a])) / static_cast<double>(crop.scale[a]);  // fitted -1
+    g.corner[a] = (n - B) / A;
+    g.texel[a] = 2.0 / (A * static_cast<double>(crop.scale[a]) * resolution);
+  }
+  return g;
+}
+
+// The box of world points in the scene fit's light coordinates (as the reduction reports them).
+LightBounds boundsOf(const std::vector<glm::vec3>& wsPoints, const LightTransform& sceneFit) {
+  LightBounds b;
+  b.min = glm::vec3(1e30f);
+  b.max = glm::vec3(-1e30f);
+  for (const glm::vec3& p : wsPoints) {
+    const glm::vec4 clip = sceneFit.clipFromWorld() * glm::vec4(p, 1.0f);
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    b.min = glm::min(b.min, ndc);
+    b.max = glm::max(b.max, ndc);
+  }
+  b.count = static_cast<std::uint32_t>(wsPoints.size());
+  return b;
+}
+
+std::vector<glm::vec3> boxCorners(const glm::vec3& lo, const glm::vec3& hi) {
+  std::vector<glm::vec3> corners;
+  for (int i = 0; i < 8; ++i) corners.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+  return corners;
+}
+
+bool isWhole(double v) { return std::abs(v - std::round(v)) < 2e-3; }
+
+TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) {
+  test::glContext();
+  for (LightType type : {LightType::Sun, LightType::Spot}) {
+    Light light;
+    light.type = type;
+    light.wsDirection = glm::normalize(glm::vec3(0.4f, -1.0f, 0.25f));
+    light.wsPosition = -12.0f * light.wsDirection;
+    light.outerHalfAngle = 0.7f;
+    LightFitSettings settings;
+    settings.technique = FitTechnique::VisiblePixels;
+    settings.shadowResolution = 1024;
+    settings.stabilize = Stabilize::Snap;  // (with Off, every grid check here fails)
+    LightFitter fitter(settings);
+    const float pad = fitter.cropSettings().paddingTexels;
+    std::vector<SnappedGrid> grids;
+    // The scene's bounds move (a walker extends them), the kept pixels slide by a fraction of a
+    // texel: every frame's grid is the same ladder step, its corner a whole number of texels from
+    // the frame's origin.
+    for (int frame = 0; frame < 4; ++frame) {
+      const Aabb scene{glm::vec3(-10.0f - 0.7f * frame, -1.0f, -10.0f), glm::vec3(10.0f, 4.0f + 0.3f * frame, 10.0f)};
+      const LightTransform sceneFit = fitToSceneBounds(light, scene, settings.shadowResolution);
+      fitter.beginFrame(sceneFit, glm::mat4(1.0f));
+      const glm::vec3 slide = 0.0037f * static_cast<float>(frame) * glm::vec3(1.0f, 0.0f, 0.6f);
+      const LightBounds kept = boundsOf(boxCorners(glm::vec3(-2.0f, 0.0f, -1.5f) + slide, glm::vec3(1.0f, 1.0f, 2.0f) + slide), sceneFit);
+      fitter.fitBounds(kept);
+      const LightCrop crop = fitter.readCrop();
+      ASSERT_TRUE(crop.fitted) << toString(type);
+      const SnappedGrid g = gridOf(crop, sceneFit, settings.shadowResolution);
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_TRUE(isWhole(std::log2(g.texel[a]) * 8.0)) << toString(type) << " texel " << g.texel[a];
+        EXPECT_TRUE(isWhole(g.corner[a] / g.texel[a])) << toString(type) << " corner " << g.corner[a] / g.texel[a];
+        // The kept box with the padding stays inside the map.
+        const float lo = kept.min[a] * crop.scale[a] + crop.bias[a], hi = kept.max[a] * crop.scale[a] + crop.bias[a];
+        EXPECT_GE(lo, -1.0f + 2.0f * pad / 1024.0f - 1e-4f) << toString(type);
+        EXPECT_LE(hi, 1.0f - 2.0f * pad / 1024.0f + 1e-4f) << toString(type);
+      }
+      grids.push_back(g);
+    }
+    for (const SnappedGrid& g : grids)
+      for (int a = 0; a < 2; ++a) EXPECT_NEAR(g.texel[a], grids.front().texel[a], 1e-6 * grids.front().texel[a]) << toString(type);
+  }
+}
+
+TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
+  test::glContext();
+  LightFitSettings settings;
+  settings.technique = FitTechnique::VisiblePixels;
+  settings.shadowResolution = 1024;
+  settings.stabilize = Stabilize::Snap;
+  LightFitter fitter(settings);
+  auto scaleFor = [&](float halfWidth) {
+    LightBounds b;
+    b.min = glm::vec3(0.1f - halfWidth, -0.2f - halfWidth, 0.2f);
+    b.max = glm::vec3(0.1f + halfWidth, -0.2f + halfWidth, 0.6f);
+    b.count = 10;
+    fitter.fitBounds(b);
+    return fitter.readCrop().scale.x;
+  };
+  const float wide = scaleFor(0.30f);
+  EXPECT_EQ(scaleFor(0.30f * 0.97f), wide);  // less than a step finer: kept
+  const float narrow = scaleFor(0.30f * 0.6f);
+  EXPECT_GT(narrow, 1.5f * wide);            // far finer: refined
+  EXPECT_EQ(scaleFor(0.30f), wide);          // back: coarser at once, the same step
+  // Off recomputes the crop freely: the same as the C++ mirror of the fit.
+  settings.stabilize = Stabilize::Off;
+  LightFitter free(settings);
+  LightBounds b;
+  b.min = glm::vec3(-0.2f, -0.1f, 0.2f);
+  b.max = glm::vec3(0.3f, 0.2f, 0.6f);
+  b.count = 10;
+  free.fitBounds(b);
+  EXPECT_NEAR(free.readCrop().scale.x, computeLightCrop(b, free.cropSettings()).scale.x, 1e-5f);
+}
+
 struct Quality {
   ShadowMetrics metrics;
   LightCrop crop;
