@@ -262,16 +262,23 @@ Scene boxSceneWithOnePixelPan(int height) {
                              CameraKey{2.0, CameraPose{eye, target, fov}}});
 }
 
-TEST(Metrics, AOnePixelPanFlipsNothingUnderAStillMapAndSomethingUnderAMovingCrop) {
+TEST(Metrics, AOnePixelPanFlipsNothingUnderAStillOrSnappedMapAndSomethingUnderAFreeCrop) {
   const Scene scene = boxSceneWithOnePixelPan(128);
   // basic: the scene fit does not depend on the camera, so the map holds still.
   const ShadowMetrics still = flipsBetween(scene, test::smallFrame(FitTechnique::SceneBounds, 128, 128, 512), 0.0, 1.0);
   EXPECT_GT(still.temporalComparableShare, 0.9);
   EXPECT_EQ(still.temporalFlips, 0.0);
-  // fit-visible: the crop follows the view, and its texel grid slides by a fraction of a texel.
+  // fit-visible: the crop follows the view, and its texel grid slides by a fraction of a texel
+  // (the deliberately jittered crop).
   const ShadowMetrics moving = flipsBetween(scene, test::smallFrame(FitTechnique::VisiblePixels, 128, 128, 512), 0.0, 1.0);
   EXPECT_GT(moving.temporalComparableShare, 0.9);
   EXPECT_GT(moving.temporalFlips, 0.0);
+  // Snapped, the crop's grid jumps by whole texels: the same texels hold the same casters.
+  RenderSettings snapped = test::smallFrame(FitTechnique::VisiblePixels, 128, 128, 512);
+  snapped.fit.stabilize = Stabilize::Snap;
+  const ShadowMetrics stable = flipsBetween(scene, snapped, 0.0, 1.0);
+  EXPECT_GT(stable.temporalComparableShare, 0.9);
+  EXPECT_EQ(stable.temporalFlips, 0.0);
 }
 
 // Skinned geometry moves between frames: its previous positions follow the previous pose, and
