@@ -69,6 +69,7 @@ endif()
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebp)  # the report's animated error maps
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a includes the GLFW and OpenGL 3 backends
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -136,10 +137,11 @@ add_library(shadowfit_testbed STATIC
   src/report/html_report.cpp
   src/report/compare_table.cpp
   src/report/svg_plot.cpp
+  src/report/webp_animation.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)
 target_include_directories(shadowfit_testbed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(shadowfit_testbed PUBLIC shadowfit_core PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json embree
-                                                                        Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(shadowfit_testbed PUBLIC shadowfit_core PRIVATE PkgConfig::STB PkgConfig::WEBP nlohmann_json::nlohmann_json
+                                                                        embree Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(shadowfit_testbed PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS} $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)
 target_compile_options(shadowfit_testbed PRIVATE ${SHADOWFIT_WARNINGS})
 

@@ -30,7 +30,9 @@ add_executable(shadowfit_tests
   partition_test.cpp
   filter_test.cpp
   bench_test.cpp)
-target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB nlohmann_json::nlohmann_json)
+pkg_check_modules(WEBP_DEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # reads back the report's animations
+target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB
+                                              PkgConfig::WEBP_DEMUX nlohmann_json::nlohmann_json)
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>"
                                                   SHADOWFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <webp/demux.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -97,8 +98,75 @@ TEST(Compare, SetsStateTheirLayersBudgetWorstFrameAndLayout) {
   EXPECT_TRUE(std::filesystem::exists(out + "/fit-shadowed-4x256/layers.png"));
 }
 
+// An animated WebP's frames as RGBA, decoded with libwebpdemux; empty if unreadable.
+struct Animation {
+  int width = 0, height = 0;
+  std::vector<std::vector<std::uint8_t>> frames;
+};
+Animation decodeWebp(const std::string& path) {
+  const std::vector<char> bytes = test::readFileBytes(path);
+  WebPData data{reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()};
+  WebPAnimDecoderOptions options;
+  WebPAnimDecoderOptionsInit(&options);
+  options.color_mode = MODE_RGBA;
+  Animation out;
+  WebPAnimDecoder* decoder = WebPAnimDecoderNew(&data, &options);
+  if (!decoder) return out;
+  WebPAnimInfo info;
+  WebPAnimDecoderGetInfo(decoder, &info);
+  out.width = static_cast<int>(info.canvas_width);
+  out.height = static_cast<int>(info.canvas_height);
+  while (WebPAnimDecoderHasMoreFrames(decoder)) {
+    std::uint8_t* rgba = nullptr;
+    int timestamp = 0;
+    if (!WebPAnimDecoderGetNext(decoder, &rgba, &timestamp)) break;
+    out.frames.emplace_back(rgba, rgba + 4 * static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height));
+  }
+  WebPAnimDecoderDelete(decoder);
+  return out;
+}
+
+long yellowPixels(const std::vector<std::uint8_t>& rgba) {
+  long n = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) n += rgba[i] == 255 && rgba[i + 1] == 210 && rgba[i + 2] == 0 ? 1 : 0;
+  return n;
+}
+
+// On the moving path, a free crop shimmers and a snapped one far less; the report animates the
+// stretch with the flips marked, and its per-frame figures say how much was comparable.
+TEST(Compare, MeasuresFlipsOnAMovingCameraAndAnimatesTheStretch) {
+  const std::string out = test::makeTempFolder("compare-flips");
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "256x144", "--frames", "4", "--fps", "30",
+                                                    "--time", "4", "--techniques",
+                                                    "basic@1024,fit-visible@1024,fit-visible@1024+snap", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("stretch_frames"), nlohmann::json::array({0, 3}));  // fewer frames than a second: all of them
+  const nlohmann::json& free = j["techniques"][1];
+  const nlohmann::json& snapped = j["techniques"][2];
+  EXPECT_EQ(snapped.at("name"), "fit-visible@1024+snap");
+  EXPECT_EQ(free["per_frame"][0].at("temporal_comparable"), 0.0);  // no frame before the first
+  for (std::size_t f = 1; f < 4; ++f) EXPECT_GT(free["per_frame"][f].at("temporal_comparable").get<double>(), 0.8) << f;
+  EXPECT_GT(free.at("temporal_flips").get<double>(), 0.0);
+  EXPECT_LT(snapped.at("temporal_flips").get<double>(), 0.5 * free.at("temporal_flips").get<double>());
+  // Each animation: every frame of the stretch, the error map's size, flips in yellow exactly
+  // where the technique flipped.
+  for (const nlohmann::json& t : j["techniques"]) {
+    const Animation a = decodeWebp(out + "/" + t.at("images").at("stretch").get<std::string>());
+    ASSERT_EQ(a.frames.size(), 4u) << t.at("name");
+    EXPECT_EQ(a.width, 256);
+    EXPECT_EQ(a.height, 144);
+    EXPECT_EQ(yellowPixels(a.frames[0]), 0) << t.at("name");
+    long yellow = 0;
+    for (const auto& frame : a.frames) yellow += yellowPixels(frame);
+    EXPECT_EQ(yellow > 0, t.at("temporal_flips").get<double>() > 0.0) << t.at("name");
+  }
+}
+
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
-  for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", ""}) {
+  for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", "",
+                           "basic@1024+snap+snap", "basic@1024+wobbly"}) {
     const test::CommandResult r = test::runShadowfit({"compare", "--techniques", list, "--out", "/tmp/unused"});
     EXPECT_EQ(r.exitCode, 2) << list << ": " << r.err;
     EXPECT_NE(r.err.find("--techniques"), std::string::npos) << r.err;

@@ -9,10 +9,14 @@
 #include "render/metrics_pass.hpp"
 #include "report/compare_report.hpp"
 #include "report/metric_images.hpp"
+#include "report/webp_animation.hpp"
+#include "report/worst_stretch.hpp"
 
 #include "gl/gl_context.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -42,6 +46,11 @@ struct ReportFrame {
   std::vector<PixelSamples> samples;
   std::vector<Image> images;
 };
+
+// The animated stretch: a second of frames at the path's rate (at most), its error maps no wider
+// than kAnimationWidth.
+constexpr std::size_t kStretchSeconds = 1;
+constexpr int kAnimationWidth = 960;
 
 // Folder names must survive any file system: '@' and '/' become '-'.
 std::string folderName(const std::string& name) {
@@ -90,16 +99,15 @@ void writeStrip(const std::string& path, const std::vector<std::string>& names,
   writePng(path, strip);
 }
 
-// What the measurement hands the writers: the results, and the frame the images show.
+// What the measurement hands the writers: the results, the frame the images show and the
+// stretch the animations show.
 struct CompareMeasurement {
   CompareResults results;
   ReportFrame worst;
+  WorstStretch stretch{1};
 };
 
-// Renders every technique on every frame, traces the truth once per frame (every technique sees
-// the same camera), measures each against it and keeps the frame with the most errors.
-CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOptions& options) {
-  const Light& light = scene.light(options.lightType());
+std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptions& options) {
   std::vector<TechniqueRun> runs;
   for (const TechniqueSpec& spec : options.specs) {
     TechniqueRun run;
@@ -111,6 +119,15 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);
     runs.push_back(std::move(run));
   }
+  return runs;
+}
+
+// Renders every technique on every frame, traces the truth once per frame (every technique sees
+// the same camera), measures each against it (and against its previous frame: the flips), and
+// keeps the frame with the most errors and the stretch with the most flips.
+CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOptions& options) {
+  const Light& light = scene.light(options.lightType());
+  std::vector<TechniqueRun> runs = makeRuns(scene, options);
   RayScene rays(scene);
 
   CompareMeasurement m;
@@ -120,6 +137,9 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
+  const auto stretchFrames = static_cast<std::size_t>(std::max(1.0, std::round(kStretchSeconds * options.fps)));
+  m.stretch = WorstStretch(stretchFrames);
+  const int shrink = (results.width + kAnimationWidth - 1) / kAnimationWidth;
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
   std::vector<Truth> previousTruth;
   double truthMs = 0.0;
@@ -137,14 +157,22 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::int64_t errors = 0;
+    StretchFrame stretchFrame{f, 0, 0, {}};
     for (std::size_t k = 0; k < runs.size(); ++k) {
       ShadowMetrics metrics = measureShadows(samples[k], truth);
-      if (f > 0) measureTemporalFlips(metrics, previousSamples[k], previousTruth, samples[k], truth);
+      std::vector<TemporalState> temporal;
+      if (f > 0) temporal = classifyTemporal(previousSamples[k], previousTruth, samples[k], truth);
+      setTemporalFlips(metrics, temporal);
       runs[k].result.perFrame.push_back(metrics);
       const LightFitter& fitter = runs[k].renderer->fitter();
       if (fitter.analysesView() && fitter.layerCount() > 1) runs[k].result.tilesPerFrame.push_back(fitter.readUsesTiles());
-      errors += static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
+      const auto frameErrors = static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
+      errors += frameErrors;
+      stretchFrame.errors += frameErrors;
+      stretchFrame.flips += std::count(temporal.begin(), temporal.end(), TemporalState::Flipped);
+      stretchFrame.images.push_back(downsample(errorMap(samples[k], truth, temporal), shrink));
     }
+    m.stretch.add(std::move(stretchFrame));
     if (f + 1 < results.frameTimes.size()) {
       previousSamples = samples;
       previousTruth = truth;
@@ -153,12 +181,25 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     progress.update(static_cast<int>(f + 1));
   }
   results.reportFrame = m.worst.index;
+  results.stretchFirst = m.stretch.frames().front().index;
+  results.stretchLast = m.stretch.frames().back().index;
   results.truthMsPerFrame = truthMs / static_cast<double>(results.frameTimes.size());
   for (TechniqueRun& run : runs) {
     run.result.average = averageOverFrames(run.result.perFrame);
     results.techniques.push_back(std::move(run.result));
   }
   return m;
+}
+
+// Each technique's error maps over the stretch, as an animated WebP at the run's frame rate.
+void writeAnimations(const std::string& out, const CompareMeasurement& m, double fps) {
+  const int frameMs = std::clamp(static_cast<int>(std::lround(1000.0 / fps)), 20, 1000);
+  for (std::size_t k = 0; k < m.results.techniques.size(); ++k) {
+    std::vector<Image> frames;
+    for (const StretchFrame& f : m.stretch.frames()) frames.push_back(f.images[k]);
+    const std::filesystem::path folder = std::filesystem::path(out) / m.results.techniques[k].imageFolder;
+    writeAnimatedWebp((folder / kAnimationWebp).string(), frames, frameMs);
+  }
 }
 
 // Each technique's figures of the worst frame, and the strip of all of them.
@@ -186,6 +227,7 @@ int runCompare(const CompareCommandOptions& options) {
   const CompareMeasurement m = measureTechniques(scene, options);
   const std::filesystem::path out(options.out);
   writeImages(options.out, m);
+  writeAnimations(options.out, m, options.fps);
   writeMetricsJson((out / "metrics.json").string(), m.results);
   writeHtmlReport((out / "report.html").string(), m.results);
   printCompareTable(stdout, m.results, (out / "report.html").string());

@@ -121,8 +121,12 @@ std::vector<TemporalState> classifyTemporal(const PixelSamples& previous, const 
 
 void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
                           const PixelSamples& current, const std::vector<Truth>& currentTruth) {
+  setTemporalFlips(metrics, classifyTemporal(previous, previousTruth, current, currentTruth));
+}
+
+void setTemporalFlips(ShadowMetrics& metrics, const std::vector<TemporalState>& states) {
   std::int64_t comparable = 0, flips = 0;
-  for (TemporalState s : classifyTemporal(previous, previousTruth, current, currentTruth)) {
+  for (TemporalState s : states) {
     comparable += s != TemporalState::NotComparable ? 1 : 0;
     flips += s == TemporalState::Flipped ? 1 : 0;
   }

@@ -48,7 +48,9 @@ inline constexpr float kTemporalDepthTolerance = 0.02f;  // relative view depth
 enum class TemporalState : std::uint8_t { NotComparable = 0, Steady = 1, Flipped = 2 };
 std::vector<TemporalState> classifyTemporal(const PixelSamples& previous, const std::vector<Truth>& previousTruth,
                                             const PixelSamples& current, const std::vector<Truth>& currentTruth);
-// Sets metrics' temporal figures from classifyTemporal (all 0 without a previous frame).
+// Sets metrics' temporal figures from classifyTemporal's states (all 0 without a previous frame).
+void setTemporalFlips(ShadowMetrics& metrics, const std::vector<TemporalState>& states);
+// The two above in one call.
 void measureTemporalFlips(ShadowMetrics& metrics, const PixelSamples& previous, const std::vector<Truth>& previousTruth,
                           const PixelSamples& current, const std::vector<Truth>& currentTruth);
 

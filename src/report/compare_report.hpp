@@ -44,6 +44,8 @@ struct CompareResults {
   int height = 0;
   std::vector<double> frameTimes;
   std::size_t reportFrame = 0;  // the frame the images show: the one with the most errors
+  // The animations' stretch (report/worst_stretch.hpp): its first and last frame.
+  std::size_t stretchFirst = 0, stretchLast = 0;
   double truthMsPerFrame = 0.0;
   std::vector<TechniqueResult> techniques;
 };
@@ -54,6 +56,7 @@ inline constexpr const char* kCropPng = "crop.png";
 inline constexpr const char* kErrorPng = "error.png";
 inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
 inline constexpr const char* kLayersPng = "layers.png";  // the layer that served each receiver
+inline constexpr const char* kAnimationWebp = "stretch.webp";  // error maps over the worst stretch
 // In the output folder: every technique's frame in a row over its magnified crop (thesis Fig. 3-2).
 inline constexpr const char* kStripPng = "strip.png";
 

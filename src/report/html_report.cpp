@@ -2,6 +2,7 @@
 // relative path) that opens from disk.
 #include "report/compare_report.hpp"
 #include "report/image.hpp"
+#include "report/svg_plot.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -52,6 +53,21 @@ void barPanel(std::ostringstream& svg, const CompareResults& r, double x0, const
   }
 }
 
+// One line per technique over the frames, in percent.
+std::string perFramePlot(const CompareResults& r, const std::string& title, double (*value)(const ShadowMetrics&)) {
+  LinePlot plot;
+  plot.title = title;
+  plot.xLabel = "time (s)";
+  plot.yLabel = "%";
+  for (double t : r.frameTimes) plot.xLabels.push_back(fixed(t, 2));
+  for (const TechniqueResult& t : r.techniques) {
+    PlotSeries series{t.spec.name, {}};
+    for (const ShadowMetrics& m : t.perFrame) series.values.push_back(100.0 * value(m));
+    plot.series.push_back(std::move(series));
+  }
+  return linePlotSvg(plot);
+}
+
 }  // namespace
 
 void writeHtmlReport(const std::string& path, const CompareResults& r) {
@@ -77,7 +93,8 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>texels (K &times; RES&sup2;)</th>"
        << "<th>receivers</th><th>mismatch</th><th>worst frame</th><th>frames &gt; 0.1%</th>"
        << "<th>false-lit</th><th>false-shadow</th><th>texels/pixel p5</th><th>texels/pixel p50</th>"
-       << "<th>undersampled (r &lt; 1)</th><th>served</th><th>factor MAE</th><th>edge MAE</th><th>temporal flips</th></tr>\n";
+       << "<th>undersampled (r &lt; 1)</th><th>served</th><th>factor MAE</th><th>edge MAE</th><th>temporal flips</th>"
+       << "<th>comparable</th></tr>\n";
   for (const TechniqueResult& t : r.techniques) {
     const ShadowMetrics& m = t.average;
     html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << t.spec.partitions << " &times; " << t.spec.shadowResolution
@@ -87,9 +104,13 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
          << "</td><td>" << percent(m.falseLit) << "</td><td>" << percent(m.falseShadow) << "</td><td>"
          << fixed(m.texelsPerPixelP05, 3) << "</td><td>" << fixed(m.texelsPerPixelP50, 3) << "</td><td>"
          << percent(m.undersampled) << "</td><td>" << percent(m.served) << "</td><td>" << fixed(m.factorMae, 5)
-         << "</td><td>" << fixed(m.edgeMae, 4) << "</td><td>" << percent(m.temporalFlips) << "</td></tr>\n";
+         << "</td><td>" << fixed(m.edgeMae, 4) << "</td><td>" << percent(m.temporalFlips) << "</td><td>"
+         << percent(m.temporalComparableShare) << "</td></tr>\n";
   }
-  html << "</table>\n";
+  html << "</table>\n<p>Temporal flips: of the receivers whose surface point the previous frame also saw (at "
+       << "its previous position, with unchanged truth: the <i>comparable</i> share), those whose shadow test changed "
+       << "since then. Both frames' tests are taken at the very same point, so a shadow map that holds still flips "
+       << "nothing however the camera moves: what is left is shimmering.</p>\n";
 
   std::ostringstream svg;
   const double chartHeight = 40.0 + 30.0 * static_cast<double>(r.techniques.size());
@@ -99,7 +120,6 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   barPanel(svg, r, 360.0, "undersampled (r < 1)", [](const ShadowMetrics& m) { return m.undersampled; }, "#337ab7");
   svg << "</svg>\n";
   html << "<h2>Chart</h2>\n" << svg.str();
-
   html << "<h2>Images</h2>\n<div class=\"grid\">\n";
   for (const TechniqueResult& t : r.techniques) html << "<h3>" << escape(t.spec.name) << "</h3>\n";
   const std::pair<const char*, const char*> kinds[] = {
@@ -118,15 +138,33 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   }
   html << "</div>\n";
 
+  html << "<h2>Over time</h2>\n" << perFramePlot(r, "mismatch per frame", [](const ShadowMetrics& m) { return m.mismatch; })
+       << perFramePlot(r, "temporal flips per frame", [](const ShadowMetrics& m) { return m.temporalFlips; });
+  if (r.frameTimes.size() > 1) {
+    html << "<h2>Worst stretch</h2>\n<p>Frames " << r.stretchFirst << "&ndash;" << r.stretchLast << " (t = "
+         << fixed(r.frameTimes[r.stretchFirst], 3) << "&ndash;" << fixed(r.frameTimes[r.stretchLast], 3)
+         << " s), the stretch whose frames flipped the most receivers, looping at the run's frame rate: error map "
+         << "colours, receivers that flipped since the frame before in yellow.</p>\n<div class=\"grid\">\n";
+    for (const TechniqueResult& t : r.techniques) html << "<h3>" << escape(t.spec.name) << "</h3>\n";
+    for (const TechniqueResult& t : r.techniques) {
+      const std::string src = escape(t.imageFolder + "/" + kAnimationWebp);
+      html << "<a href=\"" << src << "\"><img src=\"" << src << "\" alt=\"" << escape(t.spec.name)
+           << " error maps over the stretch\"></a>\n";
+    }
+    html << "</div>\n";
+  }
+
   html << "<h2>Per frame</h2>\n<table>\n<tr><th>technique</th><th>frame</th><th>t (s)</th><th>receivers</th>"
-       << "<th>mismatch</th><th>false-lit</th><th>false-shadow</th><th>p5</th><th>p50</th><th>undersampled</th></tr>\n";
+       << "<th>mismatch</th><th>false-lit</th><th>false-shadow</th><th>p5</th><th>p50</th><th>undersampled</th>"
+       << "<th>flips</th><th>comparable</th></tr>\n";
   for (const TechniqueResult& t : r.techniques)
     for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
       const ShadowMetrics& m = t.perFrame[f];
       html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << f << "</td><td>" << fixed(r.frameTimes[f], 3)
            << "</td><td>" << m.receivers << "</td><td>" << percent(m.mismatch) << "</td><td>" << percent(m.falseLit)
            << "</td><td>" << percent(m.falseShadow) << "</td><td>" << fixed(m.texelsPerPixelP05, 3) << "</td><td>"
-           << fixed(m.texelsPerPixelP50, 3) << "</td><td>" << percent(m.undersampled) << "</td></tr>\n";
+           << fixed(m.texelsPerPixelP50, 3) << "</td><td>" << percent(m.undersampled) << "</td><td>"
+           << percent(m.temporalFlips) << "</td><td>" << percent(m.temporalComparableShare) << "</td></tr>\n";
     }
   html << "</table>\n<p>Written by <code>shadowfit compare</code>; the numbers are also in "
        << "<a href=\"metrics.json\">metrics.json</a>.</p>\n</body>\n</html>\n";

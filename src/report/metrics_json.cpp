@@ -42,6 +42,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["frames"] = results.frameTimes.size();
   root["frame_times"] = results.frameTimes;
   root["report_frame"] = results.reportFrame;
+  root["stretch_frames"] = {results.stretchFirst, results.stretchLast};
   root["truth_ms_per_frame"] = results.truthMsPerFrame;
   root["techniques"] = nlohmann::ordered_json::array();
   for (const TechniqueResult& t : results.techniques) {
@@ -52,7 +53,8 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
                    {"crop", t.imageFolder + "/" + kCropPng},
                    {"error", t.imageFolder + "/" + kErrorPng},
                    {"texels_per_pixel", t.imageFolder + "/" + kTexelsPng},
-                   {"layers", t.imageFolder + "/" + kLayersPng}};
+                   {"layers", t.imageFolder + "/" + kLayersPng},
+                   {"stretch", t.imageFolder + "/" + kAnimationWebp}};
     j["per_frame"] = nlohmann::ordered_json::array();
     for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
       nlohmann::ordered_json frame = metricsFields(t.spec, t.perFrame[f]);
