@@ -461,16 +461,19 @@ TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {
     Scene scene = makeDefaultScene();
     scene.cameraPath = CameraPath({CameraKey{0.0, v.camera}});
     scene.sun.wsDirection = v.sun;
-    for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
+    for (FitTechnique technique : {FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels})
+    for (Stabilize stabilize : {Stabilize::Off, Stabilize::Snap}) {
       RenderSettings settings = fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 128, 72);
       settings.fit.depthRange = DepthRange::Tight;
+      settings.fit.stabilize = stabilize;
       test::glContext();
       Renderer renderer(scene, settings);
       renderer.render(0.0);
+      renderer.render(0.0);  // Snap: a second frame starts from the first one's ladder step
       const LightCrop crop = renderer.fitter().readCrop();
       for (int k = 0; k < 3; ++k) {
-        EXPECT_TRUE(std::isfinite(crop.scale[k]) && crop.scale[k] > 0.0f) << v.name << " scale " << k;
-        EXPECT_TRUE(std::isfinite(crop.bias[k])) << v.name << " bias " << k;
+        EXPECT_TRUE(std::isfinite(crop.scale[k]) && crop.scale[k] > 0.0f) << v.name << " scale " << k << " " << toString(stabilize);
+        EXPECT_TRUE(std::isfinite(crop.bias[k])) << v.name << " bias " << k << " " << toString(stabilize);
       }
       const LightBounds bounds = renderer.fitter().readBounds();
       if (bounds.count == 0) {

@@ -309,6 +309,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["partitions"] = settings.fit.partitions;
   j["caster_pass"] = toString(settings.casterPass);
   j["keep_test"] = toString(settings.fit.keepTest);  // what fit-shadowed's keep test read (others: unused)
+  j["stabilize"] = toString(settings.fit.stabilize);
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
   j["fps"] = c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0;

@@ -47,9 +47,10 @@ struct ReportFrame {
   std::vector<Image> images;
 };
 
-// The animated stretch: a second of frames at the path's rate (at most), its error maps no wider
-// than kAnimationWidth.
-constexpr std::size_t kStretchSeconds = 1;
+// The animated stretch: a second of frames at the run's rate, but 8 to 60 frames; its error maps
+// no wider than kAnimationWidth.
+constexpr double kStretchSeconds = 1.0;
+constexpr double kStretchMinFrames = 8.0, kStretchMaxFrames = 60.0;
 constexpr int kAnimationWidth = 960;
 
 // Folder names must survive any file system: '@' and '/' become '-'.
@@ -137,7 +138,8 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
-  const auto stretchFrames = static_cast<std::size_t>(std::max(1.0, std::round(kStretchSeconds * options.fps)));
+  const auto stretchFrames =
+      static_cast<std::size_t>(std::clamp(std::round(kStretchSeconds * options.fps), kStretchMinFrames, kStretchMaxFrames));
   m.stretch = WorstStretch(stretchFrames);
   const int shrink = (results.width + kAnimationWidth - 1) / kAnimationWidth;
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
