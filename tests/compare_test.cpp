@@ -1,5 +1,6 @@
 // `shadowfit compare` end to end: the JSON schema, bad technique lists, and the HTML report as a
 // browser shows it (Debian's headless Chromium).
+#include "report/worst_stretch.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -96,6 +97,19 @@ TEST(Compare, SetsStateTheirLayersBudgetWorstFrameAndLayout) {
     EXPECT_TRUE(f.at("layout") == "depth" || f.at("layout") == "tiles") << f;
   EXPECT_FALSE(single["per_frame"][0].contains("layout"));
   EXPECT_TRUE(std::filesystem::exists(out + "/fit-shadowed-4x256/layers.png"));
+}
+
+TEST(WorstStretch, KeepsTheWindowWithTheMostFlipsThenTheMostErrors) {
+  auto run = [](const std::vector<std::pair<int, int>>& flipsAndErrors, std::size_t length) {
+    WorstStretch stretch(length);
+    for (std::size_t i = 0; i < flipsAndErrors.size(); ++i)
+      stretch.add({i, flipsAndErrors[i].first, flipsAndErrors[i].second, {}});
+    return std::pair{stretch.frames().front().index, stretch.frames().back().index};
+  };
+  EXPECT_EQ(run({{0, 0}, {5, 0}, {6, 0}, {0, 0}, {1, 0}}, 2), (std::pair<std::size_t, std::size_t>{1, 2}));
+  EXPECT_EQ(run({{1, 0}, {1, 0}, {1, 9}, {1, 0}}, 2), (std::pair<std::size_t, std::size_t>{1, 2}));  // ties: errors
+  EXPECT_EQ(run({{9, 0}, {0, 0}, {0, 0}}, 2), (std::pair<std::size_t, std::size_t>{0, 1}));  // a full window, not the first frame alone
+  EXPECT_EQ(run({{0, 0}, {0, 0}}, 5), (std::pair<std::size_t, std::size_t>{0, 1}));  // shorter runs: all of it
 }
 
 // An animated WebP's frames as RGBA, decoded with libwebpdemux; empty if unreadable.
