@@ -181,5 +181,28 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   EXPECT_GT(second, 500);
 }
 
+TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-flips");
+  // On the path at t = 4 the camera sweeps in: fit-visible's free crop (key 2) shimmers.
+  std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n2 key e\n4 screenshot " << folder
+                                        << "/flips.png\n5 quit\n";
+  const test::CommandResult r = test::runShadowfit(
+      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "1024", "--script", folder + "/script.txt"},
+      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const test::RgbImage image = test::readRgb(folder + "/flips.png");
+  ASSERT_EQ(image.width, 480);
+  int yellow = 0, grey = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      yellow += p[0] > 230 && std::abs(p[1] - 210) < 25 && p[2] < 40 ? 1 : 0;
+      grey += std::abs(p[0] - 190) < 6 && std::abs(p[1] - 190) < 6 && std::abs(p[2] - 190) < 6 ? 1 : 0;
+    }
+  EXPECT_GT(grey, 10000) << "no error map";  // correct lit receivers
+  EXPECT_GT(yellow, 10) << "no flips marked";
+}
+
 }  // namespace
 }  // namespace shadowfit
