@@ -36,7 +36,7 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
     std::vector<std::string> args;
     std::string named;
   };
-  const std::vector<Case> cases = {
+  std::vector<Case> cases = {
       {{"render", "--size", "0x5"}, "--size"},
       {{"render", "--size", "wide"}, "--size"},
       {{"render", "--shadow-res", "7"}, "--shadow-res"},
@@ -67,7 +67,20 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"bench", "--sweep", "colour"}, "--sweep"},
       {{"frobnicate"}, "frobnicate"},
       {{}, "subcommand"},
+      {{"render", "--stabilize", "wobble"}, "--stabilize"},
+      {{"render", "--frames", "2.5"}, "expected an integer"},
+      {{"render", "--partitions", "2.5"}, "expected an integer"},
   };
+  // Every floating-point option refuses NaN and infinities (CLI::Range let NaN through).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> floats = {
+      {"render", {"--time", "--fps", "--bias-constant", "--bias-slope", "--normal-offset", "--split-lambda", "--partition-blend"}},
+      {"compare", {"--time", "--fps", "--bias-constant", "--bias-slope", "--normal-offset"}},
+      {"bench", {"--time", "--fps", "--bias-constant"}},
+      {"export", {"--seconds", "--fps"}}};
+  for (const auto& [command, options] : floats)
+    for (const std::string& option : options)
+      for (const char* value : {"nan", "inf", "-inf", "1e999"})
+        cases.push_back({{command, option, value}, option});
   for (const Case& c : cases) {
     const test::CommandResult r = test::runShadowfit(c.args);
     EXPECT_EQ(r.exitCode, 2) << c.named << ": " << r.err;
@@ -75,6 +88,21 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
     EXPECT_NE(r.err.find(c.named), std::string::npos) << c.named << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
+}
+
+// A huge direction is normalised in double: the same light as its unit vector, not a zero one.
+TEST(Cli, HugeLightDirectionsNormaliseToTheSameLight) {
+  auto receivers = [](const std::string& direction) {
+    const std::string out = test::makeTempFolder("light-dir");
+    const test::CommandResult r = test::runShadowfit({"compare", "--size", "96x54", "--techniques", "basic@256",
+                                                      "--light-dir", direction, "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out + "/metrics.json");
+    return nlohmann::json::parse(in)["techniques"][0].at("receivers").get<long>();
+  };
+  const long unit = receivers("1,-1,0.5");
+  EXPECT_GT(unit, 1000);
+  EXPECT_EQ(receivers("1e30,-1e30,5e29"), unit);
 }
 
 TEST(Cli, UnwritableOutputFolderExitsOne) {

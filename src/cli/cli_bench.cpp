@@ -406,7 +406,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
       ->check(CLI::IsMember({"3-1", "4-1"}));
   addShadowResOption(*command, options->shadowResolution)->description("Shadow map size for the --table presets");
   command->add_option("--warmup", options->warmup, "Frames rendered before timing starts")
-      ->check(CLI::Range(0, 1000))
+      ->check(integerRange(0, 1000))
       ->capture_default_str();
   command->add_option("--json", options->json, "Write the results as JSON to this file");
   command->add_option("--sweep", options->sweep,

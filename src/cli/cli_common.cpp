@@ -5,7 +5,9 @@
 #include "util/log.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,13 @@ float parseFiniteFloat(const std::string& text) {
   const float v = std::stof(text, &used);
   if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
   return v;
+}
+
+// "%g" of a range bound, for messages.
+std::string bound(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", v);
+  return text;
 }
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
@@ -118,7 +127,7 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
   command
       .add_option("--partitions", options.fit.partitions,
                   "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm)")
-      ->check(CLI::Range(1, kMaxLayers))
+      ->check(integerRange(1, kMaxLayers))
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
     if (const std::string problem = partitionProblem(technique, options.fit.partitions, options.fit.reduction);
@@ -213,13 +222,13 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "Image size WIDTHxHEIGHT")
       ->default_str("1280x720");
   command.add_option("--frames", o.frames, "Number of frames to render")
-      ->check(CLI::Range(1, 1000000))
+      ->check(integerRange(1, 1000000))
       ->capture_default_str();
   command.add_option("--fps", o.fps, "Animation frames per second: frame i is at time T + i/F")
-      ->check(CLI::Range(1e-3, 1e4))
+      ->check(finiteRange(1e-3, 1e4))
       ->capture_default_str();
   command.add_option("--time", o.time, "Time T of the first frame in seconds; alone it renders one frame at T")
-      ->check(CLI::Range(0.0, 1e7))
+      ->check(finiteRange(0.0, 1e7))
       ->capture_default_str();
   command
       .add_option_function<std::string>(
@@ -237,7 +246,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             } catch (const std::exception&) {
               throw CLI::ValidationError("--camera", "expected EX,EY,EZ:TX,TY,TZ (eye and target), got '" + value + "'");
             }
-            if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f)
+            if (!(glm::length(glm::dvec3(pose.wsTarget) - glm::dvec3(pose.wsEye)) >= 1e-6))
               throw CLI::ValidationError("--camera", "eye and target must differ, got '" + value + "'");
             o.camera = pose;
           },
@@ -255,8 +264,11 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             } catch (const std::exception&) {
               throw CLI::ValidationError("--light-dir", "expected X,Y,Z, got '" + value + "'");
             }
-            if (glm::length(d) < 1e-6f) throw CLI::ValidationError("--light-dir", "the direction must not be zero");
-            o.sunDirection = glm::normalize(d);
+            // In double: a float's squared length overflows from about 1e19 and would normalise to 0.
+            const glm::dvec3 wide(d);
+            const double length = glm::length(wide);
+            if (!(length >= 1e-6)) throw CLI::ValidationError("--light-dir", "the direction must not be zero");
+            o.sunDirection = glm::vec3(wide / length);
           },
           "Direction the sun's light travels, X,Y,Z (e.g. 0,-1,0 straight down)");
   // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
@@ -280,12 +292,12 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          o.fit.layout);
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finiteRange(0.0, 1.0))
       ->capture_default_str();
   command.add_option("--partition-blend", o.fit.layerBlend,
                      "Blend band between layers, a fraction of a layer's half width (0 = off): near a layer's edge "
                      "the lookup mixes in the next finest layer")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finiteRange(0.0, 1.0))
       ->capture_default_str();
   command
       .add_option_function<std::string>(
@@ -303,18 +315,45 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          "with hysteresis, corner on whole texels: the grid holds still or jumps by whole texels)",
          o.fit.stabilize);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   command.add_option("--bias-slope", o.fit.bias.slopeTexels, "Slope-scaled depth bias, in fitted texels per tan(N, L)")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   command.add_option("--normal-offset", o.fit.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
-      ->check(CLI::Range(1, 64))
+      ->check(integerRange(1, 64))
       ->capture_default_str();
+}
+
+CLI::Validator finiteRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) return "expected a number, got '" + text + "'";
+        if (!std::isfinite(v)) return "expected a finite number, got '" + text + "'";
+        if (v < lo || v > hi) return "must be in " + bound(lo) + ".." + bound(hi) + ", got " + text;
+        return {};
+      },
+      "NUMBER in [" + bound(lo) + " - " + bound(hi) + "]");
+}
+
+CLI::Validator integerRange(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || end != text.c_str() + text.size()) return "expected an integer, got '" + text + "'";
+        if (errno == ERANGE || v < lo || v > hi)
+          return "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + text;
+        return {};
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
 }
 
 void requireWritableFolder(const std::string& folder) {

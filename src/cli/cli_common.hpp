@@ -83,6 +83,12 @@ CLI::Option* addShadowResOption(CLI::App& command, int& resolution);
 // "must be a power of two in 64..16384, got N", or empty when `text` is one.
 std::string checkShadowResolution(const std::string& text);
 
+// Range checks that CLI::Range lacks: a floating-point option's value must be a finite number
+// (NaN passes CLI::Range) in [lo, hi]; an integer option's a whole number ("expected an integer,
+// got '2.5'") in [lo, hi]. Both name the value in their message.
+CLI::Validator finiteRange(double lo, double hi);
+CLI::Validator integerRange(long long lo, long long hi);
+
 // A progress bar on stderr, drawn only when stderr is a terminal.
 class Progress {
  public:

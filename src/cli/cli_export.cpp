@@ -21,12 +21,12 @@ CommandRunner addExportCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   command->add_option("--scene", o->scene.scene, "Scene to write (built-in name or scene file)")->capture_default_str();
   command->add_option("--copies", o->scene.copies, "Copies of the default scene's architecture")
-      ->check(CLI::Range(1, 64))
+      ->check(integerRange(1, 64))
       ->capture_default_str();
   command->add_option("--seconds", o->gltf.seconds, "Seconds of animation to sample")
-      ->check(CLI::Range(0.0, 3600.0))
+      ->check(finiteRange(0.0, 3600.0))
       ->capture_default_str();
-  command->add_option("--fps", o->gltf.fps, "Animation keys per second")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+  command->add_option("--fps", o->gltf.fps, "Animation keys per second")->check(finiteRange(1.0, 240.0))->capture_default_str();
   command->add_option("--out", o->out, "Output .glb file")->capture_default_str();
   command
       ->add_option_function<std::string>(
