@@ -38,6 +38,23 @@ TEST(ViewScript, ParsesEventsInFrameOrder) {
   EXPECT_EQ(events[8].type, ScriptEvent::Type::Quit);
 }
 
+// Huge pointer positions are clamped, and a drag across them stays a finite turn.
+TEST(ViewScript, HugeMouseCoordinatesKeepTheCameraFinite) {
+  const std::vector<ScriptEvent> events =
+      parseInputScript("1 mouse-down left 0 0\n2 mouse-move 3e38 -3e38\n3 mouse-up left 3e38 -3e38\n", "s.txt");
+  EXPECT_EQ(events[1].position, glm::vec2(kMaxScriptPixels, -kMaxScriptPixels));
+  CameraController camera;
+  camera.startFrom(CameraPose{});
+  camera.mode = CameraMode::Orbit;
+  for (int i = 0; i < 100; ++i) camera.drag(events[1].position);
+  const CameraPose pose = camera.pose();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(std::isfinite(pose.wsEye[k])) << k;
+    EXPECT_TRUE(std::isfinite(pose.wsTarget[k])) << k;
+  }
+  EXPECT_GT(glm::length(pose.wsTarget - pose.wsEye), 1e-3f);
+}
+
 TEST(ViewScript, BadLinesAreNamedWithFileAndLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"1 key 3\nx key 3\n", "s.txt:2: expected a frame number, got 'x'"},

@@ -39,7 +39,7 @@ void CameraController::startFrom(const CameraPose& pose) {
 }
 
 void CameraController::drag(const glm::vec2& delta) {
-  yaw_ += delta.x * kRadiansPerPixel;
+  yaw_ = std::remainder(yaw_ + delta.x * kRadiansPerPixel, 2.0f * glm::pi<float>());  // stays small and exact
   pitch_ = std::clamp(pitch_ - delta.y * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
   if (mode == CameraMode::Orbit) eye_ = target_ - distance_ * forwardOf(yaw_, pitch_);
 }

@@ -65,6 +65,8 @@ std::vector<ScriptEvent> parseInputScript(const std::string& text, const std::st
     auto readPosition = [&] {
       if (!(words >> e.position.x >> e.position.y) || !std::isfinite(e.position.x) || !std::isfinite(e.position.y))
         fail("expected X Y window pixels");
+      // Far beyond any window: clamped, so that a drag stays a finite turn.
+      e.position = glm::clamp(e.position, glm::vec2(-kMaxScriptPixels), glm::vec2(kMaxScriptPixels));
     };
     if (type == "key") e.type = ScriptEvent::Type::Key, readKey();
     else if (type == "key-down") e.type = ScriptEvent::Type::KeyDown, readKey();

@@ -5,6 +5,7 @@
 //                             left, right, up, down, enter, f1-f12)
 //   12 key-down w / key-up w  hold / release a key (fly with WASD)
 //   15 mouse-down left X Y    press a button (left, right, middle) at window pixel (X, Y)
+//                             (clamped to +-kMaxScriptPixels)
 //   16 mouse-move X Y         move the pointer (drags while a button is down)
 //   18 mouse-up left X Y
 //   20 scroll 2               scroll wheel steps (positive: in)
@@ -18,6 +19,8 @@
 #include <vector>
 
 namespace shadowfit {
+
+inline constexpr float kMaxScriptPixels = 1e6f;
 
 struct ScriptEvent {
   enum class Type { Key, KeyDown, KeyUp, MouseDown, MouseMove, MouseUp, Scroll, Screenshot, Quit };

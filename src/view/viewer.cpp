@@ -22,6 +22,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/constants.hpp>
 #include <memory>
 #include <optional>
 
@@ -185,7 +186,7 @@ void Viewer::onCursor(const glm::vec2& position) {
   cursor_ = position;
   if (leftDown_) state_.camera.drag(delta);
   if (rightDown_) {  // the sun: horizontal drag turns it about the vertical, vertical drag raises it
-    state_.sunAzimuth += 0.01f * delta.x;
+    state_.sunAzimuth = std::remainder(state_.sunAzimuth + 0.01f * delta.x, 2.0f * glm::pi<float>());
     state_.sunElevation = std::clamp(state_.sunElevation - 0.01f * delta.y, 0.02f, 1.55f);
   }
 }
