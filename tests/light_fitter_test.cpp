@@ -179,6 +179,7 @@ TEST(LightCrop, GlslAndCppComputeTheSameCrop) {
     fitSettings.technique = FitTechnique::VisiblePixels;
     fitSettings.depthRange = tight ? DepthRange::Tight : DepthRange::Scene;
     fitSettings.shadowResolution = 2048;
+    fitSettings.stabilize = Stabilize::Off;  // the mirror is of the free crop
     LightFitter fitter(fitSettings);
     for (int i = 0; i < 20; ++i) {
       LightBounds b;

@@ -109,10 +109,12 @@ enum class OutsideFit {
 /// hysteresis (it coarsens at once, refines only when two steps finer fit), and puts the crop's
 /// corner on a whole texel of that grid, counted from a fixed origin: between two frames the grid
 /// stays put or jumps by whole texels. Cascades are snapped their own way (partitions.hpp) and
-/// the scene fit does not follow the camera: neither is affected.
+/// the scene fit does not follow the camera: neither is affected. Snap is the default: on the
+/// default path (README, "Shimmering") it cut fit-shadowed's flips from 0.200% to 0.011% of the
+/// comparable receivers per frame (basic: 0.045%) for 8% more mismatch.
 enum class Stabilize {
   Off,   ///< the thesis' crop, recomputed freely every frame
-  Snap,  ///< the crop's texel size on a ladder, its corner on whole texels
+  Snap,  ///< the crop's texel size on a ladder, its corner on whole texels (default)
 };
 
 /// Where the library's blocks, textures and images bind: its own dispatches use these, and
@@ -149,7 +151,7 @@ struct LightFitSettings {
   LightDepth lightDepth = LightDepth::Projective;      ///< depth stored in the map
   OutsideFit outside = OutsideFit::Lit;                ///< fit-shadowed lookups outside every layer
   KeepTest keepTest = KeepTest::MinMap;                ///< fit-shadowed: how the keep test reads S'
-  Stabilize stabilize = Stabilize::Off;                ///< fitted crops: free, or snapped to a stable grid
+  Stabilize stabilize = Stabilize::Snap;               ///< fitted crops: snapped to a stable grid, or free
   int shadowResolution = 2048;  ///< texels per side of every layer of the set (the one owner)
   int coarseDivisor = 4;        ///< S' is sqrt(partitions) * shadowResolution / coarseDivisor per side
   /// Texels kept around the kept pixels: at least the filter's footprint plus one.
