@@ -68,6 +68,8 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"frobnicate"}, "frobnicate"},
       {{}, "subcommand"},
       {{"render", "--stabilize", "wobble"}, "--stabilize"},
+      {{"render", "--size", "99999999x2"}, "too large"},
+      {{"render", "--size", "16385x2"}, "too large"},
       {{"render", "--frames", "2.5"}, "expected an integer"},
       {{"render", "--partitions", "2.5"}, "expected an integer"},
   };

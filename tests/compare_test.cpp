@@ -180,7 +180,7 @@ TEST(Compare, MeasuresFlipsOnAMovingCameraAndAnimatesTheStretch) {
 
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
   for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", "",
-                           "basic@1024+snap+snap", "basic@1024+wobbly"}) {
+                           "basic@1024+snap+snap", "basic@1024+wobbly", "basic@1024/point,basic@1024", "basic@01024"}) {
     const test::CommandResult r = test::runShadowfit({"compare", "--techniques", list, "--out", "/tmp/unused"});
     EXPECT_EQ(r.exitCode, 2) << list << ": " << r.err;
     EXPECT_NE(r.err.find("--techniques"), std::string::npos) << r.err;

@@ -152,7 +152,7 @@ std::string checkShadowResolution(const std::string& text) {
   try {
     std::size_t used = 0;
     n = std::stol(text, &used);
-    if (used != text.size()) n = 0;
+    if (used != text.size() || text.front() == '0' || text.front() == '+') n = 0;  // one spelling per value
   } catch (...) {
     n = 0;
   }
@@ -208,12 +208,17 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       .add_option_function<std::string>(
           "--size",
           [&o](const std::string& value) {
-            static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
+            static const std::regex pattern(R"((\d+)x(\d+))");
             std::smatch m;
             if (!std::regex_match(value, m, pattern))
               throw CLI::ValidationError("--size", "expected WIDTHxHEIGHT, e.g. 1280x720, got '" + value + "'");
-            const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-            if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+            // More digits than any allowed side: too large, without overflowing stoi.
+            auto side = [](const std::string& digits) { return digits.size() > 6 ? kMaxImageSide + 1 : std::stoi(digits); };
+            const int w = side(m[1]), h = side(m[2]);
+            if (w > kMaxImageSide || h > kMaxImageSide)
+              throw CLI::ValidationError("--size", "too large: width and height must be 1.." + std::to_string(kMaxImageSide) +
+                                                       ", got '" + value + "'");
+            if (w < 1 || h < 1)
               throw CLI::ValidationError("--size", "width and height must be 1.." + std::to_string(kMaxImageSide) +
                                                        ", got '" + value + "'");
             o.width = w;

@@ -78,7 +78,9 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
     else
       throw std::invalid_argument("unknown filter '" + filter + "' in '" + entry + "' (known: " +
                                   joined(ShadowFilter::names()) + ")");
-    if (!seen.insert(entry).second) throw std::invalid_argument("'" + entry + "' is listed twice");
+    // The canonical spelling: basic@1024/point and basic@1024 are one technique.
+    if (!seen.insert(spec.text()).second)
+      throw std::invalid_argument("'" + entry + "' is listed twice (as " + spec.text() + ")");
     specs.push_back(spec);
   }
   return specs;
