@@ -92,6 +92,19 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
   }
 }
 
+// What the user typed comes back shortened and escaped: one readable line whatever it was.
+TEST(Cli, OffendingTokensAreShortenedAndEscaped) {
+  const test::CommandResult longToken = test::runShadowfit({"render", "--light", std::string(5000, 'm')});
+  EXPECT_EQ(longToken.exitCode, 2);
+  EXPECT_EQ(lineCount(longToken.err), 1);
+  EXPECT_LT(longToken.err.size(), 300u) << longToken.err;
+  EXPECT_NE(longToken.err.find("..."), std::string::npos) << longToken.err;
+  const test::CommandResult control = test::runShadowfit({"render", "--scene", "a\nb\x1b[31mc"});
+  EXPECT_EQ(control.exitCode, 2);
+  EXPECT_EQ(lineCount(control.err), 1) << control.err;
+  EXPECT_NE(control.err.find("a\\x0Ab\\x1B[31mc"), std::string::npos) << control.err;
+}
+
 // A huge direction is normalised in double: the same light as its unit vector, not a zero one.
 TEST(Cli, HugeLightDirectionsNormaliseToTheSameLight) {
   auto receivers = [](const std::string& direction) {

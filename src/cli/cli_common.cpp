@@ -376,6 +376,52 @@ void requireWritableFolder(const std::string& folder) {
   std::filesystem::remove(probe, error);
 }
 
-void printError(const std::string& message) { std::fprintf(stderr, "shadowfit: error: %s\n", message.c_str()); }
+std::string printableMessage(const std::string& message) {
+  auto shorten = [](const std::string& token) {
+    const std::size_t keep = kMaxQuotedToken / 2 - 2;
+    return token.size() <= kMaxQuotedToken ? token : token.substr(0, keep) + "..." + token.substr(token.size() - keep);
+  };
+  // Quoted tokens (what the user gave) longer than kMaxQuotedToken are cut in the middle.
+  std::string shortened;
+  for (std::size_t i = 0; i < message.size();) {
+    const std::size_t open = message.find('\'', i);
+    const std::size_t close = open == std::string::npos ? std::string::npos : message.find('\'', open + 1);
+    if (close == std::string::npos) {
+      shortened += message.substr(i);
+      break;
+    }
+    const std::string token = message.substr(open + 1, close - open - 1);
+    shortened += message.substr(i, open + 1 - i);
+    shortened += shorten(token);
+    shortened += '\'';
+    i = close + 1;
+  }
+  // So are long words (CLI11 names values unquoted).
+  std::string words;
+  for (std::size_t i = 0; i < shortened.size();) {
+    const std::size_t end = std::min(shortened.find(' ', i), shortened.size());
+    const std::string word = shortened.substr(i, end - i);
+    words += shorten(word);
+    if (end < shortened.size()) words += ' ';
+    i = end + 1;
+  }
+  // Control bytes (a newline would break the one-line promise) as \xNN.
+  std::string out;
+  for (const char c : words) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7F) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02X", byte);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void printError(const std::string& message) {
+  std::fprintf(stderr, "shadowfit: error: %s\n", printableMessage(message).c_str());
+}
 
 }  // namespace shadowfit::cli

@@ -103,7 +103,11 @@ class Progress {
 // Creates `folder` if needed and checks that a file can be written in it; throws CommandError.
 void requireWritableFolder(const std::string& folder);
 
-// "shadowfit: error: MESSAGE" on stderr.
+// "shadowfit: error: MESSAGE" on stderr, MESSAGE as printableMessage() makes it.
 void printError(const std::string& message);
+// One printable line: quoted tokens longer than kMaxQuotedToken characters shortened in the
+// middle ("..."), control bytes written as \xNN.
+inline constexpr std::size_t kMaxQuotedToken = 80;
+std::string printableMessage(const std::string& message);
 
 }  // namespace shadowfit::cli
