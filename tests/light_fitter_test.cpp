@@ -304,6 +304,9 @@ TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
   const float narrow = scaleFor(0.30f * 0.6f);
   EXPECT_GT(narrow, 1.5f * wide);            // far finer: refined
   EXPECT_EQ(scaleFor(0.30f), wide);          // back: coarser at once, the same step
+  // A box as wide as the scene fit: its own grid, never a coarser step.
+  EXPECT_EQ(scaleFor(1.0f), 1.0f);
+  EXPECT_EQ(fitter.readCrop().bias.x, 0.0f);
   // Off recomputes the crop freely: the same as the C++ mirror of the fit.
   settings.stabilize = Stabilize::Off;
   LightFitter free(settings);

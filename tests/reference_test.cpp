@@ -270,7 +270,9 @@ TEST(Metrics, AOnePixelPanFlipsNothingUnderAStillOrSnappedMapAndSomethingUnderAF
   EXPECT_EQ(still.temporalFlips, 0.0);
   // fit-visible: the crop follows the view, and its texel grid slides by a fraction of a texel
   // (the deliberately jittered crop).
-  const ShadowMetrics moving = flipsBetween(scene, test::smallFrame(FitTechnique::VisiblePixels, 128, 128, 512), 0.0, 1.0);
+  RenderSettings free = test::smallFrame(FitTechnique::VisiblePixels, 128, 128, 512);
+  free.fit.stabilize = Stabilize::Off;
+  const ShadowMetrics moving = flipsBetween(scene, free, 0.0, 1.0);
   EXPECT_GT(moving.temporalComparableShare, 0.9);
   EXPECT_GT(moving.temporalFlips, 0.0);
   // Snapped, the crop's grid jumps by whole texels: the same texels hold the same casters.

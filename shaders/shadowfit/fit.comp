@@ -71,6 +71,11 @@ void snapAxis(inout float scale, inout float bias, float A, float B, float resol
   float corner = (floor(center / texel) - 0.5 * resolution) * texel;
   scale = 2.0 / (A * resolution * texel);
   bias = -2.0 / (resolution * texel) * (B / A + corner) - 1.0;
+  // No coarser than the scene fit itself: then this axis is the scene fit's (as basic's).
+  if (scale <= 1.0) {
+    scale = 1.0;
+    bias = 0.0;
+  }
 }
 
 void snapCrop(inout ShadowfitCrop crop, int k) {
