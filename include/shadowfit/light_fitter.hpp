@@ -105,13 +105,13 @@ enum class OutsideFit {
 /// Whether a fitted crop may move freely between frames (shaders/shadowfit/fit.comp). A crop
 /// recomputed every frame slides and rescales the texel grid under the scene, so shadow edges
 /// crawl while the camera moves. Snap quantises each axis of the crop's texel size to a ladder of
-/// steps of 2^(1/8) (in world units for the sun, in the projection's NDC for the spot), with
+/// steps of 2^(1/16) (in world units for the sun, in the projection's NDC for the spot), with
 /// hysteresis (it coarsens at once, refines only when two steps finer fit), and puts the crop's
 /// corner on a whole texel of that grid, counted from a fixed origin: between two frames the grid
 /// stays put or jumps by whole texels. Cascades are snapped their own way (partitions.hpp) and
-/// the scene fit does not follow the camera: neither is affected. Snap is the default: on the
-/// default path (README, "Shimmering") it cut fit-shadowed's flips from 0.200% to 0.011% of the
-/// comparable receivers per frame (basic: 0.045%) for 8% more mismatch.
+/// the scene fit does not follow the camera: neither is affected. An axis whose snapped texel
+/// would be no finer than the scene fit's takes the scene fit. Snap is the default, chosen by
+/// measurement (README, "Shimmering").
 enum class Stabilize {
   Off,   ///< the thesis' crop, recomputed freely every frame
   Snap,  ///< the crop's texel size on a ladder, its corner on whole texels (default)

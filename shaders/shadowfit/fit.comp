@@ -55,8 +55,10 @@ float depthCoverage(int count) {
 // Stabilize::Snap (include/shadowfit/light_fitter.hpp). The grid lives in a frame that does not
 // follow the scene fit: for the sun the light's view without its translation, in world units
 // (the scene fit's origin and extent move with the scene's bounds), for the spot the projection's
-// NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 8).
-const float kStepsPerOctave = 8.0;
+// NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 16):
+// 8 steps per octave measured 8% (path) and 13% (walker view) more mismatch than free crops for
+// fit-shadowed, 16 steps 3% and 5% for about as few flips (README, "Shimmering").
+const float kStepsPerOctave = 16.0;
 
 // One axis: the crop's scale and bias (fitted = scale * n + bias) moved onto the grid; `step` is
 // last frame's ladder step on entry (with `hasStep`), this frame's on return.

@@ -316,7 +316,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
          o.fit.keepTest);
   choice("--stabilize",
-         "Fitted crops between frames: snap (default: texel size on a 2^(1/8) ladder with hysteresis, corner on "
+         "Fitted crops between frames: snap (default: texel size on a 2^(1/16) ladder with hysteresis, corner on "
          "whole texels: the grid holds still or jumps by whole texels) or off (the thesis' crop, recomputed freely)",
          o.fit.stabilize);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
