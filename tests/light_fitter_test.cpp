@@ -270,7 +270,7 @@ TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) 
       ASSERT_TRUE(crop.fitted) << toString(type);
       const SnappedGrid g = gridOf(crop, sceneFit, settings.shadowResolution);
       for (int a = 0; a < 2; ++a) {
-        EXPECT_TRUE(isWhole(std::log2(g.texel[a]) * 8.0)) << toString(type) << " texel " << g.texel[a];
+        EXPECT_TRUE(isWhole(std::log2(g.texel[a]) * SHADOWFIT_SNAP_STEPS_PER_OCTAVE)) << toString(type) << " texel " << g.texel[a];
         EXPECT_TRUE(isWhole(g.corner[a] / g.texel[a])) << toString(type) << " corner " << g.corner[a] / g.texel[a];
         // The kept box with the padding stays inside the map.
         const float lo = kept.min[a] * crop.scale[a] + crop.bias[a], hi = kept.max[a] * crop.scale[a] + crop.bias[a];
@@ -305,7 +305,12 @@ TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
   EXPECT_GT(narrow, 1.5f * wide);            // far finer: refined
   EXPECT_EQ(scaleFor(0.30f), wide);          // back: coarser at once, the same step
   // A box as wide as the scene fit: its own grid, never a coarser step.
-  EXPECT_EQ(scaleFor(1.0f), 1.0f);
+  LightBounds whole;
+  whole.min = glm::vec3(-1.0f, -1.0f, 0.2f);
+  whole.max = glm::vec3(1.0f, 1.0f, 0.6f);
+  whole.count = 10;
+  fitter.fitBounds(whole);
+  EXPECT_EQ(fitter.readCrop().scale.x, 1.0f);
   EXPECT_EQ(fitter.readCrop().bias.x, 0.0f);
   // Off recomputes the crop freely: the same as the C++ mirror of the fit.
   settings.stabilize = Stabilize::Off;

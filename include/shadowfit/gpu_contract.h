@@ -15,6 +15,9 @@
 /** Layers of a shadow-map set at most: the arrays of the light buffer and of the bounds buffer. */
 #define SHADOWFIT_MAX_LAYERS 8
 
+/** Stabilize::Snap: steps of the crop's texel-size ladder per doubling (texels 2^(k / this)). */
+#define SHADOWFIT_SNAP_STEPS_PER_OCTAVE 16
+
 /** The light buffer (ShadowfitLight in shadowfit/light_space.glsl): a uniform block for every
  * reader, a storage block for the fit pass that writes it. */
 #define SHADOWFIT_DEFAULT_LIGHT_BINDING 3

@@ -58,7 +58,7 @@ float depthCoverage(int count) {
 // NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 16):
 // 8 steps per octave measured 8% (path) and 13% (walker view) more mismatch than free crops for
 // fit-shadowed, 16 steps 3% and 5% for about as few flips (README, "Shimmering").
-const float kStepsPerOctave = 16.0;
+const float kStepsPerOctave = float(SHADOWFIT_SNAP_STEPS_PER_OCTAVE);
 
 // One axis: the crop's scale and bias (fitted = scale * n + bias) moved onto the grid; `step` is
 // last frame's ladder step on entry (with `hasStep`), this frame's on return.
