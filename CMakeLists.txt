@@ -85,6 +85,7 @@ shadowfit_embed_shaders(TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/test
 # Asset loading and the scene model: no OpenGL, so the fuzzer (fuzz/) builds them alone.
 set(SHADOWFIT_ASSET_SOURCES
   src/util/log.cpp
+  src/util/atomic_file.cpp
   src/scene/shapes.cpp
   src/scene/skeleton.cpp
   src/scene/camera_path.cpp

@@ -120,6 +120,51 @@ TEST(Cli, HugeLightDirectionsNormaliseToTheSameLight) {
   EXPECT_EQ(receivers("1e30,-1e30,5e29"), unit);
 }
 
+// export never reports a write it did not make: not a regular file, a folder, a missing folder,
+// a scene that would give a file our loader refuses.
+TEST(Cli, ExportRefusesOutputsItCannotWrite) {
+  const std::string folder = test::makeTempFolder("export-bad");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--out", "/dev/full"}, "not a regular file"},
+      {{"--out", folder}, "it is a folder"},
+      {{"--out", folder + "/missing/x.glb"}, "no folder"},
+      {{"--out", folder + "/c.glb", "--what", "characters"}, "no characters"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::vector<std::string> command = {"export", "--scene", "box"};
+    command.insert(command.end(), args.begin(), args.end());
+    const test::CommandResult r = test::runShadowfit(command);
+    EXPECT_EQ(r.exitCode, 1) << message << ": " << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(folder));
+}
+
+// A disk that fills mid-write: a small tmpfs (needs root to mount; skipped otherwise). The
+// failure is reported, and the file that was there is left whole.
+TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
+  const std::string folder = test::makeTempFolder("export-full");
+  if (std::system(("mount -t tmpfs -o size=64k tmpfs '" + folder + "' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (not root?)";
+  const std::string glb = folder + "/scene.glb";
+  const test::CommandResult small = test::runShadowfit({"export", "--scene", "box", "--out", glb});
+  EXPECT_EQ(small.exitCode, 0) << small.err;
+  const std::vector<char> before = test::readFileBytes(glb);
+  const test::CommandResult big = test::runShadowfit({"export", "--scene", "default", "--out", glb});
+  EXPECT_EQ(big.exitCode, 1) << big.err;
+  EXPECT_NE(big.err.find("No space left on device"), std::string::npos) << big.err;
+  EXPECT_TRUE(big.out.empty()) << big.out;
+  EXPECT_EQ(test::readFileBytes(glb), before);
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++files;
+  EXPECT_EQ(files, 1) << "a temporary file was left";
+  const test::CommandResult loads = test::runShadowfit({"info", "--scene", glb});
+  EXPECT_EQ(loads.exitCode, 0) << loads.err;
+  std::system(("umount '" + folder + "'").c_str());
+}
+
 TEST(Cli, UnwritableOutputFolderExitsOne) {
   const std::string folder = test::makeTempFolder("cli-unwritable");
   const std::string file = folder + "/plain-file";

@@ -1,6 +1,7 @@
 #include "asset/gltf_export.hpp"
 
 #include "asset/asset_error.hpp"
+#include "util/atomic_file.hpp"
 
 #include <tiny_gltf.h>
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace shadowfit {
 namespace {
@@ -228,8 +230,13 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
   model.defaultScene = 0;
 
   tinygltf::TinyGLTF gltf;
-  if (!gltf.WriteGltfSceneToFile(&model, path, true, true, false, true))
-    throw AssetError("cannot write " + path);
+  std::ostringstream glb;
+  if (!gltf.WriteGltfSceneToStream(&model, glb, false, true)) throw AssetError("cannot encode " + path);
+  try {
+    writeFileAtomically(path, glb.str());
+  } catch (const FileWriteError& e) {
+    throw AssetError(e.what());
+  }
 }
 
 }  // namespace shadowfit

@@ -4,6 +4,7 @@
 // against a plain copy of the same texture.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "util/atomic_file.hpp"
 #include "cli/technique_list.hpp"
 
 #include "gl/gl_context.hpp"
@@ -248,9 +249,11 @@ int runSweep(const BenchCommandOptions& options) {
     c["plot"] = svg.filename().string();
     root["configs"].push_back(std::move(c));
   }
-  std::ofstream out(jsonPath);
-  out << root.dump(2) << "\n";
-  if (!out) throw CommandError("cannot write " + jsonPath.string());
+  try {
+    writeFileAtomically(jsonPath.string(), root.dump(2) + "\n");
+  } catch (const FileWriteError& e) {
+    throw CommandError(e.what());
+  }
   std::printf("wrote %s and %zu plot%s beside it\n", jsonPath.string().c_str(), names.size(), names.size() == 1 ? "" : "s");
   return kExitOk;
 }
@@ -374,9 +377,11 @@ int runBench(const BenchCommandOptions& options) {
     const std::filesystem::path folder = std::filesystem::path(options.json).parent_path();
     std::error_code ignored;  // a folder that cannot be made shows as the write failing below
     if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
-    std::ofstream out(options.json);
-    out << root.dump(2) << "\n";
-    if (!out) throw CommandError("cannot write " + options.json);
+    try {
+      writeFileAtomically(options.json, root.dump(2) + "\n");
+    } catch (const FileWriteError& e) {
+      throw CommandError(e.what());
+    }
     std::printf("wrote %s\n", options.json.c_str());
   }
   return kExitOk;

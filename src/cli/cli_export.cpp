@@ -35,6 +35,9 @@ CommandRunner addExportCommand(CLI::App& app) {
       ->check(CLI::IsMember({"all", "characters"}));
   return [o]() {
     const Scene scene = o->scene.makeScene();
+    // Our loader refuses a .glb with no meshes: do not write one.
+    if (o->gltf.charactersOnly && scene.characters.empty())
+      throw CommandError("scene '" + scene.name + "' has no characters to export (--what characters)");
     try {
       exportGltf(scene, o->out, o->gltf);
     } catch (const AssetError& e) {

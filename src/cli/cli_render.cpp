@@ -1,6 +1,7 @@
 // `shadowfit render`: a range of the animation to PNG files.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "util/atomic_file.hpp"
 #include "report/image.hpp"
 
 #include "gl/gl_context.hpp"
@@ -98,9 +99,11 @@ int runRender(const RenderCommandOptions& options) {
   }
   addTimes(renderer.timers().drain());
   const std::filesystem::path layersPath = std::filesystem::path(options.out) / "layers.json";
-  std::ofstream layersFile(layersPath);
-  layersFile << nlohmann::json{{"frames", frames}}.dump(1) << '\n';
-  if (!layersFile.flush()) throw IoError("cannot write " + layersPath.string());
+  try {
+    writeFileAtomically(layersPath.string(), nlohmann::json{{"frames", frames}}.dump(1) + "\n");
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
   std::string gpu;
   for (std::size_t p = 0; p < kPassCount; ++p) {
     if (gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;

@@ -2,11 +2,11 @@
 // relative path) that opens from disk.
 #include "report/compare_report.hpp"
 #include "report/image.hpp"
+#include "util/atomic_file.hpp"
 #include "report/svg_plot.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace shadowfit {
@@ -169,9 +169,11 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   html << "</table>\n<p>Written by <code>shadowfit compare</code>; the numbers are also in "
        << "<a href=\"metrics.json\">metrics.json</a>.</p>\n</body>\n</html>\n";
 
-  std::ofstream out(path);
-  out << html.str();
-  if (!out) throw IoError("cannot write " + path);
+  try {
+    writeFileAtomically(path, html.str());
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
 }
 
 }  // namespace shadowfit

@@ -1,10 +1,10 @@
 // metrics.json for `shadowfit compare` (nlohmann-json).
 #include "report/compare_report.hpp"
 #include "report/image.hpp"
+#include "util/atomic_file.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 
 namespace shadowfit {
 namespace {
@@ -64,9 +64,11 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
     }
     root["techniques"].push_back(std::move(j));
   }
-  std::ofstream out(path);
-  out << root.dump(2) << "\n";
-  if (!out) throw IoError("cannot write " + path);
+  try {
+    writeFileAtomically(path, root.dump(2) + "\n");
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
 }
 
 }  // namespace shadowfit

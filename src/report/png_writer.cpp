@@ -1,6 +1,7 @@
 // PNG output through stb_image_write (Debian libstb-dev); deterministic for identical pixels. And
 // the row flip every GL readback needs.
 #include "report/image.hpp"
+#include "util/atomic_file.hpp"
 
 #include <stb_image_write.h>
 
@@ -30,9 +31,11 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
 void writePng(const std::string& path, const Image& image) {
   const std::vector<std::uint8_t> png = encodePng(image);
   if (png.empty()) throw IoError("cannot encode PNG for " + path);
-  std::ofstream out(path, std::ios::binary);
-  if (out) out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-  if (!out) throw IoError("cannot write " + path + ": " + std::strerror(errno));
+  try {
+    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
 }
 
 }  // namespace shadowfit

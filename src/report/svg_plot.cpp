@@ -1,11 +1,11 @@
 #include "report/svg_plot.hpp"
 
 #include "report/image.hpp"
+#include "util/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 namespace shadowfit {
@@ -80,9 +80,11 @@ std::string linePlotSvg(const LinePlot& plot) {
 }
 
 void writeLinePlot(const std::string& path, const LinePlot& plot) {
-  std::ofstream out(path);
-  out << linePlotSvg(plot);
-  if (!out) throw IoError("cannot write " + path);
+  try {
+    writeFileAtomically(path, linePlotSvg(plot));
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
 }
 
 }  // namespace shadowfit

@@ -1,9 +1,9 @@
 #include "report/webp_animation.hpp"
+#include "util/atomic_file.hpp"
 
 #include <webp/encode.h>
 #include <webp/mux.h>
 
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -40,11 +40,13 @@ void writeAnimatedWebp(const std::string& path, const std::vector<Image>& frames
   WebPDataInit(&data);
   if (!WebPAnimEncoderAdd(encoder.get(), nullptr, timestamp, nullptr) || !WebPAnimEncoderAssemble(encoder.get(), &data))
     throw IoError("cannot write " + path + ": " + WebPAnimEncoderGetError(encoder.get()));
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(data.bytes), static_cast<std::streamsize>(data.size));
-  out.close();
+  const std::string bytes(reinterpret_cast<const char*>(data.bytes), data.size);
   WebPDataClear(&data);
-  if (!out) throw IoError("cannot write " + path);
+  try {
+    writeFileAtomically(path, bytes);
+  } catch (const FileWriteError& e) {
+    throw IoError(e.what());
+  }
 }
 
 }  // namespace shadowfit
