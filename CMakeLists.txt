@@ -161,6 +161,7 @@ target_compile_options(shadowfit_view PRIVATE ${SHADOWFIT_WARNINGS})
 add_library(shadowfit_cli_lib STATIC
   src/cli/cli_main.cpp
   src/cli/cli_common.cpp
+  src/cli/interrupt.cpp
   src/cli/cli_info.cpp
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/wait.h>
+
 namespace shadowfit {
 namespace {
 
@@ -176,6 +178,43 @@ TEST(Compare, MeasuresFlipsOnAMovingCameraAndAnimatesTheStretch) {
     for (const auto& frame : a.frames) yellow += yellowPixels(frame);
     EXPECT_EQ(yellow > 0, t.at("temporal_flips").get<double>() > 0.0) << t.at("name");
   }
+}
+
+// Ctrl-C between frames: the frames measured so far are written, marked partial, exit 130.
+TEST(Compare, AnInterruptedRunWritesTheFramesMeasuredSoFar) {
+  const std::string out = test::makeTempFolder("compare-interrupted");
+  const std::string command = "'" + std::string(SHADOWFIT_EXECUTABLE) +
+                              "' compare --size 96x54 --frames 100000 --techniques basic@256 --out '" + out +
+                              "' >/dev/null 2>&1 & pid=$!; sleep 5; kill -INT $pid; wait $pid; exit $?";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream in(out + "/metrics.json");
+  ASSERT_TRUE(in) << "nothing written";
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("partial"), true);
+  EXPECT_GE(j.at("frames").get<int>(), 1);
+  EXPECT_LT(j.at("frames").get<int>(), 100000);
+  EXPECT_EQ(j["techniques"][0]["per_frame"].size(), j.at("frames").get<std::size_t>());
+  EXPECT_TRUE(std::filesystem::exists(out + "/report.html"));
+}
+
+// A rerun into the same folder leaves only its own files: the earlier run's are cleared.
+TEST(Compare, ARerunClearsTheEarlierRunsFiles) {
+  const std::string out = test::makeTempFolder("compare-rerun");
+  for (const char* techniques : {"basic@256,basic@512", "basic@512"}) {
+    const test::CommandResult r = test::runShadowfit({"compare", "--size", "96x54", "--techniques", techniques, "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out + "/basic-256")) << "the earlier run's technique folder is still there";
+  EXPECT_TRUE(std::filesystem::exists(out + "/basic-512/frame.png"));
+  // A metrics.json that is not one of ours: refused, left alone.
+  const std::string foreign = test::makeTempFolder("compare-foreign");
+  std::ofstream(foreign + "/metrics.json") << "{\"mine\": 1}\n";
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "96x54", "--techniques", "basic@256", "--out", foreign});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("did not write"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(foreign + "/metrics.json"));
 }
 
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {

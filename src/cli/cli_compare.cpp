@@ -2,6 +2,7 @@
 // metrics.json, report.html and per-technique images.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/technique_list.hpp"
 
 #include "reference/ray_scene.hpp"
@@ -14,11 +15,14 @@
 
 #include "gl/gl_context.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 namespace shadowfit::cli {
@@ -146,7 +150,8 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   std::vector<Truth> previousTruth;
   double truthMs = 0.0;
   Progress progress(static_cast<int>(results.frameTimes.size()));
-  for (std::size_t f = 0; f < results.frameTimes.size(); ++f) {
+  std::size_t measured = 0;
+  for (std::size_t f = 0; f < results.frameTimes.size() && !interrupted(); ++f, ++measured) {
     std::vector<PixelSamples> samples;
     std::vector<Image> images;
     for (TechniqueRun& run : runs) {
@@ -182,6 +187,10 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     if (errors > m.worst.errors) m.worst = {f, errors, std::move(truth), std::move(samples), std::move(images)};
     progress.update(static_cast<int>(f + 1));
   }
+  // Interrupted: the frames measured so far are the run.
+  results.partial = measured < results.frameTimes.size();
+  results.frameTimes.resize(measured);
+  if (measured == 0) return m;
   results.reportFrame = m.worst.index;
   results.stretchFirst = m.stretch.frames().front().index;
   results.stretchLast = m.stretch.frames().back().index;
@@ -222,18 +231,55 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
   writeStrip((std::filesystem::path(out) / kStripPng).string(), names, panels);
 }
 
+// A rerun into the same folder: the files an earlier compare wrote there (named by its
+// metrics.json) go first, so the folder never mixes two runs. A metrics.json that is not one of
+// ours is left alone, and the run refused.
+void clearEarlierRun(const std::string& folder) {
+  const std::filesystem::path out(folder);
+  const std::filesystem::path metrics = out / "metrics.json";
+  std::error_code error;
+  if (!std::filesystem::exists(metrics, error)) return;
+  nlohmann::json earlier;
+  try {
+    std::ifstream in(metrics);
+    earlier = nlohmann::json::parse(in);
+    for (const nlohmann::json& t : earlier.at("techniques")) {
+      std::filesystem::path techniqueFolder;
+      for (const auto& [kind, file] : t.at("images").items()) {
+        const std::filesystem::path image = out / file.get<std::string>();
+        techniqueFolder = image.parent_path();
+        std::filesystem::remove(image, error);
+      }
+      if (!techniqueFolder.empty() && std::filesystem::is_empty(techniqueFolder, error))
+        std::filesystem::remove(techniqueFolder, error);
+    }
+  } catch (const std::exception&) {
+    throw CommandError("'" + folder + "' holds a metrics.json that compare did not write; choose another --out");
+  }
+  for (const char* file : {"metrics.json", "report.html", kStripPng}) std::filesystem::remove(out / file, error);
+}
+
 int runCompare(const CompareCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
+  clearEarlierRun(options.out);
+  const InterruptScope stopBetweenFrames;
   const CompareMeasurement m = measureTechniques(scene, options);
+  if (m.results.frameTimes.empty()) {
+    printError("interrupted before the first frame was measured; nothing written");
+    return kExitInterrupted;
+  }
   const std::filesystem::path out(options.out);
   writeImages(options.out, m);
   writeAnimations(options.out, m, options.fps);
   writeMetricsJson((out / "metrics.json").string(), m.results);
   writeHtmlReport((out / "report.html").string(), m.results);
   printCompareTable(stdout, m.results, (out / "report.html").string());
-  return kExitOk;
+  if (!m.results.partial) return kExitOk;
+  printError("interrupted: wrote the " + std::to_string(m.results.frameTimes.size()) +
+             " frames measured so far (metrics.json \"partial\": true)");
+  return kExitInterrupted;
 }
 
 }  // namespace

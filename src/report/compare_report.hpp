@@ -42,7 +42,8 @@ struct CompareResults {
   std::string light;
   int width = 0;
   int height = 0;
-  std::vector<double> frameTimes;
+  std::vector<double> frameTimes;  // of the frames measured
+  bool partial = false;            // interrupted: fewer frames than asked for
   std::size_t reportFrame = 0;  // the frame the images show: the one with the most errors
   // The animations' stretch (report/worst_stretch.hpp): its first and last frame.
   std::size_t stretchFirst = 0, stretchLast = 0;

@@ -85,6 +85,7 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
        << ".grid h3{margin:4px 0;font-size:15px}.kind{grid-column:1/-1;margin:14px 0 0;font-weight:bold}\n"
        << "</style>\n</head>\n<body>\n";
   html << "<h1>Shadow quality against ray-traced truth</h1>\n"
+       << (r.partial ? "<p><b>Interrupted: these are the frames measured before the run was stopped.</b></p>\n" : "")
        << "<p>Scene <b>" << escape(r.scene) << "</b>, " << escape(r.light) << " light, " << r.width << "&times;"
        << r.height << ", " << r.frameTimes.size() << " frame(s). Truth: Embree occlusion rays from every receiver pixel ("
        << fixed(r.truthMsPerFrame, 1) << " ms per frame). Images show frame " << r.reportFrame << " (t = "

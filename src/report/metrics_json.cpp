@@ -40,6 +40,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["light"] = results.light;
   root["size"] = {results.width, results.height};
   root["frames"] = results.frameTimes.size();
+  if (results.partial) root["partial"] = true;
   root["frame_times"] = results.frameTimes;
   root["report_frame"] = results.reportFrame;
   root["stretch_frames"] = {results.stretchFirst, results.stretchLast};
