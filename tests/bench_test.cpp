@@ -141,5 +141,15 @@ TEST(Bench, SweepWritesOneSeriesPerConfigurationAndAPlotEach) {
   EXPECT_TRUE(j["configs"][1].at("passes").contains("reduce+fit"));
 }
 
+// --json is checked before the run, not after minutes of measuring.
+TEST(Bench, AnUnwritableJsonPathFailsBeforeMeasuring) {
+  for (const char* path : {"/dev/full", "/proc/no-such-folder/bench.json"}) {
+    const test::CommandResult r = test::runShadowfit({"bench", "--frames", "100000", "--json", path});
+    EXPECT_EQ(r.exitCode, 1) << path << ": " << r.err;
+    EXPECT_NE(r.err.find(path == std::string("/dev/full") ? "not a regular file" : "cannot create"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;  // no table: nothing was measured
+  }
+}
+
 }  // namespace
 }  // namespace shadowfit

@@ -353,6 +353,7 @@ nlohmann::ordered_json reductionEfficiency(const std::vector<ConfigStats>& stats
 }
 
 int runBench(const BenchCommandOptions& options) {
+  if (!options.json.empty()) requireWritableFile(options.json);  // before the long run, not after it
   if (!options.sweep.empty()) return runSweep(options);
   const Scene scene = options.makeScene();
   HeadlessContext context;
@@ -374,9 +375,6 @@ int runBench(const BenchCommandOptions& options) {
   if (nlohmann::ordered_json efficiency = reductionEfficiency(stats, measurement, options); !efficiency.is_null())
     root["reduction_efficiency"] = std::move(efficiency);
   if (!options.json.empty()) {
-    const std::filesystem::path folder = std::filesystem::path(options.json).parent_path();
-    std::error_code ignored;  // a folder that cannot be made shows as the write failing below
-    if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
     try {
       writeFileAtomically(options.json, root.dump(2) + "\n");
     } catch (const FileWriteError& e) {

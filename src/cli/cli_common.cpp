@@ -376,6 +376,15 @@ void requireWritableFolder(const std::string& folder) {
   std::filesystem::remove(probe, error);
 }
 
+void requireWritableFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw CommandError("cannot write " + path + ": it is a folder");
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    throw CommandError("cannot write " + path + ": not a regular file");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  requireWritableFolder(folder.empty() ? std::string(".") : folder.string());
+}
+
 std::string printableMessage(const std::string& message) {
   auto shorten = [](const std::string& token) {
     const std::size_t keep = kMaxQuotedToken / 2 - 2;

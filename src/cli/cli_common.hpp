@@ -102,6 +102,9 @@ class Progress {
 
 // Creates `folder` if needed and checks that a file can be written in it; throws CommandError.
 void requireWritableFolder(const std::string& folder);
+// The same for a file to be written at the end of a long run: its folder (created if needed)
+// takes a file, and `path` is not a folder or a device; throws CommandError.
+void requireWritableFile(const std::string& path);
 
 // "shadowfit: error: MESSAGE" on stderr, MESSAGE as printableMessage() makes it.
 void printError(const std::string& message);
