@@ -227,13 +227,29 @@ TEST(Cli, RenderCountsShadowSamplesPerTexelAndWritesLayers) {
   std::filesystem::remove_all(folder);
 }
 
-TEST(Cli, NoGlContextIsOneLineAndExitOne) {
-  setenv("SHADOWFIT_EGL_PLATFORM", "none", 1);
-  const test::CommandResult r = test::runShadowfit({"info"});
-  unsetenv("SHADOWFIT_EGL_PLATFORM");
-  EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_EQ(lineCount(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("install"), std::string::npos) << r.err;
+// Each way of getting no context names its real cause (Mesa is installed here).
+TEST(Cli, NoGlContextIsOneLineNamingTheCauseAndExitOne) {
+  struct Case {
+    std::vector<std::string> prefix;
+    std::string cause;
+  };
+  std::vector<Case> cases = {{{"env", "SHADOWFIT_EGL_PLATFORM=bogus"}, "is not a platform"}};
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory cannot start under an address-space limit
+  cases.push_back({{"sh", "-c", "ulimit -v 200000; exec \"$0\" \"$@\""}, "ulimit -v"});
+#endif
+  for (const Case& c : cases) {
+    const test::CommandResult r = test::runShadowfit({"info"}, c.prefix);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.cause), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("install Mesa"), std::string::npos) << r.err;
+  }
+  // Forcing the GPU device where there is none says so (on a GPU machine this one starts).
+  const test::CommandResult device = test::runShadowfit({"info"}, {"env", "SHADOWFIT_EGL_PLATFORM=device"});
+  if (device.exitCode != 0) {
+    EXPECT_EQ(lineCount(device.err), 1) << device.err;
+    EXPECT_NE(device.err.find("SHADOWFIT_EGL_PLATFORM=device"), std::string::npos) << device.err;
+  }
 }
 
 }  // namespace

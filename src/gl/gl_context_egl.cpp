@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 
 #include <dlfcn.h>
+#include <sys/resource.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -60,12 +61,16 @@ std::string eglErrorName(EGLint error) {
   }
 }
 
-// A hardware device from EGL_EXT_device_enumeration, skipping Mesa's software device.
-EGLDisplay openDeviceDisplay(const char* clientExtensions) {
+// A hardware device from EGL_EXT_device_enumeration, skipping Mesa's software device; `why`
+// says what was missing when there is none.
+EGLDisplay openDeviceDisplay(const char* clientExtensions, std::string& why) {
   if (!hasExtension(clientExtensions, "EGL_EXT_device_enumeration") ||
-      !hasExtension(clientExtensions, "EGL_EXT_platform_device"))
+      !hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
+    why = "this EGL cannot enumerate devices";
     return EGL_NO_DISPLAY;
+  }
   EGLint count = 0;
+  why = "EGL lists no GPU device, only Mesa's software one";
   if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return EGL_NO_DISPLAY;
   std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
   if (!eglQueryDevicesEXT(count, devices.data(), &count)) return EGL_NO_DISPLAY;
@@ -80,16 +85,30 @@ EGLDisplay openDeviceDisplay(const char* clientExtensions) {
       log::debug("EGL device " + std::to_string(i) + " of " + std::to_string(count) + " selected");
       return display;
     }
+    why = "a GPU device failed to initialise (" + eglErrorName(eglGetError()) + ")";
   }
   return EGL_NO_DISPLAY;
 }
 
-EGLDisplay openSurfacelessDisplay(const char* clientExtensions) {
-  if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) return EGL_NO_DISPLAY;
+// Mesa's surfaceless platform (llvmpipe without a GPU); `why` says what failed when it is not there.
+EGLDisplay openSurfacelessDisplay(const char* clientExtensions, std::string& why) {
+  if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+    why = std::string("Mesa's surfaceless platform is missing; ") + kInstallHint;
+    return EGL_NO_DISPLAY;
+  }
   EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (display == EGL_NO_DISPLAY) return EGL_NO_DISPLAY;
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) return EGL_NO_DISPLAY;
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+    // Mesa is there but would not start: most often too little memory (a ulimit) or no driver.
+    why = "Mesa's surfaceless platform is installed but failed to initialise (" + eglErrorName(eglGetError()) + ")";
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+      why += ": the address-space limit of " + std::to_string(limit.rlim_cur >> 20) +
+             " MiB (ulimit -v) is likely too small for llvmpipe";
+    else
+      why += "; is its driver (libgl1-mesa-dri) installed?";
+    return EGL_NO_DISPLAY;
+  }
   return display;
 }
 
@@ -129,18 +148,22 @@ HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   // SHADOWFIT_EGL_PLATFORM=surfaceless|device forces one platform (e.g. llvmpipe on a GPU box).
   const char* forced = std::getenv("SHADOWFIT_EGL_PLATFORM");
+  if (forced && std::strcmp(forced, "device") != 0 && std::strcmp(forced, "surfaceless") != 0)
+    throw ContextError(std::string("no OpenGL context: SHADOWFIT_EGL_PLATFORM=") + forced +
+                       " is not a platform: use device or surfaceless, or unset it");
   const bool allowDevice = forced == nullptr || std::strcmp(forced, "device") == 0;
   const bool allowSurfaceless = forced == nullptr || std::strcmp(forced, "surfaceless") == 0;
   Impl& s = *impl_;
-  if (allowDevice && (s.display = openDeviceDisplay(clientExtensions)) != EGL_NO_DISPLAY) {
+  std::string noDevice, noSurfaceless;
+  if (allowDevice && (s.display = openDeviceDisplay(clientExtensions, noDevice)) != EGL_NO_DISPLAY) {
     s.info.eglPlatform = "device";
-  } else if (allowSurfaceless && (s.display = openSurfacelessDisplay(clientExtensions)) != EGL_NO_DISPLAY) {
+  } else if (allowSurfaceless && (s.display = openSurfacelessDisplay(clientExtensions, noSurfaceless)) != EGL_NO_DISPLAY) {
     s.info.eglPlatform = "surfaceless";
+  } else if (!allowSurfaceless) {
+    throw ContextError("no OpenGL context: SHADOWFIT_EGL_PLATFORM=device, but " + noDevice +
+                       "; unset it to use Mesa's llvmpipe");
   } else {
-    throw ContextError(std::string("no OpenGL context: EGL offers neither a GPU device nor Mesa's "
-                                   "surfaceless platform") +
-                       (forced ? std::string(" (SHADOWFIT_EGL_PLATFORM=") + forced + ")" : "") + "; " +
-                       kInstallHint);
+    throw ContextError("no OpenGL context: " + noSurfaceless);
   }
   const char* eglVendor = eglQueryString(s.display, EGL_VENDOR);
   s.info.eglVendor = eglVendor ? eglVendor : "";
