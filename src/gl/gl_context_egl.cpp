@@ -145,6 +145,9 @@ HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
         "no OpenGL context: neither libOpenGL.so.0 nor libGL.so.1 is present; install libopengl0 "
         "(or libgl1)");
 
+  // Mesa's loader warnings would add lines to our one-line errors, which name the cause
+  // themselves; EGL_LOG_LEVEL set by the user wins.
+  setenv("EGL_LOG_LEVEL", "fatal", 0);
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   // SHADOWFIT_EGL_PLATFORM=surfaceless|device forces one platform (e.g. llvmpipe on a GPU box).
   const char* forced = std::getenv("SHADOWFIT_EGL_PLATFORM");
