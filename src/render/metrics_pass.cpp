@@ -1,6 +1,7 @@
 #include "render/metrics_pass.hpp"
 #include "render/testbed_shaders.hpp"
 
+#include "gl/gl_debug.hpp"
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
@@ -29,10 +30,7 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
   return out;
 }
 
-void requireComplete(GLuint framebuffer) {
-  if (glCheckNamedFramebufferStatus(framebuffer, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("metrics framebuffer incomplete");
-}
+void requireComplete(GLuint framebuffer) { gl::requireCompleteFramebuffer(framebuffer, "metrics"); }
 
 GLint textureLevelInt(GLuint texture, GLenum what) {
   GLint value = 0;

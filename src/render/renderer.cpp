@@ -1,6 +1,8 @@
 #include "render/renderer.hpp"
 #include "render/testbed_shaders.hpp"
 
+#include "gl/gl_debug.hpp"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -37,11 +39,7 @@ gl::Texture makeTexture2D(GLenum format, int width, int height) {
   return texture;
 }
 
-void requireComplete(GLuint framebuffer, const char* what) {
-  const GLenum status = glCheckNamedFramebufferStatus(framebuffer, GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
-}
+void requireComplete(GLuint framebuffer, const char* what) { gl::requireCompleteFramebuffer(framebuffer, what); }
 
 // A depth-only framebuffer on layer `layer` of an array texture, or on all its layers (layered
 // rendering) for -1.
