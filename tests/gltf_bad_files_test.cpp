@@ -166,5 +166,30 @@ INSTANTIATE_TEST_SUITE_P(Cases, GltfBadFile, ::testing::ValuesIn(badFiles()), []
   return name;
 });
 
+// A damaged image that no material the testbed reads uses (an emissive map): a warning, and the
+// model loads; the same image as the base colour still refuses the file.
+TEST(GltfBadImage, UnusedDamagedImageWarnsAndTheModelLoads) {
+  const std::string folder = test::makeTempFolder("gltf-unused-image");
+  GltfBuilder b = test::texturedQuad();
+  const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};
+  b.json["images"].push_back({{"bufferView", b.addView(junk.data(), junk.size())}, {"mimeType", "image/png"}});
+  b.json["textures"].push_back({{"source", 1}});
+  b.json["materials"][0]["emissiveTexture"] = {{"index", 1}};
+  const std::string path = folder + "/emissive.glb";
+  test::writeBytes(path, b.glb());
+  const test::CommandResult r = test::runShadowfit(
+      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("image 1 not an image stb_image can read"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ignored unless a material uses it"), std::string::npos) << r.err;
+
+  b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 1}};
+  test::writeBytes(path, b.glb());
+  const test::CommandResult used = test::runShadowfit(
+      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+  EXPECT_EQ(used.exitCode, 1) << used.err;
+  EXPECT_NE(used.err.find("image 1 could not be loaded (not an image stb_image can read"), std::string::npos) << used.err;
+}
+
 }  // namespace
 }  // namespace shadowfit

@@ -28,6 +28,7 @@ Scene importBytes(const std::vector<std::uint8_t>& bytes, const std::string& ani
   Scene scene;
   GltfImportOptions options;
   options.animation = animation;
+  options.imageProblems = &document.imageProblems;
   const GltfImportResult r = importGltf(document.model, options, scene);
   if (result) *result = r;
   scene.finalize();

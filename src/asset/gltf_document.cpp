@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <map>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -48,6 +49,7 @@ namespace {
 
 struct CallbackState {
   const GltfLoadLimits* limits;
+  std::map<int, std::string>* imageProblems;  // decodeImage's: the images left empty, and why
 };
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
@@ -76,25 +78,23 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 }
 
 // tinygltf's image callback: checks the encoded image's dimensions before stb_image allocates.
-bool decodeImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+// An image that cannot be decoded is left empty, its problem noted: it fails the load only if
+// a material the testbed reads uses it (gltf_import.cpp), not when it is, say, an emissive map.
+bool decodeImage(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                  const unsigned char* bytes, int size, void* user) {
   const auto* state = static_cast<const CallbackState*>(user);
-  const std::string which = "image " + std::to_string(index);
+  auto leaveEmpty = [&](const std::string& problem) {
+    (*state->imageProblems)[index] = problem;
+    return true;
+  };
   int width = 0, height = 0, channels = 0;
-  if (size <= 0 || !stbi_info_from_memory(bytes, size, &width, &height, &channels)) {
-    if (err) *err += which + " is not an image stb_image can read (PNG, JPEG, ...)\n";
-    return false;
-  }
+  if (size <= 0 || !stbi_info_from_memory(bytes, size, &width, &height, &channels))
+    return leaveEmpty("not an image stb_image can read (PNG, JPEG, ...)");
   if (width <= 0 || height <= 0 ||
-      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > state->limits->maxImagePixels) {
-    if (err) *err += which + " is " + std::to_string(width) + "x" + std::to_string(height) + ", over the pixel limit\n";
-    return false;
-  }
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > state->limits->maxImagePixels)
+    return leaveEmpty(std::to_string(width) + "x" + std::to_string(height) + ", over the pixel limit");
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
-  if (!pixels) {
-    if (err) *err += which + " could not be decoded: " + (stbi_failure_reason() ? stbi_failure_reason() : "") + "\n";
-    return false;
-  }
+  if (!pixels) return leaveEmpty(std::string("could not be decoded: ") + (stbi_failure_reason() ? stbi_failure_reason() : ""));
   image->width = width;
   image->height = height;
   image->component = 4;
@@ -321,11 +321,11 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
       return loadGltfMemory(glb->data(), glb->size(), baseDir, limits);
   }
 
-  CallbackState state{&limits};
+  GltfDocument document;
+  CallbackState state{&limits, &document.imageProblems};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(decodeImage, &state);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandFilePath, readWholeFile, refuseWrite, &state});
-  GltfDocument document;
   std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromMemory(&document.model, &err, &warn, bytes,
                                                        static_cast<unsigned>(size), baseDir)
@@ -336,6 +336,8 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
   std::istringstream lines(warn);
   for (std::string line; std::getline(lines, line);)
     if (!line.empty()) document.warnings.push_back(line);
+  for (const auto& [index, problem] : document.imageProblems)
+    document.warnings.push_back("image " + std::to_string(index) + " " + problem + ": ignored unless a material uses it");
   return document;
 }
 

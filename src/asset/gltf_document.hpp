@@ -10,6 +10,7 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,8 @@ struct GltfLoadLimits {
 
 struct GltfDocument {
   tinygltf::Model model;
-  std::vector<std::string> warnings;  // tinygltf's, one per line
+  std::vector<std::string> warnings;  // tinygltf's, one per line, and the images left empty
+  std::map<int, std::string> imageProblems;  // images that could not be decoded (left empty), and why
 };
 
 // The whole of a regular file, refusing devices, pipes and files over `maxBytes` (which would hang

@@ -328,7 +328,8 @@ void noteUnsupportedFeatures(const tinygltf::Model& model, Notes& notes) {
 }
 
 // The file's materials appended to the scene's; returns the scene index of each file material.
-std::vector<int> importMaterials(const tinygltf::Model& model, Scene& scene, Notes& notes) {
+std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<int, std::string>* imageProblems, Scene& scene,
+                                 Notes& notes) {
   std::vector<int> materialIndex;
   std::map<int, int> textureOfImage;
   for (std::size_t i = 0; i < model.materials.size(); ++i) {
@@ -356,9 +357,12 @@ std::vector<int> importMaterials(const tinygltf::Model& model, Scene& scene, Not
         const tinygltf::Image& img = model.images[static_cast<std::size_t>(image)];
         const std::size_t bytes = static_cast<std::size_t>(std::max(img.width, 0)) *
                                   static_cast<std::size_t>(std::max(img.height, 0)) * 4;
-        if (img.image.empty() || img.component != 4 || img.bits != 8 || img.image.size() != bytes)
+        if (img.image.empty() || img.component != 4 || img.bits != 8 || img.image.size() != bytes) {
+          const auto problem = imageProblems ? imageProblems->find(image) : decltype(imageProblems->end()){};
+          const bool known = imageProblems && problem != imageProblems->end();
           throw AssetError("image " + std::to_string(image) + (img.uri.empty() ? "" : " ('" + img.uri.substr(0, 200) + "')") +
-                           " could not be loaded (missing or unreadable)");
+                           " could not be loaded (" + (known ? problem->second : "missing or unreadable") + ")");
+        }
         auto [it, added] = textureOfImage.try_emplace(image, static_cast<int>(scene.textures.size()));
         if (added) scene.textures.push_back(TextureImage{img.name, img.width, img.height, img.image});
         m.baseColorTexture = it->second;
@@ -380,7 +384,7 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
                                                                      : model.animations[i].name);
   if (!finiteMatrix(options.placement)) throw AssetError("the model's placement is not finite");
   noteUnsupportedFeatures(model, notes);
-  const std::vector<int> materials = importMaterials(model, scene, notes);
+  const std::vector<int> materials = importMaterials(model, options.imageProblems, scene, notes);
 
   std::vector<std::string> animationNotes;
   auto rig = std::make_shared<Rig>(GltfNodeGraph(model), chooseAnimation(model, options.animation, animationNotes),

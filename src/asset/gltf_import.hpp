@@ -8,6 +8,7 @@
 #include "asset/gltf_document.hpp"
 #include "scene/scene.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ struct GltfImportOptions {
   std::string animation;
   glm::mat4 placement{1.0f};  // world-from-file
   std::string label = "model";  // prefix of the mesh names
+  // GltfDocument::imageProblems: why an image a material uses is empty (for the error).
+  const std::map<int, std::string>* imageProblems = nullptr;
 };
 
 struct GltfImportResult {

@@ -119,7 +119,9 @@ class ModelFileError : public AssetError {
 void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options) {
   try {
     const GltfDocument document = loadGltfFile(path);
-    const GltfImportResult imported = importGltf(document.model, options, scene);
+    GltfImportOptions withProblems = options;
+    withProblems.imageProblems = &document.imageProblems;
+    const GltfImportResult imported = importGltf(document.model, withProblems, scene);
     for (const std::string& w : document.warnings) out.notes.push_back(path + ": " + w);
     for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
     if (!imported.animation.empty()) {
