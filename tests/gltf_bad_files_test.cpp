@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
@@ -165,6 +168,48 @@ INSTANTIATE_TEST_SUITE_P(Cases, GltfBadFile, ::testing::ValuesIn(badFiles()), []
   std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   return name;
 });
+
+// Paths stay inside the asset's folder unless --allow-outside-paths: a buffer uri climbing out,
+// an absolute one, a scene file's model in the folder above.
+TEST(GltfPaths, OutsideTheAssetsFolderAreRefusedUnlessAllowed) {
+  const std::string root = test::makeTempFolder("gltf-paths");
+  const std::string folder = root + "/asset";
+  std::filesystem::create_directories(folder);
+  const GltfBuilder strip = test::skinnedStrip();
+  strip.writeGltf(root + "/above.gltf", "above.bin");  // above.bin sits in root, outside `folder`
+  auto render = [&](const std::string& scene, bool allow) {
+    std::vector<std::string> args = {"render", "--scene", scene, "--size", "32x32", "--shadow-res", "64", "--out", root + "/out"};
+    if (allow) args.push_back("--allow-outside-paths");
+    return test::runShadowfit(args);
+  };
+  const std::vector<char> aboveText = test::readFileBytes(root + "/above.gltf");
+  const json written = json::parse(aboveText.begin(), aboveText.end());  // with the buffer's byteLength
+  json climbing = written;
+  climbing["buffers"][0]["uri"] = "../above.bin";
+  test::writeBytes(folder + "/climbing.gltf", bytesOf(climbing.dump()));
+  const test::CommandResult refused = render(folder + "/climbing.gltf", false);
+  EXPECT_EQ(refused.exitCode, 1) << refused.err;
+  EXPECT_NE(refused.err.find("buffers[0].uri '../above.bin' climbs out of the asset's folder"), std::string::npos) << refused.err;
+  EXPECT_EQ(render(folder + "/climbing.gltf", true).exitCode, 0);
+  // Percent-encoded dots are the same climb.
+  climbing["buffers"][0]["uri"] = "%2E%2E/above.bin";
+  test::writeBytes(folder + "/encoded.gltf", bytesOf(climbing.dump()));
+  EXPECT_NE(render(folder + "/encoded.gltf", false).err.find("climbs out"), std::string::npos);
+  json absolute = written;
+  absolute["buffers"][0]["uri"] = root + "/above.bin";
+  test::writeBytes(folder + "/absolute.gltf", bytesOf(absolute.dump()));
+  const test::CommandResult absoluteRefused = render(folder + "/absolute.gltf", false);
+  EXPECT_EQ(absoluteRefused.exitCode, 1);
+  EXPECT_NE(absoluteRefused.err.find("is absolute"), std::string::npos) << absoluteRefused.err;
+  EXPECT_EQ(render(folder + "/absolute.gltf", true).exitCode, 0);
+  // A scene file naming a model in the folder above.
+  test::writeBytes(root + "/model.glb", strip.glb());
+  std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "../model.glb"}]})";
+  const test::CommandResult scene = render(folder + "/scene.json", false);
+  EXPECT_EQ(scene.exitCode, 1);
+  EXPECT_NE(scene.err.find("models[0].file '../model.glb' climbs out"), std::string::npos) << scene.err;
+  EXPECT_EQ(render(folder + "/scene.json", true).exitCode, 0);
+}
 
 // A damaged image that no material the testbed reads uses (an emissive map): a warning, and the
 // model loads; the same image as the base colour still refuses the file.

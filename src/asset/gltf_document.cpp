@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include <array>
+#include <cctype>
 #include <cstring>
 #include <optional>
 #include <filesystem>
@@ -50,6 +51,7 @@ namespace {
 struct CallbackState {
   const GltfLoadLimits* limits;
   std::map<int, std::string>* imageProblems;  // decodeImage's: the images left empty, and why
+  std::string baseDir;                         // what tinygltf joins every uri to
 };
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
@@ -70,7 +72,15 @@ bool fileExists(const std::string& path, void* user) {
   return state->limits->externalFiles && ::stat(path.c_str(), &info) == 0;
 }
 
-std::string expandFilePath(const std::string& path, void*) { return path; }
+// tinygltf joins even an absolute uri to the base folder ("BASE//abs/file"); an absolute uri
+// reaches here only when the path policy allows it (checkExternalUris), and means itself.
+std::string expandFilePath(const std::string& path, void* user) {
+  const auto* state = static_cast<const CallbackState*>(user);
+  const std::string prefix = state->baseDir + "/";
+  if (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 && path[prefix.size()] == '/')
+    return path.substr(prefix.size());
+  return path;
+}
 
 bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   if (err) *err += "writing files is not allowed while loading\n";
@@ -123,6 +133,49 @@ const json& arrayField(const json& root, const char* key) {
 
 // What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
 // views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
+// %XX decoded, as tinygltf does before it opens the file.
+std::string percentDecoded(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Buffers' and images' external uris under the path policy (GltfLoadLimits::allowOutsidePaths).
+void checkExternalUris(const json& root, const char* array, const GltfLoadLimits& limits) {
+  const json& items = arrayField(root, array);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (!items[i].is_object() || !items[i].contains("uri") || !items[i]["uri"].is_string()) continue;
+    const std::string uri = items[i]["uri"].get<std::string>();
+    if (uri.rfind("data:", 0) == 0) continue;
+    const std::string where = std::string(array) + "[" + std::to_string(i) + "].uri";
+    if (const std::string problem = outsidePathProblem(percentDecoded(uri), where, limits.allowOutsidePaths); !problem.empty())
+      throw AssetError(problem);
+  }
+}
+
+}  // namespace
+
+std::string outsidePathProblem(const std::string& path, const std::string& where, bool allowOutside) {
+  if (allowOutside) return {};
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || path.find("://") != std::string::npos || path.rfind("file:", 0) == 0)
+    return where + " '" + path + "' is absolute: only paths inside the asset's folder are read (--allow-outside-paths reads it)";
+  const std::string normal = p.lexically_normal().generic_string();
+  if (normal == ".." || normal.rfind("../", 0) == 0)
+    return where + " '" + path + "' climbs out of the asset's folder (--allow-outside-paths reads it)";
+  return {};
+}
+
+namespace {
+
 json precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
   json root;
   try {
@@ -141,6 +194,8 @@ json precheckJson(const char* text, std::size_t length, std::int64_t binChunkByt
   const std::string version = (*asset)["version"].get<std::string>();
   if (version.rfind("2.", 0) != 0) throw AssetError("asset.version is '" + version + "', only glTF 2.x is supported");
 
+  checkExternalUris(root, "buffers", limits);
+  checkExternalUris(root, "images", limits);
   for (const json& name : arrayField(root, "extensionsRequired"))
     if (!name.is_string() || !kSupportedRequiredExtensions.count(name.get<std::string>()))
       throw AssetError("the file requires extension " + name.dump() + ", which shadowfit does not support");
@@ -322,7 +377,7 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
   }
 
   GltfDocument document;
-  CallbackState state{&limits, &document.imageProblems};
+  CallbackState state{&limits, &document.imageProblems, baseDir};
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(decodeImage, &state);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandFilePath, readWholeFile, refuseWrite, &state});

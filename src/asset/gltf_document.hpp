@@ -21,7 +21,14 @@ struct GltfLoadLimits {
   std::uint64_t maxImagePixels = std::uint64_t{8192} * 8192;
   int maxJsonDepth = 64;
   bool externalFiles = true;  // false: any uri that is not a data URI is an error (the fuzzer)
+  // false: a buffer or image uri must stay inside the asset's folder (no absolute paths, no ".."
+  // climbing out, checked on the percent-decoded path); true: --allow-outside-paths.
+  bool allowOutsidePaths = false;
 };
+
+// Why `path` (a uri's percent-decoded path, or a scene file's model path) may not be read from
+// `where` under the path policy above, or empty when it may.
+std::string outsidePathProblem(const std::string& path, const std::string& where, bool allowOutside);
 
 struct GltfDocument {
   tinygltf::Model model;

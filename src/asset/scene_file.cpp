@@ -116,9 +116,12 @@ class ModelFileError : public AssetError {
 };
 
 // Appends one glTF file to the scene; notes and animation names prefixed with the file.
-void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options) {
+void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
+              bool allowOutsidePaths) {
   try {
-    const GltfDocument document = loadGltfFile(path);
+    GltfLoadLimits limits;
+    limits.allowOutsidePaths = allowOutsidePaths;
+    const GltfDocument document = loadGltfFile(path, limits);
     GltfImportOptions withProblems = options;
     withProblems.imageProblems = &document.imageProblems;
     const GltfImportResult imported = importGltf(document.model, withProblems, scene);
@@ -255,8 +258,10 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
         import.placement = modelPlacement(model);
         import.animation = model.string("animation", options.animation);
         import.label = std::filesystem::path(file).stem().string();
+        if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
+          throw AssetError(problem);
         const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
-        addModel(scene, out, resolved.lexically_normal().string(), import);
+        addModel(scene, out, resolved.lexically_normal().string(), import, options.allowOutsidePaths);
       }
       if (top.has("sun")) sunJson = &top.at("sun");
       if (top.has("spot")) spotJson = &top.at("spot");
@@ -287,7 +292,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
     GltfImportOptions import;
     import.animation = options.animation;
     import.label = std::filesystem::path(path).stem().string();
-    addModel(scene, out, path, import);
+    addModel(scene, out, path, import, options.allowOutsidePaths);
   }
   if (options.ground) ground = *options.ground;
   requireTriangles(scene, path);

@@ -16,6 +16,9 @@ namespace shadowfit {
 struct SceneFileOptions {
   std::string animation;       // for every model that does not name one ("" the first, "none")
   std::optional<bool> ground;  // overrides the file's choice (default on)
+  // Model, buffer and image paths may leave the scene file's (or asset's) folder: absolute or
+  // climbing out with "..". Off by default (--allow-outside-paths).
+  bool allowOutsidePaths = false;
 };
 
 struct LoadedSceneFile {

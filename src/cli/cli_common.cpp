@@ -93,7 +93,7 @@ Scene SceneOptions::makeScene() const {
   if (isSceneFilePath(scene)) {
     if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + scene);
     try {
-      LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground});
+      LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground, allowOutsidePaths});
       static std::set<std::string> printed;  // bench loads the scene once per configuration
       for (const std::string& note : loaded.notes)
         if (printed.insert(note).second) log::warn(note);
@@ -201,6 +201,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "--ground", [&o](const std::string& v) { o.ground = v == "on"; },
           "Scene files: a ground plane under the models, on (default) or off")
       ->check(CLI::IsMember({"on", "off"}));
+  command.add_flag("--allow-outside-paths", o.allowOutsidePaths,
+                   "Scene files: let model, buffer and image paths leave the file's folder (absolute, or climbing "
+                   "out with ..); refused by default");
   command.add_option("--light", o.light, "Light that casts the shadow: sun (orthographic) or spot (perspective)")
       ->check(CLI::IsMember({"sun", "spot"}))
       ->capture_default_str();

@@ -39,6 +39,7 @@ struct SceneOptions {
   // Loaded scenes (.gltf, .glb, .json): --animation NAME|INDEX|none and --ground on|off.
   std::string animation;
   std::optional<bool> ground;
+  bool allowOutsidePaths = false;  // scene files' paths may leave their folder
   // --camera EX,EY,EZ:TX,TY,TZ replaces the camera path by a fixed camera.
   std::optional<CameraPose> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
