@@ -27,7 +27,7 @@ TEST(HeadlessContext, ForcedSurfacelessPlatformWorks) {
   EXPECT_EQ(context.info().eglPlatform, "surfaceless");
 }
 
-TEST(HeadlessContext, NoPlatformGivesOneLineErrorWithInstallHint) {
+TEST(HeadlessContext, AnUnknownForcedPlatformGivesOneLineErrorNamingIt) {
   setenv("SHADOWFIT_EGL_PLATFORM", "none", 1);
   try {
     HeadlessContext context(false);
@@ -37,7 +37,7 @@ TEST(HeadlessContext, NoPlatformGivesOneLineErrorWithInstallHint) {
     unsetenv("SHADOWFIT_EGL_PLATFORM");
     const std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find("install"), std::string::npos) << message;
+    EXPECT_NE(message.find("SHADOWFIT_EGL_PLATFORM=none is not a platform"), std::string::npos) << message;
   }
 }
 

@@ -201,11 +201,13 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
 TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
   const std::string folder = test::makeTempFolder("view-flips");
-  // On the path at t = 4 the camera sweeps in: fit-visible's free crop (key 2) shimmers.
+  // On the path at t = 4 the camera sweeps in: fit-visible's free crop (key 2, --stabilize off)
+  // shimmers.
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n2 key e\n4 screenshot " << folder
                                         << "/flips.png\n5 quit\n";
   const test::CommandResult r = test::runShadowfit(
-      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "1024", "--script", folder + "/script.txt"},
+      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "1024", "--stabilize", "off", "--script",
+       folder + "/script.txt"},
       {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/flips.png");
