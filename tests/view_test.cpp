@@ -111,6 +111,13 @@ TEST(View, BadScriptIsRefusedBeforeAWindowOpens) {
   const test::CommandResult r = test::runShadowfit({"view", "--script", folder + "/s.txt"}, {"env", "-u", "DISPLAY"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find(folder + "/s.txt:2: unknown event 'dance'"), std::string::npos) << r.err;
+  // Not regular files: refused at once, not read until memory runs out or blocked on forever.
+  ASSERT_EQ(std::system(("mkfifo '" + folder + "/fifo'").c_str()), 0);
+  for (const std::string& path : {std::string("/dev/zero"), folder + "/fifo"}) {
+    const test::CommandResult special = test::runShadowfit({"view", "--script", path}, {"timeout", "20", "env", "-u", "DISPLAY"});
+    EXPECT_EQ(special.exitCode, 1) << path << ": " << special.err;
+    EXPECT_NE(special.err.find("is not a regular file"), std::string::npos) << special.err;
+  }
 }
 
 // Standard deviation of the luminance in the rectangle: 0 for a blank region.

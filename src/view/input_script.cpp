@@ -1,5 +1,7 @@
 #include "view/input_script.hpp"
 
+#include "asset/gltf_document.hpp"
+
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -94,11 +96,14 @@ std::vector<ScriptEvent> parseInputScript(const std::string& text, const std::st
 }
 
 std::vector<ScriptEvent> loadInputScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open script '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseInputScript(text.str(), path);
+  // As scene files: a regular file of bounded size (not /dev/zero, not a FIFO that never ends).
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = readRegularFile(path, kMaxScriptBytes);
+  } catch (const AssetError& e) {
+    throw std::runtime_error(std::string("script: ") + e.what());
+  }
+  return parseInputScript(std::string(bytes.begin(), bytes.end()), path);
 }
 
 }  // namespace shadowfit

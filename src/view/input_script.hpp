@@ -15,12 +15,14 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace shadowfit {
 
 inline constexpr float kMaxScriptPixels = 1e6f;
+inline constexpr std::uint64_t kMaxScriptBytes = 16u << 20;  // a script is a regular file of at most 16 MiB
 
 struct ScriptEvent {
   enum class Type { Key, KeyDown, KeyUp, MouseDown, MouseMove, MouseUp, Scroll, Screenshot, Quit };
@@ -34,7 +36,8 @@ struct ScriptEvent {
   int line = 0;
 };
 
-// Throws std::runtime_error "FILE:LINE: problem" for a bad line. Events come out sorted by frame
+// Throws std::runtime_error "FILE:LINE: problem" for a bad line, and for a path that is not a
+// regular file of at most kMaxScriptBytes. Events come out sorted by frame
 // (stable: same-frame events keep their order).
 std::vector<ScriptEvent> loadInputScript(const std::string& path);
 std::vector<ScriptEvent> parseInputScript(const std::string& text, const std::string& name);
