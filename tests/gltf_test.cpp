@@ -325,6 +325,30 @@ TEST(GltfExport, TheWholeDefaultSceneRoundTripsWithItsInstances) {
   }
 }
 
+// Many entries naming one file: loaded (the file read once, its notes said once); over the
+// documented limit of entries: refused up front.
+TEST(SceneFile, ManyEntriesOfOneModelLoadAndTooManyAreRefused) {
+  const std::string folder = test::makeTempFolder("scene-many");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  auto sceneOf = [&](std::size_t count) {
+    nlohmann::json models = nlohmann::json::array();
+    for (std::size_t i = 0; i < count; ++i) models.push_back({{"file", "quad.glb"}, {"translation", {2.0 * static_cast<double>(i), 0, 0}}});
+    const std::string path = folder + "/scene" + std::to_string(count) + ".json";
+    std::ofstream(path) << nlohmann::json{{"models", models}, {"ground", false}}.dump();
+    return path;
+  };
+  const LoadedSceneFile loaded = loadSceneFile(sceneOf(kMaxSceneModels));
+  EXPECT_EQ(loaded.scene.staticMeshes.size(), kMaxSceneModels);
+  for (std::size_t i = 0; i < loaded.notes.size(); ++i)
+    for (std::size_t j = i + 1; j < loaded.notes.size(); ++j) EXPECT_NE(loaded.notes[i], loaded.notes[j]);
+  try {
+    loadSceneFile(sceneOf(kMaxSceneModels + 1));
+    ADD_FAILURE() << "accepted more models than the limit";
+  } catch (const AssetError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the limit of " + std::to_string(kMaxSceneModels)), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
   const std::string folder = test::makeTempFolder("scene-file");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <map>
 #include <sstream>
 
 namespace shadowfit {
@@ -115,18 +116,35 @@ class ModelFileError : public AssetError {
   using AssetError::AssetError;
 };
 
-// Appends one glTF file to the scene; notes and animation names prefixed with the file.
+// Each distinct model file read and parsed once, however many entries name it.
+class DocumentCache {
+ public:
+  explicit DocumentCache(bool allowOutsidePaths) { limits_.allowOutsidePaths = allowOutsidePaths; }
+  const GltfDocument& get(const std::string& path) {
+    auto it = documents_.find(path);
+    if (it == documents_.end()) it = documents_.emplace(path, loadGltfFile(path, limits_)).first;
+    return it->second;
+  }
+
+ private:
+  GltfLoadLimits limits_;
+  std::map<std::string, GltfDocument> documents_;
+};
+
+// Appends one glTF file to the scene; notes and animation names prefixed with the file (once per
+// file).
 void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
-              bool allowOutsidePaths) {
+              DocumentCache& documents) {
   try {
-    GltfLoadLimits limits;
-    limits.allowOutsidePaths = allowOutsidePaths;
-    const GltfDocument document = loadGltfFile(path, limits);
+    const GltfDocument& document = documents.get(path);
     GltfImportOptions withProblems = options;
     withProblems.imageProblems = &document.imageProblems;
     const GltfImportResult imported = importGltf(document.model, withProblems, scene);
-    for (const std::string& w : document.warnings) out.notes.push_back(path + ": " + w);
-    for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
+    auto note = [&out](const std::string& line) {
+      if (std::find(out.notes.begin(), out.notes.end(), line) == out.notes.end()) out.notes.push_back(line);
+    };
+    for (const std::string& w : document.warnings) note(path + ": " + w);
+    for (const std::string& n : imported.notes) note(path + ": " + n);
     if (!imported.animation.empty()) {
       std::ostringstream line;
       line << path << ": animation '" << imported.animation << "' (" << imported.animationSeconds << " s)";
@@ -139,7 +157,11 @@ void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const
 }
 
 void requireTriangles(const Scene& scene, const std::string& path) {
-  if (scene.triangleCount() == 0) throw AssetError(path + ": no triangles to draw");
+  const std::size_t triangles = scene.triangleCount();
+  if (triangles == 0) throw AssetError(path + ": no triangles to draw");
+  if (triangles > kMaxSceneTriangles)
+    throw AssetError(path + ": " + std::to_string(triangles) + " triangles, over the limit of " +
+                     std::to_string(kMaxSceneTriangles));
 }
 
 }  // namespace
@@ -220,6 +242,7 @@ CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds) {
 LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options) {
   LoadedSceneFile out;
   Scene& scene = out.scene;
+  DocumentCache documents(options.allowOutsidePaths);
   scene.name = std::filesystem::path(path).filename().string();
   bool ground = true;
   std::optional<CameraPath> cameraPath;
@@ -249,6 +272,9 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
       ground = top.boolean("ground", true);
       const std::filesystem::path folder = std::filesystem::path(path).parent_path();
       const json& models = top.at("models");
+      if (models.size() > kMaxSceneModels)
+        throw AssetError("models names " + std::to_string(models.size()) + " models, over the limit of " +
+                         std::to_string(kMaxSceneModels));
       for (std::size_t i = 0; i < models.size(); ++i) {
         const Fields model(models[i], "models[" + std::to_string(i) + "]",
                            {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
@@ -261,7 +287,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
         if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
           throw AssetError(problem);
         const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
-        addModel(scene, out, resolved.lexically_normal().string(), import, options.allowOutsidePaths);
+        addModel(scene, out, resolved.lexically_normal().string(), import, documents);
       }
       if (top.has("sun")) sunJson = &top.at("sun");
       if (top.has("spot")) spotJson = &top.at("spot");
@@ -292,7 +318,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
     GltfImportOptions import;
     import.animation = options.animation;
     import.label = std::filesystem::path(path).stem().string();
-    addModel(scene, out, path, import, options.allowOutsidePaths);
+    addModel(scene, out, path, import, documents);
   }
   if (options.ground) ground = *options.ground;
   requireTriangles(scene, path);

@@ -7,11 +7,17 @@
 
 #include "scene/scene.hpp"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace shadowfit {
+
+// Limits of a loaded scene (scene files and the glTF they name): the model entries of a scene
+// JSON, and the triangles of the whole scene (instances counted: what is drawn).
+inline constexpr std::size_t kMaxSceneModels = 1000;
+inline constexpr std::size_t kMaxSceneTriangles = 20'000'000;
 
 struct SceneFileOptions {
   std::string animation;       // for every model that does not name one ("" the first, "none")
