@@ -162,6 +162,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_main.cpp
   src/cli/cli_common.cpp
   src/cli/interrupt.cpp
+  src/cli/memory_budget.cpp
   src/cli/cli_info.cpp
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp

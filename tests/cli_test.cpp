@@ -165,6 +165,17 @@ TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
   std::system(("umount '" + folder + "'").c_str());
 }
 
+// A run that cannot fit in memory is refused before it starts, naming what it needs and has.
+TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
+  const std::string out = test::makeTempFolder("too-large");
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "16384x16384", "--out", out});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("compare needs about"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("GiB is available"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(out));
+}
+
 TEST(Cli, UnwritableOutputFolderExitsOne) {
   const std::string folder = test::makeTempFolder("cli-unwritable");
   const std::string file = folder + "/plain-file";

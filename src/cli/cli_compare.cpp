@@ -3,6 +3,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/memory_budget.hpp"
 #include "cli/technique_list.hpp"
 
 #include "reference/ray_scene.hpp"
@@ -112,6 +113,26 @@ struct CompareMeasurement {
   WorstStretch stretch{1};
 };
 
+std::size_t stretchFrames(const CompareCommandOptions& options) {
+  return static_cast<std::size_t>(std::clamp(std::round(kStretchSeconds * options.fps), kStretchMinFrames, kStretchMaxFrames));
+}
+int animationShrink(const CompareCommandOptions& options) { return (options.width + kAnimationWidth - 1) / kAnimationWidth; }
+
+// Refuses a run whose techniques cannot all fit in memory at once (they are measured side by side).
+void requireCompareMemory(const CompareCommandOptions& options) {
+  std::uint64_t bytes = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height) * 3;  // truth
+  int largest = 0;
+  for (const TechniqueSpec& spec : options.specs) {
+    bytes += compareBytesPerTechnique(options.renderSettings(spec), static_cast<int>(stretchFrames(options)),
+                                      animationShrink(options));
+    largest = std::max(largest, spec.shadowResolution);
+  }
+  requireMemory("compare", bytes,
+                std::to_string(options.specs.size()) + " technique" + (options.specs.size() == 1 ? "" : "s") + " at " +
+                    std::to_string(options.width) + "x" + std::to_string(options.height) + ", maps up to " +
+                    std::to_string(largest) + "^2");
+}
+
 std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptions& options) {
   std::vector<TechniqueRun> runs;
   for (const TechniqueSpec& spec : options.specs) {
@@ -142,10 +163,8 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
-  const auto stretchFrames =
-      static_cast<std::size_t>(std::clamp(std::round(kStretchSeconds * options.fps), kStretchMinFrames, kStretchMaxFrames));
-  m.stretch = WorstStretch(stretchFrames);
-  const int shrink = (results.width + kAnimationWidth - 1) / kAnimationWidth;
+  m.stretch = WorstStretch(stretchFrames(options));
+  const int shrink = animationShrink(options);
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
   std::vector<Truth> previousTruth;
   double truthMs = 0.0;
@@ -260,6 +279,7 @@ void clearEarlierRun(const std::string& folder) {
 }
 
 int runCompare(const CompareCommandOptions& options) {
+  requireCompareMemory(options);
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;

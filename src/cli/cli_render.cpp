@@ -1,6 +1,7 @@
 // `shadowfit render`: a range of the animation to PNG files.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/memory_budget.hpp"
 #include "util/atomic_file.hpp"
 #include "report/image.hpp"
 
@@ -53,12 +54,16 @@ struct RenderCommandOptions : SceneOptions {
 };
 
 int runRender(const RenderCommandOptions& options) {
-  requireWritableFolder(options.out);
-  const Scene scene = options.makeScene();
-  HeadlessContext context;
   RenderSettings settings =
       options.renderSettings(options.shadowResolution, options.technique, options.filter, options.fit.partitions);
   settings.inset = options.inset;
+  const std::uint64_t image = static_cast<std::uint64_t>(settings.width) * static_cast<std::uint64_t>(settings.height) * 4;
+  requireMemory("render", rendererBytes(settings) + 3 * image,  // the read-back frame, its rows and the PNG
+                std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
+                    std::to_string(settings.fit.partitions) + " x " + std::to_string(settings.fit.shadowResolution) + "^2");
+  requireWritableFolder(options.out);
+  const Scene scene = options.makeScene();
+  HeadlessContext context;
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
   renderer.setCountShadowSamples(options.shadowSamples);

@@ -1,0 +1,29 @@
+// Memory a run will need, estimated before it starts, against what the machine has: a run that
+// cannot fit is refused with a message naming both, instead of ending minutes later in
+// std::bad_alloc or an incomplete framebuffer. On llvmpipe the GPU's textures live in host
+// memory too, so both are counted against MemAvailable (/proc/meminfo).
+#pragma once
+
+#include "render/renderer.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shadowfit::cli {
+
+// Bytes one renderer holds: the shadow-map set, S' and its keep maps, the camera targets.
+std::uint64_t rendererBytes(const RenderSettings& settings);
+// Bytes compare adds per technique: its metrics pass (targets and the kept previous frame) and
+// the host copies of samples and images it keeps (this frame, the previous, the worst, the
+// animated stretch of `stretchFrames` frames at 1/`shrink` size).
+std::uint64_t compareBytesPerTechnique(const RenderSettings& settings, int stretchFrames, int shrink);
+
+// MemAvailable in bytes, or 0 when it cannot be read (then nothing is refused).
+std::uint64_t availableMemoryBytes();
+
+// Throws CommandError "COMMAND needs about X GiB of memory (WHAT), but Y GiB is available; ..."
+// when `bytes` exceeds what is available.
+void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what);
+
+}  // namespace shadowfit::cli
