@@ -391,6 +391,9 @@ TEST(SceneFile, ErrorsNameTheFileAndTheField) {
       {R"({"models": [{"file": "strip.glb", "animation": "run"}]})", "strip.glb: no animation 'run'"},
       {R"({"models": [{"file": "gone.glb"}]})", "gone.glb: cannot open"},
       {R"({"models": [)", "not valid JSON"},
+      {R"([1, 2])", "the scene file's top level must be a JSON object, not array"},
+      {R"({"models": [5]})", "models[0] must be a JSON object, not number"},
+      {R"({"models": [{"file": "strip.glb"}], "sun": "bright"})", "sun must be a JSON object, not string"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string path = folder + "/scene" + std::to_string(i) + ".json";

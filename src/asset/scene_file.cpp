@@ -33,7 +33,9 @@ std::string lowerExtension(const std::string& path) {
 class Fields {
  public:
   Fields(const json& object, std::string where, std::set<std::string> allowed) : object_(object), where_(std::move(where)) {
-    if (!object.is_object()) throw AssetError(where_ + " must be an object");
+    if (!object.is_object())
+      throw AssetError((where_.empty() ? std::string("the scene file's top level") : where_) + " must be a JSON object, not " +
+                       object.type_name());
     for (const auto& item : object.items())
       if (!allowed.count(item.key())) throw AssetError(field(item.key()) + " is not a known field");
   }
