@@ -165,6 +165,20 @@ TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
   std::system(("umount '" + folder + "'").c_str());
 }
 
+// Options a combination ignores are named once on stderr; the run goes on.
+TEST(Cli, IgnoredOptionsAreSaidOnce) {
+  const std::string out = test::makeTempFolder("ignored");
+  const test::CommandResult r = test::runShadowfit({"compare", "--scene", "box", "--copies", "3", "--light", "spot",
+                                                    "--light-dir", "1,-1,0", "--size", "64x36", "--techniques",
+                                                    "basic@256,fit-visible@256", "--out", out});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  for (const char* option : {"--copies", "--light-dir"}) {
+    const std::size_t first = r.err.find(option);
+    EXPECT_NE(first, std::string::npos) << option << ": " << r.err;
+    EXPECT_EQ(r.err.find(option, first + 1), std::string::npos) << option << " said twice: " << r.err;
+  }
+}
+
 // A run that cannot fit in memory is refused before it starts, naming what it needs and has.
 TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   const std::string out = test::makeTempFolder("too-large");

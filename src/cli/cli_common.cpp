@@ -112,6 +112,13 @@ Scene SceneOptions::makeScene() const {
   }
   if (camera) built->cameraPath = CameraPath({CameraKey{0.0, *camera}});
   if (sunDirection) built->sun.wsDirection = *sunDirection;
+  // Options this combination ignores, said once (bench makes the scene once per configuration).
+  static std::set<std::string> ignored;
+  auto sayIgnored = [](const std::string& line) {
+    if (ignored.insert(line).second) log::warn(line);
+  };
+  if (copies != 1 && scene != "default") sayIgnored("--copies copies the default scene's architecture; '" + scene + "' ignores it");
+  if (sunDirection && lightType() == LightType::Spot) sayIgnored("--light-dir sets the sun; the spot light ignores it");
   return std::move(*built);
 }
 
