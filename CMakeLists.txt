@@ -109,6 +109,15 @@ if(SHADOWFIT_FUZZ)
   target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
   target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined)
+  # The scene JSON loader, over the same sources.
+  add_executable(fuzz_scene_file fuzz/scene_file_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
+  target_include_directories(fuzz_scene_file PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                    ${TINYGLTF_INCLUDE_DIR})
+  target_link_libraries(fuzz_scene_file PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
+  target_compile_definitions(fuzz_scene_file PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
+  target_compile_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address,undefined)
   return()
 endif()
 

@@ -51,6 +51,9 @@ fuzz:
 	mkdir -p build/fuzz/work
 	build/fuzz/fuzz_gltf_loader -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/gltf.dict -rss_limit_mb=2048 \
 	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/ build/fuzz/work fuzz/corpus
+	mkdir -p build/fuzz/scene-work
+	build/fuzz/fuzz_scene_file -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/scene.dict -rss_limit_mb=2048 \
+	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/scene- build/fuzz/scene-work fuzz/scene_corpus
 
 # A self-contained Release binary + libraries for machines without packages (see bench/gpu.sh).
 bundle: build
