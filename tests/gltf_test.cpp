@@ -349,6 +349,49 @@ TEST(SceneFile, ManyEntriesOfOneModelLoadAndTooManyAreRefused) {
   }
 }
 
+// A scene a million units from the origin renders and traces as the same scene at the origin:
+// scene files are re-based on their centre in double before anything becomes a float.
+TEST(SceneFile, AFarSceneMeasuresAsTheSameSceneAtTheOrigin) {
+  const std::string folder = test::makeTempFolder("scene-far");
+  ASSERT_EQ(test::runShadowfit({"export", "--scene", "default", "--out", folder + "/default.glb"}).exitCode, 0);
+  std::ofstream(folder + "/near.json") << R"({"models": [{"file": "default.glb"}]})";
+  std::ofstream(folder + "/far.json") << R"({"models": [{"file": "default.glb", "translation": [1000000, 0, -500000]}]})";
+  const LoadedSceneFile far = loadSceneFile(folder + "/far.json");
+  EXPECT_EQ(far.scene.worldOrigin, glm::dvec3(1000000.0, 0.0, -500000.0));
+  EXPECT_LT(glm::length(far.scene.staticBounds().center()), 100.0f);
+  for (const char* light : {"sun", "spot"}) {
+    auto measure = [&](const std::string& scene) {
+      const std::string out = folder + "/" + scene + "-" + light;
+      const test::CommandResult r = test::runShadowfit({"compare", "--scene", folder + "/" + scene + ".json", "--light", light,
+                                                        "--size", "192x108", "--time", "6", "--techniques",
+                                                        "basic@1024,fit-shadowed@1024", "--out", out});
+      EXPECT_EQ(r.exitCode, 0) << r.err;
+      std::ifstream in(out + "/metrics.json");
+      return nlohmann::json::parse(in);
+    };
+    const nlohmann::json a = measure("near"), b = measure("far");
+    for (std::size_t k = 0; k < 2; ++k) {
+      const nlohmann::json& x = a["techniques"][k];
+      const nlohmann::json& y = b["techniques"][k];
+      EXPECT_GT(x.at("receivers").get<long>(), 1000) << light;
+      EXPECT_NEAR(y.at("receivers").get<double>(), x.at("receivers").get<double>(), 0.01 * x.at("receivers").get<double>()) << light;
+      EXPECT_NEAR(y.at("mismatch").get<double>(), x.at("mismatch").get<double>(), 0.05 * x.at("mismatch").get<double>() + 1e-5)
+          << light << " " << x.at("name");
+    }
+  }
+}
+
+// A model whose own node sits a million units out is re-based too.
+TEST(SceneFile, GeometryFarInsideAModelIsRebased) {
+  const std::string folder = test::makeTempFolder("model-far");
+  GltfBuilder quad = test::texturedQuad();
+  quad.json["nodes"][0]["translation"] = {2000000.0, 10.0, 0.0};
+  quad.writeGlb(folder + "/far.glb");
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/far.glb");
+  EXPECT_EQ(loaded.scene.worldOrigin.x, 2000000.0);
+  EXPECT_LT(glm::length(loaded.scene.staticBounds().center()), 100.0f);
+}
+
 TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
   const std::string folder = test::makeTempFolder("scene-file");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");

@@ -62,14 +62,19 @@ class Fields {
   }
   template <int N>
   glm::vec<N, float> vector(const char* key, glm::vec<N, float> fallback, float limit = 1.0e6f) const {
+    return glm::vec<N, float>(vectorD<N>(key, glm::vec<N, double>(fallback), limit));
+  }
+  // The same in double: positions, re-based on the scene's origin before they become floats.
+  template <int N>
+  glm::vec<N, double> vectorD(const char* key, glm::vec<N, double> fallback, double limit = 1.0e6) const {
     if (!has(key)) return fallback;
     const json& v = object_.at(key);
-    glm::vec<N, float> out;
+    glm::vec<N, double> out;
     const bool ok = v.is_array() && v.size() == N && std::all_of(v.begin(), v.end(), [&](const json& x) {
                       return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= limit;
                     });
     if (!ok) throw AssetError(field(key) + " must be an array of " + std::to_string(N) + " finite numbers");
-    for (int i = 0; i < N; ++i) out[i] = v[static_cast<std::size_t>(i)].get<float>();
+    for (int i = 0; i < N; ++i) out[i] = v[static_cast<std::size_t>(i)].get<double>();
     return out;
   }
 
@@ -89,8 +94,9 @@ glm::vec3 direction(const Fields& f, const char* key, const glm::vec3& fallback)
   return glm::normalize(d);
 }
 
-glm::mat4 modelPlacement(const Fields& f) {
-  const glm::vec3 translation = f.vector<3>("translation", glm::vec3(0.0f));
+// The model's placement in render space: its translation less the scene's origin, in double.
+glm::mat4 modelPlacement(const Fields& f, const glm::dvec3& origin) {
+  const glm::vec3 translation(f.vectorD<3>("translation", glm::dvec3(0.0)) - origin);
   const auto scale = static_cast<float>(f.number("scale", 1.0, 1e-6, 1e6));
   glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
   if (f.has("rotation") && f.has("rotationDegrees"))
@@ -107,6 +113,60 @@ glm::mat4 modelPlacement(const Fields& f) {
   }
   return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) *
          glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+}
+
+// Where a scene JSON's render space is centred: the mean of its models' translations (read in
+// double), rounded to whole units; models at a million units then render as near the origin.
+glm::dvec3 modelsOrigin(const json& models) {
+  glm::dvec3 sum(0.0);
+  int counted = 0;
+  for (const json& m : models) {
+    if (!m.is_object() || !m.contains("translation")) continue;
+    const json& t = m["translation"];
+    if (!t.is_array() || t.size() != 3 || !std::all_of(t.begin(), t.end(), [](const json& x) {
+          return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= 1e6;
+        }))
+      continue;  // Fields reports it
+    sum += glm::dvec3(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
+    ++counted;
+  }
+  return counted > 0 ? glm::round(sum / static_cast<double>(counted)) : glm::dvec3(0.0);
+}
+
+// Geometry far from the origin inside the model files themselves (a node translated by 1e6):
+// instances and joints moved by the rounded centre of the static bounds, computed in double, so
+// that render space stays near the origin where float precision is fine. Returns the shift (also
+// added to worldOrigin); the automatic camera and lights are placed after this, from the re-based
+// bounds.
+glm::dvec3 rebaseFarGeometry(Scene& scene) {
+  Aabb bounds;
+  for (const StaticMeshSet& s : scene.staticMeshes) bounds.extend(s.bounds());
+  if (bounds.empty() || glm::length(bounds.center()) < kRebaseDistance) return glm::dvec3(0.0);
+  const glm::dvec3 shift = glm::round(glm::dvec3(bounds.center()));
+  auto moved = [shift](glm::mat4 m) {
+    m[3] = glm::vec4(glm::vec3(glm::dvec3(m[3]) - shift), m[3].w);
+    return m;
+  };
+  for (StaticMeshSet& s : scene.staticMeshes)
+    for (glm::mat4& m : s.worldFromModel) m = moved(m);
+  for (Character& c : scene.characters)
+    c.skinMatrices = [skin = std::move(c.skinMatrices), moved](double t) {
+      std::vector<glm::mat4> matrices = skin(t);
+      for (glm::mat4& m : matrices) m = moved(m);
+      return matrices;
+    };
+  scene.worldOrigin += shift;
+  return shift;
+}
+
+// A camera path moved by -shift (the keys a scene file gave, after rebaseFarGeometry).
+CameraPath shifted(const CameraPath& path, const glm::dvec3& shift) {
+  std::vector<CameraKey> keys = path.keys();
+  for (CameraKey& k : keys) {
+    k.pose.wsEye = glm::vec3(glm::dvec3(k.pose.wsEye) - shift);
+    k.pose.wsTarget = glm::vec3(glm::dvec3(k.pose.wsTarget) - shift);
+  }
+  return CameraPath(std::move(keys));
 }
 
 // Radius of the sphere around the box, never 0 (a single point still gets a view and a cone).
@@ -277,13 +337,14 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
       if (models.size() > kMaxSceneModels)
         throw AssetError("models names " + std::to_string(models.size()) + " models, over the limit of " +
                          std::to_string(kMaxSceneModels));
+      scene.worldOrigin = modelsOrigin(models);
       for (std::size_t i = 0; i < models.size(); ++i) {
         const Fields model(models[i], "models[" + std::to_string(i) + "]",
                            {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
         const std::string file = model.string("file", "");
         if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf or .glb file");
         GltfImportOptions import;
-        import.placement = modelPlacement(model);
+        import.placement = modelPlacement(model, scene.worldOrigin);
         import.animation = model.string("animation", options.animation);
         import.label = std::filesystem::path(file).stem().string();
         if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
@@ -304,7 +365,8 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
           if (i == 0 && t != 0.0) throw AssetError(k.field("time") + " must be 0 for the first key");
           if (i > 0 && t <= previous) throw AssetError(k.field("time") + " must increase");
           if (!k.has("eye") || !k.has("target")) throw AssetError(k.field("eye") + " and target are required");
-          CameraPose pose{k.vector<3>("eye", {}), k.vector<3>("target", {}),
+          CameraPose pose{glm::vec3(k.vectorD<3>("eye", {}) - scene.worldOrigin),
+                          glm::vec3(k.vectorD<3>("target", {}) - scene.worldOrigin),
                           glm::radians(static_cast<float>(k.number("fovDegrees", kDefaultFovDegrees, 1.0, 170.0)))};
           if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f) throw AssetError(k.field("target") + " must differ from eye");
           cameraKeys.push_back(CameraKey{t, pose});
@@ -325,6 +387,8 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   if (options.ground) ground = *options.ground;
   requireTriangles(scene, path);
 
+  if (const glm::dvec3 shift = rebaseFarGeometry(scene); cameraPath && shift != glm::dvec3(0.0))
+    cameraPath = shifted(*cameraPath, shift);
   scene.finalize();
   const Aabb bounds = animatedBounds(scene, out.animationSeconds);
   if (ground) addGroundPlane(scene, bounds);
@@ -339,8 +403,9 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
     }
     if (spotJson) {
       const Fields spot(*spotJson, "spot", {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
-      scene.spot.wsPosition = spot.vector<3>("position", scene.spot.wsPosition);
-      const glm::vec3 target = spot.vector<3>("target", scene.spot.wsPosition + scene.spot.wsDirection);
+      const glm::dvec3 origin = scene.worldOrigin;
+      scene.spot.wsPosition = glm::vec3(spot.vectorD<3>("position", glm::dvec3(scene.spot.wsPosition) + origin) - origin);
+      const glm::vec3 target(spot.vectorD<3>("target", glm::dvec3(scene.spot.wsPosition + scene.spot.wsDirection) + origin) - origin);
       if (glm::length(target - scene.spot.wsPosition) < 1e-6f) throw AssetError("spot.target must differ from spot.position");
       scene.spot.wsDirection = glm::normalize(target - scene.spot.wsPosition);
       scene.spot.outerHalfAngle = glm::radians(static_cast<float>(

@@ -18,6 +18,9 @@ namespace shadowfit {
 // JSON, and the triangles of the whole scene (instances counted: what is drawn).
 inline constexpr std::size_t kMaxSceneModels = 1000;
 inline constexpr std::size_t kMaxSceneTriangles = 20'000'000;
+// Geometry whose static bounds centre lies farther than this from the origin is re-based (see
+// Scene::worldOrigin).
+inline constexpr float kRebaseDistance = 1000.0f;
 
 struct SceneFileOptions {
   std::string animation;       // for every model that does not name one ("" the first, "none")

@@ -29,6 +29,8 @@ int printSceneInfo(const SceneOptions& options) {
   std::printf("materials:        %zu (%zu textures)\n", scene.materials.size(), scene.textures.size());
   std::printf("static bounds:    (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g)\n", bounds.min.x, bounds.min.y, bounds.min.z,
               bounds.max.x, bounds.max.y, bounds.max.z);
+  if (scene.worldOrigin != glm::dvec3(0.0))  // bounds above are in render space, re-based on it
+    std::printf("render origin:    (%.17g, %.17g, %.17g)\n", scene.worldOrigin.x, scene.worldOrigin.y, scene.worldOrigin.z);
   std::printf("camera path:      %.1f s, %zu keys\n", scene.cameraPath.duration(), scene.cameraPath.keys().size());
   std::printf("load time:        %.1f ms\n", loadMs);
   return kExitOk;

@@ -59,6 +59,10 @@ struct Scene {
   CameraPath cameraPath;
   Light sun;
   Light spot;
+  // Where render space's origin sits in the scene's own coordinates: scene files far from the
+  // origin are re-based on their centre in double before anything becomes a float (render and
+  // trace precision is then that of a scene at the origin); 0 for the built-in scenes.
+  glm::dvec3 worldOrigin{0.0};
 
   // Call once after building: precomputes what evaluate() needs.
   void finalize();
