@@ -6,7 +6,7 @@ DEMO_OUT ?= out/demo
 
 FUZZ_SECONDS ?= 600
 
-.PHONY: all configure build demo test package docs fuzz bundle gpu-bench clean
+.PHONY: all configure build demo test package docs fuzz soak bundle gpu-bench clean
 
 all: build
 
@@ -54,6 +54,10 @@ fuzz:
 	mkdir -p build/fuzz/scene-work
 	build/fuzz/fuzz_scene_file -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/scene.dict -rss_limit_mb=2048 \
 	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/scene- build/fuzz/scene-work fuzz/scene_corpus
+
+# Long runs that must hold their memory flat (scripts/soak.sh; SOAK_FRAMES=10000 by default).
+soak: build
+	bash scripts/soak.sh $(BUILD)
 
 # A self-contained Release binary + libraries for machines without packages (see bench/gpu.sh).
 bundle: build
