@@ -188,6 +188,10 @@ TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   EXPECT_NE(r.err.find("compare needs about"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("GiB is available"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(out));
+  const test::CommandResult bench =
+      test::runShadowfit({"bench", "--size", "16384x16384", "--techniques", "csm@8x16384,fit-visible@8x16384"});
+  EXPECT_EQ(bench.exitCode, 1) << bench.err;
+  EXPECT_NE(bench.err.find("bench needs about"), std::string::npos) << bench.err;
 }
 
 TEST(Cli, UnwritableOutputFolderExitsOne) {

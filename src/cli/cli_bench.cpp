@@ -4,6 +4,7 @@
 // against a plain copy of the same texture.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/memory_budget.hpp"
 #include "util/atomic_file.hpp"
 #include "cli/technique_list.hpp"
 
@@ -355,9 +356,12 @@ nlohmann::ordered_json reductionEfficiency(const std::vector<ConfigStats>& stats
 int runBench(const BenchCommandOptions& options) {
   if (!options.json.empty()) requireWritableFile(options.json);  // before the long run, not after it
   if (!options.sweep.empty()) return runSweep(options);
+  const std::vector<Config> configs = makeConfigs(options);
+  std::uint64_t bytes = 0;  // every configuration's renderer lives through the whole run
+  for (const Config& c : configs) bytes += rendererBytes(c.settings);
+  requireMemory("bench", bytes, std::to_string(configs.size()) + " configurations");
   const Scene scene = options.makeScene();
   HeadlessContext context;
-  const std::vector<Config> configs = makeConfigs(options);
   const Measurement measurement = measure(scene, configs, options);
   const std::vector<ConfigStats> stats = summarize(configs, measurement);
   printTable(stats);
