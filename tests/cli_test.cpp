@@ -188,8 +188,12 @@ TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   EXPECT_NE(r.err.find("compare needs about"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("GiB is available"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_empty(out));
-  const test::CommandResult bench =
-      test::runShadowfit({"bench", "--size", "16384x16384", "--techniques", "csm@8x16384,fit-visible@8x16384"});
+  // Twenty configurations of 8 x 16384^2 at 16384^2: some 300 GiB, more than any machine here.
+  std::string techniques;
+  for (const char* technique : {"csm", "fit-visible"})
+    for (const char* filter : {"point", "bilinear", "pcf3", "pcf5", "pcf7", "pcf9", "gauss3", "gauss5", "gauss7", "gauss9"})
+      techniques += (techniques.empty() ? "" : ",") + std::string(technique) + "@8x16384/" + filter;
+  const test::CommandResult bench = test::runShadowfit({"bench", "--size", "16384x16384", "--techniques", techniques});
   EXPECT_EQ(bench.exitCode, 1) << bench.err;
   EXPECT_NE(bench.err.find("bench needs about"), std::string::npos) << bench.err;
 }
