@@ -100,24 +100,18 @@ set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIO
 set(SHADOWFIT_TINYGLTF_DEFINITIONS TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 
 if(SHADOWFIT_FUZZ)
-  # The loader alone (no OpenGL), instrumented for coverage, ASan and UBSan; tinygltf included.
-  add_executable(fuzz_gltf_loader fuzz/gltf_loader_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
-  target_include_directories(fuzz_gltf_loader PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                                     ${TINYGLTF_INCLUDE_DIR})
-  target_link_libraries(fuzz_gltf_loader PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
-  target_compile_definitions(fuzz_gltf_loader PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
-  target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+  # The loaders alone (no OpenGL), instrumented for coverage, ASan and UBSan; tinygltf included:
+  # the glTF loader and the scene JSON loader, over the same sources.
+  foreach(fuzzer gltf_loader scene_file)
+    add_executable(fuzz_${fuzzer} fuzz/${fuzzer}_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
+    target_include_directories(fuzz_${fuzzer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                       ${TINYGLTF_INCLUDE_DIR})
+    target_link_libraries(fuzz_${fuzzer} PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
+    target_compile_definitions(fuzz_${fuzzer} PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
+    target_compile_options(fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
-  target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer,address,undefined)
-  # The scene JSON loader, over the same sources.
-  add_executable(fuzz_scene_file fuzz/scene_file_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
-  target_include_directories(fuzz_scene_file PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                                    ${TINYGLTF_INCLUDE_DIR})
-  target_link_libraries(fuzz_scene_file PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
-  target_compile_definitions(fuzz_scene_file PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
-  target_compile_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
-                                                 -fno-sanitize-recover=undefined)
-  target_link_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
   return()
 endif()
 
