@@ -131,8 +131,6 @@ const json& arrayField(const json& root, const char* key) {
   return *it;
 }
 
-// What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
-// views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
 // %XX decoded, as tinygltf does before it opens the file.
 std::string percentDecoded(const std::string& uri) {
   std::string out;
@@ -176,6 +174,8 @@ std::string outsidePathProblem(const std::string& path, const std::string& where
 
 namespace {
 
+// What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
+// views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
 json precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
   json root;
   try {
