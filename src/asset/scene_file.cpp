@@ -115,22 +115,22 @@ glm::mat4 modelPlacement(const Fields& f, const glm::dvec3& origin) {
          glm::scale(glm::mat4(1.0f), glm::vec3(scale));
 }
 
-// Where a scene JSON's render space is centred: the mean of its models' translations (read in
-// double), rounded to whole units; models at a million units then render as near the origin.
+// Where a scene JSON's render space is centred: for models far out (their mean translation, read
+// in double, beyond kRebaseDistance) that mean rounded to whole units, so that models at a million
+// units render as near the origin; else the file's own origin.
 glm::dvec3 modelsOrigin(const json& models) {
   glm::dvec3 sum(0.0);
-  int counted = 0;
   for (const json& m : models) {
-    if (!m.is_object() || !m.contains("translation")) continue;
+    if (!m.is_object() || !m.contains("translation")) continue;  // at the origin
     const json& t = m["translation"];
     if (!t.is_array() || t.size() != 3 || !std::all_of(t.begin(), t.end(), [](const json& x) {
           return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= 1e6;
         }))
       continue;  // Fields reports it
     sum += glm::dvec3(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
-    ++counted;
   }
-  return counted > 0 ? glm::round(sum / static_cast<double>(counted)) : glm::dvec3(0.0);
+  const glm::dvec3 mean = models.empty() ? glm::dvec3(0.0) : sum / static_cast<double>(models.size());
+  return glm::length(mean) >= kRebaseDistance ? glm::round(mean) : glm::dvec3(0.0);
 }
 
 // Geometry far from the origin inside the model files themselves (a node translated by 1e6):
