@@ -98,7 +98,8 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   if (renderer.fitter().needsCoarsePass()) keptCoarseMap_ = sameShapeAs(renderer.fitter().coarseMap(), GL_TEXTURE_2D);
 }
 
-PixelSamples MetricsPass::run() {
+PixelSamples MetricsPass::run(bool temporal) {
+  if (!temporal) hasPrevious_ = false;
   const int w = renderer_.settings().width, h = renderer_.settings().height;
   const GLuint fb = framebuffer_.id();
   glBindFramebuffer(GL_FRAMEBUFFER, fb);
@@ -124,7 +125,7 @@ PixelSamples MetricsPass::run() {
   samples.shadow = readTopDown<glm::vec4>(shadow_.id(), w, h);
   samples.previousPosition = readTopDown<glm::vec4>(previousPosition_.id(), w, h);
   if (hasPrevious_) samples.previousShadow = readTopDown<glm::vec4>(previousShadow_.id(), w, h);
-  keepThisFrame();
+  if (temporal) keepThisFrame();
   return samples;
 }
 

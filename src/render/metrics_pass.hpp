@@ -16,8 +16,10 @@ class MetricsPass {
   explicit MetricsPass(const Renderer& renderer);
 
   // Call after renderer.render(t). Reads back from the GPU: testbed use only, never a frame loop.
-  // "Previous" is the frame of the last run() (none for the first, or after forgetPrevious()).
-  PixelSamples run();
+  // "Previous" is the frame of the last run() (none for the first, or after forgetPrevious());
+  // with `temporal` false the previous frame is neither asked nor kept (overlays that need no
+  // flips skip the second draw and the copies).
+  PixelSamples run(bool temporal = true);
   void forgetPrevious() { hasPrevious_ = false; }
 
  private:

@@ -240,7 +240,7 @@ void Viewer::updateOverlay() {
   // The metrics pass (built on first use: most sessions never need it), once per frame.
   if (!metrics_) metrics_ = std::make_unique<MetricsPass>(*renderer_);
   if (!state_.errorRequested) {
-    const PixelSamples samples = metrics_->run();
+    const PixelSamples samples = metrics_->run(false);  // no flips shown: no previous frame needed
     overlay_.upload(state_.overlay == OverlayMode::Partition ? partitionMap(samples, state_.settings.fit.partitions)
                                                            : texelDensityMap(samples));
     return;
