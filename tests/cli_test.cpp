@@ -192,7 +192,7 @@ TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   std::string techniques;
   for (const char* technique : {"csm", "fit-visible"})
     for (const char* filter : {"point", "bilinear", "pcf3", "pcf5", "pcf7", "pcf9", "gauss3", "gauss5", "gauss7", "gauss9"})
-      techniques += (techniques.empty() ? "" : ",") + std::string(technique) + "@8x16384/" + filter;
+      techniques.append(techniques.empty() ? "" : ",").append(technique).append("@8x16384/").append(filter);
   const test::CommandResult bench = test::runShadowfit({"bench", "--size", "16384x16384", "--techniques", techniques});
   EXPECT_EQ(bench.exitCode, 1) << bench.err;
   EXPECT_NE(bench.err.find("bench needs about"), std::string::npos) << bench.err;

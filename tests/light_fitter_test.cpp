@@ -260,7 +260,8 @@ TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) 
     // texel: every frame's grid is the same ladder step, its corner a whole number of texels from
     // the frame's origin.
     for (int frame = 0; frame < 4; ++frame) {
-      const Aabb scene{glm::vec3(-10.0f - 0.7f * frame, -1.0f, -10.0f), glm::vec3(10.0f, 4.0f + 0.3f * frame, 10.0f)};
+      const float f = static_cast<float>(frame);
+      const Aabb scene{glm::vec3(-10.0f - 0.7f * f, -1.0f, -10.0f), glm::vec3(10.0f, 4.0f + 0.3f * f, 10.0f)};
       const LightTransform sceneFit = fitToSceneBounds(light, scene, settings.shadowResolution);
       fitter.beginFrame(sceneFit, glm::mat4(1.0f));
       const glm::vec3 slide = 0.0037f * static_cast<float>(frame) * glm::vec3(1.0f, 0.0f, 0.6f);

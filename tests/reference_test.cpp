@@ -190,7 +190,7 @@ TEST(Metrics, TemporalFlipsNeedAPointSeenBeforeWithUnchangedTruth) {
   glm::mat4 clipFromWorld(1.0f);
   clipFromWorld[2][2] = 0.0f;
   clipFromWorld[2][3] = 1.0f;
-  auto pointOfPixel = [](int x) { return glm::vec4(1.5f * ((x + 0.5f) / 2.0f - 1.0f), 0.0f, 0.5f, 1.0f); };
+  auto pointOfPixel = [](int x) { return glm::vec4(1.5f * ((static_cast<float>(x) + 0.5f) / 2.0f - 1.0f), 0.0f, 0.5f, 1.0f); };
   PixelSamples previous;
   previous.width = 4;
   previous.height = 1;

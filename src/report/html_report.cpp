@@ -55,10 +55,7 @@ void barPanel(std::ostringstream& svg, const CompareResults& r, double x0, const
 
 // One line per technique over the frames, in percent.
 std::string perFramePlot(const CompareResults& r, const std::string& title, double (*value)(const ShadowMetrics&)) {
-  LinePlot plot;
-  plot.title = title;
-  plot.xLabel = "time (s)";
-  plot.yLabel = "%";
+  LinePlot plot{title, "time (s)", "percent", {}, {}};
   for (double t : r.frameTimes) plot.xLabels.push_back(fixed(t, 2));
   for (const TechniqueResult& t : r.techniques) {
     PlotSeries series{t.spec.name, {}};
