@@ -2,6 +2,7 @@
 
 #include "asset/asset_error.hpp"
 #include "asset/scene_file.hpp"
+#include "util/atomic_file.hpp"
 #include "util/log.hpp"
 
 #include <algorithm>
@@ -388,11 +389,11 @@ void requireWritableFolder(const std::string& folder) {
 
 void requireWritableFile(const std::string& path) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw CommandError("cannot write " + path + ": it is a folder");
-  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
-    throw CommandError("cannot write " + path + ": not a regular file");
+  if (std::filesystem::exists(path, error))  // a folder or a device: refused before any probe
+    if (const std::string problem = unwritableTarget(path); !problem.empty())
+      throw CommandError("cannot write " + path + ": " + problem);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  requireWritableFolder(folder.empty() ? std::string(".") : folder.string());
+  requireWritableFolder(folder.empty() ? std::string(".") : folder.string());  // made if missing
 }
 
 std::string printableMessage(const std::string& message) {

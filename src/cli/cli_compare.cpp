@@ -182,8 +182,7 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     rays.update(runs.front().renderer->frame());
     std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::int64_t errors = 0;
-    StretchFrame stretchFrame{f, 0, 0, {}};
+    StretchFrame stretchFrame{f, 0, 0, {}};  // its errors, summed over the techniques, also pick the worst frame
     for (std::size_t k = 0; k < runs.size(); ++k) {
       ShadowMetrics metrics = measureShadows(samples[k], truth);
       std::vector<TemporalState> temporal;
@@ -192,12 +191,11 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
       runs[k].result.perFrame.push_back(metrics);
       const LightFitter& fitter = runs[k].renderer->fitter();
       if (fitter.analysesView() && fitter.layerCount() > 1) runs[k].result.tilesPerFrame.push_back(fitter.readUsesTiles());
-      const auto frameErrors = static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
-      errors += frameErrors;
-      stretchFrame.errors += frameErrors;
+      stretchFrame.errors += static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
       stretchFrame.flips += std::count(temporal.begin(), temporal.end(), TemporalState::Flipped);
       stretchFrame.images.push_back(downsample(errorMap(samples[k], truth, temporal), shrink));
     }
+    const std::int64_t errors = stretchFrame.errors;
     m.stretch.add(std::move(stretchFrame));
     if (f + 1 < results.frameTimes.size()) {
       previousSamples = samples;

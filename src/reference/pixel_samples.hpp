@@ -19,7 +19,8 @@ struct PixelSamples {
   std::vector<glm::vec4> shadow;    // x point-sampled visibility, y texels per pixel, z 1 if served, w the layer (-1 none)
   // The temporal comparison (shaders/metrics_previous.frag): where each pixel's surface point was
   // in the previous frame (xyz world), and the previous frame's shadow test there (x the factor,
-  // y 1 where it was a receiver then); previousShadow is empty for a first frame.
+  // y 1 where it was a receiver then); previousShadow is empty for a first frame, both are empty
+  // from MetricsPass::run(false).
   std::vector<glm::vec4> previousPosition;
   std::vector<glm::vec4> previousShadow;
   glm::mat4 clipFromWorld{1.0f};  // the camera this frame was drawn with

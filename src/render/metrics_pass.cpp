@@ -30,8 +30,6 @@ std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
   return out;
 }
 
-void requireComplete(GLuint framebuffer) { gl::requireCompleteFramebuffer(framebuffer, "metrics"); }
-
 GLint textureLevelInt(GLuint texture, GLenum what) {
   GLint value = 0;
   glGetTextureLevelParameteriv(texture, 0, what, &value);
@@ -85,12 +83,12 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   glNamedFramebufferTexture(fb, GL_DEPTH_ATTACHMENT, depth_.id(), 0);
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
   glNamedFramebufferDrawBuffers(fb, 4, buffers);
-  requireComplete(fb);
+  gl::requireCompleteFramebuffer(fb, "metrics");
   // The second draw: the same depth, one target.
   previousFramebuffer_ = gl::createFramebuffer();
   glNamedFramebufferTexture(previousFramebuffer_.id(), GL_COLOR_ATTACHMENT0, previousShadow_.id(), 0);
   glNamedFramebufferTexture(previousFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  requireComplete(previousFramebuffer_.id());
+  gl::requireCompleteFramebuffer(previousFramebuffer_.id(), "metrics (previous frame)");
 
   keptLight_ = gl::createBuffer();
   glNamedBufferStorage(keptLight_.id(), renderer.fitter().lightBufferSize(), nullptr, 0);
@@ -123,7 +121,7 @@ PixelSamples MetricsPass::run(bool temporal) {
   samples.position = readTopDown<glm::vec4>(position_.id(), w, h);
   samples.normal = readTopDown<glm::vec4>(normal_.id(), w, h);
   samples.shadow = readTopDown<glm::vec4>(shadow_.id(), w, h);
-  samples.previousPosition = readTopDown<glm::vec4>(previousPosition_.id(), w, h);
+  if (temporal) samples.previousPosition = readTopDown<glm::vec4>(previousPosition_.id(), w, h);
   if (hasPrevious_) samples.previousShadow = readTopDown<glm::vec4>(previousShadow_.id(), w, h);
   if (temporal) keepThisFrame();
   return samples;

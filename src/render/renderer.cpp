@@ -39,8 +39,6 @@ gl::Texture makeTexture2D(GLenum format, int width, int height) {
   return texture;
 }
 
-void requireComplete(GLuint framebuffer, const char* what) { gl::requireCompleteFramebuffer(framebuffer, what); }
-
 // A depth-only framebuffer on layer `layer` of an array texture, or on all its layers (layered
 // rendering) for -1.
 gl::Framebuffer depthFramebuffer(GLuint arrayTexture, int layer) {
@@ -51,7 +49,7 @@ gl::Framebuffer depthFramebuffer(GLuint arrayTexture, int layer) {
     glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0, layer);
   glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
   glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
-  requireComplete(framebuffer.id(), layer < 0 ? "layered shadow map" : "shadow map");
+  gl::requireCompleteFramebuffer(framebuffer.id(), layer < 0 ? "layered shadow map" : "shadow map");
   return framebuffer;
 }
 
@@ -121,7 +119,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   cameraFramebuffer_ = gl::createFramebuffer();
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_COLOR_ATTACHMENT0, colorTarget_.id(), 0);
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
-  requireComplete(cameraFramebuffer_.id(), "camera");
+  gl::requireCompleteFramebuffer(cameraFramebuffer_.id(), "camera");
   if (fitted) {
     // The pre-pass fills the camera depth the camera pass then reuses (and the control texture).
     preFramebuffer_ = gl::createFramebuffer();
@@ -132,7 +130,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     } else {
       glNamedFramebufferDrawBuffer(preFramebuffer_.id(), GL_NONE);
     }
-    requireComplete(preFramebuffer_.id(), "pre-pass");
+    gl::requireCompleteFramebuffer(preFramebuffer_.id(), "pre-pass");
   }
 
   compareSampler_ = makeDepthSampler(true);

@@ -18,15 +18,20 @@ namespace {
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path, std::string_view bytes) {
+std::string unwritableTarget(const std::string& path) {
   struct stat target {};
   if (::stat(path.c_str(), &target) == 0) {
-    if (S_ISDIR(target.st_mode)) fail(path, "it is a folder");
-    if (!S_ISREG(target.st_mode)) fail(path, "not a regular file");  // never rename over a device
+    if (S_ISDIR(target.st_mode)) return "it is a folder";
+    if (!S_ISREG(target.st_mode)) return "not a regular file";
   }
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   std::error_code error;
-  if (!folder.empty() && !std::filesystem::is_directory(folder, error)) fail(path, "no folder " + folder.string());
+  if (!folder.empty() && !std::filesystem::is_directory(folder, error)) return "no folder " + folder.string();
+  return {};
+}
+
+void writeFileAtomically(const std::string& path, std::string_view bytes) {
+  if (const std::string problem = unwritableTarget(path); !problem.empty()) fail(path, problem);
   std::string temporary = path + ".tmp-XXXXXX";
   std::vector<char> name(temporary.begin(), temporary.end());
   name.push_back('\0');

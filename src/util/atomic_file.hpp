@@ -16,6 +16,10 @@ class FileWriteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Why `path` cannot be written as a file, before trying: it is a folder, not a regular file (a
+// device, a FIFO: never renamed over), or its folder is missing; empty when none of these.
+std::string unwritableTarget(const std::string& path);
+
 // Throws FileWriteError, one line naming `path` and the cause, when the target is a folder or
 // not a regular file (a device, a FIFO), its folder is missing or read-only, or a write fails;
 // the temporary file is removed then.
