@@ -2,6 +2,7 @@
 // pixel is classified from geometry alone (its camera ray hit on the plane, and whether the cube
 // hides it) and must be lit or shadowed as the geometry says, away from a thin band at the
 // shadow's outline.
+#include "reference/shadow_metrics.hpp"
 #include "render/renderer.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
@@ -94,6 +95,39 @@ TEST(BoxShadow, SpotOverheadShadowsTheProjectedSquare) {
   EXPECT_GT(c.expectLit, 3000);
   EXPECT_EQ(c.wrongLit, 0);
   EXPECT_EQ(c.wrongShadow, 0);
+}
+
+
+// The box's top face is the surface nearest the light: under an overhead sun it lies on the scene
+// fit's near plane. The lookup's bias carries its receivers toward the light, and without a depth
+// margin beyond the bounds they fell in front of the near plane and were shadowed by their own
+// depth (the whole top face dark). Every technique, both depth ranges, sun and spot.
+TEST(BoxShadow, TheFaceNearestTheLightIsLit) {
+  test::glContext();
+  const Scene scene = makeBoxOverPlaneScene();
+  for (const LightType light : {LightType::Sun, LightType::Spot}) {
+    for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
+      for (const DepthRange range : {DepthRange::Scene, DepthRange::Tight}) {
+        RenderSettings settings = test::smallFrame(technique, 160, 90, 512);
+        settings.light = light;
+        settings.fit.depthRange = range;
+        test::TracedRenderer traced(scene, settings);
+        const test::TracedFrame frame = traced.frame(0.0);
+        const std::vector<ShadowError> errors = classifyErrors(frame.samples, frame.truth);
+        int topFace = 0, topFaceShadowed = 0;
+        for (std::size_t i = 0; i < errors.size(); ++i) {
+          const glm::vec4& p = frame.samples.position[i];
+          if (!frame.samples.isReceiver(i) || p.w < 0.5f || std::abs(p.y - 2.0f) > 1e-3f) continue;
+          ++topFace;
+          if (frame.truth[i] == Truth::Lit && errors[i] == ShadowError::FalseShadow) ++topFaceShadowed;
+        }
+        SCOPED_TRACE(std::string(toString(light)) + " technique " + std::to_string(static_cast<int>(technique)) +
+                     (range == DepthRange::Tight ? " tight" : " scene"));
+        EXPECT_GT(topFace, 50);
+        EXPECT_EQ(topFaceShadowed, 0);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,10 @@
 #include <cmath>
 
 namespace shadowfit {
+namespace {
+// The scene fit's depth margin on either side of the bounds, as a fraction of their depth extent.
+constexpr float kDepthMarginOfRange = 0.01f;
+}  // namespace
 
 const char* toString(LightType type) { return type == LightType::Sun ? "sun" : "spot"; }
 
@@ -38,8 +42,13 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
         hi[axis] = mid + 0.5f * minExtent;
       }
     }
-    fit.nearPlane = -hi.z;
-    fit.farPlane = -lo.z;
+    // Depth keeps a margin beyond the bounds: a receiver on the surface nearest the light (the
+    // top of the scene under an overhead sun) must not store depth 0, where the lookup's bias
+    // carries it in front of the near plane and the clamped reference (lookup.glsl) would then
+    // shadow it by its own depth. The tight crop keeps the same margin (light_crop.glsl).
+    const float margin = kDepthMarginOfRange * (hi.z - lo.z) + minExtent;
+    fit.nearPlane = -hi.z - margin;
+    fit.farPlane = -lo.z + margin;
     fit.clipFromLight = glm::orthoRH_ZO(lo.x, hi.x, lo.y, hi.y, fit.nearPlane, fit.farPlane);
     fit.texelSizeAt0 = std::max(hi.x - lo.x, hi.y - lo.y) / texels;
     fit.texelSizePerDistance = 0.0f;
@@ -47,9 +56,10 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     // Distances along the view axis (-z in light space).
     const float farthest = -lsBounds.min.z;
     const float nearest = -lsBounds.max.z;
-    fit.farPlane = std::max(farthest, 2.0f * minExtent);
+    const float margin = kDepthMarginOfRange * std::max(farthest - nearest, 0.0f) + minExtent;
+    fit.farPlane = std::max(farthest + margin, 2.0f * minExtent);
     // Near stays above far / 1000 so depth precision survives a light inside the bounds.
-    fit.nearPlane = std::clamp(nearest, fit.farPlane * 1e-3f, fit.farPlane - minExtent);
+    fit.nearPlane = std::clamp(nearest - margin, fit.farPlane * 1e-3f, fit.farPlane - minExtent);
     const float halfAngle = std::clamp(light.outerHalfAngle, 1e-3f, 1.5f);
     fit.clipFromLight = glm::perspectiveRH_ZO(2.0f * halfAngle, 1.0f, fit.nearPlane, fit.farPlane);
     fit.texelSizeAt0 = 0.0f;
