@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <stb_image.h>
 
 #include <sys/wait.h>
@@ -7,11 +8,14 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
 namespace shadowfit::test {
 
@@ -52,6 +56,41 @@ std::string readText(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// The folders this process made, removed when it exits if every test passed (a failure keeps them
+// for a look, and says where); SHADOWFIT_KEEP_TEST_FILES=1 keeps them always.
+class TempFolders {
+ public:
+  void add(const std::filesystem::path& folder) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    folders_.push_back(folder);
+  }
+  ~TempFolders() {
+    const char* keep = std::getenv("SHADOWFIT_KEEP_TEST_FILES");
+    const bool passed = ::testing::UnitTest::GetInstance()->Passed();
+    for (const std::filesystem::path& folder : folders_) {
+      if (passed && !(keep != nullptr && std::string(keep) == "1")) {
+        std::error_code ignored;
+        std::filesystem::remove_all(folder, ignored);
+      } else {
+        std::fprintf(stderr, "kept %s\n", folder.c_str());
+      }
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::filesystem::path> folders_;
+};
+
+TempFolders& tempFolders() {
+  static TempFolders folders;
+  return folders;
+}
+
+}  // namespace
+
 std::string makeTempFolder(const std::string& stem) {
   static std::atomic<int> counter{0};
   const std::filesystem::path folder = std::filesystem::temp_directory_path() /
@@ -59,6 +98,7 @@ std::string makeTempFolder(const std::string& stem) {
                                         std::to_string(counter++));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
+  tempFolders().add(folder);
   return folder.string();
 }
 

@@ -54,7 +54,8 @@ struct CommandResult {
 // after `prefix` (e.g. {"xvfb-run", "-a"}, or {"env", "-u", "DISPLAY"}).
 CommandResult runShadowfit(const std::vector<std::string>& arguments, const std::vector<std::string>& prefix = {});
 
-// A fresh empty folder under the system temp folder.
+// A fresh empty folder under the system temp folder, removed when the process exits if every test
+// passed (kept, and named on stderr, after a failure or with SHADOWFIT_KEEP_TEST_FILES=1).
 std::string makeTempFolder(const std::string& stem);
 
 std::vector<char> readFileBytes(const std::string& path);
