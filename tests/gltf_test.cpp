@@ -392,6 +392,19 @@ TEST(SceneFile, GeometryFarInsideAModelIsRebased) {
   EXPECT_LT(glm::length(loaded.scene.staticBounds().center()), 100.0f);
 }
 
+// A file of characters only, far out: re-based from its joints (there are no static bounds).
+TEST(SceneFile, CharactersFarInsideAModelAreRebased) {
+  const std::string folder = test::makeTempFolder("characters-far");
+  GltfBuilder strip = test::skinnedStrip();
+  for (nlohmann::json& node : strip.json["nodes"])
+    if (node.value("name", "") == "root") node["translation"] = {0.0, 0.0, -3000000.0};
+  strip.writeGlb(folder + "/far.glb");
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/far.glb", SceneFileOptions{"bend", false});
+  ASSERT_EQ(loaded.scene.characters.size(), 1u);
+  EXPECT_EQ(loaded.scene.worldOrigin.z, -3000000.0);
+  EXPECT_LT(glm::length(loaded.scene.evaluate(0.5).wsBounds.center()), 10.0f);
+}
+
 TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
   const std::string folder = test::makeTempFolder("scene-file");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");

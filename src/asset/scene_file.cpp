@@ -134,13 +134,18 @@ glm::dvec3 modelsOrigin(const json& models) {
 }
 
 // Geometry far from the origin inside the model files themselves (a node translated by 1e6):
-// instances and joints moved by the rounded centre of the static bounds, computed in double, so
-// that render space stays near the origin where float precision is fine. Returns the shift (also
-// added to worldOrigin); the automatic camera and lights are placed after this, from the re-based
-// bounds.
+// instances and joints moved by the rounded centre of the static bounds (of the characters' joints
+// at t = 0 when there is no static geometry), computed in double, so that render space stays near
+// the origin where float precision is fine. Returns the shift (also added to worldOrigin); the
+// automatic camera and lights are placed after this, from the re-based bounds. The model files'
+// own matrices were already floats: a far character keeps float's precision at its distance (6 cm
+// at 1e6) in its joints' placement; a scene JSON translation places it exactly (modelsOrigin).
 glm::dvec3 rebaseFarGeometry(Scene& scene) {
   Aabb bounds;
   for (const StaticMeshSet& s : scene.staticMeshes) bounds.extend(s.bounds());
+  if (bounds.empty())
+    for (const Character& c : scene.characters)
+      for (const glm::mat4& m : c.skinMatrices(0.0)) bounds.extend(glm::vec3(m[3]));
   if (bounds.empty() || glm::length(bounds.center()) < kRebaseDistance) return glm::dvec3(0.0);
   const glm::dvec3 shift = glm::round(glm::dvec3(bounds.center()));
   auto moved = [shift](glm::mat4 m) {
