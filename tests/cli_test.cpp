@@ -1,5 +1,7 @@
 // The shadowfit command as a user meets it: help, version, usage errors (exit 2, one line naming
 // the problem), failures (exit 1, one line) and the render job itself.
+#include "cli/memory_budget.hpp"
+#include "gl/gl_debug.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -196,6 +198,26 @@ TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   const test::CommandResult bench = test::runShadowfit({"bench", "--size", "16384x16384", "--techniques", techniques});
   EXPECT_EQ(bench.exitCode, 1) << bench.err;
   EXPECT_NE(bench.err.find("bench needs about"), std::string::npos) << bench.err;
+}
+
+// Where the driver reports free GPU memory, the textures are held against it: the message names
+// the need and what the GPU has; with nothing reported (llvmpipe) nothing is refused.
+TEST(Cli, TexturesBeyondTheGpusFreeMemoryAreRefused) {
+  const std::uint64_t gib = 1ull << 30;
+  const std::string problem = cli::gpuMemoryProblem("compare", 30 * gib, 8 * gib, "2 techniques");
+  EXPECT_EQ(problem, "compare needs about 30.0 GiB of GPU memory (2 techniques), but the GPU reports 8.0 GiB free; "
+                     "use a smaller --size, fewer techniques or smaller shadow maps");
+  EXPECT_TRUE(cli::gpuMemoryProblem("compare", 7 * gib, 8 * gib, "").empty());
+  EXPECT_TRUE(cli::gpuMemoryProblem("compare", 30 * gib, 0, "").empty());
+  // The estimate counts the shadow-map set: 8 layers of 16384^2 at 4 bytes are 8 GiB alone.
+  RenderSettings settings = test::smallFrame(FitTechnique::VisiblePixels, 64, 64, 16384);
+  settings.fit.partitions = 8;
+  EXPECT_GE(cli::rendererTextureBytes(settings), 8 * gib);
+  EXPECT_GT(cli::compareTextureBytesPerTechnique(settings), cli::rendererTextureBytes(settings));
+  // The query answers on this context: what the driver reports, or 0 where it reports nothing.
+  test::glContext();
+  const bool reports = epoxy_has_gl_extension("GL_NVX_gpu_memory_info") || epoxy_has_gl_extension("GL_ATI_meminfo");
+  EXPECT_EQ(gl::availableGpuMemoryBytes() > 0, reports);
 }
 
 TEST(Cli, UnwritableOutputFolderExitsOne) {

@@ -357,11 +357,16 @@ int runBench(const BenchCommandOptions& options) {
   if (!options.json.empty()) requireWritableFile(options.json);  // before the long run, not after it
   if (!options.sweep.empty()) return runSweep(options);
   const std::vector<Config> configs = makeConfigs(options);
-  std::uint64_t bytes = 0;  // every configuration's renderer lives through the whole run
-  for (const Config& c : configs) bytes += rendererBytes(c.settings);
-  requireMemory("bench", bytes, std::to_string(configs.size()) + " configurations");
+  std::uint64_t bytes = 0, textureBytes = 0;  // every configuration's renderer lives through the whole run
+  for (const Config& c : configs) {
+    bytes += rendererBytes(c.settings);
+    textureBytes += rendererTextureBytes(c.settings);
+  }
+  const std::string what = std::to_string(configs.size()) + " configurations";
+  requireMemory("bench", bytes, what);
   const Scene scene = options.makeScene();
   HeadlessContext context;
+  requireGpuMemory("bench", textureBytes, what);
   const Measurement measurement = measure(scene, configs, options);
   const std::vector<ConfigStats> stats = summarize(configs, measurement);
   printTable(stats);

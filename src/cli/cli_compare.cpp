@@ -118,19 +118,29 @@ std::size_t stretchFrames(const CompareCommandOptions& options) {
 }
 int animationShrink(const CompareCommandOptions& options) { return (options.width + kAnimationWidth - 1) / kAnimationWidth; }
 
+// What a compare run measures side by side, for its memory messages.
+std::string compareWhat(const CompareCommandOptions& options) {
+  int largest = 0;
+  for (const TechniqueSpec& spec : options.specs) largest = std::max(largest, spec.shadowResolution);
+  return std::to_string(options.specs.size()) + " technique" + (options.specs.size() == 1 ? "" : "s") + " at " +
+         std::to_string(options.width) + "x" + std::to_string(options.height) + ", maps up to " + std::to_string(largest) +
+         "^2";
+}
+
 // Refuses a run whose techniques cannot all fit in memory at once (they are measured side by side).
 void requireCompareMemory(const CompareCommandOptions& options) {
   std::uint64_t bytes = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height) * 3;  // truth
-  int largest = 0;
-  for (const TechniqueSpec& spec : options.specs) {
+  for (const TechniqueSpec& spec : options.specs)
     bytes += compareBytesPerTechnique(options.renderSettings(spec), static_cast<int>(stretchFrames(options)),
                                       animationShrink(options));
-    largest = std::max(largest, spec.shadowResolution);
-  }
-  requireMemory("compare", bytes,
-                std::to_string(options.specs.size()) + " technique" + (options.specs.size() == 1 ? "" : "s") + " at " +
-                    std::to_string(options.width) + "x" + std::to_string(options.height) + ", maps up to " +
-                    std::to_string(largest) + "^2");
+  requireMemory("compare", bytes, compareWhat(options));
+}
+
+// The same for the GPU's textures, once the context is current.
+void requireCompareGpuMemory(const CompareCommandOptions& options) {
+  std::uint64_t bytes = 0;
+  for (const TechniqueSpec& spec : options.specs) bytes += compareTextureBytesPerTechnique(options.renderSettings(spec));
+  requireGpuMemory("compare", bytes, compareWhat(options));
 }
 
 std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptions& options) {
@@ -281,6 +291,7 @@ int runCompare(const CompareCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
+  requireCompareGpuMemory(options);
   clearEarlierRun(options.out);
   const InterruptScope stopBetweenFrames;
   const CompareMeasurement m = measureTechniques(scene, options);

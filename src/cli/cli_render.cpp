@@ -58,12 +58,13 @@ int runRender(const RenderCommandOptions& options) {
       options.renderSettings(options.shadowResolution, options.technique, options.filter, options.fit.partitions);
   settings.inset = options.inset;
   const std::uint64_t image = static_cast<std::uint64_t>(settings.width) * static_cast<std::uint64_t>(settings.height) * 4;
-  requireMemory("render", rendererBytes(settings) + 3 * image,  // the read-back frame, its rows and the PNG
-                std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
-                    std::to_string(settings.fit.partitions) + " x " + std::to_string(settings.fit.shadowResolution) + "^2");
+  const std::string what = std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
+                           std::to_string(settings.fit.partitions) + " x " + std::to_string(settings.fit.shadowResolution) + "^2";
+  requireMemory("render", rendererBytes(settings) + 3 * image, what);  // the read-back frame, its rows and the PNG
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   HeadlessContext context;
+  requireGpuMemory("render", rendererTextureBytes(settings), what);
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
   renderer.setCountShadowSamples(options.shadowSamples);

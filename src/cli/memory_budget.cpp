@@ -1,6 +1,7 @@
 #include "cli/memory_budget.hpp"
 
 #include "cli/cli_common.hpp"
+#include "gl/gl_debug.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -35,21 +36,29 @@ std::string gib(std::uint64_t bytes) {
 
 }  // namespace
 
-std::uint64_t rendererBytes(const RenderSettings& s) {
-  const std::uint64_t camera = pixels(s.width, s.height) * (4 + 4 + 16 + 4);  // colour, depth, control, read-back
+std::uint64_t rendererTextureBytes(const RenderSettings& s) {
+  const std::uint64_t camera = pixels(s.width, s.height) * (4 + 4 + 16);  // colour, depth, control
   return shadowSetBytes(s.fit) + coarseBytes(s.fit) + camera;
+}
+
+std::uint64_t rendererBytes(const RenderSettings& s) {
+  return rendererTextureBytes(s) + pixels(s.width, s.height) * 4;  // and the read-back
+}
+
+std::uint64_t compareTextureBytesPerTechnique(const RenderSettings& s) {
+  const std::uint64_t metricsTargets = pixels(s.width, s.height) * (5 * 16 + 4);  // five RGBA32F targets and depth
+  const std::uint64_t kept = shadowSetBytes(s.fit) + coarseBytes(s.fit);         // the previous frame's maps
+  return rendererTextureBytes(s) + metricsTargets + kept;
 }
 
 std::uint64_t compareBytesPerTechnique(const RenderSettings& s, int stretchFrames, int shrink) {
   const std::uint64_t px = pixels(s.width, s.height);
-  const std::uint64_t metricsTargets = px * (5 * 16 + 4);                  // five RGBA32F targets and depth
-  const std::uint64_t kept = shadowSetBytes(s.fit) + coarseBytes(s.fit);  // the previous frame's maps
-  const std::uint64_t samples = px * 5 * 16;                              // one frame's PixelSamples
+  const std::uint64_t samples = px * 5 * 16;  // one frame's PixelSamples
   const std::uint64_t images = px * 4;
   const std::uint64_t small = pixels(s.width / std::max(shrink, 1), s.height / std::max(shrink, 1)) * 4;
-  // Read-back staging, this frame's, the previous and the worst frame's samples and images, and
-  // the stretch's error maps (the current window and the best).
-  return rendererBytes(s) + metricsTargets + kept + 4 * samples + 3 * images +
+  // The textures, the renderer's read-back, the staging, this frame's, the previous and the worst
+  // frame's samples and images, and the stretch's error maps (the current window and the best).
+  return compareTextureBytesPerTechnique(s) + px * 4 + 4 * samples + 3 * images +
          2 * static_cast<std::uint64_t>(std::max(stretchFrames, 1)) * small;
 }
 
@@ -69,6 +78,18 @@ void requireMemory(const std::string& command, std::uint64_t bytes, const std::s
   if (available == 0 || bytes <= available) return;
   throw CommandError(command + " needs about " + gib(bytes) + " GiB of memory (" + what + "), but " + gib(available) +
                      " GiB is available; use a smaller --size, fewer techniques or smaller shadow maps");
+}
+
+std::string gpuMemoryProblem(const std::string& command, std::uint64_t textureBytes, std::uint64_t availableBytes,
+                             const std::string& what) {
+  if (availableBytes == 0 || textureBytes <= availableBytes) return {};
+  return command + " needs about " + gib(textureBytes) + " GiB of GPU memory (" + what + "), but the GPU reports " +
+         gib(availableBytes) + " GiB free; use a smaller --size, fewer techniques or smaller shadow maps";
+}
+
+void requireGpuMemory(const std::string& command, std::uint64_t textureBytes, const std::string& what) {
+  const std::string problem = gpuMemoryProblem(command, textureBytes, gl::availableGpuMemoryBytes(), what);
+  if (!problem.empty()) throw CommandError(problem);
 }
 
 }  // namespace shadowfit::cli

@@ -1,7 +1,8 @@
 // Memory a run will need, estimated before it starts, against what the machine has: a run that
 // cannot fit is refused with a message naming both, instead of ending minutes later in
-// std::bad_alloc or an incomplete framebuffer. On llvmpipe the GPU's textures live in host
-// memory too, so both are counted against MemAvailable (/proc/meminfo).
+// std::bad_alloc or an incomplete framebuffer. Everything is counted against MemAvailable
+// (/proc/meminfo): on llvmpipe the GPU's textures live in host memory too. Where the driver reports
+// free GPU memory (NVIDIA, AMD), the textures are also held against that once the context exists.
 #pragma once
 
 #include "render/renderer.hpp"
@@ -12,12 +13,17 @@
 
 namespace shadowfit::cli {
 
-// Bytes one renderer holds: the shadow-map set, S' and its keep maps, the camera targets.
+// Bytes one renderer holds: the shadow-map set, S' and its keep maps, the camera targets (all GPU
+// textures), and the host's read-back of a frame.
 std::uint64_t rendererBytes(const RenderSettings& settings);
+// The part of rendererBytes that is GPU textures.
+std::uint64_t rendererTextureBytes(const RenderSettings& settings);
 // Bytes compare adds per technique: its metrics pass (targets and the kept previous frame) and
 // the host copies of samples and images it keeps (this frame, the previous, the worst, the
 // animated stretch of `stretchFrames` frames at 1/`shrink` size).
 std::uint64_t compareBytesPerTechnique(const RenderSettings& settings, int stretchFrames, int shrink);
+// The part of compareBytesPerTechnique that is GPU textures.
+std::uint64_t compareTextureBytesPerTechnique(const RenderSettings& settings);
 
 // MemAvailable in bytes, or 0 when it cannot be read (then nothing is refused).
 std::uint64_t availableMemoryBytes();
@@ -25,5 +31,13 @@ std::uint64_t availableMemoryBytes();
 // Throws CommandError "COMMAND needs about X GiB of memory (WHAT), but Y GiB is available; ..."
 // when `bytes` exceeds what is available.
 void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what);
+
+// The same for the GPU, with the context current: textureBytes against the free GPU memory the
+// driver reports ("... of GPU memory ..."); nothing is refused where it reports none.
+void requireGpuMemory(const std::string& command, std::uint64_t textureBytes, const std::string& what);
+// The message requireGpuMemory throws for `textureBytes` against `availableBytes` (0: none known),
+// empty when it fits.
+std::string gpuMemoryProblem(const std::string& command, std::uint64_t textureBytes, std::uint64_t availableBytes,
+                             const std::string& what);
 
 }  // namespace shadowfit::cli

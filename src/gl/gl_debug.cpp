@@ -72,4 +72,15 @@ void requireCompleteFramebuffer(GLuint framebuffer, const char* what) {
                            framebufferStatusName(status) + ")");
 }
 
+std::uint64_t availableGpuMemoryBytes() {
+  // Both extensions report KiB. NVX: GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX; ATI:
+  // TEXTURE_FREE_MEMORY_ATI, whose first value is the free total of the pool textures use.
+  constexpr GLenum kNvxCurrentAvailableVidmem = 0x9049;
+  constexpr GLenum kAtiTextureFreeMemory = 0x87FC;
+  GLint kib[4] = {0, 0, 0, 0};
+  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) glGetIntegerv(kNvxCurrentAvailableVidmem, kib);
+  else if (epoxy_has_gl_extension("GL_ATI_meminfo")) glGetIntegerv(kAtiTextureFreeMemory, kib);
+  return kib[0] > 0 ? static_cast<std::uint64_t>(kib[0]) * 1024 : 0;
+}
+
 }  // namespace shadowfit::gl

@@ -10,11 +10,18 @@ void installDebugOutput();
 
 #include <epoxy/gl.h>
 
+#include <cstdint>
+
 namespace shadowfit::gl {
 
 // Throws std::runtime_error unless `framebuffer` is complete: "the WHAT framebuffer is incomplete
 // (status 0x8CD6 GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT)", or "out of GPU memory for the WHAT
 // framebuffer" when the context reports GL_OUT_OF_MEMORY (an attachment too large to allocate).
 void requireCompleteFramebuffer(GLuint framebuffer, const char* what);
+
+// Free GPU memory in bytes as the driver reports it (GL_NVX_gpu_memory_info on NVIDIA,
+// GL_ATI_meminfo on AMD), or 0 when it reports none (Mesa's llvmpipe, whose textures live in host
+// memory). Needs a current context.
+std::uint64_t availableGpuMemoryBytes();
 
 }  // namespace shadowfit::gl
