@@ -416,6 +416,7 @@ TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
     ],
     "ground": false,
     "sun": {"direction": [0, -1, -1], "intensity": 3},
+    "point": {"position": [1, 2.5, -1], "intensity": 4},
     "camera": [{"time": 0, "eye": [0, 2, 6], "target": [0, 1, 0]}, {"time": 4, "eye": [6, 2, 0], "target": [0, 1, 0]}]
   })";
   const LoadedSceneFile loaded = loadSceneFile(folder + "/scene.json");
@@ -429,6 +430,9 @@ TEST(SceneFile, ComposesModelsWithTransformsLightsAndCamera) {
   expectNear(glm::vec3(quad * glm::vec4(1.0f, 1.0f, 0.0f, 1.0f)), {0.0f, 0.5f, -0.5f}, "quad corner");
   expectNear(scene.sun.wsDirection, glm::normalize(glm::vec3(0.0f, -1.0f, -1.0f)), "sun");
   EXPECT_FLOAT_EQ(scene.sun.intensity, 3.0f);
+  expectNear(scene.point.wsPosition, {1.0f, 2.5f, -1.0f}, "point");
+  EXPECT_EQ(scene.point.type, LightType::Point);
+  EXPECT_FLOAT_EQ(scene.point.intensity, 4.0f);
   ASSERT_EQ(scene.cameraPath.keys().size(), 2u);
   expectNear(scene.cameraPath.evaluate(0.0).wsEye, {0.0f, 2.0f, 6.0f}, "camera key 0");
   expectNear(scene.cameraPath.keys()[1].pose.wsEye, {6.0f, 2.0f, 0.0f}, "camera key 1");

@@ -1,6 +1,6 @@
 /// @file
-/// The two light types the thesis' techniques serve: a directional sun (orthographic shadow map)
-/// and a spot light (perspective shadow map).
+/// The light types the fit serves: a directional sun (orthographic shadow map), a spot light
+/// (perspective shadow map) and a point light (six perspective faces of a cube).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -11,6 +11,9 @@ namespace shadowfit {
 enum class LightType {
   Sun,   ///< directional: an orthographic shadow map
   Spot,  ///< a cone from a point: a perspective shadow map
+  /// light in every direction from a point: six 90-degree perspective faces, one layer each of
+  /// a six-layer set (layer k looks along +x, -x, +y, -y, +z, -z for k = 0..5)
+  Point,
 };
 
 /// A light as the fit needs it (and the testbed shades with).
@@ -18,7 +21,7 @@ struct Light {
   LightType type = LightType::Sun;  ///< sun or spot
   /// Direction the light travels (from the light into the scene), world space, unit length.
   glm::vec3 wsDirection{0.0f, -1.0f, 0.0f};
-  /// Spot only: the light's position, and the half-angle of its cone in radians (the light falls
+  /// Spot and point: the light's position; spot only: the half-angle of its cone in radians (the light falls
   /// off smoothly from innerHalfAngle to outerHalfAngle; the shadow frustum covers the outer cone).
   glm::vec3 wsPosition{0.0f, 10.0f, 0.0f};
   float innerHalfAngle = 0.45f;  ///< spot: full intensity inside this half-angle (radians)
@@ -27,7 +30,7 @@ struct Light {
   float intensity = 1.0f;        ///< scales color
 };
 
-/// "sun" or "spot".
+/// "sun", "spot" or "point".
 const char* toString(LightType type);
 
 }  // namespace shadowfit

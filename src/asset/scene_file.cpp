@@ -272,6 +272,13 @@ void placeLights(Scene& scene, const Aabb& bounds) {
   scene.spot.innerHalfAngle = 0.8f * scene.spot.outerHalfAngle;
   scene.spot.color = {1.0f, 0.9f, 0.75f};
   scene.spot.intensity = 1.8f;
+  // A lamp beside the model at two thirds of its height, just outside its bounds: shadows thrown
+  // outward on every side, and onto the ground.
+  scene.point.type = LightType::Point;
+  scene.point.wsPosition = glm::vec3(bounds.max.x + 0.3f * radius, bounds.min.y + 0.67f * bounds.size().y + 0.2f * radius,
+                                     center.z + 0.3f * radius);
+  scene.point.color = {1.0f, 0.85f, 0.65f};
+  scene.point.intensity = 2.0f;
 }
 
 CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds) {
@@ -315,6 +322,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   std::optional<CameraPath> cameraPath;
   const json* sunJson = nullptr;
   const json* spotJson = nullptr;
+  const json* pointJson = nullptr;
   json root;
 
   if (lowerExtension(path) == ".json") {
@@ -333,7 +341,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
       throw AssetError(path + ": " + e.what());
     }
     try {
-      const Fields top(root, "", {"models", "ground", "sun", "spot", "camera"});
+      const Fields top(root, "", {"models", "ground", "sun", "spot", "point", "camera"});
       if (!top.has("models") || !top.at("models").is_array() || top.at("models").empty())
         throw AssetError("models must be a non-empty array");
       ground = top.boolean("ground", true);
@@ -359,6 +367,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
       }
       if (top.has("sun")) sunJson = &top.at("sun");
       if (top.has("spot")) spotJson = &top.at("spot");
+      if (top.has("point")) pointJson = &top.at("point");
       if (top.has("camera")) {
         const json& keys = top.at("camera");
         if (!keys.is_array() || keys.empty()) throw AssetError("camera must be a non-empty array of keys");
@@ -419,6 +428,13 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
           spot.number("innerAngleDegrees", glm::degrees(scene.spot.innerHalfAngle), 0.0, glm::degrees(scene.spot.outerHalfAngle))));
       scene.spot.color = spot.vector<3>("color", scene.spot.color, 1e3f);
       scene.spot.intensity = static_cast<float>(spot.number("intensity", scene.spot.intensity, 0.0, 1e3));
+    }
+    if (pointJson) {
+      const Fields point(*pointJson, "point", {"position", "color", "intensity"});
+      const glm::dvec3 origin = scene.worldOrigin;
+      scene.point.wsPosition = glm::vec3(point.vectorD<3>("position", glm::dvec3(scene.point.wsPosition) + origin) - origin);
+      scene.point.color = point.vector<3>("color", scene.point.color, 1e3f);
+      scene.point.intensity = static_cast<float>(point.number("intensity", scene.point.intensity, 0.0, 1e3));
     }
   } catch (const AssetError& e) {
     throw AssetError(path + ": " + e.what());

@@ -24,6 +24,8 @@ Scene makeBoxOverPlaneScene() {
   scene.spot.wsDirection = {0.0f, -1.0f, 0.0f};
   scene.spot.innerHalfAngle = 0.7f;
   scene.spot.outerHalfAngle = 0.8f;
+  scene.point.type = LightType::Point;
+  scene.point.wsPosition = {0.0f, 6.0f, 0.0f};
   scene.finalize();
   return scene;
 }

@@ -119,6 +119,12 @@ Scene makeDefaultScene(const BuiltinSceneOptions& options) {
   scene.spot.outerHalfAngle = 0.62f;
   scene.spot.color = {1.0f, 0.9f, 0.75f};
   scene.spot.intensity = 1.8f;
+  // A lamp among the columns, 3.2 m up just in front of the colonnade: the columns' shadows fan
+  // out across the plaza, and the walker's fall away from it.
+  scene.point.type = LightType::Point;
+  scene.point.wsPosition = {0.0f, 3.2f, -4.6f};
+  scene.point.color = {1.0f, 0.85f, 0.65f};
+  scene.point.intensity = 2.0f;
   scene.finalize();
   return scene;
 }

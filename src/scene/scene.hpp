@@ -59,6 +59,7 @@ struct Scene {
   CameraPath cameraPath;
   Light sun;
   Light spot;
+  Light point;
   // Where render space's origin sits in the scene's own coordinates: scene files far from the
   // origin are re-based on their centre in double before anything becomes a float (render and
   // trace precision is then that of a scene at the origin); 0 for the built-in scenes.
@@ -68,7 +69,9 @@ struct Scene {
   void finalize();
 
   SceneFrame evaluate(double t) const;
-  const Light& light(LightType type) const { return type == LightType::Sun ? sun : spot; }
+  const Light& light(LightType type) const {
+    return type == LightType::Sun ? sun : type == LightType::Spot ? spot : point;
+  }
   const Aabb& staticBounds() const { return wsStaticBounds_; }
   std::size_t triangleCount() const;
 

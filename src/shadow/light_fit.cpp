@@ -12,7 +12,14 @@ namespace {
 constexpr float kDepthMarginOfRange = 0.01f;
 }  // namespace
 
-const char* toString(LightType type) { return type == LightType::Sun ? "sun" : "spot"; }
+const char* toString(LightType type) {
+  switch (type) {
+    case LightType::Sun: return "sun";
+    case LightType::Spot: return "spot";
+    case LightType::Point: return "point";
+  }
+  return "sun";
+}
 
 glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius) {
   const glm::vec3 direction = glm::normalize(light.wsDirection);
