@@ -23,6 +23,11 @@ layout(location = 2) out vec4 outShadow;
 layout(location = 3) out vec4 outPrevious;
 
 void main() {
+  // Screen derivatives first, in uniform control flow: a point light's face coordinates are
+  // differenced from them below (its faces are six views, not one base projection).
+  vec3 wsDx = dFdx(mesh.wsPosition), wsDy = dFdy(mesh.wsPosition);
+  vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
+  vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
   bool receiver = isReceiver(light);
@@ -31,9 +36,14 @@ void main() {
   if (receiver) visibility = shadowfitVisibility(mesh.wsPosition, N, light.wsToLight, light.NdotL, layer);
   // Derivatives of the scene-fit coordinates (from the vertex stage, valid in helper invocations);
   // the crop is a scale per axis, so texel coordinates (fitted * 0.5 + 0.5) * res have
-  // det J = (res / 2)^2 * scale.x * scale.y * det J_base.
-  vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
-  vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
+  // det J = (res / 2)^2 * scale.x * scale.y * det J_base. A point light's: the served face's
+  // coordinates of the neighbouring pixels' positions, taken in that face.
+  if (shadowfitIsCube()) {
+    int face = layer >= 0 ? layer : shadowfitBaseLight(mesh.wsPosition).face;
+    vec2 c = shadowfitBaseLightInFace(mesh.wsPosition, face).coords.xy;
+    dx = shadowfitBaseLightInFace(mesh.wsPosition + wsDx, face).coords.xy - c;
+    dy = shadowfitBaseLightInFace(mesh.wsPosition + wsDy, face).coords.xy - c;
+  }
   float halfResolution = 0.5 * float(textureSize(shadowfitShadowMap, 0).x);
   int densityLayer = max(layer, 0);
   float cropArea = shadowfitLight.cropScale[densityLayer].x * shadowfitLight.cropScale[densityLayer].y;

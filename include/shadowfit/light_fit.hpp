@@ -14,8 +14,11 @@ namespace shadowfit {
 /// Where the shadow map sits. Clip space follows glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE):
 /// x, y in [-1, 1], depth in [0, 1].
 struct LightTransform {
-  glm::mat4 lightFromWorld{1.0f};  ///< the light's view: looks down -z
-  glm::mat4 clipFromLight{1.0f};   ///< orthographic (sun) or perspective (spot) projection
+  /// the light's view: looks down -z; for a point light only moves the light to the origin
+  /// (each cube face then turns by cubeFaceView)
+  glm::mat4 lightFromWorld{1.0f};
+  /// orthographic (sun) or perspective (spot; a point light's faces, all alike) projection
+  glm::mat4 clipFromLight{1.0f};
   float nearPlane = 0.0f;          ///< distance of the near plane along the light's view axis
   float farPlane = 1.0f;           ///< distance of the far plane along the light's view axis
   /// World-space size of one shadow-map texel at light-view distance d is
@@ -24,6 +27,7 @@ struct LightTransform {
   float texelSizeAt0 = 0.0f;          ///< the texel size at distance 0 (the sun's only term)
   float texelSizePerDistance = 0.0f;  ///< its growth per unit of distance (the spot's)
   bool perspective = false;  ///< spot: perspective projection; sun: orthographic
+  bool cubeFaces = false;    ///< point: six faces of clipFromLight, turned by cubeFaceView
 
   /// The scene fit's clip from world: clipFromLight * lightFromWorld.
   glm::mat4 clipFromWorld() const { return clipFromLight * lightFromWorld; }
@@ -31,13 +35,26 @@ struct LightTransform {
 
 /// The light's view matrix: looks along light.wsDirection, from light.wsPosition (spot) or from
 /// `wsCenter` pulled back to outside a sphere of `radius` (sun). Its up vector is world +y unless
-/// the light is within ~8 degrees of vertical, then world -z.
+/// the light is within ~8 degrees of vertical, then world -z. A point light's only moves it to the
+/// origin (its faces turn by cubeFaceView).
 glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius);
+
+/// A point light's cube face k (0..5: looking along +x, -x, +y, -y, +z, -z): the light-centred
+/// position `d` turned so that the face looks down -z (x right, y up). Mirrors shadowfitFaceView
+/// in shaders/shadowfit/light_space.glsl.
+glm::vec3 cubeFaceView(const glm::vec3& d, int face);
+/// The face whose frustum holds light-centred direction `d`: its largest component's axis and sign.
+int cubeFaceOf(const glm::vec3& d);
+/// A point light's faces reach this many texels past 90 degrees on every side, so that a lookup's
+/// filter footprint next to a seam (a 9x9 kernel reaches 6 texels) stays inside its own face.
+inline constexpr float kCubeSeamTexels = 8.0f;
 
 /// Thesis Ch. 2: the frustum that holds the whole scene. Sun: the light-space box around the
 /// scene's bounds. Spot: the cone's outer angle, near/far from the bounds' extent along the view
 /// axis (near kept above a small fraction of far so depth precision survives when the light is
-/// inside the bounds). `resolution` is the shadow map's size in texels per side.
+/// inside the bounds). Point: six faces of a little more than 90 degrees (kCubeSeamTexels), near/far
+/// from the bounds' nearest and farthest view depth in any face. `resolution` is the shadow map's
+/// size in texels per side (per face).
 LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, int resolution);
 
 }  // namespace shadowfit

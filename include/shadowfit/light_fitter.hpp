@@ -165,6 +165,10 @@ struct LightFitSettings {
   /// Layers of the shadow-map set, 1..kMaxLayers (include/shadowfit/partitions.hpp): depth
   /// partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
   int partitions = 1;
+  /// The set is a point light's six cube faces (LightType::Point; the scene fit from
+  /// fitToSceneBounds): partitions is 6 and layer k is face k; SceneBounds, VisiblePixels and
+  /// ShadowedPixels serve it, from the camera depth (ControlSource::CameraDepth).
+  bool cubeFaces = false;
   float splitLambda = 0.5f;  ///< Cascades: the practical split's blend of log and uniform
   PartitionLayout layout = PartitionLayout::Auto;  ///< fit-visible / fit-shadowed with partitions > 1
 };

@@ -11,6 +11,7 @@
 ///   KeepTest         nine, min-map
 ///   PartitionLayout  depth, tiles, adaptive, auto
 ///   Stabilize        off, snap
+///   LightType        sun, spot, point (toString declared with the enum, in light.hpp)
 ///
 /// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
 #pragma once

@@ -3,7 +3,7 @@
 struct LightSample {
   vec3 wsToLight;  // unit vector toward the light
   float NdotL;     // clamped to [0, 1]
-  float cone;      // spot cone falloff in [0, 1]; 1 for the sun
+  float cone;      // spot cone falloff in [0, 1]; 1 for the sun and a point light
 };
 
 // Thin geometry is seen from both sides: the normal is turned to face the camera.
@@ -19,7 +19,10 @@ LightSample sampleLight(vec3 wsPosition, vec3 N) {
     s.wsToLight = -frame.wsLightDirection.xyz;
   } else {
     s.wsToLight = normalize(frame.wsLightPosition.xyz - wsPosition);
-    s.cone = smoothstep(frame.spotCosines.y, frame.spotCosines.x, dot(-s.wsToLight, frame.wsLightDirection.xyz));
+    // A point light shines every way, evenly (no distance falloff: the testbed's lamp lights the
+    // whole plaza, so every pixel it reaches is a receiver to measure).
+    if (frame.wsLightDirection.w < 1.5)
+      s.cone = smoothstep(frame.spotCosines.y, frame.spotCosines.x, dot(-s.wsToLight, frame.wsLightDirection.xyz));
   }
   s.NdotL = max(dot(N, s.wsToLight), 0.0);
   return s;

@@ -21,7 +21,9 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   vec4 baseTexel;           // world texel size of the scene fit at this map's resolution:
                             // x at distance 0, y per unit of light distance
   vec4 cameraDepthRow;      // the camera's clip-space w row: view depth of a world position
-  vec4 layerParams;         // x layer count K, y map resolution per layer
+  vec4 layerParams;         // x layer count K, y map resolution per layer, z 1 when the layers are
+                            // a point light's six cube faces (lightViewFromWorld then only moves
+                            // the light to the origin; shadowfitFaceView turns to face k)
   vec4 layoutParams;        // fit pass, K > 1: x 1 when the layers are light-space tiles (0: depth
                             // partitions), y how many times the depth partitions cover the kept box
   vec4 lookupBias;          // lookup.glsl, in fitted texels: x constant, y slope (per tan theta),
@@ -42,11 +44,33 @@ struct ShadowfitBaseLight {
   vec3 coords;     // x, y: scene-fit NDC; z: NDC depth, or linear depth in LightDepth::Linear
   float distance;  // along the light's view axis
   bool inFront;    // in front of the light (always, for the sun)
+  int face;        // a point light's cube face whose frustum holds the point (0 for sun and spot)
 };
+
+// Point lights: the six faces of the cube, layer k of the set looking along +x, -x, +y, -y, +z,
+// -z (k = 0..5). Each face's view turns a light-centred position `d` so that the face looks down
+// -z (x right, y up, right-handed); src/shadow/light_fit.cpp's cubeFaceView mirrors it.
+bool shadowfitIsCube() { return shadowfitLight.layerParams.z > 0.5; }
+
+vec3 shadowfitFaceView(vec3 d, int face) {
+  float s = (face & 1) == 0 ? 1.0 : -1.0;
+  int axis = face >> 1;
+  if (axis == 0) return vec3(s * d.z, d.y, -s * d.x);
+  if (axis == 1) return vec3(s * d.x, d.z, -s * d.y);
+  return vec3(-s * d.x, d.y, -s * d.z);
+}
+
+// The face a light-centred direction falls in: its largest component's axis and sign.
+int shadowfitFaceOf(vec3 d) {
+  vec3 a = abs(d);
+  int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+}
 
 // Scene-fit light coordinates from the scene fit's clip position and the light-view distance.
 ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   ShadowfitBaseLight b;
+  b.face = 0;
   b.distance = distance;
   b.inFront = clip.w > 0.0;
   float w = b.inFront ? clip.w : 1.0;
@@ -56,10 +80,28 @@ ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   return b;
 }
 
-// Scene-fit light coordinates of a world position: what the control texture stores.
+// Scene-fit light coordinates of a world position in cube face `face` (a point light's; its
+// frustum is a little wider than 90 degrees, so a lookup's footprint next to a seam stays inside).
+ShadowfitBaseLight shadowfitBaseLightInFace(vec3 wsPosition, int face) {
+  vec3 d = (shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0)).xyz;
+  vec4 view = vec4(shadowfitFaceView(d, face), 1.0);
+  ShadowfitBaseLight b = shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
+  b.face = face;
+  return b;
+}
+
+// Scene-fit light coordinates of a world position: what the control texture stores. For a point
+// light, in the face that holds it.
 ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
+  if (shadowfitIsCube()) return shadowfitBaseLightInFace(wsPosition, shadowfitFaceOf(view.xyz));
   return shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
+}
+
+// The coordinates layer `layer`'s crop applies to: the scene fit's, or a point light's in the
+// layer's own face (which, near a seam, is not always the face that holds the point).
+ShadowfitBaseLight shadowfitBaseLightForLayer(vec3 wsPosition, int layer) {
+  return shadowfitIsCube() ? shadowfitBaseLightInFace(wsPosition, layer) : shadowfitBaseLight(wsPosition);
 }
 
 // The world position of a camera clip-space position (x, y, depth, 1).
@@ -73,6 +115,7 @@ vec3 shadowfitWorldFromCameraClip(vec4 cameraClip, mat4 worldFromCameraClip) {
 // instead of three; folding the camera's inverse in as well loses the depth precision the spot's
 // keep test needs).
 ShadowfitBaseLight shadowfitBaseLightPremultiplied(vec3 wsPosition, mat4 lightClipFromWorld, vec4 lightViewZRow) {
+  if (shadowfitIsCube()) return shadowfitBaseLight(wsPosition);  // six views: nothing to premultiply
   vec4 p = vec4(wsPosition, 1.0);
   return shadowfitBaseLightFromClip(lightClipFromWorld * p, -dot(lightViewZRow, p));
 }
@@ -153,6 +196,7 @@ float shadowfitLayerEdgeWeight(vec3 fitted, float marginTexels, float band) {
 // interpolates z/w linearly in screen space, which bends z_l across large triangles).
 vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
+  if (shadowfitIsCube()) view.xyz = shadowfitFaceView(view.xyz, layer);
   vec4 clip = shadowfitLight.lightClipFromView * view;
   float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
   if (shadowfitLight.baseParams.z > 0.5) clip.z = (-view.z - near) / (far - near) * clip.w;

@@ -50,8 +50,8 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
   vec3 t1 = normalize(cross(wsNormal, abs(wsNormal.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
   vec3 t2 = cross(wsNormal, t1);
   float halfResolution = 0.5 * float(textureSize(shadowfitShadowMapDepth, 0).x);
-  vec3 a = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t1 * texelSize).coords, layer) - fittedAtPosition;
-  vec3 b = shadowfitFittedCoords(shadowfitBaseLight(wsPosition + t2 * texelSize).coords, layer) - fittedAtPosition;
+  vec3 a = shadowfitFittedCoords(shadowfitBaseLightForLayer(wsPosition + t1 * texelSize, layer).coords, layer) - fittedAtPosition;
+  vec3 b = shadowfitFittedCoords(shadowfitBaseLightForLayer(wsPosition + t2 * texelSize, layer).coords, layer) - fittedAtPosition;
   vec2 au = a.xy * halfResolution, bu = b.xy * halfResolution;
   float det = au.x * bu.y - au.y * bu.x;
   if (abs(det) < 1e-6) return vec2(0.0);
@@ -78,7 +78,7 @@ float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, f
 float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float distance, int layer) {
   float texel = shadowfitTexelSize(distance, layer);
   vec3 wsBiased = shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
-  ShadowfitBaseLight b = shadowfitBaseLight(wsBiased);
+  ShadowfitBaseLight b = shadowfitBaseLightForLayer(wsBiased, layer);
   if (!b.inFront) return 1.0;
   vec3 fitted = shadowfitFittedCoords(b.coords, layer);
   if (fitted.z > 1.0) return 1.0;
@@ -88,20 +88,32 @@ float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight,
   return shadowfitCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
 }
 
+// A point light's layer: the cube face that holds the receiver, when that face's layer is in use
+// and its crop holds it (the faces' frusta overlap by more than a footprint, so a lookup next to a
+// seam reads only its own face); -1 otherwise.
+int shadowfitChooseFace(ShadowfitBaseLight b, out vec3 fitted) {
+  fitted = shadowfitFittedCoords(b.coords, b.face);
+  bool holds = max(abs(fitted.x), abs(fitted.y)) <= 1.0 && fitted.z >= 0.0 && fitted.z <= 1.0;
+  return shadowfitLayerUsed(b.face) && holds ? b.face : -1;
+}
+
 // The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
 // answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
-// the footprint the choice kept), -1 where none did: receivers outside every layer count as lit,
+// the footprint the choice kept; for a point light the receiver's cube face), -1 where none did:
+// receivers outside every layer count as lit,
 // or ask S' with OutsideFit::CoarseMap. With a blend band (LightFitSettings::layerBlend),
 // receivers near their layer's edge mix in the next finest layer that holds them.
 float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
   ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
   vec3 fitted;
-  layer = unbiased.inFront ? shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted) : -1;
+  if (!unbiased.inFront) layer = -1;
+  else if (shadowfitIsCube()) layer = shadowfitChooseFace(unbiased, fitted);
+  else layer = shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted);
   float distance = unbiased.distance;
   if (layer >= 0) {
     float visibility = shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, layer);
     float edge = shadowfitLayerEdgeWeight(fitted, kShadowfitFootprintTexels, shadowfitLight.lookupBias.w);
-    if (edge > 0.0) {
+    if (edge > 0.0 && !shadowfitIsCube()) {  // a point light's faces do not overlap in what they serve
       vec3 nextFitted;
       int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowfitFootprintTexels, layer, nextFitted);
       if (next >= 0)

@@ -14,6 +14,8 @@
 //    is spent on a depth band without shadow);
 //  - and with SHADOWFIT_LIGHT_TILES also to its light-space tile: a grid over the kept box
 //    (shadowfitTileOf). The fit pass then chooses one of the two layouts per frame.
+// A point light's six layers (SHADOWFIT_CUBE_FACES) need no first dispatch: each kept pixel goes
+// to the cube face that holds it, its box in that face's coordinates.
 // Defines: SHADOWFIT_SOURCE_DEPTH (reconstruct from camera depth; else read the control
 // texture), SHADOWFIT_SINGLE_GROUP (the thesis' one 1024-thread group), SHADOWFIT_FIT_SHADOWED,
 // SHADOWFIT_WRITE_CONTROL (also store each pixel's control texel: the CPU path and tests read them).
@@ -52,14 +54,17 @@ shared uint sharedMin[BOXES * 4];
 shared uint sharedMax[BOXES * 4];
 shared uint sharedCount[BOXES];
 
-// The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth (0: not kept).
-vec4 pixelControl(ivec2 pixel, ivec2 size) {
+// The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth (0: not kept),
+// and for a point light the cube face whose coordinates those are.
+vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
+  face = 0;
 #ifdef SHADOWFIT_SOURCE_DEPTH
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
   if (depth >= 1.0) return vec4(0.0);  // sky
   vec3 wsPosition;
   ShadowfitBaseLight b = shadowfitBaseLightOfCameraPixel(pixel, size, depth, worldFromCameraClip, lightClipFromWorld,
                                                          lightViewZRow, wsPosition);
+  face = b.face;
   return vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(wsPosition)));
 #else
   return texelFetch(shadowfitInput, pixel, 0);
@@ -75,7 +80,7 @@ void main() {
     for (int k = 0; k < BOXES; ++k) sharedCount[k] = 0u;
   }
   barrier();
-#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE) && !defined(SHADOWFIT_CUBE_FACES)
   // The far end of every depth partition, and the kept box for the tiles, from the first dispatch.
   float splits[SHADOWFIT_LAYERS];
   float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
@@ -100,7 +105,8 @@ void main() {
     for (int i = 0; i < tilePixels.x; ++i) {
       ivec2 pixel = origin + ivec2(i, j) * groupSize;
       if (any(greaterThanEqual(pixel, size))) continue;
-      vec4 control = pixelControl(pixel, size);
+      int face;
+      vec4 control = pixelControl(pixel, size, face);
 #ifdef SHADOWFIT_WRITE_CONTROL
       imageStore(shadowfitControlOut, pixel, control);
 #endif
@@ -108,7 +114,9 @@ void main() {
       uvec4 bits = uvec4(shadowfitOrderedBits(control.x), shadowfitOrderedBits(control.y),
                          shadowfitOrderedBits(control.z), shadowfitOrderedBits(control.w));
       int box = 0;
-#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+#ifdef SHADOWFIT_CUBE_FACES
+      box = face;
+#elif SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
       for (int k = 0; k + 1 < SHADOWFIT_LAYERS; ++k)
         if (control.w >= splits[k]) box = k + 1;
 #endif

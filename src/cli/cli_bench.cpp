@@ -427,7 +427,9 @@ CommandRunner addBenchCommand(CLI::App& app) {
                       "SVG plot per configuration")
       ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
   command->parse_complete_callback([options]() {
-    if (options->table.empty()) checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction, options->fit.source);
+    if (options->table.empty())
+      checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction, options->fit.source,
+                          options->lightType());
   });
   return [options]() { return runBench(*options); };
 }

@@ -59,7 +59,8 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
-  s.fit.partitions = partitions;
+  s.fit.partitions = s.light == LightType::Point ? 6 : partitions;  // a point light's six faces
+  s.fit.cubeFaces = s.light == LightType::Point;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
   s.casterPass = casterPass;
@@ -80,6 +81,16 @@ std::string partitionProblem(FitTechnique technique, int partitions, Reduction r
   if (technique == FitTechnique::SceneBounds) return "basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed";
   if (reduction == Reduction::Cpu && technique != FitTechnique::Cascades)
     return "--reduce cpu serves one layer; partitions need the GPU reduction";
+  return {};
+}
+
+std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction) {
+  if (partitions != 1 && partitions != 6)
+    return "a point light's set is its 6 cube faces (K = 6, or leave K out), got " + std::to_string(partitions);
+  if (technique != FitTechnique::SceneBounds && technique != FitTechnique::VisiblePixels)
+    return std::string("a point light serves basic and fit-visible, not ") + toString(technique);
+  if (source != ControlSource::CameraDepth) return "a point light's faces reduce the camera depth (--control depth)";
+  if (reduction == Reduction::Cpu) return "a point light's faces are reduced on the GPU (--reduce gpu)";
   return {};
 }
 
@@ -113,13 +124,17 @@ Scene SceneOptions::makeScene() const {
   }
   if (camera) built->cameraPath = CameraPath({CameraKey{0.0, *camera}});
   if (sunDirection) built->sun.wsDirection = *sunDirection;
+  if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
   // Options this combination ignores, said once (bench makes the scene once per configuration).
   static std::set<std::string> ignored;
   auto sayIgnored = [](const std::string& line) {
     if (ignored.insert(line).second) log::warn(line);
   };
   if (copies != 1 && scene != "default") sayIgnored("--copies copies the default scene's architecture; '" + scene + "' ignores it");
-  if (sunDirection && lightType() == LightType::Spot) sayIgnored("--light-dir sets the sun; the spot light ignores it");
+  if (sunDirection && lightType() != LightType::Sun)
+    sayIgnored(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
+  if (pointPosition && lightType() != LightType::Point)
+    sayIgnored(std::string("--light-pos sets the point light; the ") + toString(lightType()) + " ignores it");
   return std::move(*built);
 }
 
@@ -138,6 +153,12 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       ->check(integerRange(1, kMaxLayers))
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
+    if (options.lightType() == LightType::Point) {
+      if (const std::string problem = pointLightProblem(technique, options.fit.partitions, options.fit.source, options.fit.reduction);
+          !problem.empty())
+        throw CLI::ValidationError("--light", problem);
+      return;
+    }
     if (const std::string problem = partitionProblem(technique, options.fit.partitions, options.fit.reduction);
         !problem.empty())
       throw CLI::ValidationError("--partitions", problem);
@@ -212,8 +233,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   command.add_flag("--allow-outside-paths", o.allowOutsidePaths,
                    "Scene files: let model, buffer and image paths leave the file's folder (absolute, or climbing "
                    "out with ..); refused by default");
-  command.add_option("--light", o.light, "Light that casts the shadow: sun (orthographic) or spot (perspective)")
-      ->check(CLI::IsMember({"sun", "spot"}))
+  command.add_option("--light", o.light,
+                     "Light that casts the shadow: sun (orthographic), spot (perspective) or point (six cube faces, "
+                     "K = 6 layers)")
+      ->check(CLI::IsMember({"sun", "spot", "point"}))
       ->capture_default_str();
   command
       .add_option_function<std::string>(
@@ -287,6 +310,23 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             o.sunDirection = glm::vec3(wide / length);
           },
           "Direction the sun's light travels, X,Y,Z (e.g. 0,-1,0 straight down)");
+  command
+      .add_option_function<std::string>(
+          "--light-pos",
+          [&o](const std::string& value) {
+            static const std::regex pattern(R"(([^,]+),([^,]+),([^,]+))");
+            std::smatch m;
+            glm::dvec3 p(0.0);
+            try {
+              if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
+              for (int k = 0; k < 3; ++k) p[k] = parseFiniteFloat(m[k + 1]);
+            } catch (const std::exception&) {
+              throw CLI::ValidationError("--light-pos", "expected X,Y,Z, got '" + value + "'");
+            }
+            if (!(glm::length(p) <= 1e6)) throw CLI::ValidationError("--light-pos", "must lie within 1e6 of the origin");
+            o.pointPosition = p;
+          },
+          "Where the point light sits, X,Y,Z in the scene's coordinates (default: the scene's lamp)");
   // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
   auto choice = [&command](const char* name, const char* help, auto& target) {
     using Enum = std::remove_reference_t<decltype(target)>;

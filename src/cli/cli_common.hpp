@@ -44,6 +44,8 @@ struct SceneOptions {
   std::optional<CameraPose> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
   std::optional<glm::vec3> sunDirection;
+  // --light-pos X,Y,Z replaces the point light's position (in the scene's own coordinates).
+  std::optional<glm::dvec3> pointPosition;
   // The fitting options, the bias and the layer blend (technique, layers, resolution and filter
   // are set per command or per technique entry).
   LightFitSettings fit;
@@ -51,7 +53,7 @@ struct SceneOptions {
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;
-  LightType lightType() const { return light == "spot" ? LightType::Spot : LightType::Sun; }
+  LightType lightType() const { return *fromString<LightType>(light); }
   // RenderSettings with this size, light and fitting options, for a set of `partitions` layers.
   RenderSettings renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter = ShadowFilter{},
                                 int partitions = 1) const;
@@ -70,6 +72,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& options);
 // Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
 // reduction serves one), or empty when they can.
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
+// ... with a point light, whose set is its six cube faces: K 6 (or 1, read as 6), basic or
+// fit-visible, from the camera depth on the GPU; empty when it can be served.
+std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction);
 // Why `technique` cannot read `source` (fit-counted needs the camera depth), or empty.
 std::string sourceProblem(FitTechnique technique, ControlSource source);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted) and --partitions K (1..8), checked

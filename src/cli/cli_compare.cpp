@@ -337,11 +337,12 @@ CommandRunner addCompareCommand(CLI::App& app) {
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
-                        options->fit.reduction, options->fit.source);
+                        options->fit.reduction, options->fit.source, options->lightType());
   });
   addOutOption(*command, options->out);
   return [options]() {
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
+    options->specs = specsForLight(options->specs, options->lightType());
     return runCompare(*options);
   };
 }

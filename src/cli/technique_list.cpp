@@ -86,14 +86,26 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   return specs;
 }
 
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source) {
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source,
+                         LightType light) {
   for (const TechniqueSpec& spec : specs) {
+    if (light == LightType::Point) {
+      if (const std::string problem = pointLightProblem(spec.technique, spec.partitions, source, reduction); !problem.empty())
+        throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
+      continue;
+    }
     if (const std::string problem = sourceProblem(spec.technique, source); !problem.empty())
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
     if (const std::string problem = partitionProblem(spec.technique, spec.partitions, reduction);
         !problem.empty())
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
   }
+}
+
+std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light) {
+  if (light == LightType::Point)
+    for (TechniqueSpec& spec : specs) spec.partitions = 6;
+  return specs;
 }
 
 }  // namespace shadowfit::cli

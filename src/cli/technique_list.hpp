@@ -18,6 +18,11 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 // Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
 // `reduction` (see partitionProblem: basic with K > 1, the CPU reduction with K > 1).
 // ... and when fit-counted is listed with --control texture.
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source);
+// With a point light: pointLightProblem instead of partitionProblem.
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source,
+                         LightType light);
+
+// The specs as `light` serves them: a point light's sets are its six faces (K = 6).
+std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light);
 
 }  // namespace shadowfit::cli

@@ -68,9 +68,13 @@ gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene) {
+  settings_.fit.cubeFaces = settings.light == LightType::Point;
+  if (settings_.fit.cubeFaces) settings_.fit.partitions = 6;
+  if (settings_.fit.cubeFaces && settings_.casterPass == CasterPass::Culled)
+    throw std::invalid_argument("--caster-pass culled serves the sun and the spot; a point light draws per layer or layered");
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-  const int resolution = settings.fit.shadowResolution;
+  const int resolution = settings_.fit.shadowResolution;
   if (resolution > maxTexture || settings.width > maxTexture || settings.height > maxTexture)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
   fitter_ = std::make_unique<LightFitter>(settings_.fit);
@@ -156,7 +160,8 @@ void Renderer::render(double time) {
 
   FrameUniforms u{};
   u.wsCameraPosition = glm::vec4(camera_.wsEye, 1.0f);
-  u.wsLightDirection = glm::vec4(glm::normalize(light.wsDirection), light.type == LightType::Sun ? 0.0f : 1.0f);
+  const float lightKind = light.type == LightType::Sun ? 0.0f : light.type == LightType::Spot ? 1.0f : 2.0f;
+  u.wsLightDirection = glm::vec4(glm::normalize(light.wsDirection), lightKind);
   u.wsLightPosition = glm::vec4(light.wsPosition, 1.0f);
   u.lightRadiance = glm::vec4(light.color * light.intensity, 0.0f);
   u.spotCosines = glm::vec4(std::cos(light.innerHalfAngle), std::cos(light.outerHalfAngle), 0.0f, 0.0f);

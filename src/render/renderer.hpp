@@ -28,6 +28,8 @@ namespace shadowfit {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
+  // The light that casts the shadow. A point light's set is always its six cube faces: the
+  // renderer sets fit.cubeFaces and fit.partitions = 6 for it.
   LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
   // Technique and everything the library owns: shadow resolution, filter, bias, layers.

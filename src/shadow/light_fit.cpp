@@ -12,16 +12,23 @@ namespace {
 constexpr float kDepthMarginOfRange = 0.01f;
 }  // namespace
 
-const char* toString(LightType type) {
-  switch (type) {
-    case LightType::Sun: return "sun";
-    case LightType::Spot: return "spot";
-    case LightType::Point: return "point";
+glm::vec3 cubeFaceView(const glm::vec3& d, int face) {
+  const float s = face % 2 == 0 ? 1.0f : -1.0f;
+  switch (face / 2) {
+    case 0: return {s * d.z, d.y, -s * d.x};
+    case 1: return {s * d.x, d.z, -s * d.y};
+    default: return {-s * d.x, d.y, -s * d.z};
   }
-  return "sun";
+}
+
+int cubeFaceOf(const glm::vec3& d) {
+  const glm::vec3 a = glm::abs(d);
+  const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  return 2 * axis + (d[axis] < 0.0f ? 1 : 0);
 }
 
 glm::mat4 lightViewMatrix(const Light& light, const glm::vec3& wsCenter, float radius) {
+  if (light.type == LightType::Point) return glm::translate(glm::mat4(1.0f), -light.wsPosition);
   const glm::vec3 direction = glm::normalize(light.wsDirection);
   // lookAt needs an up vector that is not parallel to the view direction.
   const glm::vec3 up = std::abs(direction.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
@@ -59,6 +66,23 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     fit.clipFromLight = glm::orthoRH_ZO(lo.x, hi.x, lo.y, hi.y, fit.nearPlane, fit.farPlane);
     fit.texelSizeAt0 = std::max(hi.x - lo.x, hi.y - lo.y) / texels;
     fit.texelSizePerDistance = 0.0f;
+  } else if (light.type == LightType::Point) {
+    // A face's view depth of a point it holds is the largest component of the light-centred
+    // position; over the box that runs from its L-infinity distance to the light (0 inside) to
+    // its farthest corner's.
+    const glm::vec3 gap = glm::max(glm::max(bounds.min - light.wsPosition, light.wsPosition - bounds.max), glm::vec3(0.0f));
+    const float nearest = std::max({gap.x, gap.y, gap.z});
+    const glm::vec3 reach = glm::max(glm::abs(bounds.min - light.wsPosition), glm::abs(bounds.max - light.wsPosition));
+    const float farthest = std::max({reach.x, reach.y, reach.z});
+    const float margin = kDepthMarginOfRange * std::max(farthest - nearest, 0.0f) + minExtent;
+    fit.farPlane = std::max(farthest + margin, 2.0f * minExtent);
+    fit.nearPlane = std::clamp(nearest - margin, fit.farPlane * 1e-3f, fit.farPlane - minExtent);
+    const float tanHalf = 1.0f / (1.0f - 2.0f * kCubeSeamTexels / std::max(texels, 4.0f * kCubeSeamTexels));
+    fit.clipFromLight = glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, fit.nearPlane, fit.farPlane);
+    fit.texelSizeAt0 = 0.0f;
+    fit.texelSizePerDistance = 2.0f * tanHalf / texels;
+    fit.perspective = true;
+    fit.cubeFaces = true;
   } else {
     // Distances along the view axis (-z in light space).
     const float farthest = -lsBounds.min.z;

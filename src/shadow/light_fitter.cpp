@@ -200,10 +200,12 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.baseTexel = glm::vec4(sceneFit.texelSizeAt0, sceneFit.texelSizePerDistance, 0.0f, 0.0f);
   const glm::mat4& c = cameraClipFromWorld;
   g.cameraDepthRow = glm::vec4(c[0][3], c[1][3], c[2][3], c[3][3]);
-  g.layerParams = glm::vec4(static_cast<float>(layers), static_cast<float>(resolution), 0.0f, 0.0f);
+  g.layerParams = glm::vec4(static_cast<float>(layers), static_cast<float>(resolution), sceneFit.cubeFaces ? 1.0f : 0.0f, 0.0f);
+  // A point light's faces are each a scene fit of their own: all in use.
+  const std::size_t identities = sceneFit.cubeFaces ? static_cast<std::size_t>(layers) : 1;
   for (std::size_t k = 0; k < kMaxLayers; ++k) {
-    g.cropScale[k] = k == 0 ? glm::vec4(1.0f) : glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
-    g.cropBias[k] = k == 0 ? glm::vec4(0.0f) : glm::vec4(2.0f, 2.0f, 0.0f, 0.0f);
+    g.cropScale[k] = k < identities ? glm::vec4(1.0f) : glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+    g.cropBias[k] = k < identities ? glm::vec4(0.0f) : glm::vec4(2.0f, 2.0f, 0.0f, 0.0f);
   }
   return g;
 }
@@ -236,8 +238,19 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     throw std::invalid_argument("LightFitter: bad shadow resolution or coarse divisor");
   if (settings.partitions < 1 || settings.partitions > kMaxLayers)
     throw std::invalid_argument("LightFitter: partitions must be 1.." + std::to_string(kMaxLayers));
-  if (settings.partitions > 1 && settings.technique == FitTechnique::SceneBounds)
+  if (settings.cubeFaces) {
+    if (settings.partitions != 6) throw std::invalid_argument("LightFitter: a point light's set has 6 layers, one per cube face");
+    if (settings.technique == FitTechnique::Cascades || settings.technique == FitTechnique::CountedPixels)
+      throw std::invalid_argument("LightFitter: a point light serves basic, fit-visible and fit-shadowed");
+    if (settings.source != ControlSource::CameraDepth || settings.reduction == Reduction::Cpu)
+      throw std::invalid_argument("LightFitter: a point light's faces reduce the camera depth on the GPU");
+    if (settings.technique == FitTechnique::ShadowedPixels)
+      throw std::invalid_argument("LightFitter: fit-shadowed does not serve a point light yet");
+    if (settings.outside == OutsideFit::CoarseMap)
+      throw std::invalid_argument("LightFitter: a point light's lookups outside the fit count as lit (OutsideFit::Lit)");
+  } else if (settings.partitions > 1 && settings.technique == FitTechnique::SceneBounds) {
     throw std::invalid_argument("LightFitter: basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed");
+  }
   if (settings.technique == FitTechnique::CountedPixels && settings.source != ControlSource::CameraDepth)
     throw std::invalid_argument("LightFitter: fit-counted reduces the camera depth (ControlSource::CameraDepth)");
   if (settings.partitions > 1 && settings.reduction == Reduction::Cpu && analysesView())
@@ -269,7 +282,8 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   if (!analysesView()) return;
 
   std::string defines = bindingDefines(settings.bindings) + "#define SHADOWFIT_LAYERS " + std::to_string(settings.partitions) + "\n";
-  if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
+  if (settings.cubeFaces) defines += "#define SHADOWFIT_CUBE_FACES 1\n";
+  else if (settings.partitions > 1 && layout() != PartitionLayout::Depth) defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (settings.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (settings.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
   defines += keepTestDefines();
@@ -277,7 +291,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   s.reduce = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines);
   if (settings.source == ControlSource::CameraDepth)
     s.reduceWriting = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
-  if (settings.partitions > 1)
+  if (settings.partitions > 1 && !settings.cubeFaces)  // the faces need no depth range to split
     s.reduceRange = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/reduce.comp"}}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
   s.fit = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/fit.comp"}}, bindingDefines(settings.bindings));
 }
@@ -323,6 +337,7 @@ void LightFitter::createKeepMaps() {
 // map of the same memory (sqrt(K) RES per side): S' decides which pixels a layer serves, and a
 // coarser one leaves more shadowed pixels to no layer.
 PartitionLayout LightFitter::layout() const {
+  if (settings_.cubeFaces) return PartitionLayout::Depth;  // one layer per face, nothing to choose
   if (settings_.layout != PartitionLayout::Auto) return settings_.layout;
   return keepsShadowedOnly() ? PartitionLayout::Adaptive : PartitionLayout::Depth;
 }
@@ -356,6 +371,9 @@ CropSettings LightFitter::cropSettings() const {
 }
 
 void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
+  if (sceneFit.cubeFaces != settings_.cubeFaces)
+    throw std::invalid_argument(sceneFit.cubeFaces ? "LightFitter: a point light's scene fit needs LightFitSettings::cubeFaces"
+                                                   : "LightFitter: cubeFaces needs a point light's scene fit");
   FittedLightGpu g = sceneFitLight(sceneFit, cameraClipFromWorld, settings_.partitions, settings_.shadowResolution,
                                    settings_, coarseTexelScale());
   if (settings_.technique == FitTechnique::Cascades) {

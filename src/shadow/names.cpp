@@ -27,6 +27,7 @@ constexpr Named<LightDepth> kLightDepths[] = {{LightDepth::Projective, "projecti
 constexpr Named<OutsideFit> kOutside[] = {{OutsideFit::Lit, "lit"}, {OutsideFit::CoarseMap, "coarse"}};
 constexpr Named<KeepTest> kKeepTests[] = {{KeepTest::Neighbourhood, "nine"}, {KeepTest::MinMap, "min-map"}};
 constexpr Named<Stabilize> kStabilize[] = {{Stabilize::Off, "off"}, {Stabilize::Snap, "snap"}};
+constexpr Named<LightType> kLights[] = {{LightType::Sun, "sun"}, {LightType::Spot, "spot"}, {LightType::Point, "point"}};
 constexpr Named<PartitionLayout> kLayouts[] = {{PartitionLayout::Depth, "depth"},
                                                {PartitionLayout::LightTiles, "tiles"},
                                                {PartitionLayout::Adaptive, "adaptive"},
@@ -41,6 +42,7 @@ std::span<const Named<OutsideFit>> table(OutsideFit) { return kOutside; }
 std::span<const Named<PartitionLayout>> table(PartitionLayout) { return kLayouts; }
 std::span<const Named<KeepTest>> table(KeepTest) { return kKeepTests; }
 std::span<const Named<Stabilize>> table(Stabilize) { return kStabilize; }
+std::span<const Named<LightType>> table(LightType) { return kLights; }
 
 template <typename Enum>
 const char* nameOf(Enum value) {
@@ -60,6 +62,7 @@ const char* toString(OutsideFit value) { return nameOf(value); }
 const char* toString(PartitionLayout value) { return nameOf(value); }
 const char* toString(KeepTest value) { return nameOf(value); }
 const char* toString(Stabilize value) { return nameOf(value); }
+const char* toString(LightType value) { return nameOf(value); }
 
 template <typename Enum>
 std::optional<Enum> fromString(std::string_view name) {
@@ -87,6 +90,7 @@ SHADOWFIT_NAMED_ENUM(OutsideFit)
 SHADOWFIT_NAMED_ENUM(PartitionLayout)
 SHADOWFIT_NAMED_ENUM(KeepTest)
 SHADOWFIT_NAMED_ENUM(Stabilize)
+SHADOWFIT_NAMED_ENUM(LightType)
 #undef SHADOWFIT_NAMED_ENUM
 
 }  // namespace shadowfit

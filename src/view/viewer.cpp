@@ -142,8 +142,9 @@ void Viewer::onKey(int key, int action, int mods) {
       break;
     }
     case GLFW_KEY_L:
-      state_.settings.light = state_.settings.light == LightType::Sun ? LightType::Spot : LightType::Sun;
-      state_.dirty = true;
+      state_.setLight(state_.settings.light == LightType::Sun    ? LightType::Spot
+                      : state_.settings.light == LightType::Spot ? LightType::Point
+                                                                 : LightType::Sun);
       break;
     case GLFW_KEY_I: state_.settings.inset = !state_.settings.inset, state_.dirty = true; break;
     case GLFW_KEY_H: state_.overlay = state_.overlay == OverlayMode::TexelDensity ? OverlayMode::None : OverlayMode::TexelDensity; break;

@@ -153,9 +153,9 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   const char* resolutions[] = {"256", "512", "1024", "2048", "4096"};
   if (ImGui::Combo("shadow map (R)", &resolution, resolutions, 5))
     state.settings.fit.shadowResolution = kViewerShadowResolutions[static_cast<std::size_t>(resolution)], state.dirty = true;
-  int light = state.settings.light == LightType::Sun ? 0 : 1;
-  const char* lights[] = {"sun", "spot"};
-  if (ImGui::Combo("light (L)", &light, lights, 2)) state.settings.light = light == 0 ? LightType::Sun : LightType::Spot, state.dirty = true;
+  int light = static_cast<int>(state.settings.light);
+  const char* lights[] = {"sun", "spot", "point"};
+  if (ImGui::Combo("light (L)", &light, lights, 3)) state.setLight(static_cast<LightType>(light));
   if (ImGui::CollapsingHeader("fitting options and bias")) {
     // A combo over the names of an enum's values (the same names as the command line's).
     auto choice = [&state](const char* label, auto& target, const std::vector<std::string>& names, auto parse) {

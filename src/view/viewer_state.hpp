@@ -60,6 +60,23 @@ struct ViewerState {
     // The scene fit has one layer; cascades start at four.
     if (t == FitTechnique::SceneBounds) settings.fit.partitions = 1;
     else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
+    servePointLight();
+  }
+  void setLight(LightType light) {
+    if (settings.light != light) settings.light = light, dirty = true;
+    servePointLight();
+  }
+  // A point light's six faces serve basic and fit-visible, reduced from the camera depth on the
+  // GPU, cast per layer (the renderer makes the set six layers): other choices move there.
+  void servePointLight() {
+    if (settings.light != LightType::Point) return;
+    LightFitSettings& f = settings.fit;
+    if (f.technique != FitTechnique::SceneBounds && f.technique != FitTechnique::VisiblePixels)
+      f.technique = FitTechnique::VisiblePixels;
+    f.source = ControlSource::CameraDepth;
+    if (f.reduction == Reduction::Cpu) f.reduction = Reduction::GpuMultiGroup;
+    f.outside = OutsideFit::Lit;
+    if (settings.casterPass == CasterPass::Culled) settings.casterPass = CasterPass::PerLayer;
   }
   void setLayers(int count) {
     if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
