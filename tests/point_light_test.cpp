@@ -38,16 +38,22 @@ float seamDistance(const glm::vec3& d) {
 TEST(PointLight, EveryReceiverIsServedByTheOneFaceThatHoldsIt) {
   test::glContext();
   const Scene scene = makeDefaultScene();
-  for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels}) {
+  for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
     test::TracedRenderer traced(scene, pointSettings(technique));
     ASSERT_EQ(traced.renderer().fitter().layerCount(), 6);
     const test::TracedFrame f = traced.frame(3.0);
     std::array<int, 6> served{};
-    int receivers = 0, wrongFace = 0;
+    int receivers = 0, wrongFace = 0, unserved = 0;
     for (std::size_t i = 0; i < f.samples.position.size(); ++i) {
       if (!f.samples.isReceiver(i)) continue;
       ++receivers;
       const glm::vec3 d = glm::vec3(f.samples.position[i]) - scene.point.wsPosition;
+      if (technique == FitTechnique::ShadowedPixels && f.samples.shadow[i].z == 0.0f) {
+        // Left out of every face's fit because S' calls it clearly lit: it must read lit.
+        ++unserved;
+        ASSERT_EQ(f.samples.shadow[i].x, 1.0f) << "receiver " << i;
+        continue;
+      }
       ASSERT_EQ(f.samples.shadow[i].z, 1.0f) << "receiver " << i << " served by no face";
       const int layer = static_cast<int>(f.samples.shadow[i].w);
       ASSERT_GE(layer, 0);
@@ -57,6 +63,9 @@ TEST(PointLight, EveryReceiverIsServedByTheOneFaceThatHoldsIt) {
     }
     EXPECT_GT(receivers, 20000) << toString(technique);
     EXPECT_EQ(wrongFace, 0) << toString(technique);
+    if (technique == FitTechnique::ShadowedPixels) {
+      EXPECT_GT(unserved, 0) << "S' leaves the clearly lit out";
+    }
     int faces = 0;
     for (int n : served) faces += n > 0 ? 1 : 0;
     EXPECT_GE(faces, 5) << toString(technique) << ": the lamp among the columns lights the view through most faces";
@@ -109,7 +118,9 @@ TEST(PointLight, PerFaceBoundsEqualACpuReductionOfTheSamples) {
   EXPECT_GE(compared, 4);
   // The crops bound the boxes: every face with pixels is fitted, and tighter than the whole face.
   for (const LightLayer& layer : traced.renderer().fitter().readLayers())
-    if (layer.used && layer.bounds.count > 0) EXPECT_GE(std::min(layer.crop.scale.x, layer.crop.scale.y), 1.0f);
+    if (layer.used && layer.bounds.count > 0) {
+      EXPECT_GE(std::min(layer.crop.scale.x, layer.crop.scale.y), 1.0f);
+    }
 }
 
 // A 20 m ground, a lamp 3 m up at the origin and a flat box at 45 degrees below it toward +x: the
@@ -130,7 +141,8 @@ TEST(PointLight, ACasterAcrossASeamShadowsBothSides) {
   scene.point.wsPosition = {0.0f, 3.0f, 0.0f};
   scene.finalize();
   for (const auto& [technique, filter] : {std::pair{FitTechnique::SceneBounds, "point"}, std::pair{FitTechnique::VisiblePixels, "point"},
-                                          std::pair{FitTechnique::SceneBounds, "pcf5"}, std::pair{FitTechnique::VisiblePixels, "gauss9"}}) {
+                                          std::pair{FitTechnique::ShadowedPixels, "point"}, std::pair{FitTechnique::SceneBounds, "pcf5"},
+                                          std::pair{FitTechnique::VisiblePixels, "gauss9"}}) {
     RenderSettings settings = pointSettings(technique, 320, 240);
     settings.fit.filter = *ShadowFilter::parse(filter);  // a wide footprint next to the seam reads only its own face
     test::TracedRenderer traced(scene, settings);
@@ -141,8 +153,13 @@ TEST(PointLight, ACasterAcrossASeamShadowsBothSides) {
     for (std::size_t i = 0; i < errors.size(); ++i) {
       if (!f.samples.isReceiver(i)) continue;
       const glm::vec3 p(f.samples.position[i]);
-      const int face = static_cast<int>(f.samples.shadow[i].w);
-      ASSERT_TRUE(face == 1 || face == 3 || face == 0 || face == 4 || face == 5) << face;  // not the +y face
+      const glm::vec3 d = p - scene.point.wsPosition;
+      const int face = cubeFaceOf(d);
+      ASSERT_NE(face, 2) << "nothing visible lies above the lamp";
+      const int layer = static_cast<int>(f.samples.shadow[i].w);
+      // fit-shadowed leaves out what S' calls clearly lit (no layer, read lit).
+      ASSERT_TRUE(layer == face || (layer == -1 && technique == FitTechnique::ShadowedPixels) || seamDistance(d) < 1e-4f)
+          << layer << " " << face;
       const auto k = static_cast<std::size_t>(face);
       if (f.truth[i] == Truth::Shadowed && p.y < 0.01f) ++shadowed[k];
       if (f.truth[i] == Truth::Lit && p.y < 0.01f && std::abs(p.x - 3.0f) < 0.3f && std::abs(p.z) > 1.6f &&
@@ -210,7 +227,7 @@ TEST(PointLight, DegeneratePlacementsStayFinite) {
     Scene scene = makeDefaultScene();
     scene.cameraPath = CameraPath({CameraKey{0.0, camera}});
     scene.point.wsPosition = position;
-    for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels}) {
+    for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
       const std::string what = std::string(name) + " / " + toString(technique);
       RenderSettings settings = pointSettings(technique, 128, 72);
       settings.fit.depthRange = DepthRange::Tight;
@@ -237,21 +254,24 @@ TEST(PointLight, CompareMeasuresTheFacesAndRefusesWhatItDoesNotServe) {
   const std::string out = test::makeTempFolder("point-compare");
   const test::CommandResult r =
       test::runShadowfit({"compare", "--light", "point", "--size", "192x108", "--time", "3", "--techniques",
-                          "basic@256,fit-visible@6x256,basic@1024", "--out", out});
+                          "basic@256,fit-visible@6x256,fit-shadowed@256,basic@1024", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("light"), "point");
-  ASSERT_EQ(j.at("techniques").size(), 3u);
+  ASSERT_EQ(j.at("techniques").size(), 4u);
   for (const nlohmann::json& t : j["techniques"]) {
     EXPECT_EQ(t.at("partitions"), 6) << t.at("name");
-    EXPECT_EQ(t.at("served").get<double>(), 1.0) << t.at("name");
+    if (t.at("technique") != "fit-shadowed") {
+      EXPECT_EQ(t.at("served").get<double>(), 1.0) << t.at("name");
+    }
     EXPECT_GT(t.at("receivers").get<long>(), 5000) << t.at("name");
   }
+  EXPECT_LT(j["techniques"][3].at("mismatch").get<double>(), j["techniques"][0].at("mismatch").get<double>());
   EXPECT_LT(j["techniques"][2].at("mismatch").get<double>(), j["techniques"][0].at("mismatch").get<double>());
   for (const auto& [techniques, expected] :
-       {std::pair{"csm@4x512", "a point light's set is its 6 cube faces"}, std::pair{"fit-counted@512", "serves basic and fit-visible"},
-        std::pair{"csm@512", "serves basic and fit-visible"}}) {
+       {std::pair{"csm@4x512", "a point light's set is its 6 cube faces"}, std::pair{"fit-counted@512", "serves basic, fit-visible and fit-shadowed"},
+        std::pair{"csm@512", "serves basic, fit-visible and fit-shadowed"}}) {
     const test::CommandResult bad = test::runShadowfit({"compare", "--light", "point", "--techniques", techniques, "--out", out});
     EXPECT_EQ(bad.exitCode, 2) << techniques;
     EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;

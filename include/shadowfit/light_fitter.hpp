@@ -167,7 +167,8 @@ struct LightFitSettings {
   int partitions = 1;
   /// The set is a point light's six cube faces (LightType::Point; the scene fit from
   /// fitToSceneBounds): partitions is 6 and layer k is face k; SceneBounds, VisiblePixels and
-  /// ShadowedPixels serve it, from the camera depth (ControlSource::CameraDepth).
+  /// ShadowedPixels serve it, from the camera depth on the GPU, with OutsideFit::Lit; S' is then
+  /// an atlas of six faces (coarseSize()).
   bool cubeFaces = false;
   float splitLambda = 0.5f;  ///< Cascades: the practical split's blend of log and uniform
   PartitionLayout layout = PartitionLayout::Auto;  ///< fit-visible / fit-shadowed with partitions > 1
@@ -236,10 +237,13 @@ class LightFitter {
   unsigned coarseLightBuffer() const;
   /// S''s depth-only framebuffer (fit-shadowed; 0 otherwise).
   unsigned coarseFramebuffer() const;
-  /// S''s depth texture (GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F).
+  /// S''s depth texture (GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, coarseSize()): for a point light
+  /// an atlas of its six faces, 3 across and 2 down (face k at column k % 3, row k / 3).
   unsigned coarseMap() const;
-  /// S''s side in texels (also fit-counted's grid's).
+  /// S''s side in texels (per face for a point light; also fit-counted's grid's).
   int coarseResolution() const;
+  /// S''s size in texels: coarseResolution() square, or 3 x 2 faces of it for a point light.
+  glm::ivec2 coarseSize() const;
   /// fit-counted: how many grid cells a pair cell's nearest depth reaches (coarseResolution() / 32,
   /// a square of that radius: the camera sees about half of each caster's light-space footprint).
   int casterSpreadCells() const;

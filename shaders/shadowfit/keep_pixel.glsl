@@ -21,8 +21,12 @@ bool shadowfitLightReaches(ShadowfitBaseLight b) {
 bool shadowfitKeepPixel(ShadowfitBaseLight b) {
   if (!shadowfitLightReaches(b)) return false;
 #ifdef SHADOWFIT_FIT_SHADOWED
+  // A point light's S' is an atlas of its six faces, 3 across and 2 down; the neighbourhood may
+  // reach into the next face's tile at a tile's edge, which only keeps more pixels.
   ivec2 size = textureSize(shadowfitCoarseDepth, 0);
-  ivec2 texel = ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(size)));
+  ivec2 tile = shadowfitIsCube() ? size / ivec2(3, 2) : size;
+  ivec2 origin = shadowfitIsCube() ? ivec2(b.face % 3, b.face / 3) * tile : ivec2(0);
+  ivec2 texel = origin + clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(tile))), ivec2(0), tile - 1);
   float tolerance = shadowfitKeepTolerance(b.distance);
 #ifdef SHADOWFIT_KEEP_MIN_MAP
   float nearest = texelFetch(shadowfitCoarseDepth, clamp(texel, ivec2(0), size - 1), 0).r;

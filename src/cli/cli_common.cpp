@@ -87,8 +87,9 @@ std::string partitionProblem(FitTechnique technique, int partitions, Reduction r
 std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction) {
   if (partitions != 1 && partitions != 6)
     return "a point light's set is its 6 cube faces (K = 6, or leave K out), got " + std::to_string(partitions);
-  if (technique != FitTechnique::SceneBounds && technique != FitTechnique::VisiblePixels)
-    return std::string("a point light serves basic and fit-visible, not ") + toString(technique);
+  if (technique != FitTechnique::SceneBounds && technique != FitTechnique::VisiblePixels &&
+      technique != FitTechnique::ShadowedPixels)
+    return std::string("a point light serves basic, fit-visible and fit-shadowed, not ") + toString(technique);
   if (source != ControlSource::CameraDepth) return "a point light's faces reduce the camera depth (--control depth)";
   if (reduction == Reduction::Cpu) return "a point light's faces are reduced on the GPU (--reduce gpu)";
   return {};

@@ -72,8 +72,8 @@ void addSceneOptions(CLI::App& command, SceneOptions& options);
 // Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
 // reduction serves one), or empty when they can.
 std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
-// ... with a point light, whose set is its six cube faces: K 6 (or 1, read as 6), basic or
-// fit-visible, from the camera depth on the GPU; empty when it can be served.
+// ... with a point light, whose set is its six cube faces: K 6 (or 1, read as 6), basic,
+// fit-visible or fit-shadowed, from the camera depth on the GPU; empty when it can be served.
 std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction);
 // Why `technique` cannot read `source` (fit-counted needs the camera depth), or empty.
 std::string sourceProblem(FitTechnique technique, ControlSource source);

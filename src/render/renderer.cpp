@@ -201,7 +201,6 @@ void Renderer::render(double time) {
 void Renderer::coarsePass() {
   // S' (thesis §3.2): the scene fit, uncropped, at a quarter of the resolution.
   glBindFramebuffer(GL_FRAMEBUFFER, fitter_->coarseFramebuffer());
-  glViewport(0, 0, fitter_->coarseResolution(), fitter_->coarseResolution());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -210,8 +209,15 @@ void Renderer::coarsePass() {
   glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->coarseLightBuffer());
   const GLuint coarseStatic = coarseStatic_ ? coarseStatic_.id() : shadowStatic_.id();
   const GLuint coarseSkinned = coarseSkinned_ ? coarseSkinned_.id() : shadowSkinned_.id();
-  for (GLuint program : {coarseStatic, coarseSkinned}) glProgramUniform1i(program, kCasterLayerLocation, 0);
-  drawScene(coarseStatic, coarseSkinned, glm::mat4(1.0f));
+  // A point light's S' is an atlas of its six faces: each drawn into its tile (the clip volume
+  // keeps it there).
+  const int faces = settings_.fit.cubeFaces ? 6 : 1;
+  const int side = fitter_->coarseResolution();
+  for (int k = 0; k < faces; ++k) {
+    glViewport(side * (k % 3), side * (k / 3), side, side);
+    for (GLuint program : {coarseStatic, coarseSkinned}) glProgramUniform1i(program, kCasterLayerLocation, k);
+    drawScene(coarseStatic, coarseSkinned, glm::mat4(1.0f));
+  }
 }
 
 void Renderer::prePass() {

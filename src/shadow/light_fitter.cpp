@@ -244,8 +244,6 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
       throw std::invalid_argument("LightFitter: a point light serves basic, fit-visible and fit-shadowed");
     if (settings.source != ControlSource::CameraDepth || settings.reduction == Reduction::Cpu)
       throw std::invalid_argument("LightFitter: a point light's faces reduce the camera depth on the GPU");
-    if (settings.technique == FitTechnique::ShadowedPixels)
-      throw std::invalid_argument("LightFitter: fit-shadowed does not serve a point light yet");
     if (settings.outside == OutsideFit::CoarseMap)
       throw std::invalid_argument("LightFitter: a point light's lookups outside the fit count as lit (OutsideFit::Lit)");
   } else if (settings.partitions > 1 && settings.technique == FitTechnique::SceneBounds) {
@@ -272,7 +270,7 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
   glSamplerParameteri(s.rawNearest.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
   if (needsCoarsePass()) {
     s.coarseMap = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(s.coarseMap.id(), 1, GL_DEPTH_COMPONENT32F, coarseResolution(), coarseResolution());
+    glTextureStorage2D(s.coarseMap.id(), 1, GL_DEPTH_COMPONENT32F, coarseSize().x, coarseSize().y);
     s.coarseFramebuffer = gl::createFramebuffer();
     glNamedFramebufferTexture(s.coarseFramebuffer.id(), GL_DEPTH_ATTACHMENT, s.coarseMap.id(), 0);
     glNamedFramebufferDrawBuffer(s.coarseFramebuffer.id(), GL_NONE);
@@ -305,9 +303,9 @@ void LightFitter::createKeepMaps() {
   const bool counted = settings_.technique == FitTechnique::CountedPixels;
   if (usesKeepMinMap()) {
     // fit-counted's map is one texel per spread block; the keep test reads either size.
-    const int mapSide = counted ? spreadBlocks() : coarseResolution();
+    const glm::ivec2 mapSize = counted ? glm::ivec2(spreadBlocks()) : coarseSize();
     s.coarseMin = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, mapSide, mapSide);
+    glTextureStorage2D(s.coarseMin.id(), 1, GL_R32F, mapSize.x, mapSize.y);
     const gl::ShaderLibrary shaders;
     const std::string bindings = bindingDefines(settings_.bindings);
     const gl::ShaderStage minPass{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"};
@@ -343,8 +341,13 @@ PartitionLayout LightFitter::layout() const {
 }
 
 int LightFitter::coarseResolution() const {
+  // A point light's S' is six faces, each the set's face over the divisor: the same share.
+  if (settings_.cubeFaces) return std::max(16, settings_.shadowResolution / settings_.coarseDivisor);
   const double side = static_cast<double>(settings_.shadowResolution) * std::sqrt(static_cast<double>(settings_.partitions));
   return std::max(16, static_cast<int>(std::lround(side / settings_.coarseDivisor)));
+}
+glm::ivec2 LightFitter::coarseSize() const {
+  return settings_.cubeFaces ? glm::ivec2(3, 2) * coarseResolution() : glm::ivec2(coarseResolution());
 }
 int LightFitter::casterSpreadCells() const { return std::max(kSpreadBlock, coarseResolution() / 32); }
 int LightFitter::spreadBlocks() const { return (coarseResolution() + kSpreadBlock - 1) / kSpreadBlock; }
@@ -390,7 +393,8 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   }
   glNamedBufferSubData(impl_->light.id(), 0, kCpuWrittenLightBytes, &g);
   // S' is the same scene fit, one layer, at a coarser resolution: texels `coarseDivisor` times larger.
-  FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, 1, coarseResolution(), settings_, coarseTexelScale());
+  FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, settings_.cubeFaces ? 6 : 1, coarseResolution(),
+                                        settings_, coarseTexelScale());
   coarse.baseTexel *= coarseTexelScale();
   glNamedBufferSubData(impl_->coarseLight.id(), 0, sizeof(coarse), &coarse);
   impl_->coarseMinReady = false;  // S' is about to be redrawn
@@ -410,23 +414,22 @@ void LightFitter::bindKeepTest() const {
   glBindSampler(b.coarseDepthUnit, s.rawNearest.id());
   if (!s.coarseMin) return;
   if (!s.coarseMinReady) {  // S' (or the grid) is complete by now: the map, once per frame
-    auto pass = [&](GLuint program, GLuint output, int side) {
-      const auto groups = static_cast<GLuint>((side + 7) / 8);
+    auto pass = [&](GLuint program, GLuint output, glm::ivec2 size) {
       glBindImageTexture(b.controlImageUnit, output, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
       glUseProgram(program);
-      glDispatchCompute(groups, groups, 1);
+      glDispatchCompute(static_cast<GLuint>((size.x + 7) / 8), static_cast<GLuint>((size.y + 7) / 8), 1);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     };
     if (s.casterGrid) {  // fit-counted: pair cells, block minima, spread along x, then along y
-      pass(s.coarseMinPass.id(), s.spreadScratch[0].id(), coarseResolution());
+      pass(s.coarseMinPass.id(), s.spreadScratch[0].id(), glm::ivec2(coarseResolution()));
       glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[0].id());
-      pass(s.spreadBlocks.id(), s.spreadScratch[1].id(), spreadBlocks());
+      pass(s.spreadBlocks.id(), s.spreadScratch[1].id(), glm::ivec2(spreadBlocks()));
       glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[1].id());
-      pass(s.spreadRows.id(), s.spreadScratch[2].id(), spreadBlocks());
+      pass(s.spreadRows.id(), s.spreadScratch[2].id(), glm::ivec2(spreadBlocks()));
       glBindTextureUnit(b.coarseDepthUnit, s.spreadScratch[2].id());
-      pass(s.spreadColumns.id(), s.coarseMin.id(), spreadBlocks());
+      pass(s.spreadColumns.id(), s.coarseMin.id(), glm::ivec2(spreadBlocks()));
     } else {
-      pass(s.coarseMinPass.id(), s.coarseMin.id(), coarseResolution());
+      pass(s.coarseMinPass.id(), s.coarseMin.id(), coarseSize());
     }
     s.coarseMinReady = true;
   }

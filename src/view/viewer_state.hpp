@@ -66,13 +66,14 @@ struct ViewerState {
     if (settings.light != light) settings.light = light, dirty = true;
     servePointLight();
   }
-  // A point light's six faces serve basic and fit-visible, reduced from the camera depth on the
-  // GPU, cast per layer (the renderer makes the set six layers): other choices move there.
+  // A point light's six faces serve basic, fit-visible and fit-shadowed, reduced from the camera
+  // depth on the GPU, cast per layer (the renderer makes the set six layers): other choices move
+  // to fit-shadowed.
   void servePointLight() {
     if (settings.light != LightType::Point) return;
     LightFitSettings& f = settings.fit;
-    if (f.technique != FitTechnique::SceneBounds && f.technique != FitTechnique::VisiblePixels)
-      f.technique = FitTechnique::VisiblePixels;
+    if (f.technique == FitTechnique::Cascades || f.technique == FitTechnique::CountedPixels)
+      f.technique = FitTechnique::ShadowedPixels;
     f.source = ControlSource::CameraDepth;
     if (f.reduction == Reduction::Cpu) f.reduction = Reduction::GpuMultiGroup;
     f.outside = OutsideFit::Lit;
