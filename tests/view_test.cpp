@@ -205,6 +205,34 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   EXPECT_GT(second, 500);
 }
 
+// L steps sun, spot, point: with the point light, P colours each receiver by the cube face that
+// serves it; the lamp among the columns lights the view through several faces.
+TEST(View, LightKeyReachesThePointLightWhoseFacesServeTheView) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-point");
+  std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n1 key l\n2 key l\n3 key p\n5 screenshot "
+                                        << folder << "/faces.png\n6 quit\n";
+  const test::CommandResult r = test::runShadowfit(
+      {"view", "--size", "480x270", "--time", "3", "--shadow-res", "256", "--script", folder + "/script.txt"},
+      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const test::RgbImage image = test::readRgb(folder + "/faces.png");
+  ASSERT_EQ(image.width, 480);
+  const int colours[6][3] = {{230, 60, 60}, {70, 190, 70}, {70, 110, 235}, {235, 200, 50}, {200, 80, 220}, {60, 200, 210}};
+  int facesSeen = 0;
+  for (const auto& c : colours) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const unsigned char* p = image.at(x, y);
+        auto close = [](int a, int b) { return std::abs(a - b) < 30 || std::abs(a - b * 55 / 100) < 20; };
+        n += close(p[0], c[0]) && close(p[1], c[1]) && close(p[2], c[2]) ? 1 : 0;
+      }
+    facesSeen += n > 300 ? 1 : 0;
+  }
+  EXPECT_GE(facesSeen, 4);
+}
+
 TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
   const std::string folder = test::makeTempFolder("view-flips");

@@ -69,23 +69,34 @@ class DepthThumbnail {
 
 void ViewerPanel::drawLightView(const ViewerState& state) {
   // The scene fit's light space as a square (its depth map where one exists), the fitted
-  // rectangle (crop T) outlined in it.
-  const float side = 120.0f;
+  // rectangle (crop T) outlined in it. A point light's six faces are six squares, 3 across and 2
+  // down as in its S' atlas (face k at column k % 3, row k / 3 from the bottom), each with its
+  // face's rectangle.
+  const bool cube = state.settings.light == LightType::Point;
+  const float side = cube ? 60.0f : 120.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 extent(origin.x + (cube ? 3.0f : 1.0f) * side, origin.y + (cube ? 2.0f : 1.0f) * side);
+  auto faceOrigin = [&](std::size_t k) {
+    return cube ? ImVec2(origin.x + static_cast<float>(k % 3) * side, origin.y + static_cast<float>(1 - k / 3) * side) : origin;
+  };
   ImDrawList* draw = ImGui::GetWindowDrawList();
   if (thumbnailValid_)  // the thumbnail's row 0 is the map's bottom: flip v
-    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(thumbnail_->texture())), origin,
-                   ImVec2(origin.x + side, origin.y + side), ImVec2(0, 1), ImVec2(1, 0));
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(thumbnail_->texture())), origin, extent,
+                   ImVec2(0, 1), ImVec2(1, 0));
   else
-    draw->AddRectFilled(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(40, 40, 48, 255));
-  draw->AddRect(origin, ImVec2(origin.x + side, origin.y + side), IM_COL32(160, 160, 160, 255));
+    draw->AddRectFilled(origin, extent, IM_COL32(40, 40, 48, 255));
+  for (std::size_t k = 0; k < (cube ? 6u : 1u); ++k) {
+    const ImVec2 o = faceOrigin(k);
+    draw->AddRect(o, ImVec2(o.x + side, o.y + side), IM_COL32(160, 160, 160, 255));
+  }
   const bool anyFitted =
       layers_ && std::any_of(layers_->begin(), layers_->end(), [](const LightLayer& l) { return l.used && l.crop.fitted; });
   if (anyFitted) {
     // fitted = scale * base + bias, so a crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
-    auto toPanel = [&](float ndc, bool vertical) {
+    auto toPanel = [&](float ndc, bool vertical, std::size_t k) {
       const float u = std::clamp(0.5f * ndc + 0.5f, 0.0f, 1.0f);
-      return vertical ? origin.y + (1.0f - u) * side : origin.x + u * side;
+      const ImVec2 o = faceOrigin(k);
+      return vertical ? o.y + (1.0f - u) * side : o.x + u * side;
     };
     std::string shares;
     for (std::size_t k = 0; k < layers_->size(); ++k) {
@@ -98,15 +109,16 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
       const float x0 = (-1.0f - crop.bias.x) / crop.scale.x, x1 = (1.0f - crop.bias.x) / crop.scale.x;
       const float y0 = (-1.0f - crop.bias.y) / crop.scale.y, y1 = (1.0f - crop.bias.y) / crop.scale.y;
       const glm::u8vec4 c = layers_->size() == 1 ? glm::u8vec4(255, 210, 60, 255) : kLayerColors[k % 8];
-      draw->AddRect(ImVec2(toPanel(x0, false), toPanel(y1, true)), ImVec2(toPanel(x1, false), toPanel(y0, true)),
+      draw->AddRect(ImVec2(toPanel(x0, false, k), toPanel(y1, true, k)), ImVec2(toPanel(x1, false, k), toPanel(y0, true, k)),
                     IM_COL32(c.x, c.y, c.z, 255), 0.0f, 0, 2.0f);
       std::snprintf(share, sizeof(share), "%.2f%%", 100.0 / (crop.scale.x * crop.scale.y));
       shares += share;
     }
-    ImGui::Dummy(ImVec2(side, side));
-    ImGui::Text("%s of the scene fit: %s", layers_->size() == 1 ? "fitted rectangle" : "layers", shares.c_str());
+    ImGui::Dummy(ImVec2(extent.x - origin.x, extent.y - origin.y));
+    ImGui::Text("%s of the scene fit: %s", layers_->size() == 1 ? "fitted rectangle" : cube ? "faces" : "layers",
+                shares.c_str());
   } else {
-    ImGui::Dummy(ImVec2(side, side));
+    ImGui::Dummy(ImVec2(extent.x - origin.x, extent.y - origin.y));
     ImGui::TextUnformatted(state.settings.fit.technique == FitTechnique::SceneBounds ? "basic: the whole scene fit"
                                                                                  : "no fit this frame (fallback)");
   }
@@ -137,8 +149,8 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   if (ImGui::Combo("technique", &technique, techniques.data(), static_cast<int>(techniques.size())))
     state.setTechnique(kViewerTechniques[static_cast<std::size_t>(technique)]);
   int partitions = static_cast<int>(indexOf(kViewerLayerCounts, state.settings.fit.partitions));
-  const char* partitionNames[] = {"1", "2", "4", "8"};
-  if (ImGui::Combo("layers (K)", &partitions, partitionNames, 4))
+  const char* partitionNames[] = {"1", "2", "4", "6", "8"};
+  if (ImGui::Combo("layers (K)", &partitions, partitionNames, 5))
     state.setLayers(kViewerLayerCounts[static_cast<std::size_t>(partitions)]);
   const std::vector<std::string> filters = ShadowFilter::names();
   int filter = static_cast<int>(std::find(filters.begin(), filters.end(), state.settings.fit.filter.name()) - filters.begin());
@@ -248,7 +260,9 @@ void ViewerPanel::prepare(Renderer& renderer, const ViewerState& state) {
   // Behind the rectangles, a map of the whole scene fit where one exists: S' (fit-shadowed) or
   // basic's own map; fit-visible and csm render none.
   const bool coarse = renderer.fitter().needsCoarsePass();
-  if (coarse || state.settings.fit.technique == FitTechnique::SceneBounds) {
+  // (A point light's basic draws six faces: no one map to show behind them.)
+  const bool basicMap = state.settings.fit.technique == FitTechnique::SceneBounds && state.settings.light != LightType::Point;
+  if (coarse || basicMap) {
     if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
     thumbnail_->draw(coarse ? renderer.fitter().coarseMap() : renderer.shadowMapTexture(), coarse);
     thumbnailValid_ = true;

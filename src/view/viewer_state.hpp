@@ -21,7 +21,7 @@ inline constexpr std::array<int, 5> kViewerShadowResolutions = {256, 512, 1024, 
 inline constexpr std::array<FitTechnique, 5> kViewerTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
                                                                  FitTechnique::ShadowedPixels, FitTechnique::Cascades,
                                                                  FitTechnique::CountedPixels};
-inline constexpr std::array<int, 4> kViewerLayerCounts = {1, 2, 4, 8};
+inline constexpr std::array<int, 5> kViewerLayerCounts = {1, 2, 4, 6, 8};  // 6: a point light's faces
 inline constexpr std::size_t kViewerGraphFrames = 180;
 
 enum class OverlayMode { None, TexelDensity, Partition, Error };
@@ -58,12 +58,14 @@ struct ViewerState {
   void setTechnique(FitTechnique t) {
     if (settings.fit.technique != t) settings.fit.technique = t, dirty = true;
     // The scene fit has one layer; cascades start at four.
-    if (t == FitTechnique::SceneBounds) settings.fit.partitions = 1;
+    if (t == FitTechnique::SceneBounds && settings.light != LightType::Point) settings.fit.partitions = 1;
     else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
     servePointLight();
   }
   void setLight(LightType light) {
     if (settings.light != light) settings.light = light, dirty = true;
+    // Leaving a point light's six faces: the scene fit has one layer again.
+    if (light != LightType::Point && settings.fit.technique == FitTechnique::SceneBounds) settings.fit.partitions = 1;
     servePointLight();
   }
   // A point light's six faces serve basic, fit-visible and fit-shadowed, reduced from the camera
@@ -77,9 +79,11 @@ struct ViewerState {
     f.source = ControlSource::CameraDepth;
     if (f.reduction == Reduction::Cpu) f.reduction = Reduction::GpuMultiGroup;
     f.outside = OutsideFit::Lit;
+    f.partitions = 6;
     if (settings.casterPass == CasterPass::Culled) settings.casterPass = CasterPass::PerLayer;
   }
   void setLayers(int count) {
+    if (settings.light == LightType::Point) return;  // always its six faces
     if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
     if (settings.fit.partitions != count) settings.fit.partitions = count, dirty = true;
   }
