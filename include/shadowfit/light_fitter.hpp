@@ -6,12 +6,15 @@
 /// A fitter serves a shadow-map set of settings.partitions layers (one GL_TEXTURE_2D_ARRAY of K
 /// layers of res^2, which the engine owns; K = 1 is the thesis' single map): every layer has its
 /// own crop T in the light buffer (include/shadowfit/partitions.hpp says how the view is split).
+/// A point light's set is its six cube faces (LightFitSettings::cubeFaces; layer k is face k).
 ///
 /// Per frame (README, "Using the library in an engine"):
 ///   fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
 ///   if (fitter.needsCoarsePass()) {            // fit-shadowed: S', the scene fit, coarser
 ///     bind fitter.coarseFramebuffer(), viewport coarseResolution()^2, clear depth,
 ///     bind fitter.coarseLightBuffer() as GL_UNIFORM_BUFFER at bindings().lightBlock, draw the casters;
+///     (a point light, cubeFaces: six times, face k with viewport coarseResolution()^2 at column
+///     k % 3, row k / 3 of coarseSize(), the casters drawn as for layer k of the shadow pass)
 ///   }
 ///   fitter.fit(cameraDepthTexture, width, height);  // reduce + crop, on the GPU
 ///   shadow pass, for each layer k: bind fitter.lightBuffer() as GL_UNIFORM_BUFFER at
