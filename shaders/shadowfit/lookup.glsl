@@ -100,9 +100,9 @@ int shadowfitChooseFace(ShadowfitBaseLight b, out vec3 fitted) {
 // The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
 // answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
 // the footprint the choice kept; for a point light the receiver's cube face), -1 where none did:
-// receivers outside every layer count as lit,
-// or ask S' with OutsideFit::CoarseMap. With a blend band (LightFitSettings::layerBlend),
-// receivers near their layer's edge mix in the next finest layer that holds them.
+// receivers outside every layer count as lit, or ask S' with OutsideFit::CoarseMap. With a blend
+// band (LightFitSettings::layerBlend), receivers near their layer's edge mix in the next finest
+// layer that holds them.
 float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
   ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
   vec3 fitted;
