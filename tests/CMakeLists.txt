@@ -1,4 +1,9 @@
 find_package(GTest REQUIRED)
+# OpenSubdiv (libosd-dev): the exact limit surface subdiv_test.cpp holds the patches to. Debian 12's
+# OpenSubdivConfig.cmake names static libraries the package does not ship, so the shared library
+# and the headers are found directly.
+find_library(OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
 include(GoogleTest)
 
 # glTF files made in code: the tests' samples, the fuzzer's seed corpus, the load-time file.
@@ -31,11 +36,13 @@ add_executable(shadowfit_tests
   filter_test.cpp
   grid_phase_test.cpp
   point_light_test.cpp
+  subdiv_test.cpp
   bench_test.cpp)
 pkg_check_modules(WEBP_DEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # reads back the report's animations
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB
-                                              PkgConfig::WEBP_DEMUX nlohmann_json::nlohmann_json)
+                                              PkgConfig::WEBP_DEMUX nlohmann_json::nlohmann_json ${OSD_CPU_LIBRARY})
 target_include_directories(shadowfit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(shadowfit_tests SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
 target_compile_definitions(shadowfit_tests PRIVATE SHADOWFIT_EXECUTABLE="$<TARGET_FILE:shadowfit_cli>"
                                                   SHADOWFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(shadowfit_tests PRIVATE ${SHADOWFIT_WARNINGS})

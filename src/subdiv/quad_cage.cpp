@@ -1,0 +1,86 @@
+#include "subdiv/quad_cage.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace shadowfit::subdiv {
+namespace {
+
+std::uint64_t edgeKey(int from, int to) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) | static_cast<std::uint32_t>(to);
+}
+
+std::string edgeName(int a, int b) { return "edge " + std::to_string(a) + "-" + std::to_string(b); }
+
+}  // namespace
+
+CageTopology analyseCage(const QuadCage& cage) {
+  const int vertices = static_cast<int>(cage.positions.size());
+  const int faces = static_cast<int>(cage.quads.size());
+  if (faces == 0) throw std::invalid_argument("the cage has no faces");
+  // Every directed edge once: where it is (face, corner of its first vertex).
+  std::unordered_map<std::uint64_t, std::pair<int, int>> directed;
+  directed.reserve(static_cast<std::size_t>(4 * faces));
+  for (int f = 0; f < faces; ++f) {
+    const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
+    for (int c = 0; c < 4; ++c) {
+      if (q[c] < 0 || q[c] >= vertices)
+        throw std::invalid_argument("face " + std::to_string(f) + " names vertex " + std::to_string(q[c]) + " of " +
+                                    std::to_string(vertices));
+      for (int d = 0; d < c; ++d)
+        if (q[c] == q[d]) throw std::invalid_argument("face " + std::to_string(f) + " repeats vertex " + std::to_string(q[c]));
+    }
+    for (int c = 0; c < 4; ++c)
+      if (!directed.emplace(edgeKey(q[c], q[(c + 1) % 4]), std::pair{f, c}).second)
+        throw std::invalid_argument(edgeName(q[c], q[(c + 1) % 4]) +
+                                    " runs the same way in two faces (inconsistent orientation or a non-manifold edge)");
+  }
+
+  CageTopology t;
+  t.across.assign(static_cast<std::size_t>(faces), {});
+  t.acrossCorner.assign(static_cast<std::size_t>(faces), {});
+  t.valence.assign(static_cast<std::size_t>(vertices), 0);
+  t.edgeNeighbourSum.assign(static_cast<std::size_t>(vertices), glm::dvec3(0.0));
+  t.oppositeCornerSum.assign(static_cast<std::size_t>(vertices), glm::dvec3(0.0));
+  for (int f = 0; f < faces; ++f) {
+    const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
+    for (int c = 0; c < 4; ++c) {
+      const int v = q[c], next = q[(c + 1) % 4];
+      const auto other = directed.find(edgeKey(next, v));
+      if (other == directed.end())
+        throw std::invalid_argument(edgeName(v, next) + " is a boundary (one face): boundaries are not served yet");
+      const auto [g, cornerOfNext] = other->second;
+      t.across[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = g;
+      t.acrossCorner[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = (cornerOfNext + 1) % 4;  // v in g
+      // Each edge neighbour once (as the next corner of one face), each face's opposite corner once.
+      const auto vi = static_cast<std::size_t>(v);
+      ++t.valence[vi];
+      t.edgeNeighbourSum[vi] += cage.positions[static_cast<std::size_t>(next)];
+      t.oppositeCornerSum[vi] += cage.positions[static_cast<std::size_t>(q[(c + 2) % 4])];
+    }
+  }
+  // Every vertex's faces are one fan: walking across the edges around it returns after all of them.
+  std::vector<bool> walked(static_cast<std::size_t>(vertices), false);
+  for (int f = 0; f < faces; ++f) {
+    for (int c = 0; c < 4; ++c) {
+      const int v = cage.quads[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
+      if (walked[static_cast<std::size_t>(v)]) continue;
+      walked[static_cast<std::size_t>(v)] = true;
+      int steps = 0, g = f, k = c;
+      do {
+        const int nextFace = t.across[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
+        k = t.acrossCorner[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
+        g = nextFace;
+        ++steps;
+      } while ((g != f || k != c) && steps <= t.valence[static_cast<std::size_t>(v)]);
+      if (steps != t.valence[static_cast<std::size_t>(v)])
+        throw std::invalid_argument("vertex " + std::to_string(v) + "'s faces form more than one fan (a non-manifold vertex)");
+    }
+  }
+  for (int v = 0; v < vertices; ++v)
+    if (t.valence[static_cast<std::size_t>(v)] == 0) throw std::invalid_argument("vertex " + std::to_string(v) + " is in no face");
+  return t;
+}
+
+}  // namespace shadowfit::subdiv

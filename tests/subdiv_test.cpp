@@ -1,0 +1,219 @@
+// The ACC geometry patches (src/subdiv) against OpenSubdiv's exact Catmull-Clark limit surface:
+// exact where every corner is regular, corners on the limit everywhere, watertight shared edges,
+// and the cages the builder refuses.
+#include "subdiv/acc_patches.hpp"
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+namespace shadowfit::subdiv {
+namespace {
+
+using namespace OpenSubdiv;
+
+// OpenSubdiv's limit positions of the cage at (face, u, v) for quads (Ptex face = face index).
+struct Point {
+  glm::dvec3 p{0.0};
+  void Clear(void* = nullptr) { p = glm::dvec3(0.0); }
+  void AddWithWeight(const Point& src, double weight) { p += weight * src.p; }
+};
+
+std::unique_ptr<Far::TopologyRefiner> refinerOf(const QuadCage& cage) {
+  std::vector<int> sizes(cage.quads.size(), 4);
+  std::vector<Far::Index> indices;
+  for (const std::array<int, 4>& q : cage.quads) indices.insert(indices.end(), q.begin(), q.end());
+  Far::TopologyDescriptor descriptor;
+  descriptor.numVertices = static_cast<int>(cage.positions.size());
+  descriptor.numFaces = static_cast<int>(cage.quads.size());
+  descriptor.numVertsPerFace = sizes.data();
+  descriptor.vertIndicesPerFace = indices.data();
+  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+  return std::unique_ptr<Far::TopologyRefiner>(Factory::Create(descriptor, Factory::Options(Sdc::SCHEME_CATMARK, Sdc::Options())));
+}
+
+// One Catmull-Clark step of the cage (OpenSubdiv's): the same limit surface, its extraordinary
+// vertices now isolated among regular ones.
+QuadCage refinedOnce(const QuadCage& cage) {
+  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
+  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(1));
+  const Far::TopologyLevel& level = refiner->GetLevel(1);
+  std::vector<Point> coarse(cage.positions.size()), fine(static_cast<std::size_t>(level.GetNumVertices()));
+  for (std::size_t i = 0; i < coarse.size(); ++i) coarse[i].p = cage.positions[i];
+  Point* destination = fine.data();
+  Far::PrimvarRefinerReal<double>(*refiner).Interpolate(1, coarse.data(), destination);
+  QuadCage out;
+  for (const Point& p : fine) out.positions.push_back(p.p);
+  for (int f = 0; f < level.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray v = level.GetFaceVertices(f);
+    out.quads.push_back({v[0], v[1], v[2], v[3]});
+  }
+  return out;
+}
+
+std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs) {
+  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
+  refiner->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(8));
+  Far::LimitStencilTableFactoryReal<double>::LocationArrayVec locations(cage.quads.size());
+  for (std::size_t f = 0; f < cage.quads.size(); ++f) {
+    locations[f].ptexIdx = static_cast<int>(f);
+    locations[f].numLocations = static_cast<int>(us.size());
+    locations[f].s = us.data();
+    locations[f].t = vs.data();
+  }
+  std::unique_ptr<const Far::LimitStencilTableReal<double>> table(
+      Far::LimitStencilTableFactoryReal<double>::Create(*refiner, locations));
+  std::vector<Point> control(cage.positions.size());
+  for (std::size_t i = 0; i < control.size(); ++i) control[i].p = cage.positions[i];
+  std::vector<Point> out(static_cast<std::size_t>(table->GetNumStencils()));
+  table->UpdateValues(control.data(), out.data());
+  std::vector<glm::dvec3> positions;
+  for (const Point& p : out) positions.push_back(p.p);
+  return positions;
+}
+
+// A torus of m x n quads: every vertex has valence 4.
+QuadCage torus(int m, int n) {
+  QuadCage cage;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) {
+      const double a = glm::two_pi<double>() * i / m, b = glm::two_pi<double>() * j / n;
+      cage.positions.push_back({(2.0 + 0.7 * std::cos(b)) * std::cos(a), 0.7 * std::sin(b), (2.0 + 0.7 * std::cos(b)) * std::sin(a)});
+    }
+  auto at = [m, n](int i, int j) { return ((j + n) % n) * m + (i + m) % m; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) cage.quads.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+  return cage;
+}
+
+// A cube of 6 quads: every vertex has valence 3 (extraordinary).
+QuadCage cube() {
+  QuadCage cage;
+  for (int k = 0; k < 8; ++k) cage.positions.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
+  cage.quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  return cage;
+}
+
+// The sample grid per face.
+void grid(int n, std::vector<double>& us, std::vector<double>& vs) {
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      us.push_back(static_cast<double>(i) / n);
+      vs.push_back(static_cast<double>(j) / n);
+    }
+}
+
+TEST(AccPatches, RegularFacesAreTheExactLimitSurface) {
+  const QuadCage cage = torus(8, 6);
+  const std::vector<BezierPatch> patches = accGeometryPatches(cage);
+  ASSERT_EQ(patches.size(), cage.quads.size());
+  std::vector<double> us, vs;
+  grid(6, us, vs);
+  const std::vector<glm::dvec3> limit = limitPositions(cage, us, vs);
+  ASSERT_EQ(limit.size(), patches.size() * us.size());
+  double worst = 0.0;
+  for (std::size_t f = 0; f < patches.size(); ++f)
+    for (std::size_t k = 0; k < us.size(); ++k)
+      worst = std::max(worst, glm::length(patches[f].position(us[k], vs[k]) - limit[f * us.size() + k]));
+  EXPECT_LT(worst, 1e-5);
+  // Outward normals for counter-clockwise faces: the torus's centre line is inside.
+  const glm::dvec3 p = patches[0].position(0.5, 0.5);
+  EXPECT_GT(glm::dot(patches[0].normal(0.5, 0.5), p - 2.0 * glm::normalize(glm::dvec3(p.x, 0.0, p.z))), 0.0);
+}
+
+// The largest distance of the patches from the limit surface, and at the patches' corners.
+std::pair<double, double> worstErrors(const QuadCage& cage) {
+  const std::vector<BezierPatch> patches = accGeometryPatches(cage);
+  std::vector<double> us, vs;
+  grid(8, us, vs);
+  const std::vector<glm::dvec3> limit = limitPositions(cage, us, vs);
+  double worstCorner = 0.0, worst = 0.0;
+  for (std::size_t f = 0; f < patches.size(); ++f)
+    for (std::size_t k = 0; k < us.size(); ++k) {
+      const double error = glm::length(patches[f].position(us[k], vs[k]) - limit[f * us.size() + k]);
+      worst = std::max(worst, error);
+      const bool corner = (us[k] == 0.0 || us[k] == 1.0) && (vs[k] == 0.0 || vs[k] == 1.0);
+      if (corner) worstCorner = std::max(worstCorner, error);
+    }
+  return {worst, worstCorner};
+}
+
+// ACC approximates the limit where a face touches an extraordinary vertex. The cube's cage is the
+// worst case (every face has four valence-3 corners; its limit surface is about 1.7 m across):
+// measured 0.0275 m at most, 0.011 m at the face centres. One Catmull-Clark step isolates the
+// corners among regular vertices, as artists' cages mostly are, and halves the patches' size:
+// measured 0.0131 m, the error falling with the patches' size.
+TEST(AccPatches, ExtraordinaryCornersLieOnTheLimitAndFacesNearIt) {
+  const auto [cubeWorst, cubeCorner] = worstErrors(cube());
+  EXPECT_LT(cubeCorner, 1e-9);
+  EXPECT_GT(cubeWorst, 1e-6) << "the cube's patches cannot all be exact";
+  EXPECT_LT(cubeWorst, 0.03);
+  const auto [refinedWorst, refinedCorner] = worstErrors(refinedOnce(cube()));
+  EXPECT_LT(refinedCorner, 1e-9);
+  EXPECT_LT(refinedWorst, 0.6 * cubeWorst);
+}
+
+// Faces sharing an edge evaluate to the same points along it (from both sides, in each face's
+// own parameterisation): no cracks whatever the tessellation of the edge.
+TEST(AccPatches, SharedEdgesAreIdenticalFromBothSides) {
+  for (const QuadCage& cage : {cube(), torus(5, 4)}) {
+    const std::vector<BezierPatch> patches = accGeometryPatches(cage);
+    const CageTopology topology = analyseCage(cage);
+    // Edge k of a face runs from corner k to corner k + 1: u or v of 0 or 1.
+    auto onEdge = [](const BezierPatch& p, int k, double s) {
+      switch (k) {
+        case 0: return p.position(s, 0.0);
+        case 1: return p.position(1.0, s);
+        case 2: return p.position(1.0 - s, 1.0);
+        default: return p.position(0.0, 1.0 - s);
+      }
+    };
+    double worst = 0.0;
+    for (std::size_t f = 0; f < patches.size(); ++f)
+      for (int k = 0; k < 4; ++k) {
+        const auto g = static_cast<std::size_t>(topology.across[f][static_cast<std::size_t>(k)]);
+        const int cornerInG = topology.acrossCorner[f][static_cast<std::size_t>(k)];  // this edge's first vertex, in g
+        const int edgeInG = (cornerInG + 3) % 4;  // g runs the edge the other way: it ends at that corner
+        for (double s = 0.0; s <= 1.0; s += 0.125)
+          worst = std::max(worst, glm::length(onEdge(patches[f], k, s) - onEdge(patches[g], edgeInG, 1.0 - s)));
+      }
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
+TEST(AccPatches, CagesItCannotServeAreRefusedNamingWhy) {
+  auto message = [](const QuadCage& cage) {
+    try {
+      accGeometryPatches(cage);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  QuadCage open = cube();
+  open.quads.pop_back();
+  EXPECT_NE(message(open).find("is a boundary"), std::string::npos) << message(open);
+  QuadCage flipped = cube();
+  std::reverse(flipped.quads[0].begin(), flipped.quads[0].end());
+  EXPECT_NE(message(flipped).find("runs the same way in two faces"), std::string::npos) << message(flipped);
+  QuadCage badIndex = cube();
+  badIndex.quads[2][1] = 99;
+  EXPECT_NE(message(badIndex).find("names vertex 99 of 8"), std::string::npos) << message(badIndex);
+  QuadCage degenerate = cube();
+  degenerate.quads[1] = {4, 5, 5, 6};
+  EXPECT_NE(message(degenerate).find("repeats vertex 5"), std::string::npos) << message(degenerate);
+  QuadCage extra = cube();
+  extra.positions.push_back({5.0, 5.0, 5.0});
+  EXPECT_NE(message(extra).find("vertex 8 is in no face"), std::string::npos) << message(extra);
+  EXPECT_NE(message(QuadCage{}).find("no faces"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shadowfit::subdiv
