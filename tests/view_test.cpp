@@ -17,6 +17,18 @@
 namespace shadowfit {
 namespace {
 
+// Pixels of the layer overlay's colour (red, green, blue), lit or in its shadowed shade.
+int pixelsInLayerColour(const test::RgbImage& image, int red, int green, int blue) {
+  auto close = [](int a, int c) { return std::abs(a - c) < 30 || std::abs(a - c * 55 / 100) < 20; };
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      n += close(p[0], red) && close(p[1], green) && close(p[2], blue) ? 1 : 0;
+    }
+  return n;
+}
+
 TEST(ViewScript, ParsesEventsInFrameOrder) {
   const std::vector<ScriptEvent> events = parseInputScript(
       "# comment\n"
@@ -190,19 +202,9 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/layers.png");
   ASSERT_EQ(image.width, 480);
-  // Pixels in the first two layers' colours (lit or shadowed shade), both present in the view.
-  auto near = [](const unsigned char* p, int red, int green, int blue) {
-    auto close = [](int a, int c) { return std::abs(a - c) < 30 || std::abs(a - c * 55 / 100) < 20; };
-    return close(p[0], red) && close(p[1], green) && close(p[2], blue);
-  };
-  int first = 0, second = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      first += near(image.at(x, y), 230, 60, 60) ? 1 : 0;
-      second += near(image.at(x, y), 70, 190, 70) ? 1 : 0;
-    }
-  EXPECT_GT(first, 500);
-  EXPECT_GT(second, 500);
+  // Pixels in the first two layers' colours, both present in the view.
+  EXPECT_GT(pixelsInLayerColour(image, 230, 60, 60), 500);
+  EXPECT_GT(pixelsInLayerColour(image, 70, 190, 70), 500);
 }
 
 // L steps sun, spot, point: with the point light, P colours each receiver by the cube face that
@@ -220,16 +222,7 @@ TEST(View, LightKeyReachesThePointLightWhoseFacesServeTheView) {
   ASSERT_EQ(image.width, 480);
   const int colours[6][3] = {{230, 60, 60}, {70, 190, 70}, {70, 110, 235}, {235, 200, 50}, {200, 80, 220}, {60, 200, 210}};
   int facesSeen = 0;
-  for (const auto& c : colours) {
-    int n = 0;
-    for (int y = 0; y < image.height; ++y)
-      for (int x = 0; x < image.width; ++x) {
-        const unsigned char* p = image.at(x, y);
-        auto close = [](int a, int b) { return std::abs(a - b) < 30 || std::abs(a - b * 55 / 100) < 20; };
-        n += close(p[0], c[0]) && close(p[1], c[1]) && close(p[2], c[2]) ? 1 : 0;
-      }
-    facesSeen += n > 300 ? 1 : 0;
-  }
+  for (const auto& c : colours) facesSeen += pixelsInLayerColour(image, c[0], c[1], c[2]) > 300 ? 1 : 0;
   EXPECT_GE(facesSeen, 4);
 }
 

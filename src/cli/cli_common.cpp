@@ -30,6 +30,20 @@ float parseFiniteFloat(const std::string& text) {
   return v;
 }
 
+// X,Y,Z of finite numbers (--light-dir, --light-pos); a usage error naming `option` otherwise.
+glm::dvec3 parseTriple(const char* option, const std::string& value) {
+  static const std::regex pattern(R"(([^,]+),([^,]+),([^,]+))");
+  std::smatch m;
+  glm::dvec3 v(0.0);
+  try {
+    if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
+    for (int k = 0; k < 3; ++k) v[k] = parseFiniteFloat(m[k + 1]);
+  } catch (const std::exception&) {
+    throw CLI::ValidationError(option, "expected X,Y,Z, got '" + value + "'");
+  }
+  return v;
+}
+
 // "%g" of a range bound, for messages.
 std::string bound(double v) {
   char text[32];
@@ -295,17 +309,8 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       .add_option_function<std::string>(
           "--light-dir",
           [&o](const std::string& value) {
-            static const std::regex pattern(R"(([^,]+),([^,]+),([^,]+))");
-            std::smatch m;
-            glm::vec3 d(0.0f);
-            try {
-              if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
-              for (int k = 0; k < 3; ++k) d[k] = parseFiniteFloat(m[k + 1]);
-            } catch (const std::exception&) {
-              throw CLI::ValidationError("--light-dir", "expected X,Y,Z, got '" + value + "'");
-            }
             // In double: a float's squared length overflows from about 1e19 and would normalise to 0.
-            const glm::dvec3 wide(d);
+            const glm::dvec3 wide = parseTriple("--light-dir", value);
             const double length = glm::length(wide);
             if (!(length >= 1e-6)) throw CLI::ValidationError("--light-dir", "the direction must not be zero");
             o.sunDirection = glm::vec3(wide / length);
@@ -315,15 +320,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       .add_option_function<std::string>(
           "--light-pos",
           [&o](const std::string& value) {
-            static const std::regex pattern(R"(([^,]+),([^,]+),([^,]+))");
-            std::smatch m;
-            glm::dvec3 p(0.0);
-            try {
-              if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
-              for (int k = 0; k < 3; ++k) p[k] = parseFiniteFloat(m[k + 1]);
-            } catch (const std::exception&) {
-              throw CLI::ValidationError("--light-pos", "expected X,Y,Z, got '" + value + "'");
-            }
+            const glm::dvec3 p = parseTriple("--light-pos", value);
             if (!(glm::length(p) <= 1e6)) throw CLI::ValidationError("--light-pos", "must lie within 1e6 of the origin");
             o.pointPosition = p;
           },
