@@ -226,6 +226,32 @@ TEST(View, LightKeyReachesThePointLightWhoseFacesServeTheView) {
   EXPECT_GE(facesSeen, 4);
 }
 
+// With the point light, a right drag moves the lamp: dragged down toward the ground, its shadows
+// change across the view.
+TEST(View, RightDragMovesThePointLightsLamp) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-lamp");
+  std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n2 screenshot " << folder
+                                        << "/before.png\n3 mouse-down right 200 100\n4 mouse-move 200 200\n"
+                                           "5 mouse-up right 200 200\n7 screenshot "
+                                        << folder << "/after.png\n8 quit\n";
+  const test::CommandResult r = test::runShadowfit(
+      {"view", "--light", "point", "--size", "320x180", "--time", "3", "--shadow-res", "256", "--script",
+       folder + "/script.txt"},
+      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const test::RgbImage before = test::readRgb(folder + "/before.png"), after = test::readRgb(folder + "/after.png");
+  ASSERT_EQ(before.width, 320);
+  ASSERT_EQ(after.width, 320);
+  int changed = 0;
+  for (int y = 0; y < before.height; ++y)
+    for (int x = 0; x < before.width; ++x) {
+      const unsigned char *a = before.at(x, y), *b = after.at(x, y);
+      changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30 ? 1 : 0;
+    }
+  EXPECT_GT(changed, before.width * before.height / 50) << "the lamp (2 m lower) changed too little";
+}
+
 TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
   const std::string folder = test::makeTempFolder("view-flips");

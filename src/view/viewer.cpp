@@ -96,6 +96,7 @@ ViewerState initialState(const Scene& scene, const ViewerOptions& options) {
   const glm::vec3 d = -glm::normalize(scene.sun.wsDirection);  // toward the sun
   s.sunAzimuth = std::atan2(d.x, d.z);
   s.sunElevation = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+  s.lampPosition = scene.point.wsPosition;
   s.camera.startFrom(scene.cameraPath.evaluate(s.time));
   return s;
 }
@@ -186,7 +187,15 @@ void Viewer::onCursor(const glm::vec2& position) {
   const glm::vec2 delta = position - cursor_;
   cursor_ = position;
   if (leftDown_) state_.camera.drag(delta);
-  if (rightDown_) {  // the sun: horizontal drag turns it about the vertical, vertical drag raises it
+  if (rightDown_ && state_.settings.light == LightType::Point) {
+    // The lamp: horizontal drag moves it along the view's right, vertical drag raises or lowers it.
+    const CameraPose pose = state_.camera.pose();
+    const glm::vec3 forward = pose.wsTarget - pose.wsEye;
+    const glm::vec3 right = glm::length(glm::vec2(forward.x, forward.z)) > 1e-6f
+                                ? glm::normalize(glm::vec3(-forward.z, 0.0f, forward.x))
+                                : glm::vec3(1.0f, 0.0f, 0.0f);
+    state_.lampPosition += 0.02f * delta.x * right + glm::vec3(0.0f, -0.02f * delta.y, 0.0f);
+  } else if (rightDown_) {  // the sun: horizontal drag turns it about the vertical, vertical drag raises it
     state_.sunAzimuth = std::remainder(state_.sunAzimuth + 0.01f * delta.x, 2.0f * glm::pi<float>());
     state_.sunElevation = std::clamp(state_.sunElevation - 0.01f * delta.y, 0.02f, 1.55f);
   }
@@ -286,6 +295,7 @@ void Viewer::advance(double wallSeconds, bool fixedStep, long frame) {
                      static_cast<float>(dt));
   scene_.cameraPath = state_.camera.mode == CameraMode::Path ? scenePath_ : CameraPath({CameraKey{0.0, state_.camera.pose()}});
   scene_.sun.wsDirection = state_.sunDirection();
+  scene_.point.wsPosition = state_.lampPosition;
 }
 
 void Viewer::collectPassTimes() {

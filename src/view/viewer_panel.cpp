@@ -214,6 +214,7 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     float azimuth = glm::degrees(state.sunAzimuth), elevation = glm::degrees(state.sunElevation);
     if (ImGui::SliderFloat("sun azimuth", &azimuth, -180.0f, 180.0f, "%.0f deg")) state.sunAzimuth = glm::radians(azimuth);
     if (ImGui::SliderFloat("sun elevation", &elevation, 1.0f, 89.0f, "%.0f deg")) state.sunElevation = glm::radians(elevation);
+    ImGui::DragFloat3("lamp (point light)", &state.lampPosition.x, 0.05f, -1e4f, 1e4f, "%.2f");
   }
 
   if (ImGui::CollapsingHeader("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -41,6 +41,7 @@ struct ViewerState {
   float speed = 1.0f;
   CameraController camera;
   float sunAzimuth = 0.0f, sunElevation = 0.5f;  // radians
+  glm::vec3 lampPosition{0.0f, 3.0f, 0.0f};        // the point light (right drag, or the panel)
 
   bool panel = true;
   bool gpuTimers = true;
