@@ -13,9 +13,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace shadowfit {
 namespace {
+
+// `shadowfit view ARGUMENTS --script FOLDER/script.txt` on a virtual display (Xvfb).
+test::CommandResult viewUnderXvfb(const std::string& folder, std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "view");
+  arguments.insert(arguments.end(), {"--script", folder + "/script.txt"});
+  return test::runShadowfit(arguments, {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+}
 
 // Pixels of the layer overlay's colour (red, green, blue), lit or in its shadowed shade.
 int pixelsInLayerColour(const test::RgbImage& image, int red, int green, int blue) {
@@ -170,10 +179,8 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
                                            "9 mouse-move 160 210\n"
                                            "10 mouse-up left 160 210\n"
                                            "12 quit\n";
-  const test::CommandResult r = test::runShadowfit(
-      {"view", "--size", "640x360", "--time", "12", "--shadow-res", "512", "--script", folder + "/script.txt",
-       "--screenshot", folder + "/last.png"},
-      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  const test::CommandResult r =
+      viewUnderXvfb(folder, {"--size", "640x360", "--time", "12", "--shadow-res", "512", "--screenshot", folder + "/last.png"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("viewed 13 frames"), std::string::npos) << r.out;
   const test::RgbImage basic = test::readRgb(folder + "/basic.png"), fit = test::readRgb(folder + "/fit.png"),
@@ -196,9 +203,7 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   // csm (key 4) starts at four layers; P colours each receiver by its layer (MJP's cascade view).
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 4\n2 key p\n4 screenshot " << folder
                                         << "/layers.png\n5 quit\n";
-  const test::CommandResult r = test::runShadowfit(
-      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "256", "--script", folder + "/script.txt"},
-      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--shadow-res", "256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/layers.png");
   ASSERT_EQ(image.width, 480);
@@ -214,9 +219,7 @@ TEST(View, LightKeyReachesThePointLightWhoseFacesServeTheView) {
   const std::string folder = test::makeTempFolder("view-point");
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n1 key l\n2 key l\n3 key p\n5 screenshot "
                                         << folder << "/faces.png\n6 quit\n";
-  const test::CommandResult r = test::runShadowfit(
-      {"view", "--size", "480x270", "--time", "3", "--shadow-res", "256", "--script", folder + "/script.txt"},
-      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "3", "--shadow-res", "256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/faces.png");
   ASSERT_EQ(image.width, 480);
@@ -235,10 +238,8 @@ TEST(View, RightDragMovesThePointLightsLamp) {
                                         << "/before.png\n3 mouse-down right 200 100\n4 mouse-move 200 200\n"
                                            "5 mouse-up right 200 200\n7 screenshot "
                                         << folder << "/after.png\n8 quit\n";
-  const test::CommandResult r = test::runShadowfit(
-      {"view", "--light", "point", "--size", "320x180", "--time", "3", "--shadow-res", "256", "--script",
-       folder + "/script.txt"},
-      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  const test::CommandResult r =
+      viewUnderXvfb(folder, {"--light", "point", "--size", "320x180", "--time", "3", "--shadow-res", "256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage before = test::readRgb(folder + "/before.png"), after = test::readRgb(folder + "/after.png");
   ASSERT_EQ(before.width, 320);
@@ -259,10 +260,8 @@ TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   // shimmers.
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n2 key e\n4 screenshot " << folder
                                         << "/flips.png\n5 quit\n";
-  const test::CommandResult r = test::runShadowfit(
-      {"view", "--size", "480x270", "--time", "4", "--shadow-res", "1024", "--stabilize", "off", "--script",
-       folder + "/script.txt"},
-      {"xvfb-run", "-a", "-s", "-screen 0 800x600x24"});
+  const test::CommandResult r =
+      viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--shadow-res", "1024", "--stabilize", "off"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/flips.png");
   ASSERT_EQ(image.width, 480);
