@@ -250,11 +250,7 @@ int runSweep(const BenchCommandOptions& options) {
     c["plot"] = svg.filename().string();
     root["configs"].push_back(std::move(c));
   }
-  try {
-    writeFileAtomically(jsonPath.string(), root.dump(2) + "\n");
-  } catch (const FileWriteError& e) {
-    throw CommandError(e.what());
-  }
+  writeFileAtomically(jsonPath.string(), root.dump(2) + "\n");
   std::printf("wrote %s and %zu plot%s beside it\n", jsonPath.string().c_str(), names.size(), names.size() == 1 ? "" : "s");
   return kExitOk;
 }
@@ -384,11 +380,7 @@ int runBench(const BenchCommandOptions& options) {
   if (nlohmann::ordered_json efficiency = reductionEfficiency(stats, measurement, options); !efficiency.is_null())
     root["reduction_efficiency"] = std::move(efficiency);
   if (!options.json.empty()) {
-    try {
-      writeFileAtomically(options.json, root.dump(2) + "\n");
-    } catch (const FileWriteError& e) {
-      throw CommandError(e.what());
-    }
+    writeFileAtomically(options.json, root.dump(2) + "\n");
     std::printf("wrote %s\n", options.json.c_str());
   }
   return kExitOk;

@@ -105,11 +105,7 @@ int runRender(const RenderCommandOptions& options) {
   }
   addTimes(renderer.timers().drain());
   const std::filesystem::path layersPath = std::filesystem::path(options.out) / "layers.json";
-  try {
-    writeFileAtomically(layersPath.string(), nlohmann::json{{"frames", frames}}.dump(1) + "\n");
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(layersPath.string(), nlohmann::json{{"frames", frames}}.dump(1) + "\n");
   std::string gpu;
   for (std::size_t p = 0; p < kPassCount; ++p) {
     if (gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;

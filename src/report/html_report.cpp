@@ -167,11 +167,7 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   html << "</table>\n<p>Written by <code>shadowfit compare</code>; the numbers are also in "
        << "<a href=\"metrics.json\">metrics.json</a>.</p>\n</body>\n</html>\n";
 
-  try {
-    writeFileAtomically(path, html.str());
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(path, html.str());
 }
 
 }  // namespace shadowfit

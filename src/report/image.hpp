@@ -2,6 +2,7 @@
 #pragma once
 
 #include "util/image.hpp"
+#include "util/io_error.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -10,10 +11,6 @@
 
 namespace shadowfit {
 
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Throws IoError (one line naming the path) when the file cannot be written.
 void writePng(const std::string& path, const Image& image);

@@ -65,11 +65,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
     }
     root["techniques"].push_back(std::move(j));
   }
-  try {
-    writeFileAtomically(path, root.dump(2) + "\n");
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(path, root.dump(2) + "\n");
 }
 
 }  // namespace shadowfit

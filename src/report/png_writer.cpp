@@ -31,11 +31,7 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
 void writePng(const std::string& path, const Image& image) {
   const std::vector<std::uint8_t> png = encodePng(image);
   if (png.empty()) throw IoError("cannot encode PNG for " + path);
-  try {
-    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace shadowfit

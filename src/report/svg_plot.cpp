@@ -80,11 +80,7 @@ std::string linePlotSvg(const LinePlot& plot) {
 }
 
 void writeLinePlot(const std::string& path, const LinePlot& plot) {
-  try {
-    writeFileAtomically(path, linePlotSvg(plot));
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(path, linePlotSvg(plot));
 }
 
 }  // namespace shadowfit

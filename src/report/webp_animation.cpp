@@ -42,11 +42,7 @@ void writeAnimatedWebp(const std::string& path, const std::vector<Image>& frames
     throw IoError("cannot write " + path + ": " + WebPAnimEncoderGetError(encoder.get()));
   const std::string bytes(reinterpret_cast<const char*>(data.bytes), data.size);
   WebPDataClear(&data);
-  try {
-    writeFileAtomically(path, bytes);
-  } catch (const FileWriteError& e) {
-    throw IoError(e.what());
-  }
+  writeFileAtomically(path, bytes);
 }
 
 }  // namespace shadowfit

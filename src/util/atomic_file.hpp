@@ -4,6 +4,8 @@
 // guards against failed writes, not against power loss.
 #pragma once
 
+#include "util/io_error.hpp"
+
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -11,9 +13,10 @@
 
 namespace shadowfit {
 
-class FileWriteError : public std::runtime_error {
+// An IoError (util/io_error.hpp): callers let it through as any other failed write.
+class FileWriteError : public IoError {
  public:
-  using std::runtime_error::runtime_error;
+  using IoError::IoError;
 };
 
 // Why `path` cannot be written as a file, before trying: it is a folder, not a regular file (a
