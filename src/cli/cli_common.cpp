@@ -73,8 +73,8 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
-  s.fit.partitions = s.light == LightType::Point ? 6 : partitions;  // a point light's six faces
-  s.fit.cubeFaces = s.light == LightType::Point;
+  // A point light is always six faces (the renderer sets it too; the memory estimates need it now).
+  s.fit.partitions = s.light == LightType::Point ? 6 : partitions;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
   s.casterPass = casterPass;
