@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -26,27 +27,36 @@ struct Point {
   void AddWithWeight(const Point& src, double weight) { p += weight * src.p; }
 };
 
-std::unique_ptr<Far::TopologyRefiner> refinerOf(const QuadCage& cage) {
-  std::vector<int> sizes(cage.quads.size(), 4);
+std::unique_ptr<Far::TopologyRefiner> refinerOf(int vertexCount, const std::vector<std::vector<int>>& polygons) {
+  std::vector<int> sizes;
   std::vector<Far::Index> indices;
-  for (const std::array<int, 4>& q : cage.quads) indices.insert(indices.end(), q.begin(), q.end());
+  for (const std::vector<int>& face : polygons) {
+    sizes.push_back(static_cast<int>(face.size()));
+    indices.insert(indices.end(), face.begin(), face.end());
+  }
   Far::TopologyDescriptor descriptor;
-  descriptor.numVertices = static_cast<int>(cage.positions.size());
-  descriptor.numFaces = static_cast<int>(cage.quads.size());
+  descriptor.numVertices = vertexCount;
+  descriptor.numFaces = static_cast<int>(polygons.size());
   descriptor.numVertsPerFace = sizes.data();
   descriptor.vertIndicesPerFace = indices.data();
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   return std::unique_ptr<Far::TopologyRefiner>(Factory::Create(descriptor, Factory::Options(Sdc::SCHEME_CATMARK, Sdc::Options())));
 }
 
+std::unique_ptr<Far::TopologyRefiner> refinerOf(const QuadCage& cage) {
+  std::vector<std::vector<int>> polygons;
+  for (const std::array<int, 4>& q : cage.quads) polygons.emplace_back(q.begin(), q.end());
+  return refinerOf(static_cast<int>(cage.positions.size()), polygons);
+}
+
 // One Catmull-Clark step of the cage (OpenSubdiv's): the same limit surface, its extraordinary
 // vertices now isolated among regular ones.
-QuadCage refinedOnce(const QuadCage& cage) {
-  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
+QuadCage refinedOnce(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& polygons) {
+  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(static_cast<int>(positions.size()), polygons);
   refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(1));
   const Far::TopologyLevel& level = refiner->GetLevel(1);
-  std::vector<Point> coarse(cage.positions.size()), fine(static_cast<std::size_t>(level.GetNumVertices()));
-  for (std::size_t i = 0; i < coarse.size(); ++i) coarse[i].p = cage.positions[i];
+  std::vector<Point> coarse(positions.size()), fine(static_cast<std::size_t>(level.GetNumVertices()));
+  for (std::size_t i = 0; i < coarse.size(); ++i) coarse[i].p = positions[i];
   Point* destination = fine.data();
   Far::PrimvarRefinerReal<double>(*refiner).Interpolate(1, coarse.data(), destination);
   QuadCage out;
@@ -56,6 +66,12 @@ QuadCage refinedOnce(const QuadCage& cage) {
     out.quads.push_back({v[0], v[1], v[2], v[3]});
   }
   return out;
+}
+
+QuadCage refinedOnce(const QuadCage& cage) {
+  std::vector<std::vector<int>> polygons;
+  for (const std::array<int, 4>& q : cage.quads) polygons.emplace_back(q.begin(), q.end());
+  return refinedOnce(cage.positions, polygons);
 }
 
 std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs) {
@@ -79,6 +95,29 @@ std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<d
   return positions;
 }
 
+// OpenSubdiv's limit normals at the corners of every face (unit, du x dv).
+std::vector<glm::dvec3> limitCornerNormals(const QuadCage& cage) {
+  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
+  refiner->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(10));
+  const std::vector<double> us{0.0, 1.0, 1.0, 0.0}, vs{0.0, 0.0, 1.0, 1.0};
+  Far::LimitStencilTableFactoryReal<double>::LocationArrayVec locations(cage.quads.size());
+  for (std::size_t f = 0; f < cage.quads.size(); ++f) {
+    locations[f].ptexIdx = static_cast<int>(f);
+    locations[f].numLocations = 4;
+    locations[f].s = us.data();
+    locations[f].t = vs.data();
+  }
+  std::unique_ptr<const Far::LimitStencilTableReal<double>> table(
+      Far::LimitStencilTableFactoryReal<double>::Create(*refiner, locations));
+  std::vector<Point> control(cage.positions.size());
+  for (std::size_t i = 0; i < control.size(); ++i) control[i].p = cage.positions[i];
+  std::vector<Point> du(static_cast<std::size_t>(table->GetNumStencils())), dv(du.size());
+  table->UpdateDerivs(control.data(), du.data(), dv.data());
+  std::vector<glm::dvec3> normals;
+  for (std::size_t k = 0; k < du.size(); ++k) normals.push_back(glm::normalize(glm::cross(du[k].p, dv[k].p)));
+  return normals;
+}
+
 // A torus of m x n quads: every vertex has valence 4.
 QuadCage torus(int m, int n) {
   QuadCage cage;
@@ -99,6 +138,19 @@ QuadCage cube() {
   for (int k = 0; k < 8; ++k) cage.positions.push_back({k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0});
   cage.quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   return cage;
+}
+
+// A pentagonal prism, refined once: valence-5 vertices at the pentagons' centres, valence 3 at the
+// prism's corners, regular ones between.
+QuadCage refinedPentagonalPrism() {
+  std::vector<glm::dvec3> positions;
+  for (int k = 0; k < 10; ++k) {
+    const double a = glm::two_pi<double>() * (k % 5) / 5.0;
+    positions.push_back({std::cos(a), k < 5 ? -0.8 : 0.8, std::sin(a)});
+  }
+  std::vector<std::vector<int>> polygons{{0, 1, 2, 3, 4}, {9, 8, 7, 6, 5}};
+  for (int k = 0; k < 5; ++k) polygons.push_back({k, k + 5, (k + 1) % 5 + 5, (k + 1) % 5});
+  return refinedOnce(positions, polygons);
 }
 
 // The sample grid per face.
@@ -185,6 +237,83 @@ TEST(AccPatches, SharedEdgesAreIdenticalFromBothSides) {
           worst = std::max(worst, glm::length(onEdge(patches[f], k, s) - onEdge(patches[g], edgeInG, 1.0 - s)));
       }
     EXPECT_LT(worst, 1e-12);
+  }
+}
+
+// Edge k of a face runs from corner k to corner k + 1: (u, v) at s along it.
+glm::dvec2 onEdge(int k, double s) {
+  switch (k) {
+    case 0: return {s, 0.0};
+    case 1: return {1.0, s};
+    case 2: return {1.0 - s, 1.0};
+    default: return {0.0, 1.0 - s};
+  }
+}
+
+// The largest angle (radians) between the normals two faces give at the same points of their
+// shared edges, for the tangent patches' normals and the geometry patches' own.
+std::pair<double, double> worstEdgeAngles(const QuadCage& cage) {
+  const std::vector<AccPatch> patches = accPatches(cage);
+  const CageTopology topology = analyseCage(cage);
+  auto angle = [](const glm::dvec3& a, const glm::dvec3& b) { return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)); };
+  double tangentPatches = 0.0, geometry = 0.0;
+  for (std::size_t f = 0; f < patches.size(); ++f)
+    for (int k = 0; k < 4; ++k) {
+      const auto g = static_cast<std::size_t>(topology.across[f][static_cast<std::size_t>(k)]);
+      const int edgeInG = (topology.acrossCorner[f][static_cast<std::size_t>(k)] + 3) % 4;
+      for (double s = 0.0; s <= 1.0; s += 0.125) {
+        const glm::dvec2 a = onEdge(k, s), b = onEdge(edgeInG, 1.0 - s);
+        tangentPatches = std::max(tangentPatches, angle(patches[f].normal(a.x, a.y), patches[g].normal(b.x, b.y)));
+        geometry = std::max(geometry, angle(patches[f].geometry.normal(a.x, a.y), patches[g].geometry.normal(b.x, b.y)));
+      }
+    }
+  return {tangentPatches, geometry};
+}
+
+// Where every corner is regular the tangent patches are the geometry patch's derivatives.
+TEST(AccPatches, TangentPatchesOfRegularFacesAreTheDerivatives) {
+  const std::vector<AccPatch> patches = accPatches(torus(8, 6));
+  double worst = 0.0;
+  for (const AccPatch& p : patches)
+    for (double v = 0.0; v <= 1.0; v += 0.25)
+      for (double u = 0.0; u <= 1.0; u += 0.25) {
+        worst = std::max(worst, glm::length(p.tangentU(u, v) - p.geometry.derivativeU(u, v)));
+        worst = std::max(worst, glm::length(p.tangentV(u, v) - p.geometry.derivativeV(u, v)));
+      }
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Across edges at extraordinary vertices (valence 3 and 5) the geometry patches' normals jump; the
+// tangent patches' do not. Measured: the geometry's jump is 0.12 rad on the cube, 0.046 refined,
+// 0.057 on the prism; the tangent patches' 2e-8 (the resolution of acos near 1).
+TEST(AccPatches, TangentPatchNormalsAreContinuousAcrossEveryEdge) {
+  const std::pair<QuadCage, bool> cages[] = {
+      {cube(), true}, {refinedOnce(cube()), true}, {refinedPentagonalPrism(), true}, {torus(5, 4), false}};
+  for (const auto& [cage, extraordinary] : cages) {
+    const auto [tangentPatches, geometry] = worstEdgeAngles(cage);
+    EXPECT_LT(tangentPatches, 1e-6);
+    if (extraordinary) {
+      EXPECT_GT(geometry, 1e-3) << "the geometry's own normals jump at extraordinary edges";
+    }
+  }
+}
+
+// At the corners the tangent patches hold Catmull-Clark's limit tangents: the normal there is the
+// limit surface's, extraordinary or not. Measured 7e-12 on the cube (valence 3); at the prism's
+// valence-5 vertices OpenSubdiv's own evaluation converges with its isolation level (3.8e-6 after
+// 8 levels, 5.2e-7 after 10).
+TEST(AccPatches, CornerNormalsAreTheLimitSurfaces) {
+  for (const QuadCage& cage : {cube(), refinedPentagonalPrism()}) {
+    const std::vector<AccPatch> patches = accPatches(cage);
+    const std::vector<glm::dvec3> limit = limitCornerNormals(cage);
+    ASSERT_EQ(limit.size(), 4 * patches.size());
+    double worst = 0.0;
+    for (std::size_t f = 0; f < patches.size(); ++f)
+      for (int c = 0; c < 4; ++c) {
+        const glm::dvec2 uv = onEdge(c, 0.0);
+        worst = std::max(worst, glm::length(patches[f].normal(uv.x, uv.y) - limit[4 * f + static_cast<std::size_t>(c)]));
+      }
+    EXPECT_LT(worst, 2e-6);
   }
 }
 

@@ -41,8 +41,6 @@ CageTopology analyseCage(const QuadCage& cage) {
   t.across.assign(static_cast<std::size_t>(faces), {});
   t.acrossCorner.assign(static_cast<std::size_t>(faces), {});
   t.valence.assign(static_cast<std::size_t>(vertices), 0);
-  t.edgeNeighbourSum.assign(static_cast<std::size_t>(vertices), glm::dvec3(0.0));
-  t.oppositeCornerSum.assign(static_cast<std::size_t>(vertices), glm::dvec3(0.0));
   for (int f = 0; f < faces; ++f) {
     const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
     for (int c = 0; c < 4; ++c) {
@@ -53,11 +51,7 @@ CageTopology analyseCage(const QuadCage& cage) {
       const auto [g, cornerOfNext] = other->second;
       t.across[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = g;
       t.acrossCorner[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = (cornerOfNext + 1) % 4;  // v in g
-      // Each edge neighbour once (as the next corner of one face), each face's opposite corner once.
-      const auto vi = static_cast<std::size_t>(v);
-      ++t.valence[vi];
-      t.edgeNeighbourSum[vi] += cage.positions[static_cast<std::size_t>(next)];
-      t.oppositeCornerSum[vi] += cage.positions[static_cast<std::size_t>(q[(c + 2) % 4])];
+      ++t.valence[static_cast<std::size_t>(v)];
     }
   }
   // Every vertex's faces are one fan: walking across the edges around it returns after all of them.
@@ -81,6 +75,24 @@ CageTopology analyseCage(const QuadCage& cage) {
   for (int v = 0; v < vertices; ++v)
     if (t.valence[static_cast<std::size_t>(v)] == 0) throw std::invalid_argument("vertex " + std::to_string(v) + " is in no face");
   return t;
+}
+
+OneRing oneRing(const QuadCage& cage, const CageTopology& topology, int f, int c) {
+  OneRing ring;
+  const int v = cage.quads[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
+  const int n = topology.valence[static_cast<std::size_t>(v)];
+  for (int i = 0; i < n; ++i) {
+    const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
+    ring.edge.push_back(q[static_cast<std::size_t>((c + 1) % 4)]);
+    ring.face.push_back(q[static_cast<std::size_t>((c + 2) % 4)]);
+    // On across the edge into v from the previous corner: that face runs v -> previous corner,
+    // so v sits one corner before where the edge's first vertex does.
+    const auto into = static_cast<std::size_t>((c + 3) % 4);
+    const int next = topology.across[static_cast<std::size_t>(f)][into];
+    c = (topology.acrossCorner[static_cast<std::size_t>(f)][into] + 3) % 4;
+    f = next;
+  }
+  return ring;
 }
 
 }  // namespace shadowfit::subdiv
