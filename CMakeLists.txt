@@ -124,6 +124,8 @@ add_library(shadowfit_testbed STATIC
   src/scene/default_scene.cpp
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
+  src/scene/serpent_character.cpp
+  src/scene/smooth_scene.cpp
   src/subdiv/quad_cage.cpp
   src/subdiv/acc_patches.cpp
   src/render/camera.cpp

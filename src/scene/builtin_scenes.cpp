@@ -30,11 +30,12 @@ Scene makeBoxOverPlaneScene() {
   return scene;
 }
 
-std::vector<std::string> builtinSceneNames() { return {"default", "box"}; }
+std::vector<std::string> builtinSceneNames() { return {"default", "box", "smooth"}; }
 
 std::optional<Scene> makeBuiltinScene(std::string_view name, const BuiltinSceneOptions& options) {
   if (name == "default") return makeDefaultScene(options);
   if (name == "box") return makeBoxOverPlaneScene();
+  if (name == "smooth") return makeSmoothScene();
   return std::nullopt;
 }
 

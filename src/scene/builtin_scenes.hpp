@@ -25,6 +25,11 @@ Scene makeDefaultScene(const BuiltinSceneOptions& options = {});
 // at it: the shadow under the cube is known exactly from geometry.
 Scene makeBoxOverPlaneScene();
 
+// A smooth caster and a magnified shadow (issue 16): a serpent (a Catmull-Clark subdivision
+// surface, skinned at its control points) rearing up in front of a wall, the sun and a close spot
+// throwing its outline onto the wall, the camera closing in on the shadow of its head.
+Scene makeSmoothScene();
+
 std::vector<std::string> builtinSceneNames();
 std::optional<Scene> makeBuiltinScene(std::string_view name, const BuiltinSceneOptions& options = {});
 

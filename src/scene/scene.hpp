@@ -10,6 +10,8 @@
 #include <shadowfit/bounds.hpp>
 #include <shadowfit/light.hpp>
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -37,8 +39,14 @@ struct Character {
   // world-from-bind-pose-model for each joint at t: what the skinning shader multiplies by.
   std::function<std::vector<glm::mat4>(double t)> skinMatrices;
   std::vector<Aabb> influenceBounds;  // filled by Scene::finalize()
+  // A smooth character (a Catmull-Clark subdivision surface): the quads of its control cage, over
+  // mesh.vertices (the control points, skinned like any vertex), counter-clockwise seen from
+  // outside. mesh.indices then hold the flat cage (two triangles per quad), which whatever does not
+  // draw patches (the flat-cage mode, bounds, export) uses. Empty for a triangle mesh.
+  std::vector<std::array<std::uint32_t, 4>> cageQuads;
 
   std::size_t jointCount() const { return jointNames.size(); }
+  bool smooth() const { return !cageQuads.empty(); }
   int findJoint(const std::string& jointName) const;  // -1 when absent
 };
 

@@ -1,0 +1,19 @@
+// A smooth animated creature: a serpent whose body lies along the ground and rears up into a head,
+// swaying on a travelling wave. Its surface is a Catmull-Clark control cage (rings of eight control
+// points along an 11-joint spine, each end closed by a 2 x 2 grid of quads whose four corners on
+// the last ring are extraordinary vertices of valence 3), skinned at the control points.
+#pragma once
+
+#include "scene/scene.hpp"
+
+namespace shadowfit {
+
+// Placed by worldFromModel: the body along model +z on y = 0, rearing up along +y, the head
+// looking along +z about 2.6 m up.
+Character makeSerpentCharacter(const glm::mat4& worldFromModel);
+
+// Sets c.mesh.indices to the flat cage (two triangles per quad of `quads`) and every control
+// point's normal to the area-weighted mean of its faces' (what the flat-cage mode lights).
+void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads);
+
+}  // namespace shadowfit
