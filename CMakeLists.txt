@@ -132,6 +132,8 @@ add_library(shadowfit_testbed STATIC
   src/render/caster_pass.cpp
   src/render/caster_culling.cpp
   src/render/scene_gpu.cpp
+  src/render/smooth_patches_gpu.cpp
+  src/render/tessellation.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp
   src/render/pass_timers.cpp

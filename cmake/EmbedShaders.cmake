@@ -31,7 +31,7 @@ function(shadowfit_shader_entries out dir)
     set(root ${dir}/${ARG_ONLY})
   endif()
   file(GLOB_RECURSE files CONFIGURE_DEPENDS RELATIVE ${dir}
-       ${root}/*.glsl ${root}/*.vert ${root}/*.frag ${root}/*.comp)
+       ${root}/*.glsl ${root}/*.vert ${root}/*.tesc ${root}/*.tese ${root}/*.frag ${root}/*.comp)
   list(SORT files)
   set(entries ${${out}})
   foreach(f IN LISTS files)

@@ -7,7 +7,7 @@
 set -euo pipefail
 dir=${1:?usage: check_glsl.sh DIR}
 shopt -s nullglob
-files=("$dir"/*.vert "$dir"/*.frag "$dir"/*.comp)
+files=("$dir"/*.vert "$dir"/*.tesc "$dir"/*.tese "$dir"/*.frag "$dir"/*.comp)
 [ ${#files[@]} -gt 0 ] || { echo "check_glsl: no shaders in $dir (run the tests with SHADOWFIT_DUMP_SHADERS=$dir)" >&2; exit 1; }
 failed=0
 for f in "${files[@]}"; do

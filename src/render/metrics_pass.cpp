@@ -56,17 +56,9 @@ void copyWhole(GLuint source, GLuint destination, GLenum target) {
 }  // namespace
 
 MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
-  const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
-  const std::string defines = renderer.fitter().glslDefines() + "#define PREVIOUS_POSE 1\n";
-  const std::string skinned = "#define SKINNED 1\n";
-  auto build = [&](const char* fragment, const std::string& extra) {
-    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, defines + extra);
-  };
-  const std::string lightClip = "#define LIGHT_CLIP_VARYING 1\n";
-  static_ = build("metrics.frag", lightClip);
-  skinned_ = build("metrics.frag", lightClip + skinned);
-  previousStatic_ = build("metrics_previous.frag", "");
-  previousSkinned_ = build("metrics_previous.frag", skinned);
+  const std::string previousPose = "#define PREVIOUS_POSE 1\n";
+  current_ = renderer.buildMeshPrograms("metrics.frag", previousPose + "#define LIGHT_CLIP_VARYING 1\n");
+  previous_ = renderer.buildMeshPrograms("metrics_previous.frag", previousPose);
   const int w = renderer.settings().width, h = renderer.settings().height;
   position_ = makeTarget(GL_RGBA32F, w, h);
   normal_ = makeTarget(GL_RGBA32F, w, h);
@@ -110,7 +102,7 @@ PixelSamples MetricsPass::run(bool temporal) {
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &clearDepth);
   renderer_.bindShadowLookup();
-  renderer_.drawScene(static_.id(), skinned_.id(), renderer_.camera().clipFromWorld);
+  renderer_.drawScene(current_, renderer_.camera().clipFromWorld);
   if (hasPrevious_) drawPreviousLookup();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
@@ -139,7 +131,7 @@ void MetricsPass::drawPreviousLookup() {
   glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, keptLight_.id());
   for (unsigned unit : {b.shadowMapUnit, b.shadowDepthUnit, b.shadowLinearUnit}) glBindTextureUnit(unit, keptShadowMap_.id());
   glBindTextureUnit(b.coarseMapUnit, keptCoarseMap_ ? keptCoarseMap_.id() : keptShadowMap_.id());
-  renderer_.drawScene(previousStatic_.id(), previousSkinned_.id(), renderer_.camera().clipFromWorld);
+  renderer_.drawScene(previous_, renderer_.camera().clipFromWorld);
   renderer_.bindShadowLookup();  // this frame's again
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);

@@ -27,7 +27,7 @@ class MetricsPass {
   void keepThisFrame();
 
   const Renderer& renderer_;
-  gl::Program static_, skinned_, previousStatic_, previousSkinned_;
+  MeshPrograms current_, previous_;  // the first draw (metrics.frag), the previous frame's lookup
   gl::Texture position_, normal_, shadow_, previousPosition_, previousShadow_, depth_;
   gl::Framebuffer framebuffer_, previousFramebuffer_;
   // The last run()'s frame: its light buffer, its shadow-map set and S' (fit-shadowed).

@@ -21,6 +21,9 @@ constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
+constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
+constexpr GLint kTessToleranceLocation = 26;     // shaders/smooth_patch.tesc
+constexpr GLint kTessPixelPerDepthLocation = 27;  // shaders/smooth_patch.tesc (camera passes)
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
 // Mirrors the Frame block of shaders/common/frame.glsl (std140).
@@ -67,7 +70,7 @@ gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
 }  // namespace
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
-    : scene_(scene), settings_(settings), sceneGpu_(scene) {
+    : scene_(scene), settings_(settings), sceneGpu_(scene, settings.tessellation.patches()) {
   settings_.fit.cubeFaces = settings.light == LightType::Point;
   if (settings_.fit.cubeFaces) settings_.fit.partitions = 6;
   if (settings_.fit.cubeFaces && settings_.casterPass == CasterPass::Culled)
@@ -84,32 +87,19 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   // Every program starts with the library's defines (filter, linear depth, keep test, bindings),
   // as an engine's would.
   const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
-  const std::string library = fitter_->glslDefines();
-  const std::string skinned = "#define SKINNED 1\n";
-  auto meshProgram = [&](const char* fragment, const std::string& defines) {
-    return shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, library + defines);
-  };
   const std::string caster = "#define SHADOW_CASTER 1\n";
   const std::string layered = layeredCasters() ? "#define SHADOW_CASTER_LAYERED 1\n" : "";
-  shadowStatic_ = meshProgram("depth_only.frag", caster + layered);
-  shadowSkinned_ = meshProgram("depth_only.frag", caster + layered + skinned);
+  shadow_ = buildMeshPrograms("depth_only.frag", caster + layered);
   if (culledCasters()) {
-    shadowCulled_ = meshProgram("depth_only.frag", caster + "#define CULLED_CASTERS 1\n");
+    shadowCulled_ = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "depth_only.frag"}},
+                                  fitter_->glslDefines() + caster + "#define CULLED_CASTERS 1\n");
     culling_ = std::make_unique<CasterCulling>(scene, *fitter_);
   }
-  // S' is one map: its pass always draws one layer.
-  if (fitter_->needsCoarsePass()) {
-    coarseStatic_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster);
-    coarseSkinned_ = layered.empty() ? gl::Program{} : meshProgram("depth_only.frag", caster + skinned);
-  }
-  shadeStatic_ = meshProgram("shading.frag", "");
-  shadeSkinned_ = meshProgram("shading.frag", skinned);
+  // S' is one map: its pass always draws one layer (the shadow pass's programs unless layered).
+  if (fitter_->needsCoarsePass() && !layered.empty()) coarse_ = buildMeshPrograms("depth_only.frag", caster);
+  shade_ = buildMeshPrograms("shading.frag", "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
-  if (fitted) {
-    const bool control = fit.source == ControlSource::ControlTexture;
-    preStatic_ = meshProgram(control ? "control.frag" : "depth_only.frag", "");
-    preSkinned_ = meshProgram(control ? "control.frag" : "depth_only.frag", skinned);
-  }
+  if (fitted) pre_ = buildMeshPrograms(fit.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
 
   // The shadow-map set: one array texture, a framebuffer per layer.
   shadowMap_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
@@ -207,16 +197,16 @@ void Renderer::coarsePass() {
   const float clearDepth = 1.0f;
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
   glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->coarseLightBuffer());
-  const GLuint coarseStatic = coarseStatic_ ? coarseStatic_.id() : shadowStatic_.id();
-  const GLuint coarseSkinned = coarseSkinned_ ? coarseSkinned_.id() : shadowSkinned_.id();
+  const MeshPrograms& programs = coarse_.statics ? coarse_ : shadow_;
   // A point light's S' is an atlas of its six faces: each drawn into its tile (the clip volume
   // keeps it there).
   const int faces = settings_.fit.cubeFaces ? 6 : 1;
   const int side = fitter_->coarseResolution();
   for (int k = 0; k < faces; ++k) {
     glViewport(side * (k % 3), side * (k / 3), side, side);
-    for (GLuint program : {coarseStatic, coarseSkinned}) glProgramUniform1i(program, kCasterLayerLocation, k);
-    drawScene(coarseStatic, coarseSkinned, glm::mat4(1.0f));
+    for (const gl::Program* program : {&programs.statics, &programs.skinned, &programs.smooth})
+      if (*program) glProgramUniform1i(program->id(), kCasterLayerLocation, k);
+    drawScene(programs, glm::mat4(1.0f));
   }
 }
 
@@ -233,7 +223,7 @@ void Renderer::prePass() {
     glClearNamedFramebufferfv(preFramebuffer_.id(), GL_COLOR, 0, nothing);
     fitter_->bindKeepTest();
   }
-  drawScene(preStatic_.id(), preSkinned_.id(), camera_.clipFromWorld);
+  drawScene(pre_, camera_.clipFromWorld);
 }
 
 void Renderer::setCountShadowSamples(bool count) {
@@ -278,31 +268,65 @@ void Renderer::shadowPass() {
 }
 
 void Renderer::drawCasters(int layer, int copies) const {
-  for (GLuint program : {shadowStatic_.id(), shadowSkinned_.id(), shadowCulled_.id()}) {
-    if (program == 0) continue;
-    glProgramUniform1i(program, kCasterLayerLocation, layer);
-    glProgramUniform1i(program, kCasterLayerCountLocation, copies);
+  for (const gl::Program* program : {&shadow_.statics, &shadow_.skinned, &shadow_.smooth, &shadowCulled_}) {
+    if (!*program) continue;
+    glProgramUniform1i(program->id(), kCasterLayerLocation, layer);
+    glProgramUniform1i(program->id(), kCasterLayerCountLocation, copies);
   }
   if (culling_) {
     glUseProgram(shadowCulled_.id());
     sceneGpu_.drawStaticCulled(*culling_, layer, shadowCulled_.id());
   } else {
-    glUseProgram(shadowStatic_.id());
+    glUseProgram(shadow_.statics.id());
     sceneGpu_.drawStatic(false, copies);
   }
-  glUseProgram(shadowSkinned_.id());
+  glUseProgram(shadow_.skinned.id());
   sceneGpu_.drawSkinned(false, copies);
+  if (shadow_.smooth) {
+    // Tessellated to the fitted texels of the layer drawn (the crop T in the light buffer).
+    setTessellation(shadow_.smooth.id());
+    glUseProgram(shadow_.smooth.id());
+    sceneGpu_.drawSmooth(false, copies);
+  }
 }
 
-void Renderer::drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,
-                         bool materials) const {
+MeshPrograms Renderer::buildMeshPrograms(const char* fragment, const std::string& defines) const {
+  const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
+  const std::string all = fitter_->glslDefines() + defines;
+  MeshPrograms p;
+  p.statics = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, all);
+  p.skinned = shaders.build({{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, fragment}}, all + "#define SKINNED 1\n");
+  if (sceneGpu_.hasPatches())
+    p.smooth = shaders.build({{GL_VERTEX_SHADER, "smooth_patch.vert"},
+                              {GL_TESS_CONTROL_SHADER, "smooth_patch.tesc"},
+                              {GL_TESS_EVALUATION_SHADER, "smooth_patch.tese"},
+                              {GL_FRAGMENT_SHADER, fragment}},
+                             all);
+  return p;
+}
+
+void Renderer::setTessellation(GLuint smoothProgram) const {
+  const Tessellation& t = settings_.tessellation;
+  glProgramUniform1i(smoothProgram, kTessLevelLocation, t.mode == Tessellation::Mode::Fixed ? t.level : 0);
+  glProgramUniform1f(smoothProgram, kTessToleranceLocation, t.tolerance);
+  // Camera passes: a pixel spans 2 tan(fov / 2) / height of the view at depth 1.
+  const float pixelPerDepth = 2.0f / (camera_.clipFromView[1][1] * static_cast<float>(settings_.height));
+  glProgramUniform1f(smoothProgram, kTessPixelPerDepthLocation, pixelPerDepth);
+}
+
+void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld, bool materials) const {
   // Programs built with SHADOW_CASTER have no clipFromWorld; setting a missing location is a no-op.
-  glUseProgram(staticProgram);
-  glProgramUniformMatrix4fv(staticProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  for (const gl::Program* program : {&programs.statics, &programs.skinned, &programs.smooth})
+    if (*program) glProgramUniformMatrix4fv(program->id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  glUseProgram(programs.statics.id());
   sceneGpu_.drawStatic(materials);
-  glUseProgram(skinnedProgram);
-  glProgramUniformMatrix4fv(skinnedProgram, kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  glUseProgram(programs.skinned.id());
   sceneGpu_.drawSkinned(materials);
+  if (programs.smooth) {
+    setTessellation(programs.smooth.id());
+    glUseProgram(programs.smooth.id());
+    sceneGpu_.drawSmooth(materials);
+  }
 }
 
 void Renderer::bindShadowLookup() const {
@@ -335,7 +359,7 @@ void Renderer::cameraPass() {
     glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
   }
   bindShadowLookup();
-  drawScene(shadeStatic_.id(), shadeSkinned_.id(), camera_.clipFromWorld, true);
+  drawScene(shade_, camera_.clipFromWorld, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_FRAMEBUFFER_SRGB);
 }

@@ -13,6 +13,7 @@
 #include "render/caster_culling.hpp"
 #include "render/pass_timers.hpp"
 #include "render/scene_gpu.hpp"
+#include "render/tessellation.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 
@@ -35,6 +36,15 @@ struct RenderSettings {
   // Technique and everything the library owns: shadow resolution, filter, bias, layers.
   LightFitSettings fit;
   CasterPass casterPass = CasterPass::PerLayer;
+  // Smooth characters: flat cage, or patches tessellated N times or to the pass's pixels.
+  Tessellation tessellation;
+};
+
+// One pass's programs for the three kinds of mesh: static and skinned (mesh.vert without and with
+// SKINNED) and smooth characters' patches (smooth_patch.vert, .tesc, .tese; none when the scene has
+// no patches to draw).
+struct MeshPrograms {
+  gl::Program statics, skinned, smooth;
 };
 
 class Renderer {
@@ -45,13 +55,15 @@ class Renderer {
   void render(double time);
   Image readColor() const;
 
-  // For passes that reuse the frame (the metrics pass): draws every mesh with the given programs
-  // (built from mesh.vert without and with SKINNED), and binds what shadowfit/lookup.glsl and
-  // common/frame.glsl read. Valid after render(). `materials` binds each draw's base colour
-  // (for programs built from shading.frag).
-  void drawScene(GLuint staticProgram, GLuint skinnedProgram, const glm::mat4& clipFromWorld,
-                 bool materials = false) const;
+  // For passes that reuse the frame (the metrics pass): builds a pass's programs on `fragment`
+  // with the library's defines and `defines`; draws every mesh with them into a target of the
+  // camera's size; binds what shadowfit/lookup.glsl and common/frame.glsl read. Valid after
+  // render(). `materials` binds each draw's base colour (for programs built from shading.frag).
+  MeshPrograms buildMeshPrograms(const char* fragment, const std::string& defines) const;
+  void drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld, bool materials = false) const;
   void bindShadowLookup() const;
+  // Patches drawn per pass and copy (0 without smooth characters or in the flat-cage mode).
+  int patchCount() const { return sceneGpu_.patchCount(); }
 
   // GPU time per pass, read a few frames late (never stalls).
   PassTimers& timers() { return timers_; }
@@ -83,6 +95,7 @@ class Renderer {
   void prePass();
   void shadowPass();
   void drawCasters(int layer, int copies) const;
+  void setTessellation(GLuint smoothProgram) const;
   void cameraPass();
   void insetPass();
 
@@ -90,8 +103,8 @@ class Renderer {
   RenderSettings settings_;
   SceneGpu sceneGpu_;
   std::unique_ptr<LightFitter> fitter_;
-  gl::Program shadowStatic_, shadowSkinned_, coarseStatic_, coarseSkinned_, preStatic_, preSkinned_;
-  gl::Program shadeStatic_, shadeSkinned_, inset_;
+  MeshPrograms shadow_, coarse_, pre_, shade_;
+  gl::Program inset_;
   gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
   std::vector<gl::Framebuffer> shadowFramebuffers_;  // one per layer of the shadow-map set
   gl::Framebuffer layeredShadowFramebuffer_;           // all layers (CasterPass::Layered)

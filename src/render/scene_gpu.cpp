@@ -1,6 +1,7 @@
 #include "render/scene_gpu.hpp"
 
 #include "render/caster_culling.hpp"
+#include "render/testbed_shaders.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -53,7 +54,7 @@ gl::Texture uploadTexture(const TextureImage& image) {
 
 }  // namespace
 
-SceneGpu::SceneGpu(const Scene& scene) {
+SceneGpu::SceneGpu(const Scene& scene, bool patches) {
   const TextureImage white{"white", 1, 1, {255, 255, 255, 255}};
   white_ = uploadTexture(white);
   for (const TextureImage& image : scene.textures) textures_.push_back(uploadTexture(image));
@@ -104,8 +105,23 @@ SceneGpu::SceneGpu(const Scene& scene) {
       glEnableVertexArrayAttrib(vao, a);
       glVertexArrayAttribBinding(vao, a, 0);
     }
+    if (patches && c.smooth()) d.patches = std::make_unique<SmoothPatchesGpu>(c);
     skinned_.push_back(std::move(d));
   }
+  for (std::size_t i = 0; i < skinned_.size(); ++i)
+    if (skinned_[i].patches) smooth_.push_back(i);
+  if (!smooth_.empty()) {
+    const gl::ShaderLibrary shaders = gl::testbedShaderLibrary();
+    skinCage_ = shaders.build({{GL_COMPUTE_SHADER, "skin_cage.comp"}});
+    patchPoints_ = shaders.build({{GL_COMPUTE_SHADER, "patch_points.comp"}});
+    noVertices_ = gl::createVertexArray();
+  }
+}
+
+int SceneGpu::patchCount() const {
+  int count = 0;
+  for (std::size_t i : smooth_) count += skinned_[i].patches->patchCount();
+  return count;
 }
 
 SceneGpu::MaterialGpu SceneGpu::material(const Scene& scene, int index) const {
@@ -139,6 +155,12 @@ void SceneGpu::uploadSkinning(const SceneFrame& frame) {
     glNamedBufferSubData(skinned_[i].skinMatrices.id(), 0, bytes, m.data());
   }
   uploaded_ = true;
+  for (std::size_t i : smooth_) {
+    const SkinnedDraw& d = skinned_[i];
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousSkinMatricesBinding, d.previousSkinMatrices.id());
+    d.patches->update(skinCage_.id(), patchPoints_.id());
+  }
 }
 
 void SceneGpu::drawStatic(bool materials, int copies) const {
@@ -165,12 +187,21 @@ void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint 
 
 void SceneGpu::drawSkinned(bool materials, int copies) const {
   for (const SkinnedDraw& d : skinned_) {
-    if (d.indexCount == 0) continue;
+    if (d.indexCount == 0 || d.patches) continue;
     if (materials) bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousSkinMatricesBinding, d.previousSkinMatrices.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, copies);
+  }
+}
+
+void SceneGpu::drawSmooth(bool materials, int copies) const {
+  if (smooth_.empty()) return;
+  glBindVertexArray(noVertices_.id());
+  for (std::size_t i : smooth_) {
+    if (materials) bindMaterial(skinned_[i].material);
+    skinned_[i].patches->draw(copies);
   }
 }
 

@@ -2,11 +2,16 @@
 // meshes (storage buffer binding 2) and bone matrices for skinned characters (binding 1), the
 // latter re-uploaded once per frame, the pose of the frame before kept beside them (binding 11,
 // for the metrics pass's temporal comparison); and each material's base colour (factor and mipmapped sRGB
-// texture), bound per draw in the passes that shade.
+// texture), bound per draw in the passes that shade. Smooth characters (Character::cageQuads) are
+// drawn as their flat cage with the skinned draws, or, with `patches`, as ACC patches
+// (SmoothPatchesGpu) by drawSmooth().
 #pragma once
 
 #include "gl/gl_handles.hpp"
+#include "render/smooth_patches_gpu.hpp"
 #include "scene/scene.hpp"
+
+#include <memory>
 
 #include <vector>
 
@@ -14,9 +19,10 @@ namespace shadowfit {
 
 class SceneGpu {
  public:
-  explicit SceneGpu(const Scene& scene);
+  explicit SceneGpu(const Scene& scene, bool patches = false);
 
-  // The frame's bone matrices; the ones uploaded last become the previous pose.
+  // The frame's bone matrices; the ones uploaded last become the previous pose. With patches, the
+  // smooth characters' patch points follow (two compute dispatches each).
   void uploadSkinning(const SceneFrame& frame);
   // Draw calls for the currently bound program: built from mesh.vert without SKINNED for
   // drawStatic(), with SKINNED for drawSkinned(). With `materials`, each draw first sets the
@@ -25,6 +31,12 @@ class SceneGpu {
   // copy-minor: the layered shadow pass's one draw for all layers.
   void drawStatic(bool materials = false, int copies = 1) const;
   void drawSkinned(bool materials = false, int copies = 1) const;
+  // The smooth characters' patches, for a program built from the smooth_patch stages (nothing
+  // without patches).
+  void drawSmooth(bool materials = false, int copies = 1) const;
+  bool hasPatches() const { return !smooth_.empty(); }
+  // Patches drawn per copy (the cage quads of every smooth character).
+  int patchCount() const;
   // The static draws of one layer as CasterCulling listed them, with `program` (current, built
   // from mesh.vert with SHADOW_CASTER and CULLED_CASTERS).
   void drawStaticCulled(const class CasterCulling& culling, int layer, GLuint program) const;
@@ -47,6 +59,7 @@ class SceneGpu {
     GLsizei indexCount = 0;
     GLsizeiptr jointCount = 0;
     MaterialGpu material;
+    std::unique_ptr<SmoothPatchesGpu> patches;  // a smooth character drawn as patches
   };
   MaterialGpu material(const Scene& scene, int index) const;
   void bindMaterial(const MaterialGpu& material) const;
@@ -56,6 +69,9 @@ class SceneGpu {
   gl::Sampler textureSampler_;
   std::vector<StaticDraw> static_;
   std::vector<SkinnedDraw> skinned_;
+  std::vector<std::size_t> smooth_;         // the skinned draws with patches
+  gl::Program skinCage_, patchPoints_;      // their compute passes
+  gl::VertexArray noVertices_;              // the patch draws read storage buffers only
   bool uploaded_ = false;  // uploadSkinning() has run: the previous pose is a real one
 };
 
