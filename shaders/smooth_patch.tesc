@@ -91,7 +91,7 @@ void main() {
   bool behindEye = false;
   ivec4 outside = ivec4(0);  // points beyond -x, +x, -y, +y
   for (int k = 0; k < 16; ++k) {
-    p[k] = patchPoint(gl_PrimitiveID, k);
+    p[k] = patchPoint(patchIndex(), k);
     vec4 clip = targetClip(p[k]);
     outside += ivec4(bvec4(clip.x < -clip.w, clip.x > clip.w, clip.y < -clip.w, clip.y > clip.w));
     behindEye = behindEye || clip.w <= 1e-6;

@@ -43,7 +43,7 @@ invariant gl_Position;
 
 // Grid point (i, j) of the geometry patch, from the current or the previous pose.
 vec3 geometryPoint(int i, int j, bool previous) {
-  int k = kPatchPoints * gl_PrimitiveID + i + 4 * j;
+  int k = kPatchPoints * patchIndex() + i + 4 * j;
 #ifdef PREVIOUS_POSE
   if (previous) return previousPatchPoints[k].xyz;
 #endif
@@ -62,7 +62,7 @@ vec3 onEdge(int e, float along, float level, bool previous) {
   vec3 q[4];
   edgePoints(e, previous, q);
   float k = round(along * level);
-  bool reversed = (int(patchCorners[4 * gl_PrimitiveID].texcoord.z) & (1 << e)) != 0;
+  bool reversed = (int(patchCorners[4 * patchIndex()].texcoord.z) & (1 << e)) != 0;
   if (reversed) {
     k = level - k;
     vec3 t = q[0];
@@ -90,7 +90,7 @@ vec3 position(vec2 uv, bool previous) {
 }
 
 vec3 normal(vec2 uv, bool previous) {
-  int base = kPatchPoints * gl_PrimitiveID;
+  int base = kPatchPoints * patchIndex();
   vec3 bu2 = bernstein2(uv.x), bv2 = bernstein2(uv.y);
   vec4 bu3 = bernstein3(uv.x), bv3 = bernstein3(uv.y);
   vec3 du = vec3(0.0), dv = vec3(0.0);
@@ -124,7 +124,7 @@ void main() {
 #endif
   // Corners 0 (0,0), 1 (1,0), 2 (1,1), 3 (0,1) blended bilinearly.
   vec4 w = vec4((1.0 - uv.x) * (1.0 - uv.y), uv.x * (1.0 - uv.y), uv.x * uv.y, (1.0 - uv.x) * uv.y);
-  int c = 4 * gl_PrimitiveID;
+  int c = 4 * patchIndex();
   mesh.albedo = w.x * patchCorners[c].albedo.rgb + w.y * patchCorners[c + 1].albedo.rgb +
                 w.z * patchCorners[c + 2].albedo.rgb + w.w * patchCorners[c + 3].albedo.rgb;
   mesh.texcoord = w.x * patchCorners[c].texcoord.xy + w.y * patchCorners[c + 1].texcoord.xy +

@@ -1,6 +1,6 @@
 #version 450 core
-// Smooth characters (smooth_patch.tesc / .tese draw them): one vertex per patch, the patch the
-// control stage's gl_PrimitiveID. For the layered shadow pass each patch is drawn once per layer
+// Smooth characters (smooth_patch.tesc / .tese draw them): one vertex per patch, the patch
+// patchBase + the control stage's gl_PrimitiveID. For the layered shadow pass each patch is drawn once per layer
 // (instances), the layer passed on.
 #ifdef SHADOW_CASTER_LAYERED
 layout(location = 22) uniform int casterLayerCount;

@@ -2,7 +2,7 @@
 // (skin_cage.comp, patch_points.comp) write every patch's control points in world space, 40 per
 // patch: the bicubic geometry patch b[i + 4 j] (points 0-15), the u-tangent patch tu[i + 3 j]
 // (16-27; quadratic in u, cubic in v) and the v-tangent patch tv[i + 4 j] (28-39; cubic in u,
-// quadratic in v). The tessellation stages read them by patch (gl_PrimitiveID).
+// quadratic in v). The tessellation stages read them by patch (patchIndex()).
 layout(std430, binding = 12) readonly buffer PatchPoints { vec4 patchPoints[]; };
 #ifdef PREVIOUS_POSE
 layout(std430, binding = 13) readonly buffer PreviousPatchPoints { vec4 previousPatchPoints[]; };
@@ -18,6 +18,10 @@ struct PatchCorner {
 layout(std430, binding = 14) readonly buffer PatchCorners { PatchCorner patchCorners[]; };
 
 const int kPatchPoints = 40;
+
+// Patches are drawn a few at a time (SmoothPatchesGpu::draw): this draw's first one.
+layout(location = 28) uniform int patchBase;
+int patchIndex() { return patchBase + gl_PrimitiveID; }
 
 vec3 patchPoint(int patchIndex, int k) { return patchPoints[kPatchPoints * patchIndex + k].xyz; }
 

@@ -78,6 +78,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
   s.casterPass = casterPass;
+  s.tessellation = tessellation;
   return s;
 }
 
@@ -359,6 +360,15 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "Shadow pass over K layers: per-layer (K passes; default), layered (one pass, gl_Layer) or culled (K "
           "passes of the instances a GPU cull kept per layer)")
       ->check(CLI::IsMember(casterPassNames()));
+  command
+      .add_option_function<std::string>(
+          "--tess", [&o](const std::string& v) { o.tessellation = *parseTessellation(v); },
+          "Smooth characters (Catmull-Clark cages, --scene smooth): pixel (default: each pass's factors keep the "
+          "triangles within half a pixel of the patch, camera pixels or fitted shadow-map texels), N (1..64 "
+          "segments per patch edge) or flat (the control cage's own triangles)")
+      ->check([](const std::string& v) {
+        return parseTessellation(v) ? std::string() : "takes flat, pixel or a whole number 1..64, not '" + v + "'";
+      });
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.outside);
   choice("--keep-test",
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "

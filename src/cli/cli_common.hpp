@@ -50,6 +50,7 @@ struct SceneOptions {
   // are set per command or per technique entry).
   LightFitSettings fit;
   CasterPass casterPass = CasterPass::PerLayer;
+  Tessellation tessellation;  // smooth characters: --tess flat|N|pixel
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;

@@ -47,6 +47,7 @@ struct RenderCommandOptions : SceneOptions {
   FitTechnique technique = FitTechnique::SceneBounds;
   bool gpuTimes = false;
   bool shadowSamples = false;
+  bool patchTriangles = false;
   ShadowFilter filter;
   int shadowResolution = 2048;
   bool inset = false;
@@ -68,6 +69,8 @@ int runRender(const RenderCommandOptions& options) {
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
   renderer.setCountShadowSamples(options.shadowSamples);
+  renderer.setCountPatchTriangles(options.patchTriangles);
+  std::array<double, kPassCount> patchTriangles{};  // summed over frames
   double samplesPerTexel = 0.0;  // summed over frames
   const double texels = static_cast<double>(settings.fit.shadowResolution) * settings.fit.shadowResolution *
                         static_cast<double>(renderer.fitter().layerCount());
@@ -96,6 +99,7 @@ int runRender(const RenderCommandOptions& options) {
     const auto outputStart = std::chrono::steady_clock::now();
     frames.push_back(layersJson(times[i], renderer.fitter().readLayers()));
     if (options.shadowSamples) samplesPerTexel += static_cast<double>(renderer.lastShadowSamples()) / texels;
+    for (std::size_t p = 0; p < kPassCount; ++p) patchTriangles[p] += static_cast<double>(renderer.patchTriangles()[p]);
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
     writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
@@ -118,6 +122,16 @@ int runRender(const RenderCommandOptions& options) {
   if (options.shadowSamples)
     std::printf("shadow pass: %.2f depth samples written per shadow-map texel (mean of %zu frames)\n",
                 samplesPerTexel / n, times.size());
+  if (options.patchTriangles) {
+    std::string perPass;
+    for (Pass p : {Pass::Coarse, Pass::PrePass, Pass::Shadow, Pass::Shading}) {
+      const double count = patchTriangles[static_cast<std::size_t>(p)] / n;
+      if (count == 0.0) continue;
+      perPass += (perPass.empty() ? "" : ", ") + std::string(toString(p)) + " " + withThousands(static_cast<std::size_t>(count + 0.5));
+    }
+    std::printf("smooth patches (--tess %s, %d per pass): triangles per frame %s\n", toString(settings.tessellation).c_str(),
+                renderer.patchCount(), perPass.empty() ? "none" : perPass.c_str());
+  }
   const int layers = options.fit.partitions;
   const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
   std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
@@ -144,6 +158,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
   command->add_flag("--shadow-samples", options->shadowSamples,
                     "Count the shadow pass's samples that pass the depth test, per shadow-map texel (a "
                     "query read back each frame: the depth writes the map's texels take)");
+  command->add_flag("--patch-triangles", options->patchTriangles,
+                    "Count the triangles the tessellator makes of the smooth characters' patches in each pass "
+                    "(a query read back after each patch draw)");
   command->add_flag("--gpu-times", options->gpuTimes,
                     "Time every pass with GL queries and add the means to the summary (the queries can slow "
                     "llvmpipe's frames)");

@@ -31,6 +31,27 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const MeshData<Vertex>& mesh) 
   return geometry;
 }
 
+// A smooth character as Embree's Catmull-Clark subdivision surface over its cage: the limit surface
+// the ACC patches approximate, which Embree evaluates exactly at the corners of a grid of
+// kSubdivisionRate x kSubdivisionRate quads per cage face and flat between (chords of about 1e-4 m
+// on the built-in serpent: far below a pixel).
+constexpr float kSubdivisionRate = 32.0f;
+
+RTCGeometry newSubdivisionGeometry(RTCDevice device, const Character& c) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SUBDIVISION);
+  rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), c.mesh.vertices.size());
+  auto* faces = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, sizeof(unsigned), c.cageQuads.size()));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), 4 * c.cageQuads.size()));
+  for (std::size_t f = 0; f < c.cageQuads.size(); ++f) {
+    faces[f] = 4;
+    for (std::size_t k = 0; k < 4; ++k) indices[4 * f + k] = c.cageQuads[f][k];
+  }
+  rtcSetGeometryTessellationRate(geometry, kSubdivisionRate);
+  return geometry;
+}
+
 }  // namespace
 
 float rayOriginOffset(const glm::vec3& wsPosition) {
@@ -68,7 +89,7 @@ RayScene::RayScene(const Scene& scene) : scene_(scene) {
     triangles_ += set.triangleCount();
   }
   for (const Character& c : scene.characters) {
-    RTCGeometry geometry = newTriangleGeometry(device_, c.mesh);
+    RTCGeometry geometry = c.smooth() ? newSubdivisionGeometry(device_, c) : newTriangleGeometry(device_, c.mesh);
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);  // rebuilt every frame
     characterGeometries_.push_back(rtcAttachGeometry(top_, geometry));
     rtcReleaseGeometry(geometry);

@@ -19,8 +19,9 @@ enum class Truth : std::uint8_t { NotReceiver = 0, Lit = 1, Shadowed = 2 };
 
 class RayScene {
  public:
-  // Builds one BVH per static mesh, instanced by its world transforms, and a triangle geometry per
-  // character that update() re-skins.
+  // Builds one BVH per static mesh, instanced by its world transforms, and a geometry per
+  // character that update() re-skins: triangles, or for a smooth character (Character::cageQuads)
+  // Embree's Catmull-Clark subdivision surface over its skinned cage, the exact limit surface.
   explicit RayScene(const Scene& scene);
   ~RayScene();
   RayScene(const RayScene&) = delete;

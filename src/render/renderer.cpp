@@ -137,6 +137,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 
 void Renderer::render(double time) {
   timers_.beginFrame();
+  patchTriangles_.fill(0);
   // Animate: the scene at t, bone matrices to the GPU.
   timers_.begin(Pass::Animate);
   frame_ = scene_.evaluate(time);
@@ -198,6 +199,7 @@ void Renderer::coarsePass() {
   glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
   glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->coarseLightBuffer());
   const MeshPrograms& programs = coarse_.statics ? coarse_ : shadow_;
+  drawing_ = Pass::Coarse;
   // A point light's S' is an atlas of its six faces: each drawn into its tile (the clip volume
   // keeps it there).
   const int faces = settings_.fit.cubeFaces ? 6 : 1;
@@ -223,11 +225,27 @@ void Renderer::prePass() {
     glClearNamedFramebufferfv(preFramebuffer_.id(), GL_COLOR, 0, nothing);
     fitter_->bindKeepTest();
   }
+  drawing_ = Pass::PrePass;
   drawScene(pre_, camera_.clipFromWorld);
 }
 
 void Renderer::setCountShadowSamples(bool count) {
   shadowSamples_ = count ? gl::createQuery(GL_SAMPLES_PASSED) : gl::Query{};
+}
+
+void Renderer::setCountPatchTriangles(bool count) {
+  patchPrimitives_ = count ? gl::createQuery(GL_PRIMITIVES_GENERATED) : gl::Query{};
+}
+
+void Renderer::drawPatches(GLuint program, Pass pass, bool materials, int copies) const {
+  glUseProgram(program);
+  if (patchPrimitives_) glBeginQuery(GL_PRIMITIVES_GENERATED, patchPrimitives_.id());
+  sceneGpu_.drawSmooth(program, materials, copies);
+  if (!patchPrimitives_) return;
+  glEndQuery(GL_PRIMITIVES_GENERATED);
+  GLuint64 primitives = 0;
+  glGetQueryObjectui64v(patchPrimitives_.id(), GL_QUERY_RESULT, &primitives);
+  patchTriangles_[static_cast<std::size_t>(pass)] += primitives;
 }
 
 std::uint64_t Renderer::lastShadowSamples() const {
@@ -285,8 +303,7 @@ void Renderer::drawCasters(int layer, int copies) const {
   if (shadow_.smooth) {
     // Tessellated to the fitted texels of the layer drawn (the crop T in the light buffer).
     setTessellation(shadow_.smooth.id());
-    glUseProgram(shadow_.smooth.id());
-    sceneGpu_.drawSmooth(false, copies);
+    drawPatches(shadow_.smooth.id(), Pass::Shadow, false, copies);
   }
 }
 
@@ -324,8 +341,7 @@ void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFrom
   sceneGpu_.drawSkinned(materials);
   if (programs.smooth) {
     setTessellation(programs.smooth.id());
-    glUseProgram(programs.smooth.id());
-    sceneGpu_.drawSmooth(materials);
+    drawPatches(programs.smooth.id(), drawing_, materials, 1);
   }
 }
 
@@ -359,6 +375,7 @@ void Renderer::cameraPass() {
     glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);
   }
   bindShadowLookup();
+  drawing_ = Pass::Shading;
   drawScene(shade_, camera_.clipFromWorld, true);
   glDepthMask(GL_TRUE);
   glDisable(GL_FRAMEBUFFER_SRGB);

@@ -73,6 +73,12 @@ class Renderer {
   // depth-only pass.)
   void setCountShadowSamples(bool count);
   std::uint64_t lastShadowSamples() const;
+  // Diagnostics (waits for the GPU after each patch draw): the triangles the tessellator made of
+  // the smooth characters' patches in each pass of the last frame (GL_PRIMITIVES_GENERATED;
+  // Coarse, PrePass, Shadow and Shading; Shading counts the metrics pass's draws too when one
+  // runs), counted from the next render() once enabled.
+  void setCountPatchTriangles(bool count);
+  const std::array<std::uint64_t, kPassCount>& patchTriangles() const { return patchTriangles_; }
 
   const RenderSettings& settings() const { return settings_; }
   bool layeredCasters() const { return settings_.casterPass == CasterPass::Layered && settings_.fit.partitions > 1; }
@@ -96,6 +102,7 @@ class Renderer {
   void shadowPass();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
+  void drawPatches(GLuint program, Pass pass, bool materials, int copies) const;
   void cameraPass();
   void insetPass();
 
@@ -115,6 +122,9 @@ class Renderer {
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;
   gl::Query shadowSamples_;  // setCountShadowSamples
+  gl::Query patchPrimitives_;  // setCountPatchTriangles
+  mutable std::array<std::uint64_t, kPassCount> patchTriangles_{};
+  Pass drawing_ = Pass::Shading;  // the pass drawScene() draws for
   PassTimers timers_;
   SceneFrame frame_;
   CameraMatrices camera_;

@@ -196,12 +196,12 @@ void SceneGpu::drawSkinned(bool materials, int copies) const {
   }
 }
 
-void SceneGpu::drawSmooth(bool materials, int copies) const {
+void SceneGpu::drawSmooth(GLuint program, bool materials, int copies) const {
   if (smooth_.empty()) return;
   glBindVertexArray(noVertices_.id());
   for (std::size_t i : smooth_) {
     if (materials) bindMaterial(skinned_[i].material);
-    skinned_[i].patches->draw(copies);
+    skinned_[i].patches->draw(program, copies);
   }
 }
 

@@ -31,9 +31,9 @@ class SceneGpu {
   // copy-minor: the layered shadow pass's one draw for all layers.
   void drawStatic(bool materials = false, int copies = 1) const;
   void drawSkinned(bool materials = false, int copies = 1) const;
-  // The smooth characters' patches, for a program built from the smooth_patch stages (nothing
-  // without patches).
-  void drawSmooth(bool materials = false, int copies = 1) const;
+  // The smooth characters' patches with `program` (current, built from the smooth_patch stages;
+  // nothing without patches).
+  void drawSmooth(GLuint program, bool materials = false, int copies = 1) const;
   bool hasPatches() const { return !smooth_.empty(); }
   // Patches drawn per copy (the cage quads of every smooth character).
   int patchCount() const;

@@ -4,6 +4,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+
 namespace shadowfit {
 namespace {
 
@@ -18,6 +20,11 @@ constexpr GLuint kStencilStartsBinding = 18;
 constexpr GLuint kStencilTermsBinding = 19;
 constexpr int kPointsPerPatch = 40;  // 16 geometry, 12 + 12 tangent
 constexpr GLuint kGroupSize = 64;
+constexpr GLint kPatchBaseLocation = 28;  // shaders/common/smooth_patch.glsl
+// Patches per draw call. llvmpipe loses the tessellator's output past 65,536 vertices in one draw
+// (measured: at 24 segments per edge and more, whole patches and the shadow went missing); eight
+// patches make at most 8 x 65^2 = 33,800 vertices at the largest factor.
+constexpr int kPatchesPerDraw = 8;
 
 // Mirror the std430 structs of the shaders.
 struct CageVertexGpu {
@@ -112,12 +119,15 @@ void SmoothPatchesGpu::update(GLuint skinProgram, GLuint pointsProgram) const {
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
-void SmoothPatchesGpu::draw(int copies) const {
+void SmoothPatchesGpu::draw(GLuint program, int copies) const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPatchPointsBinding, points_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousPatchPointsBinding, previousPoints_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPatchCornersBinding, corners_.id());
   glPatchParameteri(GL_PATCH_VERTICES, 1);
-  glDrawArraysInstanced(GL_PATCHES, 0, patchCount_, copies);
+  for (int first = 0; first < patchCount_; first += kPatchesPerDraw) {
+    glProgramUniform1i(program, kPatchBaseLocation, first);
+    glDrawArraysInstanced(GL_PATCHES, 0, std::min(kPatchesPerDraw, patchCount_ - first), copies);
+  }
 }
 
 }  // namespace shadowfit

@@ -18,8 +18,9 @@ class SmoothPatchesGpu {
   // Skins the cage and writes the patch points; the character's current and previous skin
   // matrices must be bound at storage bindings 1 and 11 (SceneGpu's).
   void update(GLuint skinProgram, GLuint pointsProgram) const;
-  // Binds the patch buffers and draws every patch `copies` times (the layered shadow pass).
-  void draw(int copies) const;
+  // Binds the patch buffers and draws every patch `copies` times (the layered shadow pass) with
+  // `program` (current, built from the smooth_patch stages).
+  void draw(GLuint program, int copies) const;
   int patchCount() const { return patchCount_; }
 
  private:
