@@ -74,9 +74,15 @@ QuadCage refinedOnce(const QuadCage& cage) {
   return refinedOnce(cage.positions, polygons);
 }
 
-std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs) {
+// OpenSubdiv's limit stencils at (us[k], vs[k]) on every face (Ptex face = face index), after
+// `levels` of adaptive isolation, and the cage's points to apply them to.
+struct LimitTable {
+  std::unique_ptr<const Far::LimitStencilTableReal<double>> table;
+  std::vector<Point> control;
+};
+LimitTable limitTable(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs, int levels) {
   std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
-  refiner->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(8));
+  refiner->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(levels));
   Far::LimitStencilTableFactoryReal<double>::LocationArrayVec locations(cage.quads.size());
   for (std::size_t f = 0; f < cage.quads.size(); ++f) {
     locations[f].ptexIdx = static_cast<int>(f);
@@ -84,12 +90,17 @@ std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<d
     locations[f].s = us.data();
     locations[f].t = vs.data();
   }
-  std::unique_ptr<const Far::LimitStencilTableReal<double>> table(
-      Far::LimitStencilTableFactoryReal<double>::Create(*refiner, locations));
-  std::vector<Point> control(cage.positions.size());
-  for (std::size_t i = 0; i < control.size(); ++i) control[i].p = cage.positions[i];
-  std::vector<Point> out(static_cast<std::size_t>(table->GetNumStencils()));
-  table->UpdateValues(control.data(), out.data());
+  LimitTable t;
+  t.table.reset(Far::LimitStencilTableFactoryReal<double>::Create(*refiner, locations));
+  t.control.resize(cage.positions.size());
+  for (std::size_t i = 0; i < t.control.size(); ++i) t.control[i].p = cage.positions[i];
+  return t;
+}
+
+std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs) {
+  const LimitTable t = limitTable(cage, us, vs, 8);
+  std::vector<Point> out(static_cast<std::size_t>(t.table->GetNumStencils()));
+  t.table->UpdateValues(t.control.data(), out.data());
   std::vector<glm::dvec3> positions;
   for (const Point& p : out) positions.push_back(p.p);
   return positions;
@@ -97,22 +108,9 @@ std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<d
 
 // OpenSubdiv's limit normals at the corners of every face (unit, du x dv).
 std::vector<glm::dvec3> limitCornerNormals(const QuadCage& cage) {
-  std::unique_ptr<Far::TopologyRefiner> refiner = refinerOf(cage);
-  refiner->RefineAdaptive(Far::TopologyRefiner::AdaptiveOptions(10));
-  const std::vector<double> us{0.0, 1.0, 1.0, 0.0}, vs{0.0, 0.0, 1.0, 1.0};
-  Far::LimitStencilTableFactoryReal<double>::LocationArrayVec locations(cage.quads.size());
-  for (std::size_t f = 0; f < cage.quads.size(); ++f) {
-    locations[f].ptexIdx = static_cast<int>(f);
-    locations[f].numLocations = 4;
-    locations[f].s = us.data();
-    locations[f].t = vs.data();
-  }
-  std::unique_ptr<const Far::LimitStencilTableReal<double>> table(
-      Far::LimitStencilTableFactoryReal<double>::Create(*refiner, locations));
-  std::vector<Point> control(cage.positions.size());
-  for (std::size_t i = 0; i < control.size(); ++i) control[i].p = cage.positions[i];
-  std::vector<Point> du(static_cast<std::size_t>(table->GetNumStencils())), dv(du.size());
-  table->UpdateDerivs(control.data(), du.data(), dv.data());
+  const LimitTable t = limitTable(cage, {0.0, 1.0, 1.0, 0.0}, {0.0, 0.0, 1.0, 1.0}, 10);
+  std::vector<Point> du(static_cast<std::size_t>(t.table->GetNumStencils())), dv(du.size());
+  t.table->UpdateDerivs(t.control.data(), du.data(), dv.data());
   std::vector<glm::dvec3> normals;
   for (std::size_t k = 0; k < du.size(); ++k) normals.push_back(glm::normalize(glm::cross(du[k].p, dv[k].p)));
   return normals;
