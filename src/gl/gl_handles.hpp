@@ -4,7 +4,9 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 namespace shadowfit::gl {
 
@@ -62,6 +64,22 @@ inline Framebuffer createFramebuffer() { GLuint id = 0; glCreateFramebuffers(1, 
 inline VertexArray createVertexArray() { GLuint id = 0; glCreateVertexArrays(1, &id); return VertexArray(id); }
 inline Sampler createSampler() { GLuint id = 0; glCreateSamplers(1, &id); return Sampler(id); }
 inline Query createQuery(GLenum target) { GLuint id = 0; glCreateQueries(target, 1, &id); return Query(id); }
+
+// A buffer with immutable storage: `bytes` bytes left for the GPU (or glNamedBufferSubData, with
+// GL_DYNAMIC_STORAGE_BIT) to write, or a copy of `data`. Empty data still gets one element's room:
+// GL refuses storage of size 0.
+inline Buffer createStorageBuffer(GLsizeiptr bytes, GLbitfield flags = 0) {
+  Buffer buffer = createBuffer();
+  glNamedBufferStorage(buffer.id(), bytes, nullptr, flags);
+  return buffer;
+}
+template <typename T>
+Buffer createStorageBuffer(const std::vector<T>& data, GLbitfield flags = 0) {
+  Buffer buffer = createBuffer();
+  glNamedBufferStorage(buffer.id(), static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)),
+                       data.empty() ? nullptr : data.data(), flags);
+  return buffer;
+}
 
 // A GL_TIME_ELAPSED query around a stretch of GL commands. Results are read without waiting:
 // resultReady() says whether the GPU has answered yet.

@@ -16,14 +16,6 @@ struct InstanceBoundsGpu {
   glm::vec4 wsMin, wsMax;
 };
 
-template <typename T>
-gl::Buffer storage(const std::vector<T>& data, GLbitfield flags) {
-  gl::Buffer buffer = gl::createBuffer();
-  glNamedBufferStorage(buffer.id(), static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)),
-                       data.empty() ? nullptr : data.data(), flags);
-  return buffer;
-}
-
 }  // namespace
 
 CasterCulling::CasterCulling(const Scene& scene, const LightFitter& fitter)
@@ -44,10 +36,10 @@ CasterCulling::CasterCulling(const Scene& scene, const LightFitter& fitter)
   }
   instanceCount_ = static_cast<int>(bounds.size());
   for (int k = 0; k < layers_; ++k) reset_.insert(reset_.end(), commands.begin(), commands.end());
-  instances_ = storage(bounds, 0);
-  firstsBuffer_ = storage(firsts_, 0);
-  commands_ = storage(reset_, GL_DYNAMIC_STORAGE_BIT);
-  visible_ = storage(std::vector<GLuint>(static_cast<std::size_t>(instanceCount_) * static_cast<std::size_t>(layers_)), 0);
+  instances_ = gl::createStorageBuffer(bounds);
+  firstsBuffer_ = gl::createStorageBuffer(firsts_);
+  commands_ = gl::createStorageBuffer(reset_, GL_DYNAMIC_STORAGE_BIT);
+  visible_ = gl::createStorageBuffer(std::vector<GLuint>(static_cast<std::size_t>(instanceCount_) * static_cast<std::size_t>(layers_)));
   program_ = gl::testbedShaderLibrary().build({{GL_COMPUTE_SHADER, "cull_casters.comp"}}, fitter.glslDefines());
 }
 

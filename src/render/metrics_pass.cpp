@@ -82,8 +82,7 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   glNamedFramebufferTexture(previousFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
   gl::requireCompleteFramebuffer(previousFramebuffer_.id(), "metrics (previous frame)");
 
-  keptLight_ = gl::createBuffer();
-  glNamedBufferStorage(keptLight_.id(), renderer.fitter().lightBufferSize(), nullptr, 0);
+  keptLight_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(renderer.fitter().lightBufferSize()));
   keptShadowMap_ = sameShapeAs(renderer.shadowMapTexture(), GL_TEXTURE_2D_ARRAY);
   if (renderer.fitter().needsCoarsePass()) keptCoarseMap_ = sameShapeAs(renderer.fitter().coarseMap(), GL_TEXTURE_2D);
 }

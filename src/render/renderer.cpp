@@ -130,8 +130,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   compareSampler_ = makeDepthSampler(true);
   rawDepthSampler_ = makeDepthSampler(false);
   linearCompareSampler_ = makeDepthSampler(true, GL_LINEAR);
-  frameUniforms_ = gl::createBuffer();
-  glNamedBufferStorage(frameUniforms_.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  frameUniforms_ = gl::createStorageBuffer(sizeof(FrameUniforms), GL_DYNAMIC_STORAGE_BIT);
   emptyVertexArray_ = gl::createVertexArray();
 }
 

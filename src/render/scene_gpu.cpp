@@ -20,13 +20,6 @@ constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/shading.frag
 constexpr GLuint kVisibleInstancesBinding = 10;   // shaders/mesh.vert (CULLED_CASTERS)
 constexpr GLint kVisibleBaseLocation = 23;        // shaders/mesh.vert (CULLED_CASTERS)
 
-template <typename T>
-gl::Buffer immutableBuffer(const std::vector<T>& data, GLbitfield flags = 0) {
-  gl::Buffer buffer = gl::createBuffer();
-  glNamedBufferStorage(buffer.id(), static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), flags);
-  return buffer;
-}
-
 // Attributes 0-2 (position, normal, albedo) and 5 (texture coordinate), in both vertex types.
 template <typename Vertex>
 void describeCommonAttributes(GLuint vao) {
@@ -67,9 +60,9 @@ SceneGpu::SceneGpu(const Scene& scene, bool patches) {
   for (const StaticMeshSet& set : scene.staticMeshes) {
     if (set.mesh.indices.empty() || set.worldFromModel.empty()) continue;
     StaticDraw d;
-    d.vertices = immutableBuffer(set.mesh.vertices);
-    d.indices = immutableBuffer(set.mesh.indices);
-    d.instances = immutableBuffer(set.worldFromModel);
+    d.vertices = gl::createStorageBuffer(set.mesh.vertices);
+    d.indices = gl::createStorageBuffer(set.mesh.indices);
+    d.instances = gl::createStorageBuffer(set.worldFromModel);
     d.indexCount = static_cast<GLsizei>(set.mesh.indices.size());
     d.instanceCount = static_cast<GLsizei>(set.worldFromModel.size());
     d.material = material(scene, set.material);
@@ -84,16 +77,13 @@ SceneGpu::SceneGpu(const Scene& scene, bool patches) {
   // takes SceneFrame::skinMatrices[i].
   for (const Character& c : scene.characters) {
     SkinnedDraw d;
-    d.vertices = immutableBuffer(c.mesh.vertices);
-    d.indices = immutableBuffer(c.mesh.indices);
+    d.vertices = gl::createStorageBuffer(c.mesh.vertices);
+    d.indices = gl::createStorageBuffer(c.mesh.indices);
     d.indexCount = static_cast<GLsizei>(c.mesh.indices.size());
     d.jointCount = static_cast<GLsizeiptr>(std::max<std::size_t>(c.jointCount(), 1));
     d.material = material(scene, c.material);
-    for (gl::Buffer* buffer : {&d.skinMatrices, &d.previousSkinMatrices}) {
-      *buffer = gl::createBuffer();
-      glNamedBufferStorage(buffer->id(), d.jointCount * static_cast<GLsizeiptr>(sizeof(glm::mat4)), nullptr,
-                           GL_DYNAMIC_STORAGE_BIT);
-    }
+    for (gl::Buffer* buffer : {&d.skinMatrices, &d.previousSkinMatrices})
+      *buffer = gl::createStorageBuffer(d.jointCount * static_cast<GLsizeiptr>(sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
     d.vertexArray = gl::createVertexArray();
     const GLuint vao = d.vertexArray.id();
     glVertexArrayVertexBuffer(vao, 0, d.vertices.id(), 0, sizeof(SkinnedVertex));

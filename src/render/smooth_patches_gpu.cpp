@@ -41,19 +41,6 @@ struct PatchCornerGpu {
   glm::vec4 texcoord;  // xy; corner 0's z: the reversed-edge bits
 };
 
-template <typename T>
-gl::Buffer immutableBuffer(const std::vector<T>& data) {
-  gl::Buffer buffer = gl::createBuffer();
-  glNamedBufferStorage(buffer.id(), static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), 0);
-  return buffer;
-}
-
-gl::Buffer deviceBuffer(std::size_t bytes) {
-  gl::Buffer buffer = gl::createBuffer();
-  glNamedBufferStorage(buffer.id(), static_cast<GLsizeiptr>(bytes), nullptr, 0);
-  return buffer;
-}
-
 GLuint groups(int count) { return (static_cast<GLuint>(count) + kGroupSize - 1) / kGroupSize; }
 
 }  // namespace
@@ -93,14 +80,15 @@ SmoothPatchesGpu::SmoothPatchesGpu(const Character& character) {
   cageVertices_ = static_cast<int>(vertices.size());
   patchCount_ = static_cast<int>(patches.size());
   pointCount_ = patchCount_ * kPointsPerPatch;
-  cage_ = immutableBuffer(vertices);
-  stencilStarts_ = immutableBuffer(starts);
-  stencilTerms_ = immutableBuffer(terms);
-  corners_ = immutableBuffer(corners);
-  skinned_ = deviceBuffer(vertices.size() * sizeof(glm::vec4));
-  previousSkinned_ = deviceBuffer(vertices.size() * sizeof(glm::vec4));
-  points_ = deviceBuffer(static_cast<std::size_t>(pointCount_) * sizeof(glm::vec4));
-  previousPoints_ = deviceBuffer(static_cast<std::size_t>(pointCount_) * sizeof(glm::vec4));
+  cage_ = gl::createStorageBuffer(vertices);
+  stencilStarts_ = gl::createStorageBuffer(starts);
+  stencilTerms_ = gl::createStorageBuffer(terms);
+  corners_ = gl::createStorageBuffer(corners);
+  const auto vec4s = [](int count) { return static_cast<GLsizeiptr>(count) * static_cast<GLsizeiptr>(sizeof(glm::vec4)); };
+  skinned_ = gl::createStorageBuffer(vec4s(cageVertices_));
+  previousSkinned_ = gl::createStorageBuffer(vec4s(cageVertices_));
+  points_ = gl::createStorageBuffer(vec4s(pointCount_));
+  previousPoints_ = gl::createStorageBuffer(vec4s(pointCount_));
 }
 
 void SmoothPatchesGpu::update(GLuint skinProgram, GLuint pointsProgram) const {

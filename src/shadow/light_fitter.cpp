@@ -101,12 +101,6 @@ constexpr int kSpreadBlock = 4;
 // pixel tiles; on llvmpipe 8 beat 4 (13.4 against 17.3 ms at 720p) and 2 (29.4 ms).
 constexpr int kTile = 8;
 
-gl::Buffer makeBuffer(GLsizeiptr size) {
-  gl::Buffer buffer = gl::createBuffer();
-  glNamedBufferStorage(buffer.id(), size, nullptr, GL_DYNAMIC_STORAGE_BIT);
-  return buffer;
-}
-
 // Min/max over the kept pixels of a control image, exactly as the GPU does it (ordered bits);
 // one layer (the CPU path serves K = 1 only).
 BoundsGpu reduceOnCpu(const std::vector<glm::vec4>& control) {
@@ -255,9 +249,9 @@ LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings)
     throw std::invalid_argument("LightFitter: the CPU reduction serves one layer; use the GPU reduction for partitions");
   checkBindings(settings.bindings);
   Impl& s = *impl_;
-  s.light = makeBuffer(sizeof(FittedLightGpu));
-  s.coarseLight = makeBuffer(sizeof(FittedLightGpu));
-  s.bounds = makeBuffer(sizeof(BoundsGpu));
+  s.light = gl::createStorageBuffer(sizeof(FittedLightGpu), GL_DYNAMIC_STORAGE_BIT);
+  s.coarseLight = gl::createStorageBuffer(sizeof(FittedLightGpu), GL_DYNAMIC_STORAGE_BIT);
+  s.bounds = gl::createStorageBuffer(sizeof(BoundsGpu), GL_DYNAMIC_STORAGE_BIT);
   // Valid before the first beginFrame (fitBounds may come first): an identity scene fit.
   const FittedLightGpu initial = sceneFitLight(LightTransform{}, glm::mat4(1.0f), settings.partitions,
                                                settings.shadowResolution, settings, coarseTexelScale());
@@ -604,7 +598,7 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() {
   }
   Impl::CropCopy& c = s.cropCopies[s.nextCropCopy];
   if (!c.fence) {  // else this slot is still in flight: skip this frame's copy
-    if (!c.buffer) c.buffer = makeBuffer(sizeof(FittedLightGpu));
+    if (!c.buffer) c.buffer = gl::createStorageBuffer(sizeof(FittedLightGpu), GL_DYNAMIC_STORAGE_BIT);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glCopyNamedBufferSubData(s.light.id(), c.buffer.id(), 0, 0, sizeof(FittedLightGpu));
     c.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
