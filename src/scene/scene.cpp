@@ -15,6 +15,23 @@ int Character::findJoint(const std::string& jointName) const {
   return -1;
 }
 
+void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads) {
+  c.mesh.indices.clear();
+  for (SkinnedVertex& v : c.mesh.vertices) v.normal = glm::vec3(0.0f);
+  for (const std::array<std::uint32_t, 4>& q : quads) {
+    for (std::uint32_t i : {q[0], q[1], q[2], q[0], q[2], q[3]}) c.mesh.indices.push_back(i);
+    const glm::vec3 p0 = c.mesh.vertices[q[0]].position, p1 = c.mesh.vertices[q[1]].position;
+    const glm::vec3 p2 = c.mesh.vertices[q[2]].position, p3 = c.mesh.vertices[q[3]].position;
+    const glm::vec3 n = glm::cross(p2 - p0, p3 - p1);  // twice the quad's vector area
+    for (std::uint32_t i : q) c.mesh.vertices[i].normal += n;
+  }
+  for (SkinnedVertex& v : c.mesh.vertices) {
+    const float length = glm::length(v.normal);
+    v.normal = length > 0.0f ? v.normal / length : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+  c.cageQuads = std::move(quads);
+}
+
 void Scene::finalize() {
   for (Character& c : characters) c.influenceBounds = jointInfluenceBounds(c.mesh, c.jointCount());
   wsStaticBounds_ = Aabb{};

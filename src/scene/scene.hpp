@@ -50,6 +50,11 @@ struct Character {
   int findJoint(const std::string& jointName) const;  // -1 when absent
 };
 
+// Makes c smooth: its cage quads over c.mesh.vertices, c.mesh.indices the flat cage (two triangles
+// per quad), every control point's normal the area-weighted mean of its faces' (what the flat-cage
+// mode lights).
+void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads);
+
 // What changes with t, evaluated once per frame.
 struct SceneFrame {
   double time = 0.0;

@@ -10,10 +10,6 @@ namespace {
 constexpr int kRingPoints = 8;
 constexpr float kScale = 1.3f;  // the spine and radii below are of a creature 2 m tall
 
-glm::quat aroundX(float angle) { return glm::angleAxis(angle, glm::vec3(1, 0, 0)); }
-glm::quat aroundY(float angle) { return glm::angleAxis(angle, glm::vec3(0, 1, 0)); }
-glm::quat aroundZ(float angle) { return glm::angleAxis(angle, glm::vec3(0, 0, 1)); }
-
 // The spine in the bind pose (model space): a tail on the ground, a rise, a neck and a head.
 const glm::vec3 kSpine[] = {{0.0f, 0.18f, -2.2f}, {0.0f, 0.2f, -1.6f}, {0.0f, 0.22f, -1.0f}, {0.0f, 0.24f, -0.45f},
                             {0.0f, 0.5f, -0.05f}, {0.0f, 0.95f, 0.05f}, {0.0f, 1.35f, 0.0f},  {0.0f, 1.7f, -0.05f},
@@ -23,24 +19,9 @@ constexpr int kJoints = static_cast<int>(sizeof(kSpine) / sizeof(kSpine[0]));
 constexpr float kRadius[kJoints] = {0.05f, 0.11f, 0.17f, 0.2f, 0.21f, 0.2f, 0.17f, 0.14f, 0.16f, 0.19f, 0.1f};
 constexpr float kFlatten[kJoints] = {1.0f, 1.0f, 0.9f, 0.9f, 1.0f, 1.0f, 1.0f, 1.0f, 0.75f, 0.6f, 0.55f};
 
-}  // namespace
+glm::vec3 spineAt(int j) { return kScale * kSpine[j]; }
 
-void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads) {
-  c.mesh.indices.clear();
-  for (SkinnedVertex& v : c.mesh.vertices) v.normal = glm::vec3(0.0f);
-  for (const std::array<std::uint32_t, 4>& q : quads) {
-    for (std::uint32_t i : {q[0], q[1], q[2], q[0], q[2], q[3]}) c.mesh.indices.push_back(i);
-    const glm::vec3 p0 = c.mesh.vertices[q[0]].position, p1 = c.mesh.vertices[q[1]].position;
-    const glm::vec3 p2 = c.mesh.vertices[q[2]].position, p3 = c.mesh.vertices[q[3]].position;
-    const glm::vec3 n = glm::cross(p2 - p0, p3 - p1);  // twice the quad's vector area
-    for (std::uint32_t i : q) c.mesh.vertices[i].normal += n;
-  }
-  for (SkinnedVertex& v : c.mesh.vertices) {
-    const float length = glm::length(v.normal);
-    v.normal = length > 0.0f ? v.normal / length : glm::vec3(0.0f, 1.0f, 0.0f);
-  }
-  c.cageQuads = std::move(quads);
-}
+}  // namespace
 
 Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
   Character c;
@@ -49,8 +30,8 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
   int parent = -1;
   glm::vec3 previous(0.0f);
   for (int j = 0; j < kJoints; ++j) {
-    parent = s.addJoint("spine" + std::to_string(j), parent, kScale * kSpine[j] - previous);
-    previous = kScale * kSpine[j];
+    parent = s.addJoint("spine" + std::to_string(j), parent, spineAt(j) - previous);
+    previous = spineAt(j);
   }
   s.finalizeBindPose();
 
@@ -63,9 +44,9 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
     for (int k = 0; k < kPerSegment; ++k) {
       if (j == 0 && k == 0) continue;  // the tail's cap holds the first ring's place
       const float s01 = static_cast<float>(k) / kPerSegment;
-      const glm::vec3 a = kScale * kSpine[j], b = kScale * kSpine[j + 1];
+      const glm::vec3 a = spineAt(j), b = spineAt(j + 1);
       const glm::vec3 centre = glm::mix(a, b, s01);
-      const glm::vec3 before = j > 0 ? a - kScale * kSpine[j - 1] : b - a;
+      const glm::vec3 before = j > 0 ? a - spineAt(j - 1) : b - a;
       const glm::vec3 along = glm::normalize(k == 0 ? glm::normalize(before) + glm::normalize(b - a) : b - a);
       // The ring's frame: `side` level (model x), `up` across the body.
       const glm::vec3 side(1.0f, 0.0f, 0.0f);
@@ -97,8 +78,8 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
     c.mesh.vertices.push_back(v);
     return static_cast<std::uint32_t>(c.mesh.vertices.size() - 1);
   };
-  const std::uint32_t tail = addCentre(kScale * kSpine[0], 0, scales);
-  const std::uint32_t snout = addCentre(kScale * (kSpine[kJoints - 1] + glm::vec3(0.0f, -0.01f, 0.06f)), kJoints - 2, scales);
+  const std::uint32_t tail = addCentre(spineAt(0), 0, scales);
+  const std::uint32_t snout = addCentre(spineAt(kJoints - 1) + kScale * glm::vec3(0.0f, -0.01f, 0.06f), kJoints - 2, scales);
 
   std::vector<std::array<std::uint32_t, 4>> quads;
   auto at = [&](std::size_t ring, int p) {

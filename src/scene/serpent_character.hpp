@@ -12,8 +12,4 @@ namespace shadowfit {
 // looking along +z about 2.6 m up.
 Character makeSerpentCharacter(const glm::mat4& worldFromModel);
 
-// Sets c.mesh.indices to the flat cage (two triangles per quad of `quads`) and every control
-// point's normal to the area-weighted mean of its faces' (what the flat-cage mode lights).
-void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads);
-
 }  // namespace shadowfit

@@ -19,6 +19,11 @@ struct Joint {
   glm::mat4 inverseBind{1.0f};    // model-from-joint in the bind pose, inverted
 };
 
+// Rotations about the joint's own axes (the bind pose has none), for posing by hand.
+inline glm::quat aroundX(float radians) { return glm::angleAxis(radians, glm::vec3(1, 0, 0)); }
+inline glm::quat aroundY(float radians) { return glm::angleAxis(radians, glm::vec3(0, 1, 0)); }
+inline glm::quat aroundZ(float radians) { return glm::angleAxis(radians, glm::vec3(0, 0, 1)); }
+
 // One joint's local transform relative to its parent.
 struct JointPose {
   glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};

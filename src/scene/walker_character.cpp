@@ -32,9 +32,6 @@ void addSkinnedPart(SkinnedMesh& out, const StaticMesh& part, int joint, int par
   out.append(skinned);
 }
 
-glm::quat aroundX(float angle) { return glm::angleAxis(angle, glm::vec3(1, 0, 0)); }
-glm::quat aroundY(float angle) { return glm::angleAxis(angle, glm::vec3(0, 1, 0)); }
-glm::quat aroundZ(float angle) { return glm::angleAxis(angle, glm::vec3(0, 0, 1)); }
 
 }  // namespace
 
