@@ -40,9 +40,9 @@ layout(location = 0) uniform mat4 clipFromWorld;
 patch out float surfaceLift;
 #endif
 layout(location = 24) uniform int tessLevel;           // 1..64, or 0 for the pixel bound
-layout(location = 26) uniform float tessTolerance;     // target pixels (texels), the pixel bound's
+layout(location = 25) uniform float tessTolerance;     // target pixels (texels), the pixel bound's
 #ifndef SHADOW_CASTER
-layout(location = 27) uniform float tessPixelPerDepth;  // a camera pixel's world size at view depth 1
+layout(location = 26) uniform float tessPixelPerDepth;  // a camera pixel's world size at view depth 1
 #endif
 
 const float kMaxLevel = 64.0;

@@ -41,38 +41,27 @@ invariant gl_Position;
 #define MESH_VERTEX_STAGE 1
 #include "common/mesh_varyings.glsl"
 
-// Grid point (i, j) of the geometry patch, from the current or the previous pose.
-vec3 geometryPoint(int i, int j, bool previous) {
-  int k = kPatchPoints * patchIndex() + i + 4 * j;
+// Point k (0..39: geometry, u-tangent, v-tangent) of this patch, in the current or previous pose.
+vec3 point(int k, bool previous) {
+  k += kPatchPoints * patchIndex();
 #ifdef PREVIOUS_POSE
   if (previous) return previousPatchPoints[k].xyz;
 #endif
   return patchPoints[k].xyz;
 }
 
-// The four grid points of edge e (from corner e to corner e + 1).
-void edgePoints(int e, bool previous, out vec3 q[4]) {
-  for (int k = 0; k < 4; ++k) {
-    ivec2 ij = e == 0 ? ivec2(k, 0) : e == 1 ? ivec2(3, k) : e == 2 ? ivec2(3 - k, 3) : ivec2(0, 3 - k);
-    q[k] = geometryPoint(ij.x, ij.y, previous);
-  }
-}
-
+// Edge e's cubic (from corner e to corner e + 1) at `along`, evaluated from the edge's
+// lower-indexed cage vertex at k / level.
 vec3 onEdge(int e, float along, float level, bool previous) {
-  vec3 q[4];
-  edgePoints(e, previous, q);
-  float k = round(along * level);
   bool reversed = (int(patchCorners[4 * patchIndex()].texcoord.z) & (1 << e)) != 0;
-  if (reversed) {
-    k = level - k;
-    vec3 t = q[0];
-    q[0] = q[3];
-    q[3] = t;
-    t = q[1];
-    q[1] = q[2];
-    q[2] = t;
+  vec3 q[4];
+  for (int m = 0; m < 4; ++m) {
+    int n = reversed ? 3 - m : m;  // grid steps from corner e
+    ivec2 ij = e == 0 ? ivec2(n, 0) : e == 1 ? ivec2(3, n) : e == 2 ? ivec2(3 - n, 3) : ivec2(0, 3 - n);
+    q[m] = point(ij.x + 4 * ij.y, previous);
   }
-  vec4 w = bernstein3(k / level);
+  float k = round(along * level);
+  vec4 w = bernstein3((reversed ? level - k : k) / level);
   return w.x * q[0] + w.y * q[1] + w.z * q[2] + w.w * q[3];
 }
 
@@ -85,26 +74,18 @@ vec3 position(vec2 uv, bool previous) {
   vec4 bu = bernstein3(uv.x), bv = bernstein3(uv.y);
   vec3 p = vec3(0.0);
   for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) p += bu[i] * bv[j] * geometryPoint(i, j, previous);
+    for (int i = 0; i < 4; ++i) p += bu[i] * bv[j] * point(i + 4 * j, previous);
   return p;
 }
 
 vec3 normal(vec2 uv, bool previous) {
-  int base = kPatchPoints * patchIndex();
   vec3 bu2 = bernstein2(uv.x), bv2 = bernstein2(uv.y);
   vec4 bu3 = bernstein3(uv.x), bv3 = bernstein3(uv.y);
   vec3 du = vec3(0.0), dv = vec3(0.0);
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 3; ++i) {
-#ifdef PREVIOUS_POSE
-      vec3 tu = previous ? previousPatchPoints[base + 16 + i + 3 * j].xyz : patchPoints[base + 16 + i + 3 * j].xyz;
-      vec3 tv = previous ? previousPatchPoints[base + 28 + j + 4 * i].xyz : patchPoints[base + 28 + j + 4 * i].xyz;
-#else
-      vec3 tu = patchPoints[base + 16 + i + 3 * j].xyz;
-      vec3 tv = patchPoints[base + 28 + j + 4 * i].xyz;
-#endif
-      du += bu2[i] * bv3[j] * tu;
-      dv += bu3[j] * bv2[i] * tv;
+      du += bu2[i] * bv3[j] * point(16 + i + 3 * j, previous);  // tu[i + 3 j]
+      dv += bu3[j] * bv2[i] * point(28 + j + 4 * i, previous);  // tv[j + 4 i]
     }
   vec3 n = cross(du, dv);
   float length2 = dot(n, n);

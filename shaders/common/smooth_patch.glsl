@@ -20,7 +20,7 @@ layout(std430, binding = 14) readonly buffer PatchCorners { PatchCorner patchCor
 const int kPatchPoints = 40;
 
 // Patches are drawn a few at a time (SmoothPatchesGpu::draw): this draw's first one.
-layout(location = 28) uniform int patchBase;
+layout(location = 27) uniform int patchBase;
 int patchIndex() { return patchBase + gl_PrimitiveID; }
 
 vec3 patchPoint(int patchIndex, int k) { return patchPoints[kPatchPoints * patchIndex + k].xyz; }

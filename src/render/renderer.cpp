@@ -22,8 +22,8 @@ constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
-constexpr GLint kTessToleranceLocation = 26;     // shaders/smooth_patch.tesc
-constexpr GLint kTessPixelPerDepthLocation = 27;  // shaders/smooth_patch.tesc (camera passes)
+constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc
+constexpr GLint kTessPixelPerDepthLocation = 26;  // shaders/smooth_patch.tesc (camera passes)
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
 
 // Mirrors the Frame block of shaders/common/frame.glsl (std140).

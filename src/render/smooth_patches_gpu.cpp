@@ -20,7 +20,7 @@ constexpr GLuint kStencilStartsBinding = 18;
 constexpr GLuint kStencilTermsBinding = 19;
 constexpr int kPointsPerPatch = 40;  // 16 geometry, 12 + 12 tangent
 constexpr GLuint kGroupSize = 64;
-constexpr GLint kPatchBaseLocation = 28;  // shaders/common/smooth_patch.glsl
+constexpr GLint kPatchBaseLocation = 27;  // shaders/common/smooth_patch.glsl
 // Patches per draw call. llvmpipe loses the tessellator's output past 65,536 vertices in one draw
 // (measured: at 24 segments per edge and more, whole patches and the shadow went missing); eight
 // patches make at most 8 x 65^2 = 33,800 vertices at the largest factor.
