@@ -35,15 +35,11 @@ patch out int patchLayer;
 #endif
 #else
 layout(location = 0) uniform mat4 clipFromWorld;
-#endif
-#ifndef SHADOW_CASTER
+layout(location = 26) uniform float tessPixelPerDepth;  // a camera pixel's world size at view depth 1
 patch out float surfaceLift;
 #endif
-layout(location = 24) uniform int tessLevel;           // 1..64, or 0 for the pixel bound
-layout(location = 25) uniform float tessTolerance;     // target pixels (texels), the pixel bound's
-#ifndef SHADOW_CASTER
-layout(location = 26) uniform float tessPixelPerDepth;  // a camera pixel's world size at view depth 1
-#endif
+layout(location = 24) uniform int tessLevel;        // 1..64, or 0 for the pixel bound
+layout(location = 25) uniform float tessTolerance;  // target pixels (texels), the pixel bound's
 
 const float kMaxLevel = 64.0;
 
