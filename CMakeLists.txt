@@ -76,6 +76,8 @@ find_package(embree 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF REQUIRED)  # only for its header: src/asset/tinygltf_impl.cpp compiles the parser
 get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+find_package(tinyobjloader CONFIG REQUIRED)  # the same: src/asset/tinyobj_impl.cpp compiles it
+get_target_property(TINYOBJ_INCLUDE_DIR tinyobjloader::tinyobjloader INTERFACE_INCLUDE_DIRECTORIES)
 
 set(SHADOWFIT_TESTBED_GLSL_ENTRIES "")
 shadowfit_shader_entries(SHADOWFIT_TESTBED_GLSL_ENTRIES ${CMAKE_CURRENT_SOURCE_DIR}/shaders EXCEPT shadowfit)
@@ -95,17 +97,21 @@ set(SHADOWFIT_ASSET_SOURCES
   src/asset/gltf_accessor.cpp
   src/asset/gltf_animation.cpp
   src/asset/gltf_import.cpp
-  src/asset/scene_file.cpp)
-set_source_files_properties(src/asset/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
+  src/asset/scene_file.cpp
+  src/asset/tinyobj_impl.cpp
+  src/asset/obj_import.cpp
+  src/subdiv/quad_cage.cpp
+  src/subdiv/acc_patches.cpp)
+set_source_files_properties(src/asset/tinygltf_impl.cpp src/asset/tinyobj_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 set(SHADOWFIT_TINYGLTF_DEFINITIONS TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 
 if(SHADOWFIT_FUZZ)
   # The loaders alone (no OpenGL), instrumented for coverage, ASan and UBSan; tinygltf included:
   # the glTF loader and the scene JSON loader, over the same sources.
-  foreach(fuzzer gltf_loader scene_file)
+  foreach(fuzzer gltf_loader scene_file obj_loader)
     add_executable(fuzz_${fuzzer} fuzz/${fuzzer}_fuzzer.cpp ${SHADOWFIT_ASSET_SOURCES})
     target_include_directories(fuzz_${fuzzer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                                       ${TINYGLTF_INCLUDE_DIR})
+                                                       ${TINYGLTF_INCLUDE_DIR} ${TINYOBJ_INCLUDE_DIR})
     target_link_libraries(fuzz_${fuzzer} PRIVATE glm::glm PkgConfig::STB nlohmann_json::nlohmann_json)
     target_compile_definitions(fuzz_${fuzzer} PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS})
     target_compile_options(fuzz_${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
@@ -126,8 +132,6 @@ add_library(shadowfit_testbed STATIC
   src/scene/walker_character.cpp
   src/scene/serpent_character.cpp
   src/scene/smooth_scene.cpp
-  src/subdiv/quad_cage.cpp
-  src/subdiv/acc_patches.cpp
   src/render/camera.cpp
   src/render/caster_pass.cpp
   src/render/caster_culling.cpp
@@ -149,7 +153,7 @@ add_library(shadowfit_testbed STATIC
   src/report/svg_plot.cpp
   src/report/webp_animation.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)
-target_include_directories(shadowfit_testbed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_include_directories(shadowfit_testbed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJ_INCLUDE_DIR})
 target_link_libraries(shadowfit_testbed PUBLIC shadowfit_core PRIVATE PkgConfig::STB PkgConfig::WEBP nlohmann_json::nlohmann_json
                                                                         embree Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(shadowfit_testbed PRIVATE ${SHADOWFIT_TINYGLTF_DEFINITIONS} $<$<CONFIG:Debug>:SHADOWFIT_GL_DEBUG=1>)

@@ -43,8 +43,9 @@ docs: configure
 	mkdir -p $(BUILD)/docs
 	SHADOWFIT_DOCS_OUT=$(CURDIR)/$(BUILD)/docs doxygen docs/Doxyfile
 
-# The glTF loader's libFuzzer target (clang, ASan + UBSan) for FUZZ_SECONDS on the seed corpus
-# fuzz/corpus; new inputs collect in build/fuzz/work, findings in build/fuzz/crash-* etc.
+# The loaders' libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS each: glTF on the seed corpus
+# fuzz/corpus (new inputs collect in build/fuzz/work, findings in build/fuzz/crash-* etc.), scene
+# JSON on fuzz/scene_corpus, OBJ cages on fuzz/obj_corpus (findings build/fuzz/scene-*, obj-*).
 fuzz:
 	cmake --preset fuzz >/dev/null
 	cmake --build --preset fuzz -j $(JOBS)
@@ -54,6 +55,9 @@ fuzz:
 	mkdir -p build/fuzz/scene-work
 	build/fuzz/fuzz_scene_file -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/scene.dict -rss_limit_mb=2048 \
 	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/scene- build/fuzz/scene-work fuzz/scene_corpus
+	mkdir -p build/fuzz/obj-work
+	build/fuzz/fuzz_obj_loader -max_total_time=$(FUZZ_SECONDS) -dict=fuzz/obj.dict -rss_limit_mb=2048 \
+	  -timeout=10 -print_final_stats=1 -artifact_prefix=build/fuzz/obj- build/fuzz/obj-work fuzz/obj_corpus
 
 # Long runs that must hold their memory flat (scripts/soak.sh; SOAK_FRAMES=10000 by default).
 soak: build

@@ -3,6 +3,7 @@
 #include "asset/asset_error.hpp"
 #include "asset/gltf_document.hpp"
 #include "asset/gltf_import.hpp"
+#include "asset/obj_import.hpp"
 #include "scene/shapes.hpp"
 
 #include <glm/gtc/constants.hpp>
@@ -203,6 +204,12 @@ class DocumentCache {
 void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
               DocumentCache& documents) {
   try {
+    if (lowerExtension(path) == ".obj") {
+      ObjImportResult imported = importObjFile(path, ObjImportOptions{options.placement, options.label});
+      for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
+      scene.characters.push_back(std::move(imported.cage));
+      return;
+    }
     const GltfDocument& document = documents.get(path);
     GltfImportOptions withProblems = options;
     withProblems.imageProblems = &document.imageProblems;
@@ -235,7 +242,7 @@ void requireTriangles(const Scene& scene, const std::string& path) {
 
 bool isSceneFilePath(const std::string& name) {
   const std::string ext = lowerExtension(name);
-  return ext == ".gltf" || ext == ".glb" || ext == ".json";
+  return ext == ".gltf" || ext == ".glb" || ext == ".obj" || ext == ".json";
 }
 
 Aabb animatedBounds(const Scene& scene, double seconds) {
@@ -355,7 +362,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
         const Fields model(models[i], "models[" + std::to_string(i) + "]",
                            {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
         const std::string file = model.string("file", "");
-        if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf or .glb file");
+        if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf, .glb or .obj file");
         GltfImportOptions import;
         import.placement = modelPlacement(model, scene.worldOrigin);
         import.animation = model.string("animation", options.animation);

@@ -1,5 +1,5 @@
-// Scenes from files: one glTF model (.gltf / .glb) framed automatically, or a JSON scene file
-// (.json) composing several models with transforms, the lights, the ground and a camera path
+// Scenes from files: one glTF model (.gltf / .glb) or Catmull-Clark cage (.obj, obj_import.hpp)
+// framed automatically, or a JSON scene file (.json) composing several models with transforms, the lights, the ground and a camera path
 // (schema in the README, "Scene files"). Loaded models get a tiled ground plane under them, a
 // low sun for long shadows, a spot light aimed at them and a looping camera path that orbits
 // from a wide view to a close-up of the shadows and back; each is overridable.
@@ -37,7 +37,7 @@ struct LoadedSceneFile {
   double animationSeconds = 0.0;         // the longest
 };
 
-bool isSceneFilePath(const std::string& name);  // ends in .gltf, .glb or .json
+bool isSceneFilePath(const std::string& name);  // ends in .gltf, .glb, .obj or .json
 // Throws AssetError whose message starts with the offending file's path.
 LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options = {});
 

@@ -231,11 +231,11 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   const std::vector<std::string> builtins = builtinSceneNames();
   command
       .add_option("--scene", o.scene,
-                  "Scene to render: " + joined(builtins, ", ") + ", or a FILE.gltf, FILE.glb or scene FILE.json")
+                  "Scene to render: " + joined(builtins, ", ") + ", or a FILE.gltf, FILE.glb, a Catmull-Clark cage FILE.obj or scene FILE.json")
       ->check(
           [builtins](const std::string& value) -> std::string {
             if (isSceneFilePath(value) || std::find(builtins.begin(), builtins.end(), value) != builtins.end()) return {};
-            return "unknown scene '" + value + "': expected " + joined(builtins, ", ") + " or a .gltf, .glb or .json file";
+            return "unknown scene '" + value + "': expected " + joined(builtins, ", ") + " or a .gltf, .glb, .obj or .json file";
           },
           "SCENE")
       ->capture_default_str();

@@ -11,12 +11,13 @@ std::uint64_t edgeKey(int from, int to) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) | static_cast<std::uint32_t>(to);
 }
 
-std::string edgeName(int a, int b) { return "edge " + std::to_string(a) + "-" + std::to_string(b); }
 
 }  // namespace
 
 CageTopology analyseCage(const QuadCage& cage) {
   const int vertices = static_cast<int>(cage.positions.size());
+  auto number = [&cage](int i) { return std::to_string(i + cage.firstNumber); };
+  auto edgeName = [&number](int a, int b) { return "edge " + number(a) + "-" + number(b); };
   const int faces = static_cast<int>(cage.quads.size());
   if (faces == 0) throw std::invalid_argument("the cage has no faces");
   // Every directed edge once: where it is (face, corner of its first vertex).
@@ -26,10 +27,10 @@ CageTopology analyseCage(const QuadCage& cage) {
     const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
     for (int c = 0; c < 4; ++c) {
       if (q[c] < 0 || q[c] >= vertices)
-        throw std::invalid_argument("face " + std::to_string(f) + " names vertex " + std::to_string(q[c]) + " of " +
+        throw std::invalid_argument("face " + number(f) + " names vertex " + number(q[c]) + " of " +
                                     std::to_string(vertices));
       for (int d = 0; d < c; ++d)
-        if (q[c] == q[d]) throw std::invalid_argument("face " + std::to_string(f) + " repeats vertex " + std::to_string(q[c]));
+        if (q[c] == q[d]) throw std::invalid_argument("face " + number(f) + " repeats vertex " + number(q[c]));
     }
     for (int c = 0; c < 4; ++c)
       if (!directed.emplace(edgeKey(q[c], q[(c + 1) % 4]), std::pair{f, c}).second)
@@ -69,11 +70,11 @@ CageTopology analyseCage(const QuadCage& cage) {
         ++steps;
       } while ((g != f || k != c) && steps <= t.valence[static_cast<std::size_t>(v)]);
       if (steps != t.valence[static_cast<std::size_t>(v)])
-        throw std::invalid_argument("vertex " + std::to_string(v) + "'s faces form more than one fan (a non-manifold vertex)");
+        throw std::invalid_argument("vertex " + number(v) + "'s faces form more than one fan (a non-manifold vertex)");
     }
   }
   for (int v = 0; v < vertices; ++v)
-    if (t.valence[static_cast<std::size_t>(v)] == 0) throw std::invalid_argument("vertex " + std::to_string(v) + " is in no face");
+    if (t.valence[static_cast<std::size_t>(v)] == 0) throw std::invalid_argument("vertex " + number(v) + " is in no face");
   return t;
 }
 

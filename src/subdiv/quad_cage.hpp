@@ -18,6 +18,7 @@ namespace shadowfit::subdiv {
 struct QuadCage {
   std::vector<glm::dvec3> positions;
   std::vector<std::array<int, 4>> quads;  // counter-clockwise seen from outside
+  int firstNumber = 0;  // how analyseCage's messages number faces and vertices (1: as OBJ files do)
 };
 
 struct CageTopology {

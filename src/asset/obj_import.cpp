@@ -1,0 +1,138 @@
+#include "asset/obj_import.hpp"
+
+#include "asset/asset_error.hpp"
+#include "asset/gltf_document.hpp"
+#include "subdiv/quad_cage.hpp"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace shadowfit {
+namespace {
+
+constexpr double kMaxCoordinate = 1e15;  // far beyond any scene, well inside float range
+const glm::vec3 kCageAlbedo(0.72f, 0.68f, 0.62f);
+
+std::string firstLine(const std::string& text) {
+  const std::string line = text.substr(0, text.find('\n'));
+  return line.empty() ? "unreadable" : line;
+}
+
+// The lines tinyobjloader is given: geometry, groups and materials, comments. Its extensions
+// (skin weights `vw`, subdivision tags `t`, curves, points, lines) are left out before it parses:
+// a cage needs none of them, and its `vw` parser converts any number to int (fuzz_obj_loader found
+// `vw 1 1e38` undefined behaviour within seconds).
+bool keptKeyword(std::string_view keyword) {
+  for (std::string_view kept : {"v", "vt", "vn", "f", "o", "g", "s", "usemtl", "mtllib"})
+    if (keyword == kept) return true;
+  return keyword.empty() || keyword.front() == '#';
+}
+
+// The text without the lines keptKeyword() refuses, and a note per kind left out. Lines end at
+// '\n' or '\r', as tinyobjloader reads them.
+std::string keptLines(std::string_view text, std::vector<std::string>& notes) {
+  std::string kept;
+  kept.reserve(text.size());
+  std::vector<std::pair<std::string, std::size_t>> leftOut;
+  while (!text.empty()) {
+    const std::size_t end = std::min(text.find_first_of("\r\n"), text.size());
+    const std::string_view line = text.substr(0, end);
+    text.remove_prefix(std::min(end + 1, text.size()));
+    const std::size_t start = line.find_first_not_of(" \t");
+    const std::string_view body = start == std::string_view::npos ? std::string_view() : line.substr(start);
+    const std::string_view keyword = body.substr(0, std::min(body.find_first_of(" \t"), body.size()));
+    if (keptKeyword(keyword)) {
+      kept.append(line).push_back('\n');
+      continue;
+    }
+    const std::string name(keyword.substr(0, 16));
+    auto it = std::find_if(leftOut.begin(), leftOut.end(), [&](const auto& k) { return k.first == name; });
+    if (it == leftOut.end()) leftOut.emplace_back(name, 1);
+    else ++it->second;
+  }
+  for (const auto& [keyword, count] : leftOut)
+    if (notes.size() < 16) notes.push_back(std::to_string(count) + " '" + keyword + "' line(s) left out (not part of a cage)");
+  return kept;
+}
+
+}  // namespace
+
+ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& options) {
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = false;   // the cage's quads as they are
+  config.vertex_color = false;  // "v x y z r g b" colours are left out
+  tinyobj::ObjReader reader;
+  ObjImportResult out;
+  // An empty material text: `mtllib` names nothing to open.
+  if (!reader.ParseFromString(keptLines(text, out.notes), "", config))
+    throw AssetError("not a readable OBJ file: " + firstLine(reader.Error()));
+  std::istringstream warnings(reader.Warning());
+  for (std::string line; std::getline(warnings, line);)
+    if (!line.empty()) out.notes.push_back(line);
+
+  const std::vector<tinyobj::real_t>& v = reader.GetAttrib().vertices;
+  subdiv::QuadCage cage;
+  cage.firstNumber = 1;
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+    const glm::dvec3 p(v[i], v[i + 1], v[i + 2]);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::length(p) > kMaxCoordinate)
+      throw AssetError("vertex " + std::to_string(i / 3 + 1) + " is not a finite position within 1e15 of the origin");
+    cage.positions.push_back(p);
+  }
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    std::size_t offset = 0;
+    for (const unsigned char count : shape.mesh.num_face_vertices) {
+      const std::size_t face = cage.quads.size() + 1;
+      if (count != 4)
+        throw AssetError("face " + std::to_string(face) + " has " + std::to_string(count) +
+                         " vertices: a Catmull-Clark cage here is quads only");
+      if (cage.quads.size() == kMaxCageQuads)
+        throw AssetError("more than " + std::to_string(kMaxCageQuads) + " faces, over the limit");
+      std::array<int, 4> q{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        const int index = offset + k < shape.mesh.indices.size() ? shape.mesh.indices[offset + k].vertex_index : -1;
+        if (index < 0 || static_cast<std::size_t>(index) >= cage.positions.size())
+          throw AssetError("face " + std::to_string(face) + " names a vertex the file does not have (" +
+                           std::to_string(cage.positions.size()) + " vertices)");
+        q[k] = index;
+      }
+      cage.quads.push_back(q);
+      offset += count;
+    }
+  }
+  if (cage.quads.empty()) throw AssetError("no faces: a cage needs quads (f lines)");
+  try {
+    (void)subdiv::analyseCage(cage);
+  } catch (const std::invalid_argument& e) {
+    throw AssetError(std::string("not a cage the patches serve: ") + e.what());
+  }
+
+  Character& c = out.cage;
+  c.name = options.label.empty() ? "cage" : options.label;
+  for (const glm::dvec3& p : cage.positions) {
+    SkinnedVertex sv{};
+    sv.position = glm::vec3(p);
+    sv.albedo = kCageAlbedo;
+    sv.weights = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);  // joint 0: the placement
+    c.mesh.vertices.push_back(sv);
+  }
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  for (const std::array<int, 4>& q : cage.quads)
+    quads.push_back({static_cast<std::uint32_t>(q[0]), static_cast<std::uint32_t>(q[1]), static_cast<std::uint32_t>(q[2]),
+                     static_cast<std::uint32_t>(q[3])});
+  setControlCage(c, std::move(quads));
+  c.jointNames = {"placement"};
+  c.skinMatrices = [placement = options.placement](double) { return std::vector<glm::mat4>{placement}; };
+  return out;
+}
+
+ObjImportResult importObjFile(const std::string& path, const ObjImportOptions& options) {
+  const std::vector<std::uint8_t> bytes = readRegularFile(path, kMaxObjFileBytes);
+  return importObjCage(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), options);
+}
+
+}  // namespace shadowfit
