@@ -38,6 +38,7 @@ add_executable(shadowfit_tests
   point_light_test.cpp
   subdiv_test.cpp
   smooth_test.cpp
+  obj_test.cpp
   bench_test.cpp)
 pkg_check_modules(WEBP_DEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # reads back the report's animations
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB

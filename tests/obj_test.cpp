@@ -1,0 +1,117 @@
+// Catmull-Clark cages from OBJ files (asset/obj_import.hpp): what a cage becomes, the forms of the
+// format it reads, and broken files, each refused by `shadowfit render` with exit code 1 and one
+// line naming the file and the problem.
+#include "asset/asset_error.hpp"
+#include "asset/obj_import.hpp"
+#include "test_support.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+const char* kCubeVertices =
+    "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n";
+const char* kCubeFaces = "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+
+std::string cube() { return std::string(kCubeVertices) + kCubeFaces; }
+
+std::string importError(const std::string& text) {
+  try {
+    importObjCage(text, {});
+  } catch (const AssetError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(ObjCage, ACubeBecomesOneStandingSmoothCharacterAtItsPlacement) {
+  ObjImportOptions options;
+  options.placement = glm::translate(glm::mat4(1.0f), {0.0f, 2.0f, 0.0f});
+  options.label = "cube";
+  const ObjImportResult r = importObjCage(cube(), options);
+  const Character& c = r.cage;
+  EXPECT_EQ(c.name, "cube");
+  ASSERT_TRUE(c.smooth());
+  EXPECT_EQ(c.cageQuads.size(), 6u);
+  EXPECT_EQ(c.mesh.vertices.size(), 8u);
+  EXPECT_EQ(c.mesh.triangleCount(), 12u);  // the flat cage
+  EXPECT_EQ(c.cageQuads[0], (std::array<std::uint32_t, 4>{0, 2, 3, 1}));
+  ASSERT_EQ(c.jointCount(), 1u);
+  for (double t : {0.0, 3.5}) EXPECT_EQ(c.skinMatrices(t).at(0), options.placement);
+  // The flat cage's normals point out of the cube.
+  for (const SkinnedVertex& v : c.mesh.vertices) EXPECT_GT(glm::dot(v.normal, v.position), 0.0f);
+  EXPECT_TRUE(r.notes.empty());
+}
+
+// Face corners as v/vt/vn, v//vn and negative (relative) indices; texture coordinates, normals,
+// groups and materials read past; tinyobjloader's extensions left out with a note.
+TEST(ObjCage, ReadsTheFormsOfFaceCornersAndLeavesOutWhatACageHasNot) {
+  const std::string text = std::string("o box\r\nmtllib box.mtl\n") + kCubeVertices +
+                           "vt 0 0\nvt 1 0\nvn 0 0 1\ng sides\nusemtl stone\ns 1\n"
+                           "f 1/1/1 3/2/1 4/1/1 2/2/1\nf 5//1 6//1 8//1 7//1\nf -8 -7 -3 -4\n"
+                           "f 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\nvw 1 1e38 1\nt crease 2/1/0 1 2 1.5\n";
+  const ObjImportResult r = importObjCage(text, {});
+  const ObjImportResult plain = importObjCage(cube(), {});
+  EXPECT_EQ(r.cage.cageQuads, plain.cage.cageQuads);
+  for (const char* kind : {"'vw'", "'t'"})
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [&](const std::string& n) { return n.find(kind) != std::string::npos; }))
+        << kind;
+}
+
+TEST(ObjCage, CagesThePatchesCannotServeAreRefusedNamingWhy) {
+  const std::string vertices = kCubeVertices;
+  EXPECT_NE(importError(vertices + "f 1 3 4\n").find("face 1 has 3 vertices"), std::string::npos);
+  EXPECT_NE(importError(vertices + "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\n").find("is a boundary"),
+            std::string::npos);
+  EXPECT_NE(importError(vertices + "f 1 3 4 9\n").find("face 1 names a vertex the file does not have (8 vertices)"),
+            std::string::npos);
+  EXPECT_NE(importError(cube() + "v 5 5 5\n").find("vertex 9 is in no face"), std::string::npos);
+  EXPECT_NE(importError(vertices + "f 2 4 3 1\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n")
+                .find("runs the same way in two faces"),
+            std::string::npos);
+  // Overflowing and absurdly far coordinates (tinyobjloader reads "nan" and "inf" as 0).
+  for (const char* far : {"v 1e400 0 0\n", "v 1e20 0 0\n"})
+    EXPECT_NE(importError(far + cube()).find("vertex 1 is not a finite position within 1e15"), std::string::npos) << far;
+  EXPECT_NE(importError(vertices).find("no faces"), std::string::npos);
+  EXPECT_NE(importError("").find("no faces"), std::string::npos);
+}
+
+TEST(ObjCage, BrokenFilesAreRefusedWithOneLineNamingFileAndProblem) {
+  const std::string folder = test::makeTempFolder("obj-bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"triangles.obj", std::string(kCubeVertices) + "f 1 2 3\n"},
+      {"open.obj", std::string(kCubeVertices) + "f 1 3 4 2\n"},
+      {"binary.obj", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)},
+  };
+  for (const auto& [name, text] : cases) {
+    const std::string path = folder + "/" + name;
+    std::ofstream(path, std::ios::binary) << text;
+    const test::CommandResult r =
+        test::runShadowfit({"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+    EXPECT_EQ(r.exitCode, 1) << name << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(path + ": "), std::string::npos) << r.err;
+  }
+}
+
+// A cage alone and in a scene file, rendered with its patches and compared against Embree's
+// limit surface.
+TEST(ObjCage, RendersAloneAndFromASceneFile) {
+  const std::string folder = test::makeTempFolder("obj-scene");
+  std::ofstream(folder + "/cube.obj") << cube();
+  std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "cube.obj", "translation": [0, 1.5, 0]},
+                                                    {"file": "cube.obj", "translation": [4, 1.5, 0], "scale": 0.5}]})";
+  for (const std::string scene : {"cube.obj", "scene.json"}) {
+    const test::CommandResult r = test::runShadowfit({"compare", "--scene", folder + "/" + scene, "--size", "64x36", "--frames", "1",
+                                                      "--techniques", "fit-shadowed@256", "--out", folder + "/out-" + scene});
+    EXPECT_EQ(r.exitCode, 0) << scene << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace shadowfit
