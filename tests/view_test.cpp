@@ -253,6 +253,22 @@ TEST(View, RightDragMovesThePointLightsLamp) {
   EXPECT_GT(changed, before.width * before.height / 50) << "the lamp (2 m lower) changed too little";
 }
 
+// M steps the smooth characters from their flat cage to patches: the serpent's outline and its
+// shadow on the wall change.
+TEST(View, TessellationKeyTurnsTheFlatCageIntoPatches) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
+  const std::string folder = test::makeTempFolder("view-tess");
+  std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n2 screenshot " << folder << "/flat.png\n3 key m\n5 screenshot "
+                                        << folder << "/patches.png\n6 quit\n";
+  const test::CommandResult r = viewUnderXvfb(
+      folder, {"--scene", "smooth", "--tess", "flat", "--size", "320x180", "--time", "8", "--shadow-res", "1024"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const test::RgbImage flat = test::readRgb(folder + "/flat.png"), patches = test::readRgb(folder + "/patches.png");
+  ASSERT_EQ(flat.width, 320);
+  ASSERT_EQ(patches.width, 320);
+  EXPECT_GT(meanDifference(flat, patches, 0, 0, 320, 180), 0.5);
+}
+
 TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
   const std::string folder = test::makeTempFolder("view-flips");

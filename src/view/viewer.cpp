@@ -147,6 +147,7 @@ void Viewer::onKey(int key, int action, int mods) {
                       : state_.settings.light == LightType::Spot ? LightType::Point
                                                                  : LightType::Sun);
       break;
+    case GLFW_KEY_M: state_.cycleTessellation(); break;
     case GLFW_KEY_I: state_.settings.inset = !state_.settings.inset, state_.dirty = true; break;
     case GLFW_KEY_H: state_.overlay = state_.overlay == OverlayMode::TexelDensity ? OverlayMode::None : OverlayMode::TexelDensity; break;
     case GLFW_KEY_E:

@@ -189,6 +189,11 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     choice("keep test", fit.keepTest, namesOf<KeepTest>(), fromString<KeepTest>);
     choice("stabilize", fit.stabilize, namesOf<Stabilize>(), fromString<Stabilize>);
     choice("caster pass", state.settings.casterPass, casterPassNames(), parseCasterPass);
+    // Smooth characters (--tess): the flat cage, fixed factors, or the pixel bound.
+    std::vector<std::string> tessellations{"flat", "1", "4", "16", "64", "pixel"};
+    if (std::find(tessellations.begin(), tessellations.end(), toString(state.settings.tessellation)) == tessellations.end())
+      tessellations.push_back(toString(state.settings.tessellation));
+    choice("smooth surfaces", state.settings.tessellation, tessellations, parseTessellation);
     ImGui::SliderFloat("layer blend", &state.settings.fit.layerBlend, 0.0f, 0.5f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
     ImGui::SliderFloat("bias constant", &state.settings.fit.bias.constantTexels, 0.0f, 4.0f);

@@ -63,6 +63,16 @@ struct ViewerState {
     else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
     servePointLight();
   }
+  // Smooth characters: flat cage -> 4 -> 16 -> pixel -> flat (a level set on the command line
+  // steps on to pixel).
+  void cycleTessellation() {
+    Tessellation& t = settings.tessellation;
+    if (t.mode == Tessellation::Mode::Flat) t = *parseTessellation("4");
+    else if (t.mode == Tessellation::Mode::Fixed && t.level < 16) t = *parseTessellation("16");
+    else if (t.mode == Tessellation::Mode::Fixed) t = *parseTessellation("pixel");
+    else t = *parseTessellation("flat");
+    dirty = true;
+  }
   void setLight(LightType light) {
     if (settings.light != light) settings.light = light, dirty = true;
     // Leaving a point light's six faces: the scene fit has one layer again.
