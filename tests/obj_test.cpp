@@ -66,7 +66,7 @@ TEST(ObjCage, ReadsTheFormsOfFaceCornersAndLeavesOutWhatACageHasNot) {
 TEST(ObjCage, CagesThePatchesCannotServeAreRefusedNamingWhy) {
   const std::string vertices = kCubeVertices;
   EXPECT_NE(importError(vertices + "f 1 3 4\n").find("face 1 has 3 vertices"), std::string::npos);
-  EXPECT_NE(importError(vertices + "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\n").find("is a boundary"),
+  EXPECT_NE(importError(vertices + "v 5 5 5\nv 5 6 5\nv 6 5 5\nf 1 3 4 2\nf 1 9 10 11\n").find("vertex 1's faces form more than one fan"),
             std::string::npos);
   EXPECT_NE(importError(vertices + "f 1 3 4 9\n").find("face 1 names a vertex the file does not have (8 vertices)"),
             std::string::npos);
@@ -85,7 +85,7 @@ TEST(ObjCage, BrokenFilesAreRefusedWithOneLineNamingFileAndProblem) {
   const std::string folder = test::makeTempFolder("obj-bad");
   const std::pair<std::string, std::string> cases[] = {
       {"triangles.obj", std::string(kCubeVertices) + "f 1 2 3\n"},
-      {"open.obj", std::string(kCubeVertices) + "f 1 3 4 2\n"},
+      {"stray-vertices.obj", std::string(kCubeVertices) + "f 1 3 4 2\n"},
       {"binary.obj", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)},
   };
   for (const auto& [name, text] : cases) {

@@ -40,7 +40,10 @@ std::unique_ptr<Far::TopologyRefiner> refinerOf(int vertexCount, const std::vect
   descriptor.numVertsPerFace = sizes.data();
   descriptor.vertIndicesPerFace = indices.data();
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  return std::unique_ptr<Far::TopologyRefiner>(Factory::Create(descriptor, Factory::Options(Sdc::SCHEME_CATMARK, Sdc::Options())));
+  // Boundary edges sharp, boundary corners smooth: Embree's default (RTC_SUBDIVISION_MODE_SMOOTH_BOUNDARY).
+  Sdc::Options options;
+  options.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+  return std::unique_ptr<Far::TopologyRefiner>(Factory::Create(descriptor, Factory::Options(Sdc::SCHEME_CATMARK, options)));
 }
 
 std::unique_ptr<Far::TopologyRefiner> refinerOf(const QuadCage& cage) {
@@ -97,8 +100,9 @@ LimitTable limitTable(const QuadCage& cage, const std::vector<double>& us, const
   return t;
 }
 
-std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs) {
-  const LimitTable t = limitTable(cage, us, vs, 8);
+std::vector<glm::dvec3> limitPositions(const QuadCage& cage, const std::vector<double>& us, const std::vector<double>& vs,
+                                       int levels = 8) {
+  const LimitTable t = limitTable(cage, us, vs, levels);
   std::vector<Point> out(static_cast<std::size_t>(t.table->GetNumStencils()));
   t.table->UpdateValues(t.control.data(), out.data());
   std::vector<glm::dvec3> positions;
@@ -149,6 +153,35 @@ QuadCage refinedPentagonalPrism() {
   std::vector<std::vector<int>> polygons{{0, 1, 2, 3, 4}, {9, 8, 7, 6, 5}};
   for (int k = 0; k < 5; ++k) polygons.push_back({k, k + 5, (k + 1) % 5 + 5, (k + 1) % 5});
   return refinedOnce(positions, polygons);
+}
+
+// An open, curved sheet of m x n quads: boundary vertices with two faces along its sides (regular
+// on a boundary) and one at its four corners.
+QuadCage sheet(int m, int n) {
+  QuadCage cage;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= m; ++i) {
+      const double x = i - 0.5 * m, z = j - 0.5 * n;
+      cage.positions.push_back({x, 0.6 * std::sin(0.9 * x) * std::cos(0.7 * z), z});
+    }
+  auto at = [m](int i, int j) { return j * (m + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i) cage.quads.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+  return cage;
+}
+
+// A tube open at both ends: every boundary vertex has two faces.
+QuadCage openTube(int around, int along) {
+  QuadCage cage;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double a = glm::two_pi<double>() * i / around;
+      cage.positions.push_back({std::cos(a) * (1.0 + 0.2 * j), 0.8 * j, std::sin(a) * (1.0 + 0.2 * j)});
+    }
+  auto at = [around](int i, int j) { return j * around + (i + around) % around; };
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i) cage.quads.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+  return cage;
 }
 
 // The sample grid per face.
@@ -228,13 +261,56 @@ TEST(AccPatches, SharedEdgesAreIdenticalFromBothSides) {
     double worst = 0.0;
     for (std::size_t f = 0; f < patches.size(); ++f)
       for (int k = 0; k < 4; ++k) {
-        const auto g = static_cast<std::size_t>(topology.across[f][static_cast<std::size_t>(k)]);
+        if (topology.across[f][static_cast<std::size_t>(k)] < 0) continue;  // a boundary edge: one face
+        if (topology.across[f][static_cast<std::size_t>(k)] < 0) continue;  // a boundary edge: one face
+      const auto g = static_cast<std::size_t>(topology.across[f][static_cast<std::size_t>(k)]);
         const int cornerInG = topology.acrossCorner[f][static_cast<std::size_t>(k)];  // this edge's first vertex, in g
         const int edgeInG = (cornerInG + 3) % 4;  // g runs the edge the other way: it ends at that corner
         for (double s = 0.0; s <= 1.0; s += 0.125)
           worst = std::max(worst, glm::length(onEdge(patches[f], k, s) - onEdge(patches[g], edgeInG, 1.0 - s)));
       }
     EXPECT_LT(worst, 1e-12);
+  }
+}
+
+// The cube without its +y face: the open rim's four vertices have two faces each.
+QuadCage openBox() {
+  QuadCage cage = cube();
+  cage.quads.erase(cage.quads.begin() + 3);  // {2, 6, 7, 3}, the face at y = +1
+  return cage;
+}
+
+// Whether every corner of face f is regular: valence 4 inside, two faces on a boundary.
+bool regularFace(const QuadCage& cage, const CageTopology& t, std::size_t f) {
+  for (int v : cage.quads[f]) {
+    const int faces = t.valence[static_cast<std::size_t>(v)];
+    if (t.onBoundary(v) ? faces != 2 : faces != 4) return false;
+  }
+  return true;
+}
+
+// Boundary edges are sharp and boundary corners smooth (OpenSubdiv's VTX_BOUNDARY_EDGE_ONLY,
+// Embree's default): the boundary is the cubic B-spline of its vertices. Faces whose corners are
+// all regular are the limit surface exactly (measured 2e-15); every patch corner lies on it (the
+// sheet's corner vertices, one face each, 2.3e-7: OpenSubdiv's own evaluation there, 3.6e-6 after
+// 8 levels). Measured elsewhere: 0.0076 m at most on the faces at the sheet's corners (1 m quads),
+// 0.036 m on the open box (its valence-3 bottom corners, as the closed cube's 0.0275).
+TEST(AccPatches, BoundariesFollowTheLimitSurface) {
+  for (const QuadCage& cage : {sheet(6, 5), openTube(8, 3), openBox()}) {
+    const std::vector<BezierPatch> patches = accGeometryPatches(cage);
+    const CageTopology topology = analyseCage(cage);
+    std::vector<double> us, vs;
+    grid(6, us, vs);
+    const std::vector<glm::dvec3> limit = limitPositions(cage, us, vs, 10);
+    double regular = 0.0, other = 0.0, corners = 0.0;
+    for (std::size_t f = 0; f < patches.size(); ++f)
+      for (std::size_t k = 0; k < us.size(); ++k) {
+        const double error = glm::length(patches[f].position(us[k], vs[k]) - limit[f * us.size() + k]);
+        (regularFace(cage, topology, f) ? regular : other) = std::max(regularFace(cage, topology, f) ? regular : other, error);
+        if ((us[k] == 0.0 || us[k] == 1.0) && (vs[k] == 0.0 || vs[k] == 1.0)) corners = std::max(corners, error);
+      }
+    EXPECT_LT(regular, 1e-5);
+    EXPECT_LT(corners, 1e-6);
   }
 }
 
@@ -257,6 +333,7 @@ std::pair<double, double> worstEdgeAngles(const QuadCage& cage) {
   double tangentPatches = 0.0, geometry = 0.0;
   for (std::size_t f = 0; f < patches.size(); ++f)
     for (int k = 0; k < 4; ++k) {
+      if (topology.across[f][static_cast<std::size_t>(k)] < 0) continue;  // a boundary edge: one face
       const auto g = static_cast<std::size_t>(topology.across[f][static_cast<std::size_t>(k)]);
       const int edgeInG = (topology.acrossCorner[f][static_cast<std::size_t>(k)] + 3) % 4;
       for (double s = 0.0; s <= 1.0; s += 0.125) {
@@ -285,8 +362,8 @@ TEST(AccPatches, TangentPatchesOfRegularFacesAreTheDerivatives) {
 // tangent patches' do not. Measured: the geometry's jump is 0.12 rad on the cube, 0.046 refined,
 // 0.057 on the prism; the tangent patches' 2e-8 (the resolution of acos near 1).
 TEST(AccPatches, TangentPatchNormalsAreContinuousAcrossEveryEdge) {
-  const std::pair<QuadCage, bool> cages[] = {
-      {cube(), true}, {refinedOnce(cube()), true}, {refinedPentagonalPrism(), true}, {torus(5, 4), false}};
+  const std::pair<QuadCage, bool> cages[] = {{cube(), true},         {refinedOnce(cube()), true}, {refinedPentagonalPrism(), true},
+                                              {torus(5, 4), false},  {openBox(), true},           {sheet(4, 3), false}};
   for (const auto& [cage, extraordinary] : cages) {
     const auto [tangentPatches, geometry] = worstEdgeAngles(cage);
     EXPECT_LT(tangentPatches, 1e-6);
@@ -324,9 +401,18 @@ TEST(AccPatches, CagesItCannotServeAreRefusedNamingWhy) {
     }
     return std::string("accepted");
   };
-  QuadCage open = cube();
-  open.quads.pop_back();
-  EXPECT_NE(message(open).find("is a boundary"), std::string::npos) << message(open);
+  // Two quads meeting at one vertex (a bow tie): two fans there.
+  QuadCage bowTie;
+  for (int k = 0; k < 7; ++k) bowTie.positions.push_back({k, k % 2, 0.0});
+  bowTie.quads = {{0, 1, 2, 3}, {0, 4, 5, 6}};
+  EXPECT_NE(message(bowTie).find("vertex 0's faces form more than one fan"), std::string::npos) << message(bowTie);
+  // A fan around an interior vertex that another face touches from outside it.
+  QuadCage pinched = cube();
+  pinched.positions.push_back({3.0, 3.0, 3.0});
+  pinched.positions.push_back({3.0, 4.0, 3.0});
+  pinched.positions.push_back({4.0, 3.0, 3.0});
+  pinched.quads.push_back({7, 8, 9, 10});
+  EXPECT_NE(message(pinched).find("vertex 7's faces form more than one fan"), std::string::npos) << message(pinched);
   QuadCage flipped = cube();
   std::reverse(flipped.quads[0].begin(), flipped.quads[0].end());
   EXPECT_NE(message(flipped).find("runs the same way in two faces"), std::string::npos) << message(flipped);

@@ -2,8 +2,8 @@
 // libtinyobjloader-dev, whose parser src/asset/tinyobj_impl.cpp compiles): the file's vertices
 // (`v`) and faces (`f`) become one smooth character (Character::cageQuads), standing still,
 // drawn as ACC patches. Everything else in the file (normals, texture coordinates, groups,
-// materials) is left out; a cage must be closed, consistently oriented, manifold quads (what
-// subdiv::analyseCage serves), every vertex in a face.
+// materials) is left out; a cage must be consistently oriented, manifold quads, closed or open
+// (what subdiv::analyseCage serves), every vertex in a face.
 #pragma once
 
 #include "scene/scene.hpp"

@@ -47,14 +47,28 @@ Stencil limitTangent(const OneRing& ring, int k) {
 
 // What one face corner contributes: the limit position, the interior point and the limit tangents
 // toward the face's next and previous corners.
+// At a boundary vertex (boundary = true) the limit lies on the boundary's cubic B-spline and the
+// rest is the regular case's (the tangents then come from the geometry patch).
 struct CornerPoints {
   Stencil limit, interior, towardNext, towardPrevious;
   double valence = 4.0;
+  bool boundary = false;
 };
 
 CornerPoints cornerPoints(const QuadCage& cage, const CageTopology& topology, int f, int c) {
   const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
   const int v = q[static_cast<std::size_t>(c)];
+  if (topology.onBoundary(v)) {
+    const std::array<int, 2>& along = topology.boundaryNeighbours[static_cast<std::size_t>(v)];
+    CornerPoints p;
+    p.boundary = true;
+    p.limit = (1.0 / 6.0) * (Stencil::vertex(along[0]) + 4.0 * Stencil::vertex(v) + Stencil::vertex(along[1]));
+    p.interior = (1.0 / 9.0) * (4.0 * Stencil::vertex(v) +
+                                2.0 * (Stencil::vertex(q[static_cast<std::size_t>((c + 1) % 4)]) +
+                                       Stencil::vertex(q[static_cast<std::size_t>((c + 3) % 4)])) +
+                                Stencil::vertex(q[static_cast<std::size_t>((c + 2) % 4)]));
+    return p;
+  }
   const OneRing ring = oneRing(cage, topology, f, c);
   const double n = static_cast<double>(ring.edge.size());
   CornerPoints p;
@@ -170,27 +184,40 @@ std::vector<AccStencils> accPatchStencils(const QuadCage& cage) {
       p.b[static_cast<std::size_t>(s.corner)] = here.limit;
       p.b[static_cast<std::size_t>(s.interior)] = here.interior;
       // Toward the next corner: edge c; the face across has this corner's vertex at acrossCorner.
-      const CornerPoints& next = at(topology.across[fi][ci], topology.acrossCorner[fi][ci]);
-      p.b[static_cast<std::size_t>(s.towardNext)] = 0.5 * (here.interior + next.interior);
+      // On a boundary edge, the boundary B-spline's own Bezier point instead.
+      const std::array<int, 4>& q = cage.quads[fi];
+      const Stencil v = Stencil::vertex(q[ci]);
+      p.b[static_cast<std::size_t>(s.towardNext)] =
+          topology.across[fi][ci] < 0 ? (1.0 / 3.0) * (2.0 * v + Stencil::vertex(q[(ci + 1) % 4]))
+                                      : 0.5 * (here.interior + at(topology.across[fi][ci], topology.acrossCorner[fi][ci]).interior);
       // Toward the previous corner: edge c - 1, which the face across runs from this vertex.
       const auto previousEdge = static_cast<std::size_t>((c + 3) % 4);
-      const CornerPoints& previous = at(topology.across[fi][previousEdge], (topology.acrossCorner[fi][previousEdge] + 3) % 4);
-      p.b[static_cast<std::size_t>(s.towardPrevious)] = 0.5 * (here.interior + previous.interior);
+      p.b[static_cast<std::size_t>(s.towardPrevious)] =
+          topology.across[fi][previousEdge] < 0
+              ? (1.0 / 3.0) * (2.0 * v + Stencil::vertex(q[previousEdge]))
+              : 0.5 * (here.interior +
+                       at(topology.across[fi][previousEdge], (topology.acrossCorner[fi][previousEdge] + 3) % 4).interior);
     }
     const std::array<Stencil, 16>& b = p.b;
     // The tangent patches' middle column and row: the geometry patch's derivatives.
     for (int j = 0; j < 4; ++j) p.tu[static_cast<std::size_t>(1 + 3 * j)] = 3.0 * (b[static_cast<std::size_t>(2 + 4 * j)] - b[static_cast<std::size_t>(1 + 4 * j)]);
     for (int i = 0; i < 4; ++i) p.tv[static_cast<std::size_t>(i + 4)] = 3.0 * (b[static_cast<std::size_t>(i + 8)] - b[static_cast<std::size_t>(i + 4)]);
-    // Corners: the limit tangents, signed along +u and +v.
+    // Corners: the limit tangents (at a boundary vertex the geometry patch's), signed along +u and +v.
+    auto tangent = [&](int c, bool towardNext) {
+      const CornerPoints& corner = at(f, c);
+      if (!corner.boundary) return towardNext ? corner.towardNext : corner.towardPrevious;
+      const CornerSlots& s = kSlots[c];
+      return 3.0 * (b[static_cast<std::size_t>(towardNext ? s.towardNext : s.towardPrevious)] - b[static_cast<std::size_t>(s.corner)]);
+    };
     const CornerPoints &c0 = at(f, 0), &c1 = at(f, 1), &c2 = at(f, 2), &c3 = at(f, 3);
-    p.tu[0] = c0.towardNext;
-    p.tv[0] = c0.towardPrevious;
-    p.tu[2] = -1.0 * c1.towardPrevious;
-    p.tv[3] = c1.towardNext;
-    p.tu[2 + 9] = -1.0 * c2.towardNext;
-    p.tv[3 + 8] = -1.0 * c2.towardPrevious;
-    p.tu[0 + 9] = c3.towardPrevious;
-    p.tv[0 + 8] = -1.0 * c3.towardNext;
+    p.tu[0] = tangent(0, true);
+    p.tv[0] = tangent(0, false);
+    p.tu[2] = -1.0 * tangent(1, false);
+    p.tv[3] = tangent(1, true);
+    p.tu[2 + 9] = -1.0 * tangent(2, true);
+    p.tv[3 + 8] = -1.0 * tangent(2, false);
+    p.tu[0 + 9] = tangent(3, false);
+    p.tv[0 + 8] = -1.0 * tangent(3, true);
     // The cross tangents of each edge, from a = corner k to b = corner k + 1: the along-edge
     // tangent oriented a -> b, the geometry's derivatives into the face at the inner slots.
     const double n0 = c0.valence, n1 = c1.valence, n2 = c2.valence, n3 = c3.valence;

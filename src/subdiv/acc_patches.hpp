@@ -21,6 +21,13 @@
 // then sum to a multiple of the shared along-edge tangent everywhere on the edge: both faces give
 // the same normal there.
 //
+// Boundaries (OpenSubdiv's VTX_BOUNDARY_EDGE_ONLY, Embree's smooth boundary): the limit boundary
+// is the cubic B-spline of the boundary vertices, so at a boundary vertex the corner point is
+// (prev + 4 v + next) / 6, a boundary edge's points are (2 v + w) / 3, the interior point takes the
+// regular weights (4 v + 2 (e0 + e1) + f) / 9 and the tangents are the geometry patch's: exactly
+// the limit surface where each boundary vertex has two faces, an approximation at boundary
+// vertices with one face (corners) or three and more.
+//
 // Every control point is a fixed weighted sum of cage vertices (a stencil): built once per
 // topology, applied to each pose's cage (the renderer does that on the GPU to the skinned cage).
 #pragma once

@@ -42,35 +42,58 @@ CageTopology analyseCage(const QuadCage& cage) {
   t.across.assign(static_cast<std::size_t>(faces), {});
   t.acrossCorner.assign(static_cast<std::size_t>(faces), {});
   t.valence.assign(static_cast<std::size_t>(vertices), 0);
+  t.boundaryNeighbours.assign(static_cast<std::size_t>(vertices), {-1, -1});
+  std::vector<std::array<int, 2>> boundaryEdges(static_cast<std::size_t>(vertices), {0, 0});  // out, in
+  std::vector<std::pair<int, int>> boundaryStart(static_cast<std::size_t>(vertices), {-1, -1});  // face, corner
+  auto fanError = [&number](int v) {
+    return std::invalid_argument("vertex " + number(v) + "'s faces form more than one fan (a non-manifold vertex)");
+  };
   for (int f = 0; f < faces; ++f) {
     const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
     for (int c = 0; c < 4; ++c) {
       const int v = q[c], next = q[(c + 1) % 4];
-      const auto other = directed.find(edgeKey(next, v));
-      if (other == directed.end())
-        throw std::invalid_argument(edgeName(v, next) + " is a boundary (one face): boundaries are not served yet");
-      const auto [g, cornerOfNext] = other->second;
-      t.across[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = g;
-      t.acrossCorner[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)] = (cornerOfNext + 1) % 4;  // v in g
+      const auto fi = static_cast<std::size_t>(f), ci = static_cast<std::size_t>(c);
       ++t.valence[static_cast<std::size_t>(v)];
+      const auto other = directed.find(edgeKey(next, v));
+      if (other == directed.end()) {  // a boundary edge, v -> next
+        t.across[fi][ci] = t.acrossCorner[fi][ci] = -1;
+        if (++boundaryEdges[static_cast<std::size_t>(v)][0] > 1 || ++boundaryEdges[static_cast<std::size_t>(next)][1] > 1)
+          throw fanError(boundaryEdges[static_cast<std::size_t>(v)][0] > 1 ? v : next);
+        t.boundaryNeighbours[static_cast<std::size_t>(v)][0] = next;
+        t.boundaryNeighbours[static_cast<std::size_t>(next)][1] = v;
+        boundaryStart[static_cast<std::size_t>(v)] = {f, c};
+        continue;
+      }
+      const auto [g, cornerOfNext] = other->second;
+      t.across[fi][ci] = g;
+      t.acrossCorner[fi][ci] = (cornerOfNext + 1) % 4;  // v in g
     }
   }
-  // Every vertex's faces are one fan: walking across the edges around it returns after all of them.
+  // Every vertex's faces are one fan: around an interior vertex, walking across the edges returns
+  // after all of them; at a boundary vertex, the walk from its outgoing boundary edge across the
+  // edges into it reaches its incoming boundary edge after all of them.
   std::vector<bool> walked(static_cast<std::size_t>(vertices), false);
   for (int f = 0; f < faces; ++f) {
     for (int c = 0; c < 4; ++c) {
       const int v = cage.quads[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
-      if (walked[static_cast<std::size_t>(v)]) continue;
-      walked[static_cast<std::size_t>(v)] = true;
-      int steps = 0, g = f, k = c;
-      do {
-        const int nextFace = t.across[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
-        k = t.acrossCorner[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
-        g = nextFace;
+      const auto vi = static_cast<std::size_t>(v);
+      if (walked[vi]) continue;
+      walked[vi] = true;
+      if (boundaryEdges[vi][0] != boundaryEdges[vi][1]) throw fanError(v);
+      const bool boundary = boundaryEdges[vi][0] == 1;
+      int steps = 0, g = boundary ? boundaryStart[vi].first : f, k = boundary ? boundaryStart[vi].second : c;
+      const int startFace = g, startCorner = k;
+      while (steps <= t.valence[vi]) {
         ++steps;
-      } while ((g != f || k != c) && steps <= t.valence[static_cast<std::size_t>(v)]);
-      if (steps != t.valence[static_cast<std::size_t>(v)])
-        throw std::invalid_argument("vertex " + number(v) + "'s faces form more than one fan (a non-manifold vertex)");
+        // On across the edge into v from the corner before: that face runs v -> that corner.
+        const auto into = static_cast<std::size_t>((k + 3) % 4);
+        const int nextFace = t.across[static_cast<std::size_t>(g)][into];
+        if (nextFace < 0) break;  // the incoming boundary edge
+        k = (t.acrossCorner[static_cast<std::size_t>(g)][into] + 3) % 4;
+        g = nextFace;
+        if (g == startFace && k == startCorner) break;
+      }
+      if (steps != t.valence[vi]) throw fanError(v);
     }
   }
   for (int v = 0; v < vertices; ++v)
@@ -80,6 +103,8 @@ CageTopology analyseCage(const QuadCage& cage) {
 
 OneRing oneRing(const QuadCage& cage, const CageTopology& topology, int f, int c) {
   OneRing ring;
+  if (topology.onBoundary(cage.quads[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)]))
+    throw std::logic_error("oneRing() walks around interior vertices only");
   const int v = cage.quads[static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
   const int n = topology.valence[static_cast<std::size_t>(v)];
   for (int i = 0; i < n; ++i) {
