@@ -74,6 +74,11 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"render", "--size", "16385x2"}, "too large"},
       {{"render", "--frames", "2.5"}, "expected an integer"},
       {{"render", "--partitions", "2.5"}, "expected an integer"},
+      {{"render", "--tess", "0"}, "--tess"},
+      {{"render", "--tess", "65"}, "--tess"},
+      {{"render", "--tess", "pixel:9"}, "--tess"},
+      {{"render", "--tess", "pixel:nan"}, "--tess"},
+      {{"view", "--tess", "smooth"}, "--tess"},
   };
   // Every floating-point option refuses NaN and infinities (CLI::Range let NaN through).
   const std::vector<std::pair<std::string, std::vector<std::string>>> floats = {

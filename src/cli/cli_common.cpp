@@ -364,10 +364,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       .add_option_function<std::string>(
           "--tess", [&o](const std::string& v) { o.tessellation = *parseTessellation(v); },
           "Smooth characters (Catmull-Clark cages, --scene smooth): pixel (default: each pass's factors keep the "
-          "triangles within half a pixel of the patch, camera pixels or fitted shadow-map texels), N (1..64 "
-          "segments per patch edge) or flat (the control cage's own triangles)")
+          "triangles within half a pixel of the patch, camera pixels or fitted shadow-map texels), pixel:T "
+          "(within T pixels, 0.05..8), N (1..64 segments per patch edge) or flat (the control cage's own triangles)")
       ->check([](const std::string& v) {
-        return parseTessellation(v) ? std::string() : "takes flat, pixel or a whole number 1..64, not '" + v + "'";
+        return parseTessellation(v) ? std::string() : "takes flat, pixel, pixel:T (T 0.05..8) or a whole number 1..64, not '" + v + "'";
       });
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.outside);
   choice("--keep-test",

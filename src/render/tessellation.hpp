@@ -1,6 +1,6 @@
 // How smooth characters (Catmull-Clark cages) are drawn: their flat cage, ACC patches tessellated
 // N times per edge, or with factors from a bound on the distance to the patch in the pass's own
-// target (camera pixels, fitted shadow-map texels): --tess flat|N|pixel.
+// target (camera pixels, fitted shadow-map texels): --tess flat|N|pixel[:T].
 #pragma once
 
 #include <optional>
@@ -18,7 +18,8 @@ struct Tessellation {
   bool patches() const { return mode != Mode::Flat; }
 };
 
-// "flat", "pixel" or a whole number 1..64; nullopt for anything else.
+// "flat", "pixel", "pixel:T" (T the tolerance in target pixels, 0.05..8) or a whole number
+// 1..64; nullopt for anything else.
 std::optional<Tessellation> parseTessellation(std::string_view text);
 std::string toString(const Tessellation& t);
 
