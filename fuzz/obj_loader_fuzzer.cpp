@@ -15,11 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > (4u << 20)) return 0;  // keeps each run far below libFuzzer's memory limit
   try {
     const ObjImportResult imported = importObjCage(std::string_view(reinterpret_cast<const char*>(data), size), {});
-    subdiv::QuadCage cage;
-    for (const SkinnedVertex& v : imported.cage.mesh.vertices) cage.positions.emplace_back(v.position);
-    for (const std::array<std::uint32_t, 4>& q : imported.cage.cageQuads)
-      cage.quads.push_back({static_cast<int>(q[0]), static_cast<int>(q[1]), static_cast<int>(q[2]), static_cast<int>(q[3])});
-    for (const subdiv::AccPatch& p : subdiv::accPatches(cage)) (void)p.normal(0.3, 0.6);
+    for (const subdiv::AccPatch& p : subdiv::accPatches(controlCage(imported.cage))) (void)p.normal(0.3, 0.6);
   } catch (const AssetError&) {
   }
   return 0;

@@ -2,7 +2,6 @@
 
 #include "asset/asset_error.hpp"
 #include "asset/gltf_document.hpp"
-#include "subdiv/quad_cage.hpp"
 
 #include <tiny_obj_loader.h>
 
@@ -74,46 +73,13 @@ ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& opt
   for (std::string line; std::getline(warnings, line);)
     if (!line.empty()) out.notes.push_back(line);
 
+  Character& c = out.cage;
+  c.name = options.label.empty() ? "cage" : options.label;
   const std::vector<tinyobj::real_t>& v = reader.GetAttrib().vertices;
-  subdiv::QuadCage cage;
-  cage.firstNumber = 1;
   for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
     const glm::dvec3 p(v[i], v[i + 1], v[i + 2]);
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::length(p) > kMaxCoordinate)
       throw AssetError("vertex " + std::to_string(i / 3 + 1) + " is not a finite position within 1e15 of the origin");
-    cage.positions.push_back(p);
-  }
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    std::size_t offset = 0;
-    for (const unsigned char count : shape.mesh.num_face_vertices) {
-      const std::size_t face = cage.quads.size() + 1;
-      if (count != 4)
-        throw AssetError("face " + std::to_string(face) + " has " + std::to_string(count) +
-                         " vertices: a Catmull-Clark cage here is quads only");
-      if (cage.quads.size() == kMaxCageQuads)
-        throw AssetError("more than " + std::to_string(kMaxCageQuads) + " faces, over the limit");
-      std::array<int, 4> q{};
-      for (std::size_t k = 0; k < 4; ++k) {
-        const int index = offset + k < shape.mesh.indices.size() ? shape.mesh.indices[offset + k].vertex_index : -1;
-        if (index < 0 || static_cast<std::size_t>(index) >= cage.positions.size())
-          throw AssetError("face " + std::to_string(face) + " names a vertex the file does not have (" +
-                           std::to_string(cage.positions.size()) + " vertices)");
-        q[k] = index;
-      }
-      cage.quads.push_back(q);
-      offset += count;
-    }
-  }
-  if (cage.quads.empty()) throw AssetError("no faces: a cage needs quads (f lines)");
-  try {
-    (void)subdiv::analyseCage(cage);
-  } catch (const std::invalid_argument& e) {
-    throw AssetError(std::string("not a cage the patches serve: ") + e.what());
-  }
-
-  Character& c = out.cage;
-  c.name = options.label.empty() ? "cage" : options.label;
-  for (const glm::dvec3& p : cage.positions) {
     SkinnedVertex sv{};
     sv.position = glm::vec3(p);
     sv.albedo = kCageAlbedo;
@@ -121,10 +87,35 @@ ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& opt
     c.mesh.vertices.push_back(sv);
   }
   std::vector<std::array<std::uint32_t, 4>> quads;
-  for (const std::array<int, 4>& q : cage.quads)
-    quads.push_back({static_cast<std::uint32_t>(q[0]), static_cast<std::uint32_t>(q[1]), static_cast<std::uint32_t>(q[2]),
-                     static_cast<std::uint32_t>(q[3])});
-  setControlCage(c, std::move(quads));
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    std::size_t offset = 0;
+    for (const unsigned char count : shape.mesh.num_face_vertices) {
+      const std::size_t face = quads.size() + 1;
+      if (count != 4)
+        throw AssetError("face " + std::to_string(face) + " has " + std::to_string(count) +
+                         " vertices: a Catmull-Clark cage here is quads only");
+      if (quads.size() == kMaxCageQuads) throw AssetError("more than " + std::to_string(kMaxCageQuads) + " faces, over the limit");
+      std::array<std::uint32_t, 4> q{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        const int index = offset + k < shape.mesh.indices.size() ? shape.mesh.indices[offset + k].vertex_index : -1;
+        if (index < 0 || static_cast<std::size_t>(index) >= c.mesh.vertices.size())
+          throw AssetError("face " + std::to_string(face) + " names a vertex the file does not have (" +
+                           std::to_string(c.mesh.vertices.size()) + " vertices)");
+        q[k] = static_cast<std::uint32_t>(index);
+      }
+      quads.push_back(q);
+      offset += count;
+    }
+  }
+  if (quads.empty()) throw AssetError("no faces: a cage needs quads (f lines)");
+  setControlCage(c, std::move(quads));  // indices checked above
+  subdiv::QuadCage cage = controlCage(c);
+  cage.firstNumber = 1;
+  try {
+    (void)subdiv::analyseCage(cage);
+  } catch (const std::invalid_argument& e) {
+    throw AssetError(std::string("not a cage the patches serve: ") + e.what());
+  }
   c.jointNames = {"placement"};
   c.skinMatrices = [placement = options.placement](double) { return std::vector<glm::mat4>{placement}; };
   return out;

@@ -47,11 +47,7 @@ GLuint groups(int count) { return (static_cast<GLuint>(count) + kGroupSize - 1) 
 
 SmoothPatchesGpu::SmoothPatchesGpu(const Character& character) {
   const SkinnedMesh& mesh = character.mesh;
-  subdiv::QuadCage cage;
-  for (const SkinnedVertex& v : mesh.vertices) cage.positions.emplace_back(v.position);
-  for (const std::array<std::uint32_t, 4>& q : character.cageQuads)
-    cage.quads.push_back({static_cast<int>(q[0]), static_cast<int>(q[1]), static_cast<int>(q[2]), static_cast<int>(q[3])});
-  const std::vector<subdiv::AccStencils> patches = subdiv::accPatchStencils(cage);
+  const std::vector<subdiv::AccStencils> patches = subdiv::accPatchStencils(controlCage(character));
 
   std::vector<CageVertexGpu> vertices;
   for (const SkinnedVertex& v : mesh.vertices) vertices.push_back({glm::vec4(v.position, 1.0f), glm::uvec4(v.joints), v.weights});

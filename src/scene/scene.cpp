@@ -32,6 +32,14 @@ void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quad
   c.cageQuads = std::move(quads);
 }
 
+subdiv::QuadCage controlCage(const Character& c) {
+  subdiv::QuadCage cage;
+  for (const SkinnedVertex& v : c.mesh.vertices) cage.positions.emplace_back(v.position);
+  for (const std::array<std::uint32_t, 4>& q : c.cageQuads)
+    cage.quads.push_back({static_cast<int>(q[0]), static_cast<int>(q[1]), static_cast<int>(q[2]), static_cast<int>(q[3])});
+  return cage;
+}
+
 void Scene::finalize() {
   for (Character& c : characters) c.influenceBounds = jointInfluenceBounds(c.mesh, c.jointCount());
   wsStaticBounds_ = Aabb{};

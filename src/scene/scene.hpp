@@ -6,6 +6,7 @@
 #include "scene/camera_path.hpp"
 #include "scene/mesh.hpp"
 #include "scene/skeleton.hpp"
+#include "subdiv/quad_cage.hpp"
 
 #include <shadowfit/bounds.hpp>
 #include <shadowfit/light.hpp>
@@ -54,6 +55,8 @@ struct Character {
 // per quad), every control point's normal the area-weighted mean of its faces' (what the flat-cage
 // mode lights).
 void setControlCage(Character& c, std::vector<std::array<std::uint32_t, 4>> quads);
+// A smooth character's cage in the bind pose, as the patches read it.
+subdiv::QuadCage controlCage(const Character& c);
 
 // What changes with t, evaluated once per frame.
 struct SceneFrame {
