@@ -1,5 +1,5 @@
 // libFuzzer target for the scene JSON loader (--scene FILE.json): any bytes as a scene file in a
-// folder that holds one small glTF model (tri.gltf), through the field checks, the path policy,
+// folder that holds one small glTF model (tri.gltf) and a Catmull-Clark cage (cube.obj), through the field checks, the path policy,
 // the model loads and the automatic framing, then the scene evaluated. A bad file must end in
 // AssetError; anything else is a finding. How to run it: README, "Fuzzing the loader".
 #include "asset/asset_error.hpp"
@@ -21,6 +21,11 @@ constexpr const char* kTriangle =
     R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
     R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
 
+// A cube cage: the OBJ model a fuzzed scene may name.
+constexpr const char* kCube =
+    "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
+    "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+
 std::string folder;
 
 }  // namespace
@@ -30,6 +35,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   if (!mkdtemp(pattern)) std::abort();
   folder = pattern;
   std::ofstream(folder + "/tri.gltf") << kTriangle;
+  std::ofstream(folder + "/cube.obj") << kCube;
   return 0;
 }
 
