@@ -63,8 +63,8 @@ struct ViewerState {
     else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
     servePointLight();
   }
-  // Smooth characters: flat cage -> 4 -> 16 -> pixel -> flat (a level set on the command line
-  // steps on to pixel).
+  // Smooth characters: flat cage -> 4 -> 16 -> pixel -> flat (another level steps to 16 from below
+  // it, to pixel from 16 up; pixel:T to flat).
   void cycleTessellation() {
     Tessellation& t = settings.tessellation;
     if (t.mode == Tessellation::Mode::Flat) t = *parseTessellation("4");
