@@ -39,7 +39,8 @@ add_executable(shadowfit_tests
   subdiv_test.cpp
   smooth_test.cpp
   obj_test.cpp
-  bench_test.cpp)
+  bench_test.cpp
+  metrics_unchanged_test.cpp)
 pkg_check_modules(WEBP_DEMUX REQUIRED IMPORTED_TARGET libwebpdemux)  # reads back the report's animations
 target_link_libraries(shadowfit_tests PRIVATE shadowfit_cli_lib shadowfit_gltf_builder GTest::gtest_main PkgConfig::GLFW PkgConfig::STB
                                               PkgConfig::WEBP_DEMUX nlohmann_json::nlohmann_json ${OSD_CPU_LIBRARY})

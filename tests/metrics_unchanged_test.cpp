@@ -1,0 +1,55 @@
+// A small fixed compare (sun, spot and point; one layer and four; fit-visible, fit-shadowed, csm,
+// fit-counted and basic, point-sampled and filtered) whose metrics must equal those recorded in
+// tests/data/metrics_before_reshape.json: a refactor of the fitter changes no measured figure.
+// llvmpipe renders deterministically; numbers are held to a relative 1e-9.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace shadowfit {
+namespace {
+
+const char* techniquesFor(const std::string& light) {
+  if (light == "point") return "basic@256,fit-visible@256,fit-shadowed@256,fit-shadowed@256/pcf3";
+  return "basic@512/pcf3,fit-visible@512,fit-visible@4x256,fit-shadowed@512,fit-shadowed@4x256/pcf3,csm@4x256,"
+         "fit-counted@512,fit-counted@4x256";
+}
+
+nlohmann::json recorded() {
+  std::ifstream in(std::filesystem::path(SHADOWFIT_SOURCE_DIR) / "tests" / "data" / "metrics_before_reshape.json");
+  EXPECT_TRUE(in) << "no tests/data/metrics_before_reshape.json";
+  return nlohmann::json::parse(in);
+}
+
+class MetricsUnchanged : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MetricsUnchanged, EqualTheRecordedCompare) {
+  const std::string light = GetParam();
+  const nlohmann::json expected = recorded().at("runs").at(light);
+  const std::string out = test::makeTempFolder("unchanged-" + light);
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "192x108", "--frames", "2", "--fps", "0.5", "--time",
+                                                    "4", "--light", light, "--techniques", techniquesFor(light), "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json measured = nlohmann::json::parse(in);
+  ASSERT_EQ(measured.at("techniques").size(), expected.size());
+  for (const nlohmann::json& t : measured.at("techniques")) {
+    const std::string name = t.at("name");
+    ASSERT_TRUE(expected.contains(name)) << name;
+    for (const auto& [key, value] : expected.at(name).items()) {
+      const double want = value.get<double>(), got = t.at(key).get<double>();
+      EXPECT_LE(std::abs(got - want), 1e-9 * std::max(1.0, std::abs(want))) << light << " " << name << " " << key;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, MetricsUnchanged, ::testing::Values("sun", "spot", "point"));
+
+}  // namespace
+}  // namespace shadowfit
