@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(shadowfit VERSION 0.2.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
+project(shadowfit VERSION 0.3.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -40,7 +40,18 @@ add_library(shadowfit_core STATIC
   src/gl/shader_library.cpp
   src/shadow/light_fit.cpp
   src/shadow/light_crop.cpp
+  src/shadow/light_fit_settings.cpp
   src/shadow/light_fitter.cpp
+  src/shadow/light_fitter_probe.cpp
+  src/shadow/light_block.cpp
+  src/shadow/view_reduction.cpp
+  src/shadow/keep_test.cpp
+  src/shadow/caster_grid.cpp
+  src/shadow/fit_pass.cpp
+  src/shadow/shadow_map_set.cpp
+  src/shadow/layer_readback.cpp
+  src/shadow/depth_samplers.cpp
+  src/shadow/glsl_defines.cpp
   src/shadow/gl_binding_guard.cpp
   src/shadow/names.cpp
   src/shadow/partitions.cpp

@@ -23,19 +23,19 @@ demo: build
 	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
 	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
-# The suite (every shader it compiles is kept for glslangValidator), then the core as an engine gets
-# it: installed, the example built out of tree with find_package and checked against the testbed;
-# then the API reference, whose documentation errors fail.
+# The suite (every shader it compiles is kept for glslangValidator), the API reference (whose
+# documentation errors fail), then the core as an engine gets it: installed with that reference,
+# the example built out of tree with find_package and checked against the testbed.
 test: build
 	rm -rf $(BUILD)/glsl
 	SHADOWFIT_DUMP_SHADERS=$(CURDIR)/$(BUILD)/glsl ctest --preset $(PRESET) -j $(JOBS)
 	bash scripts/check_glsl.sh $(BUILD)/glsl
-	bash scripts/check_engine_example.sh $(BUILD)
 	$(MAKE) --no-print-directory docs
+	bash scripts/check_engine_example.sh $(BUILD)
 
 # The Debian package of the core (libshadowfit-dev: headers, static library, GLSL, CMake and
 # pkg-config files) in $(BUILD)/package; install it with dpkg -i.
-package: build
+package: build docs
 	cd $(BUILD) && cpack -G DEB -B $(CURDIR)/$(BUILD)/package
 
 # The API reference of the public headers (Doxygen) in $(BUILD)/docs/html; warnings are errors.

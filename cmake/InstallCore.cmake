@@ -11,9 +11,11 @@ install(TARGETS shadowfit_core EXPORT shadowfitTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY include/shadowfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
 # The GLSL keeps its include names: an engine adds share/shadowfit/glsl to its #include search path
-# and writes #include "shadowfit/lookup.glsl" (or takes the same text from LightFitter::glslSource).
+# and writes #include "shadowfit/lookup.glsl" (or lets LightFitter::preprocess resolve it).
 install(DIRECTORY shaders/shadowfit DESTINATION ${SHADOWFIT_INSTALL_GLSLDIR} COMPONENT dev)
 install(FILES include/shadowfit/gpu_contract.h DESTINATION ${SHADOWFIT_INSTALL_GLSLDIR}/shadowfit COMPONENT dev)
+# The API reference (`make docs`, which `make package` and `make test` run first), where built.
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/docs/html/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/api COMPONENT dev OPTIONAL)
 install(EXPORT shadowfitTargets NAMESPACE shadowfit:: DESTINATION ${SHADOWFIT_INSTALL_CMAKEDIR} COMPONENT dev)
 
 configure_package_config_file(cmake/shadowfitConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/shadowfitConfig.cmake

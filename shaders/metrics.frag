@@ -46,7 +46,7 @@ void main() {
   }
   float halfResolution = 0.5 * float(textureSize(shadowfitShadowMap, 0).x);
   int densityLayer = max(layer, 0);
-  float cropArea = shadowfitLight.cropScale[densityLayer].x * shadowfitLight.cropScale[densityLayer].y;
+  float cropArea = shadowfitLight.layers[densityLayer].cropScale.x * shadowfitLight.layers[densityLayer].cropScale.y;
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
   outPosition = vec4(mesh.wsPosition, 1.0);
   outNormal = vec4(N, receiver ? 1.0 : 0.0);

@@ -65,7 +65,7 @@ vec4 targetClip(vec3 wsPosition) {
 // The world size of one target pixel at clip depth w (a perspective's view distance).
 float pixelSize(float w) {
 #ifdef SHADOW_CASTER
-  return shadowfitTexelSize(shadowfitLight.baseParams.w > 0.5 ? w : 0.0, layer());
+  return shadowfitTexelSize(shadowfitPerspective() ? w : 0.0, layer());
 #else
   return w * tessPixelPerDepth;
 #endif

@@ -196,7 +196,7 @@ Census renderCensus(const Scene& scene, FitTechnique technique, const ShadowFilt
   c.metrics = measureShadows(f.samples, f.truth);
   c.samples = std::move(f.samples);
   c.truth = std::move(f.truth);
-  const LightCrop crop = traced.renderer().fitter().readCrop();
+  const LightCrop crop = probe::readCrop(traced.renderer().fitter());
   c.texelSize = traced.renderer().lightTransform().texelSizeAt0 / std::min(crop.scale.x, crop.scale.y);
   return c;
 }

@@ -24,8 +24,8 @@ namespace {
 
 RenderSettings fitSettings(FitTechnique technique, ControlSource source, Reduction reduction, int w = 320, int h = 180) {
   RenderSettings s = test::smallFrame(technique, w, h, 1024);
-  s.fit.source = source;
-  s.fit.reduction = reduction;
+  s.fit.research.source = source;
+  s.fit.research.reduction = reduction;
   return s;
 }
 
@@ -71,15 +71,15 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
         textureSettings.light = depthSettings.light = light;
         Renderer textureRenderer(scene, textureSettings);
         textureRenderer.render(t);
-        const LightBounds gpu = textureRenderer.fitter().readBounds();
+        const LightBounds gpu = probe::readBounds(textureRenderer.fitter());
         expectBitEqual(gpu, cpuBounds(test::readRgba32f(textureRenderer.controlTexture(), 320, 180)), "texture " + what);
         fromTexture.push_back(gpu);
 
         Renderer depthRenderer(scene, depthSettings);
-        depthRenderer.fitter().setKeepReconstructedControl(true);
+        probe::setKeepReconstructedControl(depthRenderer.fitter(), true);
         depthRenderer.render(t);
-        const LightBounds gpuDepth = depthRenderer.fitter().readBounds();
-        expectBitEqual(gpuDepth, cpuBounds(test::readRgba32f(depthRenderer.fitter().reconstructedControl(), 320, 180)),
+        const LightBounds gpuDepth = probe::readBounds(depthRenderer.fitter());
+        expectBitEqual(gpuDepth, cpuBounds(test::readRgba32f(probe::reconstructedControl(depthRenderer.fitter()), 320, 180)),
                        "depth " + what);
         fromDepth.push_back(gpuDepth);
         EXPECT_GT(gpu.count, 500u) << what;
@@ -116,11 +116,11 @@ TEST(LightFitter, MinMapKeepTestKeepsEveryPixelTheNineFetchTestKeeps) {
         for (KeepTest test : {KeepTest::Neighbourhood, KeepTest::MinMap}) {
           RenderSettings settings = fitSettings(FitTechnique::ShadowedPixels, source, Reduction::GpuMultiGroup);
           settings.light = light;
-          settings.fit.keepTest = test;
+          settings.fit.research.keepTest = test;
           Renderer renderer(scene, settings);
-          renderer.fitter().setKeepReconstructedControl(true);
+          probe::setKeepReconstructedControl(renderer.fitter(), true);
           renderer.render(t);
-          const GLuint control = source == ControlSource::CameraDepth ? renderer.fitter().reconstructedControl()
+          const GLuint control = source == ControlSource::CameraDepth ? probe::reconstructedControl(renderer.fitter())
                                                                        : renderer.controlTexture();
           kept[test == KeepTest::MinMap] = test::readRgba32f(control, 320, 180);
         }
@@ -187,9 +187,9 @@ TEST(LightCrop, GlslAndCppComputeTheSameCrop) {
       b.min = glm::min(p, q);
       b.max = glm::max(p, q);
       b.count = i == 0 ? 0u : static_cast<std::uint32_t>(i);
-      fitter.fitBounds(b);
-      const LightCrop gpu = fitter.readCrop();
-      const LightCrop cpu = computeLightCrop(b, fitter.cropSettings());
+      probe::fitBounds(fitter, b);
+      const LightCrop gpu = probe::readCrop(fitter);
+      const LightCrop cpu = computeLightCrop(b, cropSettings(fitter.settings()));
       EXPECT_EQ(gpu.fitted, cpu.fitted);
       for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(gpu.scale[k], cpu.scale[k], 1e-5f * std::abs(cpu.scale[k])) << i << " scale " << k;
@@ -243,6 +243,7 @@ bool isWhole(double v) { return std::abs(v - std::round(v)) < 2e-3; }
 
 TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) {
   test::glContext();
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // the library's clip space, as an engine sets it
   for (LightType type : {LightType::Sun, LightType::Spot}) {
     Light light;
     light.type = type;
@@ -254,7 +255,7 @@ TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) 
     settings.shadowResolution = 1024;
     settings.stabilize = Stabilize::Snap;  // (with Off, every grid check here fails)
     LightFitter fitter(settings);
-    const float pad = fitter.cropSettings().paddingTexels;
+    const float pad = cropSettings(fitter.settings()).paddingTexels;
     std::vector<SnappedGrid> grids;
     // The scene's bounds move (a walker extends them), the kept pixels slide by a fraction of a
     // texel: every frame's grid is the same ladder step, its corner a whole number of texels from
@@ -266,8 +267,8 @@ TEST(Stabilize, SnappedCropsSitOnAGridFixedInTheLightsFrameAndHoldTheirKeptBox) 
       fitter.beginFrame(sceneFit, glm::mat4(1.0f));
       const glm::vec3 slide = 0.0037f * static_cast<float>(frame) * glm::vec3(1.0f, 0.0f, 0.6f);
       const LightBounds kept = boundsOf(boxCorners(glm::vec3(-2.0f, 0.0f, -1.5f) + slide, glm::vec3(1.0f, 1.0f, 2.0f) + slide), sceneFit);
-      fitter.fitBounds(kept);
-      const LightCrop crop = fitter.readCrop();
+      probe::fitBounds(fitter, kept);
+      const LightCrop crop = probe::readCrop(fitter);
       ASSERT_TRUE(crop.fitted) << toString(type);
       const SnappedGrid g = gridOf(crop, sceneFit, settings.shadowResolution);
       for (int a = 0; a < 2; ++a) {
@@ -297,8 +298,8 @@ TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
     b.min = glm::vec3(0.1f - halfWidth, -0.2f - halfWidth, 0.2f);
     b.max = glm::vec3(0.1f + halfWidth, -0.2f + halfWidth, 0.6f);
     b.count = 10;
-    fitter.fitBounds(b);
-    return fitter.readCrop().scale.x;
+    probe::fitBounds(fitter, b);
+    return probe::readCrop(fitter).scale.x;
   };
   const float wide = scaleFor(0.30f);
   EXPECT_EQ(scaleFor(0.30f * 0.97f), wide);  // less than a step finer: kept
@@ -310,9 +311,9 @@ TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
   whole.min = glm::vec3(-1.0f, -1.0f, 0.2f);
   whole.max = glm::vec3(1.0f, 1.0f, 0.6f);
   whole.count = 10;
-  fitter.fitBounds(whole);
-  EXPECT_EQ(fitter.readCrop().scale.x, 1.0f);
-  EXPECT_EQ(fitter.readCrop().bias.x, 0.0f);
+  probe::fitBounds(fitter, whole);
+  EXPECT_EQ(probe::readCrop(fitter).scale.x, 1.0f);
+  EXPECT_EQ(probe::readCrop(fitter).bias.x, 0.0f);
   // Off recomputes the crop freely: the same as the C++ mirror of the fit.
   settings.stabilize = Stabilize::Off;
   LightFitter free(settings);
@@ -320,8 +321,8 @@ TEST(Stabilize, TheLadderCoarsensAtOnceAndRefinesOnlyWhenTwoStepsFit) {
   b.min = glm::vec3(-0.2f, -0.1f, 0.2f);
   b.max = glm::vec3(0.3f, 0.2f, 0.6f);
   b.count = 10;
-  free.fitBounds(b);
-  EXPECT_NEAR(free.readCrop().scale.x, computeLightCrop(b, free.cropSettings()).scale.x, 1e-5f);
+  probe::fitBounds(free, b);
+  EXPECT_NEAR(probe::readCrop(free).scale.x, computeLightCrop(b, cropSettings(free.settings())).scale.x, 1e-5f);
 }
 
 struct Quality {
@@ -336,7 +337,7 @@ Quality measure(const Scene& scene, RenderSettings settings, const std::vector<d
     const test::TracedFrame f = traced.frame(t);
     frames.push_back(measureShadows(f.samples, f.truth));
   }
-  return Quality{averageOverFrames(frames), traced.renderer().fitter().readCrop()};
+  return Quality{averageOverFrames(frames), probe::readCrop(traced.renderer().fitter())};
 }
 
 // fit-counted's grid against a CPU scatter of the same pixels' light coordinates (the reduction's
@@ -349,15 +350,15 @@ TEST(LightFitter, CasterGridHoldsTheNearestAndFarthestVisibleDepthPerCellAsACpuS
     RenderSettings settings = fitSettings(FitTechnique::CountedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup);
     settings.light = light;
     Renderer renderer(scene, settings);
-    renderer.fitter().setKeepReconstructedControl(true);
+    probe::setKeepReconstructedControl(renderer.fitter(), true);
     renderer.render(12.0);
-    const int n = renderer.fitter().coarseResolution();
+    const int n = probe::coarseResolution(renderer.fitter().settings());
     const auto cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
     std::vector<std::uint32_t> grid(2 * cells);  // rows of n nearest, then n farthest
-    glGetTextureImage(renderer.fitter().casterGrid(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+    glGetTextureImage(probe::casterGrid(renderer.fitter()), 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
                       static_cast<GLsizei>(grid.size() * sizeof(std::uint32_t)), grid.data());
     std::vector<std::uint32_t> cpuNearest(cells, 0xFFFFFFFFu), cpuFarthest(cells, 0u);
-    for (const glm::vec4& c : test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180)) {
+    for (const glm::vec4& c : test::readRgba32f(probe::reconstructedControl(renderer.fitter()), 320, 180)) {
       if (c.x == 0.0f && c.y == 0.0f && c.z == 0.0f) continue;  // sky
       if (!(std::abs(c.x) <= 1.0f && std::abs(c.y) <= 1.0f)) continue;  // outside the light
       const int cx = std::clamp(static_cast<int>(std::floor((c.x * 0.5f + 0.5f) * static_cast<float>(n))), 0, n - 1);
@@ -392,9 +393,9 @@ TEST(LightFitter, CountedFitMatchesShadowedFitWhenTheCameraSeesTheCaster) {
   for (FitTechnique technique : {FitTechnique::ShadowedPixels, FitTechnique::CountedPixels}) {
     Renderer renderer(scene, fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup));
     renderer.render(0.0);
-    bounds[technique == FitTechnique::CountedPixels] = renderer.fitter().readBounds();
-    coarse = renderer.fitter().coarseResolution();
-    spread = renderer.fitter().casterSpreadCells();
+    bounds[technique == FitTechnique::CountedPixels] = probe::readBounds(renderer.fitter());
+    coarse = probe::coarseResolution(renderer.fitter().settings());
+    spread = probe::casterSpreadCells(renderer.fitter().settings());
   }
   const float texel = 2.0f / static_cast<float>(coarse);  // one S' texel in scene-fit NDC
   ASSERT_GT(bounds[0].count, 100u);
@@ -421,7 +422,7 @@ TEST(LightFitter, CasterInFrontOfTheTightNearPlaneStillCasts) {
   const test::TracedFrame f = traced.frame(0.0);
   const PixelSamples& samples = f.samples;
   const std::vector<Truth>& truth = f.truth;
-  const LightBounds bounds = traced.renderer().fitter().readBounds();
+  const LightBounds bounds = probe::readBounds(traced.renderer().fitter());
   EXPECT_LT(bounds.max.z - bounds.min.z, 0.05f) << "the visible depth range should be thin: only the ground";
   int shadowed = 0, shadowedInTest = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -446,7 +447,7 @@ TEST(LightFitter, RecentLayersTrailTheFramesWithoutWaitingAndCatchUp) {
   const std::optional<std::vector<LightLayer>> recent = renderer.fitter().recentLayers();
   ASSERT_TRUE(recent.has_value());
   ASSERT_EQ(recent->size(), 1u);
-  const LightCrop exact = renderer.fitter().readCrop();
+  const LightCrop exact = probe::readCrop(renderer.fitter());
   EXPECT_TRUE(recent->front().crop.fitted);
   EXPECT_EQ(recent->front().crop.scale, exact.scale);
   EXPECT_EQ(recent->front().crop.bias, exact.bias);
@@ -480,12 +481,12 @@ TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {
       Renderer renderer(scene, settings);
       renderer.render(0.0);
       renderer.render(0.0);  // Snap: a second frame starts from the first one's ladder step
-      const LightCrop crop = renderer.fitter().readCrop();
+      const LightCrop crop = probe::readCrop(renderer.fitter());
       for (int k = 0; k < 3; ++k) {
         EXPECT_TRUE(std::isfinite(crop.scale[k]) && crop.scale[k] > 0.0f) << v.name << " scale " << k << " " << toString(stabilize);
         EXPECT_TRUE(std::isfinite(crop.bias[k])) << v.name << " bias " << k << " " << toString(stabilize);
       }
-      const LightBounds bounds = renderer.fitter().readBounds();
+      const LightBounds bounds = probe::readBounds(renderer.fitter());
       if (bounds.count == 0) {
         EXPECT_FALSE(crop.fitted) << v.name << ": no pixels must mean the scene fit";
       }

@@ -1,7 +1,11 @@
 // A small fixed compare (sun, spot and point; one layer and four; fit-visible, fit-shadowed, csm,
 // fit-counted and basic, point-sampled and filtered) whose metrics must equal those recorded in
 // tests/data/metrics_before_reshape.json: a refactor of the fitter changes no measured figure.
-// llvmpipe renders deterministically; numbers are held to a relative 1e-9.
+// llvmpipe renders deterministically; numbers are held to a relative 1e-9, but for the filtered
+// entries' factor and edge MAE: the filters' footprint no longer reads past a layer's edge (the
+// reshape's one intended change; README "Using it in an engine"), which moved them by -0.20% to
+// +0.02% (spot and sun fit-shadowed@4x256/pcf3) and no thresholded figure at all. Those two are
+// held to a relative 0.5%.
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +48,9 @@ TEST_P(MetricsUnchanged, EqualTheRecordedCompare) {
     ASSERT_TRUE(expected.contains(name)) << name;
     for (const auto& [key, value] : expected.at(name).items()) {
       const double want = value.get<double>(), got = t.at(key).get<double>();
-      EXPECT_LE(std::abs(got - want), 1e-9 * std::max(1.0, std::abs(want))) << light << " " << name << " " << key;
+      const bool filteredFactor = name.find('/') != std::string::npos && (key == "factor_mae" || key == "edge_mae");
+      const double tolerance = filteredFactor ? 5e-3 * std::abs(want) : 1e-9 * std::max(1.0, std::abs(want));
+      EXPECT_LE(std::abs(got - want), tolerance) << light << " " << name << " " << key << ": " << want << " -> " << got;
     }
   }
 }

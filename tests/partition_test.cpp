@@ -47,12 +47,12 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
     for (int partitions : {2, 4, 8}) {
       const std::string what = std::string(toString(technique)) + " K=" + std::to_string(partitions);
       RenderSettings settings = setSettings(technique, partitions);
-      settings.fit.layout = PartitionLayout::Depth;  // the tiles' boxes are checked below
+      settings.fit.research.layout = PartitionLayout::Depth;  // the tiles' boxes are checked below
       Renderer renderer(scene, settings);
-      renderer.fitter().setKeepReconstructedControl(true);
+      probe::setKeepReconstructedControl(renderer.fitter(), true);
       renderer.render(8.0);
-      const std::vector<glm::vec4> control = test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180);
-      const std::vector<LightLayer> layers = renderer.fitter().readLayers();
+      const std::vector<glm::vec4> control = test::readRgba32f(probe::reconstructedControl(renderer.fitter()), 320, 180);
+      const std::vector<LightLayer> layers = probe::readLayers(renderer.fitter());
       ASSERT_EQ(layers.size(), static_cast<std::size_t>(partitions)) << what;
 
       // The range: the view depths of the kept pixels (w > 0).
@@ -70,13 +70,13 @@ TEST(Partitions, OneReductionsBoundsEqualTheCpuMinMaxOfEachPartitionsSamples) {
         }
         ++b[6];
       }
-      const LightBounds range = renderer.fitter().readDepthRange();
+      const LightBounds range = probe::readDepthRange(renderer.fitter());
       EXPECT_EQ(range.count, rangeCount) << what;
       EXPECT_EQ(orderedBitsFromFloat(range.min.x), rangeLo) << what;
       EXPECT_EQ(orderedBitsFromFloat(range.max.x), rangeHi) << what;
       int nonEmpty = 0;
       for (std::size_t k = 0; k < layers.size(); ++k) {
-        const LightBounds gpu = renderer.fitter().readBounds(static_cast<int>(k));
+        const LightBounds gpu = probe::readBounds(renderer.fitter(), static_cast<int>(k));
         EXPECT_EQ(gpu.count, cpu[k][6]) << what << " layer " << k;
         EXPECT_EQ(layers[k].used, gpu.count > 0) << what << " layer " << k;
         if (gpu.count == 0) continue;
@@ -99,15 +99,15 @@ TEST(Partitions, LightSpaceTilesSplitTheKeptBoxAndTheAdaptiveFitUsesOneLayout) {
       const std::string what = "t=" + std::to_string(t) + " K=" + std::to_string(partitions);
       RenderSettings settings = setSettings(FitTechnique::ShadowedPixels, partitions);
       Renderer renderer(scene, settings);
-      renderer.fitter().setKeepReconstructedControl(true);
+      probe::setKeepReconstructedControl(renderer.fitter(), true);
       renderer.render(t);
-      const std::vector<glm::vec4> control = test::readRgba32f(renderer.fitter().reconstructedControl(), 320, 180);
+      const std::vector<glm::vec4> control = test::readRgba32f(probe::reconstructedControl(renderer.fitter()), 320, 180);
       // The kept box, bit for bit against the CPU.
       Aabb cpu;
       std::uint32_t kept = 0;
       for (const glm::vec4& c : control)
         if (c.w > 0.0f) cpu.extend(glm::vec3(c)), ++kept;
-      const LightBounds box = renderer.fitter().readKeptBounds();
+      const LightBounds box = probe::readKeptBounds(renderer.fitter());
       ASSERT_EQ(box.count, kept) << what;
       EXPECT_EQ(box.min, cpu.min) << what;
       EXPECT_EQ(box.max, cpu.max) << what;
@@ -115,7 +115,7 @@ TEST(Partitions, LightSpaceTilesSplitTheKeptBoxAndTheAdaptiveFitUsesOneLayout) {
       Aabb tiles;
       std::uint32_t inTiles = 0;
       for (int k = 0; k < partitions; ++k) {
-        const LightBounds tile = renderer.fitter().readTileBounds(k);
+        const LightBounds tile = probe::readTileBounds(renderer.fitter(), k);
         inTiles += tile.count;
         if (tile.count == 0) continue;
         EXPECT_TRUE(glm::all(glm::greaterThanEqual(tile.min, box.min)) && glm::all(glm::lessThanEqual(tile.max, box.max)))
@@ -127,10 +127,10 @@ TEST(Partitions, LightSpaceTilesSplitTheKeptBoxAndTheAdaptiveFitUsesOneLayout) {
       EXPECT_EQ(tiles.min, box.min) << what;
       EXPECT_EQ(tiles.max, box.max) << what;
       // The crops are those of the layout the fit chose, box for box.
-      const bool usesTiles = renderer.fitter().readUsesTiles();
-      const std::vector<LightLayer> layers = renderer.fitter().readLayers();
+      const bool usesTiles = probe::readUsesTiles(renderer.fitter());
+      const std::vector<LightLayer> layers = probe::readLayers(renderer.fitter());
       for (int k = 0; k < partitions; ++k) {
-        const LightBounds chosen = usesTiles ? renderer.fitter().readTileBounds(k) : renderer.fitter().readBounds(k);
+        const LightBounds chosen = usesTiles ? probe::readTileBounds(renderer.fitter(), k) : probe::readBounds(renderer.fitter(), k);
         EXPECT_EQ(layers[static_cast<std::size_t>(k)].bounds.count, chosen.count) << what << " layer " << k;
         EXPECT_EQ(layers[static_cast<std::size_t>(k)].used, chosen.count > 0) << what << " layer " << k;
       }
@@ -176,11 +176,11 @@ TEST(Partitions, EveryKeptReceiverIsServedByOneLayerThatHoldsIt) {
     const std::string what = toString(technique);
     RenderSettings settings = setSettings(technique, 4);
     test::TracedRenderer traced(scene, settings);
-    traced.renderer().fitter().setKeepReconstructedControl(true);
+    probe::setKeepReconstructedControl(traced.renderer().fitter(), true);
     const test::TracedFrame f = traced.frame(8.0);
-    const std::vector<LightLayer> layers = traced.renderer().fitter().readLayers();
+    const std::vector<LightLayer> layers = probe::readLayers(traced.renderer().fitter());
     const std::vector<glm::vec4> control =
-        traced.renderer().fitter().analysesView() ? test::readRgba32f(traced.renderer().fitter().reconstructedControl(), 320, 180)
+        analysesView(traced.renderer().fitter().settings()) ? test::readRgba32f(probe::reconstructedControl(traced.renderer().fitter()), 320, 180)
                                                   : std::vector<glm::vec4>();
     const LightTransform& sceneFit = traced.renderer().lightTransform();
     const glm::mat4 clipFromWorld = sceneFit.clipFromWorld();
@@ -223,7 +223,7 @@ TEST(Partitions, BlendBandMixesLayersOnlyNearALayersEdge) {
   settings.fit.layerBlend = 0.3f;
   test::TracedRenderer blended(scene, settings);
   const test::TracedFrame b = blended.frame(8.0);
-  const std::vector<LightLayer> layers = blended.renderer().fitter().readLayers();
+  const std::vector<LightLayer> layers = probe::readLayers(blended.renderer().fitter());
   const glm::mat4 clipFromWorld = blended.renderer().lightTransform().clipFromWorld();
   const float inner = 1.0f - 2.0f * 4.0f / 512.0f;  // pcf3's footprint (shadowfit/lookup.glsl) at 512^2
   int changed = 0, changedInside = 0;
@@ -320,7 +320,7 @@ TEST(Partitions, DegenerateViewsStayFinite) {
       settings.fit.depthRange = DepthRange::Tight;
       test::TracedRenderer traced(scene, settings);
       const test::TracedFrame f = traced.frame(0.0);
-      const std::vector<LightLayer> layers = traced.renderer().fitter().readLayers();
+      const std::vector<LightLayer> layers = probe::readLayers(traced.renderer().fitter());
       ASSERT_EQ(layers.size(), static_cast<std::size_t>(v.partitions)) << what;
       int used = 0;
       for (const LightLayer& layer : layers) {

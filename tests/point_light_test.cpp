@@ -102,7 +102,7 @@ TEST(PointLight, PerFaceBoundsEqualACpuReductionOfTheSamples) {
   const float texel = 2.0f * 2.0f / 512.0f;  // two texels of NDC
   int compared = 0;
   for (int k = 0; k < 6; ++k) {
-    const LightBounds gpu = traced.renderer().fitter().readBounds(k);
+    const LightBounds gpu = probe::readBounds(traced.renderer().fitter(), k);
     const auto i = static_cast<std::size_t>(k);
     EXPECT_NEAR(static_cast<double>(gpu.count), count[i], 0.002 * count[i] + 8.0) << "face " << k;
     if (count[i] < 100) continue;
@@ -117,7 +117,7 @@ TEST(PointLight, PerFaceBoundsEqualACpuReductionOfTheSamples) {
   }
   EXPECT_GE(compared, 4);
   // The crops bound the boxes: every face with pixels is fitted, and tighter than the whole face.
-  for (const LightLayer& layer : traced.renderer().fitter().readLayers())
+  for (const LightLayer& layer : probe::readLayers(traced.renderer().fitter()))
     if (layer.used && layer.bounds.count > 0) {
       EXPECT_GE(std::min(layer.crop.scale.x, layer.crop.scale.y), 1.0f);
     }
@@ -235,7 +235,7 @@ TEST(PointLight, DegeneratePlacementsStayFinite) {
       const test::TracedFrame f = traced.frame(0.0);
       const LightTransform& fit = traced.renderer().lightTransform();
       EXPECT_TRUE(std::isfinite(fit.nearPlane) && std::isfinite(fit.farPlane) && fit.nearPlane > 0.0f) << what;
-      for (const LightLayer& layer : traced.renderer().fitter().readLayers())
+      for (const LightLayer& layer : probe::readLayers(traced.renderer().fitter()))
         for (int c = 0; c < 3; ++c)
           EXPECT_TRUE(std::isfinite(layer.crop.scale[c]) && std::isfinite(layer.crop.bias[c])) << what;
       for (const glm::vec4& s : f.samples.shadow) {

@@ -1,9 +1,11 @@
 // A small engine that adopts shadowfit::core: its own headless context, its own procedural scene
-// (a box over a ground plane, the testbed's "box" scene), its own shaders that #include the
-// installed library GLSL, and the per-frame calls the README's engine section lists. Writes the
-// image (PPM) and the fitted layers (JSON, the schema of `shadowfit render`'s layers.json).
+// (a box over a ground plane, the testbed's "box" scene), its own shaders (each with one
+// `#include "shadowfit/..."`, resolved by the fitter's preprocess()), and the frame loop of the
+// README's engine section: four fitter calls. Writes the image (PPM) and, as a tool would, the
+// fitted layers read back (JSON, the schema of `shadowfit render`'s layers.json).
 //   engine_example [--technique fit-visible|fit-shadowed] [--partitions K] [--filter NAME] [--out DIR]
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/light_fitter_probe.hpp>
 
 #include <epoxy/egl.h>  // libepoxy, the loader the core links, resolves EGL and GL alike
 #include <epoxy/gl.h>
@@ -15,8 +17,6 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <regex>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -46,7 +46,8 @@ void makeContext() {
     throw std::runtime_error("no surfaceless OpenGL 4.5 core context");
 }
 
-// ---- shaders: the engine's own #include handling over the installed library GLSL ----
+// ---- shaders: the engine's files, through the fitter's preprocess() (its defines after
+// #version, the library's includes resolved) ----
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
@@ -55,28 +56,10 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
-// Replaces each #include "shadowfit/NAME" by the installed file (once per shader).
-std::string expandIncludes(const std::string& source, std::set<std::string>& included) {
-  static const std::regex include(R"re(#include\s+"([^"]+)")re");
-  std::string out, rest = source;
-  std::smatch m;
-  while (std::regex_search(rest, m, include)) {
-    out += m.prefix().str();
-    if (included.insert(m[1].str()).second)
-      out += expandIncludes(readFile(std::string(SHADOWFIT_GLSL_DIR) + "/" + m[1].str()), included);
-    rest = m.suffix().str();
-  }
-  return out + rest;
-}
-
-// #version, then the library's defines (filter, bindings, ...), then the file with its includes.
-GLuint buildProgram(const std::string& vertex, const std::string& fragment, const std::string& defines) {
+GLuint buildProgram(const shadowfit::LightFitter& fitter, const std::string& vertex, const std::string& fragment) {
   const GLuint program = glCreateProgram();
   for (auto [type, name] : {std::pair{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}) {
-    std::string text = readFile(std::string(EXAMPLE_SHADER_DIR) + "/" + name);
-    const std::size_t body = text.find('\n') + 1;  // after #version
-    std::set<std::string> included;
-    text = text.substr(0, body) + defines + expandIncludes(text.substr(body), included);
+    const std::string text = fitter.preprocess(readFile(std::string(EXAMPLE_SHADER_DIR) + "/" + name));
     if (const char* dump = std::getenv("SHADOWFIT_DUMP_SHADERS"))  // for a reference-compiler check
       std::ofstream(std::string(dump) + "/example-" + std::to_string(std::hash<std::string>{}(text)) + "-" + name) << text;
     const GLuint shader = glCreateShader(type);
@@ -127,18 +110,6 @@ GLuint depthTexture2D(int w, int h) {
   glCreateTextures(GL_TEXTURE_2D, 1, &t);
   glTextureStorage2D(t, 1, GL_DEPTH_COMPONENT32F, w, h);
   return t;
-}
-
-GLuint depthSampler(bool compare) {
-  GLuint s = 0;
-  glCreateSamplers(1, &s);
-  glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glSamplerParameteri(s, GL_TEXTURE_COMPARE_MODE, compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
-  glSamplerParameteri(s, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  return s;
 }
 
 void writeLayers(const std::string& path, const std::vector<shadowfit::LightLayer>& layers) {
@@ -212,21 +183,12 @@ int main(int argc, char** argv) try {
   glBindVertexArray(vao);
   const auto draw = [&] { glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.size())); };
 
-  // The library: one fitter; the engine owns the shadow-map set and the camera targets.
+  // The library: one fitter, which owns the shadow-map set, S' and the lookup's samplers; the
+  // engine owns its programs and the camera targets.
   shadowfit::LightFitter fitter(settings);
-  const shadowfit::GpuBindings& bind = fitter.bindings();
-  const std::string defines = fitter.glslDefines();
-  const GLuint depthProgram = buildProgram("depth.vert", "depth.frag", defines);
-  const GLuint casterProgram = buildProgram("caster.vert", "caster.frag", defines);
-  const GLuint shadeProgram = buildProgram("shade.vert", "shade.frag", defines);
-
-  GLuint shadowSet = 0;
-  glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &shadowSet);
-  glTextureStorage3D(shadowSet, 1, GL_DEPTH_COMPONENT32F, kResolution, kResolution, fitter.layerCount());
-  std::vector<GLuint> shadowFramebuffers(static_cast<std::size_t>(fitter.layerCount()));
-  glCreateFramebuffers(fitter.layerCount(), shadowFramebuffers.data());
-  for (int k = 0; k < fitter.layerCount(); ++k)
-    glNamedFramebufferTextureLayer(shadowFramebuffers[static_cast<std::size_t>(k)], GL_DEPTH_ATTACHMENT, shadowSet, 0, k);
+  const GLuint depthProgram = buildProgram(fitter, "depth.vert", "depth.frag");
+  const GLuint casterProgram = buildProgram(fitter, "caster.vert", "caster.frag");
+  const GLuint shadeProgram = buildProgram(fitter, "shade.vert", "shade.frag");
   const GLuint cameraDepth = depthTexture2D(kWidth, kHeight);
   GLuint color = 0, depthFramebuffer = 0, colorFramebuffer = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &color);
@@ -236,63 +198,54 @@ int main(int argc, char** argv) try {
   glCreateFramebuffers(1, &colorFramebuffer);
   glNamedFramebufferTexture(colorFramebuffer, GL_COLOR_ATTACHMENT0, color, 0);
   glNamedFramebufferTexture(colorFramebuffer, GL_DEPTH_ATTACHMENT, cameraDepth, 0);
-  const GLuint compareSampler = depthSampler(true), rawSampler = depthSampler(false);
-  glEnable(GL_DEPTH_TEST);
+  const auto drawCasters = [&](int layer) {
+    glUseProgram(casterProgram);
+    glProgramUniform1i(casterProgram, 1, layer);
+    draw();
+  };
 
-  // ---- one frame, as an engine runs it every frame ----
+  // ---- one frame, as an engine runs it every frame: four fitter calls ----
   // 1. The scene fit of the light and the camera.
   fitter.beginFrame(shadowfit::fitToSceneBounds(sun, bounds, kResolution), clipFromWorld);
-  // 2. fit-shadowed: S', the casters from the scene fit at a coarse resolution.
-  if (fitter.needsCoarsePass()) {
-    glBindFramebuffer(GL_FRAMEBUFFER, fitter.coarseFramebuffer());
-    glViewport(0, 0, fitter.coarseResolution(), fitter.coarseResolution());
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glBindBufferBase(GL_UNIFORM_BUFFER, bind.lightBlock, fitter.coarseLightBuffer());
-    glUseProgram(casterProgram);
-    glProgramUniform1i(casterProgram, 1, 0);
-    draw();
+  // 2. S' (fit-shadowed only; no passes otherwise): the casters from the scene fit, coarser.
+  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Coarse)) {
+    pass.bind();
+    drawCasters(pass.layer);
   }
   // 3. The camera's depth, then the reduction and the crop on the GPU (nothing read back).
   glBindFramebuffer(GL_FRAMEBUFFER, depthFramebuffer);
   glViewport(0, 0, kWidth, kHeight);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glClear(GL_DEPTH_BUFFER_BIT);
   glUseProgram(depthProgram);
   glProgramUniformMatrix4fv(depthProgram, 0, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   draw();
   fitter.fit(cameraDepth, kWidth, kHeight);
   // 4. The shadow pass: every layer of the set through its crop.
-  glBindBufferBase(GL_UNIFORM_BUFFER, bind.lightBlock, fitter.lightBuffer());
-  if (settings.depthRange == shadowfit::DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
-  glViewport(0, 0, kResolution, kResolution);
-  glUseProgram(casterProgram);
-  for (int k = 0; k < fitter.layerCount(); ++k) {
-    glBindFramebuffer(GL_FRAMEBUFFER, shadowFramebuffers[static_cast<std::size_t>(k)]);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glProgramUniform1i(casterProgram, 1, k);
-    draw();
+  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Shadow)) {
+    pass.bind();
+    drawCasters(pass.layer);
   }
   glDisable(GL_DEPTH_CLAMP);
-  // 5. Shading: the set on the lookup's units, shadowfitVisibility() in the fragment shader.
+  // 5. Shading: the lookup's state bound, shadowfitVisibility() in the fragment shader.
   glBindFramebuffer(GL_FRAMEBUFFER, colorFramebuffer);
   glViewport(0, 0, kWidth, kHeight);
   const float sky[4] = {0.5f, 0.62f, 0.8f, 1.0f};
   glClearBufferfv(GL_COLOR, 0, sky);
   glDepthFunc(GL_LEQUAL);
-  glBindTextureUnit(bind.shadowMapUnit, shadowSet);
-  glBindSampler(bind.shadowMapUnit, compareSampler);
-  glBindTextureUnit(bind.shadowDepthUnit, shadowSet);
-  glBindSampler(bind.shadowDepthUnit, rawSampler);
+  fitter.bindLookup();
   glUseProgram(shadeProgram);
   glProgramUniformMatrix4fv(shadeProgram, 0, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   glProgramUniform3fv(shadeProgram, 2, 1, glm::value_ptr(-sun.wsDirection));
   draw();
 
   writePpm(out + "/engine_example.ppm");
-  writeLayers(out + "/layers.json", fitter.readLayers());  // a tool's read-back, not the frame loop's
+  writeLayers(out + "/layers.json", shadowfit::probe::readLayers(fitter));  // a tool's read-back, not the frame loop's
   std::printf("engine_example: %s with %d layer(s) of %d^2, layer 0 crop scale (%.3f, %.3f); wrote %s/engine_example.ppm "
               "and %s/layers.json\n",
-              shadowfit::toString(settings.technique), fitter.layerCount(), kResolution, fitter.readCrop(0).scale.x,
-              fitter.readCrop(0).scale.y, out.c_str(), out.c_str());
+              shadowfit::toString(settings.technique), fitter.layerCount(), kResolution, shadowfit::probe::readCrop(fitter, 0).scale.x,
+              shadowfit::probe::readCrop(fitter, 0).scale.y, out.c_str(), out.c_str());
   return glGetError() == GL_NO_ERROR ? 0 : 1;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "engine_example: error: %s\n", e.what());

@@ -39,4 +39,28 @@
 #define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 6  /**< the set, GL_LINEAR comparison (Castano) */
 #define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 2     /**< S', with comparison (OutsideFit::CoarseMap) */
 
+/* The light block's flags word (ShadowfitLight.flags in shadowfit/light_space.glsl). */
+#define SHADOWFIT_FLAG_LINEAR_DEPTH 1u  /**< the map stores linear light depth (LightDepth::Linear, thesis 3.3) */
+#define SHADOWFIT_FLAG_PERSPECTIVE 2u   /**< the scene fit is a perspective projection (spot, point) */
+#define SHADOWFIT_FLAG_CUBE_FACES 4u    /**< the layers are a point light's six cube faces */
+#define SHADOWFIT_FLAG_LIGHT_TILES 8u   /**< the fit pass chose light-space tiles this frame (K > 1) */
+/* A layer's flags (ShadowfitLayer.flags). */
+#define SHADOWFIT_LAYER_USED 1u    /**< the layer is drawn and looked up */
+#define SHADOWFIT_LAYER_FITTED 2u  /**< its crop is fitted (else the scene fit's identity) */
+
+/* The fit pass's partition layouts (PartitionLayout in shadowfit/light_fit_settings.hpp). */
+#define SHADOWFIT_LAYOUT_DEPTH 0        /**< SDSM's log split of the kept view-depth range */
+#define SHADOWFIT_LAYOUT_LIGHT_TILES 1  /**< a grid of light-space tiles over the kept box */
+#define SHADOWFIT_LAYOUT_ADAPTIVE 2     /**< per frame, tiles where the depth partitions overlap */
+
+/* Uniform locations of the library's compute passes, set by the C++ that dispatches them. The
+ * reduction (reduce.comp) and the counting grid (caster_grid.comp) share the first four. */
+#define SHADOWFIT_LOC_WORLD_FROM_CAMERA_CLIP 0  /**< mat4: the camera's clip -> world */
+#define SHADOWFIT_LOC_TILE_PIXELS 1             /**< ivec2: pixels per invocation (reduce.comp) */
+#define SHADOWFIT_LOC_LIGHT_CLIP_FROM_WORLD 2   /**< mat4: the scene fit's clip <- world */
+#define SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW 3        /**< vec4: the scene fit's view z row */
+#define SHADOWFIT_LOC_CROP_SETTINGS 0           /**< fit.comp, vec4: resolution, padding, tight depth, min extent */
+#define SHADOWFIT_LOC_PARTITION_LAYOUT 1        /**< fit.comp, int: a SHADOWFIT_LAYOUT_* */
+#define SHADOWFIT_LOC_STABILIZE 2               /**< fit.comp, int: 1 snap, 0 free */
+
 #endif

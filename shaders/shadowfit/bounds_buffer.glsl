@@ -1,6 +1,6 @@
 // The reduction's output (reduce.comp) and the fit pass's input (fit.comp), all as
 // order-preserving uints: boxes of light coordinates x, y, z and, as a fourth component, the
-// camera's view depth. Mirrors BoundsGpu in src/shadow/light_fitter.cpp.
+// camera's view depth. Mirrors BoundsGpu in src/shadow/view_reduction.hpp.
 #include "shadowfit/bindings.glsl"
 
 struct ShadowfitBox {

@@ -11,9 +11,9 @@ layout(local_size_x = 16, local_size_y = 16) in;
 #include "shadowfit/light_space.glsl"
 
 layout(binding = SHADOWFIT_INPUT_UNIT) uniform sampler2D shadowfitInput;  // the camera depth
-layout(location = 0) uniform mat4 worldFromCameraClip;
-layout(location = 2) uniform mat4 lightClipFromWorld;
-layout(location = 3) uniform vec4 lightViewZRow;
+layout(location = SHADOWFIT_LOC_WORLD_FROM_CAMERA_CLIP) uniform mat4 worldFromCameraClip;
+layout(location = SHADOWFIT_LOC_LIGHT_CLIP_FROM_WORLD) uniform mat4 lightClipFromWorld;
+layout(location = SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW) uniform vec4 lightViewZRow;
 layout(r32ui, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform uimage2D shadowfitCasterGrid;
 
 void main() {

@@ -6,7 +6,14 @@
 // wider bias: a flat receiver compares equal to itself everywhere in the footprint, and a caster
 // touching it (a contact line) still shadows. Gather of raw depth (component 0) then four
 // comparisons is the GLSL form of the thesis' Gather + compare. Maps are layers of array textures
-// (a single map is a set of one layer): `uv` is (u, v, layer).
+// (a single map is a set of one layer): `uv` is (u, v, layer). A footprint never reads past the
+// layer's edge: texels outside it carry no weight (the filters renormalise over the rest), and
+// Castano's taps stay inside. Repeating the edge texel there (GL_CLAMP_TO_EDGE) and comparing it
+// against the receiver's plane continued past the edge drew dotted false shadows along layer
+// edges on lit ground; reading a border as lit would instead lighten shadows that reach the edge.
+
+// 1 for a texel index inside 0..size-1, else 0.
+float shadowfitInside(float texel, float size) { return texel >= 0.0 && texel < size ? 1.0 : 0.0; }
 
 // Weight of footprint column k (texel base + k) for a sample at fraction f past texel `base`.
 // Box: N bilinear taps at offsets -r..r give (1 - f), 1, ..., 1, f. Gaussian: exp(-d^2 / 2s^2)
@@ -25,6 +32,8 @@ float shadowfitFilterWeight(int k, float f, int r, bool gaussian, float sigma) {
 float shadowfitPasses(float stored, float reference, vec2 depthPerTexel, vec2 offset) {
   return reference + dot(depthPerTexel, offset) <= stored ? 1.0 : 0.0;
 }
+// The filters sum the weight of the texels that block (1 - passes), not of those that pass: a
+// footprint where every texel passes is then exactly 1, not 1 within a rounding of the weights.
 
 // The filtered fraction of the footprint that passes the depth test (1 lit, 0 shadowed) for
 // `n` odd: 1 is bilinear, 3..9 PCF. `uv.xy` in [0, 1], `reference` the receiver's depth at uv.
@@ -35,25 +44,25 @@ float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference,
   vec2 f = t - base;
   int r = (n - 1) / 2;
   float sigma = float(n) / 4.0;
-  float sum = 0.0, total = 0.0;
+  float blocked = 0.0, total = 0.0;
   for (int j = -r; j <= r; j += 2) {
-    float wy0 = shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
-    float wy1 = shadowfitFilterWeight(j + 1, f.y, r, gaussian, sigma);
+    float wy0 = shadowfitFilterWeight(j, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j), size.y);
+    float wy1 = shadowfitFilterWeight(j + 1, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j + 1), size.y);
     for (int i = -r; i <= r; i += 2) {
-      float wx0 = shadowfitFilterWeight(i, f.x, r, gaussian, sigma);
-      float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma);
+      float wx0 = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i), size.x);
+      float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i + 1), size.x);
       // Sampled at the shared corner of texels (base + (i, j)) .. (base + (i + 1, j + 1)); the
       // components are (i, j+1), (i+1, j+1), (i+1, j), (i, j).
       vec4 d = textureGather(depthMap, vec3((base + vec2(i, j) + 1.0) / size, uv.z), 0);
       vec2 o = vec2(i, j) - f;  // offset of texel (i, j) from the sample
-      sum += shadowfitPasses(d.w, reference, depthPerTexel, o) * wx0 * wy0 +
-             shadowfitPasses(d.z, reference, depthPerTexel, o + vec2(1.0, 0.0)) * wx1 * wy0 +
-             shadowfitPasses(d.x, reference, depthPerTexel, o + vec2(0.0, 1.0)) * wx0 * wy1 +
-             shadowfitPasses(d.y, reference, depthPerTexel, o + vec2(1.0, 1.0)) * wx1 * wy1;
+      blocked += (1.0 - shadowfitPasses(d.w, reference, depthPerTexel, o)) * wx0 * wy0 +
+                 (1.0 - shadowfitPasses(d.z, reference, depthPerTexel, o + vec2(1.0, 0.0))) * wx1 * wy0 +
+                 (1.0 - shadowfitPasses(d.x, reference, depthPerTexel, o + vec2(0.0, 1.0))) * wx0 * wy1 +
+                 (1.0 - shadowfitPasses(d.y, reference, depthPerTexel, o + vec2(1.0, 1.0))) * wx1 * wy1;
       total += (wx0 + wx1) * (wy0 + wy1);
     }
   }
-  return sum / total;
+  return total > 0.0 ? 1.0 - blocked / total : 1.0;
 }
 
 // The same filter from one texelFetch per footprint texel: the reference the tests hold the
@@ -67,16 +76,18 @@ float shadowfitFilteredShadowByFetch(sampler2DArray depthMap, vec3 uv, float ref
   vec2 f = t - base;
   int r = (n - 1) / 2;
   float sigma = float(n) / 4.0;
-  float sum = 0.0, total = 0.0;
+  float blocked = 0.0, total = 0.0;
   for (int j = -r; j <= r + 1; ++j) {
     for (int i = -r; i <= r + 1; ++i) {
+      ivec2 texel = ivec2(base) + ivec2(i, j);
+      if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, isize))) continue;  // past the layer
       float w = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitFilterWeight(j, f.y, r, gaussian, sigma);
-      ivec2 texel = clamp(ivec2(base) + ivec2(i, j), ivec2(0), isize - 1);
-      sum += w * shadowfitPasses(texelFetch(depthMap, ivec3(texel, layer), 0).r, reference, depthPerTexel, vec2(i, j) - f);
+      blocked += w * (1.0 - shadowfitPasses(texelFetch(depthMap, ivec3(texel, layer), 0).r, reference, depthPerTexel,
+                                            vec2(i, j) - f));
       total += w;
     }
   }
-  return sum / total;
+  return total > 0.0 ? 1.0 - blocked / total : 1.0;
 }
 
 // Castaño's kernels (The Witness; MJP's "OptimizedPCF"): a smooth 5x5 or 7x7 filter from 9 or 16
@@ -85,7 +96,8 @@ float shadowfitFilteredShadowByFetch(sampler2DArray depthMap, vec3 uv, float ref
 // the tap's centre. `n` is 5 or 7.
 float shadowfitCastanoTap(sampler2DArrayShadow linearMap, vec2 baseTexel, vec2 offset, vec2 sampleTexel, float layer,
                           float reference, vec2 depthPerTexel, vec2 size) {
-  vec2 texel = baseTexel + offset;  // in texel units, centres at +0.5
+  // In texel units, centres at +0.5; kept where the bilinear tap reads only the layer's texels.
+  vec2 texel = clamp(baseTexel + offset, vec2(0.5), size - 0.5);
   float planeReference = reference + dot(depthPerTexel, texel - sampleTexel);
   return texture(linearMap, vec4(texel / size, layer, planeReference));
 }
@@ -96,7 +108,7 @@ float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float refe
   vec2 base = floor(sampleTexel + 0.5);
   vec2 st = sampleTexel + 0.5 - base;
   base -= 0.5;
-  float sum = 0.0;
+  float blocked = 0.0;  // weight of the taps' blocked fractions (as the filters above)
   if (n == 5) {
     vec3 w[2], o[2];
     for (int a = 0; a < 2; ++a) {
@@ -106,9 +118,10 @@ float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float refe
     }
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i)
-        sum += w[0][i] * w[1][j] *
-               shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference, depthPerTexel, size);
-    return sum / 144.0;
+        blocked += w[0][i] * w[1][j] *
+                   (1.0 - shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference,
+                                              depthPerTexel, size));
+    return 1.0 - blocked / 144.0;
   }
   vec4 w[2], o[2];
   for (int a = 0; a < 2; ++a) {
@@ -119,7 +132,8 @@ float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float refe
   }
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i)
-      sum += w[0][i] * w[1][j] *
-             shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference, depthPerTexel, size);
-  return sum / 2704.0;
+      blocked += w[0][i] * w[1][j] *
+                 (1.0 - shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference,
+                                            depthPerTexel, size));
+  return 1.0 - blocked / 2704.0;
 }

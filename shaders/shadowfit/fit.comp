@@ -18,11 +18,11 @@ layout(local_size_x = 8) in;
 #include "shadowfit/bounds_buffer.glsl"
 
 // x: fitted map resolution, y: padding in texels, z: 1 for tight depth, w: minimum extent.
-layout(location = 0) uniform vec4 cropSettings;
-// 0: depth partitions, 1: light-space tiles, 2: adaptive.
-layout(location = 1) uniform int partitionLayout;
+layout(location = SHADOWFIT_LOC_CROP_SETTINGS) uniform vec4 cropSettings;
+// SHADOWFIT_LAYOUT_DEPTH, _LIGHT_TILES or _ADAPTIVE.
+layout(location = SHADOWFIT_LOC_PARTITION_LAYOUT) uniform int partitionLayout;
 // 1: Stabilize::Snap.
-layout(location = 2) uniform int stabilize;
+layout(location = SHADOWFIT_LOC_STABILIZE) uniform int stabilize;
 
 ShadowfitCrop cropOf(ShadowfitBox box, out vec4 lo, out vec4 hi) {
   lo = vec4(0.0);
@@ -52,7 +52,7 @@ float depthCoverage(int count) {
   return covered / (4.0 / (whole.scale.x * whole.scale.y));
 }
 
-// Stabilize::Snap (include/shadowfit/light_fitter.hpp). The grid lives in a frame that does not
+// Stabilize::Snap (include/shadowfit/light_fit_settings.hpp). The grid lives in a frame that does not
 // follow the scene fit: for the sun the light's view without its translation, in world units
 // (the scene fit's origin and extent move with the scene's bounds), for the spot the projection's
 // NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 16):
@@ -82,16 +82,15 @@ void snapAxis(inout float scale, inout float bias, float A, float B, float resol
 
 void snapCrop(inout ShadowfitCrop crop, int k) {
   float resolution = cropSettings.x;
-  bool perspective = shadowfitLight.baseParams.w > 0.5;
+  bool perspective = shadowfitPerspective();
   mat4 P = shadowfitLight.lightClipFromView, V = shadowfitLight.lightViewFromWorld;
   vec2 A = perspective ? vec2(1.0) : vec2(P[0][0], P[1][1]);
   vec2 B = perspective ? vec2(0.0) : vec2(P[0][0] * V[3][0] + P[3][0], P[1][1] * V[3][1] + P[3][1]);
-  vec4 previous = shadowfitLight.stableSteps[k];
-  bool hasStep = previous.z > 0.5;
-  vec2 step = previous.xy;
+  bool hasStep = shadowfitLight.snap[k].isSet != 0u;
+  vec2 step = shadowfitLight.snap[k].steps;
   snapAxis(crop.scale.x, crop.bias.x, A.x, B.x, resolution, hasStep, step.x);
   snapAxis(crop.scale.y, crop.bias.y, A.y, B.y, resolution, hasStep, step.y);
-  shadowfitLight.stableSteps[k] = vec4(step, 1.0, 0.0);
+  shadowfitLight.snap[k] = ShadowfitSnap(step, 1u, 0u);
 }
 
 void main() {
@@ -100,9 +99,9 @@ void main() {
   if (k >= count) return;
   bool tiles = false;
   float coverage = 0.0;
-  if (count > 1 && partitionLayout != 0) {
+  if (count > 1 && partitionLayout != SHADOWFIT_LAYOUT_DEPTH) {
     coverage = depthCoverage(count);
-    tiles = partitionLayout == 1 || coverage > kTilesAboveCoverage;
+    tiles = partitionLayout == SHADOWFIT_LAYOUT_LIGHT_TILES || coverage > kTilesAboveCoverage;
   }
   ShadowfitBox box = tiles ? bounds.tiles[k] : bounds.layers[k];
   uint anyKept = 0u;
@@ -111,16 +110,23 @@ void main() {
   ShadowfitCrop crop = cropOf(box, lo, hi);
   bool used = box.count > 0u || (k == 0 && anyKept == 0u);
   if (stabilize == 1 && crop.fitted) snapCrop(crop, k);
-  else shadowfitLight.stableSteps[k] = vec4(0.0);
-  shadowfitLight.cropScale[k] = used ? vec4(crop.scale, 1.0) : vec4(0.0, 0.0, 1.0, 0.0);
-  shadowfitLight.cropBias[k] = used ? vec4(crop.bias, crop.fitted ? 1.0 : 0.0) : vec4(2.0, 2.0, 0.0, 0.0);
+  else shadowfitLight.snap[k] = ShadowfitSnap(vec2(0.0), 0u, 0u);
+  // A layer off: a crop that throws every caster outside the map.
+  shadowfitLight.layers[k].cropScale = used ? crop.scale : vec3(0.0, 0.0, 1.0);
+  shadowfitLight.layers[k].cropBias = used ? crop.bias : vec3(2.0, 2.0, 0.0);
+  shadowfitLight.layers[k].flags = used ? SHADOWFIT_LAYER_USED | (crop.fitted ? SHADOWFIT_LAYER_FITTED : 0u) : 0u;
   float split = 0.0;
   if (count > 1 && bounds.kept.count > 0u) {
     float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
     float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
     if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
-    if (k == 0) shadowfitLight.layoutParams = vec4(tiles ? 1.0 : 0.0, coverage, 0.0, 0.0);
+    if (k == 0) {  // the CPU's upload cleared the tiles flag; the others only read the flags' other bits
+      shadowfitLight.depthCoverage = coverage;
+      if (tiles) atomicOr(shadowfitLight.flags, SHADOWFIT_FLAG_LIGHT_TILES);
+    }
   }
-  shadowfitLight.boundsMin[k] = vec4(lo.xyz, float(box.count));
-  shadowfitLight.boundsMax[k] = vec4(hi.xyz, split);
+  shadowfitLight.layers[k].boundsMin = lo.xyz;
+  shadowfitLight.layers[k].keptPixels = float(box.count);
+  shadowfitLight.layers[k].boundsMax = hi.xyz;
+  shadowfitLight.layers[k].farSplit = split;
 }

@@ -5,39 +5,51 @@
 // LightFitter::lightBuffer() as a uniform buffer at SHADOWFIT_LIGHT_BINDING and calls these. Only the fit pass writes it, as a storage
 // buffer; everything else reads it as a uniform block, which is far cheaper per fragment than
 // storage-buffer loads (twice the shading time on llvmpipe). Both layouts are the same here: only
-// vec4 and mat4 members and vec4 arrays. Mirrors FittedLightGpu in src/shadow/light_fitter.cpp (whose static_asserts pin
-// every offset).
+// scalars after vec3s and structs of 16-byte multiples. Mirrors FittedLightGpu in src/shadow/light_block.hpp (whose
+// static_asserts pin every offset); the flags are SHADOWFIT_FLAG_* and SHADOWFIT_LAYER_* of gpu_contract.h.
 #ifndef SHADOWFIT_LIGHT_SPACE_GLSL
 #define SHADOWFIT_LIGHT_SPACE_GLSL
 #include "shadowfit/bindings.glsl"
+// One layer of the set: its crop T and what the fit left (64 bytes, the same in std140 and std430).
+struct ShadowfitLayer {
+  vec3 cropScale;    // T's scale per axis
+  uint flags;        // SHADOWFIT_LAYER_USED (drawn and looked up), SHADOWFIT_LAYER_FITTED (not the scene fit)
+  vec3 cropBias;     // T's bias per axis
+  float farSplit;    // depth partitions and cascades: the far end of its slice in view depth (0 if none)
+  vec3 boundsMin;    // the reduced box of its kept pixels
+  float keptPixels;  // how many
+  vec3 boundsMax;
+  float unused;
+};
+// The fit pass's own state per layer, kept from frame to frame (Stabilize::Snap).
+struct ShadowfitSnap {
+  vec2 steps;  // the ladder steps of the crop's texel size, x and y
+  uint isSet;  // 1 once steps hold a frame's values
+  uint unused;
+};
 #ifdef SHADOWFIT_LIGHT_WRITABLE
 layout(std430, binding = SHADOWFIT_LIGHT_BINDING) buffer ShadowfitLight {
 #else
 layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
 #endif
-  mat4 lightViewFromWorld;  // scene fit: the light's view
+  mat4 lightViewFromWorld;  // scene fit: the light's view (a point light's: only the move to its origin)
   mat4 lightClipFromView;   // scene fit: orthographic (sun) or perspective (spot), depth in [0, 1]
-  vec4 baseParams;          // x near, y far, z 1 = linear depth (thesis §3.3), w 1 = perspective
-  vec4 baseTexel;           // world texel size of the scene fit at this map's resolution:
-                            // x at distance 0, y per unit of light distance
   vec4 cameraDepthRow;      // the camera's clip-space w row: view depth of a world position
-  vec4 layerParams;         // x layer count K, y map resolution per layer, z 1 when the layers are
-                            // a point light's six cube faces (lightViewFromWorld then only moves
-                            // the light to the origin; shadowfitFaceView turns to face k)
-  vec4 layoutParams;        // fit pass, K > 1: x 1 when the layers are light-space tiles (0: depth
-                            // partitions), y how many times the depth partitions cover the kept box
-  vec4 lookupBias;          // lookup.glsl, in fitted texels: x constant, y slope (per tan theta),
-                            // z normal offset (times 1 - N.L); w the blend band between layers
-                            // (a fraction of a layer's half width; 0 off)
-  vec4 lookupParams;        // y S' texel size over the fitted map's scene-fit texel (keep test,
-                            // S' fallback); x, z, w unused (OutsideFit is the define
-                            // SHADOWFIT_OUTSIDE_COARSE_MAP)
-  vec4 cropScale[SHADOWFIT_MAX_LAYERS];  // per layer, xyz: T's scale; w 1 when the layer is in use
-  vec4 cropBias[SHADOWFIT_MAX_LAYERS];   // xyz: T's bias; w 1 when fitted, 0 for the scene-fit fallback
-  vec4 boundsMin[SHADOWFIT_MAX_LAYERS];  // the reduced box (xyz) and the count of kept pixels (w)
-  vec4 boundsMax[SHADOWFIT_MAX_LAYERS];  // xyz; w the layer's far split in view depth (0 if none)
-  vec4 stableSteps[SHADOWFIT_MAX_LAYERS];  // fit pass, Stabilize::Snap: xy the layer's ladder steps,
-                                           // z 1 when set (kept from frame to frame)
+  float nearPlane, farPlane;  // scene fit
+  float texelSizeAt0;          // world texel size of the scene fit at this map's resolution at distance 0,
+  float texelSizePerDistance;  // and its growth per unit of light distance
+  uint flags;                  // SHADOWFIT_FLAG_*: linear depth, perspective, cube faces; the fit pass adds light tiles
+  int layerCount;              // K
+  float layerResolution;       // texels per side of each layer
+  float coarseTexelScale;      // S' texel size over the fitted map's scene-fit texel (keep test, S' fallback)
+  float biasConstant;          // lookup.glsl, in fitted texels: toward the light,
+  float biasSlope;             // toward the light per tan(theta),
+  float biasNormalOffset;      // along the normal, times 1 - N.L
+  float layerBlend;            // the blend band between layers, a fraction of a layer's half width (0 off)
+  float depthCoverage;         // fit pass, K > 1: how many times the depth partitions cover the kept box
+  float unused0, unused1, unused2;
+  ShadowfitLayer layers[SHADOWFIT_MAX_LAYERS];
+  ShadowfitSnap snap[SHADOWFIT_MAX_LAYERS];  // written by the fit pass only; last, so the CPU's upload leaves it
 } shadowfitLight;
 
 struct ShadowfitBaseLight {
@@ -50,7 +62,9 @@ struct ShadowfitBaseLight {
 // Point lights: the six faces of the cube, layer k of the set looking along +x, -x, +y, -y, +z,
 // -z (k = 0..5). Each face's view turns a light-centred position `d` so that the face looks down
 // -z (x right, y up, right-handed); src/shadow/light_fit.cpp's cubeFaceView mirrors it.
-bool shadowfitIsCube() { return shadowfitLight.layerParams.z > 0.5; }
+bool shadowfitIsCube() { return (shadowfitLight.flags & SHADOWFIT_FLAG_CUBE_FACES) != 0u; }
+bool shadowfitLinearDepth() { return (shadowfitLight.flags & SHADOWFIT_FLAG_LINEAR_DEPTH) != 0u; }
+bool shadowfitPerspective() { return (shadowfitLight.flags & SHADOWFIT_FLAG_PERSPECTIVE) != 0u; }
 
 vec3 shadowfitFaceView(vec3 d, int face) {
   float s = (face & 1) == 0 ? 1.0 : -1.0;
@@ -74,8 +88,8 @@ ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   b.distance = distance;
   b.inFront = clip.w > 0.0;
   float w = b.inFront ? clip.w : 1.0;
-  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  float depth = shadowfitLight.baseParams.z > 0.5 ? (distance - near) / (far - near) : clip.z / w;
+  float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
+  float depth = shadowfitLinearDepth() ? (distance - near) / (far - near) : clip.z / w;
   b.coords = vec3(clip.xy / w, depth);
   return b;
 }
@@ -132,11 +146,11 @@ ShadowfitBaseLight shadowfitBaseLightOfCameraPixel(ivec2 pixel, ivec2 size, floa
 // Light coordinates in layer `layer` of the fitted map: its T applied to the scene-fit
 // coordinates. Inside the layer when x and y are in [-1, 1]; z is the depth to compare.
 vec3 shadowfitFittedCoords(vec3 baseCoords, int layer) {
-  return baseCoords * shadowfitLight.cropScale[layer].xyz + shadowfitLight.cropBias[layer].xyz;
+  return baseCoords * shadowfitLight.layers[layer].cropScale + shadowfitLight.layers[layer].cropBias;
 }
 
-int shadowfitLayerCount() { return int(shadowfitLight.layerParams.x); }
-bool shadowfitLayerUsed(int layer) { return shadowfitLight.cropScale[layer].w > 0.5; }
+int shadowfitLayerCount() { return shadowfitLight.layerCount; }
+bool shadowfitLayerUsed(int layer) { return (shadowfitLight.layers[layer].flags & SHADOWFIT_LAYER_USED) != 0u; }
 
 // The camera's view depth of a world position (what depth partitions split).
 float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDepthRow, vec4(wsPosition, 1.0)); }
@@ -153,7 +167,7 @@ float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDept
 // the chosen layer.
 int shadowfitChooseLayerExcept(vec3 baseCoords, float marginTexels, int excluded, out vec3 fitted) {
   int count = shadowfitLayerCount();
-  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
+  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerResolution;
   int best = -1, fallback = -1;
   float bestDensity = 0.0, fallbackDensity = 0.0;
   for (int k = 0; k < count; ++k) {
@@ -161,7 +175,7 @@ int shadowfitChooseLayerExcept(vec3 baseCoords, float marginTexels, int excluded
     vec3 c = shadowfitFittedCoords(baseCoords, k);
     float reach = max(abs(c.x), abs(c.y));
     if (reach > 1.0 || c.z < 0.0 || c.z > 1.0) continue;
-    float density = shadowfitLight.cropScale[k].x * shadowfitLight.cropScale[k].y;
+    float density = shadowfitLight.layers[k].cropScale.x * shadowfitLight.layers[k].cropScale.y;
     if (reach <= inner && density > bestDensity) {
       best = k;
       bestDensity = density;
@@ -184,7 +198,7 @@ int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
 // that keeps `marginTexels` to spare, over the outer `band` (a fraction of the layer's half
 // width) of that part. Where it is above 0, a lookup mixes in the next finest layer.
 float shadowfitLayerEdgeWeight(vec3 fitted, float marginTexels, float band) {
-  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerParams.y;
+  float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerResolution;
   float reach = max(abs(fitted.x), abs(fitted.y));
   float start = inner * (1.0 - clamp(band, 0.0, 1.0));
   return band > 0.0 ? clamp((reach - start) / max(inner - start, 1e-6), 0.0, 1.0) : 0.0;
@@ -198,30 +212,30 @@ vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
   if (shadowfitIsCube()) view.xyz = shadowfitFaceView(view.xyz, layer);
   vec4 clip = shadowfitLight.lightClipFromView * view;
-  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  if (shadowfitLight.baseParams.z > 0.5) clip.z = (-view.z - near) / (far - near) * clip.w;
-  clip.xyz = clip.xyz * shadowfitLight.cropScale[layer].xyz + shadowfitLight.cropBias[layer].xyz * clip.w;
-  fittedDepth = ((-view.z - near) / (far - near)) * shadowfitLight.cropScale[layer].z + shadowfitLight.cropBias[layer].z;
+  float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
+  if (shadowfitLinearDepth()) clip.z = (-view.z - near) / (far - near) * clip.w;
+  clip.xyz = clip.xyz * shadowfitLight.layers[layer].cropScale + shadowfitLight.layers[layer].cropBias * clip.w;
+  fittedDepth = ((-view.z - near) / (far - near)) * shadowfitLight.layers[layer].cropScale.z + shadowfitLight.layers[layer].cropBias.z;
   return clip;
 }
 
 // World size of one fitted texel of layer `layer` at the given light distance (the bias scales with it).
 float shadowfitTexelSize(float distance, int layer) {
-  float base = shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * max(distance, 0.0);
-  return base / min(shadowfitLight.cropScale[layer].x, shadowfitLight.cropScale[layer].y);
+  float base = shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * max(distance, 0.0);
+  return base / min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y);
 }
 
 // The light distance of a scene-fit depth coordinate (the inverse of shadowfitBaseLight's depth).
 float shadowfitDistanceFromDepth(float depth) {
-  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  bool projectivePerspective = shadowfitLight.baseParams.w > 0.5 && shadowfitLight.baseParams.z < 0.5;
+  float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
+  bool projectivePerspective = shadowfitPerspective() && !shadowfitLinearDepth();
   return projectivePerspective ? near / max(1.0 - depth * (far - near) / far, 1e-6) : near + depth * (far - near);
 }
 
 // How much the scene-fit depth coordinate changes per unit of light distance at `distance`.
 float shadowfitDepthPerDistance(float distance) {
-  float near = shadowfitLight.baseParams.x, far = shadowfitLight.baseParams.y;
-  bool projectivePerspective = shadowfitLight.baseParams.w > 0.5 && shadowfitLight.baseParams.z < 0.5;
+  float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
+  bool projectivePerspective = shadowfitPerspective() && !shadowfitLinearDepth();
   return projectivePerspective ? far * near / ((far - near) * max(distance * distance, 1e-12)) : 1.0 / (far - near);
 }
 
@@ -231,7 +245,7 @@ float shadowfitDepthPerDistance(float distance) {
 const float kShadowfitCoarseTolerance = 2.0;
 // World size of one S' texel at light distance `distance` (fit-counted's grid cells are the same).
 float shadowfitCoarseTexelSize(float distance) {
-  return (shadowfitLight.baseTexel.x + shadowfitLight.baseTexel.y * distance) * shadowfitLight.lookupParams.y;
+  return (shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * distance) * shadowfitLight.coarseTexelScale;
 }
 float shadowfitKeepTolerance(float distance) {
   return kShadowfitCoarseTolerance * shadowfitCoarseTexelSize(distance) * shadowfitDepthPerDistance(distance);

@@ -2,14 +2,14 @@
 // every lookup and the post-filters of §4.3): a depth comparison, point-sampled or filtered, with
 // a bias in fitted texels that follows the fit, the receiver plane, the layer choice of a set and
 // the policy outside the fit. It reads the light buffer the library fills (light_space.glsl: the
-// bias and options come from LightFitSettings) and the engine's textures: the shadow-map set (a
-// depth GL_TEXTURE_2D_ARRAY, one layer per partition or cascade) on SHADOWFIT_SHADOW_MAP_UNIT with
-// GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL and nearest filtering; the same texture without comparison
-// on SHADOWFIT_SHADOW_DEPTH_UNIT (the filters); with comparison and GL_LINEAR on
-// SHADOWFIT_SHADOW_LINEAR_UNIT (Castaño's kernels); and for OutsideFit::CoarseMap S' with
-// comparison on SHADOWFIT_COARSE_MAP_UNIT. Samplers a setting does not use are not declared, so an
-// engine binds only what its settings use. Compile with LightFitter::glslDefines() after #version:
-// it sets the filter (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
+// bias and options come from LightFitSettings) and the fitter's shadow-map set (a depth
+// GL_TEXTURE_2D_ARRAY, one layer per partition, cascade or cube face) on three units: with
+// comparison (SHADOWFIT_SHADOW_MAP_UNIT), raw for the filters (SHADOWFIT_SHADOW_DEPTH_UNIT) and with
+// linear comparison for Castaño's kernels (SHADOWFIT_SHADOW_LINEAR_UNIT), plus S' for
+// OutsideFit::CoarseMap (SHADOWFIT_COARSE_MAP_UNIT): LightFitter::bindLookup() binds them all with
+// the library's samplers. Samplers a setting does not use are not declared. Compile through
+// LightFitter::preprocess() (or with glslDefines() after #version): it sets the filter
+// (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
 // SHADOWFIT_FILTER_CASTANO) and the bindings. The entry point is shadowfitVisibility().
 #ifndef SHADOWFIT_LOOKUP_GLSL
 #define SHADOWFIT_LOOKUP_GLSL
@@ -39,8 +39,8 @@ const float kShadowfitFootprintTexels = SHADOWFIT_FILTER_SIZE == 0 ? 1.0 : float
 // centre that recorded the depth). Filters add the receiver plane per texel (filters.glsl).
 vec3 shadowfitBiasedPosition(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float texelSize) {
   float tanTheta = min(sqrt(max(1.0 - NdotL * NdotL, 0.0)) / max(NdotL, 1e-3), 10.0);
-  vec3 offsetNormal = wsNormal * (texelSize * shadowfitLight.lookupBias.z * (1.0 - NdotL));
-  float towardLight = texelSize * (shadowfitLight.lookupBias.x + shadowfitLight.lookupBias.y * tanTheta);
+  vec3 offsetNormal = wsNormal * (texelSize * shadowfitLight.biasNormalOffset * (1.0 - NdotL));
+  float towardLight = texelSize * (shadowfitLight.biasConstant + shadowfitLight.biasSlope * tanTheta);
   return wsPosition + offsetNormal + wsToLight * towardLight;
 }
 
@@ -62,7 +62,8 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
 // receiver plane.
 float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
 #if SHADOWFIT_FILTER_SIZE == 0
-  return texture(shadowfitShadowMap, vec4(uv, reference));
+  vec2 halfTexel = 0.5 / vec2(textureSize(shadowfitShadowMap, 0).xy);  // the nearest texel inside the layer
+  return texture(shadowfitShadowMap, vec4(clamp(uv.xy, halfTexel, 1.0 - halfTexel), uv.z, reference));
 #else
   vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
 #if SHADOWFIT_FILTER_CASTANO
@@ -97,25 +98,29 @@ int shadowfitChooseFace(ShadowfitBaseLight b, out vec3 fitted) {
   return shadowfitLayerUsed(b.face) && holds ? b.face : -1;
 }
 
-// The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `layer` is the layer that
-// answered (chosen at the unbiased position; the bias moves a receiver by about a texel, inside
-// the footprint the choice kept; for a point light the receiver's cube face), -1 where none did:
-// receivers outside every layer count as lit, or ask S' with OutsideFit::CoarseMap. With a blend
-// band (LightFitSettings::layerBlend), receivers near their layer's edge mix in the next finest
-// layer that holds them.
-float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int layer) {
+// The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `servingLayer` is an output:
+// the layer that answered (chosen at the unbiased position; the bias moves a receiver by about a
+// texel, inside the footprint the choice kept; for a point light the receiver's cube face), -1
+// where none did: receivers outside every layer count as lit, or ask S' with
+// OutsideFit::CoarseMap. With a blend band (LightFitSettings::layerBlend), receivers near their
+// layer's edge mix in the next finest layer that holds them. `wsNormal` and `wsToLight` are unit
+// vectors, NdotL their dot product. N.L <= 0: the receiver faces away from the light and its
+// direct light is 0 whatever the map says; the slope bias is then at its cap (tan theta = 10) and
+// the factor means nothing, so skip the call there (as examples/engine/shaders/shade.frag does) or
+// multiply by max(N.L, 0).
+float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int servingLayer) {
   ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
   vec3 fitted;
-  if (!unbiased.inFront) layer = -1;
-  else if (shadowfitIsCube()) layer = shadowfitChooseFace(unbiased, fitted);
-  else layer = shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted);
+  if (!unbiased.inFront) servingLayer = -1;
+  else if (shadowfitIsCube()) servingLayer = shadowfitChooseFace(unbiased, fitted);
+  else servingLayer = shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted);
   float distance = unbiased.distance;
-  if (layer >= 0) {
-    float visibility = shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, layer);
-    float edge = shadowfitLayerEdgeWeight(fitted, kShadowfitFootprintTexels, shadowfitLight.lookupBias.w);
+  if (servingLayer >= 0) {
+    float visibility = shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, servingLayer);
+    float edge = shadowfitLayerEdgeWeight(fitted, kShadowfitFootprintTexels, shadowfitLight.layerBlend);
     if (edge > 0.0 && !shadowfitIsCube()) {  // a point light's faces do not overlap in what they serve
       vec3 nextFitted;
-      int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowfitFootprintTexels, layer, nextFitted);
+      int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowfitFootprintTexels, servingLayer, nextFitted);
       if (next >= 0)
         visibility = mix(visibility, shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, next), edge);
     }

@@ -34,10 +34,10 @@ layout(local_size_x = 16, local_size_y = 16) in;
 
 layout(binding = SHADOWFIT_INPUT_UNIT) uniform sampler2D shadowfitInput;   // control texture, or camera depth
 // SHADOWFIT_SOURCE_DEPTH: see shadowfitBaseLightPremultiplied.
-layout(location = 0) uniform mat4 worldFromCameraClip;
-layout(location = 2) uniform mat4 lightClipFromWorld;
-layout(location = 3) uniform vec4 lightViewZRow;
-layout(location = 1) uniform ivec2 tilePixels;
+layout(location = SHADOWFIT_LOC_WORLD_FROM_CAMERA_CLIP) uniform mat4 worldFromCameraClip;
+layout(location = SHADOWFIT_LOC_LIGHT_CLIP_FROM_WORLD) uniform mat4 lightClipFromWorld;
+layout(location = SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW) uniform vec4 lightViewZRow;
+layout(location = SHADOWFIT_LOC_TILE_PIXELS) uniform ivec2 tilePixels;
 #ifdef SHADOWFIT_WRITE_CONTROL
 layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitControlOut;
 #endif

@@ -58,7 +58,7 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
   auto add = [&](const std::string& name, FitTechnique technique, const ShadowFilter& filter, int res,
                  std::optional<Reduction> reduction) {
     Config c{name, o.renderSettings(res, technique, filter)};
-    if (reduction) c.settings.fit.reduction = *reduction;
+    if (reduction) c.settings.fit.research.reduction = *reduction;
     configs.push_back(c);
   };
   const std::string res = std::to_string(o.shadowResolution);
@@ -69,7 +69,7 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
     add("fit-shadowed@" + res, FitTechnique::ShadowedPixels, {}, o.shadowResolution, std::nullopt);
     // The keep test as it was (nine S' fetches per pixel), paired with today's in the same run.
     add("fit-shadowed@" + res + " keep nine", FitTechnique::ShadowedPixels, {}, o.shadowResolution, std::nullopt);
-    configs.back().settings.fit.keepTest = KeepTest::Neighbourhood;
+    configs.back().settings.fit.research.keepTest = KeepTest::Neighbourhood;
     // The thesis' counting buffer (§3.2): no S' pass.
     add("fit-counted@" + res, FitTechnique::CountedPixels, {}, o.shadowResolution, std::nullopt);
   } else if (o.table == "4-1") {
@@ -308,7 +308,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["shadow_res"] = settings.fit.shadowResolution;
   j["partitions"] = settings.fit.partitions;
   j["caster_pass"] = toString(settings.casterPass);
-  j["keep_test"] = toString(settings.fit.keepTest);  // what fit-shadowed's keep test read (others: unused)
+  j["keep_test"] = toString(settings.fit.research.keepTest);  // what fit-shadowed's keep test read (others: unused)
   j["stabilize"] = toString(settings.fit.stabilize);
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
@@ -332,8 +332,8 @@ nlohmann::ordered_json reductionEfficiency(const std::vector<ConfigStats>& stats
     const Renderer& renderer = *m.renderers[k];
     const LightFitSettings& fit = renderer.settings().fit;
     const auto& reduce = stats[k].passes[static_cast<std::size_t>(Pass::Reduce)];
-    if (!renderer.fitter().analysesView() || fit.reduction == Reduction::Cpu || !reduce) continue;
-    const bool control = fit.source == ControlSource::ControlTexture;
+    if (!analysesView(renderer.fitter().settings()) || fit.research.reduction == Reduction::Cpu || !reduce) continue;
+    const bool control = fit.research.source == ControlSource::ControlTexture;
     const double bytes = static_cast<double>(options.width) * options.height * (control ? 16.0 : 4.0);
     const double reduceMs = reduce->first;
     const double copyMs = copyMilliseconds(control ? renderer.controlTexture() : renderer.cameraDepthTexture(),
@@ -420,8 +420,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
       ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
   command->parse_complete_callback([options]() {
     if (options->table.empty())
-      checkLayersServable(parseTechniqueList(options->techniques), options->fit.reduction, options->fit.source,
-                          options->lightType());
+      checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType());
   });
   return [options]() { return runBench(*options); };
 }

@@ -89,31 +89,22 @@ RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   return s;
 }
 
-std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction) {
-  if (partitions < 1 || partitions > kMaxLayers)
-    return "partitions must be 1.." + std::to_string(kMaxLayers) + ", got " + std::to_string(partitions);
-  if (partitions == 1) return {};
-  if (technique == FitTechnique::SceneBounds) return "basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed";
-  if (reduction == Reduction::Cpu && technique != FitTechnique::Cascades)
-    return "--reduce cpu serves one layer; partitions need the GPU reduction";
-  return {};
-}
-
-std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction) {
-  if (partitions != 1 && partitions != 6)
-    return "a point light's set is its 6 cube faces (K = 6, or leave K out), got " + std::to_string(partitions);
-  if (technique != FitTechnique::SceneBounds && technique != FitTechnique::VisiblePixels &&
-      technique != FitTechnique::ShadowedPixels)
-    return std::string("a point light serves basic, fit-visible and fit-shadowed, not ") + toString(technique);
-  if (source != ControlSource::CameraDepth) return "a point light's faces reduce the camera depth (--control depth)";
-  if (reduction == Reduction::Cpu) return "a point light's faces are reduced on the GPU (--reduce gpu)";
-  return {};
-}
-
-std::string sourceProblem(FitTechnique technique, ControlSource source) {
-  if (technique == FitTechnique::CountedPixels && source == ControlSource::ControlTexture)
-    return "fit-counted reduces the camera depth; --control texture serves fit-visible and fit-shadowed";
-  return {};
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
+  fit.technique = technique;
+  fit.partitions = partitions;
+  fit.light = light;
+  const std::optional<SettingsProblem> problem = findProblem(fit);
+  if (!problem) return std::nullopt;
+  // The option that sets the field (a point light's rules are the light's).
+  static const std::pair<const char*, const char*> kOptions[] = {
+      {"partitions", "--partitions"},       {"light", "--light"},           {"research.source", "--control"},
+      {"research.reduction", "--reduce"},   {"research.outside", "--outside"}, {"layerBlend", "--partition-blend"},
+      {"splitLambda", "--split-lambda"},    {"shadowResolution", "--shadow-res"}, {"bias", "--bias-constant"}};
+  std::string option = "--technique";
+  for (const auto& [field, name] : kOptions)
+    if (problem->field == field) option = name;
+  if (light == LightType::Point && option != "--technique") option = "--light";
+  return OptionProblem{option, problem->message};
 }
 
 Scene SceneOptions::makeScene() const {
@@ -169,17 +160,9 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       ->check(integerRange(1, kMaxLayers))
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
-    if (options.lightType() == LightType::Point) {
-      if (const std::string problem = pointLightProblem(technique, options.fit.partitions, options.fit.source, options.fit.reduction);
-          !problem.empty())
-        throw CLI::ValidationError("--light", problem);
-      return;
-    }
-    if (const std::string problem = partitionProblem(technique, options.fit.partitions, options.fit.reduction);
-        !problem.empty())
-      throw CLI::ValidationError("--partitions", problem);
-    if (const std::string problem = sourceProblem(technique, options.fit.source); !problem.empty())
-      throw CLI::ValidationError("--control", problem);
+    if (const std::optional<OptionProblem> p =
+            servingProblem(options.fit, technique, options.fit.partitions, options.lightType()))
+      throw CLI::ValidationError(p->option, p->message);
   });
 }
 
@@ -333,9 +316,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
         ->check(CLI::IsMember(namesOf<Enum>()));
   };
   choice("--control", "Reduction input: texture (the thesis' control texture) or depth (camera depth; default)",
-         o.fit.source);
+         o.fit.research.source);
   choice("--reduce", "Bounding-box reduction: gpu (default), gpu-single-group (the thesis' one group) or cpu",
-         o.fit.reduction);
+         o.fit.research.reduction);
   choice("--depth-range", "Light near/far: scene (default) or tight (kept pixels' z extent, casters pancaked)",
          o.fit.depthRange);
   choice("--light-depth", "Spot light depth: projective (default) or linear (the thesis' uniform depth)",
@@ -344,7 +327,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
          "How fit-visible / fit-shadowed split K > 1 layers: depth (view-depth partitions, SDSM), tiles (a grid "
          "of light-space tiles over the kept pixels), adaptive (tiles where the depth partitions overlap) or auto "
          "(default: adaptive for fit-shadowed, depth for fit-visible)",
-         o.fit.layout);
+         o.fit.research.layout);
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(finiteRange(0.0, 1.0))
@@ -369,11 +352,11 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       ->check([](const std::string& v) {
         return parseTessellation(v) ? std::string() : "takes flat, pixel, pixel:T (T 0.05..8) or a whole number 1..64, not '" + v + "'";
       });
-  choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.outside);
+  choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.research.outside);
   choice("--keep-test",
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
          "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
-         o.fit.keepTest);
+         o.fit.research.keepTest);
   choice("--stabilize",
          "Fitted crops between frames: snap (default: texel size on a 2^(1/16) ladder with hysteresis, corner on "
          "whole texels: the grid holds still or jumps by whole texels) or off (the thesis' crop, recomputed freely)",

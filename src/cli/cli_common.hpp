@@ -49,7 +49,7 @@ struct SceneOptions {
   // The fitting options, the bias and the layer blend (technique, layers, resolution and filter
   // are set per command or per technique entry).
   LightFitSettings fit;
-  CasterPass casterPass = CasterPass::PerLayer;
+  CasterDrawing casterPass = CasterDrawing::PerLayer;
   Tessellation tessellation;  // smooth characters: --tess flat|N|pixel
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
@@ -70,14 +70,14 @@ struct SceneOptions {
 // fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, --caster-pass, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
-// Why `partitions` layers cannot serve `technique` with `reduction` (basic has one layer; the CPU
-// reduction serves one), or empty when they can.
-std::string partitionProblem(FitTechnique technique, int partitions, Reduction reduction);
-// ... with a point light, whose set is its six cube faces: K 6 (or 1, read as 6), basic,
-// fit-visible or fit-shadowed, from the camera depth on the GPU; empty when it can be served.
-std::string pointLightProblem(FitTechnique technique, int partitions, ControlSource source, Reduction reduction);
-// Why `technique` cannot read `source` (fit-counted needs the camera depth), or empty.
-std::string sourceProblem(FitTechnique technique, ControlSource source);
+// The core's rule (shadowfit::findProblem, the one the fitter's constructor applies) for
+// `technique` with `partitions` layers of `light` under the command's fitting settings `fit`:
+// the option to change and why, or nullopt when it can be served.
+struct OptionProblem {
+  std::string option;  // e.g. "--partitions", "--reduce"
+  std::string message;
+};
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.
 void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);

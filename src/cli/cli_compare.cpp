@@ -200,7 +200,7 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
       setTemporalFlips(metrics, temporal);
       runs[k].result.perFrame.push_back(metrics);
       const LightFitter& fitter = runs[k].renderer->fitter();
-      if (fitter.analysesView() && fitter.layerCount() > 1) runs[k].result.tilesPerFrame.push_back(fitter.readUsesTiles());
+      if (analysesView(fitter.settings()) && fitter.layerCount() > 1) runs[k].result.tilesPerFrame.push_back(probe::readUsesTiles(fitter));
       stretchFrame.errors += static_cast<std::int64_t>(std::llround(metrics.mismatch * static_cast<double>(metrics.receivers)));
       stretchFrame.flips += std::count(temporal.begin(), temporal.end(), TemporalState::Flipped);
       stretchFrame.images.push_back(downsample(errorMap(samples[k], truth, temporal), shrink));
@@ -337,7 +337,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
-                        options->fit.reduction, options->fit.source, options->lightType());
+                        options->fit, options->lightType());
   });
   addOutOption(*command, options->out);
   return [options]() {

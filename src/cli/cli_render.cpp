@@ -97,7 +97,7 @@ int runRender(const RenderCommandOptions& options) {
     glFinish();
     renderMs += millisecondsSince(start);
     const auto outputStart = std::chrono::steady_clock::now();
-    frames.push_back(layersJson(times[i], renderer.fitter().readLayers()));
+    frames.push_back(layersJson(times[i], probe::readLayers(renderer.fitter())));
     if (options.shadowSamples) samplesPerTexel += static_cast<double>(renderer.lastShadowSamples()) / texels;
     for (std::size_t p = 0; p < kPassCount; ++p) patchTriangles[p] += static_cast<double>(renderer.patchTriangles()[p]);
     char name[32];

@@ -23,7 +23,7 @@ std::uint64_t shadowSetBytes(const LightFitSettings& fit) {
 std::uint64_t coarseBytes(const LightFitSettings& fit) {
   if (fit.technique != FitTechnique::ShadowedPixels && fit.technique != FitTechnique::CountedPixels) return 0;
   const double side = fit.shadowResolution * std::sqrt(static_cast<double>(std::max(fit.partitions, 1))) /
-                      std::max(fit.coarseDivisor, 1);
+                      std::max(fit.research.coarseDivisor, 1);
   const auto texels = static_cast<std::uint64_t>(side * side);
   return texels * 4 * 4;  // S' (or the caster grid, twice as wide), its minimum and scratch maps
 }

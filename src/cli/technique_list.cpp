@@ -43,7 +43,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
         const std::size_t next = std::min(entry.find('+', from), entry.size());
         const std::string option = entry.substr(from, next - from);
         from = next + 1;
-        if (const std::optional<CasterPass> pass = parseCasterPass(option); pass && !spec.casterPass)
+        if (const std::optional<CasterDrawing> pass = parseCasterPass(option); pass && !spec.casterPass)
           spec.casterPass = pass;
         else if (const std::optional<Stabilize> stabilize = fromString<Stabilize>(option); stabilize && !spec.stabilize)
           spec.stabilize = stabilize;
@@ -86,20 +86,10 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   return specs;
 }
 
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source,
-                         LightType light) {
-  for (const TechniqueSpec& spec : specs) {
-    if (light == LightType::Point) {
-      if (const std::string problem = pointLightProblem(spec.technique, spec.partitions, source, reduction); !problem.empty())
-        throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
-      continue;
-    }
-    if (const std::string problem = sourceProblem(spec.technique, source); !problem.empty())
-      throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
-    if (const std::string problem = partitionProblem(spec.technique, spec.partitions, reduction);
-        !problem.empty())
-      throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + problem);
-  }
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light) {
+  for (const TechniqueSpec& spec : specs)
+    if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
+      throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
 }
 
 std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light) {

@@ -15,12 +15,9 @@ namespace shadowfit::cli {
 // Throws std::invalid_argument with a one-line message naming the bad entry.
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 
-// Throws CLI::ValidationError (a usage error) when a spec's layers cannot be served with
-// `reduction` (see partitionProblem: basic with K > 1, the CPU reduction with K > 1).
-// ... and when fit-counted is listed with --control texture.
-// With a point light: pointLightProblem instead of partitionProblem.
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, Reduction reduction, ControlSource source,
-                         LightType light);
+// Throws CLI::ValidationError (a usage error) naming the entry when a spec cannot be served
+// under the command's fitting settings `fit` (servingProblem: the core's rules).
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light);
 
 // The specs as `light` serves them: a point light's sets are its six faces (K = 6).
 std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light);

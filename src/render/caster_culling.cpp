@@ -19,7 +19,7 @@ struct InstanceBoundsGpu {
 }  // namespace
 
 CasterCulling::CasterCulling(const Scene& scene, const LightFitter& fitter)
-    : layers_(fitter.layerCount()), lightBinding_(fitter.bindings().lightBlock) {
+    : layers_(fitter.layerCount()), lightBinding_(fitter.settings().bindings.lightBlock) {
   std::vector<InstanceBoundsGpu> bounds;
   std::vector<Command> commands;
   for (const StaticMeshSet& set : scene.staticMeshes) {

@@ -5,18 +5,18 @@
 namespace shadowfit {
 namespace {
 
-constexpr std::pair<CasterPass, const char*> kCasterPassNames[] = {
-    {CasterPass::PerLayer, "per-layer"}, {CasterPass::Layered, "layered"}, {CasterPass::Culled, "culled"}};
+constexpr std::pair<CasterDrawing, const char*> kCasterPassNames[] = {
+    {CasterDrawing::PerLayer, "per-layer"}, {CasterDrawing::Layered, "layered"}, {CasterDrawing::Culled, "culled"}};
 
 }  // namespace
 
-const char* toString(CasterPass pass) {
+const char* toString(CasterDrawing pass) {
   for (const auto& [value, name] : kCasterPassNames)
     if (value == pass) return name;
   return "?";
 }
 
-std::optional<CasterPass> parseCasterPass(std::string_view name) {
+std::optional<CasterDrawing> parseCasterPass(std::string_view name) {
   for (const auto& [value, text] : kCasterPassNames)
     if (name == text) return value;
   return std::nullopt;

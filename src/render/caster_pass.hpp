@@ -10,15 +10,15 @@
 
 namespace shadowfit {
 
-enum class CasterPass {
+enum class CasterDrawing {
   PerLayer,  // K passes, each every caster into one layer (its crop clips the rest)
   Layered,   // one pass: every caster drawn K times, gl_Layer from the vertex stage
   Culled,    // K passes, each drawing only the static instances a GPU cull pass kept for it
 };
 
 // "per-layer", "layered", "culled" (--caster-pass, the "+PASS" of a technique entry).
-const char* toString(CasterPass pass);
-std::optional<CasterPass> parseCasterPass(std::string_view name);
+const char* toString(CasterDrawing pass);
+std::optional<CasterDrawing> parseCasterPass(std::string_view name);
 std::vector<std::string> casterPassNames();
 
 }  // namespace shadowfit

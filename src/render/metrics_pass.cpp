@@ -82,9 +82,9 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   glNamedFramebufferTexture(previousFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
   gl::requireCompleteFramebuffer(previousFramebuffer_.id(), "metrics (previous frame)");
 
-  keptLight_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(renderer.fitter().lightBufferSize()));
+  keptLight_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(probe::lightBufferSize()));
   keptShadowMap_ = sameShapeAs(renderer.shadowMapTexture(), GL_TEXTURE_2D_ARRAY);
-  if (renderer.fitter().needsCoarsePass()) keptCoarseMap_ = sameShapeAs(renderer.fitter().coarseMap(), GL_TEXTURE_2D);
+  if (needsCoarsePass(renderer.fitter().settings())) keptCoarseMap_ = sameShapeAs(probe::coarseMap(renderer.fitter()), GL_TEXTURE_2D);
 }
 
 PixelSamples MetricsPass::run(bool temporal) {
@@ -126,7 +126,7 @@ void MetricsPass::drawPreviousLookup() {
   glClearNamedFramebufferfv(fb, GL_COLOR, 0, zero);
   glDepthFunc(GL_EQUAL);  // mesh.vert's gl_Position is invariant: the same depths as the first draw
   glDepthMask(GL_FALSE);
-  const GpuBindings& b = renderer_.fitter().bindings();
+  const GpuBindings& b = renderer_.fitter().settings().bindings;
   glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, keptLight_.id());
   for (unsigned unit : {b.shadowMapUnit, b.shadowDepthUnit, b.shadowLinearUnit}) glBindTextureUnit(unit, keptShadowMap_.id());
   glBindTextureUnit(b.coarseMapUnit, keptCoarseMap_ ? keptCoarseMap_.id() : keptShadowMap_.id());
@@ -138,9 +138,9 @@ void MetricsPass::drawPreviousLookup() {
 
 void MetricsPass::keepThisFrame() {
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-  glCopyNamedBufferSubData(renderer_.fitter().lightBuffer(), keptLight_.id(), 0, 0, renderer_.fitter().lightBufferSize());
+  glCopyNamedBufferSubData(renderer_.fitter().lightBuffer(), keptLight_.id(), 0, 0, probe::lightBufferSize());
   copyWhole(renderer_.shadowMapTexture(), keptShadowMap_.id(), GL_TEXTURE_2D_ARRAY);
-  if (keptCoarseMap_) copyWhole(renderer_.fitter().coarseMap(), keptCoarseMap_.id(), GL_TEXTURE_2D);
+  if (keptCoarseMap_) copyWhole(probe::coarseMap(renderer_.fitter()), keptCoarseMap_.id(), GL_TEXTURE_2D);
   hasPrevious_ = true;
 }
 

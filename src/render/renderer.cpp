@@ -3,6 +3,8 @@
 
 #include "gl/gl_debug.hpp"
 
+#include <shadowfit/light_fitter_probe.hpp>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -13,7 +15,7 @@ namespace shadowfit {
 namespace {
 
 // The testbed's own bindings; the library's (the light buffer, the lookup's textures) come from
-// fitter().bindings() and reach the shaders through fitter().glslDefines().
+// the fitter's settings (bindings) and reach the shaders through fitter().glslDefines().
 constexpr GLuint kFrameUniformsBinding = 0;  // shaders/common/frame.glsl
 constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
@@ -56,14 +58,14 @@ gl::Framebuffer depthFramebuffer(GLuint arrayTexture, int layer) {
   return framebuffer;
 }
 
-gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
+// The inset's view of the set: raw depth, nearest (the lookups use the fitter's own samplers).
+gl::Sampler makeInsetSampler() {
   gl::Sampler sampler = gl::createSampler();
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, filter);
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER, filter);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(sampler.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_MODE, compare ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
-  glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glSamplerParameteri(sampler.id(), GL_TEXTURE_COMPARE_MODE, GL_NONE);
   return sampler;
 }
 
@@ -71,9 +73,8 @@ gl::Sampler makeDepthSampler(bool compare, GLint filter = GL_NEAREST) {
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene, settings.tessellation.patches()) {
-  settings_.fit.cubeFaces = settings.light == LightType::Point;
-  if (settings_.fit.cubeFaces) settings_.fit.partitions = 6;
-  if (settings_.fit.cubeFaces && settings_.casterPass == CasterPass::Culled)
+  settings_.fit.light = settings.light;  // a point light's set is its six faces (LightFitSettings::layerCount)
+  if (settings.light == LightType::Point && settings_.casterPass == CasterDrawing::Culled)
     throw std::invalid_argument("--caster-pass culled serves the sun and the spot; a point light draws per layer or layered");
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
@@ -82,7 +83,9 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
   fitter_ = std::make_unique<LightFitter>(settings_.fit);
   const LightFitSettings& fit = settings_.fit;
-  const bool fitted = fitter_->analysesView();
+  // The clip space the library's passes need (the fitter checks it in every frame).
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  const bool fitted = analysesView(fit);
 
   // Every program starts with the library's defines (filter, linear depth, keep test, bindings),
   // as an engine's would.
@@ -96,17 +99,14 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     culling_ = std::make_unique<CasterCulling>(scene, *fitter_);
   }
   // S' is one map: its pass always draws one layer (the shadow pass's programs unless layered).
-  if (fitter_->needsCoarsePass() && !layered.empty()) coarse_ = buildMeshPrograms("depth_only.frag", caster);
+  if (needsCoarsePass(fit) && !layered.empty()) coarse_ = buildMeshPrograms("depth_only.frag", caster);
   shade_ = buildMeshPrograms("shading.frag", "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
-  if (fitted) pre_ = buildMeshPrograms(fit.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
+  if (fitted) pre_ = buildMeshPrograms(fit.research.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
 
-  // The shadow-map set: one array texture, a framebuffer per layer.
-  shadowMap_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
-  glTextureStorage3D(shadowMap_.id(), 1, GL_DEPTH_COMPONENT32F, resolution, resolution,
-                     fitter_->layerCount());
-  for (int k = 0; k < fitter_->layerCount(); ++k) shadowFramebuffers_.push_back(depthFramebuffer(shadowMap_.id(), k));
-  if (layeredCasters()) layeredShadowFramebuffer_ = depthFramebuffer(shadowMap_.id(), -1);
+  // The shadow-map set is the fitter's (a framebuffer per layer); layered casting draws all its
+  // layers at once.
+  if (layeredCasters()) layeredShadowFramebuffer_ = depthFramebuffer(fitter_->shadowMap(), -1);
 
   colorTarget_ = makeTexture2D(GL_SRGB8_ALPHA8, settings.width, settings.height);
   depthTarget_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.width, settings.height);
@@ -118,7 +118,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     // The pre-pass fills the camera depth the camera pass then reuses (and the control texture).
     preFramebuffer_ = gl::createFramebuffer();
     glNamedFramebufferTexture(preFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
-    if (fit.source == ControlSource::ControlTexture) {
+    if (fit.research.source == ControlSource::ControlTexture) {
       controlTarget_ = makeTexture2D(GL_RGBA32F, settings.width, settings.height);
       glNamedFramebufferTexture(preFramebuffer_.id(), GL_COLOR_ATTACHMENT0, controlTarget_.id(), 0);
     } else {
@@ -127,9 +127,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     gl::requireCompleteFramebuffer(preFramebuffer_.id(), "pre-pass");
   }
 
-  compareSampler_ = makeDepthSampler(true);
-  rawDepthSampler_ = makeDepthSampler(false);
-  linearCompareSampler_ = makeDepthSampler(true, GL_LINEAR);
+  insetSampler_ = makeInsetSampler();
   frameUniforms_ = gl::createStorageBuffer(sizeof(FrameUniforms), GL_DYNAMIC_STORAGE_BIT);
   emptyVertexArray_ = gl::createVertexArray();
 }
@@ -158,12 +156,10 @@ void Renderer::render(double time) {
   u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 
-  // Clip space depth in [0, 1] for both the light and the camera (better float depth precision).
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glDisable(GL_CULL_FACE);  // thin geometry (railing bars, arch faces) must cast from both sides
   glDisable(GL_FRAMEBUFFER_SRGB);
-  if (fitter_->analysesView()) {
-    if (fitter_->needsCoarsePass()) {
+  if (analysesView(settings_.fit)) {
+    if (needsCoarsePass(settings_.fit)) {
       timers_.begin(Pass::Coarse);
       coarsePass();
       timers_.end(Pass::Coarse);
@@ -173,7 +169,7 @@ void Renderer::render(double time) {
     timers_.end(Pass::PrePass);
     // The reduce and fit dispatches (and for --reduce cpu the readback stall) together.
     timers_.begin(Pass::Reduce);
-    fitter_->fit(settings_.fit.source == ControlSource::ControlTexture ? controlTarget_.id() : depthTarget_.id(),
+    fitter_->fit(settings_.fit.research.source == ControlSource::ControlTexture ? controlTarget_.id() : depthTarget_.id(),
                  settings_.width, settings_.height);
     timers_.end(Pass::Reduce);
   }
@@ -189,24 +185,13 @@ void Renderer::render(double time) {
 }
 
 void Renderer::coarsePass() {
-  // S' (thesis §3.2): the scene fit, uncropped, at a quarter of the resolution.
-  glBindFramebuffer(GL_FRAMEBUFFER, fitter_->coarseFramebuffer());
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(fitter_->coarseFramebuffer(), GL_DEPTH, 0, &clearDepth);
-  glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->coarseLightBuffer());
+  // S' (thesis §3.2): the scene fit, uncropped, coarser (a point light's six faces in an atlas).
   const MeshPrograms& programs = coarse_.statics ? coarse_ : shadow_;
   drawing_ = Pass::Coarse;
-  // A point light's S' is an atlas of its six faces: each drawn into its tile (the clip volume
-  // keeps it there).
-  const int faces = settings_.fit.cubeFaces ? 6 : 1;
-  const int side = fitter_->coarseResolution();
-  for (int k = 0; k < faces; ++k) {
-    glViewport(side * (k % 3), side * (k / 3), side, side);
+  for (const CasterPass& pass : fitter_->casterPasses(CasterStage::Coarse)) {
+    pass.bind();
     for (const gl::Program* program : {&programs.statics, &programs.skinned, &programs.smooth})
-      if (*program) glProgramUniform1i(program->id(), kCasterLayerLocation, k);
+      if (*program) glProgramUniform1i(program->id(), kCasterLayerLocation, pass.layer);
     drawScene(programs, glm::mat4(1.0f));
   }
 }
@@ -222,7 +207,7 @@ void Renderer::prePass() {
   if (controlTarget_) {
     const float nothing[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearNamedFramebufferfv(preFramebuffer_.id(), GL_COLOR, 0, nothing);
-    fitter_->bindKeepTest();
+    probe::bindKeepTest(*fitter_);  // the thesis' control texture: the keep test in the pre-pass
   }
   drawing_ = Pass::PrePass;
   drawScene(pre_, camera_.clipFromWorld);
@@ -255,29 +240,21 @@ std::uint64_t Renderer::lastShadowSamples() const {
 
 void Renderer::shadowPass() {
   if (shadowSamples_) glBeginQuery(GL_SAMPLES_PASSED, shadowSamples_.id());
-  glViewport(0, 0, settings_.fit.shadowResolution, settings_.fit.shadowResolution);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
-  if (settings_.fit.depthRange == DepthRange::Tight) glEnable(GL_DEPTH_CLAMP);
-  glBindBufferBase(GL_UNIFORM_BUFFER, fitter_->bindings().lightBlock, fitter_->lightBuffer());
-  // Every caster into every layer (CasterPass::Culled: the static ones the cull dispatch, timed
+  // Every caster into every layer (CasterDrawing::Culled: the static ones the cull dispatch, timed
   // with this pass, kept for it): each layer's crop clips what cannot cast into it, and a layer
   // the fit switched off throws every vertex outside the map (the CPU never learns which layers
-  // are in use: nothing is read back).
-  const float clearDepth = 1.0f;
+  // are in use: nothing is read back). The passes come cleared; their bind() sets the depth
+  // state, and GL_DEPTH_CLAMP for tight depth (thesis §3.4).
   if (culling_) culling_->cull(fitter_->lightBuffer());
+  const std::span<const CasterPass> passes = fitter_->casterPasses(CasterStage::Shadow);
   if (layeredCasters()) {
+    passes.front().bind();  // every layer's state is the same: one layered draw
     glBindFramebuffer(GL_FRAMEBUFFER, layeredShadowFramebuffer_.id());
-    glClearNamedFramebufferfv(layeredShadowFramebuffer_.id(), GL_DEPTH, 0, &clearDepth);  // every layer
     drawCasters(0, fitter_->layerCount());
   } else {
-    for (std::size_t k = 0; k < shadowFramebuffers_.size(); ++k) {
-      const GLuint framebuffer = shadowFramebuffers_[k].id();
-      glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-      glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &clearDepth);
-      drawCasters(static_cast<int>(k), 1);
+    for (const CasterPass& pass : passes) {
+      pass.bind();
+      drawCasters(pass.layer, 1);
     }
   }
   glDisable(GL_DEPTH_CLAMP);
@@ -346,17 +323,7 @@ void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFrom
 
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
-  const GpuBindings& b = fitter_->bindings();
-  glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, fitter_->lightBuffer());
-  glBindTextureUnit(b.shadowMapUnit, shadowMap_.id());
-  glBindSampler(b.shadowMapUnit, compareSampler_.id());
-  glBindTextureUnit(b.shadowDepthUnit, shadowMap_.id());
-  glBindSampler(b.shadowDepthUnit, rawDepthSampler_.id());
-  glBindTextureUnit(b.shadowLinearUnit, shadowMap_.id());
-  glBindSampler(b.shadowLinearUnit, linearCompareSampler_.id());
-  // Bound in every mode (an unused sampler still needs a complete texture): S', or the main map.
-  glBindTextureUnit(b.coarseMapUnit, fitter_->needsCoarsePass() ? fitter_->coarseMap() : shadowMap_.id());
-  glBindSampler(b.coarseMapUnit, compareSampler_.id());
+  fitter_->bindLookup();
 }
 
 void Renderer::cameraPass() {
@@ -388,8 +355,8 @@ void Renderer::insetPass() {
   const int layers = fitter_->layerCount();
   const int side = std::max(16, std::min(std::min(settings_.width, settings_.height) / 3, settings_.width / layers));
   glDisable(GL_DEPTH_TEST);
-  glBindTextureUnit(kShadowDepthUnit, shadowMap_.id());
-  glBindSampler(kShadowDepthUnit, rawDepthSampler_.id());
+  glBindTextureUnit(kShadowDepthUnit, fitter_->shadowMap());
+  glBindSampler(kShadowDepthUnit, insetSampler_.id());
   glUseProgram(inset_.id());
   glProgramUniform2f(inset_.id(), kInsetSizeLocation, static_cast<float>(side), static_cast<float>(side));
   glBindVertexArray(emptyVertexArray_.id());

@@ -19,6 +19,7 @@
 
 #include <shadowfit/light_fit.hpp>
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/light_fitter_probe.hpp>  // the testbed reads its crops back for tools
 
 #include <memory>
 #include <vector>
@@ -29,13 +30,13 @@ namespace shadowfit {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  // The light that casts the shadow. A point light's set is always its six cube faces: the
-  // renderer sets fit.cubeFaces and fit.partitions = 6 for it.
+  // The light that casts the shadow (the renderer copies it into fit.light: a point light's set
+  // is always its six cube faces).
   LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
   // Technique and everything the library owns: shadow resolution, filter, bias, layers.
   LightFitSettings fit;
-  CasterPass casterPass = CasterPass::PerLayer;
+  CasterDrawing casterPass = CasterDrawing::PerLayer;
   // Smooth characters: flat cage, or patches tessellated N times or to the pass's pixels.
   Tessellation tessellation;
 };
@@ -81,10 +82,10 @@ class Renderer {
   const std::array<std::uint64_t, kPassCount>& patchTriangles() const { return patchTriangles_; }
 
   const RenderSettings& settings() const { return settings_; }
-  bool layeredCasters() const { return settings_.casterPass == CasterPass::Layered && settings_.fit.partitions > 1; }
-  bool culledCasters() const { return settings_.casterPass == CasterPass::Culled; }
+  bool layeredCasters() const { return settings_.casterPass == CasterDrawing::Layered && settings_.fit.partitions > 1; }
+  bool culledCasters() const { return settings_.casterPass == CasterDrawing::Culled; }
   const SceneFrame& frame() const { return frame_; }
-  // The scene fit of this frame (the crops T are on the GPU: fitter().readLayers() to see them).
+  // The scene fit of this frame (the crops T are on the GPU: probe::readLayers(fitter()) to see them).
   const LightTransform& lightTransform() const { return lightFit_; }
   const LightFitter& fitter() const { return *fitter_; }
   LightFitter& fitter() { return *fitter_; }
@@ -92,7 +93,7 @@ class Renderer {
   GLuint controlTexture() const { return controlTarget_.id(); }
   const CameraMatrices& camera() const { return camera_; }
   // The shadow-map set: a GL_TEXTURE_2D_ARRAY of fitter().layerCount() layers.
-  GLuint shadowMapTexture() const { return shadowMap_.id(); }
+  GLuint shadowMapTexture() const { return fitter_->shadowMap(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
 
@@ -112,13 +113,12 @@ class Renderer {
   std::unique_ptr<LightFitter> fitter_;
   MeshPrograms shadow_, coarse_, pre_, shade_;
   gl::Program inset_;
-  gl::Texture shadowMap_, colorTarget_, depthTarget_, controlTarget_;
-  std::vector<gl::Framebuffer> shadowFramebuffers_;  // one per layer of the shadow-map set
-  gl::Framebuffer layeredShadowFramebuffer_;           // all layers (CasterPass::Layered)
-  std::unique_ptr<CasterCulling> culling_;            // CasterPass::Culled
+  gl::Texture colorTarget_, depthTarget_, controlTarget_;
+  gl::Framebuffer layeredShadowFramebuffer_;           // all the fitter's layers (CasterDrawing::Layered)
+  std::unique_ptr<CasterCulling> culling_;            // CasterDrawing::Culled
   gl::Program shadowCulled_;                          // static casters drawn from the cull lists
   gl::Framebuffer cameraFramebuffer_, preFramebuffer_;
-  gl::Sampler compareSampler_, rawDepthSampler_, linearCompareSampler_;
+  gl::Sampler insetSampler_;
   gl::Buffer frameUniforms_;
   gl::VertexArray emptyVertexArray_;
   gl::Query shadowSamples_;  // setCountShadowSamples

@@ -19,7 +19,7 @@ struct TechniqueSpec {
   int shadowResolution = 2048;          // per layer
   int partitions = 1;                   // layers of the set (K)
   ShadowFilter filter;
-  std::optional<CasterPass> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
+  std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
   std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
 
   // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).

@@ -11,6 +11,7 @@
 #include "view/viewer_panel.hpp"
 #include "view/viewer_state.hpp"
 #include "view/viewer_window.hpp"
+#include "util/log.hpp"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: epoxy provides the GL declarations.
@@ -233,6 +234,16 @@ void Viewer::applyScript(long frame, std::vector<std::string>& screenshots) {
 
 void Viewer::rebuildIfNeeded(int width, int height) {
   if (!state_.dirty && width == rendererWidth_ && height == rendererHeight_) return;
+  // The panel's choices go through the core's rules before a fitter is made: one it cannot serve
+  // is taken back (with the reason in the log) and the running renderer kept.
+  LightFitSettings fit = state_.settings.fit;
+  fit.light = state_.settings.light;
+  if (const std::optional<SettingsProblem> problem = findProblem(fit); problem && renderer_) {
+    log::warn("viewer: " + problem->field + ": " + problem->message + "; keeping the previous settings");
+    state_.settings = renderer_->settings();
+    state_.dirty = false;
+    return;
+  }
   metrics_.reset();
   renderer_.reset();
   state_.settings.width = width;

@@ -181,12 +181,12 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
       }
     };
     LightFitSettings& fit = state.settings.fit;
-    choice("control", fit.source, namesOf<ControlSource>(), fromString<ControlSource>);
-    choice("reduce", fit.reduction, namesOf<Reduction>(), fromString<Reduction>);
+    choice("control", fit.research.source, namesOf<ControlSource>(), fromString<ControlSource>);
+    choice("reduce", fit.research.reduction, namesOf<Reduction>(), fromString<Reduction>);
     choice("depth range", fit.depthRange, namesOf<DepthRange>(), fromString<DepthRange>);
     choice("light depth", fit.lightDepth, namesOf<LightDepth>(), fromString<LightDepth>);
-    choice("layer layout", fit.layout, namesOf<PartitionLayout>(), fromString<PartitionLayout>);
-    choice("keep test", fit.keepTest, namesOf<KeepTest>(), fromString<KeepTest>);
+    choice("layer layout", fit.research.layout, namesOf<PartitionLayout>(), fromString<PartitionLayout>);
+    choice("keep test", fit.research.keepTest, namesOf<KeepTest>(), fromString<KeepTest>);
     choice("stabilize", fit.stabilize, namesOf<Stabilize>(), fromString<Stabilize>);
     choice("caster pass", state.settings.casterPass, casterPassNames(), parseCasterPass);
     // Smooth characters (--tess): the flat cage, fixed factors, or the pixel bound.
@@ -265,12 +265,12 @@ void ViewerPanel::prepare(Renderer& renderer, const ViewerState& state) {
   if (state.settings.fit.technique != FitTechnique::SceneBounds) layers_ = renderer.fitter().recentLayers();
   // Behind the rectangles, a map of the whole scene fit where one exists: S' (fit-shadowed) or
   // basic's own map; fit-visible and csm render none.
-  const bool coarse = renderer.fitter().needsCoarsePass();
+  const bool coarse = needsCoarsePass(renderer.fitter().settings());
   // (A point light's basic draws six faces: no one map to show behind them.)
   const bool basicMap = state.settings.fit.technique == FitTechnique::SceneBounds && state.settings.light != LightType::Point;
   if (coarse || basicMap) {
     if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
-    thumbnail_->draw(coarse ? renderer.fitter().coarseMap() : renderer.shadowMapTexture(), coarse);
+    thumbnail_->draw(coarse ? probe::coarseMap(renderer.fitter()) : renderer.shadowMapTexture(), coarse);
     thumbnailValid_ = true;
   }
 }

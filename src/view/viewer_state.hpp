@@ -87,11 +87,11 @@ struct ViewerState {
     LightFitSettings& f = settings.fit;
     if (f.technique == FitTechnique::Cascades || f.technique == FitTechnique::CountedPixels)
       f.technique = FitTechnique::ShadowedPixels;
-    f.source = ControlSource::CameraDepth;
-    if (f.reduction == Reduction::Cpu) f.reduction = Reduction::GpuMultiGroup;
-    f.outside = OutsideFit::Lit;
+    f.research.source = ControlSource::CameraDepth;
+    if (f.research.reduction == Reduction::Cpu) f.research.reduction = Reduction::GpuMultiGroup;
+    f.research.outside = OutsideFit::Lit;
     f.partitions = 6;
-    if (settings.casterPass == CasterPass::Culled) settings.casterPass = CasterPass::PerLayer;
+    if (settings.casterPass == CasterDrawing::Culled) settings.casterPass = CasterDrawing::PerLayer;
   }
   void setLayers(int count) {
     if (settings.light == LightType::Point) return;  // always its six faces

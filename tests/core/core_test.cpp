@@ -2,9 +2,10 @@
 // textures made here (no testbed scene or renderer). The fit of a synthetic camera depth against a
 // CPU reduction, the GL state fit() promises to restore, overridden bindings, and the lookup GLSL
 // compiled through an engine's own #include handling.
-#include "gl/gl_context.hpp"  // the test's headless context (an engine brings its own)
+#include "synthetic_view.hpp"
 
 #include <shadowfit/light_fitter.hpp>
+#include <shadowfit/light_fitter_probe.hpp>
 #include <shadowfit/names.hpp>
 
 #include <epoxy/gl.h>
@@ -22,56 +23,12 @@
 namespace shadowfit {
 namespace {
 
-constexpr int kWidth = 64, kHeight = 48;
-
-HeadlessContext& context() {
-  static HeadlessContext c;
-  return c;
-}
-
-struct View {
-  glm::mat4 clipFromWorld;
-  LightTransform sceneFit;
-  std::vector<float> depth;  // rows bottom to top, 1 = sky
-};
-
-// A camera over the ground plane y = 0 (depth analytic per pixel), the upper quarter sky; the sun
-// from above at an angle, its scene fit over a box around the plane.
-View syntheticView() {
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-  View v;
-  const glm::mat4 projection = glm::perspectiveRH_ZO(glm::radians(60.0f), float(kWidth) / kHeight, 0.5f, 100.0f);
-  v.clipFromWorld = projection * glm::lookAtRH(glm::vec3(0, 4, 12), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-  const glm::mat4 worldFromClip = glm::inverse(v.clipFromWorld);
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) {
-      const glm::vec2 ndc = (glm::vec2(x, y) + 0.5f) / glm::vec2(kWidth, kHeight) * 2.0f - 1.0f;
-      glm::vec4 nearPoint = worldFromClip * glm::vec4(ndc, 0.0f, 1.0f), farPoint = worldFromClip * glm::vec4(ndc, 1.0f, 1.0f);
-      const glm::vec3 a = glm::vec3(nearPoint) / nearPoint.w, b = glm::vec3(farPoint) / farPoint.w;
-      float depth = 1.0f;
-      if (y < kHeight * 3 / 4 && a.y > 0.0f && b.y < 0.0f) {
-        const glm::vec3 ground = a + (b - a) * (a.y / (a.y - b.y));
-        const glm::vec4 clip = v.clipFromWorld * glm::vec4(ground, 1.0f);
-        depth = std::min(clip.z / clip.w, 0.999999f);
-      }
-      v.depth.push_back(depth);
-    }
-  Light sun;
-  sun.wsDirection = glm::normalize(glm::vec3(0.4f, -1.0f, 0.3f));
-  Aabb bounds;
-  bounds.extend(glm::vec3(-150, -1, -150));
-  bounds.extend(glm::vec3(150, 3, 150));
-  v.sceneFit = fitToSceneBounds(sun, bounds, 1024);
-  return v;
-}
-
-GLuint depthTexture(const View& v) {
-  GLuint t = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &t);
-  glTextureStorage2D(t, 1, GL_DEPTH_COMPONENT32F, kWidth, kHeight);
-  glTextureSubImage2D(t, 0, 0, 0, kWidth, kHeight, GL_DEPTH_COMPONENT, GL_FLOAT, v.depth.data());
-  return t;
-}
+using test::context;
+using test::depthTexture;
+using test::kHeight;
+using test::kWidth;
+using test::syntheticView;
+using test::View;
 
 // The CPU's box of the scene-fit light coordinates of every non-sky pixel the light reaches, as
 // the reduction reconstructs them.
@@ -109,7 +66,7 @@ TEST(Core, FitsASyntheticCameraDepthAsTheCpuReducesIt) {
   LightFitter fitter(visibleSettings());
   fitter.beginFrame(v.sceneFit, v.clipFromWorld);
   fitter.fit(depth, kWidth, kHeight);
-  const LightBounds gpu = fitter.readBounds();
+  const LightBounds gpu = probe::readBounds(fitter);
   const LightBounds cpu = cpuBounds(v);
   ASSERT_GT(cpu.count, static_cast<std::uint32_t>(kWidth * kHeight / 2));
   EXPECT_EQ(gpu.count, cpu.count);
@@ -118,7 +75,7 @@ TEST(Core, FitsASyntheticCameraDepthAsTheCpuReducesIt) {
     EXPECT_NEAR(gpu.max[k], cpu.max[k], 1e-4f) << k;
   }
   // The crop maps the box onto the map with the padding: tighter than the scene fit.
-  const LightCrop crop = fitter.readCrop();
+  const LightCrop crop = probe::readCrop(fitter);
   EXPECT_TRUE(crop.fitted);
   EXPECT_GT(crop.scale.x, 1.0f);
   EXPECT_GT(crop.scale.y, 1.0f);
@@ -166,8 +123,8 @@ TEST(Core, FitLeavesTheBindingsItTouchesAsItFoundThem) {
     LightFitSettings settings = visibleSettings();
     settings.technique = technique;
     LightFitter fitter(settings);
-    fitter.setKeepReconstructedControl(true);  // the image unit too
-    const GpuBindings& b = fitter.bindings();
+    probe::setKeepReconstructedControl(fitter, true);  // the image unit too
+    const GpuBindings& b = fitter.settings().bindings;
     // Sentinels: a program, buffers (one bound as a range), 2D and array textures, a sampler, an image.
     GLuint buffers[3], textures[3], sampler = 0;
     glCreateBuffers(3, buffers);
@@ -202,7 +159,7 @@ TEST(Core, FitLeavesTheBindingsItTouchesAsItFoundThem) {
     fitter.beginFrame(v.sceneFit, v.clipFromWorld);
     fitter.fit(depth, kWidth, kHeight);
     EXPECT_TRUE(BindingSnapshot::take(b) == before) << toString(technique) << ": fit() changed a binding";
-    fitter.fitBounds(fitter.readBounds());
+    probe::fitBounds(fitter, probe::readBounds(fitter));
     EXPECT_TRUE(BindingSnapshot::take(b) == before) << toString(technique) << ": fitBounds() changed a binding";
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 
@@ -227,7 +184,7 @@ TEST(Core, OverriddenBindingsGiveTheSameFit) {
     LightFitter fitter(settings);
     fitter.beginFrame(v.sceneFit, v.clipFromWorld);
     fitter.fit(depth, kWidth, kHeight);
-    return fitter.readLayers();
+    return probe::readLayers(fitter);
   };
   GpuBindings moved;
   moved.lightBlock = 9;
@@ -255,21 +212,6 @@ TEST(Core, OverriddenBindingsGiveTheSameFit) {
   glDeleteTextures(1, &depth);
 }
 
-// An engine's own #include handling: each "shadowfit/..." include replaced by the library's text.
-std::string expandIncludes(const std::string& source, std::set<std::string>& done) {
-  static const std::regex include(R"re(#include\s+"([^"]+)")re");
-  std::string out;
-  std::smatch m;
-  std::string rest = source;
-  while (std::regex_search(rest, m, include)) {
-    out += m.prefix().str();
-    const std::string name = m[1].str();
-    if (done.insert(name).second) out += expandIncludes(LightFitter::glslSource(name), done);
-    rest = m.suffix().str();
-  }
-  return out + rest;
-}
-
 GLuint compileFragment(const std::string& text, std::string& log) {
   const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
   const char* source = text.c_str();
@@ -289,11 +231,11 @@ GLuint compileFragment(const std::string& text, std::string& log) {
 
 TEST(Core, LookupCompilesInAnEngineShaderWithTheBindingsItWasGiven) {
   context();
-  const std::vector<std::string> files = LightFitter::glslFiles();
+  const std::vector<std::string> files = glslFiles();
   for (const char* name : {"shadowfit/lookup.glsl", "shadowfit/light_space.glsl", "shadowfit/caster_depth.glsl",
                            "shadowfit/gpu_contract.h"})
     EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name;
-  EXPECT_THROW(LightFitter::glslSource("shadowfit/nope.glsl"), std::invalid_argument);
+  EXPECT_THROW(glslSource("shadowfit/nope.glsl"), std::invalid_argument);
 
   for (const char* filter : {"point", "pcf5", "gauss3", "castano5", "bilinear"}) {
     LightFitSettings settings = visibleSettings();
@@ -303,14 +245,13 @@ TEST(Core, LookupCompilesInAnEngineShaderWithTheBindingsItWasGiven) {
     settings.bindings.shadowDepthUnit = 9;
     settings.bindings.shadowLinearUnit = 10;
     LightFitter fitter(settings);
-    std::set<std::string> done;
-    const std::string text = "#version 450 core\n" + fitter.glslDefines() +
-                             expandIncludes("#include \"shadowfit/lookup.glsl\"\n"
-                                            "in vec3 wsPosition;\nin vec3 wsNormal;\nout vec4 color;\n"
-                                            "void main() {\n  int layer;\n"
-                                            "  color = vec4(shadowfitVisibility(wsPosition, normalize(wsNormal), "
-                                            "vec3(0.0, 1.0, 0.0), 0.7, layer));\n}\n",
-                                            done);
+    // The library's preprocessor: its defines after #version, its includes from the embedded text.
+    const std::string text = fitter.preprocess("#version 450 core\n#include \"shadowfit/lookup.glsl\"\n"
+                                               "in vec3 wsPosition;\nin vec3 wsNormal;\nout vec4 color;\n"
+                                               "void main() {\n  int layer;\n"
+                                               "  color = vec4(shadowfitVisibility(wsPosition, normalize(wsNormal), "
+                                               "vec3(0.0, 1.0, 0.0), 0.7, layer));\n}\n");
+    EXPECT_FALSE(std::regex_search(text, std::regex(R"(^\s*#\s*include)", std::regex::multiline))) << filter;
     std::string log;
     const GLuint shader = compileFragment(text, log);
     ASSERT_NE(shader, 0u) << filter << ": " << log;

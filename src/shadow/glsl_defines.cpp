@@ -1,0 +1,39 @@
+#include "shadow/glsl_defines.hpp"
+
+namespace shadowfit {
+
+std::string bindingDefines(const GpuBindings& b) {
+  std::string out;
+  auto add = [&](const char* name, unsigned value) { out += std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
+  add("SHADOWFIT_LIGHT_BINDING", b.lightBlock);
+  add("SHADOWFIT_BOUNDS_BINDING", b.boundsBlock);
+  add("SHADOWFIT_INPUT_UNIT", b.inputUnit);
+  add("SHADOWFIT_COARSE_DEPTH_UNIT", b.coarseDepthUnit);
+  add("SHADOWFIT_CONTROL_IMAGE_UNIT", b.controlImageUnit);
+  add("SHADOWFIT_SHADOW_MAP_UNIT", b.shadowMapUnit);
+  add("SHADOWFIT_SHADOW_DEPTH_UNIT", b.shadowDepthUnit);
+  add("SHADOWFIT_SHADOW_LINEAR_UNIT", b.shadowLinearUnit);
+  add("SHADOWFIT_COARSE_MAP_UNIT", b.coarseMapUnit);
+  return out;
+}
+
+bool usesKeepMinMap(const LightFitSettings& s) {
+  return (needsCoarsePass(s) && s.research.keepTest == KeepTest::MinMap) || s.technique == FitTechnique::CountedPixels;
+}
+
+std::string keepTestDefines(const LightFitSettings& s) {
+  std::string defines;
+  if (keepsShadowedOnly(s)) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
+  if (usesKeepMinMap(s)) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  return defines;
+}
+
+std::string lookupDefines(const LightFitSettings& s) {
+  std::string defines = s.filter.glslDefines();
+  if (s.lightDepth == LightDepth::Linear) defines += "#define SHADOWFIT_LINEAR_DEPTH 1\n";
+  defines += keepTestDefines(s);
+  if (needsCoarsePass(s) && s.research.outside == OutsideFit::CoarseMap) defines += "#define SHADOWFIT_OUTSIDE_COARSE_MAP 1\n";
+  return defines + bindingDefines(s.bindings);
+}
+
+}  // namespace shadowfit
