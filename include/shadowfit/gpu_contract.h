@@ -27,7 +27,7 @@
 #define SHADOWFIT_DEFAULT_INPUT_UNIT 4
 /** S' read raw by the fit-shadowed keep test (shadowfit/keep_pixel.glsl). */
 #define SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT 3
-/** The reduction's copy of the control texels (LightFitter::setKeepReconstructedControl). */
+/** The library's compute writes: the reduction's copy of the control texels (probe::setKeepReconstructedControl), the keep maps. */
 #define SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT 0
 
 /* The lookup (shadowfit/lookup.glsl), bound by the engine: the shadow-map set as a
