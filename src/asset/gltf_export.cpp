@@ -98,15 +98,8 @@ std::vector<double> columnMajor(const glm::mat4& m) {
   return out;
 }
 
-}  // namespace
-
-void exportGltf(const Scene& scene, const std::string& path, const GltfExportOptions& options) {
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "shadowfit export";
-  BufferWriter writer(model);
-  tinygltf::Scene root;
-
+// The scene's textures (as PNG) and materials.
+void writeMaterials(const Scene& scene, BufferWriter& writer, tinygltf::Model& model) {
   for (const TextureImage& image : scene.textures) {
     tinygltf::Image out;
     out.name = image.name;
@@ -126,9 +119,12 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
     out.pbrMetallicRoughness.baseColorTexture.index = m.baseColorTexture;
     model.materials.push_back(out);
   }
+}
 
+// Each static mesh set once, a node per instance.
+void writeStaticMeshes(const Scene& scene, BufferWriter& writer, tinygltf::Model& model, tinygltf::Scene& root) {
   for (const StaticMeshSet& set : scene.staticMeshes) {
-    if (set.mesh.indices.empty() || options.charactersOnly) continue;
+    if (set.mesh.indices.empty()) continue;
     tinygltf::Mesh mesh;
     mesh.name = set.name;
     mesh.primitives.push_back(primitive(writer, set.mesh, set.material));
@@ -142,7 +138,103 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
       model.nodes.push_back(node);
     }
   }
+}
 
+// A character's skin matrices at `times`, decomposed into per-joint keys.
+struct JointKeys {
+  std::vector<std::vector<glm::vec3>> translations, scales;
+  std::vector<std::vector<glm::vec4>> rotations;
+};
+JointKeys sampleJoints(const Character& c, const std::vector<float>& times) {
+  JointKeys k{std::vector<std::vector<glm::vec3>>(c.jointCount()), std::vector<std::vector<glm::vec3>>(c.jointCount()),
+              std::vector<std::vector<glm::vec4>>(c.jointCount())};
+  for (float t : times) {
+    const std::vector<glm::mat4> skinMatrices = c.skinMatrices(t);
+    for (std::size_t j = 0; j < c.jointCount(); ++j) {
+      glm::vec3 scale, translation, skew;
+      glm::quat rotation;
+      glm::vec4 perspective;
+      glm::decompose(skinMatrices[j], scale, rotation, translation, skew, perspective);
+      rotation = glm::normalize(rotation);
+      // Keep consecutive keys on the same hemisphere so LINEAR takes the short way.
+      if (!k.rotations[j].empty() && glm::dot(glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w), k.rotations[j].back()) < 0.0f)
+        rotation = -rotation;
+      k.translations[j].push_back(translation);
+      k.rotations[j].push_back(glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w));
+      k.scales[j].push_back(scale);
+    }
+  }
+  return k;
+}
+
+// The joints as root nodes whose global transforms are the skin matrices (identity inverse bind),
+// their keys as channels of `animation` on the shared `timesAccessor`; returns the skin.
+tinygltf::Skin writeJoints(const Character& c, const JointKeys& keys, int timesAccessor, BufferWriter& writer,
+                           tinygltf::Model& model, tinygltf::Scene& root, tinygltf::Animation& animation) {
+  tinygltf::Skin skin;
+  for (std::size_t j = 0; j < c.jointCount(); ++j) {
+    tinygltf::Node joint;
+    joint.name = c.jointNames[j];
+    const int node = static_cast<int>(model.nodes.size());
+    skin.joints.push_back(node);
+    root.nodes.push_back(node);
+    model.nodes.push_back(joint);
+    auto channel = [&](const char* targetPath, int output) {
+      tinygltf::AnimationSampler sampler;
+      sampler.input = timesAccessor;
+      sampler.output = output;
+      sampler.interpolation = "LINEAR";
+      animation.samplers.push_back(sampler);
+      tinygltf::AnimationChannel ch;
+      ch.sampler = static_cast<int>(animation.samplers.size()) - 1;
+      ch.target_node = node;
+      ch.target_path = targetPath;
+      animation.channels.push_back(ch);
+    };
+    channel("translation", writer.add(keys.translations[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3));
+    channel("rotation", writer.add(keys.rotations[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4));
+    const bool scaled = std::any_of(keys.scales[j].begin(), keys.scales[j].end(),
+                                    [](const glm::vec3& s) { return glm::length(s - glm::vec3(1.0f)) > 1e-5f; });
+    if (scaled) channel("scale", writer.add(keys.scales[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3));
+  }
+  return skin;
+}
+
+// The character's skinned mesh and its node, on the last skin written.
+void writeSkinnedMesh(const Character& c, BufferWriter& writer, tinygltf::Model& model, tinygltf::Scene& root) {
+  tinygltf::Mesh mesh;
+  mesh.name = c.name;
+  tinygltf::Primitive p = primitive(writer, c.mesh, c.material);
+  std::vector<glm::u16vec4> joints;
+  std::vector<glm::vec4> weights;
+  for (const SkinnedVertex& v : c.mesh.vertices) {
+    joints.push_back(v.joints);
+    weights.push_back(v.weights);
+  }
+  p.attributes["JOINTS_0"] = writer.add(joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4);
+  p.attributes["WEIGHTS_0"] = writer.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4);
+  mesh.primitives.push_back(p);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = c.name;
+  node.mesh = static_cast<int>(model.meshes.size()) - 1;
+  node.skin = static_cast<int>(model.skins.size()) - 1;
+  root.nodes.push_back(static_cast<int>(model.nodes.size()));
+  model.nodes.push_back(node);
+}
+
+}  // namespace
+
+void exportGltf(const Scene& scene, const std::string& path, const GltfExportOptions& options) {
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "shadowfit export";
+  BufferWriter writer(model);
+  tinygltf::Scene root;
+  writeMaterials(scene, writer, model);
+  if (!options.charactersOnly) writeStaticMeshes(scene, writer, model, root);
+
+  // The characters: their joints' keys sampled at `times` into one animation.
   const int keyCount = std::max(2, static_cast<int>(std::lround(options.seconds * options.fps)) + 1);
   std::vector<float> times;
   for (int k = 0; k < keyCount; ++k) times.push_back(static_cast<float>(options.seconds * k / (keyCount - 1)));
@@ -156,73 +248,8 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
       for (float x : times) t.push_back(glm::vec1(x));
       timesAccessor = writer.add(t, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, true);
     }
-    // Joint nodes at the root: each joint's global transform is its skin matrix (identity inverse
-    // bind), so the keys are the skin matrices decomposed.
-    tinygltf::Skin skin;
-    std::vector<std::vector<glm::vec3>> translations(c.jointCount()), scales(c.jointCount());
-    std::vector<std::vector<glm::vec4>> rotations(c.jointCount());
-    for (float t : times) {
-      const std::vector<glm::mat4> skinMatrices = c.skinMatrices(t);
-      for (std::size_t j = 0; j < c.jointCount(); ++j) {
-        glm::vec3 scale, translation, skew;
-        glm::quat rotation;
-        glm::vec4 perspective;
-        glm::decompose(skinMatrices[j], scale, rotation, translation, skew, perspective);
-        rotation = glm::normalize(rotation);
-        // Keep consecutive keys on the same hemisphere so LINEAR takes the short way.
-        if (!rotations[j].empty() && glm::dot(glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w), rotations[j].back()) < 0.0f)
-          rotation = -rotation;
-        translations[j].push_back(translation);
-        rotations[j].push_back(glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w));
-        scales[j].push_back(scale);
-      }
-    }
-    for (std::size_t j = 0; j < c.jointCount(); ++j) {
-      tinygltf::Node joint;
-      joint.name = c.jointNames[j];
-      const int node = static_cast<int>(model.nodes.size());
-      skin.joints.push_back(node);
-      root.nodes.push_back(node);
-      model.nodes.push_back(joint);
-      auto channel = [&](const char* targetPath, int output) {
-        tinygltf::AnimationSampler sampler;
-        sampler.input = timesAccessor;
-        sampler.output = output;
-        sampler.interpolation = "LINEAR";
-        animation.samplers.push_back(sampler);
-        tinygltf::AnimationChannel ch;
-        ch.sampler = static_cast<int>(animation.samplers.size()) - 1;
-        ch.target_node = node;
-        ch.target_path = targetPath;
-        animation.channels.push_back(ch);
-      };
-      channel("translation", writer.add(translations[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3));
-      channel("rotation", writer.add(rotations[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4));
-      const bool scaled = std::any_of(scales[j].begin(), scales[j].end(),
-                                      [](const glm::vec3& s) { return glm::length(s - glm::vec3(1.0f)) > 1e-5f; });
-      if (scaled) channel("scale", writer.add(scales[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3));
-    }
-    model.skins.push_back(skin);
-
-    tinygltf::Mesh mesh;
-    mesh.name = c.name;
-    tinygltf::Primitive p = primitive(writer, c.mesh, c.material);
-    std::vector<glm::u16vec4> joints;
-    std::vector<glm::vec4> weights;
-    for (const SkinnedVertex& v : c.mesh.vertices) {
-      joints.push_back(v.joints);
-      weights.push_back(v.weights);
-    }
-    p.attributes["JOINTS_0"] = writer.add(joints, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4);
-    p.attributes["WEIGHTS_0"] = writer.add(weights, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4);
-    mesh.primitives.push_back(p);
-    model.meshes.push_back(mesh);
-    tinygltf::Node node;
-    node.name = c.name;
-    node.mesh = static_cast<int>(model.meshes.size()) - 1;
-    node.skin = static_cast<int>(model.skins.size()) - 1;
-    root.nodes.push_back(static_cast<int>(model.nodes.size()));
-    model.nodes.push_back(node);
+    model.skins.push_back(writeJoints(c, sampleJoints(c, times), timesAccessor, writer, model, root, animation));
+    writeSkinnedMesh(c, writer, model, root);
   }
   if (!animation.channels.empty()) model.animations.push_back(animation);
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);

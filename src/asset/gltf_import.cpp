@@ -376,6 +376,168 @@ std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<in
 
 }  // namespace
 
+namespace {
+
+// The nodes of the scene to show: the default scene's (or the first), else every root.
+std::vector<int> sceneRoots(const tinygltf::Model& model, const GltfNodeGraph& graph, Notes& notes) {
+  std::vector<int> roots;
+  if (model.scenes.empty()) {
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+      if (graph.parent(static_cast<int>(i)) < 0) roots.push_back(static_cast<int>(i));
+    return roots;
+  }
+  const int sceneIndex =
+      model.defaultScene >= 0 && static_cast<std::size_t>(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
+  for (int node : model.scenes[static_cast<std::size_t>(sceneIndex)].nodes) {
+    if (node < 0 || static_cast<std::size_t>(node) >= model.nodes.size())
+      throw AssetError("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(node) + " does not exist");
+    if (graph.parent(node) >= 0) throw AssetError("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(node) + " is not a root");
+    roots.push_back(node);
+  }
+  if (model.scenes.size() > 1) notes.add("only one of the file's scenes is shown (the default one)");
+  return roots;
+}
+
+// Per node: whether it is shown (under a root) and whether it moves (it or an ancestor is animated).
+struct NodeStates {
+  std::vector<char> shown, moves;
+};
+NodeStates nodeStates(const tinygltf::Model& model, const Rig& rig, const std::vector<int>& roots) {
+  NodeStates s{std::vector<char>(model.nodes.size(), 0), std::vector<char>(model.nodes.size(), 0)};
+  for (int r : roots) s.shown[static_cast<std::size_t>(r)] = 1;
+  const GltfAnimation* animation = rig.animation();
+  for (int node : rig.graph().order()) {
+    const auto i = static_cast<std::size_t>(node);
+    const int parent = rig.graph().parent(node);
+    if (parent >= 0) {
+      s.shown[i] = s.shown[static_cast<std::size_t>(parent)];
+      s.moves[i] = s.moves[static_cast<std::size_t>(parent)];
+    }
+    if (animation && animation->animates(node)) s.moves[i] = 1;
+  }
+  return s;
+}
+
+// A skinned node's joints and inverse bind matrices (empty without a skin). Its skin matrices are
+// the joints' globals times these; the node's own transform is ignored, as the spec says.
+struct NodeSkin {
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverseBind;
+};
+NodeSkin readNodeSkin(const tinygltf::Model& model, int node) {
+  const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(node)];
+  NodeSkin out;
+  if (n.skin < 0) return out;
+  if (static_cast<std::size_t>(n.skin) >= model.skins.size())
+    throw AssetError("node " + std::to_string(node) + ": skin " + std::to_string(n.skin) + " does not exist");
+  const tinygltf::Skin& skin = model.skins[static_cast<std::size_t>(n.skin)];
+  const std::string where = "skin " + std::to_string(n.skin);
+  if (skin.joints.empty()) throw AssetError(where + " has no joints");
+  if (skin.joints.size() > kMaxSkinJoints) throw AssetError(where + " has more than 65535 joints");
+  for (int j : skin.joints)
+    if (j < 0 || static_cast<std::size_t>(j) >= model.nodes.size())
+      throw AssetError(where + ": joint node " + std::to_string(j) + " does not exist");
+  out.joints = skin.joints;
+  out.inverseBind.assign(out.joints.size(), glm::mat4(1.0f));
+  if (skin.inverseBindMatrices < 0) return out;
+  const std::vector<float> m = readAccessorFloats(model, skin.inverseBindMatrices, 16, "inverse bind matrices of " + where);
+  if (m.size() / 16 < out.joints.size())
+    throw AssetError(where + ": " + std::to_string(m.size() / 16) + " inverse bind matrices for " +
+                     std::to_string(out.joints.size()) + " joints");
+  for (std::size_t j = 0; j < out.joints.size(); ++j) {
+    for (int k = 0; k < 16; ++k) out.inverseBind[j][k / 4][k % 4] = m[16 * j + static_cast<std::size_t>(k)];
+    if (!finiteMatrix(out.inverseBind[j])) throw AssetError(where + ": inverse bind matrix " + std::to_string(j) + " is not finite");
+  }
+  return out;
+}
+
+// What the primitives of one shown node share while they are imported.
+struct NodeImport {
+  const tinygltf::Model& model;
+  std::shared_ptr<Rig> rig;
+  int node;
+  bool moves;
+  NodeSkin skin;
+  glm::mat4 restWorld;
+};
+
+// A skinned or moving primitive: a character whose skin matrices follow the rig.
+void importMovingPrimitive(const NodeImport& n, PrimitiveData d, std::string name, int material, Scene& scene) {
+  Character c;
+  c.name = std::move(name);
+  c.mesh = meshOf<SkinnedVertex>(d);
+  c.material = material;
+  const std::shared_ptr<Rig> rig = n.rig;
+  if (!n.skin.joints.empty()) {
+    for (int j : n.skin.joints) c.jointNames.push_back(n.model.nodes[static_cast<std::size_t>(j)].name);
+    c.skinMatrices = [rig, skin = n.skin](double t) {
+      const std::vector<glm::mat4> globals = rig->globalsAt(t);
+      std::vector<glm::mat4> matrices(skin.joints.size());
+      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+        matrices[j] = globals[static_cast<std::size_t>(skin.joints[j])] * skin.inverseBind[j];
+      return matrices;
+    };
+  } else {
+    c.jointNames.push_back(n.model.nodes[static_cast<std::size_t>(n.node)].name);
+    c.skinMatrices = [rig, node = n.node](double t) {
+      return std::vector<glm::mat4>{rig->globalsAt(t)[static_cast<std::size_t>(node)]};
+    };
+  }
+  scene.characters.push_back(std::move(c));
+}
+
+using InstancedSets = std::map<std::pair<int, int>, std::size_t>;  // (mesh, primitive) -> static mesh set
+
+// The primitives of one shown node's mesh: characters where they move, else static mesh sets
+// (instanced where the node's transform is a similarity, baked otherwise).
+void importNodeMesh(const NodeImport& n, const GltfImportOptions& options, const std::vector<int>& materials,
+                    InstancedSets& instancedSet, Scene& scene, Notes& notes) {
+  const int meshIndex = n.model.nodes[static_cast<std::size_t>(n.node)].mesh;
+  const tinygltf::Mesh& mesh = n.model.meshes[static_cast<std::size_t>(meshIndex)];
+  for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+    const tinygltf::Primitive& primitive = mesh.primitives[p];
+    const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
+    if (primitive.mode >= 0 && primitive.mode < TINYGLTF_MODE_TRIANGLES) {
+      notes.add("point and line primitives were skipped");
+      continue;
+    }
+    if (primitive.mode > TINYGLTF_MODE_TRIANGLE_FAN) throw AssetError(what + ": unknown mode " + std::to_string(primitive.mode));
+    if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) >= materials.size())
+      throw AssetError(what + ": material " + std::to_string(primitive.material) + " does not exist");
+    const int material = primitive.material >= 0 ? materials[static_cast<std::size_t>(primitive.material)] : -1;
+    std::string name = options.label + "/" + (mesh.name.empty() ? "mesh " + std::to_string(meshIndex) : mesh.name);
+    if (mesh.primitives.size() > 1) name += ":" + std::to_string(p);
+
+    if (!n.skin.joints.empty() || n.moves) {
+      PrimitiveData d = readPrimitive(n.model, primitive, what, n.skin.joints.size(), notes);
+      if (d.normals.empty()) addFlatNormals(d);
+      if (!d.indices.empty()) importMovingPrimitive(n, std::move(d), std::move(name), material, scene);
+      continue;
+    }
+    const bool instanced = isSimilarity(n.restWorld);  // else baked: normals need the inverse transpose
+    const auto key = std::make_pair(meshIndex, static_cast<int>(p));
+    const auto it = instancedSet.find(key);
+    if (instanced && it != instancedSet.end()) {
+      scene.staticMeshes[it->second].worldFromModel.push_back(n.restWorld);
+      continue;
+    }
+    PrimitiveData d = readPrimitive(n.model, primitive, what, 0, notes);
+    if (d.normals.empty()) addFlatNormals(d);
+    if (d.indices.empty()) continue;
+    StaticMeshSet set{name, meshOf<StaticVertex>(d), {}, material};
+    if (instanced) {
+      set.worldFromModel.push_back(n.restWorld);
+      instancedSet[key] = scene.staticMeshes.size();
+    } else {
+      set.mesh = bakedInto(set.mesh, n.restWorld);
+      set.worldFromModel.push_back(glm::mat4(1.0f));
+    }
+    scene.staticMeshes.push_back(std::move(set));
+  }
+}
+
+}  // namespace
+
 GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOptions& options, Scene& scene) {
   Notes notes;
   GltfImportResult result;
@@ -394,139 +556,20 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
     result.animation = a->name();
     result.animationSeconds = a->duration();
   }
-  const GltfNodeGraph& graph = rig->graph();
-
-  // The nodes of the scene to show: the default scene's (or the first), else every root.
-  std::vector<int> roots;
-  if (!model.scenes.empty()) {
-    const int sceneIndex =
-        model.defaultScene >= 0 && static_cast<std::size_t>(model.defaultScene) < model.scenes.size() ? model.defaultScene : 0;
-    for (int node : model.scenes[static_cast<std::size_t>(sceneIndex)].nodes) {
-      if (node < 0 || static_cast<std::size_t>(node) >= model.nodes.size())
-        throw AssetError("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(node) + " does not exist");
-      if (graph.parent(node) >= 0) throw AssetError("scene " + std::to_string(sceneIndex) + ": node " + std::to_string(node) + " is not a root");
-      roots.push_back(node);
-    }
-    if (model.scenes.size() > 1) notes.add("only one of the file's scenes is shown (the default one)");
-  } else {
-    for (std::size_t i = 0; i < model.nodes.size(); ++i)
-      if (graph.parent(static_cast<int>(i)) < 0) roots.push_back(static_cast<int>(i));
-  }
-  // Shown nodes, and whether each one moves (it or an ancestor is animated).
-  std::vector<char> shown(model.nodes.size(), 0), moves(model.nodes.size(), 0);
-  for (int r : roots) shown[static_cast<std::size_t>(r)] = 1;
-  const GltfAnimation* animation = rig->animation();
-  for (int node : graph.order()) {
-    const auto i = static_cast<std::size_t>(node);
-    const int parent = graph.parent(node);
-    if (parent >= 0) {
-      shown[i] = shown[static_cast<std::size_t>(parent)];
-      moves[i] = moves[static_cast<std::size_t>(parent)];
-    }
-    if (animation && animation->animates(node)) moves[i] = 1;
-  }
+  const NodeStates states = nodeStates(model, *rig, sceneRoots(model, rig->graph(), notes));
   const std::vector<glm::mat4> restGlobals = rig->globalsAt(0.0);
   for (const glm::mat4& m : restGlobals)
     if (!finiteMatrix(m)) throw AssetError("a node's transform is not finite");
 
-  std::map<std::pair<int, int>, std::size_t> instancedSet;  // (mesh, primitive) -> static mesh set
-  for (int node : graph.order()) {
+  InstancedSets instancedSet;
+  for (int node : rig->graph().order()) {
     const auto i = static_cast<std::size_t>(node);
     const tinygltf::Node& n = model.nodes[i];
-    if (!shown[i] || n.mesh < 0) continue;
+    if (!states.shown[i] || n.mesh < 0) continue;
     if (static_cast<std::size_t>(n.mesh) >= model.meshes.size())
       throw AssetError("node " + std::to_string(node) + ": mesh " + std::to_string(n.mesh) + " does not exist");
-    const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(n.mesh)];
-
-    // Skinned: the joints' globals times the inverse bind matrices (the node's own transform is
-    // ignored, as the spec says).
-    std::vector<int> joints;
-    std::vector<glm::mat4> inverseBind;
-    if (n.skin >= 0) {
-      if (static_cast<std::size_t>(n.skin) >= model.skins.size())
-        throw AssetError("node " + std::to_string(node) + ": skin " + std::to_string(n.skin) + " does not exist");
-      const tinygltf::Skin& skin = model.skins[static_cast<std::size_t>(n.skin)];
-      const std::string where = "skin " + std::to_string(n.skin);
-      if (skin.joints.empty()) throw AssetError(where + " has no joints");
-      if (skin.joints.size() > kMaxSkinJoints) throw AssetError(where + " has more than 65535 joints");
-      for (int j : skin.joints)
-        if (j < 0 || static_cast<std::size_t>(j) >= model.nodes.size())
-          throw AssetError(where + ": joint node " + std::to_string(j) + " does not exist");
-      joints = skin.joints;
-      inverseBind.assign(joints.size(), glm::mat4(1.0f));
-      if (skin.inverseBindMatrices >= 0) {
-        const std::vector<float> m = readAccessorFloats(model, skin.inverseBindMatrices, 16, "inverse bind matrices of " + where);
-        if (m.size() / 16 < joints.size())
-          throw AssetError(where + ": " + std::to_string(m.size() / 16) + " inverse bind matrices for " +
-                           std::to_string(joints.size()) + " joints");
-        for (std::size_t j = 0; j < joints.size(); ++j) {
-          for (int k = 0; k < 16; ++k) inverseBind[j][k / 4][k % 4] = m[16 * j + static_cast<std::size_t>(k)];
-          if (!finiteMatrix(inverseBind[j])) throw AssetError(where + ": inverse bind matrix " + std::to_string(j) + " is not finite");
-        }
-      }
-    }
-
-    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-      const tinygltf::Primitive& primitive = mesh.primitives[p];
-      const std::string what = "mesh " + std::to_string(n.mesh) + " primitive " + std::to_string(p);
-      if (primitive.mode >= 0 && primitive.mode < TINYGLTF_MODE_TRIANGLES) {
-        notes.add("point and line primitives were skipped");
-        continue;
-      }
-      if (primitive.mode > TINYGLTF_MODE_TRIANGLE_FAN) throw AssetError(what + ": unknown mode " + std::to_string(primitive.mode));
-      if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) >= materials.size())
-        throw AssetError(what + ": material " + std::to_string(primitive.material) + " does not exist");
-      const int material = primitive.material >= 0 ? materials[static_cast<std::size_t>(primitive.material)] : -1;
-      std::string name = options.label + "/" + (mesh.name.empty() ? "mesh " + std::to_string(n.mesh) : mesh.name);
-      if (mesh.primitives.size() > 1) name += ":" + std::to_string(p);
-
-      if (!joints.empty() || moves[i]) {
-        PrimitiveData d = readPrimitive(model, primitive, what, joints.size(), notes);
-        if (d.normals.empty()) addFlatNormals(d);
-        if (d.indices.empty()) continue;
-        Character c;
-        c.name = name;
-        c.mesh = meshOf<SkinnedVertex>(d);
-        c.material = material;
-        if (!joints.empty()) {
-          for (int j : joints) c.jointNames.push_back(model.nodes[static_cast<std::size_t>(j)].name);
-          c.skinMatrices = [rig, joints, inverseBind](double t) {
-            const std::vector<glm::mat4> globals = rig->globalsAt(t);
-            std::vector<glm::mat4> skin(joints.size());
-            for (std::size_t j = 0; j < joints.size(); ++j) skin[j] = globals[static_cast<std::size_t>(joints[j])] * inverseBind[j];
-            return skin;
-          };
-        } else {
-          c.jointNames.push_back(n.name);
-          c.skinMatrices = [rig, node](double t) {
-            return std::vector<glm::mat4>{rig->globalsAt(t)[static_cast<std::size_t>(node)]};
-          };
-        }
-        scene.characters.push_back(std::move(c));
-        continue;
-      }
-
-      const glm::mat4& world = restGlobals[i];
-      const bool instanced = isSimilarity(world);  // else baked: normals need the inverse transpose
-      const auto key = std::make_pair(n.mesh, static_cast<int>(p));
-      const auto it = instancedSet.find(key);
-      if (instanced && it != instancedSet.end()) {
-        scene.staticMeshes[it->second].worldFromModel.push_back(world);
-        continue;
-      }
-      PrimitiveData d = readPrimitive(model, primitive, what, 0, notes);
-      if (d.normals.empty()) addFlatNormals(d);
-      if (d.indices.empty()) continue;
-      StaticMeshSet set{name, meshOf<StaticVertex>(d), {}, material};
-      if (instanced) {
-        set.worldFromModel.push_back(world);
-        instancedSet[key] = scene.staticMeshes.size();
-      } else {
-        set.mesh = bakedInto(set.mesh, world);
-        set.worldFromModel.push_back(glm::mat4(1.0f));
-      }
-      scene.staticMeshes.push_back(std::move(set));
-    }
+    const NodeImport import{model, rig, node, states.moves[i] != 0, readNodeSkin(model, node), restGlobals[i]};
+    importNodeMesh(import, options, materials, instancedSet, scene, notes);
   }
   result.notes = notes.take();
   return result;

@@ -320,80 +320,135 @@ CameraPath framingCameraPath(const Scene& scene, const Aabb& bounds) {
   return CameraPath(std::move(keys));
 }
 
+namespace {
+
+// A scene file's JSON, size- and depth-limited.
+json parseSceneJson(const std::string& path) {
+  constexpr std::uint64_t kMaxSceneFileBytes = 16u << 20;
+  constexpr int kMaxDepth = 16;  // the schema nests 4 deep
+  try {
+    const std::vector<std::uint8_t> text = readRegularFile(path, kMaxSceneFileBytes);
+    return json::parse(text.begin(), text.end(), [](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxDepth) throw AssetError("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      return true;
+    });
+  } catch (const json::exception& e) {
+    throw AssetError(path + ": not valid JSON: " + e.what());
+  } catch (const AssetError& e) {
+    throw AssetError(path + ": " + e.what());
+  }
+}
+
+// The file's models, placed around the scene's world origin (set here from them).
+void addSceneModels(const json& models, const std::filesystem::path& folder, const SceneFileOptions& options,
+                    LoadedSceneFile& out, DocumentCache& documents) {
+  Scene& scene = out.scene;
+  if (models.size() > kMaxSceneModels)
+    throw AssetError("models names " + std::to_string(models.size()) + " models, over the limit of " +
+                     std::to_string(kMaxSceneModels));
+  scene.worldOrigin = modelsOrigin(models);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const Fields model(models[i], "models[" + std::to_string(i) + "]",
+                       {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
+    const std::string file = model.string("file", "");
+    if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf, .glb or .obj file");
+    GltfImportOptions import;
+    import.placement = modelPlacement(model, scene.worldOrigin);
+    import.animation = model.string("animation", options.animation);
+    import.label = std::filesystem::path(file).stem().string();
+    if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
+      throw AssetError(problem);
+    const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
+    addModel(scene, out, resolved.lexically_normal().string(), import, documents);
+  }
+}
+
+// The file's camera keys, in the scene's re-based coordinates.
+CameraPath readCameraPath(const json& keys, const glm::dvec3& worldOrigin) {
+  if (!keys.is_array() || keys.empty()) throw AssetError("camera must be a non-empty array of keys");
+  std::vector<CameraKey> cameraKeys;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const Fields k(keys[i], "camera[" + std::to_string(i) + "]", {"time", "eye", "target", "fovDegrees"});
+    const double previous = cameraKeys.empty() ? -1.0 : cameraKeys.back().time;
+    const double t = k.number("time", i == 0 ? 0.0 : previous + 1.0, 0.0, 1e6);
+    if (i == 0 && t != 0.0) throw AssetError(k.field("time") + " must be 0 for the first key");
+    if (i > 0 && t <= previous) throw AssetError(k.field("time") + " must increase");
+    if (!k.has("eye") || !k.has("target")) throw AssetError(k.field("eye") + " and target are required");
+    CameraPose pose{glm::vec3(k.vectorD<3>("eye", {}) - worldOrigin), glm::vec3(k.vectorD<3>("target", {}) - worldOrigin),
+                    glm::radians(static_cast<float>(k.number("fovDegrees", kDefaultFovDegrees, 1.0, 170.0)))};
+    if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f) throw AssetError(k.field("target") + " must differ from eye");
+    cameraKeys.push_back(CameraKey{t, pose});
+  }
+  return CameraPath(std::move(cameraKeys));
+}
+
+// What a scene JSON file says besides its models' geometry.
+struct SceneFileExtras {
+  bool ground = true;
+  std::optional<CameraPath> cameraPath;
+  const json* sun = nullptr;
+  const json* spot = nullptr;
+  const json* point = nullptr;
+};
+
+SceneFileExtras readSceneJson(const json& root, const std::string& path, const SceneFileOptions& options,
+                              LoadedSceneFile& out, DocumentCache& documents) {
+  SceneFileExtras extras;
+  const Fields top(root, "", {"models", "ground", "sun", "spot", "point", "camera"});
+  if (!top.has("models") || !top.at("models").is_array() || top.at("models").empty())
+    throw AssetError("models must be a non-empty array");
+  extras.ground = top.boolean("ground", true);
+  addSceneModels(top.at("models"), std::filesystem::path(path).parent_path(), options, out, documents);
+  if (top.has("sun")) extras.sun = &top.at("sun");
+  if (top.has("spot")) extras.spot = &top.at("spot");
+  if (top.has("point")) extras.point = &top.at("point");
+  if (top.has("camera")) extras.cameraPath = readCameraPath(top.at("camera"), out.scene.worldOrigin);
+  return extras;
+}
+
+// The lights the file sets, over the placed defaults; positions in the file's coordinates.
+void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
+  const glm::dvec3 origin = scene.worldOrigin;
+  if (extras.sun) {
+    const Fields sun(*extras.sun, "sun", {"direction", "color", "intensity"});
+    scene.sun.wsDirection = direction(sun, "direction", scene.sun.wsDirection);
+    scene.sun.color = sun.vector<3>("color", scene.sun.color, 1e3f);
+    scene.sun.intensity = static_cast<float>(sun.number("intensity", scene.sun.intensity, 0.0, 1e3));
+  }
+  if (extras.spot) {
+    const Fields spot(*extras.spot, "spot", {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
+    scene.spot.wsPosition = glm::vec3(spot.vectorD<3>("position", glm::dvec3(scene.spot.wsPosition) + origin) - origin);
+    const glm::vec3 target(spot.vectorD<3>("target", glm::dvec3(scene.spot.wsPosition + scene.spot.wsDirection) + origin) - origin);
+    if (glm::length(target - scene.spot.wsPosition) < 1e-6f) throw AssetError("spot.target must differ from spot.position");
+    scene.spot.wsDirection = glm::normalize(target - scene.spot.wsPosition);
+    scene.spot.outerHalfAngle = glm::radians(static_cast<float>(
+        spot.number("outerAngleDegrees", glm::degrees(scene.spot.outerHalfAngle), 1.0, 80.0)));
+    scene.spot.innerHalfAngle = glm::radians(static_cast<float>(
+        spot.number("innerAngleDegrees", glm::degrees(scene.spot.innerHalfAngle), 0.0, glm::degrees(scene.spot.outerHalfAngle))));
+    scene.spot.color = spot.vector<3>("color", scene.spot.color, 1e3f);
+    scene.spot.intensity = static_cast<float>(spot.number("intensity", scene.spot.intensity, 0.0, 1e3));
+  }
+  if (extras.point) {
+    const Fields point(*extras.point, "point", {"position", "color", "intensity"});
+    scene.point.wsPosition = glm::vec3(point.vectorD<3>("position", glm::dvec3(scene.point.wsPosition) + origin) - origin);
+    scene.point.color = point.vector<3>("color", scene.point.color, 1e3f);
+    scene.point.intensity = static_cast<float>(point.number("intensity", scene.point.intensity, 0.0, 1e3));
+  }
+}
+
+}  // namespace
+
 LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& options) {
   LoadedSceneFile out;
   Scene& scene = out.scene;
   DocumentCache documents(options.allowOutsidePaths);
   scene.name = std::filesystem::path(path).filename().string();
-  bool ground = true;
-  std::optional<CameraPath> cameraPath;
-  const json* sunJson = nullptr;
-  const json* spotJson = nullptr;
-  const json* pointJson = nullptr;
-  json root;
-
+  SceneFileExtras extras;
+  json root;  // outlives `extras`, which points into it
   if (lowerExtension(path) == ".json") {
-    constexpr std::uint64_t kMaxSceneFileBytes = 16u << 20;
-    constexpr int kMaxDepth = 16;  // the schema nests 4 deep
-    std::vector<std::uint8_t> text;
+    root = parseSceneJson(path);
     try {
-      text = readRegularFile(path, kMaxSceneFileBytes);
-      root = json::parse(text.begin(), text.end(), [](int depth, json::parse_event_t, json&) {
-        if (depth > kMaxDepth) throw AssetError("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
-        return true;
-      });
-    } catch (const json::exception& e) {
-      throw AssetError(path + ": not valid JSON: " + e.what());
-    } catch (const AssetError& e) {
-      throw AssetError(path + ": " + e.what());
-    }
-    try {
-      const Fields top(root, "", {"models", "ground", "sun", "spot", "point", "camera"});
-      if (!top.has("models") || !top.at("models").is_array() || top.at("models").empty())
-        throw AssetError("models must be a non-empty array");
-      ground = top.boolean("ground", true);
-      const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-      const json& models = top.at("models");
-      if (models.size() > kMaxSceneModels)
-        throw AssetError("models names " + std::to_string(models.size()) + " models, over the limit of " +
-                         std::to_string(kMaxSceneModels));
-      scene.worldOrigin = modelsOrigin(models);
-      for (std::size_t i = 0; i < models.size(); ++i) {
-        const Fields model(models[i], "models[" + std::to_string(i) + "]",
-                           {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
-        const std::string file = model.string("file", "");
-        if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf, .glb or .obj file");
-        GltfImportOptions import;
-        import.placement = modelPlacement(model, scene.worldOrigin);
-        import.animation = model.string("animation", options.animation);
-        import.label = std::filesystem::path(file).stem().string();
-        if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
-          throw AssetError(problem);
-        const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
-        addModel(scene, out, resolved.lexically_normal().string(), import, documents);
-      }
-      if (top.has("sun")) sunJson = &top.at("sun");
-      if (top.has("spot")) spotJson = &top.at("spot");
-      if (top.has("point")) pointJson = &top.at("point");
-      if (top.has("camera")) {
-        const json& keys = top.at("camera");
-        if (!keys.is_array() || keys.empty()) throw AssetError("camera must be a non-empty array of keys");
-        std::vector<CameraKey> cameraKeys;
-        for (std::size_t i = 0; i < keys.size(); ++i) {
-          const Fields k(keys[i], "camera[" + std::to_string(i) + "]", {"time", "eye", "target", "fovDegrees"});
-          const double previous = cameraKeys.empty() ? -1.0 : cameraKeys.back().time;
-          const double t = k.number("time", i == 0 ? 0.0 : previous + 1.0, 0.0, 1e6);
-          if (i == 0 && t != 0.0) throw AssetError(k.field("time") + " must be 0 for the first key");
-          if (i > 0 && t <= previous) throw AssetError(k.field("time") + " must increase");
-          if (!k.has("eye") || !k.has("target")) throw AssetError(k.field("eye") + " and target are required");
-          CameraPose pose{glm::vec3(k.vectorD<3>("eye", {}) - scene.worldOrigin),
-                          glm::vec3(k.vectorD<3>("target", {}) - scene.worldOrigin),
-                          glm::radians(static_cast<float>(k.number("fovDegrees", kDefaultFovDegrees, 1.0, 170.0)))};
-          if (glm::length(pose.wsTarget - pose.wsEye) < 1e-6f) throw AssetError(k.field("target") + " must differ from eye");
-          cameraKeys.push_back(CameraKey{t, pose});
-        }
-        cameraPath = CameraPath(std::move(cameraKeys));
-      }
+      extras = readSceneJson(root, path, options, out, documents);
     } catch (const ModelFileError&) {
       throw;
     } catch (const AssetError& e) {
@@ -405,9 +460,10 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
     import.label = std::filesystem::path(path).stem().string();
     addModel(scene, out, path, import, documents);
   }
-  if (options.ground) ground = *options.ground;
+  const bool ground = options.ground ? *options.ground : extras.ground;
   requireTriangles(scene, path);
 
+  std::optional<CameraPath> cameraPath = extras.cameraPath;
   if (const glm::dvec3 shift = rebaseFarGeometry(scene); cameraPath && shift != glm::dvec3(0.0))
     cameraPath = shifted(*cameraPath, shift);
   scene.finalize();
@@ -416,33 +472,7 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   placeLights(scene, bounds);
   scene.cameraPath = cameraPath ? *cameraPath : framingCameraPath(scene, bounds);
   try {
-    if (sunJson) {
-      const Fields sun(*sunJson, "sun", {"direction", "color", "intensity"});
-      scene.sun.wsDirection = direction(sun, "direction", scene.sun.wsDirection);
-      scene.sun.color = sun.vector<3>("color", scene.sun.color, 1e3f);
-      scene.sun.intensity = static_cast<float>(sun.number("intensity", scene.sun.intensity, 0.0, 1e3));
-    }
-    if (spotJson) {
-      const Fields spot(*spotJson, "spot", {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
-      const glm::dvec3 origin = scene.worldOrigin;
-      scene.spot.wsPosition = glm::vec3(spot.vectorD<3>("position", glm::dvec3(scene.spot.wsPosition) + origin) - origin);
-      const glm::vec3 target(spot.vectorD<3>("target", glm::dvec3(scene.spot.wsPosition + scene.spot.wsDirection) + origin) - origin);
-      if (glm::length(target - scene.spot.wsPosition) < 1e-6f) throw AssetError("spot.target must differ from spot.position");
-      scene.spot.wsDirection = glm::normalize(target - scene.spot.wsPosition);
-      scene.spot.outerHalfAngle = glm::radians(static_cast<float>(
-          spot.number("outerAngleDegrees", glm::degrees(scene.spot.outerHalfAngle), 1.0, 80.0)));
-      scene.spot.innerHalfAngle = glm::radians(static_cast<float>(
-          spot.number("innerAngleDegrees", glm::degrees(scene.spot.innerHalfAngle), 0.0, glm::degrees(scene.spot.outerHalfAngle))));
-      scene.spot.color = spot.vector<3>("color", scene.spot.color, 1e3f);
-      scene.spot.intensity = static_cast<float>(spot.number("intensity", scene.spot.intensity, 0.0, 1e3));
-    }
-    if (pointJson) {
-      const Fields point(*pointJson, "point", {"position", "color", "intensity"});
-      const glm::dvec3 origin = scene.worldOrigin;
-      scene.point.wsPosition = glm::vec3(point.vectorD<3>("position", glm::dvec3(scene.point.wsPosition) + origin) - origin);
-      scene.point.color = point.vector<3>("color", scene.point.color, 1e3f);
-      scene.point.intensity = static_cast<float>(point.number("intensity", scene.point.intensity, 0.0, 1e3));
-    }
+    readSceneLights(extras, scene);
   } catch (const AssetError& e) {
     throw AssetError(path + ": " + e.what());
   }

@@ -210,7 +210,10 @@ void Progress::update(int done) const {
   std::fflush(stderr);
 }
 
-void addSceneOptions(CLI::App& command, SceneOptions& o) {
+namespace {
+
+// What is rendered: the scene, its animation and ground, the light.
+void addSceneSourceOptions(CLI::App& command, SceneOptions& o) {
   const std::vector<std::string> builtins = builtinSceneNames();
   command
       .add_option("--scene", o.scene,
@@ -237,6 +240,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "K = 6 layers)")
       ->check(CLI::IsMember({"sun", "spot", "point"}))
       ->capture_default_str();
+}
+
+// The frames: image size, how many and when, the camera and the light's placement.
+void addFrameOptions(CLI::App& command, SceneOptions& o) {
   command
       .add_option_function<std::string>(
           "--size",
@@ -309,6 +316,10 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             o.pointPosition = p;
           },
           "Where the point light sits, X,Y,Z in the scene's coordinates (default: the scene's lamp)");
+}
+
+// How the shadow is fitted, drawn and looked up.
+void addFittingOptions(CLI::App& command, SceneOptions& o) {
   // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
   auto choice = [&command](const char* name, const char* help, auto& target) {
     using Enum = std::remove_reference_t<decltype(target)>;
@@ -370,6 +381,14 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--normal-offset", o.fit.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
       ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
+}
+
+}  // namespace
+
+void addSceneOptions(CLI::App& command, SceneOptions& o) {
+  addSceneSourceOptions(command, o);
+  addFrameOptions(command, o);
+  addFittingOptions(command, o);
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(integerRange(1, 64))
