@@ -67,8 +67,10 @@ std::string perFramePlot(const CompareResults& r, const std::string& title, doub
 
 }  // namespace
 
-void writeHtmlReport(const std::string& path, const CompareResults& r) {
-  std::ostringstream html;
+namespace {
+
+// The page head and the run's summary.
+void writeHead(std::ostringstream& html, const CompareResults& r) {
   const double reportTime = r.frameTimes.empty() ? 0.0 : r.frameTimes[r.reportFrame];
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<title>shadowfit compare: " << escape(r.scene) << ", " << escape(r.light) << "</title>\n"
@@ -87,7 +89,10 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
        << r.height << ", " << r.frameTimes.size() << " frame(s). Truth: Embree occlusion rays from every receiver pixel ("
        << fixed(r.truthMsPerFrame, 1) << " ms per frame). Images show frame " << r.reportFrame << " (t = "
        << fixed(reportTime, 3) << " s), the frame with the most errors; the red rectangle marks the magnified area.</p>\n";
+}
 
+// The averaged metrics, a row per technique.
+void writeMetricsTable(std::ostringstream& html, const CompareResults& r) {
   html << "<h2>Metrics (averaged over frames)</h2>\n<table>\n<tr><th>technique</th><th>texels (K &times; RES&sup2;)</th>"
        << "<th>receivers</th><th>mismatch</th><th>worst frame</th><th>frames &gt; 0.1%</th>"
        << "<th>false-lit</th><th>false-shadow</th><th>texels/pixel p5</th><th>texels/pixel p50</th>"
@@ -109,7 +114,10 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
        << "its previous position, with unchanged truth: the <i>comparable</i> share), those whose shadow test changed "
        << "since then. Both frames' tests are taken at the very same point, so a shadow map that holds still flips "
        << "nothing however the camera moves: what is left is shimmering.</p>\n";
+}
 
+// The bar chart of mismatch and undersampling.
+void writeChart(std::ostringstream& html, const CompareResults& r) {
   std::ostringstream svg;
   const double chartHeight = 40.0 + 30.0 * static_cast<double>(r.techniques.size());
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"700\" height=\"" << chartHeight
@@ -118,6 +126,10 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   barPanel(svg, r, 360.0, "undersampled (r < 1)", [](const ShadowMetrics& m) { return m.undersampled; }, "#337ab7");
   svg << "</svg>\n";
   html << "<h2>Chart</h2>\n" << svg.str();
+}
+
+// The images of the reported frame, a column per technique.
+void writeImages(std::ostringstream& html, const CompareResults& r) {
   html << "<h2>Images</h2>\n<div class=\"grid\">\n";
   for (const TechniqueResult& t : r.techniques) html << "<h3>" << escape(t.spec.name) << "</h3>\n";
   const std::pair<const char*, const char*> kinds[] = {
@@ -135,7 +147,10 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
     }
   }
   html << "</div>\n";
+}
 
+// The per-frame plots and the worst stretch's animations.
+void writeOverTime(std::ostringstream& html, const CompareResults& r) {
   html << "<h2>Over time</h2>\n" << perFramePlot(r, "mismatch per frame", [](const ShadowMetrics& m) { return m.mismatch; })
        << perFramePlot(r, "temporal flips per frame", [](const ShadowMetrics& m) { return m.temporalFlips; });
   if (r.frameTimes.size() > 1) {
@@ -151,7 +166,10 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
     }
     html << "</div>\n";
   }
+}
 
+// Every frame's metrics, and the closing lines.
+void writePerFrameTable(std::ostringstream& html, const CompareResults& r) {
   html << "<h2>Per frame</h2>\n<table>\n<tr><th>technique</th><th>frame</th><th>t (s)</th><th>receivers</th>"
        << "<th>mismatch</th><th>false-lit</th><th>false-shadow</th><th>p5</th><th>p50</th><th>undersampled</th>"
        << "<th>flips</th><th>comparable</th></tr>\n";
@@ -166,7 +184,18 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
     }
   html << "</table>\n<p>Written by <code>shadowfit compare</code>; the numbers are also in "
        << "<a href=\"metrics.json\">metrics.json</a>.</p>\n</body>\n</html>\n";
+}
 
+}  // namespace
+
+void writeHtmlReport(const std::string& path, const CompareResults& r) {
+  std::ostringstream html;
+  writeHead(html, r);
+  writeMetricsTable(html, r);
+  writeChart(html, r);
+  writeImages(html, r);
+  writeOverTime(html, r);
+  writePerFrameTable(html, r);
   writeFileAtomically(path, html.str());
 }
 

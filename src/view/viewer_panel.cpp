@@ -125,21 +125,20 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
 }
 
 
-void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath& scenePath, glm::ivec2 rendererSize) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  // Top right: the in-frame shadow-map inset sits in the lower left.
-  ImGui::SetNextWindowPos(ImVec2(display.x - 6.0f, 6.0f), ImGuiCond_Once, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(200, 60), ImVec2(300, std::max(60.0f, display.y - 12.0f)));
-  ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, 0.45f * display.x), 0), ImGuiCond_Once);
-  ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("shadowfit", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
+namespace {
+
+// The frame time and its graph.
+void drawFrameStats(const ViewerState& state, const Scene& scene, glm::ivec2 rendererSize) {
   const float mean = state.frameMs.empty() ? 0.0f : std::accumulate(state.frameMs.begin(), state.frameMs.end(), 0.0f) / static_cast<float>(state.frameMs.size());
   ImGui::Text("%s  %dx%d  %zu triangles", scene.name.c_str(), rendererSize.x, rendererSize.y, scene.triangleCount());
   ImGui::Text("frame %.1f ms (%.1f fps)", mean, mean > 0.0f ? 1000.0f / mean : 0.0f);
   std::vector<float> graph(state.frameMs.begin(), state.frameMs.end());
   ImGui::PlotLines("##frames", graph.data(), static_cast<int>(graph.size()), 0, "frame ms", 0.0f, std::max(1.0f, 2.0f * mean),
                    ImVec2(260, 50));  // a fixed width: -1 collapses in an auto-resizing window
+}
 
+// Technique, layers, filter, resolution and light: the keys' choices.
+void drawMainChoices(ViewerState& state) {
   int technique = static_cast<int>(indexOf(kViewerTechniques, state.settings.fit.technique));
   std::vector<std::string> labels;  // "fit-visible (2)": the name and its key
   std::vector<const char*> techniques;
@@ -168,6 +167,10 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   int light = static_cast<int>(state.settings.light);
   const char* lights[] = {"sun", "spot", "point"};
   if (ImGui::Combo("light (L)", &light, lights, 3)) state.setLight(static_cast<LightType>(light));
+}
+
+// The fitting options and the bias (collapsed).
+void drawFittingOptions(ViewerState& state) {
   if (ImGui::CollapsingHeader("fitting options and bias")) {
     // A combo over the names of an enum's values (the same names as the command line's).
     auto choice = [&state](const char* label, auto& target, const std::vector<std::string>& names, auto parse) {
@@ -201,7 +204,10 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     ImGui::SliderFloat("bias slope", &state.settings.fit.bias.slopeTexels, 0.0f, 8.0f);
     if (ImGui::IsItemDeactivatedAfterEdit()) state.dirty = true;
   }
+}
 
+// Play, time, camera mode, the sun and the lamp.
+void drawAnimationOptions(ViewerState& state, const CameraPath& scenePath) {
   if (ImGui::CollapsingHeader("animation, camera, sun")) {
     if (ImGui::Button(state.playing ? "pause (space)" : "play (space)")) state.playing = !state.playing;
     ImGui::SameLine();
@@ -221,7 +227,9 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
     if (ImGui::SliderFloat("sun elevation", &elevation, 1.0f, 89.0f, "%.0f deg")) state.sunElevation = glm::radians(elevation);
     ImGui::DragFloat3("lamp (point light)", &state.lampPosition.x, 0.05f, -1e4f, 1e4f, "%.2f");
   }
+}
 
+void drawPassTimes(ViewerState& state) {
   if (ImGui::CollapsingHeader("GPU time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Checkbox("timers (T)", &state.gpuTimers);
     if (state.gpuTimers) {
@@ -234,6 +242,11 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
       ImGui::Text("  %-10s %7.2f ms", "GPU total", total);
     }
   }
+}
+
+}  // namespace
+
+void ViewerPanel::drawOverlays(ViewerState& state) {
   if (ImGui::CollapsingHeader("overlays", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool inset = state.settings.inset;
     if (ImGui::Checkbox("shadow-map inset (I)", &inset)) state.settings.inset = inset, state.dirty = true;
@@ -250,10 +263,25 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
       ImGui::Text("flips %.3f%% since a step before (yellow; %.0f%% comparable)", 100.0 * state.errorMetrics->temporalFlips,
                   100.0 * state.errorMetrics->temporalComparableShare);
   }
+}
+
+void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath& scenePath, glm::ivec2 rendererSize) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  // Top right: the in-frame shadow-map inset sits in the lower left.
+  ImGui::SetNextWindowPos(ImVec2(display.x - 6.0f, 6.0f), ImGuiCond_Once, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(200, 60), ImVec2(300, std::max(60.0f, display.y - 12.0f)));
+  ImGui::SetNextWindowSize(ImVec2(std::min(300.0f, 0.45f * display.x), 0), ImGuiCond_Once);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("shadowfit", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
+  drawFrameStats(state, scene, rendererSize);
+  drawMainChoices(state);
+  drawFittingOptions(state);
+  drawAnimationOptions(state, scenePath);
+  drawPassTimes(state);
+  drawOverlays(state);
   ImGui::TextDisabled("Tab hides this panel; right-drag moves the sun");
   ImGui::End();
 }
-
 
 ViewerPanel::ViewerPanel() = default;
 ViewerPanel::~ViewerPanel() = default;

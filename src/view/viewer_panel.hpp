@@ -31,6 +31,7 @@ class ViewerPanel {
 
  private:
   void drawLightView(const ViewerState& state);
+  void drawOverlays(ViewerState& state);  // the inset, heat map, layers and error map switches
 
   std::unique_ptr<DepthThumbnail> thumbnail_;  // the scene fit's map (S' or basic's)
   bool thumbnailValid_ = false;
