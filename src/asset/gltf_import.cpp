@@ -100,26 +100,34 @@ std::vector<std::uint32_t> triangleList(const std::vector<std::uint32_t>& in, in
   return out;
 }
 
-PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                            const std::string& what, std::size_t skinJoints, Notes& notes) {
-  PrimitiveData d;
+// Throws unless an attribute of `what` has one element per vertex.
+void requireVertexCount(std::size_t n, std::size_t count, const char* name, const std::string& what) {
+  if (n != count)
+    throw AssetError(std::string(name) + " of " + what + " has " + std::to_string(n) + " elements, POSITION " +
+                     std::to_string(count));
+}
+
+// POSITION, finite and within range.
+std::vector<glm::vec3> readPositions(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const std::string& what) {
   const int position = attribute(primitive, "POSITION");
   if (position < 0) throw AssetError(what + ": no POSITION attribute");
-  d.positions = toVectors<glm::vec3>(readAccessorFloats(model, position, 3, "POSITION of " + what));
-  const std::size_t count = d.positions.size();
-  for (std::size_t v = 0; v < count; ++v) {
-    const glm::vec3& p = d.positions[v];
+  std::vector<glm::vec3> positions = toVectors<glm::vec3>(readAccessorFloats(model, position, 3, "POSITION of " + what));
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const glm::vec3& p = positions[v];
     for (int a = 0; a < 3; ++a) {
       if (!std::isfinite(p[a])) throw AssetError("POSITION of " + what + ": vertex " + std::to_string(v) + " is not finite");
       if (std::abs(p[a]) > kMaxCoordinate)
         throw AssetError("POSITION of " + what + ": vertex " + std::to_string(v) + " is beyond +-1e6");
     }
   }
-  auto sameCount = [&](std::size_t n, const char* name) {
-    if (n != count)
-      throw AssetError(std::string(name) + " of " + what + " has " + std::to_string(n) + " elements, POSITION " +
-                       std::to_string(count));
-  };
+  return positions;
+}
+
+// NORMAL (normalised), TEXCOORD_0 and COLOR_0 where present, with bad values replaced.
+void readShadingAttributes(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const std::string& what,
+                           PrimitiveData& d) {
+  const std::size_t count = d.positions.size();
+  auto sameCount = [&](std::size_t n, const char* name) { requireVertexCount(n, count, name, what); };
   if (const int normal = attribute(primitive, "NORMAL"); normal >= 0) {
     d.normals = toVectors<glm::vec3>(readAccessorFloats(model, normal, 3, "NORMAL of " + what));
     sameCount(d.normals.size(), "NORMAL");
@@ -147,6 +155,10 @@ PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primit
         d.colors[v][c] = std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) : 1.0f;
       }
   }
+}
+
+// The attributes and extensions left out, as notes.
+void noteIgnoredAttributes(const tinygltf::Primitive& primitive, Notes& notes) {
   for (const auto& attributeEntry : primitive.attributes) {
     const std::string& name = attributeEntry.first;
     if (name.rfind("TEXCOORD_", 0) == 0) {
@@ -161,37 +173,45 @@ PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primit
     }
   }
   if (!primitive.targets.empty()) notes.add("morph targets were ignored (the base shape is drawn)");
+}
 
-  if (skinJoints > 0) {
-    const int joints = attribute(primitive, "JOINTS_0"), weights = attribute(primitive, "WEIGHTS_0");
-    if (joints < 0 || weights < 0) throw AssetError(what + ": skinned, but has no JOINTS_0 and WEIGHTS_0");
-    const std::vector<std::uint32_t> j = readAccessorUInts(model, joints, 4, "JOINTS_0 of " + what);
-    const std::vector<float> w = readAccessorFloats(model, weights, 4, "WEIGHTS_0 of " + what);
-    sameCount(j.size() / 4, "JOINTS_0");
-    sameCount(w.size() / 4, "WEIGHTS_0");
-    d.joints.resize(count);
-    d.weights.resize(count);
-    for (std::size_t v = 0; v < count; ++v) {
-      glm::vec4 weight(0.0f);
-      for (int c = 0; c < 4; ++c) {
-        const std::uint32_t joint = j[4 * v + static_cast<std::size_t>(c)];
-        if (joint >= skinJoints)
-          throw AssetError("JOINTS_0 of " + what + ": vertex " + std::to_string(v) + " names joint " +
-                           std::to_string(joint) + ", past the skin's " + std::to_string(skinJoints) + " joints");
-        d.joints[v][c] = static_cast<std::uint16_t>(joint);
-        const float x = w[4 * v + static_cast<std::size_t>(c)];
-        weight[c] = std::isfinite(x) && x > 0.0f ? x : 0.0f;
-      }
-      const float sum = weight.x + weight.y + weight.z + weight.w;
-      if (sum > 1e-6f) {
-        d.weights[v] = weight / sum;  // glTF requires a sum of 1; normalise rounding in quantised weights
-      } else {
-        notes.add("vertices with all-zero skin weights were bound to their first joint");
-        d.weights[v] = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
-      }
+// JOINTS_0 and WEIGHTS_0 of a skinned primitive, joints checked against the skin's, weights normalised.
+void readSkinWeights(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const std::string& what,
+                     std::size_t skinJoints, PrimitiveData& d, Notes& notes) {
+  const std::size_t count = d.positions.size();
+  auto sameCount = [&](std::size_t n, const char* name) { requireVertexCount(n, count, name, what); };
+  const int joints = attribute(primitive, "JOINTS_0"), weights = attribute(primitive, "WEIGHTS_0");
+  if (joints < 0 || weights < 0) throw AssetError(what + ": skinned, but has no JOINTS_0 and WEIGHTS_0");
+  const std::vector<std::uint32_t> j = readAccessorUInts(model, joints, 4, "JOINTS_0 of " + what);
+  const std::vector<float> w = readAccessorFloats(model, weights, 4, "WEIGHTS_0 of " + what);
+  sameCount(j.size() / 4, "JOINTS_0");
+  sameCount(w.size() / 4, "WEIGHTS_0");
+  d.joints.resize(count);
+  d.weights.resize(count);
+  for (std::size_t v = 0; v < count; ++v) {
+    glm::vec4 weight(0.0f);
+    for (int c = 0; c < 4; ++c) {
+      const std::uint32_t joint = j[4 * v + static_cast<std::size_t>(c)];
+      if (joint >= skinJoints)
+        throw AssetError("JOINTS_0 of " + what + ": vertex " + std::to_string(v) + " names joint " +
+                         std::to_string(joint) + ", past the skin's " + std::to_string(skinJoints) + " joints");
+      d.joints[v][c] = static_cast<std::uint16_t>(joint);
+      const float x = w[4 * v + static_cast<std::size_t>(c)];
+      weight[c] = std::isfinite(x) && x > 0.0f ? x : 0.0f;
+    }
+    const float sum = weight.x + weight.y + weight.z + weight.w;
+    if (sum > 1e-6f) {
+      d.weights[v] = weight / sum;  // glTF requires a sum of 1; normalise rounding in quantised weights
+    } else {
+      notes.add("vertices with all-zero skin weights were bound to their first joint");
+      d.weights[v] = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
     }
   }
+}
 
+// The indices (or 0..count-1), checked, as a triangle list.
+std::vector<std::uint32_t> readTriangles(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                                         const std::string& what, std::size_t count, Notes& notes) {
   std::vector<std::uint32_t> indices;
   if (primitive.indices >= 0) {
     indices = readAccessorUInts(model, primitive.indices, 1, "indices of " + what);
@@ -203,11 +223,22 @@ PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primit
     indices.resize(count);
     for (std::size_t i = 0; i < count; ++i) indices[i] = static_cast<std::uint32_t>(i);
   }
-  d.indices = triangleList(indices, primitive.mode);
-  if (d.indices.size() % 3 != 0) {
+  std::vector<std::uint32_t> triangles = triangleList(indices, primitive.mode);
+  if (triangles.size() % 3 != 0) {
     notes.add("incomplete trailing triangles were dropped");
-    d.indices.resize(d.indices.size() - d.indices.size() % 3);
+    triangles.resize(triangles.size() - triangles.size() % 3);
   }
+  return triangles;
+}
+
+PrimitiveData readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                            const std::string& what, std::size_t skinJoints, Notes& notes) {
+  PrimitiveData d;
+  d.positions = readPositions(model, primitive, what);
+  readShadingAttributes(model, primitive, what, d);
+  noteIgnoredAttributes(primitive, notes);
+  if (skinJoints > 0) readSkinWeights(model, primitive, what, skinJoints, d, notes);
+  d.indices = readTriangles(model, primitive, what, d.positions.size(), notes);
   return d;
 }
 
