@@ -161,13 +161,15 @@ Measurement measure(const Scene& scene, const std::vector<Config>& configs, cons
   return m;
 }
 
-// --sweep: the configurations' per-pass medians against triangles, image size or map size.
-int runSweep(const BenchCommandOptions& options) {
-  HeadlessContext context;
-  struct Point {
-    std::string label;
-    BenchCommandOptions options;
-  };
+// One value of a sweep: its label (empty: the scene's triangle count, known once it is built) and
+// the options it runs with.
+struct SweepPoint {
+  std::string label;
+  BenchCommandOptions options;
+};
+
+std::vector<SweepPoint> sweepPoints(const BenchCommandOptions& options) {
+  using Point = SweepPoint;
   std::vector<Point> points;
   if (options.sweep == "triangles") {
     for (int copies : {1, 2, 5, 10, 22}) {
@@ -194,18 +196,24 @@ int runSweep(const BenchCommandOptions& options) {
       points.push_back(p);
     }
   }
-  nlohmann::ordered_json root;
-  root["sweep"] = options.sweep;
-  root["renderer"] = context.info().renderer;
-  root["values"] = nlohmann::ordered_json::array();
+  return points;
+}
+
+// The sweep's medians: frame time per configuration and point, and each pass's (-1 where a
+// configuration has no such pass).
+struct SweepSeries {
   std::vector<std::string> labels, names;
-  std::vector<std::vector<double>> frameMs;                              // [config][point]
-  std::vector<std::array<std::vector<double>, kPassCount>> passMs;       // [config][pass][point]
-  for (Point& point : points) {
+  std::vector<std::vector<double>> frameMs;                         // [config][point]
+  std::vector<std::array<std::vector<double>, kPassCount>> passMs;  // [config][pass][point]
+};
+
+SweepSeries measureSweep(std::vector<SweepPoint>& points, const BenchCommandOptions& options) {
+  SweepSeries series;
+  auto& [labels, names, frameMs, passMs] = series;
+  for (SweepPoint& point : points) {
     const Scene scene = point.options.makeScene();
     if (point.label.empty()) point.label = std::to_string(scene.triangleCount() / 1000) + "k";
     labels.push_back(point.label);
-    root["values"].push_back(point.label);
     const std::vector<Config> configs = makeConfigs(point.options);
     const Measurement m = measure(scene, configs, point.options);
     if (names.empty()) {
@@ -228,10 +236,14 @@ int runSweep(const BenchCommandOptions& options) {
       std::printf("\n");
     }
   }
-  const std::filesystem::path jsonPath = options.json.empty() ? std::filesystem::path("out/bench/sweep_" + options.sweep + ".json")
-                                                              : std::filesystem::path(options.json);
-  if (jsonPath.has_parent_path()) std::filesystem::create_directories(jsonPath.parent_path());
-  root["configs"] = nlohmann::ordered_json::array();
+  return series;
+}
+
+// The JSON's configurations and a plot of each beside it.
+nlohmann::ordered_json sweepConfigsJson(const SweepSeries& series, const BenchCommandOptions& options,
+                                        const std::filesystem::path& jsonPath) {
+  const auto& [labels, names, frameMs, passMs] = series;
+  nlohmann::ordered_json configs = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < names.size(); ++k) {
     nlohmann::ordered_json c;
     c["name"] = names[k];
@@ -248,10 +260,27 @@ int runSweep(const BenchCommandOptions& options) {
     const std::filesystem::path svg = jsonPath.parent_path() / (jsonPath.stem().string() + "_" + stem + ".svg");
     writeLinePlot(svg.string(), {names[k] + ": median ms per pass", options.sweep, "ms", labels, plot});
     c["plot"] = svg.filename().string();
-    root["configs"].push_back(std::move(c));
+    configs.push_back(std::move(c));
   }
+  return configs;
+}
+
+// --sweep: the configurations' per-pass medians against triangles, image size or map size.
+int runSweep(const BenchCommandOptions& options) {
+  HeadlessContext context;
+  std::vector<SweepPoint> points = sweepPoints(options);
+  const SweepSeries series = measureSweep(points, options);
+  nlohmann::ordered_json root;
+  root["sweep"] = options.sweep;
+  root["renderer"] = context.info().renderer;
+  root["values"] = series.labels;
+  const std::filesystem::path jsonPath = options.json.empty() ? std::filesystem::path("out/bench/sweep_" + options.sweep + ".json")
+                                                              : std::filesystem::path(options.json);
+  if (jsonPath.has_parent_path()) std::filesystem::create_directories(jsonPath.parent_path());
+  root["configs"] = sweepConfigsJson(series, options, jsonPath);
   writeFileAtomically(jsonPath.string(), root.dump(2) + "\n");
-  std::printf("wrote %s and %zu plot%s beside it\n", jsonPath.string().c_str(), names.size(), names.size() == 1 ? "" : "s");
+  std::printf("wrote %s and %zu plot%s beside it\n", jsonPath.string().c_str(), series.names.size(),
+              series.names.size() == 1 ? "" : "s");
   return kExitOk;
 }
 
@@ -306,7 +335,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["name"] = c.config->name;
   j["technique"] = toString(settings.fit.technique);
   j["shadow_res"] = settings.fit.shadowResolution;
-  j["partitions"] = settings.fit.partitions;
+  j["partitions"] = settings.fit.layerCount();
   j["caster_pass"] = toString(settings.casterPass);
   j["keep_test"] = toString(settings.fit.research.keepTest);  // what fit-shadowed's keep test read (others: unused)
   j["stabilize"] = toString(settings.fit.stabilize);

@@ -73,8 +73,8 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
-  // A point light is always six faces (the renderer sets it too; the memory estimates need it now).
-  s.fit.partitions = s.light == LightType::Point ? 6 : partitions;
+  s.fit.light = s.light;  // a point light's six faces follow from it (LightFitSettings::layerCount)
+  s.fit.partitions = partitions;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
   s.casterPass = casterPass;

@@ -54,13 +54,102 @@ struct RenderCommandOptions : SceneOptions {
   std::string out = "out/render";
 };
 
+// What a run measured, summed over its frames.
+struct RenderTally {
+  double renderMs = 0.0, outputMs = 0.0;
+  std::array<double, kPassCount> gpuMs{};
+  std::array<int, kPassCount> gpuFrames{};
+  std::array<double, kPassCount> patchTriangles{};
+  double samplesPerTexel = 0.0;
+  std::size_t frames = 0;
+
+  // GPU means leave out frame 0: it pays for the driver's lazy shader compiles (and llvmpipe's
+  // first query of a fresh context can report garbage).
+  void addTimes(const std::vector<PassTimes>& arrived) {
+    for (const PassTimes& t : arrived)
+      for (std::size_t p = 0; t.frame > 0 && p < kPassCount; ++p)
+        if (t.ms[p]) {
+          gpuMs[p] += *t.ms[p];
+          ++gpuFrames[p];
+        }
+  }
+};
+
+// Renders every frame to OUT/frame_NNNN.png and their layers to OUT/layers.json.
+RenderTally renderFrames(Renderer& renderer, const RenderCommandOptions& options) {
+  RenderTally tally;
+  const RenderSettings& settings = renderer.settings();
+  const double texels = static_cast<double>(settings.fit.shadowResolution) * settings.fit.shadowResolution *
+                        static_cast<double>(renderer.fitter().layerCount());
+  const std::vector<double> times = options.frameTimes();
+  Progress progress(static_cast<int>(times.size()));
+  nlohmann::json frames = nlohmann::json::array();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    renderer.render(times[i]);
+    glFinish();
+    tally.renderMs += millisecondsSince(start);
+    const auto outputStart = std::chrono::steady_clock::now();
+    frames.push_back(layersJson(times[i], probe::readLayers(renderer.fitter())));
+    if (options.shadowSamples) tally.samplesPerTexel += static_cast<double>(renderer.lastShadowSamples()) / texels;
+    for (std::size_t p = 0; p < kPassCount; ++p) tally.patchTriangles[p] += static_cast<double>(renderer.patchTriangles()[p]);
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
+    writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
+    tally.outputMs += millisecondsSince(outputStart);
+    tally.addTimes(renderer.timers().collect());
+    progress.update(static_cast<int>(i + 1));
+  }
+  tally.addTimes(renderer.timers().drain());
+  tally.frames = times.size();
+  const std::filesystem::path layersPath = std::filesystem::path(options.out) / "layers.json";
+  writeFileAtomically(layersPath.string(), nlohmann::json{{"frames", frames}}.dump(1) + "\n");
+  return tally;
+}
+
+// The summary line (and the optional counts before it).
+void printRenderSummary(const RenderTally& tally, const Renderer& renderer, const Scene& scene,
+                        const RenderCommandOptions& options) {
+  std::string gpu;
+  for (std::size_t p = 0; p < kPassCount; ++p) {
+    if (tally.gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;
+    char part[64];
+    std::snprintf(part, sizeof(part), "%s%s %.1f", gpu.empty() ? "" : ", ", toString(static_cast<Pass>(p)),
+                  tally.gpuMs[p] / tally.gpuFrames[p]);
+    gpu += part;
+  }
+  const double n = static_cast<double>(tally.frames);
+  if (options.shadowSamples)
+    std::printf("shadow pass: %.2f depth samples written per shadow-map texel (mean of %zu frames)\n",
+                tally.samplesPerTexel / n, tally.frames);
+  if (options.patchTriangles) {
+    std::string perPass;
+    for (Pass p : {Pass::Coarse, Pass::PrePass, Pass::Shadow, Pass::Shading}) {
+      const double count = tally.patchTriangles[static_cast<std::size_t>(p)] / n;
+      if (count == 0.0) continue;
+      perPass += (perPass.empty() ? "" : ", ") + std::string(toString(p)) + " " + withThousands(static_cast<std::size_t>(count + 0.5));
+    }
+    std::printf("smooth patches (--tess %s, %d per pass): triangles per frame %s\n",
+                toString(renderer.settings().tessellation).c_str(), renderer.patchCount(),
+                perPass.empty() ? "none" : perPass.c_str());
+  }
+  const int layers = options.fit.partitions;
+  const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
+  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
+              "mean %.1f ms/frame render%s%s%s, %.1f ms/frame readback + PNG\n",
+              tally.frames, tally.frames == 1 ? "" : "s", scene.name.c_str(), technique.c_str(), options.filter.name().c_str(),
+              options.light.c_str(), options.width, options.height, options.shadowResolution,
+              withThousands(scene.triangleCount()).c_str(), options.out.c_str(), tally.renderMs / n,
+              gpu.empty() ? "" : " (GPU ms after frame 0: ", gpu.c_str(), gpu.empty() ? "" : ")", tally.outputMs / n);
+}
+
 int runRender(const RenderCommandOptions& options) {
   RenderSettings settings =
       options.renderSettings(options.shadowResolution, options.technique, options.filter, options.fit.partitions);
   settings.inset = options.inset;
   const std::uint64_t image = static_cast<std::uint64_t>(settings.width) * static_cast<std::uint64_t>(settings.height) * 4;
   const std::string what = std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
-                           std::to_string(settings.fit.partitions) + " x " + std::to_string(settings.fit.shadowResolution) + "^2";
+                           std::to_string(settings.fit.layerCount()) + " x " + std::to_string(settings.fit.shadowResolution) + "^2";
   requireMemory("render", rendererBytes(settings) + 3 * image, what);  // the read-back frame, its rows and the PNG
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
@@ -70,77 +159,8 @@ int runRender(const RenderCommandOptions& options) {
   renderer.timers().setEnabled(options.gpuTimes);
   renderer.setCountShadowSamples(options.shadowSamples);
   renderer.setCountPatchTriangles(options.patchTriangles);
-  std::array<double, kPassCount> patchTriangles{};  // summed over frames
-  double samplesPerTexel = 0.0;  // summed over frames
-  const double texels = static_cast<double>(settings.fit.shadowResolution) * settings.fit.shadowResolution *
-                        static_cast<double>(renderer.fitter().layerCount());
-
-  const std::vector<double> times = options.frameTimes();
-  Progress progress(static_cast<int>(times.size()));
-  double renderMs = 0.0, outputMs = 0.0;
-  std::array<double, kPassCount> gpuMs{};
-  std::array<int, kPassCount> gpuFrames{};
-  // GPU means leave out frame 0: it pays for the driver's lazy shader compiles (and llvmpipe's
-  // first query of a fresh context can report garbage).
-  auto addTimes = [&](const std::vector<PassTimes>& arrived) {
-    for (const PassTimes& t : arrived)
-      for (std::size_t p = 0; t.frame > 0 && p < kPassCount; ++p)
-        if (t.ms[p]) {
-          gpuMs[p] += *t.ms[p];
-          ++gpuFrames[p];
-        }
-  };
-  nlohmann::json frames = nlohmann::json::array();
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    renderer.render(times[i]);
-    glFinish();
-    renderMs += millisecondsSince(start);
-    const auto outputStart = std::chrono::steady_clock::now();
-    frames.push_back(layersJson(times[i], probe::readLayers(renderer.fitter())));
-    if (options.shadowSamples) samplesPerTexel += static_cast<double>(renderer.lastShadowSamples()) / texels;
-    for (std::size_t p = 0; p < kPassCount; ++p) patchTriangles[p] += static_cast<double>(renderer.patchTriangles()[p]);
-    char name[32];
-    std::snprintf(name, sizeof(name), "frame_%04zu.png", i);
-    writePng((std::filesystem::path(options.out) / name).string(), renderer.readColor());
-    outputMs += millisecondsSince(outputStart);
-    addTimes(renderer.timers().collect());
-    progress.update(static_cast<int>(i + 1));
-  }
-  addTimes(renderer.timers().drain());
-  const std::filesystem::path layersPath = std::filesystem::path(options.out) / "layers.json";
-  writeFileAtomically(layersPath.string(), nlohmann::json{{"frames", frames}}.dump(1) + "\n");
-  std::string gpu;
-  for (std::size_t p = 0; p < kPassCount; ++p) {
-    if (gpuFrames[p] == 0 || p == static_cast<std::size_t>(Pass::Animate)) continue;
-    char part[64];
-    std::snprintf(part, sizeof(part), "%s%s %.1f", gpu.empty() ? "" : ", ", toString(static_cast<Pass>(p)),
-                  gpuMs[p] / gpuFrames[p]);
-    gpu += part;
-  }
-  const double n = static_cast<double>(times.size());
-  if (options.shadowSamples)
-    std::printf("shadow pass: %.2f depth samples written per shadow-map texel (mean of %zu frames)\n",
-                samplesPerTexel / n, times.size());
-  if (options.patchTriangles) {
-    std::string perPass;
-    for (Pass p : {Pass::Coarse, Pass::PrePass, Pass::Shadow, Pass::Shading}) {
-      const double count = patchTriangles[static_cast<std::size_t>(p)] / n;
-      if (count == 0.0) continue;
-      perPass += (perPass.empty() ? "" : ", ") + std::string(toString(p)) + " " + withThousands(static_cast<std::size_t>(count + 0.5));
-    }
-    std::printf("smooth patches (--tess %s, %d per pass): triangles per frame %s\n", toString(settings.tessellation).c_str(),
-                renderer.patchCount(), perPass.empty() ? "none" : perPass.c_str());
-  }
-  const int layers = options.fit.partitions;
-  const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
-  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
-              "mean %.1f ms/frame render%s%s%s, %.1f ms/frame readback + PNG\n",
-              times.size(), times.size() == 1 ? "" : "s", scene.name.c_str(), technique.c_str(), options.filter.name().c_str(),
-              options.light.c_str(), options.width,
-              options.height, options.shadowResolution, withThousands(scene.triangleCount()).c_str(),
-              options.out.c_str(), renderMs / n, gpu.empty() ? "" : " (GPU ms after frame 0: ", gpu.c_str(),
-              gpu.empty() ? "" : ")", outputMs / n);
+  const RenderTally tally = renderFrames(renderer, options);
+  printRenderSummary(tally, renderer, scene, options);
   return kExitOk;
 }
 

@@ -17,12 +17,12 @@ std::uint64_t pixels(int width, int height) {
 
 std::uint64_t shadowSetBytes(const LightFitSettings& fit) {
   const std::uint64_t side = static_cast<std::uint64_t>(std::max(fit.shadowResolution, 0));
-  return side * side * static_cast<std::uint64_t>(std::max(fit.partitions, 1)) * 4;  // DEPTH_COMPONENT32F
+  return side * side * static_cast<std::uint64_t>(std::max(fit.layerCount(), 1)) * 4;  // DEPTH_COMPONENT32F
 }
 
 std::uint64_t coarseBytes(const LightFitSettings& fit) {
   if (fit.technique != FitTechnique::ShadowedPixels && fit.technique != FitTechnique::CountedPixels) return 0;
-  const double side = fit.shadowResolution * std::sqrt(static_cast<double>(std::max(fit.partitions, 1))) /
+  const double side = fit.shadowResolution * std::sqrt(static_cast<double>(std::max(fit.layerCount(), 1))) /
                       std::max(fit.research.coarseDivisor, 1);
   const auto texels = static_cast<std::uint64_t>(side * side);
   return texels * 4 * 4;  // S' (or the caster grid, twice as wide), its minimum and scratch maps

@@ -82,7 +82,7 @@ class Renderer {
   const std::array<std::uint64_t, kPassCount>& patchTriangles() const { return patchTriangles_; }
 
   const RenderSettings& settings() const { return settings_; }
-  bool layeredCasters() const { return settings_.casterPass == CasterDrawing::Layered && settings_.fit.partitions > 1; }
+  bool layeredCasters() const { return settings_.casterPass == CasterDrawing::Layered && settings_.fit.layerCount() > 1; }
   bool culledCasters() const { return settings_.casterPass == CasterDrawing::Culled; }
   const SceneFrame& frame() const { return frame_; }
   // The scene fit of this frame (the crops T are on the GPU: probe::readLayers(fitter()) to see them).

@@ -263,7 +263,7 @@ void Viewer::updateOverlay() {
   if (!metrics_) metrics_ = std::make_unique<MetricsPass>(*renderer_);
   if (!state_.errorRequested) {
     const PixelSamples samples = metrics_->run(false);  // no flips shown: no previous frame needed
-    overlay_.upload(state_.overlay == OverlayMode::Partition ? partitionMap(samples, state_.settings.fit.partitions)
+    overlay_.upload(state_.overlay == OverlayMode::Partition ? partitionMap(samples, state_.settings.fit.layerCount())
                                                            : texelDensityMap(samples));
     return;
   }
