@@ -14,14 +14,24 @@ std::uint64_t edgeKey(int from, int to) {
 
 }  // namespace
 
-CageTopology analyseCage(const QuadCage& cage) {
+namespace {
+
+// A vertex's number as the cage's file counts (from cage.firstNumber), for messages.
+std::string vertexNumber(const QuadCage& cage, int i) { return std::to_string(i + cage.firstNumber); }
+
+std::invalid_argument fanError(const QuadCage& cage, int v) {
+  return std::invalid_argument("vertex " + vertexNumber(cage, v) + "'s faces form more than one fan (a non-manifold vertex)");
+}
+
+using DirectedEdges = std::unordered_map<std::uint64_t, std::pair<int, int>>;
+
+// Every directed edge once: where it is (face, corner of its first vertex); faces checked.
+DirectedEdges directedEdges(const QuadCage& cage) {
   const int vertices = static_cast<int>(cage.positions.size());
-  auto number = [&cage](int i) { return std::to_string(i + cage.firstNumber); };
-  auto edgeName = [&number](int a, int b) { return "edge " + number(a) + "-" + number(b); };
   const int faces = static_cast<int>(cage.quads.size());
-  if (faces == 0) throw std::invalid_argument("the cage has no faces");
-  // Every directed edge once: where it is (face, corner of its first vertex).
-  std::unordered_map<std::uint64_t, std::pair<int, int>> directed;
+  auto number = [&cage](int i) { return vertexNumber(cage, i); };
+  auto edgeName = [&number](int a, int b) { return "edge " + number(a) + "-" + number(b); };
+  DirectedEdges directed;
   directed.reserve(static_cast<std::size_t>(4 * faces));
   for (int f = 0; f < faces; ++f) {
     const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
@@ -37,17 +47,28 @@ CageTopology analyseCage(const QuadCage& cage) {
         throw std::invalid_argument(edgeName(q[c], q[(c + 1) % 4]) +
                                     " runs the same way in two faces (inconsistent orientation or a non-manifold edge)");
   }
+  return directed;
+}
 
+// The boundary edges at each vertex (out, in) and where its outgoing one starts (face, corner).
+struct CageBoundary {
+  std::vector<std::array<int, 2>> edges;
+  std::vector<std::pair<int, int>> start;
+};
+
+// The faces across every edge, the valences and the boundary neighbours.
+CageTopology linkFaces(const QuadCage& cage, const DirectedEdges& directed, CageBoundary& boundary) {
+  const int vertices = static_cast<int>(cage.positions.size());
+  const int faces = static_cast<int>(cage.quads.size());
   CageTopology t;
   t.across.assign(static_cast<std::size_t>(faces), {});
   t.acrossCorner.assign(static_cast<std::size_t>(faces), {});
   t.valence.assign(static_cast<std::size_t>(vertices), 0);
   t.boundaryNeighbours.assign(static_cast<std::size_t>(vertices), {-1, -1});
-  std::vector<std::array<int, 2>> boundaryEdges(static_cast<std::size_t>(vertices), {0, 0});  // out, in
-  std::vector<std::pair<int, int>> boundaryStart(static_cast<std::size_t>(vertices), {-1, -1});  // face, corner
-  auto fanError = [&number](int v) {
-    return std::invalid_argument("vertex " + number(v) + "'s faces form more than one fan (a non-manifold vertex)");
-  };
+  std::vector<std::array<int, 2>>& boundaryEdges = boundary.edges;
+  std::vector<std::pair<int, int>>& boundaryStart = boundary.start;
+  boundaryEdges.assign(static_cast<std::size_t>(vertices), {0, 0});
+  boundaryStart.assign(static_cast<std::size_t>(vertices), {-1, -1});
   for (int f = 0; f < faces; ++f) {
     const std::array<int, 4>& q = cage.quads[static_cast<std::size_t>(f)];
     for (int c = 0; c < 4; ++c) {
@@ -58,7 +79,7 @@ CageTopology analyseCage(const QuadCage& cage) {
       if (other == directed.end()) {  // a boundary edge, v -> next
         t.across[fi][ci] = t.acrossCorner[fi][ci] = -1;
         if (++boundaryEdges[static_cast<std::size_t>(v)][0] > 1 || ++boundaryEdges[static_cast<std::size_t>(next)][1] > 1)
-          throw fanError(boundaryEdges[static_cast<std::size_t>(v)][0] > 1 ? v : next);
+          throw fanError(cage, boundaryEdges[static_cast<std::size_t>(v)][0] > 1 ? v : next);
         t.boundaryNeighbours[static_cast<std::size_t>(v)][0] = next;
         t.boundaryNeighbours[static_cast<std::size_t>(next)][1] = v;
         boundaryStart[static_cast<std::size_t>(v)] = {f, c};
@@ -69,9 +90,17 @@ CageTopology analyseCage(const QuadCage& cage) {
       t.acrossCorner[fi][ci] = (cornerOfNext + 1) % 4;  // v in g
     }
   }
-  // Every vertex's faces are one fan: around an interior vertex, walking across the edges returns
+  return t;
+}
+
+// Every vertex's faces are one fan: around an interior vertex, walking across the edges returns
   // after all of them; at a boundary vertex, the walk from its outgoing boundary edge across the
   // edges into it reaches its incoming boundary edge after all of them.
+void requireOneFanPerVertex(const QuadCage& cage, const CageTopology& t, const CageBoundary& cageBoundary) {
+  const int vertices = static_cast<int>(cage.positions.size());
+  const int faces = static_cast<int>(cage.quads.size());
+  const std::vector<std::array<int, 2>>& boundaryEdges = cageBoundary.edges;
+  const std::vector<std::pair<int, int>>& boundaryStart = cageBoundary.start;
   std::vector<bool> walked(static_cast<std::size_t>(vertices), false);
   for (int f = 0; f < faces; ++f) {
     for (int c = 0; c < 4; ++c) {
@@ -79,7 +108,7 @@ CageTopology analyseCage(const QuadCage& cage) {
       const auto vi = static_cast<std::size_t>(v);
       if (walked[vi]) continue;
       walked[vi] = true;
-      if (boundaryEdges[vi][0] != boundaryEdges[vi][1]) throw fanError(v);
+      if (boundaryEdges[vi][0] != boundaryEdges[vi][1]) throw fanError(cage, v);
       const bool boundary = boundaryEdges[vi][0] == 1;
       int steps = 0, g = boundary ? boundaryStart[vi].first : f, k = boundary ? boundaryStart[vi].second : c;
       const int startFace = g, startCorner = k;
@@ -93,11 +122,22 @@ CageTopology analyseCage(const QuadCage& cage) {
         g = nextFace;
         if (g == startFace && k == startCorner) break;
       }
-      if (steps != t.valence[vi]) throw fanError(v);
+      if (steps != t.valence[vi]) throw fanError(cage, v);
     }
   }
+}
+
+}  // namespace
+
+CageTopology analyseCage(const QuadCage& cage) {
+  const int vertices = static_cast<int>(cage.positions.size());
+  if (cage.quads.empty()) throw std::invalid_argument("the cage has no faces");
+  CageBoundary boundary;
+  const CageTopology t = linkFaces(cage, directedEdges(cage), boundary);
+  requireOneFanPerVertex(cage, t, boundary);
   for (int v = 0; v < vertices; ++v)
-    if (t.valence[static_cast<std::size_t>(v)] == 0) throw std::invalid_argument("vertex " + number(v) + " is in no face");
+    if (t.valence[static_cast<std::size_t>(v)] == 0)
+      throw std::invalid_argument("vertex " + vertexNumber(cage, v) + " is in no face");
   return t;
 }
 
