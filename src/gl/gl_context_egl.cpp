@@ -137,14 +137,21 @@ bool HeadlessContext::debugByDefault() {
 #endif
 }
 
-HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
+namespace {
+
+// The EGL and GL libraries the loader needs, named when missing.
+void requireGlLibraries() {
   if (!libraryLoadable("libEGL.so.1"))
     throw ContextError(std::string("no OpenGL context: libEGL.so.1 is missing; ") + kInstallHint);
   if (!libraryLoadable("libOpenGL.so.0") && !libraryLoadable("libGL.so.1"))
     throw ContextError(
         "no OpenGL context: neither libOpenGL.so.0 nor libGL.so.1 is present; install libopengl0 "
         "(or libgl1)");
+}
 
+// The EGL display: the device platform where a hardware device is enumerated, else Mesa's
+// surfaceless one (SHADOWFIT_EGL_PLATFORM forces one); sets info.eglPlatform.
+EGLDisplay openDisplay(ContextInfo& info) {
   // Mesa's loader warnings would add lines to our one-line errors, which name the cause
   // themselves; EGL_LOG_LEVEL set by the user wins.
   setenv("EGL_LOG_LEVEL", "fatal", 0);
@@ -156,18 +163,44 @@ HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
                        " is not a platform: use device or surfaceless, or unset it");
   const bool allowDevice = forced == nullptr || std::strcmp(forced, "device") == 0;
   const bool allowSurfaceless = forced == nullptr || std::strcmp(forced, "surfaceless") == 0;
-  Impl& s = *impl_;
   std::string noDevice, noSurfaceless;
-  if (allowDevice && (s.display = openDeviceDisplay(clientExtensions, noDevice)) != EGL_NO_DISPLAY) {
-    s.info.eglPlatform = "device";
-  } else if (allowSurfaceless && (s.display = openSurfacelessDisplay(clientExtensions, noSurfaceless)) != EGL_NO_DISPLAY) {
-    s.info.eglPlatform = "surfaceless";
+  EGLDisplay display = EGL_NO_DISPLAY;
+  if (allowDevice && (display = openDeviceDisplay(clientExtensions, noDevice)) != EGL_NO_DISPLAY) {
+    info.eglPlatform = "device";
+  } else if (allowSurfaceless && (display = openSurfacelessDisplay(clientExtensions, noSurfaceless)) != EGL_NO_DISPLAY) {
+    info.eglPlatform = "surfaceless";
   } else if (!allowSurfaceless) {
     throw ContextError("no OpenGL context: SHADOWFIT_EGL_PLATFORM=device, but " + noDevice +
                        "; unset it to use Mesa's llvmpipe");
   } else {
     throw ContextError("no OpenGL context: " + noSurfaceless);
   }
+  return display;
+}
+
+// A pbuffer-capable OpenGL config, any OpenGL config, or none where the driver takes none.
+EGLConfig chooseConfig(EGLDisplay display, const char* displayExtensions, const std::string& eglVendor) {
+  EGLConfig config = nullptr;
+  EGLint configCount = 0;
+  const EGLint pbufferConfig[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint anyConfig[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  if (!eglChooseConfig(display, pbufferConfig, &config, 1, &configCount) || configCount == 0) {
+    if (!eglChooseConfig(display, anyConfig, &config, 1, &configCount) || configCount == 0) {
+      if (!hasExtension(displayExtensions, "EGL_KHR_no_config_context"))
+        throw ContextError("no OpenGL context: the EGL driver (" + eglVendor +
+                           ") has no OpenGL config; " + kInstallHint);
+      config = EGL_NO_CONFIG_KHR;
+    }
+  }
+  return config;
+}
+
+}  // namespace
+
+HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
+  requireGlLibraries();
+  Impl& s = *impl_;
+  s.display = openDisplay(s.info);
   const char* eglVendor = eglQueryString(s.display, EGL_VENDOR);
   s.info.eglVendor = eglVendor ? eglVendor : "";
 
@@ -177,18 +210,7 @@ HeadlessContext::HeadlessContext(bool debug) : impl_(std::make_unique<Impl>()) {
 
   const char* displayExtensions = eglQueryString(s.display, EGL_EXTENSIONS);
   const bool surfaceless = hasExtension(displayExtensions, "EGL_KHR_surfaceless_context");
-  EGLConfig config = nullptr;
-  EGLint configCount = 0;
-  const EGLint pbufferConfig[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-  const EGLint anyConfig[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-  if (!eglChooseConfig(s.display, pbufferConfig, &config, 1, &configCount) || configCount == 0) {
-    if (!eglChooseConfig(s.display, anyConfig, &config, 1, &configCount) || configCount == 0) {
-      if (!hasExtension(displayExtensions, "EGL_KHR_no_config_context"))
-        throw ContextError("no OpenGL context: the EGL driver (" + s.info.eglVendor +
-                           ") has no OpenGL config; " + kInstallHint);
-      config = EGL_NO_CONFIG_KHR;
-    }
-  }
+  const EGLConfig config = chooseConfig(s.display, displayExtensions, s.info.eglVendor);
 
   const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
                                       EGL_CONTEXT_MINOR_VERSION, 5,
