@@ -3,6 +3,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include <cmath>
+#include <functional>
 
 namespace shadowfit {
 namespace {
@@ -21,11 +22,8 @@ constexpr float kFlatten[kJoints] = {1.0f, 1.0f, 0.9f, 0.9f, 1.0f, 1.0f, 1.0f, 1
 
 glm::vec3 spineAt(int j) { return kScale * kSpine[j]; }
 
-}  // namespace
-
-Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
-  Character c;
-  c.name = "serpent";
+// The spine's skeleton: a chain of joints along kSpine.
+Skeleton spineSkeleton() {
   Skeleton s;
   int parent = -1;
   glm::vec3 previous(0.0f);
@@ -34,10 +32,16 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
     previous = spineAt(j);
   }
   s.finalizeBindPose();
+  return s;
+}
 
+const glm::vec3 kScales(0.25f, 0.42f, 0.16f), kBelly(0.78f, 0.72f, 0.52f);
+
+// Adds the body's rings to the mesh and returns where each starts.
+std::vector<int> addRings(Character& c) {
+  const glm::vec3 scales = kScales, belly = kBelly;
   // Rings around the spine: three per segment, each in the plane across the spine's direction
   // there, bound to the segment's joint and blended toward the next one along it.
-  const glm::vec3 scales(0.25f, 0.42f, 0.16f), belly(0.78f, 0.72f, 0.52f);
   constexpr int kPerSegment = 3;
   std::vector<int> ringStarts;
   for (int j = 0; j + 1 < kJoints; ++j)
@@ -67,6 +71,12 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
         c.mesh.vertices.push_back(v);
       }
     }
+  return ringStarts;
+}
+
+// The cage's quads: along the body between rings, and each end a centre point with a cap.
+std::vector<std::array<std::uint32_t, 4>> bodyQuads(Character& c, const std::vector<int>& ringStarts) {
+  const glm::vec3 scales = kScales;
   // Each end: a centre point and a cap of four quads over the last ring, (2 x 2 grid: the ring's
   // even points are the grid's corners).
   auto addCentre = [&](const glm::vec3& at, int joint, const glm::vec3& albedo) {
@@ -93,9 +103,11 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
     quads.push_back({tail, at(0, p + 2), at(0, p + 1), at(0, p)});
     quads.push_back({snout, at(last, p), at(last, p + 1), at(last, p + 2)});
   }
-  setControlCage(c, std::move(quads));
+  return quads;
+}
 
-  // A travelling wave down the body: the neck sways side to side, the head nods and turns.
+// A travelling wave down the body: the neck sways side to side, the head nods and turns.
+std::function<std::vector<JointPose>(double)> serpentMotion(const Skeleton& s) {
   const std::vector<JointPose> rest = s.restPose();
   auto pose = [=](double t) {
     std::vector<JointPose> p = rest;
@@ -109,6 +121,18 @@ Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
     p[kJoints - 3].rotation = aroundX(0.18f * std::sin(0.5f * w)) * p[kJoints - 3].rotation;
     return p;
   };
+  return pose;
+}
+
+}  // namespace
+
+Character makeSerpentCharacter(const glm::mat4& worldFromModel) {
+  Character c;
+  c.name = "serpent";
+  const Skeleton s = spineSkeleton();
+  const std::vector<int> ringStarts = addRings(c);
+  setControlCage(c, bodyQuads(c, ringStarts));
+  const auto pose = serpentMotion(s);
   for (const Joint& joint : s.joints()) c.jointNames.push_back(joint.name);
   c.skinMatrices = [s, pose, worldFromModel](double t) { return s.skinMatrices(pose(t), worldFromModel); };
   return c;

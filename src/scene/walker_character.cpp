@@ -33,29 +33,35 @@ void addSkinnedPart(SkinnedMesh& out, const StaticMesh& part, int joint, int par
 }
 
 
-}  // namespace
+// The walker's joints, by part.
+struct WalkerJoints {
+  int hips, spine, chest, neck, head, lArm, lFore, rArm, rFore, lThigh, lShin, lFoot, rThigh, rShin, rFoot;
+};
 
-Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double metersPerSecond) {
-  Character c;
-  c.name = "walker";
-  Skeleton s;
-  const int hips = s.addJoint("hips", -1, {0.0f, 0.95f, 0.0f});
-  const int spine = s.addJoint("spine", hips, {0.0f, 0.12f, 0.0f});
-  const int chest = s.addJoint("chest", spine, {0.0f, 0.25f, 0.0f});
-  const int neck = s.addJoint("neck", chest, {0.0f, 0.22f, 0.0f});
-  const int head = s.addJoint("head", neck, {0.0f, 0.10f, 0.0f});
-  const int lArm = s.addJoint("upper_arm.l", chest, {0.21f, 0.18f, 0.0f});
-  const int lFore = s.addJoint("forearm.l", lArm, {0.0f, -0.30f, 0.0f});
-  const int rArm = s.addJoint("upper_arm.r", chest, {-0.21f, 0.18f, 0.0f});
-  const int rFore = s.addJoint("forearm.r", rArm, {0.0f, -0.30f, 0.0f});
-  const int lThigh = s.addJoint("thigh.l", hips, {0.10f, -0.04f, 0.0f});
-  const int lShin = s.addJoint("shin.l", lThigh, {0.0f, -0.44f, 0.0f});
-  const int lFoot = s.addJoint("foot.l", lShin, {0.0f, -0.42f, 0.0f});
-  const int rThigh = s.addJoint("thigh.r", hips, {-0.10f, -0.04f, 0.0f});
-  const int rShin = s.addJoint("shin.r", rThigh, {0.0f, -0.44f, 0.0f});
-  const int rFoot = s.addJoint("foot.r", rShin, {0.0f, -0.42f, 0.0f});
+WalkerJoints addWalkerJoints(Skeleton& s) {
+  WalkerJoints w{};
+  w.hips = s.addJoint("hips", -1, {0.0f, 0.95f, 0.0f});
+  w.spine = s.addJoint("spine", w.hips, {0.0f, 0.12f, 0.0f});
+  w.chest = s.addJoint("chest", w.spine, {0.0f, 0.25f, 0.0f});
+  w.neck = s.addJoint("neck", w.chest, {0.0f, 0.22f, 0.0f});
+  w.head = s.addJoint("head", w.neck, {0.0f, 0.10f, 0.0f});
+  w.lArm = s.addJoint("upper_arm.l", w.chest, {0.21f, 0.18f, 0.0f});
+  w.lFore = s.addJoint("forearm.l", w.lArm, {0.0f, -0.30f, 0.0f});
+  w.rArm = s.addJoint("upper_arm.r", w.chest, {-0.21f, 0.18f, 0.0f});
+  w.rFore = s.addJoint("forearm.r", w.rArm, {0.0f, -0.30f, 0.0f});
+  w.lThigh = s.addJoint("thigh.l", w.hips, {0.10f, -0.04f, 0.0f});
+  w.lShin = s.addJoint("shin.l", w.lThigh, {0.0f, -0.44f, 0.0f});
+  w.lFoot = s.addJoint("foot.l", w.lShin, {0.0f, -0.42f, 0.0f});
+  w.rThigh = s.addJoint("thigh.r", w.hips, {-0.10f, -0.04f, 0.0f});
+  w.rShin = s.addJoint("shin.r", w.rThigh, {0.0f, -0.44f, 0.0f});
+  w.rFoot = s.addJoint("foot.r", w.rShin, {0.0f, -0.42f, 0.0f});
   s.finalizeBindPose();
+  return w;
+}
 
+// The body: tubes between the joints and a ball for the head, skinned to their joints.
+void addWalkerBody(Character& c, const Skeleton& s, const WalkerJoints& w) {
+  const auto [hips, spine, chest, neck, head, lArm, lFore, rArm, rFore, lThigh, lShin, lFoot, rThigh, rShin, rFoot] = w;
   // Joint positions in the bind pose (model space) to build the parts between.
   std::vector<glm::vec3> at(s.size());
   {
@@ -91,11 +97,14 @@ Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double me
     limb(foot, shin, j(foot) + glm::vec3(0, -0.01f, -0.05f), j(foot) + glm::vec3(0, -0.03f, 0.16f), 0.045f, 0.04f,
          dark, 0.0f);
   }
+}
 
-  // Walk cycle: one stride (two steps) per 1.4 m walked.
+// Walk cycle: one stride (two steps) per 1.4 m walked.
+std::function<std::vector<JointPose>(double)> walkCycle(const Skeleton& s, const WalkerJoints& w, double metersPerSecond) {
+  const auto [hips, spine, chest, neck, head, lArm, lFore, rArm, rFore, lThigh, lShin, lFoot, rThigh, rShin, rFoot] = w;
   const double strideLength = 1.4;
   const std::vector<JointPose> rest = s.restPose();
-  auto walkPose = [=](double t) {
+  return [=](double t) {
     std::vector<JointPose> pose = rest;
     const float phase = static_cast<float>(glm::two_pi<double>() * std::fmod(t * metersPerSecond / strideLength, 1.0));
     const float swing = std::sin(phase);
@@ -115,6 +124,17 @@ Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double me
     pose[rFore].rotation = aroundX(-0.35f - 0.15f * swing);
     return pose;
   };
+}
+
+}  // namespace
+
+Character makeWalkerCharacter(std::function<glm::mat4(double t)> path, double metersPerSecond) {
+  Character c;
+  c.name = "walker";
+  Skeleton s;
+  const WalkerJoints joints = addWalkerJoints(s);
+  addWalkerBody(c, s, joints);
+  const auto walkPose = walkCycle(s, joints, metersPerSecond);
   for (const Joint& joint : s.joints()) c.jointNames.push_back(joint.name);
   c.skinMatrices = [s, walkPose, path = std::move(path)](double t) { return s.skinMatrices(walkPose(t), path(t)); };
   return c;
