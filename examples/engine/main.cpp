@@ -137,14 +137,13 @@ void writePpm(const std::string& path) {
   if (!out.flush()) throw std::runtime_error("cannot write " + path);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+// --technique fit-visible|fit-shadowed, --partitions K, --filter NAME, --out DIR over the library's
+// defaults (fit-shadowed, pcf3).
+shadowfit::LightFitSettings parseOptions(int argc, char** argv, std::string& out) {
   shadowfit::LightFitSettings settings;  // the library's defaults, but for what the options say
   settings.technique = shadowfit::FitTechnique::ShadowedPixels;
   settings.shadowResolution = kResolution;
   settings.filter = *shadowfit::ShadowFilter::parse("pcf3");
-  std::string out = ".";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i], value = argv[i + 1];
     if (option == "--technique" && (value == "fit-visible" || value == "fit-shadowed"))
@@ -154,6 +153,46 @@ int main(int argc, char** argv) try {
     else if (option == "--out") out = value;
     else throw std::invalid_argument("unknown option " + option + " " + value);
   }
+  return settings;
+}
+
+// The scene's vertices in a buffer, bound as the vertex array every pass draws.
+void uploadScene(const std::vector<Vertex>& scene) {
+  GLuint vao = 0, vbo = 0;
+  glCreateBuffers(1, &vbo);
+  glNamedBufferStorage(vbo, static_cast<GLsizeiptr>(scene.size() * sizeof(Vertex)), scene.data(), 0);
+  glCreateVertexArrays(1, &vao);
+  glVertexArrayVertexBuffer(vao, 0, vbo, 0, sizeof(Vertex));
+  for (GLuint a : {0u, 1u}) {
+    glEnableVertexArrayAttrib(vao, a);
+    glVertexArrayAttribFormat(vao, a, 3, GL_FLOAT, GL_FALSE, a * sizeof(glm::vec3));
+    glVertexArrayAttribBinding(vao, a, 0);
+  }
+  glBindVertexArray(vao);
+}
+
+// The camera's depth (the pre-pass writes it, fit() reads it, shading tests against it) and colour.
+struct CameraTargets {
+  GLuint depth = 0, color = 0, depthFramebuffer = 0, colorFramebuffer = 0;
+};
+CameraTargets makeCameraTargets() {
+  CameraTargets t;
+  t.depth = depthTexture2D(kWidth, kHeight);
+  glCreateTextures(GL_TEXTURE_2D, 1, &t.color);
+  glTextureStorage2D(t.color, 1, GL_RGBA8, kWidth, kHeight);
+  glCreateFramebuffers(1, &t.depthFramebuffer);
+  glNamedFramebufferTexture(t.depthFramebuffer, GL_DEPTH_ATTACHMENT, t.depth, 0);
+  glCreateFramebuffers(1, &t.colorFramebuffer);
+  glNamedFramebufferTexture(t.colorFramebuffer, GL_COLOR_ATTACHMENT0, t.color, 0);
+  glNamedFramebufferTexture(t.colorFramebuffer, GL_DEPTH_ATTACHMENT, t.depth, 0);
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string out = ".";
+  const shadowfit::LightFitSettings settings = parseOptions(argc, argv, out);
   makeContext();
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // the library's clip-space convention
 
@@ -170,17 +209,7 @@ int main(int argc, char** argv) try {
   shadowfit::Light sun;
   sun.wsDirection = glm::normalize(glm::vec3(0.35f, -1.0f, 0.25f));
 
-  GLuint vao = 0, vbo = 0;
-  glCreateBuffers(1, &vbo);
-  glNamedBufferStorage(vbo, static_cast<GLsizeiptr>(scene.size() * sizeof(Vertex)), scene.data(), 0);
-  glCreateVertexArrays(1, &vao);
-  glVertexArrayVertexBuffer(vao, 0, vbo, 0, sizeof(Vertex));
-  for (GLuint a : {0u, 1u}) {
-    glEnableVertexArrayAttrib(vao, a);
-    glVertexArrayAttribFormat(vao, a, 3, GL_FLOAT, GL_FALSE, a * sizeof(glm::vec3));
-    glVertexArrayAttribBinding(vao, a, 0);
-  }
-  glBindVertexArray(vao);
+  uploadScene(scene);
   const auto draw = [&] { glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.size())); };
 
   // The library: one fitter, which owns the shadow-map set, S' and the lookup's samplers; the
@@ -189,15 +218,7 @@ int main(int argc, char** argv) try {
   const GLuint depthProgram = buildProgram(fitter, "depth.vert", "depth.frag");
   const GLuint casterProgram = buildProgram(fitter, "caster.vert", "caster.frag");
   const GLuint shadeProgram = buildProgram(fitter, "shade.vert", "shade.frag");
-  const GLuint cameraDepth = depthTexture2D(kWidth, kHeight);
-  GLuint color = 0, depthFramebuffer = 0, colorFramebuffer = 0;
-  glCreateTextures(GL_TEXTURE_2D, 1, &color);
-  glTextureStorage2D(color, 1, GL_RGBA8, kWidth, kHeight);
-  glCreateFramebuffers(1, &depthFramebuffer);
-  glNamedFramebufferTexture(depthFramebuffer, GL_DEPTH_ATTACHMENT, cameraDepth, 0);
-  glCreateFramebuffers(1, &colorFramebuffer);
-  glNamedFramebufferTexture(colorFramebuffer, GL_COLOR_ATTACHMENT0, color, 0);
-  glNamedFramebufferTexture(colorFramebuffer, GL_DEPTH_ATTACHMENT, cameraDepth, 0);
+  const CameraTargets camera = makeCameraTargets();
   const auto drawCasters = [&](int layer) {
     glUseProgram(casterProgram);
     glProgramUniform1i(casterProgram, 1, layer);
@@ -213,7 +234,7 @@ int main(int argc, char** argv) try {
     drawCasters(pass.layer);
   }
   // 3. The camera's depth, then the reduction and the crop on the GPU (nothing read back).
-  glBindFramebuffer(GL_FRAMEBUFFER, depthFramebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, camera.depthFramebuffer);
   glViewport(0, 0, kWidth, kHeight);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -221,7 +242,7 @@ int main(int argc, char** argv) try {
   glUseProgram(depthProgram);
   glProgramUniformMatrix4fv(depthProgram, 0, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   draw();
-  fitter.fit(cameraDepth, kWidth, kHeight);
+  fitter.fit(camera.depth, kWidth, kHeight);
   // 4. The shadow pass: every layer of the set through its crop.
   for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Shadow)) {
     pass.bind();
@@ -229,7 +250,7 @@ int main(int argc, char** argv) try {
   }
   glDisable(GL_DEPTH_CLAMP);
   // 5. Shading: the lookup's state bound, shadowfitVisibility() in the fragment shader.
-  glBindFramebuffer(GL_FRAMEBUFFER, colorFramebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, camera.colorFramebuffer);
   glViewport(0, 0, kWidth, kHeight);
   const float sky[4] = {0.5f, 0.62f, 0.8f, 1.0f};
   glClearBufferfv(GL_COLOR, 0, sky);
