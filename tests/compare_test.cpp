@@ -220,6 +220,33 @@ TEST(Compare, ARerunClearsTheEarlierRunsFiles) {
   EXPECT_TRUE(std::filesystem::exists(foreign + "/metrics.json"));
 }
 
+// A metrics.json is data, not orders: a rerun removes only names compare writes, inside --out.
+// Image paths that climb out (or are absolute) delete nothing; a technique name that is no entry
+// (".." would name the folder above) makes the file foreign: refused, nothing removed.
+TEST(Compare, ARerunNeverDeletesOutsideItsOutputFolder) {
+  const std::string root = test::makeTempFolder("compare-hostile");
+  const std::string out = root + "/out", victim = root + "/victim.txt", absoluteVictim = root + "/absolute.png";
+  std::filesystem::create_directories(out + "/basic-256");
+  for (const std::string& file : {victim, absoluteVictim, root + "/frame.png", out + "/basic-256/notes.txt"})
+    std::ofstream(file) << "keep me\n";
+  std::ofstream(out + "/metrics.json")
+      << R"({"techniques": [{"name": "basic@256", "images": {"frame": "../victim.txt", "crop": ")" << absoluteVictim
+      << R"(", "error": "basic-256/notes.txt"}}]})";
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "96x54", "--techniques", "basic@256", "--out", out});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(victim));
+  EXPECT_TRUE(std::filesystem::exists(absoluteVictim));
+  EXPECT_TRUE(std::filesystem::exists(out + "/basic-256/notes.txt")) << "not a name compare writes";
+  EXPECT_TRUE(std::filesystem::exists(out + "/basic-256/frame.png"));
+
+  std::ofstream(out + "/metrics.json") << R"({"techniques": [{"name": "..", "images": {}}]})";
+  const test::CommandResult dots = test::runShadowfit({"compare", "--size", "96x54", "--techniques", "basic@256", "--out", out});
+  EXPECT_EQ(dots.exitCode, 1) << dots.err;
+  EXPECT_NE(dots.err.find("did not write"), std::string::npos) << dots.err;
+  EXPECT_TRUE(std::filesystem::exists(root + "/frame.png")) << "the folder above --out was cleared";
+  EXPECT_TRUE(std::filesystem::exists(out + "/basic-256/frame.png")) << "a refused run removed files";
+}
+
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
   for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", "",
                            "basic@1024+snap+snap", "basic@1024+wobbly", "basic@1024/point,basic@1024", "basic@01024"}) {

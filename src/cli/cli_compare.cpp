@@ -258,32 +258,42 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
   writeStrip((std::filesystem::path(out) / kStripPng).string(), names, panels);
 }
 
-// A rerun into the same folder: the files an earlier compare wrote there (named by its
-// metrics.json) go first, so the folder never mixes two runs. A metrics.json that is not one of
-// ours is left alone, and the run refused.
+// A rerun into the same folder: the files an earlier compare wrote there go first, so the folder
+// never mixes two runs. Only names compare itself writes are removed, inside --out: its own top-level
+// files, and in each technique's folder (named from the earlier metrics.json's technique names, each
+// of which must parse as a technique entry) its own image names. Paths the file holds are never
+// used: a metrics.json naming "../victim.txt" deletes nothing outside --out. A metrics.json that is
+// not one of ours is left alone, and the run refused, before anything is removed.
 void clearEarlierRun(const std::string& folder) {
   const std::filesystem::path out(folder);
   const std::filesystem::path metrics = out / "metrics.json";
   std::error_code error;
   if (!std::filesystem::exists(metrics, error)) return;
-  nlohmann::json earlier;
+  std::vector<std::string> techniqueFolders;
   try {
     std::ifstream in(metrics);
-    earlier = nlohmann::json::parse(in);
+    const nlohmann::json earlier = nlohmann::json::parse(in);
     for (const nlohmann::json& t : earlier.at("techniques")) {
-      std::filesystem::path techniqueFolder;
-      for (const auto& [kind, file] : t.at("images").items()) {
-        const std::filesystem::path image = out / file.get<std::string>();
-        techniqueFolder = image.parent_path();
-        std::filesystem::remove(image, error);
-      }
-      if (!techniqueFolder.empty() && std::filesystem::is_empty(techniqueFolder, error))
-        std::filesystem::remove(techniqueFolder, error);
+      const std::string name = t.at("name").get<std::string>();
+      if (parseTechniqueList(name).size() != 1) throw std::invalid_argument("not one technique entry");
+      techniqueFolders.push_back(folderName(name));
     }
   } catch (const std::exception&) {
     throw CommandError("'" + folder + "' holds a metrics.json that compare did not write; choose another --out");
   }
-  for (const char* file : {"metrics.json", "report.html", kStripPng}) std::filesystem::remove(out / file, error);
+  // A plain file or a link (removing a link leaves its target alone), never a folder.
+  auto removeFile = [&error](const std::filesystem::path& path) {
+    const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
+    if (std::filesystem::is_regular_file(status) || std::filesystem::is_symlink(status)) std::filesystem::remove(path, error);
+  };
+  for (const std::string& name : techniqueFolders) {
+    const std::filesystem::path techniqueFolder = out / name;
+    if (!std::filesystem::is_directory(std::filesystem::symlink_status(techniqueFolder, error))) continue;
+    for (const char* file : {kFramePng, kCropPng, kErrorPng, kTexelsPng, kLayersPng, kAnimationWebp})
+      removeFile(techniqueFolder / file);
+    if (std::filesystem::is_empty(techniqueFolder, error)) std::filesystem::remove(techniqueFolder, error);
+  }
+  for (const char* file : {"metrics.json", "report.html", kStripPng}) removeFile(out / file);
 }
 
 int runCompare(const CompareCommandOptions& options) {
