@@ -247,6 +247,27 @@ TEST(Compare, ARerunNeverDeletesOutsideItsOutputFolder) {
   EXPECT_TRUE(std::filesystem::exists(out + "/basic-256/frame.png")) << "a refused run removed files";
 }
 
+// A camera that sees no receiver (looking up into the sky) measures nothing: not a perfect score.
+// The outputs are written, flagged, and the exit status (3) tells it from success.
+TEST(Compare, TooFewReceiversAreFlaggedNotAPerfectScore) {
+  const std::string out = test::makeTempFolder("compare-empty");
+  const test::CommandResult r = test::runShadowfit({"compare", "--size", "96x54", "--camera", "0,500,0:0,600,0.1",
+                                                    "--techniques", "basic@256,fit-shadowed@256", "--out", out});
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("only 0 receivers"), std::string::npos) << r.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j.at("too_few_receivers").get<bool>());
+  EXPECT_EQ(j.at("min_receivers").get<long>(), 6);  // 0.1% of 96 x 54, rounded up
+  for (const nlohmann::json& t : j.at("techniques")) EXPECT_EQ(t.at("receivers").get<long>(), 0);
+  // An ordinary run carries the minimum and no flag.
+  std::ifstream ordinary(compareFolder() + "/metrics.json");
+  const nlohmann::json k = nlohmann::json::parse(ordinary);
+  EXPECT_FALSE(k.contains("too_few_receivers"));
+  EXPECT_LT(k.at("min_receivers").get<long>(), k["techniques"][0].at("receivers").get<long>());
+}
+
 TEST(Compare, BadTechniqueListsExitTwoNamingTheEntry) {
   for (const char* list : {"basic@7", "fancy@1024", "basic@1024/pcf99", "basic", "basic@1024,basic@1024", "",
                            "basic@1024+snap+snap", "basic@1024+wobbly", "basic@1024/point,basic@1024", "basic@01024"}) {

@@ -18,6 +18,7 @@ namespace shadowfit::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;  // the command could not do its job (no GL context, unwritable output)
 constexpr int kExitUsage = 2;    // bad command line
+constexpr int kExitTooFewReceivers = 3;  // compare: written, but the metrics rest on too few receivers
 
 // Thrown by a command for a failure that should end it with one line and exit code 1.
 class CommandError : public std::runtime_error {

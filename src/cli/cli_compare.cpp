@@ -315,10 +315,20 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((out / "metrics.json").string(), m.results);
   writeHtmlReport((out / "report.html").string(), m.results);
   printCompareTable(stdout, m.results, (out / "report.html").string());
-  if (!m.results.partial) return kExitOk;
-  printError("interrupted: wrote the " + std::to_string(m.results.frameTimes.size()) +
-             " frames measured so far (metrics.json \"partial\": true)");
-  return kExitInterrupted;
+  if (m.results.partial) {
+    printError("interrupted: wrote the " + std::to_string(m.results.frameTimes.size()) +
+               " frames measured so far (metrics.json \"partial\": true)");
+    return kExitInterrupted;
+  }
+  if (m.results.tooFewReceivers()) {
+    const ShadowMetrics& seen = m.results.techniques.front().average;
+    printError("only " + std::to_string(seen.receivers) + " receivers over " + std::to_string(m.results.frameTimes.size()) +
+               " frame(s), under the " + std::to_string(m.results.minimumReceivers()) +
+               " (0.1% of the pixels) a measurement needs: its 0% mismatch measures nothing (does the camera see the "
+               "scene?); metrics.json \"too_few_receivers\": true");
+    return kExitTooFewReceivers;
+  }
+  return kExitOk;
 }
 
 }  // namespace

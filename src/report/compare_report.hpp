@@ -49,7 +49,17 @@ struct CompareResults {
   std::size_t stretchFirst = 0, stretchLast = 0;
   double truthMsPerFrame = 0.0;
   std::vector<TechniqueResult> techniques;
+
+  // The fewest receivers a measurement may rest on: kMinReceiverShare of the pixels measured.
+  std::int64_t minimumReceivers() const;
+  // Whether the techniques' receivers (the same for all: one camera) fall short of it.
+  bool tooFewReceivers() const;
 };
+
+// Below this share of the measured pixels (width x height x frames), a run's metrics rest on too
+// few receivers to mean anything (the camera looks away from the scene, or the scene is a speck):
+// compare warns, flags metrics.json and exits kExitTooFewReceivers.
+inline constexpr double kMinReceiverShare = 0.001;
 
 // File names inside each technique's image folder.
 inline constexpr const char* kFramePng = "frame.png";

@@ -5,6 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 
 namespace shadowfit {
 namespace {
@@ -34,6 +37,15 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
 
 }  // namespace
 
+std::int64_t CompareResults::minimumReceivers() const {
+  const double pixels = static_cast<double>(width) * static_cast<double>(height) * static_cast<double>(frameTimes.size());
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(kMinReceiverShare * pixels)));
+}
+
+bool CompareResults::tooFewReceivers() const {
+  return !techniques.empty() && techniques.front().average.receivers < minimumReceivers();
+}
+
 void writeMetricsJson(const std::string& path, const CompareResults& results) {
   nlohmann::ordered_json root;
   root["scene"] = results.scene;
@@ -41,6 +53,8 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["size"] = {results.width, results.height};
   root["frames"] = results.frameTimes.size();
   if (results.partial) root["partial"] = true;
+  root["min_receivers"] = results.minimumReceivers();
+  if (results.tooFewReceivers()) root["too_few_receivers"] = true;
   root["frame_times"] = results.frameTimes;
   root["report_frame"] = results.reportFrame;
   root["stretch_frames"] = {results.stretchFirst, results.stretchLast};
