@@ -79,6 +79,16 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"render", "--tess", "pixel:9"}, "--tess"},
       {{"render", "--tess", "pixel:nan"}, "--tess"},
       {{"view", "--tess", "smooth"}, "--tess"},
+      // A point light's faces are not culled, and look up nothing outside themselves.
+      {{"render", "--light", "point", "--caster-pass", "culled"}, "--caster-pass"},
+      {{"compare", "--light", "point", "--techniques", "basic@512+culled"}, "'basic@512+culled': +culled"},
+      {{"compare", "--light", "point", "--caster-pass", "culled"}, "--caster-pass"},
+      {{"render", "--light", "point", "--technique", "fit-shadowed", "--outside", "coarse"}, "outside its faces"},
+      // An empty path names nothing to write.
+      {{"render", "--out", ""}, "--out"},
+      {{"compare", "--out", ""}, "--out"},
+      {{"export", "--out", ""}, "--out"},
+      {{"bench", "--json", ""}, "--json"},
   };
   // Every floating-point option refuses NaN and infinities (CLI::Range let NaN through).
   const std::vector<std::pair<std::string, std::vector<std::string>>> floats = {

@@ -441,7 +441,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
   command->add_option("--warmup", options->warmup, "Frames rendered before timing starts")
       ->check(integerRange(0, 1000))
       ->capture_default_str();
-  command->add_option("--json", options->json, "Write the results as JSON to this file");
+  command->add_option("--json", options->json, "Write the results as JSON to this file")->check(nonEmptyPath());
   command->add_option("--sweep", options->sweep,
                       "Scale one dimension: triangles (copies 1..22: ~50k to ~1M), size (720p, 1080p, 2160p) or "
                       "shadow-res (1024^2..8192^2); writes JSON (--json, default out/bench/sweep_KIND.json) and an "
@@ -449,7 +449,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
       ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
   command->parse_complete_callback([options]() {
     if (options->table.empty())
-      checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType());
+      checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType(),
+                          options->casterPass);
   });
   return [options]() { return runBench(*options); };
 }

@@ -163,6 +163,8 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
     if (const std::optional<OptionProblem> p =
             servingProblem(options.fit, technique, options.fit.partitions, options.lightType()))
       throw CLI::ValidationError(p->option, p->message);
+    if (const std::string p = casterDrawingProblem(options.lightType(), options.casterPass); !p.empty())
+      throw CLI::ValidationError("--caster-pass", p);
   });
 }
 
@@ -194,8 +196,19 @@ CLI::Option* addShadowResOption(CLI::App& command, int& resolution) {
       ->capture_default_str();
 }
 
+CLI::Validator nonEmptyPath() {
+  return CLI::Validator([](const std::string& value) { return value.empty() ? std::string("must name a path, not \"\"") : std::string(); },
+                        "PATH");
+}
+
 void addOutOption(CLI::App& command, std::string& out) {
-  command.add_option("--out", out, "Output folder")->capture_default_str();
+  command.add_option("--out", out, "Output folder")->check(nonEmptyPath())->capture_default_str();
+}
+
+std::string casterDrawingProblem(LightType light, CasterDrawing drawing) {
+  if (light == LightType::Point && drawing == CasterDrawing::Culled)
+    return "culled serves the sun and the spot; a point light draws per-layer or layered";
+  return {};
 }
 
 Progress::Progress(int total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}

@@ -78,6 +78,10 @@ struct OptionProblem {
   std::string option;  // e.g. "--partitions", "--reduce"
   std::string message;
 };
+// Why `drawing` cannot cast for `light` (a point light's faces are not culled), or empty.
+std::string casterDrawingProblem(LightType light, CasterDrawing drawing);
+// Refuses an empty path ("") with a message naming the option.
+CLI::Validator nonEmptyPath();
 std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.

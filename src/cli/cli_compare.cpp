@@ -357,7 +357,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
-                        options->fit, options->lightType());
+                        options->fit, options->lightType(), options->casterPass);
   });
   addOutOption(*command, options->out);
   return [options]() {

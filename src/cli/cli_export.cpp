@@ -27,7 +27,7 @@ CommandRunner addExportCommand(CLI::App& app) {
       ->check(finiteRange(0.0, 3600.0))
       ->capture_default_str();
   command->add_option("--fps", o->gltf.fps, "Animation keys per second")->check(finiteRange(1.0, 240.0))->capture_default_str();
-  command->add_option("--out", o->out, "Output .glb file")->capture_default_str();
+  command->add_option("--out", o->out, "Output .glb file")->check(nonEmptyPath())->capture_default_str();
   command
       ->add_option_function<std::string>(
           "--what", [o](const std::string& v) { o->gltf.charactersOnly = v == "characters"; },

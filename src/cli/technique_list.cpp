@@ -86,10 +86,15 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   return specs;
 }
 
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light) {
-  for (const TechniqueSpec& spec : specs)
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
+                         CasterDrawing casterPass) {
+  for (const TechniqueSpec& spec : specs) {
     if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
+    if (const std::string p = casterDrawingProblem(light, spec.casterPass.value_or(casterPass)); !p.empty())
+      throw spec.casterPass ? CLI::ValidationError("--techniques", "'" + spec.name + "': +" + p)
+                            : CLI::ValidationError("--caster-pass", p);
+  }
 }
 
 std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light) {

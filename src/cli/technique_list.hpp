@@ -17,7 +17,9 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 
 // Throws CLI::ValidationError (a usage error) naming the entry when a spec cannot be served
 // under the command's fitting settings `fit` (servingProblem: the core's rules).
-void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light);
+// ... or, with `casterPass` the command's --caster-pass, a spec's caster drawing.
+void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
+                         CasterDrawing casterPass);
 
 // The specs as `light` serves them: a point light's sets are its six faces (K = 6).
 std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light);

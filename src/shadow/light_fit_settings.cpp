@@ -26,7 +26,7 @@ std::optional<SettingsProblem> pointLightProblem(const LightFitSettings& s) {
     return problem("research.source", "a point light's faces reduce the camera depth (ControlSource::CameraDepth)");
   if (r.reduction == Reduction::Cpu) return problem("research.reduction", "a point light's faces are reduced on the GPU");
   if (r.outside == OutsideFit::CoarseMap)
-    return problem("research.outside", "a point light's lookups outside its faces count as lit (OutsideFit::Lit)");
+    return problem("research.outside", "a point light's lookups outside its faces count as lit (the S' fallback serves the sun and the spot)");
   return std::nullopt;
 }
 
