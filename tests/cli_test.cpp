@@ -84,6 +84,8 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"compare", "--light", "point", "--techniques", "basic@512+culled"}, "'basic@512+culled': +culled"},
       {{"compare", "--light", "point", "--caster-pass", "culled"}, "--caster-pass"},
       {{"render", "--light", "point", "--technique", "fit-shadowed", "--outside", "coarse"}, "outside its faces"},
+      {{"render", "--camera", "1e30,0,0:0,0,0"}, "within +-1e6"},
+      {{"render", "--frames", "1", "--frames", "2"}, "--frames: given more than once"},
       // An empty path names nothing to write.
       {{"render", "--out", ""}, "--out"},
       {{"compare", "--out", ""}, "--out"},

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <set>
 #include <map>
+#include <regex>
 #include <sstream>
 
 namespace shadowfit {
@@ -333,7 +334,14 @@ json parseSceneJson(const std::string& path) {
       return true;
     });
   } catch (const json::exception& e) {
-    throw AssetError(path + ": not valid JSON: " + e.what());
+    // nlohmann's "[json.exception.parse_error.101] parse error at line L, column C: WHAT" as
+    // "FILE line L column C: WHAT".
+    static const std::regex located(R"(^\[json\.exception\.[a-z_]+\.\d+\] parse error at line (\d+), column (\d+): (.*)$)");
+    std::smatch m;
+    const std::string what = e.what();
+    if (std::regex_match(what, m, located))
+      throw AssetError(path + " line " + m[1].str() + " column " + m[2].str() + ": not valid JSON: " + m[3].str());
+    throw AssetError(path + ": not valid JSON: " + what);
   } catch (const AssetError& e) {
     throw AssetError(path + ": " + e.what());
   }
@@ -359,6 +367,9 @@ void addSceneModels(const json& models, const std::filesystem::path& folder, con
     if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
       throw AssetError(problem);
     const std::filesystem::path resolved = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : folder / file;
+    std::error_code error;
+    if (std::filesystem::is_directory(resolved, error))
+      throw AssetError(model.field("file") + " names a folder ('" + file + "'), not a .gltf, .glb or .obj file");
     addModel(scene, out, resolved.lexically_normal().string(), import, documents);
   }
 }

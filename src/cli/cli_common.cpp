@@ -295,15 +295,19 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
             static const std::regex pattern(R"(([^,:]+),([^,:]+),([^,:]+):([^,:]+),([^,:]+),([^,:]+))");
             std::smatch m;
             CameraPose pose;
+            bool inRange = true;
             try {
               if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
               for (int k = 0; k < 3; ++k) {
                 pose.wsEye[k] = parseFiniteFloat(m[k + 1]);
                 pose.wsTarget[k] = parseFiniteFloat(m[k + 4]);
+                inRange = inRange && std::abs(pose.wsEye[k]) <= 1e6f && std::abs(pose.wsTarget[k]) <= 1e6f;
               }
             } catch (const std::exception&) {
               throw CLI::ValidationError("--camera", "expected EX,EY,EZ:TX,TY,TZ (eye and target), got '" + value + "'");
             }
+            if (!inRange)
+              throw CLI::ValidationError("--camera", "every coordinate must lie within +-1e6, got '" + value + "'");
             if (!(glm::length(glm::dvec3(pose.wsTarget) - glm::dvec3(pose.wsEye)) >= 1e-6))
               throw CLI::ValidationError("--camera", "eye and target must differ, got '" + value + "'");
             o.camera = pose;

@@ -43,7 +43,11 @@ int runMain(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     std::string command = "shadowfit";
     for (const CLI::App* sub : app.get_subcommands()) command += " " + sub->get_name();
-    printError(std::string(e.what()) + " (see '" + command + " --help')");
+    // CLI11 words a repeated option as a count ("At Most 1 required but received 2").
+    std::string message = e.what();
+    if (const std::size_t at = message.find("At Most 1 required but received"); at != std::string::npos)
+      message = message.substr(0, at) + "given more than once";
+    printError(message + " (see '" + command + " --help')");
     return kExitUsage;
   }
 
