@@ -16,7 +16,7 @@
 /// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
 #pragma once
 
-#include <shadowfit/light_fitter.hpp>
+#include <shadowfit/light_fit_settings.hpp>
 
 #include <optional>
 #include <string>

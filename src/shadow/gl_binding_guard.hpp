@@ -3,7 +3,7 @@
 // lists what that is). The queries are glGet* of client-visible state: no GPU round trip.
 #pragma once
 
-#include <shadowfit/light_fitter.hpp>
+#include <shadowfit/light_fit_settings.hpp>
 
 #include <epoxy/gl.h>
 
