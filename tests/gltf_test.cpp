@@ -466,6 +466,28 @@ TEST(SceneFile, ErrorsNameTheFileAndTheField) {
   }
 }
 
+// A model's animation by index, as the README allows: a number or its digits; a bad one is named.
+TEST(SceneFile, AModelsAnimationIsChosenByNameOrIndex) {
+  const std::string folder = test::makeTempFolder("scene-file-animation");
+  test::skinnedStrip().writeGlb(folder + "/strip.glb");
+  const std::vector<std::pair<std::string, std::string>> good = {{"1", "slide"}, {"\"1\"", "slide"}, {"\"cubic\"", "cubic"}};
+  for (const auto& [animation, name] : good) {
+    std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "strip.glb", "animation": )" << animation << "}]}";
+    const test::CommandResult r =
+        test::runShadowfit({"info", "--scene", folder + "/scene.json"}, {"env", "SHADOWFIT_LOG=info"});
+    EXPECT_EQ(r.exitCode, 0) << animation << ": " << r.err;
+    EXPECT_NE(r.err.find("animation '" + name + "'"), std::string::npos) << animation << ": " << r.err;
+  }
+  std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "strip.glb", "animation": 99}]})";
+  const test::CommandResult past = test::runShadowfit({"info", "--scene", folder + "/scene.json"});
+  EXPECT_EQ(past.exitCode, 1);
+  EXPECT_NE(past.err.find("no animation '99'; the file has 0 'bend', 1 'slide', 2 'cubic'"), std::string::npos) << past.err;
+  std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "strip.glb", "animation": -1}]})";
+  const test::CommandResult r = test::runShadowfit({"info", "--scene", folder + "/scene.json"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("models[0].animation must be a name, \"none\" or an index"), std::string::npos) << r.err;
+}
+
 TEST(SceneFile, InfoDescribesALoadedScene) {
   const std::string folder = test::makeTempFolder("scene-info");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");

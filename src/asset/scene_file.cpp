@@ -347,6 +347,15 @@ json parseSceneJson(const std::string& path) {
   }
 }
 
+// A model's "animation": a name, "none", or an index (as a number or its digits).
+std::string animationChoice(const Fields& model, const std::string& fallback) {
+  if (model.has("animation") && model.at("animation").is_number_unsigned())
+    return std::to_string(model.at("animation").get<std::uint64_t>());
+  if (model.has("animation") && !model.at("animation").is_string())
+    throw AssetError(model.field("animation") + " must be a name, \"none\" or an index (a whole number from 0)");
+  return model.string("animation", fallback);
+}
+
 // The file's models, placed around the scene's world origin (set here from them).
 void addSceneModels(const json& models, const std::filesystem::path& folder, const SceneFileOptions& options,
                     LoadedSceneFile& out, DocumentCache& documents) {
@@ -362,7 +371,7 @@ void addSceneModels(const json& models, const std::filesystem::path& folder, con
     if (file.empty()) throw AssetError(model.field("file") + " must name a .gltf, .glb or .obj file");
     GltfImportOptions import;
     import.placement = modelPlacement(model, scene.worldOrigin);
-    import.animation = model.string("animation", options.animation);
+    import.animation = animationChoice(model, options.animation);
     import.label = std::filesystem::path(file).stem().string();
     if (const std::string problem = outsidePathProblem(file, model.field("file"), options.allowOutsidePaths); !problem.empty())
       throw AssetError(problem);
