@@ -381,6 +381,26 @@ TEST(SceneFile, AFarSceneMeasuresAsTheSameSceneAtTheOrigin) {
   }
 }
 
+// --camera, like --light-pos, is read in the scene's own coordinates, whatever re-basing did: the
+// same view of a scene a million units out measures as it does at the origin.
+TEST(SceneFile, AFixedCameraIsReadInTheScenesCoordinates) {
+  const std::string folder = test::makeTempFolder("scene-far-camera");
+  ASSERT_EQ(test::runShadowfit({"export", "--scene", "default", "--out", folder + "/default.glb"}).exitCode, 0);
+  std::ofstream(folder + "/near.json") << R"({"models": [{"file": "default.glb"}]})";
+  std::ofstream(folder + "/far.json") << R"({"models": [{"file": "default.glb", "translation": [999990, 0, 0]}]})";
+  auto measure = [&](const std::string& scene, const std::string& camera) {
+    const std::string out = folder + "/" + scene;
+    const test::CommandResult r = test::runShadowfit({"compare", "--scene", folder + "/" + scene + ".json", "--camera", camera,
+                                                      "--size", "160x90", "--techniques", "basic@1024", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out + "/metrics.json");
+    return nlohmann::json::parse(in)["techniques"][0];
+  };
+  const nlohmann::json near = measure("near", "6,4,9:0,1,0"), far = measure("far", "999996,4,9:999990,1,0");
+  EXPECT_GT(near.at("receivers").get<long>(), 5000);
+  EXPECT_NEAR(far.at("receivers").get<double>(), near.at("receivers").get<double>(), 0.01 * near.at("receivers").get<double>());
+}
+
 // A model whose own node sits a million units out is re-based too.
 TEST(SceneFile, GeometryFarInsideAModelIsRebased) {
   const std::string folder = test::makeTempFolder("model-far");

@@ -23,6 +23,13 @@ namespace {
 
 constexpr int kMaxImageSide = 16384;
 
+double parseFiniteDouble(const std::string& text) {
+  std::size_t used = 0;
+  const double v = std::stod(text, &used);
+  if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+  return v;
+}
+
 float parseFiniteFloat(const std::string& text) {
   std::size_t used = 0;
   const float v = std::stof(text, &used);
@@ -129,7 +136,12 @@ Scene SceneOptions::makeScene() const {
     built = makeBuiltinScene(scene, sceneOptions);
     if (!built) throw CommandError("unknown scene '" + scene + "'");
   }
-  if (camera) built->cameraPath = CameraPath({CameraKey{0.0, *camera}});
+  if (camera) {  // in the scene's coordinates, as --light-pos: moved with the scene's re-basing
+    CameraPose pose;
+    pose.wsEye = glm::vec3(camera->first - built->worldOrigin);
+    pose.wsTarget = glm::vec3(camera->second - built->worldOrigin);
+    built->cameraPath = CameraPath({CameraKey{0.0, pose}});
+  }
   if (sunDirection) built->sun.wsDirection = *sunDirection;
   if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
   // Options this combination ignores, said once (bench makes the scene once per configuration).
@@ -294,23 +306,23 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
           [&o](const std::string& value) {
             static const std::regex pattern(R"(([^,:]+),([^,:]+),([^,:]+):([^,:]+),([^,:]+),([^,:]+))");
             std::smatch m;
-            CameraPose pose;
+            glm::dvec3 eye(0.0), target(0.0);
             bool inRange = true;
             try {
               if (!std::regex_match(value, m, pattern)) throw std::invalid_argument("pattern");
               for (int k = 0; k < 3; ++k) {
-                pose.wsEye[k] = parseFiniteFloat(m[k + 1]);
-                pose.wsTarget[k] = parseFiniteFloat(m[k + 4]);
-                inRange = inRange && std::abs(pose.wsEye[k]) <= 1e6f && std::abs(pose.wsTarget[k]) <= 1e6f;
+                eye[k] = parseFiniteDouble(m[k + 1]);
+                target[k] = parseFiniteDouble(m[k + 4]);
+                inRange = inRange && std::abs(eye[k]) <= 1e6 && std::abs(target[k]) <= 1e6;
               }
             } catch (const std::exception&) {
               throw CLI::ValidationError("--camera", "expected EX,EY,EZ:TX,TY,TZ (eye and target), got '" + value + "'");
             }
             if (!inRange)
               throw CLI::ValidationError("--camera", "every coordinate must lie within +-1e6, got '" + value + "'");
-            if (!(glm::length(glm::dvec3(pose.wsTarget) - glm::dvec3(pose.wsEye)) >= 1e-6))
+            if (!(glm::length(target - eye) >= 1e-6))
               throw CLI::ValidationError("--camera", "eye and target must differ, got '" + value + "'");
-            o.camera = pose;
+            o.camera = std::pair{eye, target};
           },
           "Fixed camera instead of the scene's path: eye and target, EX,EY,EZ:TX,TY,TZ");
   command

@@ -41,8 +41,9 @@ struct SceneOptions {
   std::string animation;
   std::optional<bool> ground;
   bool allowOutsidePaths = false;  // scene files' paths may leave their folder
-  // --camera EX,EY,EZ:TX,TY,TZ replaces the camera path by a fixed camera.
-  std::optional<CameraPose> camera;
+  // --camera EX,EY,EZ:TX,TY,TZ replaces the camera path by a fixed camera: eye and target in the
+  // scene's own coordinates (as --light-pos), moved with the scene where it is re-based.
+  std::optional<std::pair<glm::dvec3, glm::dvec3>> camera;
   // --light-dir X,Y,Z replaces the sun's direction (the direction the light travels).
   std::optional<glm::vec3> sunDirection;
   // --light-pos X,Y,Z replaces the point light's position (in the scene's own coordinates).
