@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -111,6 +112,34 @@ TEST(ObjCage, RendersAloneAndFromASceneFile) {
                                                       "--techniques", "fit-shadowed@256", "--out", folder + "/out-" + scene});
     EXPECT_EQ(r.exitCode, 0) << scene << ": " << r.err;
   }
+}
+
+// A cage far from the origin is stored about its own centre, the offset in its placement, so the
+// scene re-bases it like any model: at x = 1e5 it measures as at the origin (it measured 9.9%
+// against 0.34% when its vertices kept the offset).
+TEST(ObjCage, AFarCageMeasuresAsItDoesAtTheOrigin) {
+  const std::string folder = test::makeTempFolder("obj-far");
+  std::string far;
+  for (const char* line : {"v 99999 -1 -1\n", "v 100001 -1 -1\n", "v 99999 1 -1\n", "v 100001 1 -1\n", "v 99999 -1 1\n",
+                           "v 100001 -1 1\n", "v 99999 1 1\n", "v 100001 1 1\n"})
+    far += line;
+  std::ofstream(folder + "/near.obj") << cube();
+  std::ofstream(folder + "/far.obj") << far + kCubeFaces;
+  const ObjImportResult farCage = importObjCage(far + kCubeFaces, {});
+  for (const SkinnedVertex& v : farCage.cage.mesh.vertices) EXPECT_LE(glm::length(v.position), 2.0f);
+  EXPECT_EQ(glm::vec3(farCage.cage.skinMatrices(0.0).at(0)[3]), glm::vec3(100000.0f, 0.0f, 0.0f));
+  auto measure = [&](const std::string& scene) {
+    const std::string out = folder + "/out-" + scene;
+    const test::CommandResult r = test::runShadowfit({"compare", "--scene", folder + "/" + scene, "--size", "128x72",
+                                                      "--techniques", "basic@1024", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << scene << ": " << r.err;
+    std::ifstream in(out + "/metrics.json");
+    return nlohmann::json::parse(in)["techniques"][0];
+  };
+  const nlohmann::json near = measure("near.obj"), farRun = measure("far.obj");
+  EXPECT_GT(near.at("receivers").get<long>(), 1000);
+  EXPECT_NEAR(farRun.at("receivers").get<double>(), near.at("receivers").get<double>(), 0.01 * near.at("receivers").get<double>());
+  EXPECT_NEAR(farRun.at("mismatch").get<double>(), near.at("mismatch").get<double>(), 0.1 * near.at("mismatch").get<double>() + 1e-4);
 }
 
 }  // namespace

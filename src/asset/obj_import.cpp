@@ -5,8 +5,11 @@
 
 #include <tiny_obj_loader.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -76,12 +79,21 @@ ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& opt
   Character& c = out.cage;
   c.name = options.label.empty() ? "cage" : options.label;
   const std::vector<tinyobj::real_t>& v = reader.GetAttrib().vertices;
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
     const glm::dvec3 p(v[i], v[i + 1], v[i + 2]);
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::length(p) > kMaxCoordinate)
       throw AssetError("vertex " + std::to_string(i / 3 + 1) + " is not a finite position within 1e15 of the origin");
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  // The cage about its own centre, the centre in its placement: a cage far from the origin keeps
+  // its shape's precision and is re-based with the scene (scene_file.cpp) like any model.
+  const glm::dvec3 centre = v.size() >= 3 ? glm::round(0.5 * (lo + hi)) : glm::dvec3(0.0);
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+    const glm::dvec3 p(v[i], v[i + 1], v[i + 2]);
     SkinnedVertex sv{};
-    sv.position = glm::vec3(p);
+    sv.position = glm::vec3(p - centre);
     sv.albedo = kCageAlbedo;
     sv.weights = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);  // joint 0: the placement
     c.mesh.vertices.push_back(sv);
@@ -117,7 +129,8 @@ ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& opt
     throw AssetError(std::string("not a cage the patches serve: ") + e.what());
   }
   c.jointNames = {"placement"};
-  c.skinMatrices = [placement = options.placement](double) { return std::vector<glm::mat4>{placement}; };
+  const glm::mat4 placement = options.placement * glm::translate(glm::mat4(1.0f), glm::vec3(centre));
+  c.skinMatrices = [placement](double) { return std::vector<glm::mat4>{placement}; };
   return out;
 }
 
