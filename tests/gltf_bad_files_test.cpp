@@ -101,6 +101,21 @@ std::vector<BadFile> badFiles() {
          return bytesOf(doc.dump());
        }},
       {"cycle.glb", "cycle", stripWith([](GltfBuilder& b) { b.json["nodes"][1]["children"] = {0}; })},
+      // Finite but past what a float pipeline can use: a far translation is re-based, these are not.
+      {"huge-scale.glb", "node 1: scale is beyond +-1e6",
+       stripWith([](GltfBuilder& b) { b.json["nodes"][1]["scale"] = {1e30, 1.0, 1.0}; })},
+      {"far-keys.glb", "translation keys are beyond +-1e9", stripWith([](GltfBuilder& b) {
+         const int times = b.addFloats({0.0f, 1.0f}, "SCALAR"), values = b.addFloats({0, 0, 0, 1e30f, 0, 0}, "VEC3");
+         b.json["animations"][0] = {{"name", "far"},
+                                    {"samplers", {{{"input", times}, {"output", values}}}},
+                                    {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}};
+       })},
+      {"late-keys.glb", "a key time is beyond 1e6 s", stripWith([](GltfBuilder& b) {
+         const int times = b.addFloats({0.0f, 1e30f}, "SCALAR"), values = b.addFloats({0, 0, 0, 1, 0, 0}, "VEC3");
+         b.json["animations"][0] = {{"name", "late"},
+                                    {"samplers", {{{"input", times}, {"output", values}}}},
+                                    {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}};
+       })},
       {"deep.glb", "nested deeper", [](const std::string&) {
          // Made as text: a nlohmann::json this deep would overflow the test's own stack on copy.
          const GltfBuilder b = test::skinnedStrip();

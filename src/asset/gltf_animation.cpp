@@ -26,6 +26,16 @@ glm::quat quatFromXyzw(float x, float y, float z, float w) {
   return length > 1e-12f ? q / length : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
 }
 
+// Limits on transforms and keys, past which a float pipeline computes nothing meaningful: a
+// translation may be far (the scene is re-based, scene_file.cpp), a scale or a time may not.
+constexpr double kMaxTranslation = 1e9;   // m
+constexpr double kMaxScale = 1e6;
+constexpr double kMaxKeyTime = 1e6;       // s
+
+bool allWithin(const std::vector<double>& values, double limit) {
+  return std::all_of(values.begin(), values.end(), [limit](double v) { return std::abs(v) <= limit; });
+}
+
 // The file's rest transform of `node`, checked.
 NodeTransform restTransform(const tinygltf::Node& node, std::size_t index) {
   const std::string where = "node " + std::to_string(index);
@@ -43,6 +53,8 @@ NodeTransform restTransform(const tinygltf::Node& node, std::size_t index) {
     if (v.size() != 3 || !allFinite(v)) throw AssetError(where + ": " + field + " is not 3 finite numbers");
     return glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
   };
+  if (!allWithin(node.translation, kMaxTranslation)) throw AssetError(where + ": translation is beyond +-1e9");
+  if (!allWithin(node.scale, kMaxScale)) throw AssetError(where + ": scale is beyond +-1e6");
   t.translation = vec3From(node.translation, "translation", glm::vec3(0.0f));
   t.scale = vec3From(node.scale, "scale", glm::vec3(1.0f));
   if (!node.rotation.empty()) {
@@ -136,12 +148,18 @@ GltfAnimation::GltfAnimation(const tinygltf::Model& model, int index, std::vecto
     for (std::size_t k = 0; k < channel.times.size(); ++k)
       if (!std::isfinite(channel.times[k]) || channel.times[k] < 0.0f || (k > 0 && channel.times[k] < channel.times[k - 1]))
         throw AssetError(what + ": key times must be finite, non-negative and increasing");
+    if (channel.times.back() > kMaxKeyTime) throw AssetError(what + ": a key time is beyond 1e6 s");
     const std::size_t perKey = (channel.interpolation == Interpolation::CubicSpline ? 3u : 1u) * static_cast<std::size_t>(components);
     if (channel.values.size() != channel.times.size() * perKey)
       throw AssetError(what + ": " + std::to_string(channel.values.size() / static_cast<std::size_t>(components)) +
                        " output values for " + std::to_string(channel.times.size()) + " keys");
     if (!std::all_of(channel.values.begin(), channel.values.end(), [](float v) { return std::isfinite(v); }))
       throw AssetError(what + ": output values are not finite");
+    // Rotations (and cubic tangents) under the scale's limit: quaternions are normalised after.
+    const bool translation = channel.path == Path::Translation;
+    const double limit = translation ? kMaxTranslation : kMaxScale;
+    if (!std::all_of(channel.values.begin(), channel.values.end(), [limit](float v) { return std::abs(v) <= limit; }))
+      throw AssetError(what + ": " + source.target_path + " keys are beyond +-" + (translation ? "1e9" : "1e6"));
     duration_ = std::max(duration_, static_cast<double>(channel.times.back()));
     channels_.push_back(std::move(channel));
   }
