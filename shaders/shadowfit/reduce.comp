@@ -71,14 +71,59 @@ vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
 #endif
 }
 
-void main() {
-  if (gl_LocalInvocationIndex == 0u) {
-    for (int i = 0; i < BOXES * 4; ++i) {
-      sharedMin[i] = 0xFFFFFFFFu;
-      sharedMax[i] = 0u;
-    }
-    for (int k = 0; k < BOXES; ++k) sharedCount[k] = 0u;
+// The group's boxes, empty (by its first invocation; the caller waits at a barrier).
+void clearSharedBoxes() {
+  if (gl_LocalInvocationIndex != 0u) return;
+  for (int i = 0; i < BOXES * 4; ++i) {
+    sharedMin[i] = 0xFFFFFFFFu;
+    sharedMax[i] = 0u;
   }
+  for (int k = 0; k < BOXES; ++k) sharedCount[k] = 0u;
+}
+
+// One invocation's boxes into the group's.
+void shareBoxes(uvec4 lo[BOXES], uvec4 hi[BOXES], uint n[BOXES]) {
+  for (int k = 0; k < BOXES; ++k) {
+    if (n[k] == 0u) continue;
+    for (int c = 0; c < 4; ++c) {
+      atomicMin(sharedMin[k * 4 + c], lo[k][c]);
+      atomicMax(sharedMax[k * 4 + c], hi[k][c]);
+    }
+    atomicAdd(sharedCount[k], n[k]);
+  }
+}
+
+// The group's boxes into the bounds buffer, one atomic per component (by its first invocation,
+// after a barrier): the view-depth range into `kept`, else the layers' and the tiles' boxes.
+void publishSharedBoxes() {
+  if (gl_LocalInvocationIndex != 0u) return;
+  for (int k = 0; k < BOXES; ++k) {
+    if (sharedCount[k] == 0u) continue;
+    for (int c = 0; c < 4; ++c) {
+#ifdef SHADOWFIT_REDUCE_RANGE
+      atomicMin(bounds.kept.minBits[c], sharedMin[k * 4 + c]);
+      atomicMax(bounds.kept.maxBits[c], sharedMax[k * 4 + c]);
+#else
+      if (k < SHADOWFIT_LAYERS) {
+        atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 4 + c]);
+        atomicMax(bounds.layers[k].maxBits[c], sharedMax[k * 4 + c]);
+      } else {
+        atomicMin(bounds.tiles[k - SHADOWFIT_LAYERS].minBits[c], sharedMin[k * 4 + c]);
+        atomicMax(bounds.tiles[k - SHADOWFIT_LAYERS].maxBits[c], sharedMax[k * 4 + c]);
+      }
+#endif
+    }
+#ifdef SHADOWFIT_REDUCE_RANGE
+    atomicAdd(bounds.kept.count, sharedCount[k]);
+#else
+    if (k < SHADOWFIT_LAYERS) atomicAdd(bounds.layers[k].count, sharedCount[k]);
+    else atomicAdd(bounds.tiles[k - SHADOWFIT_LAYERS].count, sharedCount[k]);
+#endif
+  }
+}
+
+void main() {
+  clearSharedBoxes();
   barrier();
 #if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE) && !defined(SHADOWFIT_CUBE_FACES)
   // The far end of every depth partition, and the kept box for the tiles, from the first dispatch.
@@ -131,37 +176,7 @@ void main() {
 #endif
     }
   }
-  for (int k = 0; k < BOXES; ++k) {
-    if (n[k] == 0u) continue;
-    for (int c = 0; c < 4; ++c) {
-      atomicMin(sharedMin[k * 4 + c], lo[k][c]);
-      atomicMax(sharedMax[k * 4 + c], hi[k][c]);
-    }
-    atomicAdd(sharedCount[k], n[k]);
-  }
+  shareBoxes(lo, hi, n);
   barrier();
-  if (gl_LocalInvocationIndex != 0u) return;
-  for (int k = 0; k < BOXES; ++k) {
-    if (sharedCount[k] == 0u) continue;
-    for (int c = 0; c < 4; ++c) {
-#ifdef SHADOWFIT_REDUCE_RANGE
-      atomicMin(bounds.kept.minBits[c], sharedMin[k * 4 + c]);
-      atomicMax(bounds.kept.maxBits[c], sharedMax[k * 4 + c]);
-#else
-      if (k < SHADOWFIT_LAYERS) {
-        atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 4 + c]);
-        atomicMax(bounds.layers[k].maxBits[c], sharedMax[k * 4 + c]);
-      } else {
-        atomicMin(bounds.tiles[k - SHADOWFIT_LAYERS].minBits[c], sharedMin[k * 4 + c]);
-        atomicMax(bounds.tiles[k - SHADOWFIT_LAYERS].maxBits[c], sharedMax[k * 4 + c]);
-      }
-#endif
-    }
-#ifdef SHADOWFIT_REDUCE_RANGE
-    atomicAdd(bounds.kept.count, sharedCount[k]);
-#else
-    if (k < SHADOWFIT_LAYERS) atomicAdd(bounds.layers[k].count, sharedCount[k]);
-    else atomicAdd(bounds.tiles[k - SHADOWFIT_LAYERS].count, sharedCount[k]);
-#endif
-  }
+  publishSharedBoxes();
 }
