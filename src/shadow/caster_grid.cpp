@@ -2,7 +2,6 @@
 #include "shadow/caster_grid.hpp"
 
 #include "gl/shader_library.hpp"
-#include "shadow/depth_samplers.hpp"
 #include "shadow/glsl_defines.hpp"
 #include "shadow/keep_test.hpp"
 
@@ -26,9 +25,8 @@ gl::Texture r32f(int side) {
 int casterSpreadCells(const LightFitSettings& s) { return std::max(kSpreadBlock, coarseSide(s) / 32); }
 int spreadBlocks(const LightFitSettings& s) { return (coarseSide(s) + kSpreadBlock - 1) / kSpreadBlock; }
 
-CasterGrid::CasterGrid(const LightFitSettings& settings) : settings_(settings) {
+CasterGrid::CasterGrid(const LightFitSettings& settings, GLuint rawNearest) : settings_(settings), rawNearest_(rawNearest) {
   const int n = coarseSide(settings), blocks = spreadBlocks(settings);
-  rawNearest_ = makeDepthSampler(DepthSampling::RawNearest);
   grid_ = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(grid_.id(), 1, GL_R32UI, 2 * n, n);
   keepMap_ = r32f(blocks);
@@ -52,7 +50,7 @@ void CasterGrid::build(GLuint input, int width, int height, const ViewTransforms
   glClearTexSubImage(grid_.id(), 0, n, 0, 0, n, n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &nothing[1]);
   glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, lightBuffer);  // the scene fit's depth mapping
   glBindTextureUnit(b.inputUnit, input);
-  glBindSampler(b.inputUnit, rawNearest_.id());
+  glBindSampler(b.inputUnit, rawNearest_);
   glBindImageTexture(b.controlImageUnit, grid_.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   glUseProgram(scatter_.id());
   setViewUniforms(scatter_.id(), view);
@@ -62,7 +60,7 @@ void CasterGrid::build(GLuint input, int width, int height, const ViewTransforms
   // Pair cells, block minima, spread along x, then along y: each pass reads the one before.
   const glm::ivec2 blocks(spreadBlocks(settings_));
   glBindTextureUnit(b.coarseDepthUnit, grid_.id());
-  glBindSampler(b.coarseDepthUnit, rawNearest_.id());
+  glBindSampler(b.coarseDepthUnit, rawNearest_);
   runMinPass(pairCells_.id(), scratch_[0].id(), glm::ivec2(n), b);
   glBindTextureUnit(b.coarseDepthUnit, scratch_[0].id());
   runMinPass(blocks_.id(), scratch_[1].id(), blocks, b);

@@ -18,7 +18,8 @@ int spreadBlocks(const LightFitSettings& settings);
 
 class CasterGrid {
  public:
-  explicit CasterGrid(const LightFitSettings& settings);  // fit-counted only
+  // fit-counted only; `rawNearest` is the fitter's raw depth sampler (depth_samplers.hpp).
+  CasterGrid(const LightFitSettings& settings, GLuint rawNearest);
 
   // Scatters the camera depth `input` into the grid (the light block bound as the scene fit's),
   // then spreads it into the keep map and binds that on the coarse-depth unit.
@@ -30,7 +31,7 @@ class CasterGrid {
   gl::Texture grid_, keepMap_;
   gl::Texture scratch_[3];  // the pair cells, their block minima, spread along x
   gl::Program scatter_, pairCells_, blocks_, rows_, columns_;
-  gl::Sampler rawNearest_;
+  GLuint rawNearest_;
 };
 
 }  // namespace shadowfit

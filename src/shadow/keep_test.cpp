@@ -2,7 +2,6 @@
 #include "shadow/keep_test.hpp"
 
 #include "gl/shader_library.hpp"
-#include "shadow/depth_samplers.hpp"
 #include "shadow/glsl_defines.hpp"
 
 #include <algorithm>
@@ -32,10 +31,10 @@ void runMinPass(GLuint program, GLuint output, glm::ivec2 size, const GpuBinding
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
 }
 
-CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings) : settings_(settings) {
-  rawNearest_ = makeDepthSampler(DepthSampling::RawNearest);
+CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings, GLuint rawNearest)
+    : settings_(settings), rawNearest_(rawNearest) {
+  if (!needsCoarsePass(settings)) return;  // no S': nothing to hold
   coarseLight_ = gl::createStorageBuffer(sizeof(FittedLightGpu), GL_DYNAMIC_STORAGE_BIT);
-  if (!needsCoarsePass(settings)) return;
   const glm::ivec2 size = coarseSize(settings);
   coarseMap_ = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(coarseMap_.id(), 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
@@ -64,6 +63,7 @@ CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings) : settings_(set
 }
 
 void CoarseKeepTest::beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
+  if (!coarseLight_) return;  // no S' to draw
   const int faces = settings_.light == LightType::Point ? 6 : 1;
   FittedLightGpu coarse = sceneFitLight(sceneFit, cameraClipFromWorld, faces, coarseSide(settings_), settings_,
                                         coarseTexelScale(settings_));
@@ -83,7 +83,7 @@ std::span<const CasterPass> CoarseKeepTest::coarsePasses() {
 void CoarseKeepTest::prepare() {
   if (!coarseMin_ || minReady_) return;
   glBindTextureUnit(settings_.bindings.coarseDepthUnit, coarseMap_.id());
-  glBindSampler(settings_.bindings.coarseDepthUnit, rawNearest_.id());
+  glBindSampler(settings_.bindings.coarseDepthUnit, rawNearest_);
   runMinPass(minPass_.id(), coarseMin_.id(), coarseSize(settings_), settings_.bindings);
   minReady_ = true;
 }
@@ -93,7 +93,7 @@ void CoarseKeepTest::bind(GLuint lightBuffer) const {
   glBindBufferBase(GL_UNIFORM_BUFFER, b.lightBlock, lightBuffer);
   if (!needsCoarsePass(settings_)) return;
   glBindTextureUnit(b.coarseDepthUnit, coarseMin_ ? coarseMin_.id() : coarseMap_.id());
-  glBindSampler(b.coarseDepthUnit, rawNearest_.id());
+  glBindSampler(b.coarseDepthUnit, rawNearest_);
 }
 
 }  // namespace shadowfit

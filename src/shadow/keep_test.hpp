@@ -26,7 +26,8 @@ float coarseTexelScale(const LightFitSettings& settings);
 
 class CoarseKeepTest {
  public:
-  explicit CoarseKeepTest(const LightFitSettings& settings);
+  // `rawNearest` is the fitter's raw depth sampler (depth_samplers.hpp).
+  CoarseKeepTest(const LightFitSettings& settings, GLuint rawNearest);
 
   // S''s light block for this frame: the scene fit, uncropped, its texels coarseTexelScale() larger.
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
@@ -45,7 +46,7 @@ class CoarseKeepTest {
   gl::Texture coarseMap_, coarseMin_;
   gl::Framebuffer framebuffer_;
   gl::Program minPass_;
-  gl::Sampler rawNearest_;
+  GLuint rawNearest_;
   std::vector<CasterPass> passes_;
   bool minReady_ = false;
 };

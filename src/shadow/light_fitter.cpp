@@ -64,10 +64,11 @@ gl::Buffer initialLight(const LightFitSettings& settings) {
 }  // namespace
 
 LightFitter::Impl::Impl(const LightFitSettings& settings)
-    : light(initialLight(settings)),
-      keepTest(settings),
-      grid(settings.technique == FitTechnique::CountedPixels ? std::make_unique<CasterGrid>(settings) : nullptr),
-      reduction(settings, keepTestDefines(settings)),
+    : rawNearest(makeDepthSampler(DepthSampling::RawNearest)),
+      light(initialLight(settings)),
+      keepTest(settings, rawNearest.id()),
+      grid(settings.technique == FitTechnique::CountedPixels ? std::make_unique<CasterGrid>(settings, rawNearest.id()) : nullptr),
+      reduction(settings, keepTestDefines(settings), rawNearest.id()),
       fitPass(settings),
       set(settings, light.id()) {}
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shadow/caster_grid.hpp"
+#include "shadow/depth_samplers.hpp"
 #include "shadow/fit_pass.hpp"
 #include "shadow/keep_test.hpp"
 #include "shadow/layer_readback.hpp"
@@ -18,6 +19,7 @@ namespace shadowfit {
 struct LightFitter::Impl {
   explicit Impl(const LightFitSettings& settings);
 
+  gl::Sampler rawNearest;              // raw depth, nearest: every pass's input and keep maps
   gl::Buffer light;                    // the ShadowfitLight block (light_block.hpp)
   CoarseKeepTest keepTest;             // S' and its min map (§3.2)
   std::unique_ptr<CasterGrid> grid;    // fit-counted's counting buffer (§3.2)

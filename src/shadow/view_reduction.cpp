@@ -3,7 +3,6 @@
 #include "shadow/view_reduction.hpp"
 
 #include "gl/shader_library.hpp"
-#include "shadow/depth_samplers.hpp"
 #include "shadow/glsl_defines.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -54,9 +53,9 @@ void setViewUniforms(GLuint program, const ViewTransforms& view) {
   glProgramUniform4fv(program, SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW, 1, glm::value_ptr(view.lightViewZRow));
 }
 
-ViewReduction::ViewReduction(const LightFitSettings& settings, const std::string& keepDefines) : settings_(settings) {
+ViewReduction::ViewReduction(const LightFitSettings& settings, const std::string& keepDefines, GLuint rawNearest)
+    : settings_(settings), rawNearest_(rawNearest) {
   bounds_ = gl::createStorageBuffer(sizeof(BoundsGpu), GL_DYNAMIC_STORAGE_BIT);
-  rawNearest_ = makeDepthSampler(DepthSampling::RawNearest);
   if (!analysesView(settings)) return;
   const ResearchSettings& r = settings.research;
   const bool cube = settings.light == LightType::Point;
@@ -95,7 +94,7 @@ void ViewReduction::run(GLuint input, int width, int height, const ViewTransform
   glNamedBufferSubData(bounds_.id(), 0, sizeof(BoundsGpu), &empty);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b.boundsBlock, bounds_.id());
   glBindTextureUnit(b.inputUnit, input);
-  glBindSampler(b.inputUnit, rawNearest_.id());
+  glBindSampler(b.inputUnit, rawNearest_);
 
   const bool fromDepth = settings_.research.source == ControlSource::CameraDepth;
   const bool gpuReduce = settings_.research.reduction != Reduction::Cpu;

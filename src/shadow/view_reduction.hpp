@@ -44,8 +44,8 @@ void setViewUniforms(GLuint program, const ViewTransforms& view);
 class ViewReduction {
  public:
   // Compiles the reduction for the settings (nothing unless analysesView) with the keep test's
-  // defines `keepDefines`.
-  ViewReduction(const LightFitSettings& settings, const std::string& keepDefines);
+  // defines `keepDefines`; `rawNearest` is the fitter's raw depth sampler (depth_samplers.hpp).
+  ViewReduction(const LightFitSettings& settings, const std::string& keepDefines, GLuint rawNearest);
 
   // Empties the bounds buffer, then reduces `input` (camera depth, or the control texture) of
   // width x height; the keep test's textures and the light block are bound by the caller.
@@ -66,7 +66,7 @@ class ViewReduction {
   const LightFitSettings& settings_;
   gl::Buffer bounds_;
   gl::Program reduce_, reduceWriting_, reduceRange_;
-  gl::Sampler rawNearest_;
+  GLuint rawNearest_;
   gl::Texture controlCopy_;
   int controlWidth_ = 0, controlHeight_ = 0;
   bool keepControl_ = false;
