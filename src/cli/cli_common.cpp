@@ -217,11 +217,6 @@ void addOutOption(CLI::App& command, std::string& out) {
   command.add_option("--out", out, "Output folder")->check(nonEmptyPath())->capture_default_str();
 }
 
-std::string casterDrawingProblem(LightType light, CasterDrawing drawing) {
-  if (light == LightType::Point && drawing == CasterDrawing::Culled)
-    return "culled serves the sun and the spot; a point light draws per-layer or layered";
-  return {};
-}
 
 Progress::Progress(int total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
 

@@ -79,8 +79,6 @@ struct OptionProblem {
   std::string option;  // e.g. "--partitions", "--reduce"
   std::string message;
 };
-// Why `drawing` cannot cast for `light` (a point light's faces are not culled), or empty.
-std::string casterDrawingProblem(LightType light, CasterDrawing drawing);
 // Refuses an empty path ("") with a message naming the option.
 CLI::Validator nonEmptyPath();
 std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);

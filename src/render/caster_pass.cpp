@@ -28,4 +28,10 @@ std::vector<std::string> casterPassNames() {
   return names;
 }
 
+std::string casterDrawingProblem(LightType light, CasterDrawing drawing) {
+  if (light == LightType::Point && drawing == CasterDrawing::Culled)
+    return "culled serves the sun and the spot; a point light draws per-layer or layered";
+  return {};
+}
+
 }  // namespace shadowfit

@@ -3,6 +3,8 @@
 // JSON give them.
 #pragma once
 
+#include <shadowfit/light.hpp>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,5 +22,8 @@ enum class CasterDrawing {
 const char* toString(CasterDrawing pass);
 std::optional<CasterDrawing> parseCasterPass(std::string_view name);
 std::vector<std::string> casterPassNames();
+// Why `drawing` cannot cast for `light` (a point light's faces are not culled), or empty: the
+// renderer refuses it, and the command line says it first as a usage error.
+std::string casterDrawingProblem(LightType light, CasterDrawing drawing);
 
 }  // namespace shadowfit

@@ -74,8 +74,8 @@ gl::Sampler makeInsetSampler() {
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene, settings.tessellation.patches()) {
   settings_.fit.light = settings.light;  // a point light's set is its six faces (LightFitSettings::layerCount)
-  if (settings.light == LightType::Point && settings_.casterPass == CasterDrawing::Culled)
-    throw std::invalid_argument("--caster-pass culled serves the sun and the spot; a point light draws per layer or layered");
+  if (const std::string problem = casterDrawingProblem(settings.light, settings_.casterPass); !problem.empty())
+    throw std::invalid_argument("caster pass: " + problem);
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
   const int resolution = settings_.fit.shadowResolution;
