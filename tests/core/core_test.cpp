@@ -2,7 +2,7 @@
 // textures made here (no testbed scene or renderer). The fit of a synthetic camera depth against a
 // CPU reduction, the GL state fit() promises to restore, overridden bindings, and the lookup GLSL
 // compiled through an engine's own #include handling.
-#include "synthetic_view.hpp"
+#include "core_support.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 #include <shadowfit/light_fitter_probe.hpp>
@@ -212,23 +212,6 @@ TEST(Core, OverriddenBindingsGiveTheSameFit) {
   glDeleteTextures(1, &depth);
 }
 
-GLuint compileFragment(const std::string& text, std::string& log) {
-  const GLuint shader = glCreateShader(GL_FRAGMENT_SHADER);
-  const char* source = text.c_str();
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char buffer[4096] = {};
-    glGetShaderInfoLog(shader, sizeof(buffer), nullptr, buffer);
-    log = buffer;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
 TEST(Core, LookupCompilesInAnEngineShaderWithTheBindingsItWasGiven) {
   context();
   const std::vector<std::string> files = glslFiles();
@@ -253,7 +236,7 @@ TEST(Core, LookupCompilesInAnEngineShaderWithTheBindingsItWasGiven) {
                                                "vec3(0.0, 1.0, 0.0), 0.7, layer));\n}\n");
     EXPECT_FALSE(std::regex_search(text, std::regex(R"(^\s*#\s*include)", std::regex::multiline))) << filter;
     std::string log;
-    const GLuint shader = compileFragment(text, log);
+    const GLuint shader = test::compileShader(GL_FRAGMENT_SHADER, text, log);
     ASSERT_NE(shader, 0u) << filter << ": " << log;
     const GLuint program = glCreateProgram();
     glAttachShader(program, shader);

@@ -1,7 +1,7 @@
 // The engine API as a new user meets it (include/shadowfit/light_fitter.hpp): the frame loop's
 // four calls drawing a real shadow set, shaders through preprocess(), the footprint that never
 // reads past a layer's edge, the clip convention refused by name, and validate()'s messages.
-#include "synthetic_view.hpp"
+#include "core_support.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 #include <shadowfit/light_fitter_probe.hpp>
@@ -20,18 +20,11 @@ namespace {
 using test::kHeight;
 using test::kWidth;
 
+// The shader, or a test failure with the driver's log.
 GLuint compile(GLenum type, const std::string& text) {
-  const GLuint shader = glCreateShader(type);
-  const char* source = text.c_str();
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    ADD_FAILURE() << log;
-  }
+  std::string log;
+  const GLuint shader = test::compileShader(type, text, log);
+  if (!shader) ADD_FAILURE() << log;
   return shader;
 }
 

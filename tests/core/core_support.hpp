@@ -1,6 +1,7 @@
-// A synthetic view for the core's tests: a camera over the ground plane y = 0 whose depth is
-// analytic per pixel (the upper quarter sky), the sun from above at an angle, its scene fit over a
-// box around the plane, and the test process's headless context (an engine brings its own).
+// What the core's tests share: a synthetic view (a camera over the ground plane y = 0 whose depth
+// is analytic per pixel, the upper quarter sky; the sun from above at an angle, its scene fit over
+// a box around the plane), a shader compile, and the test process's headless context (an engine
+// brings its own).
 #pragma once
 
 #include "gl/gl_context.hpp"
@@ -10,6 +11,7 @@
 #include <epoxy/gl.h>
 #include <glm/glm.hpp>
 
+#include <string>
 #include <vector>
 
 namespace shadowfit::test {
@@ -30,5 +32,8 @@ struct View {
 View syntheticView();
 // The view's depth as a GL_TEXTURE_2D of DEPTH_COMPONENT32F.
 GLuint depthTexture(const View& v);
+
+// A compiled shader of `type`, or 0 with the driver's log in `log`.
+GLuint compileShader(GLenum type, const std::string& text, std::string& log);
 
 }  // namespace shadowfit::test

@@ -1,4 +1,4 @@
-#include "synthetic_view.hpp"
+#include "core_support.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -43,6 +43,21 @@ GLuint depthTexture(const View& v) {
   glTextureStorage2D(t, 1, GL_DEPTH_COMPONENT32F, kWidth, kHeight);
   glTextureSubImage2D(t, 0, 0, 0, kWidth, kHeight, GL_DEPTH_COMPONENT, GL_FLOAT, v.depth.data());
   return t;
+}
+
+GLuint compileShader(GLenum type, const std::string& text, std::string& log) {
+  const GLuint shader = glCreateShader(type);
+  const char* source = text.c_str();
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok) return shader;
+  char buffer[4096] = {};
+  glGetShaderInfoLog(shader, sizeof(buffer), nullptr, buffer);
+  log = buffer;
+  glDeleteShader(shader);
+  return 0;
 }
 
 }  // namespace shadowfit::test
