@@ -463,6 +463,8 @@ TEST(SceneFile, ErrorsNameTheFileAndTheField) {
   test::skinnedStrip().writeGlb(folder + "/strip.glb");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {R"({"models": [{"file": "strip.glb", "scale": -1}]})", "models[0].scale must be a number"},
+      {R"({"models": [{"file": "strip.glb", "translation": [1e7, 0, 0]}]})",
+       "models[0].translation must be an array of 3 numbers within +-1e+06"},
       {R"({"modles": []})", "modles is not a known field"},
       {R"({"models": []})", "models must be a non-empty array"},
       {R"({"models": [{"file": "strip.glb"}], "sun": {"direction": [0, 0, 0]}})", "sun.direction must not be zero"},

@@ -49,8 +49,8 @@ TEST(ObjCage, ACubeBecomesOneStandingSmoothCharacterAtItsPlacement) {
   EXPECT_TRUE(r.notes.empty());
 }
 
-// Face corners as v/vt/vn, v//vn and negative (relative) indices; texture coordinates, normals,
-// groups and materials read past; tinyobjloader's extensions left out with a note.
+// Face corners as v/vt/vn, v//vn and negative (relative) indices; texture coordinates, normals and
+// groups read past; materials and tinyobjloader's extensions left out with a note naming the line.
 TEST(ObjCage, ReadsTheFormsOfFaceCornersAndLeavesOutWhatACageHasNot) {
   const std::string text = std::string("o box\r\nmtllib box.mtl\n") + kCubeVertices +
                            "vt 0 0\nvt 1 0\nvn 0 0 1\ng sides\nusemtl stone\ns 1\n"
@@ -59,14 +59,19 @@ TEST(ObjCage, ReadsTheFormsOfFaceCornersAndLeavesOutWhatACageHasNot) {
   const ObjImportResult r = importObjCage(text, {});
   const ObjImportResult plain = importObjCage(cube(), {});
   EXPECT_EQ(r.cage.cageQuads, plain.cage.cageQuads);
-  for (const char* kind : {"'vw'", "'t'"})
-    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [&](const std::string& n) { return n.find(kind) != std::string::npos; }))
-        << kind;
+  for (const char* note : {"1 'vw' line(s) left out, the first on line 23", "1 't' line(s) left out, the first on line 24",
+                           "1 'mtllib' line(s) left out, the first on line 2", "1 'usemtl' line(s) left out, the first on line 15"})
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [&](const std::string& n) { return n.find(note) != std::string::npos; }))
+        << note;
+  // Nothing of tinyobjloader's own wording ("material [ 'stone' ] not found in .mtl") is left.
+  for (const std::string& n : r.notes) EXPECT_NE(n.find("line(s) left out"), std::string::npos) << n;
 }
 
 TEST(ObjCage, CagesThePatchesCannotServeAreRefusedNamingWhy) {
   const std::string vertices = kCubeVertices;
-  EXPECT_NE(importError(vertices + "f 1 3 4\n").find("face 1 has 3 vertices"), std::string::npos);
+  EXPECT_NE(importError(vertices + "f 1 3 4\n").find("line 9: a face of 3 corners: a Catmull-Clark cage here is quads only"),
+            std::string::npos);
+  EXPECT_NE(importError(vertices + "f 1 3 4 2\nf 1 2\n").find("line 10: a face of 2 corners"), std::string::npos);
   EXPECT_NE(importError(vertices + "v 5 5 5\nv 5 6 5\nv 6 5 5\nf 1 3 4 2\nf 1 9 10 11\n").find("vertex 1's faces form more than one fan"),
             std::string::npos);
   EXPECT_NE(importError(vertices + "f 1 3 4 9\n").find("face 1 names a vertex the file does not have (8 vertices)"),

@@ -24,41 +24,74 @@ std::string firstLine(const std::string& text) {
   return line.empty() ? "unreadable" : line;
 }
 
-// The lines tinyobjloader is given: geometry, groups and materials, comments. Its extensions
-// (skin weights `vw`, subdivision tags `t`, curves, points, lines) are left out before it parses:
-// a cage needs none of them, and its `vw` parser converts any number to int (fuzz_obj_loader found
-// `vw 1 1e38` undefined behaviour within seconds).
+// The lines tinyobjloader is given: geometry, groups, comments. Its extensions (skin weights `vw`,
+// subdivision tags `t`, curves, points, lines) and the materials (a cage is drawn in one albedo) are
+// left out before it parses: a cage needs none of them, and its `vw` parser converts any number to
+// int (fuzz_obj_loader found `vw 1 1e38` undefined behaviour within seconds).
 bool keptKeyword(std::string_view keyword) {
-  for (std::string_view kept : {"v", "vt", "vn", "f", "o", "g", "s", "usemtl", "mtllib"})
+  for (std::string_view kept : {"v", "vt", "vn", "f", "o", "g", "s"})
     if (keyword == kept) return true;
   return keyword.empty() || keyword.front() == '#';
 }
 
-// The text without the lines keptKeyword() refuses, and a note per kind left out. Lines end at
-// '\n' or '\r', as tinyobjloader reads them.
+// The corners an `f` line names (its tokens after the keyword).
+std::size_t faceCorners(std::string_view body) {
+  std::size_t corners = 0;
+  for (std::size_t at = body.find_first_of(" \t"); at < body.size();) {
+    const std::size_t start = body.find_first_not_of(" \t", at);
+    if (start == std::string_view::npos) break;
+    ++corners;
+    at = body.find_first_of(" \t", start);
+  }
+  return corners;
+}
+
+struct LeftOut {
+  std::string keyword;
+  std::size_t count = 0, firstLine = 0;
+};
+
+// The text without the lines keptKeyword() refuses, and a note per kind left out with the line of
+// its first. A face that is not a quad is refused here, where its line is known. Lines end at '\n',
+// '\r' or "\r\n".
 std::string keptLines(std::string_view text, std::vector<std::string>& notes) {
   std::string kept;
   kept.reserve(text.size());
-  std::vector<std::pair<std::string, std::size_t>> leftOut;
-  while (!text.empty()) {
+  std::vector<LeftOut> leftOut;
+  for (std::size_t lineNumber = 1; !text.empty(); ++lineNumber) {
     const std::size_t end = std::min(text.find_first_of("\r\n"), text.size());
     const std::string_view line = text.substr(0, end);
-    text.remove_prefix(std::min(end + 1, text.size()));
+    const bool crlf = text.compare(end, 2, "\r\n") == 0;  // one line end, not two
+    text.remove_prefix(std::min(end + (crlf ? 2 : 1), text.size()));
     const std::size_t start = line.find_first_not_of(" \t");
     const std::string_view body = start == std::string_view::npos ? std::string_view() : line.substr(start);
     const std::string_view keyword = body.substr(0, std::min(body.find_first_of(" \t"), body.size()));
+    if (keyword == "f" && faceCorners(body) != 4)
+      throw AssetError("line " + std::to_string(lineNumber) + ": a face of " + std::to_string(faceCorners(body)) +
+                       " corners: a Catmull-Clark cage here is quads only");
     if (keptKeyword(keyword)) {
       kept.append(line).push_back('\n');
       continue;
     }
     const std::string name(keyword.substr(0, 16));
-    auto it = std::find_if(leftOut.begin(), leftOut.end(), [&](const auto& k) { return k.first == name; });
-    if (it == leftOut.end()) leftOut.emplace_back(name, 1);
-    else ++it->second;
+    auto it = std::find_if(leftOut.begin(), leftOut.end(), [&](const LeftOut& k) { return k.keyword == name; });
+    if (it == leftOut.end()) leftOut.push_back({name, 1, lineNumber});
+    else ++it->count;
   }
-  for (const auto& [keyword, count] : leftOut)
-    if (notes.size() < 16) notes.push_back(std::to_string(count) + " '" + keyword + "' line(s) left out (not part of a cage)");
+  for (const LeftOut& k : leftOut)
+    if (notes.size() < 16)
+      notes.push_back(std::to_string(k.count) + " '" + k.keyword + "' line(s) left out, the first on line " +
+                      std::to_string(k.firstLine) + " (not part of a cage)");
   return kept;
+}
+
+// tinyobjloader's warnings in our words. With materials and non-quads left out before it parses,
+// what it can still say is an unnamed group; anything else is passed on as one trimmed line.
+std::string cageWarning(const std::string& warning) {
+  const std::string emptyGroup = "Empty group name. line: ";
+  if (warning.rfind(emptyGroup, 0) == 0)
+    return "line " + warning.substr(emptyGroup.size()) + ": a 'g' line without a name (the group is unnamed)";
+  return warning;
 }
 
 }  // namespace
@@ -74,7 +107,7 @@ ObjImportResult importObjCage(std::string_view text, const ObjImportOptions& opt
     throw AssetError("not a readable OBJ file: " + firstLine(reader.Error()));
   std::istringstream warnings(reader.Warning());
   for (std::string line; std::getline(warnings, line);)
-    if (!line.empty()) out.notes.push_back(line);
+    if (line.find_first_not_of(" .\t") != std::string::npos) out.notes.push_back(cageWarning(line));
 
   Character& c = out.cage;
   c.name = options.label.empty() ? "cage" : options.label;

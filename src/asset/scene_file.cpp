@@ -75,7 +75,8 @@ class Fields {
     const bool ok = v.is_array() && v.size() == N && std::all_of(v.begin(), v.end(), [&](const json& x) {
                       return x.is_number() && std::isfinite(x.get<double>()) && std::abs(x.get<double>()) <= limit;
                     });
-    if (!ok) throw AssetError(field(key) + " must be an array of " + std::to_string(N) + " finite numbers");
+    if (!ok)
+      throw AssetError(field(key) + " must be an array of " + std::to_string(N) + " numbers within +-" + trim(limit));
     for (int i = 0; i < N; ++i) out[i] = v[static_cast<std::size_t>(i)].get<double>();
     return out;
   }
