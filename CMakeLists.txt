@@ -193,7 +193,8 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp
   src/cli/cli_view.cpp
-  src/cli/technique_list.cpp)
+  src/cli/technique_list.cpp
+  src/cli/option_use.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit_testbed shadowfit_view CLI11::CLI11)
 target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})

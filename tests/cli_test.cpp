@@ -86,6 +86,9 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"render", "--light", "point", "--technique", "fit-shadowed", "--outside", "coarse"}, "outside its faces"},
       {{"render", "--camera", "1e30,0,0:0,0,0"}, "within +-1e6"},
       {{"render", "--frames", "1", "--frames", "2"}, "--frames: given more than once"},
+      // A point light's set is its six faces: a count written down must say 6.
+      {{"render", "--light", "point", "--partitions", "1"}, "--partitions: a point light's set is its 6 cube faces"},
+      {{"compare", "--light", "point", "--techniques", "basic@1x512"}, "'basic@1x512': a point light's set is its 6 cube faces"},
       // An empty path names nothing to write.
       {{"render", "--out", ""}, "--out"},
       {{"compare", "--out", ""}, "--out"},
@@ -196,6 +199,27 @@ TEST(Cli, IgnoredOptionsAreSaidOnce) {
     EXPECT_NE(first, std::string::npos) << option << ": " << r.err;
     EXPECT_EQ(r.err.find(option, first + 1), std::string::npos) << option << " said twice: " << r.err;
   }
+}
+
+// Fitting options that no technique of the run uses, and --tess on a scene without smooth
+// characters, are named with what ignores them; options some technique uses are not.
+TEST(Cli, OptionsTheTechniquesDoNotUseAreNamed) {
+  const std::string out = test::makeTempFolder("unused");
+  const test::CommandResult r = test::runShadowfit(
+      {"compare", "--scene", "box", "--size", "64x36", "--techniques", "basic@256,csm@2x256", "--tess", "4", "--keep-test",
+       "nine", "--partition-layout", "tiles", "--split-lambda", "0.3", "--light-depth", "linear", "--out", out});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  for (const char* line : {"--tess tessellates smooth characters (Catmull-Clark cages); 'box' has none",
+                           "--keep-test sets fit-shadowed's keep test; basic@256, csm@2x256 ignore it",
+                           "--partition-layout splits fit-visible, fit-shadowed and fit-counted sets",
+                           "--light-depth sets the spot light's depth; the sun light ignores it"})
+    EXPECT_NE(r.err.find(line), std::string::npos) << line << ": " << r.err;
+  EXPECT_EQ(r.err.find("--split-lambda"), std::string::npos) << "csm uses it: " << r.err;
+  // Used: nothing said.
+  const test::CommandResult used = test::runShadowfit({"render", "--scene", "box", "--size", "64x36", "--technique",
+                                                       "fit-shadowed", "--keep-test", "nine", "--out", out});
+  EXPECT_EQ(used.exitCode, 0) << used.err;
+  EXPECT_EQ(used.err.find("warning"), std::string::npos) << used.err;
 }
 
 // A run that cannot fit in memory is refused before it starts, naming what it needs and has.

@@ -5,6 +5,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_budget.hpp"
+#include "cli/option_use.hpp"
 #include "util/atomic_file.hpp"
 #include "cli/technique_list.hpp"
 
@@ -390,6 +391,15 @@ int runBench(const BenchCommandOptions& options) {
   const std::string what = std::to_string(configs.size()) + " configurations";
   requireMemory("bench", bytes, what);
   const Scene scene = options.makeScene();
+  std::vector<TechniqueSpec> measured;
+  for (const Config& c : configs) {
+    TechniqueSpec spec;
+    spec.name = c.name;
+    spec.technique = c.settings.fit.technique;
+    spec.partitions = c.settings.fit.partitions;
+    measured.push_back(spec);
+  }
+  warnIgnoredOptions(options, scene, measured);
   HeadlessContext context;
   requireGpuMemory("bench", textureBytes, what);
   const Measurement measurement = measure(scene, configs, options);

@@ -2,6 +2,7 @@
 
 #include "asset/asset_error.hpp"
 #include "asset/scene_file.hpp"
+#include "cli/option_use.hpp"
 #include "util/atomic_file.hpp"
 #include "util/log.hpp"
 
@@ -145,15 +146,11 @@ Scene SceneOptions::makeScene() const {
   if (sunDirection) built->sun.wsDirection = *sunDirection;
   if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
   // Options this combination ignores, said once (bench makes the scene once per configuration).
-  static std::set<std::string> ignored;
-  auto sayIgnored = [](const std::string& line) {
-    if (ignored.insert(line).second) log::warn(line);
-  };
-  if (copies != 1 && scene != "default") sayIgnored("--copies copies the default scene's architecture; '" + scene + "' ignores it");
+  if (copies != 1 && scene != "default") warnOnce("--copies copies the default scene's architecture; '" + scene + "' ignores it");
   if (sunDirection && lightType() != LightType::Sun)
-    sayIgnored(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
+    warnOnce(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
   if (pointPosition && lightType() != LightType::Point)
-    sayIgnored(std::string("--light-pos sets the point light; the ") + toString(lightType()) + " ignores it");
+    warnOnce(std::string("--light-pos sets the point light; the ") + toString(lightType()) + " ignores it");
   return std::move(*built);
 }
 
@@ -170,8 +167,12 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       .add_option("--partitions", options.fit.partitions,
                   "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm)")
       ->check(integerRange(1, kMaxLayers))
+      ->each([&options](const std::string&) { options.given.insert("--partitions"); })
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
+    if (options.lightType() == LightType::Point && options.given.count("--partitions") && options.fit.partitions != 6)
+      throw CLI::ValidationError("--partitions", "a point light's set is its 6 cube faces: give 6 or leave --partitions out, got " +
+                                                     std::to_string(options.fit.partitions));
     if (const std::optional<OptionProblem> p =
             servingProblem(options.fit, technique, options.fit.partitions, options.lightType()))
       throw CLI::ValidationError(p->option, p->message);
@@ -345,11 +346,19 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
 // How the shadow is fitted, drawn and looked up.
 void addFittingOptions(CLI::App& command, SceneOptions& o) {
   // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
-  auto choice = [&command](const char* name, const char* help, auto& target) {
+  auto choice = [&command, &o](const char* name, const char* help, auto& target) {
     using Enum = std::remove_reference_t<decltype(target)>;
-    command.add_option_function<std::string>(name, [&target](const std::string& v) { target = *fromString<Enum>(v); }, help)
+    command
+        .add_option_function<std::string>(
+            name,
+            [&target, &o, name](const std::string& v) {
+              target = *fromString<Enum>(v);
+              o.given.insert(name);
+            },
+            help)
         ->check(CLI::IsMember(namesOf<Enum>()));
   };
+  auto noteGiven = [&o](const char* name) { return [&o, name](const std::string&) { o.given.insert(name); }; };
   choice("--control", "Reduction input: texture (the thesis' control texture) or depth (camera depth; default)",
          o.fit.research.source);
   choice("--reduce", "Bounding-box reduction: gpu (default), gpu-single-group (the thesis' one group) or cpu",
@@ -366,11 +375,13 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--split-lambda", o.fit.splitLambda,
                      "csm: the practical split's blend of logarithmic (1) and uniform (0) cascade splits")
       ->check(finiteRange(0.0, 1.0))
+      ->each(noteGiven("--split-lambda"))
       ->capture_default_str();
   command.add_option("--partition-blend", o.fit.layerBlend,
                      "Blend band between layers, a fraction of a layer's half width (0 = off): near a layer's edge "
                      "the lookup mixes in the next finest layer")
       ->check(finiteRange(0.0, 1.0))
+      ->each(noteGiven("--partition-blend"))
       ->capture_default_str();
   command
       .add_option_function<std::string>(
@@ -380,7 +391,11 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
       ->check(CLI::IsMember(casterPassNames()));
   command
       .add_option_function<std::string>(
-          "--tess", [&o](const std::string& v) { o.tessellation = *parseTessellation(v); },
+          "--tess",
+          [&o](const std::string& v) {
+            o.tessellation = *parseTessellation(v);
+            o.given.insert("--tess");
+          },
           "Smooth characters (Catmull-Clark cages, --scene smooth): pixel (default: each pass's factors keep the "
           "triangles within half a pixel of the patch, camera pixels or fitted shadow-map texels), pixel:T "
           "(within T pixels, 0.05..8), N (1..64 segments per patch edge) or flat (the control cage's own triangles)")

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ struct SceneOptions {
   LightFitSettings fit;
   CasterDrawing casterPass = CasterDrawing::PerLayer;
   Tessellation tessellation;  // smooth characters: --tess flat|N|pixel
+  // The fitting and tessellation options written on the command line (e.g. "--keep-test"), so that
+  // those the scene, light or techniques do not use can be named (cli/option_use.hpp).
+  std::set<std::string> given;
 
   // The frame times: `frames` frames from `time`, 1/fps apart.
   std::vector<double> frameTimes() const;

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/memory_budget.hpp"
+#include "cli/option_use.hpp"
 #include "cli/technique_list.hpp"
 
 #include "reference/ray_scene.hpp"
@@ -300,6 +301,7 @@ int runCompare(const CompareCommandOptions& options) {
   requireCompareMemory(options);
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
+  warnIgnoredOptions(options, scene, options.specs);
   HeadlessContext context;
   requireCompareGpuMemory(options);
   clearEarlierRun(options.out);

@@ -2,6 +2,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_budget.hpp"
+#include "cli/option_use.hpp"
 #include "util/atomic_file.hpp"
 #include "report/image.hpp"
 
@@ -153,6 +154,13 @@ int runRender(const RenderCommandOptions& options) {
   requireMemory("render", rendererBytes(settings) + 3 * image, what);  // the read-back frame, its rows and the PNG
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
+  TechniqueSpec spec;
+  spec.technique = options.technique;
+  spec.partitions = settings.fit.partitions;
+  spec.shadowResolution = options.shadowResolution;
+  spec.filter = options.filter;
+  spec.name = spec.text();
+  warnIgnoredOptions(options, scene, {spec});
   HeadlessContext context;
   requireGpuMemory("render", rendererTextureBytes(settings), what);
   Renderer renderer(scene, settings);

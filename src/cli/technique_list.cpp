@@ -60,6 +60,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
       const bool digits = !count.empty() && count.size() <= 2 &&
                           std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
       spec.partitions = digits ? std::stoi(count) : 0;
+      spec.partitionsWritten = true;
       if (spec.partitions < 1 || spec.partitions > kMaxLayers)
         throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxLayers) + ", got '" +
                                     count + "'");
@@ -89,6 +90,9 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
                          CasterDrawing casterPass) {
   for (const TechniqueSpec& spec : specs) {
+    if (light == LightType::Point && spec.partitionsWritten && spec.partitions != 6)
+      throw CLI::ValidationError("--techniques", "'" + spec.name + "': a point light's set is its 6 cube faces: write 6x or "
+                                                                   "leave the count out, got " + std::to_string(spec.partitions));
     if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
     if (const std::string p = casterDrawingProblem(light, spec.casterPass.value_or(casterPass)); !p.empty())

@@ -18,6 +18,7 @@ struct TechniqueSpec {
   FitTechnique technique = FitTechnique::SceneBounds;
   int shadowResolution = 2048;          // per layer
   int partitions = 1;                   // layers of the set (K)
+  bool partitionsWritten = false;       // the entry wrote "Kx" (a point light's set takes only 6x)
   ShadowFilter filter;
   std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
   std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
