@@ -338,7 +338,14 @@ TEST(SceneFile, ManyEntriesOfOneModelLoadAndTooManyAreRefused) {
     return path;
   };
   const LoadedSceneFile loaded = loadSceneFile(sceneOf(kMaxSceneModels));
-  EXPECT_EQ(loaded.scene.staticMeshes.size(), kMaxSceneModels);
+  // One copy of the mesh and its texture, drawn at every entry's placement.
+  const LoadedSceneFile one = loadSceneFile(sceneOf(1));
+  ASSERT_EQ(loaded.scene.staticMeshes.size(), 1u);
+  EXPECT_EQ(loaded.scene.materials.size(), one.scene.materials.size());
+  const std::vector<glm::mat4>& instances = loaded.scene.staticMeshes[0].worldFromModel;
+  ASSERT_EQ(instances.size(), kMaxSceneModels);
+  for (std::size_t i : {std::size_t(1), std::size_t(57), kMaxSceneModels - 1})
+    EXPECT_NEAR(glm::distance(glm::vec3(instances[i][3]), glm::vec3(instances[0][3]) + glm::vec3(2.0f * i, 0, 0)), 0.0f, 1e-3f) << i;
   for (std::size_t i = 0; i < loaded.notes.size(); ++i)
     for (std::size_t j = i + 1; j < loaded.notes.size(); ++j) EXPECT_NE(loaded.notes[i], loaded.notes[j]);
   try {
@@ -347,6 +354,35 @@ TEST(SceneFile, ManyEntriesOfOneModelLoadAndTooManyAreRefused) {
   } catch (const AssetError& e) {
     EXPECT_NE(std::string(e.what()).find("over the limit of " + std::to_string(kMaxSceneModels)), std::string::npos) << e.what();
   }
+}
+
+// A list that names one large model more times than the triangle limit allows is refused at the
+// entry that passes it, before the rest are loaded; a model named with two animations is loaded twice.
+TEST(SceneFile, TheTriangleLimitIsCheckedEntryByEntry) {
+  const std::string folder = test::makeTempFolder("scene-triangles");
+  test::grid(200'000).writeGlb(folder + "/grid.glb");
+  SceneFileOptions noGround;
+  noGround.ground = false;
+  const std::size_t gridTriangles = loadSceneFile(folder + "/grid.glb", noGround).scene.triangleCount();
+  ASSERT_GE(gridTriangles, 200'000u);
+  const std::size_t fit = kMaxSceneTriangles / gridTriangles;
+  nlohmann::json models = nlohmann::json::array();
+  for (std::size_t i = 0; i < fit + 5; ++i) models.push_back({{"file", "grid.glb"}, {"translation", {30.0 * static_cast<double>(i), 0, 0}}});
+  std::ofstream(folder + "/over.json") << nlohmann::json{{"models", models}, {"ground", false}}.dump();
+  try {
+    loadSceneFile(folder + "/over.json");
+    ADD_FAILURE() << "accepted " << (fit + 5) * gridTriangles << " triangles";
+  } catch (const AssetError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid.glb: the models add up to " + std::to_string((fit + 1) * gridTriangles) +
+                                         " triangles, over the limit of " + std::to_string(kMaxSceneTriangles)),
+              std::string::npos)
+        << e.what();
+  }
+  models.erase(models.begin() + static_cast<std::ptrdiff_t>(fit), models.end());
+  std::ofstream(folder + "/fits.json") << nlohmann::json{{"models", models}, {"ground", false}}.dump();
+  const LoadedSceneFile fits = loadSceneFile(folder + "/fits.json");
+  EXPECT_EQ(fits.scene.triangleCount(), fit * gridTriangles);
+  EXPECT_EQ(fits.scene.staticMeshes.size(), 1u);
 }
 
 // A scene a million units from the origin renders and traces as the same scene at the origin:

@@ -3,6 +3,7 @@
 // line naming the file and the problem.
 #include "asset/asset_error.hpp"
 #include "asset/obj_import.hpp"
+#include "subdiv/quad_cage.hpp"
 #include "test_support.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 namespace shadowfit {
@@ -85,6 +87,27 @@ TEST(ObjCage, CagesThePatchesCannotServeAreRefusedNamingWhy) {
     EXPECT_NE(importError(far + cube()).find("vertex 1 is not a finite position within 1e15"), std::string::npos) << far;
   EXPECT_NE(importError(vertices).find("no faces"), std::string::npos);
   EXPECT_NE(importError("").find("no faces"), std::string::npos);
+}
+
+// A disc of n quads around one vertex: valence n at its centre.
+std::string fan(int n) {
+  std::string text = "v 0 0 0\n";
+  for (int k = 0; k < 2 * n; ++k) {
+    const double a = 3.14159265358979 * k / n, r = k % 2 ? 1.2 : 1.0;
+    text += "v " + std::to_string(r * std::cos(a)) + " 0 " + std::to_string(-r * std::sin(a)) + "\n";
+  }
+  for (int i = 0; i < n; ++i)
+    text += "f 1 " + std::to_string(2 + 2 * i) + " " + std::to_string(3 + 2 * i) + " " + std::to_string(2 + (2 * i + 2) % (2 * n)) + "\n";
+  return text;
+}
+
+// The work around a vertex grows as its valence squared: past kMaxCageValence it is refused.
+TEST(ObjCage, AVertexInTooManyFacesIsRefusedBeforeThePatchesAreBuilt) {
+  using subdiv::kMaxCageValence;
+  EXPECT_EQ(importObjCage(fan(kMaxCageValence), {}).cage.cageQuads.size(), static_cast<std::size_t>(kMaxCageValence));
+  EXPECT_NE(importError(fan(kMaxCageValence + 1)).find("vertex 1 is in 65 faces, over the limit of 64"), std::string::npos)
+      << importError(fan(kMaxCageValence + 1));
+  EXPECT_NE(importError(fan(3000)).find("vertex 1 is in 3000 faces"), std::string::npos);
 }
 
 TEST(ObjCage, BrokenFilesAreRefusedWithOneLineNamingFileAndProblem) {

@@ -186,7 +186,47 @@ class ModelFileError : public AssetError {
   using AssetError::AssetError;
 };
 
-// Each distinct model file read and parsed once, however many entries name it.
+// One glTF entry's import: its meshes, materials and characters, its notes and animation line.
+void importGltfModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
+                     const GltfDocument& document) {
+  GltfImportOptions withProblems = options;
+  withProblems.imageProblems = &document.imageProblems;
+  const GltfImportResult imported = importGltf(document.model, withProblems, scene);
+  auto note = [&out](const std::string& line) {
+    if (std::find(out.notes.begin(), out.notes.end(), line) == out.notes.end()) out.notes.push_back(line);
+  };
+  for (const std::string& w : document.warnings) note(path + ": " + w);
+  for (const std::string& n : imported.notes) note(path + ": " + n);
+  if (!imported.animation.empty()) {
+    std::ostringstream line;
+    line << path << ": animation '" << imported.animation << "' (" << imported.animationSeconds << " s)";
+    out.animations.push_back(line.str());
+    out.animationSeconds = std::max(out.animationSeconds, imported.animationSeconds);
+  }
+}
+
+// What one entry added to the scene: its static sets' range and first instances, the placement
+// it had, its triangles, and whether it added nothing else (no characters), so that a later
+// entry of the same file and animation can reuse its meshes as more instances.
+struct ImportedModel {
+  std::size_t firstSet = 0;
+  std::vector<std::size_t> instances;  // per set of the range: the instances this entry added
+  glm::dmat4 placement{1.0};
+  std::size_t triangles = 0;
+  bool staticOnly = false;
+};
+
+// The triangles an entry would add, checked before it allocates anything: a list naming one large
+// model many times is refused at the entry that passes the limit, not after all are loaded.
+void requireRoomFor(const Scene& scene, std::size_t triangles, const std::string& path) {
+  const std::size_t total = scene.triangleCount() + triangles;
+  if (total > kMaxSceneTriangles)
+    throw AssetError(path + ": the models add up to " + std::to_string(total) + " triangles, over the limit of " +
+                     std::to_string(kMaxSceneTriangles));
+}
+
+// Each distinct model file read and parsed once, however many entries name it; and what each
+// (file, animation) entry imported first.
 class DocumentCache {
  public:
   explicit DocumentCache(bool allowOutsidePaths) { limits_.allowOutsidePaths = allowOutsidePaths; }
@@ -195,41 +235,60 @@ class DocumentCache {
     if (it == documents_.end()) it = documents_.emplace(path, loadGltfFile(path, limits_)).first;
     return it->second;
   }
+  const ImportedModel* imported(const std::string& key) const {
+    const auto it = imported_.find(key);
+    return it == imported_.end() ? nullptr : &it->second;
+  }
+  void remember(const std::string& key, ImportedModel model) { imported_.emplace(key, std::move(model)); }
 
  private:
   GltfLoadLimits limits_;
   std::map<std::string, GltfDocument> documents_;
+  std::map<std::string, ImportedModel> imported_;
 };
 
+// A repeat of a static-only entry: its sets gain the same instances, moved from the first
+// entry's placement to this one's (both similarities, so the product is one too).
+void addInstancesOf(const ImportedModel& first, const glm::mat4& placement, Scene& scene) {
+  const glm::mat4 move(glm::dmat4(placement) * glm::inverse(first.placement));
+  for (std::size_t k = 0; k < first.instances.size(); ++k) {
+    std::vector<glm::mat4>& worldFromModel = scene.staticMeshes[first.firstSet + k].worldFromModel;
+    for (std::size_t j = 0; j < first.instances[k]; ++j)  // the first entry's are the set's first
+      worldFromModel.push_back(move * worldFromModel[j]);
+  }
+}
+
 // Appends one glTF file to the scene; notes and animation names prefixed with the file (once per
-// file).
+// file). A file named again with the same animation and no characters shares the first entry's
+// meshes and materials: instances, not copies.
 void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
               DocumentCache& documents) {
+  const std::string key = path + "\n" + options.animation;
+  if (const ImportedModel* first = documents.imported(key)) {
+    requireRoomFor(scene, first->triangles, path);
+    if (first->staticOnly) return addInstancesOf(*first, options.placement, scene);
+  }
+  ImportedModel record;
+  record.firstSet = scene.staticMeshes.size();
+  record.placement = glm::dmat4(options.placement);
+  const std::size_t trianglesBefore = scene.triangleCount(), charactersBefore = scene.characters.size();
   try {
     if (lowerExtension(path) == ".obj") {
       ObjImportResult imported = importObjFile(path, ObjImportOptions{options.placement, options.label});
       for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
       scene.characters.push_back(std::move(imported.cage));
-      return;
-    }
-    const GltfDocument& document = documents.get(path);
-    GltfImportOptions withProblems = options;
-    withProblems.imageProblems = &document.imageProblems;
-    const GltfImportResult imported = importGltf(document.model, withProblems, scene);
-    auto note = [&out](const std::string& line) {
-      if (std::find(out.notes.begin(), out.notes.end(), line) == out.notes.end()) out.notes.push_back(line);
-    };
-    for (const std::string& w : document.warnings) note(path + ": " + w);
-    for (const std::string& n : imported.notes) note(path + ": " + n);
-    if (!imported.animation.empty()) {
-      std::ostringstream line;
-      line << path << ": animation '" << imported.animation << "' (" << imported.animationSeconds << " s)";
-      out.animations.push_back(line.str());
-      out.animationSeconds = std::max(out.animationSeconds, imported.animationSeconds);
+    } else {
+      importGltfModel(scene, out, path, options, documents.get(path));
     }
   } catch (const AssetError& e) {
     throw ModelFileError(path + ": " + e.what());
   }
+  for (std::size_t k = record.firstSet; k < scene.staticMeshes.size(); ++k)
+    record.instances.push_back(scene.staticMeshes[k].worldFromModel.size());
+  record.triangles = scene.triangleCount() - trianglesBefore;
+  record.staticOnly = scene.characters.size() == charactersBefore;
+  requireRoomFor(scene, 0, path);
+  documents.remember(key, std::move(record));
 }
 
 void requireTriangles(const Scene& scene, const std::string& path) {

@@ -134,6 +134,12 @@ CageTopology analyseCage(const QuadCage& cage) {
   if (cage.quads.empty()) throw std::invalid_argument("the cage has no faces");
   CageBoundary boundary;
   const CageTopology t = linkFaces(cage, directedEdges(cage), boundary);
+  // Before the walks: each face at a vertex of valence n builds a patch from all n of its
+  // neighbours, so the work around it grows as n^2 (valence 2000 took 90 s and 1.8 GB).
+  for (int v = 0; v < vertices; ++v)
+    if (t.valence[static_cast<std::size_t>(v)] > kMaxCageValence)
+      throw std::invalid_argument("vertex " + vertexNumber(cage, v) + " is in " + std::to_string(t.valence[static_cast<std::size_t>(v)]) +
+                                  " faces, over the limit of " + std::to_string(kMaxCageValence));
   requireOneFanPerVertex(cage, t, boundary);
   for (int v = 0; v < vertices; ++v)
     if (t.valence[static_cast<std::size_t>(v)] == 0)

@@ -17,6 +17,11 @@
 
 namespace shadowfit::subdiv {
 
+// The most faces around one cage vertex. Real cages' poles have 3 to 8 (a quad-capped cylinder's a
+// few dozen); patch building is quadratic in it, so a hostile file's single vertex of valence
+// thousands would take minutes and gigabytes.
+inline constexpr int kMaxCageValence = 64;
+
 struct QuadCage {
   std::vector<glm::dvec3> positions;
   std::vector<std::array<int, 4>> quads;  // counter-clockwise seen from outside
