@@ -241,6 +241,46 @@ TEST(Cli, RunsTooLargeForMemoryAreRefusedUpFront) {
   EXPECT_NE(bench.err.find("bench needs about"), std::string::npos) << bench.err;
 }
 
+// The MiB a run's log line "NAME N MiB" gives (SHADOWFIT_LOG=info), or -1.
+long loggedMiB(const std::string& err, const std::string& name) {
+  const std::size_t at = err.find(name);
+  return at == std::string::npos ? -1 : std::stol(err.substr(at + name.size()));
+}
+
+// The estimate counts the scene (its buffers, a smooth cage's patches, the truth's Embree scene):
+// what a 10k-quad cage adds to compare's peak memory over a 14-triangle box is covered by what it
+// adds to the estimate, and not overstated twice over.
+TEST(Cli, TheMemoryEstimateCoversTheScenesBuffersPatchesAndTruth) {
+  const std::string folder = test::makeTempFolder("memory-scene");
+  std::ofstream cage(folder + "/grid.obj");
+  const int n = 100;
+  for (int z = 0; z <= n; ++z)
+    for (int x = 0; x <= n; ++x) cage << "v " << x << " 0 " << z << "\n";
+  for (int z = 0; z < n; ++z)
+    for (int x = 0; x < n; ++x) {
+      const int a = z * (n + 1) + x + 1, c = a + n + 1;
+      cage << "f " << a << " " << c << " " << c + 1 << " " << a + 1 << "\n";
+    }
+  cage.close();
+  long estimate[2], peak[2];
+  const std::string scenes[2] = {"box", folder + "/grid.obj"};
+  for (int i = 0; i < 2; ++i) {
+    const test::CommandResult r =
+        test::runShadowfit({"compare", "--scene", scenes[i], "--size", "128x72", "--techniques", "basic@512,fit-visible@512",
+                            "--out", folder + "/out"},
+                           {"env", "SHADOWFIT_LOG=info"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    estimate[i] = loggedMiB(r.err, "compare: memory estimate ");
+    peak[i] = loggedMiB(r.err, "compare: peak resident memory ");
+    ASSERT_GE(estimate[i], 0) << r.err;
+    ASSERT_GT(peak[i], 0) << r.err;
+  }
+  const long grown = peak[1] - peak[0], estimated = estimate[1] - estimate[0];
+  EXPECT_GT(grown, 100) << "a 10k-quad cage should cost hundreds of MiB";
+  EXPECT_LE(grown, estimated * 5 / 4) << "estimated " << estimated << " MiB more, grew " << grown;
+  EXPECT_LE(estimated, 2 * grown) << "estimated " << estimated << " MiB more, grew " << grown;
+}
+
 // Where the driver reports free GPU memory, the textures are held against it: the message names
 // the need and what the GPU has; with nothing reported (llvmpipe) nothing is refused.
 TEST(Cli, TexturesBeyondTheGpusFreeMemoryAreRefused) {

@@ -389,8 +389,8 @@ int runBench(const BenchCommandOptions& options) {
     textureBytes += rendererTextureBytes(c.settings);
   }
   const std::string what = std::to_string(configs.size()) + " configurations";
-  requireMemory("bench", bytes, what);
   const Scene scene = options.makeScene();
+  requireMemory("bench", bytes + sceneBytes(scene, static_cast<int>(configs.size()), false), what + ", " + sceneWhat(scene));
   std::vector<TechniqueSpec> measured;
   for (const Config& c : configs) {
     TechniqueSpec spec;

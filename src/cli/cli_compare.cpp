@@ -129,12 +129,13 @@ std::string compareWhat(const CompareCommandOptions& options) {
 }
 
 // Refuses a run whose techniques cannot all fit in memory at once (they are measured side by side).
-void requireCompareMemory(const CompareCommandOptions& options) {
+void requireCompareMemory(const CompareCommandOptions& options, const Scene& scene) {
   std::uint64_t bytes = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height) * 3;  // truth
   for (const TechniqueSpec& spec : options.specs)
     bytes += compareBytesPerTechnique(options.renderSettings(spec), static_cast<int>(stretchFrames(options)),
                                       animationShrink(options));
-  requireMemory("compare", bytes, compareWhat(options));
+  bytes += sceneBytes(scene, static_cast<int>(options.specs.size()), true);  // a renderer per technique, and the truth
+  requireMemory("compare", bytes, compareWhat(options) + ", " + sceneWhat(scene));
 }
 
 // The same for the GPU's textures, once the context is current.
@@ -298,9 +299,9 @@ void clearEarlierRun(const std::string& folder) {
 }
 
 int runCompare(const CompareCommandOptions& options) {
-  requireCompareMemory(options);
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
+  requireCompareMemory(options, scene);
   warnIgnoredOptions(options, scene, options.specs);
   HeadlessContext context;
   requireCompareGpuMemory(options);

@@ -2,6 +2,8 @@
 // one line; failures exit 1 with one line).
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/memory_budget.hpp"
+#include "util/log.hpp"
 
 #include "gl/shader_library.hpp"
 #include "report/image.hpp"
@@ -53,7 +55,9 @@ int runMain(int argc, const char* const* argv) {
 
   const std::string name = app.get_subcommands().front()->get_name();
   try {
-    return runners.at(name)();
+    const int status = runners.at(name)();
+    log::info(name + ": peak resident memory " + std::to_string(peakResidentBytes() >> 20) + " MiB");
+    return status;
   } catch (const ContextError& e) {
     printError(e.what());
   } catch (const CommandError& e) {

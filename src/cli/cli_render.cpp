@@ -151,9 +151,10 @@ int runRender(const RenderCommandOptions& options) {
   const std::uint64_t image = static_cast<std::uint64_t>(settings.width) * static_cast<std::uint64_t>(settings.height) * 4;
   const std::string what = std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
                            std::to_string(settings.fit.layerCount()) + " x " + std::to_string(settings.fit.shadowResolution) + "^2";
-  requireMemory("render", rendererBytes(settings) + 3 * image, what);  // the read-back frame, its rows and the PNG
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
+  // The renderer, the read-back frame, its rows and the PNG, and the scene's buffers.
+  requireMemory("render", rendererBytes(settings) + 3 * image + sceneBytes(scene, 1, false), what + ", " + sceneWhat(scene));
   TechniqueSpec spec;
   spec.technique = options.technique;
   spec.partitions = settings.fit.partitions;

@@ -2,6 +2,8 @@
 
 #include "cli/cli_common.hpp"
 #include "gl/gl_debug.hpp"
+#include "reference/ray_scene.hpp"
+#include "util/log.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -62,6 +64,30 @@ std::uint64_t compareBytesPerTechnique(const RenderSettings& s, int stretchFrame
          2 * static_cast<std::uint64_t>(std::max(stretchFrames, 1)) * small;
 }
 
+std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
+  // Measured on a 250k-quad cage (render and compare, llvmpipe): each renderer's patch buffers
+  // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts.
+  constexpr std::uint64_t kPatchBytesPerQuad = 4096, kPatchBuildBytesPerQuad = 9216;
+  std::uint64_t buffers = 0, quads = 0;
+  for (const StaticMeshSet& set : scene.staticMeshes)
+    buffers += set.mesh.vertices.size() * sizeof(StaticVertex) + set.mesh.indices.size() * sizeof(std::uint32_t) +
+               set.worldFromModel.size() * sizeof(glm::mat4);
+  for (const Character& c : scene.characters) {
+    buffers += c.mesh.vertices.size() * sizeof(SkinnedVertex) + c.mesh.indices.size() * sizeof(std::uint32_t);
+    quads += c.cageQuads.size();
+  }
+  const std::uint64_t perRenderer = buffers + quads * kPatchBytesPerQuad;
+  return static_cast<std::uint64_t>(std::max(renderers, 1)) * perRenderer + quads * kPatchBuildBytesPerQuad +
+         (traced ? rayTracingBytesEstimate(scene) : 0);
+}
+
+std::string sceneWhat(const Scene& scene) {
+  std::size_t quads = 0;
+  for (const Character& c : scene.characters) quads += c.cageQuads.size();
+  return "'" + scene.name + "': " + std::to_string(scene.triangleCount()) + " triangles" +
+         (quads ? ", " + std::to_string(quads) + " cage quads" : "");
+}
+
 std::uint64_t availableMemoryBytes() {
   std::ifstream in("/proc/meminfo");
   for (std::string line; std::getline(in, line);) {
@@ -73,8 +99,21 @@ std::uint64_t availableMemoryBytes() {
   return 0;
 }
 
+std::uint64_t peakResidentBytes() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    std::uint64_t kib = 0;
+    if (words >> key >> kib && key == "VmHWM:") return kib * 1024;
+  }
+  return 0;
+}
+
 void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what) {
   const std::uint64_t available = availableMemoryBytes();
+  log::info(command + ": memory estimate " + std::to_string(bytes >> 20) + " MiB beyond the " +
+            std::to_string(peakResidentBytes() >> 20) + " MiB held (" + what + ")");
   if (available == 0 || bytes <= available) return;
   throw CommandError(command + " needs about " + gib(bytes) + " GiB of memory (" + what + "), but " + gib(available) +
                      " GiB is available; use a smaller --size, fewer techniques or smaller shadow maps");

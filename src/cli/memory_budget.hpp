@@ -25,11 +25,21 @@ std::uint64_t compareBytesPerTechnique(const RenderSettings& settings, int stret
 // The part of compareBytesPerTechnique that is GPU textures.
 std::uint64_t compareTextureBytesPerTechnique(const RenderSettings& settings);
 
+// Bytes the scene still takes once loaded: per renderer its vertex, index and patch buffers (GPU
+// memory, host memory on llvmpipe), the patches' stencils while one is built, and with `traced`
+// the truth's Embree scene (reference/ray_scene.hpp).
+std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced);
+// "SCENE: N triangles" (and ", M cage quads" where it has smooth characters), for the messages.
+std::string sceneWhat(const Scene& scene);
+
 // MemAvailable in bytes, or 0 when it cannot be read (then nothing is refused).
 std::uint64_t availableMemoryBytes();
+// The process's peak resident memory so far (VmHWM), or 0 when it cannot be read.
+std::uint64_t peakResidentBytes();
 
 // Throws CommandError "COMMAND needs about X GiB of memory (WHAT), but Y GiB is available; ..."
-// when `bytes` exceeds what is available.
+// when `bytes` exceeds what is available. With SHADOWFIT_LOG=info it logs the estimate and what
+// the process holds already; the command line logs the peak at exit, to check one against the other.
 void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what);
 
 // The same for the GPU, with the context current: textureBytes against the free GPU memory the

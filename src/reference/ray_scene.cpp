@@ -33,11 +33,7 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const MeshData<Vertex>& mesh) 
 
 // A smooth character as Embree's Catmull-Clark subdivision surface over its cage: the limit surface
 // the ACC patches approximate, which Embree evaluates exactly at the corners of a grid of
-// kSubdivisionRate x kSubdivisionRate quads per cage face and flat between (chords of about 1e-4 m
-// on the built-in serpent: far below a pixel).
-constexpr float kSubdivisionRate = 32.0f;
-
-RTCGeometry newSubdivisionGeometry(RTCDevice device, const Character& c) {
+RTCGeometry newSubdivisionGeometry(RTCDevice device, const Character& c, float rate) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SUBDIVISION);
   rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), c.mesh.vertices.size());
   auto* faces = static_cast<unsigned*>(
@@ -48,11 +44,31 @@ RTCGeometry newSubdivisionGeometry(RTCDevice device, const Character& c) {
     faces[f] = 4;
     for (std::size_t k = 0; k < 4; ++k) indices[4 * f + k] = c.cageQuads[f][k];
   }
-  rtcSetGeometryTessellationRate(geometry, kSubdivisionRate);
+  rtcSetGeometryTessellationRate(geometry, rate);
   return geometry;
 }
 
 }  // namespace
+
+float subdivisionRate(std::size_t cageQuads) {
+  const double rate = std::sqrt(kSubdivisionQuadBudget / static_cast<double>(std::max<std::size_t>(cageQuads, 1)));
+  return static_cast<float>(std::clamp(rate, 4.0, 32.0));
+}
+
+std::uint64_t rayTracingBytesEstimate(const Scene& scene) {
+  // Measured with Embree 3.13 (compare on this machine): ~92 B per distinct triangle (a 4M-triangle
+  // grid), ~33 B per subdivision grid quad (a 250k-face cage at rate 32: 8.4 GB).
+  constexpr double kBytesPerTriangle = 100.0, kBytesPerGridQuad = 36.0;
+  std::size_t triangles = 0, cageQuads = 0;
+  for (const StaticMeshSet& set : scene.staticMeshes) triangles += set.mesh.triangleCount();
+  for (const Character& c : scene.characters) {
+    if (c.smooth()) cageQuads += c.cageQuads.size();
+    else triangles += c.mesh.triangleCount();
+  }
+  const double rate = subdivisionRate(cageQuads);
+  return static_cast<std::uint64_t>(kBytesPerTriangle * static_cast<double>(triangles) +
+                                    kBytesPerGridQuad * rate * rate * static_cast<double>(cageQuads));
+}
 
 float rayOriginOffset(const glm::vec3& wsPosition) {
   const float magnitude = std::max({std::abs(wsPosition.x), std::abs(wsPosition.y), std::abs(wsPosition.z), 1.0f});
@@ -88,8 +104,11 @@ RayScene::RayScene(const Scene& scene) : scene_(scene) {
     }
     triangles_ += set.triangleCount();
   }
+  std::size_t cageQuads = 0;
+  for (const Character& c : scene.characters) cageQuads += c.cageQuads.size();
+  const float rate = subdivisionRate(cageQuads);
   for (const Character& c : scene.characters) {
-    RTCGeometry geometry = c.smooth() ? newSubdivisionGeometry(device_, c) : newTriangleGeometry(device_, c.mesh);
+    RTCGeometry geometry = c.smooth() ? newSubdivisionGeometry(device_, c, rate) : newTriangleGeometry(device_, c.mesh);
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);  // rebuilt every frame
     characterGeometries_.push_back(rtcAttachGeometry(top_, geometry));
     rtcReleaseGeometry(geometry);

@@ -50,6 +50,16 @@ class RayScene {
   std::size_t triangles_ = 0;
 };
 
+// Embree's tessellation rate for smooth characters with `cageQuads` quads in all: 32 x 32 quads per
+// cage face (chords of about 1e-4 m on the built-in serpent, far below a pixel) up to 16k faces,
+// then lower so that the scene holds at most kSubdivisionQuadBudget of them (a 250k-face cage at
+// rate 32 took 8.4 GB; its faces are then small enough that rate 5.7 stays sub-pixel), never below 4.
+inline constexpr double kSubdivisionQuadBudget = 32.0 * 32.0 * 16384.0;
+float subdivisionRate(std::size_t cageQuads);
+// Bytes the truth's Embree scene will hold for `scene`: BVHs of the distinct triangles (instances
+// share theirs) and the subdivision grids, estimated from measured sizes.
+std::uint64_t rayTracingBytesEstimate(const Scene& scene);
+
 // The offset along the normal that lifts a ray origin off its own surface: relative to the
 // position's magnitude so float rounding of the read-back position stays below it.
 float rayOriginOffset(const glm::vec3& wsPosition);
