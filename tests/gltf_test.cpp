@@ -417,6 +417,39 @@ TEST(SceneFile, AFarSceneMeasuresAsTheSameSceneAtTheOrigin) {
   }
 }
 
+// A scene scaled by 0.01 or 100 measures as at scale 1 (the close-up at t = 10 s, where the camera's
+// near plane used to clip a scene 0.01 the size: 10.2% mismatch against 2.7%): the camera's near
+// plane and the truth's ray offset are relative to the scene's size, the bias and keep tolerances to
+// the fitted texel. Free crops (--stabilize off): snap's texel ladder is anchored at 1 world unit,
+// so its grid's phase, and with it the figure, differs from scale to scale (README, "Scale").
+TEST(SceneFile, AScaledSceneMeasuresAsAtScaleOne) {
+  const std::string folder = test::makeTempFolder("scene-scaled");
+  ASSERT_EQ(test::runShadowfit({"export", "--scene", "default", "--out", folder + "/default.glb"}).exitCode, 0);
+  auto measure = [&](const std::string& scale) {
+    std::ofstream(folder + "/s" + scale + ".json") << R"({"models": [{"file": "default.glb", "scale": )" << scale << "}]}";
+    const std::string out = folder + "/out" + scale;
+    const test::CommandResult r =
+        test::runShadowfit({"compare", "--scene", folder + "/s" + scale + ".json", "--size", "192x108", "--time", "10",
+                            "--stabilize", "off", "--techniques", "basic@512,fit-visible@512", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out + "/metrics.json");
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json one = measure("1");
+  for (const char* scale : {"0.01", "100"}) {
+    const nlohmann::json scaled = measure(scale);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const nlohmann::json& x = one["techniques"][k];
+      const nlohmann::json& y = scaled["techniques"][k];
+      EXPECT_GT(x.at("mismatch").get<double>(), 0.005) << "the close-up has shadow edges to miss";
+      EXPECT_NEAR(y.at("receivers").get<double>(), x.at("receivers").get<double>(), 0.01 * x.at("receivers").get<double>())
+          << scale;
+      EXPECT_NEAR(y.at("mismatch").get<double>(), x.at("mismatch").get<double>(), 0.1 * x.at("mismatch").get<double>())
+          << scale << " " << x.at("name");
+    }
+  }
+}
+
 // --camera, like --light-pos, is read in the scene's own coordinates, whatever re-basing did: the
 // same view of a scene a million units out measures as it does at the origin.
 TEST(SceneFile, AFixedCameraIsReadInTheScenesCoordinates) {

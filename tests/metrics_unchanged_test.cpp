@@ -6,6 +6,10 @@
 // reshape's one intended change; README "Using it in an engine"), which moved them by -0.20% to
 // +0.02% (spot and sun fit-shadowed@4x256/pcf3) and no thresholded figure at all. Those two are
 // held to a relative 0.5%.
+// Recorded again (issue 26) when the camera's near plane and the truth's ray-offset floor became
+// relative to the scene's size: every mismatch moved by one pixel or less (at most +0.034 points,
+// point fit-shadowed@256), served shares by at most 2.4 points (sun fit-shadowed@512) and texel
+// densities by at most 4.5% (sun fit-shadowed@512's p50).
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

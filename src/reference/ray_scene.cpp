@@ -70,12 +70,14 @@ std::uint64_t rayTracingBytesEstimate(const Scene& scene) {
                                     kBytesPerGridQuad * rate * rate * static_cast<double>(cageQuads));
 }
 
-float rayOriginOffset(const glm::vec3& wsPosition) {
-  const float magnitude = std::max({std::abs(wsPosition.x), std::abs(wsPosition.y), std::abs(wsPosition.z), 1.0f});
+float rayOriginOffset(const glm::vec3& wsPosition, float floor) {
+  const float magnitude = std::max({std::abs(wsPosition.x), std::abs(wsPosition.y), std::abs(wsPosition.z), floor});
   return 2e-4f * magnitude;
 }
 
 RayScene::RayScene(const Scene& scene) : scene_(scene) {
+  if (const Aabb bounds = scene.evaluate(0.0).wsBounds; !bounds.empty())
+    offsetFloor_ = std::max(glm::length(bounds.size()) / 60.0f, 1e-12f);
   device_ = rtcNewDevice(nullptr);
   if (device_ == nullptr) throw std::runtime_error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
@@ -185,7 +187,7 @@ std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Lig
           if (!samples.isReceiver(i)) continue;
           const glm::vec3 p = glm::vec3(samples.position[i]);
           const glm::vec3 n = glm::vec3(samples.normal[i]);
-          const glm::vec3 origin = p + rayOriginOffset(p) * n;
+          const glm::vec3 origin = p + rayOriginOffset(p, offsetFloor_) * n;
           glm::vec3 direction = toSun;
           float far = std::numeric_limits<float>::infinity();
           if (!isSun) {

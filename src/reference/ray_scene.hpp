@@ -48,6 +48,7 @@ class RayScene {
   std::vector<RTCScene> meshScenes_;
   std::vector<unsigned> characterGeometries_;
   std::size_t triangles_ = 0;
+  float offsetFloor_ = 1.0f;  // rayOriginOffset's floor
 };
 
 // Embree's tessellation rate for smooth characters with `cageQuads` quads in all: 32 x 32 quads per
@@ -61,7 +62,9 @@ float subdivisionRate(std::size_t cageQuads);
 std::uint64_t rayTracingBytesEstimate(const Scene& scene);
 
 // The offset along the normal that lifts a ray origin off its own surface: relative to the
-// position's magnitude so float rounding of the read-back position stays below it.
-float rayOriginOffset(const glm::vec3& wsPosition);
+// position's magnitude so float rounding of the read-back position stays below it, and near the
+// origin to `floor`, the scene's own size (RayScene: its diagonal / 60, 1 m on the default
+// scene), so that a scene scaled by 0.01 is traced as at scale 1.
+float rayOriginOffset(const glm::vec3& wsPosition, float floor);
 
 }  // namespace shadowfit
