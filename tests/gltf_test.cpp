@@ -572,7 +572,9 @@ TEST(SceneFile, AModelsAnimationIsChosenByNameOrIndex) {
   std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "strip.glb", "animation": 99}]})";
   const test::CommandResult past = test::runShadowfit({"info", "--scene", folder + "/scene.json"});
   EXPECT_EQ(past.exitCode, 1);
-  EXPECT_NE(past.err.find("no animation '99'; the file has 0 'bend', 1 'slide', 2 'cubic'"), std::string::npos) << past.err;
+  EXPECT_NE(past.err.find("no animation '99'; the file has 3 animations: 'bend' (index 0), 'slide' (index 1), 'cubic' (index 2)"),
+            std::string::npos)
+      << past.err;
   std::ofstream(folder + "/scene.json") << R"({"models": [{"file": "strip.glb", "animation": -1}]})";
   const test::CommandResult r = test::runShadowfit({"info", "--scene", folder + "/scene.json"});
   EXPECT_EQ(r.exitCode, 1);

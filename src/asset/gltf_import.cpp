@@ -334,8 +334,10 @@ std::unique_ptr<GltfAnimation> chooseAnimation(const tinygltf::Model& model, con
   if (index < 0 || static_cast<std::size_t>(index) >= model.animations.size()) {
     std::string names;
     for (std::size_t i = 0; i < model.animations.size(); ++i)
-      names += (i ? ", " : "") + std::to_string(i) + " '" + model.animations[i].name + "'";
-    throw AssetError("no animation '" + wanted + "'; the file has " + names);
+      names += (i ? ", " : "") + std::string("'") + model.animations[i].name + "' (index " + std::to_string(i) + ")";
+    const std::size_t n = model.animations.size();
+    throw AssetError("no animation '" + wanted + "'; the file has " + std::to_string(n) + (n == 1 ? " animation: " : " animations: ") +
+                     names);
   }
   return std::make_unique<GltfAnimation>(model, index, notes);
 }
