@@ -345,7 +345,7 @@ TEST(SceneFile, ManyEntriesOfOneModelLoadAndTooManyAreRefused) {
   const std::vector<glm::mat4>& instances = loaded.scene.staticMeshes[0].worldFromModel;
   ASSERT_EQ(instances.size(), kMaxSceneModels);
   for (std::size_t i : {std::size_t(1), std::size_t(57), kMaxSceneModels - 1})
-    EXPECT_NEAR(glm::distance(glm::vec3(instances[i][3]), glm::vec3(instances[0][3]) + glm::vec3(2.0f * i, 0, 0)), 0.0f, 1e-3f) << i;
+    EXPECT_NEAR(glm::distance(glm::vec3(instances[i][3]), glm::vec3(instances[0][3]) + glm::vec3(2.0f * static_cast<float>(i), 0, 0)), 0.0f, 1e-3f) << i;
   for (std::size_t i = 0; i < loaded.notes.size(); ++i)
     for (std::size_t j = i + 1; j < loaded.notes.size(); ++j) EXPECT_NE(loaded.notes[i], loaded.notes[j]);
   try {

@@ -216,6 +216,57 @@ TEST(PointLight, FacesReachPastTheSeamsByTheFootprintMargin) {
   }
 }
 
+// A lamp far from the scene sees it in a corner of one face: that face is cropped to the scene's
+// projection (every corner of the box inside it, the crop a power-of-two share of the face), the
+// faces the box straddles or misses keep the whole face, the crop holds still while the box moves
+// a little, and a lamp inside the box crops nothing.
+TEST(PointLight, AFarLampsFaceIsCroppedToTheScene) {
+  const Aabb box{{-20.0f, 0.0f, -20.0f}, {20.0f, 5.0f, 20.0f}};
+  Light lamp;
+  lamp.type = LightType::Point;
+  lamp.wsPosition = {400.0f, 10.0f, 0.0f};
+  const LightTransform fit = fitToSceneBounds(lamp, box, 1024);
+  for (int face = 0; face < 6; ++face) {
+    const glm::vec4 crop = fit.faceCrops[static_cast<std::size_t>(face)];
+    if (face != 1) {  // -x looks at the scene; the others see none of it or straddle it
+      EXPECT_EQ(crop, glm::vec4(1.0f, 1.0f, 0.0f, 0.0f)) << "face " << face;
+      continue;
+    }
+    EXPECT_GE(std::min(crop.x, crop.y), 4.0f) << "the scene is a few degrees of a 90-degree face";
+    EXPECT_EQ(std::exp2(std::round(std::log2(crop.x))), crop.x);
+    for (const glm::vec3& corner : box.corners()) {
+      const glm::vec4 clip = fit.clipFromLight * glm::vec4(cubeFaceView(corner - lamp.wsPosition, face), 1.0f);
+      const glm::vec2 cropped = glm::vec2(clip) / clip.w * glm::vec2(crop) + glm::vec2(crop.z, crop.w);
+      EXPECT_LE(std::max(std::abs(cropped.x), std::abs(cropped.y)), 1.0f);
+    }
+  }
+  Aabb moved = box;
+  moved.max.y += 0.05f;  // a character raising an arm
+  EXPECT_EQ(fitToSceneBounds(lamp, moved, 1024).faceCrops, fit.faceCrops);
+  lamp.wsPosition = {1.0f, 2.0f, 3.0f};
+  EXPECT_EQ(fitToSceneBounds(lamp, box, 1024).faceCrops, identityFaceCrops());
+}
+
+// Lamps 10 m to 1000 m from the default scene keep their shadows. With whole 90-degree faces S'
+// (128^2 a face here) had texels of 6 m at 400 m, its keep tolerance (two texels) called every
+// receiver lit, and fit-shadowed served none: 5.4% and 5.3% mismatch, all of it false-lit, at 400
+// and 1000 m (now 1.8% and 2.6%, mostly false shadow on ground the lamp grazes at under 1.5 degrees).
+TEST(PointLight, ADistantLampKeepsItsShadows) {
+  const std::string out = test::makeTempFolder("point-far");
+  for (const char* position : {"10,10,0", "100,10,0", "400,10,0", "1000,10,0"}) {
+    const test::CommandResult r =
+        test::runShadowfit({"compare", "--light", "point", "--light-pos", position, "--size", "192x108", "--time", "4",
+                            "--techniques", "basic@6x512,fit-shadowed@6x512", "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(out + "/metrics.json");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    for (const nlohmann::json& t : m.at("techniques")) {
+      EXPECT_GT(t.at("served").get<double>(), 0.5) << position << " " << t.at("name");
+      EXPECT_LT(t.at("false_lit").get<double>(), 0.02) << position << " " << t.at("name") << ": shadows lost";
+    }
+  }
+}
+
 // Placements that could divide by zero or leave a face empty: the lamp inside a column, at the
 // camera, under the ground (nothing it lights is visible). Everything stays finite and serves.
 TEST(PointLight, DegeneratePlacementsStayFinite) {

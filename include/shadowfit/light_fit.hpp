@@ -9,7 +9,16 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
+
 namespace shadowfit {
+
+/// Six identity face crops (LightTransform::faceCrops).
+inline std::array<glm::vec4, 6> identityFaceCrops() {
+  std::array<glm::vec4, 6> crops;
+  crops.fill(glm::vec4(1.0f, 1.0f, 0.0f, 0.0f));
+  return crops;
+}
 
 /// Where the shadow map sits. Clip space follows glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE):
 /// x, y in [-1, 1], depth in [0, 1].
@@ -22,12 +31,21 @@ struct LightTransform {
   float nearPlane = 0.0f;          ///< distance of the near plane along the light's view axis
   float farPlane = 1.0f;           ///< distance of the far plane along the light's view axis
   /// World-space size of one shadow-map texel at light-view distance d is
-  /// texelSizeAt0 + texelSizePerDistance * d, for a map of `resolution` texels per side. The
+  /// texelSizeAt0 + texelSizePerDistance * d, for a map of `resolution` texels per side (a point
+  /// light's: before its face's crop, which divides it by min(faceCrops[f].x, faceCrops[f].y)). The
   /// shading pass uses it to scale its bias with the fit.
   float texelSizeAt0 = 0.0f;          ///< the texel size at distance 0 (the sun's only term)
   float texelSizePerDistance = 0.0f;  ///< its growth per unit of distance (the spot's)
   bool perspective = false;  ///< spot: perspective projection; sun: orthographic
   bool cubeFaces = false;    ///< point: six faces of clipFromLight, turned by cubeFaceView
+  /// Point light: each face's crop to the scene, applied after clipFromLight as
+  /// clip.xy * (x, y) + (z, w) * clip.w. A lamp far from the scene sees it in a small part of one
+  /// or two faces; cropped there, its scene fit (and S', and the texel size the bias and the keep
+  /// test use) spends the face's texels on the scene. Identity (1, 1, 0, 0) where the scene's
+  /// bounds reach behind the face's plane or fill it; the crop's size is a power of two of the
+  /// face and its corner on a grid of half that size, so that it holds still while the bounds
+  /// move a little.
+  std::array<glm::vec4, 6> faceCrops{identityFaceCrops()};
 
   /// The scene fit's clip from world: clipFromLight * lightFromWorld.
   glm::mat4 clipFromWorld() const { return clipFromLight * lightFromWorld; }

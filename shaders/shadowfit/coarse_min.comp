@@ -32,7 +32,7 @@ float storedDepth(ivec2 texel) {
   if (nearestBits == 0xFFFFFFFFu) return 1.0;
   float nearest = uintBitsToFloat(nearestBits);
   float farthest = uintBitsToFloat(texelFetch(shadowfitCasterGrid, texel + ivec2(cells, 0), 0).r);
-  return farthest - nearest > shadowfitKeepTolerance(shadowfitDistanceFromDepth(nearest)) ? nearest : 1.0;
+  return farthest - nearest > shadowfitKeepTolerance(shadowfitDistanceFromDepth(nearest), 0) ? nearest : 1.0;
 }
 #else
 // S' raw, or the previous pass of fit-counted's spread.

@@ -27,7 +27,7 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
   ivec2 tile = shadowfitIsCube() ? size / ivec2(3, 2) : size;
   ivec2 origin = shadowfitIsCube() ? ivec2(b.face % 3, b.face / 3) * tile : ivec2(0);
   ivec2 texel = origin + clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(tile))), ivec2(0), tile - 1);
-  float tolerance = shadowfitKeepTolerance(b.distance);
+  float tolerance = shadowfitKeepTolerance(b.distance, b.face);
 #ifdef SHADOWFIT_KEEP_MIN_MAP
   float nearest = texelFetch(shadowfitCoarseDepth, clamp(texel, ivec2(0), size - 1), 0).r;
   return b.coords.z > nearest + tolerance;  // something within a texel is in front: keep

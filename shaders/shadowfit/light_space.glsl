@@ -48,6 +48,7 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   float layerBlend;            // the blend band between layers, a fraction of a layer's half width (0 off)
   float depthCoverage;         // fit pass, K > 1: how many times the depth partitions cover the kept box
   float unused0, unused1, unused2;
+  vec4 faceCrops[6];           // a point light's crop of each face to the scene: clip.xy * xy + zw * clip.w
   ShadowfitLayer layers[SHADOWFIT_MAX_LAYERS];
   ShadowfitSnap snap[SHADOWFIT_MAX_LAYERS];  // written by the fit pass only; last, so the CPU's upload leaves it
 } shadowfitLight;
@@ -94,12 +95,25 @@ ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   return b;
 }
 
+// A point light's face `face` cropped to the scene (LightTransform::faceCrops): its clip position
+// with the crop applied, and the crop's smaller scale (what divides its texel size); for the sun
+// and the spot, unchanged and 1.
+vec4 shadowfitFaceCropped(vec4 clip, int face) {
+  vec4 crop = shadowfitLight.faceCrops[face];
+  return vec4(clip.xy * crop.xy + crop.zw * clip.w, clip.zw);
+}
+float shadowfitFaceScale(int face) {
+  return shadowfitIsCube() ? min(shadowfitLight.faceCrops[face].x, shadowfitLight.faceCrops[face].y) : 1.0;
+}
+
 // Scene-fit light coordinates of a world position in cube face `face` (a point light's; its
-// frustum is a little wider than 90 degrees, so a lookup's footprint next to a seam stays inside).
+// frustum is a little wider than 90 degrees, so a lookup's footprint next to a seam stays inside),
+// in the face's crop to the scene.
 ShadowfitBaseLight shadowfitBaseLightInFace(vec3 wsPosition, int face) {
   vec3 d = (shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0)).xyz;
   vec4 view = vec4(shadowfitFaceView(d, face), 1.0);
-  ShadowfitBaseLight b = shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
+  vec4 clip = shadowfitFaceCropped(shadowfitLight.lightClipFromView * view, face);
+  ShadowfitBaseLight b = shadowfitBaseLightFromClip(clip, -view.z);
   b.face = face;
   return b;
 }
@@ -212,6 +226,7 @@ vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
   if (shadowfitIsCube()) view.xyz = shadowfitFaceView(view.xyz, layer);
   vec4 clip = shadowfitLight.lightClipFromView * view;
+  if (shadowfitIsCube()) clip = shadowfitFaceCropped(clip, layer);
   float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
   if (shadowfitLinearDepth()) clip.z = (-view.z - near) / (far - near) * clip.w;
   clip.xyz = clip.xyz * shadowfitLight.layers[layer].cropScale + shadowfitLight.layers[layer].cropBias * clip.w;
@@ -222,7 +237,8 @@ vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
 // World size of one fitted texel of layer `layer` at the given light distance (the bias scales with it).
 float shadowfitTexelSize(float distance, int layer) {
   float base = shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * max(distance, 0.0);
-  return base / min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y);
+  float faceScale = shadowfitIsCube() ? shadowfitFaceScale(layer) : 1.0;  // a point light's layer is its face
+  return base / (faceScale * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
 }
 
 // The light distance of a scene-fit depth coordinate (the inverse of shadowfitBaseLight's depth).
@@ -243,11 +259,13 @@ float shadowfitDepthPerDistance(float distance) {
 // light passes S' (or fit-counted's grid) when its depth is within this many S' texels (world
 // size) behind the stored depth.
 const float kShadowfitCoarseTolerance = 2.0;
-// World size of one S' texel at light distance `distance` (fit-counted's grid cells are the same).
-float shadowfitCoarseTexelSize(float distance) {
-  return (shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * distance) * shadowfitLight.coarseTexelScale;
+// World size of one S' texel at light distance `distance` (fit-counted's grid cells are the same),
+// in a point light's face `face` (its crop to the scene; 0 for the sun and the spot).
+float shadowfitCoarseTexelSize(float distance, int face) {
+  return (shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * distance) * shadowfitLight.coarseTexelScale /
+         shadowfitFaceScale(face);
 }
-float shadowfitKeepTolerance(float distance) {
-  return kShadowfitCoarseTolerance * shadowfitCoarseTexelSize(distance) * shadowfitDepthPerDistance(distance);
+float shadowfitKeepTolerance(float distance, int face) {
+  return kShadowfitCoarseTolerance * shadowfitCoarseTexelSize(distance, face) * shadowfitDepthPerDistance(distance);
 }
 #endif

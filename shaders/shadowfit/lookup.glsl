@@ -130,7 +130,7 @@ float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float 
 #ifndef SHADOWFIT_OUTSIDE_COARSE_MAP
   return 1.0;
 #else
-  float coarseTexel = shadowfitCoarseTexelSize(distance);
+  float coarseTexel = shadowfitCoarseTexelSize(distance, 0);
   vec3 coarse = shadowfitBaseLight(shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, coarseTexel)).coords;
   if (any(greaterThan(abs(coarse.xy), vec2(1.0))) || coarse.z > 1.0) return 1.0;
   return texture(shadowfitCoarseMap, vec3(coarse.xy * 0.5 + 0.5, coarse.z));  // S': point-sampled

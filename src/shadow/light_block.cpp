@@ -2,6 +2,8 @@
 // it, and layers read out of it.
 #include "shadow/light_block.hpp"
 
+#include <algorithm>
+
 namespace shadowfit {
 
 // The std140 (and std430) offsets of the GLSL block, member by member.
@@ -16,8 +18,8 @@ static_assert(offsetof(FittedLightGpu, flags) == 160 && offsetof(FittedLightGpu,
               offsetof(FittedLightGpu, layerResolution) == 168 && offsetof(FittedLightGpu, coarseTexelScale) == 172);
 static_assert(offsetof(FittedLightGpu, biasConstant) == 176 && offsetof(FittedLightGpu, layerBlend) == 188 &&
               offsetof(FittedLightGpu, depthCoverage) == 192);
-static_assert(offsetof(FittedLightGpu, layers) == 208 && offsetof(FittedLightGpu, snap) == 208 + 64 * kMaxLayers &&
-              sizeof(FittedLightGpu) == 208 + 80 * kMaxLayers);
+static_assert(offsetof(FittedLightGpu, faceCrops) == 208 && offsetof(FittedLightGpu, layers) == 304 &&
+              offsetof(FittedLightGpu, snap) == 304 + 64 * kMaxLayers && sizeof(FittedLightGpu) == 304 + 80 * kMaxLayers);
 
 FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld, int layers,
                              int resolution, const LightFitSettings& settings, float coarseTexelScale) {
@@ -39,6 +41,8 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.biasSlope = settings.bias.slopeTexels;
   g.biasNormalOffset = settings.bias.normalOffsetTexels;
   g.layerBlend = settings.layerBlend;
+  const std::array<glm::vec4, 6> faceCrops = sceneFit.cubeFaces ? sceneFit.faceCrops : identityFaceCrops();
+  std::copy(faceCrops.begin(), faceCrops.end(), g.faceCrops);
   // Layer 0 (each of a point light's faces, a scene fit of its own) the identity crop, in use; the
   // others off (LayerGpu's defaults) until the fit or the cascades set them.
   const std::size_t identities = sceneFit.cubeFaces ? static_cast<std::size_t>(layers) : 1;

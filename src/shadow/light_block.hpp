@@ -43,6 +43,7 @@ struct FittedLightGpu {
   float layerResolution = 0.0f, coarseTexelScale = 1.0f;
   float biasConstant = 0.0f, biasSlope = 0.0f, biasNormalOffset = 0.0f, layerBlend = 0.0f;
   float depthCoverage = 0.0f, unused[3] = {0.0f, 0.0f, 0.0f};
+  glm::vec4 faceCrops[6];  // a point light's face crops (LightTransform::faceCrops); identity otherwise
   LayerGpu layers[kMaxLayers];
   SnapGpu snap[kMaxLayers];  // written by the fit pass only; last, so beginFrame() leaves it
 };

@@ -10,6 +10,47 @@ namespace shadowfit {
 namespace {
 // The scene fit's depth margin on either side of the bounds, as a fraction of their depth extent.
 constexpr float kDepthMarginOfRange = 0.01f;
+
+// One axis of a face crop: [lo, hi] of the face's NDC widened by 2% (the filters' footprint at the
+// edge), then held on a ladder: an extent of 2 / 2^k and a corner on a grid of half that, so
+// that bounds moving a little leave the crop (and the fits' snapped grids inside it) unchanged.
+// Returns the axis' scale and bias; (1, 0), the whole face, when the bounds nearly fill it.
+glm::vec2 faceCropAxis(float lo, float hi) {
+  const float pad = 0.02f * (hi - lo) + 1e-6f;
+  lo = std::max(lo - pad, -1.0f);
+  hi = std::min(hi + pad, 1.0f);
+  for (float extent = 2.0f / 1024.0f; extent < 2.0f; extent *= 2.0f) {
+    if (extent < hi - lo) continue;
+    const float step = 0.5f * extent;
+    const float start = std::floor((lo + 1.0f) / step) * step - 1.0f;
+    if (start + extent >= hi) return {2.0f / extent, -(2.0f * start + extent) / extent};
+  }
+  return {1.0f, 0.0f};
+}
+
+// A point light's face crops to the box (LightTransform::faceCrops).
+std::array<glm::vec4, 6> faceCropsOf(const Aabb& box, const glm::vec3& light, const glm::mat4& clipFromLight, float near) {
+  std::array<glm::vec4, 6> crops = identityFaceCrops();
+  for (int face = 0; face < 6; ++face) {
+    glm::vec2 lo(1.0f), hi(-1.0f);
+    bool inFront = true;
+    for (const glm::vec3& corner : box.corners()) {
+      const glm::vec3 view = cubeFaceView(corner - light, face);
+      if (view.z > -near) inFront = false;  // behind the face's plane, or nearer than its near plane
+      const glm::vec4 clip = clipFromLight * glm::vec4(view, 1.0f);
+      if (inFront) {
+        lo = glm::min(lo, glm::vec2(clip) / clip.w);
+        hi = glm::max(hi, glm::vec2(clip) / clip.w);
+      }
+    }
+    lo = glm::max(lo, glm::vec2(-1.0f));
+    hi = glm::min(hi, glm::vec2(1.0f));
+    if (!inFront || lo.x >= hi.x || lo.y >= hi.y) continue;  // straddles the face, or outside it
+    const glm::vec2 x = faceCropAxis(lo.x, hi.x), y = faceCropAxis(lo.y, hi.y);
+    crops[static_cast<std::size_t>(face)] = glm::vec4(x.x, y.x, x.y, y.y);
+  }
+  return crops;
+}
 }  // namespace
 
 glm::vec3 cubeFaceView(const glm::vec3& d, int face) {
@@ -83,6 +124,7 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     fit.texelSizePerDistance = 2.0f * tanHalf / texels;
     fit.perspective = true;
     fit.cubeFaces = true;
+    fit.faceCrops = faceCropsOf(bounds, light.wsPosition, fit.clipFromLight, fit.nearPlane);
   } else {
     // Distances along the view axis (-z in light space).
     const float farthest = -lsBounds.min.z;
