@@ -31,6 +31,7 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
     });
   };
   const std::string light = toString(o.lightType());
+  if (techniques.empty()) return {};
   const std::string them = techniques.size() == 1 ? techniques.front().name + " ignores it" : listed(techniques) + " ignore it";
   std::vector<std::string> notes;
   auto note = [&](const char* option, bool used, const std::string& what, const std::string& ignorer) {
