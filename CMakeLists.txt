@@ -103,6 +103,7 @@ set(SHADOWFIT_ASSET_SOURCES
   src/scene/skeleton.cpp
   src/scene/camera_path.cpp
   src/scene/scene.cpp
+  src/scene/scene_lights.cpp
   src/asset/tinygltf_impl.cpp
   src/asset/gltf_document.cpp
   src/asset/gltf_accessor.cpp

@@ -26,6 +26,7 @@ add_executable(shadowfit_tests
   light_fit_test.cpp
   skeleton_test.cpp
   scene_test.cpp
+  scene_lights_test.cpp
   box_shadow_test.cpp
   render_determinism_test.cpp
   cli_test.cpp

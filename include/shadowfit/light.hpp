@@ -28,6 +28,9 @@ struct Light {
   float outerHalfAngle = 0.55f;  ///< spot: no light beyond this half-angle (radians)
   glm::vec3 color{1.0f};         ///< linear RGB
   float intensity = 1.0f;        ///< scales color
+  /// Spot and point: the distance beyond which the light reaches nothing (KHR_lights_punctual's
+  /// range); 0 for unbounded (the sun, and local lights without a range).
+  float range = 0.0f;
 };
 
 /// "sun", "spot" or "point".

@@ -3,6 +3,7 @@
 #include "asset/asset_error.hpp"
 #include "asset/gltf_accessor.hpp"
 #include "asset/gltf_animation.hpp"
+#include "scene/scene_lights.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -345,9 +346,8 @@ std::unique_ptr<GltfAnimation> chooseAnimation(const tinygltf::Model& model, con
 void noteUnsupportedFeatures(const tinygltf::Model& model, Notes& notes) {
   if (!model.cameras.empty()) notes.add("cameras were ignored (the camera path frames the model)");
   for (const std::string& name : model.extensionsUsed) {
-    if (name == "KHR_mesh_quantization") continue;
-    if (name == "KHR_lights_punctual") notes.add("KHR_lights_punctual lights were ignored (the scene has its own sun and spot)");
-    else notes.add("extension " + name + " is not supported and was ignored");
+    if (name == "KHR_mesh_quantization" || name == "KHR_lights_punctual") continue;
+    notes.add("extension " + name + " is not supported and was ignored");
   }
   for (const tinygltf::Material& m : model.materials) {
     if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
@@ -571,6 +571,49 @@ void importNodeMesh(const NodeImport& n, const GltfImportOptions& options, const
 
 }  // namespace
 
+// KHR_lights_punctual: light `index` of the file at a node whose world transform is `world` (its
+// position the origin, its direction -z). Throws AssetError naming the light and the problem.
+Light punctualLight(const tinygltf::Model& model, int index, const glm::mat4& world, int node) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.lights.size())
+    throw AssetError("node " + std::to_string(node) + ": KHR_lights_punctual light " + std::to_string(index) + " does not exist");
+  const tinygltf::Light& source = model.lights[static_cast<std::size_t>(index)];
+  const std::string where = "KHR_lights_punctual light " + std::to_string(index) + (source.name.empty() ? "" : " '" + source.name + "'");
+  Light light;
+  if (source.type == "point") light.type = LightType::Point;
+  else if (source.type == "spot") light.type = LightType::Spot;
+  else if (source.type == "directional") light.type = LightType::Sun;
+  else throw AssetError(where + ": type must be point, spot or directional, not '" + source.type + "'");
+  light.wsPosition = glm::vec3(world[3]);
+  const glm::vec3 forward = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
+  light.wsDirection = glm::length(forward) > 1e-12f ? glm::normalize(forward) : glm::vec3(0.0f, -1.0f, 0.0f);
+  if (!source.color.empty()) {
+    if (source.color.size() != 3) throw AssetError(where + ": color must be 3 numbers");
+    light.color = glm::vec3(static_cast<float>(source.color[0]), static_cast<float>(source.color[1]), static_cast<float>(source.color[2]));
+  }
+  light.intensity = static_cast<float>(source.intensity);
+  light.range = static_cast<float>(source.range);  // 0: unbounded, as tinygltf reads an absent range
+  light.innerHalfAngle = static_cast<float>(source.spot.innerConeAngle);
+  light.outerHalfAngle = static_cast<float>(source.spot.outerConeAngle);
+  if (const std::string problem = sceneLightProblem(light); !problem.empty()) throw AssetError(where + ": " + problem);
+  return light;
+}
+
+// The lights at the shown nodes (KHR_lights_punctual's node extension), at rest.
+void importPunctualLights(const tinygltf::Model& model, const GltfNodeGraph& graph, const NodeStates& states,
+                          const std::vector<glm::mat4>& restGlobals, Scene& scene) {
+  for (int node : graph.order()) {
+    const auto i = static_cast<std::size_t>(node);
+    if (!states.shown[i]) continue;
+    const auto extension = model.nodes[i].extensions.find("KHR_lights_punctual");
+    if (extension == model.nodes[i].extensions.end()) continue;
+    const tinygltf::Value& light = extension->second.Get("light");
+    if (!light.IsInt()) throw AssetError("node " + std::to_string(node) + ": KHR_lights_punctual.light must be an index");
+    if (scene.lights.size() == kMaxSceneLights)
+      throw AssetError("more than " + std::to_string(kMaxSceneLights) + " KHR_lights_punctual lights, over the limit");
+    scene.lights.push_back(punctualLight(model, light.Get<int>(), restGlobals[i], node));
+  }
+}
+
 GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOptions& options, Scene& scene) {
   Notes notes;
   GltfImportResult result;
@@ -604,6 +647,7 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
     const NodeImport import{model, rig, node, states.moves[i] != 0, readNodeSkin(model, node), restGlobals[i]};
     importNodeMesh(import, options, materials, instancedSet, scene, notes);
   }
+  importPunctualLights(model, rig->graph(), states, restGlobals, scene);
   result.notes = notes.take();
   return result;
 }

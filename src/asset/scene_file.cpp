@@ -4,6 +4,7 @@
 #include "asset/gltf_document.hpp"
 #include "asset/gltf_import.hpp"
 #include "asset/obj_import.hpp"
+#include "scene/scene_lights.hpp"
 #include "scene/shapes.hpp"
 
 #include <glm/gtc/constants.hpp>
@@ -157,6 +158,7 @@ glm::dvec3 rebaseFarGeometry(Scene& scene) {
   };
   for (StaticMeshSet& s : scene.staticMeshes)
     for (glm::mat4& m : s.worldFromModel) m = moved(m);
+  for (Light& light : scene.lights) light.wsPosition = glm::vec3(glm::dvec3(light.wsPosition) - shift);
   for (Character& c : scene.characters)
     c.skinMatrices = [skin = std::move(c.skinMatrices), moved](double t) {
       std::vector<glm::mat4> matrices = skin(t);
@@ -469,12 +471,13 @@ struct SceneFileExtras {
   const json* sun = nullptr;
   const json* spot = nullptr;
   const json* point = nullptr;
+  const json* lights = nullptr;
 };
 
 SceneFileExtras readSceneJson(const json& root, const std::string& path, const SceneFileOptions& options,
                               LoadedSceneFile& out, DocumentCache& documents) {
   SceneFileExtras extras;
-  const Fields top(root, "", {"models", "ground", "sun", "spot", "point", "camera"});
+  const Fields top(root, "", {"models", "ground", "sun", "spot", "point", "lights", "camera"});
   if (!top.has("models") || !top.at("models").is_array() || top.at("models").empty())
     throw AssetError("models must be a non-empty array");
   extras.ground = top.boolean("ground", true);
@@ -482,8 +485,45 @@ SceneFileExtras readSceneJson(const json& root, const std::string& path, const S
   if (top.has("sun")) extras.sun = &top.at("sun");
   if (top.has("spot")) extras.spot = &top.at("spot");
   if (top.has("point")) extras.point = &top.at("point");
+  if (top.has("lights")) extras.lights = &top.at("lights");
   if (top.has("camera")) extras.cameraPath = readCameraPath(top.at("camera"), out.scene.worldOrigin);
   return extras;
+}
+
+// One entry of "lights" (KHR_lights_punctual's vocabulary): type point, spot or directional; a
+// position (point, spot) in the file's coordinates; a direction or a target (spot, directional);
+// range in metres (0 or absent: unbounded), cone angles in degrees, colour and intensity.
+Light readListedLight(const json& entry, const std::string& where, const glm::dvec3& origin) {
+  const Fields f(entry, where,
+                 {"type", "position", "direction", "target", "range", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
+  const std::string type = f.string("type", "");
+  Light light;
+  if (type == "point") light.type = LightType::Point;
+  else if (type == "spot") light.type = LightType::Spot;
+  else if (type == "directional") light.type = LightType::Sun;
+  else throw AssetError(f.field("type") + " must be \"point\", \"spot\" or \"directional\"");
+  if (light.type != LightType::Sun) {
+    if (!f.has("position")) throw AssetError(f.field("position") + " is required for a " + type + " light");
+    light.wsPosition = glm::vec3(f.vectorD<3>("position", glm::dvec3(0.0)) - origin);
+  }
+  if (light.type != LightType::Point) {
+    if (f.has("direction") && f.has("target")) throw AssetError(f.field("direction") + " and target are exclusive");
+    if (f.has("target")) {
+      const glm::vec3 target(f.vectorD<3>("target", glm::dvec3(0.0)) - origin);
+      if (glm::length(target - light.wsPosition) < 1e-6f) throw AssetError(f.field("target") + " must differ from position");
+      light.wsDirection = glm::normalize(target - light.wsPosition);
+    } else {
+      light.wsDirection = direction(f, "direction", glm::vec3(0.0f, -1.0f, 0.0f));
+    }
+  }
+  light.range = static_cast<float>(f.number("range", 0.0, 0.0, 1e9));
+  light.outerHalfAngle = glm::radians(static_cast<float>(f.number("outerAngleDegrees", 45.0, 0.01, 90.0)));
+  light.innerHalfAngle = glm::radians(static_cast<float>(
+      f.number("innerAngleDegrees", 0.0, 0.0, std::nextafter(glm::degrees(static_cast<double>(light.outerHalfAngle)), 0.0))));
+  light.color = f.vector<3>("color", glm::vec3(1.0f), 1e3f);
+  light.intensity = static_cast<float>(f.number("intensity", 1.0, 0.0, 1e6));
+  if (const std::string problem = sceneLightProblem(light); !problem.empty()) throw AssetError(where + ": " + problem);
+  return light;
 }
 
 // The lights the file sets, over the placed defaults; positions in the file's coordinates.
@@ -507,6 +547,15 @@ void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
         spot.number("innerAngleDegrees", glm::degrees(scene.spot.innerHalfAngle), 0.0, glm::degrees(scene.spot.outerHalfAngle))));
     scene.spot.color = spot.vector<3>("color", scene.spot.color, 1e3f);
     scene.spot.intensity = static_cast<float>(spot.number("intensity", scene.spot.intensity, 0.0, 1e3));
+  }
+  if (extras.lights) {
+    const json& list = *extras.lights;
+    if (!list.is_array()) throw AssetError("lights must be an array");
+    if (scene.lights.size() + list.size() > kMaxSceneLights)
+      throw AssetError("lights: " + std::to_string(scene.lights.size() + list.size()) + " lights, over the limit of " +
+                       std::to_string(kMaxSceneLights));
+    for (std::size_t i = 0; i < list.size(); ++i)
+      scene.lights.push_back(readListedLight(list[i], "lights[" + std::to_string(i) + "]", origin));
   }
   if (extras.point) {
     const Fields point(*extras.point, "point", {"position", "color", "intensity"});

@@ -119,6 +119,7 @@ Scene SceneOptions::makeScene() const {
   std::optional<Scene> built;
   if (isSceneFilePath(scene)) {
     if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + scene);
+    if (lamps != 0) throw CommandError("--lights applies to the built-in default scene, not to " + scene + " (its lights come from the file)");
     try {
       LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground, allowOutsidePaths});
       static std::set<std::string> printed;  // bench loads the scene once per configuration
@@ -134,6 +135,7 @@ Scene SceneOptions::makeScene() const {
     if (!animation.empty() || ground) throw CommandError("--animation and --ground apply to scene files only");
     BuiltinSceneOptions sceneOptions;
     sceneOptions.copies = copies;
+    sceneOptions.lamps = lamps;
     built = makeBuiltinScene(scene, sceneOptions);
     if (!built) throw CommandError("unknown scene '" + scene + "'");
   }
@@ -146,6 +148,7 @@ Scene SceneOptions::makeScene() const {
   if (sunDirection) built->sun.wsDirection = *sunDirection;
   if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
   // Options this combination ignores, said once (bench makes the scene once per configuration).
+  if (lamps != 0 && scene != "default") warnOnce("--lights lights the default scene; '" + scene + "' ignores it");
   if (copies != 1 && scene != "default") warnOnce("--copies copies the default scene's architecture; '" + scene + "' ignores it");
   if (sunDirection && lightType() != LightType::Sun)
     warnOnce(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
@@ -431,6 +434,11 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(integerRange(1, 64))
+      ->capture_default_str();
+  command.add_option("--lights", o.lamps,
+                     "Lamps of the default scene, 0..64: points and spots with a range, on a grid over the plaza "
+                     "(loaded and listed by info; the many-light passes come next)")
+      ->check(integerRange(0, kMaxDefaultSceneLamps))
       ->capture_default_str();
 }
 

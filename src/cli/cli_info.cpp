@@ -27,6 +27,17 @@ int printSceneInfo(const SceneOptions& options) {
   std::printf("static meshes:    %zu (%zu instances)\n", scene.staticMeshes.size(), instances);
   std::printf("characters:       %zu (%zu joints)\n", scene.characters.size(), joints);
   std::printf("materials:        %zu (%zu textures)\n", scene.materials.size(), scene.textures.size());
+  std::size_t byType[3] = {0, 0, 0};  // sun (directional), spot, point
+  for (const Light& light : scene.lights) ++byType[static_cast<int>(light.type)];
+  std::printf("lights:           %zu (%zu point, %zu spot, %zu directional)\n", scene.lights.size(), byType[2], byType[1],
+              byType[0]);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    char range[32] = "unbounded";
+    if (l.range > 0.0f) std::snprintf(range, sizeof(range), "%.3g m", static_cast<double>(l.range));
+    std::printf("  light %-3zu       %s at (%.3g, %.3g, %.3g), range %s, intensity %.3g\n", i, toString(l.type), l.wsPosition.x,
+                l.wsPosition.y, l.wsPosition.z, range, l.intensity);
+  }
   std::printf("static bounds:    (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g)\n", bounds.min.x, bounds.min.y, bounds.min.z,
               bounds.max.x, bounds.max.y, bounds.max.z);
   if (scene.worldOrigin != glm::dvec3(0.0))  // bounds above are in render space, re-based on it
@@ -49,6 +60,8 @@ CommandRunner addInfoCommand(CLI::App& app) {
       ->add_option_function<std::string>(
           "--ground", [options](const std::string& v) { options->ground = v == "on"; }, "Scene files: ground plane on|off")
       ->check(CLI::IsMember({"on", "off"}));
+  command->add_option("--lights", options->lamps, "Lamps of the default scene, 0..64 (as render's --lights)")
+      ->check(integerRange(0, kMaxDefaultSceneLamps));
   return [command, options, scene]() {
     (void)command;
     if (!scene->empty()) {

@@ -14,6 +14,8 @@ struct BuiltinSceneOptions {
   // Copies of the default scene's architecture block, laid out on a grid around the first; the
   // knob that scales the triangle count (~50k for 1, ~1M for 22).
   int copies = 1;
+  // Lamps (Scene::lights) of the default scene, 0..kMaxDefaultSceneLamps (scene/scene_lights.hpp).
+  int lamps = 0;
 };
 
 // Thesis stand-in for Elephants Dream: a tiled plaza with a colonnade, an arch and a railing (long

@@ -1,6 +1,7 @@
 // The built-in default scene (see builtin_scenes.hpp). Units are metres, y is up.
 #include "scene/builtin_scenes.hpp"
 
+#include "scene/scene_lights.hpp"
 #include "scene/shapes.hpp"
 #include "scene/walker_character.hpp"
 
@@ -105,6 +106,7 @@ Scene makeDefaultScene(const BuiltinSceneOptions& options) {
   const double walkSpeed = glm::two_pi<double>() * kWalkRadius / kLoopSeconds;
   scene.characters.push_back(makeWalkerCharacter(walkerPlacement, walkSpeed));
   scene.cameraPath = makeCameraPath();
+  scene.lights = defaultSceneLamps(options.lamps);
 
   // A low sun (about 30 degrees up) so columns, bars and the walker cast long shadows.
   scene.sun.type = LightType::Sun;

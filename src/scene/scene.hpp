@@ -70,6 +70,10 @@ struct Scene {
   std::string name;
   std::vector<StaticMeshSet> staticMeshes;
   std::vector<Character> characters;
+  // Every light the scene carries besides sun, spot and point below: the default scene's lamps
+  // (--lights N), a scene JSON's "lights", a glTF file's KHR_lights_punctual lights (world space,
+  // render coordinates). Loaded and described (`info`); the many-lights passes come next.
+  std::vector<Light> lights;
   std::vector<Material> materials;
   std::vector<TextureImage> textures;
   CameraPath cameraPath;

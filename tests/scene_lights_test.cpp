@@ -1,0 +1,176 @@
+// The scene's many lights (Scene::lights): the default scene's lamps (--lights N), a scene JSON's
+// "lights" list and a glTF file's KHR_lights_punctual lights, their values and their refusals.
+#include "asset/asset_error.hpp"
+#include "asset/scene_file.hpp"
+#include "gltf/gltf_builder.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/scene_lights.hpp"
+#include "test_support.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+std::string loadError(const std::string& path) {
+  try {
+    loadSceneFile(path);
+  } catch (const AssetError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Deterministic and valid: lamp k is the same whatever the count, points and spots mixed, every
+// one with a range, on the plaza and clear of the colonnade's columns.
+TEST(SceneLights, TheDefaultScenesLampsAreFixedValidAndClearOfTheColumns) {
+  const std::vector<Light> all = defaultSceneLamps(kMaxDefaultSceneLamps);
+  ASSERT_EQ(all.size(), static_cast<std::size_t>(kMaxDefaultSceneLamps));
+  const std::vector<Light> some = defaultSceneLamps(10);
+  for (std::size_t k = 0; k < some.size(); ++k) {
+    EXPECT_EQ(some[k].wsPosition, all[k].wsPosition) << k;
+    EXPECT_EQ(some[k].type, all[k].type) << k;
+  }
+  int spots = 0;
+  for (const Light& lamp : all) {
+    EXPECT_EQ(sceneLightProblem(lamp), "");
+    EXPECT_GT(lamp.range, 0.0f);
+    spots += lamp.type == LightType::Spot;
+    EXPECT_LE(std::max(std::abs(lamp.wsPosition.x), std::abs(lamp.wsPosition.z)), 17.5f);
+    for (int i = 0; i < 8; ++i)  // the columns stand at x = -8.75 + 2.5 i, z = -6
+      EXPECT_GT(glm::distance(glm::vec2(lamp.wsPosition.x, lamp.wsPosition.z), glm::vec2(-8.75f + 2.5f * static_cast<float>(i), -6.0f)), 1.5f);
+  }
+  EXPECT_GT(spots, 10);
+  EXPECT_LT(spots, 32);
+  EXPECT_TRUE(defaultSceneLamps(0).empty());
+  BuiltinSceneOptions options;
+  options.lamps = 16;
+  EXPECT_EQ(makeDefaultScene(options).lights.size(), 16u);
+  EXPECT_TRUE(makeDefaultScene().lights.empty());
+}
+
+// A scene JSON's "lights": positions and targets in the file's coordinates, moved with the scene's
+// re-basing; the cone in degrees; absent range unbounded.
+TEST(SceneLights, AListedLightLoadsInTheScenesCoordinates) {
+  const std::string folder = test::makeTempFolder("scene-lights");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  std::ofstream(folder + "/lit.json") << R"({"models": [{"file": "quad.glb", "translation": [999990, 0, 0]}], "lights": [
+    {"type": "point", "position": [999992, 3, 0], "range": 7, "intensity": 2, "color": [1, 0.5, 0.25]},
+    {"type": "spot", "position": [999990, 4, 0], "target": [999990, 0, 0], "innerAngleDegrees": 20, "outerAngleDegrees": 30},
+    {"type": "directional", "direction": [0, -2, 0]}]})";
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/lit.json");
+  const Scene& scene = loaded.scene;
+  EXPECT_EQ(scene.worldOrigin, glm::dvec3(999990.0, 0.0, 0.0));
+  ASSERT_EQ(scene.lights.size(), 3u);
+  EXPECT_EQ(scene.lights[0].type, LightType::Point);
+  EXPECT_EQ(scene.lights[0].wsPosition, glm::vec3(2.0f, 3.0f, 0.0f));
+  EXPECT_EQ(scene.lights[0].range, 7.0f);
+  EXPECT_EQ(scene.lights[0].color, glm::vec3(1.0f, 0.5f, 0.25f));
+  EXPECT_EQ(scene.lights[1].type, LightType::Spot);
+  EXPECT_NEAR(glm::distance(scene.lights[1].wsDirection, glm::vec3(0.0f, -1.0f, 0.0f)), 0.0f, 1e-6f);
+  EXPECT_NEAR(scene.lights[1].outerHalfAngle, glm::radians(30.0f), 1e-6f);
+  EXPECT_NEAR(scene.lights[1].innerHalfAngle, glm::radians(20.0f), 1e-6f);
+  EXPECT_EQ(scene.lights[1].range, 0.0f);
+  EXPECT_EQ(scene.lights[2].type, LightType::Sun);
+  EXPECT_EQ(scene.lights[2].wsDirection, glm::vec3(0.0f, -1.0f, 0.0f));
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"([{"type": "laser", "position": [0, 1, 0]}])", "lights[0].type must be \"point\", \"spot\" or \"directional\""},
+      {R"([{"type": "point"}])", "lights[0].position is required for a point light"},
+      {R"([{"type": "point", "position": [0, 1, 0], "range": -1}])", "lights[0].range must be a number in [0, 1e+09]"},
+      {R"([{"type": "spot", "position": [0, 1, 0], "innerAngleDegrees": 40, "outerAngleDegrees": 30}])",
+       "lights[0].innerAngleDegrees must be a number in [0, 30"},
+      {R"([{"type": "spot", "position": [0, 1, 0], "outerAngleDegrees": 120}])", "lights[0].outerAngleDegrees must be a number in [0.01, 90]"},
+      {R"([{"type": "directional", "direction": [0, 0, 0]}])", "lights[0].direction must not be zero"},
+      {R"({"type": "point"})", "lights must be an array"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string path = folder + "/bad" + std::to_string(i) + ".json";
+    std::ofstream(path) << R"({"models": [{"file": "quad.glb"}], "lights": )" << bad[i].first << "}";
+    EXPECT_NE(loadError(path).find(bad[i].second), std::string::npos) << bad[i].first << ": " << loadError(path);
+  }
+}
+
+// The quad with KHR_lights_punctual lights added at nodes of its scene: `lights` the extension's
+// list, `placed` (light index, node translation, node rotation quaternion x, y, z, w) the nodes.
+std::string withPunctualLights(const nlohmann::json& lights, const std::vector<std::pair<int, nlohmann::json>>& placed) {
+  nlohmann::json g = nlohmann::json::parse(test::texturedQuad().gltfWithDataUri());
+  g["extensionsUsed"] = {"KHR_lights_punctual"};
+  g["extensions"]["KHR_lights_punctual"]["lights"] = lights;
+  for (const auto& [light, node] : placed) {
+    nlohmann::json n = node;
+    n["extensions"]["KHR_lights_punctual"]["light"] = light;
+    g["nodes"].push_back(n);
+    g["scenes"][0]["nodes"].push_back(g["nodes"].size() - 1);
+  }
+  return g.dump();
+}
+
+// KHR_lights_punctual: type, colour, intensity, range and cone angles as the file has them, at the
+// node's position and looking down its -z; nothing noted as ignored any more.
+TEST(SceneLights, PunctualLightsLoadFromAGltfFile) {
+  const std::string folder = test::makeTempFolder("gltf-lights");
+  const nlohmann::json lights = nlohmann::json::array(
+      {{{"type", "point"}, {"color", {1.0, 0.8, 0.6}}, {"intensity", 40.0}, {"range", 12.0}, {"name", "lamp"}},
+       {{"type", "spot"}, {"spot", {{"innerConeAngle", 0.3}, {"outerConeAngle", 0.6}}}},
+       {{"type", "directional"}, {"intensity", 3.0}}});
+  // Rotated 90 degrees about x: -z turns to -y (down).
+  const double h = std::sqrt(0.5);
+  std::ofstream(folder + "/lit.gltf") << withPunctualLights(
+      lights, {{0, {{"translation", {1.0, 2.0, 3.0}}}}, {1, {{"translation", {0.0, 5.0, 0.0}}, {"rotation", {-h, 0.0, 0.0, h}}}}, {2, nlohmann::json::object()}});
+  SceneFileOptions noGround;
+  noGround.ground = false;
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/lit.gltf", noGround);
+  const std::vector<Light>& l = loaded.scene.lights;
+  ASSERT_EQ(l.size(), 3u);
+  EXPECT_EQ(l[0].type, LightType::Point);
+  EXPECT_EQ(l[0].wsPosition, glm::vec3(1.0f, 2.0f, 3.0f));
+  EXPECT_NEAR(glm::distance(l[0].color, glm::vec3(1.0f, 0.8f, 0.6f)), 0.0f, 1e-6f);
+  EXPECT_EQ(l[0].intensity, 40.0f);
+  EXPECT_EQ(l[0].range, 12.0f);
+  EXPECT_EQ(l[1].type, LightType::Spot);
+  EXPECT_NEAR(glm::distance(l[1].wsDirection, glm::vec3(0.0f, -1.0f, 0.0f)), 0.0f, 1e-5f);
+  EXPECT_NEAR(l[1].innerHalfAngle, 0.3f, 1e-6f);
+  EXPECT_NEAR(l[1].outerHalfAngle, 0.6f, 1e-6f);
+  EXPECT_EQ(l[1].range, 0.0f) << "an absent range is unbounded";
+  EXPECT_EQ(l[2].type, LightType::Sun);
+  EXPECT_EQ(l[2].wsDirection, glm::vec3(0.0f, 0.0f, -1.0f));
+  for (const std::string& note : loaded.notes) EXPECT_EQ(note.find("KHR_lights_punctual"), std::string::npos) << note;
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {withPunctualLights(lights, {{7, nlohmann::json::object()}}), "KHR_lights_punctual light 7 does not exist"},
+      {withPunctualLights(nlohmann::json::array({{{"type", "spot"}, {"spot", {{"innerConeAngle", 0.7}, {"outerConeAngle", 0.6}}}}}),
+                          {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual light 0: the spot's cone needs 0 <= inner < outer <= 90 degrees"},
+      {withPunctualLights(nlohmann::json::array({{{"type", "point"}, {"intensity", -2.0}}}), {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual light 0: intensity must be a number in [0, 1e6], got -2"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string path = folder + "/bad" + std::to_string(i) + ".gltf";
+    std::ofstream(path) << bad[i].first;
+    EXPECT_NE(loadError(path).find(bad[i].second), std::string::npos) << loadError(path);
+  }
+}
+
+// --lights on the command line: the default scene's lamps, listed by info; out of range a usage
+// error; on a scene file an error naming the option (a file's lights are its own).
+TEST(SceneLights, TheCommandLineAddsTheDefaultScenesLamps) {
+  const test::CommandResult r = test::runShadowfit({"info", "--scene", "default", "--lights", "12"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("lights:           12 (8 point, 4 spot, 0 directional)"), std::string::npos) << r.out;
+  EXPECT_EQ(test::runShadowfit({"render", "--lights", "65"}).exitCode, 2);
+  const std::string folder = test::makeTempFolder("lights-cli");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  const test::CommandResult file = test::runShadowfit({"info", "--scene", folder + "/quad.glb", "--lights", "3"});
+  EXPECT_EQ(file.exitCode, 1);
+  EXPECT_NE(file.err.find("--lights applies to the built-in default scene"), std::string::npos) << file.err;
+}
+
+}  // namespace
+}  // namespace shadowfit
