@@ -158,6 +158,30 @@ TEST(SceneLights, PunctualLightsLoadFromAGltfFile) {
   }
 }
 
+// export writes Scene::lights as KHR_lights_punctual, and the importer reads back what it wrote:
+// the default scene's twelve lamps, field by field.
+TEST(SceneLights, ExportedLampsRoundTripThroughKhrLightsPunctual) {
+  const std::string folder = test::makeTempFolder("lights-export");
+  ASSERT_EQ(test::runShadowfit({"export", "--scene", "default", "--lights", "12", "--out", folder + "/lit.glb"}).exitCode, 0);
+  SceneFileOptions noGround;
+  noGround.ground = false;
+  const std::vector<Light> read = loadSceneFile(folder + "/lit.glb", noGround).scene.lights;
+  const std::vector<Light> written = defaultSceneLamps(12);
+  ASSERT_EQ(read.size(), written.size());
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    EXPECT_EQ(read[k].type, written[k].type) << k;
+    EXPECT_NEAR(glm::distance(read[k].wsPosition, written[k].wsPosition), 0.0f, 1e-5f) << k;
+    if (written[k].type == LightType::Spot) {
+      EXPECT_NEAR(glm::distance(read[k].wsDirection, written[k].wsDirection), 0.0f, 1e-5f) << k;
+      EXPECT_NEAR(read[k].innerHalfAngle, written[k].innerHalfAngle, 1e-6f) << k;
+      EXPECT_NEAR(read[k].outerHalfAngle, written[k].outerHalfAngle, 1e-6f) << k;
+    }
+    EXPECT_EQ(read[k].range, written[k].range) << k;
+    EXPECT_EQ(read[k].intensity, written[k].intensity) << k;
+    EXPECT_NEAR(glm::distance(read[k].color, written[k].color), 0.0f, 1e-6f) << k;
+  }
+}
+
 // --lights on the command line: the default scene's lamps, listed by info; out of range a usage
 // error; on a scene file an error naming the option (a file's lights are its own).
 TEST(SceneLights, TheCommandLineAddsTheDefaultScenesLamps) {

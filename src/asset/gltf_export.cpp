@@ -6,6 +6,7 @@
 #include <tiny_gltf.h>
 
 #define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
 #include "report/image.hpp"
@@ -225,6 +226,36 @@ void writeSkinnedMesh(const Character& c, BufferWriter& writer, tinygltf::Model&
 
 }  // namespace
 
+// Scene::lights as KHR_lights_punctual lights, one node each: the light at the node's origin,
+// shining down its -z (as the importer reads them back).
+void writeLights(const Scene& scene, tinygltf::Model& model, tinygltf::Scene& root) {
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    tinygltf::Light out;
+    out.name = "light " + std::to_string(i);
+    out.type = light.type == LightType::Sun ? "directional" : light.type == LightType::Spot ? "spot" : "point";
+    out.color = {light.color.r, light.color.g, light.color.b};
+    out.intensity = light.intensity;
+    out.range = light.range;  // 0: written as absent, unbounded
+    out.spot.innerConeAngle = light.innerHalfAngle;
+    out.spot.outerConeAngle = light.outerHalfAngle;
+    tinygltf::Node node;
+    node.name = out.name;
+    if (light.type != LightType::Sun) node.translation = {light.wsPosition.x, light.wsPosition.y, light.wsPosition.z};
+    if (light.type != LightType::Point) {
+      const glm::vec3 up = std::abs(light.wsDirection.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+      const glm::quat q = glm::quatLookAtRH(light.wsDirection, up);
+      node.rotation = {q.x, q.y, q.z, q.w};
+    }
+    tinygltf::Value::Object extension;
+    extension["light"] = tinygltf::Value(static_cast<int>(model.lights.size()));
+    node.extensions["KHR_lights_punctual"] = tinygltf::Value(extension);
+    root.nodes.push_back(static_cast<int>(model.nodes.size()));
+    model.nodes.push_back(node);
+    model.lights.push_back(out);
+  }
+}
+
 void exportGltf(const Scene& scene, const std::string& path, const GltfExportOptions& options) {
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -233,6 +264,7 @@ void exportGltf(const Scene& scene, const std::string& path, const GltfExportOpt
   tinygltf::Scene root;
   writeMaterials(scene, writer, model);
   if (!options.charactersOnly) writeStaticMeshes(scene, writer, model, root);
+  if (!options.charactersOnly) writeLights(scene, model, root);
 
   // The characters: their joints' keys sampled at `times` into one animation.
   const int keyCount = std::max(2, static_cast<int>(std::lround(options.seconds * options.fps)) + 1);

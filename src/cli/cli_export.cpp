@@ -23,6 +23,8 @@ CommandRunner addExportCommand(CLI::App& app) {
   command->add_option("--copies", o->scene.copies, "Copies of the default scene's architecture")
       ->check(integerRange(1, 64))
       ->capture_default_str();
+  command->add_option("--lights", o->scene.lamps, "Lamps of the default scene (0..64), written as KHR_lights_punctual lights")
+      ->check(integerRange(0, kMaxDefaultSceneLamps));
   command->add_option("--seconds", o->gltf.seconds, "Seconds of animation to sample")
       ->check(finiteRange(0.0, 3600.0))
       ->capture_default_str();
