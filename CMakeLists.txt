@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(shadowfit VERSION 0.3.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
+project(shadowfit VERSION 0.4.0 DESCRIPTION "View-adaptive shadow mapping (Bhandare 2012) and a testbed" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(shadowfit_engine_example LANGUAGES CXX)
 
-find_package(shadowfit 0.3 REQUIRED)
+find_package(shadowfit 0.4 REQUIRED)
 
 add_executable(engine_example main.cpp)
 target_link_libraries(engine_example PRIVATE shadowfit::core)  # brings glm and libepoxy
