@@ -96,8 +96,8 @@ ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
 }
 
 // A point light's face `face` cropped to the scene (LightTransform::faceCrops): its clip position
-// with the crop applied, and the crop's smaller scale (what divides its texel size); for the sun
-// and the spot, unchanged and 1.
+// with the crop applied, and the crop's smaller scale (what divides its texel size; 1 for the sun
+// and the spot, whose faceCrops are not read).
 vec4 shadowfitFaceCropped(vec4 clip, int face) {
   vec4 crop = shadowfitLight.faceCrops[face];
   return vec4(clip.xy * crop.xy + crop.zw * clip.w, clip.zw);
@@ -237,8 +237,8 @@ vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
 // World size of one fitted texel of layer `layer` at the given light distance (the bias scales with it).
 float shadowfitTexelSize(float distance, int layer) {
   float base = shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * max(distance, 0.0);
-  float faceScale = shadowfitIsCube() ? shadowfitFaceScale(layer) : 1.0;  // a point light's layer is its face
-  return base / (faceScale * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
+  // A point light's layer is its face.
+  return base / (shadowfitFaceScale(layer) * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
 }
 
 // The light distance of a scene-fit depth coordinate (the inverse of shadowfitBaseLight's depth).

@@ -1,8 +1,10 @@
 #include "asset/gltf_export.hpp"
 
 #include "asset/asset_error.hpp"
+#include "scene/scene_lights.hpp"
 #include "util/atomic_file.hpp"
 
+#include <shadowfit/light_fit.hpp>
 #include <tiny_gltf.h>
 
 #define GLM_ENABLE_EXPERIMENTAL
@@ -233,7 +235,7 @@ void writeLights(const Scene& scene, tinygltf::Model& model, tinygltf::Scene& ro
     const Light& light = scene.lights[i];
     tinygltf::Light out;
     out.name = "light " + std::to_string(i);
-    out.type = light.type == LightType::Sun ? "directional" : light.type == LightType::Spot ? "spot" : "point";
+    out.type = punctualTypeName(light.type);
     out.color = {light.color.r, light.color.g, light.color.b};
     out.intensity = light.intensity;
     out.range = light.range;  // 0: written as absent, unbounded
@@ -242,9 +244,8 @@ void writeLights(const Scene& scene, tinygltf::Model& model, tinygltf::Scene& ro
     tinygltf::Node node;
     node.name = out.name;
     if (light.type != LightType::Sun) node.translation = {light.wsPosition.x, light.wsPosition.y, light.wsPosition.z};
-    if (light.type != LightType::Point) {
-      const glm::vec3 up = std::abs(light.wsDirection.y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-      const glm::quat q = glm::quatLookAtRH(light.wsDirection, up);
+    if (light.type != LightType::Point) {  // the light's own view turned back: its -z is the direction
+      const glm::quat q = glm::quat_cast(glm::transpose(glm::mat3(lightViewMatrix(light, glm::vec3(0.0f), 1.0f))));
       node.rotation = {q.x, q.y, q.z, q.w};
     }
     tinygltf::Value::Object extension;

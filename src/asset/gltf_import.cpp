@@ -578,11 +578,10 @@ Light punctualLight(const tinygltf::Model& model, int index, const glm::mat4& wo
     throw AssetError("node " + std::to_string(node) + ": KHR_lights_punctual light " + std::to_string(index) + " does not exist");
   const tinygltf::Light& source = model.lights[static_cast<std::size_t>(index)];
   const std::string where = "KHR_lights_punctual light " + std::to_string(index) + (source.name.empty() ? "" : " '" + source.name + "'");
+  const std::optional<LightType> type = punctualType(source.type);
+  if (!type) throw AssetError(where + ": type must be point, spot or directional, not '" + source.type + "'");
   Light light;
-  if (source.type == "point") light.type = LightType::Point;
-  else if (source.type == "spot") light.type = LightType::Spot;
-  else if (source.type == "directional") light.type = LightType::Sun;
-  else throw AssetError(where + ": type must be point, spot or directional, not '" + source.type + "'");
+  light.type = *type;
   light.wsPosition = glm::vec3(world[3]);
   const glm::vec3 forward = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
   light.wsDirection = glm::length(forward) > 1e-12f ? glm::normalize(forward) : glm::vec3(0.0f, -1.0f, 0.0f);

@@ -497,11 +497,10 @@ Light readListedLight(const json& entry, const std::string& where, const glm::dv
   const Fields f(entry, where,
                  {"type", "position", "direction", "target", "range", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
   const std::string type = f.string("type", "");
+  const std::optional<LightType> known = punctualType(type);
+  if (!known) throw AssetError(f.field("type") + " must be \"point\", \"spot\" or \"directional\"");
   Light light;
-  if (type == "point") light.type = LightType::Point;
-  else if (type == "spot") light.type = LightType::Spot;
-  else if (type == "directional") light.type = LightType::Sun;
-  else throw AssetError(f.field("type") + " must be \"point\", \"spot\" or \"directional\"");
+  light.type = *known;
   if (light.type != LightType::Sun) {
     if (!f.has("position")) throw AssetError(f.field("position") + " is required for a " + type + " light");
     light.wsPosition = glm::vec3(f.vectorD<3>("position", glm::dvec3(0.0)) - origin);

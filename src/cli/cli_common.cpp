@@ -97,7 +97,12 @@ RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   return s;
 }
 
-std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light,
+                                            bool partitionsWritten) {
+  // The core takes 1 for a point light's six faces (its default); a count the user wrote must say 6.
+  if (light == LightType::Point && partitionsWritten && partitions != 6)
+    return OptionProblem{"--partitions", "a point light's set is its 6 cube faces: write 6 or leave the count out, got " +
+                                             std::to_string(partitions)};
   fit.technique = technique;
   fit.partitions = partitions;
   fit.light = light;
@@ -173,11 +178,8 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       ->each([&options](const std::string&) { options.given.insert("--partitions"); })
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
-    if (options.lightType() == LightType::Point && options.given.count("--partitions") && options.fit.partitions != 6)
-      throw CLI::ValidationError("--partitions", "a point light's set is its 6 cube faces: give 6 or leave --partitions out, got " +
-                                                     std::to_string(options.fit.partitions));
-    if (const std::optional<OptionProblem> p =
-            servingProblem(options.fit, technique, options.fit.partitions, options.lightType()))
+    if (const std::optional<OptionProblem> p = servingProblem(options.fit, technique, options.fit.partitions,
+                                                              options.lightType(), options.given.count("--partitions") > 0))
       throw CLI::ValidationError(p->option, p->message);
     if (const std::string p = casterDrawingProblem(options.lightType(), options.casterPass); !p.empty())
       throw CLI::ValidationError("--caster-pass", p);

@@ -68,47 +68,39 @@ std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
   // Measured on a 250k-quad cage (render and compare, llvmpipe): each renderer's patch buffers
   // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts.
   constexpr std::uint64_t kPatchBytesPerQuad = 4096, kPatchBuildBytesPerQuad = 9216;
-  std::uint64_t buffers = 0, quads = 0;
+  std::uint64_t buffers = 0;
   for (const StaticMeshSet& set : scene.staticMeshes)
     buffers += set.mesh.vertices.size() * sizeof(StaticVertex) + set.mesh.indices.size() * sizeof(std::uint32_t) +
                set.worldFromModel.size() * sizeof(glm::mat4);
-  for (const Character& c : scene.characters) {
+  for (const Character& c : scene.characters)
     buffers += c.mesh.vertices.size() * sizeof(SkinnedVertex) + c.mesh.indices.size() * sizeof(std::uint32_t);
-    quads += c.cageQuads.size();
-  }
+  const std::uint64_t quads = scene.cageQuadCount();
   const std::uint64_t perRenderer = buffers + quads * kPatchBytesPerQuad;
   return static_cast<std::uint64_t>(std::max(renderers, 1)) * perRenderer + quads * kPatchBuildBytesPerQuad +
          (traced ? rayTracingBytesEstimate(scene) : 0);
 }
 
 std::string sceneWhat(const Scene& scene) {
-  std::size_t quads = 0;
-  for (const Character& c : scene.characters) quads += c.cageQuads.size();
+  const std::size_t quads = scene.cageQuadCount();
   return "'" + scene.name + "': " + std::to_string(scene.triangleCount()) + " triangles" +
          (quads ? ", " + std::to_string(quads) + " cage quads" : "");
 }
 
-std::uint64_t availableMemoryBytes() {
-  std::ifstream in("/proc/meminfo");
+// The bytes of a "KEY: N kB" line of a /proc file, or 0 when it cannot be read.
+std::uint64_t procKibBytes(const char* file, const std::string& key) {
+  std::ifstream in(file);
   for (std::string line; std::getline(in, line);) {
     std::istringstream words(line);
-    std::string key;
+    std::string name;
     std::uint64_t kib = 0;
-    if (words >> key >> kib && key == "MemAvailable:") return kib * 1024;
+    if (words >> name >> kib && name == key) return kib * 1024;
   }
   return 0;
 }
 
-std::uint64_t peakResidentBytes() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line);
-    std::string key;
-    std::uint64_t kib = 0;
-    if (words >> key >> kib && key == "VmHWM:") return kib * 1024;
-  }
-  return 0;
-}
+std::uint64_t availableMemoryBytes() { return procKibBytes("/proc/meminfo", "MemAvailable:"); }
+
+std::uint64_t peakResidentBytes() { return procKibBytes("/proc/self/status", "VmHWM:"); }
 
 void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what) {
   const std::uint64_t available = availableMemoryBytes();

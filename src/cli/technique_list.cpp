@@ -90,10 +90,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
                          CasterDrawing casterPass) {
   for (const TechniqueSpec& spec : specs) {
-    if (light == LightType::Point && spec.partitionsWritten && spec.partitions != 6)
-      throw CLI::ValidationError("--techniques", "'" + spec.name + "': a point light's set is its 6 cube faces: write 6x or "
-                                                                   "leave the count out, got " + std::to_string(spec.partitions));
-    if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
+    if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light, spec.partitionsWritten))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
     if (const std::string p = casterDrawingProblem(light, spec.casterPass.value_or(casterPass)); !p.empty())
       throw spec.casterPass ? CLI::ValidationError("--techniques", "'" + spec.name + "': +" + p)

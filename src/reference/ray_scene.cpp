@@ -59,12 +59,11 @@ std::uint64_t rayTracingBytesEstimate(const Scene& scene) {
   // Measured with Embree 3.13 (compare on this machine): ~92 B per distinct triangle (a 4M-triangle
   // grid), ~33 B per subdivision grid quad (a 250k-face cage at rate 32: 8.4 GB).
   constexpr double kBytesPerTriangle = 100.0, kBytesPerGridQuad = 36.0;
-  std::size_t triangles = 0, cageQuads = 0;
+  std::size_t triangles = 0;
   for (const StaticMeshSet& set : scene.staticMeshes) triangles += set.mesh.triangleCount();
-  for (const Character& c : scene.characters) {
-    if (c.smooth()) cageQuads += c.cageQuads.size();
-    else triangles += c.mesh.triangleCount();
-  }
+  for (const Character& c : scene.characters)
+    if (!c.smooth()) triangles += c.mesh.triangleCount();
+  const std::size_t cageQuads = scene.cageQuadCount();
   const double rate = subdivisionRate(cageQuads);
   return static_cast<std::uint64_t>(kBytesPerTriangle * static_cast<double>(triangles) +
                                     kBytesPerGridQuad * rate * rate * static_cast<double>(cageQuads));
@@ -106,9 +105,7 @@ RayScene::RayScene(const Scene& scene) : scene_(scene) {
     }
     triangles_ += set.triangleCount();
   }
-  std::size_t cageQuads = 0;
-  for (const Character& c : scene.characters) cageQuads += c.cageQuads.size();
-  const float rate = subdivisionRate(cageQuads);
+  const float rate = subdivisionRate(scene.cageQuadCount());
   for (const Character& c : scene.characters) {
     RTCGeometry geometry = c.smooth() ? newSubdivisionGeometry(device_, c, rate) : newTriangleGeometry(device_, c.mesh);
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);  // rebuilt every frame

@@ -53,6 +53,12 @@ std::size_t Scene::triangleCount() const {
   return n;
 }
 
+std::size_t Scene::cageQuadCount() const {
+  std::size_t n = 0;
+  for (const Character& c : characters) n += c.cageQuads.size();
+  return n;
+}
+
 SceneFrame Scene::evaluate(double t) const {
   SceneFrame frame;
   frame.time = t;

@@ -94,6 +94,8 @@ struct Scene {
   }
   const Aabb& staticBounds() const { return wsStaticBounds_; }
   std::size_t triangleCount() const;
+  // Cage quads of the smooth characters, all together (what their patches and Embree's grids cost).
+  std::size_t cageQuadCount() const;
 
  private:
   Aabb wsStaticBounds_;  // cached by finalize(): static geometry never moves

@@ -54,6 +54,16 @@ std::vector<Light> defaultSceneLamps(int count) {
   return lamps;
 }
 
+const char* punctualTypeName(LightType type) {
+  return type == LightType::Sun ? "directional" : type == LightType::Spot ? "spot" : "point";
+}
+
+std::optional<LightType> punctualType(std::string_view name) {
+  for (LightType type : {LightType::Sun, LightType::Spot, LightType::Point})
+    if (name == punctualTypeName(type)) return type;
+  return std::nullopt;
+}
+
 std::string sceneLightProblem(const Light& light) {
   if (!finite(light.wsPosition) || glm::length(light.wsPosition) > 1e9f) return "position must be finite, within 1e9 of the origin";
   if (!finite(light.wsDirection) || std::abs(glm::length(light.wsDirection) - 1.0f) > 1e-3f)

@@ -5,7 +5,9 @@
 #include <shadowfit/light.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shadowfit {
@@ -18,6 +20,11 @@ inline constexpr std::size_t kMaxSceneLights = 256;
 // third a spot aimed down (cone 25..35 degrees, range 9 m), the others points (range 7 m), in
 // warm tints. Deterministic: lamp k is the same for every count above k.
 std::vector<Light> defaultSceneLamps(int count);
+
+// KHR_lights_punctual's name of a light type ("directional" for the sun, "spot", "point"), and
+// the type of a name (nullopt for any other), as glTF files and scene JSON write them.
+const char* punctualTypeName(LightType type);
+std::optional<LightType> punctualType(std::string_view name);
 
 // What is wrong with `light` as a scene light ("range must be a finite number >= 0, got -1"),
 // or empty: finite position and colour, unit direction, intensity and range >= 0, and for a spot

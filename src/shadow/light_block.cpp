@@ -41,8 +41,7 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.biasSlope = settings.bias.slopeTexels;
   g.biasNormalOffset = settings.bias.normalOffsetTexels;
   g.layerBlend = settings.layerBlend;
-  const std::array<glm::vec4, 6> faceCrops = sceneFit.cubeFaces ? sceneFit.faceCrops : identityFaceCrops();
-  std::copy(faceCrops.begin(), faceCrops.end(), g.faceCrops);
+  std::copy(sceneFit.faceCrops.begin(), sceneFit.faceCrops.end(), g.faceCrops);  // identity but for a point light
   // Layer 0 (each of a point light's faces, a scene fit of its own) the identity crop, in use; the
   // others off (LayerGpu's defaults) until the fit or the cascades set them.
   const std::size_t identities = sceneFit.cubeFaces ? static_cast<std::size_t>(layers) : 1;
