@@ -150,6 +150,10 @@ add_library(shadowfit_testbed STATIC
   src/render/scene_gpu.cpp
   src/render/smooth_patches_gpu.cpp
   src/render/tessellation.cpp
+  src/lamps/lamp_layout.cpp
+  src/lamps/lamp_shadows.cpp
+  src/lamps/lamp_metrics.cpp
+  src/lamps/lamp_metrics_pass.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp
   src/render/pass_timers.cpp
@@ -162,6 +166,7 @@ add_library(shadowfit_testbed STATIC
   src/report/metrics_json.cpp
   src/report/html_report.cpp
   src/report/compare_table.cpp
+  src/report/lamp_report.cpp
   src/report/svg_plot.cpp
   src/report/webp_animation.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)
@@ -191,6 +196,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_info.cpp
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp
+  src/cli/compare_lamps.cpp
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp
   src/cli/cli_view.cpp

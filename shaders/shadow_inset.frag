@@ -10,6 +10,9 @@ layout(binding = 1) uniform sampler2DArray shadowDepth;
 layout(location = 1) uniform int insetLayer;
 #endif
 layout(location = 0) uniform vec2 insetSizePixels;
+// 0: the map holds linear depth (the fitted set); else a perspective map's near / far (the lamps'
+// slots, depth 0..1), shown linearised.
+layout(location = 2) uniform float insetNearOverFar;
 
 in vec2 uv;
 layout(location = 0) out vec4 outColor;
@@ -25,6 +28,7 @@ void main() {
 #else
   float depth = texture(shadowDepth, vec3(uv, float(insetLayer))).r;
 #endif
+  if (insetNearOverFar > 0.0 && depth < 1.0) depth = insetNearOverFar / (1.0 - depth * (1.0 - insetNearOverFar));
   float shade = depth >= 1.0 ? 0.0 : 0.1 + 0.9 * (1.0 - depth);
   outColor = vec4(vec3(shade * shade), 1.0);  // squared: more contrast in the sRGB output
 }

@@ -383,13 +383,13 @@ int runBench(const BenchCommandOptions& options) {
   if (!options.json.empty()) requireWritableFile(options.json);  // before the long run, not after it
   if (!options.sweep.empty()) return runSweep(options);
   const std::vector<Config> configs = makeConfigs(options);
+  const Scene scene = options.makeScene();
   std::uint64_t bytes = 0, textureBytes = 0;  // every configuration's renderer lives through the whole run
   for (const Config& c : configs) {
-    bytes += rendererBytes(c.settings);
-    textureBytes += rendererTextureBytes(c.settings);
+    bytes += rendererBytes(c.settings) + lampShadowBytes(scene, c.settings);
+    textureBytes += rendererTextureBytes(c.settings) + lampShadowBytes(scene, c.settings);
   }
   const std::string what = std::to_string(configs.size()) + " configurations";
-  const Scene scene = options.makeScene();
   requireMemory("bench", bytes + sceneBytes(scene, static_cast<int>(configs.size()), false), what + ", " + sceneWhat(scene));
   std::vector<TechniqueSpec> measured;
   for (const Config& c : configs) {

@@ -87,6 +87,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit.filter = filter;
   s.casterPass = casterPass;
   s.tessellation = tessellation;
+  s.lamps = lampShadows;
   return s;
 }
 
@@ -438,10 +439,24 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
       ->check(integerRange(1, 64))
       ->capture_default_str();
   command.add_option("--lights", o.lamps,
-                     "Lamps of the default scene, 0..64: points and spots with a range, on a grid over the plaza "
-                     "(loaded and listed by info; the many-light passes come next)")
+                     "Lamps of the default scene, 0..64: points and spots with a range, on a grid over the plaza, "
+                     "at dusk (each shaded with its shadow: --lamp-shadows)")
       ->check(integerRange(0, kMaxDefaultSceneLamps))
       ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          "--lamp-shadows",
+          [&o](const std::string& v) {
+            o.lampShadows = *parseLampShadows(v);
+            o.given.insert("--lamp-shadows");
+          },
+          "The lamps' shadows (--lights, a file's lights): atlas@SIDE (default atlas@4096: one atlas, slots by "
+          "Godot's quadrant rule), per-light@RES (each lamp its own maps, a point light's six faces) or none")
+      ->check([](const std::string& v) {
+        return parseLampShadows(v) ? std::string()
+                                   : "takes atlas@SIDE, per-light@RES (a power of two in 64..16384) or none, not '" + v + "'";
+      })
+      ->default_str(toString(o.lampShadows));
 }
 
 CLI::Validator finiteRange(double lo, double hi) {

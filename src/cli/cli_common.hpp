@@ -5,6 +5,7 @@
 #include "render/renderer.hpp"
 #include "render/technique_spec.hpp"
 #include "scene/builtin_scenes.hpp"
+#include "lamps/lamp_layout.hpp"
 #include "scene/scene_lights.hpp"
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,7 @@ struct SceneOptions {
   double time = 0.0;
   int copies = 1;
   int lamps = 0;  // --lights N: the default scene's lamps
+  LampShadowSettings lampShadows;  // --lamp-shadows: the peer that shadows them
   // Loaded scenes (.gltf, .glb, .json): --animation NAME|INDEX|none and --ground on|off.
   std::string animation;
   std::optional<bool> ground;

@@ -2,6 +2,7 @@
 // metrics.json, report.html and per-technique images.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/compare_lamps.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/memory_budget.hpp"
 #include "cli/option_use.hpp"
@@ -34,6 +35,7 @@ struct CompareCommandOptions : SceneOptions {
   bool inset = false;
   std::string techniques = "basic@1024,basic@2048,basic@4096";
   std::vector<TechniqueSpec> specs;
+  std::vector<LampTechnique> lampSpecs;  // per-light@RES, atlas@SIDE: the lamps are measured
   std::string out = "out/compare";
 };
 
@@ -277,7 +279,8 @@ void clearEarlierRun(const std::string& folder) {
     const nlohmann::json earlier = nlohmann::json::parse(in);
     for (const nlohmann::json& t : earlier.at("techniques")) {
       const std::string name = t.at("name").get<std::string>();
-      if (parseTechniqueList(name).size() != 1) throw std::invalid_argument("not one technique entry");
+      const std::optional<std::vector<LampTechnique>> lamp = parseLampTechniqueList(name);
+      if ((lamp ? lamp->size() : parseTechniqueList(name).size()) != 1) throw std::invalid_argument("not one technique entry");
       techniqueFolders.push_back(folderName(name));
     }
   } catch (const std::exception&) {
@@ -300,6 +303,10 @@ void clearEarlierRun(const std::string& folder) {
 
 int runCompare(const CompareCommandOptions& options) {
   requireWritableFolder(options.out);
+  if (!options.lampSpecs.empty()) {
+    clearEarlierRun(options.out);
+    return runLampCompare(options, options.lampSpecs, options.out);
+  }
   const Scene scene = options.makeScene();
   requireCompareMemory(options, scene);
   warnIgnoredOptions(options, scene, options.specs);
@@ -346,6 +353,11 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "--techniques",
           [options](const std::string& value) {
             try {
+              if (std::optional<std::vector<LampTechnique>> lamps = parseLampTechniqueList(value)) {
+                options->lampSpecs = std::move(*lamps);
+                options->techniques = value;
+                return;
+              }
               options->specs = parseTechniqueList(value);
             } catch (const std::invalid_argument& e) {
               throw CLI::ValidationError("--techniques", e.what());
@@ -355,15 +367,18 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (K layers of RES^2; OPTION: this entry's "
           "--caster-pass or --stabilize, e.g. +culled, +snap); "
           "techniques: basic, fit-visible, fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
-          "castano5, castano7")
+          "castano5, castano7; or the lamps' peers alone (--lights N): per-light@RES (each lamp its maps of RES^2), "
+          "atlas@SIDE (one atlas, Godot's quadrant rule), none")
       ->default_str(options->techniques);
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {
+    if (!options->lampSpecs.empty()) return;
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
                         options->fit, options->lightType(), options->casterPass);
   });
   addOutOption(*command, options->out);
   return [options]() {
+    if (!options->lampSpecs.empty()) return runCompare(*options);
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
     options->specs = specsForLight(options->specs, options->lightType());
     return runCompare(*options);

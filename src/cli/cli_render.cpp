@@ -125,7 +125,7 @@ void printRenderSummary(const RenderTally& tally, const Renderer& renderer, cons
                 tally.samplesPerTexel / n, tally.frames);
   if (options.patchTriangles) {
     std::string perPass;
-    for (Pass p : {Pass::Coarse, Pass::PrePass, Pass::Shadow, Pass::Shading}) {
+    for (Pass p : {Pass::Coarse, Pass::PrePass, Pass::Shadow, Pass::Lamps, Pass::Shading}) {
       const double count = tally.patchTriangles[static_cast<std::size_t>(p)] / n;
       if (count == 0.0) continue;
       perPass += (perPass.empty() ? "" : ", ") + std::string(toString(p)) + " " + withThousands(static_cast<std::size_t>(count + 0.5));
@@ -154,7 +154,7 @@ int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   // The renderer, the read-back frame, its rows and the PNG, and the scene's buffers.
-  requireMemory("render", rendererBytes(settings) + 3 * image + sceneBytes(scene, 1, false), what + ", " + sceneWhat(scene));
+  requireMemory("render", rendererBytes(settings) + lampShadowBytes(scene, settings) + 3 * image + sceneBytes(scene, 1, false), what + ", " + sceneWhat(scene));
   TechniqueSpec spec;
   spec.technique = options.technique;
   spec.partitions = settings.fit.partitions;
@@ -163,7 +163,7 @@ int runRender(const RenderCommandOptions& options) {
   spec.name = spec.text();
   warnIgnoredOptions(options, scene, {spec});
   HeadlessContext context;
-  requireGpuMemory("render", rendererTextureBytes(settings), what);
+  requireGpuMemory("render", rendererTextureBytes(settings) + lampShadowBytes(scene, settings), what);
   Renderer renderer(scene, settings);
   renderer.timers().setEnabled(options.gpuTimes);
   renderer.setCountShadowSamples(options.shadowSamples);

@@ -64,6 +64,10 @@ std::uint64_t compareBytesPerTechnique(const RenderSettings& s, int stretchFrame
          2 * static_cast<std::uint64_t>(std::max(stretchFrames, 1)) * small;
 }
 
+std::uint64_t lampShadowBytes(const Scene& scene, const RenderSettings& settings) {
+  return 4 * static_cast<std::uint64_t>(lampShadowTexels(shadedLamps(scene.lights), settings.lamps));  // DEPTH_COMPONENT32F
+}
+
 std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
   // Measured on a 250k-quad cage (render and compare, llvmpipe): each renderer's patch buffers
   // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts.

@@ -222,4 +222,46 @@ std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Lig
   return truth;
 }
 
+std::vector<std::uint64_t> RayScene::traceLampShadows(const LampSamples& samples, std::span<const Light> lamps) const {
+  std::vector<std::uint64_t> lit(samples.position.size(), 0);
+  std::atomic<int> nextRow{0};
+  auto worker = [&]() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (int y = nextRow.fetch_add(1); y < samples.height; y = nextRow.fetch_add(1))
+      for (int x = 0; x < samples.width; ++x) {
+        const std::size_t i = samples.index(x, y);
+        const std::uint64_t receives = samples.receives[i];
+        if (receives == 0) continue;
+        const glm::vec3 p = glm::vec3(samples.position[i]);
+        const glm::vec3 origin = p + rayOriginOffset(p, offsetFloor_) * glm::vec3(samples.normal[i]);
+        for (std::size_t k = 0; k < lamps.size() && k < 64; ++k) {
+          if ((receives >> k & 1u) == 0) continue;
+          const glm::vec3 toLight = lamps[k].wsPosition - origin;
+          const float distance = glm::length(toLight);
+          RTCRay ray{};
+          ray.org_x = origin.x;
+          ray.org_y = origin.y;
+          ray.org_z = origin.z;
+          const glm::vec3 d = toLight / std::max(distance, 1e-12f);
+          ray.dir_x = d.x;
+          ray.dir_y = d.y;
+          ray.dir_z = d.z;
+          ray.tnear = 0.0f;
+          ray.tfar = distance * (1.0f - 1e-4f);
+          ray.mask = 0xFFFFFFFFu;
+          rtcOccluded1(top_, &context, &ray);
+          if (ray.tfar >= 0.0f) lit[i] |= std::uint64_t{1} << k;
+        }
+      }
+  };
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return lit;
+}
+
 }  // namespace shadowfit

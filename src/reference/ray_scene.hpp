@@ -2,12 +2,14 @@
 // and occlusion rays from every receiver pixel toward the light.
 #pragma once
 
+#include "reference/lamp_samples.hpp"
 #include "reference/pixel_samples.hpp"
 #include "scene/scene.hpp"
 
 #include <shadowfit/light.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 typedef struct RTCDeviceTy* RTCDevice;
@@ -35,6 +37,10 @@ class RayScene {
   // of unbounded length along -direction; spot: a segment to the light). 8-wide packets, rows
   // shared over all hardware threads.
   std::vector<Truth> traceShadows(const PixelSamples& samples, const Light& light) const;
+
+  // For each pixel of `samples`, bit k set where lamp k has it as a receiver (samples.receives)
+  // and reaches p + eps * n (a segment to the lamp). Rows shared over all hardware threads.
+  std::vector<std::uint64_t> traceLampShadows(const LampSamples& samples, std::span<const Light> lamps) const;
 
   // Distance along the unit `direction` to the nearest surface, or a negative value for none.
   float firstHit(const glm::vec3& origin, const glm::vec3& direction) const;

@@ -21,6 +21,7 @@ constexpr GLuint kShadowDepthUnit = 1;       // shaders/shadow_inset.frag
 constexpr GLint kClipFromWorldLocation = 0;  // shaders/mesh.vert
 constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
+constexpr GLint kInsetNearOverFarLocation = 2;  // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
@@ -100,7 +101,14 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   }
   // S' is one map: its pass always draws one layer (the shadow pass's programs unless layered).
   if (needsCoarsePass(fit) && !layered.empty()) coarse_ = buildMeshPrograms("depth_only.frag", caster);
-  shade_ = buildMeshPrograms("shading.frag", "");
+  if (std::vector<Light> lamps = shadedLamps(scene.lights); !lamps.empty()) {
+    if (const std::string problem = lampShadowProblem(settings.lamps); !problem.empty()) throw std::invalid_argument(problem);
+    if (settings.lamps.resolution > maxTexture)
+      throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
+    lamps_ = std::make_unique<LampShadows>(std::move(lamps), settings.lamps);
+    lampCasters_ = buildMeshPrograms("depth_only.frag", "");
+  }
+  shade_ = buildMeshPrograms("shading.frag", lamps_ ? "#define LAMPS 1\n" : "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
   if (fitted) pre_ = buildMeshPrograms(fit.research.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
 
@@ -153,7 +161,8 @@ void Renderer::render(double time) {
   u.wsLightPosition = glm::vec4(light.wsPosition, 1.0f);
   u.lightRadiance = glm::vec4(light.color * light.intensity, 0.0f);
   u.spotCosines = glm::vec4(std::cos(light.innerHalfAngle), std::cos(light.outerHalfAngle), 0.0f, 0.0f);
-  u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f);
+  // Dusk when lamps light the scene: a dimmer sky, so that they matter.
+  u.ambient = glm::vec4(0.16f, 0.18f, 0.22f, 0.0f) * (lamps_ ? 0.5f : 1.0f);
   glNamedBufferSubData(frameUniforms_.id(), 0, sizeof(u), &u);
 
   glDisable(GL_CULL_FACE);  // thin geometry (railing bars, arch faces) must cast from both sides
@@ -176,6 +185,11 @@ void Renderer::render(double time) {
   timers_.begin(Pass::Shadow);
   shadowPass();
   timers_.end(Pass::Shadow);
+  if (lamps_) {
+    timers_.begin(Pass::Lamps);
+    lampPass();
+    timers_.end(Pass::Lamps);
+  }
   timers_.begin(Pass::Shading);
   cameraPass();
   if (settings_.inset) insetPass();
@@ -261,6 +275,13 @@ void Renderer::shadowPass() {
   if (shadowSamples_) glEndQuery(GL_SAMPLES_PASSED);
 }
 
+void Renderer::lampPass() {
+  // The layout comes from the CPU's lamps and camera alone; the slots are drawn one by one.
+  lamps_->update(camera_.clipFromWorld, frame_.wsBounds.min, frame_.wsBounds.max);
+  drawing_ = Pass::Lamps;
+  lamps_->render([this](const glm::mat4& clipFromWorld) { drawScene(lampCasters_, clipFromWorld); });
+}
+
 void Renderer::drawCasters(int layer, int copies) const {
   for (const gl::Program* program : {&shadow_.statics, &shadow_.skinned, &shadow_.smooth, &shadowCulled_}) {
     if (!*program) continue;
@@ -324,6 +345,7 @@ void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFrom
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
   fitter_->bindLookup();
+  if (lamps_) lamps_->bind();
 }
 
 void Renderer::cameraPass() {
@@ -331,7 +353,8 @@ void Renderer::cameraPass() {
   glViewport(0, 0, settings_.width, settings_.height);
   glEnable(GL_FRAMEBUFFER_SRGB);
   glEnable(GL_DEPTH_TEST);
-  glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_COLOR, 0, kClearColor);
+  const float duskSky[4] = {kClearColor[0] * 0.35f, kClearColor[1] * 0.35f, kClearColor[2] * 0.45f, 1.0f};
+  glClearNamedFramebufferfv(cameraFramebuffer_.id(), GL_COLOR, 0, lamps_ ? duskSky : kClearColor);
   if (preFramebuffer_) {
     glDepthFunc(GL_LEQUAL);  // the pre-pass laid down depth: shade only the visible surface
     glDepthMask(GL_FALSE);
@@ -365,8 +388,28 @@ void Renderer::insetPass() {
     glProgramUniform1i(inset_.id(), kInsetLayerLocation, k);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
+  if (lamps_) insetLamps(side);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_FRAMEBUFFER_SRGB);
+}
+
+// The lamps' map above the sun's layers at the right edge: the atlas as one square, or per-light
+// maps side by side (as many as fit), depth linearised.
+void Renderer::insetLamps(int bottom) {
+  const LampShadows& lamps = *lamps_;
+  const int layers = lamps.settings().rule == LampShadowRule::PerLight ? lamps.layers() : 1;
+  const int room = std::max(16, std::min(settings_.width, settings_.height - bottom) / 2);
+  const int side = layers == 1 ? room : std::max(16, std::min(room / 2, settings_.width / std::max(layers, 1)));
+  const int shown = std::min(layers, std::max(1, settings_.width / side));
+  glBindTextureUnit(kShadowDepthUnit, lamps.depthTexture());
+  glProgramUniform2f(inset_.id(), kInsetSizeLocation, static_cast<float>(side), static_cast<float>(side));
+  glProgramUniform1f(inset_.id(), kInsetNearOverFarLocation, 1.0f / 500.0f);  // lampSlotView's near = reach / 500
+  for (int k = 0; k < shown; ++k) {
+    glViewport(settings_.width - (k + 1) * side, bottom, side, side);
+    glProgramUniform1i(inset_.id(), kInsetLayerLocation, k);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  glProgramUniform1f(inset_.id(), kInsetNearOverFarLocation, 0.0f);
 }
 
 Image Renderer::readColor() const {

@@ -8,6 +8,7 @@
 
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
+#include "lamps/lamp_shadows.hpp"
 #include "render/camera.hpp"
 #include "render/caster_pass.hpp"
 #include "render/caster_culling.hpp"
@@ -39,6 +40,9 @@ struct RenderSettings {
   CasterDrawing casterPass = CasterDrawing::PerLayer;
   // Smooth characters: flat cage, or patches tessellated N times or to the pass's pixels.
   Tessellation tessellation;
+  // The scene's lamps (Scene::lights' spot and point lights): shaded in the camera pass, each
+  // shadowed where this rule gives it a slot (src/lamps/).
+  LampShadowSettings lamps;
 };
 
 // One pass's programs for the three kinds of mesh: static and skinned (mesh.vert without and with
@@ -94,6 +98,8 @@ class Renderer {
   const CameraMatrices& camera() const { return camera_; }
   // The shadow-map set: a GL_TEXTURE_2D_ARRAY of fitter().layerCount() layers.
   GLuint shadowMapTexture() const { return fitter_->shadowMap(); }
+  // The lamps' shadows (null when the scene has no lamps).
+  const LampShadows* lampShadows() const { return lamps_.get(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
 
@@ -101,11 +107,13 @@ class Renderer {
   void coarsePass();
   void prePass();
   void shadowPass();
+  void lampPass();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
   void drawPatches(GLuint program, Pass pass, bool materials, int copies) const;
   void cameraPass();
   void insetPass();
+  void insetLamps(int bottom);
 
   const Scene& scene_;
   RenderSettings settings_;
@@ -113,6 +121,8 @@ class Renderer {
   std::unique_ptr<LightFitter> fitter_;
   MeshPrograms shadow_, coarse_, pre_, shade_;
   gl::Program inset_;
+  std::unique_ptr<LampShadows> lamps_;
+  MeshPrograms lampCasters_;  // mesh.vert with the slot's clipFromWorld, depth only
   gl::Texture colorTarget_, depthTarget_, controlTarget_;
   gl::Framebuffer layeredShadowFramebuffer_;           // all the fitter's layers (CasterDrawing::Layered)
   std::unique_ptr<CasterCulling> culling_;            // CasterDrawing::Culled

@@ -37,6 +37,22 @@ Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth, con
   return image;
 }
 
+Image lampErrorMap(const LampSamples& samples, std::span<const std::uint64_t> truthLit, int lamp) {
+  Image image = makeImage(samples.width, samples.height, {0, 0, 0, 255});
+  for (std::size_t i = 0; i < samples.receives.size(); ++i) {
+    glm::u8vec4 c{0, 0, 0, 255};
+    const bool receiver = (samples.receives[i] >> lamp & 1u) != 0;
+    const bool testLit = (samples.lit[i] >> lamp & 1u) != 0, truth = (truthLit[i] >> lamp & 1u) != 0;
+    if (!samples.isGeometry(i)) c = {0, 0, 0, 255};
+    else if (!receiver) c = {40, 40, 40, 255};
+    else if (testLit && !truth) c = {230, 30, 30, 255};
+    else if (!testLit && truth) c = {40, 80, 240, 255};
+    else c = truth ? glm::u8vec4{190, 190, 190, 255} : glm::u8vec4{110, 110, 110, 255};
+    put(image, i, c);
+  }
+  return image;
+}
+
 glm::u8vec4 texelDensityColor(float texelsPerPixel) {
   const float r = std::isfinite(texelsPerPixel) ? std::max(texelsPerPixel, 1e-6f) : 1e-6f;
   const float t = std::clamp(std::log2(r) / 4.0f, -1.0f, 1.0f);  // -1 at 1/16, 0 at 1, 1 at 16

@@ -2,9 +2,12 @@
 // with its legend, the layer that served each pixel, and the window with the most errors (for the magnified crop, thesis Fig. 3-2 D).
 #pragma once
 
+#include "reference/lamp_samples.hpp"
 #include "reference/shadow_metrics.hpp"
 #include "report/drawing.hpp"
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace shadowfit {
@@ -15,6 +18,9 @@ namespace shadowfit {
 inline constexpr glm::u8vec4 kFlippedColor{255, 210, 0, 255};
 Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth,
                const std::vector<TemporalState>& temporal = {});
+
+// The same for one lamp over the pixels it reaches (`truthLit`: RayScene::traceLampShadows's bits).
+Image lampErrorMap(const LampSamples& samples, std::span<const std::uint64_t> truthLit, int lamp);
 
 // r = texels per pixel on a log scale, 1/16 (red, undersampled) through 1 (white) to 16 (blue),
 // over receivers; other geometry dark grey; a legend bar with labels along the bottom.

@@ -112,7 +112,7 @@ Scene makeDefaultScene(const BuiltinSceneOptions& options) {
   scene.sun.type = LightType::Sun;
   scene.sun.wsDirection = glm::normalize(glm::vec3(-0.75f, -0.5f, 0.35f));
   scene.sun.color = {1.0f, 0.95f, 0.85f};
-  scene.sun.intensity = 2.2f;
+  scene.sun.intensity = options.lamps > 0 ? 0.5f : 2.2f;  // dusk when the lamps are lit
   // A spot light above the plaza, aimed at the walker's lap.
   scene.spot.type = LightType::Spot;
   scene.spot.wsPosition = {4.0f, 9.0f, 9.0f};

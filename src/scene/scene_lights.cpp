@@ -42,11 +42,11 @@ std::vector<Light> defaultSceneLamps(int count) {
       lamp.wsDirection = glm::normalize(glm::vec3(0.15f * (k % 4 == 0 ? 1.0f : -1.0f), -1.0f, 0.1f));
       lamp.innerHalfAngle = glm::radians(25.0f);
       lamp.outerHalfAngle = glm::radians(35.0f);
-      lamp.intensity = 3.0f;
+      lamp.intensity = 12.0f;
       lamp.range = 9.0f;
     } else {
       lamp.type = LightType::Point;
-      lamp.intensity = 2.0f;
+      lamp.intensity = 8.0f;
       lamp.range = 7.0f;
     }
     lamps.push_back(lamp);

@@ -1,0 +1,81 @@
+// The lamps (Scene::lights' spot and point lights, src/lamps/): how each lights a surface point,
+// and its shadow test in the slot its view holds (per-light maps or the shared atlas). Written by
+// src/lamps/lamp_shadows.cpp (LampGpu, LampSlotGpu mirror these structs, std430).
+struct Lamp {
+  vec4 positionReach;  // xyz world position, w the reach (its range, or the scene's extent for range 0)
+  vec4 directionKind;  // xyz the spot's direction, w 1 spot, 2 point
+  vec4 radiance;       // rgb colour times intensity
+  vec4 cosines;        // x cos(inner half-angle), y cos(outer half-angle)
+  ivec4 slots;         // x its first slot (a point light's faces follow in face order), -1 unshadowed
+};
+struct LampSlotView {
+  mat4 clipFromWorld;  // depth 0..1
+  vec4 rect;           // texture coordinates of the slot: xy its lower corner, zw its size
+  vec4 params;         // x the layer, y a texel's world size at view depth 1, z the slot's side in texels
+};
+layout(std430, binding = 20) readonly buffer Lamps {
+  ivec4 lampCount;  // x
+  Lamp lamps[];
+};
+layout(std430, binding = 21) readonly buffer LampSlotViews { LampSlotView lampSlots[]; };
+layout(binding = 9) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison: 2x2 PCF
+
+struct LampSample {
+  vec3 wsToLight;
+  float NdotL;    // clamped to [0, 1]
+  float falloff;  // the spot's cone times KHR_lights_punctual's range window over distance squared
+  bool receiver;  // within reach, facing it, inside the cone: a pixel its shadow can darken
+};
+
+LampSample sampleLamp(int k, vec3 p, vec3 N) {
+  LampSample s;
+  vec3 d = lamps[k].positionReach.xyz - p;
+  float distance = length(d);
+  s.wsToLight = d / max(distance, 1e-6);
+  s.NdotL = max(dot(N, s.wsToLight), 0.0);
+  float cone = 1.0;
+  if (lamps[k].directionKind.w < 1.5)
+    cone = smoothstep(lamps[k].cosines.y, lamps[k].cosines.x, dot(-s.wsToLight, lamps[k].directionKind.xyz));
+  float x = distance / lamps[k].positionReach.w;
+  float window = clamp(1.0 - x * x * x * x, 0.0, 1.0);
+  s.falloff = cone * window * window / max(distance * distance, 0.01);
+  s.receiver = x < 1.0 && s.NdotL > 0.0 && cone > 0.0;
+  return s;
+}
+
+// The cube face of light-centred direction d (cubeFaceOf in include/shadowfit/light_fit.hpp).
+int lampCubeFace(vec3 d) {
+  vec3 a = abs(d);
+  int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+  return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+}
+
+// 1 lit, 0 shadowed (2x2 PCF in between); 1 for a lamp without a slot. The receiver moves along
+// its normal by half a texel plus 1.5 texels times sin(angle to the light), the texel being the
+// slot's at that depth; the caster pass adds a slope-scaled polygon offset.
+float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
+  int slot = lamps[k].slots.x;
+  if (slot < 0) return 1.0;
+  if (lamps[k].directionKind.w > 1.5) slot += lampCubeFace(p - lamps[k].positionReach.xyz);
+  LampSlotView view = lampSlots[slot];
+  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
+  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
+  if (clip.w <= 0.0) return 1.0;
+  vec3 ndc = clip.xyz / clip.w;
+  // Clamped half a texel inside the slot, so the 2x2 footprint never reads a neighbour's texels.
+  float inset = 0.5 / view.params.z;
+  vec2 uv = clamp(ndc.xy * 0.5 + 0.5, vec2(inset), vec2(1.0 - inset));
+  return texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0)));
+}
+
+// Every lamp's light at p (a loop over all of them: see the README on clustered lists).
+vec3 lampsRadiance(vec3 p, vec3 N) {
+  vec3 sum = vec3(0.0);
+  for (int k = 0; k < lampCount.x; ++k) {
+    LampSample s = sampleLamp(k, p, N);
+    if (!s.receiver) continue;
+    sum += lamps[k].radiance.rgb * (s.NdotL * s.falloff * lampVisibility(k, p, N, s.NdotL));
+  }
+  return sum;
+}

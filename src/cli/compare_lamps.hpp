@@ -1,0 +1,28 @@
+// `shadowfit compare --techniques per-light@RES,atlas@SIDE`: the scene's lamps (--lights N, a
+// file's lights) shadowed by each peer, measured against ray-traced truth per lamp and over all
+// (pixel, lamp) pairs; writes metrics.json, report.html and each technique's frame and worst
+// lamp's error map.
+#pragma once
+
+#include "cli/cli_common.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadowfit::cli {
+
+struct LampTechnique {
+  std::string name;  // as written
+  LampShadowSettings settings;
+};
+
+// The entries of a technique list when every one is a lamp peer (per-light@RES, atlas@SIDE,
+// none); nullopt when none is; throws std::invalid_argument when the list mixes both kinds or
+// repeats an entry.
+std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::string& text);
+
+// Runs the measurement and writes the results into `out` (its earlier run already cleared).
+int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out);
+
+}  // namespace shadowfit::cli

@@ -1,0 +1,192 @@
+#include "lamps/lamp_layout.hpp"
+
+#include <shadowfit/light_fit.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+namespace shadowfit {
+namespace {
+
+bool powerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+glm::vec4 row(const glm::mat4& m, int i) { return {m[0][i], m[1][i], m[2][i], m[3][i]}; }
+
+// The sphere lies wholly outside one of the frustum's planes (clip space z in [0, w]).
+bool sphereOutsideFrustum(const glm::vec3& c, float r, const glm::mat4& clipFromWorld) {
+  const glm::vec4 x = row(clipFromWorld, 0), y = row(clipFromWorld, 1), z = row(clipFromWorld, 2), w = row(clipFromWorld, 3);
+  for (const glm::vec4& plane : {w + x, w - x, w + y, w - y, z, w - z}) {
+    const float length = glm::length(glm::vec3(plane));
+    if (length > 0.0f && glm::dot(glm::vec3(plane), c) + plane.w < -r * length) return true;
+  }
+  return false;
+}
+
+// Godot's atlas: quadrant q (0..3) split kQuadrantSplits[q] ways, at (0, 0), (h, 0), (0, h), (h, h).
+constexpr std::array<int, 4> kQuadrantSplits = {1, 4, 16, 64};
+
+}  // namespace
+
+const char* toString(LampShadowRule rule) {
+  return rule == LampShadowRule::None ? "none" : rule == LampShadowRule::PerLight ? "per-light" : "atlas";
+}
+
+std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
+  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0};
+  const std::size_t at = text.find('@');
+  if (at == std::string_view::npos) return std::nullopt;
+  const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
+  LampShadowSettings s;
+  if (rule == "per-light") s.rule = LampShadowRule::PerLight;
+  else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
+  else return std::nullopt;
+  if (size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
+  s.resolution = std::stoi(std::string(size));
+  if (!lampShadowProblem(s).empty()) return std::nullopt;
+  return s;
+}
+
+std::string toString(const LampShadowSettings& s) {
+  return s.rule == LampShadowRule::None ? "none" : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution);
+}
+
+std::string lampShadowProblem(const LampShadowSettings& s) {
+  if (s.rule == LampShadowRule::None) return {};
+  if (!powerOfTwo(s.resolution) || s.resolution < 64 || s.resolution > 16384)
+    return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
+           " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
+  return {};
+}
+
+std::vector<Light> shadedLamps(std::span<const Light> lights) {
+  std::vector<Light> lamps;
+  for (const Light& light : lights)
+    if (light.type != LightType::Sun && lamps.size() < static_cast<std::size_t>(kMaxShadedLamps)) lamps.push_back(light);
+  return lamps;
+}
+
+int lampFaceCount(const Light& lamp) { return lamp.type == LightType::Point ? 6 : 1; }
+
+float lampReach(const Light& lamp, const glm::vec3& lo, const glm::vec3& hi) {
+  if (lamp.range > 0.0f) return lamp.range;
+  const glm::vec3 far = glm::max(glm::abs(lo - lamp.wsPosition), glm::abs(hi - lamp.wsPosition));
+  return std::max(glm::length(far), 1e-3f);
+}
+
+float lampScreenCoverage(const glm::vec3& c, float r, const glm::mat4& clipFromWorld) {
+  if (!(r > 0.0f) || sphereOutsideFrustum(c, r, clipFromWorld)) return 0.0f;
+  glm::vec2 lo(1.0f), hi(-1.0f);
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 corner = c + r * glm::vec3(k & 1 ? 1.0f : -1.0f, k & 2 ? 1.0f : -1.0f, k & 4 ? 1.0f : -1.0f);
+    const glm::vec4 clip = clipFromWorld * glm::vec4(corner, 1.0f);
+    if (clip.w <= 1e-6f) return 1.0f;  // the box reaches behind the eye: the camera is at or in the light
+    lo = glm::min(lo, glm::vec2(clip) / clip.w);
+    hi = glm::max(hi, glm::vec2(clip) / clip.w);
+  }
+  lo = glm::max(lo, glm::vec2(-1.0f));
+  hi = glm::min(hi, glm::vec2(1.0f));
+  const float coverage = std::max(hi.x - lo.x, hi.y - lo.y) * 0.5f;
+  return std::clamp(coverage, 1e-6f, 1.0f);
+}
+
+LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> coverage, int resolution) {
+  LampLayout layout;
+  layout.side = resolution;
+  layout.firstSlot.assign(lamps.size(), -1);
+  int layer = 0;
+  for (std::size_t i = 0; i < lamps.size(); ++i) {
+    const int faces = lampFaceCount(lamps[i]);
+    if (coverage[i] > 0.0f) {
+      ++layout.inView;
+      layout.firstSlot[i] = static_cast<int>(layout.slots.size());
+      for (int f = 0; f < faces; ++f) layout.slots.push_back({static_cast<int>(i), f, layer + f, 0, 0, resolution});
+    }
+    layer += faces;
+  }
+  layout.layers = std::max(layer, 1);
+  return layout;
+}
+
+LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side) {
+  LampLayout layout;
+  layout.side = side;
+  layout.layers = 1;
+  layout.firstSlot.assign(lamps.size(), -1);
+  const int half = side / 2;
+  std::array<int, 4> used{};  // cells taken in each quadrant, in row order
+  std::vector<int> order(lamps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return coverage[static_cast<std::size_t>(a)] > coverage[static_cast<std::size_t>(b)]; });
+  for (const int i : order) {
+    const float c = coverage[static_cast<std::size_t>(i)];
+    if (c <= 0.0f) continue;
+    ++layout.inView;
+    const int faces = lampFaceCount(lamps[static_cast<std::size_t>(i)]);
+    // The best fit: the smallest cell at least c x half (the last quadrant when all are larger).
+    int best = 3;
+    for (int q = 3; q >= 0; --q)
+      if (static_cast<float>(half) / std::sqrt(static_cast<float>(kQuadrantSplits[static_cast<std::size_t>(q)])) >= c * static_cast<float>(half)) {
+        best = q;
+        break;
+      }
+    std::vector<int> tries;
+    for (int q = best; q < 4; ++q) tries.push_back(q);
+    for (int q = best - 1; q >= 0; --q) tries.push_back(q);
+    for (const int q : tries) {
+      const int splits = kQuadrantSplits[static_cast<std::size_t>(q)];
+      if (used[static_cast<std::size_t>(q)] + faces > splits) continue;
+      const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(splits))));
+      const int cell = half / n;
+      layout.firstSlot[static_cast<std::size_t>(i)] = static_cast<int>(layout.slots.size());
+      for (int f = 0; f < faces; ++f) {
+        const int k = used[static_cast<std::size_t>(q)]++;
+        layout.slots.push_back({i, f, 0, (q % 2) * half + (k % n) * cell, (q / 2) * half + (k / n) * cell, cell});
+      }
+      break;
+    }
+    if (layout.firstSlot[static_cast<std::size_t>(i)] < 0) ++layout.unshadowedInView;
+  }
+  // A lamp's faces stay consecutive; lamps in coverage order.
+  return layout;
+}
+
+LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage) {
+  if (settings.rule == LampShadowRule::PerLight) return perLightLayout(lamps, coverage, settings.resolution);
+  if (settings.rule == LampShadowRule::QuadrantAtlas) return quadrantAtlasLayout(lamps, coverage, settings.resolution);
+  LampLayout none;
+  none.side = 1;
+  none.layers = 1;
+  none.firstSlot.assign(lamps.size(), -1);
+  for (const float c : coverage) none.inView += c > 0.0f ? 1 : 0;
+  none.unshadowedInView = none.inView;
+  return none;
+}
+
+LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach) {
+  const float near = std::max(reach / 500.0f, 1e-4f);
+  const float pad = 1.0f + 2.0f * kLampSeamTexels / static_cast<float>(std::max(slot.size, 8));
+  LampView view;
+  glm::mat4 viewFromWorld(1.0f);
+  float tanHalf = 1.0f;
+  if (lamp.type == LightType::Point) {
+    // cubeFaceView is linear in the direction: its images of the axes are the rotation's columns.
+    glm::mat3 turn;
+    for (int a = 0; a < 3; ++a) turn[a] = cubeFaceView(glm::vec3(a == 0, a == 1, a == 2), slot.face);
+    viewFromWorld = glm::mat4(turn) * glm::translate(glm::mat4(1.0f), -lamp.wsPosition);
+    tanHalf = pad;
+  } else {
+    const glm::vec3 d = glm::normalize(lamp.wsDirection);
+    const glm::vec3 up = std::abs(d.y) > 0.99f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+    viewFromWorld = glm::lookAt(lamp.wsPosition, lamp.wsPosition + d, up);
+    tanHalf = std::tan(std::clamp(lamp.outerHalfAngle, 0.01f, glm::radians(85.0f))) * pad;
+  }
+  view.clipFromWorld = glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, near, reach) * viewFromWorld;
+  view.texelPerDistance = 2.0f * tanHalf / static_cast<float>(slot.size);
+  return view;
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,88 @@
+// Where each lamp's shadow lives (GL-free): the lamps a frame shades (Scene::lights' spot and point
+// lights), their screen coverage, and the two peer layouts engines ship for many shadowed local
+// lights: `per-light` (every lamp its own maps of a fixed size, a cube's six faces for a point
+// light) and `atlas` (one square atlas whose slots are handed out by Godot 4's quadrant rule).
+// A slot is one view: a spot's frustum over its range, or one cube face of a point light.
+#pragma once
+
+#include <shadowfit/light.hpp>
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <span>
+#include <string_view>
+#include <string>
+#include <vector>
+
+namespace shadowfit {
+
+// The lamps a frame shades and shadows at most (the camera pass loops over them per pixel; the
+// metrics keep one bit per lamp in two 32-bit words).
+inline constexpr int kMaxShadedLamps = 64;
+
+enum class LampShadowRule { None, PerLight, QuadrantAtlas };
+const char* toString(LampShadowRule rule);  // "none", "per-light", "atlas"
+
+struct LampShadowSettings {
+  LampShadowRule rule = LampShadowRule::QuadrantAtlas;
+  // per-light: each map's side; atlas: the atlas' side (a power of two, 64..16384).
+  int resolution = 4096;
+};
+// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), or nullopt.
+std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
+std::string toString(const LampShadowSettings& settings);  // the same spelling
+// What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.
+std::string lampShadowProblem(const LampShadowSettings& settings);
+
+struct LampSlot {
+  int lamp = 0;   // index into the shaded lamps
+  int face = 0;   // a point light's cube face (0..5: +x, -x, +y, -y, +z, -z); 0 for a spot
+  int layer = 0;  // the texture layer
+  int x = 0, y = 0, size = 0;  // the texels of the layer it holds
+};
+
+struct LampLayout {
+  int side = 0;    // every layer's side
+  int layers = 0;  // per-light: one per face of every lamp (fixed memory); atlas: 1
+  std::vector<LampSlot> slots;  // a lamp's faces consecutive, in face order
+  std::vector<int> firstSlot;   // per lamp: its first slot, -1 when it has none (unshadowed)
+  int inView = 0;               // lamps whose range reaches the view
+  int unshadowedInView = 0;     // of those, lamps left without a slot (the atlas ran out)
+  long long texels() const { return static_cast<long long>(side) * side * layers; }
+};
+
+// Scene::lights' spot and point lights, the first kMaxShadedLamps of them (directional entries
+// are not lamps: the sun's own machinery serves a directional light).
+std::vector<Light> shadedLamps(std::span<const Light> lights);
+// 1 for a spot, 6 for a point light.
+int lampFaceCount(const Light& lamp);
+// A lamp's reach: its range, or for an unbounded lamp (range 0) the farthest corner of `wsBounds`.
+float lampReach(const Light& lamp, const glm::vec3& wsBoundsMin, const glm::vec3& wsBoundsMax);
+
+// Godot's coverage: 0 when the sphere of `reach` around the lamp lies outside the camera's
+// frustum, else the larger side of its screen rectangle (clamped to the screen) over the screen's,
+// in (0, 1]; 1 when the camera is inside the sphere.
+float lampScreenCoverage(const glm::vec3& wsPosition, float reach, const glm::mat4& clipFromWorld);
+
+// Every lamp with coverage > 0 its faces at `resolution`, each on its own layer (layer = the
+// lamp's first face over all lamps, in order).
+LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> coverage, int resolution);
+// Godot 4's quadrant rule on an atlas of `side`: four quadrants split 1, 4, 16 and 64 ways (slots
+// of side/2, /4, /8, /16); lamps by coverage, largest first, each asks for the smallest slot at
+// least coverage x side/2 and takes its faces (all six of a point light's in one quadrant) there,
+// or in the next smaller quadrant with room, or else the next larger; a lamp that finds none
+// stays unshadowed and is counted.
+LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side);
+LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage);
+
+// The slot's view: a spot's frustum over its outer cone, or the cube face (past 90 degrees by
+// kLampSeamTexels of the slot on every side), from near = reach / 500 to the reach; depth 0..1.
+inline constexpr float kLampSeamTexels = 1.5f;
+struct LampView {
+  glm::mat4 clipFromWorld{1.0f};
+  float texelPerDistance = 0.0f;  // a texel's world size at view depth 1 (2 tan(fov / 2) / size)
+};
+LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach);
+
+}  // namespace shadowfit

@@ -1,0 +1,138 @@
+#include "lamps/lamp_shadows.hpp"
+
+#include "gl/gl_debug.hpp"
+
+#include <cmath>
+
+namespace shadowfit {
+namespace {
+
+// Mirror Lamp and LampSlotView of shaders/common/lamps.glsl (std430).
+struct LampGpu {
+  glm::vec4 positionReach;
+  glm::vec4 directionKind;
+  glm::vec4 radiance;
+  glm::vec4 cosines;
+  glm::ivec4 slots;
+};
+static_assert(sizeof(LampGpu) == 80);
+struct LampSlotGpu {
+  glm::mat4 clipFromWorld;
+  glm::vec4 rect;
+  glm::vec4 params;
+};
+static_assert(sizeof(LampSlotGpu) == 96);
+
+// The slope-scaled offset of every caster draw (factor, units), with the receiver's normal offset
+// of lampVisibility in shaders/common/lamps.glsl.
+constexpr float kPolygonOffsetFactor = 1.5f, kPolygonOffsetUnits = 2.0f;
+
+int layersFor(std::span<const Light> lamps, const LampShadowSettings& s) {
+  if (s.rule != LampShadowRule::PerLight) return 1;
+  int layers = 0;
+  for (const Light& lamp : lamps) layers += lampFaceCount(lamp);
+  return std::max(layers, 1);
+}
+
+}  // namespace
+
+long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSettings& s) {
+  if (s.rule == LampShadowRule::None || lamps.empty()) return 0;
+  return static_cast<long long>(s.resolution) * s.resolution * layersFor(lamps, s);
+}
+
+LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings)
+    : lamps_(std::move(lamps)), settings_(settings) {
+  if (settings.rule != LampShadowRule::None) {
+    side_ = settings.resolution;
+    layers_ = layersFor(lamps_, settings);
+  }
+  depth_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, layers_);
+  compare_ = gl::createSampler();
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  framebuffer_ = gl::createFramebuffer();
+  glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
+  glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
+  glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
+  gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp shadows");
+  const std::size_t maxSlots = static_cast<std::size_t>(std::max(layersFor(lamps_, {LampShadowRule::PerLight, 64}), 1));
+  lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
+                                        GL_DYNAMIC_STORAGE_BIT);
+  slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
+}
+
+void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, const glm::vec3& hi) {
+  coverage_.clear();
+  reach_.clear();
+  for (const Light& lamp : lamps_) {
+    reach_.push_back(lampReach(lamp, lo, hi));
+    coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), clipFromWorld));
+  }
+  layout_ = lampLayout(settings_, lamps_, coverage_);
+  views_.clear();
+  std::vector<LampSlotGpu> slots;
+  for (const LampSlot& slot : layout_.slots) {
+    const std::size_t k = static_cast<std::size_t>(slot.lamp);
+    views_.push_back(lampSlotView(lamps_[k], slot, reach_[k]));
+    const float s = static_cast<float>(side_);
+    slots.push_back({views_.back().clipFromWorld,
+                     glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, static_cast<float>(slot.size) / s,
+                               static_cast<float>(slot.size) / s),
+                     glm::vec4(static_cast<float>(slot.layer), views_.back().texelPerDistance, static_cast<float>(slot.size), 0.0f)});
+  }
+  std::vector<LampGpu> lamps;
+  for (std::size_t k = 0; k < lamps_.size(); ++k) {
+    const Light& l = lamps_[k];
+    lamps.push_back({glm::vec4(l.wsPosition, reach_[k]),
+                     glm::vec4(glm::normalize(l.wsDirection), l.type == LightType::Spot ? 1.0f : 2.0f),
+                     glm::vec4(l.color * l.intensity, 0.0f),
+                     glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), 0.0f, 0.0f),
+                     glm::ivec4(layout_.firstSlot[k], 0, 0, 0)});
+  }
+  const glm::ivec4 count(static_cast<int>(lamps.size()), 0, 0, 0);
+  glNamedBufferSubData(lampBuffer_.id(), 0, sizeof(count), &count);
+  if (!lamps.empty())
+    glNamedBufferSubData(lampBuffer_.id(), sizeof(count), static_cast<GLsizeiptr>(lamps.size() * sizeof(LampGpu)), lamps.data());
+  if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
+}
+
+void LampShadows::render(const std::function<void(const glm::mat4&)>& drawCasters) {
+  if (layout_.slots.empty()) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_SCISSOR_TEST);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
+  const float far = 1.0f;
+  int attached = -1;
+  for (std::size_t s = 0; s < layout_.slots.size(); ++s) {
+    const LampSlot& slot = layout_.slots[s];
+    if (slot.layer != attached) {
+      glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, slot.layer);
+      attached = slot.layer;
+    }
+    glViewport(slot.x, slot.y, slot.size, slot.size);
+    glScissor(slot.x, slot.y, slot.size, slot.size);
+    glClearBufferfv(GL_DEPTH, 0, &far);  // only the slot: the scissor holds the clear
+    drawCasters(views_[s].clipFromWorld);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void LampShadows::bind() const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampBufferBinding, lampBuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());
+  glBindTextureUnit(kLampShadowUnit, depth_.id());
+  glBindSampler(kLampShadowUnit, compare_.id());
+}
+
+}  // namespace shadowfit

@@ -1,0 +1,61 @@
+// The lamps' shadows on the GPU (testbed peers of the many-lights issue): each frame the layout of
+// lamp_layout.hpp from the camera (per-light maps or Godot's quadrant atlas, on the CPU from the
+// lamps and the camera alone: nothing is read back), the lamp and slot buffers that
+// shaders/common/lamps.glsl reads, and one depth texture array the caster draws fill slot by slot.
+#pragma once
+
+#include "gl/gl_handles.hpp"
+#include "lamps/lamp_layout.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace shadowfit {
+
+// Where shaders/common/lamps.glsl reads them.
+inline constexpr GLuint kLampBufferBinding = 20;
+inline constexpr GLuint kLampSlotBufferBinding = 21;
+inline constexpr GLuint kLampShadowUnit = 9;
+
+class LampShadows {
+ public:
+  // Needs a current OpenGL 4.5 context. `lamps` as shadedLamps() gives them.
+  LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings);
+
+  // This frame's coverage, layout and views from the camera; uploads both buffers.
+  void update(const glm::mat4& clipFromWorld, const glm::vec3& wsBoundsMin, const glm::vec3& wsBoundsMax);
+  // Clears the slots and draws each: `drawCasters(clipFromWorld)` with the slot's framebuffer,
+  // viewport and scissor bound, depth test on and a slope-scaled polygon offset.
+  void render(const std::function<void(const glm::mat4&)>& drawCasters);
+  // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
+  void bind() const;
+
+  const std::vector<Light>& lamps() const { return lamps_; }
+  const LampShadowSettings& settings() const { return settings_; }
+  const LampLayout& layout() const { return layout_; }
+  const std::vector<float>& coverage() const { return coverage_; }
+  const std::vector<float>& reach() const { return reach_; }
+  const std::vector<LampView>& views() const { return views_; }  // one per slot
+  GLuint depthTexture() const { return depth_.id(); }
+  // The texels the map holds (what equal-memory comparisons hold equal).
+  long long texels() const { return static_cast<long long>(side_) * side_ * layers_; }
+  int side() const { return side_; }
+  int layers() const { return layers_; }
+
+ private:
+  std::vector<Light> lamps_;
+  LampShadowSettings settings_;
+  int side_ = 1, layers_ = 1;
+  LampLayout layout_;
+  std::vector<float> coverage_, reach_;
+  std::vector<LampView> views_;
+  gl::Texture depth_;
+  gl::Sampler compare_;
+  gl::Framebuffer framebuffer_;
+  gl::Buffer lampBuffer_, slotBuffer_;
+};
+
+// The bytes of the lamps' map for `lamps` under `settings` (the memory checks).
+long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSettings& settings);
+
+}  // namespace shadowfit
