@@ -27,6 +27,7 @@ add_executable(shadowfit_tests
   skeleton_test.cpp
   scene_test.cpp
   scene_lights_test.cpp
+  lamps_test.cpp
   box_shadow_test.cpp
   render_determinism_test.cpp
   cli_test.cpp

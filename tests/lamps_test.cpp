@@ -1,0 +1,218 @@
+// The lamps (Scene::lights' spot and point lights): the peers' slot layouts (per-light maps,
+// Godot's quadrant atlas), every lamp's shadow against Embree's truth on the box scene, and the
+// compare command's lamp mode.
+#include "lamps/lamp_layout.hpp"
+#include "lamps/lamp_metrics.hpp"
+#include "lamps/lamp_metrics_pass.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/scene_lights.hpp"
+#include "test_support.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <random>
+
+namespace shadowfit {
+namespace {
+
+bool overlap(const LampSlot& a, const LampSlot& b) {
+  return a.layer == b.layer && a.x < b.x + b.size && b.x < a.x + a.size && a.y < b.y + b.size && b.y < a.y + a.size;
+}
+
+// Every slot inside its layer, no two overlapping, a lamp's faces consecutive, in face order, of one size.
+void expectSoundLayout(const LampLayout& layout, std::span<const Light> lamps) {
+  for (std::size_t i = 0; i < layout.slots.size(); ++i) {
+    const LampSlot& s = layout.slots[i];
+    EXPECT_GE(s.x, 0);
+    EXPECT_GE(s.y, 0);
+    EXPECT_LE(s.x + s.size, layout.side);
+    EXPECT_LE(s.y + s.size, layout.side);
+    EXPECT_GE(s.layer, 0);
+    EXPECT_LT(s.layer, layout.layers);
+    for (std::size_t j = i + 1; j < layout.slots.size(); ++j) EXPECT_FALSE(overlap(s, layout.slots[j])) << i << " and " << j;
+  }
+  for (std::size_t k = 0; k < lamps.size(); ++k) {
+    const int first = layout.firstSlot[k];
+    if (first < 0) continue;
+    for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
+      const LampSlot& s = layout.slots[static_cast<std::size_t>(first + f)];
+      EXPECT_EQ(s.lamp, static_cast<int>(k));
+      EXPECT_EQ(s.face, f);
+      EXPECT_EQ(s.size, layout.slots[static_cast<std::size_t>(first)].size);
+    }
+  }
+}
+
+TEST(LampLayout, SlotsNeverOverlapAndStayInsideTheAtlas) {
+  const std::vector<Light> lamps = defaultSceneLamps(kMaxDefaultSceneLamps);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> share(0.0f, 1.0f);
+  for (const int side : {256, 1024, 8192}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<float> coverage;
+      for (std::size_t k = 0; k < lamps.size(); ++k) coverage.push_back(share(random) < 0.2f ? 0.0f : share(random));
+      const LampLayout atlas = quadrantAtlasLayout(lamps, coverage, side);
+      expectSoundLayout(atlas, lamps);
+      int shadowed = 0, inView = 0;
+      for (std::size_t k = 0; k < lamps.size(); ++k) {
+        inView += coverage[k] > 0.0f ? 1 : 0;
+        shadowed += atlas.firstSlot[k] >= 0 ? 1 : 0;
+      }
+      EXPECT_EQ(atlas.inView, inView);
+      EXPECT_EQ(atlas.unshadowedInView, inView - shadowed);  // lamps without a slot are counted
+      expectSoundLayout(perLightLayout(lamps, coverage, 64), lamps);
+    }
+  }
+}
+
+// Godot's quadrants hold 1 + 4 + 16 + 64 slots: the six faces of a point light fit only in the
+// last two (2 + 10 of them), spots fill what is left; the lamps covering more of the screen get the
+// larger slots.
+TEST(LampLayout, TheQuadrantRuleGivesTheLargerLampsTheLargerSlotsAndCountsWhoGetsNone) {
+  std::vector<Light> points(20);
+  for (Light& l : points) {
+    l.type = LightType::Point;
+    l.range = 5.0f;
+  }
+  std::vector<float> coverage;
+  for (std::size_t k = 0; k < points.size(); ++k) coverage.push_back(1.0f - 0.04f * static_cast<float>(k));
+  const LampLayout atlas = quadrantAtlasLayout(points, coverage, 4096);
+  expectSoundLayout(atlas, points);
+  EXPECT_EQ(atlas.inView, 20);
+  EXPECT_EQ(atlas.unshadowedInView, 8);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(atlas.slots[static_cast<std::size_t>(atlas.firstSlot[k])].size, 512) << k;
+  for (std::size_t k = 2; k < 12; ++k) EXPECT_EQ(atlas.slots[static_cast<std::size_t>(atlas.firstSlot[k])].size, 256) << k;
+  for (std::size_t k = 12; k < 20; ++k) EXPECT_EQ(atlas.firstSlot[k], -1) << k;
+
+  std::vector<Light> spots(6);
+  for (Light& l : spots) l.type = LightType::Spot;
+  const std::vector<float> spotCoverage = {0.05f, 1.0f, 0.3f, 0.7f, 0.01f, 0.6f};
+  const LampLayout spotAtlas = quadrantAtlasLayout(spots, spotCoverage, 4096);
+  auto sizeOf = [&](int k) { return spotAtlas.slots[static_cast<std::size_t>(spotAtlas.firstSlot[static_cast<std::size_t>(k)])].size; };
+  EXPECT_EQ(sizeOf(1), 2048);  // the whole screen: the one quadrant-sized slot
+  EXPECT_EQ(sizeOf(3), 1024);  // 0.7 of 2048 asks for 1434: the smallest slot above is full, so the next smaller
+  EXPECT_EQ(sizeOf(5), 1024);
+  EXPECT_EQ(sizeOf(2), 1024);  // 614 fits 1024
+  EXPECT_EQ(sizeOf(0), 256);   // 102 takes the smallest, 256
+  EXPECT_EQ(sizeOf(4), 256);
+}
+
+TEST(LampLayout, ALampWhoseRangeMissesTheViewGetsNoSlot) {
+  const glm::mat4 clipFromWorld = glm::perspectiveRH_ZO(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 100.0f) *
+                                  glm::lookAt(glm::vec3(0.0f, 2.0f, 10.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  std::vector<Light> lamps(3);
+  for (Light& l : lamps) {
+    l.type = LightType::Point;
+    l.range = 4.0f;
+  }
+  lamps[0].wsPosition = {0.0f, 1.0f, 0.0f};    // in front of the camera
+  lamps[1].wsPosition = {0.0f, 1.0f, 30.0f};   // 20 m behind it, out of reach
+  lamps[2].wsPosition = {0.0f, 1.0f, 12.0f};   // behind it, but its range holds the camera
+  std::vector<float> coverage;
+  for (const Light& l : lamps) coverage.push_back(lampScreenCoverage(l.wsPosition, l.range, clipFromWorld));
+  EXPECT_GT(coverage[0], 0.1f);
+  EXPECT_LT(coverage[0], 1.0f);
+  EXPECT_EQ(coverage[1], 0.0f);
+  EXPECT_EQ(coverage[2], 1.0f);
+  for (const LampLayout& layout : {quadrantAtlasLayout(lamps, coverage, 2048), perLightLayout(lamps, coverage, 256)}) {
+    EXPECT_GE(layout.firstSlot[0], 0);
+    EXPECT_EQ(layout.firstSlot[1], -1);
+    EXPECT_GE(layout.firstSlot[2], 0);
+    EXPECT_EQ(layout.inView, 2);
+  }
+}
+
+TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
+  EXPECT_EQ(parseLampShadows("per-light@1024")->rule, LampShadowRule::PerLight);
+  EXPECT_EQ(parseLampShadows("atlas@8192")->resolution, 8192);
+  EXPECT_EQ(parseLampShadows("none")->rule, LampShadowRule::None);
+  for (const char* bad : {"atlas@5000", "atlas@", "atlas@32", "atlas@32768", "per-light", "cube@1024", "atlas@1e3"})
+    EXPECT_FALSE(parseLampShadows(bad)) << bad;
+  EXPECT_EQ(toString(*parseLampShadows("per-light@512")), "per-light@512");
+}
+
+// The box scene lit by two point lights and a spot: each lamp's shadow test agrees with Embree's
+// rays on all but a thin outline, in both peers, and with no shadows at all every shadowed pair
+// is false-lit (the metrics see what the maps do).
+TEST(LampShadows, EveryLampsShadowMatchesTruthOnTheBoxScene) {
+  test::glContext();
+  Scene scene = makeBoxOverPlaneScene();
+  Light a;
+  a.type = LightType::Point;
+  a.wsPosition = {2.0f, 4.0f, 1.0f};
+  a.range = 12.0f;
+  a.intensity = 10.0f;
+  Light b = a;
+  b.wsPosition = {-2.5f, 3.0f, -2.0f};
+  Light c;
+  c.type = LightType::Spot;
+  c.wsPosition = {0.5f, 5.0f, 0.5f};
+  c.wsDirection = glm::normalize(glm::vec3(-0.2f, -1.0f, 0.1f));
+  c.innerHalfAngle = glm::radians(30.0f);
+  c.outerHalfAngle = glm::radians(40.0f);
+  c.range = 10.0f;
+  scene.lights = {a, b, c};
+  RayScene rays(scene);
+  for (const char* rule : {"atlas@2048", "per-light@512", "none"}) {
+    RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 256, 256, 512);
+    settings.lamps = *parseLampShadows(rule);
+    Renderer renderer(scene, settings);
+    LampMetricsPass pass(renderer);
+    renderer.render(0.0);
+    const LampSamples samples = pass.run();
+    rays.update(renderer.frame());
+    const std::vector<std::uint64_t> truth = rays.traceLampShadows(samples, renderer.lampShadows()->lamps());
+    const LampShadows& lamps = *renderer.lampShadows();
+    const LampFrameMetrics m = measureLamps(samples, truth, lamps.lamps(), lamps.layout(), lamps.views());
+    ASSERT_EQ(m.perLamp.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const LampMetrics& l = m.perLamp[k];
+      SCOPED_TRACE(std::string(rule) + ", lamp " + std::to_string(k));
+      EXPECT_GT(l.receivers, 5000);
+      EXPECT_GT(l.truthShadowed, l.receivers / 50);  // the box's shadow is in view
+      if (std::string(rule) == "none") {
+        EXPECT_EQ(l.falseLit, l.truthShadowed);
+        EXPECT_EQ(l.served, 0);
+      } else {
+        EXPECT_EQ(l.served, l.receivers);
+        EXPECT_LT(l.mismatch(), 0.01);
+        EXPECT_GT(l.texelsPerPixelP50, 0.5);
+      }
+    }
+  }
+}
+
+TEST(CompareLamps, WritesPerLampMetricsAndRefusesMixedListsAndScenesWithoutLamps) {
+  const std::string out = test::makeTempFolder("compare-lamps");
+  const test::CommandResult r = test::runShadowfit({"compare", "--lights", "4", "--size", "160x90", "--frames", "2", "--fps", "1",
+                                                    "--techniques", "per-light@256,atlas@1024", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("techniques").size(), 2u);
+  EXPECT_EQ(j.at("lamps").size(), 4u);
+  for (const nlohmann::json& t : j.at("techniques")) {
+    EXPECT_EQ(t.at("per_lamp").size(), 4u);
+    EXPECT_GT(t.at("total").at("receivers").get<long long>(), 1000);
+    EXPECT_EQ(t.at("per_frame_mismatch").size(), 2u);
+  }
+  EXPECT_EQ(j.at("techniques")[0].at("texels").get<long long>(), 256LL * 256 * (6 + 6 + 1 + 6));
+  EXPECT_EQ(j.at("techniques")[1].at("texels").get<long long>(), 1024LL * 1024);
+  EXPECT_NE(r.out.find("per lamp"), std::string::npos);
+  // A rerun into the same folder clears its own files and writes them again.
+  EXPECT_EQ(test::runShadowfit({"compare", "--lights", "1", "--size", "64x36", "--techniques", "atlas@256", "--out", out}).exitCode, 0);
+
+  const test::CommandResult mixed =
+      test::runShadowfit({"compare", "--lights", "4", "--techniques", "basic@1024,atlas@1024", "--out", out});
+  EXPECT_EQ(mixed.exitCode, 2);
+  EXPECT_NE(mixed.err.find("mixes the lamps' peers"), std::string::npos) << mixed.err;
+  const test::CommandResult none = test::runShadowfit({"compare", "--scene", "box", "--techniques", "atlas@1024", "--out", out});
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.err.find("has none"), std::string::npos) << none.err;
+}
+
+}  // namespace
+}  // namespace shadowfit
