@@ -51,10 +51,13 @@ TEST(LampLayout, SlotsNeverOverlapAndStayInsideTheAtlas) {
   std::mt19937 random(7);
   std::uniform_real_distribution<float> share(0.0f, 1.0f);
   for (const int side : {256, 1024, 8192}) {
+    LampLayout previous;
     for (int trial = 0; trial < 20; ++trial) {
       std::vector<float> coverage;
       for (std::size_t k = 0; k < lamps.size(); ++k) coverage.push_back(share(random) < 0.2f ? 0.0f : share(random));
-      const LampLayout atlas = quadrantAtlasLayout(lamps, coverage, side);
+      // Every other trial keeps the last one's slots where they still fit (the frame loop's call).
+      const LampLayout atlas = quadrantAtlasLayout(lamps, coverage, side, trial % 2 == 1 ? &previous : nullptr);
+      previous = atlas;
       expectSoundLayout(atlas, lamps);
       int shadowed = 0, inView = 0;
       for (std::size_t k = 0; k < lamps.size(); ++k) {
@@ -86,6 +89,22 @@ TEST(LampLayout, TheQuadrantRuleGivesTheLargerLampsTheLargerSlotsAndCountsWhoGet
   for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(atlas.slots[static_cast<std::size_t>(atlas.firstSlot[k])].size, 512) << k;
   for (std::size_t k = 2; k < 12; ++k) EXPECT_EQ(atlas.slots[static_cast<std::size_t>(atlas.firstSlot[k])].size, 256) << k;
   for (std::size_t k = 12; k < 20; ++k) EXPECT_EQ(atlas.firstSlot[k], -1) << k;
+
+  // The next frame the first twelve swap their order on screen but each still asks for the same
+  // quadrant: each keeps its cells (the cache keeps hitting), where a fresh layout would move the
+  // larger cells to the lamps now first.
+  std::vector<float> next = coverage;
+  for (std::size_t k = 0; k < 12; ++k) next[k] = 0.6f + 0.03f * static_cast<float>(k);
+  const LampLayout fresh = quadrantAtlasLayout(points, next, 4096);
+  EXPECT_EQ(fresh.slots[static_cast<std::size_t>(fresh.firstSlot[11])].size, 512);
+  const LampLayout again = quadrantAtlasLayout(points, next, 4096, &atlas);
+  expectSoundLayout(again, points);
+  for (std::size_t k = 0; k < 12; ++k)
+    for (int f = 0; f < 6; ++f) {
+      const LampSlot& a = atlas.slots[static_cast<std::size_t>(atlas.firstSlot[k] + f)];
+      const LampSlot& b = again.slots[static_cast<std::size_t>(again.firstSlot[k] + f)];
+      EXPECT_EQ(glm::ivec3(a.x, a.y, a.size), glm::ivec3(b.x, b.y, b.size)) << k << " face " << f;
+    }
 
   std::vector<Light> spots(6);
   for (Light& l : spots) l.type = LightType::Spot;
@@ -182,6 +201,49 @@ TEST(LampShadows, EveryLampsShadowMatchesTruthOnTheBoxScene) {
         EXPECT_GT(l.texelsPerPixelP50, 0.5);
       }
     }
+  }
+}
+
+std::vector<float> readLampDepth(const Renderer& renderer) {
+  const LampShadows& lamps = *renderer.lampShadows();
+  std::vector<float> depth(static_cast<std::size_t>(lamps.side()) * static_cast<std::size_t>(lamps.side()) *
+                           static_cast<std::size_t>(lamps.layers()));
+  glGetTextureImage(lamps.depthTexture(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * sizeof(float)),
+                    depth.data());
+  return depth;
+}
+
+// The cache changes nothing but the work: its maps are bit-equal to redrawing every slot, on a
+// still frame (every slot a hit) and after the walker moved (the hits redraw it over the copy).
+TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves) {
+  test::glContext();
+  BuiltinSceneOptions options;
+  options.lamps = 6;
+  const Scene scene = makeDefaultScene(options);
+  for (const char* rule : {"atlas@2048", "per-light@256"}) {
+    SCOPED_TRACE(rule);
+    RenderSettings cachedSettings = test::smallFrame(FitTechnique::SceneBounds, 192, 108, 256);
+    cachedSettings.lamps = *parseLampShadows(rule);
+    ASSERT_TRUE(cachedSettings.lamps.cache);
+    RenderSettings redrawSettings = cachedSettings;
+    redrawSettings.lamps.cache = false;
+    Renderer cached(scene, cachedSettings), redrawn(scene, redrawSettings);
+    cached.render(4.0);
+    const long long firstFills = cached.lampShadows()->slotsFilled();
+    ASSERT_GT(firstFills, 0);
+    EXPECT_EQ(cached.lampShadows()->cacheHits(), 0);
+    cached.render(4.0);  // nothing moved
+    redrawn.render(4.0);
+    EXPECT_EQ(cached.lampShadows()->cacheHits(), firstFills);
+    EXPECT_EQ(redrawn.lampShadows()->cacheHits(), 0);
+    const std::vector<float> still = readLampDepth(cached);
+    EXPECT_EQ(still, readLampDepth(redrawn));
+    cached.render(4.5);  // the walker moved on; the camera too, so some slots may change
+    redrawn.render(4.5);
+    EXPECT_GT(cached.lampShadows()->cacheHits(), firstFills);
+    const std::vector<float> moved = readLampDepth(cached);
+    EXPECT_EQ(moved, readLampDepth(redrawn));
+    EXPECT_NE(moved, still);  // the walker's shadow depth moved with it
   }
 }
 

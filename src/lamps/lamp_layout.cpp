@@ -36,11 +36,19 @@ const char* toString(LampShadowRule rule) {
 }
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
-  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0};
+  bool cache = true;
+  for (const auto& [suffix, value] : {std::pair{std::string_view("+cache"), true}, std::pair{std::string_view("+nocache"), false}})
+    if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
+      text.remove_suffix(suffix.size());
+      cache = value;
+      break;
+    }
+  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0, false};
   const std::size_t at = text.find('@');
   if (at == std::string_view::npos) return std::nullopt;
   const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
   LampShadowSettings s;
+  s.cache = cache;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
   else return std::nullopt;
@@ -51,7 +59,8 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
 }
 
 std::string toString(const LampShadowSettings& s) {
-  return s.rule == LampShadowRule::None ? "none" : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution);
+  return s.rule == LampShadowRule::None ? "none"
+                                         : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + (s.cache ? "" : "+nocache");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {
@@ -111,52 +120,88 @@ LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> c
   return layout;
 }
 
-LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side) {
+LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side, const LampLayout* previous) {
   LampLayout layout;
   layout.side = side;
   layout.layers = 1;
   layout.firstSlot.assign(lamps.size(), -1);
   const int half = side / 2;
-  std::array<int, 4> used{};  // cells taken in each quadrant, in row order
+  std::array<std::vector<bool>, 4> taken;  // per quadrant, its cells in row order
+  std::array<int, 4> grid{};
+  for (int q = 0; q < 4; ++q) {
+    taken[static_cast<std::size_t>(q)].assign(static_cast<std::size_t>(kQuadrantSplits[static_cast<std::size_t>(q)]), false);
+    grid[static_cast<std::size_t>(q)] = static_cast<int>(std::lround(std::sqrt(static_cast<double>(kQuadrantSplits[static_cast<std::size_t>(q)]))));
+  }
+  auto cellOf = [&](const LampSlot& s, int q) {
+    const int cell = half / grid[static_cast<std::size_t>(q)];
+    return ((s.y - (q / 2) * half) / cell) * grid[static_cast<std::size_t>(q)] + (s.x - (q % 2) * half) / cell;
+  };
   std::vector<int> order(lamps.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return coverage[static_cast<std::size_t>(a)] > coverage[static_cast<std::size_t>(b)]; });
-  for (const int i : order) {
-    const float c = coverage[static_cast<std::size_t>(i)];
-    if (c <= 0.0f) continue;
-    ++layout.inView;
-    const int faces = lampFaceCount(lamps[static_cast<std::size_t>(i)]);
-    // The best fit: the smallest cell at least c x half (the last quadrant when all are larger).
-    int best = 3;
+  // The best fit: the smallest cell at least c x half.
+  std::vector<int> best(lamps.size(), 3);
+  for (std::size_t i = 0; i < lamps.size(); ++i)
     for (int q = 3; q >= 0; --q)
-      if (static_cast<float>(half) / std::sqrt(static_cast<float>(kQuadrantSplits[static_cast<std::size_t>(q)])) >= c * static_cast<float>(half)) {
-        best = q;
+      if (static_cast<float>(half / grid[static_cast<std::size_t>(q)]) >= coverage[i] * static_cast<float>(half)) {
+        best[i] = q;
         break;
       }
+  std::vector<std::vector<LampSlot>> slots(lamps.size());
+  // Lamps that keep last frame's cells first (their best fit unchanged), then the rest by coverage.
+  layout.bestFit = best;
+  const bool sticky = previous && previous->side == side && previous->bestFit.size() == lamps.size();
+  for (const int i : order) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (!sticky || coverage[k] <= 0.0f || previous->firstSlot[k] < 0) continue;
+    if (previous->bestFit[k] != best[k]) continue;
+    const LampSlot& first = previous->slots[static_cast<std::size_t>(previous->firstSlot[k])];
+    int q = 0;
+    while (q < 3 && half / grid[static_cast<std::size_t>(q)] != first.size) ++q;
+    for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
+      const LampSlot& s = previous->slots[static_cast<std::size_t>(previous->firstSlot[k] + f)];
+      taken[static_cast<std::size_t>(q)][static_cast<std::size_t>(cellOf(s, q))] = true;
+      slots[k].push_back(s);
+    }
+  }
+  for (const int i : order) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (coverage[k] <= 0.0f || !slots[k].empty()) continue;
+    const int faces = lampFaceCount(lamps[k]);
     std::vector<int> tries;
-    for (int q = best; q < 4; ++q) tries.push_back(q);
-    for (int q = best - 1; q >= 0; --q) tries.push_back(q);
+    for (int q = best[k]; q < 4; ++q) tries.push_back(q);
+    for (int q = best[k] - 1; q >= 0; --q) tries.push_back(q);
     for (const int q : tries) {
-      const int splits = kQuadrantSplits[static_cast<std::size_t>(q)];
-      if (used[static_cast<std::size_t>(q)] + faces > splits) continue;
-      const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(splits))));
-      const int cell = half / n;
-      layout.firstSlot[static_cast<std::size_t>(i)] = static_cast<int>(layout.slots.size());
-      for (int f = 0; f < faces; ++f) {
-        const int k = used[static_cast<std::size_t>(q)]++;
-        layout.slots.push_back({i, f, 0, (q % 2) * half + (k % n) * cell, (q / 2) * half + (k / n) * cell, cell});
+      std::vector<bool>& cells = taken[static_cast<std::size_t>(q)];
+      if (std::count(cells.begin(), cells.end(), false) < faces) continue;
+      const int n = grid[static_cast<std::size_t>(q)], cell = half / n;
+      for (int c = 0, f = 0; f < faces; ++c) {
+        if (cells[static_cast<std::size_t>(c)]) continue;
+        cells[static_cast<std::size_t>(c)] = true;
+        slots[k].push_back({i, f++, 0, (q % 2) * half + (c % n) * cell, (q / 2) * half + (c / n) * cell, cell});
       }
       break;
     }
-    if (layout.firstSlot[static_cast<std::size_t>(i)] < 0) ++layout.unshadowedInView;
   }
-  // A lamp's faces stay consecutive; lamps in coverage order.
+  // A lamp's faces consecutive, lamps in coverage order.
+  for (const int i : order) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (coverage[k] <= 0.0f) continue;
+    ++layout.inView;
+    if (slots[k].empty()) {
+      ++layout.unshadowedInView;
+      continue;
+    }
+    layout.firstSlot[k] = static_cast<int>(layout.slots.size());
+    layout.slots.insert(layout.slots.end(), slots[k].begin(), slots[k].end());
+  }
   return layout;
 }
 
-LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage) {
+LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage,
+                      const LampLayout* previous) {
   if (settings.rule == LampShadowRule::PerLight) return perLightLayout(lamps, coverage, settings.resolution);
-  if (settings.rule == LampShadowRule::QuadrantAtlas) return quadrantAtlasLayout(lamps, coverage, settings.resolution);
+  if (settings.rule == LampShadowRule::QuadrantAtlas) return quadrantAtlasLayout(lamps, coverage, settings.resolution, previous);
   LampLayout none;
   none.side = 1;
   none.layers = 1;

@@ -28,8 +28,12 @@ struct LampShadowSettings {
   LampShadowRule rule = LampShadowRule::QuadrantAtlas;
   // per-light: each map's side; atlas: the atlas' side (a power of two, 64..16384).
   int resolution = 4096;
+  // "+cache": a slot that holds the same view as last frame starts from a copy of its static
+  // casters' depth and redraws only the moving ones (Godot, Unity HDRP).
+  bool cache = true;
 };
-// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), or nullopt.
+// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), each map
+// with "+cache" or "+nocache" (the default: cached), or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
 // What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.
@@ -47,6 +51,7 @@ struct LampLayout {
   int layers = 0;  // per-light: one per face of every lamp (fixed memory); atlas: 1
   std::vector<LampSlot> slots;  // a lamp's faces consecutive, in face order
   std::vector<int> firstSlot;   // per lamp: its first slot, -1 when it has none (unshadowed)
+  std::vector<int> bestFit;     // atlas, per lamp: the quadrant its coverage asked for
   int inView = 0;               // lamps whose range reaches the view
   int unshadowedInView = 0;     // of those, lamps left without a slot (the atlas ran out)
   long long texels() const { return static_cast<long long>(side) * side * layers; }
@@ -72,9 +77,13 @@ LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> c
 // of side/2, /4, /8, /16); lamps by coverage, largest first, each asks for the smallest slot at
 // least coverage x side/2 and takes its faces (all six of a point light's in one quadrant) there,
 // or in the next smaller quadrant with room, or else the next larger; a lamp that finds none
-// stays unshadowed and is counted.
-LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side);
-LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage);
+// stays unshadowed and is counted. With `previous` (the last frame's layout of the same lamps and
+// side), a lamp whose best fit did not change keeps its cells, as Godot keeps a light's slot
+// while its size holds, so that cached slots keep hitting.
+LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const float> coverage, int side,
+                               const LampLayout* previous = nullptr);
+LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage,
+                      const LampLayout* previous = nullptr);
 
 // The slot's view: a spot's frustum over its outer cone, or the cube face (past 90 degrees by
 // kLampSeamTexels of the slot on every side), from near = reach / 500 to the reach; depth 0..1.

@@ -49,6 +49,10 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   }
   depth_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, layers_);
+  if (settings.cache) {
+    cache_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(cache_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, layers_);
+  }
   compare_ = gl::createSampler();
   glSamplerParameteri(compare_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glSamplerParameteri(compare_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -74,7 +78,7 @@ void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, co
     reach_.push_back(lampReach(lamp, lo, hi));
     coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), clipFromWorld));
   }
-  layout_ = lampLayout(settings_, lamps_, coverage_);
+  layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
   views_.clear();
   std::vector<LampSlotGpu> slots;
   for (const LampSlot& slot : layout_.slots) {
@@ -102,8 +106,20 @@ void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, co
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
 }
 
-void LampShadows::render(const std::function<void(const glm::mat4&)>& drawCasters) {
-  if (layout_.slots.empty()) return;
+bool LampShadows::cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const {
+  for (const CachedSlot& c : cachedSlots_)
+    if (c.slot.lamp == slot.lamp && c.slot.face == slot.face && c.slot.layer == slot.layer && c.slot.x == slot.x &&
+        c.slot.y == slot.y && c.slot.size == slot.size && c.clipFromWorld == clipFromWorld)
+      return true;
+  return false;
+}
+
+void LampShadows::copyRect(GLuint from, GLuint to, const LampSlot& slot) const {
+  glCopyImageSubData(from, GL_TEXTURE_2D_ARRAY, 0, slot.x, slot.y, slot.layer, to, GL_TEXTURE_2D_ARRAY, 0, slot.x, slot.y,
+                     slot.layer, slot.size, slot.size, 1);
+}
+
+void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -113,17 +129,29 @@ void LampShadows::render(const std::function<void(const glm::mat4&)>& drawCaster
   glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
   const float far = 1.0f;
   int attached = -1;
+  std::vector<CachedSlot> filled;
   for (std::size_t s = 0; s < layout_.slots.size(); ++s) {
     const LampSlot& slot = layout_.slots[s];
+    const glm::mat4& clipFromWorld = views_[s].clipFromWorld;
     if (slot.layer != attached) {
       glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, slot.layer);
       attached = slot.layer;
     }
     glViewport(slot.x, slot.y, slot.size, slot.size);
     glScissor(slot.x, slot.y, slot.size, slot.size);
-    glClearBufferfv(GL_DEPTH, 0, &far);  // only the slot: the scissor holds the clear
-    drawCasters(views_[s].clipFromWorld);
+    ++slotsFilled_;
+    if (cache_ && cached(slot, clipFromWorld)) {
+      ++cacheHits_;
+      copyRect(cache_.id(), depth_.id(), slot);
+    } else {
+      glClearBufferfv(GL_DEPTH, 0, &far);  // only the slot: the scissor holds the clear
+      drawStatic(clipFromWorld);
+      if (cache_) copyRect(depth_.id(), cache_.id(), slot);
+    }
+    drawMoving(clipFromWorld);
+    if (cache_) filled.push_back({slot, clipFromWorld});
   }
+  cachedSlots_ = std::move(filled);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_SCISSOR_TEST);
 }

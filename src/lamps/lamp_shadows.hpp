@@ -24,9 +24,13 @@ class LampShadows {
 
   // This frame's coverage, layout and views from the camera; uploads both buffers.
   void update(const glm::mat4& clipFromWorld, const glm::vec3& wsBoundsMin, const glm::vec3& wsBoundsMax);
-  // Clears the slots and draws each: `drawCasters(clipFromWorld)` with the slot's framebuffer,
-  // viewport and scissor bound, depth test on and a slope-scaled polygon offset.
-  void render(const std::function<void(const glm::mat4&)>& drawCasters);
+  // Fills every slot: `drawStatic(clipFromWorld)` then `drawMoving(clipFromWorld)` with the slot's
+  // framebuffer, viewport and scissor bound, depth test on and a slope-scaled polygon offset.
+  // Cached (settings.cache): a slot that holds the view it held last frame at the same place
+  // starts from a copy of its static depth instead and draws only the moving casters; a slot that
+  // does not is cleared, drawn static, copied to the cache, then drawn moving.
+  using DrawCasters = std::function<void(const glm::mat4&)>;
+  void render(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
   // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
   void bind() const;
 
@@ -41,6 +45,9 @@ class LampShadows {
   long long texels() const { return static_cast<long long>(side_) * side_ * layers_; }
   int side() const { return side_; }
   int layers() const { return layers_; }
+  // Since construction: slots filled, and of those how many started from the cache.
+  long long slotsFilled() const { return slotsFilled_; }
+  long long cacheHits() const { return cacheHits_; }
 
  private:
   std::vector<Light> lamps_;
@@ -49,7 +56,17 @@ class LampShadows {
   LampLayout layout_;
   std::vector<float> coverage_, reach_;
   std::vector<LampView> views_;
-  gl::Texture depth_;
+  // A slot's key: where it is and the view it holds.
+  struct CachedSlot {
+    LampSlot slot;
+    glm::mat4 clipFromWorld;
+  };
+  bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
+  void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
+
+  std::vector<CachedSlot> cachedSlots_;  // what the cache holds: the last frame's slots
+  long long slotsFilled_ = 0, cacheHits_ = 0;
+  gl::Texture depth_, cache_;  // cache_: the static casters' depth of each cached slot
   gl::Sampler compare_;
   gl::Framebuffer framebuffer_;
   gl::Buffer lampBuffer_, slotBuffer_;

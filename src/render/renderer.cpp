@@ -279,7 +279,25 @@ void Renderer::lampPass() {
   // The layout comes from the CPU's lamps and camera alone; the slots are drawn one by one.
   lamps_->update(camera_.clipFromWorld, frame_.wsBounds.min, frame_.wsBounds.max);
   drawing_ = Pass::Lamps;
-  lamps_->render([this](const glm::mat4& clipFromWorld) { drawScene(lampCasters_, clipFromWorld); });
+  auto setView = [this](const glm::mat4& clipFromWorld) {
+    for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth})
+      if (*program) glProgramUniformMatrix4fv(program->id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+  };
+  lamps_->render(
+      [&](const glm::mat4& clipFromWorld) {
+        setView(clipFromWorld);
+        glUseProgram(lampCasters_.statics.id());
+        sceneGpu_.drawStatic(false);
+      },
+      [&](const glm::mat4& clipFromWorld) {
+        setView(clipFromWorld);
+        glUseProgram(lampCasters_.skinned.id());
+        sceneGpu_.drawSkinned(false);
+        if (lampCasters_.smooth) {
+          setTessellation(lampCasters_.smooth.id());
+          drawPatches(lampCasters_.smooth.id(), Pass::Lamps, false, 1);
+        }
+      });
 }
 
 void Renderer::drawCasters(int layer, int copies) const {
