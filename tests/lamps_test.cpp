@@ -278,3 +278,32 @@ TEST(CompareLamps, WritesPerLampMetricsAndRefusesMixedListsAndScenesWithoutLamps
 
 }  // namespace
 }  // namespace shadowfit
+
+namespace shadowfit {
+namespace {
+
+// bench times the lamps' pass of each peer and the cached ones' hit rate (the lamps and the
+// architecture hold still: after the warm-up every slot starts from the cache).
+TEST(BenchLamps, TimesTheLampPassAndCountsTheCacheHits) {
+  const std::string out = test::makeTempFolder("bench-lamps");
+  const test::CommandResult r =
+      test::runShadowfit({"bench", "--lights", "3", "--size", "96x54", "--frames", "2", "--warmup", "1", "--techniques",
+                          "atlas@512,atlas@512+nocache", "--json", out + "/bench.json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out + "/bench.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("configs").size(), 2u);
+  const nlohmann::json& cached = j.at("configs")[0];
+  const nlohmann::json& redrawn = j.at("configs")[1];
+  EXPECT_TRUE(cached.at("passes").contains("lamps"));
+  EXPECT_TRUE(redrawn.at("passes").contains("lamps"));
+  EXPECT_GT(cached.at("lamp_slots_filled").get<long long>(), 0);
+  EXPECT_EQ(cached.at("lamp_cache_hit_rate").get<double>(), 1.0);
+  EXPECT_FALSE(redrawn.contains("lamp_cache_hit_rate"));
+  EXPECT_NE(r.out.find("lamp hits"), std::string::npos);
+  const test::CommandResult wrongScene = test::runShadowfit({"bench", "--scene", "box", "--sweep", "lights"});
+  EXPECT_EQ(wrongScene.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace shadowfit

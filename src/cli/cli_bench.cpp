@@ -4,6 +4,7 @@
 // against a plain copy of the same texture.
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/compare_lamps.hpp"
 #include "cli/memory_budget.hpp"
 #include "cli/option_use.hpp"
 #include "util/atomic_file.hpp"
@@ -32,7 +33,7 @@ struct BenchCommandOptions : SceneOptions {
   int warmup = 3;
   int shadowResolution = 2048;
   std::string json;
-  std::string sweep;  // triangles | size | shadow-res
+  std::string sweep;  // triangles | size | shadow-res | lights
 };
 
 struct Config {
@@ -43,7 +44,14 @@ struct Config {
 struct Series {
   std::vector<double> frameMs, cpuMs;
   std::array<std::vector<double>, kPassCount> passMs;
+  long long lampSlotsFilled = 0, lampCacheHits = 0;  // over the timed frames (lamp configurations)
 };
+
+// The share of the timed frames' lamp slots that started from the cache (cached configurations).
+std::optional<double> lampHitRate(const Config& c, const Series& s) {
+  if (!c.settings.lamps.cache || s.lampSlotsFilled == 0) return std::nullopt;
+  return static_cast<double>(s.lampCacheHits) / static_cast<double>(s.lampSlotsFilled);
+}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -79,6 +87,13 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
     add("rectangle on CPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::Cpu);
     add("rectangle on GPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuMultiGroup);
     add("GPU, single group (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuSingleGroup);
+  } else if (const std::optional<std::vector<LampTechnique>> lamps = parseLampTechniqueList(o.techniques)) {
+    // The lamps' peers: the sun's basic set is the same in each, the lamps' pass is what differs.
+    for (const LampTechnique& t : *lamps) {
+      Config c{t.name, o.renderSettings(1024, FitTechnique::SceneBounds)};
+      c.settings.lamps = t.settings;
+      configs.push_back(c);
+    }
   } else {
     for (const TechniqueSpec& spec : parseTechniqueList(o.techniques)) configs.push_back({spec.name, o.renderSettings(spec)});
   }
@@ -136,14 +151,27 @@ Measurement measure(const Scene& scene, const std::vector<Config>& configs, cons
   const std::vector<double> times = options.frameTimes();
   const int total = options.warmup + static_cast<int>(times.size());
   Progress progress(total);
+  std::vector<std::pair<long long, long long>> lampCountersAtStart(configs.size());
+  auto lampCounters = [&](std::size_t k) {
+    const LampShadows* lamps = m.renderers[k]->lampShadows();
+    return lamps ? std::pair{lamps->slotsFilled(), lamps->cacheHits()} : std::pair{0LL, 0LL};
+  };
   for (int f = 0; f < total; ++f) {
+    if (f == options.warmup)
+      for (std::size_t k = 0; k < configs.size(); ++k) lampCountersAtStart[k] = lampCounters(k);
     const double t = times[static_cast<std::size_t>(std::max(0, f - options.warmup)) % times.size()];
     // Each frame twice per configuration: untimed for the wall and CPU times (queries can cost
     // frame time themselves), then with the pass queries for the GPU times.
+    std::vector<LampShadows::CacheState> lampCaches(configs.size());
     for (bool timed : {false, true}) {
       for (std::size_t n = 0; n < configs.size(); ++n) {
         const std::size_t k = (f % 2 == 0) ? n : configs.size() - 1 - n;
         m.renderers[k]->timers().setEnabled(timed);
+        // The timed render meets the lamps' cache as the untimed one did (LampShadows::CacheState).
+        if (LampShadows* lamps = m.renderers[k]->lampShadows()) {
+          if (timed) lamps->restoreCacheState(lampCaches[k]);
+          else lampCaches[k] = lamps->cacheState();
+        }
         const auto start = std::chrono::steady_clock::now();
         m.renderers[k]->render(t);
         const auto submitted = std::chrono::steady_clock::now();
@@ -158,7 +186,12 @@ Measurement measure(const Scene& scene, const std::vector<Config>& configs, cons
     }
     progress.update(f + 1);
   }
-  for (std::size_t k = 0; k < configs.size(); ++k) record(k, m.renderers[k]->timers().drain());
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    record(k, m.renderers[k]->timers().drain());
+    const auto [filled, hits] = lampCounters(k);
+    m.series[k].lampSlotsFilled = filled - lampCountersAtStart[k].first;
+    m.series[k].lampCacheHits = hits - lampCountersAtStart[k].second;
+  }
   return m;
 }
 
@@ -185,6 +218,12 @@ std::vector<SweepPoint> sweepPoints(const BenchCommandOptions& options) {
       p.options.height = h;
       points.push_back(p);
     }
+  } else if (options.sweep == "lights") {
+    for (int lamps : {1, 4, 16, 64}) {
+      Point p{std::to_string(lamps), options};
+      p.options.lamps = lamps;
+      points.push_back(p);
+    }
   } else {
     for (int res : {1024, 2048, 4096, 8192}) {
       Point p{std::to_string(res) + "^2", options};
@@ -206,11 +245,12 @@ struct SweepSeries {
   std::vector<std::string> labels, names;
   std::vector<std::vector<double>> frameMs;                         // [config][point]
   std::vector<std::array<std::vector<double>, kPassCount>> passMs;  // [config][pass][point]
+  std::vector<std::vector<double>> lampHits;                        // [config][point], -1 uncached
 };
 
 SweepSeries measureSweep(std::vector<SweepPoint>& points, const BenchCommandOptions& options) {
   SweepSeries series;
-  auto& [labels, names, frameMs, passMs] = series;
+  auto& [labels, names, frameMs, passMs, lampHits] = series;
   for (SweepPoint& point : points) {
     const Scene scene = point.options.makeScene();
     if (point.label.empty()) point.label = std::to_string(scene.triangleCount() / 1000) + "k";
@@ -224,6 +264,7 @@ SweepSeries measureSweep(std::vector<SweepPoint>& points, const BenchCommandOpti
                                                       : c.name);
       frameMs.resize(configs.size());
       passMs.resize(configs.size());
+      lampHits.resize(configs.size());
     }
     std::printf("%s = %s\n", options.sweep.c_str(), point.label.c_str());
     for (std::size_t k = 0; k < configs.size() && k < names.size(); ++k) {
@@ -234,6 +275,9 @@ SweepSeries measureSweep(std::vector<SweepPoint>& points, const BenchCommandOpti
         passMs[k][pass].push_back(has ? percentile(m.series[k].passMs[pass], 0.5) : -1.0);
         if (has) std::printf("  %s %.2f", toString(static_cast<Pass>(pass)), passMs[k][pass].back());
       }
+      const std::optional<double> hits = lampHitRate(configs[k], m.series[k]);
+      lampHits[k].push_back(hits.value_or(-1.0));
+      if (hits) std::printf("  lamp hits %.1f%%", 100.0 * *hits);
       std::printf("\n");
     }
   }
@@ -243,12 +287,13 @@ SweepSeries measureSweep(std::vector<SweepPoint>& points, const BenchCommandOpti
 // The JSON's configurations and a plot of each beside it.
 nlohmann::ordered_json sweepConfigsJson(const SweepSeries& series, const BenchCommandOptions& options,
                                         const std::filesystem::path& jsonPath) {
-  const auto& [labels, names, frameMs, passMs] = series;
+  const auto& [labels, names, frameMs, passMs, lampHits] = series;
   nlohmann::ordered_json configs = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < names.size(); ++k) {
     nlohmann::ordered_json c;
     c["name"] = names[k];
     c["frame_ms"] = frameMs[k];
+    if (std::any_of(lampHits[k].begin(), lampHits[k].end(), [](double v) { return v >= 0.0; })) c["lamp_cache_hit_rate"] = lampHits[k];
     std::vector<PlotSeries> plot = {{"frame (wall)", frameMs[k]}};
     for (std::size_t pass = 0; pass < kPassCount; ++pass) {
       if (std::all_of(passMs[k][pass].begin(), passMs[k][pass].end(), [](double v) { return v < 0.0; })) continue;
@@ -293,7 +338,9 @@ struct ConfigStats {
   std::vector<double> paired;   // those ratios
   std::array<std::optional<std::pair<double, double>>, kPassCount> passes;  // median, p95
   std::uint64_t framesUntimed = 0;
+  std::optional<double> lampCacheHitRate;  // cached lamp configurations: slots that started from the cache
 };
+
 
 std::vector<ConfigStats> summarize(const std::vector<Config>& configs, const Measurement& m) {
   std::vector<ConfigStats> stats;
@@ -311,6 +358,7 @@ std::vector<ConfigStats> summarize(const std::vector<Config>& configs, const Mea
     for (std::size_t pass = 0; pass < kPassCount; ++pass)
       if (!s.passMs[pass].empty()) c.passes[pass] = {percentile(s.passMs[pass], 0.5), percentile(s.passMs[pass], 0.95)};
     c.framesUntimed = m.renderers[k]->timers().framesUntimed();
+    c.lampCacheHitRate = lampHitRate(configs[k], s);
     stats.push_back(std::move(c));
   }
   return stats;
@@ -319,6 +367,8 @@ std::vector<ConfigStats> summarize(const std::vector<Config>& configs, const Mea
 void printTable(const std::vector<ConfigStats>& stats) {
   std::printf("%-34s %9s %9s %8s %7s", "configuration", "frame p50", "frame p95", "fps", "ratio");
   for (std::size_t pass = 0; pass < kPassCount; ++pass) std::printf(" %10s", toString(static_cast<Pass>(pass)));
+  const bool hits = std::any_of(stats.begin(), stats.end(), [](const ConfigStats& c) { return c.lampCacheHitRate.has_value(); });
+  if (hits) std::printf(" %10s", "lamp hits");
   std::printf("\n");
   for (const ConfigStats& c : stats) {
     std::printf("%-34s %8.2fms %8.2fms %8.1f %7.3f", c.config->name.c_str(), c.frameP50, c.frameP95,
@@ -326,6 +376,8 @@ void printTable(const std::vector<ConfigStats>& stats) {
     for (const auto& pass : c.passes)
       if (pass) std::printf(" %8.3fms", pass->first);
       else std::printf(" %10s", "-");
+    if (c.lampCacheHitRate) std::printf(" %9.1f%%", 100.0 * *c.lampCacheHitRate);
+    else if (hits) std::printf(" %10s", "-");
     std::printf("\n");
   }
 }
@@ -350,6 +402,11 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
       j["passes"][toString(static_cast<Pass>(pass))] = {{"median", c.passes[pass]->first}, {"p95", c.passes[pass]->second}};
   j["per_frame"] = {{"frame_ms", series.frameMs}, {"ratio_to_first", c.paired}};
   j["frames_untimed"] = c.framesUntimed;
+  if (settings.lamps.rule != LampShadowRule::None || settings.lamps.cache) {
+    j["lamp_shadows"] = toString(settings.lamps);
+    j["lamp_slots_filled"] = series.lampSlotsFilled;
+    if (c.lampCacheHitRate) j["lamp_cache_hit_rate"] = *c.lampCacheHitRate;
+  }
   return j;
 }
 
@@ -433,10 +490,13 @@ CommandRunner addBenchCommand(CLI::App& app) {
   options->frames = 24;  // the whole camera path at one frame per second
   options->fps = 1.0;
   addSceneOptions(*command, *options);
-  command->add_option("--techniques", options->techniques, "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (as compare)")
+  command->add_option("--techniques", options->techniques,
+                      "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (as compare), or the lamps' peers alone: "
+                      "per-light@RES, atlas@SIDE, none, each +cache (default) or +nocache")
       ->check(CLI::Validator(
           [](std::string& v) {
             try {
+              if (parseLampTechniqueList(v)) return std::string();
               parseTechniqueList(v);
             } catch (const std::invalid_argument& e) {
               return std::string(e.what());
@@ -454,10 +514,16 @@ CommandRunner addBenchCommand(CLI::App& app) {
   command->add_option("--json", options->json, "Write the results as JSON to this file")->check(nonEmptyPath());
   command->add_option("--sweep", options->sweep,
                       "Scale one dimension: triangles (copies 1..22: ~50k to ~1M), size (720p, 1080p, 2160p) or "
-                      "shadow-res (1024^2..8192^2); writes JSON (--json, default out/bench/sweep_KIND.json) and an "
+                      "shadow-res (1024^2..8192^2) or lights (--lights 1, 4, 16, 64 on the default scene); writes JSON (--json, default out/bench/sweep_KIND.json) and an "
                       "SVG plot per configuration")
-      ->check(CLI::IsMember({"triangles", "size", "shadow-res"}));
+      ->check(CLI::IsMember({"triangles", "size", "shadow-res", "lights"}));
   command->parse_complete_callback([options]() {
+    const bool lampPeers = options->table.empty() && parseLampTechniqueList(options->techniques).has_value();
+    if (options->sweep == "lights" && options->scene != "default")
+      throw CLI::ValidationError("--sweep", "lights sets the default scene's --lights, not " + options->scene + "'s");
+    if (options->sweep == "shadow-res" && lampPeers)
+      throw CLI::ValidationError("--sweep", "shadow-res scales the sun's techniques; the lamps' peers name their own sizes");
+    if (lampPeers) return;
     if (options->table.empty())
       checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType(),
                           options->casterPass);

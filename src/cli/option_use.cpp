@@ -38,6 +38,8 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
     if (o.given.count(option) && !used) notes.push_back(std::string(option) + " " + what + "; " + ignorer);
   };
   const bool smooth = std::any_of(scene.characters.begin(), scene.characters.end(), [](const Character& c) { return c.smooth(); });
+  note("--lamp-shadows", !shadedLamps(scene.lights).empty(), "shadows the scene's lamps",
+       "'" + o.scene + "' has none (--lights N on the default scene), so it is ignored");
   note("--tess", smooth, "tessellates smooth characters (Catmull-Clark cages)", "'" + o.scene + "' has none, so it is ignored");
   note("--light-depth", o.lightType() == LightType::Spot, "sets the spot light's depth", "the " + light + " light ignores it");
   note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1 && s.light != LightType::Point; }),

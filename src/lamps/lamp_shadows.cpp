@@ -106,6 +106,12 @@ void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, co
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
 }
 
+void LampShadows::restoreCacheState(const CacheState& state) {
+  cachedSlots_ = state.slots;
+  slotsFilled_ = state.filled;
+  cacheHits_ = state.hits;
+}
+
 bool LampShadows::cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const {
   for (const CachedSlot& c : cachedSlots_)
     if (c.slot.lamp == slot.lamp && c.slot.face == slot.face && c.slot.layer == slot.layer && c.slot.x == slot.x &&

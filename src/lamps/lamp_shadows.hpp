@@ -49,6 +49,22 @@ class LampShadows {
   long long slotsFilled() const { return slotsFilled_; }
   long long cacheHits() const { return cacheHits_; }
 
+  // A slot's key: where it is and the view it holds.
+  struct CachedSlot {
+    LampSlot slot;
+    glm::mat4 clipFromWorld;
+  };
+  // What the cache holds and the counters: a timing harness that renders one frame twice (bench:
+  // untimed, then timed) restores it between the two, so that the second sees the first's hits
+  // and misses rather than a cache the first just filled. The texels a restored key points at
+  // stay right: a frame rewrites only the slots it fills, each with what its own key says.
+  struct CacheState {
+    std::vector<CachedSlot> slots;
+    long long filled = 0, hits = 0;
+  };
+  CacheState cacheState() const { return {cachedSlots_, slotsFilled_, cacheHits_}; }
+  void restoreCacheState(const CacheState& state);
+
  private:
   std::vector<Light> lamps_;
   LampShadowSettings settings_;
@@ -56,11 +72,6 @@ class LampShadows {
   LampLayout layout_;
   std::vector<float> coverage_, reach_;
   std::vector<LampView> views_;
-  // A slot's key: where it is and the view it holds.
-  struct CachedSlot {
-    LampSlot slot;
-    glm::mat4 clipFromWorld;
-  };
   bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
   void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
 

@@ -100,6 +100,7 @@ class Renderer {
   GLuint shadowMapTexture() const { return fitter_->shadowMap(); }
   // The lamps' shadows (null when the scene has no lamps).
   const LampShadows* lampShadows() const { return lamps_.get(); }
+  LampShadows* lampShadows() { return lamps_.get(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
 
