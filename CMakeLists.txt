@@ -152,6 +152,7 @@ add_library(shadowfit_testbed STATIC
   src/render/tessellation.cpp
   src/lamps/lamp_layout.cpp
   src/lamps/lamp_shadows.cpp
+  src/lamps/lamp_casters.cpp
   src/lamps/lamp_metrics.cpp
   src/lamps/lamp_metrics_pass.cpp
   src/render/renderer.cpp

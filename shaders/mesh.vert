@@ -69,6 +69,8 @@ void main() {
 #else
   int instance = gl_InstanceID;
 #endif
+#elif defined(CULLED_CASTERS) && !defined(SKINNED)
+  int instance = int(visibleInstances[visibleBase + gl_InstanceID]);  // the lamps' listed casters
 #else
   int instance = gl_InstanceID;
 #endif

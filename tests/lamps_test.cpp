@@ -151,6 +151,13 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   for (const char* bad : {"atlas@5000", "atlas@", "atlas@32", "atlas@32768", "per-light", "cube@1024", "atlas@1e3"})
     EXPECT_FALSE(parseLampShadows(bad)) << bad;
   EXPECT_EQ(toString(*parseLampShadows("per-light@512")), "per-light@512");
+  const std::optional<LampShadowSettings> both = parseLampShadows("atlas@1024+nocull+nocache");
+  ASSERT_TRUE(both);
+  EXPECT_FALSE(both->cache);
+  EXPECT_FALSE(both->cullByReach);
+  EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
+  EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
+  for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
 
 // The box scene lit by two point lights and a spot: each lamp's shadow test agrees with Embree's

@@ -2,6 +2,8 @@
 // how long it took to load (no OpenGL needed).
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "lamps/lamp_casters.hpp"
+#include "lamps/lamp_layout.hpp"
 
 #include "gl/gl_context.hpp"
 #include <shadowfit/version.hpp>
@@ -38,6 +40,18 @@ int printSceneInfo(const SceneOptions& options) {
     std::printf("  light %-3zu       %s at (%.3g, %.3g, %.3g), range %s, intensity %.3g\n", i, toString(l.type), l.wsPosition.x,
                 l.wsPosition.y, l.wsPosition.z, range, l.intensity);
   }
+  if (const std::vector<Light> lamps = shadedLamps(scene.lights); !lamps.empty()) {
+    // What each lamp's slots draw of the static casters (lamps/lamp_casters.hpp).
+    std::size_t listed = 0, all = 0;
+    for (const Light& lamp : lamps)
+      for (const std::vector<std::uint32_t>& list :
+           instancesInReach(scene, lamp.wsPosition, lampReach(lamp, scene.staticBounds().min, scene.staticBounds().max)))
+        listed += list.size();
+    for (const StaticMeshSet& set : scene.staticMeshes)
+      if (!set.mesh.indices.empty()) all += set.worldFromModel.size() * lamps.size();
+    std::printf("lamp casters:     %zu of %zu static instances (over the %zu shaded lamps) within their lamp's reach\n", listed, all,
+                lamps.size());
+  }
   std::printf("static bounds:    (%.3g, %.3g, %.3g) .. (%.3g, %.3g, %.3g)\n", bounds.min.x, bounds.min.y, bounds.min.z,
               bounds.max.x, bounds.max.y, bounds.max.z);
   if (scene.worldOrigin != glm::dvec3(0.0))  // bounds above are in render space, re-based on it
@@ -62,6 +76,8 @@ CommandRunner addInfoCommand(CLI::App& app) {
       ->check(CLI::IsMember({"on", "off"}));
   command->add_option("--lights", options->lamps, "Lamps of the default scene, 0..64 (as render's --lights)")
       ->check(integerRange(0, kMaxDefaultSceneLamps));
+  command->add_option("--copies", options->copies, "Copies of the default scene's architecture (as render's --copies)")
+      ->check(integerRange(1, 64));
   return [command, options, scene]() {
     (void)command;
     if (!scene->empty()) {

@@ -36,19 +36,22 @@ const char* toString(LampShadowRule rule) {
 }
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
-  bool cache = true;
-  for (const auto& [suffix, value] : {std::pair{std::string_view("+cache"), true}, std::pair{std::string_view("+nocache"), false}})
-    if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
-      text.remove_suffix(suffix.size());
-      cache = value;
-      break;
-    }
-  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0, false};
+  bool cache = true, cull = true;
+  // The options after the rule, each once: +cache / +nocache, +cull / +nocull.
+  for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
+    const std::string_view option = text.substr(plus + 1);
+    bool* flag = option == "cache" || option == "nocache" ? &cache : option == "cull" || option == "nocull" ? &cull : nullptr;
+    if (!flag) return std::nullopt;
+    *flag = option.substr(0, 2) != "no";
+    text.remove_suffix(text.size() - plus);
+  }
+  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0, false, false};
   const std::size_t at = text.find('@');
   if (at == std::string_view::npos) return std::nullopt;
   const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
   LampShadowSettings s;
   s.cache = cache;
+  s.cullByReach = cull;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
   else return std::nullopt;
@@ -60,7 +63,8 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
 
 std::string toString(const LampShadowSettings& s) {
   return s.rule == LampShadowRule::None ? "none"
-                                         : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + (s.cache ? "" : "+nocache");
+                                         : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + (s.cache ? "" : "+nocache") +
+                                               (s.cullByReach ? "" : "+nocull");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {

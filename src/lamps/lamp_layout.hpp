@@ -31,9 +31,12 @@ struct LampShadowSettings {
   // "+cache": a slot that holds the same view as last frame starts from a copy of its static
   // casters' depth and redraws only the moving ones (Godot, Unity HDRP).
   bool cache = true;
+  // "+cull": each slot draws only the static instances its lamp's reach touches
+  // (lamps/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
+  bool cullByReach = true;
 };
-// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), each map
-// with "+cache" or "+nocache" (the default: cached), or nullopt.
+// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), each with
+// "+cache" or "+nocache" (default cached) and "+cull" or "+nocull" (default culled), or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
 // What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.

@@ -151,10 +151,10 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
       copyRect(cache_.id(), depth_.id(), slot);
     } else {
       glClearBufferfv(GL_DEPTH, 0, &far);  // only the slot: the scissor holds the clear
-      drawStatic(clipFromWorld);
+      drawStatic(slot.lamp, clipFromWorld);
       if (cache_) copyRect(depth_.id(), cache_.id(), slot);
     }
-    drawMoving(clipFromWorld);
+    drawMoving(slot.lamp, clipFromWorld);
     if (cache_) filled.push_back({slot, clipFromWorld});
   }
   cachedSlots_ = std::move(filled);

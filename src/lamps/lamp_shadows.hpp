@@ -24,12 +24,12 @@ class LampShadows {
 
   // This frame's coverage, layout and views from the camera; uploads both buffers.
   void update(const glm::mat4& clipFromWorld, const glm::vec3& wsBoundsMin, const glm::vec3& wsBoundsMax);
-  // Fills every slot: `drawStatic(clipFromWorld)` then `drawMoving(clipFromWorld)` with the slot's
+  // Fills every slot: `drawStatic(lamp, clipFromWorld)` then `drawMoving(lamp, clipFromWorld)` with the slot's
   // framebuffer, viewport and scissor bound, depth test on and a slope-scaled polygon offset.
   // Cached (settings.cache): a slot that holds the view it held last frame at the same place
   // starts from a copy of its static depth instead and draws only the moving casters; a slot that
   // does not is cleared, drawn static, copied to the cache, then drawn moving.
-  using DrawCasters = std::function<void(const glm::mat4&)>;
+  using DrawCasters = std::function<void(int lamp, const glm::mat4& clipFromWorld)>;
   void render(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
   // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
   void bind() const;

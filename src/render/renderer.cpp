@@ -105,8 +105,12 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     if (const std::string problem = lampShadowProblem(settings.lamps); !problem.empty()) throw std::invalid_argument(problem);
     if (settings.lamps.resolution > maxTexture)
       throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
+    std::vector<float> reach;
+    for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene.staticBounds().min, scene.staticBounds().max));
+    lampCasterLists_ = std::make_unique<LampCasterLists>(scene, lamps, reach);
     lamps_ = std::make_unique<LampShadows>(std::move(lamps), settings.lamps);
-    lampCasters_ = buildMeshPrograms("depth_only.frag", "");
+    lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n");
+    if (!settings.lamps.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "").statics;
   }
   shade_ = buildMeshPrograms("shading.frag", lamps_ ? "#define LAMPS 1\n" : "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
@@ -276,20 +280,26 @@ void Renderer::shadowPass() {
 }
 
 void Renderer::lampPass() {
-  // The layout comes from the CPU's lamps and camera alone; the slots are drawn one by one.
+  // The layout comes from the CPU's lamps and camera alone; the slots are drawn one by one, each
+  // with the static instances within its lamp's reach.
   lamps_->update(camera_.clipFromWorld, frame_.wsBounds.min, frame_.wsBounds.max);
   drawing_ = Pass::Lamps;
   auto setView = [this](const glm::mat4& clipFromWorld) {
-    for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth})
+    for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth, &lampCastersAll_})
       if (*program) glProgramUniformMatrix4fv(program->id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   };
   lamps_->render(
-      [&](const glm::mat4& clipFromWorld) {
+      [&](int lamp, const glm::mat4& clipFromWorld) {
         setView(clipFromWorld);
         glUseProgram(lampCasters_.statics.id());
-        sceneGpu_.drawStatic(false);
+        if (!settings_.lamps.cullByReach) {
+          glUseProgram(lampCastersAll_.id());
+          sceneGpu_.drawStatic(false);
+          return;
+        }
+        sceneGpu_.drawStaticListed(lampCasters_.statics.id(), lampCasterLists_->visible(), lampCasterLists_->ranges(lamp));
       },
-      [&](const glm::mat4& clipFromWorld) {
+      [&](int, const glm::mat4& clipFromWorld) {
         setView(clipFromWorld);
         glUseProgram(lampCasters_.skinned.id());
         sceneGpu_.drawSkinned(false);

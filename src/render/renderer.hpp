@@ -8,6 +8,7 @@
 
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
+#include "lamps/lamp_casters.hpp"
 #include "lamps/lamp_shadows.hpp"
 #include "render/camera.hpp"
 #include "render/caster_pass.hpp"
@@ -101,6 +102,7 @@ class Renderer {
   // The lamps' shadows (null when the scene has no lamps).
   const LampShadows* lampShadows() const { return lamps_.get(); }
   LampShadows* lampShadows() { return lamps_.get(); }
+  const LampCasterLists* lampCasterLists() const { return lampCasterLists_.get(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
 
@@ -123,7 +125,9 @@ class Renderer {
   MeshPrograms shadow_, coarse_, pre_, shade_;
   gl::Program inset_;
   std::unique_ptr<LampShadows> lamps_;
-  MeshPrograms lampCasters_;  // mesh.vert with the slot's clipFromWorld, depth only
+  std::unique_ptr<LampCasterLists> lampCasterLists_;  // the static instances within each lamp's reach
+  MeshPrograms lampCasters_;  // mesh.vert with the slot's clipFromWorld (statics: CULLED_CASTERS), depth only
+  gl::Program lampCastersAll_;  // +nocull: the statics without the lists
   gl::Texture colorTarget_, depthTarget_, controlTarget_;
   gl::Framebuffer layeredShadowFramebuffer_;           // all the fitter's layers (CasterDrawing::Layered)
   std::unique_ptr<CasterCulling> culling_;            // CasterDrawing::Culled

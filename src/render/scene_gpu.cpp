@@ -175,6 +175,17 @@ void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint 
   glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
 }
 
+void SceneGpu::drawStaticListed(GLuint program, GLuint visible, std::span<const glm::ivec2> lists) const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVisibleInstancesBinding, visible);
+  for (std::size_t d = 0; d < static_.size() && d < lists.size(); ++d) {
+    if (lists[d].y == 0 || static_[d].indexCount == 0) continue;
+    glBindVertexArray(static_[d].vertexArray.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, static_[d].instances.id());
+    glProgramUniform1i(program, kVisibleBaseLocation, lists[d].x);
+    glDrawElementsInstanced(GL_TRIANGLES, static_[d].indexCount, GL_UNSIGNED_INT, nullptr, lists[d].y);
+  }
+}
+
 void SceneGpu::drawSkinned(bool materials, int copies) const {
   for (const SkinnedDraw& d : skinned_) {
     if (d.indexCount == 0 || d.patches) continue;

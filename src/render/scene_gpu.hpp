@@ -12,6 +12,7 @@
 #include "scene/scene.hpp"
 
 #include <memory>
+#include <span>
 
 #include <vector>
 
@@ -40,6 +41,9 @@ class SceneGpu {
   // The static draws of one layer as CasterCulling listed them, with `program` (current, built
   // from mesh.vert with SHADOW_CASTER and CULLED_CASTERS).
   void drawStaticCulled(const class CasterCulling& culling, int layer, GLuint program) const;
+  // The static draws of listed instances, with `program` (current, built from mesh.vert with
+  // CULLED_CASTERS): for static draw d, lists[d] = (first, count) into `visible`'s indices.
+  void drawStaticListed(GLuint program, GLuint visible, std::span<const glm::ivec2> lists) const;
 
  private:
   struct MaterialGpu {
