@@ -454,7 +454,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "Godot's quadrant rule), per-light@RES (each lamp its own maps, a point light's six faces) or none")
       ->check([](const std::string& v) {
         return parseLampShadows(v) ? std::string()
-                                   : "takes atlas@SIDE, per-light@RES (a power of two in 64..16384) or none, not '" + v + "'";
+                                   : "takes atlas@SIDE or per-light@RES (a power of two in 64..16384, then +nocache or +nocull) or none, not '" + v + "'";
       })
       ->default_str(toString(o.lampShadows));
 }

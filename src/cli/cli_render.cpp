@@ -154,7 +154,7 @@ int runRender(const RenderCommandOptions& options) {
   requireWritableFolder(options.out);
   const Scene scene = options.makeScene();
   // The renderer, the read-back frame, its rows and the PNG, and the scene's buffers.
-  requireMemory("render", rendererBytes(settings) + lampShadowBytes(scene, settings) + 3 * image + sceneBytes(scene, 1, false), what + ", " + sceneWhat(scene));
+  requireMemory("render", rendererBytes(settings) + lampShadowBytes(scene, settings) + 3 * image + sceneBytes(scene, 1, false), what + lampWhat(scene, settings) + ", " + sceneWhat(scene));
   TechniqueSpec spec;
   spec.technique = options.technique;
   spec.partitions = settings.fit.partitions;

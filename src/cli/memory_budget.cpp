@@ -65,7 +65,8 @@ std::uint64_t compareBytesPerTechnique(const RenderSettings& s, int stretchFrame
 }
 
 std::uint64_t lampShadowBytes(const Scene& scene, const RenderSettings& settings) {
-  return 4 * static_cast<std::uint64_t>(lampShadowTexels(shadedLamps(scene.lights), settings.lamps));  // DEPTH_COMPONENT32F
+  // DEPTH_COMPONENT32F, and its twin of static depth when cached.
+  return 4 * static_cast<std::uint64_t>(lampShadowTexels(shadedLamps(scene.lights), settings.lamps)) * (settings.lamps.cache ? 2 : 1);
 }
 
 std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
@@ -86,8 +87,15 @@ std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
 
 std::string sceneWhat(const Scene& scene) {
   const std::size_t quads = scene.cageQuadCount();
+  const std::size_t lamps = shadedLamps(scene.lights).size();
   return "'" + scene.name + "': " + std::to_string(scene.triangleCount()) + " triangles" +
-         (quads ? ", " + std::to_string(quads) + " cage quads" : "");
+         (quads ? ", " + std::to_string(quads) + " cage quads" : "") + (lamps ? ", " + std::to_string(lamps) + " lamps" : "");
+}
+
+std::string lampWhat(const Scene& scene, const RenderSettings& settings) {
+  const std::vector<Light> lamps = shadedLamps(scene.lights);
+  if (lamps.empty() || settings.lamps.rule == LampShadowRule::None) return "";
+  return ", lamps " + toString(settings.lamps) + " (" + gib(lampShadowBytes(scene, settings)) + " GiB)";
 }
 
 // The bytes of a "KEY: N kB" line of a /proc file, or 0 when it cannot be read.

@@ -28,11 +28,13 @@ std::uint64_t compareTextureBytesPerTechnique(const RenderSettings& settings);
 // Bytes the scene still takes once loaded: per renderer its vertex, index and patch buffers (GPU
 // memory, host memory on llvmpipe), the patches' stencils while one is built, and with `traced`
 // the truth's Embree scene (reference/ray_scene.hpp).
-// The scene's lamps' shadow map under settings.lamps (0 without lamps).
+// The scene's lamps' shadow map under settings.lamps, and its cache (0 without lamps).
 std::uint64_t lampShadowBytes(const Scene& scene, const RenderSettings& settings);
 std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced);
 // "SCENE: N triangles" (and ", M cage quads" where it has smooth characters), for the messages.
 std::string sceneWhat(const Scene& scene);
+// ", lamps per-light@1024 (0.6 GiB)" for a scene with lamps under settings.lamps, else empty.
+std::string lampWhat(const Scene& scene, const RenderSettings& settings);
 
 // MemAvailable in bytes, or 0 when it cannot be read (then nothing is refused).
 std::uint64_t availableMemoryBytes();

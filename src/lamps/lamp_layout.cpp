@@ -216,7 +216,7 @@ LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light>
 }
 
 LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach) {
-  const float near = std::max(reach / 500.0f, 1e-4f);
+  const float near = std::max(reach * kLampNearOverReach, 1e-4f);
   const float pad = 1.0f + 2.0f * kLampSeamTexels / static_cast<float>(std::max(slot.size, 8));
   LampView view;
   glm::mat4 viewFromWorld(1.0f);

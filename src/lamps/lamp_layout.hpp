@@ -89,8 +89,10 @@ LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light>
                       const LampLayout* previous = nullptr);
 
 // The slot's view: a spot's frustum over its outer cone, or the cube face (past 90 degrees by
-// kLampSeamTexels of the slot on every side), from near = reach / 500 to the reach; depth 0..1.
+// kLampSeamTexels of the slot on every side), from near = reach x kLampNearOverReach to the reach;
+// depth 0..1.
 inline constexpr float kLampSeamTexels = 1.5f;
+inline constexpr float kLampNearOverReach = 1.0f / 500.0f;
 struct LampView {
   glm::mat4 clipFromWorld{1.0f};
   float texelPerDistance = 0.0f;  // a texel's world size at view depth 1 (2 tan(fov / 2) / size)

@@ -27,11 +27,15 @@ static_assert(sizeof(LampSlotGpu) == 96);
 // of lampVisibility in shaders/common/lamps.glsl.
 constexpr float kPolygonOffsetFactor = 1.5f, kPolygonOffsetUnits = 2.0f;
 
+int faceCount(std::span<const Light> lamps) {
+  int faces = 0;
+  for (const Light& lamp : lamps) faces += lampFaceCount(lamp);
+  return faces;
+}
+
+// Per-light: a layer per face of every lamp; the atlas: one.
 int layersFor(std::span<const Light> lamps, const LampShadowSettings& s) {
-  if (s.rule != LampShadowRule::PerLight) return 1;
-  int layers = 0;
-  for (const Light& lamp : lamps) layers += lampFaceCount(lamp);
-  return std::max(layers, 1);
+  return s.rule == LampShadowRule::PerLight ? std::max(faceCount(lamps), 1) : 1;
 }
 
 }  // namespace
@@ -65,7 +69,7 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
   glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
   gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp shadows");
-  const std::size_t maxSlots = static_cast<std::size_t>(std::max(layersFor(lamps_, {LampShadowRule::PerLight, 64}), 1));
+  const std::size_t maxSlots = static_cast<std::size_t>(std::max(faceCount(lamps_), 1));  // every face of every lamp
   lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);
   slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);

@@ -101,17 +101,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   }
   // S' is one map: its pass always draws one layer (the shadow pass's programs unless layered).
   if (needsCoarsePass(fit) && !layered.empty()) coarse_ = buildMeshPrograms("depth_only.frag", caster);
-  if (std::vector<Light> lamps = shadedLamps(scene.lights); !lamps.empty()) {
-    if (const std::string problem = lampShadowProblem(settings.lamps); !problem.empty()) throw std::invalid_argument(problem);
-    if (settings.lamps.resolution > maxTexture)
-      throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
-    std::vector<float> reach;
-    for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene.staticBounds().min, scene.staticBounds().max));
-    lampCasterLists_ = std::make_unique<LampCasterLists>(scene, lamps, reach);
-    lamps_ = std::make_unique<LampShadows>(std::move(lamps), settings.lamps);
-    lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n");
-    if (!settings.lamps.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "").statics;
-  }
+  setUpLamps(maxTexture);
   shade_ = buildMeshPrograms("shading.frag", lamps_ ? "#define LAMPS 1\n" : "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
   if (fitted) pre_ = buildMeshPrograms(fit.research.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
@@ -142,6 +132,23 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   insetSampler_ = makeInsetSampler();
   frameUniforms_ = gl::createStorageBuffer(sizeof(FrameUniforms), GL_DYNAMIC_STORAGE_BIT);
   emptyVertexArray_ = gl::createVertexArray();
+}
+
+// The scene's lamps, when it has any: their shadow map, the static casters within each one's
+// reach, the programs that draw into their slots.
+void Renderer::setUpLamps(int maxTexture) {
+  std::vector<Light> lamps = shadedLamps(scene_.lights);
+  if (lamps.empty()) return;
+  const LampShadowSettings& s = settings_.lamps;
+  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw std::invalid_argument(problem);
+  if (s.resolution > maxTexture)
+    throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
+  std::vector<float> reach;
+  for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene_.staticBounds().min, scene_.staticBounds().max));
+  lampCasterLists_ = std::make_unique<LampCasterLists>(scene_, lamps, reach);
+  lamps_ = std::make_unique<LampShadows>(std::move(lamps), s);
+  lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n");
+  if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "").statics;
 }
 
 void Renderer::render(double time) {
@@ -291,12 +298,12 @@ void Renderer::lampPass() {
   lamps_->render(
       [&](int lamp, const glm::mat4& clipFromWorld) {
         setView(clipFromWorld);
-        glUseProgram(lampCasters_.statics.id());
         if (!settings_.lamps.cullByReach) {
           glUseProgram(lampCastersAll_.id());
           sceneGpu_.drawStatic(false);
           return;
         }
+        glUseProgram(lampCasters_.statics.id());
         sceneGpu_.drawStaticListed(lampCasters_.statics.id(), lampCasterLists_->visible(), lampCasterLists_->ranges(lamp));
       },
       [&](int, const glm::mat4& clipFromWorld) {
@@ -431,7 +438,7 @@ void Renderer::insetLamps(int bottom) {
   const int shown = std::min(layers, std::max(1, settings_.width / side));
   glBindTextureUnit(kShadowDepthUnit, lamps.depthTexture());
   glProgramUniform2f(inset_.id(), kInsetSizeLocation, static_cast<float>(side), static_cast<float>(side));
-  glProgramUniform1f(inset_.id(), kInsetNearOverFarLocation, 1.0f / 500.0f);  // lampSlotView's near = reach / 500
+  glProgramUniform1f(inset_.id(), kInsetNearOverFarLocation, kLampNearOverReach);
   for (int k = 0; k < shown; ++k) {
     glViewport(settings_.width - (k + 1) * side, bottom, side, side);
     glProgramUniform1i(inset_.id(), kInsetLayerLocation, k);

@@ -110,6 +110,7 @@ class Renderer {
   void coarsePass();
   void prePass();
   void shadowPass();
+  void setUpLamps(int maxTexture);
   void lampPass();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
