@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
 # 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
-# shadow-map sets at equal memory and the three caster passes. Writes the
+# shadow-map sets at equal memory, the three caster passes and the lamps' peers over 1..64 lamps.
+# Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
 #   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
 set -euo pipefail
@@ -33,4 +34,10 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --size 1920x1080 --copies 10 --frames "$frames" --fps 1 --warmup 5 \
     --techniques csm@4x1024,csm@4x1024+layered,csm@4x1024+culled,fit-shadowed@4x1024,fit-shadowed@4x1024+layered,fit-shadowed@4x1024+culled \
     --json "$out/caster_passes.json"
+  # Many lights (README "Many lights"): the lamps' peers with and without the cache, 1..64 lamps.
+  echo
+  echo "## Lamps' peers over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques per-light@1024+nocache,per-light@1024,atlas@8192+nocache,atlas@8192 \
+    --json "$out/sweep_lights.json"
 } 2>&1 | tee "$out/gpu.log"
