@@ -153,8 +153,10 @@ add_library(shadowfit_testbed STATIC
   src/lamps/lamp_layout.cpp
   src/lamps/lamp_shadows.cpp
   src/lamps/lamp_casters.cpp
+  src/lamps/lamp_fit_atlas.cpp
+  src/lamps/lamp_reduction.cpp
   src/lamps/lamp_metrics.cpp
-  src/lamps/lamp_metrics_pass.cpp
+  src/render/lamp_metrics_pass.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp
   src/render/pass_timers.cpp

@@ -1,9 +1,10 @@
 // The lamps (Scene::lights' spot and point lights): the peers' slot layouts (per-light maps,
 // Godot's quadrant atlas), every lamp's shadow against Embree's truth on the box scene, and the
 // compare command's lamp mode.
+#include "lamps/lamp_fit_atlas.hpp"
 #include "lamps/lamp_layout.hpp"
 #include "lamps/lamp_metrics.hpp"
-#include "lamps/lamp_metrics_pass.hpp"
+#include "render/lamp_metrics_pass.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/scene_lights.hpp"
 #include "test_support.hpp"
@@ -22,8 +23,9 @@ bool overlap(const LampSlot& a, const LampSlot& b) {
   return a.layer == b.layer && a.x < b.x + b.size && b.x < a.x + a.size && a.y < b.y + b.size && b.y < a.y + a.size;
 }
 
-// Every slot inside its layer, no two overlapping, a lamp's faces consecutive, in face order, of one size.
-void expectSoundLayout(const LampLayout& layout, std::span<const Light> lamps) {
+// Every slot inside its layer, no two overlapping, each face's slot its own; the peers' faces of
+// a lamp consecutive from its first slot, in face order, of one size.
+void expectSoundLayout(const LampLayout& layout, std::span<const Light> lamps, bool peers = true) {
   for (std::size_t i = 0; i < layout.slots.size(); ++i) {
     const LampSlot& s = layout.slots[i];
     EXPECT_GE(s.x, 0);
@@ -34,14 +36,20 @@ void expectSoundLayout(const LampLayout& layout, std::span<const Light> lamps) {
     EXPECT_LT(s.layer, layout.layers);
     for (std::size_t j = i + 1; j < layout.slots.size(); ++j) EXPECT_FALSE(overlap(s, layout.slots[j])) << i << " and " << j;
   }
+  ASSERT_EQ(layout.faceSlots.size(), lamps.size());
   for (std::size_t k = 0; k < lamps.size(); ++k) {
+    for (int f = 0; f < 6; ++f) {
+      const int slot = layout.faceSlots[k][static_cast<std::size_t>(f)];
+      if (slot < 0) continue;
+      EXPECT_LT(f, lampFaceCount(lamps[k]));
+      EXPECT_EQ(layout.slots[static_cast<std::size_t>(slot)].lamp, static_cast<int>(k));
+      EXPECT_EQ(layout.slots[static_cast<std::size_t>(slot)].face, f);
+    }
     const int first = layout.firstSlot[k];
-    if (first < 0) continue;
+    if (first < 0 || !peers) continue;
     for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
-      const LampSlot& s = layout.slots[static_cast<std::size_t>(first + f)];
-      EXPECT_EQ(s.lamp, static_cast<int>(k));
-      EXPECT_EQ(s.face, f);
-      EXPECT_EQ(s.size, layout.slots[static_cast<std::size_t>(first)].size);
+      EXPECT_EQ(layout.faceSlots[k][static_cast<std::size_t>(f)], first + f);
+      EXPECT_EQ(layout.slots[static_cast<std::size_t>(first + f)].size, layout.slots[static_cast<std::size_t>(first)].size);
     }
   }
 }
@@ -182,7 +190,7 @@ TEST(LampShadows, EveryLampsShadowMatchesTruthOnTheBoxScene) {
   c.range = 10.0f;
   scene.lights = {a, b, c};
   RayScene rays(scene);
-  for (const char* rule : {"atlas@2048", "per-light@512", "none"}) {
+  for (const char* rule : {"atlas@2048", "per-light@512", "fit-atlas@1024", "none"}) {
     RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 256, 256, 512);
     settings.lamps = *parseLampShadows(rule);
     Renderer renderer(scene, settings);
@@ -310,6 +318,133 @@ TEST(BenchLamps, TimesTheLampPassAndCountsTheCacheHits) {
   EXPECT_NE(r.out.find("lamp hits"), std::string::npos);
   const test::CommandResult wrongScene = test::runShadowfit({"bench", "--scene", "box", "--sweep", "lights"});
   EXPECT_EQ(wrongScene.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace shadowfit
+
+namespace shadowfit {
+namespace {
+
+// A face's demand: `count` kept pixels in [lo, hi], all asking for a whole-face side of `side`.
+LampFaceDemand demandOf(glm::vec2 lo, glm::vec2 hi, int count, float side) {
+  LampFaceDemand d;
+  d.lo = lo;
+  d.hi = hi;
+  d.count = count;
+  d.demanded = count;
+  int bin = 0;
+  while (bin + 1 < kLampDemandBins && demandBinSide(bin) < side) ++bin;
+  d.demand[static_cast<std::size_t>(bin)] = count;
+  return d;
+}
+
+// fit-atlas's slots: every face with kept pixels gets one, at least its demand when the atlas has
+// room (then grown into the room left); a lamp (or a face) with no kept pixels gets none.
+TEST(FitAtlas, SlotsMeetTheDemandsWhenThereIsRoom) {
+  std::vector<Light> lamps(3);
+  lamps[0].type = LightType::Point;
+  lamps[1].type = LightType::Spot;
+  lamps[2].type = LightType::Point;
+  std::vector<LampFaceDemand> faces(18);
+  // Padded by 2% and 0.001, the boxes ask for slots of 1024 (0.94 of a face wanting 2048), 512 (a
+  // whole face wanting 512) and 128 (0.21 of a face wanting 1024).
+  faces[0] = demandOf({-0.45f, -0.45f}, {0.45f, 0.45f}, 1000, 2048.0f);
+  faces[3] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 500, 512.0f);
+  faces[6] = demandOf({0.0f, 0.0f}, {0.2f, 0.2f}, 50, 1024.0f);
+  const LampLayout layout = fitAtlasLayout(lamps, faces, 8192);
+  expectSoundLayout(layout, lamps, false);
+  ASSERT_EQ(layout.slots.size(), 3u);
+  EXPECT_EQ(layout.firstSlot[2], -1);  // lamp 2 saw nothing
+  for (const int f : {1, 2, 4, 5}) EXPECT_EQ(layout.faceSlots[0][static_cast<std::size_t>(f)], -1);
+  const std::array<int, 3> slot = {layout.faceSlots[0][0], layout.faceSlots[0][3], layout.faceSlots[1][0]};
+  const std::array<int, 3> demanded = {1024, 512, 128};
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_GE(layout.slots[static_cast<std::size_t>(slot[i])].size, 4 * demanded[i]) << i;  // the demand, grown alike twice
+  const LampSlot& spot = layout.slots[static_cast<std::size_t>(slot[2])];
+  EXPECT_FLOAT_EQ(spot.crop.x, -0.005f);
+  EXPECT_FLOAT_EQ(spot.crop.z, 0.205f);
+  EXPECT_FLOAT_EQ(spot.crop.w, 0.205f);
+}
+
+// Too little room: every face gives up resolution alike (one halving), none is dropped, and what
+// room is left goes to the faces with the most kept pixels.
+TEST(FitAtlas, SlotsShrinkAlikeWhenTheAtlasIsTooSmall) {
+  std::vector<Light> lamps(2);
+  lamps[0].type = LightType::Point;
+  lamps[1].type = LightType::Spot;
+  std::vector<LampFaceDemand> faces(12);
+  for (int f = 0; f < 6; ++f) faces[static_cast<std::size_t>(f)] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 600 - 100 * f, 1024.0f);
+  faces[6] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 50, 256.0f);
+  const LampLayout layout = fitAtlasLayout(lamps, faces, 1024);  // six faces of 512 (the cap) do not fit
+  expectSoundLayout(layout, lamps, false);
+  ASSERT_EQ(layout.slots.size(), 7u);
+  long long area = 0;
+  for (const LampSlot& s : layout.slots) area += static_cast<long long>(s.size) * s.size;
+  EXPECT_LE(area, 1024LL * 1024);
+  for (int f = 0; f < 6; ++f) {
+    const int size = layout.slots[static_cast<std::size_t>(layout.faceSlots[0][static_cast<std::size_t>(f)])].size;
+    EXPECT_EQ(size, f < 3 ? 512 : 256) << f;  // halved to 256, then the three with the most pixels back to 512
+  }
+  EXPECT_EQ(layout.slots[static_cast<std::size_t>(layout.faceSlots[1][0])].size, 256);
+}
+
+// The one reduction on the GPU equals the same reduction on the CPU of the read-back camera
+// depth, for every lamp and face: the kept pixels' count and box.
+TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
+  test::glContext();
+  BuiltinSceneOptions options;
+  options.lamps = 9;
+  const Scene scene = makeDefaultScene(options);
+  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 160, 90, 256);
+  settings.lamps = *parseLampShadows("fit-atlas@1024");
+  Renderer renderer(scene, settings);
+  renderer.render(6.0);
+  const LampShadows& lamps = *renderer.lampShadows();
+  const std::vector<LampFaceDemand>& gpu = lamps.demands();
+  ASSERT_EQ(gpu.size(), 6 * lamps.lamps().size());
+  std::vector<float> depth(160 * 90);
+  glGetTextureImage(renderer.cameraDepthTexture(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * sizeof(float)),
+                    depth.data());
+  const glm::mat4 worldFromClip = glm::inverse(renderer.camera().clipFromWorld);
+  std::vector<LampFaceDemand> cpu(gpu.size());
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 160; ++x) {
+      const float z = depth[static_cast<std::size_t>(y) * 160 + static_cast<std::size_t>(x)];
+      if (z >= 1.0f) continue;
+      const glm::vec4 w = worldFromClip * glm::vec4((static_cast<float>(x) + 0.5f) / 160.0f * 2.0f - 1.0f,
+                                                    (static_cast<float>(y) + 0.5f) / 90.0f * 2.0f - 1.0f, z, 1.0f);
+      const glm::vec3 p = glm::vec3(w) / w.w;
+      for (std::size_t k = 0; k < lamps.lamps().size(); ++k) {
+        const Light& lamp = lamps.lamps()[k];
+        const glm::vec3 d = p - lamp.wsPosition;
+        const float distance = glm::length(d);
+        if (distance >= lamps.reach()[k]) continue;
+        int face = 0;
+        if (lamp.type == LightType::Point) face = cubeFaceOf(d);
+        else if (glm::dot(d / distance, glm::normalize(lamp.wsDirection)) <= std::cos(lamp.outerHalfAngle)) continue;
+        const glm::vec4 clip = lampFaceView(lamp, face, lamps.reach()[k]) * glm::vec4(p, 1.0f);
+        const glm::vec2 c = glm::vec2(clip) / clip.w;
+        if (std::abs(c.x) > 1.0f || std::abs(c.y) > 1.0f) continue;
+        LampFaceDemand& f = cpu[6 * k + static_cast<std::size_t>(face)];
+        f.lo = glm::min(f.lo, c);
+        f.hi = glm::max(f.hi, c);
+        ++f.count;
+      }
+    }
+  int faces = 0;
+  for (std::size_t i = 0; i < gpu.size(); ++i) {
+    SCOPED_TRACE("lamp " + std::to_string(i / 6) + " face " + std::to_string(i % 6));
+    EXPECT_NEAR(gpu[i].count, cpu[i].count, std::max(2.0, 0.002 * cpu[i].count));
+    if (cpu[i].count < 10) continue;
+    ++faces;
+    EXPECT_NEAR(gpu[i].lo.x, cpu[i].lo.x, 2e-3f);
+    EXPECT_NEAR(gpu[i].lo.y, cpu[i].lo.y, 2e-3f);
+    EXPECT_NEAR(gpu[i].hi.x, cpu[i].hi.x, 2e-3f);
+    EXPECT_NEAR(gpu[i].hi.y, cpu[i].hi.y, 2e-3f);
+    EXPECT_GT(gpu[i].demanded, gpu[i].count / 3);  // most kept pixels have neighbours on their surface
+  }
+  EXPECT_GE(faces, 8);  // the view reaches many faces
 }
 
 }  // namespace

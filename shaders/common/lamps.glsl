@@ -6,7 +6,8 @@ struct Lamp {
   vec4 directionKind;  // xyz the spot's direction, w 1 spot, 2 point
   vec4 radiance;       // rgb colour times intensity
   vec4 cosines;        // x cos(inner half-angle), y cos(outer half-angle)
-  ivec4 slots;         // x its first slot (a point light's faces follow in face order), -1 unshadowed
+  ivec4 faceSlotsA;    // the slot of faces 0..3 (a spot: x), -1 for none (unshadowed there)
+  ivec4 faceSlotsB;    // faces 4 and 5
 };
 struct LampSlotView {
   mat4 clipFromWorld;  // depth 0..1
@@ -54,9 +55,9 @@ int lampCubeFace(vec3 d) {
 // its normal by half a texel plus 1.5 texels times sin(angle to the light), the texel being the
 // slot's at that depth; the caster pass adds a slope-scaled polygon offset.
 float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
-  int slot = lamps[k].slots.x;
+  int face = lamps[k].directionKind.w > 1.5 ? lampCubeFace(p - lamps[k].positionReach.xyz) : 0;
+  int slot = face < 4 ? lamps[k].faceSlotsA[face] : lamps[k].faceSlotsB[face - 4];
   if (slot < 0) return 1.0;
-  if (lamps[k].directionKind.w > 1.5) slot += lampCubeFace(p - lamps[k].positionReach.xyz);
   LampSlotView view = lampSlots[slot];
   float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
   vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));

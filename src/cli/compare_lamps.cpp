@@ -4,7 +4,7 @@
 #include "cli/memory_budget.hpp"
 
 #include "gl/gl_context.hpp"
-#include "lamps/lamp_metrics_pass.hpp"
+#include "render/lamp_metrics_pass.hpp"
 #include "reference/ray_scene.hpp"
 #include "report/compare_report.hpp"
 #include "report/image.hpp"

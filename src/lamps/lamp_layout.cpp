@@ -32,7 +32,13 @@ constexpr std::array<int, 4> kQuadrantSplits = {1, 4, 16, 64};
 }  // namespace
 
 const char* toString(LampShadowRule rule) {
-  return rule == LampShadowRule::None ? "none" : rule == LampShadowRule::PerLight ? "per-light" : "atlas";
+  switch (rule) {
+    case LampShadowRule::None: return "none";
+    case LampShadowRule::PerLight: return "per-light";
+    case LampShadowRule::QuadrantAtlas: return "atlas";
+    case LampShadowRule::FitAtlas: return "fit-atlas";
+  }
+  return "?";
 }
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
@@ -54,6 +60,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   s.cullByReach = cull;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
+  else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
   else return std::nullopt;
   if (size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
   s.resolution = std::stoi(std::string(size));
@@ -121,6 +128,7 @@ LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> c
     layer += faces;
   }
   layout.layers = std::max(layer, 1);
+  finishFaceSlots(layout, lamps.size());
   return layout;
 }
 
@@ -199,6 +207,7 @@ LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const flo
     layout.firstSlot[k] = static_cast<int>(layout.slots.size());
     layout.slots.insert(layout.slots.end(), slots[k].begin(), slots[k].end());
   }
+  finishFaceSlots(layout, lamps.size());
   return layout;
 }
 
@@ -212,30 +221,66 @@ LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light>
   none.firstSlot.assign(lamps.size(), -1);
   for (const float c : coverage) none.inView += c > 0.0f ? 1 : 0;
   none.unshadowedInView = none.inView;
+  finishFaceSlots(none, lamps.size());
   return none;
 }
 
-LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach) {
-  const float near = std::max(reach * kLampNearOverReach, 1e-4f);
-  const float pad = 1.0f + 2.0f * kLampSeamTexels / static_cast<float>(std::max(slot.size, 8));
-  LampView view;
-  glm::mat4 viewFromWorld(1.0f);
-  float tanHalf = 1.0f;
+namespace {
+
+// A face's view from world to its eye space (-z forward), and tan of its half-angle unpadded.
+std::pair<glm::mat4, float> faceEye(const Light& lamp, int face) {
   if (lamp.type == LightType::Point) {
     // cubeFaceView is linear in the direction: its images of the axes are the rotation's columns.
     glm::mat3 turn;
-    for (int a = 0; a < 3; ++a) turn[a] = cubeFaceView(glm::vec3(a == 0, a == 1, a == 2), slot.face);
-    viewFromWorld = glm::mat4(turn) * glm::translate(glm::mat4(1.0f), -lamp.wsPosition);
-    tanHalf = pad;
-  } else {
-    const glm::vec3 d = glm::normalize(lamp.wsDirection);
-    const glm::vec3 up = std::abs(d.y) > 0.99f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
-    viewFromWorld = glm::lookAt(lamp.wsPosition, lamp.wsPosition + d, up);
-    tanHalf = std::tan(std::clamp(lamp.outerHalfAngle, 0.01f, glm::radians(85.0f))) * pad;
+    for (int a = 0; a < 3; ++a) turn[a] = cubeFaceView(glm::vec3(a == 0, a == 1, a == 2), face);
+    return {glm::mat4(turn) * glm::translate(glm::mat4(1.0f), -lamp.wsPosition), 1.0f};
   }
-  view.clipFromWorld = glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, near, reach) * viewFromWorld;
-  view.texelPerDistance = 2.0f * tanHalf / static_cast<float>(slot.size);
+  const glm::vec3 d = glm::normalize(lamp.wsDirection);
+  const glm::vec3 up = std::abs(d.y) > 0.99f ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+  return {glm::lookAt(lamp.wsPosition, lamp.wsPosition + d, up), std::tan(std::clamp(lamp.outerHalfAngle, 0.01f, glm::radians(85.0f)))};
+}
+
+float nearOf(float reach) { return std::max(reach * kLampNearOverReach, 1e-4f); }
+
+}  // namespace
+
+glm::mat4 lampFaceView(const Light& lamp, int face, float reach) {
+  const auto [eye, tanHalf] = faceEye(lamp, face);
+  return glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, nearOf(reach), reach) * eye;
+}
+
+LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach) {
+  const auto [eye, tanHalf] = faceEye(lamp, slot.face);
+  LampView view;
+  const glm::vec2 lo(slot.crop.x, slot.crop.y), hi(slot.crop.z, slot.crop.w);
+  if (lo == glm::vec2(-1.0f) && hi == glm::vec2(1.0f)) {
+    // The whole face, past 90 degrees by kLampSeamTexels of the slot on every side.
+    const float padded = tanHalf * (1.0f + 2.0f * kLampSeamTexels / static_cast<float>(std::max(slot.size, 8)));
+    view.clipFromWorld = glm::perspectiveRH_ZO(2.0f * std::atan(padded), 1.0f, nearOf(reach), reach) * eye;
+    view.texelPerDistance = 2.0f * padded / static_cast<float>(slot.size);
+    return view;
+  }
+  // The crop T of the face's whole view (thesis §3.1): [lo, hi] onto the slot, post-projection.
+  const glm::vec2 scale = 2.0f / glm::max(hi - lo, glm::vec2(1e-6f)), offset = -(hi + lo) / glm::max(hi - lo, glm::vec2(1e-6f));
+  glm::mat4 crop(1.0f);
+  crop[0][0] = scale.x;
+  crop[1][1] = scale.y;
+  crop[3][0] = offset.x;
+  crop[3][1] = offset.y;
+  view.clipFromWorld = crop * glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, nearOf(reach), reach) * eye;
+  view.texelPerDistance = tanHalf * std::max(hi.x - lo.x, hi.y - lo.y) / static_cast<float>(slot.size);
   return view;
+}
+
+void finishFaceSlots(LampLayout& layout, std::size_t lampCount) {
+  layout.faceSlots.assign(lampCount, {-1, -1, -1, -1, -1, -1});
+  layout.firstSlot.assign(lampCount, -1);
+  for (std::size_t s = 0; s < layout.slots.size(); ++s) {
+    const LampSlot& slot = layout.slots[s];
+    layout.faceSlots[static_cast<std::size_t>(slot.lamp)][static_cast<std::size_t>(slot.face)] = static_cast<int>(s);
+    int& first = layout.firstSlot[static_cast<std::size_t>(slot.lamp)];
+    if (first < 0) first = static_cast<int>(s);
+  }
 }
 
 }  // namespace shadowfit

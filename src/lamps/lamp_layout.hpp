@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -21,8 +22,9 @@ namespace shadowfit {
 // metrics keep one bit per lamp in two 32-bit words).
 inline constexpr int kMaxShadedLamps = 64;
 
-enum class LampShadowRule { None, PerLight, QuadrantAtlas };
-const char* toString(LampShadowRule rule);  // "none", "per-light", "atlas"
+// FitAtlas: the thesis' fit for every lamp at once (lamp_fit_atlas.hpp), slots sized by demand.
+enum class LampShadowRule { None, PerLight, QuadrantAtlas, FitAtlas };
+const char* toString(LampShadowRule rule);  // "none", "per-light", "atlas", "fit-atlas"
 
 struct LampShadowSettings {
   LampShadowRule rule = LampShadowRule::QuadrantAtlas;
@@ -47,6 +49,9 @@ struct LampSlot {
   int face = 0;   // a point light's cube face (0..5: +x, -x, +y, -y, +z, -z); 0 for a spot
   int layer = 0;  // the texture layer
   int x = 0, y = 0, size = 0;  // the texels of the layer it holds
+  // fit-atlas: the part of the face's whole view (lampFaceView) the slot holds, (lo.x, lo.y, hi.x,
+  // hi.y) in its coordinates; the whole face (-1, -1, 1, 1) for the peers.
+  glm::vec4 crop{-1.0f, -1.0f, 1.0f, 1.0f};
 };
 
 struct LampLayout {
@@ -54,11 +59,15 @@ struct LampLayout {
   int layers = 0;  // per-light: one per face of every lamp (fixed memory); atlas: 1
   std::vector<LampSlot> slots;  // a lamp's faces consecutive, in face order
   std::vector<int> firstSlot;   // per lamp: its first slot, -1 when it has none (unshadowed)
+  std::vector<std::array<int, 6>> faceSlots;  // per lamp and face: its slot, -1 none (finishFaceSlots)
   std::vector<int> bestFit;     // atlas, per lamp: the quadrant its coverage asked for
   int inView = 0;               // lamps whose range reaches the view
   int unshadowedInView = 0;     // of those, lamps left without a slot (the atlas ran out)
   long long texels() const { return static_cast<long long>(side) * side * layers; }
 };
+
+// Fills layout.faceSlots from its slots.
+void finishFaceSlots(LampLayout& layout, std::size_t lampCount);
 
 // Scene::lights' spot and point lights, the first kMaxShadedLamps of them (directional entries
 // are not lamps: the sun's own machinery serves a directional light).
@@ -98,5 +107,8 @@ struct LampView {
   float texelPerDistance = 0.0f;  // a texel's world size at view depth 1 (2 tan(fov / 2) / size)
 };
 LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach);
+// A face's whole view, unpadded (what fit-atlas's reduction measures in and its crops cut):
+// the spot's outer cone or the 90-degree cube face, depth 0..1 from near to the reach.
+glm::mat4 lampFaceView(const Light& lamp, int face, float reach);
 
 }  // namespace shadowfit

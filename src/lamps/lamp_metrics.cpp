@@ -69,11 +69,11 @@ LampFrameMetrics measureLamps(const LampSamples& s, std::span<const std::uint64_
         l.truthShadowed += truth ? 0 : 1;
         l.falseLit += testLit && !truth ? 1 : 0;
         l.falseShadow += !testLit && truth ? 1 : 0;
-        const int first = layout.firstSlot[k];
-        if (first < 0) continue;
-        ++l.served;
         const int face = lamps[k].type == LightType::Point ? cubeFaceOf(glm::vec3(s.position[i]) - lamps[k].wsPosition) : 0;
-        const std::size_t slot = static_cast<std::size_t>(first + face);
+        const int served = layout.faceSlots[k][static_cast<std::size_t>(face)];
+        if (served < 0) continue;
+        ++l.served;
+        const std::size_t slot = static_cast<std::size_t>(served);
         const float r = texelsPerPixel(s, worldFromClip, x, y, layout.slots[slot], views[slot]);
         l.undersampled += r < 1.0f ? 1 : 0;
         density[k].push_back(r);

@@ -2,6 +2,7 @@
 
 #include "gl/gl_debug.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace shadowfit {
@@ -13,9 +14,9 @@ struct LampGpu {
   glm::vec4 directionKind;
   glm::vec4 radiance;
   glm::vec4 cosines;
-  glm::ivec4 slots;
+  glm::ivec4 faceSlotsA, faceSlotsB;  // faces 0..3 and 4..5
 };
-static_assert(sizeof(LampGpu) == 80);
+static_assert(sizeof(LampGpu) == 96);
 struct LampSlotGpu {
   glm::mat4 clipFromWorld;
   glm::vec4 rect;
@@ -45,8 +46,9 @@ long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSetting
   return static_cast<long long>(s.resolution) * s.resolution * layersFor(lamps, s);
 }
 
-LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings)
+LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings, const gl::ShaderLibrary& shaders)
     : lamps_(std::move(lamps)), settings_(settings) {
+  if (settings.rule == LampShadowRule::FitAtlas) reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size());
   if (settings.rule != LampShadowRule::None) {
     side_ = settings.resolution;
     layers_ = layersFor(lamps_, settings);
@@ -75,14 +77,44 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
 }
 
-void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, const glm::vec3& hi) {
+void LampShadows::uploadLamps() {
+  std::vector<LampGpu> lamps;
+  for (std::size_t k = 0; k < lamps_.size(); ++k) {
+    const Light& l = lamps_[k];
+    const std::array<int, 6> none = {-1, -1, -1, -1, -1, -1};
+    const std::array<int, 6>& f = k < layout_.faceSlots.size() ? layout_.faceSlots[k] : none;
+    lamps.push_back({glm::vec4(l.wsPosition, reach_[k]),
+                     glm::vec4(glm::normalize(l.wsDirection), l.type == LightType::Spot ? 1.0f : 2.0f),
+                     glm::vec4(l.color * l.intensity, 0.0f),
+                     glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), 0.0f, 0.0f),
+                     glm::ivec4(f[0], f[1], f[2], f[3]), glm::ivec4(f[4], f[5], -1, -1)});
+  }
+  const glm::ivec4 count(static_cast<int>(lamps.size()), 0, 0, 0);
+  glNamedBufferSubData(lampBuffer_.id(), 0, sizeof(count), &count);
+  if (!lamps.empty())
+    glNamedBufferSubData(lampBuffer_.id(), sizeof(count), static_cast<GLsizeiptr>(lamps.size() * sizeof(LampGpu)), lamps.data());
+}
+
+void LampShadows::update(const LampFrame& frame) {
   coverage_.clear();
   reach_.clear();
   for (const Light& lamp : lamps_) {
-    reach_.push_back(lampReach(lamp, lo, hi));
-    coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), clipFromWorld));
+    reach_.push_back(lampReach(lamp, frame.wsBoundsMin, frame.wsBoundsMax));
+    coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), frame.clipFromWorld));
   }
-  layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
+  if (reduction_) {
+    // fit-atlas: the one reduction over the camera depth, then the slots from its figures.
+    layout_ = LampLayout{};
+    uploadLamps();
+    bind();
+    std::vector<glm::mat4> faceViews;
+    for (std::size_t k = 0; k < lamps_.size(); ++k)
+      for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
+    demands_ = reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews);
+    layout_ = fitAtlasLayout(lamps_, demands_, side_);
+  } else {
+    layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
+  }
   views_.clear();
   std::vector<LampSlotGpu> slots;
   for (const LampSlot& slot : layout_.slots) {
@@ -94,19 +126,7 @@ void LampShadows::update(const glm::mat4& clipFromWorld, const glm::vec3& lo, co
                                static_cast<float>(slot.size) / s),
                      glm::vec4(static_cast<float>(slot.layer), views_.back().texelPerDistance, static_cast<float>(slot.size), 0.0f)});
   }
-  std::vector<LampGpu> lamps;
-  for (std::size_t k = 0; k < lamps_.size(); ++k) {
-    const Light& l = lamps_[k];
-    lamps.push_back({glm::vec4(l.wsPosition, reach_[k]),
-                     glm::vec4(glm::normalize(l.wsDirection), l.type == LightType::Spot ? 1.0f : 2.0f),
-                     glm::vec4(l.color * l.intensity, 0.0f),
-                     glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), 0.0f, 0.0f),
-                     glm::ivec4(layout_.firstSlot[k], 0, 0, 0)});
-  }
-  const glm::ivec4 count(static_cast<int>(lamps.size()), 0, 0, 0);
-  glNamedBufferSubData(lampBuffer_.id(), 0, sizeof(count), &count);
-  if (!lamps.empty())
-    glNamedBufferSubData(lampBuffer_.id(), sizeof(count), static_cast<GLsizeiptr>(lamps.size() * sizeof(LampGpu)), lamps.data());
+  uploadLamps();
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
 }
 

@@ -5,9 +5,12 @@
 #pragma once
 
 #include "gl/gl_handles.hpp"
+#include "gl/shader_library.hpp"
 #include "lamps/lamp_layout.hpp"
+#include "lamps/lamp_reduction.hpp"
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace shadowfit {
@@ -19,11 +22,22 @@ inline constexpr GLuint kLampShadowUnit = 9;
 
 class LampShadows {
  public:
-  // Needs a current OpenGL 4.5 context. `lamps` as shadedLamps() gives them.
-  LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings);
+  // Needs a current OpenGL 4.5 context. `lamps` as shadedLamps() gives them; `shaders` builds
+  // fit-atlas's reduction (the testbed's library).
+  LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings, const gl::ShaderLibrary& shaders);
 
-  // This frame's coverage, layout and views from the camera; uploads both buffers.
-  void update(const glm::mat4& clipFromWorld, const glm::vec3& wsBoundsMin, const glm::vec3& wsBoundsMax);
+  // What a frame's layout reads: the camera, the scene's bounds (an unbounded lamp's reach) and,
+  // for fit-atlas, the camera depth of the visible surface (already drawn).
+  struct LampFrame {
+    glm::mat4 clipFromWorld{1.0f};
+    glm::vec3 wsEye{0.0f};
+    glm::vec3 wsBoundsMin{0.0f}, wsBoundsMax{0.0f};
+    GLuint cameraDepth = 0;
+    int width = 0, height = 0;
+  };
+  // This frame's coverage, layout and views; uploads both buffers. fit-atlas: the reduction's
+  // dispatch and its read-back first.
+  void update(const LampFrame& frame);
   // Fills every slot: `drawStatic(lamp, clipFromWorld)` then `drawMoving(lamp, clipFromWorld)` with the slot's
   // framebuffer, viewport and scissor bound, depth test on and a slope-scaled polygon offset.
   // Cached (settings.cache): a slot that holds the view it held last frame at the same place
@@ -40,6 +54,8 @@ class LampShadows {
   const std::vector<float>& coverage() const { return coverage_; }
   const std::vector<float>& reach() const { return reach_; }
   const std::vector<LampView>& views() const { return views_; }  // one per slot
+  // fit-atlas: the last reduction's figures, 6 per lamp (empty for the other rules).
+  const std::vector<LampFaceDemand>& demands() const { return demands_; }
   GLuint depthTexture() const { return depth_.id(); }
   // The texels the map holds (what equal-memory comparisons hold equal).
   long long texels() const { return static_cast<long long>(side_) * side_ * layers_; }
@@ -72,6 +88,9 @@ class LampShadows {
   LampLayout layout_;
   std::vector<float> coverage_, reach_;
   std::vector<LampView> views_;
+  std::unique_ptr<LampReduction> reduction_;  // fit-atlas
+  std::vector<LampFaceDemand> demands_;
+  void uploadLamps();
   bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
   void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
 

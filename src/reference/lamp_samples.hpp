@@ -1,5 +1,5 @@
 // What the lamps' truth comparison reads per camera pixel: written by the lamp metrics pass
-// (lamps/lamp_metrics_pass.hpp, shaders/lamp_metrics.frag), read by the Embree tracer and the
+// (render/lamp_metrics_pass.hpp, shaders/lamp_metrics.frag), read by the Embree tracer and the
 // lamp metrics. GL-free.
 #pragma once
 

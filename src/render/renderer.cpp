@@ -87,6 +87,8 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   // The clip space the library's passes need (the fitter checks it in every frame).
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   const bool fitted = analysesView(fit);
+  // fit-atlas's reduction reads the camera depth before the lamps' pass: a depth pre-pass too.
+  const bool prePassed = fitted || (settings.lamps.rule == LampShadowRule::FitAtlas && !shadedLamps(scene.lights).empty());
 
   // Every program starts with the library's defines (filter, linear depth, keep test, bindings),
   // as an engine's would.
@@ -104,7 +106,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   setUpLamps(maxTexture);
   shade_ = buildMeshPrograms("shading.frag", lamps_ ? "#define LAMPS 1\n" : "");
   inset_ = shaders.build({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "shadow_inset.frag"}});
-  if (fitted) pre_ = buildMeshPrograms(fit.research.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
+  if (prePassed) pre_ = buildMeshPrograms(fitted && fit.research.source == ControlSource::ControlTexture ? "control.frag" : "depth_only.frag", "");
 
   // The shadow-map set is the fitter's (a framebuffer per layer); layered casting draws all its
   // layers at once.
@@ -116,11 +118,11 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_COLOR_ATTACHMENT0, colorTarget_.id(), 0);
   glNamedFramebufferTexture(cameraFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
   gl::requireCompleteFramebuffer(cameraFramebuffer_.id(), "camera");
-  if (fitted) {
+  if (prePassed) {
     // The pre-pass fills the camera depth the camera pass then reuses (and the control texture).
     preFramebuffer_ = gl::createFramebuffer();
     glNamedFramebufferTexture(preFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depthTarget_.id(), 0);
-    if (fit.research.source == ControlSource::ControlTexture) {
+    if (fitted && fit.research.source == ControlSource::ControlTexture) {
       controlTarget_ = makeTexture2D(GL_RGBA32F, settings.width, settings.height);
       glNamedFramebufferTexture(preFramebuffer_.id(), GL_COLOR_ATTACHMENT0, controlTarget_.id(), 0);
     } else {
@@ -146,7 +148,7 @@ void Renderer::setUpLamps(int maxTexture) {
   std::vector<float> reach;
   for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene_.staticBounds().min, scene_.staticBounds().max));
   lampCasterLists_ = std::make_unique<LampCasterLists>(scene_, lamps, reach);
-  lamps_ = std::make_unique<LampShadows>(std::move(lamps), s);
+  lamps_ = std::make_unique<LampShadows>(std::move(lamps), s, gl::testbedShaderLibrary());
   lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n");
   if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "").statics;
 }
@@ -192,12 +194,24 @@ void Renderer::render(double time) {
     fitter_->fit(settings_.fit.research.source == ControlSource::ControlTexture ? controlTarget_.id() : depthTarget_.id(),
                  settings_.width, settings_.height);
     timers_.end(Pass::Reduce);
+  } else if (preFramebuffer_) {
+    timers_.begin(Pass::PrePass);
+    prePass();
+    timers_.end(Pass::PrePass);
   }
   timers_.begin(Pass::Shadow);
   shadowPass();
   timers_.end(Pass::Shadow);
   if (lamps_) {
-    timers_.begin(Pass::Lamps);
+    // fit-atlas: the one reduction and its read-back, timed apart from the slots' draws.
+    const bool reduces = settings_.lamps.rule == LampShadowRule::FitAtlas;
+    timers_.begin(reduces ? Pass::LampReduce : Pass::Lamps);
+    lamps_->update({camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max, depthTarget_.id(),
+                    settings_.width, settings_.height});
+    if (reduces) {
+      timers_.end(Pass::LampReduce);
+      timers_.begin(Pass::Lamps);
+    }
     lampPass();
     timers_.end(Pass::Lamps);
   }
@@ -287,9 +301,8 @@ void Renderer::shadowPass() {
 }
 
 void Renderer::lampPass() {
-  // The layout comes from the CPU's lamps and camera alone; the slots are drawn one by one, each
-  // with the static instances within its lamp's reach.
-  lamps_->update(camera_.clipFromWorld, frame_.wsBounds.min, frame_.wsBounds.max);
+  // The slots (laid out by LampShadows::update) drawn one by one, each with the static instances
+  // within its lamp's reach.
   drawing_ = Pass::Lamps;
   auto setView = [this](const glm::mat4& clipFromWorld) {
     for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth, &lampCastersAll_})

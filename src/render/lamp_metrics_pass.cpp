@@ -1,4 +1,4 @@
-#include "lamps/lamp_metrics_pass.hpp"
+#include "render/lamp_metrics_pass.hpp"
 
 #include "gl/gl_debug.hpp"
 

@@ -1,0 +1,122 @@
+#version 450 core
+// The lamps' one reduction (fit-atlas, src/lamps/lamp_reduction.cpp): over the camera depth, for
+// every lamp and cube face, the box of the visible pixels it reaches in that face's coordinates,
+// their count, and a histogram of their demand: the slot side at which a pixel's footprint in the
+// face is one texel (2 / sqrt(|det J|), J = d(face coordinates) / d(pixels)). A 16x16 tile first
+// lists the lamps whose reach meets its pixels' box, so each pixel is tested only against those:
+// the cost follows the pixels and the lamps that reach them, not pixels x lamps.
+layout(local_size_x = 16, local_size_y = 16) in;
+
+#include "common/lamps.glsl"
+
+layout(binding = 11) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, read by texelFetch
+layout(location = 0) uniform mat4 worldFromClip;          // the camera's inverse
+layout(location = 1) uniform ivec2 imageSize_;
+layout(location = 2) uniform vec3 wsEye;
+// The faces' whole views, unpadded (lamp k, face f at 6 k + f): depth 0..1 over the reach.
+layout(std430, binding = 22) readonly buffer LampFaceViews { mat4 lampFaceViews[]; };
+
+#define LAMP_DEMAND_BINS 24  // log2(side) from 4 to 16 in half octaves; mirrors kDemandBins
+struct LampFaceBounds {
+  uint minBits[2];
+  uint maxBits[2];
+  uint count;
+  uint demanded;  // pixels with a demand (their neighbours on the same surface)
+  uint unused[2];
+  uint demand[LAMP_DEMAND_BINS];
+};
+layout(std430, binding = 23) buffer LampFaceBoundsBuffer { LampFaceBounds faceBounds[]; };
+
+shared uint tileMin[3], tileMax[3];
+shared uint tileLamps[64];
+shared uint tileLampCount;
+
+uint orderedBits(float v) {
+  uint bits = floatBitsToUint(v);
+  return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);
+}
+float fromOrderedBits(uint bits) {
+  return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
+}
+
+// The world position at pixel p, or w = 0 for sky and outside the image.
+vec4 worldAt(ivec2 p) {
+  if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, imageSize_))) return vec4(0.0);
+  float depth = texelFetch(cameraDepth, p, 0).r;
+  if (depth >= 1.0) return vec4(0.0);
+  vec2 ndc = (vec2(p) + 0.5) / vec2(imageSize_) * 2.0 - 1.0;
+  vec4 w = worldFromClip * vec4(ndc, depth, 1.0);
+  return vec4(w.xyz / w.w, 1.0);
+}
+
+// A neighbour on the same surface: within a tenth of the pixel's distance from the eye (ground
+// seen at a grazing angle spreads its pixels far apart; a silhouette jumps further).
+bool sameSurface(vec4 n, vec3 p, vec3 eye) { return n.w > 0.0 && distance(n.xyz, p) < 0.1 * distance(p, eye) + 1e-4; }
+
+vec2 faceCoords(int view, vec3 p) {
+  vec4 clip = lampFaceViews[view] * vec4(p, 1.0);
+  return clip.xy / clip.w;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  uint local = gl_LocalInvocationIndex;
+  if (local == 0u) {
+    for (int a = 0; a < 3; ++a) {
+      tileMin[a] = 0xFFFFFFFFu;
+      tileMax[a] = 0u;
+    }
+    tileLampCount = 0u;
+  }
+  barrier();
+  vec4 p = worldAt(pixel);
+  if (p.w > 0.0)
+    for (int a = 0; a < 3; ++a) {
+      atomicMin(tileMin[a], orderedBits(p[a]));
+      atomicMax(tileMax[a], orderedBits(p[a]));
+    }
+  barrier();
+  // The lamps whose reach sphere meets the tile's box.
+  if (local < uint(lampCount.x) && tileMin[0] <= tileMax[0]) {
+    vec3 lo = vec3(fromOrderedBits(tileMin[0]), fromOrderedBits(tileMin[1]), fromOrderedBits(tileMin[2]));
+    vec3 hi = vec3(fromOrderedBits(tileMax[0]), fromOrderedBits(tileMax[1]), fromOrderedBits(tileMax[2]));
+    vec3 c = lamps[local].positionReach.xyz;
+    vec3 d = clamp(c, lo, hi) - c;
+    float r = lamps[local].positionReach.w;
+    if (dot(d, d) <= r * r) tileLamps[atomicAdd(tileLampCount, 1u)] = local;
+  }
+  barrier();
+  if (p.w == 0.0) return;
+  vec3 eye = wsEye;
+  // The neighbours that differentiate the face coordinates: right / up, else left / down.
+  vec4 nx = worldAt(pixel + ivec2(1, 0)), ny = worldAt(pixel + ivec2(0, 1));
+  float sx = 1.0, sy = 1.0;
+  if (!sameSurface(nx, p.xyz, eye)) { nx = worldAt(pixel - ivec2(1, 0)); sx = -1.0; }
+  if (!sameSurface(ny, p.xyz, eye)) { ny = worldAt(pixel - ivec2(0, 1)); sy = -1.0; }
+  bool differentiable = sameSurface(nx, p.xyz, eye) && sameSurface(ny, p.xyz, eye);
+  for (uint t = 0u; t < tileLampCount; ++t) {
+    int k = int(tileLamps[t]);
+    vec3 toPixel = p.xyz - lamps[k].positionReach.xyz;
+    float distance = length(toPixel);
+    if (distance >= lamps[k].positionReach.w) continue;
+    int face = 0;
+    if (lamps[k].directionKind.w > 1.5) face = lampCubeFace(toPixel);
+    else if (dot(toPixel / max(distance, 1e-6), lamps[k].directionKind.xyz) <= lamps[k].cosines.y) continue;  // outside the cone
+    int view = 6 * k + face;
+    vec2 c = faceCoords(view, p.xyz);
+    if (any(greaterThan(abs(c), vec2(1.0)))) continue;  // a spot's cone corner past its frustum
+    atomicMin(faceBounds[view].minBits[0], orderedBits(c.x));
+    atomicMin(faceBounds[view].minBits[1], orderedBits(c.y));
+    atomicMax(faceBounds[view].maxBits[0], orderedBits(c.x));
+    atomicMax(faceBounds[view].maxBits[1], orderedBits(c.y));
+    atomicAdd(faceBounds[view].count, 1u);
+    if (!differentiable) continue;
+    vec2 dx = (faceCoords(view, nx.xyz) - c) * sx, dy = (faceCoords(view, ny.xyz) - c) * sy;
+    float area = abs(dx.x * dy.y - dx.y * dy.x);
+    if (area <= 0.0) continue;
+    float side = 2.0 / sqrt(area);
+    int bin = clamp(int(floor(2.0 * (log2(side) - 4.0))), 0, LAMP_DEMAND_BINS - 1);
+    atomicAdd(faceBounds[view].demanded, 1u);
+    atomicAdd(faceBounds[view].demand[bin], 1u);
+  }
+}

@@ -1,0 +1,41 @@
+// fit-atlas (GL-free): the thesis' fit carried to many lamps. From the one reduction's figures per
+// lamp and cube face (lamp_reduction.hpp: the box of the visible pixels it reaches in the face's
+// whole view, their count, a histogram of their demand), each face that sees a kept pixel gets a
+// slot cropped to its box (T, thesis §3.1) and sized by its demand, packed into one atlas.
+#pragma once
+
+#include "lamps/lamp_layout.hpp"
+
+#include <array>
+#include <span>
+
+namespace shadowfit {
+
+// Demand bins: the slot side (for the whole face) at which a pixel's footprint is one texel, on
+// a log scale from 2^4 in half octaves (mirrors LAMP_DEMAND_BINS in shaders/lamp_reduce.comp).
+inline constexpr int kLampDemandBins = 24;
+float demandBinSide(int bin);  // the bin's upper edge: 2^(4 + (bin + 1) / 2)
+
+struct LampFaceDemand {
+  glm::vec2 lo{1.0f}, hi{-1.0f};  // the kept pixels' box, in the face's whole view (lampFaceView)
+  int count = 0;                  // kept pixels
+  int demanded = 0;               // of them, those whose neighbours gave a footprint
+  std::array<int, kLampDemandBins> demand{};
+  // The whole face's side that gives `share` of the demanded pixels a texel or more (the upper
+  // edge of the bin where that share is reached); 0 without demanded pixels.
+  float sideFor(double share) const;
+};
+
+// The share of a face's demanded pixels whose demand the slot meets (before the atlas runs out).
+inline constexpr double kFitAtlasDemandShare = 0.95;
+inline constexpr int kFitAtlasMinSlot = 16;
+// `faces`: 6 per lamp (a spot's face 0). A face's slot: its box padded by 2% (and at least a
+// thousandth of the face), its side the next power of two of sideFor(share) x the box's larger
+// extent / 2, in kFitAtlasMinSlot..side/2. When the slots' area passes the atlas', every slot
+// larger than the minimum halves, round by round, so all give up resolution in proportion and
+// none is dropped while room is left; when room is left over, every slot doubles while all fit,
+// then the faces with the most kept pixels double one at a time. Packed largest first along a
+// Z-order curve (power-of-two squares in decreasing size never overlap there).
+LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side);
+
+}  // namespace shadowfit

@@ -1,0 +1,79 @@
+#include "lamps/lamp_reduction.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstring>
+
+namespace shadowfit {
+namespace {
+
+constexpr GLuint kFaceViewsBinding = 22;   // shaders/lamp_reduce.comp
+constexpr GLuint kFaceBoundsBinding = 23;  // shaders/lamp_reduce.comp
+constexpr GLuint kDepthUnit = 11;          // shaders/lamp_reduce.comp
+constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2;
+
+// Mirrors LampFaceBounds of shaders/lamp_reduce.comp (std430).
+struct FaceBoundsGpu {
+  std::uint32_t minBits[2];
+  std::uint32_t maxBits[2];
+  std::uint32_t count;
+  std::uint32_t demanded;
+  std::uint32_t unused[2];
+  std::uint32_t demand[kLampDemandBins];
+};
+static_assert(sizeof(FaceBoundsGpu) == 32 + 4 * kLampDemandBins);
+
+float fromOrderedBits(std::uint32_t bits) {
+  const std::uint32_t raw = (bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits;
+  float v = 0.0f;
+  std::memcpy(&v, &raw, sizeof(v));
+  return v;
+}
+
+}  // namespace
+
+LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount) : lamps_(lampCount) {
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_reduce.comp"}});
+  const std::size_t faces = std::max<std::size_t>(6 * lampCount, 1);
+  views_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
+  bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);
+}
+
+std::vector<LampFaceDemand> LampReduction::run(GLuint depth, int width, int height, const glm::mat4& worldFromClip,
+                                               const glm::vec3& wsEye, std::span<const glm::mat4> faceViews) {
+  const std::size_t faces = 6 * lamps_;
+  std::vector<LampFaceDemand> out(faces);
+  if (faces == 0) return out;
+  glNamedBufferSubData(views_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), faceViews.data());
+  FaceBoundsGpu empty{};
+  empty.minBits[0] = empty.minBits[1] = 0xFFFFFFFFu;
+  const std::vector<FaceBoundsGpu> cleared(faces, empty);
+  glNamedBufferSubData(bounds_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), cleared.data());
+  glUseProgram(program_.id());
+  glProgramUniformMatrix4fv(program_.id(), kWorldFromClipLocation, 1, GL_FALSE, glm::value_ptr(worldFromClip));
+  glProgramUniform2i(program_.id(), kImageSizeLocation, width, height);
+  glProgramUniform3f(program_.id(), kEyeLocation, wsEye.x, wsEye.y, wsEye.z);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFaceViewsBinding, views_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFaceBoundsBinding, bounds_.id());
+  glBindTextureUnit(kDepthUnit, depth);
+  glBindSampler(kDepthUnit, 0);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+  glDispatchCompute(static_cast<GLuint>((width + 15) / 16), static_cast<GLuint>((height + 15) / 16), 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<FaceBoundsGpu> read(faces);
+  glGetNamedBufferSubData(bounds_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), read.data());
+  for (std::size_t i = 0; i < faces; ++i) {
+    const FaceBoundsGpu& b = read[i];
+    LampFaceDemand& d = out[i];
+    d.count = static_cast<int>(b.count);
+    d.demanded = static_cast<int>(b.demanded);
+    for (int k = 0; k < kLampDemandBins; ++k) d.demand[static_cast<std::size_t>(k)] = static_cast<int>(b.demand[k]);
+    if (d.count > 0) {
+      d.lo = {fromOrderedBits(b.minBits[0]), fromOrderedBits(b.minBits[1])};
+      d.hi = {fromOrderedBits(b.maxBits[0]), fromOrderedBits(b.maxBits[1])};
+    }
+  }
+  return out;
+}
+
+}  // namespace shadowfit

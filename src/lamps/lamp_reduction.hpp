@@ -1,0 +1,32 @@
+// fit-atlas's one reduction on the GPU (shaders/lamp_reduce.comp): one dispatch over the camera
+// depth gives, for every lamp and cube face, the box, the count and the demand histogram that
+// lamp_fit_atlas.hpp turns into slots. This first version reads the figures back (a stall, as the
+// thesis' CPU path of Table 4-1) so that the layout is made on the CPU.
+#pragma once
+
+#include "gl/gl_handles.hpp"
+#include "gl/shader_library.hpp"
+#include "lamps/lamp_fit_atlas.hpp"
+
+#include <span>
+#include <vector>
+
+namespace shadowfit {
+
+class LampReduction {
+ public:
+  // Needs a current context; `shaders` holds lamp_reduce.comp (the testbed's library).
+  LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount);
+  // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
+  // where common/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
+  // lampFaceView). Returns 6 records per lamp.
+  std::vector<LampFaceDemand> run(GLuint depth, int width, int height, const glm::mat4& worldFromClip,
+                                  const glm::vec3& wsEye, std::span<const glm::mat4> faceViews);
+
+ private:
+  gl::Program program_;
+  gl::Buffer views_, bounds_;
+  std::size_t lamps_ = 0;
+};
+
+}  // namespace shadowfit
