@@ -165,6 +165,8 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_FALSE(both->cullByReach);
   EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
   EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
+  EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);  // its crops move: uncached unless asked
+  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+cache")), "fit-atlas@2048+cache");
   for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
 

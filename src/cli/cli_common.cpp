@@ -451,10 +451,12 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
             o.given.insert("--lamp-shadows");
           },
           "The lamps' shadows (--lights, a file's lights): atlas@SIDE (default atlas@4096: one atlas, slots by "
-          "Godot's quadrant rule), per-light@RES (each lamp its own maps, a point light's six faces) or none")
+          "Godot's quadrant rule), fit-atlas@SIDE (one atlas, each face's slot cropped to its visible pixels and sized by "
+          "their demand: the thesis' fit for every lamp), per-light@RES (each lamp its own maps, a point light's six "
+          "faces) or none; +nocache, +nocull")
       ->check([](const std::string& v) {
         return parseLampShadows(v) ? std::string()
-                                   : "takes atlas@SIDE or per-light@RES (a power of two in 64..16384, then +nocache or +nocull) or none, not '" + v + "'";
+                                   : "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384, then +nocache or +nocull) or none, not '" + v + "'";
       })
       ->default_str(toString(o.lampShadows));
 }

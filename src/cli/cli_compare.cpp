@@ -368,7 +368,8 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "--caster-pass or --stabilize, e.g. +culled, +snap); "
           "techniques: basic, fit-visible, fit-shadowed, csm; filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
           "castano5, castano7; or the lamps' peers alone (--lights N): per-light@RES (each lamp its maps of RES^2), "
-          "atlas@SIDE (one atlas, Godot's quadrant rule), none")
+          "atlas@SIDE (one atlas, Godot's quadrant rule), fit-atlas@SIDE (one atlas, slots cropped and sized by the "
+          "thesis' reduction), none")
       ->default_str(options->techniques);
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->parse_complete_callback([options]() {

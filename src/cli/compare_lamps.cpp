@@ -143,7 +143,7 @@ std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::stri
   }
   if (out.empty()) return std::nullopt;
   if (others > 0)
-    throw std::invalid_argument("mixes the lamps' peers (per-light@RES, atlas@SIDE, none) with other entries; the lamps' "
+    throw std::invalid_argument("mixes the lamps' peers (per-light@RES, atlas@SIDE, fit-atlas@SIDE, none) with other entries; the lamps' "
                                 "peers are compared alone (a power of two in 64..16384 each)");
   return out;
 }

@@ -42,13 +42,14 @@ const char* toString(LampShadowRule rule) {
 }
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
-  bool cache = true, cull = true;
-  // The options after the rule, each once: +cache / +nocache, +cull / +nocull.
+  std::optional<bool> cache;
+  bool cull = true;
+  // The options after the rule: +cache / +nocache, +cull / +nocull.
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
-    bool* flag = option == "cache" || option == "nocache" ? &cache : option == "cull" || option == "nocull" ? &cull : nullptr;
-    if (!flag) return std::nullopt;
-    *flag = option.substr(0, 2) != "no";
+    if (option == "cache" || option == "nocache") cache = option == "cache";
+    else if (option == "cull" || option == "nocull") cull = option == "cull";
+    else return std::nullopt;
     text.remove_suffix(text.size() - plus);
   }
   if (text == "none") return LampShadowSettings{LampShadowRule::None, 0, false, false};
@@ -56,22 +57,24 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   if (at == std::string_view::npos) return std::nullopt;
   const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
   LampShadowSettings s;
-  s.cache = cache;
   s.cullByReach = cull;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
   else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
   else return std::nullopt;
+  s.cache = cache.value_or(cachedByDefault(s.rule));
   if (size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
   s.resolution = std::stoi(std::string(size));
   if (!lampShadowProblem(s).empty()) return std::nullopt;
   return s;
 }
 
+bool cachedByDefault(LampShadowRule rule) { return rule == LampShadowRule::PerLight || rule == LampShadowRule::QuadrantAtlas; }
+
 std::string toString(const LampShadowSettings& s) {
-  return s.rule == LampShadowRule::None ? "none"
-                                         : std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + (s.cache ? "" : "+nocache") +
-                                               (s.cullByReach ? "" : "+nocull");
+  if (s.rule == LampShadowRule::None) return "none";
+  const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
+  return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {

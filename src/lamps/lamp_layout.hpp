@@ -37,9 +37,12 @@ struct LampShadowSettings {
   // (lamps/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
   bool cullByReach = true;
 };
-// "per-light@RES", "atlas@SIDE" or "none" (RES, SIDE: powers of two in 64..16384), each with
-// "+cache" or "+nocache" (default cached) and "+cull" or "+nocull" (default culled), or nullopt.
+// "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
+// 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled), or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
+// The peers are cached by default; fit-atlas is not (its crops move every frame, so a slot rarely
+// holds last frame's view and a miss pays the cache's copy on top).
+bool cachedByDefault(LampShadowRule rule);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
 // What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.
 std::string lampShadowProblem(const LampShadowSettings& settings);
