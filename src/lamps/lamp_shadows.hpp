@@ -1,6 +1,6 @@
-// The lamps' shadows on the GPU (testbed peers of the many-lights issue): each frame the layout of
-// lamp_layout.hpp from the camera (per-light maps or Godot's quadrant atlas, on the CPU from the
-// lamps and the camera alone: nothing is read back), the lamp and slot buffers that
+// The lamps' shadows on the GPU: each frame the slot layout (the peers' per-light maps or Godot's
+// quadrant atlas from the lamps and the camera alone, nothing read back; fit-atlas from its one
+// reduction over the camera depth, read back), the lamp and slot buffers that
 // shaders/common/lamps.glsl reads, and one depth texture array the caster draws fill slot by slot.
 #pragma once
 
