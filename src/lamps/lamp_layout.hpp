@@ -102,7 +102,7 @@ LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light>
 
 // The slot's view: a spot's frustum over its outer cone, or the cube face (past 90 degrees by
 // kLampSeamTexels of the slot on every side), from near = reach x kLampNearOverReach to the reach;
-// depth 0..1.
+// depth 0..1. A fit-atlas slot's: the face's whole view (lampFaceView) cropped to slot.crop.
 inline constexpr float kLampSeamTexels = 1.5f;
 inline constexpr float kLampNearOverReach = 1.0f / 500.0f;
 struct LampView {
