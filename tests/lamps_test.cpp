@@ -451,3 +451,62 @@ TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
 
 }  // namespace
 }  // namespace shadowfit
+
+namespace shadowfit {
+namespace {
+
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+// fit-atlas with a lamp far from anything the camera sees (no slot), a point light at the very
+// eye (the camera inside its reach, at the lamp) and a spot aimed straight up: every view stays
+// finite, every lamp that sees a pixel is served, and the metrics are numbers.
+TEST(FitAtlas, ALampThatSeesNothingGetsNoSlotAndDegeneratePlacementsStayFinite) {
+  test::glContext();
+  Scene scene = makeBoxOverPlaneScene();
+  Light far;
+  far.type = LightType::Point;
+  far.wsPosition = {100.0f, 3.0f, 100.0f};
+  far.range = 5.0f;
+  Light atEye = far;
+  atEye.wsPosition = scene.evaluate(0.0).camera.wsEye;
+  atEye.range = 20.0f;
+  Light up;
+  up.type = LightType::Spot;
+  up.wsPosition = {0.0f, 0.5f, 2.0f};
+  up.wsDirection = {0.0f, 1.0f, 0.0f};
+  up.outerHalfAngle = glm::radians(89.0f);
+  up.innerHalfAngle = glm::radians(80.0f);
+  up.range = 10.0f;
+  scene.lights = {far, atEye, up};
+  RayScene rays(scene);
+  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 128, 128, 256);
+  settings.lamps = *parseLampShadows("fit-atlas@1024");
+  Renderer renderer(scene, settings);
+  LampMetricsPass pass(renderer);
+  renderer.render(0.0);
+  const LampShadows& lamps = *renderer.lampShadows();
+  EXPECT_EQ(lamps.layout().firstSlot[0], -1);  // sees nothing: no slot
+  EXPECT_GE(lamps.layout().firstSlot[1], 0);
+  for (const LampView& v : lamps.views()) {
+    EXPECT_TRUE(finite(v.clipFromWorld));
+    EXPECT_TRUE(std::isfinite(v.texelPerDistance));
+  }
+  const LampSamples samples = pass.run();
+  rays.update(renderer.frame());
+  const std::vector<std::uint64_t> truth = rays.traceLampShadows(samples, lamps.lamps());
+  const LampFrameMetrics m = measureLamps(samples, truth, lamps.lamps(), lamps.layout(), lamps.views());
+  EXPECT_EQ(m.perLamp[0].receivers, 0);
+  EXPECT_GT(m.perLamp[1].receivers, 1000);
+  EXPECT_EQ(m.perLamp[1].served, m.perLamp[1].receivers);
+  EXPECT_TRUE(std::isfinite(m.total.mismatch()));
+  EXPECT_TRUE(std::isfinite(m.total.texelsPerPixelP50));
+  EXPECT_LT(m.perLamp[1].mismatch(), 0.05);
+}
+
+}  // namespace
+}  // namespace shadowfit
