@@ -61,14 +61,6 @@ constexpr double kStretchSeconds = 1.0;
 constexpr double kStretchMinFrames = 8.0, kStretchMaxFrames = 60.0;
 constexpr int kAnimationWidth = 960;
 
-// Folder names must survive any file system: '@' and '/' become '-'.
-std::string folderName(const std::string& name) {
-  std::string out = name;
-  for (char& c : out)
-    if (c == '/' || c == '@') c = '-';
-  return out;
-}
-
 constexpr int kMagnify = 4;
 
 // Writes the technique's figures; returns its marked frame and crop for the strip.

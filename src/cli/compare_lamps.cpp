@@ -25,13 +25,6 @@ namespace {
 // The sun's set in every entry: the lamps are what is measured, the sun's pass is the same for all.
 constexpr int kSunResolution = 1024;
 
-std::string folderName(const std::string& name) {
-  std::string out = name;
-  for (char& c : out)
-    if (c == '/' || c == '@') c = '-';
-  return out;
-}
-
 struct LampRun {
   LampTechniqueResult result;
   std::unique_ptr<Renderer> renderer;
@@ -127,6 +120,13 @@ void writeImages(const std::string& out, const LampCompareResults& results, cons
 }
 
 }  // namespace
+
+std::string folderName(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (c == '/' || c == '@') c = '-';
+  return out;
+}
 
 std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::string& text) {
   std::vector<LampTechnique> out;

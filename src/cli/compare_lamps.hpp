@@ -22,6 +22,9 @@ struct LampTechnique {
 // repeats an entry.
 std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::string& text);
 
+// A technique entry's image folder: '@' and '/' become '-', so that it survives any file system.
+std::string folderName(const std::string& name);
+
 // Runs the measurement and writes the results into `out` (its earlier run already cleared).
 int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out);
 

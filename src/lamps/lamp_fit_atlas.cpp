@@ -112,7 +112,6 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
   });
   layout.slots = std::move(slots);
   finishFaceSlots(layout, lamps.size());
-  layout.bestFit.assign(lamps.size(), -1);
   return layout;
 }
 

@@ -119,13 +119,11 @@ float lampScreenCoverage(const glm::vec3& c, float r, const glm::mat4& clipFromW
 LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> coverage, int resolution) {
   LampLayout layout;
   layout.side = resolution;
-  layout.firstSlot.assign(lamps.size(), -1);
   int layer = 0;
   for (std::size_t i = 0; i < lamps.size(); ++i) {
     const int faces = lampFaceCount(lamps[i]);
     if (coverage[i] > 0.0f) {
       ++layout.inView;
-      layout.firstSlot[i] = static_cast<int>(layout.slots.size());
       for (int f = 0; f < faces; ++f) layout.slots.push_back({static_cast<int>(i), f, layer + f, 0, 0, resolution});
     }
     layer += faces;
@@ -139,7 +137,6 @@ LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const flo
   LampLayout layout;
   layout.side = side;
   layout.layers = 1;
-  layout.firstSlot.assign(lamps.size(), -1);
   const int half = side / 2;
   std::array<std::vector<bool>, 4> taken;  // per quadrant, its cells in row order
   std::array<int, 4> grid{};
@@ -207,7 +204,6 @@ LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const flo
       ++layout.unshadowedInView;
       continue;
     }
-    layout.firstSlot[k] = static_cast<int>(layout.slots.size());
     layout.slots.insert(layout.slots.end(), slots[k].begin(), slots[k].end());
   }
   finishFaceSlots(layout, lamps.size());
@@ -221,7 +217,6 @@ LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light>
   LampLayout none;
   none.side = 1;
   none.layers = 1;
-  none.firstSlot.assign(lamps.size(), -1);
   for (const float c : coverage) none.inView += c > 0.0f ? 1 : 0;
   none.unshadowedInView = none.inView;
   finishFaceSlots(none, lamps.size());

@@ -61,8 +61,10 @@ struct LampLayout {
   int side = 0;    // every layer's side
   int layers = 0;  // per-light: one per face of every lamp (fixed memory); atlas: 1
   std::vector<LampSlot> slots;  // a lamp's faces consecutive, in face order
-  std::vector<int> firstSlot;   // per lamp: its first slot, -1 when it has none (unshadowed)
-  std::vector<std::array<int, 6>> faceSlots;  // per lamp and face: its slot, -1 none (finishFaceSlots)
+  // Both from the slots (finishFaceSlots): per lamp its first slot and per lamp and face its
+  // slot, -1 for none (unshadowed there).
+  std::vector<int> firstSlot;
+  std::vector<std::array<int, 6>> faceSlots;
   std::vector<int> bestFit;     // atlas, per lamp: the quadrant its coverage asked for
   int inView = 0;               // lamps whose range reaches the view
   int unshadowedInView = 0;     // of those, lamps left without a slot (the atlas ran out)

@@ -16,6 +16,16 @@ double percentile(std::vector<float>& values, double q) {
   return values[k];
 }
 
+// The counts of f added into sum (not the percentiles).
+void addCounts(LampMetrics& sum, const LampMetrics& f) {
+  sum.receivers += f.receivers;
+  sum.falseLit += f.falseLit;
+  sum.falseShadow += f.falseShadow;
+  sum.truthShadowed += f.truthShadowed;
+  sum.served += f.served;
+  sum.undersampled += f.undersampled;
+}
+
 // The world point where pixel (x, y)'s centre ray meets the plane through p with normal n.
 std::optional<glm::vec3> onPlane(const glm::mat4& worldFromClip, int x, int y, int width, int height, const glm::vec3& p,
                                  const glm::vec3& n) {
@@ -85,13 +95,7 @@ LampFrameMetrics measureLamps(const LampSamples& s, std::span<const std::uint64_
     all.insert(all.end(), density[k].begin(), density[k].end());
     l.texelsPerPixelP05 = percentile(density[k], 0.05);
     l.texelsPerPixelP50 = percentile(density[k], 0.5);
-    LampMetrics& t = m.total;
-    t.receivers += l.receivers;
-    t.falseLit += l.falseLit;
-    t.falseShadow += l.falseShadow;
-    t.truthShadowed += l.truthShadowed;
-    t.served += l.served;
-    t.undersampled += l.undersampled;
+    addCounts(m.total, l);
   }
   m.total.texelsPerPixelP05 = percentile(all, 0.05);
   m.total.texelsPerPixelP50 = percentile(all, 0.5);
@@ -101,12 +105,7 @@ LampFrameMetrics measureLamps(const LampSamples& s, std::span<const std::uint64_
 namespace {
 
 void addInto(LampMetrics& sum, const LampMetrics& f, double& p05, double& p50) {
-  sum.receivers += f.receivers;
-  sum.falseLit += f.falseLit;
-  sum.falseShadow += f.falseShadow;
-  sum.truthShadowed += f.truthShadowed;
-  sum.served += f.served;
-  sum.undersampled += f.undersampled;
+  addCounts(sum, f);
   p05 += f.texelsPerPixelP05 * static_cast<double>(f.served);
   p50 += f.texelsPerPixelP50 * static_cast<double>(f.served);
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,6 +15,16 @@
 
 namespace shadowfit {
 namespace {
+
+// Runs `worker` on every hardware thread, this one included, and waits for all (the tracers share
+// rows through an atomic counter inside their workers).
+void onEveryThread(const std::function<void()>& worker) {
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
 
 void onEmbreeError(void* /*user*/, RTCError code, const char* message) {
   log::warn(std::string("embree error ") + std::to_string(static_cast<int>(code)) + ": " + (message ? message : ""));
@@ -214,11 +225,7 @@ std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Lig
       }
     }
   };
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  onEveryThread(worker);
   return truth;
 }
 
@@ -256,11 +263,7 @@ std::vector<std::uint64_t> RayScene::traceLampShadows(const LampSamples& samples
         }
       }
   };
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  onEveryThread(worker);
   return lit;
 }
 

@@ -1,41 +1,20 @@
 #include "render/lamp_metrics_pass.hpp"
 
 #include "gl/gl_debug.hpp"
+#include "render/metrics_targets.hpp"
 
 #include <stdexcept>
 
 namespace shadowfit {
-namespace {
-
-gl::Texture makeTarget(GLenum format, int width, int height) {
-  gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(texture.id(), 1, format, width, height);
-  return texture;
-}
-
-// Reads a 4-channel target (T float or unsigned) bottom-up, returns top-down rows.
-template <typename T>
-std::vector<glm::vec<4, T>> readTopDown(GLuint texture, GLenum format, GLenum type, int width, int height) {
-  const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  std::vector<glm::vec<4, T>> bottomUp(count), out(count);
-  glGetTextureImage(texture, 0, format, type, static_cast<GLsizei>(count * sizeof(glm::vec<4, T>)), bottomUp.data());
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] =
-          bottomUp[static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
-  return out;
-}
-
-}  // namespace
 
 LampMetricsPass::LampMetricsPass(const Renderer& renderer) : renderer_(renderer) {
   if (!renderer.lampShadows()) throw std::invalid_argument("the lamp metrics pass needs a scene with lamps");
   programs_ = renderer.buildMeshPrograms("lamp_metrics.frag", "");
   const int w = renderer.settings().width, h = renderer.settings().height;
-  position_ = makeTarget(GL_RGBA32F, w, h);
-  normal_ = makeTarget(GL_RGBA32F, w, h);
-  lamps_ = makeTarget(GL_RGBA32UI, w, h);
-  depth_ = makeTarget(GL_DEPTH_COMPONENT32F, w, h);
+  position_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  normal_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  lamps_ = makeMetricsTarget(GL_RGBA32UI, w, h);
+  depth_ = makeMetricsTarget(GL_DEPTH_COMPONENT32F, w, h);
   framebuffer_ = gl::createFramebuffer();
   const GLuint fb = framebuffer_.id();
   glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, position_.id(), 0);

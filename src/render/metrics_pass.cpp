@@ -1,4 +1,5 @@
 #include "render/metrics_pass.hpp"
+#include "render/metrics_targets.hpp"
 #include "render/testbed_shaders.hpp"
 
 #include "gl/gl_debug.hpp"
@@ -8,27 +9,6 @@
 
 namespace shadowfit {
 namespace {
-
-gl::Texture makeTarget(GLenum format, int width, int height) {
-  gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(texture.id(), 1, format, width, height);
-  return texture;
-}
-
-// Reads an RGBA32F target and flips it to top-down rows, keeping Vec's leading channels.
-template <typename Vec>
-std::vector<Vec> readTopDown(GLuint texture, int width, int height) {
-  const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  std::vector<glm::vec4> bottomUp(count);
-  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(count * sizeof(glm::vec4)), bottomUp.data());
-  std::vector<Vec> out(count);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const glm::vec4& v = bottomUp[static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)];
-      out[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] = Vec(v);
-    }
-  return out;
-}
 
 GLint textureLevelInt(GLuint texture, GLenum what) {
   GLint value = 0;
@@ -60,12 +40,12 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   current_ = renderer.buildMeshPrograms("metrics.frag", previousPose + "#define LIGHT_CLIP_VARYING 1\n");
   previous_ = renderer.buildMeshPrograms("metrics_previous.frag", previousPose);
   const int w = renderer.settings().width, h = renderer.settings().height;
-  position_ = makeTarget(GL_RGBA32F, w, h);
-  normal_ = makeTarget(GL_RGBA32F, w, h);
-  shadow_ = makeTarget(GL_RGBA32F, w, h);
-  previousPosition_ = makeTarget(GL_RGBA32F, w, h);
-  previousShadow_ = makeTarget(GL_RGBA32F, w, h);
-  depth_ = makeTarget(GL_DEPTH_COMPONENT32F, w, h);
+  position_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  normal_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  shadow_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  previousPosition_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  previousShadow_ = makeMetricsTarget(GL_RGBA32F, w, h);
+  depth_ = makeMetricsTarget(GL_DEPTH_COMPONENT32F, w, h);
   framebuffer_ = gl::createFramebuffer();
   const GLuint fb = framebuffer_.id();
   glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, position_.id(), 0);
@@ -109,11 +89,11 @@ PixelSamples MetricsPass::run(bool temporal) {
   samples.width = w;
   samples.height = h;
   samples.clipFromWorld = renderer_.camera().clipFromWorld;
-  samples.position = readTopDown<glm::vec4>(position_.id(), w, h);
-  samples.normal = readTopDown<glm::vec4>(normal_.id(), w, h);
-  samples.shadow = readTopDown<glm::vec4>(shadow_.id(), w, h);
-  if (temporal) samples.previousPosition = readTopDown<glm::vec4>(previousPosition_.id(), w, h);
-  if (hasPrevious_) samples.previousShadow = readTopDown<glm::vec4>(previousShadow_.id(), w, h);
+  samples.position = readTopDown<float>(position_.id(), GL_RGBA, GL_FLOAT, w, h);
+  samples.normal = readTopDown<float>(normal_.id(), GL_RGBA, GL_FLOAT, w, h);
+  samples.shadow = readTopDown<float>(shadow_.id(), GL_RGBA, GL_FLOAT, w, h);
+  if (temporal) samples.previousPosition = readTopDown<float>(previousPosition_.id(), GL_RGBA, GL_FLOAT, w, h);
+  if (hasPrevious_) samples.previousShadow = readTopDown<float>(previousShadow_.id(), GL_RGBA, GL_FLOAT, w, h);
   if (temporal) keepThisFrame();
   return samples;
 }
