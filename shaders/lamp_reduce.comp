@@ -8,36 +8,16 @@
 layout(local_size_x = 16, local_size_y = 16) in;
 
 #include "common/lamps.glsl"
+#define LAMP_FACES_ACCESS  // written here
+#include "common/lamp_faces.glsl"
 
 layout(binding = 11) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, read by texelFetch
 layout(location = 0) uniform mat4 worldFromClip;          // the camera's inverse
 layout(location = 1) uniform ivec2 imageSize_;
 layout(location = 2) uniform vec3 wsEye;
-// The faces' whole views, unpadded (lamp k, face f at 6 k + f): depth 0..1 over the reach.
-layout(std430, binding = 22) readonly buffer LampFaceViews { mat4 lampFaceViews[]; };
-
-#define LAMP_DEMAND_BINS 24  // log2(side) from 4 to 16 in half octaves; mirrors kDemandBins
-struct LampFaceBounds {
-  uint minBits[2];
-  uint maxBits[2];
-  uint count;
-  uint demanded;  // pixels with a demand (their neighbours on the same surface)
-  uint unused[2];
-  uint demand[LAMP_DEMAND_BINS];
-};
-layout(std430, binding = 23) buffer LampFaceBoundsBuffer { LampFaceBounds faceBounds[]; };
-
 shared uint tileMin[3], tileMax[3];
 shared uint tileLamps[64];
 shared uint tileLampCount;
-
-uint orderedBits(float v) {
-  uint bits = floatBitsToUint(v);
-  return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);
-}
-float fromOrderedBits(uint bits) {
-  return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
-}
 
 // The world position at pixel p, or w = 0 for sky and outside the image.
 vec4 worldAt(ivec2 p) {

@@ -9,7 +9,8 @@
 // written through gl_Layer from the vertex stage. With CULLED_CASTERS a static draw's instances
 // are those the cull pass (cull_casters.comp) listed for this layer: gl_InstanceID indexes the
 // list from visibleBase. Out: world position, normal, albedo and texture coordinate, and the clip
-// position: the camera's, or with SHADOW_CASTER the light's fitted one in the layer drawn. With
+// position: the camera's, with SHADOW_CASTER the light's fitted one in the layer drawn, or with
+// LAMP_CASTER a lamp slot's in the lamps' map (common/lamp_caster.glsl). With
 // PREVIOUS_POSE (the metrics pass) also where the vertex was in the previous frame.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -41,13 +42,17 @@ out vec4 baseLightClip;
 out vec3 previousWsPosition;
 out vec3 previousWsNormal;
 #endif
+#ifdef LAMP_CASTER
+// The lamps' slots: the slot drawn is a buffer record.
+#include "common/lamp_caster.glsl"
+#endif
 #ifdef SHADOW_CASTER
 // Shadow passes: the shadowfit light buffer's scene fit and the crop T of the layer being drawn
 // (thesis §3.1).
 out float fittedLightDepth;  // exact cropped linear depth, for LightDepth::Linear
 layout(location = 21) uniform int casterLayer;       // one layer per draw
 layout(location = 22) uniform int casterLayerCount;  // SHADOW_CASTER_LAYERED: every layer in one draw
-#else
+#elif !defined(LAMP_CASTER)
 layout(location = 0) uniform mat4 clipFromWorld;  // the camera's
 #endif
 
@@ -99,6 +104,8 @@ void main() {
 #endif
 #ifdef SHADOW_CASTER
   gl_Position = shadowfitCasterClip(wsPosition.xyz, layer, fittedLightDepth);
+#elif defined(LAMP_CASTER)
+  gl_Position = lampCasterPosition(lampCasterClip(wsPosition.xyz));
 #else
   gl_Position = clipFromWorld * wsPosition;
 #endif

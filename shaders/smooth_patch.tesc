@@ -34,7 +34,12 @@ flat in int vertexLayer[];
 patch out int patchLayer;
 #endif
 #else
+#ifdef LAMP_CASTER
+#define LAMP_CASTER_CULL_ONLY 1  // the slot's view; the evaluation stage places it in the map
+#include "common/lamp_caster.glsl"
+#else
 layout(location = 0) uniform mat4 clipFromWorld;
+#endif
 layout(location = 26) uniform float tessPixelPerDepth;  // a camera pixel's world size at view depth 1
 patch out float surfaceLift;
 #endif
@@ -57,6 +62,8 @@ vec4 targetClip(vec3 wsPosition) {
 #ifdef SHADOW_CASTER
   float unused;
   return shadowfitCasterClip(wsPosition, layer(), unused);
+#elif defined(LAMP_CASTER)
+  return lampCasterClip(wsPosition);
 #else
   return clipFromWorld * vec4(wsPosition, 1.0);
 #endif

@@ -32,7 +32,11 @@ layout(location = 21) uniform int casterLayer;
 patch in int patchLayer;
 #endif
 #else
+#ifdef LAMP_CASTER
+#include "common/lamp_caster.glsl"
+#else
 layout(location = 0) uniform mat4 clipFromWorld;
+#endif
 patch in float surfaceLift;  // smooth_patch.tesc: the chords' distance bound, world units
 #endif
 
@@ -125,6 +129,8 @@ void main() {
   int layer = casterLayer;
 #endif
   gl_Position = shadowfitCasterClip(wsPosition, layer, fittedLightDepth);
+#elif defined(LAMP_CASTER)
+  gl_Position = lampCasterPosition(lampCasterClip(wsPosition));
 #else
   gl_Position = clipFromWorld * vec4(wsPosition, 1.0);
 #endif

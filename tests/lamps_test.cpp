@@ -165,8 +165,8 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_FALSE(both->cullByReach);
   EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
   EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
-  EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);  // its crops move: uncached unless asked
-  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+cache")), "fit-atlas@2048+cache");
+  EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);
+  EXPECT_FALSE(parseLampShadows("fit-atlas@2048+cache"));  // its slots live on the GPU: nothing to key a cache by
   for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
 
@@ -454,6 +454,57 @@ TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
 
 namespace shadowfit {
 namespace {
+
+// fit-atlas's slots come from the GPU (lamp_allocate.comp), nothing read back on the frame's
+// path; they are the CPU rule's (fitAtlasLayout) for the same figures, slot by slot, with room to
+// spare and with too little (every face gives up resolution, none is dropped), and so are their
+// views (the crop T of each face's whole view).
+TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
+  test::glContext();
+  BuiltinSceneOptions options;
+  options.lamps = 16;
+  const Scene scene = makeDefaultScene(options);
+  std::size_t roomySlots = 0;
+  for (const char* rule : {"fit-atlas@4096", "fit-atlas@256"}) {
+    SCOPED_TRACE(rule);
+    RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
+    settings.lamps = *parseLampShadows(rule);
+    Renderer renderer(scene, settings);
+    renderer.render(3.0);
+    const LampShadows& lamps = *renderer.lampShadows();
+    const LampLayout& gpu = lamps.layout();
+    const LampLayout cpu = fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side());
+    expectSoundLayout(gpu, lamps.lamps(), false);
+    ASSERT_EQ(gpu.slots.size(), cpu.slots.size());
+    ASSERT_EQ(lamps.views().size(), gpu.slots.size());
+    EXPECT_GT(gpu.slots.size(), 10u);
+    EXPECT_EQ(gpu.inView, cpu.inView);
+    long long area = 0;
+    for (std::size_t i = 0; i < gpu.slots.size(); ++i) {
+      const LampSlot &g = gpu.slots[i], &c = cpu.slots[i];
+      SCOPED_TRACE("slot " + std::to_string(i));
+      EXPECT_EQ(g.lamp, c.lamp);
+      EXPECT_EQ(g.face, c.face);
+      EXPECT_EQ(g.size, c.size);
+      EXPECT_EQ(g.x, c.x);
+      EXPECT_EQ(g.y, c.y);
+      for (int a = 0; a < 4; ++a) EXPECT_NEAR(g.crop[a], c.crop[a], 1e-6f);
+      const LampView view = lampSlotView(lamps.lamps()[static_cast<std::size_t>(c.lamp)], c, lamps.reach()[static_cast<std::size_t>(c.lamp)]);
+      float scale = 0.0f, worst = 0.0f;
+      for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) {
+          scale = std::max(scale, std::abs(view.clipFromWorld[col][row]));
+          worst = std::max(worst, std::abs(view.clipFromWorld[col][row] - lamps.views()[i].clipFromWorld[col][row]));
+        }
+      EXPECT_LT(worst, 1e-5f * scale);
+      EXPECT_NEAR(lamps.views()[i].texelPerDistance, view.texelPerDistance, 1e-6f * view.texelPerDistance);
+      area += static_cast<long long>(g.size) * g.size;
+    }
+    EXPECT_LE(area, static_cast<long long>(lamps.side()) * lamps.side());
+    if (lamps.side() == 4096) roomySlots = gpu.slots.size();
+    else EXPECT_EQ(gpu.slots.size(), roomySlots);  // too small: all smaller, none dropped
+  }
+}
 
 bool finite(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c)

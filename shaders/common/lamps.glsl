@@ -1,24 +1,20 @@
 // The lamps (Scene::lights' spot and point lights, src/lamps/): how each lights a surface point,
 // and its shadow test in the slot its view holds (per-light maps or the shared atlas). Written by
-// src/lamps/lamp_shadows.cpp (LampGpu, LampSlotGpu mirror these structs, std430).
+// src/lamps/lamp_shadows.cpp (LampGpu mirrors Lamp, std430).
+#include "common/lamp_slots.glsl"
+
 struct Lamp {
   vec4 positionReach;  // xyz world position, w the reach (its range, or the scene's extent for range 0)
   vec4 directionKind;  // xyz the spot's direction, w 1 spot, 2 point
   vec4 radiance;       // rgb colour times intensity
-  vec4 cosines;        // x cos(inner half-angle), y cos(outer half-angle)
-  ivec4 faceSlotsA;    // the slot of faces 0..3 (a spot: x), -1 for none (unshadowed there)
+  vec4 cosines;        // x cos(inner half-angle), y cos(outer half-angle), z tan of a face's half-angle
+  ivec4 faceSlotsA;    // the slot record of faces 0..3 (a spot: x), -1 for none (unshadowed there)
   ivec4 faceSlotsB;    // faces 4 and 5
-};
-struct LampSlotView {
-  mat4 clipFromWorld;  // depth 0..1
-  vec4 rect;           // texture coordinates of the slot: xy its lower corner, zw its size
-  vec4 params;         // x the layer, y a texel's world size at view depth 1, z the slot's side in texels
 };
 layout(std430, binding = 20) readonly buffer Lamps {
   ivec4 lampCount;  // x
   Lamp lamps[];
 };
-layout(std430, binding = 21) readonly buffer LampSlotViews { LampSlotView lampSlots[]; };
 layout(binding = 9) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison: 2x2 PCF
 
 struct LampSample {
@@ -59,6 +55,7 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   int slot = face < 4 ? lamps[k].faceSlotsA[face] : lamps[k].faceSlotsB[face - 4];
   if (slot < 0) return 1.0;
   LampSlotView view = lampSlots[slot];
+  if (view.params.z <= 0.0) return 1.0;  // fit-atlas gave the face no slot: it saw no kept pixel
   float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
   vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
   vec4 clip = view.clipFromWorld * vec4(q, 1.0);

@@ -27,13 +27,13 @@ int compact(unsigned v) {
 
 float demandBinSide(int bin) { return std::exp2(4.0f + 0.5f * static_cast<float>(bin + 1)); }
 
-float LampFaceDemand::sideFor(double share) const {
+float LampFaceDemand::sideFor(int percent) const {
   if (demanded <= 0) return 0.0f;
-  const double wanted = share * static_cast<double>(demanded);
+  const long long wanted = (static_cast<long long>(demanded) * percent + 99) / 100;
   long long seen = 0;
   for (int b = 0; b < kLampDemandBins; ++b) {
     seen += demand[static_cast<std::size_t>(b)];
-    if (static_cast<double>(seen) >= wanted) return demandBinSide(b);
+    if (seen >= wanted) return demandBinSide(b);
   }
   return demandBinSide(kLampDemandBins - 1);
 }
@@ -53,7 +53,7 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
       const glm::vec2 extent = glm::max(d.hi - d.lo, glm::vec2(0.0f));
       const glm::vec2 pad = glm::vec2(0.02f * std::max(extent.x, extent.y) + 1e-3f);
       const glm::vec2 lo = glm::max(d.lo - pad, glm::vec2(-1.0f)), hi = glm::min(d.hi + pad, glm::vec2(1.0f));
-      const float wanted = d.sideFor(kFitAtlasDemandShare) * 0.5f * std::max(hi.x - lo.x, hi.y - lo.y);
+      const float wanted = d.sideFor(kFitAtlasDemandPercent) * 0.5f * std::max(hi.x - lo.x, hi.y - lo.y);
       const int size = std::clamp(nextPowerOfTwo(wanted), kFitAtlasMinSlot, std::max(side / 2, kFitAtlasMinSlot));
       slots.push_back({static_cast<int>(k), f, 0, 0, 0, size, glm::vec4(lo, hi)});
       pixels.push_back(d.count);
@@ -106,6 +106,13 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
     ++placed;
   }
   slots.resize(placed);
+  for (LampSlot& s : slots) {
+    // The crop's sides on the face's edge, widened by the seam.
+    const glm::vec2 lo(s.crop.x, s.crop.y), hi(s.crop.z, s.crop.w);
+    const glm::vec2 seam = kLampSeamTexels * (hi - lo) / static_cast<float>(s.size);
+    s.crop = glm::vec4(lo - glm::mix(glm::vec2(0.0f), seam, glm::lessThanEqual(lo, glm::vec2(-1.0f))),
+                       hi + glm::mix(glm::vec2(0.0f), seam, glm::greaterThanEqual(hi, glm::vec2(1.0f))));
+  }
   // Lamp order, faces in order within each (the slot index per face is what lookups use).
   std::stable_sort(slots.begin(), slots.end(), [](const LampSlot& a, const LampSlot& b) {
     return a.lamp != b.lamp ? a.lamp < b.lamp : a.face < b.face;

@@ -21,21 +21,24 @@ struct LampFaceDemand {
   int count = 0;                  // kept pixels
   int demanded = 0;               // of them, those whose neighbours gave a footprint
   std::array<int, kLampDemandBins> demand{};
-  // The whole face's side that gives `share` of the demanded pixels a texel or more (the upper
-  // edge of the bin where that share is reached); 0 without demanded pixels.
-  float sideFor(double share) const;
+  // The whole face's side that gives `percent` of the demanded pixels (rounded up) a texel or
+  // more (the upper edge of the bin where that share is reached); 0 without demanded pixels.
+  // Integer counts, so that shaders/lamp_allocate.comp decides alike.
+  float sideFor(int percent) const;
 };
 
 // The share of a face's demanded pixels whose demand the slot meets (before the atlas runs out).
-inline constexpr double kFitAtlasDemandShare = 0.95;
+inline constexpr int kFitAtlasDemandPercent = 95;
 inline constexpr int kFitAtlasMinSlot = 16;
 // `faces`: 6 per lamp (a spot's face 0). A face's slot: its box padded by 2% (and at least a
-// thousandth of the face), its side the next power of two of sideFor(share) x the box's larger
-// extent / 2, in kFitAtlasMinSlot..side/2. When the slots' area passes the atlas', every slot
+// thousandth of the face), clamped to the face, its side the next power of two of
+// sideFor(kFitAtlasDemandPercent) x the box's larger extent / 2, in kFitAtlasMinSlot..side/2. When the slots' area passes the atlas', every slot
 // larger than the minimum halves, round by round, so all give up resolution in proportion and
 // none is dropped while room is left; when room is left over, every slot doubles while all fit,
 // then the faces with the most kept pixels double one at a time. Packed largest first along a
-// Z-order curve (power-of-two squares in decreasing size never overlap there).
+// Z-order curve (power-of-two squares in decreasing size never overlap there). Last, a crop's side
+// on the face's edge widens by kLampSeamTexels of its slot (a cube's lookups near the edge find
+// their footprint). shaders/lamp_allocate.comp is this rule on the GPU, step for step.
 LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side);
 
 }  // namespace shadowfit

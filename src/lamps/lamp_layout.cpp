@@ -82,6 +82,8 @@ std::string lampShadowProblem(const LampShadowSettings& s) {
   if (!powerOfTwo(s.resolution) || s.resolution < 64 || s.resolution > 16384)
     return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
            " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
+  if (s.rule == LampShadowRule::FitAtlas && s.cache)
+    return "fit-atlas keeps no cache (+cache): its slots are laid out on the GPU, every frame anew";
   return {};
 }
 
@@ -241,6 +243,8 @@ std::pair<glm::mat4, float> faceEye(const Light& lamp, int face) {
 float nearOf(float reach) { return std::max(reach * kLampNearOverReach, 1e-4f); }
 
 }  // namespace
+
+float lampFaceTanHalf(const Light& lamp) { return faceEye(lamp, 0).second; }
 
 glm::mat4 lampFaceView(const Light& lamp, int face, float reach) {
   const auto [eye, tanHalf] = faceEye(lamp, face);

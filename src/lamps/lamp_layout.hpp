@@ -112,6 +112,8 @@ struct LampView {
   float texelPerDistance = 0.0f;  // a texel's world size at view depth 1 (2 tan(fov / 2) / size)
 };
 LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach);
+// tan of a face's half-angle: 1 for a cube face, the spot's outer half-angle (capped at 85 degrees).
+float lampFaceTanHalf(const Light& lamp);
 // A face's whole view, unpadded (what fit-atlas's reduction measures in and its crops cut):
 // the spot's outer cone or the 90-degree cube face, depth 0..1 from near to the reach.
 glm::mat4 lampFaceView(const Light& lamp, int face, float reach);

@@ -7,12 +7,12 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLuint kFaceViewsBinding = 22;   // shaders/lamp_reduce.comp
-constexpr GLuint kFaceBoundsBinding = 23;  // shaders/lamp_reduce.comp
+constexpr GLuint kFaceViewsBinding = 22;   // shaders/common/lamp_faces.glsl
+constexpr GLuint kFaceBoundsBinding = 23;  // shaders/common/lamp_faces.glsl
 constexpr GLuint kDepthUnit = 11;          // shaders/lamp_reduce.comp
 constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2;
 
-// Mirrors LampFaceBounds of shaders/lamp_reduce.comp (std430).
+// Mirrors LampFaceBounds of shaders/common/lamp_faces.glsl (std430).
 struct FaceBoundsGpu {
   std::uint32_t minBits[2];
   std::uint32_t maxBits[2];
@@ -39,11 +39,10 @@ LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampC
   bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);
 }
 
-std::vector<LampFaceDemand> LampReduction::run(GLuint depth, int width, int height, const glm::mat4& worldFromClip,
-                                               const glm::vec3& wsEye, std::span<const glm::mat4> faceViews) {
+void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,
+                        std::span<const glm::mat4> faceViews) {
   const std::size_t faces = 6 * lamps_;
-  std::vector<LampFaceDemand> out(faces);
-  if (faces == 0) return out;
+  if (faces == 0) return;
   glNamedBufferSubData(views_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), faceViews.data());
   FaceBoundsGpu empty{};
   empty.minBits[0] = empty.minBits[1] = 0xFFFFFFFFu;
@@ -59,6 +58,13 @@ std::vector<LampFaceDemand> LampReduction::run(GLuint depth, int width, int heig
   glBindSampler(kDepthUnit, 0);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   glDispatchCompute(static_cast<GLuint>((width + 15) / 16), static_cast<GLuint>((height + 15) / 16), 1);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // lamp_allocate.comp reads the figures next
+}
+
+std::vector<LampFaceDemand> LampReduction::read() const {
+  const std::size_t faces = 6 * lamps_;
+  std::vector<LampFaceDemand> out(faces);
+  if (faces == 0) return out;
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   std::vector<FaceBoundsGpu> read(faces);
   glGetNamedBufferSubData(bounds_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), read.data());

@@ -1,7 +1,7 @@
 // fit-atlas's one reduction on the GPU (shaders/lamp_reduce.comp): one dispatch over the camera
 // depth gives, for every lamp and cube face, the box, the count and the demand histogram that
-// lamp_fit_atlas.hpp turns into slots. This first version reads the figures back (a stall, as the
-// thesis' CPU path of Table 4-1) so that the layout is made on the CPU.
+// lamp_allocation.hpp turns into slots on the GPU. Nothing is read back on the frame's path;
+// read() is for the tests and the metrics, after the frame.
 #pragma once
 
 #include "gl/gl_handles.hpp"
@@ -19,9 +19,11 @@ class LampReduction {
   LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount);
   // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
   // where common/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
-  // lampFaceView). Returns 6 records per lamp.
-  std::vector<LampFaceDemand> run(GLuint depth, int width, int height, const glm::mat4& worldFromClip,
-                                  const glm::vec3& wsEye, std::span<const glm::mat4> faceViews);
+  // lampFaceView). Leaves the views and the figures bound where common/lamp_faces.glsl reads them.
+  void run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,
+           std::span<const glm::mat4> faceViews);
+  // The last run's figures, 6 records per lamp (a read-back: a stall).
+  std::vector<LampFaceDemand> read() const;
 
  private:
   gl::Program program_;

@@ -1,28 +1,13 @@
 #include "lamps/lamp_shadows.hpp"
 
 #include "gl/gl_debug.hpp"
+#include "lamps/lamp_slot_gpu.hpp"
 
 #include <array>
 #include <cmath>
 
 namespace shadowfit {
 namespace {
-
-// Mirror Lamp and LampSlotView of shaders/common/lamps.glsl (std430).
-struct LampGpu {
-  glm::vec4 positionReach;
-  glm::vec4 directionKind;
-  glm::vec4 radiance;
-  glm::vec4 cosines;
-  glm::ivec4 faceSlotsA, faceSlotsB;  // faces 0..3 and 4..5
-};
-static_assert(sizeof(LampGpu) == 96);
-struct LampSlotGpu {
-  glm::mat4 clipFromWorld;
-  glm::vec4 rect;
-  glm::vec4 params;
-};
-static_assert(sizeof(LampSlotGpu) == 96);
 
 // The slope-scaled offset of every caster draw (factor, units), with the receiver's normal offset
 // of lampVisibility in shaders/common/lamps.glsl.
@@ -48,7 +33,10 @@ long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSetting
 
 LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings, const gl::ShaderLibrary& shaders)
     : lamps_(std::move(lamps)), settings_(settings) {
-  if (settings.rule == LampShadowRule::FitAtlas) reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size());
+  if (settings.rule == LampShadowRule::FitAtlas) {
+    reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size());
+    allocation_ = std::make_unique<LampAllocation>(shaders);
+  }
   if (settings.rule != LampShadowRule::None) {
     side_ = settings.resolution;
     layers_ = layersFor(lamps_, settings);
@@ -71,7 +59,7 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
   glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
   gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp shadows");
-  const std::size_t maxSlots = static_cast<std::size_t>(std::max(faceCount(lamps_), 1));  // every face of every lamp
+  const std::size_t maxSlots = std::max<std::size_t>(6 * lamps_.size(), 1);  // fit-atlas: a record per lamp and face
   lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);
   slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
@@ -81,12 +69,15 @@ void LampShadows::uploadLamps() {
   std::vector<LampGpu> lamps;
   for (std::size_t k = 0; k < lamps_.size(); ++k) {
     const Light& l = lamps_[k];
-    const std::array<int, 6> none = {-1, -1, -1, -1, -1, -1};
-    const std::array<int, 6>& f = k < layout_.faceSlots.size() ? layout_.faceSlots[k] : none;
+    std::array<int, 6> f = {-1, -1, -1, -1, -1, -1};
+    if (reduction_)
+      for (int face = 0; face < lampFaceCount(l); ++face) f[static_cast<std::size_t>(face)] = static_cast<int>(6 * k) + face;  // lamp_allocate.comp's records
+    else if (k < layout_.faceSlots.size())
+      f = layout_.faceSlots[k];
     lamps.push_back({glm::vec4(l.wsPosition, reach_[k]),
                      glm::vec4(glm::normalize(l.wsDirection), l.type == LightType::Spot ? 1.0f : 2.0f),
                      glm::vec4(l.color * l.intensity, 0.0f),
-                     glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), 0.0f, 0.0f),
+                     glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), lampFaceTanHalf(l), 0.0f),
                      glm::ivec4(f[0], f[1], f[2], f[3]), glm::ivec4(f[4], f[5], -1, -1)});
   }
   const glm::ivec4 count(static_cast<int>(lamps.size()), 0, 0, 0);
@@ -103,18 +94,19 @@ void LampShadows::update(const LampFrame& frame) {
     coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), frame.clipFromWorld));
   }
   if (reduction_) {
-    // fit-atlas: the one reduction over the camera depth, then the slots from its figures.
-    layout_ = LampLayout{};
+    // fit-atlas: the one reduction over the camera depth, then the slots from its figures, both on
+    // the GPU; the CPU learns the layout only when asked (readBack).
     uploadLamps();
     bind();
     std::vector<glm::mat4> faceViews;
     for (std::size_t k = 0; k < lamps_.size(); ++k)
       for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
-    demands_ = reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews);
-    layout_ = fitAtlasLayout(lamps_, demands_, side_);
-  } else {
-    layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
+    reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews);
+    allocation_->run(side_);
+    readBack_ = false;
+    return;
   }
+  layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
   views_.clear();
   std::vector<LampSlotGpu> slots;
   for (const LampSlot& slot : layout_.slots) {
@@ -124,10 +116,37 @@ void LampShadows::update(const LampFrame& frame) {
     slots.push_back({views_.back().clipFromWorld,
                      glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, static_cast<float>(slot.size) / s,
                                static_cast<float>(slot.size) / s),
-                     glm::vec4(static_cast<float>(slot.layer), views_.back().texelPerDistance, static_cast<float>(slot.size), 0.0f)});
+                     glm::vec4(static_cast<float>(slot.layer), views_.back().texelPerDistance, static_cast<float>(slot.size), 0.0f),
+                     slot.crop});
   }
   uploadLamps();
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
+}
+
+void LampShadows::readBack() const {
+  if (!reduction_ || readBack_) return;
+  demands_ = reduction_->read();
+  std::vector<int> counts;
+  for (const LampFaceDemand& d : demands_) counts.push_back(d.count);
+  LampAllocation::Read read = LampAllocation::readLayout(slotBuffer_.id(), lamps_, counts, side_);
+  layout_ = std::move(read.layout);
+  views_ = std::move(read.views);
+  readBack_ = true;
+}
+
+const LampLayout& LampShadows::layout() const {
+  readBack();
+  return layout_;
+}
+
+const std::vector<LampView>& LampShadows::views() const {
+  readBack();
+  return views_;
+}
+
+const std::vector<LampFaceDemand>& LampShadows::demands() const {
+  readBack();
+  return demands_;
 }
 
 void LampShadows::restoreCacheState(const CacheState& state) {
@@ -151,12 +170,36 @@ void LampShadows::copyRect(GLuint from, GLuint to, const LampSlot& slot) const {
 
 void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());  // the casters' records
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glEnable(GL_SCISSOR_TEST);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
+  // One viewport, the layer: common/lamp_caster.glsl places each slot in it and clips at its edges.
+  glViewport(0, 0, side_, side_);
+  for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
+  const float far = 1.0f;
+  if (reduction_) {
+    // fit-atlas: the slots live on the GPU; every face of every lamp is drawn into its record,
+    // which throws every vertex away when the face got no slot.
+    glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
+    glClearBufferfv(GL_DEPTH, 0, &far);
+    for (std::size_t k = 0; k < lamps_.size(); ++k)
+      for (int f = 0; f < lampFaceCount(lamps_[k]); ++f) {
+        const int record = static_cast<int>(6 * k) + f;
+        drawStatic(static_cast<int>(k), record);
+        drawMoving(static_cast<int>(k), record);
+      }
+  } else {
+    renderPeerSlots(drawStatic, drawMoving);
+  }
+  for (GLenum d = 0; d < 4; ++d) glDisable(GL_CLIP_DISTANCE0 + d);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void LampShadows::renderPeerSlots(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
+  glEnable(GL_SCISSOR_TEST);  // holds each slot's clear
   const float far = 1.0f;
   int attached = -1;
   std::vector<CachedSlot> filled;
@@ -167,22 +210,20 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
       glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, slot.layer);
       attached = slot.layer;
     }
-    glViewport(slot.x, slot.y, slot.size, slot.size);
     glScissor(slot.x, slot.y, slot.size, slot.size);
     ++slotsFilled_;
     if (cache_ && cached(slot, clipFromWorld)) {
       ++cacheHits_;
       copyRect(cache_.id(), depth_.id(), slot);
     } else {
-      glClearBufferfv(GL_DEPTH, 0, &far);  // only the slot: the scissor holds the clear
-      drawStatic(slot.lamp, clipFromWorld);
+      glClearBufferfv(GL_DEPTH, 0, &far);
+      drawStatic(slot.lamp, static_cast<int>(s));
       if (cache_) copyRect(depth_.id(), cache_.id(), slot);
     }
-    drawMoving(slot.lamp, clipFromWorld);
+    drawMoving(slot.lamp, static_cast<int>(s));
     if (cache_) filled.push_back({slot, clipFromWorld});
   }
   cachedSlots_ = std::move(filled);
-  glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_SCISSOR_TEST);
 }
 

@@ -1,11 +1,13 @@
 // The lamps' shadows on the GPU: each frame the slot layout (the peers' per-light maps or Godot's
-// quadrant atlas from the lamps and the camera alone, nothing read back; fit-atlas from its one
-// reduction over the camera depth, read back), the lamp and slot buffers that
+// quadrant atlas from the lamps and the camera alone, on the CPU; fit-atlas from its one
+// reduction over the camera depth, on the GPU), the lamp and slot buffers that
 // shaders/common/lamps.glsl reads, and one depth texture array the caster draws fill slot by slot.
+// Nothing is read back on the frame's path.
 #pragma once
 
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
+#include "lamps/lamp_allocation.hpp"
 #include "lamps/lamp_layout.hpp"
 #include "lamps/lamp_reduction.hpp"
 
@@ -36,26 +38,31 @@ class LampShadows {
     int width = 0, height = 0;
   };
   // This frame's coverage, layout and views; uploads both buffers. fit-atlas: the reduction's
-  // dispatch and its read-back first.
+  // dispatch, then the allocation's, which writes the slot buffer.
   void update(const LampFrame& frame);
-  // Fills every slot: `drawStatic(lamp, clipFromWorld)` then `drawMoving(lamp, clipFromWorld)` with the slot's
-  // framebuffer, viewport and scissor bound, depth test on and a slope-scaled polygon offset.
-  // Cached (settings.cache): a slot that holds the view it held last frame at the same place
-  // starts from a copy of its static depth instead and draws only the moving casters; a slot that
-  // does not is cleared, drawn static, copied to the cache, then drawn moving.
-  using DrawCasters = std::function<void(int lamp, const glm::mat4& clipFromWorld)>;
+  // Fills every slot: `drawStatic(lamp, record)` then `drawMoving(lamp, record)`, `record` the
+  // slot buffer's record the caster programs (LAMP_CASTER, common/lamp_caster.glsl) place and clip
+  // the slot by, with the slot's layer attached, the viewport on the whole layer, clip distances
+  // 0..3, depth test on and a slope-scaled polygon offset. fit-atlas draws every face of every
+  // lamp into its record (a face without a slot clips all). Cached peers (settings.cache): a slot
+  // that holds the view it held last frame at the same place starts from a copy of its static
+  // depth instead and draws only the moving casters; a slot that does not is cleared, drawn
+  // static, copied to the cache, then drawn moving.
+  using DrawCasters = std::function<void(int lamp, int record)>;
   void render(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
   // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
   void bind() const;
 
   const std::vector<Light>& lamps() const { return lamps_; }
   const LampShadowSettings& settings() const { return settings_; }
-  const LampLayout& layout() const { return layout_; }
+  // The layout and its views (one per slot). fit-atlas: read back from the GPU on the first ask
+  // after a frame (a stall, for the metrics and the tests; never on the frame's path).
+  const LampLayout& layout() const;
+  const std::vector<LampView>& views() const;
   const std::vector<float>& coverage() const { return coverage_; }
   const std::vector<float>& reach() const { return reach_; }
-  const std::vector<LampView>& views() const { return views_; }  // one per slot
-  // fit-atlas: the last reduction's figures, 6 per lamp (empty for the other rules).
-  const std::vector<LampFaceDemand>& demands() const { return demands_; }
+  // fit-atlas: the last reduction's figures, 6 per lamp, read back alike (empty for the other rules).
+  const std::vector<LampFaceDemand>& demands() const;
   GLuint depthTexture() const { return depth_.id(); }
   // The texels the map holds (what equal-memory comparisons hold equal).
   long long texels() const { return static_cast<long long>(side_) * side_ * layers_; }
@@ -85,12 +92,16 @@ class LampShadows {
   std::vector<Light> lamps_;
   LampShadowSettings settings_;
   int side_ = 1, layers_ = 1;
-  LampLayout layout_;
+  mutable LampLayout layout_;
   std::vector<float> coverage_, reach_;
-  std::vector<LampView> views_;
+  mutable std::vector<LampView> views_;
   std::unique_ptr<LampReduction> reduction_;  // fit-atlas
-  std::vector<LampFaceDemand> demands_;
+  std::unique_ptr<LampAllocation> allocation_;
+  mutable std::vector<LampFaceDemand> demands_;
+  mutable bool readBack_ = true;  // fit-atlas: layout_, views_, demands_ hold this frame's
+  void readBack() const;
   void uploadLamps();
+  void renderPeerSlots(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
   bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
   void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
 

@@ -23,6 +23,7 @@ constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kInsetNearOverFarLocation = 2;  // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
+constexpr GLint kLampCasterSlotLocation = 28;  // shaders/common/lamp_caster.glsl (LAMP_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
 constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc
@@ -149,8 +150,8 @@ void Renderer::setUpLamps(int maxTexture) {
   for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene_.staticBounds().min, scene_.staticBounds().max));
   lampCasterLists_ = std::make_unique<LampCasterLists>(scene_, lamps, reach);
   lamps_ = std::make_unique<LampShadows>(std::move(lamps), s, gl::testbedShaderLibrary());
-  lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n");
-  if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "").statics;
+  lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n#define LAMP_CASTER 1\n");
+  if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "#define LAMP_CASTER 1\n").statics;
 }
 
 void Renderer::render(double time) {
@@ -302,15 +303,15 @@ void Renderer::shadowPass() {
 
 void Renderer::lampPass() {
   // The slots (laid out by LampShadows::update) drawn one by one, each with the static instances
-  // within its lamp's reach.
+  // within its lamp's reach; the programs read the slot's view from its record.
   drawing_ = Pass::Lamps;
-  auto setView = [this](const glm::mat4& clipFromWorld) {
+  auto setRecord = [this](int record) {
     for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth, &lampCastersAll_})
-      if (*program) glProgramUniformMatrix4fv(program->id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+      if (*program) glProgramUniform1i(program->id(), kLampCasterSlotLocation, record);
   };
   lamps_->render(
-      [&](int lamp, const glm::mat4& clipFromWorld) {
-        setView(clipFromWorld);
+      [&](int lamp, int record) {
+        setRecord(record);
         if (!settings_.lamps.cullByReach) {
           glUseProgram(lampCastersAll_.id());
           sceneGpu_.drawStatic(false);
@@ -319,8 +320,8 @@ void Renderer::lampPass() {
         glUseProgram(lampCasters_.statics.id());
         sceneGpu_.drawStaticListed(lampCasters_.statics.id(), lampCasterLists_->visible(), lampCasterLists_->ranges(lamp));
       },
-      [&](int, const glm::mat4& clipFromWorld) {
-        setView(clipFromWorld);
+      [&](int, int record) {
+        setRecord(record);
         glUseProgram(lampCasters_.skinned.id());
         sceneGpu_.drawSkinned(false);
         if (lampCasters_.smooth) {

@@ -1,0 +1,60 @@
+#include "lamps/lamp_allocation.hpp"
+
+#include "lamps/lamp_slot_gpu.hpp"
+
+#include <cmath>
+
+namespace shadowfit {
+namespace {
+
+constexpr GLint kAtlasSideLocation = 0;  // shaders/lamp_allocate.comp
+
+}  // namespace
+
+LampAllocation::LampAllocation(const gl::ShaderLibrary& shaders) {
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_allocate.comp"}});
+}
+
+void LampAllocation::run(int atlasSide) {
+  glUseProgram(program_.id());
+  glProgramUniform1i(program_.id(), kAtlasSideLocation, atlasSide);
+  glDispatchCompute(1, 1, 1);
+  // The caster draws read the records as vertex-stage storage, the lookups as fragment-stage.
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+LampAllocation::Read LampAllocation::readLayout(GLuint slotBuffer, std::span<const Light> lamps, std::span<const int> faceCounts,
+                                                int atlasSide) {
+  Read out;
+  out.layout.side = atlasSide;
+  out.layout.layers = 1;
+  std::vector<LampSlotGpu> records(6 * lamps.size());
+  if (!records.empty()) {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glGetNamedBufferSubData(slotBuffer, 0, static_cast<GLsizeiptr>(records.size() * sizeof(LampSlotGpu)), records.data());
+  }
+  const float side = static_cast<float>(atlasSide);
+  for (std::size_t k = 0; k < lamps.size(); ++k) {
+    bool seen = false;
+    for (int f = 0; f < 6; ++f) {
+      const std::size_t i = 6 * k + static_cast<std::size_t>(f);
+      seen = seen || (i < faceCounts.size() && faceCounts[i] > 0);
+      const LampSlotGpu& r = records[i];
+      if (f >= lampFaceCount(lamps[k]) || r.params.z <= 0.0f) continue;
+      LampSlot slot;
+      slot.lamp = static_cast<int>(k);
+      slot.face = f;
+      slot.x = static_cast<int>(std::lround(r.rect.x * side));
+      slot.y = static_cast<int>(std::lround(r.rect.y * side));
+      slot.size = static_cast<int>(r.params.z);
+      slot.crop = r.crop;
+      out.layout.slots.push_back(slot);
+      out.views.push_back({r.clipFromWorld, r.params.y});
+    }
+    out.layout.inView += seen ? 1 : 0;
+  }
+  finishFaceSlots(out.layout, lamps.size());
+  return out;
+}
+
+}  // namespace shadowfit

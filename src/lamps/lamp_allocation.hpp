@@ -1,0 +1,39 @@
+// fit-atlas's slots on the GPU (shaders/lamp_allocate.comp): one dispatch turns the one
+// reduction's figures (lamp_reduction.hpp) into slots and their views, fitAtlasLayout's rule
+// (lamp_fit_atlas.hpp) step for step, written to the slot buffer at record 6 k + f (a side of 0
+// for a face without a slot), where the caster draws (common/lamp_caster.glsl) and the lookups
+// (common/lamps.glsl) read them. The CPU never learns the layout on the frame's path; readLayout()
+// gives it to the metrics and the tests afterwards.
+#pragma once
+
+#include "gl/gl_handles.hpp"
+#include "gl/shader_library.hpp"
+#include "lamps/lamp_layout.hpp"
+
+#include <span>
+#include <vector>
+
+namespace shadowfit {
+
+class LampAllocation {
+ public:
+  // Needs a current context; `shaders` holds lamp_allocate.comp (the testbed's library).
+  explicit LampAllocation(const gl::ShaderLibrary& shaders);
+  // With the lamp buffer, the reduction's views and figures (LampReduction::run leaves them
+  // bound) and `slotBuffer` (6 records per lamp) bound where the shader reads and writes them.
+  void run(int atlasSide);
+
+  // The slots a run wrote (record 6 k + f of `slotBuffer`), as a LampLayout of one layer in lamp
+  // and face order, and their views; `inView` from `faceCounts` (6 per lamp: a lamp is in view
+  // when a face kept a pixel). A read-back: a stall.
+  struct Read {
+    LampLayout layout;
+    std::vector<LampView> views;
+  };
+  static Read readLayout(GLuint slotBuffer, std::span<const Light> lamps, std::span<const int> faceCounts, int atlasSide);
+
+ private:
+  gl::Program program_;
+};
+
+}  // namespace shadowfit
