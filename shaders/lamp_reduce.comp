@@ -15,6 +15,7 @@ layout(binding = 11) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, 
 layout(location = 0) uniform mat4 worldFromClip;          // the camera's inverse
 layout(location = 1) uniform ivec2 imageSize_;
 layout(location = 2) uniform vec3 wsEye;
+layout(location = 3) uniform int onlyLamp;  // -1: every lamp (the one reduction); k: lamp k alone (+split)
 shared uint tileMin[3], tileMax[3];
 shared uint tileLamps[64];
 shared uint tileLampCount;
@@ -57,7 +58,7 @@ void main() {
     }
   barrier();
   // The lamps whose reach sphere meets the tile's box.
-  if (local < uint(lampCount.x) && tileMin[0] <= tileMax[0]) {
+  if (local < uint(lampCount.x) && tileMin[0] <= tileMax[0] && (onlyLamp < 0 || int(local) == onlyLamp)) {
     vec3 lo = vec3(fromOrderedBits(tileMin[0]), fromOrderedBits(tileMin[1]), fromOrderedBits(tileMin[2]));
     vec3 hi = vec3(fromOrderedBits(tileMax[0]), fromOrderedBits(tileMax[1]), fromOrderedBits(tileMax[2]));
     vec3 c = lamps[local].positionReach.xyz;

@@ -166,7 +166,9 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
   EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
   EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);
-  EXPECT_FALSE(parseLampShadows("fit-atlas@2048+cache"));  // its slots live on the GPU: nothing to key a cache by
+  EXPECT_FALSE(parseLampShadows("fit-atlas@2048+cache"));
+  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+split")), "fit-atlas@2048+split");
+  EXPECT_FALSE(parseLampShadows("atlas@2048+split"));  // only fit-atlas reduces  // its slots live on the GPU: nothing to key a cache by
   for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
 
@@ -447,6 +449,17 @@ TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
     EXPECT_GT(gpu[i].demanded, gpu[i].count / 3);  // most kept pixels have neighbours on their surface
   }
   EXPECT_GE(faces, 8);  // the view reaches many faces
+  // +split (one dispatch per lamp, what N single-light reductions cost) gathers the same figures.
+  settings.lamps = *parseLampShadows("fit-atlas@1024+split");
+  Renderer split(scene, settings);
+  split.render(6.0);
+  const std::vector<LampFaceDemand>& alone = split.lampShadows()->demands();
+  ASSERT_EQ(alone.size(), gpu.size());
+  for (std::size_t i = 0; i < gpu.size(); ++i) {
+    EXPECT_EQ(alone[i].count, gpu[i].count) << i;
+    EXPECT_EQ(alone[i].demand, gpu[i].demand) << i;
+    EXPECT_EQ(alone[i].lo, gpu[i].lo) << i;
+  }
 }
 
 }  // namespace

@@ -43,12 +43,13 @@ const char* toString(LampShadowRule rule) {
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   std::optional<bool> cache;
-  bool cull = true;
-  // The options after the rule: +cache / +nocache, +cull / +nocull.
+  bool cull = true, split = false;
+  // The options after the rule: +cache / +nocache, +cull / +nocull, +split.
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
     if (option == "cache" || option == "nocache") cache = option == "cache";
     else if (option == "cull" || option == "nocull") cull = option == "cull";
+    else if (option == "split") split = true;
     else return std::nullopt;
     text.remove_suffix(text.size() - plus);
   }
@@ -58,6 +59,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
   LampShadowSettings s;
   s.cullByReach = cull;
+  s.splitReduction = split;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
   else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
@@ -74,7 +76,8 @@ bool cachedByDefault(LampShadowRule rule) { return rule == LampShadowRule::PerLi
 std::string toString(const LampShadowSettings& s) {
   if (s.rule == LampShadowRule::None) return "none";
   const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
-  return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull");
+  return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull") +
+         (s.splitReduction ? "+split" : "");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {
@@ -82,6 +85,7 @@ std::string lampShadowProblem(const LampShadowSettings& s) {
   if (!powerOfTwo(s.resolution) || s.resolution < 64 || s.resolution > 16384)
     return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
            " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
+  if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return "+split splits fit-atlas's reduction; " + std::string(toString(s.rule)) + " has none";
   if (s.rule == LampShadowRule::FitAtlas && s.cache)
     return "fit-atlas keeps no cache (+cache): its slots are laid out on the GPU, every frame anew";
   return {};

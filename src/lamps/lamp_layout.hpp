@@ -36,9 +36,14 @@ struct LampShadowSettings {
   // "+cull": each slot draws only the static instances its lamp's reach touches
   // (lamps/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
   bool cullByReach = true;
+  // fit-atlas "+split": its one reduction dispatched once per lamp instead, each dispatch over
+  // every pixel for that lamp alone (what N single-light reductions cost, for measuring the one
+  // reduction against them; the figures are the same).
+  bool splitReduction = false;
 };
 // "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
-// 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled), or nullopt.
+// 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
+// fit-atlas also "+split", or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 // The peers are cached by default; fit-atlas is not (its crops move every frame, so a slot rarely
 // holds last frame's view and a miss pays the cache's copy on top).

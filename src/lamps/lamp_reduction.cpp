@@ -10,7 +10,7 @@ namespace {
 constexpr GLuint kFaceViewsBinding = 22;   // shaders/common/lamp_faces.glsl
 constexpr GLuint kFaceBoundsBinding = 23;  // shaders/common/lamp_faces.glsl
 constexpr GLuint kDepthUnit = 11;          // shaders/lamp_reduce.comp
-constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2;
+constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2, kOnlyLampLocation = 3;
 
 // Mirrors LampFaceBounds of shaders/common/lamp_faces.glsl (std430).
 struct FaceBoundsGpu {
@@ -40,7 +40,7 @@ LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampC
 }
 
 void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,
-                        std::span<const glm::mat4> faceViews) {
+                        std::span<const glm::mat4> faceViews, bool split) {
   const std::size_t faces = 6 * lamps_;
   if (faces == 0) return;
   glNamedBufferSubData(views_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), faceViews.data());
@@ -57,7 +57,11 @@ void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& wo
   glBindTextureUnit(kDepthUnit, depth);
   glBindSampler(kDepthUnit, 0);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-  glDispatchCompute(static_cast<GLuint>((width + 15) / 16), static_cast<GLuint>((height + 15) / 16), 1);
+  const GLuint groupsX = static_cast<GLuint>((width + 15) / 16), groupsY = static_cast<GLuint>((height + 15) / 16);
+  for (int lamp = split ? 0 : -1; lamp < (split ? static_cast<int>(lamps_) : 0); ++lamp) {
+    glProgramUniform1i(program_.id(), kOnlyLampLocation, lamp);
+    glDispatchCompute(groupsX, groupsY, 1);
+  }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // lamp_allocate.comp reads the figures next
 }
 

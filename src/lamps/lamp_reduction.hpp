@@ -20,8 +20,10 @@ class LampReduction {
   // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
   // where common/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
   // lampFaceView). Leaves the views and the figures bound where common/lamp_faces.glsl reads them.
+  // `split`: one dispatch per lamp, each over every pixel for that lamp alone (the same figures;
+  // what N single-light reductions cost).
   void run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,
-           std::span<const glm::mat4> faceViews);
+           std::span<const glm::mat4> faceViews, bool split = false);
   // The last run's figures, 6 records per lamp (a read-back: a stall).
   std::vector<LampFaceDemand> read() const;
 

@@ -101,7 +101,8 @@ void LampShadows::update(const LampFrame& frame) {
     std::vector<glm::mat4> faceViews;
     for (std::size_t k = 0; k < lamps_.size(); ++k)
       for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
-    reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews);
+    reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews,
+                    settings_.splitReduction);
     allocation_->run(side_);
     readBack_ = false;
     return;
