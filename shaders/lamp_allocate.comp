@@ -4,8 +4,11 @@
 // slot buffer (record 6 k + f, side 0 for none) that the caster draws and the lookups read, with
 // nothing read back. The rule is fitAtlasLayout's (src/lamps/lamp_fit_atlas.hpp), step for step,
 // and must stay so (the test compares them slot by slot): each face with a kept pixel asks for a
-// power of two from its demand; too little room halves all alike; room left doubles all, then the
-// faces with the most kept pixels one by one; packed largest first along a Z-order curve.
+// power of two from its demand in its snapped box; too little room halves all alike; room left
+// doubles all, then the faces with the most kept pixels one by one; packed largest first along a
+// Z-order curve. Last frame's record of each face, still in the buffer until this overwrites it,
+// gives the hysteresis (its crop and request kept while they hold) and, with +cache, the test of
+// whether the slot's static depth can come from the cache (same view at the same place).
 layout(local_size_x = 256) in;
 
 #define LAMP_SLOTS_ACCESS  // written here
@@ -13,17 +16,23 @@ layout(local_size_x = 256) in;
 #include "common/lamp_faces.glsl"
 
 layout(location = 0) uniform int atlasSide;
+layout(location = 1) uniform int cacheOn;  // +cache: mark the slots whose static depth is last frame's
+// What bench's hit rate counts (since construction): slots written, and of them those from the cache.
+layout(std430, binding = 24) buffer LampCacheCounters { uint slotsFilled; uint cacheHits; };
 
 #define MAX_FACES 384  // 6 faces of kMaxShadedLamps lamps
 #define DEMAND_PERCENT 95u  // kFitAtlasDemandPercent
 #define MIN_SLOT 16         // kFitAtlasMinSlot
+#define KEEP_LOOSER 1.5     // kFitAtlasKeepLooser
+#define KEEP_BAND 0.8       // kFitAtlasKeepBand
 #define SEAM_TEXELS 1.5     // kLampSeamTexels
 
 shared int slotSize[MAX_FACES];  // 0: no slot
-shared uint slotPixels[MAX_FACES];
+shared int slotOctave[MAX_FACES];  // of the kept pixels
+shared int slotRequested[MAX_FACES];  // before the atlas' room
 shared vec4 slotCrop[MAX_FACES];
 shared ivec2 slotCorner[MAX_FACES];
-shared int byPixels[MAX_FACES];  // the faces with a slot, most kept pixels first (ties: face order)
+shared int byPixels[MAX_FACES];  // the faces with a slot, most kept pixels (by octave) first, ties in face order
 shared int slotted;
 
 int nextPowerOfTwo(float v) {
@@ -55,6 +64,16 @@ float sideFor(int i) {
   return exp2(4.0 + 0.5 * float(LAMP_DEMAND_BINS));
 }
 
+// snappedBox of lamp_fit_atlas.cpp: outward to a grid of a sixteenth of the larger extent.
+vec4 snappedBox(vec2 lo, vec2 hi) {
+  float extent = max(max(hi.x - lo.x, hi.y - lo.y), 1e-6);
+  int e;
+  float m = frexp(extent / 16.0, e);  // extent / 16 = m 2^e, m in [0.5, 1): the step 2^e, or 2^(e-1) at m = 0.5
+  float step = ldexp(1.0, m > 0.5 ? e : e - 1);
+  return vec4(max(floor(lo / step) * step, vec2(-1.0)), min(ceil(hi / step) * step, vec2(1.0)));
+}
+
+// askForSlot of lamp_fit_atlas.cpp; last frame's record of the face is still in the buffer.
 void askForSlot(int i) {
   slotSize[i] = 0;
   int k = i / 6, f = i % 6;
@@ -64,12 +83,21 @@ void askForSlot(int i) {
   vec2 hi = vec2(fromOrderedBits(faceBounds[i].maxBits[0]), fromOrderedBits(faceBounds[i].maxBits[1]));
   vec2 extent = max(hi - lo, vec2(0.0));
   vec2 pad = vec2(0.02 * max(extent.x, extent.y) + 1e-3);
-  lo = max(lo - pad, vec2(-1.0));
-  hi = min(hi + pad, vec2(1.0));
-  float wanted = sideFor(i) * 0.5 * max(hi.x - lo.x, hi.y - lo.y);
-  slotSize[i] = clamp(nextPowerOfTwo(wanted), MIN_SLOT, max(atlasSide / 2, MIN_SLOT));
-  slotPixels[i] = faceBounds[i].count;
-  slotCrop[i] = vec4(lo, hi);
+  vec4 crop = snappedBox(max(lo - pad, vec2(-1.0)), min(hi + pad, vec2(1.0)));
+  bool had = lampSlots[i].params.z > 0.0;
+  if (had) {
+    vec4 p = lampSlots[i].crop;
+    bool holds = p.x <= crop.x && p.y <= crop.y && p.z >= crop.z && p.w >= crop.w;
+    float was = max(p.z - p.x, p.w - p.y), now = max(crop.z - crop.x, crop.w - crop.y);
+    if (holds && was <= float(KEEP_LOOSER) * now) crop = p;
+  }
+  float wanted = sideFor(i) * 0.5 * max(crop.z - crop.x, crop.w - crop.y);
+  int size = nextPowerOfTwo(wanted);
+  float r = lampSlots[i].state.x;
+  if (had && r > 0.0 && wanted > float(KEEP_BAND) * 0.5 * r && wanted <= r / float(KEEP_BAND)) size = int(r);
+  slotSize[i] = slotRequested[i] = clamp(size, MIN_SLOT, max(atlasSide / 2, MIN_SLOT));
+  slotOctave[i] = findMSB(faceBounds[i].count);
+  slotCrop[i] = crop;
 }
 
 // Thread 0: the sizes against the room, then the places (doubles: the areas are exact integers).
@@ -127,29 +155,38 @@ void fitAndPlace(int faces) {
 }
 
 // The slot's record: the crop T of the face's whole view (thesis §3.1), its sides on the face's
-// edge widened by SEAM_TEXELS so that a cube's lookups near the edge find their footprint.
+// edge widened by SEAM_TEXELS (lampSlotView), and whether its static depth is last frame's.
 void writeSlot(int i) {
   int size = slotSize[i];
   if (size == 0) {
     lampSlots[i].params = vec4(0.0);
     lampSlots[i].rect = vec4(0.0);
+    lampSlots[i].state = vec4(0.0);
     return;
   }
   vec2 lo = slotCrop[i].xy, hi = slotCrop[i].zw;
-  vec2 seam = SEAM_TEXELS * (hi - lo) / float(size);
+  vec2 seam = SEAM_TEXELS * (hi - lo) / float(max(size, 8));
   lo -= mix(vec2(0.0), seam, lessThanEqual(lo, vec2(-1.0)));
   hi += mix(vec2(0.0), seam, greaterThanEqual(hi, vec2(1.0)));
-  vec2 scale = 2.0 / max(hi - lo, vec2(1e-6)), offset = -(hi + lo) / max(hi - lo, vec2(1e-6));
+  vec2 extent = max(hi - lo, vec2(1e-6));
+  vec2 scale = 2.0 / extent, offset = -(hi + lo) / extent;
   mat4 crop = mat4(1.0);
   crop[0][0] = scale.x;
   crop[1][1] = scale.y;
   crop[3][0] = offset.x;
   crop[3][1] = offset.y;
   float side = float(atlasSide);
-  lampSlots[i].clipFromWorld = crop * lampFaceViews[i];
-  lampSlots[i].rect = vec4(vec2(slotCorner[i]) / side, vec2(float(size) / side));
+  mat4 view = crop * lampFaceViews[i];
+  vec4 rect = vec4(vec2(slotCorner[i]) / side, vec2(float(size) / side));
+  bool hit = cacheOn != 0 && lampSlots[i].params.z == float(size) && lampSlots[i].rect == rect &&
+             lampSlots[i].crop == slotCrop[i] && lampSlots[i].clipFromWorld == view;
+  lampSlots[i].clipFromWorld = view;
+  lampSlots[i].rect = rect;
   lampSlots[i].params = vec4(0.0, lamps[i / 6].cosines.z * max(hi.x - lo.x, hi.y - lo.y) / float(size), float(size), 0.0);
-  lampSlots[i].crop = vec4(lo, hi);
+  lampSlots[i].crop = slotCrop[i];
+  lampSlots[i].state = vec4(float(slotRequested[i]), hit ? 1.0 : 0.0, 0.0, 0.0);
+  atomicAdd(slotsFilled, 1u);
+  if (hit) atomicAdd(cacheHits, 1u);
 }
 
 void main() {
@@ -158,12 +195,12 @@ void main() {
   if (local == 0) slotted = 0;
   for (int i = local; i < faces; i += 256) askForSlot(i);
   barrier();
-  // Each face's rank by kept pixels (stable: ties keep face order).
+  // Each face's rank by kept pixels, by octave (ties keep face order).
   for (int i = local; i < faces; i += 256) {
     if (slotSize[i] == 0) continue;
     int rank = 0;
     for (int j = 0; j < faces; ++j)
-      if (slotSize[j] > 0 && (slotPixels[j] > slotPixels[i] || (slotPixels[j] == slotPixels[i] && j < i))) ++rank;
+      if (slotSize[j] > 0 && (slotOctave[j] > slotOctave[i] || (slotOctave[j] == slotOctave[i] && j < i))) ++rank;
     byPixels[rank] = i;
     atomicAdd(slotted, 1);
   }

@@ -150,6 +150,13 @@ TEST(LampLayout, ALampWhoseRangeMissesTheViewGetsNoSlot) {
     EXPECT_GE(layout.firstSlot[2], 0);
     EXPECT_EQ(layout.inView, 2);
   }
+  // fit-atlas draws casters only into the faces the camera may see (faces +z 4, -z 5).
+  for (int f = 0; f < 6; ++f) {
+    EXPECT_TRUE(lampFaceMayBeSeen(lamps[0], f, lamps[0].range, clipFromWorld)) << f;
+    EXPECT_FALSE(lampFaceMayBeSeen(lamps[1], f, lamps[1].range, clipFromWorld)) << f;
+  }
+  EXPECT_FALSE(lampFaceMayBeSeen(lamps[2], 4, lamps[2].range, clipFromWorld));  // wholly behind the eye
+  EXPECT_TRUE(lampFaceMayBeSeen(lamps[2], 5, lamps[2].range, clipFromWorld));   // reaches past it
 }
 
 TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
@@ -166,9 +173,9 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
   EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
   EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);
-  EXPECT_FALSE(parseLampShadows("fit-atlas@2048+cache"));
+  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+cache")), "fit-atlas@2048+cache");
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+split")), "fit-atlas@2048+split");
-  EXPECT_FALSE(parseLampShadows("atlas@2048+split"));  // only fit-atlas reduces  // its slots live on the GPU: nothing to key a cache by
+  EXPECT_FALSE(parseLampShadows("atlas@2048+split"));  // only fit-atlas reduces
   for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
 
@@ -232,14 +239,29 @@ std::vector<float> readLampDepth(const Renderer& renderer) {
   return depth;
 }
 
+// The depth within the layout's slots (fit-atlas writes only those; the rest of its atlas holds
+// whatever earlier frames left there), or all of it for the peers.
+std::vector<float> slotDepth(const Renderer& renderer) {
+  const LampShadows& lamps = *renderer.lampShadows();
+  std::vector<float> all = readLampDepth(renderer);
+  if (lamps.settings().rule != LampShadowRule::FitAtlas) return all;
+  std::vector<float> inside;
+  const std::size_t side = static_cast<std::size_t>(lamps.side());
+  for (const LampSlot& s : lamps.layout().slots)
+    for (int y = s.y; y < s.y + s.size; ++y)
+      for (int x = s.x; x < s.x + s.size; ++x) inside.push_back(all[static_cast<std::size_t>(y) * side + static_cast<std::size_t>(x)]);
+  return inside;
+}
+
 // The cache changes nothing but the work: its maps are bit-equal to redrawing every slot, on a
-// still frame (every slot a hit) and after the walker moved (the hits redraw it over the copy).
+// still frame (every slot a hit) and after the walker moved (the hits redraw it over the copy);
+// for the peers on the CPU, and for fit-atlas with the hits found and copied on the GPU.
 TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves) {
   test::glContext();
   BuiltinSceneOptions options;
   options.lamps = 6;
   const Scene scene = makeDefaultScene(options);
-  for (const char* rule : {"atlas@2048", "per-light@256"}) {
+  for (const char* rule : {"atlas@2048", "per-light@256", "fit-atlas@2048+cache"}) {
     SCOPED_TRACE(rule);
     RenderSettings cachedSettings = test::smallFrame(FitTechnique::SceneBounds, 192, 108, 256);
     cachedSettings.lamps = *parseLampShadows(rule);
@@ -255,13 +277,14 @@ TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves
     redrawn.render(4.0);
     EXPECT_EQ(cached.lampShadows()->cacheHits(), firstFills);
     EXPECT_EQ(redrawn.lampShadows()->cacheHits(), 0);
-    const std::vector<float> still = readLampDepth(cached);
-    EXPECT_EQ(still, readLampDepth(redrawn));
-    cached.render(4.5);  // the walker moved on; the camera too, so some slots may change
-    redrawn.render(4.5);
+    const std::vector<float> still = slotDepth(cached);
+    EXPECT_EQ(still, slotDepth(redrawn));
+    cached.render(4.05);  // the walker moved on; the camera too, so some slots may change
+    redrawn.render(4.05);
     EXPECT_GT(cached.lampShadows()->cacheHits(), firstFills);
-    const std::vector<float> moved = readLampDepth(cached);
-    EXPECT_EQ(moved, readLampDepth(redrawn));
+    EXPECT_LT(cached.lampShadows()->cacheHits(), cached.lampShadows()->slotsFilled());
+    const std::vector<float> moved = slotDepth(cached);
+    EXPECT_EQ(moved, slotDepth(redrawn));
     EXPECT_NE(moved, still);  // the walker's shadow depth moved with it
   }
 }
@@ -351,8 +374,8 @@ TEST(FitAtlas, SlotsMeetTheDemandsWhenThereIsRoom) {
   lamps[1].type = LightType::Spot;
   lamps[2].type = LightType::Point;
   std::vector<LampFaceDemand> faces(18);
-  // Padded by 2% and 0.001, the boxes ask for slots of 1024 (0.94 of a face wanting 2048), 512 (a
-  // whole face wanting 512) and 128 (0.21 of a face wanting 1024).
+  // Padded by 2% and 0.001 and snapped, the boxes ask for slots of 1024 (half a face wanting
+  // 2048), 512 (a whole face wanting 512) and 128 (0.23 of a face wanting 1024).
   faces[0] = demandOf({-0.45f, -0.45f}, {0.45f, 0.45f}, 1000, 2048.0f);
   faces[3] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 500, 512.0f);
   faces[6] = demandOf({0.0f, 0.0f}, {0.2f, 0.2f}, 50, 1024.0f);
@@ -366,9 +389,10 @@ TEST(FitAtlas, SlotsMeetTheDemandsWhenThereIsRoom) {
   for (std::size_t i = 0; i < 3; ++i)
     EXPECT_GE(layout.slots[static_cast<std::size_t>(slot[i])].size, 4 * demanded[i]) << i;  // the demand, grown alike twice
   const LampSlot& spot = layout.slots[static_cast<std::size_t>(slot[2])];
-  EXPECT_FLOAT_EQ(spot.crop.x, -0.005f);
-  EXPECT_FLOAT_EQ(spot.crop.z, 0.205f);
-  EXPECT_FLOAT_EQ(spot.crop.w, 0.205f);
+  // [-0.005, 0.205] padded, snapped outward to a grid of 1/64 (a sixteenth of its extent, as a power of two).
+  EXPECT_FLOAT_EQ(spot.crop.x, -1.0f / 64.0f);
+  EXPECT_FLOAT_EQ(spot.crop.z, 14.0f / 64.0f);
+  EXPECT_FLOAT_EQ(spot.crop.w, 14.0f / 64.0f);
 }
 
 // Too little room: every face gives up resolution alike (one halving), none is dropped, and what
@@ -468,10 +492,39 @@ TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
 namespace shadowfit {
 namespace {
 
+// Expects `gpu` (the slots lamp_allocate.comp wrote, read back) to be `cpu` (fitAtlasLayout of the
+// same figures) slot by slot, and their views the views of the CPU's slots.
+void expectSameSlots(const LampShadows& lamps, const LampLayout& gpu, const LampLayout& cpu) {
+  expectSoundLayout(gpu, lamps.lamps(), false);
+  ASSERT_EQ(gpu.slots.size(), cpu.slots.size());
+  ASSERT_EQ(lamps.views().size(), gpu.slots.size());
+  EXPECT_EQ(gpu.inView, cpu.inView);
+  for (std::size_t i = 0; i < gpu.slots.size(); ++i) {
+    const LampSlot &g = gpu.slots[i], &c = cpu.slots[i];
+    SCOPED_TRACE("slot " + std::to_string(i));
+    EXPECT_EQ(g.lamp, c.lamp);
+    EXPECT_EQ(g.face, c.face);
+    EXPECT_EQ(g.size, c.size);
+    EXPECT_EQ(g.requested, c.requested);
+    EXPECT_EQ(g.x, c.x);
+    EXPECT_EQ(g.y, c.y);
+    for (int a = 0; a < 4; ++a) EXPECT_NEAR(g.crop[a], c.crop[a], 1e-6f);
+    const LampView view = lampSlotView(lamps.lamps()[static_cast<std::size_t>(c.lamp)], c, lamps.reach()[static_cast<std::size_t>(c.lamp)]);
+    float scale = 0.0f, worst = 0.0f;
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) {
+        scale = std::max(scale, std::abs(view.clipFromWorld[col][row]));
+        worst = std::max(worst, std::abs(view.clipFromWorld[col][row] - lamps.views()[i].clipFromWorld[col][row]));
+      }
+    EXPECT_LT(worst, 1e-5f * scale);
+    EXPECT_NEAR(lamps.views()[i].texelPerDistance, view.texelPerDistance, 1e-5f * view.texelPerDistance);
+  }
+}
+
 // fit-atlas's slots come from the GPU (lamp_allocate.comp), nothing read back on the frame's
-// path; they are the CPU rule's (fitAtlasLayout) for the same figures, slot by slot, with room to
-// spare and with too little (every face gives up resolution, none is dropped), and so are their
-// views (the crop T of each face's whole view).
+// path; they are the CPU rule's (fitAtlasLayout) for the same figures, slot by slot, on a first
+// frame and on the next (its hysteresis reading the first's slots), with room to spare and with
+// too little (every face gives up resolution, none is dropped), and so are their views.
 TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
   test::glContext();
   BuiltinSceneOptions options;
@@ -485,37 +538,16 @@ TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
     Renderer renderer(scene, settings);
     renderer.render(3.0);
     const LampShadows& lamps = *renderer.lampShadows();
-    const LampLayout& gpu = lamps.layout();
-    const LampLayout cpu = fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side());
-    expectSoundLayout(gpu, lamps.lamps(), false);
-    ASSERT_EQ(gpu.slots.size(), cpu.slots.size());
-    ASSERT_EQ(lamps.views().size(), gpu.slots.size());
-    EXPECT_GT(gpu.slots.size(), 10u);
-    EXPECT_EQ(gpu.inView, cpu.inView);
+    const LampLayout first = lamps.layout();
+    expectSameSlots(lamps, first, fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side()));
+    EXPECT_GT(first.slots.size(), 10u);
     long long area = 0;
-    for (std::size_t i = 0; i < gpu.slots.size(); ++i) {
-      const LampSlot &g = gpu.slots[i], &c = cpu.slots[i];
-      SCOPED_TRACE("slot " + std::to_string(i));
-      EXPECT_EQ(g.lamp, c.lamp);
-      EXPECT_EQ(g.face, c.face);
-      EXPECT_EQ(g.size, c.size);
-      EXPECT_EQ(g.x, c.x);
-      EXPECT_EQ(g.y, c.y);
-      for (int a = 0; a < 4; ++a) EXPECT_NEAR(g.crop[a], c.crop[a], 1e-6f);
-      const LampView view = lampSlotView(lamps.lamps()[static_cast<std::size_t>(c.lamp)], c, lamps.reach()[static_cast<std::size_t>(c.lamp)]);
-      float scale = 0.0f, worst = 0.0f;
-      for (int col = 0; col < 4; ++col)
-        for (int row = 0; row < 4; ++row) {
-          scale = std::max(scale, std::abs(view.clipFromWorld[col][row]));
-          worst = std::max(worst, std::abs(view.clipFromWorld[col][row] - lamps.views()[i].clipFromWorld[col][row]));
-        }
-      EXPECT_LT(worst, 1e-5f * scale);
-      EXPECT_NEAR(lamps.views()[i].texelPerDistance, view.texelPerDistance, 1e-6f * view.texelPerDistance);
-      area += static_cast<long long>(g.size) * g.size;
-    }
+    for (const LampSlot& slot : first.slots) area += static_cast<long long>(slot.size) * slot.size;
     EXPECT_LE(area, static_cast<long long>(lamps.side()) * lamps.side());
-    if (lamps.side() == 4096) roomySlots = gpu.slots.size();
-    else EXPECT_EQ(gpu.slots.size(), roomySlots);  // too small: all smaller, none dropped
+    if (lamps.side() == 4096) roomySlots = first.slots.size();
+    else EXPECT_EQ(first.slots.size(), roomySlots);  // too small: all smaller, none dropped
+    renderer.render(3.05);
+    expectSameSlots(lamps, lamps.layout(), fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side(), &first));
   }
 }
 

@@ -2,10 +2,13 @@
 // a record of the slot buffer, which the CPU need not know (fit-atlas writes it on the GPU). The
 // slot's clip position is mapped into its rectangle of the whole layer and four clip distances
 // cut it there, so one viewport (the layer) serves every slot; a slot of side 0 (a face fit-atlas
-// gave none) clips every vertex.
+// gave none), and a cached one while the static casters are drawn, clips every vertex.
 #include "common/lamp_slots.glsl"
 
 layout(location = 28) uniform int lampCasterSlot;
+// 1 while the static casters are drawn: fit-atlas +cache skips the slots whose static depth came
+// from the cache (state.y).
+layout(location = 29) uniform int lampCasterStatic;
 
 // The slot's clip position of a world point.
 vec4 lampCasterClip(vec3 wsPosition) { return lampSlots[lampCasterSlot].clipFromWorld * vec4(wsPosition, 1.0); }
@@ -14,7 +17,7 @@ vec4 lampCasterClip(vec3 wsPosition) { return lampSlots[lampCasterSlot].clipFrom
 // The layer's clip position of the slot's `clip`, with the slot's edges as clip distances.
 vec4 lampCasterPosition(vec4 clip) {
   LampSlotView view = lampSlots[lampCasterSlot];
-  bool none = view.params.z <= 0.0;
+  bool none = view.params.z <= 0.0 || (lampCasterStatic != 0 && view.state.y > 0.5);
   gl_ClipDistance[0] = none ? -1.0 : clip.w + clip.x;
   gl_ClipDistance[1] = none ? -1.0 : clip.w - clip.x;
   gl_ClipDistance[2] = none ? -1.0 : clip.w + clip.y;

@@ -7,7 +7,9 @@ struct LampSlotView {
   mat4 clipFromWorld;  // depth 0..1
   vec4 rect;           // texture coordinates of the slot: xy its lower corner, zw its size
   vec4 params;         // x the layer, y a texel's world size at view depth 1, z the slot's side in texels (0: none)
-  vec4 crop;           // fit-atlas: the part of the face's whole view held (lo.xy, hi.xy); the peers (-1, -1, 1, 1)
+  vec4 crop;           // the part of the face's whole view held (lo.xy, hi.xy), before the seam; the peers (-1, -1, 1, 1)
+  vec4 state;          // fit-atlas: x the side the face asked for (before the atlas' room), y 1 when its static
+                       // depth is last frame's (+cache: same view, same place), else 0
 };
 #ifndef LAMP_SLOTS_ACCESS
 #define LAMP_SLOTS_ACCESS readonly

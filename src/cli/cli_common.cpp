@@ -456,7 +456,7 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "faces) or none; +nocache, +nocull")
       ->check([](const std::string& v) {
         return parseLampShadows(v) ? std::string()
-                                   : "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384, then +nocache or +nocull; fit-atlas is never cached) or none, not '" + v + "'";
+                                   : "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384, then +cache, +nocache or +nocull) or none, not '" + v + "'";
       })
       ->default_str(toString(o.lampShadows));
 }

@@ -3,21 +3,39 @@
 #include "lamps/lamp_slot_gpu.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace shadowfit {
 namespace {
 
-constexpr GLint kAtlasSideLocation = 0;  // shaders/lamp_allocate.comp
+constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1;  // shaders/lamp_allocate.comp
+constexpr GLuint kCountersBinding = 24;                       // shaders/lamp_allocate.comp
 
 }  // namespace
 
 LampAllocation::LampAllocation(const gl::ShaderLibrary& shaders) {
   program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_allocate.comp"}});
+  counters_ = gl::createStorageBuffer(2 * sizeof(std::uint32_t), GL_DYNAMIC_STORAGE_BIT);
+  setCounters(0, 0);
 }
 
-void LampAllocation::run(int atlasSide) {
+std::pair<long long, long long> LampAllocation::counters() const {
+  std::uint32_t c[2] = {0, 0};
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glGetNamedBufferSubData(counters_.id(), 0, sizeof(c), c);
+  return {c[0], c[1]};
+}
+
+void LampAllocation::setCounters(long long filled, long long hits) {
+  const std::uint32_t c[2] = {static_cast<std::uint32_t>(filled), static_cast<std::uint32_t>(hits)};
+  glNamedBufferSubData(counters_.id(), 0, sizeof(c), c);
+}
+
+void LampAllocation::run(int atlasSide, bool cached) {
   glUseProgram(program_.id());
   glProgramUniform1i(program_.id(), kAtlasSideLocation, atlasSide);
+  glProgramUniform1i(program_.id(), kCacheOnLocation, cached ? 1 : 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCountersBinding, counters_.id());
   glDispatchCompute(1, 1, 1);
   // The caster draws read the records as vertex-stage storage, the lookups as fragment-stage.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -48,6 +66,8 @@ LampAllocation::Read LampAllocation::readLayout(GLuint slotBuffer, std::span<con
       slot.y = static_cast<int>(std::lround(r.rect.y * side));
       slot.size = static_cast<int>(r.params.z);
       slot.crop = r.crop;
+      slot.requested = static_cast<int>(r.state.x);
+      slot.fromCache = r.state.y > 0.5f;
       out.layout.slots.push_back(slot);
       out.views.push_back({r.clipFromWorld, r.params.y});
     }

@@ -11,6 +11,7 @@
 #include "lamps/lamp_layout.hpp"
 
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace shadowfit {
@@ -20,12 +21,18 @@ class LampAllocation {
   // Needs a current context; `shaders` holds lamp_allocate.comp (the testbed's library).
   explicit LampAllocation(const gl::ShaderLibrary& shaders);
   // With the lamp buffer, the reduction's views and figures (LampReduction::run leaves them
-  // bound) and `slotBuffer` (6 records per lamp) bound where the shader reads and writes them.
-  void run(int atlasSide);
+  // bound) and `slotBuffer` (6 records per lamp, last frame's until this run) bound where the
+  // shader reads and writes them. `cached`: mark the slots that hold last frame's view at last
+  // frame's place (their static depth comes from the cache) and count them.
+  void run(int atlasSide, bool cached);
+  // Since construction (or the last set): slots written, and of them those from the cache. A
+  // read-back of two numbers.
+  std::pair<long long, long long> counters() const;
+  void setCounters(long long filled, long long hits);
 
   // The slots a run wrote (record 6 k + f of `slotBuffer`), as a LampLayout of one layer in lamp
-  // and face order, and their views; `inView` from `faceCounts` (6 per lamp: a lamp is in view
-  // when a face kept a pixel). A read-back: a stall.
+  // and face order (with each slot's request and cache mark), and their views; `inView` from
+  // `faceCounts` (6 per lamp: a lamp is in view when a face kept a pixel). A read-back: a stall.
   struct Read {
     LampLayout layout;
     std::vector<LampView> views;
@@ -34,6 +41,7 @@ class LampAllocation {
 
  private:
   gl::Program program_;
+  gl::Buffer counters_;
 };
 
 }  // namespace shadowfit

@@ -1,6 +1,7 @@
 #include "lamps/lamp_fit_atlas.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -38,29 +39,53 @@ float LampFaceDemand::sideFor(int percent) const {
   return demandBinSide(kLampDemandBins - 1);
 }
 
-LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side) {
-  LampLayout layout;
-  layout.side = side;
-  layout.layers = 1;
-  std::vector<LampSlot> slots;
-  std::vector<int> pixels;  // each slot's kept pixels
-  for (std::size_t k = 0; k < lamps.size(); ++k) {
-    bool seen = false;
-    for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
-      const LampFaceDemand& d = faces[6 * k + static_cast<std::size_t>(f)];
-      if (d.count == 0) continue;
-      seen = true;
-      const glm::vec2 extent = glm::max(d.hi - d.lo, glm::vec2(0.0f));
-      const glm::vec2 pad = glm::vec2(0.02f * std::max(extent.x, extent.y) + 1e-3f);
-      const glm::vec2 lo = glm::max(d.lo - pad, glm::vec2(-1.0f)), hi = glm::min(d.hi + pad, glm::vec2(1.0f));
-      const float wanted = d.sideFor(kFitAtlasDemandPercent) * 0.5f * std::max(hi.x - lo.x, hi.y - lo.y);
-      const int size = std::clamp(nextPowerOfTwo(wanted), kFitAtlasMinSlot, std::max(side / 2, kFitAtlasMinSlot));
-      slots.push_back({static_cast<int>(k), f, 0, 0, 0, size, glm::vec4(lo, hi)});
-      pixels.push_back(d.count);
-    }
-    layout.inView += seen ? 1 : 0;
+namespace {
+
+// Snapped outward to a grid of a sixteenth of its larger extent (a power of two of the face's
+// units), so that a box that moves a little keeps its crop.
+glm::vec4 snappedBox(glm::vec2 lo, glm::vec2 hi) {
+  const float extent = std::max(std::max(hi.x - lo.x, hi.y - lo.y), 1e-6f);
+  int e = 0;
+  const float m = std::frexp(extent / 16.0f, &e);  // m 2^e, m in [0.5, 1): exact, as the shader's frexp
+  const float step = std::ldexp(1.0f, m > 0.5f ? e : e - 1);
+  lo = glm::max(glm::floor(lo / step) * step, glm::vec2(-1.0f));
+  hi = glm::min(glm::ceil(hi / step) * step, glm::vec2(1.0f));
+  return glm::vec4(lo, hi);
+}
+
+// A face's request: its crop (the padded, snapped box, or last frame's crop while that still
+// holds the box and is at most kFitAtlasKeepLooser as large) and the power of two its demand asks
+// for there (or last frame's request while the demand stays within its band).
+LampSlot askForSlot(int lamp, int face, const LampFaceDemand& d, int side, const LampSlot* previous) {
+  const glm::vec2 extent = glm::max(d.hi - d.lo, glm::vec2(0.0f));
+  const glm::vec2 pad = glm::vec2(0.02f * std::max(extent.x, extent.y) + 1e-3f);
+  glm::vec4 crop = snappedBox(glm::max(d.lo - pad, glm::vec2(-1.0f)), glm::min(d.hi + pad, glm::vec2(1.0f)));
+  if (previous != nullptr) {
+    const glm::vec4 p = previous->crop;
+    const bool holds = p.x <= crop.x && p.y <= crop.y && p.z >= crop.z && p.w >= crop.w;
+    const float was = std::max(p.z - p.x, p.w - p.y), now = std::max(crop.z - crop.x, crop.w - crop.y);
+    if (holds && was <= kFitAtlasKeepLooser * now) crop = p;
   }
-  // Too much for the atlas: every slot above the minimum halves, round by round.
+  const float wanted = d.sideFor(kFitAtlasDemandPercent) * 0.5f * std::max(crop.z - crop.x, crop.w - crop.y);
+  int size = nextPowerOfTwo(wanted);
+  if (previous != nullptr && previous->requested > 0) {
+    const float r = static_cast<float>(previous->requested);
+    if (wanted > kFitAtlasKeepBand * 0.5f * r && wanted <= r / kFitAtlasKeepBand) size = previous->requested;
+  }
+  LampSlot slot;
+  slot.lamp = lamp;
+  slot.face = face;
+  slot.size = slot.requested = std::clamp(size, kFitAtlasMinSlot, std::max(side / 2, kFitAtlasMinSlot));
+  slot.crop = crop;
+  return slot;
+}
+
+int octave(int count) { return static_cast<int>(std::bit_width(static_cast<unsigned>(count))) - 1; }
+
+// The sizes against the room: too much halves every slot above the minimum, round by round; room
+// left doubles all while they fit, then one by one those with the most kept pixels (by octave:
+// ranks that do not swap with every frame's noise), ties in face order.
+void fitToRoom(std::vector<LampSlot>& slots, std::span<const int> pixels, int side) {
   auto area = [&]() {
     long long a = 0;
     for (const LampSlot& s : slots) a += static_cast<long long>(s.size) * s.size;
@@ -76,24 +101,45 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
         halved = true;
       }
     if (halved) continue;
-    if (minimum == 1) break;  // more faces than texels: the Z-order walk below stops at the edge
+    if (minimum == 1) break;  // more faces than texels: the Z-order walk stops at the edge
     minimum /= 2;
   }
-  // Room left over: every slot doubles while all of them fit (in proportion to their demand), then
-  // the faces with the most kept pixels double one by one while one more fits; a texel more per
-  // pixel is worth having at equal memory.
   const int largest = std::max(side / 2, kFitAtlasMinSlot);
-  auto doubledFits = [&](const LampSlot& s) { return s.size < largest && area() + 3LL * s.size * s.size <= room; };
   while (!slots.empty() && area() * 4 <= room &&
          std::all_of(slots.begin(), slots.end(), [&](const LampSlot& s) { return s.size < largest; }))
     for (LampSlot& s : slots) s.size *= 2;
   std::vector<std::size_t> byPixels(slots.size());
   std::iota(byPixels.begin(), byPixels.end(), std::size_t{0});
-  std::stable_sort(byPixels.begin(), byPixels.end(), [&](std::size_t a, std::size_t b) { return pixels[a] > pixels[b]; });
+  std::stable_sort(byPixels.begin(), byPixels.end(), [&](std::size_t a, std::size_t b) { return octave(pixels[a]) > octave(pixels[b]); });
   for (const std::size_t i : byPixels)
-    if (doubledFits(slots[i])) slots[i].size *= 2;
-  // Largest first along the Z-order curve.
+    if (slots[i].size < largest && area() + 3LL * slots[i].size * slots[i].size <= room) slots[i].size *= 2;
+}
+
+}  // namespace
+
+LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, const LampLayout* previous) {
+  LampLayout layout;
+  layout.side = side;
+  layout.layers = 1;
+  const bool continues = previous != nullptr && previous->side == side && previous->faceSlots.size() == lamps.size();
+  std::vector<LampSlot> slots;
+  std::vector<int> pixels;  // each slot's kept pixels
+  for (std::size_t k = 0; k < lamps.size(); ++k) {
+    bool seen = false;
+    for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
+      const LampFaceDemand& d = faces[6 * k + static_cast<std::size_t>(f)];
+      if (d.count == 0) continue;
+      seen = true;
+      const int was = continues ? previous->faceSlots[k][static_cast<std::size_t>(f)] : -1;
+      slots.push_back(askForSlot(static_cast<int>(k), f, d, side, was >= 0 ? &previous->slots[static_cast<std::size_t>(was)] : nullptr));
+      pixels.push_back(d.count);
+    }
+    layout.inView += seen ? 1 : 0;
+  }
+  fitToRoom(slots, pixels, side);
+  // Largest first along the Z-order curve (face order within a size); past the edge, no slot.
   std::stable_sort(slots.begin(), slots.end(), [](const LampSlot& a, const LampSlot& b) { return a.size > b.size; });
+  const long long room = static_cast<long long>(side) * side;
   long long cursor = 0;
   std::size_t placed = 0;
   for (LampSlot& s : slots) {
@@ -106,13 +152,6 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
     ++placed;
   }
   slots.resize(placed);
-  for (LampSlot& s : slots) {
-    // The crop's sides on the face's edge, widened by the seam.
-    const glm::vec2 lo(s.crop.x, s.crop.y), hi(s.crop.z, s.crop.w);
-    const glm::vec2 seam = kLampSeamTexels * (hi - lo) / static_cast<float>(s.size);
-    s.crop = glm::vec4(lo - glm::mix(glm::vec2(0.0f), seam, glm::lessThanEqual(lo, glm::vec2(-1.0f))),
-                       hi + glm::mix(glm::vec2(0.0f), seam, glm::greaterThanEqual(hi, glm::vec2(1.0f))));
-  }
   // Lamp order, faces in order within each (the slot index per face is what lookups use).
   std::stable_sort(slots.begin(), slots.end(), [](const LampSlot& a, const LampSlot& b) {
     return a.lamp != b.lamp ? a.lamp < b.lamp : a.face < b.face;

@@ -86,8 +86,6 @@ std::string lampShadowProblem(const LampShadowSettings& s) {
     return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
            " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
   if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return "+split splits fit-atlas's reduction; " + std::string(toString(s.rule)) + " has none";
-  if (s.rule == LampShadowRule::FitAtlas && s.cache)
-    return "fit-atlas keeps no cache (+cache): its slots are laid out on the GPU, every frame anew";
   return {};
 }
 
@@ -248,6 +246,22 @@ float nearOf(float reach) { return std::max(reach * kLampNearOverReach, 1e-4f); 
 
 }  // namespace
 
+bool lampFaceMayBeSeen(const Light& lamp, int face, float reach, const glm::mat4& clipFromWorld) {
+  const auto [eye, tanHalf] = faceEye(lamp, face);
+  // The pyramid from the lamp to depth `reach` holds every point of the face within reach.
+  const glm::mat4 clipFromEye = clipFromWorld * glm::inverse(eye);
+  const float r = reach, t = tanHalf * reach;
+  const std::array<glm::vec4, 5> corners = {glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec4(t, t, -r, 1.0f), glm::vec4(-t, t, -r, 1.0f),
+                                            glm::vec4(t, -t, -r, 1.0f), glm::vec4(-t, -t, -r, 1.0f)};
+  std::array<glm::vec4, 5> clip{};
+  for (std::size_t i = 0; i < corners.size(); ++i) clip[i] = clipFromEye * corners[i];
+  // Half-spaces in clip coordinates are linear in the point: all corners outside one, all outside.
+  auto allOutside = [&](auto outside) { return std::all_of(clip.begin(), clip.end(), outside); };
+  return !(allOutside([](const glm::vec4& c) { return c.x < -c.w; }) || allOutside([](const glm::vec4& c) { return c.x > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.y < -c.w; }) || allOutside([](const glm::vec4& c) { return c.y > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.w < 0.0f; }));
+}
+
 float lampFaceTanHalf(const Light& lamp) { return faceEye(lamp, 0).second; }
 
 glm::mat4 lampFaceView(const Light& lamp, int face, float reach) {
@@ -257,22 +271,20 @@ glm::mat4 lampFaceView(const Light& lamp, int face, float reach) {
 
 LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach) {
   const auto [eye, tanHalf] = faceEye(lamp, slot.face);
-  LampView view;
-  const glm::vec2 lo(slot.crop.x, slot.crop.y), hi(slot.crop.z, slot.crop.w);
-  if (lo == glm::vec2(-1.0f) && hi == glm::vec2(1.0f)) {
-    // The whole face, past 90 degrees by kLampSeamTexels of the slot on every side.
-    const float padded = tanHalf * (1.0f + 2.0f * kLampSeamTexels / static_cast<float>(std::max(slot.size, 8)));
-    view.clipFromWorld = glm::perspectiveRH_ZO(2.0f * std::atan(padded), 1.0f, nearOf(reach), reach) * eye;
-    view.texelPerDistance = 2.0f * padded / static_cast<float>(slot.size);
-    return view;
-  }
-  // The crop T of the face's whole view (thesis §3.1): [lo, hi] onto the slot, post-projection.
-  const glm::vec2 scale = 2.0f / glm::max(hi - lo, glm::vec2(1e-6f)), offset = -(hi + lo) / glm::max(hi - lo, glm::vec2(1e-6f));
+  // The crop T of the face's whole view (thesis §3.1): [lo, hi] onto the slot, post-projection,
+  // its sides on the face's edge widened by the seam (the peers' whole face on every side).
+  glm::vec2 lo(slot.crop.x, slot.crop.y), hi(slot.crop.z, slot.crop.w);
+  const glm::vec2 seam = kLampSeamTexels * (hi - lo) / static_cast<float>(std::max(slot.size, 8));
+  lo -= glm::mix(glm::vec2(0.0f), seam, glm::lessThanEqual(lo, glm::vec2(-1.0f)));
+  hi += glm::mix(glm::vec2(0.0f), seam, glm::greaterThanEqual(hi, glm::vec2(1.0f)));
+  const glm::vec2 extent = glm::max(hi - lo, glm::vec2(1e-6f));
+  const glm::vec2 scale = 2.0f / extent, offset = -(hi + lo) / extent;
   glm::mat4 crop(1.0f);
   crop[0][0] = scale.x;
   crop[1][1] = scale.y;
   crop[3][0] = offset.x;
   crop[3][1] = offset.y;
+  LampView view;
   view.clipFromWorld = crop * glm::perspectiveRH_ZO(2.0f * std::atan(tanHalf), 1.0f, nearOf(reach), reach) * eye;
   view.texelPerDistance = tanHalf * std::max(hi.x - lo.x, hi.y - lo.y) / static_cast<float>(slot.size);
   return view;

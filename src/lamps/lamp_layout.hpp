@@ -58,8 +58,11 @@ struct LampSlot {
   int layer = 0;  // the texture layer
   int x = 0, y = 0, size = 0;  // the texels of the layer it holds
   // fit-atlas: the part of the face's whole view (lampFaceView) the slot holds, (lo.x, lo.y, hi.x,
-  // hi.y) in its coordinates; the whole face (-1, -1, 1, 1) for the peers.
+  // hi.y) in its coordinates; the whole face (-1, -1, 1, 1) for the peers. The view widens the
+  // sides on the face's edge by kLampSeamTexels (lampSlotView).
   glm::vec4 crop{-1.0f, -1.0f, 1.0f, 1.0f};
+  int requested = 0;  // fit-atlas: the side the face asked for, before the atlas' room
+  bool fromCache = false;  // fit-atlas +cache: its static depth is last frame's (same view, same place)
 };
 
 struct LampLayout {
@@ -107,9 +110,10 @@ LampLayout quadrantAtlasLayout(std::span<const Light> lamps, std::span<const flo
 LampLayout lampLayout(const LampShadowSettings& settings, std::span<const Light> lamps, std::span<const float> coverage,
                       const LampLayout* previous = nullptr);
 
-// The slot's view: a spot's frustum over its outer cone, or the cube face (past 90 degrees by
-// kLampSeamTexels of the slot on every side), from near = reach x kLampNearOverReach to the reach;
-// depth 0..1. A fit-atlas slot's: the face's whole view (lampFaceView) cropped to slot.crop.
+// The slot's view: the face's whole view (lampFaceView: a spot's frustum over its outer cone, or
+// the cube face, from near = reach x kLampNearOverReach to the reach; depth 0..1) cropped to
+// slot.crop, its sides on the face's edge widened by kLampSeamTexels of the slot (the peers' whole
+// face: past 90 degrees on every side), so that lookups near a cube's edge find their footprint.
 inline constexpr float kLampSeamTexels = 1.5f;
 inline constexpr float kLampNearOverReach = 1.0f / 500.0f;
 struct LampView {
@@ -117,6 +121,10 @@ struct LampView {
   float texelPerDistance = 0.0f;  // a texel's world size at view depth 1 (2 tan(fov / 2) / size)
 };
 LampView lampSlotView(const Light& lamp, const LampSlot& slot, float reach);
+// Whether any of a face's view out to the reach can lie in the camera's view (`clipFromWorld`):
+// false when the face's pyramid lies wholly behind one side of the camera's frustum or behind
+// the eye. Conservative, on the CPU: fit-atlas draws no caster into a face that cannot be seen.
+bool lampFaceMayBeSeen(const Light& lamp, int face, float reach, const glm::mat4& clipFromWorld);
 // tan of a face's half-angle: 1 for a cube face, the spot's outer half-angle (capped at 85 degrees).
 float lampFaceTanHalf(const Light& lamp);
 // A face's whole view, unpadded (what fit-atlas's reduction measures in and its crops cut):

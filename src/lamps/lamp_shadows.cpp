@@ -63,6 +63,9 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);
   slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
+  const std::vector<LampSlotGpu> none(maxSlots, LampSlotGpu{});  // fit-atlas's "last frame": no slot anywhere
+  glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), none.data());
+  if (reduction_ && cache_) slotCache_ = std::make_unique<LampSlotCache>(shaders, cache_.id());
 }
 
 void LampShadows::uploadLamps() {
@@ -103,8 +106,14 @@ void LampShadows::update(const LampFrame& frame) {
       for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
     reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews,
                     settings_.splitReduction);
-    allocation_->run(side_);
+    allocation_->run(side_, settings_.cache);
     readBack_ = false;
+    // The faces the camera cannot see get no caster draws (their records hold no slot anyway).
+    facesSeen_.clear();
+    for (std::size_t k = 0; k < lamps_.size(); ++k)
+      for (int f = 0; f < lampFaceCount(lamps_[k]); ++f)
+        if (coverage_[k] > 0.0f && lampFaceMayBeSeen(lamps_[k], f, reach_[k], frame.clipFromWorld))
+          facesSeen_.push_back({static_cast<int>(k), static_cast<int>(6 * k) + f});
     return;
   }
   layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
@@ -150,11 +159,29 @@ const std::vector<LampFaceDemand>& LampShadows::demands() const {
   return demands_;
 }
 
+LampShadows::CacheState LampShadows::cacheState() const {
+  CacheState state{cachedSlots_, slotsFilled(), cacheHits(), {}};
+  if (reduction_) {
+    // fit-atlas: last frame's records are what the allocation compares with.
+    state.records.resize(6 * lamps_.size() * sizeof(LampSlotGpu));
+    glGetNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(state.records.size()), state.records.data());
+  }
+  return state;
+}
+
 void LampShadows::restoreCacheState(const CacheState& state) {
   cachedSlots_ = state.slots;
   slotsFilled_ = state.filled;
   cacheHits_ = state.hits;
+  if (reduction_) {
+    allocation_->setCounters(state.filled, state.hits);
+    if (!state.records.empty())
+      glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(state.records.size()), state.records.data());
+  }
 }
+
+long long LampShadows::slotsFilled() const { return reduction_ ? allocation_->counters().first : slotsFilled_; }
+long long LampShadows::cacheHits() const { return reduction_ ? allocation_->counters().second : cacheHits_; }
 
 bool LampShadows::cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const {
   for (const CachedSlot& c : cachedSlots_)
@@ -182,16 +209,16 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
   for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
   const float far = 1.0f;
   if (reduction_) {
-    // fit-atlas: the slots live on the GPU; every face of every lamp is drawn into its record,
-    // which throws every vertex away when the face got no slot.
+    // fit-atlas: the slots live on the GPU; every face the camera may see is drawn into its
+    // record, which throws every vertex away when the face got no slot. Cached: the slots start
+    // from the cache or the far plane, the static casters skip the hits, the misses are stored.
     glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
-    glClearBufferfv(GL_DEPTH, 0, &far);
-    for (std::size_t k = 0; k < lamps_.size(); ++k)
-      for (int f = 0; f < lampFaceCount(lamps_[k]); ++f) {
-        const int record = static_cast<int>(6 * k) + f;
-        drawStatic(static_cast<int>(k), record);
-        drawMoving(static_cast<int>(k), record);
-      }
+    const int records = static_cast<int>(6 * lamps_.size());
+    if (slotCache_) slotCache_->restore(framebuffer_.id(), records);
+    else glClearBufferfv(GL_DEPTH, 0, &far);
+    for (const auto& [lamp, record] : facesSeen_) drawStatic(lamp, record);
+    if (slotCache_) slotCache_->store(depth_.id(), records);
+    for (const auto& [lamp, record] : facesSeen_) drawMoving(lamp, record);
   } else {
     renderPeerSlots(drawStatic, drawMoving);
   }

@@ -10,9 +10,12 @@
 #include "lamps/lamp_allocation.hpp"
 #include "lamps/lamp_layout.hpp"
 #include "lamps/lamp_reduction.hpp"
+#include "lamps/lamp_slot_cache.hpp"
 
 #include <functional>
+#include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace shadowfit {
@@ -43,8 +46,10 @@ class LampShadows {
   // Fills every slot: `drawStatic(lamp, record)` then `drawMoving(lamp, record)`, `record` the
   // slot buffer's record the caster programs (LAMP_CASTER, common/lamp_caster.glsl) place and clip
   // the slot by, with the slot's layer attached, the viewport on the whole layer, clip distances
-  // 0..3, depth test on and a slope-scaled polygon offset. fit-atlas draws every face of every
-  // lamp into its record (a face without a slot clips all). Cached peers (settings.cache): a slot
+  // 0..3, depth test on and a slope-scaled polygon offset. fit-atlas draws every face the camera
+  // may see (lampFaceMayBeSeen) into its record (a face without a slot clips all), the static
+  // casters of every face first, then the moving ones; cached, the static draws skip the slots
+  // the GPU found holding last frame's view (LampSlotCache). Cached peers (settings.cache): a slot
   // that holds the view it held last frame at the same place starts from a copy of its static
   // depth instead and draws only the moving casters; a slot that does not is cleared, drawn
   // static, copied to the cache, then drawn moving.
@@ -68,9 +73,10 @@ class LampShadows {
   long long texels() const { return static_cast<long long>(side_) * side_ * layers_; }
   int side() const { return side_; }
   int layers() const { return layers_; }
-  // Since construction: slots filled, and of those how many started from the cache.
-  long long slotsFilled() const { return slotsFilled_; }
-  long long cacheHits() const { return cacheHits_; }
+  // Since construction: slots filled, and of those how many started from the cache (fit-atlas:
+  // counted on the GPU, read back).
+  long long slotsFilled() const;
+  long long cacheHits() const;
 
   // A slot's key: where it is and the view it holds.
   struct CachedSlot {
@@ -84,8 +90,9 @@ class LampShadows {
   struct CacheState {
     std::vector<CachedSlot> slots;
     long long filled = 0, hits = 0;
+    std::vector<std::byte> records;  // fit-atlas: the slot buffer (last frame's records, on the GPU)
   };
-  CacheState cacheState() const { return {cachedSlots_, slotsFilled_, cacheHits_}; }
+  CacheState cacheState() const;
   void restoreCacheState(const CacheState& state);
 
  private:
@@ -97,6 +104,8 @@ class LampShadows {
   mutable std::vector<LampView> views_;
   std::unique_ptr<LampReduction> reduction_;  // fit-atlas
   std::unique_ptr<LampAllocation> allocation_;
+  std::unique_ptr<LampSlotCache> slotCache_;  // fit-atlas +cache
+  std::vector<std::pair<int, int>> facesSeen_;  // fit-atlas: (lamp, record) of the faces the camera may see
   mutable std::vector<LampFaceDemand> demands_;
   mutable bool readBack_ = true;  // fit-atlas: layout_, views_, demands_ hold this frame's
   void readBack() const;

@@ -20,7 +20,8 @@ struct LampSlotGpu {
   glm::vec4 rect;
   glm::vec4 params;  // layer, texel per distance, side (0: no slot), unused
   glm::vec4 crop;
+  glm::vec4 state;  // requested side, 1 when the static depth comes from the cache
 };
-static_assert(sizeof(LampSlotGpu) == 112);
+static_assert(sizeof(LampSlotGpu) == 128);
 
 }  // namespace shadowfit

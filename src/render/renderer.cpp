@@ -23,7 +23,8 @@ constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kInsetNearOverFarLocation = 2;  // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
-constexpr GLint kLampCasterSlotLocation = 28;  // shaders/common/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterSlotLocation = 28;    // shaders/common/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterStaticLocation = 29;  // shaders/common/lamp_caster.glsl (LAMP_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
 constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc
@@ -152,6 +153,9 @@ void Renderer::setUpLamps(int maxTexture) {
   lamps_ = std::make_unique<LampShadows>(std::move(lamps), s, gl::testbedShaderLibrary());
   lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n#define LAMP_CASTER 1\n");
   if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "#define LAMP_CASTER 1\n").statics;
+  // The static programs draw only static casters (fit-atlas +cache skips the slots from the cache).
+  for (const gl::Program* program : {&lampCasters_.statics, &lampCastersAll_})
+    if (*program) glProgramUniform1i(program->id(), kLampCasterStaticLocation, 1);
 }
 
 void Renderer::render(double time) {

@@ -1,0 +1,50 @@
+#include "lamps/lamp_slot_cache.hpp"
+
+#include "gl/gl_debug.hpp"
+
+namespace shadowfit {
+namespace {
+
+constexpr GLint kStoringLocation = 0;  // shaders/lamp_cache_copy.vert/.frag
+constexpr GLuint kSourceUnit = 12;     // shaders/lamp_cache_copy.frag
+
+}  // namespace
+
+LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, GLuint cache) : cache_(cache) {
+  program_ = shaders.build({{GL_VERTEX_SHADER, "lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "lamp_cache_copy.frag"}});
+  cacheFramebuffer_ = gl::createFramebuffer();
+  glNamedFramebufferDrawBuffer(cacheFramebuffer_.id(), GL_NONE);
+  glNamedFramebufferReadBuffer(cacheFramebuffer_.id(), GL_NONE);
+  glNamedFramebufferTextureLayer(cacheFramebuffer_.id(), GL_DEPTH_ATTACHMENT, cache, 0, 0);
+  gl::requireCompleteFramebuffer(cacheFramebuffer_.id(), "lamp cache");
+  noAttributes_ = gl::createVertexArray();
+}
+
+void LampSlotCache::draw(GLuint source, int storing, int records) const {
+  // Every fragment takes the copied depth: no test, no offset.
+  glDepthFunc(GL_ALWAYS);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glUseProgram(program_.id());
+  glProgramUniform1i(program_.id(), kStoringLocation, storing);
+  glBindTextureUnit(kSourceUnit, source);
+  glBindSampler(kSourceUnit, 0);
+  glBindVertexArray(noAttributes_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 6 * records);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+}
+
+void LampSlotCache::restore(GLuint mapFramebuffer, int records) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, mapFramebuffer);
+  draw(cache_, 0, records);
+}
+
+void LampSlotCache::store(GLuint map, int records) const {
+  GLint drawn = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
+  glBindFramebuffer(GL_FRAMEBUFFER, cacheFramebuffer_.id());
+  draw(map, 1, records);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(drawn));
+}
+
+}  // namespace shadowfit
