@@ -210,12 +210,12 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
   const float far = 1.0f;
   if (reduction_) {
     // fit-atlas: the slots live on the GPU; every face the camera may see is drawn into its
-    // record, which throws every vertex away when the face got no slot. Cached: the slots start
-    // from the cache or the far plane, the static casters skip the hits, the misses are stored.
+    // record, which throws every vertex away when the face got no slot. Cached: the hits start
+    // from the cache, the static casters skip them, the misses are stored.
     glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
     const int records = static_cast<int>(6 * lamps_.size());
+    glClearBufferfv(GL_DEPTH, 0, &far);
     if (slotCache_) slotCache_->restore(framebuffer_.id(), records);
-    else glClearBufferfv(GL_DEPTH, 0, &far);
     for (const auto& [lamp, record] : facesSeen_) drawStatic(lamp, record);
     if (slotCache_) slotCache_->store(depth_.id(), records);
     for (const auto& [lamp, record] : facesSeen_) drawMoving(lamp, record);
