@@ -157,6 +157,7 @@ add_library(shadowfit_testbed STATIC
   src/lamps/lamp_reduction.cpp
   src/lamps/lamp_allocation.cpp
   src/lamps/lamp_slot_cache.cpp
+  src/lamps/lamp_coarse.cpp
   src/lamps/lamp_metrics.cpp
   src/render/lamp_metrics_pass.cpp
   src/render/renderer.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
 # 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
-# shadow-map sets at equal memory, the three caster passes and the lamps' peers over 1..64 lamps.
+# shadow-map sets at equal memory, the three caster passes, the lamps' peers and fit-atlas over 1..64 lamps.
 # Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
 #   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
@@ -40,4 +40,11 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --techniques per-light@1024+nocache,per-light@1024,atlas@8192+nocache,atlas@8192 \
     --json "$out/sweep_lights.json"
+  # fit-atlas (README "fit-atlas's cost"): the one reduction against N single-lamp ones (+split),
+  # and its GPU cache, at the scene's frame rate (the hysteresis holds slots between close frames).
+  echo
+  echo "## fit-atlas over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
+    --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+cache,fit-atlas@8192+split \
+    --json "$out/sweep_fit_atlas.json"
 } 2>&1 | tee "$out/gpu.log"

@@ -4,9 +4,16 @@
 // their count, and a histogram of their demand: the slot side at which a pixel's footprint in the
 // face is one texel (2 / sqrt(|det J|), J = d(face coordinates) / d(pixels)). A 16x16 tile first
 // lists the lamps whose reach meets its pixels' box, so each pixel is tested only against those:
-// the cost follows the pixels and the lamps that reach them, not pixels x lamps.
+// the cost follows the pixels and the lamps that reach them, not pixels x lamps. With
+// KEEP_SHADOWED (fit-atlas +shadowed) a pixel counts for a face only where the coarse S' atlas
+// does not say it is clearly lit (thesis §3.2).
 layout(local_size_x = 16, local_size_y = 16) in;
 
+#ifdef KEEP_SHADOWED
+// fit-atlas +shadowed: the lamp records and the map lamps.glsl reads are the coarse S' atlas's
+// (every face whole, src/lamps/lamp_coarse.cpp), bound at 25 and unit 9 for this dispatch.
+#define LAMP_SLOTS_BINDING 25
+#endif
 #include "common/lamps.glsl"
 #define LAMP_FACES_ACCESS  // written here
 #include "common/lamp_faces.glsl"
@@ -33,6 +40,28 @@ vec4 worldAt(ivec2 p) {
 // A neighbour on the same surface: within a tenth of the pixel's distance from the eye (ground
 // seen at a grazing angle spreads its pixels far apart; a silhouette jumps further).
 bool sameSurface(vec4 n, vec3 p, vec3 eye) { return n.w > 0.0 && distance(n.xyz, p) < 0.1 * distance(p, eye) + 1e-4; }
+
+#ifdef KEEP_SHADOWED
+// Thesis §3.2's keep test against S': false when the coarse map says p is clearly lit, its 2x2
+// comparison lit at p and one and a half coarse texels to each side (what S' misses by its
+// coarseness stays kept). The receiver moves along N as lampVisibility moves it.
+bool mayBeShadowed(int k, int face, vec3 p, vec3 N) {
+  LampSlotView view = lampSlots[6 * k + face];
+  float NdotL = clamp(dot(N, normalize(lamps[k].positionReach.xyz - p)), 0.0, 1.0);
+  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
+  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
+  if (clip.w <= 0.0) return true;
+  vec3 ndc = clip.xyz / clip.w;
+  float inset = 0.5 / view.params.z, spread = 1.5 / view.params.z;
+  const vec2 taps[5] = vec2[5](vec2(0.0), vec2(1.0, 0.0), vec2(-1.0, 0.0), vec2(0.0, 1.0), vec2(0.0, -1.0));
+  for (int t = 0; t < 5; ++t) {
+    vec2 uv = clamp(ndc.xy * 0.5 + 0.5 + spread * taps[t], vec2(inset), vec2(1.0 - inset));
+    if (texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0))) < 1.0) return true;
+  }
+  return false;
+}
+#endif
 
 vec2 faceCoords(int view, vec3 p) {
   vec4 clip = lampFaceViews[view] * vec4(p, 1.0);
@@ -75,6 +104,14 @@ void main() {
   if (!sameSurface(nx, p.xyz, eye)) { nx = worldAt(pixel - ivec2(1, 0)); sx = -1.0; }
   if (!sameSurface(ny, p.xyz, eye)) { ny = worldAt(pixel - ivec2(0, 1)); sy = -1.0; }
   bool differentiable = sameSurface(nx, p.xyz, eye) && sameSurface(ny, p.xyz, eye);
+#ifdef KEEP_SHADOWED
+  // The surface's normal from the neighbours (facing the eye), else towards the eye.
+  vec3 normal = normalize(eye - p.xyz);
+  if (differentiable) {
+    vec3 n = cross((nx.xyz - p.xyz) * sx, (ny.xyz - p.xyz) * sy);
+    if (dot(n, n) > 0.0) normal = normalize(n) * (dot(n, eye - p.xyz) < 0.0 ? -1.0 : 1.0);
+  }
+#endif
   for (uint t = 0u; t < tileLampCount; ++t) {
     int k = int(tileLamps[t]);
     vec3 toPixel = p.xyz - lamps[k].positionReach.xyz;
@@ -86,6 +123,9 @@ void main() {
     int view = 6 * k + face;
     vec2 c = faceCoords(view, p.xyz);
     if (any(greaterThan(abs(c), vec2(1.0)))) continue;  // a spot's cone corner past its frustum
+#ifdef KEEP_SHADOWED
+    if (!mayBeShadowed(k, face, p.xyz, normal)) continue;
+#endif
     atomicMin(faceBounds[view].minBits[0], orderedBits(c.x));
     atomicMin(faceBounds[view].minBits[1], orderedBits(c.y));
     atomicMax(faceBounds[view].maxBits[0], orderedBits(c.x));

@@ -201,7 +201,7 @@ TEST(LampShadows, EveryLampsShadowMatchesTruthOnTheBoxScene) {
   c.range = 10.0f;
   scene.lights = {a, b, c};
   RayScene rays(scene);
-  for (const char* rule : {"atlas@2048", "per-light@512", "fit-atlas@1024", "none"}) {
+  for (const char* rule : {"atlas@2048", "per-light@512", "fit-atlas@1024", "fit-atlas@1024+shadowed", "none"}) {
     RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 256, 256, 512);
     settings.lamps = *parseLampShadows(rule);
     Renderer renderer(scene, settings);
@@ -222,7 +222,9 @@ TEST(LampShadows, EveryLampsShadowMatchesTruthOnTheBoxScene) {
         EXPECT_EQ(l.falseLit, l.truthShadowed);
         EXPECT_EQ(l.served, 0);
       } else {
-        EXPECT_EQ(l.served, l.receivers);
+        // +shadowed gives a face S' finds wholly lit no slot: its receivers are lit, unserved.
+        if (std::string(rule).ends_with("+shadowed")) EXPECT_LE(l.served, l.receivers);
+        else EXPECT_EQ(l.served, l.receivers);
         EXPECT_LT(l.mismatch(), 0.01);
         EXPECT_GT(l.texelsPerPixelP50, 0.5);
       }
@@ -549,6 +551,40 @@ TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
     renderer.render(3.05);
     expectSameSlots(lamps, lamps.layout(), fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side(), &first));
   }
+}
+
+// fit-atlas +shadowed (thesis §3.2 against the coarse S' atlas): each face's crop lies inside the
+// crop fit-visible gives it on the same frame, the faces S' finds wholly lit get none, and the
+// crops cover less of their faces in all.
+TEST(FitAtlas, KeepShadowedCropsToTheReceiversOfShadow) {
+  test::glContext();
+  BuiltinSceneOptions options;
+  options.lamps = 9;
+  const Scene scene = makeDefaultScene(options);
+  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
+  settings.lamps = *parseLampShadows("fit-atlas@2048");
+  Renderer visible(scene, settings);
+  settings.lamps = *parseLampShadows("fit-atlas@2048+shadowed");
+  Renderer shadowed(scene, settings);
+  visible.render(5.0);
+  shadowed.render(5.0);
+  const LampLayout &all = visible.lampShadows()->layout(), &kept = shadowed.lampShadows()->layout();
+  ASSERT_GT(kept.slots.size(), 3u);
+  double allArea = 0.0, keptArea = 0.0;
+  for (const LampSlot& s : kept.slots) {
+    SCOPED_TRACE("lamp " + std::to_string(s.lamp) + " face " + std::to_string(s.face));
+    const int v = all.faceSlots[static_cast<std::size_t>(s.lamp)][static_cast<std::size_t>(s.face)];
+    ASSERT_GE(v, 0);
+    const glm::vec4 outer = all.slots[static_cast<std::size_t>(v)].crop;
+    EXPECT_GE(s.crop.x, outer.x);
+    EXPECT_GE(s.crop.y, outer.y);
+    EXPECT_LE(s.crop.z, outer.z);
+    EXPECT_LE(s.crop.w, outer.w);
+    keptArea += static_cast<double>((s.crop.z - s.crop.x) * (s.crop.w - s.crop.y));
+  }
+  for (const LampSlot& s : all.slots) allArea += static_cast<double>((s.crop.z - s.crop.x) * (s.crop.w - s.crop.y));
+  EXPECT_LE(kept.slots.size(), all.slots.size());
+  EXPECT_LT(keptArea, 0.8 * allArea);
 }
 
 bool finite(const glm::mat4& m) {

@@ -14,4 +14,7 @@ struct LampSlotView {
 #ifndef LAMP_SLOTS_ACCESS
 #define LAMP_SLOTS_ACCESS readonly
 #endif
-layout(std430, binding = 21) LAMP_SLOTS_ACCESS buffer LampSlotViews { LampSlotView lampSlots[]; };
+#ifndef LAMP_SLOTS_BINDING
+#define LAMP_SLOTS_BINDING 21  // the map's; fit-atlas +shadowed's reduction reads the coarse S' records at 25
+#endif
+layout(std430, binding = LAMP_SLOTS_BINDING) LAMP_SLOTS_ACCESS buffer LampSlotViews { LampSlotView lampSlots[]; };

@@ -56,7 +56,11 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   if (slot < 0) return 1.0;
   LampSlotView view = lampSlots[slot];
   if (view.params.z <= 0.0) return 1.0;  // fit-atlas gave the face no slot: it saw no kept pixel
-  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  // Outside the slot's view: lit (fit-atlas +shadowed crops to the receivers of shadow S' found;
+  // every other receiver of a face lies inside its view).
+  vec4 at = view.clipFromWorld * vec4(p, 1.0);
+  if (at.w <= 0.0 || any(greaterThan(abs(at.xy), vec2(at.w)))) return 1.0;
+  float texel = view.params.y * max(at.w, 0.0);
   vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
   vec4 clip = view.clipFromWorld * vec4(q, 1.0);
   if (clip.w <= 0.0) return 1.0;

@@ -43,13 +43,14 @@ const char* toString(LampShadowRule rule) {
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   std::optional<bool> cache;
-  bool cull = true, split = false;
-  // The options after the rule: +cache / +nocache, +cull / +nocull, +split.
+  bool cull = true, split = false, shadowed = false;
+  // The options after the rule: +cache / +nocache, +cull / +nocull, +split, +shadowed.
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
     if (option == "cache" || option == "nocache") cache = option == "cache";
     else if (option == "cull" || option == "nocull") cull = option == "cull";
     else if (option == "split") split = true;
+    else if (option == "shadowed") shadowed = true;
     else return std::nullopt;
     text.remove_suffix(text.size() - plus);
   }
@@ -60,6 +61,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   LampShadowSettings s;
   s.cullByReach = cull;
   s.splitReduction = split;
+  s.keepShadowed = shadowed;
   if (rule == "per-light") s.rule = LampShadowRule::PerLight;
   else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
   else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
@@ -77,7 +79,7 @@ std::string toString(const LampShadowSettings& s) {
   if (s.rule == LampShadowRule::None) return "none";
   const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
   return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull") +
-         (s.splitReduction ? "+split" : "");
+         (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {
@@ -86,6 +88,7 @@ std::string lampShadowProblem(const LampShadowSettings& s) {
     return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
            " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
   if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return "+split splits fit-atlas's reduction; " + std::string(toString(s.rule)) + " has none";
+  if (s.keepShadowed && s.rule != LampShadowRule::FitAtlas) return "+shadowed is fit-atlas's keep test; " + std::string(toString(s.rule)) + " fits nothing";
   return {};
 }
 

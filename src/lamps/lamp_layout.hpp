@@ -40,13 +40,18 @@ struct LampShadowSettings {
   // every pixel for that lamp alone (what N single-light reductions cost, for measuring the one
   // reduction against them; the figures are the same).
   bool splitReduction = false;
+  // fit-atlas "+shadowed": the thesis' keep test of §3.2 per face, against a coarse S' atlas
+  // drawn first (lamp_coarse.hpp): a face's slot bounds only the pixels S' does not find clearly
+  // lit, and a pixel outside its face's crop is lit. Default: every visible pixel it reaches.
+  bool keepShadowed = false;
 };
 // "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
 // 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
-// fit-atlas also "+split", or nullopt.
+// fit-atlas also "+split" and "+shadowed", or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
-// The peers are cached by default; fit-atlas is not (its crops move every frame, so a slot rarely
-// holds last frame's view and a miss pays the cache's copy on top).
+// The peers are cached by default; fit-atlas is not (its slots fill the atlas, so its quad copies
+// of the hits and the misses cost about what drawing the static casters does, and its layout
+// reshuffles whenever a slot changes size: README, fit-atlas's cost).
 bool cachedByDefault(LampShadowRule rule);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
 // What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.

@@ -32,8 +32,8 @@ float fromOrderedBits(std::uint32_t bits) {
 
 }  // namespace
 
-LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount) : lamps_(lampCount) {
-  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_reduce.comp"}});
+LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed) : lamps_(lampCount) {
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_reduce.comp"}}, keepShadowed ? "#define KEEP_SHADOWED 1\n" : "");
   const std::size_t faces = std::max<std::size_t>(6 * lampCount, 1);
   views_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
   bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);

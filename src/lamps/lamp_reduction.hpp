@@ -16,7 +16,9 @@ namespace shadowfit {
 class LampReduction {
  public:
   // Needs a current context; `shaders` holds lamp_reduce.comp (the testbed's library).
-  LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount);
+  // `keepShadowed` (fit-atlas +shadowed): a pixel counts only where the coarse S' atlas, bound
+  // by LampCoarseAtlas::bindForReduction, does not find it clearly lit.
+  LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed = false);
   // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
   // where common/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
   // lampFaceView). Leaves the views and the figures bound where common/lamp_faces.glsl reads them.

@@ -34,7 +34,8 @@ long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSetting
 LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings, const gl::ShaderLibrary& shaders)
     : lamps_(std::move(lamps)), settings_(settings) {
   if (settings.rule == LampShadowRule::FitAtlas) {
-    reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size());
+    reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size(), settings.keepShadowed);
+    if (settings.keepShadowed) coarse_ = std::make_unique<LampCoarseAtlas>(lamps_.size());
     allocation_ = std::make_unique<LampAllocation>(shaders);
   }
   if (settings.rule != LampShadowRule::None) {
@@ -97,23 +98,15 @@ void LampShadows::update(const LampFrame& frame) {
     coverage_.push_back(lampScreenCoverage(lamp.wsPosition, reach_.back(), frame.clipFromWorld));
   }
   if (reduction_) {
-    // fit-atlas: the one reduction over the camera depth, then the slots from its figures, both on
-    // the GPU; the CPU learns the layout only when asked (readBack).
+    // fit-atlas: the layout comes from fit(); the faces the camera cannot see get no caster draws
+    // (their records hold no slot anyway).
     uploadLamps();
-    bind();
-    std::vector<glm::mat4> faceViews;
-    for (std::size_t k = 0; k < lamps_.size(); ++k)
-      for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
-    reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews,
-                    settings_.splitReduction);
-    allocation_->run(side_, settings_.cache);
-    readBack_ = false;
-    // The faces the camera cannot see get no caster draws (their records hold no slot anyway).
     facesSeen_.clear();
     for (std::size_t k = 0; k < lamps_.size(); ++k)
       for (int f = 0; f < lampFaceCount(lamps_[k]); ++f)
         if (coverage_[k] > 0.0f && lampFaceMayBeSeen(lamps_[k], f, reach_[k], frame.clipFromWorld))
           facesSeen_.push_back({static_cast<int>(k), static_cast<int>(6 * k) + f});
+    if (coarse_) coarse_->update(lamps_, reach_);
     return;
   }
   layout_ = lampLayout(settings_, lamps_, coverage_, &layout_);  // sticky: the last frame's slots where they still fit
@@ -131,6 +124,29 @@ void LampShadows::update(const LampFrame& frame) {
   }
   uploadLamps();
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());
+}
+
+void LampShadows::renderCoarse(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
+  if (!coarse_) return;
+  beginCasterDraws();
+  coarse_->render(facesSeen_, drawStatic, drawMoving);
+  endCasterDraws();
+}
+
+void LampShadows::fit(const LampFrame& frame) {
+  if (!reduction_) return;
+  // The one reduction over the camera depth (with +shadowed, its keep test against the coarse
+  // atlas), then the slots from its figures, both on the GPU; the CPU learns the layout only when
+  // asked (readBack).
+  bind();
+  if (coarse_) coarse_->bindForReduction(kLampShadowUnit, compare_.id());
+  std::vector<glm::mat4> faceViews;
+  for (std::size_t k = 0; k < lamps_.size(); ++k)
+    for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
+  reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews,
+                  settings_.splitReduction);
+  allocation_->run(side_, settings_.cache);
+  readBack_ = false;
 }
 
 void LampShadows::readBack() const {
@@ -196,17 +212,26 @@ void LampShadows::copyRect(GLuint from, GLuint to, const LampSlot& slot) const {
                      slot.layer, slot.size, slot.size, 1);
 }
 
-void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());  // the casters' records
+void LampShadows::beginCasterDraws() const {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
+  for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
+}
+
+void LampShadows::endCasterDraws() const {
+  for (GLenum d = 0; d < 4; ++d) glDisable(GL_CLIP_DISTANCE0 + d);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());  // the casters' records
+  beginCasterDraws();
   // One viewport, the layer: common/lamp_caster.glsl places each slot in it and clips at its edges.
   glViewport(0, 0, side_, side_);
-  for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
   const float far = 1.0f;
   if (reduction_) {
     // fit-atlas: the slots live on the GPU; every face the camera may see is drawn into its
@@ -222,8 +247,7 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
   } else {
     renderPeerSlots(drawStatic, drawMoving);
   }
-  for (GLenum d = 0; d < 4; ++d) glDisable(GL_CLIP_DISTANCE0 + d);
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  endCasterDraws();
 }
 
 void LampShadows::renderPeerSlots(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {

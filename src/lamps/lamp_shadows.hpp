@@ -8,6 +8,7 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 #include "lamps/lamp_allocation.hpp"
+#include "lamps/lamp_coarse.hpp"
 #include "lamps/lamp_layout.hpp"
 #include "lamps/lamp_reduction.hpp"
 #include "lamps/lamp_slot_cache.hpp"
@@ -40,9 +41,16 @@ class LampShadows {
     GLuint cameraDepth = 0;
     int width = 0, height = 0;
   };
-  // This frame's coverage, layout and views; uploads both buffers. fit-atlas: the reduction's
-  // dispatch, then the allocation's, which writes the slot buffer.
+  // This frame's reach and coverage; the peers' layout and views, both buffers uploaded; for
+  // fit-atlas the lamp buffer and the faces the camera may see (its layout comes from fit()).
   void update(const LampFrame& frame);
+  // fit-atlas +shadowed, after update: the coarse S' atlas (lamp_coarse.hpp), every face the camera
+  // may see drawn whole (the casters as render() draws them). A no-op otherwise.
+  using DrawCasters = std::function<void(int lamp, int record)>;
+  void renderCoarse(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
+  // fit-atlas, after update (and renderCoarse): the one reduction's dispatch, then the
+  // allocation's, which writes the slot buffer. A no-op for the peers.
+  void fit(const LampFrame& frame);
   // Fills every slot: `drawStatic(lamp, record)` then `drawMoving(lamp, record)`, `record` the
   // slot buffer's record the caster programs (LAMP_CASTER, common/lamp_caster.glsl) place and clip
   // the slot by, with the slot's layer attached, the viewport on the whole layer, clip distances
@@ -53,7 +61,6 @@ class LampShadows {
   // that holds the view it held last frame at the same place starts from a copy of its static
   // depth instead and draws only the moving casters; a slot that does not is cleared, drawn
   // static, copied to the cache, then drawn moving.
-  using DrawCasters = std::function<void(int lamp, int record)>;
   void render(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
   // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
   void bind() const;
@@ -105,12 +112,15 @@ class LampShadows {
   std::unique_ptr<LampReduction> reduction_;  // fit-atlas
   std::unique_ptr<LampAllocation> allocation_;
   std::unique_ptr<LampSlotCache> slotCache_;  // fit-atlas +cache
+  std::unique_ptr<LampCoarseAtlas> coarse_;   // fit-atlas +shadowed
   std::vector<std::pair<int, int>> facesSeen_;  // fit-atlas: (lamp, record) of the faces the camera may see
   mutable std::vector<LampFaceDemand> demands_;
   mutable bool readBack_ = true;  // fit-atlas: layout_, views_, demands_ hold this frame's
   void readBack() const;
   void uploadLamps();
   void renderPeerSlots(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
+  void beginCasterDraws() const;  // depth test, polygon offset, clip distances 0..3
+  void endCasterDraws() const;
   bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
   void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
 

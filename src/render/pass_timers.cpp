@@ -11,6 +11,7 @@ const char* toString(Pass pass) {
     case Pass::PrePass: return "pre-pass";
     case Pass::Reduce: return "reduce+fit";
     case Pass::Shadow: return "shadow";
+    case Pass::LampCoarse: return "lamp-coarse";
     case Pass::LampReduce: return "lamp-reduce";
     case Pass::Lamps: return "lamps";
     case Pass::Shading: return "shading";

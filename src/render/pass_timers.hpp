@@ -14,7 +14,7 @@ namespace shadowfit {
 
 // Reduce covers the reduction and the one-invocation fit dispatch (and, for --reduce cpu, the
 // readback stall); Shading covers the camera pass and the inset.
-enum class Pass { Animate, Coarse, PrePass, Reduce, Shadow, LampReduce, Lamps, Shading, Count };
+enum class Pass { Animate, Coarse, PrePass, Reduce, Shadow, LampCoarse, LampReduce, Lamps, Shading, Count };
 inline constexpr std::size_t kPassCount = static_cast<std::size_t>(Pass::Count);
 const char* toString(Pass pass);
 

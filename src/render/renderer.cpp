@@ -208,16 +208,24 @@ void Renderer::render(double time) {
   shadowPass();
   timers_.end(Pass::Shadow);
   if (lamps_) {
-    // fit-atlas: the one reduction and its read-back, timed apart from the slots' draws.
-    const bool reduces = settings_.lamps.rule == LampShadowRule::FitAtlas;
-    timers_.begin(reduces ? Pass::LampReduce : Pass::Lamps);
-    lamps_->update({camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max, depthTarget_.id(),
-                    settings_.width, settings_.height});
-    if (reduces) {
-      timers_.end(Pass::LampReduce);
-      timers_.begin(Pass::Lamps);
+    // fit-atlas: S' (with +shadowed), the one reduction and the allocation, timed apart from the
+    // slots' draws.
+    const LampShadows::LampFrame frame{camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max,
+                                       depthTarget_.id(), settings_.width, settings_.height};
+    const auto [drawStatic, drawMoving] = lampCasterDraws();
+    lamps_->update(frame);
+    if (settings_.lamps.keepShadowed) {
+      timers_.begin(Pass::LampCoarse);
+      lamps_->renderCoarse(drawStatic, drawMoving);
+      timers_.end(Pass::LampCoarse);
     }
-    lampPass();
+    if (settings_.lamps.rule == LampShadowRule::FitAtlas) {
+      timers_.begin(Pass::LampReduce);
+      lamps_->fit(frame);
+      timers_.end(Pass::LampReduce);
+    }
+    timers_.begin(Pass::Lamps);
+    lamps_->render(drawStatic, drawMoving);
     timers_.end(Pass::Lamps);
   }
   timers_.begin(Pass::Shading);
@@ -305,34 +313,34 @@ void Renderer::shadowPass() {
   if (shadowSamples_) glEndQuery(GL_SAMPLES_PASSED);
 }
 
-void Renderer::lampPass() {
-  // The slots (laid out by LampShadows::update) drawn one by one, each with the static instances
-  // within its lamp's reach; the programs read the slot's view from its record.
+std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> Renderer::lampCasterDraws() {
+  // Each slot (or coarse cell) with the static instances within its lamp's reach, then the moving
+  // casters; the programs read the slot's view from its record.
   drawing_ = Pass::Lamps;
   auto setRecord = [this](int record) {
     for (const gl::Program* program : {&lampCasters_.statics, &lampCasters_.skinned, &lampCasters_.smooth, &lampCastersAll_})
       if (*program) glProgramUniform1i(program->id(), kLampCasterSlotLocation, record);
   };
-  lamps_->render(
-      [&](int lamp, int record) {
-        setRecord(record);
-        if (!settings_.lamps.cullByReach) {
-          glUseProgram(lampCastersAll_.id());
-          sceneGpu_.drawStatic(false);
-          return;
-        }
-        glUseProgram(lampCasters_.statics.id());
-        sceneGpu_.drawStaticListed(lampCasters_.statics.id(), lampCasterLists_->visible(), lampCasterLists_->ranges(lamp));
-      },
-      [&](int, int record) {
-        setRecord(record);
-        glUseProgram(lampCasters_.skinned.id());
-        sceneGpu_.drawSkinned(false);
-        if (lampCasters_.smooth) {
-          setTessellation(lampCasters_.smooth.id());
-          drawPatches(lampCasters_.smooth.id(), Pass::Lamps, false, 1);
-        }
-      });
+  auto drawStatic = [this, setRecord](int lamp, int record) {
+    setRecord(record);
+    if (!settings_.lamps.cullByReach) {
+      glUseProgram(lampCastersAll_.id());
+      sceneGpu_.drawStatic(false);
+      return;
+    }
+    glUseProgram(lampCasters_.statics.id());
+    sceneGpu_.drawStaticListed(lampCasters_.statics.id(), lampCasterLists_->visible(), lampCasterLists_->ranges(lamp));
+  };
+  auto drawMoving = [this, setRecord](int, int record) {
+    setRecord(record);
+    glUseProgram(lampCasters_.skinned.id());
+    sceneGpu_.drawSkinned(false);
+    if (lampCasters_.smooth) {
+      setTessellation(lampCasters_.smooth.id());
+      drawPatches(lampCasters_.smooth.id(), Pass::Lamps, false, 1);
+    }
+  };
+  return {drawStatic, drawMoving};
 }
 
 void Renderer::drawCasters(int layer, int copies) const {

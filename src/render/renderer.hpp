@@ -111,7 +111,8 @@ class Renderer {
   void prePass();
   void shadowPass();
   void setUpLamps(int maxTexture);
-  void lampPass();
+  // The lamps' caster draws (static, moving) for LampShadows' passes.
+  std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> lampCasterDraws();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
   void drawPatches(GLuint program, Pass pass, bool materials, int copies) const;

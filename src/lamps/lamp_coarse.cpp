@@ -1,0 +1,70 @@
+#include "lamps/lamp_coarse.hpp"
+
+#include "gl/gl_debug.hpp"
+#include "lamps/lamp_slot_gpu.hpp"
+
+#include <cmath>
+
+namespace shadowfit {
+namespace {
+
+constexpr GLuint kCasterRecordsBinding = 21;     // shaders/common/lamp_slots.glsl
+constexpr GLuint kReductionRecordsBinding = 25;  // shaders/lamp_reduce.comp (KEEP_SHADOWED)
+
+}  // namespace
+
+LampCoarseAtlas::LampCoarseAtlas(std::size_t lampCount) {
+  const std::size_t records = std::max<std::size_t>(6 * lampCount, 1);
+  columns_ = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(records))));
+  side_ = columns_ * kLampCoarseFaceSide;
+  depth_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+  glTextureStorage3D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, 1);
+  framebuffer_ = gl::createFramebuffer();
+  glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
+  glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
+  glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
+  gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp coarse atlas");
+  records_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(records * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
+}
+
+void LampCoarseAtlas::update(std::span<const Light> lamps, std::span<const float> reach) {
+  std::vector<LampSlotGpu> records(6 * lamps.size(), LampSlotGpu{});
+  const float s = static_cast<float>(side_);
+  for (std::size_t k = 0; k < lamps.size(); ++k)
+    for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
+      const int cell = static_cast<int>(6 * k) + f;
+      LampSlot slot;
+      slot.lamp = static_cast<int>(k);
+      slot.face = f;
+      slot.x = (cell % columns_) * kLampCoarseFaceSide;
+      slot.y = (cell / columns_) * kLampCoarseFaceSide;
+      slot.size = kLampCoarseFaceSide;
+      const LampView view = lampSlotView(lamps[k], slot, reach[k]);
+      records[static_cast<std::size_t>(cell)] = {
+          view.clipFromWorld, glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, slot.size / s, slot.size / s),
+          glm::vec4(0.0f, view.texelPerDistance, static_cast<float>(slot.size), 0.0f), slot.crop, glm::vec4(0.0f)};
+    }
+  if (!records.empty())
+    glNamedBufferSubData(records_.id(), 0, static_cast<GLsizeiptr>(records.size() * sizeof(LampSlotGpu)), records.data());
+}
+
+void LampCoarseAtlas::render(std::span<const std::pair<int, int>> faces, const DrawCasters& drawStatic,
+                             const DrawCasters& drawMoving) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCasterRecordsBinding, records_.id());
+  glViewport(0, 0, side_, side_);
+  const float far = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &far);
+  for (const auto& [lamp, record] : faces) {
+    drawStatic(lamp, record);
+    drawMoving(lamp, record);
+  }
+}
+
+void LampCoarseAtlas::bindForReduction(GLuint unit, GLuint compareSampler) const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kReductionRecordsBinding, records_.id());
+  glBindTextureUnit(unit, depth_.id());
+  glBindSampler(unit, compareSampler);
+}
+
+}  // namespace shadowfit
