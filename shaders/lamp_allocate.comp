@@ -4,11 +4,11 @@
 // slot buffer (record 6 k + f, side 0 for none) that the caster draws and the lookups read, with
 // nothing read back. The rule is fitAtlasLayout's (src/lamps/lamp_fit_atlas.hpp), step for step,
 // and must stay so (the test compares them slot by slot): each face with a kept pixel asks for a
-// power of two from its demand in its snapped box; too little room halves all alike; room left
-// doubles all, then the faces with the most kept pixels one by one; packed largest first along a
-// Z-order curve. Last frame's record of each face, still in the buffer until this overwrites it,
-// gives the hysteresis (its crop and request kept while they hold) and, with +cache, the test of
-// whether the slot's static depth can come from the cache (same view at the same place).
+// power of two from its demand in its box; too little room halves all alike; room left doubles
+// all, then the faces with the most kept pixels one by one; packed largest first along a Z-order
+// curve. Held still (+still, +cache) the boxes snap, and last frame's record of each face, still in the buffer
+// until this overwrites it, gives the hysteresis (its crop and request kept while they hold) and
+// the test of whether the slot's static depth can come from the cache (same view, same place).
 layout(local_size_x = 256) in;
 
 #define LAMP_SLOTS_ACCESS  // written here
@@ -16,7 +16,8 @@ layout(local_size_x = 256) in;
 #include "common/lamp_faces.glsl"
 
 layout(location = 0) uniform int atlasSide;
-layout(location = 1) uniform int cacheOn;  // +cache: mark the slots whose static depth is last frame's
+layout(location = 1) uniform int cacheOn;    // +cache: mark the slots whose static depth is last frame's
+layout(location = 2) uniform int holdStill;  // +still (and +cache): snap, hysteresis
 // What bench's hit rate counts (since construction): slots written, and of them those from the cache.
 layout(std430, binding = 24) buffer LampCacheCounters { uint slotsFilled; uint cacheHits; };
 
@@ -83,8 +84,9 @@ void askForSlot(int i) {
   vec2 hi = vec2(fromOrderedBits(faceBounds[i].maxBits[0]), fromOrderedBits(faceBounds[i].maxBits[1]));
   vec2 extent = max(hi - lo, vec2(0.0));
   vec2 pad = vec2(0.02 * max(extent.x, extent.y) + 1e-3);
-  vec4 crop = snappedBox(max(lo - pad, vec2(-1.0)), min(hi + pad, vec2(1.0)));
-  bool had = lampSlots[i].params.z > 0.0;
+  vec4 crop = vec4(max(lo - pad, vec2(-1.0)), min(hi + pad, vec2(1.0)));
+  if (holdStill != 0) crop = snappedBox(crop.xy, crop.zw);
+  bool had = holdStill != 0 && lampSlots[i].params.z > 0.0;
   if (had) {
     vec4 p = lampSlots[i].crop;
     bool holds = p.x <= crop.x && p.y <= crop.y && p.z >= crop.z && p.w >= crop.w;

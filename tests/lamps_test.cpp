@@ -175,6 +175,9 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+cache")), "fit-atlas@2048+cache");
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+split")), "fit-atlas@2048+split");
+  EXPECT_TRUE(parseLampShadows("fit-atlas@2048+cache")->holdStill);
+  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+still")), "fit-atlas@2048+still");
+  EXPECT_FALSE(parseLampShadows("atlas@2048+still"));
   EXPECT_FALSE(parseLampShadows("atlas@2048+split"));  // only fit-atlas reduces
   for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
 }
@@ -269,7 +272,7 @@ TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves
     cachedSettings.lamps = *parseLampShadows(rule);
     ASSERT_TRUE(cachedSettings.lamps.cache);
     RenderSettings redrawSettings = cachedSettings;
-    redrawSettings.lamps.cache = false;
+    redrawSettings.lamps.cache = false;  // fit-atlas: still held still (+still), so the layouts agree
     Renderer cached(scene, cachedSettings), redrawn(scene, redrawSettings);
     cached.render(4.0);
     const long long firstFills = cached.lampShadows()->slotsFilled();
@@ -381,7 +384,7 @@ TEST(FitAtlas, SlotsMeetTheDemandsWhenThereIsRoom) {
   faces[0] = demandOf({-0.45f, -0.45f}, {0.45f, 0.45f}, 1000, 2048.0f);
   faces[3] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 500, 512.0f);
   faces[6] = demandOf({0.0f, 0.0f}, {0.2f, 0.2f}, 50, 1024.0f);
-  const LampLayout layout = fitAtlasLayout(lamps, faces, 8192);
+  const LampLayout layout = fitAtlasLayout(lamps, faces, 8192, true);  // held still: the boxes snap
   expectSoundLayout(layout, lamps, false);
   ASSERT_EQ(layout.slots.size(), 3u);
   EXPECT_EQ(layout.firstSlot[2], -1);  // lamp 2 saw nothing
@@ -533,23 +536,24 @@ TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
   options.lamps = 16;
   const Scene scene = makeDefaultScene(options);
   std::size_t roomySlots = 0;
-  for (const char* rule : {"fit-atlas@4096", "fit-atlas@256"}) {
+  for (const char* rule : {"fit-atlas@4096", "fit-atlas@256", "fit-atlas@4096+cache"}) {
     SCOPED_TRACE(rule);
     RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
     settings.lamps = *parseLampShadows(rule);
+    const bool still = settings.lamps.holdStill;  // snapped, with hysteresis (implied by +cache)
     Renderer renderer(scene, settings);
     renderer.render(3.0);
     const LampShadows& lamps = *renderer.lampShadows();
     const LampLayout first = lamps.layout();
-    expectSameSlots(lamps, first, fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side()));
+    expectSameSlots(lamps, first, fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side(), still));
     EXPECT_GT(first.slots.size(), 10u);
     long long area = 0;
     for (const LampSlot& slot : first.slots) area += static_cast<long long>(slot.size) * slot.size;
     EXPECT_LE(area, static_cast<long long>(lamps.side()) * lamps.side());
-    if (lamps.side() == 4096) roomySlots = first.slots.size();
+    if (lamps.side() == 4096 && !still) roomySlots = first.slots.size();
     else EXPECT_EQ(first.slots.size(), roomySlots);  // too small: all smaller, none dropped
     renderer.render(3.05);
-    expectSameSlots(lamps, lamps.layout(), fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side(), &first));
+    expectSameSlots(lamps, lamps.layout(), fitAtlasLayout(lamps.lamps(), lamps.demands(), lamps.side(), still, &first));
   }
 }
 

@@ -8,7 +8,7 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1;  // shaders/lamp_allocate.comp
+constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1, kHoldStillLocation = 2;  // shaders/lamp_allocate.comp
 constexpr GLuint kCountersBinding = 24;                       // shaders/lamp_allocate.comp
 
 }  // namespace
@@ -31,10 +31,11 @@ void LampAllocation::setCounters(long long filled, long long hits) {
   glNamedBufferSubData(counters_.id(), 0, sizeof(c), c);
 }
 
-void LampAllocation::run(int atlasSide, bool cached) {
+void LampAllocation::run(int atlasSide, bool holdStill, bool cached) {
   glUseProgram(program_.id());
   glProgramUniform1i(program_.id(), kAtlasSideLocation, atlasSide);
   glProgramUniform1i(program_.id(), kCacheOnLocation, cached ? 1 : 0);
+  glProgramUniform1i(program_.id(), kHoldStillLocation, holdStill ? 1 : 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCountersBinding, counters_.id());
   glDispatchCompute(1, 1, 1);
   // The caster draws read the records as vertex-stage storage, the lookups as fragment-stage.

@@ -22,9 +22,10 @@ class LampAllocation {
   explicit LampAllocation(const gl::ShaderLibrary& shaders);
   // With the lamp buffer, the reduction's views and figures (LampReduction::run leaves them
   // bound) and `slotBuffer` (6 records per lamp, last frame's until this run) bound where the
-  // shader reads and writes them. `cached`: mark the slots that hold last frame's view at last
-  // frame's place (their static depth comes from the cache) and count them.
-  void run(int atlasSide, bool cached);
+  // shader reads and writes them. `holdStill`: snap and hysteresis (fitAtlasLayout's); `cached`:
+  // mark the slots that hold last frame's view at last frame's place (their static depth comes
+  // from the cache) and count them.
+  void run(int atlasSide, bool holdStill, bool cached);
   // Since construction (or the last set): slots written, and of them those from the cache. A
   // read-back of two numbers.
   std::pair<long long, long long> counters() const;

@@ -53,13 +53,14 @@ glm::vec4 snappedBox(glm::vec2 lo, glm::vec2 hi) {
   return glm::vec4(lo, hi);
 }
 
-// A face's request: its crop (the padded, snapped box, or last frame's crop while that still
-// holds the box and is at most kFitAtlasKeepLooser as large) and the power of two its demand asks
-// for there (or last frame's request while the demand stays within its band).
-LampSlot askForSlot(int lamp, int face, const LampFaceDemand& d, int side, const LampSlot* previous) {
+// A face's request: its crop (the padded box; holding still, snapped, or last frame's crop while
+// that still holds the box and is at most kFitAtlasKeepLooser as large) and the power of two its
+// demand asks for there (holding still, last frame's request while the demand stays in its band).
+LampSlot askForSlot(int lamp, int face, const LampFaceDemand& d, int side, bool holdStill, const LampSlot* previous) {
   const glm::vec2 extent = glm::max(d.hi - d.lo, glm::vec2(0.0f));
   const glm::vec2 pad = glm::vec2(0.02f * std::max(extent.x, extent.y) + 1e-3f);
-  glm::vec4 crop = snappedBox(glm::max(d.lo - pad, glm::vec2(-1.0f)), glm::min(d.hi + pad, glm::vec2(1.0f)));
+  glm::vec4 crop(glm::max(d.lo - pad, glm::vec2(-1.0f)), glm::min(d.hi + pad, glm::vec2(1.0f)));
+  if (holdStill) crop = snappedBox(glm::vec2(crop), glm::vec2(crop.z, crop.w));
   if (previous != nullptr) {
     const glm::vec4 p = previous->crop;
     const bool holds = p.x <= crop.x && p.y <= crop.y && p.z >= crop.z && p.w >= crop.w;
@@ -117,11 +118,12 @@ void fitToRoom(std::vector<LampSlot>& slots, std::span<const int> pixels, int si
 
 }  // namespace
 
-LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, const LampLayout* previous) {
+LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, bool holdStill,
+                          const LampLayout* previous) {
   LampLayout layout;
   layout.side = side;
   layout.layers = 1;
-  const bool continues = previous != nullptr && previous->side == side && previous->faceSlots.size() == lamps.size();
+  const bool continues = holdStill && previous != nullptr && previous->side == side && previous->faceSlots.size() == lamps.size();
   std::vector<LampSlot> slots;
   std::vector<int> pixels;  // each slot's kept pixels
   for (std::size_t k = 0; k < lamps.size(); ++k) {
@@ -131,7 +133,8 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
       if (d.count == 0) continue;
       seen = true;
       const int was = continues ? previous->faceSlots[k][static_cast<std::size_t>(f)] : -1;
-      slots.push_back(askForSlot(static_cast<int>(k), f, d, side, was >= 0 ? &previous->slots[static_cast<std::size_t>(was)] : nullptr));
+      slots.push_back(
+          askForSlot(static_cast<int>(k), f, d, side, holdStill, was >= 0 ? &previous->slots[static_cast<std::size_t>(was)] : nullptr));
       pixels.push_back(d.count);
     }
     layout.inView += seen ? 1 : 0;

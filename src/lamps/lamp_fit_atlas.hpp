@@ -30,16 +30,17 @@ struct LampFaceDemand {
 // The share of a face's demanded pixels whose demand the slot meets (before the atlas runs out).
 inline constexpr int kFitAtlasDemandPercent = 95;
 inline constexpr int kFitAtlasMinSlot = 16;
-// Hysteresis: a face keeps last frame's crop while it holds the new box and is at most this much
-// larger (its larger side), and last frame's request R while the demand stays in
-// (kFitAtlasKeepBand R / 2, R / kFitAtlasKeepBand], so that slots hold still and the cache hits.
+// Holding still (+cache): a face's box snaps outward to a grid of a sixteenth of its larger extent
+// (a power of two of the face's units), and a face keeps last frame's crop while it holds the new
+// box and is at most kFitAtlasKeepLooser as large (its larger side), and last frame's request R
+// while the demand stays in (kFitAtlasKeepBand R / 2, R / kFitAtlasKeepBand], so that slots keep
+// their view and place and the cache hits.
 inline constexpr float kFitAtlasKeepLooser = 1.5f;
 inline constexpr float kFitAtlasKeepBand = 0.8f;
 // `faces`: 6 per lamp (a spot's face 0). A face's slot: its box padded by 2% (and at least a
-// thousandth of the face), clamped to the face and snapped outward to a grid of a sixteenth of
-// its larger extent (or last frame's crop, above); its request the next power of two of
-// sideFor(kFitAtlasDemandPercent) x the crop's larger extent / 2 (or last frame's, above), in
-// kFitAtlasMinSlot..side/2. When the slots' area passes the atlas', every slot larger than the
+// thousandth of the face), clamped to the face (held still: above); its request the next power
+// of two of sideFor(kFitAtlasDemandPercent) x the crop's larger extent / 2 (held still: above),
+// in kFitAtlasMinSlot..side/2. When the slots' area passes the atlas', every slot larger than the
 // minimum halves, round by round, so all give up resolution in proportion and none is dropped
 // while room is left; when room is left over, every slot doubles while all fit, then the faces
 // with the most kept pixels (by octave) double one at a time. Packed largest first along a
@@ -47,7 +48,7 @@ inline constexpr float kFitAtlasKeepBand = 0.8f;
 // a size: the same requests give the same places. `previous`: last frame's layout of the same
 // lamps and side (the hysteresis), or null. shaders/lamp_allocate.comp is this rule on the GPU,
 // step for step.
-LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side,
+LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, bool holdStill = false,
                           const LampLayout* previous = nullptr);
 
 }  // namespace shadowfit

@@ -43,14 +43,15 @@ const char* toString(LampShadowRule rule) {
 
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   std::optional<bool> cache;
-  bool cull = true, split = false, shadowed = false;
-  // The options after the rule: +cache / +nocache, +cull / +nocull, +split, +shadowed.
+  bool cull = true, split = false, shadowed = false, still = false;
+  // The options after the rule: +cache / +nocache, +cull / +nocull, +split, +shadowed, +still.
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
     if (option == "cache" || option == "nocache") cache = option == "cache";
     else if (option == "cull" || option == "nocull") cull = option == "cull";
     else if (option == "split") split = true;
     else if (option == "shadowed") shadowed = true;
+    else if (option == "still") still = true;
     else return std::nullopt;
     text.remove_suffix(text.size() - plus);
   }
@@ -67,6 +68,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
   else return std::nullopt;
   s.cache = cache.value_or(cachedByDefault(s.rule));
+  s.holdStill = still || (s.rule == LampShadowRule::FitAtlas && s.cache);
   if (size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
   s.resolution = std::stoi(std::string(size));
   if (!lampShadowProblem(s).empty()) return std::nullopt;
@@ -79,7 +81,7 @@ std::string toString(const LampShadowSettings& s) {
   if (s.rule == LampShadowRule::None) return "none";
   const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
   return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull") +
-         (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "");
+         (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "") + (s.holdStill && !s.cache ? "+still" : "");
 }
 
 std::string lampShadowProblem(const LampShadowSettings& s) {
@@ -88,6 +90,7 @@ std::string lampShadowProblem(const LampShadowSettings& s) {
     return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
            " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
   if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return "+split splits fit-atlas's reduction; " + std::string(toString(s.rule)) + " has none";
+  if (s.holdStill && s.rule != LampShadowRule::FitAtlas) return "+still holds fit-atlas's slots still; " + std::string(toString(s.rule)) + "'s are";
   if (s.keepShadowed && s.rule != LampShadowRule::FitAtlas) return "+shadowed is fit-atlas's keep test; " + std::string(toString(s.rule)) + " fits nothing";
   return {};
 }

@@ -44,10 +44,13 @@ struct LampShadowSettings {
   // drawn first (lamp_coarse.hpp): a face's slot bounds only the pixels S' does not find clearly
   // lit, and a pixel outside its face's crop is lit. Default: every visible pixel it reaches.
   bool keepShadowed = false;
+  // fit-atlas "+still" (implied by +cache): its slots hold still between frames (snapped crops,
+  // hysteresis: lamp_fit_atlas.hpp) so that a cache can hit; alone, to measure what that costs.
+  bool holdStill = false;
 };
 // "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
 // 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
-// fit-atlas also "+split" and "+shadowed", or nullopt.
+// fit-atlas also "+split", "+shadowed" and "+still", or nullopt.
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 // The peers are cached by default; fit-atlas is not (its slots fill the atlas, so its quad copies
 // of the hits and the misses cost about what drawing the static casters does, and its layout

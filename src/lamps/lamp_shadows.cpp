@@ -145,7 +145,7 @@ void LampShadows::fit(const LampFrame& frame) {
     for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
   reduction_->run(frame.cameraDepth, frame.width, frame.height, glm::inverse(frame.clipFromWorld), frame.wsEye, faceViews,
                   settings_.splitReduction);
-  allocation_->run(side_, settings_.cache);
+  allocation_->run(side_, settings_.holdStill, settings_.cache);
   readBack_ = false;
 }
 
