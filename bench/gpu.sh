@@ -40,11 +40,11 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --techniques per-light@1024+nocache,per-light@1024,atlas@8192+nocache,atlas@8192 \
     --json "$out/sweep_lights.json"
-  # fit-atlas (README "fit-atlas's cost"): the one reduction against N single-lamp ones (+split),
+  # fit-atlas (README "fit-atlas's cost"): fit-visible and fit-shadowed, the one reduction against N single-lamp ones (+split),
   # and its GPU cache, at the scene's frame rate (the hysteresis holds slots between close frames).
   echo
   echo "## fit-atlas over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
-    --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+cache,fit-atlas@8192+split \
+    --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
     --json "$out/sweep_fit_atlas.json"
 } 2>&1 | tee "$out/gpu.log"

@@ -2,6 +2,7 @@
 
 #include "cli/cli_common.hpp"
 #include "gl/gl_debug.hpp"
+#include "lamps/lamp_coarse.hpp"
 #include "reference/ray_scene.hpp"
 #include "util/log.hpp"
 
@@ -65,8 +66,11 @@ std::uint64_t compareBytesPerTechnique(const RenderSettings& s, int stretchFrame
 }
 
 std::uint64_t lampShadowBytes(const Scene& scene, const RenderSettings& settings) {
-  // DEPTH_COMPONENT32F, and its twin of static depth when cached.
-  return 4 * static_cast<std::uint64_t>(lampShadowTexels(shadedLamps(scene.lights), settings.lamps)) * (settings.lamps.cache ? 2 : 1);
+  // DEPTH_COMPONENT32F, its twin of static depth when cached, and fit-atlas +shadowed's coarse S'.
+  const std::vector<Light> lamps = shadedLamps(scene.lights);
+  const auto coarseSide = static_cast<std::uint64_t>(lampCoarseSide(lamps.size()));
+  const std::uint64_t coarse = settings.lamps.keepShadowed && !lamps.empty() ? coarseSide * coarseSide : 0;
+  return 4 * (static_cast<std::uint64_t>(lampShadowTexels(lamps, settings.lamps)) * (settings.lamps.cache ? 2 : 1) + coarse);
 }
 
 std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {

@@ -11,12 +11,18 @@ namespace {
 constexpr GLuint kCasterRecordsBinding = 21;     // shaders/common/lamp_slots.glsl
 constexpr GLuint kReductionRecordsBinding = 25;  // shaders/lamp_reduce.comp (KEEP_SHADOWED)
 
+int columnsFor(std::size_t lampCount) {
+  return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max<std::size_t>(6 * lampCount, 1)))));
+}
+
 }  // namespace
+
+int lampCoarseSide(std::size_t lampCount) { return columnsFor(lampCount) * kLampCoarseFaceSide; }
 
 LampCoarseAtlas::LampCoarseAtlas(std::size_t lampCount) {
   const std::size_t records = std::max<std::size_t>(6 * lampCount, 1);
-  columns_ = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(records))));
-  side_ = columns_ * kLampCoarseFaceSide;
+  columns_ = columnsFor(lampCount);
+  side_ = lampCoarseSide(lampCount);
   depth_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, 1);
   framebuffer_ = gl::createFramebuffer();

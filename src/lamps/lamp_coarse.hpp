@@ -16,6 +16,8 @@
 namespace shadowfit {
 
 inline constexpr int kLampCoarseFaceSide = 128;
+// The coarse atlas's side for `lampCount` lamps: a square grid of 6 cells per lamp.
+int lampCoarseSide(std::size_t lampCount);
 
 class LampCoarseAtlas {
  public:

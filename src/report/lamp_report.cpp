@@ -51,17 +51,19 @@ void printLampCompareTable(std::FILE* out, const LampCompareResults& r, const st
   std::fprintf(out, "%s, %zu lamps (%d point, %zu spot), %dx%d, %zu frame%s; truth %.0f ms/frame; over all (pixel, lamp) pairs:\n",
                r.scene.c_str(), r.lamps.size(), points, r.lamps.size() - static_cast<std::size_t>(points), r.width, r.height,
                r.frameTimes.size(), r.frameTimes.size() == 1 ? "" : "s", r.truthMsPerFrame);
-  std::fprintf(out, "%-18s %9s %10s %10s %10s %10s %12s %7s %7s %8s %12s\n", "technique", "texels", "mismatch", "worst",
+  int width = 18;  // the technique column: the longest name
+  for (const LampTechniqueResult& t : r.techniques) width = std::max(width, static_cast<int>(t.name.size()));
+  std::fprintf(out, "%-*s %9s %10s %10s %10s %10s %12s %7s %7s %8s %12s\n", width, "technique", "texels", "mismatch", "worst",
                "false-lit", "false-shad", "undersampled", "r p05", "r p50", "served", "no slot/view");
   for (const LampTechniqueResult& t : r.techniques) {
     const LampMetrics& m = t.average.total;
-    std::fprintf(out, "%-18s %9s %9.3f%% %9.3f%% %9.3f%% %9.3f%% %11.1f%% %7.2f %7.2f %7.1f%% %5.1f/%-6.1f\n", t.name.c_str(),
+    std::fprintf(out, "%-*s %9s %9.3f%% %9.3f%% %9.3f%% %9.3f%% %11.1f%% %7.2f %7.2f %7.1f%% %5.1f/%-6.1f\n", width, t.name.c_str(),
                  megaTexels(t.texels).c_str(), percent(m.mismatch()), percent(t.worstFrameMismatch()), percent(m.falseLitShare()),
                  percent(m.falseShadowShare()), percent(m.undersampledShare()), m.texelsPerPixelP05, m.texelsPerPixelP50,
                  percent(m.servedShare()), t.unshadowedInViewMean, t.inViewMean);
   }
   std::fprintf(out, "per lamp, mismatch (r p50):\n%-18s %10s", "lamp", "receivers");
-  for (const LampTechniqueResult& t : r.techniques) std::fprintf(out, " %20s", t.name.c_str());
+  for (const LampTechniqueResult& t : r.techniques) std::fprintf(out, " %*s", std::max(width, 20), t.name.c_str());
   std::fprintf(out, "\n");
   for (std::size_t k = 0; k < r.lamps.size(); ++k) {
     const std::int64_t receivers = r.techniques.empty() ? 0 : r.techniques.front().average.perLamp[k].receivers;
@@ -72,7 +74,7 @@ void printLampCompareTable(std::FILE* out, const LampCompareResults& r, const st
       char cell[48];
       if (m.served == 0) std::snprintf(cell, sizeof(cell), "%.3f%% (no slot)", percent(m.mismatch()));
       else std::snprintf(cell, sizeof(cell), "%.3f%% (%.2f)", percent(m.mismatch()), m.texelsPerPixelP50);
-      std::fprintf(out, " %20s", cell);
+      std::fprintf(out, " %*s", std::max(width, 20), cell);
     }
     std::fprintf(out, "\n");
   }
