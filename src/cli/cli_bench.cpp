@@ -492,7 +492,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
   addSceneOptions(*command, *options);
   command->add_option("--techniques", options->techniques,
                       "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (as compare), or the lamps' peers alone: "
-                      "per-light@RES, atlas@SIDE, fit-atlas@SIDE, none, each +cache (the peers' default) or +nocache, +cull (default) or +nocull; fit-atlas +split (its reduction once per lamp)")
+                      "per-light@RES, atlas@SIDE, fit-atlas@SIDE, none, each +cache (the peers' default) or +nocache, +cull (default) or +nocull; fit-atlas also +shadowed, +still, +split (its reduction once per lamp)")
       ->check(CLI::Validator(
           [](std::string& v) {
             try {
