@@ -82,8 +82,11 @@ LampFrameMetrics measureLamps(const LampSamples& s, std::span<const std::uint64_
         const int face = lamps[k].type == LightType::Point ? cubeFaceOf(glm::vec3(s.position[i]) - lamps[k].wsPosition) : 0;
         const int served = layout.faceSlots[k][static_cast<std::size_t>(face)];
         if (served < 0) continue;
-        ++l.served;
         const std::size_t slot = static_cast<std::size_t>(served);
+        // Outside the slot's view (fit-atlas +shadowed's crop): lit by policy, never sampled.
+        const glm::vec4 c = views[slot].clipFromWorld * glm::vec4(glm::vec3(s.position[i]), 1.0f);
+        if (c.w <= 0.0f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) continue;
+        ++l.served;
         const float r = texelsPerPixel(s, worldFromClip, x, y, layout.slots[slot], views[slot]);
         l.undersampled += r < 1.0f ? 1 : 0;
         density[k].push_back(r);

@@ -19,7 +19,7 @@ struct LampMetrics {
   std::int64_t falseLit = 0;      // test lit, truth shadowed (a lamp without a slot: every shadowed pair)
   std::int64_t falseShadow = 0;   // test shadowed, truth lit
   std::int64_t truthShadowed = 0;
-  std::int64_t served = 0;        // receivers while the lamp had a slot
+  std::int64_t served = 0;        // receivers a slot sampled: the face had one and they lay in its view
   std::int64_t undersampled = 0;  // served receivers with r < 1
   double texelsPerPixelP05 = 0.0, texelsPerPixelP50 = 0.0;  // over the served receivers
 
