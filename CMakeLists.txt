@@ -173,6 +173,7 @@ add_library(shadowfit_testbed STATIC
   src/report/html_report.cpp
   src/report/compare_table.cpp
   src/report/lamp_report.cpp
+  src/report/suite_report.cpp
   src/report/svg_plot.cpp
   src/report/webp_animation.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)
@@ -203,6 +204,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp
   src/cli/compare_lamps.cpp
+  src/cli/compare_suite.cpp
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp
   src/cli/cli_view.cpp

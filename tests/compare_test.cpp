@@ -307,5 +307,41 @@ TEST(Compare, ReportLoadsInHeadlessChromiumAndShowsTheImages) {
   std::filesystem::remove_all(profile);
 }
 
+// compare --suite: every fixed view runs into its own folder with the techniques its light can
+// serve (csm has no point-light form: left out there, named on stderr), suite.json summarises
+// them all, and the options a suite fixes are refused.
+TEST(CompareSuite, RunsEveryViewIntoItsFolderAndSummarisesThem) {
+  const std::string out = test::makeTempFolder("compare-suite");
+  const test::CommandResult r = test::runShadowfit(
+      {"compare", "--suite", "--size", "96x54", "--frames", "1", "--techniques", "basic@256,csm@2x256", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("point leaves out csm@2x256"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("suite summary over 6 views"), std::string::npos) << r.out;
+  std::ifstream in(out + "/suite.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const std::vector<std::string> views = {"path", "walker", "box", "smooth", "point", "spot"};
+  ASSERT_EQ(j.at("views").size(), views.size());
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const nlohmann::json& view = j["views"][v];
+    SCOPED_TRACE(views[v]);
+    EXPECT_EQ(view.at("name"), views[v]);
+    EXPECT_EQ(view.at("frames"), 1);
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + views[v] + "/metrics.json"));
+    ASSERT_EQ(view.at("techniques").size(), views[v] == "point" ? 1u : 2u);
+    for (const nlohmann::json& t : view["techniques"]) {
+      const double mismatch = t.at("mismatch").get<double>();
+      EXPECT_GE(mismatch, 0.0);
+      EXPECT_LE(mismatch, t.at("worst_frame").get<double>());
+    }
+  }
+  EXPECT_EQ(j["views"][4].at("light"), "point");
+  EXPECT_EQ(j["views"][3].at("scene"), "smooth");
+  for (const auto& [fixed, value] : {std::pair{"--scene", "box"}, std::pair{"--light", "spot"}, std::pair{"--time", "1"}}) {
+    const test::CommandResult refused = test::runShadowfit({"compare", "--suite", fixed, value, "--out", out});
+    EXPECT_EQ(refused.exitCode, 2) << fixed;
+    EXPECT_NE(refused.err.find(std::string("--suite: sets each view's own ") + fixed), std::string::npos) << refused.err;
+  }
+}
+
 }  // namespace
 }  // namespace shadowfit

@@ -3,6 +3,7 @@
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
 #include "cli/compare_lamps.hpp"
+#include "cli/compare_suite.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/memory_budget.hpp"
 #include "cli/option_use.hpp"
@@ -13,6 +14,7 @@
 #include "render/metrics_pass.hpp"
 #include "report/compare_report.hpp"
 #include "report/metric_images.hpp"
+#include "report/suite_report.hpp"
 #include "report/webp_animation.hpp"
 #include "report/worst_stretch.hpp"
 
@@ -37,6 +39,8 @@ struct CompareCommandOptions : SceneOptions {
   std::vector<TechniqueSpec> specs;
   std::vector<LampTechnique> lampSpecs;  // per-light@RES, atlas@SIDE: the lamps are measured
   std::string out = "out/compare";
+  bool suite = false;  // --suite: the fixed views of cli/compare_suite.hpp, each its own run
+  int suiteFramesCap = 0;  // --suite with --frames N: at most N frames a view
 };
 
 // One technique's renderer and metrics pass.
@@ -293,7 +297,8 @@ void clearEarlierRun(const std::string& folder) {
   for (const char* file : {"metrics.json", "report.html", kStripPng}) removeFile(out / file);
 }
 
-int runCompare(const CompareCommandOptions& options) {
+// One view's run. `kept`: where its results go (the suite's summary).
+int runCompare(const CompareCommandOptions& options, CompareResults* kept = nullptr) {
   requireWritableFolder(options.out);
   if (!options.lampSpecs.empty()) {
     clearEarlierRun(options.out);
@@ -317,6 +322,7 @@ int runCompare(const CompareCommandOptions& options) {
   writeMetricsJson((out / "metrics.json").string(), m.results);
   writeHtmlReport((out / "report.html").string(), m.results);
   printCompareTable(stdout, m.results, (out / "report.html").string());
+  if (kept != nullptr) *kept = m.results;
   if (m.results.partial) {
     printError("interrupted: wrote the " + std::to_string(m.results.frameTimes.size()) +
                " frames measured so far (metrics.json \"partial\": true)");
@@ -331,6 +337,41 @@ int runCompare(const CompareCommandOptions& options) {
     return kExitTooFewReceivers;
   }
   return kExitOk;
+}
+
+// --suite: every view of cli/compare_suite.hpp in turn, each a compare run into its own folder
+// with the techniques its light can serve, then the summary and suite.json. A view that fails its
+// receivers' check is reported and the suite goes on; an interrupt ends it there.
+int runSuite(const CompareCommandOptions& options) {
+  requireWritableFolder(options.out);
+  std::vector<SuiteViewResult> done;
+  int exitCode = kExitOk;
+  for (const SuiteView& view : suiteViews()) {
+    CompareCommandOptions o = options;
+    static_cast<SceneOptions&>(o) = sceneOptionsFor(options, view, options.suiteFramesCap);
+    o.out = (std::filesystem::path(options.out) / view.name).string();
+    o.specs.clear();
+    for (const TechniqueSpec& spec : specsForLight(parseTechniqueList(options.techniques), o.lightType())) {
+      try {
+        checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
+        o.specs.push_back(spec);
+      } catch (const CLI::ValidationError& e) {
+        std::fprintf(stderr, "suite: %s leaves out %s (%s)\n", view.name.c_str(), spec.name.c_str(), e.what());
+      }
+    }
+    std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
+    if (o.specs.empty()) continue;
+    SuiteViewResult result{view.name, view.about, {}};
+    const int code = runCompare(o, &result.results);
+    if (code == kExitInterrupted) return code;
+    exitCode = std::max(exitCode, code);
+    done.push_back(std::move(result));
+  }
+  printSuiteSummary(stdout, done);
+  const std::string json = (std::filesystem::path(options.out) / "suite.json").string();
+  writeSuiteJson(json, done);
+  std::printf("wrote %s and a folder per view beside it\n", json.c_str());
+  return exitCode;
 }
 
 }  // namespace
@@ -364,13 +405,24 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "thesis' reduction), none")
       ->default_str(options->techniques);
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
-  command->parse_complete_callback([options]() {
+  command->add_flag("--suite", options->suite,
+                    "Run the fixed views of the suite (default path, walker close-up, box, smooth, point light, spot), "
+                    "each into its own folder under --out, and print a summary (suite.json); --frames N caps each view's frames");
+  command->parse_complete_callback([options, command]() {
+    if (options->suite) {
+      for (const char* fixed : kSuiteFixedOptions)
+        if (command->count(fixed) > 0) throw CLI::ValidationError("--suite", std::string("sets each view's own ") + fixed + "; drop it");
+      if (!options->lampSpecs.empty()) throw CLI::ValidationError("--suite", "measures the sun, spot and point light, not the lamps' peers");
+      options->suiteFramesCap = command->count("--frames") > 0 ? options->frames : 0;
+      return;
+    }
     if (!options->lampSpecs.empty()) return;
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
                         options->fit, options->lightType(), options->casterPass);
   });
   addOutOption(*command, options->out);
   return [options]() {
+    if (options->suite) return runSuite(*options);
     if (!options->lampSpecs.empty()) return runCompare(*options);
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
     options->specs = specsForLight(options->specs, options->lightType());
