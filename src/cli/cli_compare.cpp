@@ -356,10 +356,12 @@ int runSuite(const CompareCommandOptions& options) {
         checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
         o.specs.push_back(spec);
       } catch (const CLI::ValidationError& e) {
+        std::fflush(stdout);  // in order with the tables
         std::fprintf(stderr, "suite: %s leaves out %s (%s)\n", view.name.c_str(), spec.name.c_str(), e.what());
       }
     }
     std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
+    if (o.lightType() == LightType::Point) std::printf("(the point light serves every entry as six cube faces of its RES^2)\n");
     if (o.specs.empty()) continue;
     SuiteViewResult result{view.name, view.about, {}};
     const int code = runCompare(o, &result.results);
