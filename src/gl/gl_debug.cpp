@@ -72,6 +72,18 @@ void requireCompleteFramebuffer(GLuint framebuffer, const char* what) {
                            framebufferStatusName(status) + ")");
 }
 
+Framebuffer createDepthFramebuffer(GLuint arrayTexture, int layer, const char* what) {
+  Framebuffer framebuffer = createFramebuffer();
+  if (layer < 0)
+    glNamedFramebufferTexture(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0);
+  else
+    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0, layer);
+  glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
+  glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
+  requireCompleteFramebuffer(framebuffer.id(), what);
+  return framebuffer;
+}
+
 std::uint64_t availableGpuMemoryBytes() {
   // Both extensions report KiB. NVX: GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX; ATI:
   // TEXTURE_FREE_MEMORY_ATI, whose first value is the free total of the pool textures use.

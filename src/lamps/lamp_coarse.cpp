@@ -25,11 +25,7 @@ LampCoarseAtlas::LampCoarseAtlas(std::size_t lampCount) {
   side_ = lampCoarseSide(lampCount);
   depth_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, side_, side_, 1);
-  framebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
-  glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
-  gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp coarse atlas");
+  framebuffer_ = gl::createDepthFramebuffer(depth_.id(), 0, "lamp coarse atlas");
   records_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(records * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
 }
 

@@ -55,11 +55,7 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   glSamplerParameteri(compare_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  framebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
-  glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, 0);
-  gl::requireCompleteFramebuffer(framebuffer_.id(), "lamp shadows");
+  framebuffer_ = gl::createDepthFramebuffer(depth_.id(), 0, "lamp shadows");
   const std::size_t maxSlots = std::max<std::size_t>(6 * lamps_.size(), 1);  // fit-atlas: a record per lamp and face
   lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);

@@ -12,11 +12,7 @@ constexpr GLuint kSourceUnit = 12;     // shaders/lamp_cache_copy.frag
 
 LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, GLuint cache) : cache_(cache) {
   program_ = shaders.build({{GL_VERTEX_SHADER, "lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "lamp_cache_copy.frag"}});
-  cacheFramebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferDrawBuffer(cacheFramebuffer_.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(cacheFramebuffer_.id(), GL_NONE);
-  glNamedFramebufferTextureLayer(cacheFramebuffer_.id(), GL_DEPTH_ATTACHMENT, cache, 0, 0);
-  gl::requireCompleteFramebuffer(cacheFramebuffer_.id(), "lamp cache");
+  cacheFramebuffer_ = gl::createDepthFramebuffer(cache, 0, "lamp cache");
   noAttributes_ = gl::createVertexArray();
 }
 

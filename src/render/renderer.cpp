@@ -47,20 +47,6 @@ gl::Texture makeTexture2D(GLenum format, int width, int height) {
   return texture;
 }
 
-// A depth-only framebuffer on layer `layer` of an array texture, or on all its layers (layered
-// rendering) for -1.
-gl::Framebuffer depthFramebuffer(GLuint arrayTexture, int layer) {
-  gl::Framebuffer framebuffer = gl::createFramebuffer();
-  if (layer < 0)
-    glNamedFramebufferTexture(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0);
-  else
-    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, arrayTexture, 0, layer);
-  glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
-  gl::requireCompleteFramebuffer(framebuffer.id(), layer < 0 ? "layered shadow map" : "shadow map");
-  return framebuffer;
-}
-
 // The inset's view of the set: raw depth, nearest (the lookups use the fitter's own samplers).
 gl::Sampler makeInsetSampler() {
   gl::Sampler sampler = gl::createSampler();
@@ -112,7 +98,7 @@ Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
 
   // The shadow-map set is the fitter's (a framebuffer per layer); layered casting draws all its
   // layers at once.
-  if (layeredCasters()) layeredShadowFramebuffer_ = depthFramebuffer(fitter_->shadowMap(), -1);
+  if (layeredCasters()) layeredShadowFramebuffer_ = gl::createDepthFramebuffer(fitter_->shadowMap(), -1, "layered shadow map");
 
   colorTarget_ = makeTexture2D(GL_SRGB8_ALPHA8, settings.width, settings.height);
   depthTarget_ = makeTexture2D(GL_DEPTH_COMPONENT32F, settings.width, settings.height);
