@@ -31,7 +31,6 @@ LampCoarseAtlas::LampCoarseAtlas(std::size_t lampCount) {
 
 void LampCoarseAtlas::update(std::span<const Light> lamps, std::span<const float> reach) {
   std::vector<LampSlotGpu> records(6 * lamps.size(), LampSlotGpu{});
-  const float s = static_cast<float>(side_);
   for (std::size_t k = 0; k < lamps.size(); ++k)
     for (int f = 0; f < lampFaceCount(lamps[k]); ++f) {
       const int cell = static_cast<int>(6 * k) + f;
@@ -41,10 +40,7 @@ void LampCoarseAtlas::update(std::span<const Light> lamps, std::span<const float
       slot.x = (cell % columns_) * kLampCoarseFaceSide;
       slot.y = (cell / columns_) * kLampCoarseFaceSide;
       slot.size = kLampCoarseFaceSide;
-      const LampView view = lampSlotView(lamps[k], slot, reach[k]);
-      records[static_cast<std::size_t>(cell)] = {
-          view.clipFromWorld, glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, slot.size / s, slot.size / s),
-          glm::vec4(0.0f, view.texelPerDistance, static_cast<float>(slot.size), 0.0f), slot.crop, glm::vec4(0.0f)};
+      records[static_cast<std::size_t>(cell)] = lampSlotRecord(slot, lampSlotView(lamps[k], slot, reach[k]), side_);
     }
   if (!records.empty())
     glNamedBufferSubData(records_.id(), 0, static_cast<GLsizeiptr>(records.size() * sizeof(LampSlotGpu)), records.data());

@@ -111,12 +111,7 @@ void LampShadows::update(const LampFrame& frame) {
   for (const LampSlot& slot : layout_.slots) {
     const std::size_t k = static_cast<std::size_t>(slot.lamp);
     views_.push_back(lampSlotView(lamps_[k], slot, reach_[k]));
-    const float s = static_cast<float>(side_);
-    slots.push_back({views_.back().clipFromWorld,
-                     glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, static_cast<float>(slot.size) / s,
-                               static_cast<float>(slot.size) / s),
-                     glm::vec4(static_cast<float>(slot.layer), views_.back().texelPerDistance, static_cast<float>(slot.size), 0.0f),
-                     slot.crop});
+    slots.push_back(lampSlotRecord(slot, views_.back(), side_));
   }
   uploadLamps();
   if (!slots.empty()) glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(slots.size() * sizeof(LampSlotGpu)), slots.data());

@@ -2,6 +2,8 @@
 // and LampSlotView of shaders/common/lamp_slots.glsl.
 #pragma once
 
+#include "lamps/lamp_layout.hpp"
+
 #include <glm/glm.hpp>
 
 namespace shadowfit {
@@ -23,5 +25,17 @@ struct LampSlotGpu {
   glm::vec4 state;  // requested side, 1 when the static depth comes from the cache
 };
 static_assert(sizeof(LampSlotGpu) == 128);
+
+// The record of a slot the CPU laid out (the peers', the coarse S' atlas's): its view, its
+// rectangle in texture coordinates of a layer `side` texels across, its layer, texel size, side
+// and crop; no request, never from the cache.
+inline LampSlotGpu lampSlotRecord(const LampSlot& slot, const LampView& view, int side) {
+  const float s = static_cast<float>(side);
+  return {view.clipFromWorld,
+          glm::vec4(static_cast<float>(slot.x) / s, static_cast<float>(slot.y) / s, static_cast<float>(slot.size) / s,
+                    static_cast<float>(slot.size) / s),
+          glm::vec4(static_cast<float>(slot.layer), view.texelPerDistance, static_cast<float>(slot.size), 0.0f), slot.crop,
+          glm::vec4(0.0f)};
+}
 
 }  // namespace shadowfit
