@@ -68,7 +68,6 @@ LampAllocation::Read LampAllocation::readLayout(GLuint slotBuffer, std::span<con
       slot.size = static_cast<int>(r.params.z);
       slot.crop = r.crop;
       slot.requested = static_cast<int>(r.state.x);
-      slot.fromCache = r.state.y > 0.5f;
       out.layout.slots.push_back(slot);
       out.views.push_back({r.clipFromWorld, r.params.y});
     }

@@ -32,7 +32,7 @@ class LampAllocation {
   void setCounters(long long filled, long long hits);
 
   // The slots a run wrote (record 6 k + f of `slotBuffer`), as a LampLayout of one layer in lamp
-  // and face order (with each slot's request and cache mark), and their views; `inView` from
+  // and face order (with each slot's request), and their views; `inView` from
   // `faceCounts` (6 per lamp: a lamp is in view when a face kept a pixel). A read-back: a stall.
   struct Read {
     LampLayout layout;

@@ -70,7 +70,6 @@ struct LampSlot {
   // sides on the face's edge by kLampSeamTexels (lampSlotView).
   glm::vec4 crop{-1.0f, -1.0f, 1.0f, 1.0f};
   int requested = 0;  // fit-atlas: the side the face asked for, before the atlas' room
-  bool fromCache = false;  // fit-atlas +cache: its static depth is last frame's (same view, same place)
 };
 
 struct LampLayout {

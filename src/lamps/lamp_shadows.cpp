@@ -167,9 +167,10 @@ const std::vector<LampFaceDemand>& LampShadows::demands() const {
 }
 
 LampShadows::CacheState LampShadows::cacheState() const {
-  CacheState state{cachedSlots_, slotsFilled(), cacheHits(), {}};
-  if (reduction_) {
-    // fit-atlas: last frame's records are what the allocation compares with.
+  const auto [filled, hits] = reduction_ ? allocation_->counters() : std::pair{slotsFilled_, cacheHits_};  // one read-back
+  CacheState state{cachedSlots_, filled, hits, {}};
+  if (reduction_ && settings_.holdStill) {
+    // fit-atlas held still: last frame's records are what the allocation compares with.
     state.records.resize(6 * lamps_.size() * sizeof(LampSlotGpu));
     glGetNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(state.records.size()), state.records.data());
   }
@@ -233,7 +234,10 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
     glClearBufferfv(GL_DEPTH, 0, &far);
     if (slotCache_) slotCache_->restore(framebuffer_.id(), records);
     for (const auto& [lamp, record] : facesSeen_) drawStatic(lamp, record);
-    if (slotCache_) slotCache_->store(depth_.id(), records);
+    if (slotCache_) {
+      slotCache_->store(depth_.id(), records);
+      glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    }
     for (const auto& [lamp, record] : facesSeen_) drawMoving(lamp, record);
   } else {
     renderPeerSlots(drawStatic, drawMoving);

@@ -99,6 +99,7 @@ class LampShadows {
     long long filled = 0, hits = 0;
     std::vector<std::byte> records;  // fit-atlas: the slot buffer (last frame's records, on the GPU)
   };
+  // fit-atlas not held still keeps no records (its layout reads nothing of last frame's).
   CacheState cacheState() const;
   void restoreCacheState(const CacheState& state);
 

@@ -36,11 +36,8 @@ void LampSlotCache::restore(GLuint mapFramebuffer, int records) const {
 }
 
 void LampSlotCache::store(GLuint map, int records) const {
-  GLint drawn = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
   glBindFramebuffer(GL_FRAMEBUFFER, cacheFramebuffer_.id());
   draw(map, 1, records);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(drawn));
 }
 
 }  // namespace shadowfit

@@ -17,7 +17,8 @@ class LampSlotCache {
   // Into the map (`mapFramebuffer`, its layer 0 attached and cleared, viewport on the layer): the
   // hits among the `records` records of the slot buffer (bound), from the cache.
   void restore(GLuint mapFramebuffer, int records) const;
-  // Into the cache: the slots that missed, from `map` (the map's depth array).
+  // Into the cache: the slots that missed, from `map` (the map's depth array); leaves the cache's
+  // framebuffer bound.
   void store(GLuint map, int records) const;
 
  private:
