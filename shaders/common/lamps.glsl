@@ -47,9 +47,26 @@ int lampCubeFace(vec3 d) {
   return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
 }
 
-// 1 lit, 0 shadowed (2x2 PCF in between); 1 for a lamp without a slot. The receiver moves along
-// its normal by half a texel plus 1.5 texels times sin(angle to the light), the texel being the
-// slot's at that depth; the caster pass adds a slope-scaled polygon offset.
+// Where the receiver at p looks its slot `view` up, in the view's NDC: moved along its normal by
+// half a texel plus 1.5 texels times sin(angle to the light), the texel being the slot's at that
+// depth (the caster pass adds a slope-scaled polygon offset); false behind the view.
+bool lampLookupAt(LampSlotView view, vec3 p, vec3 N, float NdotL, out vec3 ndc) {
+  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
+  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
+  ndc = clip.xyz / clip.w;
+  return clip.w > 0.0;
+}
+
+// The 2x2 comparison at `ndc` moved by `shift` texels, clamped half a texel inside the slot so
+// that the footprint never reads a neighbour's texels: 1 lit, 0 shadowed.
+float lampCompare(LampSlotView view, vec3 ndc, vec2 shift) {
+  float inset = 0.5 / view.params.z;
+  vec2 uv = clamp(ndc.xy * 0.5 + 0.5 + shift / view.params.z, vec2(inset), vec2(1.0 - inset));
+  return texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0)));
+}
+
+// 1 lit, 0 shadowed (2x2 PCF in between); 1 for a lamp without a slot.
 float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   int face = lamps[k].directionKind.w > 1.5 ? lampCubeFace(p - lamps[k].positionReach.xyz) : 0;
   int slot = face < 4 ? lamps[k].faceSlotsA[face] : lamps[k].faceSlotsB[face - 4];
@@ -60,15 +77,9 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   // every other receiver of a face lies inside its view).
   vec4 at = view.clipFromWorld * vec4(p, 1.0);
   if (at.w <= 0.0 || any(greaterThan(abs(at.xy), vec2(at.w)))) return 1.0;
-  float texel = view.params.y * max(at.w, 0.0);
-  vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
-  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
-  if (clip.w <= 0.0) return 1.0;
-  vec3 ndc = clip.xyz / clip.w;
-  // Clamped half a texel inside the slot, so the 2x2 footprint never reads a neighbour's texels.
-  float inset = 0.5 / view.params.z;
-  vec2 uv = clamp(ndc.xy * 0.5 + 0.5, vec2(inset), vec2(1.0 - inset));
-  return texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0)));
+  vec3 ndc;
+  if (!lampLookupAt(view, p, N, NdotL, ndc)) return 1.0;
+  return lampCompare(view, ndc, vec2(0.0));
 }
 
 // Every lamp's light at p (a loop over all of them: see the README on clustered lists).
