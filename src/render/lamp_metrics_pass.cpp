@@ -1,6 +1,5 @@
 #include "render/lamp_metrics_pass.hpp"
 
-#include "gl/gl_debug.hpp"
 #include "render/metrics_targets.hpp"
 
 #include <stdexcept>
@@ -15,32 +14,18 @@ LampMetricsPass::LampMetricsPass(const Renderer& renderer) : renderer_(renderer)
   normal_ = makeMetricsTarget(GL_RGBA32F, w, h);
   lamps_ = makeMetricsTarget(GL_RGBA32UI, w, h);
   depth_ = makeMetricsTarget(GL_DEPTH_COMPONENT32F, w, h);
-  framebuffer_ = gl::createFramebuffer();
-  const GLuint fb = framebuffer_.id();
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, position_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT1, normal_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT2, lamps_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glNamedFramebufferDrawBuffers(fb, 3, buffers);
-  gl::requireCompleteFramebuffer(fb, "lamp metrics");
+  framebuffer_ = makeMetricsFramebuffer({position_.id(), normal_.id(), lamps_.id()}, depth_.id(), "lamp metrics");
 }
 
 LampSamples LampMetricsPass::run() {
   const int w = renderer_.settings().width, h = renderer_.settings().height;
   const GLuint fb = framebuffer_.id();
-  glBindFramebuffer(GL_FRAMEBUFFER, fb);
-  glViewport(0, 0, w, h);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
+  beginMetricsDraw(fb, w, h);
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const GLuint none[4] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(fb, GL_COLOR, 0, zero);
   glClearNamedFramebufferfv(fb, GL_COLOR, 1, zero);
   glClearNamedFramebufferuiv(fb, GL_COLOR, 2, none);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &clearDepth);
   renderer_.bindShadowLookup();
   renderer_.drawScene(programs_, renderer_.camera().clipFromWorld);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

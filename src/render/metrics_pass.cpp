@@ -2,7 +2,6 @@
 #include "render/metrics_targets.hpp"
 #include "render/testbed_shaders.hpp"
 
-#include "gl/gl_debug.hpp"
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
@@ -46,21 +45,9 @@ MetricsPass::MetricsPass(const Renderer& renderer) : renderer_(renderer) {
   previousPosition_ = makeMetricsTarget(GL_RGBA32F, w, h);
   previousShadow_ = makeMetricsTarget(GL_RGBA32F, w, h);
   depth_ = makeMetricsTarget(GL_DEPTH_COMPONENT32F, w, h);
-  framebuffer_ = gl::createFramebuffer();
-  const GLuint fb = framebuffer_.id();
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT0, position_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT1, normal_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT2, shadow_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_COLOR_ATTACHMENT3, previousPosition_.id(), 0);
-  glNamedFramebufferTexture(fb, GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
-  glNamedFramebufferDrawBuffers(fb, 4, buffers);
-  gl::requireCompleteFramebuffer(fb, "metrics");
+  framebuffer_ = makeMetricsFramebuffer({position_.id(), normal_.id(), shadow_.id(), previousPosition_.id()}, depth_.id(), "metrics");
   // The second draw: the same depth, one target.
-  previousFramebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferTexture(previousFramebuffer_.id(), GL_COLOR_ATTACHMENT0, previousShadow_.id(), 0);
-  glNamedFramebufferTexture(previousFramebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
-  gl::requireCompleteFramebuffer(previousFramebuffer_.id(), "metrics (previous frame)");
+  previousFramebuffer_ = makeMetricsFramebuffer({previousShadow_.id()}, depth_.id(), "metrics (previous frame)");
 
   keptLight_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(probe::lightBufferSize()));
   keptShadowMap_ = sameShapeAs(renderer.shadowMapTexture(), GL_TEXTURE_2D_ARRAY);
@@ -71,15 +58,9 @@ PixelSamples MetricsPass::run(bool temporal) {
   if (!temporal) hasPrevious_ = false;
   const int w = renderer_.settings().width, h = renderer_.settings().height;
   const GLuint fb = framebuffer_.id();
-  glBindFramebuffer(GL_FRAMEBUFFER, fb);
-  glViewport(0, 0, w, h);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
+  beginMetricsDraw(fb, w, h);
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (GLint i = 0; i < 4; ++i) glClearNamedFramebufferfv(fb, GL_COLOR, i, zero);
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &clearDepth);
   renderer_.bindShadowLookup();
   renderer_.drawScene(current_, renderer_.camera().clipFromWorld);
   if (hasPrevious_) drawPreviousLookup();
