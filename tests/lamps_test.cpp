@@ -19,6 +19,20 @@
 namespace shadowfit {
 namespace {
 
+// The default scene with `count` lamps (its --lights).
+Scene defaultSceneWithLamps(int count) {
+  BuiltinSceneOptions options;
+  options.lamps = count;
+  return makeDefaultScene(options);
+}
+
+// A small frame (the sun's scene fit at 256²) whose lamps `rule` shadows.
+RenderSettings lampFrame(int width, int height, const char* rule) {
+  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, width, height, 256);
+  settings.lamps = *parseLampShadows(rule);
+  return settings;
+}
+
 bool overlap(const LampSlot& a, const LampSlot& b) {
   return a.layer == b.layer && a.x < b.x + b.size && b.x < a.x + a.size && a.y < b.y + b.size && b.y < a.y + a.size;
 }
@@ -263,13 +277,10 @@ std::vector<float> slotDepth(const Renderer& renderer) {
 // for the peers on the CPU, and for fit-atlas with the hits found and copied on the GPU.
 TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves) {
   test::glContext();
-  BuiltinSceneOptions options;
-  options.lamps = 6;
-  const Scene scene = makeDefaultScene(options);
+  const Scene scene = defaultSceneWithLamps(6);
   for (const char* rule : {"atlas@2048", "per-light@256", "fit-atlas@2048+cache"}) {
     SCOPED_TRACE(rule);
-    RenderSettings cachedSettings = test::smallFrame(FitTechnique::SceneBounds, 192, 108, 256);
-    cachedSettings.lamps = *parseLampShadows(rule);
+    const RenderSettings cachedSettings = lampFrame(192, 108, rule);
     ASSERT_TRUE(cachedSettings.lamps.cache);
     RenderSettings redrawSettings = cachedSettings;
     redrawSettings.lamps.cache = false;  // fit-atlas: still held still (+still), so the layouts agree
@@ -426,11 +437,8 @@ TEST(FitAtlas, SlotsShrinkAlikeWhenTheAtlasIsTooSmall) {
 // depth, for every lamp and face: the kept pixels' count and box.
 TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
   test::glContext();
-  BuiltinSceneOptions options;
-  options.lamps = 9;
-  const Scene scene = makeDefaultScene(options);
-  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 160, 90, 256);
-  settings.lamps = *parseLampShadows("fit-atlas@1024");
+  const Scene scene = defaultSceneWithLamps(9);
+  const RenderSettings settings = lampFrame(160, 90, "fit-atlas@1024");
   Renderer renderer(scene, settings);
   renderer.render(6.0);
   const LampShadows& lamps = *renderer.lampShadows();
@@ -479,8 +487,7 @@ TEST(FitAtlas, TheReductionEqualsACpuReductionOfTheCameraDepth) {
   }
   EXPECT_GE(faces, 8);  // the view reaches many faces
   // +split (one dispatch per lamp, what N single-light reductions cost) gathers the same figures.
-  settings.lamps = *parseLampShadows("fit-atlas@1024+split");
-  Renderer split(scene, settings);
+  Renderer split(scene, lampFrame(160, 90, "fit-atlas@1024+split"));
   split.render(6.0);
   const std::vector<LampFaceDemand>& alone = split.lampShadows()->demands();
   ASSERT_EQ(alone.size(), gpu.size());
@@ -532,14 +539,11 @@ void expectSameSlots(const LampShadows& lamps, const LampLayout& gpu, const Lamp
 // too little (every face gives up resolution, none is dropped), and so are their views.
 TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
   test::glContext();
-  BuiltinSceneOptions options;
-  options.lamps = 16;
-  const Scene scene = makeDefaultScene(options);
+  const Scene scene = defaultSceneWithLamps(16);
   std::size_t roomySlots = 0;
   for (const char* rule : {"fit-atlas@4096", "fit-atlas@256", "fit-atlas@4096+cache"}) {
     SCOPED_TRACE(rule);
-    RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
-    settings.lamps = *parseLampShadows(rule);
+    const RenderSettings settings = lampFrame(320, 180, rule);
     const bool still = settings.lamps.holdStill;  // snapped, with hysteresis (implied by +cache)
     Renderer renderer(scene, settings);
     renderer.render(3.0);
@@ -562,14 +566,9 @@ TEST(FitAtlas, TheGpuSlotsAreTheCpuRuleOfTheSameFigures) {
 // crops cover less of their faces in all.
 TEST(FitAtlas, KeepShadowedCropsToTheReceiversOfShadow) {
   test::glContext();
-  BuiltinSceneOptions options;
-  options.lamps = 9;
-  const Scene scene = makeDefaultScene(options);
-  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
-  settings.lamps = *parseLampShadows("fit-atlas@2048");
-  Renderer visible(scene, settings);
-  settings.lamps = *parseLampShadows("fit-atlas@2048+shadowed");
-  Renderer shadowed(scene, settings);
+  const Scene scene = defaultSceneWithLamps(9);
+  Renderer visible(scene, lampFrame(320, 180, "fit-atlas@2048"));
+  Renderer shadowed(scene, lampFrame(320, 180, "fit-atlas@2048+shadowed"));
   visible.render(5.0);
   shadowed.render(5.0);
   const LampLayout &all = visible.lampShadows()->layout(), &kept = shadowed.lampShadows()->layout();
@@ -620,9 +619,7 @@ TEST(FitAtlas, ALampThatSeesNothingGetsNoSlotAndDegeneratePlacementsStayFinite) 
   up.range = 10.0f;
   scene.lights = {far, atEye, up};
   RayScene rays(scene);
-  RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 128, 128, 256);
-  settings.lamps = *parseLampShadows("fit-atlas@1024");
-  Renderer renderer(scene, settings);
+  Renderer renderer(scene, lampFrame(128, 128, "fit-atlas@1024"));
   LampMetricsPass pass(renderer);
   renderer.render(0.0);
   const LampShadows& lamps = *renderer.lampShadows();
