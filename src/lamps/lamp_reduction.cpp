@@ -37,6 +37,10 @@ LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampC
   const std::size_t faces = std::max<std::size_t>(6 * lampCount, 1);
   views_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
   bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);
+  // What every run starts from (copied on the GPU): empty boxes, no pixels.
+  FaceBoundsGpu empty{};
+  empty.minBits[0] = empty.minBits[1] = 0xFFFFFFFFu;
+  emptyBounds_ = gl::createStorageBuffer(std::vector<FaceBoundsGpu>(faces, empty));
 }
 
 void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,
@@ -44,10 +48,7 @@ void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& wo
   const std::size_t faces = 6 * lamps_;
   if (faces == 0) return;
   glNamedBufferSubData(views_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), faceViews.data());
-  FaceBoundsGpu empty{};
-  empty.minBits[0] = empty.minBits[1] = 0xFFFFFFFFu;
-  const std::vector<FaceBoundsGpu> cleared(faces, empty);
-  glNamedBufferSubData(bounds_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), cleared.data());
+  glCopyNamedBufferSubData(emptyBounds_.id(), bounds_.id(), 0, 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)));
   glUseProgram(program_.id());
   glProgramUniformMatrix4fv(program_.id(), kWorldFromClipLocation, 1, GL_FALSE, glm::value_ptr(worldFromClip));
   glProgramUniform2i(program_.id(), kImageSizeLocation, width, height);

@@ -31,7 +31,7 @@ class LampReduction {
 
  private:
   gl::Program program_;
-  gl::Buffer views_, bounds_;
+  gl::Buffer views_, bounds_, emptyBounds_;
   std::size_t lamps_ = 0;
 };
 

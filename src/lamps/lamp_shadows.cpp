@@ -59,9 +59,8 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   const std::size_t maxSlots = std::max<std::size_t>(6 * lamps_.size(), 1);  // fit-atlas: a record per lamp and face
   lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);
-  slotBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), GL_DYNAMIC_STORAGE_BIT);
-  const std::vector<LampSlotGpu> none(maxSlots, LampSlotGpu{});  // fit-atlas's "last frame": no slot anywhere
-  glNamedBufferSubData(slotBuffer_.id(), 0, static_cast<GLsizeiptr>(maxSlots * sizeof(LampSlotGpu)), none.data());
+  // Zeros: fit-atlas's "last frame" has no slot anywhere.
+  slotBuffer_ = gl::createStorageBuffer(std::vector<LampSlotGpu>(maxSlots, LampSlotGpu{}), GL_DYNAMIC_STORAGE_BIT);
   if (reduction_ && cache_) slotCache_ = std::make_unique<LampSlotCache>(shaders, cache_.id());
 }
 
