@@ -1,7 +1,8 @@
 #version 450 core
 // Camera pre-pass in control-texture mode (thesis §4.1): each visible pixel's scene-fit light
 // coordinates, and in w its view depth where the reduction keeps it, else 0 (shadowfitControlW;
-// fit-shadowed asks S' first, §3.2).
+// fit-shadowed asks S' first, §3.2, against the receiver's plane: the triangle's own, from the
+// screen derivatives of its position, which stay on the triangle at silhouettes).
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/keep_pixel.glsl"
 
@@ -11,5 +12,9 @@ layout(location = 0) out vec4 outControl;
 
 void main() {
   ShadowfitBaseLight b = shadowfitBaseLight(mesh.wsPosition);
-  outControl = vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(mesh.wsPosition)));
+  vec3 plane = vec3(0.0);
+#ifdef SHADOWFIT_FIT_SHADOWED
+  plane = shadowfitKeepPlane(mesh.wsPosition, dFdx(mesh.wsPosition), dFdy(mesh.wsPosition), 0.0, b);
+#endif
+  outControl = vec4(b.coords, shadowfitControlW(b, plane, shadowfitViewDepth(mesh.wsPosition)));
 }

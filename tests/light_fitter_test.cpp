@@ -69,6 +69,9 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
         RenderSettings textureSettings = fitSettings(technique, ControlSource::ControlTexture, reduction);
         RenderSettings depthSettings = fitSettings(technique, ControlSource::CameraDepth, reduction);
         textureSettings.light = depthSettings.light = light;
+        // The flat keep test: the receiver's plane comes exact from a triangle in the control
+        // pass but from neighbour pixels' rounded depths here, and so keeps other pixels (below).
+        textureSettings.fit.research.keepPlane = depthSettings.fit.research.keepPlane = KeepPlane::Flat;
         Renderer textureRenderer(scene, textureSettings);
         textureRenderer.render(t);
         const LightBounds gpu = probe::readBounds(textureRenderer.fitter());
@@ -106,8 +109,10 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
 }
 
 // KeepTest::MinMap (one fetch of S''s 3x3 minimum) against the nine-fetch test it replaces, on
-// both sources and lights: it may keep more pixels (at the map's very edge its neighbourhood is
-// clamped wider), never fewer; and in practice the same ones.
+// both sources and lights, with the flat keep test: it may keep more pixels (at the map's very
+// edge its neighbourhood is clamped wider), never fewer; and in practice the same ones. (Against
+// the receiver's plane the minimum stands for the nine at the plane's lowest point, which may keep
+// fewer: ReceiverPlaneKeepTest... below measures it.)
 TEST(LightFitter, MinMapKeepTestKeepsEveryPixelTheNineFetchTestKeeps) {
   test::glContext();
   const Scene scene = makeDefaultScene();
@@ -120,6 +125,7 @@ TEST(LightFitter, MinMapKeepTestKeepsEveryPixelTheNineFetchTestKeeps) {
           RenderSettings settings = fitSettings(FitTechnique::ShadowedPixels, source, Reduction::GpuMultiGroup);
           settings.light = light;
           settings.fit.research.keepTest = test;
+          settings.fit.research.keepPlane = KeepPlane::Flat;
           Renderer renderer(scene, settings);
           probe::setKeepReconstructedControl(renderer.fitter(), true);
           renderer.render(t);
@@ -496,6 +502,36 @@ TEST(LightFitter, DegenerateViewsFallBackWithoutNaN) {
       const Image image = renderer.readColor();
       EXPECT_EQ(image.rgba.size(), static_cast<std::size_t>(128 * 72 * 4)) << v.name;
     }
+  }
+}
+
+// KeepPlane::Receiver against the thesis' flat test, on the default scene's point light and
+// spot (Embree truth): ground lit at a grazing angle is no longer kept, so the fit keeps fewer
+// pixels, its texels get finer, and the shadows come out no worse. Both keep tests, nine
+// fetches and the minimum, keep about the same pixels against the plane.
+TEST(LightFitter, ReceiverPlaneKeepTestLeavesOutLitGrazingGroundAndMeasuresNoWorse) {
+  const Scene scene = makeDefaultScene();
+  const std::vector<double> times = {2.0, 12.0};
+  for (LightType light : {LightType::Point, LightType::Spot}) {
+    auto settings = [&](KeepPlane plane, KeepTest test) {
+      RenderSettings s = fitSettings(FitTechnique::ShadowedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 480, 270);
+      s.fit.shadowResolution = 512;
+      s.light = light;
+      s.fit.research.keepPlane = plane;
+      s.fit.research.keepTest = test;
+      return s;
+    };
+    const Quality flat = measure(scene, settings(KeepPlane::Flat, KeepTest::MinMap), times);
+    const Quality receiver = measure(scene, settings(KeepPlane::Receiver, KeepTest::MinMap), times);
+    const Quality nine = measure(scene, settings(KeepPlane::Receiver, KeepTest::Neighbourhood), times);
+    const char* name = toString(light);
+    EXPECT_LT(receiver.metrics.served, 0.9 * flat.metrics.served) << name;
+    EXPECT_GT(receiver.metrics.texelsPerPixelP50, flat.metrics.texelsPerPixelP50) << name;
+    EXPECT_LT(receiver.metrics.mismatch, flat.metrics.mismatch) << name;
+    EXPECT_NEAR(nine.metrics.served, receiver.metrics.served, 0.05) << name;
+    std::printf("%s: served %.3f -> %.3f (nine %.3f), mismatch %.4f%% -> %.4f%% (nine %.4f%%)\n", name, flat.metrics.served,
+                receiver.metrics.served, nine.metrics.served, 100.0 * flat.metrics.mismatch, 100.0 * receiver.metrics.mismatch,
+                100.0 * nine.metrics.mismatch);
   }
 }
 

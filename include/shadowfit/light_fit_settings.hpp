@@ -63,8 +63,18 @@ enum class Reduction {
   GpuSingleGroup,  ///< the thesis' single 1024-thread group (§4.2)
   Cpu,             ///< read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
 };
+/// What fit-shadowed's keep test compares S' against (thesis §3.2; shaders/shadowfit/keep_pixel.glsl):
+/// a pixel is kept when some S' texel of the 3 x 3 around it holds something in front of it.
+enum class KeepPlane {
+  /// In front of the receiver's plane continued under that texel (never behind the receiver), by
+  /// one S' texel plus what the plane's estimate may be off (default): ground lit at a grazing
+  /// angle is not kept for its own slope.
+  Receiver,
+  /// In front of the receiver's depth, by two S' texels: the thesis' test (a slope up to 45 degrees).
+  Flat,
+};
 /// How fit-shadowed's keep test reads S' (thesis §3.2): a pixel is kept when some S' texel of
-/// the 3 x 3 around it is in front of it by more than a 2-texel tolerance.
+/// the 3 x 3 around it is in front of it (KeepPlane).
 enum class KeepTest {
   Neighbourhood,  ///< nine S' fetches per camera pixel
   MinMap,         ///< one: a pass at S' resolution first stores each texel's 3 x 3 minimum
@@ -126,6 +136,7 @@ struct ResearchSettings {
   /// Ignored unless the fit reduces the view. Cpu is Table 4-1's stalling column (one layer).
   Reduction reduction = Reduction::GpuMultiGroup;
   KeepTest keepTest = KeepTest::MinMap;  ///< ignored unless fit-shadowed
+  KeepPlane keepPlane = KeepPlane::Receiver;  ///< ignored unless fit-shadowed
   OutsideFit outside = OutsideFit::Lit;  ///< ignored unless fit-shadowed (sun and spot)
   /// Ignored unless fit-visible, fit-shadowed or fit-counted with partitions > 1 (sun and spot).
   PartitionLayout layout = PartitionLayout::Auto;

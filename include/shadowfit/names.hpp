@@ -9,6 +9,7 @@
 ///   LightDepth       projective, linear
 ///   OutsideFit       lit, coarse
 ///   KeepTest         nine, min-map
+///   KeepPlane        receiver, flat
 ///   PartitionLayout  depth, tiles, adaptive, auto
 ///   Stabilize        off, snap
 ///   LightType        sun, spot, point (toString declared with the enum, in light.hpp)
@@ -39,6 +40,8 @@ const char* toString(OutsideFit value);
 const char* toString(PartitionLayout value);
 /// The name of a value.
 const char* toString(KeepTest value);
+/// The name of a value.
+const char* toString(KeepPlane value);
 /// The name of a value.
 const char* toString(Stabilize value);
 

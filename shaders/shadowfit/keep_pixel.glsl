@@ -1,10 +1,16 @@
 // Which camera pixels the reduction keeps (thesis §3.1, §3.2).
 // Fit-shadowed (SHADOWFIT_FIT_SHADOWED) reads the coarse light pass S' raw (no comparison) on
-// texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is left out only when every texel of its 3x3
-// S' neighbourhood says it is lit, so S' texels at shadow boundaries never drop a pixel that may
-// be shadowed. With SHADOWFIT_KEEP_MIN_MAP (KeepTest::MinMap) the unit holds instead S''s 3x3
-// minimum (coarse_min.comp, once per frame at S' resolution): one fetch per pixel, the same test;
-// fit-counted (also SHADOWFIT_FIT_SHADOWED) puts its caster grid's spread pair cells there.
+// texture unit SHADOWFIT_COARSE_DEPTH_UNIT: a pixel is kept when some texel of its 3x3 S'
+// neighbourhood holds something in front of it by more than a tolerance, so S' texels at shadow
+// boundaries never drop a pixel that may be shadowed. With SHADOWFIT_KEEP_RECEIVER_PLANE "in
+// front of it" is in front of the receiver's plane continued under that texel (as the filters
+// compare: filters.glsl), and never behind the receiver itself (what lies behind it cannot
+// shadow it): ground lit at a grazing angle, whose own depth climbs several tolerances from one
+// S' texel to the next, is not kept for its own slope. With SHADOWFIT_KEEP_MIN_MAP
+// (KeepTest::MinMap) the unit holds instead S''s 3x3 minimum (coarse_min.comp, once per frame
+// at S' resolution): one fetch per pixel, compared against the plane's lowest point over the
+// nine texel centres; fit-counted (SHADOWFIT_FIT_SHADOWED without the plane) puts its caster
+// grid's spread pair cells there, which hold no single surface however sloped.
 #include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
@@ -16,26 +22,80 @@ bool shadowfitLightReaches(ShadowfitBaseLight b) {
   return all(lessThanEqual(abs(b.coords.xy), vec2(1.0)));
 }
 
-// What the reduction keeps: pixels the light reaches and, in fit-shadowed, that S' does not call
-// clearly lit.
-bool shadowfitKeepPixel(ShadowfitBaseLight b) {
-  if (!shadowfitLightReaches(b)) return false;
 #ifdef SHADOWFIT_FIT_SHADOWED
-  // A point light's S' is an atlas of its six faces, 3 across and 2 down; the neighbourhood may
-  // reach into the next face's tile at a tile's edge, which only keeps more pixels.
+// The size in texels of the S' tile that holds the receiver (a point light's S' is an atlas of
+// its six faces, 3 across and 2 down), and the tile's origin.
+vec2 shadowfitKeepTile(int face, out ivec2 origin) {
   ivec2 size = textureSize(shadowfitCoarseDepth, 0);
   ivec2 tile = shadowfitIsCube() ? size / ivec2(3, 2) : size;
-  ivec2 origin = shadowfitIsCube() ? ivec2(b.face % 3, b.face / 3) * tile : ivec2(0);
-  ivec2 texel = origin + clamp(ivec2(floor((b.coords.xy * 0.5 + 0.5) * vec2(tile))), ivec2(0), tile - 1);
-  float tolerance = shadowfitKeepTolerance(b.distance, b.face);
+  origin = shadowfitIsCube() ? ivec2(face % 3, face / 3) * tile : ivec2(0);
+  return vec2(tile);
+}
+
+// The receiver's plane for the keep test: x, y: d(scene-fit depth) / d(S' texel), from two
+// independent world directions `alongA`, `alongB` in the receiver's surface (screen derivatives
+// in a fragment shader, neighbour pixels in the reduction), each stepped one S' texel so that the
+// secant is the plane's slope at S''s scale; z: how far the directions may be off, in radians
+// (`uncertainty`: 0 for a triangle's own derivatives; the camera depth's rounding over the step
+// to a neighbour pixel). 0 (the flat test) without SHADOWFIT_KEEP_RECEIVER_PLANE and where they
+// span no plane the light sees: missing, parallel, or edge-on to the light.
+vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncertainty, ShadowfitBaseLight b) {
+#ifdef SHADOWFIT_KEEP_RECEIVER_PLANE
+  float lengthA = length(alongA), lengthB = length(alongB);
+  if (!(lengthA > 0.0 && lengthB > 0.0)) return vec3(0.0);
+  ivec2 origin;
+  vec2 tile = shadowfitKeepTile(b.face, origin);
+  float step = shadowfitCoarseTexelSize(b.distance, b.face);
+  vec3 at = shadowfitBaseLightForLayer(wsPosition, b.face).coords;
+  vec3 a = shadowfitBaseLightForLayer(wsPosition + alongA * (step / lengthA), b.face).coords - at;
+  vec3 c = shadowfitBaseLightForLayer(wsPosition + alongB * (step / lengthB), b.face).coords - at;
+  vec2 au = a.xy * 0.5 * tile, cu = c.xy * 0.5 * tile;
+  float det = au.x * cu.y - au.y * cu.x;
+  if (!(abs(det) > 0.01 * length(au) * length(cu))) return vec3(0.0);
+  return vec3(vec2(a.z * cu.y - c.z * au.y, c.z * au.x - a.z * cu.x) / det, uncertainty);
+#else
+  return vec3(0.0);
+#endif
+}
+
+// The keep test's tolerance in scene-fit depth at the receiver `b` with the plane `plane`: two S'
+// texels flat (a surface sloped up to 45 degrees, S''s coarseness); against a plane one texel,
+// and what the plane's uncertainty tilts it by over the neighbourhood's reach (1.5 texels): a
+// slope m (depth per unit across) tilted by e radians moves by e (1 + m^2).
+float shadowfitKeepToleranceFor(ShadowfitBaseLight b, vec3 plane) {
+  float flatTolerance = shadowfitKeepTolerance(b.distance, b.face);
+  if (plane.xy == vec2(0.0)) return flatTolerance;
+  float perTexel = flatTolerance / kShadowfitCoarseTolerance;  // one S' texel across, in depth
+  float m = length(plane.xy) / perTexel;
+  return min(perTexel * (1.0 + 1.5 * plane.z * (1.0 + m * m)), flatTolerance + 1.5 * length(plane.xy));
+}
+#endif
+
+// What the reduction keeps: pixels the light reaches and, in fit-shadowed, that S' does not call
+// clearly lit. `plane` is shadowfitKeepPlane's (not read without SHADOWFIT_FIT_SHADOWED).
+bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
+  if (!shadowfitLightReaches(b)) return false;
+#ifdef SHADOWFIT_FIT_SHADOWED
+  // The neighbourhood may reach into the next face's tile at a tile's edge, which only keeps more.
+  ivec2 origin;
+  vec2 tile = shadowfitKeepTile(b.face, origin);
+  ivec2 size = textureSize(shadowfitCoarseDepth, 0);
+  vec2 at = (b.coords.xy * 0.5 + 0.5) * tile;  // the receiver in texels of its tile
+  ivec2 texel = clamp(ivec2(floor(at)), ivec2(0), ivec2(tile) - 1);
+  vec2 toCentre = vec2(texel) + 0.5 - at;      // from the receiver to its texel's centre
+  float tolerance = shadowfitKeepToleranceFor(b, plane);
 #ifdef SHADOWFIT_KEEP_MIN_MAP
-  float nearest = texelFetch(shadowfitCoarseDepth, clamp(texel, ivec2(0), size - 1), 0).r;
-  return b.coords.z > nearest + tolerance;  // something within a texel is in front: keep
+  // The plane's lowest point over the nine texel centres stands for all of them.
+  vec2 low = min(plane.xy * (toCentre - 1.0), plane.xy * (toCentre + 1.0));
+  float nearest = texelFetch(shadowfitCoarseDepth, clamp(origin + texel, ivec2(0), size - 1), 0).r;
+  return b.coords.z + min(low.x + low.y, 0.0) > nearest + tolerance;  // something within a texel is in front: keep
 #else
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      float stored = texelFetch(shadowfitCoarseDepth, clamp(texel + ivec2(dx, dy), ivec2(0), size - 1), 0).r;
-      if (b.coords.z > stored + tolerance) return true;  // possibly shadowed here: keep
+      ivec2 offset = ivec2(dx, dy);
+      float stored = texelFetch(shadowfitCoarseDepth, clamp(origin + texel + offset, ivec2(0), size - 1), 0).r;
+      float receiver = b.coords.z + min(dot(plane.xy, toCentre + vec2(offset)), 0.0);
+      if (receiver > stored + tolerance) return true;  // possibly shadowed here: keep
     }
   }
   return false;
@@ -48,6 +108,6 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b) {
 // What a control texture texel holds in w (control.frag, and the reduction's control copy): the
 // pixel's view depth where the reduction keeps the pixel (depth partitions split it), 0 where it
 // does not (sky, pixels the light cannot reach, and in fit-shadowed pixels S' calls lit).
-float shadowfitControlW(ShadowfitBaseLight b, float viewDepth) {
-  return shadowfitKeepPixel(b) ? viewDepth : 0.0;
+float shadowfitControlW(ShadowfitBaseLight b, vec3 plane, float viewDepth) {
+  return shadowfitKeepPixel(b, plane) ? viewDepth : 0.0;
 }

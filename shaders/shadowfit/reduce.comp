@@ -54,8 +54,33 @@ shared uint sharedMin[BOXES * 4];
 shared uint sharedMax[BOXES * 4];
 shared uint sharedCount[BOXES];
 
+#if defined(SHADOWFIT_SOURCE_DEPTH) && defined(SHADOWFIT_KEEP_RECEIVER_PLANE)
+// A world step along the surface seen at camera pixel `pixel` (at `wsPosition`) toward its
+// neighbour `pixel + toward`, or, across a silhouette, from `pixel - toward`: the nearer of the
+// two if it lies within a tenth of the pixel's view depth (ground seen at a grazing angle spreads
+// its pixels apart; a silhouette jumps further); 0 when neither does.
+vec3 stepAlongSurface(ivec2 pixel, ivec2 toward, ivec2 size, vec3 wsPosition) {
+  vec3 best = vec3(0.0);
+  float bestLength = 0.1 * shadowfitViewDepth(wsPosition);
+  for (int side = 1; side >= -1; side -= 2) {
+    ivec2 n = pixel + side * toward;
+    if (any(lessThan(n, ivec2(0))) || any(greaterThanEqual(n, size))) continue;
+    float depth = texelFetch(shadowfitInput, n, 0).r;
+    if (depth >= 1.0) continue;
+    vec2 ndc = (vec2(n) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec3 d = float(side) * (shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip) - wsPosition);
+    if (length(d) < bestLength) {
+      best = d;
+      bestLength = length(d);
+    }
+  }
+  return best;
+}
+#endif
+
 // The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth (0: not kept),
-// and for a point light the cube face whose coordinates those are.
+// and for a point light the cube face whose coordinates those are. Fit-shadowed's keep test takes
+// the receiver's plane from the neighbouring pixels' positions.
 vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
   face = 0;
 #ifdef SHADOWFIT_SOURCE_DEPTH
@@ -65,7 +90,19 @@ vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
   ShadowfitBaseLight b = shadowfitBaseLightOfCameraPixel(pixel, size, depth, worldFromCameraClip, lightClipFromWorld,
                                                          lightViewZRow, wsPosition);
   face = b.face;
-  return vec4(b.coords, shadowfitControlW(b, shadowfitViewDepth(wsPosition)));
+  vec3 plane = vec3(0.0);
+#ifdef SHADOWFIT_KEEP_RECEIVER_PLANE
+  if (shadowfitLightReaches(b)) {
+    vec3 alongX = stepAlongSurface(pixel, ivec2(1, 0), size, wsPosition);
+    vec3 alongY = stepAlongSurface(pixel, ivec2(0, 1), size, wsPosition);
+    // How far a neighbour may sit off the surface: the camera depth's rounding (2^-23 either way).
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+    float rounding = distance(shadowfitWorldFromCameraClip(vec4(ndc, depth + exp2(-23.0), 1.0), worldFromCameraClip), wsPosition);
+    float uncertainty = 2.0 * rounding / max(min(length(alongX), length(alongY)), 1e-30);
+    plane = shadowfitKeepPlane(wsPosition, alongX, alongY, uncertainty, b);
+  }
+#endif
+  return vec4(b.coords, shadowfitControlW(b, plane, shadowfitViewDepth(wsPosition)));
 #else
   return texelFetch(shadowfitInput, pixel, 0);
 #endif

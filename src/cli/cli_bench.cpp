@@ -391,6 +391,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["partitions"] = settings.fit.layerCount();
   j["caster_pass"] = toString(settings.casterPass);
   j["keep_test"] = toString(settings.fit.research.keepTest);  // what fit-shadowed's keep test read (others: unused)
+  j["keep_plane"] = toString(settings.fit.research.keepPlane);
   j["stabilize"] = toString(settings.fit.stabilize);
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};

@@ -413,6 +413,10 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
          "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
          o.fit.research.keepTest);
+  choice("--keep-plane",
+         "fit-shadowed's keep test compares S' against: receiver (default: the receiver's plane continued under "
+         "each S' texel, one texel of tolerance) or flat (the receiver's depth, two texels: the thesis' test)",
+         o.fit.research.keepPlane);
   choice("--stabilize",
          "Fitted crops between frames: snap (default: texel size on a 2^(1/16) ladder with hysteresis, corner on "
          "whole texels: the grid holds still or jumps by whole texels) or off (the thesis' crop, recomputed freely)",

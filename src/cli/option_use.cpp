@@ -45,6 +45,7 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
   note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1 && s.light != LightType::Point; }),
        "splits fit-visible, fit-shadowed and fit-counted sets of K > 1 layers of the sun or the spot", them);
   note("--keep-test", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
+  note("--keep-plane", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--outside", anyUses(needsCoarsePass), "sets fit-shadowed's lookups outside its map", them);
   note("--split-lambda", anyUses([](const LightFitSettings& s) { return s.technique == FitTechnique::Cascades; }),
        "sets csm's cascade splits", them);

@@ -25,6 +25,8 @@ std::string keepTestDefines(const LightFitSettings& s) {
   std::string defines;
   if (keepsShadowedOnly(s)) defines += "#define SHADOWFIT_FIT_SHADOWED 1\n";
   if (usesKeepMinMap(s)) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
+  // Against S' (not fit-counted's grid of pair cells): the receiver's plane continued under each texel.
+  if (needsCoarsePass(s) && s.research.keepPlane == KeepPlane::Receiver) defines += "#define SHADOWFIT_KEEP_RECEIVER_PLANE 1\n";
   return defines;
 }
 

@@ -26,6 +26,7 @@ constexpr Named<DepthRange> kDepthRanges[] = {{DepthRange::Scene, "scene"}, {Dep
 constexpr Named<LightDepth> kLightDepths[] = {{LightDepth::Projective, "projective"}, {LightDepth::Linear, "linear"}};
 constexpr Named<OutsideFit> kOutside[] = {{OutsideFit::Lit, "lit"}, {OutsideFit::CoarseMap, "coarse"}};
 constexpr Named<KeepTest> kKeepTests[] = {{KeepTest::Neighbourhood, "nine"}, {KeepTest::MinMap, "min-map"}};
+constexpr Named<KeepPlane> kKeepPlanes[] = {{KeepPlane::Receiver, "receiver"}, {KeepPlane::Flat, "flat"}};
 constexpr Named<Stabilize> kStabilize[] = {{Stabilize::Off, "off"}, {Stabilize::Snap, "snap"}};
 constexpr Named<LightType> kLights[] = {{LightType::Sun, "sun"}, {LightType::Spot, "spot"}, {LightType::Point, "point"}};
 constexpr Named<PartitionLayout> kLayouts[] = {{PartitionLayout::Depth, "depth"},
@@ -41,6 +42,7 @@ std::span<const Named<LightDepth>> table(LightDepth) { return kLightDepths; }
 std::span<const Named<OutsideFit>> table(OutsideFit) { return kOutside; }
 std::span<const Named<PartitionLayout>> table(PartitionLayout) { return kLayouts; }
 std::span<const Named<KeepTest>> table(KeepTest) { return kKeepTests; }
+std::span<const Named<KeepPlane>> table(KeepPlane) { return kKeepPlanes; }
 std::span<const Named<Stabilize>> table(Stabilize) { return kStabilize; }
 std::span<const Named<LightType>> table(LightType) { return kLights; }
 
@@ -61,6 +63,7 @@ const char* toString(LightDepth value) { return nameOf(value); }
 const char* toString(OutsideFit value) { return nameOf(value); }
 const char* toString(PartitionLayout value) { return nameOf(value); }
 const char* toString(KeepTest value) { return nameOf(value); }
+const char* toString(KeepPlane value) { return nameOf(value); }
 const char* toString(Stabilize value) { return nameOf(value); }
 const char* toString(LightType value) { return nameOf(value); }
 
@@ -89,6 +92,7 @@ SHADOWFIT_NAMED_ENUM(LightDepth)
 SHADOWFIT_NAMED_ENUM(OutsideFit)
 SHADOWFIT_NAMED_ENUM(PartitionLayout)
 SHADOWFIT_NAMED_ENUM(KeepTest)
+SHADOWFIT_NAMED_ENUM(KeepPlane)
 SHADOWFIT_NAMED_ENUM(Stabilize)
 SHADOWFIT_NAMED_ENUM(LightType)
 #undef SHADOWFIT_NAMED_ENUM
