@@ -34,6 +34,14 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --size 1920x1080 --copies 10 --frames "$frames" --fps 1 --warmup 5 \
     --techniques csm@4x1024,csm@4x1024+layered,csm@4x1024+culled,fit-shadowed@4x1024,fit-shadowed@4x1024+layered,fit-shadowed@4x1024+culled \
     --json "$out/caster_passes.json"
+  # The keep test against the receiver's plane (README "The suite"): its reduction from camera depth reads
+  # four neighbour depths per pixel more than the flat test; the point light is where it saves the most.
+  for plane in receiver flat; do
+    echo
+    echo "## Keep test --keep-plane $plane, point light, 1920x1080, $frames frames after 5 warm-up"
+    "$bundle/shadowfit" bench --light point --keep-plane "$plane" --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+      --techniques basic@1024,fit-shadowed@512,fit-shadowed@1024 --json "$out/keep_plane_$plane.json"
+  done
   # Many lights (README "Many lights"): the lamps' peers with and without the cache, 1..64 lamps.
   echo
   echo "## Lamps' peers over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
