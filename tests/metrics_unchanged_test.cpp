@@ -10,6 +10,10 @@
 // relative to the scene's size: every mismatch moved by one pixel or less (at most +0.034 points,
 // point fit-shadowed@256), served shares by at most 2.4 points (sun fit-shadowed@512) and texel
 // densities by at most 4.5% (sun fit-shadowed@512's p50).
+// Recorded again (issue 29) when fit-shadowed's keep test began comparing S' against the
+// receiver's plane (KeepPlane::Receiver): only fit-shadowed's entries moved, their mismatch
+// down in every one (point fit-shadowed@256 4.13% -> 1.77%, its served share 96.9% -> 54.4%;
+// spot fit-shadowed@512 0.496% -> 0.402%; sun fit-shadowed@4x256/pcf3 0.345% -> 0.329%).
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
