@@ -11,9 +11,10 @@
 // point fit-shadowed@256), served shares by at most 2.4 points (sun fit-shadowed@512) and texel
 // densities by at most 4.5% (sun fit-shadowed@512's p50).
 // Recorded again (issue 29) when fit-shadowed's keep test began comparing S' against the
-// receiver's plane (KeepPlane::Receiver): only fit-shadowed's entries moved, their mismatch
-// down in every one (point fit-shadowed@256 4.13% -> 1.77%, its served share 96.9% -> 54.4%;
-// spot fit-shadowed@512 0.496% -> 0.402%; sun fit-shadowed@4x256/pcf3 0.345% -> 0.329%).
+// receiver's plane (KeepPlane::Receiver): only fit-shadowed's entries moved (192x108, 2 frames):
+// point fit-shadowed@256 4.13% -> 1.98% (served 96.9% -> 58.9%), spot fit-shadowed@512 0.496% ->
+// 0.402%, spot @4x256/pcf3 0.348% -> 0.322%; the sun's two by a few pixels the other way
+// (@512 1.100% -> 1.116%, @4x256/pcf3 0.345% -> 0.356%).
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

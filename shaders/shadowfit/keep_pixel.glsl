@@ -32,23 +32,15 @@ vec2 shadowfitKeepTile(int face, out ivec2 origin) {
   return vec2(tile);
 }
 
-// The receiver's plane for the keep test: x, y: d(scene-fit depth) / d(S' texel), from two
-// independent world directions `alongA`, `alongB` in the receiver's surface (screen derivatives
-// in a fragment shader, neighbour pixels in the reduction), each stepped one S' texel so that the
-// secant is the plane's slope at S''s scale; z: how far the directions may be off, in radians
-// (`uncertainty`: 0 for a triangle's own derivatives; the camera depth's rounding over the step
-// to a neighbour pixel). 0 (the flat test) without SHADOWFIT_KEEP_RECEIVER_PLANE and where they
+// The receiver's plane for the keep test from the scene-fit coordinates of two nearby points of
+// the receiver's surface, as differences `a`, `c` from the receiver's own (in its face): x, y:
+// d(scene-fit depth) / d(S' texel); z: `uncertainty`, how far the directions to those points
+// may be off, in radians. 0 (the flat test) without SHADOWFIT_KEEP_RECEIVER_PLANE and where they
 // span no plane the light sees: missing, parallel, or edge-on to the light.
-vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncertainty, ShadowfitBaseLight b) {
+vec3 shadowfitKeepPlaneOf(vec3 a, vec3 c, float uncertainty, ShadowfitBaseLight b) {
 #ifdef SHADOWFIT_KEEP_RECEIVER_PLANE
-  float lengthA = length(alongA), lengthB = length(alongB);
-  if (!(lengthA > 0.0 && lengthB > 0.0)) return vec3(0.0);
   ivec2 origin;
   vec2 tile = shadowfitKeepTile(b.face, origin);
-  float step = shadowfitCoarseTexelSize(b.distance, b.face);
-  vec3 at = shadowfitBaseLightForLayer(wsPosition, b.face).coords;
-  vec3 a = shadowfitBaseLightForLayer(wsPosition + alongA * (step / lengthA), b.face).coords - at;
-  vec3 c = shadowfitBaseLightForLayer(wsPosition + alongB * (step / lengthB), b.face).coords - at;
   vec2 au = a.xy * 0.5 * tile, cu = c.xy * 0.5 * tile;
   float det = au.x * cu.y - au.y * cu.x;
   if (!(abs(det) > 0.01 * length(au) * length(cu))) return vec3(0.0);
@@ -56,6 +48,18 @@ vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncerta
 #else
   return vec3(0.0);
 #endif
+}
+
+// The same from two world directions `alongA`, `alongB` in the receiver's surface (a fragment
+// shader's screen derivatives: exact on the triangle), each stepped one S' texel.
+vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncertainty, ShadowfitBaseLight b) {
+  float lengthA = length(alongA), lengthB = length(alongB);
+  if (!(lengthA > 0.0 && lengthB > 0.0)) return vec3(0.0);
+  float step = shadowfitCoarseTexelSize(b.distance, b.face);
+  vec3 at = shadowfitBaseLightForLayer(wsPosition, b.face).coords;
+  vec3 a = shadowfitBaseLightForLayer(wsPosition + alongA * (step / lengthA), b.face).coords - at;
+  vec3 c = shadowfitBaseLightForLayer(wsPosition + alongB * (step / lengthB), b.face).coords - at;
+  return shadowfitKeepPlaneOf(a, c, uncertainty, b);
 }
 
 // The keep test's tolerance in scene-fit depth at the receiver `b` with the plane `plane`: two S'
@@ -72,8 +76,9 @@ float shadowfitKeepToleranceFor(ShadowfitBaseLight b, vec3 plane) {
 #endif
 
 // What the reduction keeps: pixels the light reaches and, in fit-shadowed, that S' does not call
-// clearly lit. `plane` is shadowfitKeepPlane's (not read without SHADOWFIT_FIT_SHADOWED).
-bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
+// clearly lit. `plane` is shadowfitKeepPlane's (not read without SHADOWFIT_FIT_SHADOWED), the
+// depth tolerance shadowfitKeepToleranceFor's.
+bool shadowfitKeepPixelWith(ShadowfitBaseLight b, vec3 plane, float tolerance) {
   if (!shadowfitLightReaches(b)) return false;
 #ifdef SHADOWFIT_FIT_SHADOWED
   // The neighbourhood may reach into the next face's tile at a tile's edge, which only keeps more.
@@ -83,7 +88,6 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
   vec2 at = (b.coords.xy * 0.5 + 0.5) * tile;  // the receiver in texels of its tile
   ivec2 texel = clamp(ivec2(floor(at)), ivec2(0), ivec2(tile) - 1);
   vec2 toCentre = vec2(texel) + 0.5 - at;      // from the receiver to its texel's centre
-  float tolerance = shadowfitKeepToleranceFor(b, plane);
 #ifdef SHADOWFIT_KEEP_MIN_MAP
   // The plane's lowest point over the nine texel centres stands for all of them.
   vec2 low = min(plane.xy * (toCentre - 1.0), plane.xy * (toCentre + 1.0));
@@ -104,6 +108,23 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
   return true;
 #endif
 }
+
+bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
+#ifdef SHADOWFIT_FIT_SHADOWED
+  return shadowfitKeepPixelWith(b, plane, shadowfitKeepToleranceFor(b, plane));
+#else
+  return shadowfitKeepPixelWith(b, plane, 0.0);
+#endif
+}
+
+#ifdef SHADOWFIT_FIT_SHADOWED
+// Whether the pixel may be kept against any plane: the flat test with the plane's least
+// tolerance, one S' texel (a plane only lowers the receiver's depth and never tolerates less).
+// False: no need to estimate the plane (most lit pixels: nothing in front of them at all).
+bool shadowfitMayKeepAgainstAPlane(ShadowfitBaseLight b) {
+  return shadowfitKeepPixelWith(b, vec3(0.0), shadowfitKeepTolerance(b.distance, b.face) / kShadowfitCoarseTolerance);
+}
+#endif
 
 // What a control texture texel holds in w (control.frag, and the reduction's control copy): the
 // pixel's view depth where the reduction keeps the pixel (depth partitions split it), 0 where it

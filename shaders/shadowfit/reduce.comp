@@ -55,26 +55,27 @@ shared uint sharedMax[BOXES * 4];
 shared uint sharedCount[BOXES];
 
 #if defined(SHADOWFIT_SOURCE_DEPTH) && defined(SHADOWFIT_KEEP_RECEIVER_PLANE)
-// A world step along the surface seen at camera pixel `pixel` (at `wsPosition`) toward its
-// neighbour `pixel + toward`, or, across a silhouette, from `pixel - toward`: the nearer of the
-// two if it lies within a tenth of the pixel's view depth (ground seen at a grazing angle spreads
-// its pixels apart; a silhouette jumps further); 0 when neither does.
-vec3 stepAlongSurface(ivec2 pixel, ivec2 toward, ivec2 size, vec3 wsPosition) {
-  vec3 best = vec3(0.0);
-  float bestLength = 0.1 * shadowfitViewDepth(wsPosition);
+// The receiver's surface seen at camera pixel `pixel` (at `wsPosition`, scene-fit coordinates `b`)
+// toward its neighbour `pixel + toward`, or, across a silhouette, from `pixel - toward`: the
+// neighbour's scene-fit coordinates less the pixel's (in the pixel's face) in xyz, and in w its
+// world distance; w = 0 when neither neighbour lies within a tenth of the pixel's view depth
+// (ground seen at a grazing angle spreads its pixels apart; a silhouette jumps further).
+vec4 neighbourAlongSurface(ivec2 pixel, ivec2 toward, ivec2 size, vec3 wsPosition, ShadowfitBaseLight b) {
+  float reach = 0.1 * shadowfitViewDepth(wsPosition);
   for (int side = 1; side >= -1; side -= 2) {
     ivec2 n = pixel + side * toward;
     if (any(lessThan(n, ivec2(0))) || any(greaterThanEqual(n, size))) continue;
     float depth = texelFetch(shadowfitInput, n, 0).r;
     if (depth >= 1.0) continue;
     vec2 ndc = (vec2(n) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec3 d = float(side) * (shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip) - wsPosition);
-    if (length(d) < bestLength) {
-      best = d;
-      bestLength = length(d);
-    }
+    vec3 ws = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+    float away = distance(ws, wsPosition);
+    if (!(away < reach)) continue;
+    ShadowfitBaseLight nb = shadowfitIsCube() ? shadowfitBaseLightInFace(ws, b.face)
+                                              : shadowfitBaseLightPremultiplied(ws, lightClipFromWorld, lightViewZRow);
+    return vec4(float(side) * (nb.coords - b.coords), away);
   }
-  return best;
+  return vec4(0.0);
 }
 #endif
 
@@ -92,14 +93,15 @@ vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
   face = b.face;
   vec3 plane = vec3(0.0);
 #ifdef SHADOWFIT_KEEP_RECEIVER_PLANE
-  if (shadowfitLightReaches(b)) {
-    vec3 alongX = stepAlongSurface(pixel, ivec2(1, 0), size, wsPosition);
-    vec3 alongY = stepAlongSurface(pixel, ivec2(0, 1), size, wsPosition);
-    // How far a neighbour may sit off the surface: the camera depth's rounding (2^-23 either way).
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-    float rounding = distance(shadowfitWorldFromCameraClip(vec4(ndc, depth + exp2(-23.0), 1.0), worldFromCameraClip), wsPosition);
-    float uncertainty = 2.0 * rounding / max(min(length(alongX), length(alongY)), 1e-30);
-    plane = shadowfitKeepPlane(wsPosition, alongX, alongY, uncertainty, b);
+  if (shadowfitMayKeepAgainstAPlane(b)) {  // else kept by no plane: skip the neighbours
+    vec4 alongX = neighbourAlongSurface(pixel, ivec2(1, 0), size, wsPosition, b);
+    vec4 alongY = neighbourAlongSurface(pixel, ivec2(0, 1), size, wsPosition, b);
+    if (alongX.w > 0.0 && alongY.w > 0.0) {
+      // How far a neighbour may sit off the surface: the camera depth's rounding (2^-23 either way).
+      vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+      float rounding = distance(shadowfitWorldFromCameraClip(vec4(ndc, depth + exp2(-23.0), 1.0), worldFromCameraClip), wsPosition);
+      plane = shadowfitKeepPlaneOf(alongX.xyz, alongY.xyz, 2.0 * rounding / min(alongX.w, alongY.w), b);
+    }
   }
 #endif
   return vec4(b.coords, shadowfitControlW(b, plane, shadowfitViewDepth(wsPosition)));
