@@ -55,6 +55,7 @@ add_library(shadowfit_core STATIC
   src/shadow/gl_binding_guard.cpp
   src/shadow/names.cpp
   src/shadow/partitions.cpp
+  src/shadow/lispsm.cpp
   src/shadow/shadow_filter.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)
 add_library(shadowfit::core ALIAS shadowfit_core)

@@ -24,6 +24,7 @@ add_executable(shadowfit_tests
   context_test.cpp
   shader_library_test.cpp
   light_fit_test.cpp
+  lispsm_test.cpp
   skeleton_test.cpp
   scene_test.cpp
   scene_lights_test.cpp

@@ -341,12 +341,8 @@ struct Quality {
 
 Quality measure(const Scene& scene, RenderSettings settings, const std::vector<double>& times) {
   test::TracedRenderer traced(scene, settings);
-  std::vector<ShadowMetrics> frames;
-  for (double t : times) {
-    const test::TracedFrame f = traced.frame(t);
-    frames.push_back(measureShadows(f.samples, f.truth));
-  }
-  return Quality{averageOverFrames(frames), probe::readCrop(traced.renderer().fitter())};
+  const ShadowMetrics metrics = traced.measure(times);
+  return Quality{metrics, probe::readCrop(traced.renderer().fitter())};
 }
 
 // fit-counted's grid against a CPU scatter of the same pixels' light coordinates (the reduction's

@@ -344,13 +344,7 @@ TEST(Partitions, OnTheDefaultSceneShadowedBeatsVisibleBeatsCascadesAtFourLayers)
   auto mismatch = [&](FitTechnique technique) {
     RenderSettings settings = setSettings(technique, 4, 480, 270);
     settings.fit.shadowResolution = 1024;
-    test::TracedRenderer traced(scene, settings);
-    std::vector<ShadowMetrics> frames;
-    for (double t : times) {
-      const test::TracedFrame f = traced.frame(t);
-      frames.push_back(measureShadows(f.samples, f.truth));
-    }
-    return averageOverFrames(frames).mismatch;
+    return test::TracedRenderer(scene, settings).measure(times).mismatch;
   };
   const double csm = mismatch(FitTechnique::Cascades);
   const double sdsm = mismatch(FitTechnique::VisiblePixels);

@@ -36,6 +36,15 @@ TracedFrame TracedRenderer::frame(double t) {
   return f;
 }
 
+ShadowMetrics TracedRenderer::measure(const std::vector<double>& times) {
+  std::vector<ShadowMetrics> frames;
+  for (double t : times) {
+    const TracedFrame f = frame(t);
+    frames.push_back(measureShadows(f.samples, f.truth));
+  }
+  return averageOverFrames(frames);
+}
+
 double srgbToLinear(std::uint8_t value) {
   const double c = value / 255.0;
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "reference/ray_scene.hpp"
+#include "reference/shadow_metrics.hpp"
 #include "render/metrics_pass.hpp"
 #include "render/renderer.hpp"
 
@@ -34,6 +35,8 @@ class TracedRenderer {
   TracedRenderer(const Scene& scene, const RenderSettings& settings);
   // Renders t, reads the metrics pass and traces the settings' light from every receiver.
   TracedFrame frame(double t);
+  // The metrics of frames at `times`, averaged over them (averageOverFrames).
+  ShadowMetrics measure(const std::vector<double>& times);
   Renderer& renderer() { return renderer_; }
 
  private:

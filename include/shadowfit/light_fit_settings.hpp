@@ -26,6 +26,9 @@ enum class FitTechnique {
   /// "fit-counted", thesis §3.2's counting buffer: no S'; the visible pixels' light depths,
   /// scattered into a light-space grid, say which pixels have a caster the camera sees in front.
   CountedPixels,
+  /// "lispsm": a peer, light-space perspective shadow maps (Wimmer et al. 2004, Filament's
+  /// default; shadowfit/lispsm.hpp), for the sun: the scene fit warped toward the camera, no reduction.
+  Lispsm,
 };
 /// The light's near/far planes (thesis §3.4).
 enum class DepthRange {

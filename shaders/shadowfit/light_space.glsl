@@ -241,6 +241,24 @@ float shadowfitTexelSize(float distance, int layer) {
   return base / (shadowfitFaceScale(layer) * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
 }
 
+bool shadowfitWarped() { return (shadowfitLight.flags & SHADOWFIT_FLAG_WARPED) != 0u; }
+
+// The world size of one texel of layer `layer` at `wsPosition`: shadowfitTexelSize, or for a
+// warped map (lispsm) the side of the world square that one texel's area covers across the
+// light there, from the map's scale over a step of about a texel along the light's x and y.
+float shadowfitTexelSizeAt(vec3 wsPosition, float distance, int layer) {
+  if (!shadowfitWarped()) return shadowfitTexelSize(distance, layer);
+  mat4 V = shadowfitLight.lightViewFromWorld;
+  vec3 acrossX = vec3(V[0][0], V[1][0], V[2][0]), acrossY = vec3(V[0][1], V[1][1], V[2][1]);
+  float step = shadowfitLight.texelSizeAt0;
+  vec2 at = shadowfitBaseLight(wsPosition).coords.xy;
+  vec2 dx = shadowfitBaseLight(wsPosition + acrossX * step).coords.xy - at;
+  vec2 dy = shadowfitBaseLight(wsPosition + acrossY * step).coords.xy - at;
+  float ndcAreaPerWorldArea = abs(dx.x * dy.y - dx.y * dy.x) / (step * step);
+  float texelNdc = 2.0 / (shadowfitLight.layerResolution * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
+  return ndcAreaPerWorldArea > 0.0 ? texelNdc / sqrt(ndcAreaPerWorldArea) : shadowfitTexelSize(distance, layer);
+}
+
 // The light distance of a scene-fit depth coordinate (the inverse of shadowfitBaseLight's depth).
 float shadowfitDistanceFromDepth(float depth) {
   float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;

@@ -77,7 +77,7 @@ float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, f
 
 // The shadow factor in layer `layer` of the set (which holds the receiver).
 float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float distance, int layer) {
-  float texel = shadowfitTexelSize(distance, layer);
+  float texel = shadowfitTexelSizeAt(wsPosition, distance, layer);
   vec3 wsBiased = shadowfitBiasedPosition(wsPosition, wsNormal, wsToLight, NdotL, texel);
   ShadowfitBaseLight b = shadowfitBaseLightForLayer(wsBiased, layer);
   if (!b.inFront) return 1.0;

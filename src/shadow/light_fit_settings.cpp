@@ -20,7 +20,7 @@ std::optional<SettingsProblem> pointLightProblem(const LightFitSettings& s) {
   const ResearchSettings& r = s.research;
   if (s.partitions != 1 && s.partitions != 6)
     return problem("partitions", "a point light's set is its 6 cube faces (6, or leave it at 1), got " + std::to_string(s.partitions));
-  if (s.technique == FitTechnique::Cascades || s.technique == FitTechnique::CountedPixels)
+  if (s.technique == FitTechnique::Cascades || s.technique == FitTechnique::CountedPixels || s.technique == FitTechnique::Lispsm)
     return problem("light", std::string("a point light serves basic, fit-visible and fit-shadowed, not ") + toString(s.technique));
   if (r.source != ControlSource::CameraDepth)
     return problem("research.source", "a point light's faces reduce the camera depth (ControlSource::CameraDepth)");
@@ -48,6 +48,10 @@ std::optional<SettingsProblem> findProblem(const LightFitSettings& s) {
     return problem("layerBlend", "must be 0..1 (a fraction of a layer's half width)");
   if (!finite(s.splitLambda) || s.splitLambda < 0.0f || s.splitLambda > 1.0f) return problem("splitLambda", "must be 0..1");
   if (s.light == LightType::Point) return pointLightProblem(s);
+  if (s.technique == FitTechnique::Lispsm && s.light != LightType::Sun)
+    return problem("light", "lispsm warps the sun's orthographic map; the spot's map is a perspective already (see README, \"LiSPSM\")");
+  if (s.technique == FitTechnique::Lispsm && s.partitions > 1)
+    return problem("partitions", "lispsm is one warped map; partitions need csm, fit-visible or fit-shadowed");
   if (s.partitions > 1 && s.technique == FitTechnique::SceneBounds)
     return problem("partitions", "basic (the scene fit) has one layer; partitions need csm, fit-visible or fit-shadowed");
   if (s.technique == FitTechnique::CountedPixels && r.source != ControlSource::CameraDepth)

@@ -11,6 +11,8 @@
 #include "shadow/light_block.hpp"
 #include "shadow/light_fitter_impl.hpp"
 
+#include <shadowfit/lispsm.hpp>
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -101,6 +103,11 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
       g.layers[k].flags = SHADOWFIT_LAYER_USED | SHADOWFIT_LAYER_FITTED;
       g.layers[k].farSplit = cascades[k].farDepth;
     }
+  }
+  if (settings_.technique == FitTechnique::Lispsm) {
+    const LispsmWarp warp = lispsmWarp(sceneFit, cameraClipFromWorld);
+    g.lightClipFromView = warp.clipFromLight;
+    g.flags |= SHADOWFIT_FLAG_WARPED;  // its texel sizes come from the matrix, warped or not
   }
   glNamedBufferSubData(s.light.id(), 0, kCpuWrittenLightBytes, &g);
   s.keepTest.beginFrame(sceneFit, cameraClipFromWorld);

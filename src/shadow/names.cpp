@@ -16,7 +16,8 @@ constexpr Named<FitTechnique> kTechniques[] = {{FitTechnique::SceneBounds, "basi
                                                {FitTechnique::VisiblePixels, "fit-visible"},
                                                {FitTechnique::ShadowedPixels, "fit-shadowed"},
                                                {FitTechnique::Cascades, "csm"},
-                                               {FitTechnique::CountedPixels, "fit-counted"}};
+                                               {FitTechnique::CountedPixels, "fit-counted"},
+                                               {FitTechnique::Lispsm, "lispsm"}};
 constexpr Named<ControlSource> kSources[] = {{ControlSource::ControlTexture, "texture"},
                                              {ControlSource::CameraDepth, "depth"}};
 constexpr Named<Reduction> kReductions[] = {{Reduction::GpuMultiGroup, "gpu"},
