@@ -17,14 +17,17 @@ echo "check_engine_example: installed prefix:"
 cmake -S examples/engine -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
 mkdir -p "$work/glsl"
-for spec in "fit-visible 1" "fit-shadowed 2"; do
-  read -r technique layers <<<"$spec"
+# fit-shadowed's keep test takes the receiver's plane from neighbouring pixels' depths, which the
+# example's own box meshes round a little differently from the testbed's: a few pixels at a crop's
+# edge go the other way (a crop's bias by 0.26% in the one case seen), so its crops agree within 1%.
+for spec in "fit-visible 1 1e-5" "fit-shadowed 2 1e-2"; do
+  read -r technique layers tolerance <<<"$spec"
   SHADOWFIT_DUMP_SHADERS="$work/glsl" \
     "$work/example/engine_example" --technique "$technique" --partitions "$layers" --filter pcf3 --out "$work"
   mkdir -p "$work/testbed"
   "$build/shadowfit" render --scene box --light sun --light-dir 0.35,-1,0.25 --technique "$technique" \
     --partitions "$layers" --filter pcf3 --size 320x180 --shadow-res 512 --out "$work/testbed" >/dev/null
-  python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json"
+  python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json" "$tolerance"
 done
 
 # The example's shaders as it expanded them, and the library's dispatches it built, through the

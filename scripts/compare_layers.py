@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compares two layers.json files (`shadowfit render` and examples/engine write them): the same
-layers, each in use or not alike, crops equal within a relative tolerance. Exit 1, naming the first
-difference, when they are not."""
+layers, each in use or not alike, crops equal within a relative tolerance (the third argument,
+default 1e-5). Exit 1, naming the first difference, when they are not."""
 import json
 import sys
 
@@ -23,4 +23,4 @@ def main(a_path, b_path, tolerance=1e-5):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2], float(sys.argv[3]) if len(sys.argv) > 3 else 1e-5)
