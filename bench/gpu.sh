@@ -27,7 +27,7 @@ mkdir -p "$out"
   echo
   echo "## Sets at 4M texels, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
-    --techniques basic@2048,csm@4x1024,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@4x1024 \
+    --techniques basic@2048,csm@4x1024,lispsm@2048,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@4x1024 \
     --json "$out/sets_4M.json"
   echo
   echo "## Caster passes, 1920x1080, ~500k triangles (--copies 10)"

@@ -169,7 +169,8 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       .add_option_function<std::string>(
           "--technique", [&technique](const std::string& v) { technique = *fromString<FitTechnique>(v); },
           "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1; SDSM with --partitions), fit-shadowed (thesis "
-          "3.2), csm (stable cascades) or fit-counted (thesis 3.2's counting buffer: no S' pass)")
+          "3.2), csm (stable cascades), fit-counted (thesis 3.2's counting buffer: no S' pass) or lispsm (light-space "
+          "perspective warp of the sun's map)")
       ->check(CLI::IsMember(namesOf<FitTechnique>()))
       ->default_str(toString(initial));
   command

@@ -92,7 +92,7 @@ CLI::Validator nonEmptyPath();
 // `partitionsWritten`: the user wrote the count (a point light's must then be 6).
 std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light,
                                             bool partitionsWritten);
-// Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted) and --partitions K (1..8), checked
+// Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.
 void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);
 // Adds --filter (ShadowFilter::names()).
