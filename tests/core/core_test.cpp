@@ -277,15 +277,19 @@ void expectNamesRoundTrip(std::size_t count) {
 }
 
 TEST(Core, EveryValueHasOneNameThatParsesBack) {
-  expectNamesRoundTrip<FitTechnique>(5);
+  expectNamesRoundTrip<FitTechnique>(6);
   expectNamesRoundTrip<ControlSource>(2);
   expectNamesRoundTrip<Reduction>(3);
   expectNamesRoundTrip<DepthRange>(2);
   expectNamesRoundTrip<LightDepth>(2);
   expectNamesRoundTrip<OutsideFit>(2);
   expectNamesRoundTrip<PartitionLayout>(4);
+  expectNamesRoundTrip<KeepTest>(2);
+  expectNamesRoundTrip<KeepPlane>(2);
   EXPECT_EQ(*fromString<Reduction>("gpu-single-group"), Reduction::GpuSingleGroup);
   EXPECT_STREQ(toString(FitTechnique::ShadowedPixels), "fit-shadowed");
+  EXPECT_STREQ(toString(FitTechnique::Lispsm), "lispsm");
+  EXPECT_STREQ(toString(KeepPlane::Receiver), "receiver");
 }
 
 }  // namespace
