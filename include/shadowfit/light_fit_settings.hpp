@@ -77,13 +77,14 @@ enum class KeepPlane {
   Flat,
 };
 /// How fit-shadowed's keep test reads S' (thesis §3.2): a pixel is kept when some S' texel of
-/// the 3 x 3 around it is in front of it (KeepPlane).
+/// the 3 x 3 around it is in front of it (KeepPlane). Against the receiver's plane the minimum is
+/// compared with the plane's lowest point over the nine texel centres.
 enum class KeepTest {
   Neighbourhood,  ///< nine S' fetches per camera pixel
   MinMap,         ///< one: a pass at S' resolution first stores each texel's 3 x 3 minimum
 };
 /// Fit-shadowed lookups outside every layer. Lit is the default: the crop holds every pixel S'
-/// did not call clearly lit (a 3x3 S' neighbourhood with a 2-texel tolerance), so a lookup outside
+/// did not call clearly lit (a 3x3 S' neighbourhood, KeepPlane), so a lookup outside
 /// it is one S' itself calls lit; asking S' again changed no pixel in `shadowfit compare` over the
 /// default scene's whole path (sun and spot, 1024^2 and 2048^2) and costs a texture and a sample.
 enum class OutsideFit {

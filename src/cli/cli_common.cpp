@@ -412,7 +412,8 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.research.outside);
   choice("--keep-test",
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
-         "resolution) or nine (nine S' fetches per camera pixel); both keep the same pixels",
+         "resolution) or nine (nine S' fetches per camera pixel); the same pixels with --keep-plane flat, about the same "
+         "against the receiver's plane",
          o.fit.research.keepTest);
   choice("--keep-plane",
          "fit-shadowed's keep test compares S' against: receiver (default: the receiver's plane continued under "
