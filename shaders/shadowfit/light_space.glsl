@@ -148,12 +148,17 @@ ShadowfitBaseLight shadowfitBaseLightPremultiplied(vec3 wsPosition, mat4 lightCl
   return shadowfitBaseLightFromClip(lightClipFromWorld * p, -dot(lightViewZRow, p));
 }
 
+// The world position of camera pixel `pixel` of a `size` camera depth image at depth `depth`.
+vec3 shadowfitWorldOfCameraPixel(ivec2 pixel, ivec2 size, float depth, mat4 worldFromCameraClip) {
+  vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+  return shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+}
+
 // The world position and scene-fit light coordinates of camera pixel `pixel` of a `size` camera
 // depth image holding `depth` (the reduction's and fit-counted's grid's reconstruction).
 ShadowfitBaseLight shadowfitBaseLightOfCameraPixel(ivec2 pixel, ivec2 size, float depth, mat4 worldFromCameraClip,
                                                    mat4 lightClipFromWorld, vec4 lightViewZRow, out vec3 wsPosition) {
-  vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-  wsPosition = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+  wsPosition = shadowfitWorldOfCameraPixel(pixel, size, depth, worldFromCameraClip);
   return shadowfitBaseLightPremultiplied(wsPosition, lightClipFromWorld, lightViewZRow);
 }
 

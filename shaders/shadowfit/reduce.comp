@@ -67,8 +67,7 @@ vec4 neighbourAlongSurface(ivec2 pixel, ivec2 toward, ivec2 size, vec3 wsPositio
     if (any(lessThan(n, ivec2(0))) || any(greaterThanEqual(n, size))) continue;
     float depth = texelFetch(shadowfitInput, n, 0).r;
     if (depth >= 1.0) continue;
-    vec2 ndc = (vec2(n) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec3 ws = shadowfitWorldFromCameraClip(vec4(ndc, depth, 1.0), worldFromCameraClip);
+    vec3 ws = shadowfitWorldOfCameraPixel(n, size, depth, worldFromCameraClip);
     float away = distance(ws, wsPosition);
     if (!(away < reach)) continue;
     ShadowfitBaseLight nb = shadowfitIsCube() ? shadowfitBaseLightInFace(ws, b.face)
@@ -98,8 +97,7 @@ vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
     vec4 alongY = neighbourAlongSurface(pixel, ivec2(0, 1), size, wsPosition, b);
     if (alongX.w > 0.0 && alongY.w > 0.0) {
       // How far a neighbour may sit off the surface: the camera depth's rounding (2^-23 either way).
-      vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-      float rounding = distance(shadowfitWorldFromCameraClip(vec4(ndc, depth + exp2(-23.0), 1.0), worldFromCameraClip), wsPosition);
+      float rounding = distance(shadowfitWorldOfCameraPixel(pixel, size, depth + exp2(-23.0), worldFromCameraClip), wsPosition);
       plane = shadowfitKeepPlaneOf(alongX.xyz, alongY.xyz, 2.0 * rounding / min(alongX.w, alongY.w), b);
     }
   }

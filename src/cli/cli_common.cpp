@@ -350,21 +350,24 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
           "Where the point light sits, X,Y,Z in the scene's coordinates (default: the scene's lamp)");
 }
 
-// How the shadow is fitted, drawn and looked up.
-void addFittingOptions(CLI::App& command, SceneOptions& o) {
-  // An option whose values are the names of an enum's values (include/shadowfit/names.hpp).
-  auto choice = [&command, &o](const char* name, const char* help, auto& target) {
-    using Enum = std::remove_reference_t<decltype(target)>;
-    command
-        .add_option_function<std::string>(
-            name,
-            [&target, &o, name](const std::string& v) {
-              target = *fromString<Enum>(v);
-              o.given.insert(name);
-            },
-            help)
-        ->check(CLI::IsMember(namesOf<Enum>()));
-  };
+// An option whose values are the names of an enum's values (include/shadowfit/names.hpp); noted
+// in `o.given` when written.
+template <typename Enum>
+void addChoice(CLI::App& command, SceneOptions& o, const char* name, const char* help, Enum& target) {
+  command
+      .add_option_function<std::string>(
+          name,
+          [&target, &o, name](const std::string& v) {
+            target = *fromString<Enum>(v);
+            o.given.insert(name);
+          },
+          help)
+      ->check(CLI::IsMember(namesOf<Enum>()));
+}
+
+// How the fit reduces the view and splits it into layers.
+void addFitOptions(CLI::App& command, SceneOptions& o) {
+  auto choice = [&command, &o](const char* name, const char* help, auto& target) { addChoice(command, o, name, help, target); };
   auto noteGiven = [&o](const char* name) { return [&o, name](const std::string&) { o.given.insert(name); }; };
   choice("--control", "Reduction input: texture (the thesis' control texture) or depth (camera depth; default)",
          o.fit.research.source);
@@ -390,6 +393,10 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
       ->check(finiteRange(0.0, 1.0))
       ->each(noteGiven("--partition-blend"))
       ->capture_default_str();
+}
+
+// How the casters are drawn: the shadow pass over the layers, the smooth characters' tessellation.
+void addCasterOptions(CLI::App& command, SceneOptions& o) {
   command
       .add_option_function<std::string>(
           "--caster-pass", [&o](const std::string& v) { o.casterPass = *parseCasterPass(v); },
@@ -409,6 +416,11 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
       ->check([](const std::string& v) {
         return parseTessellation(v) ? std::string() : "takes flat, pixel, pixel:T (T 0.05..8) or a whole number 1..64, not '" + v + "'";
       });
+}
+
+// What fit-shadowed keeps and looks up outside its map, how crops move between frames, the bias.
+void addKeepAndLookupOptions(CLI::App& command, SceneOptions& o) {
+  auto choice = [&command, &o](const char* name, const char* help, auto& target) { addChoice(command, o, name, help, target); };
   choice("--outside", "fit-shadowed lookups outside the fitted map: lit (default) or coarse (ask S')", o.fit.research.outside);
   choice("--keep-test",
          "fit-shadowed's keep test: min-map (default: one fetch of S''s 3x3 minimum, made once per frame at S' "
@@ -439,7 +451,9 @@ void addFittingOptions(CLI::App& command, SceneOptions& o) {
 void addSceneOptions(CLI::App& command, SceneOptions& o) {
   addSceneSourceOptions(command, o);
   addFrameOptions(command, o);
-  addFittingOptions(command, o);
+  addFitOptions(command, o);
+  addCasterOptions(command, o);
+  addKeepAndLookupOptions(command, o);
   command.add_option("--copies", o.copies,
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(integerRange(1, 64))

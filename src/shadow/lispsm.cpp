@@ -16,18 +16,15 @@ namespace {
 struct ClipVolume {
   std::array<glm::dvec4, 6> planes;  // inside where dot(plane, (p, 1)) >= 0
   std::array<glm::dvec3, 8> corners;
+  glm::dmat4 pointFromClip;
 
-  explicit ClipVolume(const glm::dmat4& clipFromPoint) {
+  explicit ClipVolume(const glm::dmat4& clipFromPoint) : pointFromClip(glm::inverse(clipFromPoint)) {
     const glm::dmat4 t = glm::transpose(clipFromPoint);  // t[i]: row i of the matrix
     planes = {t[3] + t[0], t[3] - t[0], t[3] + t[1], t[3] - t[1], t[2], t[3] - t[2]};
-    const glm::dmat4 pointFromClip = glm::inverse(clipFromPoint);
     for (int i = 0; i < 8; ++i) {
       const glm::dvec4 c = pointFromClip * glm::dvec4(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : 0.0, 1.0);
       corners[static_cast<std::size_t>(i)] = glm::dvec3(c) / c.w;
     }
-  }
-  bool holds(const glm::dvec3& p, double slack) const {
-    return std::all_of(planes.begin(), planes.end(), [&](const glm::dvec4& q) { return glm::dot(q, glm::dvec4(p, 1.0)) >= -slack; });
   }
   // The twelve edges: corner pairs differing in one bit.
   template <typename F>
@@ -52,7 +49,7 @@ void clipSegment(const glm::dvec3& a, const glm::dvec3& b, const ClipVolume& v, 
   out.push_back(a + (b - a) * t1);
 }
 
-// Two numbers' range.
+// The range of the numbers added.
 struct Range {
   double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
   void add(double v) {
@@ -113,26 +110,36 @@ glm::dmat4 uniformClip(const std::vector<glm::dvec3>& body) {
 
 constexpr double kMinSinGamma = 0.02;
 
+// The scene fit's box and the camera frustum, both in the light's view.
+struct FocusVolumes {
+  ClipVolume box, frustum;
+  FocusVolumes(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld)
+      : box(glm::dmat4(sceneFit.clipFromLight)),
+        frustum(glm::dmat4(cameraClipFromWorld) * glm::inverse(glm::dmat4(sceneFit.lightFromWorld))) {}
+
+  std::vector<glm::dvec3> body() const {
+    std::vector<glm::dvec3> out;
+    frustum.forEachEdge([&](const glm::dvec3& a, const glm::dvec3& b) { clipSegment(a, b, box, out); });
+    box.forEachEdge([&](const glm::dvec3& a, const glm::dvec3& b) { clipSegment(a, b, frustum, out); });
+    return out;  // every corner of either inside the other is an end of one of its clipped edges
+  }
+};
+
 }  // namespace
 
 std::vector<glm::dvec3> lispsmFocusBody(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
-  const glm::dmat4 lightFromWorld(sceneFit.lightFromWorld);
-  const ClipVolume box(glm::dmat4(sceneFit.clipFromLight));
-  const ClipVolume frustum(glm::dmat4(cameraClipFromWorld) * glm::inverse(lightFromWorld));
-  std::vector<glm::dvec3> body;
-  frustum.forEachEdge([&](const glm::dvec3& a, const glm::dvec3& b) { clipSegment(a, b, box, body); });
-  box.forEachEdge([&](const glm::dvec3& a, const glm::dvec3& b) { clipSegment(a, b, frustum, body); });
-  return body;  // every corner of either inside the other is an end of one of its clipped edges
+  return FocusVolumes(sceneFit, cameraClipFromWorld).body();
 }
 
 LispsmWarp lispsmWarp(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
   LispsmWarp warp;
   warp.clipFromLight = sceneFit.clipFromLight;
-  const std::vector<glm::dvec3> body = lispsmFocusBody(sceneFit, cameraClipFromWorld);
+  const FocusVolumes volumes(sceneFit, cameraClipFromWorld);
+  const std::vector<glm::dvec3> body = volumes.body();
   if (body.empty()) return warp;
   warp.empty = false;
   // The camera's eye and view direction in the light's view (the light looks down -z).
-  const glm::dmat4 lightFromClip = glm::dmat4(sceneFit.lightFromWorld) * glm::inverse(glm::dmat4(cameraClipFromWorld));
+  const glm::dmat4& lightFromClip = volumes.frustum.pointFromClip;
   auto point = [&](double x, double y, double z) {
     const glm::dvec4 p = lightFromClip * glm::dvec4(x, y, z, 1.0);
     return glm::dvec3(p) / p.w;
@@ -157,8 +164,7 @@ LispsmWarp lispsmWarp(const LightTransform& sceneFit, const glm::mat4& cameraCli
   // z_n no nearer than a 64th of the scene fit's box (Filament's shadowNearHint, 1 m, made relative
   // to the scene): the camera's near plane, a 3000th of the scene here, would spend most of the
   // map on what lies right before the eye.
-  const ClipVolume box(glm::dmat4(sceneFit.clipFromLight));
-  const double nearHint = glm::distance(box.corners[0], box.corners[7]) / 64.0;
+  const double nearHint = glm::distance(volumes.box.corners[0], volumes.box.corners[7]) / 64.0;
   const double nearDepth = glm::length(nearCentre - eye) + std::max(viewDepth.lo, 0.0);
   const double zn = std::max(nearDepth, nearHint), zf = std::max(glm::length(nearCentre - eye) + viewDepth.hi, zn * (1.0 + 1e-6));
   const double n = (zn + std::sqrt(zn * zf)) / sinGamma, depth = std::max(along.hi - along.lo, 1e-9);
