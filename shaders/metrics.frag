@@ -39,7 +39,7 @@ void main() {
   // det J = (res / 2)^2 * scale.x * scale.y * det J_base. A point light's: the served face's
   // coordinates of the neighbouring pixels' positions, taken in that face.
   if (shadowfitIsCube()) {
-    int face = layer >= 0 ? layer : shadowfitBaseLight(mesh.wsPosition).face;
+    int face = layer >= 0 ? shadowfitFaceOfLayer(layer) : shadowfitBaseLight(mesh.wsPosition).face;
     vec2 c = shadowfitBaseLightInFace(mesh.wsPosition, face).coords.xy;
     dx = shadowfitBaseLightInFace(mesh.wsPosition + wsDx, face).coords.xy - c;
     dy = shadowfitBaseLightInFace(mesh.wsPosition + wsDy, face).coords.xy - c;

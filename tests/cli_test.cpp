@@ -86,9 +86,9 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"render", "--light", "point", "--technique", "fit-shadowed", "--outside", "coarse"}, "outside its faces"},
       {{"render", "--camera", "1e30,0,0:0,0,0"}, "within +-1e6"},
       {{"render", "--frames", "1", "--frames", "2"}, "--frames: given more than once"},
-      // A point light's set is its six faces: a count written down must say 6.
-      {{"render", "--light", "point", "--partitions", "1"}, "--partitions: a point light's set is its 6 cube faces"},
-      {{"compare", "--light", "point", "--techniques", "basic@1x512"}, "'basic@1x512': a point light's set is its 6 cube faces"},
+      // A point light's partitions are per cube face: 1..4, and one for basic.
+      {{"render", "--light", "point", "--technique", "fit-shadowed", "--partitions", "6"}, "--partitions: a point light takes 1..4 partitions per cube face, got 6"},
+      {{"compare", "--light", "point", "--techniques", "basic@2x512"}, "'basic@2x512': basic (the scene fit) has one layer per cube face"},
       // An empty path names nothing to write.
       {{"render", "--out", ""}, "--out"},
       {{"compare", "--out", ""}, "--out"},

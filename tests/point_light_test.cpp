@@ -256,7 +256,7 @@ TEST(PointLight, ADistantLampKeepsItsShadows) {
   for (const char* position : {"10,10,0", "100,10,0", "400,10,0", "1000,10,0"}) {
     const test::CommandResult r =
         test::runShadowfit({"compare", "--light", "point", "--light-pos", position, "--size", "192x108", "--time", "4",
-                            "--techniques", "basic@6x512,fit-shadowed@6x512", "--out", out});
+                            "--techniques", "basic@512,fit-shadowed@512", "--out", out});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out + "/metrics.json");
     const nlohmann::json m = nlohmann::json::parse(in);
@@ -299,20 +299,22 @@ TEST(PointLight, DegeneratePlacementsStayFinite) {
   }
 }
 
-// The command line: compare measures the six faces against truth (K = 6 whether written or not);
-// what a point light does not serve is a usage error naming why.
+// The command line: compare measures the six faces against truth (KxRES: K layers a face); what a
+// point light does not serve is a usage error naming why.
 TEST(PointLight, CompareMeasuresTheFacesAndRefusesWhatItDoesNotServe) {
   const std::string out = test::makeTempFolder("point-compare");
   const test::CommandResult r =
       test::runShadowfit({"compare", "--light", "point", "--size", "192x108", "--time", "3", "--techniques",
-                          "basic@256,fit-visible@6x256,fit-shadowed@256,basic@1024", "--out", out});
+                          "basic@256,fit-visible@2x256,fit-shadowed@256,basic@1024", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("light"), "point");
   ASSERT_EQ(j.at("techniques").size(), 4u);
   for (const nlohmann::json& t : j["techniques"]) {
-    EXPECT_EQ(t.at("partitions"), 6) << t.at("name");
+    const int perFace = t.at("name") == "fit-visible@2x256" ? 2 : 1;
+    EXPECT_EQ(t.at("partitions"), perFace) << t.at("name");
+    EXPECT_EQ(t.at("layers"), 6 * perFace) << t.at("name");
     if (t.at("technique") != "fit-shadowed") {
       EXPECT_EQ(t.at("served").get<double>(), 1.0) << t.at("name");
     }
@@ -321,8 +323,9 @@ TEST(PointLight, CompareMeasuresTheFacesAndRefusesWhatItDoesNotServe) {
   EXPECT_LT(j["techniques"][3].at("mismatch").get<double>(), j["techniques"][0].at("mismatch").get<double>());
   EXPECT_LT(j["techniques"][2].at("mismatch").get<double>(), j["techniques"][0].at("mismatch").get<double>());
   for (const auto& [techniques, expected] :
-       {std::pair{"csm@4x512", "a point light's set is its 6 cube faces"}, std::pair{"fit-counted@512", "serves basic, fit-visible and fit-shadowed"},
-        std::pair{"csm@512", "serves basic, fit-visible and fit-shadowed"}}) {
+       {std::pair{"fit-shadowed@6x512", "takes 1..4 partitions per cube face, got 6"}, std::pair{"basic@2x512", "one layer per cube face"},
+        std::pair{"fit-counted@512", "serves basic, fit-visible and fit-shadowed"},
+        std::pair{"csm@4x512", "serves basic, fit-visible and fit-shadowed"}}) {
     const test::CommandResult bad = test::runShadowfit({"compare", "--light", "point", "--techniques", techniques, "--out", out});
     EXPECT_EQ(bad.exitCode, 2) << techniques;
     EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;

@@ -12,8 +12,13 @@
 #ifndef SHADOWFIT_GPU_CONTRACT_H
 #define SHADOWFIT_GPU_CONTRACT_H
 
-/** Layers of a shadow-map set at most: the arrays of the light buffer and of the bounds buffer. */
-#define SHADOWFIT_MAX_LAYERS 8
+/** Layers of a shadow-map set at most: the arrays of the light buffer and of the bounds buffer
+ * (a point light's six faces with SHADOWFIT_MAX_LAYERS_PER_FACE each). */
+#define SHADOWFIT_MAX_LAYERS 24
+/** A sun's or a spot's partitions (or cascades) at most. */
+#define SHADOWFIT_MAX_PARTITIONS 8
+/** A point light's layers per cube face at most. */
+#define SHADOWFIT_MAX_LAYERS_PER_FACE 4
 
 /** Stabilize::Snap: steps of the crop's texel-size ladder per doubling (texels 2^(k / this)). */
 #define SHADOWFIT_SNAP_STEPS_PER_OCTAVE 16

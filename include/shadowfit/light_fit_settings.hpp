@@ -155,13 +155,14 @@ struct ResearchSettings {
 /// Everything a LightFitter serves. An engine sets the first group; `research` reproduces the
 /// thesis' tables.
 struct LightFitSettings {
-  /// The light: a point light's set is its six cube faces (layer k is face k; `partitions` is
-  /// then ignored), served by basic, fit-visible and fit-shadowed.
+  /// The light: a point light's set is its six cube faces, each `partitions` layers (layer k is
+  /// face k / partitions), served by basic (one layer a face), fit-visible and fit-shadowed.
   LightType light = LightType::Sun;
   FitTechnique technique = FitTechnique::SceneBounds;  ///< the fit
   int shadowResolution = 2048;  ///< texels per side of every layer of the set, a power of two 16..16384
-  /// Layers of the shadow-map set, 1..SHADOWFIT_MAX_LAYERS (include/shadowfit/partitions.hpp):
-  /// depth partitions for the fitted techniques, cascades for Cascades; SceneBounds has one.
+  /// Layers of the shadow-map set, 1..SHADOWFIT_MAX_PARTITIONS (include/shadowfit/partitions.hpp):
+  /// depth partitions for the fitted techniques, cascades for Cascades; SceneBounds has one. A
+  /// point light's are per cube face, 1..SHADOWFIT_MAX_LAYERS_PER_FACE.
   int partitions = 1;
   ShadowFilter filter;  ///< the lookup's post-filter (thesis §4.3)
   ShadowBias bias;      ///< the lookup's bias
@@ -175,8 +176,10 @@ struct LightFitSettings {
   GpuBindings bindings;      ///< where the blocks, textures and images bind
   ResearchSettings research;  ///< the thesis' reproduction switches (each "ignored unless ...")
 
-  /// Layers of the set: six for a point light, else `partitions`.
-  int layerCount() const { return light == LightType::Point ? 6 : partitions; }
+  /// Layers of the set: six faces of `partitions` for a point light, else `partitions`.
+  int layerCount() const { return light == LightType::Point ? 6 * partitions : partitions; }
+  /// Layers of one cube face (a point light's `partitions`), or of the whole set (sun, spot).
+  int layersPerFace() const { return partitions; }
 };
 
 /// A setting validate() refuses: the field (as spelled in the struct, e.g. "partitions" or
@@ -186,9 +189,9 @@ struct SettingsProblem {
   std::string message;  ///< why it is refused
 };
 /// The first rule `settings` breaks, or nullopt. The rules: the resolution, divisor and padding in
-/// range; partitions 1..SHADOWFIT_MAX_LAYERS and one for basic; a point light serves basic,
+/// range; partitions 1..SHADOWFIT_MAX_PARTITIONS and one for basic; a point light serves basic,
 /// fit-visible and fit-shadowed from the camera depth on the GPU, lit outside its faces, with
-/// partitions 1 or 6; fit-counted reduces the camera depth; the CPU reduction serves one layer;
+/// 1..SHADOWFIT_MAX_LAYERS_PER_FACE partitions per face (basic one); fit-counted reduces the camera depth; the CPU reduction serves one layer;
 /// bias, blend and lambda finite and in range.
 std::optional<SettingsProblem> findProblem(const LightFitSettings& settings);
 /// Throws std::invalid_argument("LightFitSettings::FIELD: MESSAGE") for findProblem()'s problem.

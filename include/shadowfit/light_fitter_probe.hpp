@@ -14,10 +14,10 @@ namespace shadowfit::probe {
 
 /// The reduction's box of the kept pixels of layer `layer` (one map: layer 0).
 LightBounds readBounds(const LightFitter& fitter, int layer = 0);
-/// Sets of K > 1: the box of every kept pixel.
-LightBounds readKeptBounds(const LightFitter& fitter);
-/// Sets of K > 1: the kept pixels' view-depth range, in min.x and max.x.
-LightBounds readDepthRange(const LightFitter& fitter);
+/// Sets of K > 1 (a face): the box of every kept pixel (of cube face `face`; sun and spot 0).
+LightBounds readKeptBounds(const LightFitter& fitter, int face = 0);
+/// Sets of K > 1 (a face): the kept pixels' view-depth range, in min.x and max.x.
+LightBounds readDepthRange(const LightFitter& fitter, int face = 0);
 /// The box of light-space tile `tile` (sets of K > 1 with tiles).
 LightBounds readTileBounds(const LightFitter& fitter, int tile);
 /// Whether this frame's layers are the light-space tiles (else the depth partitions).

@@ -27,6 +27,11 @@ namespace shadowfit {
 
 /// Layers of a set at most (the light buffer's arrays; shadowfit/gpu_contract.h).
 inline constexpr int kMaxLayers = SHADOWFIT_MAX_LAYERS;
+/// A sun's or a spot's partitions (LightFitSettings::partitions) at most.
+inline constexpr int kMaxPartitions = SHADOWFIT_MAX_PARTITIONS;
+/// A point light's layers per cube face (its LightFitSettings::partitions) at most.
+inline constexpr int kMaxLayersPerFace = SHADOWFIT_MAX_LAYERS_PER_FACE;
+static_assert(6 * kMaxLayersPerFace <= kMaxLayers && kMaxPartitions <= kMaxLayers);
 
 /// The far end, in view depth, of partition k of `count` splitting [lo, hi] logarithmically.
 /// Mirrors shadowfitPartitionSplit() in shaders/shadowfit/light_crop.glsl.
@@ -39,7 +44,7 @@ std::vector<float> practicalSplits(float nearPlane, float farPlane, int count, f
 
 /// What cascadeCrops() splits and how.
 struct CascadeSettings {
-  int count = 4;          ///< cascades (layers), 1..kMaxLayers
+  int count = 4;          ///< cascades (layers), 1..kMaxPartitions
   int resolution = 1024;  ///< texels per side of each layer
   float lambda = 0.5f;    ///< the practical split's blend (GPU Gems 3 ch. 10's default)
 };

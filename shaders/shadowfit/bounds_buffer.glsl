@@ -11,7 +11,8 @@ struct ShadowfitBox {
 };
 
 layout(std430, binding = SHADOWFIT_BOUNDS_BINDING) buffer ShadowfitBounds {
-  ShadowfitBox kept;                          // every kept pixel (sets of K > 1 only: the first dispatch)
+  ShadowfitBox kept[6];                       // every kept pixel, per cube face (sun, spot: kept[0]);
+                                              // sets of K > 1 a face only: the first dispatch
   ShadowfitBox layers[SHADOWFIT_MAX_LAYERS];  // per depth partition (K = 1: the one map)
   ShadowfitBox tiles[SHADOWFIT_MAX_LAYERS];   // per light-space tile (SHADOWFIT_LIGHT_TILES)
 } bounds;

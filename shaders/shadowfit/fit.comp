@@ -11,11 +11,13 @@
 // measured worse mismatch on the default path; README "Shadow-map sets". Scores of texel size
 // over view depth, worst box or summed over pixels, preferred the tiles in close-ups where they
 // measure worse.)
-layout(local_size_x = 8) in;
+// A point light's K layers a face do all of this within the face: layer f * K + i is face f's
+// partition (or tile) i, from the face's own kept box.
 #define SHADOWFIT_LIGHT_WRITABLE
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/light_crop.glsl"
 #include "shadowfit/bounds_buffer.glsl"
+layout(local_size_x = SHADOWFIT_MAX_LAYERS) in;
 
 // x: fitted map resolution, y: padding in texels, z: 1 for tight depth, w: minimum extent.
 layout(location = SHADOWFIT_LOC_CROP_SETTINGS) uniform vec4 cropSettings;
@@ -39,16 +41,17 @@ ShadowfitCrop cropOf(ShadowfitBox box, out vec4 lo, out vec4 hi) {
 
 const float kTilesAboveCoverage = 1.0;
 
-// How many times over the depth partitions' crops cover the kept box's crop.
-float depthCoverage(int count) {
+// How many times over the depth partitions' crops of face `face` (layers first .. first + count)
+// cover the face's kept box's crop.
+float depthCoverage(int face, int first, int count) {
   float covered = 0.0;
   vec4 lo, hi;
-  for (int i = 0; i < count; ++i) {
+  for (int i = first; i < first + count; ++i) {
     if (bounds.layers[i].count == 0u) continue;
     ShadowfitCrop c = cropOf(bounds.layers[i], lo, hi);
     covered += 4.0 / (c.scale.x * c.scale.y);
   }
-  ShadowfitCrop whole = cropOf(bounds.kept, lo, hi);
+  ShadowfitCrop whole = cropOf(bounds.kept[face], lo, hi);
   return covered / (4.0 / (whole.scale.x * whole.scale.y));
 }
 
@@ -97,10 +100,12 @@ void main() {
   int k = int(gl_GlobalInvocationID.x);
   int count = shadowfitLayerCount();
   if (k >= count) return;
+  int perFace = shadowfitLayersPerFace();
+  int face = shadowfitFaceOfLayer(k), first = face * perFace, i = k - first;
   bool tiles = false;
   float coverage = 0.0;
-  if (count > 1 && partitionLayout != SHADOWFIT_LAYOUT_DEPTH) {
-    coverage = depthCoverage(count);
+  if (perFace > 1 && partitionLayout != SHADOWFIT_LAYOUT_DEPTH) {
+    coverage = depthCoverage(face, first, perFace);
     tiles = partitionLayout == SHADOWFIT_LAYOUT_LIGHT_TILES || coverage > kTilesAboveCoverage;
   }
   ShadowfitBox box = tiles ? bounds.tiles[k] : bounds.layers[k];
@@ -116,14 +121,14 @@ void main() {
   shadowfitLight.layers[k].cropBias = used ? crop.bias : vec3(2.0, 2.0, 0.0);
   shadowfitLight.layers[k].flags = used ? SHADOWFIT_LAYER_USED | (crop.fitted ? SHADOWFIT_LAYER_FITTED : 0u) : 0u;
   float split = 0.0;
-  if (count > 1 && bounds.kept.count > 0u) {
-    float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
-    float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
-    if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, k, count);
-    if (k == 0) {  // the CPU's upload cleared the tiles flag; the others only read the flags' other bits
-      shadowfitLight.depthCoverage = coverage;
-      if (tiles) atomicOr(shadowfitLight.flags, SHADOWFIT_FLAG_LIGHT_TILES);
-    }
+  if (perFace > 1 && bounds.kept[face].count > 0u) {
+    float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept[face].minBits[3]);
+    float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept[face].maxBits[3]);
+    if (!tiles) split = shadowfitPartitionSplit(rangeLo, rangeHi, i, perFace);
+    // The CPU's upload cleared the tiles flag (set when any face takes tiles); the others only
+    // read the flags' other bits. The coverage is face 0's.
+    if (k == 0) shadowfitLight.depthCoverage = coverage;
+    if (i == 0 && tiles) atomicOr(shadowfitLight.flags, SHADOWFIT_FLAG_LIGHT_TILES);
   }
   shadowfitLight.layers[k].boundsMin = lo.xyz;
   shadowfitLight.layers[k].keptPixels = float(box.count);

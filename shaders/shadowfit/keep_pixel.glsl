@@ -56,9 +56,9 @@ vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncerta
   float lengthA = length(alongA), lengthB = length(alongB);
   if (!(lengthA > 0.0 && lengthB > 0.0)) return vec3(0.0);
   float step = shadowfitCoarseTexelSize(b.distance, b.face);
-  vec3 at = shadowfitBaseLightForLayer(wsPosition, b.face).coords;
-  vec3 a = shadowfitBaseLightForLayer(wsPosition + alongA * (step / lengthA), b.face).coords - at;
-  vec3 c = shadowfitBaseLightForLayer(wsPosition + alongB * (step / lengthB), b.face).coords - at;
+  vec3 at = shadowfitBaseLightForFace(wsPosition, b.face).coords;
+  vec3 a = shadowfitBaseLightForFace(wsPosition + alongA * (step / lengthA), b.face).coords - at;
+  vec3 c = shadowfitBaseLightForFace(wsPosition + alongB * (step / lengthB), b.face).coords - at;
   return shadowfitKeepPlaneOf(a, c, uncertainty, b);
 }
 

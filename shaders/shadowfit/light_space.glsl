@@ -60,10 +60,15 @@ struct ShadowfitBaseLight {
   int face;        // a point light's cube face whose frustum holds the point (0 for sun and spot)
 };
 
-// Point lights: the six faces of the cube, layer k of the set looking along +x, -x, +y, -y, +z,
-// -z (k = 0..5). Each face's view turns a light-centred position `d` so that the face looks down
-// -z (x right, y up, right-handed); src/shadow/light_fit.cpp's cubeFaceView mirrors it.
+// Point lights: the six faces of the cube, face f looking along +x, -x, +y, -y, +z, -z (f =
+// 0..5), each K = layerCount / 6 layers of the set (layers f * K .. f * K + K - 1). Each face's
+// view turns a light-centred position `d` so that the face looks down -z (x right, y up,
+// right-handed); src/shadow/light_fit.cpp's cubeFaceView mirrors it.
 bool shadowfitIsCube() { return (shadowfitLight.flags & SHADOWFIT_FLAG_CUBE_FACES) != 0u; }
+// Layers of one cube face (a point light's), else of the whole set.
+int shadowfitLayersPerFace() { return shadowfitIsCube() ? max(shadowfitLight.layerCount / 6, 1) : shadowfitLight.layerCount; }
+// The cube face that layer `layer` belongs to (0 for the sun and the spot).
+int shadowfitFaceOfLayer(int layer) { return shadowfitIsCube() ? layer / shadowfitLayersPerFace() : 0; }
 bool shadowfitLinearDepth() { return (shadowfitLight.flags & SHADOWFIT_FLAG_LINEAR_DEPTH) != 0u; }
 bool shadowfitPerspective() { return (shadowfitLight.flags & SHADOWFIT_FLAG_PERSPECTIVE) != 0u; }
 
@@ -126,10 +131,14 @@ ShadowfitBaseLight shadowfitBaseLight(vec3 wsPosition) {
   return shadowfitBaseLightFromClip(shadowfitLight.lightClipFromView * view, -view.z);
 }
 
-// The coordinates layer `layer`'s crop applies to: the scene fit's, or a point light's in the
-// layer's own face (which, near a seam, is not always the face that holds the point).
+// The coordinates face `face`'s crops apply to: the scene fit's (sun, spot), or a point light's in
+// that face (which, near a seam, is not always the face that holds the point).
+ShadowfitBaseLight shadowfitBaseLightForFace(vec3 wsPosition, int face) {
+  return shadowfitIsCube() ? shadowfitBaseLightInFace(wsPosition, face) : shadowfitBaseLight(wsPosition);
+}
+// The coordinates layer `layer`'s crop applies to: those of its face.
 ShadowfitBaseLight shadowfitBaseLightForLayer(vec3 wsPosition, int layer) {
-  return shadowfitIsCube() ? shadowfitBaseLightInFace(wsPosition, layer) : shadowfitBaseLight(wsPosition);
+  return shadowfitBaseLightForFace(wsPosition, shadowfitFaceOfLayer(layer));
 }
 
 // The world position of a camera clip-space position (x, y, depth, 1).
@@ -174,7 +183,8 @@ bool shadowfitLayerUsed(int layer) { return (shadowfitLight.layers[layer].flags 
 // The camera's view depth of a world position (what depth partitions split).
 float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDepthRow, vec4(wsPosition, 1.0)); }
 
-// The layer that serves scene-fit coordinates `baseCoords`: of the layers in use that hold them
+// The layer that serves scene-fit coordinates `baseCoords` (a point light's in face `face`, of
+// whose layers it chooses; 0 for the sun and the spot): of the layers in use that hold them
 // with `marginTexels` fitted texels to spare on every side (the filter's footprint), the finest
 // (the smallest rectangle: most texels per unit of light space); failing that, the finest that
 // holds them at all; -1 when none does. A layer holds a point inside its rectangle and its depth
@@ -184,12 +194,12 @@ float shadowfitViewDepth(vec3 wsPosition) { return dot(shadowfitLight.cameraDept
 // can be large (its pixels span the whole width of the view) and also hold far pixels that a
 // far partition's smaller rectangle samples more densely. `fitted` receives the coordinates in
 // the chosen layer.
-int shadowfitChooseLayerExcept(vec3 baseCoords, float marginTexels, int excluded, out vec3 fitted) {
-  int count = shadowfitLayerCount();
+int shadowfitChooseLayerExcept(vec3 baseCoords, int face, float marginTexels, int excluded, out vec3 fitted) {
+  int first = face * shadowfitLayersPerFace(), end = first + shadowfitLayersPerFace();
   float inner = 1.0 - 2.0 * marginTexels / shadowfitLight.layerResolution;
   int best = -1, fallback = -1;
   float bestDensity = 0.0, fallbackDensity = 0.0;
-  for (int k = 0; k < count; ++k) {
+  for (int k = first; k < end; ++k) {
     if (!shadowfitLayerUsed(k) || k == excluded) continue;
     vec3 c = shadowfitFittedCoords(baseCoords, k);
     float reach = max(abs(c.x), abs(c.y));
@@ -209,8 +219,8 @@ int shadowfitChooseLayerExcept(vec3 baseCoords, float marginTexels, int excluded
   return layer;
 }
 
-int shadowfitChooseLayer(vec3 baseCoords, float marginTexels, out vec3 fitted) {
-  return shadowfitChooseLayerExcept(baseCoords, marginTexels, -1, fitted);
+int shadowfitChooseLayer(vec3 baseCoords, int face, float marginTexels, out vec3 fitted) {
+  return shadowfitChooseLayerExcept(baseCoords, face, marginTexels, -1, fitted);
 }
 
 // For a blend band between layers: 0 inside a layer, rising to 1 at the edge of the part of it
@@ -229,9 +239,10 @@ float shadowfitLayerEdgeWeight(vec3 fitted, float marginTexels, float band) {
 // interpolates z/w linearly in screen space, which bends z_l across large triangles).
 vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
   vec4 view = shadowfitLight.lightViewFromWorld * vec4(wsPosition, 1.0);
-  if (shadowfitIsCube()) view.xyz = shadowfitFaceView(view.xyz, layer);
+  int face = shadowfitFaceOfLayer(layer);
+  if (shadowfitIsCube()) view.xyz = shadowfitFaceView(view.xyz, face);
   vec4 clip = shadowfitLight.lightClipFromView * view;
-  if (shadowfitIsCube()) clip = shadowfitFaceCropped(clip, layer);
+  if (shadowfitIsCube()) clip = shadowfitFaceCropped(clip, face);
   float near = shadowfitLight.nearPlane, far = shadowfitLight.farPlane;
   if (shadowfitLinearDepth()) clip.z = (-view.z - near) / (far - near) * clip.w;
   clip.xyz = clip.xyz * shadowfitLight.layers[layer].cropScale + shadowfitLight.layers[layer].cropBias * clip.w;
@@ -242,8 +253,7 @@ vec4 shadowfitCasterClip(vec3 wsPosition, int layer, out float fittedDepth) {
 // World size of one fitted texel of layer `layer` at the given light distance (the bias scales with it).
 float shadowfitTexelSize(float distance, int layer) {
   float base = shadowfitLight.texelSizeAt0 + shadowfitLight.texelSizePerDistance * max(distance, 0.0);
-  // A point light's layer is its face.
-  return base / (shadowfitFaceScale(layer) * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
+  return base / (shadowfitFaceScale(shadowfitFaceOfLayer(layer)) * min(shadowfitLight.layers[layer].cropScale.x, shadowfitLight.layers[layer].cropScale.y));
 }
 
 bool shadowfitWarped() { return (shadowfitLight.flags & SHADOWFIT_FLAG_WARPED) != 0u; }

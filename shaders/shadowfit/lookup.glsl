@@ -89,18 +89,9 @@ float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight,
   return shadowfitCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
 }
 
-// A point light's layer: the cube face that holds the receiver, when that face's layer is in use
-// and its crop holds it (the faces' frusta overlap by more than a footprint, so a lookup next to a
-// seam reads only its own face); -1 otherwise.
-int shadowfitChooseFace(ShadowfitBaseLight b, out vec3 fitted) {
-  fitted = shadowfitFittedCoords(b.coords, b.face);
-  bool holds = max(abs(fitted.x), abs(fitted.y)) <= 1.0 && fitted.z >= 0.0 && fitted.z <= 1.0;
-  return shadowfitLayerUsed(b.face) && holds ? b.face : -1;
-}
-
 // The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `servingLayer` is an output:
 // the layer that answered (chosen at the unbiased position; the bias moves a receiver by about a
-// texel, inside the footprint the choice kept; for a point light the receiver's cube face), -1
+// texel, inside the footprint the choice kept; for a point light one of its cube face's), -1
 // where none did: receivers outside every layer count as lit, or ask S' with
 // OutsideFit::CoarseMap. With a blend band (LightFitSettings::layerBlend), receivers near their
 // layer's edge mix in the next finest layer that holds them. `wsNormal` and `wsToLight` are unit
@@ -111,16 +102,16 @@ int shadowfitChooseFace(ShadowfitBaseLight b, out vec3 fitted) {
 float shadowfitVisibility(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, out int servingLayer) {
   ShadowfitBaseLight unbiased = shadowfitBaseLight(wsPosition);
   vec3 fitted;
-  if (!unbiased.inFront) servingLayer = -1;
-  else if (shadowfitIsCube()) servingLayer = shadowfitChooseFace(unbiased, fitted);
-  else servingLayer = shadowfitChooseLayer(unbiased.coords, kShadowfitFootprintTexels, fitted);
+  // A point light's receiver is served by the layers of the face that holds it: the faces'
+  // frusta overlap by more than a footprint, so a lookup next to a seam reads only its own face.
+  servingLayer = unbiased.inFront ? shadowfitChooseLayer(unbiased.coords, unbiased.face, kShadowfitFootprintTexels, fitted) : -1;
   float distance = unbiased.distance;
   if (servingLayer >= 0) {
     float visibility = shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, servingLayer);
     float edge = shadowfitLayerEdgeWeight(fitted, kShadowfitFootprintTexels, shadowfitLight.layerBlend);
-    if (edge > 0.0 && !shadowfitIsCube()) {  // a point light's faces do not overlap in what they serve
+    if (edge > 0.0) {
       vec3 nextFitted;
-      int next = shadowfitChooseLayerExcept(unbiased.coords, kShadowfitFootprintTexels, servingLayer, nextFitted);
+      int next = shadowfitChooseLayerExcept(unbiased.coords, unbiased.face, kShadowfitFootprintTexels, servingLayer, nextFitted);
       if (next >= 0)
         visibility = mix(visibility, shadowfitVisibilityInLayer(wsPosition, wsNormal, wsToLight, NdotL, distance, next), edge);
     }

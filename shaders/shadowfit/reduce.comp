@@ -14,8 +14,10 @@
 //    is spent on a depth band without shadow);
 //  - and with SHADOWFIT_LIGHT_TILES also to its light-space tile: a grid over the kept box
 //    (shadowfitTileOf). The fit pass then chooses one of the two layouts per frame.
-// A point light's six layers (SHADOWFIT_CUBE_FACES) need no first dispatch: each kept pixel goes
-// to the cube face that holds it, its box in that face's coordinates.
+// A point light (SHADOWFIT_CUBE_FACES) sends each kept pixel to the cube face that holds it, its
+// box in that face's coordinates, and does all of the above within each face: its K =
+// SHADOWFIT_LAYERS / 6 layers a face split the face's own kept range and box (kept[face]); one
+// layer a face needs no first dispatch.
 // Defines: SHADOWFIT_SOURCE_DEPTH (reconstruct from camera depth; else read the control
 // texture), SHADOWFIT_SINGLE_GROUP (the thesis' one 1024-thread group), SHADOWFIT_FIT_SHADOWED,
 // SHADOWFIT_WRITE_CONTROL (also store each pixel's control texel: the CPU path and tests read them).
@@ -42,9 +44,17 @@ layout(location = SHADOWFIT_LOC_TILE_PIXELS) uniform ivec2 tilePixels;
 layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitControlOut;
 #endif
 
-// Boxes this dispatch reduces: the kept box; or the depth partitions, then the tiles.
+// Cube faces, and the layers of each.
+#ifdef SHADOWFIT_CUBE_FACES
+#define FACES 6
+#else
+#define FACES 1
+#endif
+#define PER_FACE (SHADOWFIT_LAYERS / FACES)
+
+// Boxes this dispatch reduces: the kept box (per face); or the depth partitions, then the tiles.
 #ifdef SHADOWFIT_REDUCE_RANGE
-#define BOXES 1
+#define BOXES FACES
 #elif defined(SHADOWFIT_LIGHT_TILES)
 #define BOXES (2 * SHADOWFIT_LAYERS)
 #else
@@ -138,8 +148,8 @@ void publishSharedBoxes() {
     if (sharedCount[k] == 0u) continue;
     for (int c = 0; c < 4; ++c) {
 #ifdef SHADOWFIT_REDUCE_RANGE
-      atomicMin(bounds.kept.minBits[c], sharedMin[k * 4 + c]);
-      atomicMax(bounds.kept.maxBits[c], sharedMax[k * 4 + c]);
+      atomicMin(bounds.kept[k].minBits[c], sharedMin[k * 4 + c]);
+      atomicMax(bounds.kept[k].maxBits[c], sharedMax[k * 4 + c]);
 #else
       if (k < SHADOWFIT_LAYERS) {
         atomicMin(bounds.layers[k].minBits[c], sharedMin[k * 4 + c]);
@@ -151,7 +161,7 @@ void publishSharedBoxes() {
 #endif
     }
 #ifdef SHADOWFIT_REDUCE_RANGE
-    atomicAdd(bounds.kept.count, sharedCount[k]);
+    atomicAdd(bounds.kept[k].count, sharedCount[k]);
 #else
     if (k < SHADOWFIT_LAYERS) atomicAdd(bounds.layers[k].count, sharedCount[k]);
     else atomicAdd(bounds.tiles[k - SHADOWFIT_LAYERS].count, sharedCount[k]);
@@ -162,16 +172,18 @@ void publishSharedBoxes() {
 void main() {
   clearSharedBoxes();
   barrier();
-#if SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE) && !defined(SHADOWFIT_CUBE_FACES)
-  // The far end of every depth partition, and the kept box for the tiles, from the first dispatch.
+#if PER_FACE > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+  // The far end of every depth partition, and the kept box for the tiles, from the first dispatch
+  // (layer f * PER_FACE + k: face f's partition k).
   float splits[SHADOWFIT_LAYERS];
-  float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept.minBits[3]);
-  float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept.maxBits[3]);
-  for (int k = 0; k < SHADOWFIT_LAYERS; ++k) splits[k] = shadowfitPartitionSplit(rangeLo, rangeHi, k, SHADOWFIT_LAYERS);
-#ifdef SHADOWFIT_LIGHT_TILES
-  vec2 keptLo = vec2(shadowfitFloatFromOrderedBits(bounds.kept.minBits[0]), shadowfitFloatFromOrderedBits(bounds.kept.minBits[1]));
-  vec2 keptHi = vec2(shadowfitFloatFromOrderedBits(bounds.kept.maxBits[0]), shadowfitFloatFromOrderedBits(bounds.kept.maxBits[1]));
-#endif
+  vec2 keptLo[FACES], keptHi[FACES];
+  for (int f = 0; f < FACES; ++f) {
+    float rangeLo = shadowfitFloatFromOrderedBits(bounds.kept[f].minBits[3]);
+    float rangeHi = shadowfitFloatFromOrderedBits(bounds.kept[f].maxBits[3]);
+    for (int k = 0; k < PER_FACE; ++k) splits[f * PER_FACE + k] = shadowfitPartitionSplit(rangeLo, rangeHi, k, PER_FACE);
+    keptLo[f] = vec2(shadowfitFloatFromOrderedBits(bounds.kept[f].minBits[0]), shadowfitFloatFromOrderedBits(bounds.kept[f].minBits[1]));
+    keptHi[f] = vec2(shadowfitFloatFromOrderedBits(bounds.kept[f].maxBits[0]), shadowfitFloatFromOrderedBits(bounds.kept[f].maxBits[1]));
+  }
 #endif
   ivec2 size = textureSize(shadowfitInput, 0);
   ivec2 groupSize = ivec2(gl_WorkGroupSize.xy);
@@ -195,18 +207,20 @@ void main() {
       if (!(control.w > 0.0)) continue;
       uvec4 bits = uvec4(shadowfitOrderedBits(control.x), shadowfitOrderedBits(control.y),
                          shadowfitOrderedBits(control.z), shadowfitOrderedBits(control.w));
-      int box = 0;
-#ifdef SHADOWFIT_CUBE_FACES
-      box = face;
-#elif SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
-      for (int k = 0; k + 1 < SHADOWFIT_LAYERS; ++k)
-        if (control.w >= splits[k]) box = k + 1;
+#ifdef SHADOWFIT_REDUCE_RANGE
+      int box = face;
+#else
+      int box = face * PER_FACE;
+#if PER_FACE > 1
+      for (int k = 0; k + 1 < PER_FACE; ++k)
+        if (control.w >= splits[face * PER_FACE + k]) box = face * PER_FACE + k + 1;
+#endif
 #endif
       lo[box] = min(lo[box], bits);
       hi[box] = max(hi[box], bits);
       ++n[box];
-#if defined(SHADOWFIT_LIGHT_TILES) && SHADOWFIT_LAYERS > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
-      int tile = SHADOWFIT_LAYERS + shadowfitTileOf(control.xy, keptLo, keptHi, SHADOWFIT_LAYERS);
+#if defined(SHADOWFIT_LIGHT_TILES) && PER_FACE > 1 && !defined(SHADOWFIT_REDUCE_RANGE)
+      int tile = SHADOWFIT_LAYERS + face * PER_FACE + shadowfitTileOf(control.xy, keptLo[face], keptHi[face], PER_FACE);
       lo[tile] = min(lo[tile], bits);
       hi[tile] = max(hi[tile], bits);
       ++n[tile];

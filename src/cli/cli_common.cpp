@@ -98,12 +98,7 @@ RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   return s;
 }
 
-std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light,
-                                            bool partitionsWritten) {
-  // The core takes 1 for a point light's six faces (its default); a count the user wrote must say 6.
-  if (light == LightType::Point && partitionsWritten && partitions != 6)
-    return OptionProblem{"--partitions", "a point light's set is its 6 cube faces: write 6 or leave the count out, got " +
-                                             std::to_string(partitions)};
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
   fit.technique = technique;
   fit.partitions = partitions;
   fit.light = light;
@@ -117,7 +112,7 @@ std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique t
   std::string option = "--technique";
   for (const auto& [field, name] : kOptions)
     if (problem->field == field) option = name;
-  if (light == LightType::Point && option != "--technique") option = "--light";
+  if (light == LightType::Point && option != "--technique" && option != "--partitions") option = "--light";
   return OptionProblem{option, problem->message};
 }
 
@@ -175,13 +170,14 @@ void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions
       ->default_str(toString(initial));
   command
       .add_option("--partitions", options.fit.partitions,
-                  "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm)")
-      ->check(integerRange(1, kMaxLayers))
+                  "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm); "
+                  "a point light's per cube face, 1..4")
+      ->check(integerRange(1, kMaxPartitions))
       ->each([&options](const std::string&) { options.given.insert("--partitions"); })
       ->capture_default_str();
   command.parse_complete_callback([&technique, &options]() {
     if (const std::optional<OptionProblem> p = servingProblem(options.fit, technique, options.fit.partitions,
-                                                              options.lightType(), options.given.count("--partitions") > 0))
+                                                              options.lightType()))
       throw CLI::ValidationError(p->option, p->message);
     if (const std::string p = casterDrawingProblem(options.lightType(), options.casterPass); !p.empty())
       throw CLI::ValidationError("--caster-pass", p);
@@ -265,7 +261,7 @@ void addSceneSourceOptions(CLI::App& command, SceneOptions& o) {
                    "out with ..); refused by default");
   command.add_option("--light", o.light,
                      "Light that casts the shadow: sun (orthographic), spot (perspective) or point (six cube faces, "
-                     "K = 6 layers)")
+                     "each --partitions layers)")
       ->check(CLI::IsMember({"sun", "spot", "point"}))
       ->capture_default_str();
 }

@@ -89,9 +89,8 @@ struct OptionProblem {
 };
 // Refuses an empty path ("") with a message naming the option.
 CLI::Validator nonEmptyPath();
-// `partitionsWritten`: the user wrote the count (a point light's must then be 6).
-std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light,
-                                            bool partitionsWritten);
+// Why `fit` cannot serve `technique` with `partitions` (a point light's per cube face) under `light`.
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm) and --partitions K (1..8), checked
 // together with the scene options' --reduce when the command line is parsed.
 void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);

@@ -148,6 +148,7 @@ std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptio
   for (const TechniqueSpec& spec : options.specs) {
     TechniqueRun run;
     run.result.spec = spec;
+    run.result.spec.faces = options.lightType() == LightType::Point ? 6 : 1;
     run.result.imageFolder = folderName(spec.name);
     RenderSettings settings = options.renderSettings(spec);
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
@@ -252,7 +253,7 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
   for (std::size_t k = 0; k < results.techniques.size(); ++k) {
     const TechniqueResult& result = results.techniques[k];
     panels.push_back(writeTechniqueImages((std::filesystem::path(out) / result.imageFolder).string(), m.worst.images[k],
-                                          m.worst.samples[k], m.worst.truth, crop, result.spec.partitions));
+                                          m.worst.samples[k], m.worst.truth, crop, result.spec.layers()));
     names.push_back(result.spec.name);
   }
   writeStrip((std::filesystem::path(out) / kStripPng).string(), names, panels);
@@ -351,7 +352,7 @@ int runSuite(const CompareCommandOptions& options) {
     static_cast<SceneOptions&>(o) = sceneOptionsFor(options, view, options.suiteFramesCap);
     o.out = (std::filesystem::path(options.out) / view.name).string();
     o.specs.clear();
-    for (const TechniqueSpec& spec : specsForLight(parseTechniqueList(options.techniques), o.lightType())) {
+    for (const TechniqueSpec& spec : parseTechniqueList(options.techniques)) {
       try {
         checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
         o.specs.push_back(spec);
@@ -361,7 +362,7 @@ int runSuite(const CompareCommandOptions& options) {
       }
     }
     std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
-    if (o.lightType() == LightType::Point) std::printf("(the point light serves every entry as six cube faces of its RES^2)\n");
+    if (o.lightType() == LightType::Point) std::printf("(the point light serves KxRES as six cube faces of K layers of RES^2)\n");
     if (o.specs.empty()) continue;
     SuiteViewResult result{view.name, view.about, {}};
     const int code = runCompare(o, &result.results);
@@ -427,7 +428,6 @@ CommandRunner addCompareCommand(CLI::App& app) {
     if (options->suite) return runSuite(*options);
     if (!options->lampSpecs.empty()) return runCompare(*options);
     if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
-    options->specs = specsForLight(options->specs, options->lightType());
     return runCompare(*options);
   };
 }

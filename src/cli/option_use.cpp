@@ -42,8 +42,8 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
        "'" + o.scene + "' has none (--lights N on the default scene), so it is ignored");
   note("--tess", smooth, "tessellates smooth characters (Catmull-Clark cages)", "'" + o.scene + "' has none, so it is ignored");
   note("--light-depth", o.lightType() == LightType::Spot, "sets the spot light's depth", "the " + light + " light ignores it");
-  note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1 && s.light != LightType::Point; }),
-       "splits fit-visible, fit-shadowed and fit-counted sets of K > 1 layers of the sun or the spot", them);
+  note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1; }),
+       "splits fit-visible, fit-shadowed and fit-counted sets of K > 1 layers (a point light's per face)", them);
   note("--keep-test", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--keep-plane", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--outside", anyUses(needsCoarsePass), "sets fit-shadowed's lookups outside its map", them);

@@ -60,9 +60,8 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
       const bool digits = !count.empty() && count.size() <= 2 &&
                           std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
       spec.partitions = digits ? std::stoi(count) : 0;
-      spec.partitionsWritten = true;
-      if (spec.partitions < 1 || spec.partitions > kMaxLayers)
-        throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxLayers) + ", got '" +
+      if (spec.partitions < 1 || spec.partitions > kMaxPartitions)
+        throw std::invalid_argument("layer count in '" + entry + "' must be 1.." + std::to_string(kMaxPartitions) + ", got '" +
                                     count + "'");
     }
     const std::string filter = slash != std::string::npos ? body.substr(slash + 1) : "point";
@@ -90,18 +89,12 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
                          CasterDrawing casterPass) {
   for (const TechniqueSpec& spec : specs) {
-    if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light, spec.partitionsWritten))
+    if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
     if (const std::string p = casterDrawingProblem(light, spec.casterPass.value_or(casterPass)); !p.empty())
       throw spec.casterPass ? CLI::ValidationError("--techniques", "'" + spec.name + "': +" + p)
                             : CLI::ValidationError("--caster-pass", p);
   }
-}
-
-std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light) {
-  if (light == LightType::Point)
-    for (TechniqueSpec& spec : specs) spec.partitions = 6;
-  return specs;
 }
 
 }  // namespace shadowfit::cli

@@ -21,7 +21,4 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
                          CasterDrawing casterPass);
 
-// The specs as `light` serves them: a point light's sets are its six faces (K = 6).
-std::vector<TechniqueSpec> specsForLight(std::vector<TechniqueSpec> specs, LightType light);
-
 }  // namespace shadowfit::cli

@@ -17,16 +17,16 @@ struct TechniqueSpec {
   std::string name;  // as given (or text() for generated entries): names the images and rows
   FitTechnique technique = FitTechnique::SceneBounds;
   int shadowResolution = 2048;          // per layer
-  int partitions = 1;                   // layers of the set (K)
-  bool partitionsWritten = false;       // the entry wrote "Kx" (a point light's set takes only 6x)
+  int partitions = 1;                   // layers of the set (K), a point light's per cube face
+  int faces = 1;                        // the light's: a point light's six cube faces, each of K layers
   ShadowFilter filter;
   std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
   std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
 
-  // The texels the set holds: K x RES^2 (what equal-memory comparisons hold equal).
-  long long texelBudget() const {
-    return static_cast<long long>(partitions) * shadowResolution * shadowResolution;
-  }
+  // Layers of the set: K, six faces of K for a point light.
+  int layers() const { return faces * partitions; }
+  // The texels the set holds: layers x RES^2 (what equal-memory comparisons hold equal).
+  long long texelBudget() const { return static_cast<long long>(layers()) * shadowResolution * shadowResolution; }
   // The entry in its canonical spelling (K and the filter only when not 1 / point).
   std::string text() const {
     return std::string(toString(technique)) + "@" + (partitions > 1 ? std::to_string(partitions) + "x" : "") +

@@ -100,7 +100,7 @@ void writeMetricsTable(std::ostringstream& html, const CompareResults& r) {
        << "<th>comparable</th></tr>\n";
   for (const TechniqueResult& t : r.techniques) {
     const ShadowMetrics& m = t.average;
-    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << t.spec.partitions << " &times; " << t.spec.shadowResolution
+    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << t.spec.layers() << " &times; " << t.spec.shadowResolution
          << "&sup2; = " << fixed(static_cast<double>(t.spec.texelBudget()) / (1024.0 * 1024.0), 0) << "M</td><td>"
          << m.receivers << "</td><td>" << percent(m.mismatch) << "</td><td>" << percent(t.worstFrameMismatch())
          << "</td><td>" << t.framesAbove(kBadFrameMismatch) << " / " << t.perFrame.size()

@@ -17,7 +17,8 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["name"] = spec.name;
   j["technique"] = toString(spec.technique);
   j["shadow_res"] = spec.shadowResolution;
-  j["partitions"] = spec.partitions;
+  j["partitions"] = spec.partitions;  // a point light's per cube face
+  j["layers"] = spec.layers();
   j["texel_budget"] = spec.texelBudget();
   j["filter"] = spec.filter.name();
   j["receivers"] = m.receivers;

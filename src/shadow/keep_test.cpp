@@ -10,8 +10,9 @@
 namespace shadowfit {
 
 int coarseSide(const LightFitSettings& s) {
+  // The same share of the set's texels for every light: a point light's per face of its partitions.
   const int divisor = s.research.coarseDivisor;
-  if (s.light == LightType::Point) return std::max(16, s.shadowResolution / divisor);  // the same share per face
+  if (s.light == LightType::Point && s.partitions == 1) return std::max(16, s.shadowResolution / divisor);
   const double side = static_cast<double>(s.shadowResolution) * std::sqrt(static_cast<double>(s.partitions));
   return std::max(16, static_cast<int>(std::lround(side / divisor)));
 }

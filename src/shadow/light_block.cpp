@@ -42,10 +42,10 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.biasNormalOffset = settings.bias.normalOffsetTexels;
   g.layerBlend = settings.layerBlend;
   std::copy(sceneFit.faceCrops.begin(), sceneFit.faceCrops.end(), g.faceCrops);  // identity but for a point light
-  // Layer 0 (each of a point light's faces, a scene fit of its own) the identity crop, in use; the
-  // others off (LayerGpu's defaults) until the fit or the cascades set them.
-  const std::size_t identities = sceneFit.cubeFaces ? static_cast<std::size_t>(layers) : 1;
-  for (std::size_t k = 0; k < identities; ++k) {
+  // Layer 0 (the first layer of each of a point light's faces, a scene fit of its own) the
+  // identity crop, in use; the others off (LayerGpu's defaults) until the fit or the cascades set them.
+  const int perFace = sceneFit.cubeFaces ? std::max(layers / 6, 1) : layers;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(layers); k += static_cast<std::size_t>(perFace)) {
     g.layers[k].cropScale = glm::vec3(1.0f);
     g.layers[k].cropBias = glm::vec3(0.0f);
     g.layers[k].flags = SHADOWFIT_LAYER_USED;

@@ -51,8 +51,8 @@ struct FittedLightGpu {
 // What the CPU writes each frame: everything before the fit pass's own state.
 inline constexpr std::size_t kCpuWrittenLightBytes = offsetof(FittedLightGpu, snap);
 
-// The light buffer of the scene fit with `layers` layers at `resolution`: layer 0 (every face of a
-// point light) the identity crop, in use; the others switched off until a fit or the cascades set
+// The light buffer of the scene fit with `layers` layers at `resolution`: layer 0 (the first of
+// every face of a point light, whose `layers` are six faces' worth) the identity crop, in use; the others switched off until a fit or the cascades set
 // them. The lookup's parameters from `settings`; `coarseTexelScale` S' texel over the fitted one.
 FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld, int layers,
                              int resolution, const LightFitSettings& settings, float coarseTexelScale);

@@ -15,11 +15,14 @@ std::optional<SettingsProblem> problem(const char* field, std::string message) {
 
 bool finite(float v) { return std::isfinite(v); }
 
-// A point light's set is its six faces, served from the camera depth on the GPU.
+// A point light's set is its six faces of `partitions` layers, served from the camera depth on the GPU.
 std::optional<SettingsProblem> pointLightProblem(const LightFitSettings& s) {
   const ResearchSettings& r = s.research;
-  if (s.partitions != 1 && s.partitions != 6)
-    return problem("partitions", "a point light's set is its 6 cube faces (6, or leave it at 1), got " + std::to_string(s.partitions));
+  if (s.partitions < 1 || s.partitions > kMaxLayersPerFace)
+    return problem("partitions", "a point light takes 1.." + std::to_string(kMaxLayersPerFace) + " partitions per cube face, got " +
+                                     std::to_string(s.partitions));
+  if (s.partitions > 1 && s.technique == FitTechnique::SceneBounds)
+    return problem("partitions", "basic (the scene fit) has one layer per cube face; partitions need fit-visible or fit-shadowed");
   if (s.technique == FitTechnique::Cascades || s.technique == FitTechnique::CountedPixels || s.technique == FitTechnique::Lispsm)
     return problem("light", std::string("a point light serves basic, fit-visible and fit-shadowed, not ") + toString(s.technique));
   if (r.source != ControlSource::CameraDepth)
@@ -40,8 +43,8 @@ std::optional<SettingsProblem> findProblem(const LightFitSettings& s) {
     return problem("research.coarseDivisor", "must be 1..shadowResolution, got " + std::to_string(r.coarseDivisor));
   if (!finite(r.paddingTexels) || r.paddingTexels < 0.0f || r.paddingTexels > 64.0f)
     return problem("research.paddingTexels", "must be 0..64 texels");
-  if (s.partitions < 1 || s.partitions > kMaxLayers)
-    return problem("partitions", "must be 1.." + std::to_string(kMaxLayers) + ", got " + std::to_string(s.partitions));
+  if (s.light != LightType::Point && (s.partitions < 1 || s.partitions > kMaxPartitions))
+    return problem("partitions", "must be 1.." + std::to_string(kMaxPartitions) + ", got " + std::to_string(s.partitions));
   if (!finite(s.bias.constantTexels) || !finite(s.bias.slopeTexels) || !finite(s.bias.normalOffsetTexels))
     return problem("bias", "every bias must be a finite number of texels");
   if (!finite(s.layerBlend) || s.layerBlend < 0.0f || s.layerBlend > 1.0f)
@@ -73,7 +76,6 @@ bool analysesView(const LightFitSettings& s) { return s.technique == FitTechniqu
 bool needsCoarsePass(const LightFitSettings& s) { return s.technique == FitTechnique::ShadowedPixels; }
 
 PartitionLayout resolvedLayout(const LightFitSettings& s) {
-  if (s.light == LightType::Point) return PartitionLayout::Depth;  // one layer per face, nothing to choose
   if (s.research.layout != PartitionLayout::Auto) return s.research.layout;
   return keepsShadowedOnly(s) ? PartitionLayout::Adaptive : PartitionLayout::Depth;
 }

@@ -11,14 +11,19 @@ namespace shadowfit::probe {
 namespace {
 
 std::size_t clampedLayer(int layer) { return static_cast<std::size_t>(std::clamp(layer, 0, kMaxLayers - 1)); }
+std::size_t clampedFace(int face) { return static_cast<std::size_t>(std::clamp(face, 0, 5)); }
 
 }  // namespace
 
 LightBounds readBounds(const LightFitter& f, int layer) {
   return boundsOf(LightFitterAccess::of(f).reduction.read().layers[clampedLayer(layer)]);
 }
-LightBounds readKeptBounds(const LightFitter& f) { return boundsOf(LightFitterAccess::of(f).reduction.read().kept); }
-LightBounds readDepthRange(const LightFitter& f) { return boundsOf(LightFitterAccess::of(f).reduction.read().kept, 3, 1); }
+LightBounds readKeptBounds(const LightFitter& f, int face) {
+  return boundsOf(LightFitterAccess::of(f).reduction.read().kept[clampedFace(face)]);
+}
+LightBounds readDepthRange(const LightFitter& f, int face) {
+  return boundsOf(LightFitterAccess::of(f).reduction.read().kept[clampedFace(face)], 3, 1);
+}
 LightBounds readTileBounds(const LightFitter& f, int tile) {
   return boundsOf(LightFitterAccess::of(f).reduction.read().tiles[clampedLayer(tile)]);
 }

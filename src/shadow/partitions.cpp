@@ -120,7 +120,7 @@ void fitSpotCascade(Cascade& c, const std::array<glm::dvec3, 8>& corners, const 
 std::vector<Cascade> cascadeCrops(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld,
                                   const CascadeSettings& settings) {
   const Frustum frustum = cameraFrustum(cameraClipFromWorld);
-  const int count = std::clamp(settings.count, 1, kMaxLayers);
+  const int count = std::clamp(settings.count, 1, kMaxPartitions);
   const std::vector<float> splits = practicalSplits(static_cast<float>(frustum.nearDepth),
                                                     static_cast<float>(frustum.farDepth), count, settings.lambda);
   std::vector<Cascade> cascades(static_cast<std::size_t>(count));

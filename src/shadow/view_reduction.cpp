@@ -16,8 +16,8 @@ namespace {
 
 // std430: uint arrays are tightly packed, so each box is 12 uints; a box array has no padding.
 static_assert(offsetof(BoxGpu, maxBits) == 16 && offsetof(BoxGpu, count) == 32 && sizeof(BoxGpu) == 48);
-static_assert(offsetof(BoundsGpu, layers) == 48 && offsetof(BoundsGpu, tiles) == 48 * (1 + kMaxLayers) &&
-              sizeof(BoundsGpu) == 48 * (1 + 2 * kMaxLayers));
+static_assert(offsetof(BoundsGpu, layers) == 48 * 6 && offsetof(BoundsGpu, tiles) == 48 * (6 + kMaxLayers) &&
+              sizeof(BoundsGpu) == 48 * (6 + 2 * kMaxLayers));
 
 // Pixels per invocation per axis (multi-group): 16 x 16 invocations x 8 x 8 pixels = SDSM's 128 x 128
 // pixel tiles; on llvmpipe 8 beat 4 (13.4 against 17.3 ms at 720p) and 2 (29.4 ms).
@@ -62,7 +62,7 @@ ViewReduction::ViewReduction(const LightFitSettings& settings, const std::string
   std::string defines = bindingDefines(settings.bindings) + "#define SHADOWFIT_LAYERS " +
                         std::to_string(settings.layerCount()) + "\n";
   if (cube) defines += "#define SHADOWFIT_CUBE_FACES 1\n";
-  else if (settings.partitions > 1 && resolvedLayout(settings) != PartitionLayout::Depth)
+  if (settings.partitions > 1 && resolvedLayout(settings) != PartitionLayout::Depth)
     defines += "#define SHADOWFIT_LIGHT_TILES 1\n";
   if (r.source == ControlSource::CameraDepth) defines += "#define SHADOWFIT_SOURCE_DEPTH 1\n";
   if (r.reduction == Reduction::GpuSingleGroup) defines += "#define SHADOWFIT_SINGLE_GROUP 1\n";
@@ -72,7 +72,7 @@ ViewReduction::ViewReduction(const LightFitSettings& settings, const std::string
   reduce_ = shaders.build({reduce}, defines);
   if (r.source == ControlSource::CameraDepth)
     reduceWriting_ = shaders.build({reduce}, defines + "#define SHADOWFIT_WRITE_CONTROL 1\n");
-  if (settings.partitions > 1 && !cube)  // the faces need no depth range to split
+  if (settings.partitions > 1)  // the depth range to split (a point light's per face)
     reduceRange_ = shaders.build({reduce}, defines + "#define SHADOWFIT_REDUCE_RANGE 1\n");
 }
 

@@ -23,7 +23,7 @@ struct BoxGpu {
   std::uint32_t unused[3] = {0u, 0u, 0u};
 };
 struct BoundsGpu {
-  BoxGpu kept;
+  BoxGpu kept[6];  // per cube face (sun and spot: kept[0])
   BoxGpu layers[kMaxLayers];
   BoxGpu tiles[kMaxLayers];
 };

@@ -71,7 +71,7 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
   // The scene fit's light space as a square (its depth map where one exists), the fitted
   // rectangle (crop T) outlined in it. A point light's six faces are six squares, 3 across and 2
   // down as in its S' atlas (face k at column k % 3, row k / 3 from the bottom), each with its
-  // face's rectangle.
+  // face's rectangles.
   const bool cube = state.settings.light == LightType::Point;
   const float side = cube ? 60.0f : 120.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -93,13 +93,15 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
       layers_ && std::any_of(layers_->begin(), layers_->end(), [](const LightLayer& l) { return l.used && l.crop.fitted; });
   if (anyFitted) {
     // fitted = scale * base + bias, so a crop covers base in [(-1 - bias) / scale, (1 - bias) / scale].
-    auto toPanel = [&](float ndc, bool vertical, std::size_t k) {
+    auto toPanel = [&](float ndc, bool vertical, std::size_t face) {
       const float u = std::clamp(0.5f * ndc + 0.5f, 0.0f, 1.0f);
-      const ImVec2 o = faceOrigin(k);
+      const ImVec2 o = faceOrigin(face);
       return vertical ? o.y + (1.0f - u) * side : o.x + u * side;
     };
     std::string shares;
+    const std::size_t perFace = cube ? std::max<std::size_t>(layers_->size() / 6, 1) : layers_->size();
     for (std::size_t k = 0; k < layers_->size(); ++k) {
+      const std::size_t face = k / perFace;
       const LightLayer& layer = (*layers_)[k];
       char share[32];
       std::snprintf(share, sizeof(share), "%s%s", shares.empty() ? "" : " ", layer.used ? "" : "-");
@@ -109,7 +111,7 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
       const float x0 = (-1.0f - crop.bias.x) / crop.scale.x, x1 = (1.0f - crop.bias.x) / crop.scale.x;
       const float y0 = (-1.0f - crop.bias.y) / crop.scale.y, y1 = (1.0f - crop.bias.y) / crop.scale.y;
       const glm::u8vec4 c = layers_->size() == 1 ? glm::u8vec4(255, 210, 60, 255) : kLayerColors[k % 8];
-      draw->AddRect(ImVec2(toPanel(x0, false, k), toPanel(y1, true, k)), ImVec2(toPanel(x1, false, k), toPanel(y0, true, k)),
+      draw->AddRect(ImVec2(toPanel(x0, false, face), toPanel(y1, true, face)), ImVec2(toPanel(x1, false, face), toPanel(y0, true, face)),
                     IM_COL32(c.x, c.y, c.z, 255), 0.0f, 0, 2.0f);
       std::snprintf(share, sizeof(share), "%.2f%%", 100.0 / (crop.scale.x * crop.scale.y));
       shares += share;

@@ -21,7 +21,7 @@ inline constexpr std::array<int, 5> kViewerShadowResolutions = {256, 512, 1024, 
 inline constexpr std::array<FitTechnique, 5> kViewerTechniques = {FitTechnique::SceneBounds, FitTechnique::VisiblePixels,
                                                                  FitTechnique::ShadowedPixels, FitTechnique::Cascades,
                                                                  FitTechnique::CountedPixels};
-inline constexpr std::array<int, 5> kViewerLayerCounts = {1, 2, 4, 6, 8};  // 6: a point light's faces
+inline constexpr std::array<int, 5> kViewerLayerCounts = {1, 2, 4, 6, 8};  // a point light's per face: 1, 2, 4
 inline constexpr std::size_t kViewerGraphFrames = 180;
 
 enum class OverlayMode { None, TexelDensity, Partition, Error };
@@ -59,7 +59,7 @@ struct ViewerState {
   void setTechnique(FitTechnique t) {
     if (settings.fit.technique != t) settings.fit.technique = t, dirty = true;
     // The scene fit has one layer; cascades start at four.
-    if (t == FitTechnique::SceneBounds && settings.light != LightType::Point) settings.fit.partitions = 1;
+    if (t == FitTechnique::SceneBounds) settings.fit.partitions = 1;
     else if (settings.fit.partitions == 1 && t == FitTechnique::Cascades) settings.fit.partitions = 4;
     servePointLight();
   }
@@ -75,13 +75,11 @@ struct ViewerState {
   }
   void setLight(LightType light) {
     if (settings.light != light) settings.light = light, dirty = true;
-    // Leaving a point light's six faces: the scene fit has one layer again.
-    if (light != LightType::Point && settings.fit.technique == FitTechnique::SceneBounds) settings.fit.partitions = 1;
     servePointLight();
   }
   // A point light's six faces serve basic, fit-visible and fit-shadowed, reduced from the camera
-  // depth on the GPU, cast per layer (the renderer makes the set six layers): other choices move
-  // to fit-shadowed.
+  // depth on the GPU, cast per layer, with at most kMaxLayersPerFace layers a face (the renderer
+  // makes the set six faces of them): other choices move to fit-shadowed.
   void servePointLight() {
     if (settings.light != LightType::Point) return;
     LightFitSettings& f = settings.fit;
@@ -90,11 +88,13 @@ struct ViewerState {
     f.research.source = ControlSource::CameraDepth;
     if (f.research.reduction == Reduction::Cpu) f.research.reduction = Reduction::GpuMultiGroup;
     f.research.outside = OutsideFit::Lit;
-    f.partitions = 6;
+    if (f.partitions > kMaxLayersPerFace) f.partitions = 1;
     if (settings.casterPass == CasterDrawing::Culled) settings.casterPass = CasterDrawing::PerLayer;
   }
   void setLayers(int count) {
-    if (settings.light == LightType::Point) return;  // always its six faces
+    // A point light's per face: past kMaxLayersPerFace the cycle wraps (to 1 going up, 4 going down).
+    if (settings.light == LightType::Point && count > kMaxLayersPerFace)
+      count = settings.fit.partitions == kMaxLayersPerFace ? 1 : kMaxLayersPerFace;
     if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
     if (settings.fit.partitions != count) settings.fit.partitions = count, dirty = true;
   }

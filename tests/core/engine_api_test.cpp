@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -236,9 +237,16 @@ TEST(EngineApi, ValidateNamesTheFieldAndThePointLightsSixFacesAreDerived) {
   s.technique = FitTechnique::Cascades;
   EXPECT_EQ(problemWith(s).rfind("LightFitSettings::light: a point light serves basic, fit-visible and fit-shadowed", 0), 0u);
   s.technique = FitTechnique::ShadowedPixels;
+  s.partitions = 5;  // a point light's are per cube face
+  EXPECT_EQ(problemWith(s).rfind("LightFitSettings::partitions: a point light takes 1..4 partitions per cube face, got 5", 0), 0u)
+      << problemWith(s);
   s.partitions = 4;
-  EXPECT_EQ(problemWith(s).rfind("LightFitSettings::partitions: a point light's set is its 6 cube faces", 0), 0u);
-  s.partitions = 1;  // left alone: the light's type gives the six layers
+  EXPECT_EQ(problemWith(s), "");
+  EXPECT_EQ(s.layerCount(), 24);
+  s.technique = FitTechnique::SceneBounds;
+  EXPECT_NE(problemWith(s).find("basic (the scene fit) has one layer per cube face"), std::string::npos) << problemWith(s);
+  s.technique = FitTechnique::ShadowedPixels;
+  s.partitions = 1;  // the light's type gives the six faces
   EXPECT_EQ(problemWith(s), "");
   EXPECT_EQ(s.layerCount(), 6);
   s.layerBlend = 2.0f;
@@ -258,6 +266,13 @@ TEST(EngineApi, ValidateNamesTheFieldAndThePointLightsSixFacesAreDerived) {
   ASSERT_EQ(coarse.size(), 6u);
   const int side = probe::coarseResolution(s);
   EXPECT_EQ(coarse[4].viewport, glm::ivec4(side, side, side, side));
+  // Two layers a face: twelve shadow passes (face k's layers 2k, 2k + 1), S' still six tiles, each
+  // sqrt(2) times wider (the same share of the set's texels).
+  s.partitions = 2;
+  LightFitter paired(s);
+  ASSERT_EQ(paired.casterPasses(CasterStage::Shadow).size(), 12u);
+  ASSERT_EQ(paired.casterPasses(CasterStage::Coarse).size(), 6u);
+  EXPECT_EQ(probe::coarseResolution(s), static_cast<int>(std::lround(256 * std::sqrt(2.0) / s.research.coarseDivisor)));
   LightFitSettings basic;
   EXPECT_TRUE(LightFitter(basic).casterPasses(CasterStage::Coarse).empty());
 }
