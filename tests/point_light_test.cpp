@@ -1,12 +1,16 @@
-// Point lights: six cube faces as the six layers of one set (layer k looks along +x, -x, +y, -y,
-// +z, -z), the thesis' fit applied per face. Which face serves which receiver, the per-face
-// reduction against a CPU one, a caster across a seam, and placements that could go wrong.
+// Point lights: six cube faces of K layers of one set (face k looks along +x, -x, +y, -y, +z, -z;
+// its layers are k * K .. k * K + K - 1), the thesis' fit applied per face and K partitions within
+// each. Which face serves which receiver, the per-face reduction against a CPU one, the partitions
+// within a face, a caster across a seam, and placements that could go wrong.
 #include "reference/shadow_metrics.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/shapes.hpp"
 #include "test_support.hpp"
 
 #include <shadowfit/light_fit.hpp>
+#include <shadowfit/light_fitter_probe.hpp>
+#include <shadowfit/names.hpp>
+#include <shadowfit/partitions.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -19,9 +23,10 @@
 namespace shadowfit {
 namespace {
 
-RenderSettings pointSettings(FitTechnique technique, int width = 320, int height = 180) {
+RenderSettings pointSettings(FitTechnique technique, int width = 320, int height = 180, int perFace = 1) {
   RenderSettings s = test::smallFrame(technique, width, height, 512);
-  s.light = LightType::Point;  // the renderer makes it six layers, one per face
+  s.light = LightType::Point;  // the renderer makes it six faces of `perFace` layers
+  s.fit.partitions = perFace;
   return s;
 }
 
@@ -38,9 +43,10 @@ float seamDistance(const glm::vec3& d) {
 TEST(PointLight, EveryReceiverIsServedByTheOneFaceThatHoldsIt) {
   test::glContext();
   const Scene scene = makeDefaultScene();
-  for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
-    test::TracedRenderer traced(scene, pointSettings(technique));
-    ASSERT_EQ(traced.renderer().fitter().layerCount(), 6);
+  for (const auto& [technique, perFace] : {std::pair{FitTechnique::SceneBounds, 1}, std::pair{FitTechnique::VisiblePixels, 1},
+                                           std::pair{FitTechnique::ShadowedPixels, 1}, std::pair{FitTechnique::ShadowedPixels, 2}}) {
+    test::TracedRenderer traced(scene, pointSettings(technique, 320, 180, perFace));
+    ASSERT_EQ(traced.renderer().fitter().layerCount(), 6 * perFace);
     const test::TracedFrame f = traced.frame(3.0);
     std::array<int, 6> served{};
     int receivers = 0, wrongFace = 0, unserved = 0;
@@ -57,9 +63,9 @@ TEST(PointLight, EveryReceiverIsServedByTheOneFaceThatHoldsIt) {
       ASSERT_EQ(f.samples.shadow[i].z, 1.0f) << "receiver " << i << " served by no face";
       const int layer = static_cast<int>(f.samples.shadow[i].w);
       ASSERT_GE(layer, 0);
-      ASSERT_LT(layer, 6);
-      ++served[static_cast<std::size_t>(layer)];
-      if (layer != cubeFaceOf(d) && seamDistance(d) > 1e-4f) ++wrongFace;
+      ASSERT_LT(layer, 6 * perFace);
+      ++served[static_cast<std::size_t>(layer / perFace)];
+      if (layer / perFace != cubeFaceOf(d) && seamDistance(d) > 1e-4f) ++wrongFace;
     }
     EXPECT_GT(receivers, 20000) << toString(technique);
     EXPECT_EQ(wrongFace, 0) << toString(technique);
@@ -121,6 +127,58 @@ TEST(PointLight, PerFaceBoundsEqualACpuReductionOfTheSamples) {
     if (layer.used && layer.bounds.count > 0) {
       EXPECT_GE(std::min(layer.crop.scale.x, layer.crop.scale.y), 1.0f);
     }
+}
+
+// Two layers a face: each face's kept pixels (the first dispatch's box and view-depth range of
+// that face alone) split between its own two layers, by the log split of the face's range (depth
+// partitions) or into two tiles of the face's box; the layers' boxes lie inside the face's box.
+// And the partitions spend their texels where they are needed: 2x256 a face measures below 256 a
+// face against Embree (on this frame 1.29% against 3.40% at 320x180; `compare --light point
+// --size 640x360 --frames 4`: fit-shadowed@2x512 0.44% against fit-shadowed@512 0.71%).
+TEST(PointLight, PartitionsWithinAFaceSplitThatFacesKeptPixels) {
+  test::glContext();
+  const Scene scene = makeDefaultScene();
+  for (const PartitionLayout layout : {PartitionLayout::Depth, PartitionLayout::LightTiles}) {
+    RenderSettings settings = pointSettings(FitTechnique::VisiblePixels, 320, 180, 2);
+    settings.fit.research.layout = layout;
+    test::TracedRenderer traced(scene, settings);
+    traced.frame(5.0);
+    const LightFitter& fitter = traced.renderer().fitter();
+    const std::vector<LightLayer> layers = probe::readLayers(fitter);
+    ASSERT_EQ(layers.size(), 12u);
+    int facesSplit = 0;
+    for (int face = 0; face < 6; ++face) {
+      const LightBounds kept = probe::readKeptBounds(fitter, face);
+      const LightBounds range = probe::readDepthRange(fitter, face);
+      const std::string what = std::string(toString(layout)) + " face " + std::to_string(face);
+      std::uint32_t split = 0;
+      for (int i = 0; i < 2; ++i) {
+        const int k = 2 * face + i;
+        const LightBounds box = layout == PartitionLayout::Depth ? probe::readBounds(fitter, k) : probe::readTileBounds(fitter, k);
+        split += box.count;
+        if (box.count == 0) continue;
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_GE(box.min[c], kept.min[c]) << what;
+          EXPECT_LE(box.max[c], kept.max[c]) << what;
+        }
+        if (layout == PartitionLayout::Depth) {
+          const float far = logPartitionSplit(range.min.x, range.max.x, i, 2);
+          EXPECT_NEAR(layers[static_cast<std::size_t>(k)].farSplit, far, 1e-4f * far) << what;
+        }
+      }
+      EXPECT_EQ(split, kept.count) << what;
+      if (kept.count > 1000) ++facesSplit;
+    }
+    EXPECT_GE(facesSplit, 4) << toString(layout) << ": the lamp among the columns lights the view through most faces";
+  }
+  std::array<double, 2> mismatch{};
+  for (int perFace = 1; perFace <= 2; ++perFace) {
+    RenderSettings settings = pointSettings(FitTechnique::ShadowedPixels, 320, 180, perFace);
+    settings.fit.shadowResolution = 256;
+    test::TracedRenderer traced(scene, settings);
+    mismatch[static_cast<std::size_t>(perFace - 1)] = traced.measure({5.0}).mismatch;
+  }
+  EXPECT_LT(mismatch[1], 0.8 * mismatch[0]) << "2x256 a face " << mismatch[1] << " against 256 a face " << mismatch[0];
 }
 
 // A 20 m ground, a lamp 3 m up at the origin and a flat box at 45 degrees below it toward +x: the
