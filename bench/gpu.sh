@@ -42,6 +42,13 @@ mkdir -p "$out"
     "$bundle/shadowfit" bench --light point --keep-plane "$plane" --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
       --techniques basic@1024,fit-shadowed@512,fit-shadowed@1024 --json "$out/keep_plane_$plane.json"
   done
+  # Partitions inside each cube face (README "Point lights"): one layer a face against four of a
+  # quarter of the texels, at 6M and 1.5M texels; the 24-layer sets draw the casters 24 times.
+  echo
+  echo "## Point light, K layers a face, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --light point --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques basic@1024,fit-shadowed@1024,fit-shadowed@4x512,fit-shadowed@512,fit-shadowed@4x256 \
+    --json "$out/point_partitions.json"
   # Many lights (README "Many lights"): the lamps' peers with and without the cache, 1..64 lamps.
   echo
   echo "## Lamps' peers over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"

@@ -388,7 +388,8 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["name"] = c.config->name;
   j["technique"] = toString(settings.fit.technique);
   j["shadow_res"] = settings.fit.shadowResolution;
-  j["partitions"] = settings.fit.layerCount();
+  j["partitions"] = settings.fit.partitions;  // a point light's per cube face
+  j["layers"] = settings.fit.layerCount();
   j["caster_pass"] = toString(settings.casterPass);
   j["keep_test"] = toString(settings.fit.research.keepTest);  // what fit-shadowed's keep test read (others: unused)
   j["keep_plane"] = toString(settings.fit.research.keepPlane);

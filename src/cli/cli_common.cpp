@@ -81,7 +81,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.light = lightType();
   s.fit = fit;
   s.fit.technique = technique;
-  s.fit.light = s.light;  // a point light's six faces follow from it (LightFitSettings::layerCount)
+  s.fit.light = s.light;  // a point light's six faces of K follow from it (LightFitSettings::layerCount)
   s.fit.partitions = partitions;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;

@@ -62,7 +62,7 @@ gl::Sampler makeInsetSampler() {
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene, settings.tessellation.patches()) {
-  settings_.fit.light = settings.light;  // a point light's set is its six faces (LightFitSettings::layerCount)
+  settings_.fit.light = settings.light;  // a point light's set is six faces of K (LightFitSettings::layerCount)
   if (const std::string problem = casterDrawingProblem(settings.light, settings_.casterPass); !problem.empty())
     throw std::invalid_argument("caster pass: " + problem);
   GLint maxTexture = 0;
