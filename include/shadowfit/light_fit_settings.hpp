@@ -178,8 +178,6 @@ struct LightFitSettings {
 
   /// Layers of the set: six faces of `partitions` for a point light, else `partitions`.
   int layerCount() const { return light == LightType::Point ? 6 * partitions : partitions; }
-  /// Layers of one cube face (a point light's `partitions`), or of the whole set (sun, spot).
-  int layersPerFace() const { return partitions; }
 };
 
 /// A setting validate() refuses: the field (as spelled in the struct, e.g. "partitions" or
