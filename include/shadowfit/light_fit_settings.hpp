@@ -166,7 +166,12 @@ struct LightFitSettings {
   int partitions = 1;
   ShadowFilter filter;  ///< the lookup's post-filter (thesis §4.3)
   ShadowBias bias;      ///< the lookup's bias
-  Stabilize stabilize = Stabilize::Snap;      ///< fitted crops: snapped to a stable grid, or free
+  Stabilize stabilize = Stabilize::Snap;      ///< fitted crops: snapped to a stable grid, or free (not under `warp`)
+  /// Ignored unless fit-visible or fit-shadowed of the sun with one layer (warpsFit()): the fit
+  /// inside LiSPSM's warp (include/shadowfit/lispsm.hpp). The reduction, S' and the crop work in
+  /// the warped map; its crop is not snapped (the warp follows the camera). README "The fit
+  /// inside the warp".
+  bool warp = false;
   DepthRange depthRange = DepthRange::Scene;  ///< near/far of the crop
   LightDepth lightDepth = LightDepth::Projective;  ///< depth stored in the map
   /// The blend band between layers, a fraction of a layer's half width (0: off): near a layer's
@@ -189,7 +194,8 @@ struct SettingsProblem {
 /// The first rule `settings` breaks, or nullopt. The rules: the resolution, divisor and padding in
 /// range; partitions 1..SHADOWFIT_MAX_PARTITIONS and one for basic; a point light serves basic,
 /// fit-visible and fit-shadowed from the camera depth on the GPU, lit outside its faces, with
-/// 1..SHADOWFIT_MAX_LAYERS_PER_FACE partitions per face (basic one); fit-counted reduces the camera depth; the CPU reduction serves one layer;
+/// 1..SHADOWFIT_MAX_LAYERS_PER_FACE partitions per face (basic one); the warp serves fit-visible and
+/// fit-shadowed of the sun with one layer; fit-counted reduces the camera depth; the CPU reduction serves one layer;
 /// bias, blend and lambda finite and in range.
 std::optional<SettingsProblem> findProblem(const LightFitSettings& settings);
 /// Throws std::invalid_argument("LightFitSettings::FIELD: MESSAGE") for findProblem()'s problem.
@@ -198,6 +204,9 @@ void validate(const LightFitSettings& settings);
 /// Whether the fit reduces the camera's view (fit-visible, fit-shadowed, fit-counted); basic and
 /// cascades set their crops from the CPU.
 bool analysesView(const LightFitSettings& settings);
+/// Whether the fit works inside LiSPSM's warp: `warp` with fit-visible or fit-shadowed of the sun
+/// and one layer (a set of warped layers measured worse).
+bool warpsFit(const LightFitSettings& settings);
 /// Whether the keep test leaves out pixels with nothing in front (fit-shadowed, fit-counted).
 bool keepsShadowedOnly(const LightFitSettings& settings);
 /// Whether the technique draws S' before fit() (fit-shadowed).

@@ -56,10 +56,10 @@ enum class CasterStage {
 struct CasterPass {
   unsigned framebuffer = 0;      ///< depth-only, cleared by casterPasses()
   glm::ivec4 viewport{0};        ///< x, y, width, height
-  int layer = 0;                 ///< shadowfitCasterClip's layer (the face for a point light)
+  int layer = 0;                 ///< shadowfitCasterClip's layer (a point light's: face f's f * K + i)
   unsigned lightBuffer = 0;      ///< the light block for this pass (S' has its own)
   unsigned lightBinding = SHADOWFIT_DEFAULT_LIGHT_BINDING;  ///< where it binds, a uniform block
-  bool depthClamp = false;       ///< tight depth (thesis §3.4): casters in front are pancaked
+  bool depthClamp = false;       ///< tight depth (thesis §3.4), a warped map: casters in front are pancaked
   /// Binds the framebuffer, viewport and light block, enables the depth test (GL_LESS, writes
   /// on) and sets GL_DEPTH_CLAMP as `depthClamp` says.
   void bind() const;

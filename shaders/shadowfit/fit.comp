@@ -114,7 +114,8 @@ void main() {
   vec4 lo, hi;
   ShadowfitCrop crop = cropOf(box, lo, hi);
   bool used = box.count > 0u || (k == 0 && anyKept == 0u);
-  if (stabilize == 1 && crop.fitted) snapCrop(crop, k);
+  // A warped map follows the camera: no grid in it holds still, so its crops are free.
+  if (stabilize == 1 && crop.fitted && !shadowfitWarped()) snapCrop(crop, k);
   else shadowfitLight.snap[k] = ShadowfitSnap(vec2(0.0), 0u, 0u);
   // A layer off: a crop that throws every caster outside the map.
   shadowfitLight.layers[k].cropScale = used ? crop.scale : vec3(0.0, 0.0, 1.0);

@@ -55,7 +55,7 @@ vec3 shadowfitKeepPlaneOf(vec3 a, vec3 c, float uncertainty, ShadowfitBaseLight 
 vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncertainty, ShadowfitBaseLight b) {
   float lengthA = length(alongA), lengthB = length(alongB);
   if (!(lengthA > 0.0 && lengthB > 0.0)) return vec3(0.0);
-  float step = shadowfitCoarseTexelSize(b.distance, b.face);
+  float step = shadowfitCoarseTexelSizeAt(b);
   vec3 at = shadowfitBaseLightForFace(wsPosition, b.face).coords;
   vec3 a = shadowfitBaseLightForFace(wsPosition + alongA * (step / lengthA), b.face).coords - at;
   vec3 c = shadowfitBaseLightForFace(wsPosition + alongB * (step / lengthB), b.face).coords - at;
@@ -67,7 +67,7 @@ vec3 shadowfitKeepPlane(vec3 wsPosition, vec3 alongA, vec3 alongB, float uncerta
 // and what the plane's uncertainty tilts it by over the neighbourhood's reach (1.5 texels): a
 // slope m (depth per unit across) tilted by e radians moves by e (1 + m^2).
 float shadowfitKeepToleranceFor(ShadowfitBaseLight b, vec3 plane) {
-  float flatTolerance = shadowfitKeepTolerance(b.distance, b.face);
+  float flatTolerance = shadowfitKeepToleranceAt(b);
   if (plane.xy == vec2(0.0)) return flatTolerance;
   float perTexel = flatTolerance / kShadowfitCoarseTolerance;  // one S' texel across, in depth
   float m = length(plane.xy) / perTexel;
@@ -122,7 +122,7 @@ bool shadowfitKeepPixel(ShadowfitBaseLight b, vec3 plane) {
 // tolerance, one S' texel (a plane only lowers the receiver's depth and never tolerates less).
 // False: no need to estimate the plane (most lit pixels: nothing in front of them at all).
 bool shadowfitMayKeepAgainstAPlane(ShadowfitBaseLight b) {
-  return shadowfitKeepPixelWith(b, vec3(0.0), shadowfitKeepTolerance(b.distance, b.face) / kShadowfitCoarseTolerance);
+  return shadowfitKeepPixelWith(b, vec3(0.0), shadowfitKeepToleranceAt(b) / kShadowfitCoarseTolerance);
 }
 #endif
 

@@ -58,6 +58,7 @@ struct ShadowfitBaseLight {
   float distance;  // along the light's view axis
   bool inFront;    // in front of the light (always, for the sun)
   int face;        // a point light's cube face whose frustum holds the point (0 for sun and spot)
+  vec4 clip;       // the scene fit's clip position (before the divide; a warped map's texel sizes come from it)
 };
 
 // Point lights: the six faces of the cube, face f looking along +x, -x, +y, -y, +z, -z (f =
@@ -91,6 +92,7 @@ int shadowfitFaceOf(vec3 d) {
 ShadowfitBaseLight shadowfitBaseLightFromClip(vec4 clip, float distance) {
   ShadowfitBaseLight b;
   b.face = 0;
+  b.clip = clip;
   b.distance = distance;
   b.inFront = clip.w > 0.0;
   float w = b.inFront ? clip.w : 1.0;
@@ -300,5 +302,26 @@ float shadowfitCoarseTexelSize(float distance, int face) {
 }
 float shadowfitKeepTolerance(float distance, int face) {
   return kShadowfitCoarseTolerance * shadowfitCoarseTexelSize(distance, face) * shadowfitDepthPerDistance(distance);
+}
+
+// The same at the point `b`. A warped map's (the fit inside the warp) vary over it: from the
+// derivatives of its NDC x, y and depth along the light view's axes at b's clip position (light
+// view units are world units).
+float shadowfitCoarseTexelSizeAt(ShadowfitBaseLight b) {
+  if (!shadowfitWarped()) return shadowfitCoarseTexelSize(b.distance, b.face);
+  mat4 P = shadowfitLight.lightClipFromView;
+  vec4 c = b.clip;
+  vec2 alongX = (P[0].xy * c.w - c.xy * P[0].w) / (c.w * c.w), alongY = (P[1].xy * c.w - c.xy * P[1].w) / (c.w * c.w);
+  float ndcAreaPerWorldArea = abs(alongX.x * alongY.y - alongX.y * alongY.x);
+  float coarseTexelNdc = 2.0 * shadowfitLight.coarseTexelScale / shadowfitLight.layerResolution;
+  return coarseTexelNdc / sqrt(max(ndcAreaPerWorldArea, 1e-30));
+}
+float shadowfitKeepToleranceAt(ShadowfitBaseLight b) {
+  if (!shadowfitWarped() || shadowfitLinearDepth()) return kShadowfitCoarseTolerance * shadowfitCoarseTexelSizeAt(b) *
+                                                           shadowfitDepthPerDistance(b.distance);
+  mat4 P = shadowfitLight.lightClipFromView;
+  vec4 c = b.clip;
+  float depthPerDistance = abs((P[2].z * c.w - c.z * P[2].w) / (c.w * c.w));  // along the view axis
+  return kShadowfitCoarseTolerance * shadowfitCoarseTexelSizeAt(b) * depthPerDistance;
 }
 #endif

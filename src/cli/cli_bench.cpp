@@ -394,6 +394,7 @@ nlohmann::ordered_json configJson(const ConfigStats& c, const Series& series) {
   j["keep_test"] = toString(settings.fit.research.keepTest);  // what fit-shadowed's keep test read (others: unused)
   j["keep_plane"] = toString(settings.fit.research.keepPlane);
   j["stabilize"] = toString(settings.fit.stabilize);
+  j["warp"] = warpsFit(settings.fit);
   j["frame_ms"] = {{"median", c.frameP50}, {"p95", c.frameP95}};
   j["cpu_ms"] = {{"median", c.cpuP50}, {"p95", c.cpuP95}};
   j["fps"] = c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0;

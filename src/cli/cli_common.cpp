@@ -95,6 +95,7 @@ RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   RenderSettings s = renderSettings(spec.shadowResolution, spec.technique, spec.filter, spec.partitions);
   if (spec.casterPass) s.casterPass = *spec.casterPass;
   if (spec.stabilize) s.fit.stabilize = *spec.stabilize;
+  if (spec.warp) s.fit.warp = true;
   return s;
 }
 
@@ -389,6 +390,14 @@ void addFitOptions(CLI::App& command, SceneOptions& o) {
       ->check(finiteRange(0.0, 1.0))
       ->each(noteGiven("--partition-blend"))
       ->capture_default_str();
+  command.add_flag_function(
+      "--warp",
+      [&o](std::int64_t) {
+        o.fit.warp = true;
+        o.given.insert("--warp");
+      },
+      "fit-visible / fit-shadowed of the sun with one layer: fit inside LiSPSM's perspective warp (crops "
+                   "not snapped; the same as +warp on a --techniques entry)");
 }
 
 // How the casters are drawn: the shadow pass over the layers, the smooth characters' tessellation.

@@ -44,6 +44,7 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
   note("--light-depth", o.lightType() == LightType::Spot, "sets the spot light's depth", "the " + light + " light ignores it");
   note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1; }),
        "splits fit-visible, fit-shadowed and fit-counted sets of K > 1 layers (a point light's per face)", them);
+  note("--warp", anyUses(warpsFit), "warps fit-visible and fit-shadowed of the sun with one layer", them);
   note("--keep-test", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--keep-plane", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--outside", anyUses(needsCoarsePass), "sets fit-shadowed's lookups outside its map", them);

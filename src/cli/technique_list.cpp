@@ -47,9 +47,11 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
           spec.casterPass = pass;
         else if (const std::optional<Stabilize> stabilize = fromString<Stabilize>(option); stabilize && !spec.stabilize)
           spec.stabilize = stabilize;
+        else if (option == "warp" && !spec.warp)
+          spec.warp = true;
         else
           throw std::invalid_argument("unknown or repeated option '" + option + "' in '" + entry + "' (known: caster passes " +
-                                      joined(casterPassNames()) + ", stabilize " + joined(namesOf<Stabilize>()) + ")");
+                                      joined(casterPassNames()) + ", stabilize " + joined(namesOf<Stabilize>()) + ", warp)");
       }
     }
     const std::size_t slash = body.find('/', at);
@@ -91,6 +93,13 @@ void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFit
   for (const TechniqueSpec& spec : specs) {
     if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
+    LightFitSettings warped = fit;
+    warped.technique = spec.technique;
+    warped.partitions = spec.partitions;
+    warped.light = light;
+    warped.warp = true;
+    if (spec.warp && !warpsFit(warped))
+      throw CLI::ValidationError("--techniques", "'" + spec.name + "': +warp serves fit-visible and fit-shadowed of the sun with one layer");
     if (const std::string p = casterDrawingProblem(light, spec.casterPass.value_or(casterPass)); !p.empty())
       throw spec.casterPass ? CLI::ValidationError("--techniques", "'" + spec.name + "': +" + p)
                             : CLI::ValidationError("--caster-pass", p);

@@ -22,6 +22,7 @@ struct TechniqueSpec {
   ShadowFilter filter;
   std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
   std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
+  bool warp = false;                     // "+warp": the fit inside LiSPSM's warp (else the command's --warp)
 
   // Layers of the set: K, six faces of K for a point light.
   int layers() const { return faces * partitions; }
@@ -32,7 +33,7 @@ struct TechniqueSpec {
     return std::string(toString(technique)) + "@" + (partitions > 1 ? std::to_string(partitions) + "x" : "") +
            std::to_string(shadowResolution) + (filter.kind == ShadowFilter::Kind::Point ? "" : "/" + filter.name()) +
            (casterPass ? std::string("+") + toString(*casterPass) : "") +
-           (stabilize ? std::string("+") + toString(*stabilize) : "");
+           (stabilize ? std::string("+") + toString(*stabilize) : "") + (warp ? "+warp" : "");
   }
 };
 

@@ -19,6 +19,7 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["shadow_res"] = spec.shadowResolution;
   j["partitions"] = spec.partitions;  // a point light's per cube face
   j["layers"] = spec.layers();
+  j["warp"] = spec.warp;
   j["texel_budget"] = spec.texelBudget();
   j["filter"] = spec.filter.name();
   j["receivers"] = m.receivers;

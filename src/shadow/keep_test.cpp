@@ -54,6 +54,7 @@ CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings, GLuint rawNeare
     p.layer = k;
     p.lightBuffer = coarseLight_.id();
     p.lightBinding = settings.bindings.lightBlock;
+    p.depthClamp = warpsFit(settings);  // the warped S' holds the focus body's depths: casters toward the light clamp to 0
     passes_.push_back(p);
   }
   if (settings.research.keepTest != KeepTest::MinMap) return;
@@ -70,6 +71,7 @@ void CoarseKeepTest::beginFrame(const LightTransform& sceneFit, const glm::mat4&
                                         coarseTexelScale(settings_));
   coarse.texelSizeAt0 *= coarseTexelScale(settings_);
   coarse.texelSizePerDistance *= coarseTexelScale(settings_);
+  if (warpsFit(settings_)) coarse.flags |= SHADOWFIT_FLAG_WARPED;
   glNamedBufferSubData(coarseLight_.id(), 0, sizeof(coarse), &coarse);
   minReady_ = false;  // S' is about to be redrawn
 }

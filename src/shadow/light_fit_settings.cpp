@@ -74,6 +74,10 @@ bool keepsShadowedOnly(const LightFitSettings& s) {
 }
 bool analysesView(const LightFitSettings& s) { return s.technique == FitTechnique::VisiblePixels || keepsShadowedOnly(s); }
 bool needsCoarsePass(const LightFitSettings& s) { return s.technique == FitTechnique::ShadowedPixels; }
+bool warpsFit(const LightFitSettings& s) {
+  const bool fits = s.technique == FitTechnique::VisiblePixels || s.technique == FitTechnique::ShadowedPixels;
+  return s.warp && fits && s.light == LightType::Sun && s.partitions == 1;
+}
 
 PartitionLayout resolvedLayout(const LightFitSettings& s) {
   if (s.research.layout != PartitionLayout::Auto) return s.research.layout;

@@ -89,8 +89,14 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
     throw std::invalid_argument(cube ? "LightFitter: a point light needs a point light's scene fit (fitToSceneBounds)"
                                      : "LightFitter: a point light's scene fit needs LightFitSettings::light = Point");
   Impl& s = *impl_;
-  FittedLightGpu g = sceneFitLight(sceneFit, cameraClipFromWorld, layerCount(), settings_.shadowResolution, settings_,
+  // lispsm, and the fit inside the warp: the warped map replaces the scene fit's projection for
+  // the reduction, S' and the set alike.
+  const bool warped = settings_.technique == FitTechnique::Lispsm || warpsFit(settings_);
+  LightTransform frameFit = sceneFit;
+  if (warped) frameFit.clipFromLight = lispsmWarp(sceneFit, cameraClipFromWorld).clipFromLight;
+  FittedLightGpu g = sceneFitLight(frameFit, cameraClipFromWorld, layerCount(), settings_.shadowResolution, settings_,
                                    coarseTexelScale(settings_));
+  if (warped) g.flags |= SHADOWFIT_FLAG_WARPED;  // its texel sizes come from the matrix
   if (settings_.technique == FitTechnique::Cascades) {
     CascadeSettings cascade;
     cascade.count = settings_.partitions;
@@ -104,14 +110,9 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
       g.layers[k].farSplit = cascades[k].farDepth;
     }
   }
-  if (settings_.technique == FitTechnique::Lispsm) {
-    const LispsmWarp warp = lispsmWarp(sceneFit, cameraClipFromWorld);
-    g.lightClipFromView = warp.clipFromLight;
-    g.flags |= SHADOWFIT_FLAG_WARPED;  // its texel sizes come from the matrix, warped or not
-  }
   glNamedBufferSubData(s.light.id(), 0, kCpuWrittenLightBytes, &g);
-  s.keepTest.beginFrame(sceneFit, cameraClipFromWorld);
-  s.view = viewTransforms(sceneFit, cameraClipFromWorld);
+  s.keepTest.beginFrame(frameFit, cameraClipFromWorld);
+  s.view = viewTransforms(frameFit, cameraClipFromWorld);
 }
 
 std::span<const CasterPass> LightFitter::casterPasses(CasterStage stage) {
