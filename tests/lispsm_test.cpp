@@ -1,14 +1,20 @@
 // LiSPSM, the peer warp for the sun (include/shadowfit/lispsm.hpp): the focus body, the warp's
-// coverage and its texel distribution, the fallbacks, and its shadows against Embree's truth.
+// coverage and its texel distribution, the fallbacks, and its shadows against Embree's truth;
+// and the fit inside the warp.
 #include <shadowfit/lispsm.hpp>
 
 #include "render/camera.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 
+#include <shadowfit/light_fitter_probe.hpp>
+#include <shadowfit/names.hpp>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 
 namespace shadowfit {
 namespace {
@@ -119,6 +125,69 @@ TEST(Lispsm, BeatsTheSceneFitOfTheSameSizeOnTheDefaultPath) {
   EXPECT_EQ(lispsm.served, 1.0);
   std::printf("basic@2048 %.4f%% (r p05 %.3f), lispsm@2048 %.4f%% (r p05 %.3f)\n", 100.0 * basic.mismatch, basic.texelsPerPixelP05,
               100.0 * lispsm.mismatch, lispsm.texelsPerPixelP05);
+}
+
+// The fit inside the warp (LightFitSettings::warp, "+warp"): fit-shadowed reduces, keeps and crops
+// in the warped map. On the same frames it beats both the free fit it warps and the warp alone,
+// and its worst-served pixels get more texels than the unwarped fit's.
+TEST(Lispsm, TheFitInsideTheWarpBeatsTheFitAndTheWarpAlone) {
+  const Scene scene = makeDefaultScene();
+  const std::vector<double> times = {2.0, 8.0, 12.0, 17.0};
+  auto measure = [&](FitTechnique technique, bool warp) {
+    RenderSettings s = test::smallFrame(technique, 480, 270, 2048);
+    s.fit.stabilize = Stabilize::Off;  // the warp's crop is free: compare it with the free fit
+    s.fit.warp = warp;
+    test::TracedRenderer traced(scene, s);
+    const ShadowMetrics m = traced.measure(times);
+    const std::vector<LightLayer> layers = probe::readLayers(traced.renderer().fitter());
+    EXPECT_TRUE(layers.at(0).used) << toString(technique) << (warp ? "+warp" : "");
+    return m;
+  };
+  const ShadowMetrics fit = measure(FitTechnique::ShadowedPixels, false), warped = measure(FitTechnique::ShadowedPixels, true);
+  const ShadowMetrics lispsm = measure(FitTechnique::Lispsm, false);
+  EXPECT_LT(warped.mismatch, fit.mismatch);
+  EXPECT_LT(warped.mismatch, lispsm.mismatch);
+  EXPECT_GT(warped.texelsPerPixelP05, fit.texelsPerPixelP05);
+  EXPECT_GT(warped.served, 0.0);
+  std::printf("fit-shadowed@2048+off %.4f%% (r p05 %.3f), +warp %.4f%% (r p05 %.3f), lispsm@2048 %.4f%%\n", 100.0 * fit.mismatch,
+              fit.texelsPerPixelP05, 100.0 * warped.mismatch, warped.texelsPerPixelP05, 100.0 * lispsm.mismatch);
+}
+
+// The warp serves the fits of the sun with one layer; elsewhere it is ignored (warpsFit), and a
+// --techniques entry that asks for it where it cannot serve is refused by name.
+TEST(Lispsm, TheWarpServesTheSunsOneLayerFits) {
+  LightFitSettings s;
+  s.warp = true;
+  s.technique = FitTechnique::ShadowedPixels;
+  EXPECT_TRUE(warpsFit(s));
+  s.technique = FitTechnique::VisiblePixels;
+  EXPECT_TRUE(warpsFit(s));
+  s.partitions = 4;
+  EXPECT_FALSE(warpsFit(s));
+  s.partitions = 1;
+  s.light = LightType::Spot;
+  EXPECT_FALSE(warpsFit(s));
+  s.light = LightType::Sun;
+  s.technique = FitTechnique::SceneBounds;
+  EXPECT_FALSE(warpsFit(s));
+  s.warp = false;
+  s.technique = FitTechnique::ShadowedPixels;
+  EXPECT_FALSE(warpsFit(s));
+  const std::string out = test::makeTempFolder("warp-cli");
+  for (const char* entry : {"basic@512+warp", "fit-shadowed@4x512+warp"}) {
+    const test::CommandResult r = test::runShadowfit({"compare", "--techniques", entry, "--out", out});
+    EXPECT_EQ(r.exitCode, 2) << entry;
+    EXPECT_NE(r.err.find("+warp serves fit-visible and fit-shadowed of the sun with one layer"), std::string::npos) << r.err;
+  }
+  // Straight down the sun (the warp's uniform fallback) the warped fit measures, finite.
+  const test::CommandResult down = test::runShadowfit({"compare", "--scene", "box", "--size", "160x90", "--light-dir", "0,-1,0",
+                                                       "--camera", "0.01,8,0:0,0,0", "--techniques", "fit-shadowed@512+warp",
+                                                       "--out", out});
+  ASSERT_EQ(down.exitCode, 0) << down.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_TRUE(std::isfinite(m.at("techniques").at(0).at("mismatch").get<double>()));
+  EXPECT_EQ(m.at("techniques").at(0).at("warp"), true);
 }
 
 }  // namespace
