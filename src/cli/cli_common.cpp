@@ -396,8 +396,8 @@ void addFitOptions(CLI::App& command, SceneOptions& o) {
         o.fit.warp = true;
         o.given.insert("--warp");
       },
-      "fit-visible / fit-shadowed of the sun with one layer: fit inside LiSPSM's perspective warp (crops "
-                   "not snapped; the same as +warp on a --techniques entry)");
+      "fit-visible / fit-shadowed of the sun with one layer: fit inside LiSPSM's perspective warp (crops not "
+      "snapped; the same as +warp on a --techniques entry)");
 }
 
 // How the casters are drawn: the shadow pass over the layers, the smooth characters' tessellation.
