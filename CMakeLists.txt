@@ -165,6 +165,7 @@ add_library(shadowfit_testbed STATIC
   src/render/metrics_pass.cpp
   src/render/pass_timers.cpp
   src/render/testbed_shaders.cpp
+  src/reference/cutout_mask.cpp
   src/reference/ray_scene.cpp
   src/reference/shadow_metrics.cpp
   src/report/png_writer.cpp

@@ -32,6 +32,7 @@ add_executable(shadowfit_tests
   box_shadow_test.cpp
   render_determinism_test.cpp
   cli_test.cpp
+  cutout_test.cpp
   reference_test.cpp
   compare_test.cpp
   light_fitter_test.cpp

@@ -120,6 +120,8 @@ void writeMaterials(const Scene& scene, BufferWriter& writer, tinygltf::Model& m
     out.pbrMetallicRoughness.baseColorFactor = {m.baseColorFactor.x, m.baseColorFactor.y, m.baseColorFactor.z,
                                                 m.baseColorFactor.w};
     out.pbrMetallicRoughness.baseColorTexture.index = m.baseColorTexture;
+    out.alphaMode = m.alphaMode == AlphaMode::Mask ? "MASK" : m.alphaMode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
+    out.alphaCutoff = m.alphaCutoff;
     model.materials.push_back(out);
   }
 }

@@ -351,7 +351,8 @@ void noteUnsupportedFeatures(const tinygltf::Model& model, Notes& notes) {
   }
   for (const tinygltf::Material& m : model.materials) {
     if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
-      notes.add("alphaMode MASK and BLEND were drawn opaque (shadows from alpha-tested cut-outs are not modelled)");
+      notes.add("alphaMode MASK and BLEND cut-outs: the truth honours them (BLEND below alpha 0.5), the shadow passes "
+                "still draw them opaque");
     if (m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 || m.emissiveTexture.index >= 0 ||
         m.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0)
       notes.add("normal, occlusion, emissive and metallic-roughness maps were ignored (Lambert shading with the base colour)");
@@ -377,6 +378,13 @@ std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<in
         m.baseColorFactor[c] = static_cast<float>(std::clamp(f[static_cast<std::size_t>(c)], 0.0, 1.0));
       }
     }
+    if (source.alphaMode == "MASK") m.alphaMode = AlphaMode::Mask;
+    else if (source.alphaMode == "BLEND") m.alphaMode = AlphaMode::Blend;
+    else if (source.alphaMode != "OPAQUE" && !source.alphaMode.empty())
+      throw AssetError(where + ": alphaMode '" + source.alphaMode.substr(0, 40) + "' is not OPAQUE, MASK or BLEND");
+    if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0.0)
+      throw AssetError(where + ": alphaCutoff must be a finite number >= 0");
+    m.alphaCutoff = static_cast<float>(source.alphaCutoff);
     const int texture = source.pbrMetallicRoughness.baseColorTexture.index;
     if (texture >= 0) {
       if (static_cast<std::size_t>(texture) >= model.textures.size())

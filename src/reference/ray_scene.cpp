@@ -59,6 +59,17 @@ RTCGeometry newSubdivisionGeometry(RTCDevice device, const Character& c, float r
   return geometry;
 }
 
+// Embree's occlusion filter for a cut-out's triangles: a hit where the surface is cut out is no
+// hit (the ray goes on).
+void passCutouts(const RTCFilterFunctionNArguments* args) {
+  const auto* mask = static_cast<const CutoutMask*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned triangle = RTCHitN_primID(args->hit, args->N, i);
+    if (!mask->opaqueAt(triangle, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i))) args->valid[i] = 0;
+  }
+}
+
 }  // namespace
 
 float subdivisionRate(std::size_t cageQuads) {
@@ -98,6 +109,7 @@ RayScene::RayScene(const Scene& scene) : scene_(scene) {
     if (set.mesh.indices.empty() || set.worldFromModel.empty()) continue;
     RTCScene meshScene = rtcNewScene(device_);
     RTCGeometry geometry = newTriangleGeometry(device_, set.mesh);
+    attachCutout(geometry, set.mesh, set.material);
     auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
     for (std::size_t i = 0; i < set.mesh.vertices.size(); ++i)
       for (int a = 0; a < 3; ++a) vertices[3 * i + static_cast<std::size_t>(a)] = set.mesh.vertices[i].position[a];
@@ -119,12 +131,24 @@ RayScene::RayScene(const Scene& scene) : scene_(scene) {
   const float rate = subdivisionRate(scene.cageQuadCount());
   for (const Character& c : scene.characters) {
     RTCGeometry geometry = c.smooth() ? newSubdivisionGeometry(device_, c, rate) : newTriangleGeometry(device_, c.mesh);
+    if (!c.smooth()) attachCutout(geometry, c.mesh, c.material);
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_LOW);  // rebuilt every frame
     characterGeometries_.push_back(rtcAttachGeometry(top_, geometry));
     rtcReleaseGeometry(geometry);
     triangles_ += c.mesh.triangleCount();
   }
   update(scene.evaluate(0.0));
+}
+
+template <typename Vertex>
+void RayScene::attachCutout(RTCGeometry geometry, const MeshData<Vertex>& mesh, int material) {
+  if (material < 0 || static_cast<std::size_t>(material) >= scene_.materials.size()) return;
+  const Material& m = scene_.materials[static_cast<std::size_t>(material)];
+  if (!m.cutsOut()) return;
+  const bool textured = m.baseColorTexture >= 0 && static_cast<std::size_t>(m.baseColorTexture) < scene_.textures.size();
+  cutouts_.push_back(std::make_unique<CutoutMask>(mesh, m, textured ? &scene_.textures[static_cast<std::size_t>(m.baseColorTexture)] : nullptr));
+  rtcSetGeometryUserData(geometry, cutouts_.back().get());
+  rtcSetGeometryOccludedFilterFunction(geometry, passCutouts);
 }
 
 RayScene::~RayScene() {

@@ -2,6 +2,7 @@
 // and occlusion rays from every receiver pixel toward the light.
 #pragma once
 
+#include "reference/cutout_mask.hpp"
 #include "reference/lamp_samples.hpp"
 #include "reference/pixel_samples.hpp"
 #include "scene/scene.hpp"
@@ -9,11 +10,13 @@
 #include <shadowfit/light.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 typedef struct RTCDeviceTy* RTCDevice;
 typedef struct RTCSceneTy* RTCScene;
+typedef struct RTCGeometryTy* RTCGeometry;
 
 namespace shadowfit {
 
@@ -24,6 +27,8 @@ class RayScene {
   // Builds one BVH per static mesh, instanced by its world transforms, and a geometry per
   // character that update() re-skins: triangles, or for a smooth character (Character::cageQuads)
   // Embree's Catmull-Clark subdivision surface over its skinned cage, the exact limit surface.
+  // Triangles of a cut-out material (Material::cutsOut) let shadow rays through where their
+  // alpha is below the cutoff (CutoutMask, Embree's occlusion filter); smooth characters are opaque.
   explicit RayScene(const Scene& scene);
   ~RayScene();
   RayScene(const RayScene&) = delete;
@@ -48,11 +53,16 @@ class RayScene {
   std::size_t triangleCount() const { return triangles_; }
 
  private:
+  // Makes a cut-out material's triangles pass shadow rays where their alpha is below its cutoff.
+  template <typename Vertex>
+  void attachCutout(RTCGeometry geometry, const MeshData<Vertex>& mesh, int material);
+
   const Scene& scene_;
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr;
   std::vector<RTCScene> meshScenes_;
   std::vector<unsigned> characterGeometries_;
+  std::vector<std::unique_ptr<CutoutMask>> cutouts_;  // the occlusion filters' user data
   std::size_t triangles_ = 0;
   float offsetFloor_ = 1.0f;  // rayOriginOffset's floor
 };

@@ -30,12 +30,25 @@ struct SkinnedVertex {
   glm::vec2 texcoord{0.0f};
 };
 
+// How a material's alpha (base colour factor's times its texture's) cuts its surface (glTF's
+// alphaMode): opaque everywhere, cut out below alphaCutoff (MASK), or, for shadows, cut out below
+// one half (BLEND: glass and fades cast where they are at least half opaque).
+enum class AlphaMode { Opaque, Mask, Blend };
+
 // The base colour of a surface: albedo = vertex albedo x factor x texture (glTF's
-// pbrMetallicRoughness base colour; the rest of PBR is out of a shadow testbed's scope).
+// pbrMetallicRoughness base colour; the rest of PBR is out of a shadow testbed's scope), and its
+// alpha, which cuts out MASK and BLEND surfaces.
 struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1.0f};  // linear RGBA
   int baseColorTexture = -1;        // index into Scene::textures, -1 for none
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;         // MASK: surface where alpha >= this (glTF's default 0.5)
+
+  // Whether the surface is cut out anywhere (MASK or BLEND).
+  bool cutsOut() const { return alphaMode != AlphaMode::Opaque; }
+  // The alpha below which the surface is cut out: the cutoff (MASK), one half (BLEND), 0 (opaque).
+  float cutoutBelow() const { return alphaMode == AlphaMode::Mask ? alphaCutoff : alphaMode == AlphaMode::Blend ? 0.5f : 0.0f; }
 };
 
 // An 8-bit RGBA image, sRGB-encoded colour; the GPU samples it mipmapped.

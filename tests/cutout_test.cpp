@@ -1,0 +1,157 @@
+// Cut-out casters in the truth (Material::cutsOut, reference/cutout_mask.hpp): Embree's shadow rays
+// pass through a quad where its base-colour alpha is below the cutoff, texel for texel.
+#include "asset/gltf_document.hpp"
+#include "asset/gltf_export.hpp"
+#include "asset/gltf_import.hpp"
+#include "reference/ray_scene.hpp"
+#include "scene/shapes.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace shadowfit {
+namespace {
+
+constexpr int kChecker = 8;  // texels per side of the quad's alpha checkerboard
+
+// A 10 m ground and, 1 m above it, a 2 m quad over x, z in [-1, 1] (u = (x + 1) / 2, v = (z + 1) / 2)
+// whose material is `material` with an 8 x 8 checkerboard of alpha 255 and 0 (texel (0, 0) opaque).
+Scene quadOverGround(const Material& material) {
+  Scene scene;
+  StaticMeshSet ground{"ground", {}, {glm::mat4(1.0f)}};
+  shapes::addTiledGround(ground.mesh, {-5.0f, -5.0f}, {5.0f, 5.0f}, 1, 1, glm::vec3(0.7f), glm::vec3(0.7f));
+  StaticMeshSet quad{"cut-out", {}, {glm::mat4(1.0f)}, 0};
+  for (const glm::vec2 c : {glm::vec2(-1.0f, -1.0f), glm::vec2(1.0f, -1.0f), glm::vec2(1.0f, 1.0f), glm::vec2(-1.0f, 1.0f)})
+    quad.mesh.vertices.push_back(StaticVertex{{c.x, 1.0f, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), (c + 1.0f) * 0.5f});
+  quad.mesh.indices = {0, 2, 1, 0, 3, 2};
+  TextureImage checker{"checker", kChecker, kChecker, {}};
+  for (int row = 0; row < kChecker; ++row)
+    for (int column = 0; column < kChecker; ++column) {
+      const std::uint8_t alpha = (row + column) % 2 == 0 ? 255 : 0;
+      checker.rgba.insert(checker.rgba.end(), {200, 200, 200, alpha});
+    }
+  scene.textures.push_back(checker);
+  scene.materials.push_back(material);
+  scene.materials.back().baseColorTexture = 0;
+  scene.staticMeshes.push_back(std::move(ground));
+  scene.staticMeshes.push_back(std::move(quad));
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 6.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, glm::radians(50.0f)}}});
+  scene.sun.wsDirection = {0.0f, -1.0f, 0.0f};
+  scene.finalize();
+  return scene;
+}
+
+// Ground receivers at n x n points of every texel's footprint under the quad (away from the
+// texel's edges by a tenth of it), row-major over (row, column) of the texture.
+PixelSamples groundUnderTheQuad(int perTexel) {
+  PixelSamples s;
+  s.width = kChecker * perTexel;
+  s.height = kChecker * perTexel;
+  for (int j = 0; j < s.height; ++j)
+    for (int i = 0; i < s.width; ++i) {
+      const float u = (static_cast<float>(i % perTexel) + 0.5f) / static_cast<float>(perTexel) * 0.8f + 0.1f;
+      const float v = (static_cast<float>(j % perTexel) + 0.5f) / static_cast<float>(perTexel) * 0.8f + 0.1f;
+      const float x = -1.0f + 2.0f * (static_cast<float>(i / perTexel) + u) / kChecker;
+      const float z = -1.0f + 2.0f * (static_cast<float>(j / perTexel) + v) / kChecker;
+      s.position.emplace_back(x, 0.0f, z, 1.0f);
+      s.normal.emplace_back(0.0f, 1.0f, 0.0f, 1.0f);
+      s.shadow.emplace_back(1.0f, 0.0f, 0.0f, -1.0f);
+    }
+  return s;
+}
+
+// Whether texel (row, column)'s footprint should be shadowed: the texel is opaque.
+bool opaqueTexel(std::size_t pixel, int perTexel) {
+  const int width = kChecker * perTexel;
+  const int i = static_cast<int>(pixel) % width, j = static_cast<int>(pixel) / width;
+  return (j / perTexel + i / perTexel) % 2 == 0;
+}
+
+TEST(Cutouts, TheTruthsShadowOfACheckerboardMaskIsTheCheckerboardTexelForTexel) {
+  const int perTexel = 3;
+  const PixelSamples ground = groundUnderTheQuad(perTexel);
+  Material mask;
+  mask.alphaMode = AlphaMode::Mask;
+  const Scene scene = quadOverGround(mask);
+  const RayScene rays(scene);
+  const std::vector<Truth> truth = rays.traceShadows(ground, scene.sun);
+  int wrong = 0, shadowed = 0;
+  for (std::size_t p = 0; p < truth.size(); ++p) {
+    const Truth expected = opaqueTexel(p, perTexel) ? Truth::Shadowed : Truth::Lit;
+    wrong += truth[p] != expected ? 1 : 0;
+    shadowed += truth[p] == Truth::Shadowed ? 1 : 0;
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(shadowed, static_cast<int>(truth.size()) / 2);
+
+  // Drawn opaque (the error the truth used to hide), the whole quad shadows.
+  const Scene opaque = quadOverGround(Material{});
+  const std::vector<Truth> solid = RayScene(opaque).traceShadows(ground, opaque.sun);
+  EXPECT_EQ(std::count(solid.begin(), solid.end(), Truth::Shadowed), static_cast<long>(solid.size()));
+}
+
+// The factor's alpha multiplies the texture's; BLEND cuts below one half whatever the cutoff says.
+TEST(Cutouts, TheFactorScalesAlphaAndBlendCutsBelowOneHalf) {
+  const PixelSamples ground = groundUnderTheQuad(1);
+  auto shadowedCount = [&](const Material& m) {
+    const Scene scene = quadOverGround(m);
+    const std::vector<Truth> t = RayScene(scene).traceShadows(ground, scene.sun);
+    return std::count(t.begin(), t.end(), Truth::Shadowed);
+  };
+  const long half = kChecker * kChecker / 2;
+  Material m;
+  m.alphaMode = AlphaMode::Mask;
+  m.alphaCutoff = 0.7f;
+  m.baseColorFactor.a = 0.6f;  // 0.6 x 255/255 < 0.7: nothing casts
+  EXPECT_EQ(shadowedCount(m), 0);
+  m.alphaCutoff = 0.5f;  // 0.6 >= 0.5: the opaque texels cast
+  EXPECT_EQ(shadowedCount(m), half);
+  m.alphaMode = AlphaMode::Blend;
+  m.alphaCutoff = 0.9f;  // ignored by BLEND
+  EXPECT_EQ(shadowedCount(m), half);
+  m.baseColorFactor.a = 0.4f;
+  EXPECT_EQ(shadowedCount(m), 0);
+}
+
+// alphaMode, alphaCutoff and the factor's alpha survive an export and an import (the glTF file's
+// MASK quad then casts the same checkerboard); an unknown alphaMode is refused by name.
+TEST(Cutouts, AlphaModeCutoffAndFactorRoundTripThroughAGltfFile) {
+  Material m;
+  m.alphaMode = AlphaMode::Mask;
+  m.alphaCutoff = 0.3f;
+  m.baseColorFactor.a = 0.8f;
+  const Scene original = quadOverGround(m);
+  const std::string path = test::makeTempFolder("cutout-gltf") + "/quad.glb";
+  exportGltf(original, path);
+  const GltfDocument document = loadGltfFile(path);
+  Scene loaded;
+  GltfImportOptions options;
+  options.imageProblems = &document.imageProblems;
+  importGltf(document.model, options, loaded);
+  ASSERT_EQ(loaded.materials.size(), 1u);
+  EXPECT_EQ(loaded.materials[0].alphaMode, AlphaMode::Mask);
+  EXPECT_FLOAT_EQ(loaded.materials[0].alphaCutoff, 0.3f);
+  EXPECT_FLOAT_EQ(loaded.materials[0].baseColorFactor.a, 0.8f);
+  ASSERT_GE(loaded.materials[0].baseColorTexture, 0);
+  loaded.sun.wsDirection = {0.0f, -1.0f, 0.0f};
+  loaded.finalize();
+  const PixelSamples ground = groundUnderTheQuad(1);
+  const std::vector<Truth> truth = RayScene(loaded).traceShadows(ground, loaded.sun);
+  for (std::size_t p = 0; p < truth.size(); ++p)
+    EXPECT_EQ(truth[p], opaqueTexel(p, 1) ? Truth::Shadowed : Truth::Lit) << "texel " << p;
+
+  tinygltf::Model bad = document.model;
+  bad.materials[0].alphaMode = "CUTOUT";
+  Scene refused;
+  try {
+    importGltf(bad, options, refused);
+    ADD_FAILURE() << "an unknown alphaMode was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("alphaMode 'CUTOUT' is not OPAQUE, MASK or BLEND"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace shadowfit
