@@ -7,14 +7,17 @@
 #include "shadowfit/keep_pixel.glsl"
 
 #include "common/mesh_varyings.glsl"
+#include "common/alpha_cutout.glsl"
 
 layout(location = 0) out vec4 outControl;
 
 void main() {
+  vec3 wsDx = dFdx(mesh.wsPosition), wsDy = dFdy(mesh.wsPosition);  // before the cut-out's discard
+  if (alphaCutOut(mesh.texcoord)) discard;
   ShadowfitBaseLight b = shadowfitBaseLight(mesh.wsPosition);
   vec3 plane = vec3(0.0);
 #ifdef SHADOWFIT_FIT_SHADOWED
-  plane = shadowfitKeepPlane(mesh.wsPosition, dFdx(mesh.wsPosition), dFdy(mesh.wsPosition), 0.0, b);
+  plane = shadowfitKeepPlane(mesh.wsPosition, wsDx, wsDy, 0.0, b);
 #endif
   outControl = vec4(b.coords, shadowfitControlW(b, plane, shadowfitViewDepth(mesh.wsPosition)));
 }

@@ -10,12 +10,14 @@
 #include "common/lamps.glsl"
 
 #include "common/mesh_varyings.glsl"
+#include "common/alpha_cutout.glsl"
 
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outNormal;
 layout(location = 2) out uvec4 outLamps;
 
 void main() {
+  if (alphaCutOut(mesh.texcoord)) discard;
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   uvec4 bits = uvec4(0u);
   for (int k = 0; k < lampCount.x; ++k) {

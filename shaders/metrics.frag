@@ -14,6 +14,7 @@
 #include "shadowfit/lookup.glsl"
 
 #include "common/mesh_varyings.glsl"
+#include "common/alpha_cutout.glsl"
 in vec4 baseLightClip;
 in vec3 previousWsPosition;
 
@@ -24,10 +25,12 @@ layout(location = 3) out vec4 outPrevious;
 
 void main() {
   // Screen derivatives first, in uniform control flow: a point light's face coordinates are
-  // differenced from them below (its faces are six views, not one base projection).
+  // differenced from them below (its faces are six views, not one base projection). Then the
+  // cut-out's discard (alpha_cutout.glsl).
   vec3 wsDx = dFdx(mesh.wsPosition), wsDy = dFdy(mesh.wsPosition);
   vec2 baseNdc = baseLightClip.xy / baseLightClip.w;
   vec2 dx = dFdx(baseNdc), dy = dFdy(baseNdc);
+  if (alphaCutOut(mesh.texcoord)) discard;
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
   bool receiver = isReceiver(light);

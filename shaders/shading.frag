@@ -10,13 +10,12 @@
 #include "common/lamps.glsl"
 
 #include "common/mesh_varyings.glsl"
-
-layout(location = 10) uniform vec4 baseColorFactor;      // src/render/scene_gpu.cpp
-layout(binding = 7) uniform sampler2D baseColorTexture;  // sRGB; 1x1 white without a texture
+#include "common/alpha_cutout.glsl"
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
+  if (alphaCutOut(mesh.texcoord)) discard;
   vec3 N = cameraFacingNormal(mesh.wsNormal, mesh.wsPosition);
   LightSample light = sampleLight(mesh.wsPosition, N);
   int layer;

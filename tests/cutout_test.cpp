@@ -1,5 +1,7 @@
-// Cut-out casters in the truth (Material::cutsOut, reference/cutout_mask.hpp): Embree's shadow rays
-// pass through a quad where its base-colour alpha is below the cutoff, texel for texel.
+// Cut-out casters (Material::cutsOut): in the truth (reference/cutout_mask.hpp) Embree's shadow
+// rays pass through a quad where its base-colour alpha is below the cutoff, texel for texel; on
+// the GPU every pass discards the cut-out (shaders/common/alpha_cutout.glsl), so the shadow map
+// holds the same checkerboard.
 #include "asset/gltf_document.hpp"
 #include "asset/gltf_export.hpp"
 #include "asset/gltf_import.hpp"
@@ -7,9 +9,13 @@
 #include "scene/shapes.hpp"
 #include "test_support.hpp"
 
+#include <shadowfit/names.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace shadowfit {
 namespace {
@@ -113,6 +119,61 @@ TEST(Cutouts, TheFactorScalesAlphaAndBlendCutsBelowOneHalf) {
   EXPECT_EQ(shadowedCount(m), half);
   m.baseColorFactor.a = 0.4f;
   EXPECT_EQ(shadowedCount(m), 0);
+}
+
+// The shadow maps honour the cut-out too: seen from beside and below the quad, the ground's
+// shadow factor under each texel's centre (away from its edges by a fifth of a texel, more than
+// the filter's footprint) is the truth's, in every technique and for the point and the spot (0
+// wrong of 1534 and 2114 samples; with the shadow passes drawing the quad opaque every sample
+// under a hole is wrong: 767 and 1057).
+TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdges) {
+  Material mask;
+  mask.alphaMode = AlphaMode::Mask;
+  Scene scene = quadOverGround(mask);
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 0.7f, 3.5f}, {0.0f, 0.2f, 0.0f}, glm::radians(60.0f)}}});
+  scene.spot.type = LightType::Spot;
+  scene.spot.wsPosition = {0.0f, 6.0f, 0.0f};
+  scene.spot.wsDirection = {0.0f, -1.0f, 0.0f};
+  scene.spot.innerHalfAngle = 0.5f;
+  scene.spot.outerHalfAngle = 0.6f;
+  scene.point.type = LightType::Point;
+  scene.point.wsPosition = {0.0f, 6.0f, 0.0f};
+  scene.finalize();
+  struct Case {
+    LightType light;
+    FitTechnique technique;
+  };
+  for (const Case c : {Case{LightType::Sun, FitTechnique::SceneBounds}, Case{LightType::Sun, FitTechnique::ShadowedPixels},
+                       Case{LightType::Sun, FitTechnique::Cascades}, Case{LightType::Spot, FitTechnique::ShadowedPixels},
+                       Case{LightType::Point, FitTechnique::ShadowedPixels}}) {
+    RenderSettings s = test::smallFrame(c.technique, 480, 270, 1024);
+    s.light = c.light;
+    if (c.technique == FitTechnique::Cascades) s.fit.partitions = 2;
+    test::TracedRenderer traced(scene, s);
+    const test::TracedFrame f = traced.frame(0.0);
+    const glm::vec3 light = c.light == LightType::Sun ? glm::vec3(0.0f) : scene.spot.wsPosition;
+    int checked = 0, shadowed = 0, wrong = 0;
+    for (std::size_t i = 0; i < f.samples.position.size(); ++i) {
+      if (!f.samples.isReceiver(i) || std::abs(f.samples.position[i].y) > 1e-3f) continue;
+      // Where the light's ray from the ground point crosses the quad's plane (y = 1), in texels.
+      const glm::vec3 p(f.samples.position[i]);
+      const glm::vec3 toLight = c.light == LightType::Sun ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::normalize(light - p);
+      const glm::vec3 q = p + toLight * (1.0f / toLight.y);
+      const glm::vec2 texel = (glm::vec2(q.x, q.z) + 1.0f) * 0.5f * static_cast<float>(kChecker);
+      const glm::vec2 within = texel - glm::floor(texel);
+      if (glm::any(glm::lessThan(texel, glm::vec2(0.0f))) || glm::any(glm::greaterThanEqual(texel, glm::vec2(kChecker))) ||
+          glm::any(glm::lessThan(within, glm::vec2(0.2f))) || glm::any(glm::greaterThan(within, glm::vec2(0.8f))))
+        continue;
+      ++checked;
+      const bool truthShadowed = f.truth[i] == Truth::Shadowed;
+      shadowed += truthShadowed ? 1 : 0;
+      wrong += (f.samples.shadow[i].x < 0.5f) != truthShadowed ? 1 : 0;
+    }
+    const std::string what = std::string(toString(c.light)) + " " + toString(c.technique);
+    EXPECT_GT(checked, 1000) << what;
+    EXPECT_NEAR(static_cast<double>(shadowed) / checked, 0.5, 0.15) << what << ": the checkerboard's shadow";
+    EXPECT_LE(wrong, checked / 200) << what << ": " << wrong << " of " << checked;
+  }
 }
 
 // alphaMode, alphaCutoff and the factor's alpha survive an export and an import (the glTF file's

@@ -350,9 +350,8 @@ void noteUnsupportedFeatures(const tinygltf::Model& model, Notes& notes) {
     notes.add("extension " + name + " is not supported and was ignored");
   }
   for (const tinygltf::Material& m : model.materials) {
-    if (m.alphaMode == "MASK" || m.alphaMode == "BLEND")
-      notes.add("alphaMode MASK and BLEND cut-outs: the truth honours them (BLEND below alpha 0.5), the shadow passes "
-                "still draw them opaque");
+    if (m.alphaMode == "BLEND")
+      notes.add("alphaMode BLEND was drawn as a cut-out below alpha 0.5 (no blending; its shadow is where it is at least half opaque)");
     if (m.normalTexture.index >= 0 || m.occlusionTexture.index >= 0 || m.emissiveTexture.index >= 0 ||
         m.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0)
       notes.add("normal, occlusion, emissive and metallic-roughness maps were ignored (Lambert shading with the base colour)");

@@ -259,10 +259,10 @@ void Renderer::setCountPatchTriangles(bool count) {
   patchPrimitives_ = count ? gl::createQuery(GL_PRIMITIVES_GENERATED) : gl::Query{};
 }
 
-void Renderer::drawPatches(GLuint program, Pass pass, bool materials, int copies) const {
+void Renderer::drawPatches(GLuint program, Pass pass, int copies) const {
   glUseProgram(program);
   if (patchPrimitives_) glBeginQuery(GL_PRIMITIVES_GENERATED, patchPrimitives_.id());
-  sceneGpu_.drawSmooth(program, materials, copies);
+  sceneGpu_.drawSmooth(program, copies);
   if (!patchPrimitives_) return;
   glEndQuery(GL_PRIMITIVES_GENERATED);
   GLuint64 primitives = 0;
@@ -311,7 +311,7 @@ std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> Renderer::lampCast
     setRecord(record);
     if (!settings_.lamps.cullByReach) {
       glUseProgram(lampCastersAll_.id());
-      sceneGpu_.drawStatic(false);
+      sceneGpu_.drawStatic();
       return;
     }
     glUseProgram(lampCasters_.statics.id());
@@ -320,10 +320,10 @@ std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> Renderer::lampCast
   auto drawMoving = [this, setRecord](int, int record) {
     setRecord(record);
     glUseProgram(lampCasters_.skinned.id());
-    sceneGpu_.drawSkinned(false);
+    sceneGpu_.drawSkinned();
     if (lampCasters_.smooth) {
       setTessellation(lampCasters_.smooth.id());
-      drawPatches(lampCasters_.smooth.id(), Pass::Lamps, false, 1);
+      drawPatches(lampCasters_.smooth.id(), Pass::Lamps, 1);
     }
   };
   return {drawStatic, drawMoving};
@@ -340,14 +340,14 @@ void Renderer::drawCasters(int layer, int copies) const {
     sceneGpu_.drawStaticCulled(*culling_, layer, shadowCulled_.id());
   } else {
     glUseProgram(shadow_.statics.id());
-    sceneGpu_.drawStatic(false, copies);
+    sceneGpu_.drawStatic(copies);
   }
   glUseProgram(shadow_.skinned.id());
-  sceneGpu_.drawSkinned(false, copies);
+  sceneGpu_.drawSkinned(copies);
   if (shadow_.smooth) {
     // Tessellated to the fitted texels of the layer drawn (the crop T in the light buffer).
     setTessellation(shadow_.smooth.id());
-    drawPatches(shadow_.smooth.id(), Pass::Shadow, false, copies);
+    drawPatches(shadow_.smooth.id(), Pass::Shadow, copies);
   }
 }
 
@@ -375,17 +375,17 @@ void Renderer::setTessellation(GLuint smoothProgram) const {
   glProgramUniform1f(smoothProgram, kTessPixelPerDepthLocation, pixelPerDepth);
 }
 
-void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld, bool materials) const {
+void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld) const {
   // Programs built with SHADOW_CASTER have no clipFromWorld; setting a missing location is a no-op.
   for (const gl::Program* program : {&programs.statics, &programs.skinned, &programs.smooth})
     if (*program) glProgramUniformMatrix4fv(program->id(), kClipFromWorldLocation, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
   glUseProgram(programs.statics.id());
-  sceneGpu_.drawStatic(materials);
+  sceneGpu_.drawStatic();
   glUseProgram(programs.skinned.id());
-  sceneGpu_.drawSkinned(materials);
+  sceneGpu_.drawSkinned();
   if (programs.smooth) {
     setTessellation(programs.smooth.id());
-    drawPatches(programs.smooth.id(), drawing_, materials, 1);
+    drawPatches(programs.smooth.id(), drawing_, 1);
   }
 }
 
@@ -412,7 +412,7 @@ void Renderer::cameraPass() {
   }
   bindShadowLookup();
   drawing_ = Pass::Shading;
-  drawScene(shade_, camera_.clipFromWorld, true);
+  drawScene(shade_, camera_.clipFromWorld);
   glDepthMask(GL_TRUE);
   glDisable(GL_FRAMEBUFFER_SRGB);
 }

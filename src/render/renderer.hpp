@@ -64,9 +64,9 @@ class Renderer {
   // For passes that reuse the frame (the metrics pass): builds a pass's programs on `fragment`
   // with the library's defines and `defines`; draws every mesh with them into a target of the
   // camera's size; binds what shadowfit/lookup.glsl and common/frame.glsl read. Valid after
-  // render(). `materials` binds each draw's base colour (for programs built from shading.frag).
+  // render(). Each draw binds its material (shaders/common/alpha_cutout.glsl).
   MeshPrograms buildMeshPrograms(const char* fragment, const std::string& defines) const;
-  void drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld, bool materials = false) const;
+  void drawScene(const MeshPrograms& programs, const glm::mat4& clipFromWorld) const;
   void bindShadowLookup() const;
   // Patches drawn per pass and copy (0 without smooth characters or in the flat-cage mode).
   int patchCount() const { return sceneGpu_.patchCount(); }
@@ -115,7 +115,7 @@ class Renderer {
   std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> lampCasterDraws();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
-  void drawPatches(GLuint program, Pass pass, bool materials, int copies) const;
+  void drawPatches(GLuint program, Pass pass, int copies) const;
   void cameraPass();
   void insetPass();
   void insetLamps(int bottom);

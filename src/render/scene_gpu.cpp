@@ -15,8 +15,9 @@ namespace {
 constexpr GLuint kSkinMatricesBinding = 1;        // shaders/common/skinning.glsl
 constexpr GLuint kInstancesBinding = 2;           // shaders/mesh.vert
 constexpr GLuint kPreviousSkinMatricesBinding = 11;  // shaders/common/skinning.glsl (PREVIOUS_POSE)
-constexpr GLint kBaseColorFactorLocation = 10;    // shaders/shading.frag
-constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/shading.frag
+constexpr GLint kBaseColorFactorLocation = 10;    // shaders/common/alpha_cutout.glsl
+constexpr GLuint kBaseColorTextureUnit = 7;       // shaders/common/alpha_cutout.glsl
+constexpr GLint kAlphaCutoffLocation = 11;        // shaders/common/alpha_cutout.glsl
 constexpr GLuint kVisibleInstancesBinding = 10;   // shaders/mesh.vert (CULLED_CASTERS)
 constexpr GLint kVisibleBaseLocation = 23;        // shaders/mesh.vert (CULLED_CASTERS)
 
@@ -120,6 +121,7 @@ SceneGpu::MaterialGpu SceneGpu::material(const Scene& scene, int index) const {
   if (index < 0 || static_cast<std::size_t>(index) >= scene.materials.size()) return m;
   const Material& source = scene.materials[static_cast<std::size_t>(index)];
   m.baseColorFactor = source.baseColorFactor;
+  m.alphaCutoff = source.cutoutBelow();
   if (source.baseColorTexture >= 0 && static_cast<std::size_t>(source.baseColorTexture) < textures_.size())
     m.texture = textures_[static_cast<std::size_t>(source.baseColorTexture)].id();
   return m;
@@ -129,6 +131,7 @@ void SceneGpu::bindMaterial(const MaterialGpu& material) const {
   glUniform4fv(kBaseColorFactorLocation, 1, glm::value_ptr(material.baseColorFactor));
   glBindTextureUnit(kBaseColorTextureUnit, material.texture);
   glBindSampler(kBaseColorTextureUnit, textureSampler_.id());
+  glUniform1f(kAlphaCutoffLocation, material.alphaCutoff);
 }
 
 void SceneGpu::uploadSkinning(const SceneFrame& frame) {
@@ -153,9 +156,9 @@ void SceneGpu::uploadSkinning(const SceneFrame& frame) {
   }
 }
 
-void SceneGpu::drawStatic(bool materials, int copies) const {
+void SceneGpu::drawStatic(int copies) const {
   for (const StaticDraw& d : static_) {
-    if (materials) bindMaterial(d.material);
+    bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, d.instances.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount * copies);
@@ -166,6 +169,7 @@ void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint 
   glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culling.commands());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVisibleInstancesBinding, culling.visible());
   for (std::size_t d = 0; d < static_.size(); ++d) {
+    bindMaterial(static_[d].material);
     glBindVertexArray(static_[d].vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, static_[d].instances.id());
     glProgramUniform1i(program, kVisibleBaseLocation, culling.visibleBase(layer, static_cast<int>(d)));
@@ -179,6 +183,7 @@ void SceneGpu::drawStaticListed(GLuint program, GLuint visible, std::span<const 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVisibleInstancesBinding, visible);
   for (std::size_t d = 0; d < static_.size() && d < lists.size(); ++d) {
     if (lists[d].y == 0 || static_[d].indexCount == 0) continue;
+    bindMaterial(static_[d].material);
     glBindVertexArray(static_[d].vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, static_[d].instances.id());
     glProgramUniform1i(program, kVisibleBaseLocation, lists[d].x);
@@ -186,10 +191,10 @@ void SceneGpu::drawStaticListed(GLuint program, GLuint visible, std::span<const 
   }
 }
 
-void SceneGpu::drawSkinned(bool materials, int copies) const {
+void SceneGpu::drawSkinned(int copies) const {
   for (const SkinnedDraw& d : skinned_) {
     if (d.indexCount == 0 || d.patches) continue;
-    if (materials) bindMaterial(d.material);
+    bindMaterial(d.material);
     glBindVertexArray(d.vertexArray.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kSkinMatricesBinding, d.skinMatrices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousSkinMatricesBinding, d.previousSkinMatrices.id());
@@ -197,11 +202,14 @@ void SceneGpu::drawSkinned(bool materials, int copies) const {
   }
 }
 
-void SceneGpu::drawSmooth(GLuint program, bool materials, int copies) const {
+void SceneGpu::drawSmooth(GLuint program, int copies) const {
   if (smooth_.empty()) return;
   glBindVertexArray(noVertices_.id());
   for (std::size_t i : smooth_) {
-    if (materials) bindMaterial(skinned_[i].material);
+    // Smooth characters are opaque, as the truth's subdivision surfaces are (no cut-out test there).
+    MaterialGpu opaque = skinned_[i].material;
+    opaque.alphaCutoff = 0.0f;
+    bindMaterial(opaque);
     skinned_[i].patches->draw(program, copies);
   }
 }

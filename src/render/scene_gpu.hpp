@@ -26,15 +26,16 @@ class SceneGpu {
   // smooth characters' patch points follow (two compute dispatches each).
   void uploadSkinning(const SceneFrame& frame);
   // Draw calls for the currently bound program: built from mesh.vert without SKINNED for
-  // drawStatic(), with SKINNED for drawSkinned(). With `materials`, each draw first sets the
-  // base-colour factor (uniform location 10) and texture (unit 7) that shading.frag reads.
+  // drawStatic(), with SKINNED for drawSkinned(). Each draw first sets its material: the
+  // base-colour factor (uniform location 10), texture (unit 7) and alpha cutoff (location 11)
+  // that shaders/common/alpha_cutout.glsl declares (every pass cuts out MASK and BLEND surfaces).
   // `copies` draws every instance (and every character) that many times over, instance IDs
   // copy-minor: the layered shadow pass's one draw for all layers.
-  void drawStatic(bool materials = false, int copies = 1) const;
-  void drawSkinned(bool materials = false, int copies = 1) const;
+  void drawStatic(int copies = 1) const;
+  void drawSkinned(int copies = 1) const;
   // The smooth characters' patches with `program` (current, built from the smooth_patch stages;
   // nothing without patches).
-  void drawSmooth(GLuint program, bool materials = false, int copies = 1) const;
+  void drawSmooth(GLuint program, int copies = 1) const;
   bool hasPatches() const { return !smooth_.empty(); }
   // Patches drawn per copy (the cage quads of every smooth character).
   int patchCount() const;
@@ -49,6 +50,7 @@ class SceneGpu {
   struct MaterialGpu {
     glm::vec4 baseColorFactor{1.0f};
     GLuint texture = 0;
+    float alphaCutoff = 0.0f;  // Material::cutoutBelow (0: opaque)
   };
   struct StaticDraw {
     gl::VertexArray vertexArray;
