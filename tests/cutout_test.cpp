@@ -6,6 +6,7 @@
 #include "asset/gltf_export.hpp"
 #include "asset/gltf_import.hpp"
 #include "reference/ray_scene.hpp"
+#include "scene/builtin_scenes.hpp"
 #include "scene/shapes.hpp"
 #include "test_support.hpp"
 
@@ -131,13 +132,9 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
   mask.alphaMode = AlphaMode::Mask;
   Scene scene = quadOverGround(mask);
   scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 0.7f, 3.5f}, {0.0f, 0.2f, 0.0f}, glm::radians(60.0f)}}});
-  scene.spot.type = LightType::Spot;
-  scene.spot.wsPosition = {0.0f, 6.0f, 0.0f};
-  scene.spot.wsDirection = {0.0f, -1.0f, 0.0f};
-  scene.spot.innerHalfAngle = 0.5f;
-  scene.spot.outerHalfAngle = 0.6f;
-  scene.point.type = LightType::Point;
-  scene.point.wsPosition = {0.0f, 6.0f, 0.0f};
+  const Scene box = makeBoxOverPlaneScene();  // its spot and point light, 6 m over the origin
+  scene.spot = box.spot;
+  scene.point = box.point;
   scene.finalize();
   struct Case {
     LightType light;
