@@ -173,6 +173,43 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
   }
 }
 
+// The default scene's lattice screen (BuiltinSceneOptions::cutout, --cutout): the truth throws its
+// holes onto the plaza (about (12/16)^2 of its shadow is lit through them), where drawn opaque it
+// would shadow all of it; without the option the scene has no cut-out.
+TEST(Cutouts, TheDefaultScenesLatticeScreenThrowsItsHoles) {
+  EXPECT_TRUE(std::none_of(makeDefaultScene().materials.begin(), makeDefaultScene().materials.end(),
+                           [](const Material& m) { return m.cutsOut(); }));
+  BuiltinSceneOptions options;
+  options.cutout = true;
+  Scene scene = makeDefaultScene(options);
+  ASSERT_FALSE(scene.materials.empty());
+  ASSERT_EQ(scene.materials.back().alphaMode, AlphaMode::Mask);
+  // Ground points whose ray toward the sun crosses the screen's plane (x = 4) inside it.
+  const glm::vec3 toSun = -scene.sun.wsDirection;
+  PixelSamples ground;
+  for (float x = 0.8f; x < 3.3f; x += 0.05f)
+    for (float hitZ = 1.2f; hitZ < 3.8f; hitZ += 0.05f) {
+      const float t = (4.0f - x) / toSun.x;
+      const float hitY = t * toSun.y;
+      if (hitY < 0.5f || hitY > 2.1f) continue;
+      ground.position.emplace_back(x, 0.0f, hitZ - t * toSun.z, 1.0f);
+      ground.normal.emplace_back(0.0f, 1.0f, 0.0f, 1.0f);
+      ground.shadow.emplace_back(1.0f, 0.0f, 0.0f, -1.0f);
+    }
+  ground.width = static_cast<int>(ground.position.size());
+  ground.height = 1;
+  auto litShare = [&](const Scene& s) {
+    const std::vector<Truth> truth = RayScene(s).traceShadows(ground, s.sun);
+    return static_cast<double>(std::count(truth.begin(), truth.end(), Truth::Lit)) / static_cast<double>(truth.size());
+  };
+  ASSERT_GT(ground.position.size(), 500u);
+  const double lit = litShare(scene);
+  EXPECT_GT(lit, 0.3) << "the holes let the sun through";
+  EXPECT_LT(lit, 0.8) << "the bars cast";
+  scene.materials.back().alphaMode = AlphaMode::Opaque;
+  EXPECT_LT(litShare(scene), 0.05) << "drawn opaque, the screen shadows all of its footprint";
+}
+
 // alphaMode, alphaCutoff and the factor's alpha survive an export and an import (the glTF file's
 // MASK quad then casts the same checkerboard); an unknown alphaMode is refused by name.
 TEST(Cutouts, AlphaModeCutoffAndFactorRoundTripThroughAGltfFile) {

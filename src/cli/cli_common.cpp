@@ -122,6 +122,7 @@ Scene SceneOptions::makeScene() const {
   if (isSceneFilePath(scene)) {
     if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + scene);
     if (lamps != 0) throw CommandError("--lights applies to the built-in default scene, not to " + scene + " (its lights come from the file)");
+    if (cutout) throw CommandError("--cutout applies to the built-in default scene, not to " + scene);
     try {
       LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground, allowOutsidePaths});
       static std::set<std::string> printed;  // bench loads the scene once per configuration
@@ -138,6 +139,7 @@ Scene SceneOptions::makeScene() const {
     BuiltinSceneOptions sceneOptions;
     sceneOptions.copies = copies;
     sceneOptions.lamps = lamps;
+    sceneOptions.cutout = cutout;
     built = makeBuiltinScene(scene, sceneOptions);
     if (!built) throw CommandError("unknown scene '" + scene + "'");
   }
@@ -152,6 +154,7 @@ Scene SceneOptions::makeScene() const {
   // Options this combination ignores, said once (bench makes the scene once per configuration).
   if (lamps != 0 && scene != "default") warnOnce("--lights lights the default scene; '" + scene + "' ignores it");
   if (copies != 1 && scene != "default") warnOnce("--copies copies the default scene's architecture; '" + scene + "' ignores it");
+  if (cutout && scene != "default") warnOnce("--cutout adds the default scene's lattice screen; '" + scene + "' ignores it");
   if (sunDirection && lightType() != LightType::Sun)
     warnOnce(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
   if (pointPosition && lightType() != LightType::Point)
@@ -463,6 +466,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(integerRange(1, 64))
       ->capture_default_str();
+  command.add_flag("--cutout", o.cutout,
+                   "The default scene gains a cut-out caster: a lattice screen (an alpha-tested quad, glTF MASK) whose "
+                   "holes the sun throws across the plaza");
   command.add_option("--lights", o.lamps,
                      "Lamps of the default scene, 0..64: points and spots with a range, on a grid over the plaza, "
                      "at dusk (each shaded with its shadow: --lamp-shadows)")

@@ -41,6 +41,7 @@ struct SceneOptions {
   double time = 0.0;
   int copies = 1;
   int lamps = 0;  // --lights N: the default scene's lamps
+  bool cutout = false;  // --cutout: the default scene's lattice screen
   LampShadowSettings lampShadows;  // --lamp-shadows: the peer that shadows them
   // Loaded scenes (.gltf, .glb, .json): --animation NAME|INDEX|none and --ground on|off.
   std::string animation;

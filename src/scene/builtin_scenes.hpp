@@ -16,6 +16,9 @@ struct BuiltinSceneOptions {
   int copies = 1;
   // Lamps (Scene::lights) of the default scene, 0..kMaxDefaultSceneLamps (scene/scene_lights.hpp).
   int lamps = 0;
+  // A cut-out caster on the default scene's plaza: a lattice screen (an alpha-tested quad, glTF's
+  // MASK) whose square holes the low sun throws across the walker's circle.
+  bool cutout = false;
 };
 
 // Thesis stand-in for Elephants Dream: a tiled plaza with a colonnade, an arch and a railing (long

@@ -68,6 +68,31 @@ glm::mat4 walkerPlacement(double t) {
   return glm::rotate(glm::translate(glm::mat4(1.0f), position), yaw, glm::vec3(0, 1, 0));
 }
 
+// The lattice screen: a 3 m x 2 m vertical quad facing +x at x = 4 (the low sun throws its
+// shadow toward -x, over the walker's circle), its alpha a 64 x 64 lattice of 4-texel bars every
+// 16 texels, tiled twice across the quad (so the truth's wrap and the sampler's repeat agree).
+void addLatticeScreen(Scene& scene) {
+  StaticMeshSet screen{"lattice screen", {}, {glm::mat4(1.0f)}, static_cast<int>(scene.materials.size())};
+  const glm::vec3 normal(1.0f, 0.0f, 0.0f), albedo(0.35f, 0.30f, 0.25f);
+  for (const glm::vec2 c : {glm::vec2(0.0f, 0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(1.0f, 1.0f), glm::vec2(0.0f, 1.0f)})
+    screen.mesh.vertices.push_back(StaticVertex{{4.0f, 0.3f + 2.0f * c.y, 1.0f + 3.0f * c.x}, normal, albedo, glm::vec2(3.0f * c.x, 2.0f * (1.0f - c.y))});
+  screen.mesh.indices = {0, 1, 2, 0, 2, 3};
+  constexpr int kSide = 64, kPitch = 16, kBar = 4;
+  TextureImage lattice{"lattice", kSide, kSide, {}};
+  for (int row = 0; row < kSide; ++row)
+    for (int column = 0; column < kSide; ++column) {
+      const bool bar = row % kPitch < kBar || column % kPitch < kBar;
+      lattice.rgba.insert(lattice.rgba.end(), {255, 255, 255, static_cast<std::uint8_t>(bar ? 255 : 0)});
+    }
+  Material material;
+  material.name = "lattice";
+  material.alphaMode = AlphaMode::Mask;
+  material.baseColorTexture = static_cast<int>(scene.textures.size());
+  scene.textures.push_back(std::move(lattice));
+  scene.materials.push_back(std::move(material));
+  scene.staticMeshes.push_back(std::move(screen));
+}
+
 CameraPath makeCameraPath() {
   auto key = [](double t, glm::vec3 eye, glm::vec3 target, float fovDegrees) {
     return CameraKey{t, CameraPose{eye, target, glm::radians(fovDegrees)}};
@@ -102,6 +127,7 @@ Scene makeDefaultScene(const BuiltinSceneOptions& options) {
   shapes::addTiledGround(ground.mesh, gmin, gmax, tiles.x, tiles.y, {0.55f, 0.52f, 0.47f}, {0.62f, 0.60f, 0.55f});
   scene.staticMeshes.push_back(std::move(ground));
   scene.staticMeshes.push_back(std::move(block));
+  if (options.cutout) addLatticeScreen(scene);
 
   const double walkSpeed = glm::two_pi<double>() * kWalkRadius / kLoopSeconds;
   scene.characters.push_back(makeWalkerCharacter(walkerPlacement, walkSpeed));
