@@ -125,8 +125,8 @@ TEST(Cutouts, TheFactorScalesAlphaAndBlendCutsBelowOneHalf) {
 // The shadow maps honour the cut-out too: seen from beside and below the quad, the ground's
 // shadow factor under each texel's centre (away from its edges by a fifth of a texel, more than
 // the filter's footprint) is the truth's, in every technique and for the point and the spot (0
-// wrong of 1534 and 2114 samples; with the shadow passes drawing the quad opaque every sample
-// under a hole is wrong: 767 and 1057).
+// wrong of 1534 and 2114 samples); with the light passes drawing the quad opaque (--opaque-casters,
+// what the passes did before alpha was honoured) every sample under a hole is wrong (767 of 1534).
 TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdges) {
   Material mask;
   mask.alphaMode = AlphaMode::Mask;
@@ -139,12 +139,14 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
   struct Case {
     LightType light;
     FitTechnique technique;
+    bool opaqueCasters = false;  // the light passes draw the quad opaque (RenderSettings::opaqueCasters)
   };
   for (const Case c : {Case{LightType::Sun, FitTechnique::SceneBounds}, Case{LightType::Sun, FitTechnique::ShadowedPixels},
                        Case{LightType::Sun, FitTechnique::Cascades}, Case{LightType::Spot, FitTechnique::ShadowedPixels},
-                       Case{LightType::Point, FitTechnique::ShadowedPixels}}) {
+                       Case{LightType::Point, FitTechnique::ShadowedPixels}, Case{LightType::Sun, FitTechnique::SceneBounds, true}}) {
     RenderSettings s = test::smallFrame(c.technique, 480, 270, 1024);
     s.light = c.light;
+    s.opaqueCasters = c.opaqueCasters;
     if (c.technique == FitTechnique::Cascades) s.fit.partitions = 2;
     test::TracedRenderer traced(scene, s);
     const test::TracedFrame f = traced.frame(0.0);
@@ -166,10 +168,14 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
       shadowed += truthShadowed ? 1 : 0;
       wrong += (f.samples.shadow[i].x < 0.5f) != truthShadowed ? 1 : 0;
     }
-    const std::string what = std::string(toString(c.light)) + " " + toString(c.technique);
+    const std::string what = std::string(toString(c.light)) + " " + toString(c.technique) + (c.opaqueCasters ? " opaque" : "");
     EXPECT_GT(checked, 1000) << what;
     EXPECT_NEAR(static_cast<double>(shadowed) / checked, 0.5, 0.15) << what << ": the checkerboard's shadow";
-    EXPECT_LE(wrong, checked / 200) << what << ": " << wrong << " of " << checked;
+    if (c.opaqueCasters) {
+      EXPECT_EQ(wrong, checked - shadowed) << what << ": every sample under a hole reads shadowed";
+    } else {
+      EXPECT_LE(wrong, checked / 200) << what << ": " << wrong << " of " << checked;
+    }
   }
 }
 
@@ -177,8 +183,8 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
 // holes onto the plaza (about (12/16)^2 of its shadow is lit through them), where drawn opaque it
 // would shadow all of it; without the option the scene has no cut-out.
 TEST(Cutouts, TheDefaultScenesLatticeScreenThrowsItsHoles) {
-  EXPECT_TRUE(std::none_of(makeDefaultScene().materials.begin(), makeDefaultScene().materials.end(),
-                           [](const Material& m) { return m.cutsOut(); }));
+  const Scene plain = makeDefaultScene();
+  EXPECT_TRUE(std::none_of(plain.materials.begin(), plain.materials.end(), [](const Material& m) { return m.cutsOut(); }));
   BuiltinSceneOptions options;
   options.cutout = true;
   Scene scene = makeDefaultScene(options);

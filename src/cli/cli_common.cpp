@@ -86,6 +86,7 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
   s.casterPass = casterPass;
+  s.opaqueCasters = opaqueCasters;
   s.tessellation = tessellation;
   s.lamps = lampShadows;
   return s;
@@ -466,6 +467,9 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                      "Copies of the default scene's architecture (scales triangles: ~50k at 1, ~1M at 22)")
       ->check(integerRange(1, 64))
       ->capture_default_str();
+  command.add_flag("--opaque-casters", o.opaqueCasters,
+                   "Research: the light passes draw cut-outs (glTF MASK, BLEND) opaque while the camera passes and "
+                   "the truth cut them out (the error ignoring alpha makes)");
   command.add_flag("--cutout", o.cutout,
                    "The default scene gains a cut-out caster: a lattice screen (an alpha-tested quad, glTF MASK) whose "
                    "holes the sun throws across the plaza");

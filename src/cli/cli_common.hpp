@@ -58,6 +58,7 @@ struct SceneOptions {
   // are set per command or per technique entry).
   LightFitSettings fit;
   CasterDrawing casterPass = CasterDrawing::PerLayer;
+  bool opaqueCasters = false;  // --opaque-casters
   Tessellation tessellation;  // smooth characters: --tess flat|N|pixel
   // The fitting and tessellation options written on the command line (e.g. "--keep-test"), so that
   // those the scene, light or techniques do not use can be named (cli/option_use.hpp).

@@ -174,7 +174,9 @@ void Renderer::render(double time) {
   if (analysesView(settings_.fit)) {
     if (needsCoarsePass(settings_.fit)) {
       timers_.begin(Pass::Coarse);
+      sceneGpu_.setCutouts(!settings_.opaqueCasters);
       coarsePass();
+      sceneGpu_.setCutouts(true);
       timers_.end(Pass::Coarse);
     }
     timers_.begin(Pass::PrePass);
@@ -190,6 +192,7 @@ void Renderer::render(double time) {
     prePass();
     timers_.end(Pass::PrePass);
   }
+  sceneGpu_.setCutouts(!settings_.opaqueCasters);  // the light passes, to the camera pass
   timers_.begin(Pass::Shadow);
   shadowPass();
   timers_.end(Pass::Shadow);
@@ -214,6 +217,7 @@ void Renderer::render(double time) {
     lamps_->render(drawStatic, drawMoving);
     timers_.end(Pass::Lamps);
   }
+  sceneGpu_.setCutouts(true);
   timers_.begin(Pass::Shading);
   cameraPass();
   if (settings_.inset) insetPass();

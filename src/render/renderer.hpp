@@ -39,6 +39,10 @@ struct RenderSettings {
   // Technique and everything the library owns: shadow resolution, filter, bias, layers.
   LightFitSettings fit;
   CasterDrawing casterPass = CasterDrawing::PerLayer;
+  // Research: the light passes (S', the layers, the lamps' slots) draw cut-outs (Material::cutsOut)
+  // opaque, as before alpha was honoured, while the camera passes and the truth cut them out: the
+  // error that drawing them opaque makes.
+  bool opaqueCasters = false;
   // Smooth characters: flat cage, or patches tessellated N times or to the pass's pixels.
   Tessellation tessellation;
   // The scene's lamps (Scene::lights' spot and point lights): shaded in the camera pass, each

@@ -131,7 +131,7 @@ void SceneGpu::bindMaterial(const MaterialGpu& material) const {
   glUniform4fv(kBaseColorFactorLocation, 1, glm::value_ptr(material.baseColorFactor));
   glBindTextureUnit(kBaseColorTextureUnit, material.texture);
   glBindSampler(kBaseColorTextureUnit, textureSampler_.id());
-  glUniform1f(kAlphaCutoffLocation, material.alphaCutoff);
+  glUniform1f(kAlphaCutoffLocation, cutouts_ ? material.alphaCutoff : 0.0f);
 }
 
 void SceneGpu::uploadSkinning(const SceneFrame& frame) {

@@ -37,6 +37,9 @@ class SceneGpu {
   // nothing without patches).
   void drawSmooth(GLuint program, int copies = 1) const;
   bool hasPatches() const { return !smooth_.empty(); }
+  // Whether the draws cut out MASK and BLEND surfaces (default); off, every surface is opaque
+  // (RenderSettings::opaqueCasters' light passes).
+  void setCutouts(bool on) const { cutouts_ = on; }
   // Patches drawn per copy (the cage quads of every smooth character).
   int patchCount() const;
   // The static draws of one layer as CasterCulling listed them, with `program` (current, built
@@ -70,6 +73,7 @@ class SceneGpu {
   MaterialGpu material(const Scene& scene, int index) const;
   void bindMaterial(const MaterialGpu& material) const;
 
+  mutable bool cutouts_ = true;
   std::vector<gl::Texture> textures_;
   gl::Texture white_;  // for materials without a texture
   gl::Sampler textureSampler_;
