@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
 # 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
-# shadow-map sets at equal memory, the three caster passes, the lamps' peers and fit-atlas over 1..64 lamps.
+# shadow-map sets at equal memory (the warp among them), the cut-out screen, the three caster
+# passes, the keep test's planes, a point light's K layers a face, the lamps' peers and fit-atlas over 1..64 lamps.
 # Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
 #   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
@@ -27,8 +28,17 @@ mkdir -p "$out"
   echo
   echo "## Sets at 4M texels, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
-    --techniques basic@2048,csm@4x1024,lispsm@2048,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@4x1024 \
+    --techniques basic@2048,csm@4x1024,lispsm@2048,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@2048+warp,fit-shadowed@4x1024 \
     --json "$out/sets_4M.json"
+  # Cut-out casters (README "Cut-out casters"): the lattice screen, every draw's material bound and
+  # its alpha tested in the light passes, against the same light passes drawing it opaque.
+  for casters in cutouts opaque; do
+    echo
+    echo "## Lattice screen (--cutout), light passes: $casters, 1920x1080, $frames frames after 5 warm-up"
+    extra=(); [ "$casters" = opaque ] && extra=(--opaque-casters)
+    "$bundle/shadowfit" bench --cutout "${extra[@]}" --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+      --techniques basic@2048,fit-shadowed@2048,fit-shadowed@4x1024 --json "$out/cutout_$casters.json"
+  done
   echo
   echo "## Caster passes, 1920x1080, ~500k triangles (--copies 10)"
   "$bundle/shadowfit" bench --size 1920x1080 --copies 10 --frames "$frames" --fps 1 --warmup 5 \
