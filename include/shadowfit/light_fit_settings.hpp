@@ -207,6 +207,8 @@ bool analysesView(const LightFitSettings& settings);
 /// Whether the fit works inside LiSPSM's warp: `warp` with fit-visible or fit-shadowed of the sun
 /// and one layer (a set of warped layers measured worse).
 bool warpsFit(const LightFitSettings& settings);
+/// Whether the map is LiSPSM's warped one: lispsm, or the fit inside the warp (warpsFit()).
+bool warpsMap(const LightFitSettings& settings);
 /// Whether the keep test leaves out pixels with nothing in front (fit-shadowed, fit-counted).
 bool keepsShadowedOnly(const LightFitSettings& settings);
 /// Whether the technique draws S' before fit() (fit-shadowed).

@@ -16,6 +16,7 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <utility>
 
 #include <unistd.h>
 
@@ -100,11 +101,15 @@ RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   return s;
 }
 
-std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
+LightFitSettings entrySettings(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
   fit.technique = technique;
   fit.partitions = partitions;
   fit.light = light;
-  const std::optional<SettingsProblem> problem = findProblem(fit);
+  return fit;
+}
+
+std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light) {
+  const std::optional<SettingsProblem> problem = findProblem(entrySettings(std::move(fit), technique, partitions, light));
   if (!problem) return std::nullopt;
   // The option that sets the field (a point light's rules are the light's).
   static const std::pair<const char*, const char*> kOptions[] = {

@@ -91,6 +91,9 @@ struct OptionProblem {
 };
 // Refuses an empty path ("") with a message naming the option.
 CLI::Validator nonEmptyPath();
+// The command's fitting settings `fit` for one technique entry: `technique` with `partitions` (a
+// point light's per cube face) under `light`.
+LightFitSettings entrySettings(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Why `fit` cannot serve `technique` with `partitions` (a point light's per cube face) under `light`.
 std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm) and --partitions K (1..8), checked

@@ -23,11 +23,7 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
   // Whether any technique of the list, with the command's fitting settings, uses a setting.
   auto anyUses = [&](const std::function<bool(const LightFitSettings&)>& uses) {
     return std::any_of(techniques.begin(), techniques.end(), [&](const TechniqueSpec& t) {
-      LightFitSettings s = o.fit;
-      s.technique = t.technique;
-      s.partitions = t.partitions;
-      s.light = o.lightType();
-      return uses(s);
+      return uses(entrySettings(o.fit, t.technique, t.partitions, o.lightType()));
     });
   };
   const std::string light = toString(o.lightType());

@@ -93,10 +93,7 @@ void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFit
   for (const TechniqueSpec& spec : specs) {
     if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': " + p->message);
-    LightFitSettings warped = fit;
-    warped.technique = spec.technique;
-    warped.partitions = spec.partitions;
-    warped.light = light;
+    LightFitSettings warped = entrySettings(fit, spec.technique, spec.partitions, light);
     warped.warp = true;
     if (spec.warp && !warpsFit(warped))
       throw CLI::ValidationError("--techniques", "'" + spec.name + "': +warp serves fit-visible and fit-shadowed of the sun with one layer");

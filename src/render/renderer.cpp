@@ -196,27 +196,7 @@ void Renderer::render(double time) {
   timers_.begin(Pass::Shadow);
   shadowPass();
   timers_.end(Pass::Shadow);
-  if (lamps_) {
-    // fit-atlas: S' (with +shadowed), the one reduction and the allocation, timed apart from the
-    // slots' draws.
-    const LampShadows::LampFrame frame{camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max,
-                                       depthTarget_.id(), settings_.width, settings_.height};
-    const auto [drawStatic, drawMoving] = lampCasterDraws();
-    lamps_->update(frame);
-    if (settings_.lamps.keepShadowed) {
-      timers_.begin(Pass::LampCoarse);
-      lamps_->renderCoarse(drawStatic, drawMoving);
-      timers_.end(Pass::LampCoarse);
-    }
-    if (settings_.lamps.rule == LampShadowRule::FitAtlas) {
-      timers_.begin(Pass::LampReduce);
-      lamps_->fit(frame);
-      timers_.end(Pass::LampReduce);
-    }
-    timers_.begin(Pass::Lamps);
-    lamps_->render(drawStatic, drawMoving);
-    timers_.end(Pass::Lamps);
-  }
+  if (lamps_) lampPasses();
   sceneGpu_.setCutouts(true);
   timers_.begin(Pass::Shading);
   cameraPass();
@@ -224,6 +204,28 @@ void Renderer::render(double time) {
   timers_.end(Pass::Shading);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   timers_.endFrame();
+}
+
+void Renderer::lampPasses() {
+  // fit-atlas: S' (with +shadowed), the one reduction and the allocation, timed apart from the
+  // slots' draws.
+  const LampShadows::LampFrame frame{camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max,
+                                     depthTarget_.id(), settings_.width, settings_.height};
+  const auto [drawStatic, drawMoving] = lampCasterDraws();
+  lamps_->update(frame);
+  if (settings_.lamps.keepShadowed) {
+    timers_.begin(Pass::LampCoarse);
+    lamps_->renderCoarse(drawStatic, drawMoving);
+    timers_.end(Pass::LampCoarse);
+  }
+  if (settings_.lamps.rule == LampShadowRule::FitAtlas) {
+    timers_.begin(Pass::LampReduce);
+    lamps_->fit(frame);
+    timers_.end(Pass::LampReduce);
+  }
+  timers_.begin(Pass::Lamps);
+  lamps_->render(drawStatic, drawMoving);
+  timers_.end(Pass::Lamps);
 }
 
 void Renderer::coarsePass() {

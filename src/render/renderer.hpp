@@ -114,6 +114,8 @@ class Renderer {
   void coarsePass();
   void prePass();
   void shadowPass();
+  // The lamps' shadows: their S' (fit-atlas +shadowed), the one reduction and allocation, the slots.
+  void lampPasses();
   void setUpLamps(int maxTexture);
   // The lamps' caster draws (static, moving) for LampShadows' passes.
   std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> lampCasterDraws();

@@ -78,6 +78,7 @@ bool warpsFit(const LightFitSettings& s) {
   const bool fits = s.technique == FitTechnique::VisiblePixels || s.technique == FitTechnique::ShadowedPixels;
   return s.warp && fits && s.light == LightType::Sun && s.partitions == 1;
 }
+bool warpsMap(const LightFitSettings& s) { return s.technique == FitTechnique::Lispsm || warpsFit(s); }
 
 PartitionLayout resolvedLayout(const LightFitSettings& s) {
   if (s.research.layout != PartitionLayout::Auto) return s.research.layout;

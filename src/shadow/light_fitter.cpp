@@ -91,7 +91,7 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   Impl& s = *impl_;
   // lispsm, and the fit inside the warp: the warped map replaces the scene fit's projection for
   // the reduction, S' and the set alike.
-  const bool warped = settings_.technique == FitTechnique::Lispsm || warpsFit(settings_);
+  const bool warped = warpsMap(settings_);
   LightTransform frameFit = sceneFit;
   if (warped) frameFit.clipFromLight = lispsmWarp(sceneFit, cameraClipFromWorld).clipFromLight;
   FittedLightGpu g = sceneFitLight(frameFit, cameraClipFromWorld, layerCount(), settings_.shadowResolution, settings_,

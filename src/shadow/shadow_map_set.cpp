@@ -38,7 +38,7 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
     // Casters in front of a tightened near plane are pancaked onto it, not clipped (thesis §3.4).
     // A warped map (lispsm, the fit inside the warp) holds the focus body's depths only: casters
     // toward the light clamp to 0.
-    p.depthClamp = settings.depthRange == DepthRange::Tight || settings.technique == FitTechnique::Lispsm || warpsFit(settings);
+    p.depthClamp = settings.depthRange == DepthRange::Tight || warpsMap(settings);
     passes_.push_back(p);
     framebuffers_.push_back(std::move(framebuffer));
   }
