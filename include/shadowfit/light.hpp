@@ -31,6 +31,10 @@ struct Light {
   /// Spot and point: the distance beyond which the light reaches nothing (KHR_lights_punctual's
   /// range); 0 for unbounded (the sun, and local lights without a range).
   float range = 0.0f;
+  /// The light's size, for soft shadows (ShadowFilter pcss, and the area-light truth): the sun's
+  /// angular diameter in radians (the real sun's is about 0.0093), a spot's or point's radius in
+  /// metres (a sphere). 0 is a point or a perfectly parallel light: hard shadows.
+  float size = 0.0f;
 };
 
 /// "sun", "spot" or "point".

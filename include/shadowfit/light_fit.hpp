@@ -36,6 +36,9 @@ struct LightTransform {
   /// shading pass uses it to scale its bias with the fit.
   float texelSizeAt0 = 0.0f;          ///< the texel size at distance 0 (the sun's only term)
   float texelSizePerDistance = 0.0f;  ///< its growth per unit of distance (the spot's)
+  /// The light's size as the soft filter (pcss) reads it: the sun's tan of half its angular
+  /// diameter, a local light's radius in metres (Light::size); 0 for a hard light.
+  float lightSize = 0.0f;
   bool perspective = false;  ///< spot: perspective projection; sun: orthographic
   bool cubeFaces = false;    ///< point: six faces of clipFromLight, turned by cubeFaceView
   /// Point light: each face's crop to the scene, applied after clipFromLight as

@@ -18,20 +18,25 @@ struct ShadowFilter {
     Pcf,       ///< N x N comparisons, box-weighted
     Gaussian,  ///< N x N comparisons, Gaussian-weighted
     Castano,   ///< N x N from hardware-filtered comparisons
+    /// percentage-closer soft shadows: a blocker search and a penumbra sized in world units by
+    /// the light's size (Light::size), then a PCF of that radius (shaders/shadowfit/pcss.glsl)
+    Pcss,
   };
   Kind kind = Kind::Point;  ///< which filter
   int size = 1;  ///< N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
 
-  /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7".
+  /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7", "pcss".
   std::string name() const;
   /// The filter of a name(); nullopt for any other text.
   static std::optional<ShadowFilter> parse(const std::string& name);
   /// Every name parse() accepts.
   static std::vector<std::string> names();
-  /// Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with it.
+  /// Texels the footprint reaches beyond the sample's own texel (0 for point): the bias grows with
+  /// it, and a fitted crop keeps one more texel than this to spare. pcss's reach is in world
+  /// units; its crops keep 8 texels (a penumbra wider than that at a crop's edge loses casters).
   float radiusTexels() const;
   /// GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point), SHADOWFIT_FILTER_GAUSSIAN and
-  /// SHADOWFIT_FILTER_CASTANO.
+  /// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS.
   std::string glslDefines() const;
 };
 

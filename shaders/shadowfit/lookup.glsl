@@ -10,17 +10,21 @@
 // the library's samplers. Samplers a setting does not use are not declared. Compile through
 // LightFitter::preprocess() (or with glslDefines() after #version): it sets the filter
 // (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
-// SHADOWFIT_FILTER_CASTANO) and the bindings. The entry point is shadowfitVisibility().
+// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS: pcss.glsl) and the bindings. The entry point is shadowfitVisibility().
 #ifndef SHADOWFIT_LOOKUP_GLSL
 #define SHADOWFIT_LOOKUP_GLSL
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/filters.glsl"
+#include "shadowfit/pcss.glsl"
 #ifndef SHADOWFIT_FILTER_SIZE
 #define SHADOWFIT_FILTER_SIZE 0
 #define SHADOWFIT_FILTER_GAUSSIAN 0
 #endif
 #ifndef SHADOWFIT_FILTER_CASTANO
 #define SHADOWFIT_FILTER_CASTANO 0
+#endif
+#ifndef SHADOWFIT_FILTER_PCSS
+#define SHADOWFIT_FILTER_PCSS 0
 #endif
 
 layout(binding = SHADOWFIT_SHADOW_MAP_UNIT) uniform sampler2DArrayShadow shadowfitShadowMap;
@@ -59,9 +63,12 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
 }
 
 // The comparison at uv (u, v, layer) of the fitted set: point-sampled, or filtered along the
-// receiver plane.
-float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted) {
-#if SHADOWFIT_FILTER_SIZE == 0
+// receiver plane. `distance` is the receiver's light distance (pcss sizes its penumbra by it).
+float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted, float distance) {
+#if SHADOWFIT_FILTER_PCSS
+  vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
+  return shadowfitPcssShadow(shadowfitShadowMapDepth, shadowfitShadowMapLinear, uv, reference, gradient, distance, texelSize);
+#elif SHADOWFIT_FILTER_SIZE == 0
   vec2 halfTexel = 0.5 / vec2(textureSize(shadowfitShadowMap, 0).xy);  // the nearest texel inside the layer
   return texture(shadowfitShadowMap, vec4(clamp(uv.xy, halfTexel, 1.0 - halfTexel), uv.z, reference));
 #else
@@ -86,7 +93,8 @@ float shadowfitVisibilityInLayer(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight,
   // With a tight depth range the bias can carry a receiver in front of the near plane, where
   // only casters pancaked to depth 0 live (thesis §3.4): compare from just behind it, so they
   // still shadow and the receiver's own depth still lights it.
-  return shadowfitCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted);
+  return shadowfitCompare(vec3(fitted.xy * 0.5 + 0.5, float(layer)), max(fitted.z, 1e-6), wsBiased, wsNormal, texel, fitted,
+                          b.distance);
 }
 
 // The shadow factor: 1 lit, 0 shadowed, between for filtered edges. `servingLayer` is an output:

@@ -157,6 +157,11 @@ Scene SceneOptions::makeScene() const {
   }
   if (sunDirection) built->sun.wsDirection = *sunDirection;
   if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
+  if (lightSize) {
+    const LightType type = lightType();
+    Light& light = type == LightType::Sun ? built->sun : type == LightType::Spot ? built->spot : built->point;
+    light.size = static_cast<float>(type == LightType::Sun ? glm::radians(*lightSize) : *lightSize);
+  }
   // Options this combination ignores, said once (bench makes the scene once per configuration).
   if (lamps != 0 && scene != "default") warnOnce("--lights lights the default scene; '" + scene + "' ignores it");
   if (copies != 1 && scene != "default") warnOnce("--copies copies the default scene's architecture; '" + scene + "' ignores it");
@@ -354,6 +359,26 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
             o.pointPosition = p;
           },
           "Where the point light sits, X,Y,Z in the scene's coordinates (default: the scene's lamp)");
+  command
+      .add_option_function<std::string>(
+          "--light-size",
+          [&o](const std::string& value) {
+            double size = -1.0;
+            try {
+              size = parseFiniteDouble(value);
+            } catch (const std::exception&) {
+              throw CLI::ValidationError("--light-size", "expected a number, got '" + value + "'");
+            }
+            if (!(size >= 0.0 && size <= 1e3))
+              throw CLI::ValidationError("--light-size", "must lie in 0..1000, got '" + value + "'");
+            // --light is defined first, so CLI11 has set it by now.
+            if (o.light == "sun" && size > 20.0)
+              throw CLI::ValidationError("--light-size", "the sun's angular diameter must lie in 0..20 degrees, got '" + value + "'");
+            o.lightSize = size;
+          },
+          "The light's size for soft shadows (the pcss filter, and compare's area-light truth): the sun's angular "
+          "diameter in degrees (0..20; the real sun's is 0.53), a spot's or point's radius in metres; 0 (default) "
+          "is hard");
 }
 
 // An option whose values are the names of an enum's values (include/shadowfit/names.hpp); noted

@@ -54,6 +54,9 @@ struct SceneOptions {
   std::optional<glm::vec3> sunDirection;
   // --light-pos X,Y,Z replaces the point light's position (in the scene's own coordinates).
   std::optional<glm::dvec3> pointPosition;
+  // --light-size S sets the light's size (Light::size): the sun's angular diameter in degrees,
+  // a spot's or point's radius in metres.
+  std::optional<double> lightSize;
   // The fitting options, the bias and the layer blend (technique, layers, resolution and filter
   // are set per command or per technique entry).
   LightFitSettings fit;

@@ -17,7 +17,7 @@ static_assert(offsetof(FittedLightGpu, nearPlane) == 144 && offsetof(FittedLight
 static_assert(offsetof(FittedLightGpu, flags) == 160 && offsetof(FittedLightGpu, layerCount) == 164 &&
               offsetof(FittedLightGpu, layerResolution) == 168 && offsetof(FittedLightGpu, coarseTexelScale) == 172);
 static_assert(offsetof(FittedLightGpu, biasConstant) == 176 && offsetof(FittedLightGpu, layerBlend) == 188 &&
-              offsetof(FittedLightGpu, depthCoverage) == 192);
+              offsetof(FittedLightGpu, depthCoverage) == 192 && offsetof(FittedLightGpu, lightSize) == 196);
 static_assert(offsetof(FittedLightGpu, faceCrops) == 208 && offsetof(FittedLightGpu, layers) == 304 &&
               offsetof(FittedLightGpu, snap) == 304 + 64 * kMaxLayers && sizeof(FittedLightGpu) == 304 + 80 * kMaxLayers);
 
@@ -41,6 +41,7 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.biasSlope = settings.bias.slopeTexels;
   g.biasNormalOffset = settings.bias.normalOffsetTexels;
   g.layerBlend = settings.layerBlend;
+  g.lightSize = sceneFit.lightSize;
   std::copy(sceneFit.faceCrops.begin(), sceneFit.faceCrops.end(), g.faceCrops);  // identity but for a point light
   // Layer 0 (the first layer of each of a point light's faces, a scene fit of its own) the
   // identity crop, in use; the others off (LayerGpu's defaults) until the fit or the cascades set them.

@@ -42,7 +42,9 @@ struct FittedLightGpu {
   std::int32_t layerCount = 1;
   float layerResolution = 0.0f, coarseTexelScale = 1.0f;
   float biasConstant = 0.0f, biasSlope = 0.0f, biasNormalOffset = 0.0f, layerBlend = 0.0f;
-  float depthCoverage = 0.0f, unused[3] = {0.0f, 0.0f, 0.0f};
+  float depthCoverage = 0.0f;
+  float lightSize = 0.0f;  // LightTransform::lightSize (the pcss filter's)
+  float unused[2] = {0.0f, 0.0f};
   glm::vec4 faceCrops[6];  // a point light's face crops (LightTransform::faceCrops); identity otherwise
   LayerGpu layers[kMaxLayers];
   SnapGpu snap[kMaxLayers];  // written by the fit pass only; last, so beginFrame() leaves it

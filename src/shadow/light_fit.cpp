@@ -139,6 +139,8 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     fit.texelSizePerDistance = 2.0f * std::tan(halfAngle) / texels;
     fit.perspective = true;
   }
+  const float size = std::isfinite(light.size) ? std::max(light.size, 0.0f) : 0.0f;
+  fit.lightSize = light.type == LightType::Sun ? std::tan(0.5f * std::min(size, 0.5f)) : size;
   return fit;
 }
 

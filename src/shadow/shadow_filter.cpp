@@ -1,6 +1,9 @@
 #include <shadowfit/shadow_filter.hpp>
 
 namespace shadowfit {
+namespace {
+constexpr float kPcssCropReachTexels = 8.0f;  // ShadowFilter::radiusTexels
+}  // namespace
 
 std::string ShadowFilter::name() const {
   switch (kind) {
@@ -9,6 +12,7 @@ std::string ShadowFilter::name() const {
     case Kind::Pcf: return "pcf" + std::to_string(size);
     case Kind::Gaussian: return "gauss" + std::to_string(size);
     case Kind::Castano: return "castano" + std::to_string(size);
+    case Kind::Pcss: return "pcss";
   }
   return "?";
 }
@@ -19,6 +23,7 @@ std::vector<std::string> ShadowFilter::names() {
     for (int n = 3; n <= 9; n += 2) out.push_back(prefix + std::to_string(n));
   out.push_back("castano5");
   out.push_back("castano7");
+  out.push_back("pcss");
   return out;
 }
 
@@ -31,6 +36,7 @@ std::optional<ShadowFilter> ShadowFilter::parse(const std::string& name) {
   }
   if (name == "castano5") return ShadowFilter{Kind::Castano, 5};
   if (name == "castano7") return ShadowFilter{Kind::Castano, 7};
+  if (name == "pcss") return ShadowFilter{Kind::Pcss, 1};
   return std::nullopt;
 }
 
@@ -41,15 +47,17 @@ float ShadowFilter::radiusTexels() const {
     case Kind::Pcf:
     case Kind::Gaussian:
     case Kind::Castano: return 0.5f * static_cast<float>(size + 1);
+    case Kind::Pcss: return kPcssCropReachTexels;
   }
   return 0.0f;
 }
 
 std::string ShadowFilter::glslDefines() const {
-  const int n = kind == Kind::Point ? 0 : (kind == Kind::Bilinear ? 1 : size);
+  // pcss takes the layer-choice margin of a 5 x 5 footprint (lookup.glsl).
+  const int n = kind == Kind::Point ? 0 : (kind == Kind::Bilinear ? 1 : (kind == Kind::Pcss ? 5 : size));
   return "#define SHADOWFIT_FILTER_SIZE " + std::to_string(n) + "\n#define SHADOWFIT_FILTER_GAUSSIAN " +
          (kind == Kind::Gaussian ? "1" : "0") + "\n#define SHADOWFIT_FILTER_CASTANO " +
-         (kind == Kind::Castano ? "1" : "0") + "\n";
+         (kind == Kind::Castano ? "1" : "0") + "\n#define SHADOWFIT_FILTER_PCSS " + (kind == Kind::Pcss ? "1" : "0") + "\n";
 }
 
 }  // namespace shadowfit

@@ -1,0 +1,91 @@
+// Percentage-closer soft shadows (Fernando 2005) sized in world units: a blocker search over the
+// region of the map from which a caster could hide part of the light from the receiver, the
+// penumbra that the mean blocker's distance gives under the light's size (similar triangles),
+// and a PCF of that radius. The light's size is LightTransform::lightSize (the sun's tan of half
+// its angular diameter, a local light's radius in metres); every length is turned into texels by
+// the layer's texel size at the depth in question (shadowfitTexelSize), so the search and the
+// penumbra cover the same world region whatever the map's resolution or crop: a fitted map spends
+// more texels on the same penumbra, not a narrower one. Taps are a Vogel (golden-angle) disc,
+// turned per receiver by interleaved gradient noise over the map's quarter-texels: no banding,
+// a fine noise the eye and the camera's motion average away. Taps past the layer's edge carry no
+// weight (as filters.glsl's). Samplers: raw depth for the search, linear comparison for the PCF.
+#ifndef SHADOWFIT_PCSS_GLSL
+#define SHADOWFIT_PCSS_GLSL
+#include "shadowfit/light_space.glsl"
+
+const int kShadowfitPcssSearchTaps = 16;
+const int kShadowfitPcssFilterTaps = 32;
+// The widest search and penumbra, in texels of radius: a larger light or a deeper gap spreads the
+// same taps thinner (coarser noise), never farther than this.
+const float kShadowfitPcssMaxRadiusTexels = 32.0;
+
+// Tap `i` of `count` on the unit disc, turned by `angle`.
+vec2 shadowfitVogelTap(int i, int count, float angle) {
+  float r = sqrt((float(i) + 0.5) / float(count));
+  float theta = float(i) * 2.39996323 + angle;
+  return r * vec2(cos(theta), sin(theta));
+}
+
+// Jimenez's interleaved gradient noise in [0, 1).
+float shadowfitInterleavedGradientNoise(vec2 cell) {
+  return fract(52.9829189 * fract(dot(cell, vec2(0.06711056, 0.00583715))));
+}
+
+// The radius, in world units across the light, of the cone from a receiver at light distance
+// `receiverDistance` to the light's disc, at light distance `distance` (0 at the receiver).
+float shadowfitLightConeRadius(float receiverDistance, float distance) {
+  float gap = max(receiverDistance - distance, 0.0);
+  if (!shadowfitPerspective()) return gap * shadowfitLight.lightSize;  // the sun: a cone of tan(half angle)
+  return shadowfitLight.lightSize * gap / max(receiverDistance, 1e-6);
+}
+
+// The light distance of fitted depth `fittedDepth` in layer `layer`.
+float shadowfitDistanceOfFittedDepth(float fittedDepth, int layer) {
+  float scale = shadowfitLight.layers[layer].cropScale.z, bias = shadowfitLight.layers[layer].cropBias.z;
+  return shadowfitDistanceFromDepth((fittedDepth - bias) / max(scale, 1e-12));
+}
+
+// The soft shadow factor at uv (u, v, layer) for a receiver at light distance `receiverDistance`
+// whose fitted depth is `reference` and whose texel is `receiverTexel` world units, comparing
+// along the receiver plane `depthPerTexel`.
+float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMap, vec3 uv, float reference,
+                          vec2 depthPerTexel, float receiverDistance, float receiverTexel) {
+  int layer = int(uv.z);
+  vec2 size = vec2(textureSize(depthMap, 0).xy);
+  vec2 at = uv.xy * size;  // in texels
+  float angle = 6.2831853 * shadowfitInterleavedGradientNoise(floor(at * 4.0));
+  // Search: where a caster between the layer's near plane and the receiver can stand, the widest
+  // reach of the cone (at the near plane for a local light, whose texels shrink toward it).
+  float near = shadowfitDistanceOfFittedDepth(0.0, layer);
+  float searchTexels = shadowfitLightConeRadius(receiverDistance, near) / max(shadowfitTexelSize(near, layer), 1e-12);
+  searchTexels = clamp(searchTexels, 1.0, kShadowfitPcssMaxRadiusTexels);
+  float blockerSum = 0.0, blockers = 0.0;
+  for (int i = 0; i < kShadowfitPcssSearchTaps; ++i) {
+    vec2 offset = shadowfitVogelTap(i, kShadowfitPcssSearchTaps, angle) * searchTexels;
+    ivec2 texel = ivec2(floor(at + offset));
+    if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, ivec2(size)))) continue;
+    float stored = texelFetch(depthMap, ivec3(texel, layer), 0).r;
+    if (stored < reference + dot(depthPerTexel, vec2(texel) + 0.5 - at)) {
+      blockerSum += stored;
+      blockers += 1.0;
+    }
+  }
+  if (blockers == 0.0) return 1.0;
+  // Penumbra: the cone's radius at the mean blocker, seen from the receiver (sun: (dR - dB) tan;
+  // local: r (dR - dB) / dB), in the receiver's texels.
+  float blockerDistance = shadowfitDistanceOfFittedDepth(blockerSum / blockers, layer);
+  float gap = max(receiverDistance - blockerDistance, 0.0);
+  float penumbra = shadowfitPerspective() ? shadowfitLight.lightSize * gap / max(blockerDistance, 1e-6)
+                                          : shadowfitLight.lightSize * gap;
+  float radius = clamp(penumbra / max(receiverTexel, 1e-12), 1.0, kShadowfitPcssMaxRadiusTexels);
+  float blocked = 0.0, total = 0.0;
+  for (int i = 0; i < kShadowfitPcssFilterTaps; ++i) {
+    vec2 tap = at + shadowfitVogelTap(i, kShadowfitPcssFilterTaps, angle) * radius;
+    if (any(lessThan(tap, vec2(0.5))) || any(greaterThan(tap, size - 0.5))) continue;  // its bilinear reads past the layer
+    float tapReference = reference + dot(depthPerTexel, tap - at);
+    blocked += 1.0 - texture(linearMap, vec4(tap / size, uv.z, tapReference));
+    total += 1.0;
+  }
+  return total > 0.0 ? 1.0 - blocked / total : 1.0;
+}
+#endif
