@@ -166,8 +166,10 @@ add_library(shadowfit_testbed STATIC
   src/render/pass_timers.cpp
   src/render/testbed_shaders.cpp
   src/reference/cutout_mask.cpp
+  src/reference/light_disc_samples.cpp
   src/reference/ray_scene.cpp
   src/reference/shadow_metrics.cpp
+  src/reference/soft_shadow_metrics.cpp
   src/report/png_writer.cpp
   src/report/drawing.cpp
   src/report/metric_images.cpp

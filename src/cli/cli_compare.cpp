@@ -41,6 +41,7 @@ struct CompareCommandOptions : SceneOptions {
   std::string out = "out/compare";
   bool suite = false;  // --suite: the fixed views of cli/compare_suite.hpp, each its own run
   int suiteFramesCap = 0;  // --suite with --frames N: at most N frames a view
+  int truthRays = kDefaultTruthRays;  // --truth-rays: an area light's shadow rays per receiver
 };
 
 // One technique's renderer and metrics pass.
@@ -55,6 +56,7 @@ struct ReportFrame {
   std::size_t index = 0;
   std::int64_t errors = -1;
   std::vector<Truth> truth;
+  std::vector<float> visibility;  // an area light's truth; empty for a hard light
   std::vector<PixelSamples> samples;
   std::vector<Image> images;
 };
@@ -69,7 +71,8 @@ constexpr int kMagnify = 4;
 
 // Writes the technique's figures; returns its marked frame and crop for the strip.
 std::pair<Image, Image> writeTechniqueImages(const std::string& folder, Image frame, const PixelSamples& samples,
-                                             const std::vector<Truth>& truth, const PixelRect& crop, int layers) {
+                                             const ReportFrame& report, const PixelRect& crop, int layers) {
+  const std::vector<Truth>& truth = report.truth;
   std::filesystem::create_directories(folder);
   Image magnified = cropMagnified(frame, crop, kMagnify);
   writePng(folder + "/" + kCropPng, magnified);
@@ -81,6 +84,7 @@ std::pair<Image, Image> writeTechniqueImages(const std::string& folder, Image fr
   writePng(folder + "/" + kErrorPng, errors);
   writePng(folder + "/" + kTexelsPng, texelDensityMap(samples));
   writePng(folder + "/" + kLayersPng, partitionMap(samples, layers));
+  if (!report.visibility.empty()) writePng(folder + "/" + kVisibilityErrorPng, visibilityErrorMap(samples, truth, report.visibility));
   return {std::move(frame), std::move(magnified)};
 }
 
@@ -175,6 +179,10 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
+  if (light.size > 0.0f) {
+    results.lightSize = light.type == LightType::Sun ? glm::degrees(static_cast<double>(light.size)) : light.size;
+    results.truthRays = options.truthRays;
+  }
   m.stretch = WorstStretch(stretchFrames(options));
   const int shrink = animationShrink(options);
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
@@ -193,10 +201,13 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     const auto start = std::chrono::steady_clock::now();
     rays.update(runs.front().renderer->frame());
     std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
+    std::vector<float> visibility;
+    if (results.soft()) visibility = rays.traceVisibility(samples.front(), light, options.truthRays);
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     StretchFrame stretchFrame{f, 0, 0, {}};  // its errors, summed over the techniques, also pick the worst frame
     for (std::size_t k = 0; k < runs.size(); ++k) {
       ShadowMetrics metrics = measureShadows(samples[k], truth);
+      if (!visibility.empty()) metrics.soft = measureSoftShadows(samples[k], truth, visibility);
       std::vector<TemporalState> temporal;
       if (f > 0) temporal = classifyTemporal(previousSamples[k], previousTruth, samples[k], truth);
       setTemporalFlips(metrics, temporal);
@@ -213,7 +224,8 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
       previousSamples = samples;
       previousTruth = truth;
     }
-    if (errors > m.worst.errors) m.worst = {f, errors, std::move(truth), std::move(samples), std::move(images)};
+    if (errors > m.worst.errors)
+      m.worst = {f, errors, std::move(truth), std::move(visibility), std::move(samples), std::move(images)};
     progress.update(static_cast<int>(f + 1));
   }
   // Interrupted: the frames measured so far are the run.
@@ -254,10 +266,13 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
   for (std::size_t k = 0; k < results.techniques.size(); ++k) {
     const TechniqueResult& result = results.techniques[k];
     panels.push_back(writeTechniqueImages((std::filesystem::path(out) / result.imageFolder).string(), m.worst.images[k],
-                                          m.worst.samples[k], m.worst.truth, crop, result.spec.layers()));
+                                          m.worst.samples[k], m.worst, crop, result.spec.layers()));
     names.push_back(result.spec.name);
   }
   writeStrip((std::filesystem::path(out) / kStripPng).string(), names, panels);
+  if (!m.worst.visibility.empty() && !m.worst.samples.empty())
+    writePng((std::filesystem::path(out) / kTruthVisibilityPng).string(),
+             visibilityMap(m.worst.samples.front(), m.worst.truth, m.worst.visibility));
 }
 
 // A rerun into the same folder: the files an earlier compare wrote there go first, so the folder
@@ -292,11 +307,11 @@ void clearEarlierRun(const std::string& folder) {
   for (const std::string& name : techniqueFolders) {
     const std::filesystem::path techniqueFolder = out / name;
     if (!std::filesystem::is_directory(std::filesystem::symlink_status(techniqueFolder, error))) continue;
-    for (const char* file : {kFramePng, kCropPng, kErrorPng, kTexelsPng, kLayersPng, kAnimationWebp})
+    for (const char* file : {kFramePng, kCropPng, kErrorPng, kTexelsPng, kLayersPng, kAnimationWebp, kVisibilityErrorPng})
       removeFile(techniqueFolder / file);
     if (std::filesystem::is_empty(techniqueFolder, error)) std::filesystem::remove(techniqueFolder, error);
   }
-  for (const char* file : {"metrics.json", "report.html", kStripPng}) removeFile(out / file);
+  for (const char* file : {"metrics.json", "report.html", kStripPng, kTruthVisibilityPng}) removeFile(out / file);
 }
 
 // One view's run. `kept`: where its results go (the suite's summary).
@@ -408,6 +423,10 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "atlas@SIDE (one atlas, Godot's quadrant rule), fit-atlas@SIDE (one atlas, slots cropped and sized by the "
           "thesis' reduction), none")
       ->default_str(options->techniques);
+  command->add_option("--truth-rays", options->truthRays,
+                      "Shadow rays per receiver for an area light's truth (--light-size above 0), 1..4096")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->add_flag("--suite", options->suite,
                     "Run the fixed views of the suite (default path, walker close-up, box, smooth, point light, spot), "

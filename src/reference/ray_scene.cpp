@@ -1,5 +1,6 @@
 #include "reference/ray_scene.hpp"
 
+#include "reference/light_disc_samples.hpp"
 #include "scene/skeleton.hpp"
 #include "util/log.hpp"
 
@@ -25,6 +26,52 @@ void onEveryThread(const std::function<void()>& worker) {
   worker();
   for (std::thread& t : pool) t.join();
 }
+
+// Shadow rays from one receiver toward an area light's disc, which faces the receiver: across the
+// direction to the light's centre. The sun's disc is its directions one unit away, tan of half its
+// angular diameter across (close to uniform in solid angle up to the 20-degree limit); a local
+// light's is its sphere's disc through the centre.
+constexpr int kDiscPacket = 8;
+class DiscRays {
+ public:
+  DiscRays(const Light& light, const glm::vec3& origin)
+      : origin_(origin), centre_(light.wsPosition), sun_(light.type == LightType::Sun) {
+    axis_ = sun_ ? -glm::normalize(light.wsDirection) : glm::normalize(light.wsPosition - origin);
+    u_ = glm::normalize(glm::cross(axis_, std::abs(axis_.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    v_ = glm::cross(axis_, u_);
+    radius_ = sun_ ? std::tan(0.5f * std::min(light.size, 0.5f)) : light.size;
+  }
+
+  // Rays first .. first + 7 of `disc` (unit-disc points) into `packet`; `valid` marks those that exist.
+  void fill(RTCRay8& packet, int* valid, const std::vector<glm::vec2>& disc, int first) const {
+    const int rays = static_cast<int>(disc.size());
+    for (int k = 0; k < kDiscPacket; ++k) {
+      valid[k] = first + k < rays ? -1 : 0;
+      const glm::vec2 d = disc[static_cast<std::size_t>(std::min(first + k, rays - 1))] * radius_;
+      const glm::vec3 across = d.x * u_ + d.y * v_;
+      glm::vec3 direction = sun_ ? axis_ + across : centre_ + across - origin_;
+      const float length = std::max(glm::length(direction), 1e-12f);
+      direction /= length;
+      packet.org_x[k] = origin_.x;
+      packet.org_y[k] = origin_.y;
+      packet.org_z[k] = origin_.z;
+      packet.dir_x[k] = direction.x;
+      packet.dir_y[k] = direction.y;
+      packet.dir_z[k] = direction.z;
+      packet.tnear[k] = 0.0f;
+      packet.tfar[k] = sun_ ? std::numeric_limits<float>::infinity() : length * (1.0f - 1e-4f);
+      packet.time[k] = 0.0f;
+      packet.mask[k] = 0xFFFFFFFFu;
+      packet.id[k] = static_cast<unsigned>(k);
+      packet.flags[k] = 0;
+    }
+  }
+
+ private:
+  glm::vec3 origin_, centre_, axis_{0.0f}, u_{0.0f}, v_{0.0f};
+  bool sun_;
+  float radius_ = 0.0f;
+};
 
 void onEmbreeError(void* /*user*/, RTCError code, const char* message) {
   log::warn(std::string("embree error ") + std::to_string(static_cast<int>(code)) + ": " + (message ? message : ""));
@@ -251,6 +298,42 @@ std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Lig
   };
   onEveryThread(worker);
   return truth;
+}
+
+std::vector<float> RayScene::traceVisibility(const PixelSamples& samples, const Light& light, int rays) const {
+  const std::size_t count = samples.position.size();
+  std::vector<float> visibility(count, 0.0f);
+  if (!(light.size > 0.0f) || rays <= 1) {
+    const std::vector<Truth> hard = traceShadows(samples, light);
+    for (std::size_t i = 0; i < count; ++i) visibility[i] = hard[i] == Truth::Lit ? 1.0f : 0.0f;
+    return visibility;
+  }
+  std::atomic<int> nextRow{0};
+  auto worker = [&]() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = light.type == LightType::Sun ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(32) RTCRay8 packet;
+    alignas(32) int valid[kDiscPacket];
+    std::vector<glm::vec2> disc;
+    for (int y = nextRow.fetch_add(1); y < samples.height; y = nextRow.fetch_add(1))
+      for (int x = 0; x < samples.width; ++x) {
+        const std::size_t i = samples.index(x, y);
+        if (!samples.isReceiver(i)) continue;
+        const glm::vec3 p = glm::vec3(samples.position[i]);
+        const DiscRays toLight(light, p + rayOriginOffset(p, offsetFloor_) * glm::vec3(samples.normal[i]));
+        stratifiedDisc(rays, static_cast<std::uint32_t>(i), disc);
+        int lit = 0;
+        for (int first = 0; first < rays; first += kDiscPacket) {
+          toLight.fill(packet, valid, disc, first);
+          rtcOccluded8(valid, top_, &context, &packet);
+          for (int k = 0; k < kDiscPacket; ++k) lit += valid[k] != 0 && packet.tfar[k] >= 0.0f ? 1 : 0;
+        }
+        visibility[i] = static_cast<float>(lit) / static_cast<float>(rays);
+      }
+  };
+  onEveryThread(worker);
+  return visibility;
 }
 
 std::vector<std::uint64_t> RayScene::traceLampShadows(const LampSamples& samples, std::span<const Light> lamps) const {

@@ -22,6 +22,9 @@ namespace shadowfit {
 
 enum class Truth : std::uint8_t { NotReceiver = 0, Lit = 1, Shadowed = 2 };
 
+// An area light's shadow rays per receiver when none are asked for (compare's --truth-rays).
+inline constexpr int kDefaultTruthRays = 64;
+
 class RayScene {
  public:
   // Builds one BVH per static mesh, instanced by its world transforms, and a geometry per
@@ -42,6 +45,13 @@ class RayScene {
   // of unbounded length along -direction; spot: a segment to the light). 8-wide packets, rows
   // shared over all hardware threads.
   std::vector<Truth> traceShadows(const PixelSamples& samples, const Light& light) const;
+
+  // For each pixel of `samples`, the fraction of an area light (Light::size: the sun's disc of
+  // directions, a local light's sphere, seen as its disc facing the receiver) that reaches
+  // p + eps * n, from `rays` stratified shadow rays (light_disc_samples.hpp: a fixed set per
+  // pixel, the same every run); 0 where the pixel is not a receiver. A light of size 0 gives
+  // traceShadows' hard truth (1 lit, 0 shadowed) bit for bit.
+  std::vector<float> traceVisibility(const PixelSamples& samples, const Light& light, int rays) const;
 
   // For each pixel of `samples`, bit k set where lamp k has it as a receiver (samples.receives)
   // and reaches p + eps * n (a segment to the lamp). Rows shared over all hardware threads.

@@ -138,7 +138,9 @@ void setTemporalFlips(ShadowMetrics& metrics, const std::vector<TemporalState>& 
 
 ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   ShadowMetrics sum;
+  std::vector<SoftShadowMetrics> soft;
   for (const ShadowMetrics& f : frames) {
+    soft.push_back(f.soft);
     const auto w = static_cast<double>(f.receivers);
     sum.receivers += f.receivers;
     sum.mismatch += w * f.mismatch;
@@ -167,6 +169,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.temporalComparableShare = static_cast<double>(sum.temporalComparable) / n;
   sum.texelsPerPixelP05 /= n;
   sum.texelsPerPixelP50 /= n;
+  sum.soft = averageSoftOverFrames(soft);
   return sum;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "reference/ray_scene.hpp"
+#include "reference/soft_shadow_metrics.hpp"
 
 #include <cstdint>
 #include <span>
@@ -30,6 +31,8 @@ struct ShadowMetrics {
   double temporalFlips = 0.0;
   std::int64_t temporalComparable = 0;  // receivers compared with the previous frame
   double temporalComparableShare = 0.0;  // temporalComparable over the receivers
+  // Against an area light's truth (compare with --light-size > 0); soft.receivers is 0 otherwise.
+  SoftShadowMetrics soft;
 };
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.

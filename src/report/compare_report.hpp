@@ -48,6 +48,11 @@ struct CompareResults {
   // The animations' stretch (report/worst_stretch.hpp): its first and last frame.
   std::size_t stretchFirst = 0, stretchLast = 0;
   double truthMsPerFrame = 0.0;
+  // An area light (--light-size > 0): its size as given (the sun's angular diameter in degrees, a
+  // local light's radius in metres) and the truth's shadow rays per receiver; 0 for a hard light.
+  double lightSize = 0.0;
+  int truthRays = 0;
+  bool soft() const { return lightSize > 0.0; }
   std::vector<TechniqueResult> techniques;
 
   // The fewest receivers a measurement may rest on: kMinReceiverShare of the pixels measured.
@@ -68,6 +73,10 @@ inline constexpr const char* kErrorPng = "error.png";
 inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
 inline constexpr const char* kLayersPng = "layers.png";  // the layer that served each receiver
 inline constexpr const char* kAnimationWebp = "stretch.webp";  // error maps over the worst stretch
+// An area light's: each technique's factor minus the truth's visibility (red too dark, blue too light).
+inline constexpr const char* kVisibilityErrorPng = "visibility_error.png";
+// In the output folder, for an area light: the truth's visibility (white lit, black shadowed).
+inline constexpr const char* kTruthVisibilityPng = "truth_visibility.png";
 // In the output folder: every technique's frame in a row over its magnified crop (thesis Fig. 3-2).
 inline constexpr const char* kStripPng = "strip.png";
 

@@ -17,6 +17,15 @@ void printCompareTable(std::FILE* out, const CompareResults& results, const std:
                  100.0 * m.falseShadow, m.texelsPerPixelP05, m.texelsPerPixelP50, 100.0 * m.undersampled,
                  100.0 * m.served, m.factorMae, m.edgeMae, 100.0 * m.temporalFlips);
   }
+  if (results.soft()) {
+    std::fprintf(out, "against the area light's truth (%d rays a receiver):\n%-26s %9s %9s %9s %9s\n", results.truthRays,
+                 "technique", "vis-mae", "vis-rmse", "pen-mae", "pen-width");
+    for (const TechniqueResult& t : results.techniques) {
+      const SoftShadowMetrics& s = t.average.soft;
+      std::fprintf(out, "%-26s %9.5f %9.5f %9.5f %9.3f\n", t.spec.name.c_str(), s.visibilityMae, s.visibilityRmse,
+                   s.penumbraMae, s.penumbraWidthRatio());
+    }
+  }
   const std::size_t techniques = results.techniques.size(), frames = results.frameTimes.size();
   std::fprintf(out, "compared %zu technique%s over %zu frame%s of '%s' (%s light, %dx%d); truth %.1f ms/frame; report: %s\n",
                techniques, techniques == 1 ? "" : "s", frames, frames == 1 ? "" : "s", results.scene.c_str(),

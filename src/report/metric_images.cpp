@@ -37,6 +37,33 @@ Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth, con
   return image;
 }
 
+Image visibilityMap(const PixelSamples& samples, const std::vector<Truth>& truth, const std::vector<float>& visibility) {
+  Image image = makeImage(samples.width, samples.height, {0, 0, 0, 255});
+  for (std::size_t i = 0; i < truth.size() && i < visibility.size(); ++i) {
+    if (!samples.isGeometry(i)) continue;
+    const auto grey = static_cast<std::uint8_t>(std::lround(20.0f + 225.0f * std::clamp(visibility[i], 0.0f, 1.0f)));
+    put(image, i, truth[i] == Truth::NotReceiver ? glm::u8vec4{40, 40, 40, 255} : glm::u8vec4{grey, grey, grey, 255});
+  }
+  return image;
+}
+
+Image visibilityErrorMap(const PixelSamples& samples, const std::vector<Truth>& truth, const std::vector<float>& visibility) {
+  Image image = makeImage(samples.width, samples.height, {0, 0, 0, 255});
+  for (std::size_t i = 0; i < truth.size() && i < visibility.size(); ++i) {
+    if (!samples.isGeometry(i)) continue;
+    if (truth[i] == Truth::NotReceiver || !samples.isReceiver(i)) {
+      put(image, i, {40, 40, 40, 255});
+      continue;
+    }
+    const float error = samples.shadow[i].x - visibility[i];
+    const float grey = 110.0f + 80.0f * std::clamp(visibility[i], 0.0f, 1.0f);
+    const glm::vec3 toward = error > 0.0f ? glm::vec3(230, 30, 30) : glm::vec3(40, 80, 240);
+    const glm::vec3 c = glm::mix(glm::vec3(grey), toward, std::min(2.0f * std::abs(error), 1.0f));
+    put(image, i, glm::u8vec4(glm::round(c), 255));
+  }
+  return image;
+}
+
 Image lampErrorMap(const LampSamples& samples, std::span<const std::uint64_t> truthLit, int lamp) {
   Image image = makeImage(samples.width, samples.height, {0, 0, 0, 255});
   for (std::size_t i = 0; i < samples.receives.size(); ++i) {

@@ -19,6 +19,13 @@ inline constexpr glm::u8vec4 kFlippedColor{255, 210, 0, 255};
 Image errorMap(const PixelSamples& samples, const std::vector<Truth>& truth,
                const std::vector<TemporalState>& temporal = {});
 
+// An area light's truth (RayScene::traceVisibility) over the receivers, white lit to black
+// shadowed; non-receivers dark, sky black.
+Image visibilityMap(const PixelSamples& samples, const std::vector<Truth>& truth, const std::vector<float>& visibility);
+// A technique's factor against it, as errorMap's colours: red where it is too light (factor above
+// the visibility), blue too dark, saturated at an error of 1/2, over the truth's grey.
+Image visibilityErrorMap(const PixelSamples& samples, const std::vector<Truth>& truth, const std::vector<float>& visibility);
+
 // The same for one lamp over the pixels it reaches (`truthLit`: RayScene::traceLampShadows's bits).
 Image lampErrorMap(const LampSamples& samples, std::span<const std::uint64_t> truthLit, int lamp);
 

@@ -34,6 +34,13 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["edge_mae"] = m.edgeMae;
   j["temporal_flips"] = m.temporalFlips;
   j["temporal_comparable"] = m.temporalComparableShare;
+  if (m.soft.receivers > 0) {  // against an area light's truth
+    j["visibility_mae"] = m.soft.visibilityMae;
+    j["visibility_rmse"] = m.soft.visibilityRmse;
+    j["penumbra_mae"] = m.soft.penumbraMae;
+    j["penumbra_receivers"] = m.soft.penumbraReceivers;
+    j["penumbra_width_ratio"] = m.soft.penumbraWidthRatio();
+  }
   return j;
 }
 
@@ -61,6 +68,11 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["report_frame"] = results.reportFrame;
   root["stretch_frames"] = {results.stretchFirst, results.stretchLast};
   root["truth_ms_per_frame"] = results.truthMsPerFrame;
+  if (results.soft()) {
+    root["light_size"] = results.lightSize;
+    root["truth_rays"] = results.truthRays;
+    root["truth_visibility"] = kTruthVisibilityPng;
+  }
   root["techniques"] = nlohmann::ordered_json::array();
   for (const TechniqueResult& t : results.techniques) {
     nlohmann::ordered_json j = metricsFields(t.spec, t.average);
@@ -72,6 +84,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
                    {"texels_per_pixel", t.imageFolder + "/" + kTexelsPng},
                    {"layers", t.imageFolder + "/" + kLayersPng},
                    {"stretch", t.imageFolder + "/" + kAnimationWebp}};
+    if (results.soft()) j["images"]["visibility_error"] = t.imageFolder + "/" + kVisibilityErrorPng;
     j["per_frame"] = nlohmann::ordered_json::array();
     for (std::size_t f = 0; f < t.perFrame.size(); ++f) {
       nlohmann::ordered_json frame = metricsFields(t.spec, t.perFrame[f]);
