@@ -11,7 +11,17 @@
 // at S' resolution): one fetch per pixel, compared against the plane's lowest point over the
 // nine texel centres; fit-counted (SHADOWFIT_FIT_SHADOWED without the plane) puts its caster
 // grid's spread pair cells there, which hold no single surface however sloped.
+// With SHADOWFIT_KEEP_PENUMBRA (the pcss filter) a pixel is also kept where a texel up to
+// kShadowfitKeepPenumbraReach S' texels away holds something in front of it that the cone from the
+// receiver to the light's disc passes through at that depth: it is in that caster's penumbra,
+// which S' at the receiver alone would call lit.
 #include "shadowfit/light_space.glsl"
+#ifdef SHADOWFIT_KEEP_PENUMBRA
+#include "shadowfit/pcss.glsl"
+const int kShadowfitKeepReach = 3;
+#else
+const int kShadowfitKeepReach = 1;
+#endif
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
 #endif
@@ -94,12 +104,18 @@ bool shadowfitKeepPixelWith(ShadowfitBaseLight b, vec3 plane, float tolerance) {
   float nearest = texelFetch(shadowfitCoarseDepth, clamp(origin + texel, ivec2(0), size - 1), 0).r;
   return b.coords.z + min(low.x + low.y, 0.0) > nearest + tolerance;  // something within a texel is in front: keep
 #else
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
+  for (int dy = -kShadowfitKeepReach; dy <= kShadowfitKeepReach; ++dy) {
+    for (int dx = -kShadowfitKeepReach; dx <= kShadowfitKeepReach; ++dx) {
       ivec2 offset = ivec2(dx, dy);
       float stored = texelFetch(shadowfitCoarseDepth, clamp(origin + texel + offset, ivec2(0), size - 1), 0).r;
       float receiver = b.coords.z + min(dot(plane.xy, toCentre + vec2(offset)), 0.0);
-      if (receiver > stored + tolerance) return true;  // possibly shadowed here: keep
+      if (!(receiver > stored + tolerance)) continue;
+      if (max(abs(dx), abs(dy)) <= 1) return true;  // possibly shadowed here: keep
+#ifdef SHADOWFIT_KEEP_PENUMBRA
+      float blocker = shadowfitDistanceFromDepth(stored);
+      float texelThere = shadowfitPerspective() ? shadowfitCoarseTexelSize(blocker, b.face) : shadowfitCoarseTexelSizeAt(b);
+      if (length(vec2(offset)) - 0.71 <= shadowfitLightConeRadius(b.distance, blocker) / texelThere) return true;
+#endif
     }
   }
   return false;

@@ -67,7 +67,7 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
 float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted, float distance) {
 #if SHADOWFIT_FILTER_PCSS
   vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
-  return shadowfitPcssShadow(shadowfitShadowMapDepth, shadowfitShadowMapLinear, uv, reference, gradient, distance, texelSize);
+  return shadowfitPcssShadow(shadowfitShadowMapDepth, shadowfitShadowMapLinear, uv, reference, gradient, wsBiased, distance);
 #elif SHADOWFIT_FILTER_SIZE == 0
   vec2 halfTexel = 0.5 / vec2(textureSize(shadowfitShadowMap, 0).xy);  // the nearest texel inside the layer
   return texture(shadowfitShadowMap, vec4(clamp(uv.xy, halfTexel, 1.0 - halfTexel), uv.z, reference));

@@ -15,9 +15,11 @@
 
 const int kShadowfitPcssSearchTaps = 16;
 const int kShadowfitPcssFilterTaps = 32;
-// The widest search and penumbra, in texels of radius: a larger light or a deeper gap spreads the
-// same taps thinner (coarser noise), never farther than this.
-const float kShadowfitPcssMaxRadiusTexels = 32.0;
+// The widest search and penumbra, in texels of radius: a larger light, a deeper gap or a finer
+// fitted map spreads the same taps over more texels (each a bilinear comparison), never farther
+// than this. A fitted crop's texels can be a millimetre, and a few centimetres of penumbra then
+// span a hundred of them (a cap of 32 narrowed the test plate's penumbra under fit-shadowed to 0.9).
+const float kShadowfitPcssMaxRadiusTexels = 128.0;
 
 // Tap `i` of `count` on the unit disc, turned by `angle`.
 vec2 shadowfitVogelTap(int i, int count, float angle) {
@@ -39,17 +41,32 @@ float shadowfitLightConeRadius(float receiverDistance, float distance) {
   return shadowfitLight.lightSize * gap / max(receiverDistance, 1e-6);
 }
 
+// World size of one texel of layer `layer` at light distance `distance`, along the map's x and y:
+// a crop that is longer than wide (a shadow's strip) has texels of two sizes, and a penumbra
+// measured in the larger would be too narrow along the other. From the scene fit's projection
+// (orthographic: 2 / P[i][i] world units across; perspective: 2 d / P[i][i]), the face's crop
+// and the layer's; a warped map's (lispsm) is shadowfitTexelSizeAt's, the same along both.
+vec2 shadowfitTexelSizeAxes(vec3 wsPosition, float distance, int layer) {
+  if (shadowfitWarped()) return vec2(shadowfitTexelSizeAt(wsPosition, distance, layer));
+  mat4 P = shadowfitLight.lightClipFromView;
+  int face = shadowfitFaceOfLayer(layer);
+  vec2 faceScale = shadowfitIsCube() ? shadowfitLight.faceCrops[face].xy : vec2(1.0);
+  vec2 ndcPerWorld = vec2(P[0][0], P[1][1]) * faceScale * shadowfitLight.layers[layer].cropScale.xy;
+  float across = shadowfitPerspective() ? max(distance, 0.0) : 1.0;
+  return 2.0 * across / (abs(ndcPerWorld) * shadowfitLight.layerResolution);
+}
+
 // The light distance of fitted depth `fittedDepth` in layer `layer`.
 float shadowfitDistanceOfFittedDepth(float fittedDepth, int layer) {
   float scale = shadowfitLight.layers[layer].cropScale.z, bias = shadowfitLight.layers[layer].cropBias.z;
   return shadowfitDistanceFromDepth((fittedDepth - bias) / max(scale, 1e-12));
 }
 
-// The soft shadow factor at uv (u, v, layer) for a receiver at light distance `receiverDistance`
-// whose fitted depth is `reference` and whose texel is `receiverTexel` world units, comparing
-// along the receiver plane `depthPerTexel`.
+// The soft shadow factor at uv (u, v, layer) for a receiver at `wsPosition`, light distance
+// `receiverDistance`, whose fitted depth is `reference`, comparing along the receiver plane
+// `depthPerTexel`.
 float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMap, vec3 uv, float reference,
-                          vec2 depthPerTexel, float receiverDistance, float receiverTexel) {
+                          vec2 depthPerTexel, vec3 wsPosition, float receiverDistance) {
   int layer = int(uv.z);
   vec2 size = vec2(textureSize(depthMap, 0).xy);
   vec2 at = uv.xy * size;  // in texels
@@ -57,7 +74,7 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
   // Search: where a caster between the layer's near plane and the receiver can stand, the widest
   // reach of the cone (at the near plane for a local light, whose texels shrink toward it).
   float near = shadowfitDistanceOfFittedDepth(0.0, layer);
-  float searchTexels = shadowfitLightConeRadius(receiverDistance, near) / max(shadowfitTexelSize(near, layer), 1e-12);
+  vec2 searchTexels = shadowfitLightConeRadius(receiverDistance, near) / max(shadowfitTexelSizeAxes(wsPosition, near, layer), 1e-12);
   searchTexels = clamp(searchTexels, 1.0, kShadowfitPcssMaxRadiusTexels);
   float blockerSum = 0.0, blockers = 0.0;
   for (int i = 0; i < kShadowfitPcssSearchTaps; ++i) {
@@ -77,7 +94,8 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
   float gap = max(receiverDistance - blockerDistance, 0.0);
   float penumbra = shadowfitPerspective() ? shadowfitLight.lightSize * gap / max(blockerDistance, 1e-6)
                                           : shadowfitLight.lightSize * gap;
-  float radius = clamp(penumbra / max(receiverTexel, 1e-12), 1.0, kShadowfitPcssMaxRadiusTexels);
+  vec2 radius = penumbra / max(shadowfitTexelSizeAxes(wsPosition, receiverDistance, layer), 1e-12);
+  radius = clamp(radius, 1.0, kShadowfitPcssMaxRadiusTexels);
   float blocked = 0.0, total = 0.0;
   for (int i = 0; i < kShadowfitPcssFilterTaps; ++i) {
     vec2 tap = at + shadowfitVogelTap(i, kShadowfitPcssFilterTaps, angle) * radius;

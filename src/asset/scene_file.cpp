@@ -490,12 +490,23 @@ SceneFileExtras readSceneJson(const json& root, const std::string& path, const S
   return extras;
 }
 
+// A light's size (Light::size) for soft shadows: a directional light's "angularDiameterDegrees"
+// (0..20), a spot's or point's "radius" in metres (0..1000); `fallback` where the field is absent.
+float lightSizeField(const Fields& f, LightType type, float fallback) {
+  if (type == LightType::Sun && f.has("radius")) throw AssetError(f.field("radius") + " is a local light's; a directional light takes angularDiameterDegrees");
+  if (type == LightType::Sun)
+    return f.has("angularDiameterDegrees") ? glm::radians(static_cast<float>(f.number("angularDiameterDegrees", 0.0, 0.0, 20.0))) : fallback;
+  if (f.has("angularDiameterDegrees")) throw AssetError(f.field("angularDiameterDegrees") + " is a directional light's; a local light takes radius");
+  return f.has("radius") ? static_cast<float>(f.number("radius", 0.0, 0.0, 1e3)) : fallback;
+}
+
 // One entry of "lights" (KHR_lights_punctual's vocabulary): type point, spot or directional; a
 // position (point, spot) in the file's coordinates; a direction or a target (spot, directional);
 // range in metres (0 or absent: unbounded), cone angles in degrees, colour and intensity.
 Light readListedLight(const json& entry, const std::string& where, const glm::dvec3& origin) {
   const Fields f(entry, where,
-                 {"type", "position", "direction", "target", "range", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
+                 {"type", "position", "direction", "target", "range", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity",
+                  "radius", "angularDiameterDegrees"});
   const std::string type = f.string("type", "");
   const std::optional<LightType> known = punctualType(type);
   if (!known) throw AssetError(f.field("type") + " must be \"point\", \"spot\" or \"directional\"");
@@ -521,6 +532,7 @@ Light readListedLight(const json& entry, const std::string& where, const glm::dv
       f.number("innerAngleDegrees", 0.0, 0.0, std::nextafter(glm::degrees(static_cast<double>(light.outerHalfAngle)), 0.0))));
   light.color = f.vector<3>("color", glm::vec3(1.0f), 1e3f);
   light.intensity = static_cast<float>(f.number("intensity", 1.0, 0.0, 1e6));
+  light.size = lightSizeField(f, light.type, 0.0f);
   if (const std::string problem = sceneLightProblem(light); !problem.empty()) throw AssetError(where + ": " + problem);
   return light;
 }
@@ -529,13 +541,16 @@ Light readListedLight(const json& entry, const std::string& where, const glm::dv
 void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
   const glm::dvec3 origin = scene.worldOrigin;
   if (extras.sun) {
-    const Fields sun(*extras.sun, "sun", {"direction", "color", "intensity"});
+    const Fields sun(*extras.sun, "sun", {"direction", "color", "intensity", "angularDiameterDegrees"});
+    scene.sun.size = lightSizeField(sun, LightType::Sun, scene.sun.size);
     scene.sun.wsDirection = direction(sun, "direction", scene.sun.wsDirection);
     scene.sun.color = sun.vector<3>("color", scene.sun.color, 1e3f);
     scene.sun.intensity = static_cast<float>(sun.number("intensity", scene.sun.intensity, 0.0, 1e3));
   }
   if (extras.spot) {
-    const Fields spot(*extras.spot, "spot", {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity"});
+    const Fields spot(*extras.spot, "spot",
+                      {"position", "target", "innerAngleDegrees", "outerAngleDegrees", "color", "intensity", "radius"});
+    scene.spot.size = lightSizeField(spot, LightType::Spot, scene.spot.size);
     scene.spot.wsPosition = glm::vec3(spot.vectorD<3>("position", glm::dvec3(scene.spot.wsPosition) + origin) - origin);
     const glm::vec3 target(spot.vectorD<3>("target", glm::dvec3(scene.spot.wsPosition + scene.spot.wsDirection) + origin) - origin);
     if (glm::length(target - scene.spot.wsPosition) < 1e-6f) throw AssetError("spot.target must differ from spot.position");
@@ -557,7 +572,8 @@ void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
       scene.lights.push_back(readListedLight(list[i], "lights[" + std::to_string(i) + "]", origin));
   }
   if (extras.point) {
-    const Fields point(*extras.point, "point", {"position", "color", "intensity"});
+    const Fields point(*extras.point, "point", {"position", "color", "intensity", "radius"});
+    scene.point.size = lightSizeField(point, LightType::Point, scene.point.size);
     scene.point.wsPosition = glm::vec3(point.vectorD<3>("position", glm::dvec3(scene.point.wsPosition) + origin) - origin);
     scene.point.color = point.vector<3>("color", scene.point.color, 1e3f);
     scene.point.intensity = static_cast<float>(point.number("intensity", scene.point.intensity, 0.0, 1e3));

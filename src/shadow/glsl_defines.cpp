@@ -18,7 +18,13 @@ std::string bindingDefines(const GpuBindings& b) {
 }
 
 bool usesKeepMinMap(const LightFitSettings& s) {
-  return (needsCoarsePass(s) && s.research.keepTest == KeepTest::MinMap) || s.technique == FitTechnique::CountedPixels;
+  // pcss's penumbra test (SHADOWFIT_KEEP_PENUMBRA) reads S' itself: it weighs each texel's depth.
+  return (needsCoarsePass(s) && s.research.keepTest == KeepTest::MinMap && !keepsPenumbra(s)) ||
+         s.technique == FitTechnique::CountedPixels;
+}
+
+bool keepsPenumbra(const LightFitSettings& s) {
+  return keepsShadowedOnly(s) && s.technique != FitTechnique::CountedPixels && s.filter.kind == ShadowFilter::Kind::Pcss;
 }
 
 std::string keepTestDefines(const LightFitSettings& s) {
@@ -27,6 +33,8 @@ std::string keepTestDefines(const LightFitSettings& s) {
   if (usesKeepMinMap(s)) defines += "#define SHADOWFIT_KEEP_MIN_MAP 1\n";
   // Against S' (not fit-counted's grid of pair cells): the receiver's plane continued under each texel.
   if (needsCoarsePass(s) && s.research.keepPlane == KeepPlane::Receiver) defines += "#define SHADOWFIT_KEEP_RECEIVER_PLANE 1\n";
+  // pcss: keep the whole penumbra, not only what S' shadows at the receiver (keep_pixel.glsl).
+  if (keepsPenumbra(s)) defines += "#define SHADOWFIT_KEEP_PENUMBRA 1\n";
   return defines;
 }
 

@@ -16,5 +16,7 @@ std::string keepTestDefines(const LightFitSettings& settings);
 std::string lookupDefines(const LightFitSettings& settings);
 // Whether the keep test reads a one-fetch map (S''s 3 x 3 minimum, or fit-counted's spread grid).
 bool usesKeepMinMap(const LightFitSettings& settings);
+// Whether the keep test keeps an area light's penumbra (fit-shadowed with the pcss filter).
+bool keepsPenumbra(const LightFitSettings& settings);
 
 }  // namespace shadowfit

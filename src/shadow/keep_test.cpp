@@ -57,7 +57,7 @@ CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings, GLuint rawNeare
     p.depthClamp = warpsFit(settings);  // the warped S' holds the focus body's depths: casters toward the light clamp to 0
     passes_.push_back(p);
   }
-  if (settings.research.keepTest != KeepTest::MinMap) return;
+  if (!usesKeepMinMap(settings)) return;  // S' raw (the nine fetches, or pcss's penumbra)
   coarseMin_ = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(coarseMin_.id(), 1, GL_R32F, size.x, size.y);
   minPass_ = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},

@@ -1,0 +1,169 @@
+// Soft shadows of an area light (Light::size): the truth's visibility (RayScene::traceVisibility)
+// against the analytic penumbra of a straight edge under a disc, and the pcss filter
+// (shaders/shadowfit/pcss.glsl) against both, on real OpenGL and Embree.
+#include "reference/ray_scene.hpp"
+#include "reference/soft_shadow_metrics.hpp"
+#include "scene/shapes.hpp"
+#include "test_support.hpp"
+
+#include <shadowfit/shadow_filter.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace shadowfit {
+namespace {
+
+constexpr float kPlateHeight = 1.0f;
+constexpr float kSunDiameterDegrees = 8.0f;
+
+// A 10 m ground and, 1 m above it, an opaque quad over x in [-4, 0], z in [-3, 3]: its edge x = 0
+// throws a straight penumbra under the sun straight down; the camera looks at it from the lit side.
+Scene plateOverGround(float sunDiameterRadians) {
+  Scene scene;
+  StaticMeshSet ground{"ground", {}, {glm::mat4(1.0f)}};
+  shapes::addTiledGround(ground.mesh, {-5.0f, -5.0f}, {5.0f, 5.0f}, 1, 1, glm::vec3(0.7f), glm::vec3(0.7f));
+  StaticMeshSet plate{"plate", {}, {glm::mat4(1.0f)}};
+  for (const glm::vec2 c : {glm::vec2(-4.0f, -3.0f), glm::vec2(0.0f, -3.0f), glm::vec2(0.0f, 3.0f), glm::vec2(-4.0f, 3.0f)})
+    plate.mesh.vertices.push_back(StaticVertex{{c.x, kPlateHeight, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), glm::vec2(0.0f)});
+  plate.mesh.indices = {0, 2, 1, 0, 3, 2};
+  scene.staticMeshes.push_back(std::move(ground));
+  scene.staticMeshes.push_back(std::move(plate));
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{1.2f, 1.4f, 0.0f}, {-0.1f, 0.0f, 0.0f}, glm::radians(45.0f)}}});
+  scene.sun.wsDirection = {0.0f, -1.0f, 0.0f};
+  scene.sun.size = sunDiameterRadians;
+  scene.finalize();
+  return scene;
+}
+
+// The share of a uniform disc light that a ground point `x` metres from the hard shadow's edge
+// (positive on the lit side) sees past a straight edge `height` above it: the disc's part beyond
+// a chord at t = x / (height tan(half angle)), 0 at t <= -1, 1/2 at the edge, 1 at t >= 1.
+double analyticVisibility(double x, double height, double tanHalf) {
+  const double t = std::clamp(x / (height * tanHalf), -1.0, 1.0);
+  return (std::acos(-t) + t * std::sqrt(1.0 - t * t)) / std::acos(-1.0);
+}
+
+double tanHalfSun() { return std::tan(0.5 * glm::radians(static_cast<double>(kSunDiameterDegrees))); }
+
+// Ground receivers along x in [-0.3, 0.3] m across the edge, at z = 0.
+PixelSamples acrossTheEdge(int count) {
+  PixelSamples s;
+  s.width = count;
+  s.height = 1;
+  for (int i = 0; i < count; ++i) {
+    const float x = -0.3f + 0.6f * (static_cast<float>(i) + 0.5f) / static_cast<float>(count);
+    s.position.emplace_back(x, 0.0f, 0.0f, 1.0f);
+    s.normal.emplace_back(0.0f, 1.0f, 0.0f, 1.0f);
+    s.shadow.emplace_back(1.0f, 0.0f, 0.0f, -1.0f);
+  }
+  return s;
+}
+
+// The truth's visibility across the edge is the disc's analytic share within the stratified rays'
+// noise (256 rays: at most 0.02 off, 0.004 on average), exactly 0 and 1 outside the penumbra,
+// whose width is 2 h tan(half angle) = 14 cm.
+TEST(SoftShadows, TheTruthsPenumbraUnderADiscLightHasTheAnalyticWidth) {
+  const Scene scene = plateOverGround(glm::radians(kSunDiameterDegrees));
+  const RayScene rays(scene);
+  const PixelSamples s = acrossTheEdge(600);
+  const std::vector<float> v = rays.traceVisibility(s, scene.sun, 256);
+  const double halfWidth = kPlateHeight * tanHalfSun();
+  double worst = 0.0, sum = 0.0;
+  int inside = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x = s.position[i].x;
+    const double expected = analyticVisibility(x, kPlateHeight, tanHalfSun());
+    if (x < -halfWidth - 0.002) EXPECT_EQ(v[i], 0.0f) << "umbra at x = " << x;
+    if (x > halfWidth + 0.002) EXPECT_EQ(v[i], 1.0f) << "fully lit at x = " << x;
+    if (std::abs(x) < halfWidth) {
+      worst = std::max(worst, std::abs(v[i] - expected));
+      sum += std::abs(v[i] - expected);
+      ++inside;
+    }
+  }
+  EXPECT_GT(inside, 100);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_LT(sum / inside, 0.004);
+}
+
+// A light of size 0, or one ray a receiver, is the hard truth bit for bit.
+TEST(SoftShadows, AZeroSizeLightGivesTheHardTruthBitForBit) {
+  const Scene scene = plateOverGround(0.0f);
+  const RayScene rays(scene);
+  const PixelSamples s = acrossTheEdge(600);
+  const std::vector<Truth> hard = rays.traceShadows(s, scene.sun);
+  int shadowed = 0;
+  for (const int n : {64, 1}) {
+    Light light = scene.sun;
+    light.size = n == 1 ? glm::radians(kSunDiameterDegrees) : 0.0f;
+    const std::vector<float> v = rays.traceVisibility(s, light, n);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      EXPECT_EQ(v[i], hard[i] == Truth::Lit ? 1.0f : 0.0f) << i;
+      shadowed += hard[i] == Truth::Shadowed ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(shadowed, 2 * 300);  // the half under the plate
+}
+
+// What pcss (or another filter) measures on the plate's penumbra at a res^2 scene-fit map.
+struct PenumbraCensus {
+  double meanError = 0.0;  // mean |factor - analytic| over the ground within 2 penumbra widths of the edge
+  SoftShadowMetrics metrics;  // against the traced truth
+};
+
+PenumbraCensus measurePenumbra(const Scene& scene, FitTechnique technique, const char* filter, int res) {
+  RenderSettings settings = test::smallFrame(technique, 320, 180, res);
+  settings.fit.filter = *ShadowFilter::parse(filter);
+  test::TracedRenderer traced(scene, settings);
+  const test::TracedFrame f = traced.frame(0.0);
+  const RayScene rays(scene);
+  PenumbraCensus c;
+  c.metrics = measureSoftShadows(f.samples, f.truth, rays.traceVisibility(f.samples, scene.sun, 256));
+  const double halfWidth = kPlateHeight * tanHalfSun();
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < f.samples.position.size(); ++i) {
+    const glm::vec3 p(f.samples.position[i]);
+    if (!f.samples.isReceiver(i) || std::abs(p.y) > 1e-3f || std::abs(p.x) > 2.0 * halfWidth || std::abs(p.z) > 2.0f) continue;
+    sum += std::abs(f.samples.shadow[i].x - analyticVisibility(p.x, kPlateHeight, tanHalfSun()));
+    ++count;
+  }
+  EXPECT_GT(count, 500) << filter;
+  c.meanError = count > 0 ? sum / count : 1.0;
+  return c;
+}
+
+// pcss follows the analytic penumbra across the edge within 0.02 on average and at under a
+// quarter of pcf5's error at the same map (measured: basic 0.0058 against pcf5's 0.0628;
+// fit-shadowed 0.0080 against 0.0934, its penumbra kept whole by the keep test's cone and its
+// strip-shaped crop's two texel sizes followed), for the scene fit and the thesis' fit.
+TEST(SoftShadows, PcssFollowsTheAnalyticPenumbra) {
+  const Scene scene = plateOverGround(glm::radians(kSunDiameterDegrees));
+  for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
+    const PenumbraCensus pcss = measurePenumbra(scene, technique, "pcss", 1024);
+    const PenumbraCensus pcf = measurePenumbra(scene, technique, "pcf5", 1024);
+    EXPECT_LT(pcss.meanError, 0.02) << toString(technique);
+    EXPECT_LT(pcss.meanError, 0.25 * pcf.meanError) << toString(technique);
+    EXPECT_NEAR(pcss.metrics.penumbraWidthRatio(), 1.0, 0.15) << toString(technique);
+  }
+}
+
+// The blocker search and the penumbra are sized in metres: halving the map's resolution leaves
+// pcss's penumbra as wide (width ratio against the truth 0.995 at 2048, 0.993 at 1024), where
+// pcf5's, sized in texels, doubles (0.200, 0.400).
+TEST(SoftShadows, PcssPenumbraDoesNotChangeWithTheShadowResolution) {
+  const Scene scene = plateOverGround(glm::radians(kSunDiameterDegrees));
+  const double fine = measurePenumbra(scene, FitTechnique::SceneBounds, "pcss", 2048).metrics.penumbraWidthRatio();
+  const double coarse = measurePenumbra(scene, FitTechnique::SceneBounds, "pcss", 1024).metrics.penumbraWidthRatio();
+  const double pcfFine = measurePenumbra(scene, FitTechnique::SceneBounds, "pcf5", 2048).metrics.penumbraWidthRatio();
+  const double pcfCoarse = measurePenumbra(scene, FitTechnique::SceneBounds, "pcf5", 1024).metrics.penumbraWidthRatio();
+  EXPECT_NEAR(coarse / fine, 1.0, 0.15);
+  EXPECT_GT(pcfCoarse / pcfFine, 1.6);
+}
+
+}  // namespace
+}  // namespace shadowfit
