@@ -1,6 +1,9 @@
 // Soft shadows of an area light (Light::size): the truth's visibility (RayScene::traceVisibility)
 // against the analytic penumbra of a straight edge under a disc, and the pcss filter
 // (shaders/shadowfit/pcss.glsl) against both, on real OpenGL and Embree.
+#include "asset/asset_error.hpp"
+#include "asset/scene_file.hpp"
+#include "gltf/gltf_builder.hpp"
 #include "reference/ray_scene.hpp"
 #include "reference/soft_shadow_metrics.hpp"
 #include "scene/shapes.hpp"
@@ -10,6 +13,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -163,6 +167,73 @@ TEST(SoftShadows, PcssPenumbraDoesNotChangeWithTheShadowResolution) {
   const double pcfCoarse = measurePenumbra(scene, FitTechnique::SceneBounds, "pcf5", 1024).metrics.penumbraWidthRatio();
   EXPECT_NEAR(coarse / fine, 1.0, 0.15);
   EXPECT_GT(pcfCoarse / pcfFine, 1.6);
+}
+
+// The light's size from a scene file: a directional light's angular diameter, a local light's
+// radius, each refused on the other kind and outside its range.
+TEST(SoftShadows, SceneFilesSetTheLightsSize) {
+  const std::string folder = test::makeTempFolder("soft-lights");
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  std::ofstream(folder + "/sized.json") << R"({"models": [{"file": "quad.glb"}], "sun": {"angularDiameterDegrees": 0.5},
+    "spot": {"radius": 0.25}, "point": {"radius": 0.1},
+    "lights": [{"type": "point", "position": [0, 3, 0], "radius": 0.5}, {"type": "directional", "angularDiameterDegrees": 2}]})";
+  const Scene scene = loadSceneFile(folder + "/sized.json").scene;
+  EXPECT_NEAR(scene.sun.size, glm::radians(0.5f), 1e-7f);
+  EXPECT_EQ(scene.spot.size, 0.25f);
+  EXPECT_EQ(scene.point.size, 0.1f);
+  ASSERT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.lights[0].size, 0.5f);
+  EXPECT_NEAR(scene.lights[1].size, glm::radians(2.0f), 1e-7f);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"("sun": {"angularDiameterDegrees": 30})", "sun.angularDiameterDegrees must be a number in [0, 20]"},
+      {R"("spot": {"radius": -1})", "spot.radius must be a number in [0, 1000]"},
+      {R"("lights": [{"type": "directional", "radius": 1}])", "lights[0].radius is a local light's"},
+      {R"("lights": [{"type": "point", "position": [0, 1, 0], "angularDiameterDegrees": 1}])",
+       "lights[0].angularDiameterDegrees is a directional light's"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string path = folder + "/bad" + std::to_string(i) + ".json";
+    std::ofstream(path) << R"({"models": [{"file": "quad.glb"}], )" << bad[i].first << "}";
+    std::string error;
+    try {
+      loadSceneFile(path);
+    } catch (const AssetError& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find(bad[i].second), std::string::npos) << bad[i].first << ": " << error;
+  }
+}
+
+// compare with --light-size traces the area light's truth and reports against it; bad sizes are
+// usage errors naming the option.
+TEST(SoftShadows, CompareMeasuresAgainstTheAreaLightAndRefusesBadSizes) {
+  const std::string out = test::makeTempFolder("soft-compare");
+  const test::CommandResult run = test::runShadowfit({"compare", "--size", "160x90", "--frames", "1", "--time", "6",
+                                                      "--light-size", "2", "--truth-rays", "16", "--techniques",
+                                                      "basic@1024/pcf5,basic@1024/pcss", "--out", out});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("against the area light's truth (16 rays a receiver)"), std::string::npos) << run.out;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json metrics = nlohmann::json::parse(in);
+  EXPECT_NEAR(metrics.at("light_size").get<double>(), 2.0, 1e-5);  // degrees, through the radians of Light::size
+  EXPECT_EQ(metrics.at("truth_rays").get<int>(), 16);
+  const nlohmann::json& t = metrics.at("techniques");
+  ASSERT_EQ(t.size(), 2u);
+  for (const nlohmann::json& technique : t) {
+    EXPECT_GT(technique.at("penumbra_receivers").get<long long>(), 0);
+    EXPECT_TRUE(std::ifstream(out + "/" + technique.at("images").at("visibility_error").get<std::string>()).good());
+  }
+  EXPECT_LT(t[1].at("visibility_mae").get<double>(), t[0].at("visibility_mae").get<double>()) << "pcss under pcf5";
+  EXPECT_TRUE(std::ifstream(out + "/truth_visibility.png").good());
+
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"render", "--light-size", "30"}, {"render", "--light-size", "30", "--light", "sun"},
+           {"render", "--light-size", "-1", "--light", "spot"}, {"render", "--light-size", "wide"},
+           {"compare", "--truth-rays", "0"}}) {
+    const test::CommandResult r = test::runShadowfit(args);
+    EXPECT_EQ(r.exitCode, 2) << args[1] << " " << args[2];
+    EXPECT_NE(r.err.find(args[1]), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
