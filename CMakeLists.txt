@@ -47,6 +47,7 @@ add_library(shadowfit_core STATIC
   src/shadow/view_reduction.cpp
   src/shadow/keep_test.cpp
   src/shadow/caster_grid.cpp
+  src/shadow/evsm_moments.cpp
   src/shadow/fit_pass.cpp
   src/shadow/shadow_map_set.cpp
   src/shadow/layer_readback.cpp

@@ -103,7 +103,7 @@ void main() {
 std::vector<ShadowFilter> filteredKinds() {
   std::vector<ShadowFilter> out;
   for (const std::string& name : ShadowFilter::names())
-    if (name != "point" && name != "pcss") out.push_back(*ShadowFilter::parse(name));  // pcss: tests/soft_shadow_test.cpp
+    if (name != "point" && name != "pcss" && name != "evsm") out.push_back(*ShadowFilter::parse(name));  // tests/soft_shadow_test.cpp
   return out;
 }
 

@@ -26,13 +26,13 @@ constexpr float kSunDiameterDegrees = 8.0f;
 
 // A 10 m ground and, 1 m above it, an opaque quad over x in [-4, 0], z in [-3, 3]: its edge x = 0
 // throws a straight penumbra under the sun straight down; the camera looks at it from the lit side.
-Scene plateOverGround(float sunDiameterRadians) {
+Scene plateOverGround(float sunDiameterRadians, float height = kPlateHeight) {
   Scene scene;
   StaticMeshSet ground{"ground", {}, {glm::mat4(1.0f)}};
   shapes::addTiledGround(ground.mesh, {-5.0f, -5.0f}, {5.0f, 5.0f}, 1, 1, glm::vec3(0.7f), glm::vec3(0.7f));
   StaticMeshSet plate{"plate", {}, {glm::mat4(1.0f)}};
   for (const glm::vec2 c : {glm::vec2(-4.0f, -3.0f), glm::vec2(0.0f, -3.0f), glm::vec2(0.0f, 3.0f), glm::vec2(-4.0f, 3.0f)})
-    plate.mesh.vertices.push_back(StaticVertex{{c.x, kPlateHeight, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), glm::vec2(0.0f)});
+    plate.mesh.vertices.push_back(StaticVertex{{c.x, height, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), glm::vec2(0.0f)});
   plate.mesh.indices = {0, 2, 1, 0, 3, 2};
   scene.staticMeshes.push_back(std::move(ground));
   scene.staticMeshes.push_back(std::move(plate));
@@ -234,6 +234,53 @@ TEST(SoftShadows, CompareMeasuresAgainstTheAreaLightAndRefusesBadSizes) {
     EXPECT_EQ(r.exitCode, 2) << args[1] << " " << args[2];
     EXPECT_NE(r.err.find(args[1]), std::string::npos) << r.err;
   }
+}
+
+// A plate 2 cm over the ground over x < 0 and another 2 m up over x > 0, under a 0.5-degree sun:
+// a footprint on the ground just past x = 0 mixes the two casters' depths in the map, one close
+// to the receiver (in umbra of the high plate there): where a variance map's bound leaks most.
+Scene twoPlatesOverGround() {
+  Scene scene = plateOverGround(glm::radians(0.5f), 0.02f);
+  StaticMeshSet upper{"upper plate", {}, {glm::mat4(1.0f)}};
+  for (const glm::vec2 c : {glm::vec2(0.0f, -3.0f), glm::vec2(4.0f, -3.0f), glm::vec2(4.0f, 3.0f), glm::vec2(0.0f, 3.0f)})
+    upper.mesh.vertices.push_back(StaticVertex{{c.x, 2.0f, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), glm::vec2(0.0f)});
+  upper.mesh.indices = {0, 2, 1, 0, 3, 2};
+  scene.staticMeshes.push_back(std::move(upper));
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{1.0f, 0.5f, 0.0f}, {0.05f, 0.0f, 0.0f}, glm::radians(30.0f)}}});
+  scene.finalize();
+  return scene;
+}
+
+// evsm leaks light into the umbra next to overlapping casters, and its bleed reduction bounds the
+// leak: the mean factor over the ground in umbra within 4 cm of the plates' seam (the footprint's
+// reach at 1024^2): measured 0.0259 at bleed 0, 0.0048 at 0.05 and 0 at 0.2 (every leak there
+// bounds below 0.2, and the reduction cuts the bottom 0.2 of the factor away).
+TEST(SoftShadows, EvsmLeaksNextToOverlappingCastersAndItsBleedReductionBoundsIt) {
+  const Scene scene = twoPlatesOverGround();
+  const RayScene rays(scene);
+  std::vector<double> leaks;
+  for (const float bleed : {0.0f, 0.05f, 0.2f}) {
+    RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 1024);
+    settings.fit.filter = *ShadowFilter::parse("evsm");
+    settings.fit.evsmBleed = bleed;
+    test::TracedRenderer traced(scene, settings);
+    const test::TracedFrame f = traced.frame(0.0);
+    const std::vector<float> v = rays.traceVisibility(f.samples, scene.sun, 64);
+    double leak = 0.0;
+    int umbra = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const glm::vec3 p(f.samples.position[i]);
+      if (!f.samples.isReceiver(i) || std::abs(p.y) > 1e-3f || p.x < 0.0f || p.x > 0.04f || v[i] != 0.0f) continue;
+      leak += f.samples.shadow[i].x;
+      ++umbra;
+    }
+    EXPECT_GT(umbra, 200);
+    leaks.push_back(leak / std::max(umbra, 1));
+  }
+  EXPECT_GT(leaks[0], 0.01) << "a variance map leaks where two casters overlap";
+  EXPECT_LT(leaks[1], leaks[0]);
+  EXPECT_LE(leaks[2], leaks[1]);
+  EXPECT_LT(leaks[2], 0.001);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@
 #define SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT 5   /**< the set, raw (filters) */
 #define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 6  /**< the set, GL_LINEAR comparison (Castano) */
 #define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 2     /**< S', with comparison (OutsideFit::CoarseMap) */
+#define SHADOWFIT_DEFAULT_MOMENTS_UNIT 8        /**< the evsm filter's blurred moments of the set, GL_LINEAR */
 
 /* The light block's flags word (ShadowfitLight.flags in shadowfit/light_space.glsl). */
 #define SHADOWFIT_FLAG_LINEAR_DEPTH 1u  /**< the map stores linear light depth (LightDepth::Linear, thesis 3.3) */

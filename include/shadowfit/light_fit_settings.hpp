@@ -119,6 +119,7 @@ struct GpuBindings {
   unsigned shadowDepthUnit = SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT;   ///< the set, raw (filters)
   unsigned shadowLinearUnit = SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT; ///< the set, GL_LINEAR comparison (Castano)
   unsigned coarseMapUnit = SHADOWFIT_DEFAULT_COARSE_MAP_UNIT;       ///< S', with comparison (OutsideFit::CoarseMap)
+  unsigned momentsUnit = SHADOWFIT_DEFAULT_MOMENTS_UNIT;            ///< the evsm filter's moments (and their blur's input)
 };
 
 /// The lookup's bias (shadowfit/lookup.glsl), in units of the fitted texel's world size at the
@@ -165,6 +166,9 @@ struct LightFitSettings {
   /// point light's are per cube face, 1..SHADOWFIT_MAX_LAYERS_PER_FACE.
   int partitions = 1;
   ShadowFilter filter;  ///< the lookup's post-filter (thesis §4.3)
+  /// The evsm filter's light-bleeding reduction in [0, 1): the factor's bottom share cut to 0 and
+  /// the rest stretched (less light leaks where casters overlap, penumbrae darken); ignored unless evsm.
+  float evsmBleed = 0.2f;
   ShadowBias bias;      ///< the lookup's bias
   Stabilize stabilize = Stabilize::Snap;      ///< fitted crops: snapped to a stable grid, or free (not under `warp`)
   /// Ignored unless fit-visible or fit-shadowed of the sun with one layer (warpsFit()): the fit

@@ -21,11 +21,15 @@ struct ShadowFilter {
     /// percentage-closer soft shadows: a blocker search and a penumbra sized in world units by
     /// the light's size (Light::size), then a PCF of that radius (shaders/shadowfit/pcss.glsl)
     Pcss,
+    /// exponential variance shadow maps: the set's moments blurred by a 7 x 7 Gaussian, one
+    /// bilinear read and a Chebyshev bound (shaders/shadowfit/evsm.glsl); leaks where casters
+    /// overlap, cut by LightFitSettings::evsmBleed
+    Evsm,
   };
   Kind kind = Kind::Point;  ///< which filter
   int size = 1;  ///< N of an N x N footprint (odd, 3..9; 5 or 7 for Castano); 1 otherwise
 
-  /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7", "pcss".
+  /// "point", "bilinear", "pcf3".."pcf9", "gauss3".."gauss9", "castano5", "castano7", "pcss", "evsm".
   std::string name() const;
   /// The filter of a name(); nullopt for any other text.
   static std::optional<ShadowFilter> parse(const std::string& name);
@@ -36,7 +40,7 @@ struct ShadowFilter {
   /// units; its crops keep 8 texels (a penumbra wider than that at a crop's edge loses casters).
   float radiusTexels() const;
   /// GLSL defines for the lookup: SHADOWFIT_FILTER_SIZE (0 = point), SHADOWFIT_FILTER_GAUSSIAN and
-  /// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS.
+  /// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS, SHADOWFIT_FILTER_EVSM.
   std::string glslDefines() const;
 };
 

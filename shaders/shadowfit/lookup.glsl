@@ -10,12 +10,14 @@
 // the library's samplers. Samplers a setting does not use are not declared. Compile through
 // LightFitter::preprocess() (or with glslDefines() after #version): it sets the filter
 // (SHADOWFIT_FILTER_SIZE 0 point, 1 bilinear, 3..9 PCF; SHADOWFIT_FILTER_GAUSSIAN,
-// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS: pcss.glsl) and the bindings. The entry point is shadowfitVisibility().
+// SHADOWFIT_FILTER_CASTANO, SHADOWFIT_FILTER_PCSS: pcss.glsl, SHADOWFIT_FILTER_EVSM: evsm.glsl,
+// whose moments LightFitter::bindLookup() binds on SHADOWFIT_MOMENTS_UNIT) and the bindings. The entry point is shadowfitVisibility().
 #ifndef SHADOWFIT_LOOKUP_GLSL
 #define SHADOWFIT_LOOKUP_GLSL
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/filters.glsl"
 #include "shadowfit/pcss.glsl"
+#include "shadowfit/evsm.glsl"
 #ifndef SHADOWFIT_FILTER_SIZE
 #define SHADOWFIT_FILTER_SIZE 0
 #define SHADOWFIT_FILTER_GAUSSIAN 0
@@ -26,6 +28,9 @@
 #ifndef SHADOWFIT_FILTER_PCSS
 #define SHADOWFIT_FILTER_PCSS 0
 #endif
+#ifndef SHADOWFIT_FILTER_EVSM
+#define SHADOWFIT_FILTER_EVSM 0
+#endif
 
 layout(binding = SHADOWFIT_SHADOW_MAP_UNIT) uniform sampler2DArrayShadow shadowfitShadowMap;
 #ifdef SHADOWFIT_OUTSIDE_COARSE_MAP
@@ -33,6 +38,9 @@ layout(binding = SHADOWFIT_COARSE_MAP_UNIT) uniform sampler2DShadow shadowfitCoa
 #endif
 layout(binding = SHADOWFIT_SHADOW_DEPTH_UNIT) uniform sampler2DArray shadowfitShadowMapDepth;
 layout(binding = SHADOWFIT_SHADOW_LINEAR_UNIT) uniform sampler2DArrayShadow shadowfitShadowMapLinear;
+#if SHADOWFIT_FILTER_EVSM
+layout(binding = SHADOWFIT_MOMENTS_UNIT) uniform sampler2DArray shadowfitShadowMoments;  // evsm.glsl
+#endif
 
 // The footprint a layer must hold around a lookup: the filter's reach plus one texel.
 const float kShadowfitFootprintTexels = SHADOWFIT_FILTER_SIZE == 0 ? 1.0 : float(SHADOWFIT_FILTER_SIZE / 2) + 2.0;
@@ -65,7 +73,9 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
 // The comparison at uv (u, v, layer) of the fitted set: point-sampled, or filtered along the
 // receiver plane. `distance` is the receiver's light distance (pcss sizes its penumbra by it).
 float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, float texelSize, vec3 fitted, float distance) {
-#if SHADOWFIT_FILTER_PCSS
+#if SHADOWFIT_FILTER_EVSM
+  return shadowfitEvsmShadow(shadowfitShadowMoments, uv, reference, shadowfitLight.evsmBleed);
+#elif SHADOWFIT_FILTER_PCSS
   vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
   return shadowfitPcssShadow(shadowfitShadowMapDepth, shadowfitShadowMapLinear, uv, reference, gradient, wsBiased, distance);
 #elif SHADOWFIT_FILTER_SIZE == 0

@@ -203,7 +203,8 @@ void addFilterOption(CLI::App& command, ShadowFilter& filter) {
   command
       .add_option_function<std::string>(
           "--filter", [&filter](const std::string& v) { filter = *ShadowFilter::parse(v); },
-          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7")
+          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7; soft "
+          "shadows: pcss (sized by --light-size), evsm (a prefiltered map; --evsm-bleed)")
       ->check(CLI::IsMember(ShadowFilter::names()))
       ->default_str("point");
 }
@@ -423,6 +424,12 @@ void addFitOptions(CLI::App& command, SceneOptions& o) {
                      "the lookup mixes in the next finest layer")
       ->check(finiteRange(0.0, 1.0))
       ->each(noteGiven("--partition-blend"))
+      ->capture_default_str();
+  command.add_option("--evsm-bleed", o.fit.evsmBleed,
+                     "evsm: the light-bleeding reduction, 0..0.95: the factor's bottom share cut to 0 (less light "
+                     "leaks where casters overlap; penumbrae darken)")
+      ->check(finiteRange(0.0, 0.95))
+      ->each(noteGiven("--evsm-bleed"))
       ->capture_default_str();
   command.add_flag_function(
       "--warp",

@@ -419,7 +419,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (K layers of RES^2; OPTION: this entry's "
           "--caster-pass or --stabilize, e.g. +culled, +snap, or +warp: the fit inside LiSPSM's warp); "
           "techniques: basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm (the sun); filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
-          "castano5, castano7; or the lamps' peers alone (--lights N): per-light@RES (each lamp its maps of RES^2), "
+          "castano5, castano7, pcss, evsm; or the lamps' peers alone (--lights N): per-light@RES (each lamp its maps of RES^2), "
           "atlas@SIDE (one atlas, Godot's quadrant rule), fit-atlas@SIDE (one atlas, slots cropped and sized by the "
           "thesis' reduction), none")
       ->default_str(options->techniques);

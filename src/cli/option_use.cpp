@@ -48,6 +48,8 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
        "sets csm's cascade splits", them);
   note("--control", anyUses(analysesView), "sets the fitted techniques' reduction input", them);
   note("--reduce", anyUses(analysesView), "sets the fitted techniques' reduction", them);
+  note("--evsm-bleed", anyUses([](const LightFitSettings& s) { return s.filter.kind == ShadowFilter::Kind::Evsm; }),
+       "sets the evsm filter's bleed reduction", them);
   note("--partition-blend", anyUses([](const LightFitSettings& s) { return s.partitions > 1; }),
        "blends between the layers of a set of K > 1", them);
   return notes;

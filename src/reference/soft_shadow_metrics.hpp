@@ -22,6 +22,10 @@ struct SoftShadowMetrics {
   double visibilityRmse = 0.0;  // sqrt(mean (factor - visibility)^2) over R
   double penumbraMae = 0.0;     // mean |factor - visibility| where the truth is strictly between 0 and 1
   std::int64_t penumbraReceivers = 0;
+  // Light leaking: the mean factor where the truth sees none of the light (its umbra), and how
+  // many receivers that is (evsm's leak where casters overlap, and any filter's blur into the umbra).
+  double umbraLeak = 0.0;
+  std::int64_t umbraReceivers = 0;
   // The receivers whose factor is in the penumbra band [kPenumbraLow, kPenumbraHigh], and whose
   // truth is: along an edge the band's area is its width times the edge's length, so their ratio
   // is the mean penumbra width's (1 right, above 1 too wide).

@@ -18,12 +18,12 @@ void printCompareTable(std::FILE* out, const CompareResults& results, const std:
                  100.0 * m.served, m.factorMae, m.edgeMae, 100.0 * m.temporalFlips);
   }
   if (results.soft()) {
-    std::fprintf(out, "against the area light's truth (%d rays a receiver):\n%-26s %9s %9s %9s %9s\n", results.truthRays,
-                 "technique", "vis-mae", "vis-rmse", "pen-mae", "pen-width");
+    std::fprintf(out, "against the area light's truth (%d rays a receiver):\n%-26s %9s %9s %9s %9s %9s\n", results.truthRays,
+                 "technique", "vis-mae", "vis-rmse", "pen-mae", "pen-width", "leak");
     for (const TechniqueResult& t : results.techniques) {
       const SoftShadowMetrics& s = t.average.soft;
-      std::fprintf(out, "%-26s %9.5f %9.5f %9.5f %9.3f\n", t.spec.name.c_str(), s.visibilityMae, s.visibilityRmse,
-                   s.penumbraMae, s.penumbraWidthRatio());
+      std::fprintf(out, "%-26s %9.5f %9.5f %9.5f %9.3f %9.5f\n", t.spec.name.c_str(), s.visibilityMae, s.visibilityRmse,
+                   s.penumbraMae, s.penumbraWidthRatio(), s.umbraLeak);
     }
   }
   const std::size_t techniques = results.techniques.size(), frames = results.frameTimes.size();

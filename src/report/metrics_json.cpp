@@ -40,6 +40,7 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
     j["penumbra_mae"] = m.soft.penumbraMae;
     j["penumbra_receivers"] = m.soft.penumbraReceivers;
     j["penumbra_width_ratio"] = m.soft.penumbraWidthRatio();
+    j["umbra_leak"] = m.soft.umbraLeak;
   }
   return j;
 }

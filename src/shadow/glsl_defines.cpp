@@ -14,6 +14,7 @@ std::string bindingDefines(const GpuBindings& b) {
   add("SHADOWFIT_SHADOW_DEPTH_UNIT", b.shadowDepthUnit);
   add("SHADOWFIT_SHADOW_LINEAR_UNIT", b.shadowLinearUnit);
   add("SHADOWFIT_COARSE_MAP_UNIT", b.coarseMapUnit);
+  add("SHADOWFIT_MOMENTS_UNIT", b.momentsUnit);
   return out;
 }
 

@@ -17,7 +17,8 @@ static_assert(offsetof(FittedLightGpu, nearPlane) == 144 && offsetof(FittedLight
 static_assert(offsetof(FittedLightGpu, flags) == 160 && offsetof(FittedLightGpu, layerCount) == 164 &&
               offsetof(FittedLightGpu, layerResolution) == 168 && offsetof(FittedLightGpu, coarseTexelScale) == 172);
 static_assert(offsetof(FittedLightGpu, biasConstant) == 176 && offsetof(FittedLightGpu, layerBlend) == 188 &&
-              offsetof(FittedLightGpu, depthCoverage) == 192 && offsetof(FittedLightGpu, lightSize) == 196);
+              offsetof(FittedLightGpu, depthCoverage) == 192 && offsetof(FittedLightGpu, lightSize) == 196 &&
+              offsetof(FittedLightGpu, evsmBleed) == 200);
 static_assert(offsetof(FittedLightGpu, faceCrops) == 208 && offsetof(FittedLightGpu, layers) == 304 &&
               offsetof(FittedLightGpu, snap) == 304 + 64 * kMaxLayers && sizeof(FittedLightGpu) == 304 + 80 * kMaxLayers);
 
@@ -42,6 +43,7 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.biasNormalOffset = settings.bias.normalOffsetTexels;
   g.layerBlend = settings.layerBlend;
   g.lightSize = sceneFit.lightSize;
+  g.evsmBleed = settings.evsmBleed;
   std::copy(sceneFit.faceCrops.begin(), sceneFit.faceCrops.end(), g.faceCrops);  // identity but for a point light
   // Layer 0 (the first layer of each of a point light's faces, a scene fit of its own) the
   // identity crop, in use; the others off (LayerGpu's defaults) until the fit or the cascades set them.

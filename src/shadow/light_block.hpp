@@ -44,7 +44,8 @@ struct FittedLightGpu {
   float biasConstant = 0.0f, biasSlope = 0.0f, biasNormalOffset = 0.0f, layerBlend = 0.0f;
   float depthCoverage = 0.0f;
   float lightSize = 0.0f;  // LightTransform::lightSize (the pcss filter's)
-  float unused[2] = {0.0f, 0.0f};
+  float evsmBleed = 0.0f;  // LightFitSettings::evsmBleed
+  float unused = 0.0f;
   glm::vec4 faceCrops[6];  // a point light's face crops (LightTransform::faceCrops); identity otherwise
   LayerGpu layers[kMaxLayers];
   SnapGpu snap[kMaxLayers];  // written by the fit pass only; last, so beginFrame() leaves it

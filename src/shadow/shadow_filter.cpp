@@ -13,6 +13,7 @@ std::string ShadowFilter::name() const {
     case Kind::Gaussian: return "gauss" + std::to_string(size);
     case Kind::Castano: return "castano" + std::to_string(size);
     case Kind::Pcss: return "pcss";
+    case Kind::Evsm: return "evsm";
   }
   return "?";
 }
@@ -24,6 +25,7 @@ std::vector<std::string> ShadowFilter::names() {
   out.push_back("castano5");
   out.push_back("castano7");
   out.push_back("pcss");
+  out.push_back("evsm");
   return out;
 }
 
@@ -37,6 +39,7 @@ std::optional<ShadowFilter> ShadowFilter::parse(const std::string& name) {
   if (name == "castano5") return ShadowFilter{Kind::Castano, 5};
   if (name == "castano7") return ShadowFilter{Kind::Castano, 7};
   if (name == "pcss") return ShadowFilter{Kind::Pcss, 1};
+  if (name == "evsm") return ShadowFilter{Kind::Evsm, 7};
   return std::nullopt;
 }
 
@@ -46,7 +49,8 @@ float ShadowFilter::radiusTexels() const {
     case Kind::Bilinear: return 1.0f;
     case Kind::Pcf:
     case Kind::Gaussian:
-    case Kind::Castano: return 0.5f * static_cast<float>(size + 1);
+    case Kind::Castano:
+    case Kind::Evsm: return 0.5f * static_cast<float>(size + 1);
     case Kind::Pcss: return kPcssCropReachTexels;
   }
   return 0.0f;
@@ -57,7 +61,8 @@ std::string ShadowFilter::glslDefines() const {
   const int n = kind == Kind::Point ? 0 : (kind == Kind::Bilinear ? 1 : (kind == Kind::Pcss ? 5 : size));
   return "#define SHADOWFIT_FILTER_SIZE " + std::to_string(n) + "\n#define SHADOWFIT_FILTER_GAUSSIAN " +
          (kind == Kind::Gaussian ? "1" : "0") + "\n#define SHADOWFIT_FILTER_CASTANO " +
-         (kind == Kind::Castano ? "1" : "0") + "\n#define SHADOWFIT_FILTER_PCSS " + (kind == Kind::Pcss ? "1" : "0") + "\n";
+         (kind == Kind::Castano ? "1" : "0") + "\n#define SHADOWFIT_FILTER_PCSS " + (kind == Kind::Pcss ? "1" : "0") +
+         "\n#define SHADOWFIT_FILTER_EVSM " + (kind == Kind::Evsm ? "1" : "0") + "\n";
 }
 
 }  // namespace shadowfit

@@ -45,11 +45,13 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
   compare_ = makeDepthSampler(DepthSampling::LookupCompare);
   raw_ = makeDepthSampler(DepthSampling::LookupRaw);
   linear_ = makeDepthSampler(DepthSampling::LookupLinear);
+  if (settings.filter.kind == ShadowFilter::Kind::Evsm) moments_ = std::make_unique<EvsmMoments>(settings);
 }
 
 std::span<const CasterPass> ShadowMapSet::passes() {
   const float clearDepth = 1.0f;
   for (const gl::Framebuffer& f : framebuffers_) glClearNamedFramebufferfv(f.id(), GL_DEPTH, 0, &clearDepth);
+  momentsReady_ = false;  // the layers are about to be redrawn
   return passes_;
 }
 
@@ -66,6 +68,10 @@ void ShadowMapSet::bindLookup(GLuint lightBuffer, GLuint coarseMap) const {
   // S' fallback is a sampler2DShadow: the compare sampler serves it.
   glBindTextureUnit(b.coarseMapUnit, coarseMap ? coarseMap : texture_.id());
   glBindSampler(b.coarseMapUnit, compare_.id());
+  if (!moments_) return;
+  if (!momentsReady_) moments_->update(texture_.id());
+  momentsReady_ = true;
+  moments_->bind();
 }
 
 }  // namespace shadowfit

@@ -1,12 +1,15 @@
 // The fitted shadow-map set the fitter owns: a DEPTH_COMPONENT32F GL_TEXTURE_2D_ARRAY of
 // layerCount() layers of shadowResolution^2, a framebuffer and a caster pass per layer, and the
-// lookup's samplers, bound by bindLookup() with the light buffer and S'.
+// lookup's samplers, bound by bindLookup() with the light buffer and S'; for the evsm filter its
+// moments too, remade from the layers at the first bindLookup() after passes().
 #pragma once
 
 #include "gl/gl_handles.hpp"
+#include "shadow/evsm_moments.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -30,6 +33,8 @@ class ShadowMapSet {
   std::vector<gl::Framebuffer> framebuffers_;
   std::vector<CasterPass> passes_;
   gl::Sampler compare_, raw_, linear_;
+  std::unique_ptr<EvsmMoments> moments_;  // the evsm filter's
+  mutable bool momentsReady_ = false;     // since the layers were last cleared
 };
 
 }  // namespace shadowfit
