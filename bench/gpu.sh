@@ -2,7 +2,8 @@
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
 # 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
 # shadow-map sets at equal memory (the warp among them), the cut-out screen, the three caster
-# passes, the keep test's planes, a point light's K layers a face, the lamps' peers and fit-atlas over 1..64 lamps.
+# passes, the keep test's planes, a point light's K layers a face, the lamps' peers and fit-atlas over 1..64 lamps,
+# and the soft shadow filters (pcss, evsm).
 # Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
 #   BUNDLE=path/to/bundle OUT=out/gpu bash bench/gpu.sh
@@ -72,4 +73,11 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
     --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
     --json "$out/sweep_fit_atlas.json"
+  # Soft shadows (README "Soft shadows"): pcss's blocker search and variable PCF, and evsm's moment
+  # pass (the set warped and blurred per layer), against the fixed filters, under a 0.5-degree sun.
+  echo
+  echo "## Soft shadow filters, sun 0.5 degrees, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --light-size 0.5 --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques basic@2048/pcf5,basic@2048/gauss7,basic@2048/pcss,basic@2048/evsm,fit-shadowed@2048/pcf5,fit-shadowed@2048/pcss,fit-shadowed@2048/evsm,fit-shadowed@4x1024/pcss \
+    --json "$out/soft_filters.json"
 } 2>&1 | tee "$out/gpu.log"

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 namespace shadowfit {
 namespace {
@@ -225,6 +226,9 @@ TEST(SoftShadows, CompareMeasuresAgainstTheAreaLightAndRefusesBadSizes) {
   }
   EXPECT_LT(t[1].at("visibility_mae").get<double>(), t[0].at("visibility_mae").get<double>()) << "pcss under pcf5";
   EXPECT_TRUE(std::ifstream(out + "/truth_visibility.png").good());
+  std::ifstream report(out + "/report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("Soft shadows against the area light"), std::string::npos);
 
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
            {"render", "--light-size", "30"}, {"render", "--light-size", "30", "--light", "sun"},

@@ -116,6 +116,33 @@ void writeMetricsTable(std::ostringstream& html, const CompareResults& r) {
        << "nothing however the camera moves: what is left is shimmering.</p>\n";
 }
 
+// An area light's metrics, a row per technique, the truth's visibility and each technique's error
+// against it.
+void writeSoftShadows(std::ostringstream& html, const CompareResults& r) {
+  if (!r.soft()) return;
+  html << "<h2>Soft shadows against the area light</h2>\n<p>Light size " << fixed(r.lightSize, 3)
+       << (r.light == "sun" ? " degrees (angular diameter)" : " m (radius)") << "; the truth is the fraction of the light's disc "
+       << "that " << r.truthRays << " stratified shadow rays from each receiver reach.</p>\n<table>\n<tr><th>technique</th>"
+       << "<th>visibility MAE</th><th>visibility RMSE</th><th>penumbra MAE</th><th>penumbra width / truth's</th>"
+       << "<th>umbra leak</th></tr>\n";
+  for (const TechniqueResult& t : r.techniques) {
+    const SoftShadowMetrics& s = t.average.soft;
+    html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << fixed(s.visibilityMae, 5) << "</td><td>"
+         << fixed(s.visibilityRmse, 5) << "</td><td>" << fixed(s.penumbraMae, 5) << "</td><td>"
+         << fixed(s.penumbraWidthRatio(), 3) << "</td><td>" << fixed(s.umbraLeak, 5) << "</td></tr>\n";
+  }
+  html << "</table>\n<p>The truth's visibility (white lit, black in umbra):</p>\n<a href=\"" << kTruthVisibilityPng
+       << "\"><img style=\"max-width:100%\" src=\"" << kTruthVisibilityPng << "\" alt=\"truth visibility\"></a>\n"
+       << "<div class=\"grid\">\n";
+  for (const TechniqueResult& t : r.techniques) html << "<h3>" << escape(t.spec.name) << "</h3>\n";
+  html << "<div class=\"kind\">Factor against the truth's visibility: red too light, blue too dark (full at 1/2)</div>\n";
+  for (const TechniqueResult& t : r.techniques) {
+    const std::string src = escape(t.imageFolder + "/" + kVisibilityErrorPng);
+    html << "<a href=\"" << src << "\"><img src=\"" << src << "\" alt=\"" << escape(t.spec.name) << " visibility error\"></a>\n";
+  }
+  html << "</div>\n";
+}
+
 // The bar chart of mismatch and undersampling.
 void writeChart(std::ostringstream& html, const CompareResults& r) {
   std::ostringstream svg;
@@ -192,6 +219,7 @@ void writeHtmlReport(const std::string& path, const CompareResults& r) {
   std::ostringstream html;
   writeHead(html, r);
   writeMetricsTable(html, r);
+  writeSoftShadows(html, r);
   writeChart(html, r);
   writeImages(html, r);
   writeOverTime(html, r);
