@@ -235,6 +235,7 @@ TEST(Cutouts, AlphaModeCutoffAndFactorRoundTripThroughAGltfFile) {
   EXPECT_EQ(loaded.materials[0].alphaMode, AlphaMode::Mask);
   EXPECT_FLOAT_EQ(loaded.materials[0].alphaCutoff, 0.3f);
   EXPECT_FLOAT_EQ(loaded.materials[0].baseColorFactor.a, 0.8f);
+  EXPECT_TRUE(loaded.materials[0].doubleSided);  // the built-in material's, written and read back
   ASSERT_GE(loaded.materials[0].baseColorTexture, 0);
   loaded.sun.wsDirection = {0.0f, -1.0f, 0.0f};
   loaded.finalize();
@@ -252,6 +253,44 @@ TEST(Cutouts, AlphaModeCutoffAndFactorRoundTripThroughAGltfFile) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("alphaMode 'CUTOUT' is not OPAQUE, MASK or BLEND"), std::string::npos) << e.what();
   }
+}
+
+// glTF doubleSided: a single-sided quad seen from its back is culled by the camera passes (the
+// camera sees the ground through it, in its shadow: the light passes draw both sides), seen from
+// its front it is drawn; a double-sided one is drawn from both sides. The quad faces up (its
+// triangles wind counter-clockwise seen from above); the camera looks down on it, or, with the
+// winding flipped, at its back.
+TEST(Cutouts, SingleSidedSurfacesAreCulledFromBehindByTheCameraAndStillCast) {
+  for (const bool doubleSided : {false, true})
+    for (const bool flipped : {false, true}) {
+      Material material;
+      material.doubleSided = doubleSided;
+      Scene scene = quadOverGround(material);
+      std::vector<std::uint32_t>& indices = scene.staticMeshes[1].mesh.indices;
+      indices = flipped ? std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3} : std::vector<std::uint32_t>{0, 2, 1, 0, 3, 2};
+      scene.textures.clear();
+      scene.materials[0].baseColorTexture = -1;  // opaque
+      scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 4.0f, 0.5f}, {0.0f, 0.0f, 0.0f}, glm::radians(40.0f)}}});
+      scene.finalize();
+      test::TracedRenderer traced(scene, test::smallFrame(FitTechnique::SceneBounds, 160, 90, 512));
+      const test::TracedFrame f = traced.frame(0.0);
+      int onQuad = 0, groundUnderIt = 0, groundUnderItLit = 0;
+      for (std::size_t i = 0; i < f.samples.position.size(); ++i) {
+        if (!f.samples.isGeometry(i)) continue;
+        const glm::vec3 p(f.samples.position[i]);
+        if (std::abs(p.x) > 0.9f || std::abs(p.z) > 0.9f) continue;
+        if (std::abs(p.y - 1.0f) < 1e-3f) ++onQuad;
+        if (std::abs(p.y) < 1e-3f) {
+          ++groundUnderIt;
+          groundUnderItLit += f.samples.shadow[i].x >= 0.5f || f.truth[i] == Truth::Lit ? 1 : 0;
+        }
+      }
+      const bool culled = !doubleSided && flipped;
+      const std::string what = std::string(doubleSided ? "double" : "single") + "-sided, " + (flipped ? "back" : "front");
+      EXPECT_EQ(onQuad > 1000, !culled) << what << ": " << onQuad << " quad pixels";
+      EXPECT_EQ(groundUnderIt > 1000, culled) << what << ": " << groundUnderIt << " ground pixels under it";
+      EXPECT_EQ(groundUnderItLit, 0) << what << ": the quad still shadows the ground in the map and the truth";
+    }
 }
 
 }  // namespace

@@ -122,6 +122,7 @@ void writeMaterials(const Scene& scene, BufferWriter& writer, tinygltf::Model& m
     out.pbrMetallicRoughness.baseColorTexture.index = m.baseColorTexture;
     out.alphaMode = m.alphaMode == AlphaMode::Mask ? "MASK" : m.alphaMode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
     out.alphaCutoff = m.alphaCutoff;
+    out.doubleSided = m.doubleSided;
     model.materials.push_back(out);
   }
 }

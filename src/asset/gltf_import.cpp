@@ -384,6 +384,7 @@ std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<in
     if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0.0)
       throw AssetError(where + ": alphaCutoff must be a finite number >= 0");
     m.alphaCutoff = static_cast<float>(source.alphaCutoff);
+    m.doubleSided = source.doubleSided;
     const int texture = source.pbrMetallicRoughness.baseColorTexture.index;
     if (texture >= 0) {
       if (static_cast<std::size_t>(texture) >= model.textures.size())

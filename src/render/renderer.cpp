@@ -175,7 +175,9 @@ void Renderer::render(double time) {
     if (needsCoarsePass(settings_.fit)) {
       timers_.begin(Pass::Coarse);
       sceneGpu_.setCutouts(!settings_.opaqueCasters);
+      sceneGpu_.setCullSingleSided(false);
       coarsePass();
+      sceneGpu_.setCullSingleSided(true);
       sceneGpu_.setCutouts(true);
       timers_.end(Pass::Coarse);
     }
@@ -193,10 +195,12 @@ void Renderer::render(double time) {
     timers_.end(Pass::PrePass);
   }
   sceneGpu_.setCutouts(!settings_.opaqueCasters);  // the light passes, to the camera pass
+  sceneGpu_.setCullSingleSided(false);
   timers_.begin(Pass::Shadow);
   shadowPass();
   timers_.end(Pass::Shadow);
   if (lamps_) lampPasses();
+  sceneGpu_.setCullSingleSided(true);
   sceneGpu_.setCutouts(true);
   timers_.begin(Pass::Shading);
   cameraPass();

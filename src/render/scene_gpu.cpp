@@ -122,6 +122,7 @@ SceneGpu::MaterialGpu SceneGpu::material(const Scene& scene, int index) const {
   const Material& source = scene.materials[static_cast<std::size_t>(index)];
   m.baseColorFactor = source.baseColorFactor;
   m.alphaCutoff = source.cutoutBelow();
+  m.singleSided = !source.doubleSided;
   if (source.baseColorTexture >= 0 && static_cast<std::size_t>(source.baseColorTexture) < textures_.size())
     m.texture = textures_[static_cast<std::size_t>(source.baseColorTexture)].id();
   return m;
@@ -132,6 +133,8 @@ void SceneGpu::bindMaterial(const MaterialGpu& material) const {
   glBindTextureUnit(kBaseColorTextureUnit, material.texture);
   glBindSampler(kBaseColorTextureUnit, textureSampler_.id());
   glUniform1f(kAlphaCutoffLocation, cutouts_ ? material.alphaCutoff : 0.0f);
+  if (cullSingleSided_ && material.singleSided) glEnable(GL_CULL_FACE);  // GL's default: back faces, CCW in front
+  else glDisable(GL_CULL_FACE);
 }
 
 void SceneGpu::uploadSkinning(const SceneFrame& frame) {
@@ -163,6 +166,7 @@ void SceneGpu::drawStatic(int copies) const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kInstancesBinding, d.instances.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, d.instanceCount * copies);
   }
+  glDisable(GL_CULL_FACE);  // bindMaterial's culling ends with the draws
 }
 
 void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint program) const {
@@ -177,6 +181,7 @@ void SceneGpu::drawStaticCulled(const CasterCulling& culling, int layer, GLuint 
                            reinterpret_cast<const void*>(culling.commandOffset(layer, static_cast<int>(d))));
   }
   glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+  glDisable(GL_CULL_FACE);  // bindMaterial's culling ends with the draws
 }
 
 void SceneGpu::drawStaticListed(GLuint program, GLuint visible, std::span<const glm::ivec2> lists) const {
@@ -189,6 +194,7 @@ void SceneGpu::drawStaticListed(GLuint program, GLuint visible, std::span<const 
     glProgramUniform1i(program, kVisibleBaseLocation, lists[d].x);
     glDrawElementsInstanced(GL_TRIANGLES, static_[d].indexCount, GL_UNSIGNED_INT, nullptr, lists[d].y);
   }
+  glDisable(GL_CULL_FACE);  // bindMaterial's culling ends with the draws
 }
 
 void SceneGpu::drawSkinned(int copies) const {
@@ -200,6 +206,7 @@ void SceneGpu::drawSkinned(int copies) const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPreviousSkinMatricesBinding, d.previousSkinMatrices.id());
     glDrawElementsInstanced(GL_TRIANGLES, d.indexCount, GL_UNSIGNED_INT, nullptr, copies);
   }
+  glDisable(GL_CULL_FACE);  // bindMaterial's culling ends with the draws
 }
 
 void SceneGpu::drawSmooth(GLuint program, int copies) const {

@@ -40,6 +40,9 @@ class SceneGpu {
   // Whether the draws cut out MASK and BLEND surfaces (default); off, every surface is opaque
   // (RenderSettings::opaqueCasters' light passes).
   void setCutouts(bool on) const { cutouts_ = on; }
+  // Whether the draws cull the back faces of single-sided materials (Material::doubleSided false):
+  // on for the camera passes (default), off for the light passes, which cast from both sides.
+  void setCullSingleSided(bool on) const { cullSingleSided_ = on; }
   // Patches drawn per copy (the cage quads of every smooth character).
   int patchCount() const;
   // The static draws of one layer as CasterCulling listed them, with `program` (current, built
@@ -54,6 +57,7 @@ class SceneGpu {
     glm::vec4 baseColorFactor{1.0f};
     GLuint texture = 0;
     float alphaCutoff = 0.0f;  // Material::cutoutBelow (0: opaque)
+    bool singleSided = false;  // !Material::doubleSided
   };
   struct StaticDraw {
     gl::VertexArray vertexArray;
@@ -74,6 +78,7 @@ class SceneGpu {
   void bindMaterial(const MaterialGpu& material) const;
 
   mutable bool cutouts_ = true;
+  mutable bool cullSingleSided_ = true;
   std::vector<gl::Texture> textures_;
   gl::Texture white_;  // for materials without a texture
   gl::Sampler textureSampler_;

@@ -44,6 +44,10 @@ struct Material {
   int baseColorTexture = -1;        // index into Scene::textures, -1 for none
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;         // MASK: surface where alpha >= this (glTF's default 0.5)
+  // glTF doubleSided: false, the camera passes cull its back faces (shading, the pre-pass, the
+  // control texture, the metrics); the light passes draw both sides of every caster, and the truth
+  // traces both. The built-in scenes' are double-sided.
+  bool doubleSided = true;
 
   // Whether the surface is cut out anywhere (MASK or BLEND).
   bool cutsOut() const { return alphaMode != AlphaMode::Opaque; }
