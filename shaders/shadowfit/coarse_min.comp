@@ -39,7 +39,12 @@ float storedDepth(ivec2 texel) {
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
 float storedDepth(ivec2 texel) { return texelFetch(shadowfitCoarseDepth, texel, 0).r; }
 #endif
+#ifdef SHADOWFIT_MIN_WITH_RAW
+// pcss's penumbra keep test (keep_pixel.glsl, SHADOWFIT_KEEP_PENUMBRA): S' itself in r, the minimum in g.
+layout(rg32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitCoarseMinOut;
+#else
 layout(r32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitCoarseMinOut;
+#endif
 
 void main() {
   ivec2 size = imageSize(shadowfitCoarseMinOut);
@@ -58,5 +63,9 @@ void main() {
     for (int dx = -rx; dx <= rx; ++dx)
       nearest = min(nearest, storedDepth(clamp(texel + ivec2(dx, dy), ivec2(0), size - 1)));
 #endif
+#ifdef SHADOWFIT_MIN_WITH_RAW
+  imageStore(shadowfitCoarseMinOut, texel, vec4(storedDepth(texel), nearest, 0.0, 0.0));
+#else
   imageStore(shadowfitCoarseMinOut, texel, vec4(nearest));
+#endif
 }

@@ -12,15 +12,14 @@
 // nine texel centres; fit-counted (SHADOWFIT_FIT_SHADOWED without the plane) puts its caster
 // grid's spread pair cells there, which hold no single surface however sloped.
 // With SHADOWFIT_KEEP_PENUMBRA (the pcss filter) a pixel is also kept where a texel up to
-// kShadowfitKeepPenumbraReach S' texels away holds something in front of it that the cone from the
+// kShadowfitKeepReach (3) S' texels away holds something in front of it that the cone from the
 // receiver to the light's disc passes through at that depth: it is in that caster's penumbra,
-// which S' at the receiver alone would call lit.
+// which S' at the receiver alone would call lit. The unit then holds S' in r and its 7 x 7
+// minimum in g (coarse_min.comp): one fetch rejects the pixels with nothing in front of them there.
 #include "shadowfit/light_space.glsl"
 #ifdef SHADOWFIT_KEEP_PENUMBRA
 #include "shadowfit/pcss.glsl"
-const int kShadowfitKeepReach = 3;
-#else
-const int kShadowfitKeepReach = 1;
+const int kShadowfitKeepReach = 3;  // S' texels: the penumbra test's reach
 #endif
 #ifdef SHADOWFIT_FIT_SHADOWED
 layout(binding = SHADOWFIT_COARSE_DEPTH_UNIT) uniform sampler2D shadowfitCoarseDepth;
@@ -104,20 +103,38 @@ bool shadowfitKeepPixelWith(ShadowfitBaseLight b, vec3 plane, float tolerance) {
   float nearest = texelFetch(shadowfitCoarseDepth, clamp(origin + texel, ivec2(0), size - 1), 0).r;
   return b.coords.z + min(low.x + low.y, 0.0) > nearest + tolerance;  // something within a texel is in front: keep
 #else
-  for (int dy = -kShadowfitKeepReach; dy <= kShadowfitKeepReach; ++dy) {
-    for (int dx = -kShadowfitKeepReach; dx <= kShadowfitKeepReach; ++dx) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 offset = ivec2(dx, dy);
+      float stored = texelFetch(shadowfitCoarseDepth, clamp(origin + texel + offset, ivec2(0), size - 1), 0).r;
+      float receiver = b.coords.z + min(dot(plane.xy, toCentre + vec2(offset)), 0.0);
+      if (receiver > stored + tolerance) return true;  // possibly shadowed here: keep
+    }
+  }
+#ifdef SHADOWFIT_KEEP_PENUMBRA
+  // Beyond the 3 x 3, a texel in front counts where the light's cone reaches it. None can unless
+  // the receiver's highest point over the reach lies behind the nearest depth there (g).
+  vec2 highest = max(plane.xy * (toCentre - float(kShadowfitKeepReach)), plane.xy * (toCentre + float(kShadowfitKeepReach)));
+  float nearestInReach = texelFetch(shadowfitCoarseDepth, clamp(origin + texel, ivec2(0), size - 1), 0).g;
+  if (!(b.coords.z + min(highest.x + highest.y, 0.0) > nearestInReach + tolerance)) return false;
+  // The widest cone there is the nearest blocker's (the largest gap, and a local light's smallest
+  // texels): no texel farther than it reaches can count. Under a small light none beyond the 3 x 3.
+  float nearestBlocker = shadowfitDistanceFromDepth(nearestInReach);
+  float texelNearest = shadowfitPerspective() ? shadowfitCoarseTexelSize(nearestBlocker, b.face) : shadowfitCoarseTexelSizeAt(b);
+  int reach = min(int(shadowfitLightConeRadius(b.distance, nearestBlocker) / texelNearest + 0.71), kShadowfitKeepReach);
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if (max(abs(dx), abs(dy)) <= 1) continue;  // the 3 x 3, above
       ivec2 offset = ivec2(dx, dy);
       float stored = texelFetch(shadowfitCoarseDepth, clamp(origin + texel + offset, ivec2(0), size - 1), 0).r;
       float receiver = b.coords.z + min(dot(plane.xy, toCentre + vec2(offset)), 0.0);
       if (!(receiver > stored + tolerance)) continue;
-      if (max(abs(dx), abs(dy)) <= 1) return true;  // possibly shadowed here: keep
-#ifdef SHADOWFIT_KEEP_PENUMBRA
       float blocker = shadowfitDistanceFromDepth(stored);
       float texelThere = shadowfitPerspective() ? shadowfitCoarseTexelSize(blocker, b.face) : shadowfitCoarseTexelSizeAt(b);
       if (length(vec2(offset)) - 0.71 <= shadowfitLightConeRadius(b.distance, blocker) / texelThere) return true;
-#endif
     }
   }
+#endif
   return false;
 #endif
 #else

@@ -25,8 +25,8 @@ float coarseTexelScale(const LightFitSettings& s) {
   return static_cast<float>(s.shadowResolution) / static_cast<float>(coarseSide(s));
 }
 
-void runMinPass(GLuint program, GLuint output, glm::ivec2 size, const GpuBindings& b) {
-  glBindImageTexture(b.controlImageUnit, output, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+void runMinPass(GLuint program, GLuint output, glm::ivec2 size, const GpuBindings& b, GLenum format) {
+  glBindImageTexture(b.controlImageUnit, output, 0, GL_FALSE, 0, GL_WRITE_ONLY, format);
   glUseProgram(program);
   glDispatchCompute(static_cast<GLuint>((size.x + 7) / 8), static_cast<GLuint>((size.y + 7) / 8), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -57,11 +57,15 @@ CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings, GLuint rawNeare
     p.depthClamp = warpsFit(settings);  // the warped S' holds the focus body's depths: casters toward the light clamp to 0
     passes_.push_back(p);
   }
-  if (!usesKeepMinMap(settings)) return;  // S' raw (the nine fetches, or pcss's penumbra)
+  // pcss's penumbra test reads S' raw beside its 7 x 7 minimum (one texture, two channels): the
+  // minimum rejects, in one fetch, the pixels with nothing in front of them within its reach.
+  const bool penumbra = keepsPenumbra(settings);
+  if (!usesKeepMinMap(settings) && !penumbra) return;  // S' raw: the nine fetches
   coarseMin_ = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(coarseMin_.id(), 1, GL_R32F, size.x, size.y);
-  minPass_ = gl::ShaderLibrary().build({{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
-                                       bindingDefines(settings.bindings));
+  glTextureStorage2D(coarseMin_.id(), 1, penumbra ? GL_RG32F : GL_R32F, size.x, size.y);
+  minPass_ = gl::ShaderLibrary().build(
+      {{GL_COMPUTE_SHADER, "shadowfit/coarse_min.comp"}},
+      bindingDefines(settings.bindings) + (penumbra ? "#define SHADOWFIT_MIN_WITH_RAW 1\n#define SHADOWFIT_MIN_RADIUS 3\n" : ""));
 }
 
 void CoarseKeepTest::beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld) {
@@ -87,7 +91,8 @@ void CoarseKeepTest::prepare() {
   if (!coarseMin_ || minReady_) return;
   glBindTextureUnit(settings_.bindings.coarseDepthUnit, coarseMap_.id());
   glBindSampler(settings_.bindings.coarseDepthUnit, rawNearest_);
-  runMinPass(minPass_.id(), coarseMin_.id(), coarseSize(settings_), settings_.bindings);
+  runMinPass(minPass_.id(), coarseMin_.id(), coarseSize(settings_), settings_.bindings,
+             keepsPenumbra(settings_) ? GL_RG32F : GL_R32F);
   minReady_ = true;
 }
 

@@ -53,6 +53,6 @@ class CoarseKeepTest {
 
 // Runs one 8 x 8-invocation pass of coarse_min.comp over `size` into `output` (the input is
 // what the coarse-depth unit holds), then the barrier its texture readers need.
-void runMinPass(GLuint program, GLuint output, glm::ivec2 size, const GpuBindings& bindings);
+void runMinPass(GLuint program, GLuint output, glm::ivec2 size, const GpuBindings& bindings, GLenum format = GL_R32F);
 
 }  // namespace shadowfit
