@@ -167,6 +167,7 @@ add_library(shadowfit_testbed STATIC
   src/render/pass_timers.cpp
   src/render/testbed_shaders.cpp
   src/reference/cutout_mask.cpp
+  src/reference/cutout_region.cpp
   src/reference/light_disc_samples.cpp
   src/reference/ray_scene.cpp
   src/reference/shadow_metrics.cpp

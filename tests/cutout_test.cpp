@@ -5,6 +5,7 @@
 #include "asset/gltf_document.hpp"
 #include "asset/gltf_export.hpp"
 #include "asset/gltf_import.hpp"
+#include "reference/cutout_region.hpp"
 #include "reference/ray_scene.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/shapes.hpp"
@@ -253,6 +254,37 @@ TEST(Cutouts, AlphaModeCutoffAndFactorRoundTripThroughAGltfFile) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("alphaMode 'CUTOUT' is not OPAQUE, MASK or BLEND"), std::string::npos) << e.what();
   }
+}
+
+// compare --cutout-region's receivers: under the quad (which its opaque self shadows, and nothing
+// else) every ground point stays, holes included, whatever the truth there; beside it none does;
+// a scene without a cut-out has no region.
+TEST(Cutouts, TheShadowRegionIsWhereTheCutOutAloneShadows) {
+  Material mask;
+  mask.alphaMode = AlphaMode::Mask;
+  const Scene scene = quadOverGround(mask);
+  const CutoutShadowRegion region(scene);
+  ASSERT_TRUE(region.any());
+  PixelSamples s = groundUnderTheQuad(2);
+  const std::size_t under = s.position.size();
+  for (int i = 0; i < 64; ++i) {  // a row of ground beside the quad
+    s.position.emplace_back(2.0f + 0.02f * static_cast<float>(i), 0.0f, 0.0f, 1.0f);
+    s.normal.emplace_back(0.0f, 1.0f, 0.0f, 1.0f);
+    s.shadow.emplace_back(1.0f, 0.0f, 0.0f, -1.0f);
+  }
+  s.height = 1;
+  s.width = static_cast<int>(s.position.size());
+  const std::vector<Truth> truth = RayScene(scene).traceShadows(s, scene.sun);
+  const std::vector<Truth> inside = region.restrict(s, scene.sun, truth);
+  int lit = 0;
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    EXPECT_EQ(inside[i] != Truth::NotReceiver, i < under) << i;
+    if (i < under) EXPECT_EQ(inside[i], truth[i]) << i;
+    lit += i < under && inside[i] == Truth::Lit ? 1 : 0;
+  }
+  EXPECT_EQ(lit, static_cast<int>(under) / 2) << "the holes, lit in the truth, are in the region";
+  Material opaque;
+  EXPECT_FALSE(CutoutShadowRegion(quadOverGround(opaque)).any());
 }
 
 // glTF doubleSided: a single-sided quad seen from its back is culled by the camera passes (the

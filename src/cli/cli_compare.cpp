@@ -9,6 +9,7 @@
 #include "cli/option_use.hpp"
 #include "cli/technique_list.hpp"
 
+#include "reference/cutout_region.hpp"
 #include "reference/ray_scene.hpp"
 #include "reference/shadow_metrics.hpp"
 #include "render/metrics_pass.hpp"
@@ -42,6 +43,7 @@ struct CompareCommandOptions : SceneOptions {
   bool suite = false;  // --suite: the fixed views of cli/compare_suite.hpp, each its own run
   int suiteFramesCap = 0;  // --suite with --frames N: at most N frames a view
   int truthRays = kDefaultTruthRays;  // --truth-rays: an area light's shadow rays per receiver
+  bool cutoutRegion = false;  // --cutout-region: measure the cut-outs' shadow region only
 };
 
 // One technique's renderer and metrics pass.
@@ -171,6 +173,11 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   const Light& light = scene.light(options.lightType());
   std::vector<TechniqueRun> runs = makeRuns(scene, options);
   RayScene rays(scene);
+  std::unique_ptr<CutoutShadowRegion> region;
+  if (options.cutoutRegion) {
+    region = std::make_unique<CutoutShadowRegion>(scene);
+    if (!region->any()) throw CommandError("--cutout-region: '" + scene.name + "' has no cut-out surface (the default scene's is --cutout)");
+  }
 
   CompareMeasurement m;
   CompareResults& results = m.results;
@@ -179,6 +186,7 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.width = options.width;
   results.height = options.height;
   results.frameTimes = options.frameTimes();
+  results.cutoutRegion = options.cutoutRegion;
   if (light.size > 0.0f) {
     results.lightSize = light.type == LightType::Sun ? glm::degrees(static_cast<double>(light.size)) : light.size;
     results.truthRays = options.truthRays;
@@ -201,6 +209,10 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     const auto start = std::chrono::steady_clock::now();
     rays.update(runs.front().renderer->frame());
     std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
+    if (region) {
+      region->update(runs.front().renderer->frame());
+      truth = region->restrict(samples.front(), light, std::move(truth));
+    }
     std::vector<float> visibility;
     if (results.soft()) visibility = rays.traceVisibility(samples.front(), light, options.truthRays);
     truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -427,6 +439,9 @@ CommandRunner addCompareCommand(CLI::App& app) {
                       "Shadow rays per receiver for an area light's truth (--light-size above 0), 1..4096")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
+  command->add_flag("--cutout-region", options->cutoutRegion,
+                    "Measure only the receivers in the cut-out casters' shadow: those the cut-out surfaces, drawn "
+                    "opaque, shadow and nothing else does (where honouring alpha matters; with --cutout on the default scene)");
   command->add_flag("--inset", options->inset, "Draw each technique's shadow-map layers along its frames' bottom edge");
   command->add_flag("--suite", options->suite,
                     "Run the fixed views of the suite (default path, walker close-up, box, smooth, point light, spot), "

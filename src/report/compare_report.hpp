@@ -50,6 +50,8 @@ struct CompareResults {
   double truthMsPerFrame = 0.0;
   // An area light (--light-size > 0): its size as given (the sun's angular diameter in degrees, a
   // local light's radius in metres) and the truth's shadow rays per receiver; 0 for a hard light.
+  // --cutout-region: R is only the cut-out casters' shadow region (reference/cutout_region.hpp).
+  bool cutoutRegion = false;
   double lightSize = 0.0;
   int truthRays = 0;
   bool soft() const { return lightSize > 0.0; }

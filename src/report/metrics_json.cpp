@@ -69,6 +69,7 @@ void writeMetricsJson(const std::string& path, const CompareResults& results) {
   root["report_frame"] = results.reportFrame;
   root["stretch_frames"] = {results.stretchFirst, results.stretchLast};
   root["truth_ms_per_frame"] = results.truthMsPerFrame;
+  if (results.cutoutRegion) root["region"] = "cutout-shadow";
   if (results.soft()) {
     root["light_size"] = results.lightSize;
     root["truth_rays"] = results.truthRays;
