@@ -145,10 +145,11 @@ PenumbraCensus measurePenumbra(const Scene& scene, FitTechnique technique, const
 // pcss follows the analytic penumbra across the edge within 0.02 on average and at under a
 // quarter of pcf5's error at the same map (measured: basic 0.0058 against pcf5's 0.0628;
 // fit-shadowed 0.0080 against 0.0934, its penumbra kept whole by the keep test's cone and its
-// strip-shaped crop's two texel sizes followed), for the scene fit and the thesis' fit.
+// strip-shaped crop's two texel sizes followed; lispsm 0.0096, its blockers placed in the world
+// through the warp), for the scene fit, the thesis' fit and a warped map.
 TEST(SoftShadows, PcssFollowsTheAnalyticPenumbra) {
   const Scene scene = plateOverGround(glm::radians(kSunDiameterDegrees));
-  for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
+  for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels, FitTechnique::Lispsm}) {
     const PenumbraCensus pcss = measurePenumbra(scene, technique, "pcss", 1024);
     const PenumbraCensus pcf = measurePenumbra(scene, technique, "pcf5", 1024);
     EXPECT_LT(pcss.meanError, 0.02) << toString(technique);

@@ -62,6 +62,39 @@ float shadowfitDistanceOfFittedDepth(float fittedDepth, int layer) {
   return shadowfitDistanceFromDepth((fittedDepth - bias) / max(scale, 1e-12));
 }
 
+// A warped map's (lispsm, the fit inside the warp: the sun's) depth is not a light distance: the
+// world point at fitted coordinates `fitted` of layer `layer`, undoing the crop, the warp's
+// projection and its view. On the light's ray through a receiver's texel, its distance from the
+// receiver is the gap a caster there leaves.
+vec3 shadowfitWorldOfFitted(vec3 fitted, int layer) {
+  vec3 base = (fitted - shadowfitLight.layers[layer].cropBias) / shadowfitLight.layers[layer].cropScale;
+  vec4 view = inverse(shadowfitLight.lightClipFromView) * vec4(base, 1.0);
+  vec4 world = inverse(shadowfitLight.lightViewFromWorld) * vec4(view.xyz / view.w, 1.0);
+  return world.xyz / world.w;
+}
+
+// The search's radius in texels: where a caster between the layer's near plane and the receiver
+// can stand, the widest reach of the cone (at the near plane for a local light, whose texels
+// shrink toward it).
+vec2 shadowfitPcssSearchTexels(vec2 fittedXy, vec3 wsPosition, float receiverDistance, int layer) {
+  if (shadowfitWarped()) {
+    float gap = distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, 0.0), layer));
+    return shadowfitLight.lightSize * gap / max(shadowfitTexelSizeAxes(wsPosition, receiverDistance, layer), 1e-12);
+  }
+  float near = shadowfitDistanceOfFittedDepth(0.0, layer);
+  return shadowfitLightConeRadius(receiverDistance, near) / max(shadowfitTexelSizeAxes(wsPosition, near, layer), 1e-12);
+}
+
+// The penumbra's radius in world units at the receiver: the cone's radius at the mean blocker,
+// seen from the receiver (sun: (dR - dB) tan; local: r (dR - dB) / dB).
+float shadowfitPcssPenumbra(vec2 fittedXy, float blockerDepth, vec3 wsPosition, float receiverDistance, int layer) {
+  if (shadowfitWarped())
+    return shadowfitLight.lightSize * distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, blockerDepth), layer));
+  float blockerDistance = shadowfitDistanceOfFittedDepth(blockerDepth, layer);
+  float gap = max(receiverDistance - blockerDistance, 0.0);
+  return shadowfitPerspective() ? shadowfitLight.lightSize * gap / max(blockerDistance, 1e-6) : shadowfitLight.lightSize * gap;
+}
+
 // The soft shadow factor at uv (u, v, layer) for a receiver at `wsPosition`, light distance
 // `receiverDistance`, whose fitted depth is `reference`, comparing along the receiver plane
 // `depthPerTexel`.
@@ -71,11 +104,8 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
   vec2 size = vec2(textureSize(depthMap, 0).xy);
   vec2 at = uv.xy * size;  // in texels
   float angle = 6.2831853 * shadowfitInterleavedGradientNoise(floor(at * 4.0));
-  // Search: where a caster between the layer's near plane and the receiver can stand, the widest
-  // reach of the cone (at the near plane for a local light, whose texels shrink toward it).
-  float near = shadowfitDistanceOfFittedDepth(0.0, layer);
-  vec2 searchTexels = shadowfitLightConeRadius(receiverDistance, near) / max(shadowfitTexelSizeAxes(wsPosition, near, layer), 1e-12);
-  searchTexels = clamp(searchTexels, 1.0, kShadowfitPcssMaxRadiusTexels);
+  vec2 fittedXy = uv.xy * 2.0 - 1.0;
+  vec2 searchTexels = clamp(shadowfitPcssSearchTexels(fittedXy, wsPosition, receiverDistance, layer), 1.0, kShadowfitPcssMaxRadiusTexels);
   float blockerSum = 0.0, blockers = 0.0;
   for (int i = 0; i < kShadowfitPcssSearchTaps; ++i) {
     vec2 offset = shadowfitVogelTap(i, kShadowfitPcssSearchTaps, angle) * searchTexels;
@@ -88,12 +118,7 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
     }
   }
   if (blockers == 0.0) return 1.0;
-  // Penumbra: the cone's radius at the mean blocker, seen from the receiver (sun: (dR - dB) tan;
-  // local: r (dR - dB) / dB), in the receiver's texels.
-  float blockerDistance = shadowfitDistanceOfFittedDepth(blockerSum / blockers, layer);
-  float gap = max(receiverDistance - blockerDistance, 0.0);
-  float penumbra = shadowfitPerspective() ? shadowfitLight.lightSize * gap / max(blockerDistance, 1e-6)
-                                          : shadowfitLight.lightSize * gap;
+  float penumbra = shadowfitPcssPenumbra(fittedXy, blockerSum / blockers, wsPosition, receiverDistance, layer);
   vec2 radius = penumbra / max(shadowfitTexelSizeAxes(wsPosition, receiverDistance, layer), 1e-12);
   radius = clamp(radius, 1.0, kShadowfitPcssMaxRadiusTexels);
   float blocked = 0.0, total = 0.0;
