@@ -451,9 +451,13 @@ CommandRunner addCompareCommand(CLI::App& app) {
       for (const char* fixed : kSuiteFixedOptions)
         if (command->count(fixed) > 0) throw CLI::ValidationError("--suite", std::string("sets each view's own ") + fixed + "; drop it");
       if (!options->lampSpecs.empty()) throw CLI::ValidationError("--suite", "measures the sun, spot and point light, not the lamps' peers");
+      if (options->lightSize)
+        throw CLI::ValidationError("--suite", "mixes the sun (--light-size in degrees) with local lights (in metres); drop --light-size");
       options->suiteFramesCap = command->count("--frames") > 0 ? options->frames : 0;
       return;
     }
+    if (command->count("--truth-rays") > 0 && !(options->lightSize.value_or(0.0) > 0.0))
+      warnOnce("--truth-rays sets an area light's truth; without --light-size above 0 the truth is hard and it is ignored");
     if (!options->lampSpecs.empty()) return;
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
                         options->fit, options->lightType(), options->casterPass);

@@ -75,7 +75,7 @@ inline constexpr const char* kErrorPng = "error.png";
 inline constexpr const char* kTexelsPng = "texels_per_pixel.png";
 inline constexpr const char* kLayersPng = "layers.png";  // the layer that served each receiver
 inline constexpr const char* kAnimationWebp = "stretch.webp";  // error maps over the worst stretch
-// An area light's: each technique's factor minus the truth's visibility (red too dark, blue too light).
+// An area light's: each technique's factor against the truth's visibility (red too light, blue too dark).
 inline constexpr const char* kVisibilityErrorPng = "visibility_error.png";
 // In the output folder, for an area light: the truth's visibility (white lit, black shadowed).
 inline constexpr const char* kTruthVisibilityPng = "truth_visibility.png";
