@@ -283,6 +283,10 @@ TEST(SoftShadows, EvsmLeaksNextToOverlappingCastersAndItsBleedReductionBoundsIt)
     leaks.push_back(leak / std::max(umbra, 1));
   }
   EXPECT_GT(leaks[0], 0.01) << "a variance map leaks where two casters overlap";
+  LightFitSettings bad;
+  bad.evsmBleed = 1.0f;
+  ASSERT_TRUE(findProblem(bad).has_value());
+  EXPECT_EQ(findProblem(bad)->field, "evsmBleed");
   EXPECT_LT(leaks[1], leaks[0]);
   EXPECT_LE(leaks[2], leaks[1]);
   EXPECT_LT(leaks[2], 0.001);

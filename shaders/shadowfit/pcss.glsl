@@ -3,7 +3,8 @@
 // penumbra that the mean blocker's distance gives under the light's size (similar triangles),
 // and a PCF of that radius. The light's size is LightTransform::lightSize (the sun's tan of half
 // its angular diameter, a local light's radius in metres); every length is turned into texels by
-// the layer's texel size at the depth in question (shadowfitTexelSize), so the search and the
+// the layer's texel size along each axis at the depth in question (shadowfitTexelSizeAxes; a
+// warped map's blocker is placed in the world through the warp), so the search and the
 // penumbra cover the same world region whatever the map's resolution or crop: a fitted map spends
 // more texels on the same penumbra, not a narrower one. Taps are a Vogel (golden-angle) disc,
 // turned per receiver by interleaved gradient noise over the map's quarter-texels: no banding,

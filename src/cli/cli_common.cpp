@@ -114,7 +114,7 @@ std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique t
   // The option that sets the field (a point light's rules are the light's).
   static const std::pair<const char*, const char*> kOptions[] = {
       {"partitions", "--partitions"},       {"light", "--light"},           {"research.source", "--control"},
-      {"research.reduction", "--reduce"},   {"research.outside", "--outside"}, {"layerBlend", "--partition-blend"},
+      {"research.reduction", "--reduce"},   {"research.outside", "--outside"}, {"layerBlend", "--partition-blend"}, {"evsmBleed", "--evsm-bleed"},
       {"splitLambda", "--split-lambda"},    {"shadowResolution", "--shadow-res"}, {"bias", "--bias-constant"}};
   std::string option = "--technique";
   for (const auto& [field, name] : kOptions)

@@ -14,8 +14,8 @@ namespace shadowfit {
 class EvsmMoments {
  public:
   explicit EvsmMoments(const LightFitSettings& settings);
-  // The moments of `depthArray` (the set), every layer. Leaves the program, the moments unit and
-  // the control image unit as it found them.
+  // The moments of `depthArray` (the set), every layer. Leaves the program and the control image
+  // unit as it found them; the moments unit then holds the blur's input, until bind().
   void update(GLuint depthArray) const;
   // The moments on the moments unit, for the lookup.
   void bind() const;

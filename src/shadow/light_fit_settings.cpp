@@ -49,6 +49,8 @@ std::optional<SettingsProblem> findProblem(const LightFitSettings& s) {
     return problem("bias", "every bias must be a finite number of texels");
   if (!finite(s.layerBlend) || s.layerBlend < 0.0f || s.layerBlend > 1.0f)
     return problem("layerBlend", "must be 0..1 (a fraction of a layer's half width)");
+  if (!finite(s.evsmBleed) || s.evsmBleed < 0.0f || s.evsmBleed > 0.95f)
+    return problem("evsmBleed", "must be 0..0.95 (the share of the evsm factor cut to 0)");
   if (!finite(s.splitLambda) || s.splitLambda < 0.0f || s.splitLambda > 1.0f) return problem("splitLambda", "must be 0..1");
   if (s.light == LightType::Point) return pointLightProblem(s);
   if (s.technique == FitTechnique::Lispsm && s.light != LightType::Sun)
