@@ -158,6 +158,36 @@ TEST(SoftShadows, PcssFollowsTheAnalyticPenumbra) {
   }
 }
 
+// Under a spot of 0.3 m radius 6 m over the plate's edge (a perspective map: pcss's cone through
+// the light's position), pcss follows the traced truth's penumbra at under a quarter of pcf5's
+// error and within 15% of its width: measured penumbra MAE 0.0157 (width 0.984) under basic and
+// 0.0328 (1.019) under fit-shadowed, against pcf5's 0.1774 (0.183) and 0.2065 (0.046).
+TEST(SoftShadows, PcssUnderASpotFollowsTheTruthsPenumbra) {
+  Scene scene = plateOverGround(0.0f);
+  scene.spot.wsPosition = {0.5f, 6.0f, 0.0f};
+  scene.spot.wsDirection = {0.0f, -1.0f, 0.0f};
+  scene.spot.outerHalfAngle = 0.6f;
+  scene.spot.innerHalfAngle = 0.5f;
+  scene.spot.size = 0.3f;
+  scene.finalize();
+  const RayScene rays(scene);
+  std::vector<SoftShadowMetrics> m;
+  for (const char* filter : {"pcss", "pcf5"})
+    for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
+      RenderSettings settings = test::smallFrame(technique, 320, 180, 1024);
+      settings.light = LightType::Spot;
+      settings.fit.filter = *ShadowFilter::parse(filter);
+      test::TracedRenderer traced(scene, settings);
+      const test::TracedFrame f = traced.frame(0.0);
+      m.push_back(measureSoftShadows(f.samples, f.truth, rays.traceVisibility(f.samples, scene.spot, 128)));
+      EXPECT_GT(m.back().penumbraReceivers, 2000) << filter << " " << toString(technique);
+    }
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_LT(m[k].penumbraMae, 0.25 * m[k + 2].penumbraMae) << k;
+    EXPECT_NEAR(m[k].penumbraWidthRatio(), 1.0, 0.15) << k;
+  }
+}
+
 // The blocker search and the penumbra are sized in metres: halving the map's resolution leaves
 // pcss's penumbra as wide (width ratio against the truth 0.995 at 2048, 0.993 at 1024), where
 // pcf5's, sized in texels, doubles (0.200, 0.400).
