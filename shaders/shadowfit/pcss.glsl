@@ -9,7 +9,7 @@
 // more texels on the same penumbra, not a narrower one. Taps are a Vogel (golden-angle) disc,
 // turned per receiver by interleaved gradient noise over the map's quarter-texels: no banding,
 // a fine noise the eye and the camera's motion average away. Taps past the layer's edge carry no
-// weight (as filters.glsl's). Samplers: raw depth for the search, linear comparison for the PCF.
+// weight (as filters.glsl's), but under fit-shadowed read as lit (below). Samplers: raw depth for the search, linear comparison for the PCF.
 #ifndef SHADOWFIT_PCSS_GLSL
 #define SHADOWFIT_PCSS_GLSL
 #include "shadowfit/light_space.glsl"
@@ -21,6 +21,18 @@ const int kShadowfitPcssFilterTaps = 32;
 // than this. A fitted crop's texels can be a millimetre, and a few centimetres of penumbra then
 // span a hundred of them (a cap of 32 narrowed the test plate's penumbra under fit-shadowed to 0.9).
 const float kShadowfitPcssMaxRadiusTexels = 128.0;
+// A tap past the layer's edge carries no weight, but under fit-shadowed (SHADOWFIT_KEEP_PENUMBRA)
+// with one layer (a face's, for a point light) it counts as lit: the crop bounds the kept pixels,
+// penumbrae included, and what lies past it is lit by the keep test's own account (with K
+// layers an edge may lie inside the shadow, where the next layer goes on: measured worse, 0.00079
+// against 0.00076 on the path); without weight there the lit side of a penumbra at the
+// crop's edge lost its lit taps and came out too dark (the spot test's plate: penumbra MAE 0.033,
+// against the scene fit's 0.016).
+#ifdef SHADOWFIT_KEEP_PENUMBRA
+const bool kShadowfitPcssPastTheLayerIsLit = true;
+#else
+const bool kShadowfitPcssPastTheLayerIsLit = false;
+#endif
 
 // Tap `i` of `count` on the unit disc, turned by `angle`.
 vec2 shadowfitVogelTap(int i, int count, float angle) {
@@ -125,7 +137,10 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
   float blocked = 0.0, total = 0.0;
   for (int i = 0; i < kShadowfitPcssFilterTaps; ++i) {
     vec2 tap = at + shadowfitVogelTap(i, kShadowfitPcssFilterTaps, angle) * radius;
-    if (any(lessThan(tap, vec2(0.5))) || any(greaterThan(tap, size - 0.5))) continue;  // its bilinear reads past the layer
+    if (any(lessThan(tap, vec2(0.5))) || any(greaterThan(tap, size - 0.5))) {  // its bilinear reads past the layer
+      total += kShadowfitPcssPastTheLayerIsLit && shadowfitLayersPerFace() == 1 ? 1.0 : 0.0;
+      continue;
+    }
     float tapReference = reference + dot(depthPerTexel, tap - at);
     blocked += 1.0 - texture(linearMap, vec4(tap / size, uv.z, tapReference));
     total += 1.0;
