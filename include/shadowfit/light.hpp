@@ -37,6 +37,12 @@ struct Light {
   float size = 0.0f;
 };
 
+/// The light's size as the radius of its disc: for the sun the tan of half its angular diameter
+/// (its directions one unit away; the diameter capped at 0.5 rad), for a spot or point light its
+/// radius in metres; 0 for a size that is 0, negative or not finite (LightTransform::lightSize,
+/// the area-light truth's disc).
+float lightDiscRadius(const Light& light);
+
 /// "sun", "spot" or "point".
 const char* toString(LightType type);
 

@@ -27,6 +27,22 @@ void onEveryThread(const std::function<void()>& worker) {
   for (std::thread& t : pool) t.join();
 }
 
+// Lane k of an 8-wide occlusion packet: a ray from `origin` along the unit `direction` up to `far`.
+void setPacketRay(RTCRay8& packet, int k, const glm::vec3& origin, const glm::vec3& direction, float far) {
+  packet.org_x[k] = origin.x;
+  packet.org_y[k] = origin.y;
+  packet.org_z[k] = origin.z;
+  packet.dir_x[k] = direction.x;
+  packet.dir_y[k] = direction.y;
+  packet.dir_z[k] = direction.z;
+  packet.tnear[k] = 0.0f;
+  packet.tfar[k] = far;
+  packet.time[k] = 0.0f;
+  packet.mask[k] = 0xFFFFFFFFu;
+  packet.id[k] = static_cast<unsigned>(k);
+  packet.flags[k] = 0;
+}
+
 // Shadow rays from one receiver toward an area light's disc, which faces the receiver: across the
 // direction to the light's centre. The sun's disc is its directions one unit away, tan of half its
 // angular diameter across (close to uniform in solid angle up to the 20-degree limit); a local
@@ -39,7 +55,7 @@ class DiscRays {
     axis_ = sun_ ? -glm::normalize(light.wsDirection) : glm::normalize(light.wsPosition - origin);
     u_ = glm::normalize(glm::cross(axis_, std::abs(axis_.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     v_ = glm::cross(axis_, u_);
-    radius_ = sun_ ? std::tan(0.5f * std::min(light.size, 0.5f)) : light.size;
+    radius_ = lightDiscRadius(light);
   }
 
   // Rays first .. first + 7 of `disc` (unit-disc points) into `packet`; `valid` marks those that exist.
@@ -49,21 +65,10 @@ class DiscRays {
       valid[k] = first + k < rays ? -1 : 0;
       const glm::vec2 d = disc[static_cast<std::size_t>(std::min(first + k, rays - 1))] * radius_;
       const glm::vec3 across = d.x * u_ + d.y * v_;
-      glm::vec3 direction = sun_ ? axis_ + across : centre_ + across - origin_;
+      const glm::vec3 direction = sun_ ? axis_ + across : centre_ + across - origin_;
       const float length = std::max(glm::length(direction), 1e-12f);
-      direction /= length;
-      packet.org_x[k] = origin_.x;
-      packet.org_y[k] = origin_.y;
-      packet.org_z[k] = origin_.z;
-      packet.dir_x[k] = direction.x;
-      packet.dir_y[k] = direction.y;
-      packet.dir_z[k] = direction.z;
-      packet.tnear[k] = 0.0f;
-      packet.tfar[k] = sun_ ? std::numeric_limits<float>::infinity() : length * (1.0f - 1e-4f);
-      packet.time[k] = 0.0f;
-      packet.mask[k] = 0xFFFFFFFFu;
-      packet.id[k] = static_cast<unsigned>(k);
-      packet.flags[k] = 0;
+      setPacketRay(packet, k, origin_, direction / length,
+                   sun_ ? std::numeric_limits<float>::infinity() : length * (1.0f - 1e-4f));
     }
   }
 
@@ -274,18 +279,7 @@ std::vector<Truth> RayScene::traceShadows(const PixelSamples& samples, const Lig
             far = glm::length(toLight) * (1.0f - 1e-4f);
             direction = toLight / std::max(glm::length(toLight), 1e-12f);
           }
-          rays.org_x[k] = origin.x;
-          rays.org_y[k] = origin.y;
-          rays.org_z[k] = origin.z;
-          rays.dir_x[k] = direction.x;
-          rays.dir_y[k] = direction.y;
-          rays.dir_z[k] = direction.z;
-          rays.tnear[k] = 0.0f;
-          rays.tfar[k] = far;
-          rays.time[k] = 0.0f;
-          rays.mask[k] = 0xFFFFFFFFu;
-          rays.id[k] = static_cast<unsigned>(k);
-          rays.flags[k] = 0;
+          setPacketRay(rays, k, origin, direction, far);
           valid[k] = -1;
           any = true;
         }

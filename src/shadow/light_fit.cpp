@@ -139,9 +139,13 @@ LightTransform fitToSceneBounds(const Light& light, const Aabb& wsSceneBounds, i
     fit.texelSizePerDistance = 2.0f * std::tan(halfAngle) / texels;
     fit.perspective = true;
   }
-  const float size = std::isfinite(light.size) ? std::max(light.size, 0.0f) : 0.0f;
-  fit.lightSize = light.type == LightType::Sun ? std::tan(0.5f * std::min(size, 0.5f)) : size;
+  fit.lightSize = lightDiscRadius(light);
   return fit;
+}
+
+float lightDiscRadius(const Light& light) {
+  const float size = std::isfinite(light.size) ? std::max(light.size, 0.0f) : 0.0f;
+  return light.type == LightType::Sun ? std::tan(0.5f * std::min(size, 0.5f)) : size;
 }
 
 }  // namespace shadowfit
