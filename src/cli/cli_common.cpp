@@ -360,6 +360,10 @@ void addFrameOptions(CLI::App& command, SceneOptions& o) {
             o.pointPosition = p;
           },
           "Where the point light sits, X,Y,Z in the scene's coordinates (default: the scene's lamp)");
+}
+
+// The light's size for soft shadows (after --light, which CLI11 sets first: the sun's limit is its own).
+void addLightSizeOption(CLI::App& command, SceneOptions& o) {
   command
       .add_option_function<std::string>(
           "--light-size",
@@ -497,6 +501,7 @@ void addKeepAndLookupOptions(CLI::App& command, SceneOptions& o) {
 void addSceneOptions(CLI::App& command, SceneOptions& o) {
   addSceneSourceOptions(command, o);
   addFrameOptions(command, o);
+  addLightSizeOption(command, o);
   addFitOptions(command, o);
   addCasterOptions(command, o);
   addKeepAndLookupOptions(command, o);

@@ -166,21 +166,44 @@ std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptio
   return runs;
 }
 
-// Renders every technique on every frame, traces the truth once per frame (every technique sees
-// the same camera), measures each against it (and against its previous frame: the flips), and
-// keeps the frame with the most errors and the stretch with the most flips.
-CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOptions& options) {
-  const Light& light = scene.light(options.lightType());
-  std::vector<TechniqueRun> runs = makeRuns(scene, options);
-  RayScene rays(scene);
-  std::unique_ptr<CutoutShadowRegion> region;
-  if (options.cutoutRegion) {
-    region = std::make_unique<CutoutShadowRegion>(scene);
-    if (!region->any()) throw CommandError("--cutout-region: '" + scene.name + "' has no cut-out surface (the default scene's is --cutout)");
+// What every technique of a frame is measured against: the hard truth (with --cutout-region only
+// the cut-outs' shadow region's receivers) and, for an area light, its visibility per pixel.
+class FrameTruth {
+ public:
+  FrameTruth(const Scene& scene, const CompareCommandOptions& options)
+      : light_(scene.light(options.lightType())), truthRays_(options.truthRays), rays_(scene) {
+    if (!options.cutoutRegion) return;
+    region_ = std::make_unique<CutoutShadowRegion>(scene);
+    if (!region_->any()) throw CommandError("--cutout-region: '" + scene.name + "' has no cut-out surface (the default scene's is --cutout)");
   }
 
-  CompareMeasurement m;
-  CompareResults& results = m.results;
+  // Traces `frame` from the receivers of `samples` (visibility only for a light with a size).
+  void trace(const SceneFrame& frame, const PixelSamples& samples, std::vector<Truth>& truth, std::vector<float>& visibility) {
+    const auto start = std::chrono::steady_clock::now();
+    rays_.update(frame);
+    truth = rays_.traceShadows(samples, light_);
+    if (region_) {
+      region_->update(frame);
+      truth = region_->restrict(samples, light_, std::move(truth));
+    }
+    visibility.clear();
+    if (light_.size > 0.0f) visibility = rays_.traceVisibility(samples, light_, truthRays_);
+    milliseconds_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  double milliseconds() const { return milliseconds_; }  // all frames' tracing
+
+ private:
+  const Light& light_;
+  int truthRays_;
+  RayScene rays_;
+  std::unique_ptr<CutoutShadowRegion> region_;
+  double milliseconds_ = 0.0;
+};
+
+// The run's description before its frames: scene, light, size, frame times, the truth's kind.
+CompareResults describeRun(const Scene& scene, const CompareCommandOptions& options) {
+  const Light& light = scene.light(options.lightType());
+  CompareResults results;
   results.scene = scene.name;
   results.light = options.light;
   results.width = options.width;
@@ -191,11 +214,22 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
     results.lightSize = light.type == LightType::Sun ? glm::degrees(static_cast<double>(light.size)) : light.size;
     results.truthRays = options.truthRays;
   }
+  return results;
+}
+
+// Renders every technique on every frame, traces the truth once per frame (every technique sees
+// the same camera), measures each against it (and against its previous frame: the flips), and
+// keeps the frame with the most errors and the stretch with the most flips.
+CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOptions& options) {
+  FrameTruth tracer(scene, options);  // first: a scene without cut-outs refuses --cutout-region at once
+  std::vector<TechniqueRun> runs = makeRuns(scene, options);
+  CompareMeasurement m;
+  CompareResults& results = m.results;
+  results = describeRun(scene, options);
   m.stretch = WorstStretch(stretchFrames(options));
   const int shrink = animationShrink(options);
   std::vector<PixelSamples> previousSamples;  // the last frame, for temporal flips
   std::vector<Truth> previousTruth;
-  double truthMs = 0.0;
   Progress progress(static_cast<int>(results.frameTimes.size()));
   std::size_t measured = 0;
   for (std::size_t f = 0; f < results.frameTimes.size() && !interrupted(); ++f, ++measured) {
@@ -206,16 +240,9 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
       images.push_back(run.renderer->readColor());
       samples.push_back(run.metrics->run());
     }
-    const auto start = std::chrono::steady_clock::now();
-    rays.update(runs.front().renderer->frame());
-    std::vector<Truth> truth = rays.traceShadows(samples.front(), light);
-    if (region) {
-      region->update(runs.front().renderer->frame());
-      truth = region->restrict(samples.front(), light, std::move(truth));
-    }
+    std::vector<Truth> truth;
     std::vector<float> visibility;
-    if (results.soft()) visibility = rays.traceVisibility(samples.front(), light, options.truthRays);
-    truthMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    tracer.trace(runs.front().renderer->frame(), samples.front(), truth, visibility);
     StretchFrame stretchFrame{f, 0, 0, {}};  // its errors, summed over the techniques, also pick the worst frame
     for (std::size_t k = 0; k < runs.size(); ++k) {
       ShadowMetrics metrics = measureShadows(samples[k], truth);
@@ -247,7 +274,7 @@ CompareMeasurement measureTechniques(const Scene& scene, const CompareCommandOpt
   results.reportFrame = m.worst.index;
   results.stretchFirst = m.stretch.frames().front().index;
   results.stretchLast = m.stretch.frames().back().index;
-  results.truthMsPerFrame = truthMs / static_cast<double>(results.frameTimes.size());
+  results.truthMsPerFrame = tracer.milliseconds() / static_cast<double>(results.frameTimes.size());
   for (TechniqueRun& run : runs) {
     run.result.average = averageOverFrames(run.result.perFrame);
     results.techniques.push_back(std::move(run.result));
