@@ -77,21 +77,21 @@ float shadowfitDistanceOfFittedDepth(float fittedDepth, int layer) {
 
 // A warped map's (lispsm, the fit inside the warp: the sun's) depth is not a light distance: the
 // world point at fitted coordinates `fitted` of layer `layer`, undoing the crop, the warp's
-// projection and its view. On the light's ray through a receiver's texel, its distance from the
+// projection and its view (`worldFromBaseClip`: the inverse of the scene fit's clip from world,
+// taken once per lookup). On the light's ray through a receiver's texel, its distance from the
 // receiver is the gap a caster there leaves.
-vec3 shadowfitWorldOfFitted(vec3 fitted, int layer) {
+vec3 shadowfitWorldOfFitted(vec3 fitted, int layer, mat4 worldFromBaseClip) {
   vec3 base = (fitted - shadowfitLight.layers[layer].cropBias) / shadowfitLight.layers[layer].cropScale;
-  vec4 view = inverse(shadowfitLight.lightClipFromView) * vec4(base, 1.0);
-  vec4 world = inverse(shadowfitLight.lightViewFromWorld) * vec4(view.xyz / view.w, 1.0);
+  vec4 world = worldFromBaseClip * vec4(base, 1.0);
   return world.xyz / world.w;
 }
 
 // The search's radius in texels: where a caster between the layer's near plane and the receiver
 // can stand, the widest reach of the cone (at the near plane for a local light, whose texels
 // shrink toward it).
-vec2 shadowfitPcssSearchTexels(vec2 fittedXy, vec3 wsPosition, float receiverDistance, int layer) {
+vec2 shadowfitPcssSearchTexels(vec2 fittedXy, vec3 wsPosition, float receiverDistance, int layer, mat4 worldFromBaseClip) {
   if (shadowfitWarped()) {
-    float gap = distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, 0.0), layer));
+    float gap = distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, 0.0), layer, worldFromBaseClip));
     return shadowfitLight.lightSize * gap / max(shadowfitTexelSizeAxes(wsPosition, receiverDistance, layer), 1e-12);
   }
   float near = shadowfitDistanceOfFittedDepth(0.0, layer);
@@ -100,9 +100,11 @@ vec2 shadowfitPcssSearchTexels(vec2 fittedXy, vec3 wsPosition, float receiverDis
 
 // The penumbra's radius in world units at the receiver: the cone's radius at the mean blocker,
 // seen from the receiver (sun: (dR - dB) tan; local: r (dR - dB) / dB).
-float shadowfitPcssPenumbra(vec2 fittedXy, float blockerDepth, vec3 wsPosition, float receiverDistance, int layer) {
+float shadowfitPcssPenumbra(vec2 fittedXy, float blockerDepth, vec3 wsPosition, float receiverDistance, int layer,
+                            mat4 worldFromBaseClip) {
   if (shadowfitWarped())
-    return shadowfitLight.lightSize * distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, blockerDepth), layer));
+    return shadowfitLight.lightSize *
+           distance(wsPosition, shadowfitWorldOfFitted(vec3(fittedXy, blockerDepth), layer, worldFromBaseClip));
   float blockerDistance = shadowfitDistanceOfFittedDepth(blockerDepth, layer);
   float gap = max(receiverDistance - blockerDistance, 0.0);
   return shadowfitPerspective() ? shadowfitLight.lightSize * gap / max(blockerDistance, 1e-6) : shadowfitLight.lightSize * gap;
@@ -118,7 +120,9 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
   vec2 at = uv.xy * size;  // in texels
   float angle = 6.2831853 * shadowfitInterleavedGradientNoise(floor(at * 4.0));
   vec2 fittedXy = uv.xy * 2.0 - 1.0;
-  vec2 searchTexels = clamp(shadowfitPcssSearchTexels(fittedXy, wsPosition, receiverDistance, layer), 1.0, kShadowfitPcssMaxRadiusTexels);
+  mat4 worldFromBaseClip = shadowfitWarped() ? inverse(shadowfitLight.lightClipFromView * shadowfitLight.lightViewFromWorld) : mat4(1.0);
+  vec2 searchTexels = clamp(shadowfitPcssSearchTexels(fittedXy, wsPosition, receiverDistance, layer, worldFromBaseClip), 1.0,
+                            kShadowfitPcssMaxRadiusTexels);
   float blockerSum = 0.0, blockers = 0.0;
   for (int i = 0; i < kShadowfitPcssSearchTaps; ++i) {
     vec2 offset = shadowfitVogelTap(i, kShadowfitPcssSearchTaps, angle) * searchTexels;
@@ -131,7 +135,7 @@ float shadowfitPcssShadow(sampler2DArray depthMap, sampler2DArrayShadow linearMa
     }
   }
   if (blockers == 0.0) return 1.0;
-  float penumbra = shadowfitPcssPenumbra(fittedXy, blockerSum / blockers, wsPosition, receiverDistance, layer);
+  float penumbra = shadowfitPcssPenumbra(fittedXy, blockerSum / blockers, wsPosition, receiverDistance, layer, worldFromBaseClip);
   vec2 radius = penumbra / max(shadowfitTexelSizeAxes(wsPosition, receiverDistance, layer), 1e-12);
   radius = clamp(radius, 1.0, kShadowfitPcssMaxRadiusTexels);
   float blocked = 0.0, total = 0.0;
