@@ -60,8 +60,12 @@ struct CasterPass {
   unsigned lightBuffer = 0;      ///< the light block for this pass (S' has its own)
   unsigned lightBinding = SHADOWFIT_DEFAULT_LIGHT_BINDING;  ///< where it binds, a uniform block
   bool depthClamp = false;       ///< tight depth (thesis §3.4), a warped map: casters in front are pancaked
-  /// Binds the framebuffer, viewport and light block, enables the depth test (GL_LESS, writes
-  /// on) and sets GL_DEPTH_CLAMP as `depthClamp` says.
+  /// Binds the framebuffer, viewport and light block and sets every state the pass's depths
+  /// depend on, whatever the engine left: the depth test on (GL_LESS, writes on, glDepthRange 0..1),
+  /// GL_DEPTH_CLAMP as `depthClamp` says, and the scissor test, face culling, polygon offset (fill)
+  /// and rasterizer discard off (casters cast from both sides; the lookup's bias is the library's).
+  /// Those stay set after the pass: the engine sets its own for its next pass. An engine that wants
+  /// front-face culling in its shadow passes enables it after bind().
   void bind() const;
 };
 
@@ -86,7 +90,8 @@ class LightFitter {
   /// Uploads the scene fit (a point light's for LightType::Point) and the camera, and resets the
   /// crops (cascades: sets them). Throws std::logic_error without the library's clip convention.
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
-  /// The stage's passes, their depth targets cleared: S' (empty unless fit-shadowed) before fit(),
+  /// The stage's passes, their depth targets cleared (whatever the engine's depth mask, scissor
+  /// test and rasterizer discard are; those are left as found): S' (empty unless fit-shadowed) before fit(),
   /// the set's layers after it. A layer the fit switched off has a crop that throws every caster
   /// off the map. Valid until the fitter is destroyed.
   std::span<const CasterPass> casterPasses(CasterStage stage);

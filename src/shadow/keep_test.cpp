@@ -2,6 +2,7 @@
 #include "shadow/keep_test.hpp"
 
 #include "gl/shader_library.hpp"
+#include "shadow/shadow_map_set.hpp"
 #include "shadow/glsl_defines.hpp"
 
 #include <algorithm>
@@ -82,8 +83,8 @@ void CoarseKeepTest::beginFrame(const LightTransform& sceneFit, const glm::mat4&
 
 std::span<const CasterPass> CoarseKeepTest::coarsePasses() {
   if (passes_.empty()) return {};
-  const float clearDepth = 1.0f;
-  glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &clearDepth);
+  const GLuint framebuffer = framebuffer_.id();
+  clearCasterDepth({&framebuffer, 1});
   return passes_;
 }
 

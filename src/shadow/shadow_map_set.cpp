@@ -7,6 +7,10 @@
 
 namespace shadowfit {
 
+// Everything the pass's depths depend on is set here, whatever the engine left on: its scissor
+// would clip the map, its culling drop the casters' other sides (casters cast from both), its
+// polygon offset move every depth (the lookup's bias is the library's), its depth range squeeze
+// them. The engine's colour mask cannot matter: the targets are depth-only.
 void CasterPass::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
   glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
@@ -14,8 +18,27 @@ void CasterPass::bind() const {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+  glDepthRangef(0.0f, 1.0f);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_RASTERIZER_DISCARD);
   if (depthClamp) glEnable(GL_DEPTH_CLAMP);
   else glDisable(GL_DEPTH_CLAMP);
+}
+
+void clearCasterDepth(std::span<const GLuint> framebuffers) {
+  GLboolean depthMask = GL_TRUE;
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+  const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST), discard = glIsEnabled(GL_RASTERIZER_DISCARD);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_RASTERIZER_DISCARD);
+  const float far = 1.0f;
+  for (GLuint f : framebuffers) glClearNamedFramebufferfv(f, GL_DEPTH, 0, &far);
+  glDepthMask(depthMask);
+  if (scissor) glEnable(GL_SCISSOR_TEST);
+  if (discard) glEnable(GL_RASTERIZER_DISCARD);
 }
 
 ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer) : settings_(settings) {
@@ -49,8 +72,7 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
 }
 
 std::span<const CasterPass> ShadowMapSet::passes() {
-  const float clearDepth = 1.0f;
-  for (const gl::Framebuffer& f : framebuffers_) glClearNamedFramebufferfv(f.id(), GL_DEPTH, 0, &clearDepth);
+  for (const CasterPass& p : passes_) clearCasterDepth({&p.framebuffer, 1});
   momentsReady_ = false;  // the layers are about to be redrawn
   return passes_;
 }

@@ -15,6 +15,10 @@
 
 namespace shadowfit {
 
+// Clears caster passes' depth targets to the far depth, whatever the engine left on: a clear obeys
+// the depth mask, the scissor test and rasterizer discard, so those are set for it and put back.
+void clearCasterDepth(std::span<const GLuint> framebuffers);
+
 class ShadowMapSet {
  public:
   ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer);
