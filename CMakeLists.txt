@@ -210,6 +210,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_render.cpp
   src/cli/cli_compare.cpp
   src/cli/compare_lamps.cpp
+  src/cli/results_folder.cpp
   src/cli/compare_suite.cpp
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp

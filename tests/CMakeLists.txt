@@ -36,6 +36,7 @@ add_executable(shadowfit_tests
   soft_shadow_test.cpp
   reference_test.cpp
   compare_test.cpp
+  results_folder_test.cpp
   light_fitter_test.cpp
   partition_test.cpp
   filter_test.cpp

@@ -7,6 +7,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/memory_budget.hpp"
 #include "cli/option_use.hpp"
+#include "cli/results_folder.hpp"
 #include "cli/technique_list.hpp"
 
 #include "reference/cutout_region.hpp"
@@ -314,70 +315,28 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
              visibilityMap(m.worst.samples.front(), m.worst.truth, m.worst.visibility));
 }
 
-// A rerun into the same folder: the files an earlier compare wrote there go first, so the folder
-// never mixes two runs. Only names compare itself writes are removed, inside --out: its own top-level
-// files, and in each technique's folder (named from the earlier metrics.json's technique names, each
-// of which must parse as a technique entry) its own image names. Paths the file holds are never
-// used: a metrics.json naming "../victim.txt" deletes nothing outside --out. A metrics.json that is
-// not one of ours is left alone, and the run refused, before anything is removed.
-void clearEarlierRun(const std::string& folder) {
-  const std::filesystem::path out(folder);
-  const std::filesystem::path metrics = out / "metrics.json";
-  std::error_code error;
-  if (!std::filesystem::exists(metrics, error)) return;
-  std::vector<std::string> techniqueFolders;
-  try {
-    std::ifstream in(metrics);
-    const nlohmann::json earlier = nlohmann::json::parse(in);
-    for (const nlohmann::json& t : earlier.at("techniques")) {
-      const std::string name = t.at("name").get<std::string>();
-      const std::optional<std::vector<LampTechnique>> lamp = parseLampTechniqueList(name);
-      if ((lamp ? lamp->size() : parseTechniqueList(name).size()) != 1) throw std::invalid_argument("not one technique entry");
-      techniqueFolders.push_back(folderName(name));
-    }
-  } catch (const std::exception&) {
-    throw CommandError("'" + folder + "' holds a metrics.json that compare did not write; choose another --out");
-  }
-  // A plain file or a link (removing a link leaves its target alone), never a folder.
-  auto removeFile = [&error](const std::filesystem::path& path) {
-    const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
-    if (std::filesystem::is_regular_file(status) || std::filesystem::is_symlink(status)) std::filesystem::remove(path, error);
-  };
-  for (const std::string& name : techniqueFolders) {
-    const std::filesystem::path techniqueFolder = out / name;
-    if (!std::filesystem::is_directory(std::filesystem::symlink_status(techniqueFolder, error))) continue;
-    for (const char* file : {kFramePng, kCropPng, kErrorPng, kTexelsPng, kLayersPng, kAnimationWebp, kVisibilityErrorPng})
-      removeFile(techniqueFolder / file);
-    if (std::filesystem::is_empty(techniqueFolder, error)) std::filesystem::remove(techniqueFolder, error);
-  }
-  for (const char* file : {"metrics.json", "report.html", kStripPng, kTruthVisibilityPng}) removeFile(out / file);
-}
-
-// One view's run. `kept`: where its results go (the suite's summary).
-int runCompare(const CompareCommandOptions& options, CompareResults* kept = nullptr) {
-  requireWritableFolder(options.out);
-  if (!options.lampSpecs.empty()) {
-    clearEarlierRun(options.out);
-    return runLampCompare(options, options.lampSpecs, options.out);
-  }
+// One view's run, written into `folder` (a fresh one); `options.out` is where its results will be
+// once moved into place (the paths printed). `kept`: where its results go (the suite's summary).
+int runView(const CompareCommandOptions& options, const std::string& folder, CompareResults* kept = nullptr) {
+  if (!options.lampSpecs.empty()) return runLampCompare(options, options.lampSpecs, folder, options.out);
   const Scene scene = options.makeScene();
   requireCompareMemory(options, scene);
   warnIgnoredOptions(options, scene, options.specs);
   HeadlessContext context;
   requireCompareGpuMemory(options);
-  clearEarlierRun(options.out);
   const InterruptScope stopBetweenFrames;
   const CompareMeasurement m = measureTechniques(scene, options);
   if (m.results.frameTimes.empty()) {
     printError("interrupted before the first frame was measured; nothing written");
     return kExitInterrupted;
   }
-  const std::filesystem::path out(options.out);
-  writeImages(options.out, m);
-  writeAnimations(options.out, m, options.fps);
+  const std::filesystem::path out(folder);
+  std::filesystem::create_directories(out);
+  writeImages(folder, m);
+  writeAnimations(folder, m, options.fps);
   writeMetricsJson((out / "metrics.json").string(), m.results);
   writeHtmlReport((out / "report.html").string(), m.results);
-  printCompareTable(stdout, m.results, (out / "report.html").string());
+  printCompareTable(stdout, m.results, (std::filesystem::path(options.out) / "report.html").string());
   if (kept != nullptr) *kept = m.results;
   if (m.results.partial) {
     printError("interrupted: wrote the " + std::to_string(m.results.frameTimes.size()) +
@@ -395,41 +354,71 @@ int runCompare(const CompareCommandOptions& options, CompareResults* kept = null
   return kExitOk;
 }
 
-// --suite: every view of cli/compare_suite.hpp in turn, each a compare run into its own folder
-// with the techniques its light can serve, then the summary and suite.json. A view that fails its
-// receivers' check is reported and the suite goes on; an interrupt ends it there.
-int runSuite(const CompareCommandOptions& options) {
-  requireWritableFolder(options.out);
-  std::vector<SuiteViewResult> done;
-  int exitCode = kExitOk;
-  for (const SuiteView& view : suiteViews()) {
-    CompareCommandOptions o = options;
-    static_cast<SceneOptions&>(o) = sceneOptionsFor(options, view, options.suiteFramesCap);
-    o.out = (std::filesystem::path(options.out) / view.name).string();
-    o.specs.clear();
-    for (const TechniqueSpec& spec : parseTechniqueList(options.techniques)) {
-      try {
-        checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
-        o.specs.push_back(spec);
-      } catch (const CLI::ValidationError& e) {
-        std::fflush(stdout);  // in order with the tables
-        std::fprintf(stderr, "suite: %s leaves out %s (%s)\n", view.name.c_str(), spec.name.c_str(), e.what());
-      }
-    }
-    std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
-    if (o.lightType() == LightType::Point) std::printf("(the point light serves KxRES as six cube faces of K layers of RES^2)\n");
-    if (o.specs.empty()) continue;
-    SuiteViewResult result{view.name, view.about, {}};
-    const int code = runCompare(o, &result.results);
-    if (code == kExitInterrupted) return code;
-    exitCode = std::max(exitCode, code);
-    done.push_back(std::move(result));
+// The run into a staging folder in --out, moved into place once it has written its results
+// (cli/results_folder.hpp): a failed run leaves the earlier one whole.
+template <class Run>
+int runStaged(const std::string& out, Run run) {
+  requireWritableFolder(out);
+  const EarlierRun earlier = findEarlierRun(out);  // a foreign metrics.json is refused first
+  StagedResults staged(out);
+  try {
+    const int code = run(staged.folder());
+    if (staged.written()) staged.commit(earlier);
+    return code;
+  } catch (const IoError& e) {  // a failed write: say that nothing of --out changed
+    if (staged.committing()) throw;
+    throw IoError(std::string(e.what()) + " ('" + out + "' keeps its earlier results)");
   }
-  printSuiteSummary(stdout, done);
-  const std::string json = (std::filesystem::path(options.out) / "suite.json").string();
-  writeSuiteJson(json, done);
-  std::printf("wrote %s and a folder per view beside it\n", json.c_str());
-  return exitCode;
+}
+
+int runCompare(const CompareCommandOptions& options) {
+  return runStaged(options.out, [&](const std::string& folder) { return runView(options, folder); });
+}
+
+// The view's options: its scene, camera and light, and the techniques its light can serve (the
+// others named on stderr).
+CompareCommandOptions suiteViewOptions(const CompareCommandOptions& options, const SuiteView& view) {
+  CompareCommandOptions o = options;
+  static_cast<SceneOptions&>(o) = sceneOptionsFor(options, view, options.suiteFramesCap);
+  o.out = (std::filesystem::path(options.out) / view.name).string();
+  o.specs.clear();
+  for (const TechniqueSpec& spec : parseTechniqueList(options.techniques)) {
+    try {
+      checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
+      o.specs.push_back(spec);
+    } catch (const CLI::ValidationError& e) {
+      std::fflush(stdout);  // in order with the tables
+      std::fprintf(stderr, "suite: %s leaves out %s (%s)\n", view.name.c_str(), spec.name.c_str(), e.what());
+    }
+  }
+  return o;
+}
+
+// --suite: every view of cli/compare_suite.hpp in turn, each a compare run into its own folder,
+// then the summary and suite.json, all moved into --out together. A view that fails its receivers'
+// check is reported and the suite goes on; an interrupt ends it there, the views measured so far
+// its results (suite.json "partial": true).
+int runSuite(const CompareCommandOptions& options) {
+  return runStaged(options.out, [&](const std::string& folder) {
+    std::vector<SuiteViewResult> done;
+    int exitCode = kExitOk;
+    for (const SuiteView& view : suiteViews()) {
+      const CompareCommandOptions o = suiteViewOptions(options, view);
+      std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
+      if (o.lightType() == LightType::Point) std::printf("(the point light serves KxRES as six cube faces of K layers of RES^2)\n");
+      if (o.specs.empty()) continue;
+      SuiteViewResult result{view.name, view.about, {}};
+      const int code = runView(o, (std::filesystem::path(folder) / view.name).string(), &result.results);
+      if (!result.results.frameTimes.empty()) done.push_back(std::move(result));
+      exitCode = std::max(exitCode, code);
+      if (code == kExitInterrupted) break;
+    }
+    if (done.empty()) return exitCode;
+    printSuiteSummary(stdout, done);
+    writeSuiteJson((std::filesystem::path(folder) / "suite.json").string(), done);
+    std::printf("wrote %s and a folder per view beside it\n", (std::filesystem::path(options.out) / "suite.json").string().c_str());
+    return exitCode;
+  });
 }
 
 }  // namespace
@@ -492,8 +481,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
   addOutOption(*command, options->out);
   return [options]() {
     if (options->suite) return runSuite(*options);
-    if (!options->lampSpecs.empty()) return runCompare(*options);
-    if (options->specs.empty()) options->specs = parseTechniqueList(options->techniques);
+    if (options->specs.empty() && options->lampSpecs.empty()) options->specs = parseTechniqueList(options->techniques);
     return runCompare(*options);
   };
 }

@@ -148,7 +148,8 @@ std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::stri
   return out;
 }
 
-int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out) {
+int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out,
+                   const std::string& shownOut) {
   const Scene scene = options.makeScene();
   const std::vector<Light> lamps = shadedLamps(scene.lights);
   if (lamps.empty())
@@ -191,10 +192,11 @@ int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>
   }
   for (LampRun& run : runs) results.techniques.push_back(std::move(run.result));
   const std::filesystem::path folder(out);
+  std::filesystem::create_directories(folder);
   writeImages(out, results, worst);
   writeLampMetricsJson((folder / "metrics.json").string(), results);
   writeLampHtmlReport((folder / "report.html").string(), results);
-  printLampCompareTable(stdout, results, (folder / "report.html").string());
+  printLampCompareTable(stdout, results, (std::filesystem::path(shownOut) / "report.html").string());
   if (results.partial) {
     printError("interrupted: wrote the " + std::to_string(results.frameTimes.size()) +
                " frames measured so far (metrics.json \"partial\": true)");

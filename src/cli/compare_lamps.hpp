@@ -25,7 +25,9 @@ std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::stri
 // A technique entry's image folder: '@' and '/' become '-', so that it survives any file system.
 std::string folderName(const std::string& name);
 
-// Runs the measurement and writes the results into `out` (its earlier run already cleared).
-int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out);
+// Runs the measurement and writes the results into `out` (a fresh folder: cli/results_folder.hpp);
+// `shownOut`: where they will be once moved into place, for the paths printed.
+int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out,
+                   const std::string& shownOut);
 
 }  // namespace shadowfit::cli

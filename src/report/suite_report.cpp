@@ -65,6 +65,8 @@ void printSuiteSummary(std::FILE* out, std::span<const SuiteViewResult> views) {
 
 void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views) {
   nlohmann::ordered_json root;
+  for (const SuiteViewResult& v : views)
+    if (v.results.partial) root["partial"] = true;  // interrupted: the views measured so far
   root["views"] = nlohmann::ordered_json::array();
   for (const SuiteViewResult& v : views) {
     nlohmann::ordered_json view;
@@ -73,6 +75,7 @@ void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> vi
     view["scene"] = v.results.scene;
     view["light"] = v.results.light;
     view["frames"] = v.results.frameTimes.size();
+    if (v.results.partial) view["partial"] = true;
     view["techniques"] = nlohmann::ordered_json::array();
     for (const TechniqueResult& t : v.results.techniques) {
       nlohmann::ordered_json j;

@@ -18,7 +18,7 @@ struct SuiteViewResult {
 // A row per technique (in the order they first appear), a column per view: mismatch (worst frame)
 // in percent, then the undersampled shares; a technique a view could not serve shows "-".
 void printSuiteSummary(std::FILE* out, std::span<const SuiteViewResult> views);
-// {"views": [{"name", "about", "scene", "light", "frames", "techniques": [{"name", "mismatch",
+// {["partial": true,] "views": [{"name", "about", "scene", "light", "frames", ["partial": true,] "techniques": [{"name", "mismatch",
 // "worst_frame", "false_lit", "false_shadow", "undersampled", "flips"}]}]}, rates as fractions.
 void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views);
 
