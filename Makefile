@@ -38,10 +38,10 @@ test: build
 package: build docs
 	cd $(BUILD) && cpack -G DEB -B $(CURDIR)/$(BUILD)/package
 
-# The API reference of the public headers (Doxygen) in $(BUILD)/docs/html; warnings are errors.
+# The API reference of the public headers (Doxygen) in $(BUILD)/docs/html; warnings are errors. Also
+# built by `build` wherever Doxygen is installed, and installed with the library.
 docs: configure
-	mkdir -p $(BUILD)/docs
-	SHADOWFIT_DOCS_OUT=$(CURDIR)/$(BUILD)/docs doxygen docs/Doxyfile
+	cmake --build --preset $(PRESET) --target shadowfit_docs
 
 # The loaders' libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS each: glTF on the seed corpus
 # fuzz/corpus (new inputs collect in build/fuzz/work, findings in build/fuzz/crash-* etc.), scene

@@ -14,8 +14,23 @@ install(DIRECTORY include/shadowfit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMP
 # and writes #include "shadowfit/lookup.glsl" (or lets LightFitter::preprocess resolve it).
 install(DIRECTORY shaders/shadowfit DESTINATION ${SHADOWFIT_INSTALL_GLSLDIR} COMPONENT dev)
 install(FILES include/shadowfit/gpu_contract.h DESTINATION ${SHADOWFIT_INSTALL_GLSLDIR}/shadowfit COMPONENT dev)
-# The API reference (`make docs`, which `make package` and `make test` run first), where built.
-install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/docs/html/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/api COMPONENT dev OPTIONAL)
+# The API reference of the public headers (Doxygen, warnings are errors), built with the library
+# whenever Doxygen is installed (a Debian package the bootstrap installs), and installed with it.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  file(GLOB SHADOWFIT_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/shadowfit/*)
+  add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs/html/index.html
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/docs
+    COMMAND ${CMAKE_COMMAND} -E env SHADOWFIT_DOCS_OUT=${CMAKE_CURRENT_BINARY_DIR}/docs ${DOXYGEN_EXECUTABLE} docs/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    DEPENDS docs/Doxyfile README.md ${SHADOWFIT_PUBLIC_HEADERS}
+    COMMENT "shadowfit API reference (Doxygen)")
+  add_custom_target(shadowfit_docs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/docs/html/index.html)
+  install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/docs/html/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/api COMPONENT dev)
+else()
+  message(WARNING "shadowfit: Doxygen not found; the API reference is neither built nor installed (apt install doxygen)")
+endif()
 install(EXPORT shadowfitTargets NAMESPACE shadowfit:: DESTINATION ${SHADOWFIT_INSTALL_CMAKEDIR} COMPONENT dev)
 
 configure_package_config_file(cmake/shadowfitConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/shadowfitConfig.cmake

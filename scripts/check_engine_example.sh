@@ -14,6 +14,10 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 echo "check_engine_example: installed prefix:"
 (cd "$work/prefix" && find . -type f | sort | sed 's|^\./|  |')
+# The API reference and the cut-out GLSL come with the library, whether or not `make docs` ran.
+for file in share/doc/shadowfit/api/index.html share/shadowfit/glsl/shadowfit/alpha_cutout.glsl; do
+  [ -f "$work/prefix/$file" ] || { echo "check_engine_example: $file is not installed" >&2; exit 1; }
+done
 cmake -S examples/engine -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
 mkdir -p "$work/glsl"

@@ -25,8 +25,9 @@ namespace {
 constexpr int kChecker = 8;  // texels per side of the quad's alpha checkerboard
 
 // A 10 m ground and, 1 m above it, a 2 m quad over x, z in [-1, 1] (u = (x + 1) / 2, v = (z + 1) / 2)
-// whose material is `material` with an 8 x 8 checkerboard of alpha 255 and 0 (texel (0, 0) opaque).
-Scene quadOverGround(const Material& material) {
+// whose material is `material` with an 8 x 8 checkerboard of alpha 255 and 0 (square (0, 0)
+// opaque; `squares` x `squares` of them), each square `texelsPerSquare` texels wide.
+Scene quadOverGround(const Material& material, int texelsPerSquare = 1, int squares = kChecker) {
   Scene scene;
   StaticMeshSet ground{"ground", {}, {glm::mat4(1.0f)}};
   shapes::addTiledGround(ground.mesh, {-5.0f, -5.0f}, {5.0f, 5.0f}, 1, 1, glm::vec3(0.7f), glm::vec3(0.7f));
@@ -34,10 +35,11 @@ Scene quadOverGround(const Material& material) {
   for (const glm::vec2 c : {glm::vec2(-1.0f, -1.0f), glm::vec2(1.0f, -1.0f), glm::vec2(1.0f, 1.0f), glm::vec2(-1.0f, 1.0f)})
     quad.mesh.vertices.push_back(StaticVertex{{c.x, 1.0f, c.y}, {0.0f, 1.0f, 0.0f}, glm::vec3(0.5f), (c + 1.0f) * 0.5f});
   quad.mesh.indices = {0, 2, 1, 0, 3, 2};
-  TextureImage checker{"checker", kChecker, kChecker, {}};
-  for (int row = 0; row < kChecker; ++row)
-    for (int column = 0; column < kChecker; ++column) {
-      const std::uint8_t alpha = (row + column) % 2 == 0 ? 255 : 0;
+  const int side = squares * texelsPerSquare;
+  TextureImage checker{"checker", side, side, {}};
+  for (int row = 0; row < side; ++row)
+    for (int column = 0; column < side; ++column) {
+      const std::uint8_t alpha = (row / texelsPerSquare + column / texelsPerSquare) % 2 == 0 ? 255 : 0;
       checker.rgba.insert(checker.rgba.end(), {200, 200, 200, alpha});
     }
   scene.textures.push_back(checker);
@@ -178,6 +180,32 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
       EXPECT_LE(wrong, checked / 200) << what << ": " << wrong << " of " << checked;
     }
   }
+}
+
+// The instrument reads the cut-out as the technique does (shadowfit/alpha_cutout.glsl: level 0,
+// bilinear): a quad of a 512^2 one-texel checkerboard at alphaCutoff 1, which the light's 256^2
+// map and the camera minify about tenfold. The passes used to read a mip level (alpha 0.5
+// everywhere: all cut out) where the truth read level 0's nearest texel (half the texels kept):
+// every receiver under a kept texel was wrong, about half of those under the quad. Read alike, the
+// bilinear alpha reaches 1 nowhere between texel centres, and both see light through all of it.
+TEST(Cutouts, TheGpuAndTheTruthReadAMinifiedCutOutAlike) {
+  Material mask;
+  mask.alphaMode = AlphaMode::Mask;
+  mask.alphaCutoff = 1.0f;
+  Scene scene = quadOverGround(mask, 1, 512);
+  scene.cameraPath = CameraPath({CameraKey{0.0, CameraPose{{0.0f, 1.5f, 5.0f}, {0.0f, 0.0f, 0.0f}, glm::radians(40.0f)}}});
+  scene.finalize();
+  test::TracedRenderer traced(scene, test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256));
+  const test::TracedFrame f = traced.frame(0.0);
+  int under = 0, wrong = 0;
+  for (std::size_t i = 0; i < f.samples.position.size(); ++i) {
+    const glm::vec4 p = f.samples.position[i];
+    if (!f.samples.isReceiver(i) || std::abs(p.y) > 1e-3f || std::abs(p.x) > 0.95f || std::abs(p.z) > 0.95f) continue;
+    ++under;
+    wrong += (f.samples.shadow[i].x < 0.5f) != (f.truth[i] == Truth::Shadowed) ? 1 : 0;
+  }
+  EXPECT_GT(under, 1000);
+  EXPECT_LE(wrong, under / 100) << wrong << " of " << under;
 }
 
 // The default scene's lattice screen (BuiltinSceneOptions::cutout, --cutout): the truth throws its

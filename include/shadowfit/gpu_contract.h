@@ -3,7 +3,10 @@
  * (<shadowfit/gpu_contract.h>) and so does every GLSL file of the library
  * (`#include "shadowfit/gpu_contract.h"`). Only `#define` lines, so it is valid C, C++ and GLSL.
  *
- * The defaults of every binding point the library's blocks, textures and images use. An engine
+ * The defaults of every binding point the library's blocks, textures and images use. The texture
+ * units sit together at 16..22, above the 0..15 where engines keep their materials' textures
+ * (OpenGL 4.5 guarantees 80 combined units); the image unit is one of the 8 guaranteed, used
+ * only inside fit(), which puts back what it found there. An engine
  * whose own bindings collide sets LightFitSettings::bindings (include/shadowfit/light_fitter.hpp):
  * the library builds its own programs with those, and LightFitter::glslDefines() gives the same
  * `#defines` to the engine's shaders, which then include shadowfit/lookup.glsl. The GLSL names
@@ -29,9 +32,9 @@
 /** The reduction's bounds (shadowfit/bounds_buffer.glsl), a storage block. */
 #define SHADOWFIT_DEFAULT_BOUNDS_BINDING 4
 /** The reduction's input: the camera depth or the control texture. */
-#define SHADOWFIT_DEFAULT_INPUT_UNIT 4
+#define SHADOWFIT_DEFAULT_INPUT_UNIT 21
 /** S' read raw by the fit-shadowed keep test (shadowfit/keep_pixel.glsl). */
-#define SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT 3
+#define SHADOWFIT_DEFAULT_COARSE_DEPTH_UNIT 22
 /** The library's compute writes: the reduction's copy of the control texels (probe::setKeepReconstructedControl), the keep maps. */
 #define SHADOWFIT_DEFAULT_CONTROL_IMAGE_UNIT 0
 
@@ -39,11 +42,11 @@
  * sampler2DArrayShadow (GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL, nearest), the same texture without
  * comparison for the filters, with comparison and GL_LINEAR for Castano's kernels, and S' with
  * comparison where lookups outside the fit ask it (OutsideFit::CoarseMap). */
-#define SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT 0     /**< the set, with comparison */
-#define SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT 5   /**< the set, raw (filters) */
-#define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 6  /**< the set, GL_LINEAR comparison (Castano) */
-#define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 2     /**< S', with comparison (OutsideFit::CoarseMap) */
-#define SHADOWFIT_DEFAULT_MOMENTS_UNIT 8        /**< the evsm filter's blurred moments of the set, GL_LINEAR */
+#define SHADOWFIT_DEFAULT_SHADOW_MAP_UNIT 16    /**< the set, with comparison */
+#define SHADOWFIT_DEFAULT_SHADOW_DEPTH_UNIT 17  /**< the set, raw (filters) */
+#define SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT 18 /**< the set, GL_LINEAR comparison (Castano) */
+#define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 19    /**< S', with comparison (OutsideFit::CoarseMap) */
+#define SHADOWFIT_DEFAULT_MOMENTS_UNIT 20       /**< the evsm filter's blurred moments of the set, GL_LINEAR */
 
 /* The light block's flags word (ShadowfitLight.flags in shadowfit/light_space.glsl). */
 #define SHADOWFIT_FLAG_LINEAR_DEPTH 1u  /**< the map stores linear light depth (LightDepth::Linear, thesis 3.3) */

@@ -35,6 +35,7 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -107,11 +108,16 @@ class LightFitter {
   /// footprint past the map reads "lit"). Those bindings stay.
   void bindLookup() const;
 
+  /// The engine's own include files, for preprocess(): the text of `#include "NAME"` for a NAME
+  /// outside shadowfit/, or std::nullopt to leave that line as written.
+  using IncludeResolver = std::function<std::optional<std::string>(std::string_view name)>;
   /// An engine shader's source with the library's defines after `#version` and every
   /// `#include "shadowfit/NAME"` replaced by the library's file (each once; `#line` directives keep
-  /// the engine's line numbers). Throws std::invalid_argument for an unknown shadowfit file or a
-  /// source without `#version`.
-  std::string preprocess(std::string_view source) const;
+  /// the engine's line numbers). Any other `#include` goes to `engineIncludes` (its text is
+  /// expanded the same way) or, without one or where it gives std::nullopt, stays as written for
+  /// the engine's own include handling. Throws std::invalid_argument for an unknown shadowfit/
+  /// file or a source without `#version`.
+  std::string preprocess(std::string_view source, const IncludeResolver& engineIncludes = {}) const;
   /// The `#define` lines preprocess() inserts (filter, light depth, keep test, bindings), for an
   /// engine with its own include handling (glslSource() gives the files).
   std::string glslDefines() const;

@@ -7,6 +7,7 @@ layout(location = 10) uniform vec4 baseColorFactor;
 layout(location = 11) uniform float alphaCutoff;
 layout(binding = 7) uniform sampler2D baseColorTexture;  // sRGB colour, linear alpha; 1x1 white without a texture
 
-bool alphaCutOut(vec2 texcoord) {
-  return alphaCutoff > 0.0 && baseColorFactor.a * texture(baseColorTexture, texcoord).a < alphaCutoff;
-}
+#include "shadowfit/alpha_cutout.glsl"
+
+// The library's test (level 0, bilinear, as the truth reads it: src/reference/cutout_mask.hpp).
+bool alphaCutOut(vec2 texcoord) { return shadowfitCutOut(baseColorTexture, texcoord, baseColorFactor.a, alphaCutoff); }

@@ -36,12 +36,13 @@ bool parseInclude(const std::string& line, std::string& target) {
 }
 
 struct Expander {
-  std::function<const std::string&(std::string_view)> lookup;
+  // The file's text, or nullptr: an include left as written.
+  std::function<const std::string*(std::string_view)> lookup;
   PreprocessedShader out;
   std::set<std::string, std::less<>> included;
 
   void expand(const std::string& path, int fileId, bool isRoot, std::string_view defines) {
-    std::istringstream in(lookup(path));
+    std::istringstream in(*lookup(path));
     std::string line;
     int lineNumber = 0;
     bool versionSeen = false;
@@ -57,6 +58,10 @@ struct Expander {
       }
       std::string target;
       if (parseInclude(line, target)) {
+        if (!included.contains(target) && lookup(target) == nullptr) {
+          out.text += line + "\n";  // the engine's to resolve
+          continue;
+        }
         if (included.insert(target).second) {
           const int childId = static_cast<int>(out.files.size());
           out.files.push_back(target);
@@ -134,8 +139,15 @@ const std::string& ShaderLibrary::source(std::string_view path) const {
   return it->second;
 }
 
-PreprocessedShader ShaderLibrary::preprocess(std::string_view path, std::string_view defines) const {
-  Expander expander{[this](std::string_view p) -> const std::string& { return source(p); }, {}, {}};
+PreprocessedShader ShaderLibrary::preprocess(std::string_view path, std::string_view defines, const ForeignInclude& foreign) const {
+  std::map<std::string, std::optional<std::string>, std::less<>> resolved;  // each foreign file asked once
+  auto lookup = [&](std::string_view p) -> const std::string* {
+    if (!foreign || sources_.contains(p)) return &source(p);
+    auto it = resolved.find(p);
+    if (it == resolved.end()) it = resolved.emplace(std::string(p), foreign(p)).first;
+    return it->second ? &*it->second : nullptr;
+  };
+  Expander expander{lookup, {}, {}};
   expander.out.files.emplace_back(path);
   expander.included.emplace(path);
   expander.expand(std::string(path), 0, true, defines);

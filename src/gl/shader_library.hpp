@@ -7,8 +7,10 @@
 #include "gl/embedded_shaders.hpp"
 #include "gl/gl_handles.hpp"
 
+#include <functional>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -32,6 +34,11 @@ struct PreprocessedShader {
   std::vector<std::string> files;  // files[i] is GLSL source-string number i in #line directives
 };
 
+// How preprocess() treats an #include of a file the library does not hold: a text is expanded in
+// its place (its own includes resolved the same way), nullopt leaves the line as written (for the
+// engine's own include handling). May throw ShaderError to refuse the name.
+using ForeignInclude = std::function<std::optional<std::string>(std::string_view path)>;
+
 class ShaderLibrary {
  public:
   // The core library's embedded files (coreShaders()).
@@ -41,8 +48,9 @@ class ShaderLibrary {
   // Any other set of files, keyed by path (tests use this).
   explicit ShaderLibrary(std::map<std::string, std::string, std::less<>> sources);
 
-  // `defines` is GLSL text inserted right after the root file's #version line.
-  PreprocessedShader preprocess(std::string_view path, std::string_view defines = {}) const;
+  // `defines` is GLSL text inserted right after the root file's #version line. Without `foreign`,
+  // an include of a file it does not hold throws ShaderError.
+  PreprocessedShader preprocess(std::string_view path, std::string_view defines = {}, const ForeignInclude& foreign = {}) const;
   // Compiles and links; throws ShaderError naming file and line on failure.
   Program build(std::initializer_list<ShaderStage> stages, std::string_view defines = {}) const;
 

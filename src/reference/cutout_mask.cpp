@@ -23,12 +23,18 @@ template CutoutMask::CutoutMask(const MeshData<SkinnedVertex>&, const Material&,
 
 float CutoutMask::alphaAt(glm::vec2 uv) const {
   if (alpha_.empty()) return factorAlpha_;
-  // GL_REPEAT's wrap, then the texel holding the point (glTF's v runs down the image from its top row).
-  const glm::vec2 wrapped = uv - glm::floor(uv);
-  const int column = std::clamp(static_cast<int>(std::floor(wrapped.x * static_cast<float>(width_))), 0, width_ - 1);
-  const int row = std::clamp(static_cast<int>(std::floor(wrapped.y * static_cast<float>(height_))), 0, height_ - 1);
-  const std::size_t texel = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(column);
-  return factorAlpha_ * static_cast<float>(alpha_[texel]) / 255.0f;
+  // As the GPU passes read it (shadowfit/alpha_cutout.glsl): level 0, bilinear between the four
+  // texel centres around the point, GL_REPEAT's wrap (glTF's v runs down the image from its top
+  // row, as the texture's rows do).
+  const glm::vec2 texels = (uv - glm::floor(uv)) * glm::vec2(width_, height_) - 0.5f;
+  const glm::vec2 first = glm::floor(texels), weight = texels - first;
+  auto at = [this](float column, float row) {
+    const int c = (static_cast<int>(column) % width_ + width_) % width_, r = (static_cast<int>(row) % height_ + height_) % height_;
+    return static_cast<float>(alpha_[static_cast<std::size_t>(r) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c)]);
+  };
+  const float top = glm::mix(at(first.x, first.y), at(first.x + 1.0f, first.y), weight.x);
+  const float bottom = glm::mix(at(first.x, first.y + 1.0f), at(first.x + 1.0f, first.y + 1.0f), weight.x);
+  return factorAlpha_ * glm::mix(top, bottom, weight.y) / 255.0f;
 }
 
 bool CutoutMask::opaqueAt(unsigned triangle, float u, float v) const {

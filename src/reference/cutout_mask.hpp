@@ -12,8 +12,9 @@ namespace shadowfit {
 // One mesh's cut-out: its triangles' texture coordinates, the material's alpha factor and cutoff
 // and its base-colour texture. A hit at Embree's barycentrics (u, v) of a triangle (the point
 // (1 - u - v) p0 + u p1 + v p2) interpolates TEXCOORD_0, wraps it (GL_REPEAT, the renderer's
-// sampler) and reads the texture's nearest texel of level 0, so a texel's edge is sharp in the
-// truth; alpha = the factor's alpha times the texel's.
+// sampler) and reads the texture's level 0 bilinearly, exactly as every GPU pass reads it
+// (shadowfit/alpha_cutout.glsl), so that the instrument and the technique see one surface; alpha
+// = the factor's alpha times the texture's.
 class CutoutMask {
  public:
   template <typename Vertex>

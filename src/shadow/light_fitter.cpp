@@ -141,13 +141,18 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() { return impl
 
 std::string LightFitter::glslDefines() const { return lookupDefines(settings_); }
 
-std::string LightFitter::preprocess(std::string_view source) const {
+std::string LightFitter::preprocess(std::string_view source, const IncludeResolver& engineIncludes) const {
   constexpr std::string_view kRoot = "(engine source)";
   std::map<std::string, std::string, std::less<>> files;
   for (const gl::EmbeddedShader& shader : gl::coreShaders()) files.emplace(shader.path, shader.source);
   files.emplace(kRoot, source);
+  // The library's names are its own: one it does not have is a mistake, never the engine's file.
+  auto foreign = [&engineIncludes](std::string_view name) -> std::optional<std::string> {
+    if (name.starts_with("shadowfit/")) throw gl::ShaderError("no shadowfit GLSL file named " + std::string(name));
+    return engineIncludes ? engineIncludes(name) : std::nullopt;
+  };
   try {
-    return gl::ShaderLibrary(std::move(files)).preprocess(kRoot, glslDefines()).text;
+    return gl::ShaderLibrary(std::move(files)).preprocess(kRoot, glslDefines(), foreign).text;
   } catch (const gl::ShaderError& e) {
     throw std::invalid_argument(std::string("LightFitter::preprocess: ") + e.what());
   }

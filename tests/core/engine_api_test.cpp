@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -208,6 +209,26 @@ TEST(EngineApi, PreprocessResolvesTheLibrarysFilesAndRefusesOthers) {
   EXPECT_FALSE(std::regex_search(text, std::regex(R"(^\s*#\s*include)", std::regex::multiline)));
   EXPECT_THROW(fitter.preprocess("#version 450 core\n#include \"shadowfit/nope.glsl\"\n"), std::invalid_argument);
   EXPECT_THROW(fitter.preprocess("void main() {}\n"), std::invalid_argument);
+
+  // The engine's own includes: left as written for its include handling, or resolved by its
+  // resolver (whose text may include the library's files and its own); shadowfit/ names stay the
+  // library's whatever the resolver says.
+  const std::string engine = "#version 450 core\n#include \"engine/material.glsl\"\nvoid main() {}\n";
+  EXPECT_NE(fitter.preprocess(engine).find("#include \"engine/material.glsl\"\n"), std::string::npos);
+  int asked = 0;
+  const std::string resolved = fitter.preprocess(engine, [&asked](std::string_view name) -> std::optional<std::string> {
+    ++asked;
+    if (name == "engine/material.glsl") return "#include \"shadowfit/alpha_cutout.glsl\"\n#include \"engine/common.glsl\"\nfloat material;\n";
+    if (name == "engine/common.glsl") return "float common_;\n";
+    return std::nullopt;
+  });
+  EXPECT_EQ(asked, 2);
+  EXPECT_NE(resolved.find("float material;"), std::string::npos);
+  EXPECT_NE(resolved.find("float common_;"), std::string::npos);
+  EXPECT_NE(resolved.find("bool shadowfitCutOut("), std::string::npos);
+  EXPECT_FALSE(std::regex_search(resolved, std::regex(R"(^\s*#\s*include)", std::regex::multiline)));
+  auto claimsEverything = [](std::string_view) -> std::optional<std::string> { return "float x;\n"; };
+  EXPECT_THROW(fitter.preprocess("#version 450 core\n#include \"shadowfit/nope.glsl\"\n", claimsEverything), std::invalid_argument);
 }
 
 std::string problemWith(const LightFitSettings& s) {

@@ -174,5 +174,46 @@ TEST(EngineState, CasterPassesDrawTheSameMapsWhateverStateTheEngineLeft) {
   glDeleteTextures(1, &engineTarget);
 }
 
+// The library's default texture units keep off 0..15, where an engine binds its materials: a
+// frame of every call, with every filter's and S''s lookups bound, leaves an engine's textures and
+// samplers on those units as it bound them.
+TEST(EngineState, TheFrameLoopLeavesTheEnginesTextureUnitsAlone) {
+  test::context();
+  constexpr GLuint kUnits = 16;
+  std::vector<GLuint> textures(kUnits), samplers(kUnits);
+  glCreateTextures(GL_TEXTURE_2D, kUnits, textures.data());
+  glCreateSamplers(kUnits, samplers.data());
+  for (GLuint u = 0; u < kUnits; ++u) {
+    glTextureStorage2D(textures[u], 1, GL_RGBA8, 4, 4);
+    glBindTextureUnit(u, textures[u]);
+    glBindSampler(u, samplers[u]);
+  }
+  for (const char* filter : {"pcf5", "castano5", "evsm", "pcss"}) {
+    LightFitSettings settings;
+    settings.technique = FitTechnique::ShadowedPixels;
+    settings.shadowResolution = 128;
+    settings.filter = *ShadowFilter::parse(filter);
+    settings.research.outside = OutsideFit::CoarseMap;
+    const test::View v = test::syntheticView();
+    const GLuint depth = test::depthTexture(v);
+    LightFitter fitter(settings);
+    fitter.beginFrame(v.sceneFit, v.clipFromWorld);
+    fitter.casterPasses(CasterStage::Coarse);
+    fitter.fit(depth, test::kWidth, test::kHeight);
+    fitter.casterPasses(CasterStage::Shadow);
+    fitter.bindLookup();
+    for (GLuint u = 0; u < kUnits; ++u) {
+      GLint texture = 0, sampler = 0;
+      glGetIntegeri_v(GL_TEXTURE_BINDING_2D, u, &texture);
+      glGetIntegeri_v(GL_SAMPLER_BINDING, u, &sampler);
+      EXPECT_EQ(static_cast<GLuint>(texture), textures[u]) << filter << ": unit " << u;
+      EXPECT_EQ(static_cast<GLuint>(sampler), samplers[u]) << filter << ": unit " << u;
+    }
+    glDeleteTextures(1, &depth);
+  }
+  glDeleteTextures(kUnits, textures.data());
+  glDeleteSamplers(kUnits, samplers.data());
+}
+
 }  // namespace
 }  // namespace shadowfit
