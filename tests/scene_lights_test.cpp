@@ -158,6 +158,62 @@ TEST(SceneLights, PunctualLightsLoadFromAGltfFile) {
   }
 }
 
+// Values that used to fall back to a default or make a light or surface vanish without a word
+// are refused by name: wrongly typed light and material values (tinygltf read "x" as the
+// default), a cutoff above 1, a zero quaternion, a light at a singular node transform, a spot
+// without its cone; a file requiring KHR_lights_punctual loads. In scene JSON a field meaningless
+// for the light's type is refused, a lamp's radius noted (the lamps' shadows are hard).
+TEST(SceneLights, SilentDefaultsAreRefusedByName) {
+  const std::string folder = test::makeTempFolder("gltf-silent");
+  const nlohmann::json point = nlohmann::json::array({{{"type", "point"}}});
+  auto withMaterial = [](const char* key, nlohmann::json value) {
+    nlohmann::json g = nlohmann::json::parse(test::texturedQuad().gltfWithDataUri());
+    g["materials"][0][key] = std::move(value);
+    return g.dump();
+  };
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {withPunctualLights(nlohmann::json::array({{{"type", "point"}, {"intensity", "x"}}}), {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual.lights[0].intensity must be a number, not \"x\""},
+      {withPunctualLights(nlohmann::json::array({{{"type", "point"}, {"color", "red"}}}), {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual.lights[0].color must be 3 numbers, not \"red\""},
+      {withPunctualLights(nlohmann::json::array({{{"intensity", 2.0}}}), {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual.lights[0].type is missing"},
+      {withPunctualLights(nlohmann::json::array({{{"type", "spot"}}}), {{0, nlohmann::json::object()}}),
+       "KHR_lights_punctual.lights[0] is a spot light without its \"spot\" cone"},
+      {withPunctualLights(point, {{0, {{"matrix", std::vector<double>(16, 0.0)}}}}), "its transform is singular"},
+      {withPunctualLights(nlohmann::json::array({{{"type", "spot"}, {"spot", nlohmann::json::object()}}}),
+                          {{0, {{"rotation", {0.0, 0.0, 0.0, 0.0}}}}}),
+       ".rotation is a zero quaternion"},
+      {withMaterial("alphaCutoff", "x"), "materials[0].alphaCutoff must be a number, not \"x\""},
+      {withMaterial("alphaCutoff", 1.5), "materials[0].alphaCutoff 1.5 is outside 0..1"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string path = folder + "/bad" + std::to_string(i) + ".gltf";
+    std::ofstream(path) << bad[i].first;
+    EXPECT_NE(loadError(path).find(bad[i].second), std::string::npos) << bad[i].second << ": " << loadError(path);
+  }
+  nlohmann::json required = nlohmann::json::parse(withPunctualLights(point, {{0, nlohmann::json::object()}}));
+  required["extensionsRequired"] = {"KHR_lights_punctual"};
+  std::ofstream(folder + "/required.gltf") << required.dump();
+  EXPECT_EQ(loadError(folder + "/required.gltf"), "");
+
+  test::texturedQuad().writeGlb(folder + "/quad.glb");
+  const std::vector<std::pair<std::string, std::string>> meaningless = {
+      {R"({"type": "directional", "position": [0, 1, 0]})", "lights[0].position means nothing for a directional light"},
+      {R"({"type": "directional", "range": 5})", "lights[0].range means nothing for a directional light"},
+      {R"({"type": "point", "position": [0, 1, 0], "outerAngleDegrees": 30})", "lights[0].outerAngleDegrees means nothing for a point light"},
+      {R"({"type": "point", "position": [0, 1, 0], "direction": [0, -1, 0]})", "lights[0].direction means nothing for a point light"}};
+  for (std::size_t i = 0; i < meaningless.size(); ++i) {
+    const std::string path = folder + "/meaningless" + std::to_string(i) + ".json";
+    std::ofstream(path) << R"({"models": [{"file": "quad.glb"}], "lights": [)" << meaningless[i].first << "]}";
+    EXPECT_NE(loadError(path).find(meaningless[i].second), std::string::npos) << loadError(path);
+  }
+  std::ofstream(folder + "/radius.json") << R"({"models": [{"file": "quad.glb"}], "lights": [{"type": "point", "position": [0, 1, 0], "radius": 0.2}]})";
+  const LoadedSceneFile radius = loadSceneFile(folder + "/radius.json");
+  ASSERT_EQ(radius.notes.size(), 1u);
+  EXPECT_NE(radius.notes[0].find("lights[0].radius: the lamps' shadows are hard"), std::string::npos) << radius.notes[0];
+}
+
 // export writes Scene::lights as KHR_lights_punctual, and the importer reads back what it wrote:
 // the default scene's twelve lamps, field by field.
 TEST(SceneLights, ExportedLampsRoundTripThroughKhrLightsPunctual) {

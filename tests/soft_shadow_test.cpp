@@ -254,7 +254,9 @@ TEST(SoftShadows, CompareMeasuresAgainstTheAreaLightAndRefusesBadSizes) {
   const nlohmann::json& t = metrics.at("techniques");
   ASSERT_EQ(t.size(), 2u);
   for (const nlohmann::json& technique : t) {
-    EXPECT_GT(technique.at("penumbra_receivers").get<long long>(), 0);
+    EXPECT_GE(technique.at("penumbra_receivers").get<long long>(), kMinSoftReceivers);
+    EXPECT_TRUE(technique.at("penumbra_mae").is_number());
+    EXPECT_TRUE(technique.at("penumbra_width_ratio").is_number());
     EXPECT_TRUE(std::ifstream(out + "/" + technique.at("images").at("visibility_error").get<std::string>()).good());
   }
   EXPECT_LT(t[1].at("visibility_mae").get<double>(), t[0].at("visibility_mae").get<double>()) << "pcss under pcf5";
@@ -271,6 +273,26 @@ TEST(SoftShadows, CompareMeasuresAgainstTheAreaLightAndRefusesBadSizes) {
     EXPECT_EQ(r.exitCode, 2) << args[1] << " " << args[2];
     EXPECT_NE(r.err.find(args[1]), std::string::npos) << r.err;
   }
+}
+
+// A penumbra too thin to hold kMinSoftReceivers receivers (a 0.01-degree sun: 4 of them at
+// 160x90) has no MAE and no width ratio (they read 0 and up to 342.5 before): null in
+// metrics.json, "-" on the console; the umbra's leak, over 770 receivers, stays measured.
+TEST(SoftShadows, ANearlyEmptyPenumbraIsNotMeasured) {
+  const std::string out = test::makeTempFolder("soft-empty");
+  const test::CommandResult run = test::runShadowfit({"compare", "--size", "160x90", "--frames", "1", "--time", "6",
+                                                      "--light-size", "0.01", "--truth-rays", "16", "--techniques",
+                                                      "basic@1024/pcss", "--out", out});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  std::ifstream in(out + "/metrics.json");
+  const nlohmann::json t = nlohmann::json::parse(in).at("techniques").at(0);
+  EXPECT_LT(t.at("penumbra_receivers").get<long long>(), kMinSoftReceivers);
+  EXPECT_TRUE(t.at("penumbra_mae").is_null()) << t.at("penumbra_mae");
+  EXPECT_TRUE(t.at("penumbra_width_ratio").is_null()) << t.at("penumbra_width_ratio");
+  EXPECT_GE(t.at("umbra_receivers").get<long long>(), kMinSoftReceivers);
+  EXPECT_TRUE(t.at("umbra_leak").is_number());
+  EXPECT_NE(run.out.find("basic@1024/pcss"), std::string::npos);
+  EXPECT_NE(run.out.find("        -         -"), std::string::npos) << run.out;
 }
 
 // A plate 2 cm over the ground over x < 0 and another 2 m up over x > 0, under a 0.5-degree sun:

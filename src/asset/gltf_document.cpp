@@ -3,8 +3,10 @@
 #include <nlohmann/json.hpp>
 #include <stb_image.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <filesystem>
@@ -21,7 +23,7 @@ namespace {
 using nlohmann::json;
 
 // Extensions a file may list as required: only those whose data we read correctly.
-const std::set<std::string> kSupportedRequiredExtensions = {"KHR_mesh_quantization"};
+const std::set<std::string> kSupportedRequiredExtensions = {"KHR_mesh_quantization", "KHR_lights_punctual"};
 
 std::string firstLine(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
@@ -174,6 +176,61 @@ std::string outsidePathProblem(const std::string& path, const std::string& where
 
 namespace {
 
+// A field tinygltf reads with a silent fallback when its type is wrong: present, it must be a
+// finite number (arrays: of `count` numbers).
+void requireNumbers(const json& object, const char* key, const std::string& where, std::size_t count = 1) {
+  const auto it = object.find(key);
+  if (it == object.end()) return;
+  auto finite = [](const json& v) { return v.is_number() && std::isfinite(v.get<double>()); };
+  const bool ok = count == 1 ? finite(*it) : it->is_array() && it->size() == count && std::all_of(it->begin(), it->end(), finite);
+  if (!ok) throw AssetError(where + "." + key + " must be " + (count == 1 ? "a number" : std::to_string(count) + " numbers") + ", not " + it->dump());
+}
+
+const json& objectAt(const json& items, std::size_t i, const std::string& where) {
+  if (!items[i].is_object()) throw AssetError(where + " is not an object");
+  return items[i];
+}
+
+// The values tinygltf would replace by a default without a word (a light's intensity "x" read as 1,
+// color "red" as white, alphaCutoff "x" as 0.5), and values that make a surface or a light vanish
+// silently: refused by name.
+void checkSilentDefaults(const json& root) {
+  const json& materials = arrayField(root, "materials");
+  for (std::size_t i = 0; i < materials.size(); ++i) {
+    const std::string where = "materials[" + std::to_string(i) + "]";
+    const json& m = objectAt(materials, i, where);
+    requireNumbers(m, "alphaCutoff", where);
+    if (m.contains("alphaCutoff") && !(m["alphaCutoff"].get<double>() >= 0.0 && m["alphaCutoff"].get<double>() <= 1.0))
+      throw AssetError(where + ".alphaCutoff " + m["alphaCutoff"].dump() + " is outside 0..1 (above 1 every texel is cut out: the surface vanishes)");
+  }
+  const json& nodes = arrayField(root, "nodes");
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string where = "nodes[" + std::to_string(i) + "]";
+    const json& n = objectAt(nodes, i, where);
+    requireNumbers(n, "rotation", where, 4);
+    requireNumbers(n, "matrix", where, 16);
+    if (n.contains("rotation") && std::all_of(n["rotation"].begin(), n["rotation"].end(), [](const json& c) { return c.get<double>() == 0.0; }))
+      throw AssetError(where + ".rotation is a zero quaternion, not a rotation");
+  }
+  const auto extensions = root.find("extensions");
+  if (extensions == root.end() || !extensions->is_object() || !extensions->contains("KHR_lights_punctual")) return;
+  const json& lights = arrayField((*extensions)["KHR_lights_punctual"], "lights");
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const std::string where = "KHR_lights_punctual.lights[" + std::to_string(i) + "]";
+    const json& l = objectAt(lights, i, where);
+    if (!l.contains("type") || !l["type"].is_string()) throw AssetError(where + ".type is missing (point, spot or directional)");
+    if (l["type"] == "spot" && !l.contains("spot")) throw AssetError(where + " is a spot light without its \"spot\" cone");
+    requireNumbers(l, "intensity", where);
+    requireNumbers(l, "color", where, 3);
+    requireNumbers(l, "range", where);
+    if (l.contains("spot")) {
+      if (!l["spot"].is_object()) throw AssetError(where + ".spot is not an object");
+      requireNumbers(l["spot"], "innerConeAngle", where + ".spot");
+      requireNumbers(l["spot"], "outerConeAngle", where + ".spot");
+    }
+  }
+}
+
 // What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
 // views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
 json precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
@@ -235,6 +292,7 @@ json precheckJson(const char* text, std::size_t length, std::int64_t binChunkByt
     if (images[i].contains("bufferView") && unsignedField(images[i], "bufferView", where, 0) >= views.size())
       throw AssetError(where + ".bufferView is not a buffer view of the file");
   }
+  checkSilentDefaults(root);
   return root;
 }
 

@@ -588,11 +588,14 @@ Light punctualLight(const tinygltf::Model& model, int index, const glm::mat4& wo
   const std::string where = "KHR_lights_punctual light " + std::to_string(index) + (source.name.empty() ? "" : " '" + source.name + "'");
   const std::optional<LightType> type = punctualType(source.type);
   if (!type) throw AssetError(where + ": type must be point, spot or directional, not '" + source.type + "'");
+  // A singular transform (a zero scale, an all-zero matrix) places nothing: the light would sit at
+  // the origin or point down by default.
+  if (!(std::abs(glm::determinant(glm::mat3(world))) > 1e-18f))
+    throw AssetError("node " + std::to_string(node) + " (" + where + "): its transform is singular (a zero scale or matrix), so the light has no place or direction");
   Light light;
   light.type = *type;
   light.wsPosition = glm::vec3(world[3]);
-  const glm::vec3 forward = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
-  light.wsDirection = glm::length(forward) > 1e-12f ? glm::normalize(forward) : glm::vec3(0.0f, -1.0f, 0.0f);
+  light.wsDirection = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
   if (!source.color.empty()) {
     if (source.color.size() != 3) throw AssetError(where + ": color must be 3 numbers");
     light.color = glm::vec3(static_cast<float>(source.color[0]), static_cast<float>(source.color[1]), static_cast<float>(source.color[2]));
@@ -615,8 +618,9 @@ void importPunctualLights(const tinygltf::Model& model, const GltfNodeGraph& gra
     if (extension == model.nodes[i].extensions.end()) continue;
     const tinygltf::Value& light = extension->second.Get("light");
     if (!light.IsInt()) throw AssetError("node " + std::to_string(node) + ": KHR_lights_punctual.light must be an index");
-    if (scene.lights.size() == kMaxSceneLights)
-      throw AssetError("more than " + std::to_string(kMaxSceneLights) + " KHR_lights_punctual lights, over the limit");
+    if (scene.lights.size() == kMaxSceneLights)  // each node carrying a light is a light of its own
+      throw AssetError("more than " + std::to_string(kMaxSceneLights) + " nodes carry KHR_lights_punctual lights (the file defines " +
+                       std::to_string(model.lights.size()) + "), over the limit of " + std::to_string(kMaxSceneLights) + " lights in a scene");
     scene.lights.push_back(punctualLight(model, light.Get<int>(), restGlobals[i], node));
   }
 }

@@ -500,6 +500,17 @@ float lightSizeField(const Fields& f, LightType type, float fallback) {
   return f.has("radius") ? static_cast<float>(f.number("radius", 0.0, 0.0, 1e3)) : fallback;
 }
 
+// A field that means nothing for the light's type is a mistake, not a default: a directional
+// light has no position or range, a point light no direction, target or cone.
+void refuseFieldsOfOtherTypes(const Fields& f, LightType type) {
+  const std::vector<const char*> foreign = type == LightType::Sun     ? std::vector<const char*>{"position", "range"}
+                                           : type == LightType::Point ? std::vector<const char*>{"direction", "target", "innerAngleDegrees", "outerAngleDegrees"}
+                                                                      : std::vector<const char*>{};
+  for (const char* key : foreign)
+    if (f.has(key))
+      throw AssetError(f.field(key) + " means nothing for a " + (type == LightType::Sun ? "directional" : "point") + " light");
+}
+
 // One entry of "lights" (KHR_lights_punctual's vocabulary): type point, spot or directional; a
 // position (point, spot) in the file's coordinates; a direction or a target (spot, directional);
 // range in metres (0 or absent: unbounded), cone angles in degrees, colour and intensity.
@@ -512,6 +523,7 @@ Light readListedLight(const json& entry, const std::string& where, const glm::dv
   if (!known) throw AssetError(f.field("type") + " must be \"point\", \"spot\" or \"directional\"");
   Light light;
   light.type = *known;
+  refuseFieldsOfOtherTypes(f, light.type);
   if (light.type != LightType::Sun) {
     if (!f.has("position")) throw AssetError(f.field("position") + " is required for a " + type + " light");
     light.wsPosition = glm::vec3(f.vectorD<3>("position", glm::dvec3(0.0)) - origin);
@@ -538,7 +550,7 @@ Light readListedLight(const json& entry, const std::string& where, const glm::dv
 }
 
 // The lights the file sets, over the placed defaults; positions in the file's coordinates.
-void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
+void readSceneLights(const SceneFileExtras& extras, Scene& scene, std::vector<std::string>& notes) {
   const glm::dvec3 origin = scene.worldOrigin;
   if (extras.sun) {
     const Fields sun(*extras.sun, "sun", {"direction", "color", "intensity", "angularDiameterDegrees"});
@@ -568,8 +580,12 @@ void readSceneLights(const SceneFileExtras& extras, Scene& scene) {
     if (scene.lights.size() + list.size() > kMaxSceneLights)
       throw AssetError("lights: " + std::to_string(scene.lights.size() + list.size()) + " lights, over the limit of " +
                        std::to_string(kMaxSceneLights));
-    for (std::size_t i = 0; i < list.size(); ++i)
+    for (std::size_t i = 0; i < list.size(); ++i) {
       scene.lights.push_back(readListedLight(list[i], "lights[" + std::to_string(i) + "]", origin));
+      if (scene.lights.back().type != LightType::Sun && scene.lights.back().size > 0.0f)
+        notes.push_back("lights[" + std::to_string(i) + "].radius: the lamps' shadows are hard (soft shadows and their truth are the main "
+                        "light's: \"spot\" or \"point\" with radius, --light spot|point); kept, unused");
+    }
   }
   if (extras.point) {
     const Fields point(*extras.point, "point", {"position", "color", "intensity", "radius"});
@@ -615,11 +631,13 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   if (ground) addGroundPlane(scene, bounds);
   placeLights(scene, bounds);
   scene.cameraPath = cameraPath ? *cameraPath : framingCameraPath(scene, bounds);
+  std::vector<std::string> lightNotes;
   try {
-    readSceneLights(extras, scene);
+    readSceneLights(extras, scene, lightNotes);
   } catch (const AssetError& e) {
     throw AssetError(path + ": " + e.what());
   }
+  for (const std::string& n : lightNotes) out.notes.push_back(path + ": " + n);
   scene.finalize();
   return out;
 }

@@ -522,6 +522,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
       ->check(CLI::IsMember({"triangles", "size", "shadow-res", "lights"}));
   command->parse_complete_callback([options]() {
     const bool lampPeers = options->table.empty() && parseLampTechniqueList(options->techniques).has_value();
+    if (options->sweep == "lights" && options->lamps != 0)
+      throw CLI::ValidationError("--sweep", "lights sets --lights itself (1, 4, 16, 64); drop --lights");
     if (options->sweep == "lights" && options->scene != "default")
       throw CLI::ValidationError("--sweep", "lights sets the default scene's --lights, not " + options->scene + "'s");
     if (options->sweep == "shadow-res" && lampPeers)

@@ -124,11 +124,16 @@ std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique t
 }
 
 Scene SceneOptions::makeScene() const {
+  // One rule for the default scene's own options, on a built-in scene or a file: refused elsewhere
+  // (a suite passes them to its views on the default scene only: compare_suite.hpp).
+  if (scene != "default") {
+    const std::string other = isSceneFilePath(scene) ? scene + " (its lights and content come from the file)" : "'" + scene + "'";
+    if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + other);
+    if (lamps != 0) throw CommandError("--lights applies to the built-in default scene, not to " + other);
+    if (cutout) throw CommandError("--cutout applies to the built-in default scene, not to " + other);
+  }
   std::optional<Scene> built;
   if (isSceneFilePath(scene)) {
-    if (copies != 1) throw CommandError("--copies applies to the built-in default scene, not to " + scene);
-    if (lamps != 0) throw CommandError("--lights applies to the built-in default scene, not to " + scene + " (its lights come from the file)");
-    if (cutout) throw CommandError("--cutout applies to the built-in default scene, not to " + scene);
     try {
       LoadedSceneFile loaded = loadSceneFile(scene, SceneFileOptions{animation, ground, allowOutsidePaths});
       static std::set<std::string> printed;  // bench loads the scene once per configuration
@@ -163,9 +168,12 @@ Scene SceneOptions::makeScene() const {
     light.size = static_cast<float>(type == LightType::Sun ? glm::radians(*lightSize) : *lightSize);
   }
   // Options this combination ignores, said once (bench makes the scene once per configuration).
-  if (lamps != 0 && scene != "default") warnOnce("--lights lights the default scene; '" + scene + "' ignores it");
-  if (copies != 1 && scene != "default") warnOnce("--copies copies the default scene's architecture; '" + scene + "' ignores it");
-  if (cutout && scene != "default") warnOnce("--cutout adds the default scene's lattice screen; '" + scene + "' ignores it");
+  if (opaqueCasters && !built->hasCutouts())
+    warnOnce("--opaque-casters draws cut-out casters opaque; '" + built->name + "' has none (--cutout on the default scene), so it changes nothing");
+  const auto local = std::count_if(built->lights.begin(), built->lights.end(), [](const Light& l) { return l.type != LightType::Sun; });
+  if (local > kMaxShadedLamps)
+    warnOnce("'" + built->name + "' has " + std::to_string(local) + " spot and point lights; the first " + std::to_string(kMaxShadedLamps) +
+             " are shaded and shadowed, the rest left out");
   if (sunDirection && lightType() != LightType::Sun)
     warnOnce(std::string("--light-dir sets the sun; the ") + toString(lightType()) + " light ignores it");
   if (pointPosition && lightType() != LightType::Point)

@@ -381,6 +381,11 @@ CompareCommandOptions suiteViewOptions(const CompareCommandOptions& options, con
   CompareCommandOptions o = options;
   static_cast<SceneOptions&>(o) = sceneOptionsFor(options, view, options.suiteFramesCap);
   o.out = (std::filesystem::path(options.out) / view.name).string();
+  for (const auto& [own, given] : {std::pair{"--lights", options.lamps != 0}, {"--copies", options.copies != 1}, {"--cutout", options.cutout}})
+    if (view.scene != "default" && given) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "suite: %s leaves out %s (the default scene's; the view is on '%s')\n", view.name.c_str(), own, view.scene.c_str());
+    }
   o.specs.clear();
   for (const TechniqueSpec& spec : parseTechniqueList(options.techniques)) {
     try {
@@ -474,7 +479,11 @@ CommandRunner addCompareCommand(CLI::App& app) {
     }
     if (command->count("--truth-rays") > 0 && !(options->lightSize.value_or(0.0) > 0.0))
       warnOnce("--truth-rays sets an area light's truth; without --light-size above 0 the truth is hard and it is ignored");
-    if (!options->lampSpecs.empty()) return;
+    if (!options->lampSpecs.empty()) {
+      if (options->cutoutRegion)
+        throw CLI::ValidationError("--cutout-region", "measures the main light's techniques; the lamps' peers are measured over every (pixel, lamp) receiver");
+      return;
+    }
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
                         options->fit, options->lightType(), options->casterPass);
   });

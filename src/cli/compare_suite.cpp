@@ -29,6 +29,11 @@ SceneOptions sceneOptionsFor(const SceneOptions& options, const SuiteView& view,
   o.fps = view.fps;
   o.frames = framesCap > 0 ? std::min(view.frames, framesCap) : view.frames;
   o.camera = view.camera;
+  if (view.scene != "default") {  // the default scene's own options (SceneOptions::makeScene refuses them elsewhere)
+    o.lamps = 0;
+    o.copies = 1;
+    o.cutout = false;
+  }
   return o;
 }
 

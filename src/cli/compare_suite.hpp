@@ -27,7 +27,8 @@ struct SuiteView {
 const std::vector<SuiteView>& suiteViews();
 
 // `options` set to `view`: its scene, light, camera and frames (`framesCap` > 0: at most that
-// many, for quick runs), the rest (size, fitting options, techniques) as given.
+// many, for quick runs), the rest (size, fitting options, techniques) as given; a view on another
+// scene than the default drops the default scene's own --lights, --copies and --cutout.
 SceneOptions sceneOptionsFor(const SceneOptions& options, const SuiteView& view, int framesCap);
 
 // The options a suite fixes per view, and so refuses on its command line.

@@ -20,11 +20,10 @@ std::string listed(const std::vector<TechniqueSpec>& techniques) {
 
 std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& scene,
                                             const std::vector<TechniqueSpec>& techniques) {
-  // Whether any technique of the list, with the command's fitting settings, uses a setting.
+  // Whether any technique of the list, with the settings it runs with (its entry's filter, warp and
+  // stabilizer over the command's), uses a setting.
   auto anyUses = [&](const std::function<bool(const LightFitSettings&)>& uses) {
-    return std::any_of(techniques.begin(), techniques.end(), [&](const TechniqueSpec& t) {
-      return uses(entrySettings(o.fit, t.technique, t.partitions, o.lightType()));
-    });
+    return std::any_of(techniques.begin(), techniques.end(), [&](const TechniqueSpec& t) { return uses(o.renderSettings(t).fit); });
   };
   const std::string light = toString(o.lightType());
   if (techniques.empty()) return {};

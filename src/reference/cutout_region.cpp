@@ -5,11 +5,8 @@
 namespace shadowfit {
 
 CutoutShadowRegion::CutoutShadowRegion(const Scene& scene) : opaque_(scene), without_(scene) {
-  auto cutsOut = [&scene](const StaticMeshSet& set) {
-    return set.material >= 0 && static_cast<std::size_t>(set.material) < scene.materials.size() &&
-           scene.materials[static_cast<std::size_t>(set.material)].cutsOut();
-  };
-  if (std::none_of(scene.staticMeshes.begin(), scene.staticMeshes.end(), cutsOut)) return;
+  auto cutsOut = [&scene](const StaticMeshSet& set) { return scene.cutsOut(set); };
+  if (!scene.hasCutouts()) return;
   for (Material& m : opaque_.materials) m.alphaMode = AlphaMode::Opaque;
   std::erase_if(without_.staticMeshes, cutsOut);
   opaque_.finalize();

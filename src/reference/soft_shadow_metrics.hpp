@@ -16,6 +16,10 @@ namespace shadowfit {
 inline constexpr float kPenumbraLow = 0.05f;
 inline constexpr float kPenumbraHigh = 0.95f;
 
+// The fewest receivers a penumbra or umbra figure rests on (below it, one receiver moves a ratio
+// by more than 1%): fewer, and reports give null / "-" for it.
+inline constexpr std::int64_t kMinSoftReceivers = 100;
+
 struct SoftShadowMetrics {
   std::int64_t receivers = 0;  // 0: not measured (a hard light, or no receivers)
   double visibilityMae = 0.0;   // mean |factor - visibility| over R
@@ -34,6 +38,12 @@ struct SoftShadowMetrics {
   double penumbraWidthRatio() const {
     return truthPenumbra > 0 ? static_cast<double>(estimatePenumbra) / static_cast<double>(truthPenumbra) : 0.0;
   }
+  // Whether the penumbra figures (MAE, width ratio) and the umbra's leak rest on enough receivers
+  // to mean anything: an empty penumbra is no perfect score, a nearly empty one no ratio of 342.
+  bool penumbraMeasured() const {
+    return penumbraReceivers >= kMinSoftReceivers && truthPenumbra >= kMinSoftReceivers;
+  }
+  bool umbraMeasured() const { return umbraReceivers >= kMinSoftReceivers; }
 };
 
 // One frame: R from the hard `truth` (the receivers), `visibility` the area light's truth per pixel.

@@ -22,8 +22,15 @@ void printCompareTable(std::FILE* out, const CompareResults& results, const std:
                  "technique", "vis-mae", "vis-rmse", "pen-mae", "pen-width", "leak");
     for (const TechniqueResult& t : results.techniques) {
       const SoftShadowMetrics& s = t.average.soft;
-      std::fprintf(out, "%-26s %9.5f %9.5f %9.5f %9.3f %9.5f\n", t.spec.name.c_str(), s.visibilityMae, s.visibilityRmse,
-                   s.penumbraMae, s.penumbraWidthRatio(), s.umbraLeak);
+      auto measured = [](bool enough, double value, int digits) {  // "-": too few receivers to say
+        char text[32] = "-";
+        if (enough) std::snprintf(text, sizeof(text), "%.*f", digits, value);
+        return std::string(text);
+      };
+      std::fprintf(out, "%-26s %9.5f %9.5f %9s %9s %9s\n", t.spec.name.c_str(), s.visibilityMae, s.visibilityRmse,
+                   measured(s.penumbraMeasured(), s.penumbraMae, 5).c_str(),
+                   measured(s.penumbraMeasured(), s.penumbraWidthRatio(), 3).c_str(),
+                   measured(s.umbraMeasured(), s.umbraLeak, 5).c_str());
     }
   }
   const std::size_t techniques = results.techniques.size(), frames = results.frameTimes.size();

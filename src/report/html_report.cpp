@@ -128,8 +128,9 @@ void writeSoftShadows(std::ostringstream& html, const CompareResults& r) {
   for (const TechniqueResult& t : r.techniques) {
     const SoftShadowMetrics& s = t.average.soft;
     html << "<tr><td>" << escape(t.spec.name) << "</td><td>" << fixed(s.visibilityMae, 5) << "</td><td>"
-         << fixed(s.visibilityRmse, 5) << "</td><td>" << fixed(s.penumbraMae, 5) << "</td><td>"
-         << fixed(s.penumbraWidthRatio(), 3) << "</td><td>" << fixed(s.umbraLeak, 5) << "</td></tr>\n";
+         << fixed(s.visibilityRmse, 5) << "</td><td>" << (s.penumbraMeasured() ? fixed(s.penumbraMae, 5) : "-") << "</td><td>"
+         << (s.penumbraMeasured() ? fixed(s.penumbraWidthRatio(), 3) : "-") << "</td><td>"
+         << (s.umbraMeasured() ? fixed(s.umbraLeak, 5) : "-") << "</td></tr>\n";
   }
   html << "</table>\n<p>The truth's visibility (white lit, black in umbra):</p>\n<a href=\"" << kTruthVisibilityPng
        << "\"><img style=\"max-width:100%\" src=\"" << kTruthVisibilityPng << "\" alt=\"truth visibility\"></a>\n"

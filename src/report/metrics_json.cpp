@@ -37,10 +37,13 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   if (m.soft.receivers > 0) {  // against an area light's truth
     j["visibility_mae"] = m.soft.visibilityMae;
     j["visibility_rmse"] = m.soft.visibilityRmse;
-    j["penumbra_mae"] = m.soft.penumbraMae;
+    // null where too few receivers to measure (SoftShadowMetrics::penumbraMeasured)
+    const bool penumbra = m.soft.penumbraMeasured();
+    j["penumbra_mae"] = penumbra ? nlohmann::ordered_json(m.soft.penumbraMae) : nlohmann::ordered_json();
     j["penumbra_receivers"] = m.soft.penumbraReceivers;
-    j["penumbra_width_ratio"] = m.soft.penumbraWidthRatio();
-    j["umbra_leak"] = m.soft.umbraLeak;
+    j["penumbra_width_ratio"] = penumbra ? nlohmann::ordered_json(m.soft.penumbraWidthRatio()) : nlohmann::ordered_json();
+    j["umbra_leak"] = m.soft.umbraMeasured() ? nlohmann::ordered_json(m.soft.umbraLeak) : nlohmann::ordered_json();
+    j["umbra_receivers"] = m.soft.umbraReceivers;
   }
   return j;
 }

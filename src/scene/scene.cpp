@@ -1,5 +1,7 @@
 #include "scene/scene.hpp"
 
+#include <algorithm>
+
 namespace shadowfit {
 
 Aabb StaticMeshSet::bounds() const {
@@ -57,6 +59,10 @@ std::size_t Scene::cageQuadCount() const {
   std::size_t n = 0;
   for (const Character& c : characters) n += c.cageQuads.size();
   return n;
+}
+
+bool Scene::hasCutouts() const {
+  return std::any_of(staticMeshes.begin(), staticMeshes.end(), [this](const StaticMeshSet& set) { return cutsOut(set); });
 }
 
 SceneFrame Scene::evaluate(double t) const {

@@ -96,6 +96,12 @@ struct Scene {
   std::size_t triangleCount() const;
   // Cage quads of the smooth characters, all together (what their patches and Embree's grids cost).
   std::size_t cageQuadCount() const;
+  // Whether `set`'s material is a cut-out (Material::cutsOut), and whether any static set's is.
+  bool cutsOut(const StaticMeshSet& set) const {
+    return set.material >= 0 && static_cast<std::size_t>(set.material) < materials.size() &&
+           materials[static_cast<std::size_t>(set.material)].cutsOut();
+  }
+  bool hasCutouts() const;
 
  private:
   Aabb wsStaticBounds_;  // cached by finalize(): static geometry never moves
