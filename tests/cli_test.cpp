@@ -187,14 +187,45 @@ TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
   std::system(("umount '" + folder + "'").c_str());
 }
 
+// The default scene's own options (--lights, --copies, --cutout) follow one rule: refused on any
+// other scene, built-in or file (a suite passes them to its default-scene views only). Options
+// that some command combination cannot honour are refused by name, not ignored.
+TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
+  const std::string out = test::makeTempFolder("refused");
+  for (const char* own : {"--lights", "--copies", "--cutout"}) {
+    std::vector<std::string> args = {"render", "--scene", "box", "--out", out, own};
+    if (std::string(own) != "--cutout") args.push_back("3");
+    const test::CommandResult r = test::runShadowfit(args);
+    EXPECT_EQ(r.exitCode, 1) << own;
+    EXPECT_NE(r.err.find(std::string(own) + " applies to the built-in default scene, not to 'box'"), std::string::npos) << r.err;
+  }
+  const test::CommandResult region = test::runShadowfit({"compare", "--lights", "2", "--cutout-region", "--techniques", "atlas@1024", "--out", out});
+  EXPECT_EQ(region.exitCode, 2);
+  EXPECT_NE(region.err.find("--cutout-region"), std::string::npos) << region.err;
+  const test::CommandResult sweep = test::runShadowfit({"bench", "--sweep", "lights", "--lights", "4"});
+  EXPECT_EQ(sweep.exitCode, 2);
+  EXPECT_NE(sweep.err.find("lights sets --lights itself"), std::string::npos) << sweep.err;
+  // Lamp entries get the lamps' messages; an evsm entry uses --evsm-bleed (no note).
+  const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--techniques", "atlas@1024/pcf5", "--out", out});
+  EXPECT_EQ(filter.exitCode, 2);
+  EXPECT_NE(filter.err.find("the lamps' peers take no /FILTER"), std::string::npos) << filter.err;
+  const test::CommandResult stray = test::runShadowfit({"compare", "--lights", "2", "--techniques", ",atlas@1024", "--out", out});
+  EXPECT_NE(stray.err.find("an empty entry"), std::string::npos) << stray.err;
+  const test::CommandResult bleed =
+      test::runShadowfit({"compare", "--size", "64x36", "--evsm-bleed", "0.3", "--techniques", "basic@256/evsm", "--out", out});
+  EXPECT_EQ(bleed.exitCode, 0) << bleed.err;
+  EXPECT_EQ(bleed.err.find("--evsm-bleed"), std::string::npos) << bleed.err;
+}
+
 // Options a combination ignores are named once on stderr; the run goes on.
 TEST(Cli, IgnoredOptionsAreSaidOnce) {
   const std::string out = test::makeTempFolder("ignored");
-  const test::CommandResult r = test::runShadowfit({"compare", "--scene", "box", "--copies", "3", "--light", "spot",
+  const test::CommandResult r = test::runShadowfit({"compare", "--scene", "box", "--opaque-casters", "--light", "spot",
                                                     "--light-dir", "1,-1,0", "--size", "64x36", "--techniques",
                                                     "basic@256,fit-visible@256", "--out", out});
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  for (const char* option : {"--copies", "--light-dir"}) {
+  EXPECT_NE(r.err.find("--opaque-casters draws cut-out casters opaque; 'box' has none"), std::string::npos) << r.err;
+  for (const char* option : {"--opaque-casters", "--light-dir"}) {
     const std::size_t first = r.err.find(option);
     EXPECT_NE(first, std::string::npos) << option << ": " << r.err;
     EXPECT_EQ(r.err.find(option, first + 1), std::string::npos) << option << " said twice: " << r.err;

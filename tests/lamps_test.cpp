@@ -177,8 +177,29 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_EQ(parseLampShadows("per-light@1024")->rule, LampShadowRule::PerLight);
   EXPECT_EQ(parseLampShadows("atlas@8192")->resolution, 8192);
   EXPECT_EQ(parseLampShadows("none")->rule, LampShadowRule::None);
-  for (const char* bad : {"atlas@5000", "atlas@", "atlas@32", "atlas@32768", "per-light", "cube@1024", "atlas@1e3"})
-    EXPECT_FALSE(parseLampShadows(bad)) << bad;
+  EXPECT_FALSE(parseLampShadows("cube@1024")) << "names no lamp rule";
+  EXPECT_FALSE(parseLampShadows("basic@1024/pcf5"));
+  // A lamp entry named badly: refused with its reason, never read as a sun entry.
+  auto problem = [](const char* text) {
+    try {
+      parseLampShadows(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const char* bad : {"atlas@5000", "atlas@", "atlas@32", "atlas@32768", "atlas@1e3"})
+    EXPECT_NE(problem(bad).find("a power of two in 64..16384"), std::string::npos) << bad << ": " << problem(bad);
+  EXPECT_EQ(problem("per-light"), "'per-light': per-light@RES takes a power of two in 64..16384");
+  EXPECT_EQ(problem("atlas@1024/pcf5"), "'atlas@1024/pcf5': the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
+  EXPECT_EQ(problem("atlas@1024+nocache+cache"), "'atlas@1024+nocache+cache': +nocache contradicts +cache");
+  EXPECT_EQ(problem("atlas@1024+cull+nocull"), "'atlas@1024+cull+nocull': +cull contradicts +nocull");
+  EXPECT_EQ(problem("atlas@1024+nocull+nocull"), "'atlas@1024+nocull+nocull': +nocull is given twice");
+  EXPECT_EQ(problem("none+cache"), "'none+cache': none shadows nothing and takes no flags");
+  EXPECT_NE(problem("atlas@1024+fast").find("unknown flag '+fast' (the lamps' flags: +cache, +nocache, +cull, +nocull; fit-atlas also +split, "
+                                            "+shadowed, +still)"),
+            std::string::npos)
+      << problem("atlas@1024+fast");
   EXPECT_EQ(toString(*parseLampShadows("per-light@512")), "per-light@512");
   const std::optional<LampShadowSettings> both = parseLampShadows("atlas@1024+nocull+nocache");
   ASSERT_TRUE(both);
@@ -191,9 +212,10 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+split")), "fit-atlas@2048+split");
   EXPECT_TRUE(parseLampShadows("fit-atlas@2048+cache")->holdStill);
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+still")), "fit-atlas@2048+still");
-  EXPECT_FALSE(parseLampShadows("atlas@2048+still"));
-  EXPECT_FALSE(parseLampShadows("atlas@2048+split"));  // only fit-atlas reduces
-  for (const char* bad : {"atlas@1024+", "atlas@1024+fast", "none+", "+nocache"}) EXPECT_FALSE(parseLampShadows(bad)) << bad;
+  EXPECT_NE(problem("atlas@2048+still").find("+still holds fit-atlas's slots still"), std::string::npos);
+  EXPECT_NE(problem("atlas@2048+split").find("+split splits fit-atlas's reduction"), std::string::npos);  // only fit-atlas reduces
+  for (const char* bad : {"atlas@1024+", "none+"}) EXPECT_NE(problem(bad), "") << bad;
+  EXPECT_FALSE(parseLampShadows("+nocache")) << "names no rule";
 }
 
 // The box scene lit by two point lights and a spot: each lamp's shadow test agrees with Embree's

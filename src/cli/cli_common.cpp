@@ -538,11 +538,16 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "The lamps' shadows (--lights, a file's lights): atlas@SIDE (default atlas@4096: one atlas, slots by "
           "Godot's quadrant rule), fit-atlas@SIDE (one atlas, each face's slot cropped to its visible pixels and sized by "
           "their demand: the thesis' fit for every lamp), per-light@RES (each lamp its own maps, a point light's six "
-          "faces) or none; +cache/+nocache, +nocull; fit-atlas also +shadowed (thesis 3.2's keep test against a coarse S' atlas), "
+          "faces) or none; +cache/+nocache, +cull/+nocull; fit-atlas also +shadowed (thesis 3.2's keep test against a coarse S' atlas), "
           "+still (slots held still) and +split (its reduction once per lamp)")
       ->check([](const std::string& v) {
-        return parseLampShadows(v) ? std::string()
-                                   : "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384, then +cache, +nocache or +nocull) or none, not '" + v + "'";
+        try {
+          if (parseLampShadows(v)) return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+        return "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384; flags +cache, +nocache, +cull, "
+               "+nocull, and for fit-atlas +split, +shadowed, +still) or none, not '" + v + "'";
       })
       ->default_str(toString(o.lampShadows));
 }

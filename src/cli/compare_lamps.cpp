@@ -134,6 +134,7 @@ std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::stri
   int others = 0;
   std::stringstream in(text);
   for (std::string entry; std::getline(in, entry, ',');) {
+    if (entry.empty()) throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
     if (const std::optional<LampShadowSettings> s = parseLampShadows(entry)) {
       if (!seen.insert(entry).second) throw std::invalid_argument("'" + entry + "' is listed twice");
       out.push_back({entry, *s});

@@ -8,6 +8,9 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 namespace shadowfit {
 namespace {
@@ -41,37 +44,68 @@ const char* toString(LampShadowRule rule) {
   return "?";
 }
 
-std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
-  std::optional<bool> cache;
-  bool cull = true, split = false, shadowed = false, still = false;
-  // The options after the rule: +cache / +nocache, +cull / +nocull, +split, +shadowed, +still.
+namespace {
+
+constexpr const char* kLampFlags = "+cache, +nocache, +cull, +nocull; fit-atlas also +split, +shadowed, +still";
+
+struct LampFlags {
+  std::optional<bool> cache, cull;
+  bool split = false, shadowed = false, still = false;
+  int count = 0;
+};
+
+// The flags after the rule (removed from `text`), each once, never both of a pair; throws the reason.
+LampFlags takeLampFlags(std::string_view& text, const std::string& entry) {
+  LampFlags f;
+  std::set<std::string_view> seen;
+  auto refuse = [&entry](const std::string& why) { return std::invalid_argument("'" + entry + "': " + why); };
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
-    if (option == "cache" || option == "nocache") cache = option == "cache";
-    else if (option == "cull" || option == "nocull") cull = option == "cull";
-    else if (option == "split") split = true;
-    else if (option == "shadowed") shadowed = true;
-    else if (option == "still") still = true;
-    else return std::nullopt;
+    const std::string flag = "+" + std::string(option);
+    if (!seen.insert(option).second) throw refuse(flag + " is given twice");
+    std::optional<bool>* pair = option == "cache" || option == "nocache" ? &f.cache : option == "cull" || option == "nocull" ? &f.cull : nullptr;
+    if (pair != nullptr) {
+      if (pair->has_value()) throw refuse(flag + " contradicts +" + (option.substr(0, 2) == "no" ? std::string(option.substr(2)) : "no" + std::string(option)));
+      *pair = option.substr(0, 2) != "no";
+    } else if (option == "split") f.split = true;
+    else if (option == "shadowed") f.shadowed = true;
+    else if (option == "still") f.still = true;
+    else throw refuse("unknown flag '" + flag + "' (the lamps' flags: " + kLampFlags + ")");
+    ++f.count;
     text.remove_suffix(text.size() - plus);
   }
-  if (text == "none") return LampShadowSettings{LampShadowRule::None, 0, false, false};
+  return f;
+}
+
+}  // namespace
+
+std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
+  const std::string_view head = text.substr(0, text.find_first_of("@+/"));
+  if (head != "per-light" && head != "atlas" && head != "fit-atlas" && head != "none") return std::nullopt;
+  const std::string entry(text);
+  auto refuse = [&entry](const std::string& why) { return std::invalid_argument("'" + entry + "': " + why); };
+  if (text.find('/') != std::string_view::npos)
+    throw refuse("the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
+  const LampFlags flags = takeLampFlags(text, entry);
+  if (text == "none") {
+    if (flags.count > 0) throw refuse("none shadows nothing and takes no flags");
+    return LampShadowSettings{LampShadowRule::None, 0, false, false};
+  }
   const std::size_t at = text.find('@');
-  if (at == std::string_view::npos) return std::nullopt;
-  const std::string_view rule = text.substr(0, at), size = text.substr(at + 1);
+  const std::string side = std::string(head) + (head == "per-light" ? "@RES" : "@SIDE");
+  const std::string_view size = at == std::string_view::npos ? std::string_view() : text.substr(at + 1);
+  if (text.substr(0, at) != head || size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos)
+    throw refuse(side + " takes a power of two in 64..16384");
   LampShadowSettings s;
-  s.cullByReach = cull;
-  s.splitReduction = split;
-  s.keepShadowed = shadowed;
-  if (rule == "per-light") s.rule = LampShadowRule::PerLight;
-  else if (rule == "atlas") s.rule = LampShadowRule::QuadrantAtlas;
-  else if (rule == "fit-atlas") s.rule = LampShadowRule::FitAtlas;
-  else return std::nullopt;
-  s.cache = cache.value_or(cachedByDefault(s.rule));
-  s.holdStill = still || (s.rule == LampShadowRule::FitAtlas && s.cache);
-  if (size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos) return std::nullopt;
+  s.rule = head == "per-light" ? LampShadowRule::PerLight : head == "atlas" ? LampShadowRule::QuadrantAtlas : LampShadowRule::FitAtlas;
   s.resolution = std::stoi(std::string(size));
-  if (!lampShadowProblem(s).empty()) return std::nullopt;
+  s.cullByReach = flags.cull.value_or(true);
+  s.splitReduction = flags.split;
+  s.keepShadowed = flags.shadowed;
+  s.cache = flags.cache.value_or(cachedByDefault(s.rule));
+  s.holdStill = flags.still || (s.rule == LampShadowRule::FitAtlas && s.cache);
+  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw refuse(problem);
+  if (flags.still && s.rule == LampShadowRule::FitAtlas && s.cache) throw refuse("+still is what +cache implies for fit-atlas; drop it");
   return s;
 }
 

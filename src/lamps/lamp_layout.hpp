@@ -50,7 +50,9 @@ struct LampShadowSettings {
 };
 // "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
 // 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
-// fit-atlas also "+split", "+shadowed" and "+still", or nullopt.
+// fit-atlas also "+split", "+shadowed" and "+still". Nullopt when the entry names no lamp rule (a
+// sun entry, say); std::invalid_argument naming the entry and the reason when it names one badly
+// (a size, an unknown, repeated or contradicting flag, a /FILTER).
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 // The peers are cached by default; fit-atlas is not (its slots fill the atlas, so its quad copies
 // of the hits and the misses cost about what drawing the static casters does, and its layout
