@@ -211,6 +211,19 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
   EXPECT_NE(filter.err.find("the lamps' peers take no /FILTER"), std::string::npos) << filter.err;
   const test::CommandResult stray = test::runShadowfit({"compare", "--lights", "2", "--techniques", ",atlas@1024", "--out", out});
   EXPECT_NE(stray.err.find("an empty entry"), std::string::npos) << stray.err;
+  // Messages: the apostrophe in "the lamps' peers" cuts nothing; an empty "--camera=" takes no
+  // option as its value; compare's resolutions are in its entries; "1e3" is no integer.
+  const test::CommandResult mixed = test::runShadowfit({"compare", "--lights", "2", "--techniques", "per-light@1024,basic@256", "--out", out});
+  EXPECT_NE(mixed.err.find("(per-light@RES, atlas@SIDE, fit-atlas@SIDE, none)"), std::string::npos) << mixed.err;
+  const test::CommandResult camera = test::runShadowfit({"render", "--camera=", "--size", "64x36", "--out", out});
+  EXPECT_EQ(camera.exitCode, 2);
+  EXPECT_NE(camera.err.find("--camera= gives an empty value"), std::string::npos) << camera.err;
+  const test::CommandResult res = test::runShadowfit({"compare", "--shadow-res", "256", "--out", out});
+  EXPECT_EQ(res.exitCode, 2);
+  EXPECT_NE(res.err.find("compare names each technique's resolution"), std::string::npos) << res.err;
+  const test::CommandResult rays = test::runShadowfit({"compare", "--truth-rays", "1e3", "--out", out});
+  EXPECT_EQ(rays.exitCode, 2);
+  EXPECT_NE(rays.err.find("expected an integer, got '1e3'"), std::string::npos) << rays.err;
   const test::CommandResult bleed =
       test::runShadowfit({"compare", "--size", "64x36", "--evsm-bleed", "0.3", "--techniques", "basic@256/evsm", "--out", out});
   EXPECT_EQ(bleed.exitCode, 0) << bleed.err;

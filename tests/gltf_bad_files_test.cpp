@@ -148,7 +148,7 @@ std::vector<BadFile> badFiles() {
          const std::vector<char> text = test::readFileBytes(folder + "/missing-image.gltf");
          return std::vector<std::uint8_t>(text.begin(), text.end());
        }},
-      {"huge-image.glb", "over the pixel limit", [](const std::string&) {
+      {"huge-image.glb", "over the limit of 67108864 pixels an image", [](const std::string&) {
          GltfBuilder b = test::texturedQuad();
          const std::vector<std::uint8_t> png = pngHeader(9000, 9000);
          b.json["images"][0] = {{"bufferView", b.addView(png.data(), png.size())}, {"mimeType", "image/png"}};

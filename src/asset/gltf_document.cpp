@@ -104,7 +104,8 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string*, std::str
     return leaveEmpty("not an image stb_image can read (PNG, JPEG, ...)");
   if (width <= 0 || height <= 0 ||
       static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > state->limits->maxImagePixels)
-    return leaveEmpty(std::to_string(width) + "x" + std::to_string(height) + ", over the pixel limit");
+    return leaveEmpty(std::to_string(width) + "x" + std::to_string(height) + ", over the limit of " +
+                      std::to_string(state->limits->maxImagePixels) + " pixels an image");
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
   if (!pixels) return leaveEmpty(std::string("could not be decoded: ") + (stbi_failure_reason() ? stbi_failure_reason() : ""));
   image->width = width;

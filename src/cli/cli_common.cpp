@@ -7,6 +7,7 @@
 #include "util/log.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -608,11 +609,19 @@ std::string printableMessage(const std::string& message) {
     const std::size_t keep = kMaxQuotedToken / 2 - 2;
     return token.size() <= kMaxQuotedToken ? token : token.substr(0, keep) + "..." + token.substr(token.size() - keep);
   };
-  // Quoted tokens (what the user gave) longer than kMaxQuotedToken are cut in the middle.
+  // Quoted tokens (what the user gave) longer than kMaxQuotedToken are cut in the middle. A quote
+  // opens after no letter or digit and closes before none: an apostrophe ("the lamps' peers",
+  // "don't") is text, not a quote.
+  auto alnum = [&message](std::size_t at) { return at < message.size() && std::isalnum(static_cast<unsigned char>(message[at])); };
+  auto findQuote = [&](std::size_t from, bool opening) {
+    for (std::size_t q = message.find('\'', from); q != std::string::npos; q = message.find('\'', q + 1))
+      if (opening ? q == 0 || !alnum(q - 1) : !alnum(q + 1)) return q;
+    return std::string::npos;
+  };
   std::string shortened;
   for (std::size_t i = 0; i < message.size();) {
-    const std::size_t open = message.find('\'', i);
-    const std::size_t close = open == std::string::npos ? std::string::npos : message.find('\'', open + 1);
+    const std::size_t open = findQuote(i, true);
+    const std::size_t close = open == std::string::npos ? std::string::npos : findQuote(open + 1, false);
     if (close == std::string::npos) {
       shortened += message.substr(i);
       break;

@@ -458,7 +458,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
       ->default_str(options->techniques);
   command->add_option("--truth-rays", options->truthRays,
                       "Shadow rays per receiver for an area light's truth (--light-size above 0), 1..4096")
-      ->check(CLI::Range(1, 4096))
+      ->check(integerRange(1, 4096))
       ->capture_default_str();
   command->add_flag("--cutout-region", options->cutoutRegion,
                     "Measure only the receivers in the cut-out casters' shadow: those the cut-out surfaces, drawn "

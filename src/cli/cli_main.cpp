@@ -15,6 +15,28 @@
 
 namespace shadowfit::cli {
 
+namespace {
+
+// What CLI11 would misread: "--camera=" with nothing after it takes the next argument as its value;
+// the per-entry options of render and view sent to compare or bench, which name them in each
+// --techniques entry, would only be "not expected".
+std::string argumentProblem(int argc, const char* const* argv) {
+  const std::string command = argc > 1 ? argv[1] : "";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=')
+      return a + " gives an empty value (write " + a.substr(0, a.size() - 1) + " VALUE)";
+    const bool perEntry = a == "--technique" || a == "--partitions" || a == "--filter" || (a == "--shadow-res" && command == "compare") ||
+                          a.rfind("--technique=", 0) == 0 || a.rfind("--partitions=", 0) == 0 || a.rfind("--filter=", 0) == 0;
+    if ((command == "compare" || command == "bench") && perEntry)
+      return command + " names each technique's resolution, layers and filter in its --techniques entry (TECH@[Kx]RES[/FILTER], "
+                       "e.g. fit-shadowed@4x1024/pcf5), not with " + a.substr(0, a.find('=')) + " (render's and view's)";
+  }
+  return {};
+}
+
+}  // namespace
+
 int runMain(int argc, const char* const* argv) {
   CLI::App app{"shadowfit: view-adaptive shadow mapping (Bhandare 2012) and its testbed", "shadowfit"};
   app.set_version_flag("--version", std::string("shadowfit ") + version());
@@ -32,6 +54,10 @@ int runMain(int argc, const char* const* argv) {
     std::string known;
     for (const auto& [name, runner] : runners) known += (known.empty() ? "" : ", ") + name;
     printError(std::string("unknown command '") + argv[1] + "' (commands: " + known + "; see 'shadowfit --help')");
+    return kExitUsage;
+  }
+  if (const std::string problem = argumentProblem(argc, argv); !problem.empty()) {
+    printError(problem);
     return kExitUsage;
   }
   try {
