@@ -2,6 +2,8 @@
 // the problem), failures (exit 1, one line) and the render job itself.
 #include "cli/memory_budget.hpp"
 #include "gl/gl_debug.hpp"
+#include "gltf/gltf_builder.hpp"
+#include "report/image.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -322,6 +324,39 @@ TEST(Cli, TheMemoryEstimateCoversTheScenesBuffersPatchesAndTruth) {
   const long grown = peak[1] - peak[0], estimated = estimate[1] - estimate[0];
   EXPECT_GT(grown, 100) << "a 10k-quad cage should cost hundreds of MiB";
   EXPECT_LE(grown, estimated * 5 / 4) << "estimated " << estimated << " MiB more, grew " << grown;
+  EXPECT_LE(estimated, 2 * grown) << "estimated " << estimated << " MiB more, grew " << grown;
+}
+
+// The estimate counts textures and instances too: a scene JSON naming a model with a 4096^2
+// texture 1000 times grows compare's peak over the box by what the estimate (with what the loaded
+// scene holds) grows, within a fifth below and twice above; it used to count neither (an estimate
+// of 17 MiB beyond the scene for a peak of 392 MiB).
+TEST(Cli, TheMemoryEstimateCoversTexturesAndInstances) {
+  const std::string folder = test::makeTempFolder("memory-instances");
+  Image texture{4096, 4096, {}};
+  texture.rgba.resize(std::size_t{4096} * 4096 * 4);
+  for (std::size_t i = 0; i < texture.rgba.size(); ++i) texture.rgba[i] = static_cast<std::uint8_t>(i % 4 == 3 ? 255 : (i / 4096) % 251);
+  writePng(folder + "/big.png", texture);
+  nlohmann::json quad = nlohmann::json::parse(test::texturedQuad().gltfWithDataUri());
+  quad["images"] = nlohmann::json::array({{{"uri", "big.png"}}});
+  std::ofstream(folder + "/quad.gltf") << quad.dump();
+  nlohmann::json many;
+  for (int i = 0; i < 1000; ++i) many["models"].push_back({{"file", "quad.gltf"}, {"translation", {(i % 32) * 3.0, 0.0, (i / 32) * 3.0}}});
+  std::ofstream(folder + "/many.json") << many.dump();
+  long estimate[2], peak[2];
+  const std::string scenes[2] = {"box", folder + "/many.json"};
+  for (int i = 0; i < 2; ++i) {
+    const test::CommandResult r = test::runShadowfit(
+        {"compare", "--scene", scenes[i], "--size", "128x72", "--techniques", "basic@512,fit-visible@512", "--out", folder + "/out"},
+        {"env", "SHADOWFIT_LOG=info"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    estimate[i] = loggedMiB(r.err, "compare: memory estimate ") + loggedMiB(r.err.substr(r.err.find("compare: memory estimate ")), "beyond the ");
+    peak[i] = loggedMiB(r.err, "compare: peak resident memory ");
+    ASSERT_GT(peak[i], 0) << r.err;
+  }
+  const long grown = peak[1] - peak[0], estimated = estimate[1] - estimate[0];
+  EXPECT_GT(grown, 150) << "a 4096^2 texture in two renderers should cost hundreds of MiB";
+  EXPECT_GE(estimated, grown * 4 / 5) << "estimated " << estimated << " MiB more, grew " << grown;
   EXPECT_LE(estimated, 2 * grown) << "estimated " << estimated << " MiB more, grew " << grown;
 }
 

@@ -6,6 +6,7 @@
 #include "reference/ray_scene.hpp"
 #include "util/log.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -75,18 +76,28 @@ std::uint64_t lampShadowBytes(const Scene& scene, const RenderSettings& settings
 
 std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
   // Measured on a 250k-quad cage (render and compare, llvmpipe): each renderer's patch buffers
-  // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts.
-  constexpr std::uint64_t kPatchBytesPerQuad = 4096, kPatchBuildBytesPerQuad = 9216;
-  std::uint64_t buffers = 0;
-  for (const StaticMeshSet& set : scene.staticMeshes)
-    buffers += set.mesh.vertices.size() * sizeof(StaticVertex) + set.mesh.indices.size() * sizeof(std::uint32_t) +
-               set.worldFromModel.size() * sizeof(glm::mat4);
+  // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts. An instance
+  // (a scene JSON naming a model again) costs ~9 KB over all (compare of one box model named 1000
+  // times peaked 8.6 MiB above it named once: the GPU's per-instance data, Embree's instance).
+  // The rasterizer's bins grow with the triangles drawn, instances included, to a bound (llvmpipe:
+  // a 16k-triangle model named once, 500 and 1000 times peaked at 136, 199 and 199 MiB).
+  constexpr std::uint64_t kPatchBytesPerQuad = 4096, kPatchBuildBytesPerQuad = 9216, kBytesPerInstance = 9216;
+  constexpr std::uint64_t kBinBytesPerTriangle = 8, kMaxBinBytes = std::uint64_t{64} << 20;
+  std::uint64_t buffers = 0, instances = 0;
+  for (const StaticMeshSet& set : scene.staticMeshes) {
+    buffers += set.mesh.vertices.size() * sizeof(StaticVertex) + set.mesh.indices.size() * sizeof(std::uint32_t);
+    instances += set.worldFromModel.size();
+  }
+  const std::uint64_t bins = std::min<std::uint64_t>(scene.triangleCount() * kBinBytesPerTriangle, kMaxBinBytes);  // one context
   for (const Character& c : scene.characters)
     buffers += c.mesh.vertices.size() * sizeof(SkinnedVertex) + c.mesh.indices.size() * sizeof(std::uint32_t);
+  // Each renderer's copy of every texture with its mipmaps (4/3 of level 0): a scene JSON naming a
+  // textured model many times shares the images, but a large one weighs more than its triangles.
+  for (const TextureImage& t : scene.textures) buffers += t.rgba.size() * 4 / 3;
   const std::uint64_t quads = scene.cageQuadCount();
   const std::uint64_t perRenderer = buffers + quads * kPatchBytesPerQuad;
   return static_cast<std::uint64_t>(std::max(renderers, 1)) * perRenderer + quads * kPatchBuildBytesPerQuad +
-         (traced ? rayTracingBytesEstimate(scene) : 0);
+         instances * kBytesPerInstance + bins + (traced ? rayTracingBytesEstimate(scene) : 0);
 }
 
 std::string sceneWhat(const Scene& scene) {
@@ -118,7 +129,11 @@ std::uint64_t availableMemoryBytes() { return procKibBytes("/proc/meminfo", "Mem
 
 std::uint64_t peakResidentBytes() { return procKibBytes("/proc/self/status", "VmHWM:"); }
 
-void requireMemory(const std::string& command, std::uint64_t bytes, const std::string& what) {
+void requireMemory(const std::string& command, std::uint64_t estimate, const std::string& what) {
+  // What any run holds besides its own data: the llvmpipe context and its compiled programs, the
+  // Embree device (measured: compare on a one-box scene peaks ~100 MiB above what it held and estimated).
+  constexpr std::uint64_t kContextBytes = std::uint64_t{100} << 20;
+  const std::uint64_t bytes = estimate + kContextBytes;
   const std::uint64_t available = availableMemoryBytes();
   log::info(command + ": memory estimate " + std::to_string(bytes >> 20) + " MiB beyond the " +
             std::to_string(peakResidentBytes() >> 20) + " MiB held (" + what + ")");

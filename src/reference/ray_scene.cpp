@@ -133,14 +133,21 @@ std::uint64_t rayTracingBytesEstimate(const Scene& scene) {
   // Measured with Embree 3.13 (compare on this machine): ~92 B per distinct triangle (a 4M-triangle
   // grid), ~33 B per subdivision grid quad (a 250k-face cage at rate 32: 8.4 GB).
   constexpr double kBytesPerTriangle = 100.0, kBytesPerGridQuad = 36.0;
-  std::size_t triangles = 0;
-  for (const StaticMeshSet& set : scene.staticMeshes) triangles += set.mesh.triangleCount();
+  std::size_t triangles = 0, maskBytes = 0;
+  for (const StaticMeshSet& set : scene.staticMeshes) {
+    triangles += set.mesh.triangleCount();
+    // A cut-out set's occlusion filter keeps its texture's alpha and texture coordinates
+    // (reference/cutout_mask.hpp).
+    const int texture = scene.cutsOut(set) ? scene.materials[static_cast<std::size_t>(set.material)].baseColorTexture : -1;
+    if (texture >= 0 && static_cast<std::size_t>(texture) < scene.textures.size())
+      maskBytes += scene.textures[static_cast<std::size_t>(texture)].rgba.size() / 4 + set.mesh.vertices.size() * sizeof(glm::vec2);
+  }
   for (const Character& c : scene.characters)
     if (!c.smooth()) triangles += c.mesh.triangleCount();
   const std::size_t cageQuads = scene.cageQuadCount();
   const double rate = subdivisionRate(cageQuads);
   return static_cast<std::uint64_t>(kBytesPerTriangle * static_cast<double>(triangles) +
-                                    kBytesPerGridQuad * rate * rate * static_cast<double>(cageQuads));
+                                    kBytesPerGridQuad * rate * rate * static_cast<double>(cageQuads)) + maskBytes;
 }
 
 float rayOriginOffset(const glm::vec3& wsPosition, float floor) {
