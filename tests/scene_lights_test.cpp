@@ -197,6 +197,15 @@ TEST(SceneLights, SilentDefaultsAreRefusedByName) {
   std::ofstream(folder + "/required.gltf") << required.dump();
   EXPECT_EQ(loadError(folder + "/required.gltf"), "");
 
+  std::ofstream(folder + "/odd.gltf") << withPunctualLights(
+      nlohmann::json::array({{{"type", "directional"}, {"range", 5.0}}, {{"type", "point"}, {"spot", {{"outerConeAngle", 0.5}}}}}),
+      {{0, nlohmann::json::object()}, {1, nlohmann::json::object()}});
+  const LoadedSceneFile odd = loadSceneFile(folder + "/odd.gltf");
+  std::string said;
+  for (const std::string& note : odd.notes) said += note + "\n";
+  EXPECT_NE(said.find("KHR_lights_punctual.lights[0].range means nothing for a directional light: ignored"), std::string::npos) << said;
+  EXPECT_NE(said.find("KHR_lights_punctual.lights[1].spot means nothing for a point light: ignored"), std::string::npos) << said;
+
   test::texturedQuad().writeGlb(folder + "/quad.glb");
   const std::vector<std::pair<std::string, std::string>> meaningless = {
       {R"({"type": "directional", "position": [0, 1, 0]})", "lights[0].position means nothing for a directional light"},

@@ -232,6 +232,21 @@ void checkSilentDefaults(const json& root) {
   }
 }
 
+// KHR_lights_punctual fields its type gives no meaning (a directional light's range, a point or
+// directional light's spot cone): loaded as the type says, each said once.
+std::vector<std::string> punctualFieldNotes(const json& root) {
+  std::vector<std::string> notes;
+  const auto extensions = root.find("extensions");
+  if (extensions == root.end() || !extensions->is_object() || !extensions->contains("KHR_lights_punctual")) return notes;
+  const json& lights = arrayField((*extensions)["KHR_lights_punctual"], "lights");
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const std::string type = lights[i].value("type", ""), where = "KHR_lights_punctual.lights[" + std::to_string(i) + "]";
+    if (type == "directional" && lights[i].contains("range")) notes.push_back(where + ".range means nothing for a directional light: ignored");
+    if (type != "spot" && lights[i].contains("spot")) notes.push_back(where + ".spot means nothing for a " + type + " light: ignored");
+  }
+  return notes;
+}
+
 // What tinygltf takes on trust: buffer sizes, buffer views inside their buffers, images' buffer
 // views, required extensions. `binChunkBytes` is the GLB's BIN chunk length (-1 for .gltf).
 json precheckJson(const char* text, std::size_t length, std::int64_t binChunkBytes, const GltfLoadLimits& limits) {
@@ -406,6 +421,7 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
                             const GltfLoadLimits& limits) {
   if (size > limits.maxFileBytes || size > 0xFFFFFFFFu) throw AssetError("file is over the size limit");
   const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
+  std::vector<std::string> fieldNotes;
   if (binary) {
     // GLB: 12-byte header, then a JSON chunk and an optional BIN chunk (8-byte chunk headers).
     if (size < 20) throw AssetError("truncated GLB: " + std::to_string(size) + " bytes, shorter than its header");
@@ -424,13 +440,14 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
       if (chunk > total - binHeader - 8) throw AssetError("truncated GLB: BIN chunk runs past the end of the file");
       binBytes = chunk;
     }
-    precheckJson(reinterpret_cast<const char*>(bytes + 20), jsonBytes, binBytes < 0 ? 0 : binBytes, limits);
+    fieldNotes = punctualFieldNotes(precheckJson(reinterpret_cast<const char*>(bytes + 20), jsonBytes, binBytes < 0 ? 0 : binBytes, limits));
   } else {
     if (size == 0) throw AssetError("empty file");
     if (bytes[0] != '{' && bytes[0] != ' ' && bytes[0] != '\n' && bytes[0] != '\r' && bytes[0] != '\t' &&
         bytes[0] != 0xEF)
       throw AssetError("neither glTF JSON nor GLB (bad magic)");
     json root = precheckJson(reinterpret_cast<const char*>(bytes), size, -1, limits);
+    fieldNotes = punctualFieldNotes(root);  // the GLB it may become says the same
     if (const std::optional<std::vector<std::uint8_t>> glb = embeddedBufferAsGlb(std::move(root)))
       return loadGltfMemory(glb->data(), glb->size(), baseDir, limits);
   }
@@ -452,6 +469,7 @@ GltfDocument loadGltfMemory(const std::uint8_t* bytes, std::size_t size, const s
     if (!line.empty()) document.warnings.push_back(line);
   for (const auto& [index, problem] : document.imageProblems)
     document.warnings.push_back("image " + std::to_string(index) + " " + problem + ": ignored unless a material uses it");
+  for (std::string& note : fieldNotes) document.warnings.push_back(std::move(note));
   return document;
 }
 
