@@ -22,14 +22,11 @@
 
 #include "gl/gl_context.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace shadowfit::cli {
@@ -405,9 +402,14 @@ CompareCommandOptions suiteViewOptions(const CompareCommandOptions& options, con
 // its results (suite.json "partial": true).
 int runSuite(const CompareCommandOptions& options) {
   return runStaged(options.out, [&](const std::string& folder) {
+    const InterruptScope stopBetweenViews;
     std::vector<SuiteViewResult> done;
     int exitCode = kExitOk;
     for (const SuiteView& view : suiteViews()) {
+      if (interrupted()) {
+        exitCode = kExitInterrupted;
+        break;
+      }
       const CompareCommandOptions o = suiteViewOptions(options, view);
       std::printf("== %s: %s\n", view.name.c_str(), view.about.c_str());
       if (o.lightType() == LightType::Point) std::printf("(the point light serves KxRES as six cube faces of K layers of RES^2)\n");
@@ -420,7 +422,7 @@ int runSuite(const CompareCommandOptions& options) {
     }
     if (done.empty()) return exitCode;
     printSuiteSummary(stdout, done);
-    writeSuiteJson((std::filesystem::path(folder) / "suite.json").string(), done);
+    writeSuiteJson((std::filesystem::path(folder) / "suite.json").string(), done, exitCode == kExitInterrupted);
     std::printf("wrote %s and a folder per view beside it\n", (std::filesystem::path(options.out) / "suite.json").string().c_str());
     return exitCode;
   });

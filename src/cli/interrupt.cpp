@@ -8,12 +8,14 @@ namespace {
 
 std::atomic<bool> requested{false};
 struct sigaction previousInt {}, previousTerm {};
+int depth = 0;  // scopes alive: the outermost installs and resets, an inner one (a suite's view) inherits
 
 extern "C" void onStopSignal(int) { requested.store(true); }
 
 }  // namespace
 
 InterruptScope::InterruptScope() {
+  if (depth++ > 0) return;
   requested.store(false);
   struct sigaction action {};
   action.sa_handler = onStopSignal;
@@ -24,6 +26,7 @@ InterruptScope::InterruptScope() {
 }
 
 InterruptScope::~InterruptScope() {
+  if (--depth > 0) return;
   sigaction(SIGINT, &previousInt, nullptr);
   sigaction(SIGTERM, &previousTerm, nullptr);
 }

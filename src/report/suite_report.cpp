@@ -63,10 +63,9 @@ void printSuiteSummary(std::FILE* out, std::span<const SuiteViewResult> views) {
                  v.results.light.c_str(), v.results.frameTimes.size());
 }
 
-void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views) {
+void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views, bool interrupted) {
   nlohmann::ordered_json root;
-  for (const SuiteViewResult& v : views)
-    if (v.results.partial) root["partial"] = true;  // interrupted: the views measured so far
+  if (interrupted) root["partial"] = true;  // the views measured so far
   root["views"] = nlohmann::ordered_json::array();
   for (const SuiteViewResult& v : views) {
     nlohmann::ordered_json view;

@@ -20,6 +20,7 @@ struct SuiteViewResult {
 void printSuiteSummary(std::FILE* out, std::span<const SuiteViewResult> views);
 // {["partial": true,] "views": [{"name", "about", "scene", "light", "frames", ["partial": true,] "techniques": [{"name", "mismatch",
 // "worst_frame", "false_lit", "false_shadow", "undersampled", "flips"}]}]}, rates as fractions.
-void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views);
+// `interrupted`: the suite stopped early, its views those measured so far ("partial": true).
+void writeSuiteJson(const std::string& path, std::span<const SuiteViewResult> views, bool interrupted);
 
 }  // namespace shadowfit
