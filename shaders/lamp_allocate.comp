@@ -80,8 +80,8 @@ void askForSlot(int i) {
   int k = i / 6, f = i % 6;
   int faces = lamps[k].directionKind.w > 1.5 ? 6 : 1;
   if (f >= faces || faceBounds[i].count == 0u) return;
-  vec2 lo = vec2(fromOrderedBits(faceBounds[i].minBits[0]), fromOrderedBits(faceBounds[i].minBits[1]));
-  vec2 hi = vec2(fromOrderedBits(faceBounds[i].maxBits[0]), fromOrderedBits(faceBounds[i].maxBits[1]));
+  vec2 lo = vec2(shadowfitFloatFromOrderedBits(faceBounds[i].minBits[0]), shadowfitFloatFromOrderedBits(faceBounds[i].minBits[1]));
+  vec2 hi = vec2(shadowfitFloatFromOrderedBits(faceBounds[i].maxBits[0]), shadowfitFloatFromOrderedBits(faceBounds[i].maxBits[1]));
   vec2 extent = max(hi - lo, vec2(0.0));
   vec2 pad = vec2(0.02 * max(extent.x, extent.y) + 1e-3);
   vec4 crop = vec4(max(lo - pad, vec2(-1.0)), min(hi + pad, vec2(1.0)));

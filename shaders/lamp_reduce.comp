@@ -76,14 +76,14 @@ void main() {
   vec4 p = worldAt(pixel);
   if (p.w > 0.0)
     for (int a = 0; a < 3; ++a) {
-      atomicMin(tileMin[a], orderedBits(p[a]));
-      atomicMax(tileMax[a], orderedBits(p[a]));
+      atomicMin(tileMin[a], shadowfitOrderedBits(p[a]));
+      atomicMax(tileMax[a], shadowfitOrderedBits(p[a]));
     }
   barrier();
   // The lamps whose reach sphere meets the tile's box.
   if (local < uint(lampCount.x) && tileMin[0] <= tileMax[0] && (onlyLamp < 0 || int(local) == onlyLamp)) {
-    vec3 lo = vec3(fromOrderedBits(tileMin[0]), fromOrderedBits(tileMin[1]), fromOrderedBits(tileMin[2]));
-    vec3 hi = vec3(fromOrderedBits(tileMax[0]), fromOrderedBits(tileMax[1]), fromOrderedBits(tileMax[2]));
+    vec3 lo = vec3(shadowfitFloatFromOrderedBits(tileMin[0]), shadowfitFloatFromOrderedBits(tileMin[1]), shadowfitFloatFromOrderedBits(tileMin[2]));
+    vec3 hi = vec3(shadowfitFloatFromOrderedBits(tileMax[0]), shadowfitFloatFromOrderedBits(tileMax[1]), shadowfitFloatFromOrderedBits(tileMax[2]));
     vec3 c = lamps[local].positionReach.xyz;
     vec3 d = clamp(c, lo, hi) - c;
     float r = lamps[local].positionReach.w;
@@ -120,10 +120,10 @@ void main() {
 #ifdef KEEP_SHADOWED
     if (!mayBeShadowed(k, face, p.xyz, normal)) continue;
 #endif
-    atomicMin(faceBounds[view].minBits[0], orderedBits(c.x));
-    atomicMin(faceBounds[view].minBits[1], orderedBits(c.y));
-    atomicMax(faceBounds[view].maxBits[0], orderedBits(c.x));
-    atomicMax(faceBounds[view].maxBits[1], orderedBits(c.y));
+    atomicMin(faceBounds[view].minBits[0], shadowfitOrderedBits(c.x));
+    atomicMin(faceBounds[view].minBits[1], shadowfitOrderedBits(c.y));
+    atomicMax(faceBounds[view].maxBits[0], shadowfitOrderedBits(c.x));
+    atomicMax(faceBounds[view].maxBits[1], shadowfitOrderedBits(c.y));
     atomicAdd(faceBounds[view].count, 1u);
     if (!differentiable) continue;
     vec2 dx = (faceCoords(view, nx.xyz) - c) * sx, dy = (faceCoords(view, ny.xyz) - c) * sy;

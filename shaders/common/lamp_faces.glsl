@@ -17,10 +17,6 @@ struct LampFaceBounds {
 #endif
 layout(std430, binding = 23) LAMP_FACES_ACCESS buffer LampFaceBoundsBuffer { LampFaceBounds faceBounds[]; };
 
-uint orderedBits(float v) {
-  uint bits = floatBitsToUint(v);
-  return (bits & 0x80000000u) != 0u ? ~bits : (bits | 0x80000000u);
-}
-float fromOrderedBits(uint bits) {
-  return uintBitsToFloat((bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits);
-}
+// The bounds' float-as-ordered-uint atomics: the library's (shadowfitOrderedBits,
+// shadowfitFloatFromOrderedBits), as the sun's reduction uses them.
+#include "shadowfit/light_crop.glsl"

@@ -1,8 +1,8 @@
 #include "lamps/lamp_reduction.hpp"
 
-#include <glm/gtc/type_ptr.hpp>
+#include <shadowfit/light_crop.hpp>
 
-#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
 
 namespace shadowfit {
 namespace {
@@ -22,13 +22,6 @@ struct FaceBoundsGpu {
   std::uint32_t demand[kLampDemandBins];
 };
 static_assert(sizeof(FaceBoundsGpu) == 32 + 4 * kLampDemandBins);
-
-float fromOrderedBits(std::uint32_t bits) {
-  const std::uint32_t raw = (bits & 0x80000000u) != 0u ? (bits & 0x7FFFFFFFu) : ~bits;
-  float v = 0.0f;
-  std::memcpy(&v, &raw, sizeof(v));
-  return v;
-}
 
 }  // namespace
 
@@ -80,8 +73,8 @@ std::vector<LampFaceDemand> LampReduction::read() const {
     d.demanded = static_cast<int>(b.demanded);
     for (int k = 0; k < kLampDemandBins; ++k) d.demand[static_cast<std::size_t>(k)] = static_cast<int>(b.demand[k]);
     if (d.count > 0) {
-      d.lo = {fromOrderedBits(b.minBits[0]), fromOrderedBits(b.minBits[1])};
-      d.hi = {fromOrderedBits(b.maxBits[0]), fromOrderedBits(b.maxBits[1])};
+      d.lo = {floatFromOrderedBits(b.minBits[0]), floatFromOrderedBits(b.minBits[1])};
+      d.hi = {floatFromOrderedBits(b.maxBits[0]), floatFromOrderedBits(b.maxBits[1])};
     }
   }
   return out;
