@@ -37,6 +37,8 @@ add_executable(shadowfit_tests
   reference_test.cpp
   compare_test.cpp
   results_folder_test.cpp
+  contract_test.cpp
+  core/contract_support.cpp
   light_fitter_test.cpp
   partition_test.cpp
   filter_test.cpp

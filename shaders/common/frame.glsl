@@ -1,5 +1,5 @@
 // Per-frame constants shared by the passes (uniform buffer binding 0). Mirrors
-// FrameUniforms in src/render/renderer.cpp; std140, so only vec4 and mat4 members. The light's
+// FrameUniforms in src/render/frame_uniforms.hpp; std140, so only vec4 and mat4 members. The light's
 // matrices, crops and the lookup's bias live in the shadowfit light buffer (shadowfit/light_space.glsl).
 layout(std140, binding = 0) uniform Frame {
   vec4 wsCameraPosition;

@@ -1,6 +1,6 @@
 // fit-atlas's figures per lamp and cube face (lamp k, face f at 6 k + f): the faces' whole views
 // and what the one reduction (lamp_reduce.comp) gathered in them, which lamp_allocate.comp turns
-// into slots. Mirrored by src/lamps/lamp_reduction.cpp (FaceBoundsGpu, std430).
+// into slots. Mirrored by src/lamps/lamp_slot_gpu.hpp (FaceBoundsGpu, std430).
 #define LAMP_DEMAND_BINS 24  // log2(side) from 4 to 16 in half octaves; mirrors kLampDemandBins
 // The faces' whole views, unpadded: depth 0..1 over the reach (lampFaceView).
 layout(std430, binding = 22) readonly buffer LampFaceViews { mat4 lampFaceViews[]; };

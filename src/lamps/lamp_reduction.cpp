@@ -1,5 +1,7 @@
 #include "lamps/lamp_reduction.hpp"
 
+#include "lamps/lamp_slot_gpu.hpp"
+
 #include <shadowfit/light_crop.hpp>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -11,17 +13,6 @@ constexpr GLuint kFaceViewsBinding = 22;   // shaders/common/lamp_faces.glsl
 constexpr GLuint kFaceBoundsBinding = 23;  // shaders/common/lamp_faces.glsl
 constexpr GLuint kDepthUnit = 11;          // shaders/lamp_reduce.comp
 constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2, kOnlyLampLocation = 3;
-
-// Mirrors LampFaceBounds of shaders/common/lamp_faces.glsl (std430).
-struct FaceBoundsGpu {
-  std::uint32_t minBits[2];
-  std::uint32_t maxBits[2];
-  std::uint32_t count;
-  std::uint32_t demanded;
-  std::uint32_t unused[2];
-  std::uint32_t demand[kLampDemandBins];
-};
-static_assert(sizeof(FaceBoundsGpu) == 32 + 4 * kLampDemandBins);
 
 }  // namespace
 

@@ -1,8 +1,12 @@
-// The lamp and slot records as the shaders read them (std430): Lamp of shaders/common/lamps.glsl
-// and LampSlotView of shaders/common/lamp_slots.glsl.
+// The lamps' records as the shaders read them (std430): Lamp of shaders/common/lamps.glsl,
+// LampSlotView of shaders/common/lamp_slots.glsl and LampFaceBounds of
+// shaders/common/lamp_faces.glsl (tests/contract_test.cpp holds each to the driver's offsets).
 #pragma once
 
+#include "lamps/lamp_fit_atlas.hpp"
 #include "lamps/lamp_layout.hpp"
+
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -25,6 +29,17 @@ struct LampSlotGpu {
   glm::vec4 state;  // requested side, 1 when the static depth comes from the cache
 };
 static_assert(sizeof(LampSlotGpu) == 128);
+
+// fit-atlas's figures of one lamp face, as the one reduction gathers them.
+struct FaceBoundsGpu {
+  std::uint32_t minBits[2];
+  std::uint32_t maxBits[2];
+  std::uint32_t count;
+  std::uint32_t demanded;
+  std::uint32_t unused[2];
+  std::uint32_t demand[kLampDemandBins];
+};
+static_assert(sizeof(FaceBoundsGpu) == 32 + 4 * kLampDemandBins);
 
 // The record of a slot the CPU laid out (the peers', the coarse S' atlas's): its view, its
 // rectangle in texture coordinates of a layer `side` texels across, its layer, texel size, side

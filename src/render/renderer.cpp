@@ -1,4 +1,6 @@
 #include "render/renderer.hpp"
+
+#include "render/frame_uniforms.hpp"
 #include "render/testbed_shaders.hpp"
 
 #include "gl/gl_debug.hpp"
@@ -30,16 +32,6 @@ constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
 constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc
 constexpr GLint kTessPixelPerDepthLocation = 26;  // shaders/smooth_patch.tesc (camera passes)
 constexpr float kClearColor[4] = {0.50f, 0.62f, 0.80f, 1.0f};
-
-// Mirrors the Frame block of shaders/common/frame.glsl (std140).
-struct FrameUniforms {
-  glm::vec4 wsCameraPosition;
-  glm::vec4 wsLightDirection;
-  glm::vec4 wsLightPosition;
-  glm::vec4 lightRadiance;
-  glm::vec4 spotCosines;
-  glm::vec4 ambient;
-};
 
 gl::Texture makeTexture2D(GLenum format, int width, int height) {
   gl::Texture texture = gl::createTexture(GL_TEXTURE_2D);

@@ -42,19 +42,20 @@ GLuint linkCompute(const std::string& source) {
   return program;
 }
 
-void expectBlockMatches(GLuint program, GLenum blockInterface, GLenum memberInterface, const std::string& block, std::size_t size,
-                        const std::vector<MemberOffset>& members) {
+void expectBlockMatches(GLuint program, GLenum blockInterface, GLenum memberInterface, const std::string& block, MemberNames names,
+                        std::size_t size, const std::vector<MemberOffset>& members) {
+  const std::string prefix = names == MemberNames::Qualified ? block + "." : "";
   const GLint bytes = resourceProperty(program, blockInterface, block, GL_BUFFER_DATA_SIZE);
   ASSERT_GE(bytes, 0) << block << " is not an active block";
   if (size > 0) {
     EXPECT_EQ(static_cast<std::size_t>(bytes), size) << block << "'s size";
   }
   for (const MemberOffset& m : members) {
-    const GLint offset = resourceProperty(program, memberInterface, block + "." + m.name, GL_OFFSET);
+    const GLint offset = resourceProperty(program, memberInterface, prefix + m.name, GL_OFFSET);
     if (offset < 0) {
-      ADD_FAILURE() << block << "." << m.name << " is not in the block (renamed, or inactive)";
+      ADD_FAILURE() << block << ": " << prefix << m.name << " is not in the block (renamed, or inactive)";
     } else {
-      EXPECT_EQ(static_cast<std::size_t>(offset), m.offset) << block << "." << m.name;
+      EXPECT_EQ(static_cast<std::size_t>(offset), m.offset) << block << ": " << prefix << m.name;
     }
   }
 }

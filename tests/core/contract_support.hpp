@@ -19,13 +19,17 @@ struct MemberOffset {
 // A linked compute program, or 0 with a test failure naming the driver's log.
 GLuint linkCompute(const std::string& source);
 
+// How GL names a block's members: "BLOCK.NAME" when the block has an instance name, else "NAME".
+enum class MemberNames { Qualified, Bare };
+
 // The block `block` of `blockInterface` (GL_UNIFORM_BLOCK, GL_SHADER_STORAGE_BLOCK) is `size` bytes
 // (0: skip, a runtime-sized array's block) and each member of `memberInterface` (GL_UNIFORM,
-// GL_BUFFER_VARIABLE) named "BLOCK.NAME" sits at its offset; test failures name each that does not.
-void expectBlockMatches(GLuint program, GLenum blockInterface, GLenum memberInterface, const std::string& block, std::size_t size,
-                        const std::vector<MemberOffset>& members);
+// GL_BUFFER_VARIABLE) sits at its offset; test failures name each that does not.
+void expectBlockMatches(GLuint program, GLenum blockInterface, GLenum memberInterface, const std::string& block, MemberNames names,
+                        std::size_t size, const std::vector<MemberOffset>& members);
 
-// A storage block's runtime-sized array member "BLOCK.NAME" strides `stride` bytes per element.
+// A storage block's array member (its GL name, e.g. "lamps[0].positionReach") strides `stride` bytes
+// per element.
 void expectArrayStride(GLuint program, const std::string& member, std::size_t stride);
 
 }  // namespace shadowfit::test

@@ -80,14 +80,14 @@ TEST(Contract, TheLightBlockHasTheMirrorsOffsetsAsUniformAndAsStorage) {
   test::context();
   const GLuint reader = contractProgram("", "  outValue = shadowfitLight.nearPlane;\n");
   ASSERT_NE(reader, 0u);
-  test::expectBlockMatches(reader, GL_UNIFORM_BLOCK, GL_UNIFORM, "ShadowfitLight", sizeof(FittedLightGpu), lightBlockMembers(true));
+  test::expectBlockMatches(reader, GL_UNIFORM_BLOCK, GL_UNIFORM, "ShadowfitLight", test::MemberNames::Qualified, sizeof(FittedLightGpu), lightBlockMembers(true));
   glDeleteProgram(reader);
   const GLuint writer = contractProgram("#define SHADOWFIT_LIGHT_WRITABLE 1\n",
                                         "  shadowfitLight.nearPlane = 1.0;\n  outValue = float(bounds.kept[0].count);\n");
   ASSERT_NE(writer, 0u);
-  test::expectBlockMatches(writer, GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, "ShadowfitLight", sizeof(FittedLightGpu),
+  test::expectBlockMatches(writer, GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, "ShadowfitLight", test::MemberNames::Qualified, sizeof(FittedLightGpu),
                            lightBlockMembers(false));
-  test::expectBlockMatches(writer, GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, "ShadowfitBounds", sizeof(BoundsGpu), boundsMembers());
+  test::expectBlockMatches(writer, GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, "ShadowfitBounds", test::MemberNames::Qualified, sizeof(BoundsGpu), boundsMembers());
   for (const char* array : {"kept", "layers", "tiles"})
     test::expectArrayStride(writer, std::string("ShadowfitBounds.") + array + "[0].count", sizeof(BoxGpu));
   glDeleteProgram(writer);
