@@ -223,6 +223,34 @@ TEST(SceneLights, SilentDefaultsAreRefusedByName) {
   EXPECT_NE(radius.notes[0].find("lights[0].radius: the lamps' shadows are hard"), std::string::npos) << radius.notes[0];
 }
 
+// A note many files share is one line that says how many (a 103-file scene printed the same two
+// notes 103 times each); a note of one file keeps its "FILE: " form.
+TEST(SceneFile, ANoteManyFilesShareIsSaidOnce) {
+  const std::string folder = test::makeTempFolder("shared-notes");
+  nlohmann::json quad = nlohmann::json::parse(test::texturedQuad().gltfWithDataUri());
+  quad["materials"][0]["normalTexture"] = {{"index", 0}};
+  nlohmann::json scene;
+  for (int i = 0; i < 5; ++i) {
+    const std::string name = "quad" + std::to_string(i) + ".gltf";
+    std::ofstream(folder + "/" + name) << quad.dump();
+    scene["models"].push_back({{"file", name}, {"translation", {3.0 * i, 0.0, 0.0}}});
+  }
+  std::ofstream(folder + "/many.json") << scene.dump();
+  const LoadedSceneFile loaded = loadSceneFile(folder + "/many.json");
+  int said = 0;
+  for (const std::string& note : loaded.notes)
+    if (note.find("maps were ignored") != std::string::npos) {
+      ++said;
+      EXPECT_NE(note.find("(5 files: " + folder + "/quad0.gltf, " + folder + "/quad1.gltf, " + folder + "/quad2.gltf and 2 more)"),
+                std::string::npos)
+          << note;
+    }
+  EXPECT_EQ(said, 1);
+  const LoadedSceneFile one = loadSceneFile(folder + "/quad0.gltf");
+  ASSERT_FALSE(one.notes.empty());
+  EXPECT_EQ(one.notes.front().rfind(folder + "/quad0.gltf: ", 0), 0u) << one.notes.front();
+}
+
 // export writes Scene::lights as KHR_lights_punctual, and the importer reads back what it wrote:
 // the default scene's twelve lamps, field by field.
 TEST(SceneLights, ExportedLampsRoundTripThroughKhrLightsPunctual) {

@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace shadowfit {
@@ -188,17 +188,39 @@ class ModelFileError : public AssetError {
   using AssetError::AssetError;
 };
 
+// The notes as lines: each text once, with its file, or with how many files share it (a scene of
+// 103 glTF files used to print the same two notes 103 times each).
+std::vector<std::string> groupedNotes(const std::vector<std::pair<std::string, std::string>>& perFile) {
+  std::vector<std::string> texts;
+  std::map<std::string, std::vector<std::string>> files;
+  for (const auto& [file, text] : perFile) {
+    std::vector<std::string>& these = files[text];
+    if (these.empty()) texts.push_back(text);
+    if (std::find(these.begin(), these.end(), file) == these.end()) these.push_back(file);
+  }
+  std::vector<std::string> lines;
+  for (const std::string& text : texts) {
+    const std::vector<std::string>& these = files[text];
+    if (these.size() == 1) {
+      lines.push_back(these.front() + ": " + text);
+      continue;
+    }
+    std::string names;
+    for (std::size_t i = 0; i < std::min<std::size_t>(these.size(), 3); ++i) names += (i ? ", " : "") + these[i];
+    if (these.size() > 3) names += " and " + std::to_string(these.size() - 3) + " more";
+    lines.push_back(text + " (" + std::to_string(these.size()) + " files: " + names + ")");
+  }
+  return lines;
+}
+
 // One glTF entry's import: its meshes, materials and characters, its notes and animation line.
 void importGltfModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
                      const GltfDocument& document) {
   GltfImportOptions withProblems = options;
   withProblems.imageProblems = &document.imageProblems;
   const GltfImportResult imported = importGltf(document.model, withProblems, scene);
-  auto note = [&out](const std::string& line) {
-    if (std::find(out.notes.begin(), out.notes.end(), line) == out.notes.end()) out.notes.push_back(line);
-  };
-  for (const std::string& w : document.warnings) note(path + ": " + w);
-  for (const std::string& n : imported.notes) note(path + ": " + n);
+  for (const std::string& w : document.warnings) out.perFile.emplace_back(path, w);
+  for (const std::string& n : imported.notes) out.perFile.emplace_back(path, n);
   if (!imported.animation.empty()) {
     std::ostringstream line;
     line << path << ": animation '" << imported.animation << "' (" << imported.animationSeconds << " s)";
@@ -277,7 +299,7 @@ void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const
   try {
     if (lowerExtension(path) == ".obj") {
       ObjImportResult imported = importObjFile(path, ObjImportOptions{options.placement, options.label});
-      for (const std::string& n : imported.notes) out.notes.push_back(path + ": " + n);
+      for (const std::string& n : imported.notes) out.perFile.emplace_back(path, n);
       scene.characters.push_back(std::move(imported.cage));
     } else {
       importGltfModel(scene, out, path, options, documents.get(path));
@@ -637,7 +659,8 @@ LoadedSceneFile loadSceneFile(const std::string& path, const SceneFileOptions& o
   } catch (const AssetError& e) {
     throw AssetError(path + ": " + e.what());
   }
-  for (const std::string& n : lightNotes) out.notes.push_back(path + ": " + n);
+  for (const std::string& n : lightNotes) out.perFile.emplace_back(path, n);
+  out.notes = groupedNotes(out.perFile);
   scene.finalize();
   return out;
 }

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shadowfit {
@@ -32,7 +33,10 @@ struct SceneFileOptions {
 
 struct LoadedSceneFile {
   Scene scene;
-  std::vector<std::string> notes;  // "FILE: unsupported thing ...", one each
+  // "FILE: unsupported thing ...", one each; a note many files share is one line naming how many
+  // ("TEXT (103 files: a.glb, b.glb, c.glb and 100 more)").
+  std::vector<std::string> notes;
+  std::vector<std::pair<std::string, std::string>> perFile;  // (file, text) as noted while loading
   std::vector<std::string> animations;  // "FILE: animation 'NAME' (S s)" per animated model
   double animationSeconds = 0.0;         // the longest
 };
