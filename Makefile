@@ -23,10 +23,11 @@ demo: build
 	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
 	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
-# The suite (every shader it compiles is kept for glslangValidator), the API reference (whose
-# documentation errors fail), then the core as an engine gets it: installed with that reference,
+# The docs' links, the suite (every shader it compiles is kept for glslangValidator), the API
+# reference (whose documentation errors fail), then the core as an engine gets it: installed with that reference,
 # the example built out of tree with find_package and checked against the testbed.
 test: build
+	python3 scripts/check_docs_links.py
 	rm -rf $(BUILD)/glsl
 	SHADOWFIT_DUMP_SHADERS=$(CURDIR)/$(BUILD)/glsl ctest --preset $(PRESET) -j $(JOBS)
 	bash scripts/check_glsl.sh $(BUILD)/glsl

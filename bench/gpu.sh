@@ -25,13 +25,13 @@ mkdir -p "$out"
         --fps 1 --warmup 5 --json "$out/table${table}_${res}.json"
     done
   done
-  # Shadow-map sets at equal memory (README "Shadow-map sets"), and the three caster passes.
+  # Shadow-map sets at equal memory (docs/design/sets.md), and the three caster passes.
   echo
   echo "## Sets at 4M texels, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --techniques basic@2048,csm@4x1024,lispsm@2048,fit-visible@2048,fit-visible@4x1024,fit-shadowed@2048,fit-shadowed@2048+warp,fit-shadowed@4x1024 \
     --json "$out/sets_4M.json"
-  # Cut-out casters (README "Cut-out casters"): the lattice screen, every draw's material bound and
+  # Cut-out casters (docs/design/cutouts.md): the lattice screen, every draw's material bound and
   # its alpha tested in the light passes, against the same light passes drawing it opaque.
   for casters in cutouts opaque; do
     echo
@@ -45,7 +45,7 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --size 1920x1080 --copies 10 --frames "$frames" --fps 1 --warmup 5 \
     --techniques csm@4x1024,csm@4x1024+layered,csm@4x1024+culled,fit-shadowed@4x1024,fit-shadowed@4x1024+layered,fit-shadowed@4x1024+culled \
     --json "$out/caster_passes.json"
-  # The keep test against the receiver's plane (README "The suite"): its reduction from camera depth reads
+  # The keep test against the receiver's plane (docs/design/fit.md, the receiver's plane): its reduction from camera depth reads
   # four neighbour depths per pixel more than the flat test; the point light is where it saves the most.
   for plane in receiver flat; do
     echo
@@ -53,27 +53,27 @@ mkdir -p "$out"
     "$bundle/shadowfit" bench --light point --keep-plane "$plane" --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
       --techniques basic@1024,fit-shadowed@512,fit-shadowed@1024 --json "$out/keep_plane_$plane.json"
   done
-  # Partitions inside each cube face (README "Point lights"): one layer a face against four of a
+  # Partitions inside each cube face (docs/design/point-lights.md): one layer a face against four of a
   # quarter of the texels, at 6M and 1.5M texels; the 24-layer sets draw the casters 24 times.
   echo
   echo "## Point light, K layers a face, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --light point --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --techniques basic@1024,fit-shadowed@1024,fit-shadowed@4x512,fit-shadowed@512,fit-shadowed@4x256 \
     --json "$out/point_partitions.json"
-  # Many lights (README "Many lights"): the lamps' peers with and without the cache, 1..64 lamps.
+  # Many lights (docs/design/lamps.md): the lamps' peers with and without the cache, 1..64 lamps.
   echo
   echo "## Lamps' peers over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --techniques per-light@1024+nocache,per-light@1024,atlas@8192+nocache,atlas@8192 \
     --json "$out/sweep_lights.json"
-  # fit-atlas (README "fit-atlas's cost"): fit-visible and fit-shadowed, the one reduction against N single-lamp ones (+split),
+  # fit-atlas (docs/design/lamps.md, fit-atlas's cost): fit-visible and fit-shadowed, the one reduction against N single-lamp ones (+split),
   # and its GPU cache, at the scene's frame rate (the hysteresis holds slots between close frames).
   echo
   echo "## fit-atlas over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
     --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
     --json "$out/sweep_fit_atlas.json"
-  # Soft shadows (README "Soft shadows"): pcss's blocker search and variable PCF, and evsm's moment
+  # Soft shadows (docs/design/soft-shadows.md): pcss's blocker search and variable PCF, and evsm's moment
   # pass (the set warped and blurred per layer), against the fixed filters, under a 0.5-degree sun.
   echo
   echo "## Soft shadow filters, sun 0.5 degrees, 1920x1080, $frames frames after 5 warm-up"

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The scale table of README "Scale": the default scene exported and placed at scales 0.01, 1, 100
+# The scale table of docs/reference/scene-files.md, "Scale": the default scene exported and placed at scales 0.01, 1, 100
 # and 1000, measured at t = 0, 5 and 10 s of its path. Prints one row per scale and time:
 #   SCALE T TECHNIQUE=MISMATCH%/RECEIVERS ...
 # Environment: SHADOWFIT (the binary), SIZE (default 480x270), TECHNIQUES, EXTRA (more compare

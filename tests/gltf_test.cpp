@@ -421,7 +421,7 @@ TEST(SceneFile, AFarSceneMeasuresAsTheSameSceneAtTheOrigin) {
 // near plane used to clip a scene 0.01 the size: 10.2% mismatch against 2.7%): the camera's near
 // plane and the truth's ray offset are relative to the scene's size, the bias and keep tolerances to
 // the fitted texel. Free crops (--stabilize off): snap's texel ladder is anchored at 1 world unit,
-// so its grid's phase, and with it the figure, differs from scale to scale (README, "Scale").
+// so its grid's phase, and with it the figure, differs from scale to scale (docs/reference/scene-files.md, "Scale").
 TEST(SceneFile, AScaledSceneMeasuresAsAtScaleOne) {
   const std::string folder = test::makeTempFolder("scene-scaled");
   ASSERT_EQ(test::runShadowfit({"export", "--scene", "default", "--out", folder + "/default.glb"}).exitCode, 0);
@@ -557,7 +557,7 @@ TEST(SceneFile, ErrorsNameTheFileAndTheField) {
   }
 }
 
-// A model's animation by index, as the README allows: a number or its digits; a bad one is named.
+// A model's animation by index, as docs/reference/scene-files.md allows: a number or its digits; a bad one is named.
 TEST(SceneFile, AModelsAnimationIsChosenByNameOrIndex) {
   const std::string folder = test::makeTempFolder("scene-file-animation");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");

@@ -3,7 +3,7 @@
 // tests/data/metrics_before_reshape.json: a refactor of the fitter changes no measured figure.
 // llvmpipe renders deterministically; numbers are held to a relative 1e-9, but for the filtered
 // entries' factor and edge MAE: the filters' footprint no longer reads past a layer's edge (the
-// reshape's one intended change; README "Using it in an engine"), which moved them by -0.20% to
+// reshape's one intended change; docs/guide/engine.md), which moved them by -0.20% to
 // +0.02% (spot and sun fit-shadowed@4x256/pcf3) and no thresholded figure at all. Those two are
 // held to a relative 0.5%.
 // Recorded again (issue 26) when the camera's near plane and the truth's ray-offset floor became

@@ -1,7 +1,7 @@
 // A small engine that adopts shadowfit::core: its own headless context, its own procedural scene
 // (a box over a ground plane, the testbed's "box" scene), its own shaders (each with one
 // `#include "shadowfit/..."`, resolved by the fitter's preprocess()), and the frame loop of the
-// README's engine section: four fitter calls. Writes the image (PPM) and, as a tool would, the
+// docs/guide/engine.md: four fitter calls. Writes the image (PPM) and, as a tool would, the
 // fitted layers read back (JSON, the schema of `shadowfit render`'s layers.json).
 //   engine_example [--technique fit-visible|fit-shadowed] [--partitions K] [--filter NAME] [--out DIR]
 #include <shadowfit/light_fitter.hpp>

@@ -49,7 +49,7 @@ enum class LightDepth {
 /// stays put or jumps by whole texels. Cascades are snapped their own way (partitions.hpp) and
 /// the scene fit does not follow the camera: neither is affected. An axis whose snapped texel
 /// would be no finer than the scene fit's takes the scene fit. Snap is the default, chosen by
-/// measurement (README, "Shimmering").
+/// measurement (docs/results/tables.md, "Shimmering").
 enum class Stabilize {
   Off,   ///< the thesis' crop, recomputed freely every frame
   Snap,  ///< the crop's texel size on a ladder, its corner on whole texels (default)
@@ -173,7 +173,7 @@ struct LightFitSettings {
   Stabilize stabilize = Stabilize::Snap;      ///< fitted crops: snapped to a stable grid, or free (not under `warp`)
   /// Ignored unless fit-visible or fit-shadowed of the sun with one layer (warpsFit()): the fit
   /// inside LiSPSM's warp (include/shadowfit/lispsm.hpp). The reduction, S' and the crop work in
-  /// the warped map; its crop is not snapped (the warp follows the camera). README "The fit
+  /// the warped map; its crop is not snapped (the warp follows the camera). docs/design/lispsm.md, "The fit
   /// inside the warp".
   bool warp = false;
   DepthRange depthRange = DepthRange::Scene;  ///< near/far of the crop

@@ -7,7 +7,7 @@
 /// layers of shadowResolution^2, DEPTH_COMPONENT32F; K = 1 is the thesis' single map), its S'
 /// where the technique needs one, the light buffer with every layer's crop T, and the lookup's
 /// samplers. The engine draws its casters into the passes the fitter gives and shades with
-/// shadowfit/lookup.glsl. A frame (README, "Using the library in an engine"):
+/// shadowfit/lookup.glsl. A frame (docs/guide/engine.md):
 ///
 ///     fitter.beginFrame(fitToSceneBounds(light, sceneBounds, res), cameraClipFromWorld);
 ///     for (const CasterPass& p : fitter.casterPasses(CasterStage::Coarse)) { p.bind(); drawCasters(p.layer); }

@@ -82,7 +82,7 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   return lampCompare(view, ndc, vec2(0.0));
 }
 
-// Every lamp's light at p (a loop over all of them: see the README on clustered lists).
+// Every lamp's light at p (a loop over all of them: see docs/design/lamps.md on clustered lists).
 vec3 lampsRadiance(vec3 p, vec3 N) {
   vec3 sum = vec3(0.0);
   for (int k = 0; k < lampCount.x; ++k) {

@@ -6,7 +6,7 @@
 // lie further apart in depth than the keep test's tolerance holds a caster over a receiver, the
 // thesis' pair; coarse_min.comp spreads those cells' nearest depths to their neighbours, and the
 // keep test reads that instead of S'. No light pass; casters the camera does not see are not in
-// the grid (README "fit-counted").
+// the grid (docs/design/fit.md, "fit-counted").
 layout(local_size_x = 16, local_size_y = 16) in;
 #include "shadowfit/light_space.glsl"
 

@@ -8,7 +8,7 @@
 // partitions' rectangles together cover more than the kept box: they then overlap (each slice of
 // view depth a long band across the light's view) and spend texels twice, while the tiles cover
 // the box once. (A margin for the depth partitions' perspective gain, 1.25 or 2 instead of 1,
-// measured worse mismatch on the default path; README "Shadow-map sets". Scores of texel size
+// measured worse mismatch on the default path; docs/design/sets.md. Scores of texel size
 // over view depth, worst box or summed over pixels, preferred the tiles in close-ups where they
 // measure worse.)
 // A point light's K layers a face do all of this within the face: layer f * K + i is face f's
@@ -60,7 +60,7 @@ float depthCoverage(int face, int first, int count) {
 // (the scene fit's origin and extent move with the scene's bounds), for the spot the projection's
 // NDC (fixed by the light). There base NDC n = A u + B per axis. Texel sizes are 2^(step / 16):
 // 8 steps per octave measured 8% (path) and 13% (walker view) more mismatch than free crops for
-// fit-shadowed, 16 steps 3% and 5% for about as few flips (README, "Shimmering").
+// fit-shadowed, 16 steps 3% and 5% for about as few flips (docs/results/tables.md, "Shimmering").
 const float kStepsPerOctave = float(SHADOWFIT_SNAP_STEPS_PER_OCTAVE);
 
 // One axis: the crop's scale and bias (fitted = scale * n + bias) moved onto the grid; `step` is

@@ -1,6 +1,6 @@
 // Scenes from files: one glTF model (.gltf / .glb) or Catmull-Clark cage (.obj, obj_import.hpp)
 // framed automatically, or a JSON scene file (.json) composing several models with transforms, the lights, the ground and a camera path
-// (schema in the README, "Scene files"). Loaded models get a tiled ground plane under them, a
+// (schema in docs/reference/scene-files.md). Loaded models get a tiled ground plane under them, a
 // low sun for long shadows, a spot light aimed at them and a looping camera path that orbits
 // from a wide view to a close-up of the shadows and back; each is overridable.
 #pragma once

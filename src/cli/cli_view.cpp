@@ -29,7 +29,7 @@ CommandRunner addViewCommand(CLI::App& app) {
   addShadowResOption(*command, o->shadowResolution);
   command->add_flag("--inset", o->inset, "Start with the shadow-map inset shown");
   command->add_option("--screenshot", o->screenshot, "Save the last frame, panel included, as this PNG");
-  command->add_option("--script", o->script, "Replay timed key and mouse events from this file (README: view scripts)");
+  command->add_option("--script", o->script, "Replay timed key and mouse events from this file (docs/guide/viewer.md: view scripts)");
   // --frames N (from the scene options) quits after N frames; driven runs (--frames or --script)
   // step the animation 1/fps per frame instead of following the wall clock.
   return [o, command]() {

@@ -56,7 +56,7 @@ struct LampShadowSettings {
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 // The peers are cached by default; fit-atlas is not (its slots fill the atlas, so its quad copies
 // of the hits and the misses cost about what drawing the static casters does, and its layout
-// reshuffles whenever a slot changes size: README, fit-atlas's cost).
+// reshuffles whenever a slot changes size: docs/design/lamps.md, fit-atlas's cost).
 bool cachedByDefault(LampShadowRule rule);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
 // What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.

@@ -1,5 +1,5 @@
 // How the shadow pass draws the casters into a set of K layers (both stay GPU-resident; see
-// README "Casters per layer" for what each costs), and the names the CLI, the viewer and bench
+// docs/design/sets.md, "Casters per layer" for what each costs), and the names the CLI, the viewer and bench
 // JSON give them.
 #pragma once
 

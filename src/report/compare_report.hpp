@@ -1,5 +1,5 @@
 // The results of `shadowfit compare` and their written forms: metrics.json (schema in the
-// README), a self-contained report.html (relative links to the PNGs beside it) and the console
+// docs/guide/commands.md), a self-contained report.html (relative links to the PNGs beside it) and the console
 // table.
 #pragma once
 

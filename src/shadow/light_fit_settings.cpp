@@ -54,7 +54,7 @@ std::optional<SettingsProblem> findProblem(const LightFitSettings& s) {
   if (!finite(s.splitLambda) || s.splitLambda < 0.0f || s.splitLambda > 1.0f) return problem("splitLambda", "must be 0..1");
   if (s.light == LightType::Point) return pointLightProblem(s);
   if (s.technique == FitTechnique::Lispsm && s.light != LightType::Sun)
-    return problem("light", "lispsm warps the sun's orthographic map; the spot's map is a perspective already (see README, \"LiSPSM\")");
+    return problem("light", "lispsm warps the sun's orthographic map; the spot's map is a perspective already (see docs/design/lispsm.md)");
   if (s.technique == FitTechnique::Lispsm && s.partitions > 1)
     return problem("partitions", "lispsm is one warped map; partitions need csm, fit-visible or fit-shadowed");
   if (s.partitions > 1 && s.technique == FitTechnique::SceneBounds)
