@@ -203,6 +203,7 @@ target_compile_options(shadowfit_view PRIVATE ${SHADOWFIT_WARNINGS})
 # The testbed's command-line front end; a thin layer over the library.
 add_library(shadowfit_cli_lib STATIC
   src/cli/cli_main.cpp
+  src/cli/help_format.cpp
   src/cli/cli_common.cpp
   src/cli/interrupt.cpp
   src/cli/memory_budget.cpp

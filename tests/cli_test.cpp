@@ -232,6 +232,31 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
   EXPECT_EQ(bleed.err.find("--evsm-bleed"), std::string::npos) << bleed.err;
 }
 
+// --help in groups, in one order (scene and light, techniques, measuring, output, then the
+// research switches last), every option of a command in a named group (only -h left in "Options").
+TEST(Cli, HelpListsItsGroupsInOrderWithTheResearchSwitchesLast) {
+  for (const char* command : {"render", "compare", "bench", "view", "export"}) {
+    const test::CommandResult r = test::runShadowfit({command, "--help"});
+    ASSERT_EQ(r.exitCode, 0) << command;
+    std::size_t last = 0;
+    for (const char* group : {"Scene and light:", "Techniques:", "Measuring:", "Output:", "Options:", "Research switches"}) {
+      const std::size_t at = r.out.find(std::string("\n") + group);
+      if (at == std::string::npos) continue;  // export has no techniques
+      EXPECT_GT(at, last) << command << ": " << group << " out of order";
+      last = at;
+    }
+    const std::size_t options = r.out.find("\nOptions:\n");
+    ASSERT_NE(options, std::string::npos) << command;
+    const std::string ungrouped = r.out.substr(options, r.out.find("\n\n", options + 1) - options);
+    EXPECT_EQ(std::count(ungrouped.begin(), ungrouped.end(), '\n'), 2) << command << " has options in no group:" << ungrouped;
+    if (std::string(command) == "export") continue;
+    const std::size_t research = r.out.find("\nResearch switches");
+    ASSERT_NE(research, std::string::npos) << command;
+    for (const char* option : {"--control", "--reduce", "--keep-test", "--keep-plane", "--outside", "--light-depth", "--opaque-casters"})
+      EXPECT_GT(r.out.find(std::string("  ") + option + " "), research) << command << ": " << option;
+  }
+}
+
 // Options a combination ignores are named once on stderr; the run goes on.
 TEST(Cli, IgnoredOptionsAreSaidOnce) {
   const std::string out = test::makeTempFolder("ignored");

@@ -2,6 +2,7 @@
 // one line; failures exit 1 with one line).
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
+#include "cli/help_format.hpp"
 #include "cli/memory_budget.hpp"
 #include "util/log.hpp"
 
@@ -41,6 +42,7 @@ int runMain(int argc, const char* const* argv) {
   CLI::App app{"shadowfit: view-adaptive shadow mapping (Bhandare 2012) and its testbed", "shadowfit"};
   app.set_version_flag("--version", std::string("shadowfit ") + version());
   app.require_subcommand(1);
+  app.formatter(groupedHelpFormatter());  // the commands inherit it
   std::map<std::string, CommandRunner> runners;
   runners["info"] = addInfoCommand(app);
   runners["render"] = addRenderCommand(app);
@@ -48,6 +50,7 @@ int runMain(int argc, const char* const* argv) {
   runners["bench"] = addBenchCommand(app);
   runners["export"] = addExportCommand(app);
   runners["view"] = addViewCommand(app);
+  for (CLI::App* command : app.get_subcommands({})) groupOptions(*command);
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {
