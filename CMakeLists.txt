@@ -10,7 +10,7 @@ include(GNUInstallDirs)
 option(SHADOWFIT_BUILD_TESTBED "Build the testbed (scenes, Embree truth, reports, CLI, viewer) on top of the core" ON)
 option(SHADOWFIT_BUILD_TESTS "Build the GoogleTest suite (needs the testbed)" ON)
 option(SHADOWFIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(SHADOWFIT_FUZZ "Build only the glTF loader's libFuzzer target (needs clang++)" OFF)
+option(SHADOWFIT_FUZZ "Build only the loaders' libFuzzer targets: glTF, scene JSON, OBJ cages (needs clang++)" OFF)
 
 # Every dependency is a Debian package (see scripts/debian-packages.txt); nothing is vendored.
 # The core library needs only glm and an OpenGL loader (libepoxy).
@@ -20,6 +20,12 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 set(SHADOWFIT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                        -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+# `make test` (and so CI) builds with it: a new warning fails there, not in a user's build with
+# another compiler.
+option(SHADOWFIT_WERROR "Treat the project's warnings as errors" OFF)
+if(SHADOWFIT_WERROR)
+  list(APPEND SHADOWFIT_WARNINGS -Werror)
+endif()
 
 if(SHADOWFIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -6,26 +6,34 @@ DEMO_OUT ?= out/demo
 
 FUZZ_SECONDS ?= 600
 
-.PHONY: all configure build demo test package docs fuzz soak bundle gpu-bench clean
+.PHONY: all configure build build-cli demo test package docs fuzz soak bundle gpu-bench clean
 
 all: build
 
+# Extra CMake cache settings; `make test` (CI) adds -DSHADOWFIT_WERROR=ON: warnings are errors there.
+CMAKE_FLAGS ?=
+
 configure:
-	cmake --preset $(PRESET) >/dev/null
+	cmake --preset $(PRESET) $(CMAKE_FLAGS) >/dev/null
 
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
+# What the demo runs, and nothing else (the test suite is `make test`'s).
+build-cli: configure
+	cmake --build --preset $(PRESET) -j $(JOBS) --target shadowfit_cli
+
 # The main job: ten frames along the default scene's camera path (wide view to close-up and back),
 # sun light, the thesis' fit to the visible shadowed pixels inside four 1024^2 layers (the memory
 # of one 2048^2 map) with 5x5 PCF, the fitted layers drawn as an inset.
-demo: build
+demo: build-cli
 	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
 	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
 # The docs' links, the suite (every shader it compiles is kept for glslangValidator), the API
 # reference (whose documentation errors fail), then the core as an engine gets it: installed with that reference,
 # the example built out of tree with find_package and checked against the testbed.
+test: CMAKE_FLAGS += -DSHADOWFIT_WERROR=ON
 test: build
 	python3 scripts/check_docs_links.py
 	rm -rf $(BUILD)/glsl

@@ -1,6 +1,7 @@
-# Installs shadowfit::core for engines: headers, the library, its GLSL, a CMake package
-# (find_package(shadowfit 0.2)) and pkg-config's shadowfit.pc; `make package` makes the Debian
-# package libshadowfit-dev of the same files (CPack). The testbed is not installed.
+# Installs shadowfit::core for engines: headers, the library, its GLSL, the API pages, a CMake
+# package (find_package(shadowfit 0.4); SameMinorVersion: a 0.x minor may break the API) and
+# pkg-config's shadowfit.pc; `make package` makes the Debian package libshadowfit-dev of the same
+# files (CPack). The testbed is not installed.
 include(CMakePackageConfigHelpers)
 
 set(SHADOWFIT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/shadowfit)

@@ -270,6 +270,11 @@ TEST(Cli, IgnoredOptionsAreSaidOnce) {
     EXPECT_NE(first, std::string::npos) << option << ": " << r.err;
     EXPECT_EQ(r.err.find(option, first + 1), std::string::npos) << option << " said twice: " << r.err;
   }
+  // --quiet: errors only.
+  const test::CommandResult quiet = test::runShadowfit({"compare", "--quiet", "--scene", "box", "--opaque-casters", "--light", "spot",
+                                                        "--light-dir", "1,-1,0", "--size", "64x36", "--techniques", "basic@256", "--out", out});
+  EXPECT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
 }
 
 // Fitting options that no technique of the run uses, and --tess on a scene without smooth

@@ -307,7 +307,9 @@ TEST(Cutouts, TheShadowRegionIsWhereTheCutOutAloneShadows) {
   int lit = 0;
   for (std::size_t i = 0; i < inside.size(); ++i) {
     EXPECT_EQ(inside[i] != Truth::NotReceiver, i < under) << i;
-    if (i < under) EXPECT_EQ(inside[i], truth[i]) << i;
+    if (i < under) {
+      EXPECT_EQ(inside[i], truth[i]) << i;
+    }
     lit += i < under && inside[i] == Truth::Lit ? 1 : 0;
   }
   EXPECT_EQ(lit, static_cast<int>(under) / 2) << "the holes, lit in the truth, are in the region";

@@ -1,6 +1,6 @@
 // A small fixed compare (sun, spot and point; one layer and four; fit-visible, fit-shadowed, csm,
 // fit-counted and basic, point-sampled and filtered) whose metrics must equal those recorded in
-// tests/data/metrics_before_reshape.json: a refactor of the fitter changes no measured figure.
+// tests/data/metrics_recorded.json: a refactor of the fitter changes no measured figure.
 // llvmpipe renders deterministically; numbers are held to a relative 1e-9, but for the filtered
 // entries' factor and edge MAE: the filters' footprint no longer reads past a layer's edge (the
 // reshape's one intended change; docs/guide/engine.md), which moved them by -0.20% to
@@ -35,8 +35,8 @@ const char* techniquesFor(const std::string& light) {
 }
 
 nlohmann::json recorded() {
-  std::ifstream in(std::filesystem::path(SHADOWFIT_SOURCE_DIR) / "tests" / "data" / "metrics_before_reshape.json");
-  EXPECT_TRUE(in) << "no tests/data/metrics_before_reshape.json";
+  std::ifstream in(std::filesystem::path(SHADOWFIT_SOURCE_DIR) / "tests" / "data" / "metrics_recorded.json");
+  EXPECT_TRUE(in) << "no tests/data/metrics_recorded.json";
   return nlohmann::json::parse(in);
 }
 

@@ -82,8 +82,12 @@ TEST(SoftShadows, TheTruthsPenumbraUnderADiscLightHasTheAnalyticWidth) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double x = s.position[i].x;
     const double expected = analyticVisibility(x, kPlateHeight, tanHalfSun());
-    if (x < -halfWidth - 0.002) EXPECT_EQ(v[i], 0.0f) << "umbra at x = " << x;
-    if (x > halfWidth + 0.002) EXPECT_EQ(v[i], 1.0f) << "fully lit at x = " << x;
+    if (x < -halfWidth - 0.002) {
+      EXPECT_EQ(v[i], 0.0f) << "umbra at x = " << x;
+    }
+    if (x > halfWidth + 0.002) {
+      EXPECT_EQ(v[i], 1.0f) << "fully lit at x = " << x;
+    }
     if (std::abs(x) < halfWidth) {
       worst = std::max(worst, std::abs(v[i] - expected));
       sum += std::abs(v[i] - expected);

@@ -18,7 +18,7 @@ enum class LightType {
 
 /// A light as the fit needs it (and the testbed shades with).
 struct Light {
-  LightType type = LightType::Sun;  ///< sun or spot
+  LightType type = LightType::Sun;  ///< sun, spot or point
   /// Direction the light travels (from the light into the scene), world space, unit length.
   glm::vec3 wsDirection{0.0f, -1.0f, 0.0f};
   /// Spot and point: the light's position; spot only: the half-angle of its cone in radians (the light falls

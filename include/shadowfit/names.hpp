@@ -2,7 +2,7 @@
 /// The names of the settings' values, written once: the testbed's command line, viewer, bench and
 /// JSON all spell them from here (and an engine's config files may too).
 ///
-///   FitTechnique     basic, fit-visible, fit-shadowed, csm, fit-counted
+///   FitTechnique     basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm
 ///   ControlSource    texture, depth
 ///   Reduction        gpu, gpu-single-group, cpu
 ///   DepthRange       scene, tight

@@ -165,8 +165,8 @@ Scene SceneOptions::makeScene() const {
   if (pointPosition) built->point.wsPosition = glm::vec3(*pointPosition - built->worldOrigin);
   if (lightSize) {
     const LightType type = lightType();
-    Light& light = type == LightType::Sun ? built->sun : type == LightType::Spot ? built->spot : built->point;
-    light.size = static_cast<float>(type == LightType::Sun ? glm::radians(*lightSize) : *lightSize);
+    Light& sized = type == LightType::Sun ? built->sun : type == LightType::Spot ? built->spot : built->point;
+    sized.size = static_cast<float>(type == LightType::Sun ? glm::radians(*lightSize) : *lightSize);
   }
   // Options this combination ignores, said once (bench makes the scene once per configuration).
   if (opaqueCasters && !built->hasCutouts())

@@ -50,7 +50,11 @@ int runMain(int argc, const char* const* argv) {
   runners["bench"] = addBenchCommand(app);
   runners["export"] = addExportCommand(app);
   runners["view"] = addViewCommand(app);
-  for (CLI::App* command : app.get_subcommands({})) groupOptions(*command);
+  for (CLI::App* command : app.get_subcommands({})) {
+    command->add_flag_callback("--quiet", [] { log::setThreshold(log::Level::Error); },
+                               "Print errors only: no warnings or notes (SHADOWFIT_LOG=info|debug shows more)");
+    groupOptions(*command);
+  }
 
   // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {

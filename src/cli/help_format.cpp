@@ -31,7 +31,7 @@ const std::vector<std::pair<std::string, const char*>>& groupByName() {
       {"--suite", kMeasuring}, {"--truth-rays", kMeasuring}, {"--cutout-region", kMeasuring}, {"--sweep", kMeasuring},
       {"--warmup", kMeasuring}, {"--gpu-times", kMeasuring}, {"--shadow-samples", kMeasuring}, {"--patch-triangles", kMeasuring},
       {"--script", kMeasuring},
-      {"--out", kOutput}, {"--json", kOutput}, {"--inset", kOutput}, {"--screenshot", kOutput},
+      {"--out", kOutput}, {"--json", kOutput}, {"--inset", kOutput}, {"--screenshot", kOutput}, {"--quiet", kOutput},
       {"--control", kResearch}, {"--reduce", kResearch}, {"--keep-test", kResearch}, {"--keep-plane", kResearch},
       {"--outside", kResearch}, {"--light-depth", kResearch}, {"--opaque-casters", kResearch},
   };

@@ -61,11 +61,11 @@ LampFlags takeLampFlags(std::string_view& text, const std::string& entry) {
   auto refuse = [&entry](const std::string& why) { return std::invalid_argument("'" + entry + "': " + why); };
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
-    const std::string flag = "+" + std::string(option);
+    const std::string flag = std::string("+").append(option);  // appended: GCC 12 warns, wrongly, on "+" + string
     if (!seen.insert(option).second) throw refuse(flag + " is given twice");
     std::optional<bool>* pair = option == "cache" || option == "nocache" ? &f.cache : option == "cull" || option == "nocull" ? &f.cull : nullptr;
     if (pair != nullptr) {
-      if (pair->has_value()) throw refuse(flag + " contradicts +" + (option.substr(0, 2) == "no" ? std::string(option.substr(2)) : "no" + std::string(option)));
+      if (pair->has_value()) throw refuse(flag + " contradicts +" + (option.substr(0, 2) == "no" ? std::string(option.substr(2)) : std::string("no").append(option)));
       *pair = option.substr(0, 2) != "no";
     } else if (option == "split") f.split = true;
     else if (option == "shadowed") f.shadowed = true;

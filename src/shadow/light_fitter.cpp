@@ -148,7 +148,7 @@ std::string LightFitter::preprocess(std::string_view source, const IncludeResolv
   files.emplace(kRoot, source);
   // The library's names are its own: one it does not have is a mistake, never the engine's file.
   auto foreign = [&engineIncludes](std::string_view name) -> std::optional<std::string> {
-    if (name.starts_with("shadowfit/")) throw gl::ShaderError("no shadowfit GLSL file named " + std::string(name));
+    if (name.starts_with("shadowfit/")) throw gl::ShaderError(std::string("no shadowfit GLSL file named ").append(name));
     return engineIncludes ? engineIncludes(name) : std::nullopt;
   };
   try {

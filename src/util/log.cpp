@@ -7,8 +7,8 @@
 namespace shadowfit::log {
 namespace {
 
-Level threshold() {
-  static const Level level = [] {
+Level& threshold() {
+  static Level level = [] {
     const char* env = std::getenv("SHADOWFIT_LOG");
     if (env != nullptr) {
       if (std::strcmp(env, "debug") == 0) return Level::Debug;
@@ -38,6 +38,8 @@ const char* prefix(Level level) {
 }  // namespace
 
 bool enabled(Level level) { return level >= threshold(); }
+
+void setThreshold(Level level) { threshold() = level; }
 
 void write(Level level, std::string_view message) {
   if (!enabled(level)) return;

@@ -1,5 +1,6 @@
 // The library's log: one line per message on stderr. Warnings always show; info and debug lines
-// show when SHADOWFIT_LOG is "info" or "debug" (Debug builds default to "debug").
+// show when SHADOWFIT_LOG is "info" or "debug" (Debug builds default to "debug"); "error" (or
+// setThreshold, the command line's --quiet) leaves only errors.
 #pragma once
 
 #include <string_view>
@@ -9,6 +10,8 @@ namespace shadowfit::log {
 enum class Level { Debug, Info, Warn, Error };
 
 bool enabled(Level level);
+// Overrides SHADOWFIT_LOG from here on (the command line's --quiet: Error).
+void setThreshold(Level level);
 void write(Level level, std::string_view message);
 
 inline void debug(std::string_view m) { write(Level::Debug, m); }
