@@ -246,6 +246,17 @@ TEST(SceneFile, ANoteManyFilesShareIsSaidOnce) {
           << note;
     }
   EXPECT_EQ(said, 1);
+  // The files are read at once, on every core: a bad one is still the first named in the list's
+  // order (quad1 and quad3 broken, quad1 reported), and the scene is the same as read one by one.
+  std::ofstream(folder + "/quad1.gltf") << "{ not json";
+  std::ofstream(folder + "/quad3.gltf") << "{ also not";
+  try {
+    loadSceneFile(folder + "/many.json");
+    ADD_FAILURE() << "a broken model loaded";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(folder + "/quad1.gltf: ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(loaded.scene.staticMeshes.size(), 6u) << "five quads and the ground";
   const LoadedSceneFile one = loadSceneFile(folder + "/quad0.gltf");
   ASSERT_FALSE(one.notes.empty());
   EXPECT_EQ(one.notes.front().rfind(folder + "/quad0.gltf: ", 0), 0u) << one.notes.front();

@@ -12,12 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace shadowfit {
 namespace {
@@ -255,9 +259,36 @@ class DocumentCache {
  public:
   explicit DocumentCache(bool allowOutsidePaths) { limits_.allowOutsidePaths = allowOutsidePaths; }
   const GltfDocument& get(const std::string& path) {
+    if (const auto failure = failed_.find(path); failure != failed_.end()) std::rethrow_exception(failure->second);
     auto it = documents_.find(path);
     if (it == documents_.end()) it = documents_.emplace(path, loadGltfFile(path, limits_)).first;
     return it->second;
+  }
+  // Reads and parses the glTF files among `paths` not read yet on every core, their images decoded
+  // there (a 100-file scene's load is mostly image decoding). A file that fails keeps its error for
+  // get(), so that errors still surface in the list's order.
+  void prefetch(const std::vector<std::string>& paths) {
+    std::vector<std::string> todo;
+    for (const std::string& p : paths)
+      if (lowerExtension(p) != ".obj" && !documents_.count(p) && std::find(todo.begin(), todo.end(), p) == todo.end()) todo.push_back(p);
+    if (todo.size() < 2) return;
+    std::vector<std::optional<GltfDocument>> loaded(todo.size());
+    std::vector<std::exception_ptr> errors(todo.size());
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i = next++; i < todo.size(); i = next++) try {
+          loaded[i].emplace(loadGltfFile(todo[i], limits_));
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> threads(std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), todo.size()) - 1);
+    for (std::thread& t : threads) t = std::thread(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    for (std::size_t i = 0; i < todo.size(); ++i)
+      if (errors[i]) failed_.emplace(todo[i], errors[i]);
+      else documents_.emplace(todo[i], std::move(*loaded[i]));
   }
   const ImportedModel* imported(const std::string& key) const {
     const auto it = imported_.find(key);
@@ -268,6 +299,7 @@ class DocumentCache {
  private:
   GltfLoadLimits limits_;
   std::map<std::string, GltfDocument> documents_;
+  std::map<std::string, std::exception_ptr> failed_;  // prefetch's
   std::map<std::string, ImportedModel> imported_;
 };
 
@@ -448,6 +480,7 @@ void addSceneModels(const json& models, const std::filesystem::path& folder, con
     throw AssetError("models names " + std::to_string(models.size()) + " models, over the limit of " +
                      std::to_string(kMaxSceneModels));
   scene.worldOrigin = modelsOrigin(models);
+  std::vector<std::pair<std::string, GltfImportOptions>> planned;  // every entry checked, then the files read at once
   for (std::size_t i = 0; i < models.size(); ++i) {
     const Fields model(models[i], "models[" + std::to_string(i) + "]",
                        {"file", "translation", "rotation", "rotationDegrees", "scale", "animation"});
@@ -463,8 +496,12 @@ void addSceneModels(const json& models, const std::filesystem::path& folder, con
     std::error_code error;
     if (std::filesystem::is_directory(resolved, error))
       throw AssetError(model.field("file") + " names a folder ('" + file + "'), not a .gltf, .glb or .obj file");
-    addModel(scene, out, resolved.lexically_normal().string(), import, documents);
+    planned.emplace_back(resolved.lexically_normal().string(), import);
   }
+  std::vector<std::string> paths;
+  for (const auto& [path, import] : planned) paths.push_back(path);
+  documents.prefetch(paths);
+  for (const auto& [path, import] : planned) addModel(scene, out, path, import, documents);
 }
 
 // The file's camera keys, in the scene's re-based coordinates.
