@@ -78,7 +78,7 @@ std::uint64_t sceneBytes(const Scene& scene, int renderers, bool traced) {
   // Measured on a 250k-quad cage (render and compare, llvmpipe): each renderer's patch buffers
   // take ~4 KB per cage quad, the stencils built for them ~9 KB more while it starts. An instance
   // (a scene JSON naming a model again) costs ~9 KB over all (compare of one box model named 1000
-  // times peaked 8.6 MiB above it named once: the GPU's per-instance data, Embree's instance).
+  // times peaked 8.4 MiB above it named once: the GPU's per-instance data, Embree's instance).
   // The rasterizer's bins grow with the triangles drawn, instances included, to a bound (llvmpipe:
   // a 16k-triangle model named once, 500 and 1000 times peaked at 136, 199 and 199 MiB).
   constexpr std::uint64_t kPatchBytesPerQuad = 4096, kPatchBuildBytesPerQuad = 9216, kBytesPerInstance = 9216;
