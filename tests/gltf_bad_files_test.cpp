@@ -46,7 +46,8 @@ std::vector<std::uint8_t> pngHeader(std::uint32_t width, std::uint32_t height) {
   return png;
 }
 
-std::vector<BadFile> badFiles() {
+// The container and its buffers: what the loader reads before any node.
+std::vector<BadFile> badContainerFiles() {
   return {
       {"truncated.glb", "truncated GLB", [](const std::string&) {
          std::vector<std::uint8_t> glb = test::skinnedStrip().glb();
@@ -100,6 +101,12 @@ std::vector<BadFile> badFiles() {
          doc["buffers"] = {{{"byteLength", 1000000000000LL}, {"uri", "big.bin"}}};
          return bytesOf(doc.dump());
        }},
+  };
+}
+
+// The scene inside: nodes, animations, buffers and images it names.
+std::vector<BadFile> badSceneFiles() {
+  return {
       {"cycle.glb", "cycle", stripWith([](GltfBuilder& b) { b.json["nodes"][1]["children"] = {0}; })},
       // Finite but past what a float pipeline can use: a far translation is re-based, these are not.
       {"huge-scale.glb", "node 1: scale is beyond +-1e6",
@@ -159,6 +166,12 @@ std::vector<BadFile> badFiles() {
        })},
       {"empty.gltf", "empty file", [](const std::string&) { return std::vector<std::uint8_t>{}; }},
   };
+}
+
+std::vector<BadFile> badFiles() {
+  std::vector<BadFile> files = badContainerFiles();
+  for (BadFile& f : badSceneFiles()) files.push_back(std::move(f));
+  return files;
 }
 
 void PrintTo(const BadFile& bad, std::ostream* os) { *os << bad.name; }
