@@ -361,8 +361,10 @@ void noteUnsupportedFeatures(const tinygltf::Model& model, Notes& notes) {
 }
 
 // The file's materials appended to the scene's; returns the scene index of each file material.
-std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<int, std::string>* imageProblems, Scene& scene,
-                                 Notes& notes) {
+// `consumable`: the same model, whose decoded images may be moved into the scene instead of copied
+// (nullptr: copy).
+std::vector<int> importMaterials(const tinygltf::Model& model, tinygltf::Model* consumable,
+                                 const std::map<int, std::string>* imageProblems, Scene& scene, Notes& notes) {
   std::vector<int> materialIndex;
   std::map<int, int> textureOfImage;
   for (std::size_t i = 0; i < model.materials.size(); ++i) {
@@ -396,16 +398,21 @@ std::vector<int> importMaterials(const tinygltf::Model& model, const std::map<in
         if (static_cast<std::size_t>(image) >= model.images.size())
           throw AssetError("texture " + std::to_string(texture) + ": image " + std::to_string(image) + " does not exist");
         const tinygltf::Image& img = model.images[static_cast<std::size_t>(image)];
-        const std::size_t bytes = static_cast<std::size_t>(std::max(img.width, 0)) *
-                                  static_cast<std::size_t>(std::max(img.height, 0)) * 4;
-        if (img.image.empty() || img.component != 4 || img.bits != 8 || img.image.size() != bytes) {
-          const auto problem = imageProblems ? imageProblems->find(image) : decltype(imageProblems->end()){};
-          const bool known = imageProblems && problem != imageProblems->end();
-          throw AssetError("image " + std::to_string(image) + (img.uri.empty() ? "" : " ('" + img.uri.substr(0, 200) + "')") +
-                           " could not be loaded (" + (known ? problem->second : "missing or unreadable") + ")");
-        }
         auto [it, added] = textureOfImage.try_emplace(image, static_cast<int>(scene.textures.size()));
-        if (added) scene.textures.push_back(TextureImage{img.name, img.width, img.height, img.image});
+        if (added) {  // each file image once (a second material sharing it finds it here, moved or not)
+          const std::size_t bytes = static_cast<std::size_t>(std::max(img.width, 0)) *
+                                    static_cast<std::size_t>(std::max(img.height, 0)) * 4;
+          if (img.image.empty() || img.component != 4 || img.bits != 8 || img.image.size() != bytes) {
+            const auto problem = imageProblems ? imageProblems->find(image) : decltype(imageProblems->end()){};
+            const bool known = imageProblems && problem != imageProblems->end();
+            throw AssetError("image " + std::to_string(image) + (img.uri.empty() ? "" : " ('" + img.uri.substr(0, 200) + "')") +
+                             " could not be loaded (" + (known ? problem->second : "missing or unreadable") + ")");
+          }
+          TextureImage decoded{img.name, img.width, img.height, {}};
+          if (consumable) decoded.rgba = std::move(consumable->images[static_cast<std::size_t>(image)].image);
+          else decoded.rgba = img.image;
+          scene.textures.push_back(std::move(decoded));
+        }
         m.baseColorTexture = it->second;
       }
     }
@@ -625,7 +632,10 @@ void importPunctualLights(const tinygltf::Model& model, const GltfNodeGraph& gra
   }
 }
 
-GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOptions& options, Scene& scene) {
+namespace {
+
+GltfImportResult importModel(const tinygltf::Model& model, tinygltf::Model* consumable, const GltfImportOptions& options,
+                             Scene& scene) {
   Notes notes;
   GltfImportResult result;
   for (std::size_t i = 0; i < model.animations.size(); ++i)
@@ -633,7 +643,7 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
                                                                      : model.animations[i].name);
   if (!finiteMatrix(options.placement)) throw AssetError("the model's placement is not finite");
   noteUnsupportedFeatures(model, notes);
-  const std::vector<int> materials = importMaterials(model, options.imageProblems, scene, notes);
+  const std::vector<int> materials = importMaterials(model, consumable, options.imageProblems, scene, notes);
 
   std::vector<std::string> animationNotes;
   auto rig = std::make_shared<Rig>(GltfNodeGraph(model), chooseAnimation(model, options.animation, animationNotes),
@@ -661,6 +671,16 @@ GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOption
   importPunctualLights(model, rig->graph(), states, restGlobals, scene);
   result.notes = notes.take();
   return result;
+}
+
+}  // namespace
+
+GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOptions& options, Scene& scene) {
+  return importModel(model, nullptr, options, scene);
+}
+
+GltfImportResult importGltf(tinygltf::Model&& model, const GltfImportOptions& options, Scene& scene) {
+  return importModel(model, &model, options, scene);
 }
 
 }  // namespace shadowfit

@@ -32,5 +32,8 @@ struct GltfImportResult {
 
 // Appends to `scene` (call scene.finalize() afterwards). Throws AssetError.
 GltfImportResult importGltf(const tinygltf::Model& model, const GltfImportOptions& options, Scene& scene);
+// The same, moving the model's decoded images into the scene instead of copying them (a large
+// scene's load spent ~0.6 s of 1.1 s copying them): `model` is left without its images.
+GltfImportResult importGltf(tinygltf::Model&& model, const GltfImportOptions& options, Scene& scene);
 
 }  // namespace shadowfit

@@ -218,11 +218,13 @@ std::vector<std::string> groupedNotes(const std::vector<std::pair<std::string, s
 }
 
 // One glTF entry's import: its meshes, materials and characters, its notes and animation line.
+// `lastUse`: no later entry imports `document` again, so its decoded images move into the scene.
 void importGltfModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const GltfImportOptions& options,
-                     const GltfDocument& document) {
+                     GltfDocument& document, bool lastUse) {
   GltfImportOptions withProblems = options;
   withProblems.imageProblems = &document.imageProblems;
-  const GltfImportResult imported = importGltf(document.model, withProblems, scene);
+  const GltfImportResult imported =
+      lastUse ? importGltf(std::move(document.model), withProblems, scene) : importGltf(document.model, withProblems, scene);
   for (const std::string& w : document.warnings) out.perFile.emplace_back(path, w);
   for (const std::string& n : imported.notes) out.perFile.emplace_back(path, n);
   if (!imported.animation.empty()) {
@@ -258,7 +260,7 @@ void requireRoomFor(const Scene& scene, std::size_t triangles, const std::string
 class DocumentCache {
  public:
   explicit DocumentCache(bool allowOutsidePaths) { limits_.allowOutsidePaths = allowOutsidePaths; }
-  const GltfDocument& get(const std::string& path) {
+  GltfDocument& get(const std::string& path) {
     if (const auto failure = failed_.find(path); failure != failed_.end()) std::rethrow_exception(failure->second);
     auto it = documents_.find(path);
     if (it == documents_.end()) it = documents_.emplace(path, loadGltfFile(path, limits_)).first;
@@ -290,6 +292,14 @@ class DocumentCache {
       if (errors[i]) failed_.emplace(todo[i], errors[i]);
       else documents_.emplace(todo[i], std::move(*loaded[i]));
   }
+  // How many entries name each file (a file named once gives its images to the scene: namedOnce).
+  void countUses(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths) ++uses_[p];
+  }
+  bool namedOnce(const std::string& path) const {
+    const auto it = uses_.find(path);
+    return it == uses_.end() || it->second == 1;
+  }
   const ImportedModel* imported(const std::string& key) const {
     const auto it = imported_.find(key);
     return it == imported_.end() ? nullptr : &it->second;
@@ -300,6 +310,7 @@ class DocumentCache {
   GltfLoadLimits limits_;
   std::map<std::string, GltfDocument> documents_;
   std::map<std::string, std::exception_ptr> failed_;  // prefetch's
+  std::map<std::string, int> uses_;
   std::map<std::string, ImportedModel> imported_;
 };
 
@@ -334,7 +345,7 @@ void addModel(Scene& scene, LoadedSceneFile& out, const std::string& path, const
       for (const std::string& n : imported.notes) out.perFile.emplace_back(path, n);
       scene.characters.push_back(std::move(imported.cage));
     } else {
-      importGltfModel(scene, out, path, options, documents.get(path));
+      importGltfModel(scene, out, path, options, documents.get(path), documents.namedOnce(path));
     }
   } catch (const AssetError& e) {
     throw ModelFileError(path + ": " + e.what());
@@ -500,6 +511,7 @@ void addSceneModels(const json& models, const std::filesystem::path& folder, con
   }
   std::vector<std::string> paths;
   for (const auto& [path, import] : planned) paths.push_back(path);
+  documents.countUses(paths);
   documents.prefetch(paths);
   for (const auto& [path, import] : planned) addModel(scene, out, path, import, documents);
 }
