@@ -39,6 +39,7 @@ add_executable(shadowfit_tests
   results_folder_test.cpp
   contract_test.cpp
   core/contract_support.cpp
+  core/gl_program.cpp
   light_fitter_test.cpp
   partition_test.cpp
   filter_test.cpp

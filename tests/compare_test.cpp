@@ -11,8 +11,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <sys/wait.h>
-
 namespace shadowfit {
 namespace {
 
@@ -183,15 +181,8 @@ TEST(Compare, MeasuresFlipsOnAMovingCameraAndAnimatesTheStretch) {
 // Ctrl-C between frames: the frames measured so far are written, marked partial, exit 130.
 TEST(Compare, AnInterruptedRunWritesTheFramesMeasuredSoFar) {
   const std::string out = test::makeTempFolder("compare-interrupted");
-  // Appended piece by piece (GCC 12 warns, wrongly, -Wrestrict, on "'" + std::string).
-  std::string command("'");
-  command.append(SHADOWFIT_EXECUTABLE)
-      .append("' compare --size 96x54 --frames 100000 --techniques basic@256 --out '")
-      .append(out)
-      .append("' >/dev/null 2>&1 & pid=$!; sleep 5; kill -INT $pid; wait $pid; exit $?");
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(test::runShadowfitInterrupted({"compare", "--size", "96x54", "--frames", "100000", "--techniques", "basic@256", "--out", out}, 5),
+            130);
   std::ifstream in(out + "/metrics.json");
   ASSERT_TRUE(in) << "nothing written";
   const nlohmann::json j = nlohmann::json::parse(in);

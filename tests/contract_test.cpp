@@ -2,6 +2,7 @@
 // uniform block and the lamps' storage blocks, compiled through the testbed's shader library, hold
 // the driver's offsets, strides and sizes (glGetProgramResourceiv) to their C++ mirrors.
 #include "core/contract_support.hpp"
+#include "core/gl_program.hpp"
 #include "test_support.hpp"
 
 #include "lamps/lamp_slot_gpu.hpp"
@@ -26,7 +27,7 @@ GLuint testbedProgram(const std::string& includes, const std::string& body) {
   files.emplace("contract.comp", "#version 450 core\n" + includes +
                                      "layout(local_size_x = 1) in;\nlayout(std430, binding = 7) buffer Out { vec4 outValue; };\n"
                                      "void main() {\n" + body + "}\n");
-  return test::linkCompute(gl::ShaderLibrary(std::move(files)).preprocess("contract.comp").text);
+  return test::linkProgram({{GL_COMPUTE_SHADER, gl::ShaderLibrary(std::move(files)).preprocess("contract.comp").text}});
 }
 
 std::vector<test::MemberOffset> lampMembers(const std::string& at, std::size_t base) {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,8 +13,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <sys/wait.h>
 
 namespace shadowfit {
 namespace {
@@ -120,14 +117,7 @@ TEST(ResultsFolder, AnInterruptedSuiteRerunIsOneRunNotTwo) {
   const test::CommandResult first =
       test::runShadowfit({"compare", "--suite", "--size", "96x54", "--frames", "1", "--techniques", "basic@256", "--out", out});
   ASSERT_EQ(first.exitCode, 0) << first.err;
-  std::string command("'");
-  command.append(SHADOWFIT_EXECUTABLE)
-      .append("' compare --suite --size 640x360 --techniques basic@256 --out '")
-      .append(out)
-      .append("' >/dev/null 2>&1 & pid=$!; sleep 4; kill -INT $pid; wait $pid; exit $?");
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(test::runShadowfitInterrupted({"compare", "--suite", "--size", "640x360", "--techniques", "basic@256", "--out", out}, 4), 130);
   std::ifstream in(out + "/suite.json");
   const nlohmann::json suite = nlohmann::json::parse(in);
   std::set<std::string> listed, present;

@@ -130,6 +130,14 @@ CommandResult runShadowfit(const std::vector<std::string>& arguments, const std:
   return result;
 }
 
+int runShadowfitInterrupted(const std::vector<std::string>& arguments, int seconds) {
+  std::string command = shellQuote(SHADOWFIT_EXECUTABLE);
+  for (const std::string& a : arguments) command.append(" ").append(shellQuote(a));
+  command.append(" >/dev/null 2>&1 & pid=$!; sleep ").append(std::to_string(seconds)).append("; kill -INT $pid; wait $pid; exit $?");
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 RgbImage readRgb(const std::string& path) {
   RgbImage image;
   int channels = 0;

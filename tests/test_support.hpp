@@ -57,6 +57,10 @@ struct CommandResult {
 // after `prefix` (e.g. {"xvfb-run", "-a"}, or {"env", "-u", "DISPLAY"}).
 CommandResult runShadowfit(const std::vector<std::string>& arguments, const std::vector<std::string>& prefix = {});
 
+// Runs the shadowfit executable with `arguments` (output discarded), sends it SIGINT after
+// `seconds` and returns its exit status (-1 if it did not exit normally).
+int runShadowfitInterrupted(const std::vector<std::string>& arguments, int seconds);
+
 // A fresh empty folder under the system temp folder, removed when the process exits if every test
 // passed (kept, and named on stderr, after a failure or with SHADOWFIT_KEEP_TEST_FILES=1).
 std::string makeTempFolder(const std::string& stem);

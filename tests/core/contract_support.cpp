@@ -15,33 +15,6 @@ GLint resourceProperty(GLuint program, GLenum interface, const std::string& name
 
 }  // namespace
 
-GLuint linkCompute(const std::string& source) {
-  const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    ADD_FAILURE() << log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, shader);
-  glLinkProgram(program);
-  glDeleteShader(shader);
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    ADD_FAILURE() << "link";
-    glDeleteProgram(program);
-    return 0;
-  }
-  return program;
-}
-
 void expectBlockMatches(GLuint program, GLenum blockInterface, GLenum memberInterface, const std::string& block, MemberNames names,
                         std::size_t size, const std::vector<MemberOffset>& members) {
   const std::string prefix = names == MemberNames::Qualified ? block + "." : "";

@@ -1,5 +1,5 @@
 // Reading a GLSL block's layout from the driver (glGetProgramResourceiv) to hold it against its
-// C++ mirror: shared by the core's contract test and the testbed's.
+// C++ mirror: shared by the core's contract test and the testbed's (programs: gl_program.hpp).
 #pragma once
 
 #include <epoxy/gl.h>
@@ -15,9 +15,6 @@ struct MemberOffset {
   std::string name;
   std::size_t offset;
 };
-
-// A linked compute program, or 0 with a test failure naming the driver's log.
-GLuint linkCompute(const std::string& source);
 
 // How GL names a block's members: "BLOCK.NAME" when the block has an instance name, else "NAME".
 enum class MemberNames { Qualified, Bare };

@@ -73,7 +73,7 @@ GLuint contractProgram(const std::string& defines, const std::string& body) {
                                                "#include \"shadowfit/light_space.glsl\"\n#include \"shadowfit/bounds_buffer.glsl\"\n"
                                                "layout(local_size_x = 1) in;\nlayout(std430, binding = 7) buffer Out { float outValue; };\n"
                                                "void main() {\n" + body + "}\n");
-  return test::linkCompute(source);
+  return test::linkProgram({{GL_COMPUTE_SHADER, source}});
 }
 
 TEST(Contract, TheLightBlockHasTheMirrorsOffsetsAsUniformAndAsStorage) {

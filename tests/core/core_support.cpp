@@ -45,19 +45,22 @@ GLuint depthTexture(const View& v) {
   return t;
 }
 
-GLuint compileShader(GLenum type, const std::string& text, std::string& log) {
-  const GLuint shader = glCreateShader(type);
-  const char* source = text.c_str();
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return shader;
-  char buffer[4096] = {};
-  glGetShaderInfoLog(shader, sizeof(buffer), nullptr, buffer);
-  log = buffer;
-  glDeleteShader(shader);
-  return 0;
+GLuint casterProgram(const LightFitter& fitter, const std::string& wsPosition) {
+  const std::string vertex = fitter.preprocess(R"(#version 450 core
+#include "shadowfit/light_space.glsl"
+layout(location = 0) uniform int layer;
+out float fittedDepth;
+void main() {
+  vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 2.0 - 1.0;
+  gl_Position = shadowfitCasterClip()" + wsPosition + R"(, layer, fittedDepth);
+}
+)");
+  const std::string fragment = fitter.preprocess(R"(#version 450 core
+#include "shadowfit/caster_depth.glsl"
+in float fittedDepth;
+void main() { shadowfitWriteCasterDepth(fittedDepth); }
+)");
+  return linkProgram({{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}});
 }
 
 }  // namespace shadowfit::test

@@ -22,43 +22,10 @@ namespace {
 using test::kHeight;
 using test::kWidth;
 
-// The shader, or a test failure with the driver's log.
-GLuint compile(GLenum type, const std::string& text) {
-  std::string log;
-  const GLuint shader = test::compileShader(type, text, log);
-  if (!shader) ADD_FAILURE() << log;
-  return shader;
-}
-
-GLuint link(std::initializer_list<GLuint> shaders) {
-  const GLuint program = glCreateProgram();
-  for (GLuint s : shaders) glAttachShader(program, s);
-  glLinkProgram(program);
-  for (GLuint s : shaders) glDeleteShader(s);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  EXPECT_TRUE(ok) << "link";
-  return program;
-}
-
 // The engine's caster: the ground plane y = 0 over [-150, 150]^2 as one quad (its only caster, so
 // every ground pixel is lit), drawn through the library's crop.
 GLuint casterProgram(const LightFitter& fitter) {
-  const std::string vertex = fitter.preprocess(R"(#version 450 core
-#include "shadowfit/light_space.glsl"
-layout(location = 0) uniform int layer;
-out float fittedDepth;
-void main() {
-  vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 300.0 - 150.0;
-  gl_Position = shadowfitCasterClip(vec3(corner.x, 0.0, corner.y), layer, fittedDepth);
-}
-)");
-  const std::string fragment = fitter.preprocess(R"(#version 450 core
-#include "shadowfit/caster_depth.glsl"
-in float fittedDepth;
-void main() { shadowfitWriteCasterDepth(fittedDepth); }
-)");
-  return link({compile(GL_VERTEX_SHADER, vertex), compile(GL_FRAGMENT_SHADER, fragment)});
+  return test::casterProgram(fitter, "vec3(corner.x * 150.0, 0.0, corner.y * 150.0)");
 }
 
 // The engine's shading, as a compute pass over the camera depth: each ground pixel's visibility
@@ -94,7 +61,7 @@ void main() {
   imageStore(edgeOut, p, vec4(edge));
 }
 )");
-  return link({compile(GL_COMPUTE_SHADER, source)});
+  return test::linkProgram({{GL_COMPUTE_SHADER, source}});
 }
 
 GLuint floatImage() {

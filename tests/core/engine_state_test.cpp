@@ -19,31 +19,8 @@ namespace {
 // The engine's casters: the ground plane y = 0 over [-150, 150]^2 and a 4 m square roof 1.5 m
 // above it (instance 1), which shadows the ground, drawn through the library's crop.
 GLuint casterProgram(const LightFitter& fitter) {
-  const std::string vertex = fitter.preprocess(R"(#version 450 core
-#include "shadowfit/light_space.glsl"
-layout(location = 0) uniform int layer;
-out float fittedDepth;
-void main() {
-  vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 2.0 - 1.0;
-  vec3 ws = gl_InstanceID == 0 ? vec3(corner.x * 150.0, 0.0, corner.y * 150.0) : vec3(corner.x * 2.0, 1.5, corner.y * 2.0);
-  gl_Position = shadowfitCasterClip(ws, layer, fittedDepth);
-}
-)");
-  const std::string fragment = fitter.preprocess(R"(#version 450 core
-#include "shadowfit/caster_depth.glsl"
-in float fittedDepth;
-void main() { shadowfitWriteCasterDepth(fittedDepth); }
-)");
-  std::string log;
-  const GLuint program = glCreateProgram();
-  for (auto [type, text] : {std::pair{GL_VERTEX_SHADER, vertex}, std::pair{GL_FRAGMENT_SHADER, fragment}}) {
-    const GLuint shader = test::compileShader(type, text, log);
-    EXPECT_NE(shader, 0u) << log;
-    glAttachShader(program, shader);
-    glDeleteShader(shader);
-  }
-  glLinkProgram(program);
-  return program;
+  return test::casterProgram(fitter, "gl_InstanceID == 0 ? vec3(corner.x * 150.0, 0.0, corner.y * 150.0) : "
+                                     "vec3(corner.x * 2.0, 1.5, corner.y * 2.0)");
 }
 
 // What an engine may have left on from its own passes, each wrong for a depth pass.
