@@ -177,6 +177,14 @@ std::string outsidePathProblem(const std::string& path, const std::string& where
 
 namespace {
 
+// The file's KHR_lights_punctual lights (an empty array when it has none).
+const json& punctualLights(const json& root) {
+  static const json none = json::array();
+  const auto extensions = root.find("extensions");
+  if (extensions == root.end() || !extensions->is_object() || !extensions->contains("KHR_lights_punctual")) return none;
+  return arrayField((*extensions)["KHR_lights_punctual"], "lights");
+}
+
 // A field tinygltf reads with a silent fallback when its type is wrong: present, it must be a
 // finite number (arrays: of `count` numbers).
 void requireNumbers(const json& object, const char* key, const std::string& where, std::size_t count = 1) {
@@ -213,9 +221,7 @@ void checkSilentDefaults(const json& root) {
     if (n.contains("rotation") && std::all_of(n["rotation"].begin(), n["rotation"].end(), [](const json& c) { return c.get<double>() == 0.0; }))
       throw AssetError(where + ".rotation is a zero quaternion, not a rotation");
   }
-  const auto extensions = root.find("extensions");
-  if (extensions == root.end() || !extensions->is_object() || !extensions->contains("KHR_lights_punctual")) return;
-  const json& lights = arrayField((*extensions)["KHR_lights_punctual"], "lights");
+  const json& lights = punctualLights(root);
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const std::string where = "KHR_lights_punctual.lights[" + std::to_string(i) + "]";
     const json& l = objectAt(lights, i, where);
@@ -236,9 +242,7 @@ void checkSilentDefaults(const json& root) {
 // directional light's spot cone): loaded as the type says, each said once.
 std::vector<std::string> punctualFieldNotes(const json& root) {
   std::vector<std::string> notes;
-  const auto extensions = root.find("extensions");
-  if (extensions == root.end() || !extensions->is_object() || !extensions->contains("KHR_lights_punctual")) return notes;
-  const json& lights = arrayField((*extensions)["KHR_lights_punctual"], "lights");
+  const json& lights = punctualLights(root);
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const std::string type = lights[i].value("type", ""), where = "KHR_lights_punctual.lights[" + std::to_string(i) + "]";
     if (type == "directional" && lights[i].contains("range")) notes.push_back(where + ".range means nothing for a directional light: ignored");

@@ -48,6 +48,11 @@ namespace {
 
 constexpr const char* kLampFlags = "+cache, +nocache, +cull, +nocull; fit-atlas also +split, +shadowed, +still";
 
+// A lamp entry refused: "'ENTRY': WHY".
+std::invalid_argument refusal(const std::string& entry, const std::string& why) {
+  return std::invalid_argument("'" + entry + "': " + why);
+}
+
 struct LampFlags {
   std::optional<bool> cache, cull;
   bool split = false, shadowed = false, still = false;
@@ -58,19 +63,18 @@ struct LampFlags {
 LampFlags takeLampFlags(std::string_view& text, const std::string& entry) {
   LampFlags f;
   std::set<std::string_view> seen;
-  auto refuse = [&entry](const std::string& why) { return std::invalid_argument("'" + entry + "': " + why); };
   for (std::size_t plus = text.rfind('+'); plus != std::string_view::npos; plus = text.rfind('+')) {
     const std::string_view option = text.substr(plus + 1);
     const std::string flag = std::string("+").append(option);  // appended: GCC 12 warns, wrongly, on "+" + string
-    if (!seen.insert(option).second) throw refuse(flag + " is given twice");
+    if (!seen.insert(option).second) throw refusal(entry, flag + " is given twice");
     std::optional<bool>* pair = option == "cache" || option == "nocache" ? &f.cache : option == "cull" || option == "nocull" ? &f.cull : nullptr;
     if (pair != nullptr) {
-      if (pair->has_value()) throw refuse(flag + " contradicts +" + (option.substr(0, 2) == "no" ? std::string(option.substr(2)) : std::string("no").append(option)));
+      if (pair->has_value()) throw refusal(entry, flag + " contradicts +" + (option.substr(0, 2) == "no" ? std::string(option.substr(2)) : std::string("no").append(option)));
       *pair = option.substr(0, 2) != "no";
     } else if (option == "split") f.split = true;
     else if (option == "shadowed") f.shadowed = true;
     else if (option == "still") f.still = true;
-    else throw refuse("unknown flag '" + flag + "' (the lamps' flags: " + kLampFlags + ")");
+    else throw refusal(entry, "unknown flag '" + flag + "' (the lamps' flags: " + kLampFlags + ")");
     ++f.count;
     text.remove_suffix(text.size() - plus);
   }
@@ -83,19 +87,18 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   const std::string_view head = text.substr(0, text.find_first_of("@+/"));
   if (head != "per-light" && head != "atlas" && head != "fit-atlas" && head != "none") return std::nullopt;
   const std::string entry(text);
-  auto refuse = [&entry](const std::string& why) { return std::invalid_argument("'" + entry + "': " + why); };
   if (text.find('/') != std::string_view::npos)
-    throw refuse("the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
+    throw refusal(entry, "the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
   const LampFlags flags = takeLampFlags(text, entry);
   if (text == "none") {
-    if (flags.count > 0) throw refuse("none shadows nothing and takes no flags");
+    if (flags.count > 0) throw refusal(entry, "none shadows nothing and takes no flags");
     return LampShadowSettings{LampShadowRule::None, 0, false, false};
   }
   const std::size_t at = text.find('@');
   const std::string side = std::string(head) + (head == "per-light" ? "@RES" : "@SIDE");
   const std::string_view size = at == std::string_view::npos ? std::string_view() : text.substr(at + 1);
   if (text.substr(0, at) != head || size.empty() || size.size() > 5 || size.find_first_not_of("0123456789") != std::string_view::npos)
-    throw refuse(side + " takes a power of two in 64..16384");
+    throw refusal(entry, side + " takes a power of two in 64..16384");
   LampShadowSettings s;
   s.rule = head == "per-light" ? LampShadowRule::PerLight : head == "atlas" ? LampShadowRule::QuadrantAtlas : LampShadowRule::FitAtlas;
   s.resolution = std::stoi(std::string(size));
@@ -104,8 +107,8 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   s.keepShadowed = flags.shadowed;
   s.cache = flags.cache.value_or(cachedByDefault(s.rule));
   s.holdStill = flags.still || (s.rule == LampShadowRule::FitAtlas && s.cache);
-  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw refuse(problem);
-  if (flags.still && s.rule == LampShadowRule::FitAtlas && s.cache) throw refuse("+still is what +cache implies for fit-atlas; drop it");
+  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw refusal(entry, problem);
+  if (flags.still && s.rule == LampShadowRule::FitAtlas && s.cache) throw refusal(entry, "+still is what +cache implies for fit-atlas; drop it");
   return s;
 }
 

@@ -63,6 +63,7 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
     // toward the light clamp to 0.
     p.depthClamp = settings.depthRange == DepthRange::Tight || warpsMap(settings);
     passes_.push_back(p);
+    framebufferIds_.push_back(framebuffer.id());
     framebuffers_.push_back(std::move(framebuffer));
   }
   compare_ = makeDepthSampler(DepthSampling::LookupCompare);
@@ -72,7 +73,7 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
 }
 
 std::span<const CasterPass> ShadowMapSet::passes() {
-  for (const CasterPass& p : passes_) clearCasterDepth({&p.framebuffer, 1});
+  clearCasterDepth(framebufferIds_);  // every layer in one save and restore of the engine's state
   momentsReady_ = false;  // the layers are about to be redrawn
   return passes_;
 }

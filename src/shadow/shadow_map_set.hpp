@@ -35,6 +35,7 @@ class ShadowMapSet {
   const LightFitSettings& settings_;
   gl::Texture texture_;
   std::vector<gl::Framebuffer> framebuffers_;
+  std::vector<GLuint> framebufferIds_;  // the same, for clearCasterDepth
   std::vector<CasterPass> passes_;
   gl::Sampler compare_, raw_, linear_;
   std::unique_ptr<EvsmMoments> moments_;  // the evsm filter's
