@@ -44,6 +44,7 @@ shadowfit_embed_shaders(TARGET_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/core
 add_library(shadowfit_core STATIC
   src/version.cpp
   src/gl/shader_library.cpp
+  src/gl/depth_framebuffer.cpp
   src/shadow/light_fit.cpp
   src/shadow/light_crop.cpp
   src/shadow/light_fit_settings.cpp
@@ -64,6 +65,13 @@ add_library(shadowfit_core STATIC
   src/shadow/partitions.cpp
   src/shadow/lispsm.cpp
   src/shadow/shadow_filter.cpp
+  src/lamps/lamp_layout.cpp
+  src/lamps/lamp_shadows.cpp
+  src/lamps/lamp_fit_atlas.cpp
+  src/lamps/lamp_reduction.cpp
+  src/lamps/lamp_allocation.cpp
+  src/lamps/lamp_slot_cache.cpp
+  src/lamps/lamp_coarse.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)
 add_library(shadowfit::core ALIAS shadowfit_core)
 set_target_properties(shadowfit_core PROPERTIES OUTPUT_NAME shadowfit EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
@@ -158,15 +166,8 @@ add_library(shadowfit_testbed STATIC
   src/render/scene_gpu.cpp
   src/render/smooth_patches_gpu.cpp
   src/render/tessellation.cpp
-  src/lamps/lamp_layout.cpp
-  src/lamps/lamp_shadows.cpp
-  src/lamps/lamp_casters.cpp
-  src/lamps/lamp_fit_atlas.cpp
-  src/lamps/lamp_reduction.cpp
-  src/lamps/lamp_allocation.cpp
-  src/lamps/lamp_slot_cache.cpp
-  src/lamps/lamp_coarse.cpp
-  src/lamps/lamp_metrics.cpp
+  src/render/lamp_casters.cpp
+  src/reference/lamp_metrics.cpp
   src/render/lamp_metrics_pass.cpp
   src/render/renderer.cpp
   src/render/metrics_pass.cpp

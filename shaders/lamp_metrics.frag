@@ -1,13 +1,13 @@
 #version 450 core
 // Lamp metrics pass (testbed only): per camera pixel, what the lamps' truth comparison needs. The
-// same receivers and shadow test as shading.frag's lamps (common/lamps.glsl).
+// same receivers and shadow test as shading.frag's lamps (shadowfit/lamps.glsl).
 //   outPosition: xyz world position, w = 1 on geometry (0 where the sky was cleared)
 //   outNormal:   xyz camera-facing normal, w = 1
 //   outLamps:    bit k of x (lamps 0..31) and y (32..63) where lamp k has the pixel as a receiver,
 //                the same bits of z and w where its shadow test calls it lit (factor >= 1/2)
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
-#include "common/lamps.glsl"
+#include "shadowfit/lamps.glsl"
 
 #include "common/mesh_varyings.glsl"
 #include "common/alpha_cutout.glsl"

@@ -10,7 +10,7 @@
 // are those the cull pass (cull_casters.comp) listed for this layer: gl_InstanceID indexes the
 // list from visibleBase. Out: world position, normal, albedo and texture coordinate, and the clip
 // position: the camera's, with SHADOW_CASTER the light's fitted one in the layer drawn, or with
-// LAMP_CASTER a lamp slot's in the lamps' map (common/lamp_caster.glsl). With
+// LAMP_CASTER a lamp slot's in the lamps' map (shadowfit/lamp_caster.glsl). With
 // PREVIOUS_POSE (the metrics pass) also where the vertex was in the previous frame.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -44,7 +44,7 @@ out vec3 previousWsNormal;
 #endif
 #ifdef LAMP_CASTER
 // The lamps' slots: the slot drawn is a buffer record.
-#include "common/lamp_caster.glsl"
+#include "shadowfit/lamp_caster.glsl"
 #endif
 #ifdef SHADOW_CASTER
 // Shadow passes: the shadowfit light buffer's scene fit and the crop T of the layer being drawn

@@ -7,7 +7,7 @@
 #include "common/lighting.glsl"
 #include "shadowfit/light_space.glsl"
 #include "shadowfit/lookup.glsl"
-#include "common/lamps.glsl"
+#include "shadowfit/lamps.glsl"
 
 #include "common/mesh_varyings.glsl"
 #include "common/alpha_cutout.glsl"

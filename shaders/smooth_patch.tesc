@@ -36,7 +36,7 @@ patch out int patchLayer;
 #else
 #ifdef LAMP_CASTER
 #define LAMP_CASTER_CULL_ONLY 1  // the slot's view; the evaluation stage places it in the map
-#include "common/lamp_caster.glsl"
+#include "shadowfit/lamp_caster.glsl"
 #else
 layout(location = 0) uniform mat4 clipFromWorld;
 #endif

@@ -33,7 +33,7 @@ patch in int patchLayer;
 #endif
 #else
 #ifdef LAMP_CASTER
-#include "common/lamp_caster.glsl"
+#include "shadowfit/lamp_caster.glsl"
 #else
 layout(location = 0) uniform mat4 clipFromWorld;
 #endif

@@ -48,7 +48,7 @@ TEST(Contract, TheFrameBlockAndTheLampsRecordsHaveTheirMirrorsOffsets) {
   glDeleteProgram(frame);
 
   // The lamps (the records after Lamps' ivec4 count) and the slot views, as the lookups read them.
-  const GLuint lamps = testbedProgram("#include \"common/lamps.glsl\"\n",
+  const GLuint lamps = testbedProgram("#include \"shadowfit/lamps.glsl\"\n",
                                       "  outValue = lamps[0].radiance + lampSlots[0].rect + vec4(lampCount);\n");
   ASSERT_NE(lamps, 0u);
   std::vector<test::MemberOffset> lamp = lampMembers("lamps[0].", 16);
@@ -64,7 +64,7 @@ TEST(Contract, TheFrameBlockAndTheLampsRecordsHaveTheirMirrorsOffsets) {
   glDeleteProgram(lamps);
 
   // fit-atlas's per-face figures, as its reduction writes them.
-  const GLuint faces = testbedProgram("#define LAMP_FACES_ACCESS\n#include \"common/lamp_faces.glsl\"\n",
+  const GLuint faces = testbedProgram("#define LAMP_FACES_ACCESS\n#include \"shadowfit/lamp_faces.glsl\"\n",
                                       "  faceBounds[0].count = 1u;\n  outValue = lampFaceViews[0][0];\n");
   ASSERT_NE(faces, 0u);
   using B = FaceBoundsGpu;

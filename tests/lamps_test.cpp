@@ -3,7 +3,7 @@
 // compare command's lamp mode.
 #include "lamps/lamp_fit_atlas.hpp"
 #include "lamps/lamp_layout.hpp"
-#include "lamps/lamp_metrics.hpp"
+#include "reference/lamp_metrics.hpp"
 #include "render/lamp_metrics_pass.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/scene_lights.hpp"

@@ -2,7 +2,7 @@
 // how long it took to load (no OpenGL needed).
 #include "cli/cli_common.hpp"
 #include "cli/commands.hpp"
-#include "lamps/lamp_casters.hpp"
+#include "render/lamp_casters.hpp"
 #include "lamps/lamp_layout.hpp"
 
 #include "gl/gl_context.hpp"
@@ -41,7 +41,7 @@ int printSceneInfo(const SceneOptions& options) {
                 l.wsPosition.y, l.wsPosition.z, range, l.intensity);
   }
   if (const std::vector<Light> lamps = shadedLamps(scene.lights); !lamps.empty()) {
-    // What each lamp's slots draw of the static casters (lamps/lamp_casters.hpp).
+    // What each lamp's slots draw of the static casters (render/lamp_casters.hpp).
     std::size_t listed = 0, all = 0;
     for (const Light& lamp : lamps)
       for (const std::vector<std::uint32_t>& list :

@@ -8,13 +8,13 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1, kHoldStillLocation = 2;  // shaders/lamp_allocate.comp
-constexpr GLuint kCountersBinding = 24;                       // shaders/lamp_allocate.comp
+constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1, kHoldStillLocation = 2;  // shaders/shadowfit/lamp_allocate.comp
+constexpr GLuint kCountersBinding = 24;                       // shaders/shadowfit/lamp_allocate.comp
 
 }  // namespace
 
 LampAllocation::LampAllocation(const gl::ShaderLibrary& shaders) {
-  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_allocate.comp"}});
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_allocate.comp"}});
   counters_ = gl::createStorageBuffer(2 * sizeof(std::uint32_t), GL_DYNAMIC_STORAGE_BIT);
   setCounters(0, 0);
 }

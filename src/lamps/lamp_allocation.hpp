@@ -1,8 +1,8 @@
-// fit-atlas's slots on the GPU (shaders/lamp_allocate.comp): one dispatch turns the one
+// fit-atlas's slots on the GPU (shaders/shadowfit/lamp_allocate.comp): one dispatch turns the one
 // reduction's figures (lamp_reduction.hpp) into slots and their views, fitAtlasLayout's rule
 // (lamp_fit_atlas.hpp) step for step, written to the slot buffer at record 6 k + f (a side of 0
-// for a face without a slot), where the caster draws (common/lamp_caster.glsl) and the lookups
-// (common/lamps.glsl) read them. The CPU never learns the layout on the frame's path; readLayout()
+// for a face without a slot), where the caster draws (shadowfit/lamp_caster.glsl) and the lookups
+// (shadowfit/lamps.glsl) read them. The CPU never learns the layout on the frame's path; readLayout()
 // gives it to the metrics and the tests afterwards.
 #pragma once
 

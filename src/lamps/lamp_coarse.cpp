@@ -1,6 +1,6 @@
 #include "lamps/lamp_coarse.hpp"
 
-#include "gl/gl_debug.hpp"
+#include "gl/depth_framebuffer.hpp"
 #include "lamps/lamp_slot_gpu.hpp"
 
 #include <cmath>
@@ -8,8 +8,8 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLuint kCasterRecordsBinding = 21;     // shaders/common/lamp_slots.glsl
-constexpr GLuint kReductionRecordsBinding = 25;  // shaders/lamp_reduce.comp (KEEP_SHADOWED)
+constexpr GLuint kCasterRecordsBinding = 21;     // shaders/shadowfit/lamp_slots.glsl
+constexpr GLuint kReductionRecordsBinding = 25;  // shaders/shadowfit/lamp_reduce.comp (KEEP_SHADOWED)
 
 int columnsFor(std::size_t lampCount) {
   return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max<std::size_t>(6 * lampCount, 1)))));

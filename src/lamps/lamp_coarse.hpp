@@ -1,8 +1,8 @@
 // fit-atlas +shadowed's S' (thesis §3.2, for every lamp at once): a coarse atlas holding every
 // face of every lamp whole, kLampCoarseFaceSide texels a side, in a fixed grid (record 6 k + f at
 // cell 6 k + f), drawn before the one reduction so that its keep test can leave out the pixels S'
-// finds clearly lit (shaders/lamp_reduce.comp, KEEP_SHADOWED). Its layout is fixed, so the CPU
-// writes its records; the casters draw into it as into the map (common/lamp_caster.glsl).
+// finds clearly lit (shaders/shadowfit/lamp_reduce.comp, KEEP_SHADOWED). Its layout is fixed, so the CPU
+// writes its records; the casters draw into it as into the map (shadowfit/lamp_caster.glsl).
 #pragma once
 
 #include "gl/gl_handles.hpp"

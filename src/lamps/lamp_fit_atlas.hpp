@@ -12,7 +12,7 @@
 namespace shadowfit {
 
 // Demand bins: the slot side (for the whole face) at which a pixel's footprint is one texel, on
-// a log scale from 2^4 in half octaves (mirrors LAMP_DEMAND_BINS in shaders/lamp_reduce.comp).
+// a log scale from 2^4 in half octaves (mirrors LAMP_DEMAND_BINS in shaders/shadowfit/lamp_reduce.comp).
 inline constexpr int kLampDemandBins = 24;
 float demandBinSide(int bin);  // the bin's upper edge: 2^(4 + (bin + 1) / 2)
 
@@ -23,7 +23,7 @@ struct LampFaceDemand {
   std::array<int, kLampDemandBins> demand{};
   // The whole face's side that gives `percent` of the demanded pixels (rounded up) a texel or
   // more (the upper edge of the bin where that share is reached); 0 without demanded pixels.
-  // Integer counts, so that shaders/lamp_allocate.comp decides alike.
+  // Integer counts, so that shaders/shadowfit/lamp_allocate.comp decides alike.
   float sideFor(int percent) const;
 };
 
@@ -46,7 +46,7 @@ inline constexpr float kFitAtlasKeepBand = 0.8f;
 // with the most kept pixels (by octave) double one at a time. Packed largest first along a
 // Z-order curve (power-of-two squares in decreasing size never overlap there), face order within
 // a size: the same requests give the same places. `previous`: last frame's layout of the same
-// lamps and side (the hysteresis), or null. shaders/lamp_allocate.comp is this rule on the GPU,
+// lamps and side (the hysteresis), or null. shaders/shadowfit/lamp_allocate.comp is this rule on the GPU,
 // step for step.
 LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, bool holdStill = false,
                           const LampLayout* previous = nullptr);

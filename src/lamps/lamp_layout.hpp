@@ -34,7 +34,7 @@ struct LampShadowSettings {
   // casters' depth and redraws only the moving ones (Godot, Unity HDRP).
   bool cache = true;
   // "+cull": each slot draws only the static instances its lamp's reach touches
-  // (lamps/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
+  // (render/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
   bool cullByReach = true;
   // fit-atlas "+split": its one reduction dispatched once per lamp instead, each dispatch over
   // every pixel for that lamp alone (what N single-light reductions cost, for measuring the one

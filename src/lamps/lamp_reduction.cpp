@@ -9,15 +9,15 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLuint kFaceViewsBinding = 22;   // shaders/common/lamp_faces.glsl
-constexpr GLuint kFaceBoundsBinding = 23;  // shaders/common/lamp_faces.glsl
-constexpr GLuint kDepthUnit = 11;          // shaders/lamp_reduce.comp
+constexpr GLuint kFaceViewsBinding = 22;   // shaders/shadowfit/lamp_faces.glsl
+constexpr GLuint kFaceBoundsBinding = 23;  // shaders/shadowfit/lamp_faces.glsl
+constexpr GLuint kDepthUnit = 11;          // shaders/shadowfit/lamp_reduce.comp
 constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2, kOnlyLampLocation = 3;
 
 }  // namespace
 
 LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed) : lamps_(lampCount) {
-  program_ = shaders.build({{GL_COMPUTE_SHADER, "lamp_reduce.comp"}}, keepShadowed ? "#define KEEP_SHADOWED 1\n" : "");
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_reduce.comp"}}, keepShadowed ? "#define KEEP_SHADOWED 1\n" : "");
   const std::size_t faces = std::max<std::size_t>(6 * lampCount, 1);
   views_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
   bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);

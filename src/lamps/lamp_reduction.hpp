@@ -1,4 +1,4 @@
-// fit-atlas's one reduction on the GPU (shaders/lamp_reduce.comp): one dispatch over the camera
+// fit-atlas's one reduction on the GPU (shaders/shadowfit/lamp_reduce.comp): one dispatch over the camera
 // depth gives, for every lamp and cube face, the box, the count and the demand histogram that
 // lamp_allocation.hpp turns into slots on the GPU. Nothing is read back on the frame's path;
 // read() is for the tests and the metrics, after the frame.
@@ -20,8 +20,8 @@ class LampReduction {
   // by LampCoarseAtlas::bindForReduction, does not find it clearly lit.
   LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed = false);
   // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
-  // where common/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
-  // lampFaceView). Leaves the views and the figures bound where common/lamp_faces.glsl reads them.
+  // where shadowfit/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
+  // lampFaceView). Leaves the views and the figures bound where shadowfit/lamp_faces.glsl reads them.
   // `split`: one dispatch per lamp, each over every pixel for that lamp alone (the same figures;
   // what N single-light reductions cost).
   void run(GLuint depth, int width, int height, const glm::mat4& worldFromClip, const glm::vec3& wsEye,

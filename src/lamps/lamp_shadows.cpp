@@ -1,6 +1,6 @@
 #include "lamps/lamp_shadows.hpp"
 
-#include "gl/gl_debug.hpp"
+#include "gl/depth_framebuffer.hpp"
 #include "lamps/lamp_slot_gpu.hpp"
 
 #include <array>
@@ -10,7 +10,7 @@ namespace shadowfit {
 namespace {
 
 // The slope-scaled offset of every caster draw (factor, units), with the receiver's normal offset
-// of lampVisibility in shaders/common/lamps.glsl.
+// of lampVisibility in shaders/shadowfit/lamps.glsl.
 constexpr float kPolygonOffsetFactor = 1.5f, kPolygonOffsetUnits = 2.0f;
 
 int faceCount(std::span<const Light> lamps) {
@@ -221,7 +221,7 @@ void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawM
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());  // the casters' records
   beginCasterDraws();
-  // One viewport, the layer: common/lamp_caster.glsl places each slot in it and clips at its edges.
+  // One viewport, the layer: shadowfit/lamp_caster.glsl places each slot in it and clips at its edges.
   glViewport(0, 0, side_, side_);
   const float far = 1.0f;
   if (reduction_) {

@@ -1,7 +1,7 @@
 // The lamps' shadows on the GPU: each frame the slot layout (the peers' per-light maps or Godot's
 // quadrant atlas from the lamps and the camera alone, on the CPU; fit-atlas from its one
 // reduction over the camera depth, on the GPU), the lamp and slot buffers that
-// shaders/common/lamps.glsl reads, and one depth texture array the caster draws fill slot by slot.
+// shaders/shadowfit/lamps.glsl reads, and one depth texture array the caster draws fill slot by slot.
 // Nothing is read back on the frame's path.
 #pragma once
 
@@ -21,7 +21,7 @@
 
 namespace shadowfit {
 
-// Where shaders/common/lamps.glsl reads them.
+// Where shaders/shadowfit/lamps.glsl reads them.
 inline constexpr GLuint kLampBufferBinding = 20;
 inline constexpr GLuint kLampSlotBufferBinding = 21;
 inline constexpr GLuint kLampShadowUnit = 9;
@@ -52,7 +52,7 @@ class LampShadows {
   // allocation's, which writes the slot buffer. A no-op for the peers.
   void fit(const LampFrame& frame);
   // Fills every slot: `drawStatic(lamp, record)` then `drawMoving(lamp, record)`, `record` the
-  // slot buffer's record the caster programs (LAMP_CASTER, common/lamp_caster.glsl) place and clip
+  // slot buffer's record the caster programs (LAMP_CASTER, shadowfit/lamp_caster.glsl) place and clip
   // the slot by, with the slot's layer attached, the viewport on the whole layer, clip distances
   // 0..3, depth test on and a slope-scaled polygon offset. fit-atlas draws every face the camera
   // may see (lampFaceMayBeSeen) into its record (a face without a slot clips all), the static

@@ -1,17 +1,17 @@
 #include "lamps/lamp_slot_cache.hpp"
 
-#include "gl/gl_debug.hpp"
+#include "gl/depth_framebuffer.hpp"
 
 namespace shadowfit {
 namespace {
 
-constexpr GLint kStoringLocation = 0;  // shaders/lamp_cache_copy.vert/.frag
-constexpr GLuint kSourceUnit = 12;     // shaders/lamp_cache_copy.frag
+constexpr GLint kStoringLocation = 0;  // shaders/shadowfit/lamp_cache_copy.vert/.frag
+constexpr GLuint kSourceUnit = 12;     // shaders/shadowfit/lamp_cache_copy.frag
 
 }  // namespace
 
 LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, GLuint cache) : cache_(cache) {
-  program_ = shaders.build({{GL_VERTEX_SHADER, "lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "lamp_cache_copy.frag"}});
+  program_ = shaders.build({{GL_VERTEX_SHADER, "shadowfit/lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "shadowfit/lamp_cache_copy.frag"}});
   cacheFramebuffer_ = gl::createDepthFramebuffer(cache, 0, "lamp cache");
   noAttributes_ = gl::createVertexArray();
 }

@@ -1,7 +1,7 @@
 // fit-atlas's cache on the GPU (+cache): into the cleared map, the slots lamp_allocate.comp marked
 // as holding last frame's view at last frame's place (state.y of their record) get the cache's
 // copy of their static depth; after the static casters the slots that missed are stored into the
-// cache. Both are one draw of a quad per record (shaders/lamp_cache_copy.vert/.frag): the CPU
+// cache. Both are one draw of a quad per record (shaders/shadowfit/lamp_cache_copy.vert/.frag): the CPU
 // never learns which slots hit.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The lamps' records as the shaders read them (std430): Lamp of shaders/common/lamps.glsl,
-// LampSlotView of shaders/common/lamp_slots.glsl and LampFaceBounds of
-// shaders/common/lamp_faces.glsl (tests/contract_test.cpp holds each to the driver's offsets).
+// The lamps' records as the shaders read them (std430): Lamp of shaders/shadowfit/lamps.glsl,
+// LampSlotView of shaders/shadowfit/lamp_slots.glsl and LampFaceBounds of
+// shaders/shadowfit/lamp_faces.glsl (tests/contract_test.cpp holds each to the driver's offsets).
 #pragma once
 
 #include "lamps/lamp_fit_atlas.hpp"

@@ -3,7 +3,7 @@
 // from GL's bottom-up ones. Testbed only: a read stalls the GPU.
 #pragma once
 
-#include "gl/gl_debug.hpp"
+#include "gl/depth_framebuffer.hpp"
 #include "gl/gl_handles.hpp"
 
 #include <glm/glm.hpp>

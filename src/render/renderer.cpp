@@ -3,7 +3,7 @@
 #include "render/frame_uniforms.hpp"
 #include "render/testbed_shaders.hpp"
 
-#include "gl/gl_debug.hpp"
+#include "gl/depth_framebuffer.hpp"
 
 #include <shadowfit/light_fitter_probe.hpp>
 
@@ -25,8 +25,8 @@ constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kInsetNearOverFarLocation = 2;  // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
-constexpr GLint kLampCasterSlotLocation = 28;    // shaders/common/lamp_caster.glsl (LAMP_CASTER)
-constexpr GLint kLampCasterStaticLocation = 29;  // shaders/common/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterSlotLocation = 28;    // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterStaticLocation = 29;  // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
 constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc

@@ -8,7 +8,7 @@
 
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
-#include "lamps/lamp_casters.hpp"
+#include "render/lamp_casters.hpp"
 #include "lamps/lamp_shadows.hpp"
 #include "render/camera.hpp"
 #include "render/caster_pass.hpp"

@@ -3,7 +3,7 @@
 // table and each technique's worst lamp's error map, and the console tables.
 #pragma once
 
-#include "lamps/lamp_metrics.hpp"
+#include "reference/lamp_metrics.hpp"
 
 #include <cstdio>
 #include <string>

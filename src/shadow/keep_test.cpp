@@ -1,6 +1,7 @@
 // S' and the keep test's one-fetch map (thesis §3.2).
 #include "shadow/keep_test.hpp"
 
+#include "gl/depth_framebuffer.hpp"
 #include "gl/shader_library.hpp"
 #include "shadow/shadow_map_set.hpp"
 #include "shadow/glsl_defines.hpp"
@@ -40,10 +41,7 @@ CoarseKeepTest::CoarseKeepTest(const LightFitSettings& settings, GLuint rawNeare
   const glm::ivec2 size = coarseSize(settings);
   coarseMap_ = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(coarseMap_.id(), 1, GL_DEPTH_COMPONENT32F, size.x, size.y);
-  framebuffer_ = gl::createFramebuffer();
-  glNamedFramebufferTexture(framebuffer_.id(), GL_DEPTH_ATTACHMENT, coarseMap_.id(), 0);
-  glNamedFramebufferDrawBuffer(framebuffer_.id(), GL_NONE);
-  glNamedFramebufferReadBuffer(framebuffer_.id(), GL_NONE);
+  framebuffer_ = gl::createDepthFramebuffer(coarseMap_.id(), -1, "LightFitter: S'");
   // A point light's S' is an atlas of its six faces: each drawn into its tile (the clip volume
   // keeps it there), face k at column k % 3, row k / 3.
   const int side = coarseSide(settings);

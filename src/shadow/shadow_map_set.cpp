@@ -1,5 +1,6 @@
 #include "shadow/shadow_map_set.hpp"
 
+#include "gl/depth_framebuffer.hpp"
 #include "shadow/depth_samplers.hpp"
 
 #include <stdexcept>
@@ -46,12 +47,8 @@ ShadowMapSet::ShadowMapSet(const LightFitSettings& settings, GLuint lightBuffer)
   texture_ = gl::createTexture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(texture_.id(), 1, GL_DEPTH_COMPONENT32F, res, res, layers);
   for (int k = 0; k < layers; ++k) {
-    gl::Framebuffer framebuffer = gl::createFramebuffer();
-    glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, texture_.id(), 0, k);
-    glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
-    if (glCheckNamedFramebufferStatus(framebuffer.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("LightFitter: the shadow map's layer " + std::to_string(k) + " is not a complete framebuffer");
+    const std::string what = "LightFitter: shadow-map layer " + std::to_string(k);
+    gl::Framebuffer framebuffer = gl::createDepthFramebuffer(texture_.id(), k, what.c_str());
     CasterPass p;
     p.framebuffer = framebuffer.id();
     p.viewport = glm::ivec4(0, 0, res, res);

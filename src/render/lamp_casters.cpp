@@ -1,4 +1,4 @@
-#include "lamps/lamp_casters.hpp"
+#include "render/lamp_casters.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #version 450 core
 // fit-atlas's slots on the GPU (src/lamps/lamp_allocation.cpp): the one reduction's figures per
-// lamp and face (common/lamp_faces.glsl) become slots of the atlas and their views, written to the
+// lamp and face (shadowfit/lamp_faces.glsl) become slots of the atlas and their views, written to the
 // slot buffer (record 6 k + f, side 0 for none) that the caster draws and the lookups read, with
 // nothing read back. The rule is fitAtlasLayout's (src/lamps/lamp_fit_atlas.hpp), step for step,
 // and must stay so (the test compares them slot by slot): each face with a kept pixel asks for a
@@ -12,8 +12,8 @@
 layout(local_size_x = 256) in;
 
 #define LAMP_SLOTS_ACCESS  // written here
-#include "common/lamps.glsl"
-#include "common/lamp_faces.glsl"
+#include "shadowfit/lamps.glsl"
+#include "shadowfit/lamp_faces.glsl"
 
 layout(location = 0) uniform int atlasSide;
 layout(location = 1) uniform int cacheOn;    // +cache: mark the slots whose static depth is last frame's

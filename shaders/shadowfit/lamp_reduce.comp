@@ -14,9 +14,9 @@ layout(local_size_x = 16, local_size_y = 16) in;
 // (every face whole, src/lamps/lamp_coarse.cpp), bound at 25 and unit 9 for this dispatch.
 #define LAMP_SLOTS_BINDING 25
 #endif
-#include "common/lamps.glsl"
+#include "shadowfit/lamps.glsl"
 #define LAMP_FACES_ACCESS  // written here
-#include "common/lamp_faces.glsl"
+#include "shadowfit/lamp_faces.glsl"
 
 layout(binding = 11) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, read by texelFetch
 layout(location = 0) uniform mat4 worldFromClip;          // the camera's inverse

@@ -3,7 +3,7 @@
 // the slot's rectangle of the layer, for lamp_cache_copy.frag. Restore (into the cleared map): the
 // slots whose static depth is last frame's (state.y), from the cache. Store (into the cache): the
 // slots whose static depth was just drawn. Other records make no fragments.
-#include "common/lamp_slots.glsl"
+#include "shadowfit/lamp_slots.glsl"
 
 layout(location = 0) uniform int storing;  // 0 restore, 1 store
 

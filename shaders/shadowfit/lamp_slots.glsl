@@ -1,8 +1,8 @@
 // The lamps' slot views (src/lamps/): where each slot's view lives in the lamps' map. Written by
 // src/lamps/lamp_shadows.cpp (LampSlotGpu mirrors this struct, std430) for the peers, and by
 // shaders/lamp_allocate.comp for fit-atlas (one record per lamp and face there, 6 k + f, a side of
-// 0 for a face without a slot). Read by the lookups (common/lamps.glsl) and the caster draws
-// (common/lamp_caster.glsl).
+// 0 for a face without a slot). Read by the lookups (shadowfit/lamps.glsl) and the caster draws
+// (shadowfit/lamp_caster.glsl).
 struct LampSlotView {
   mat4 clipFromWorld;  // depth 0..1
   vec4 rect;           // texture coordinates of the slot: xy its lower corner, zw its size

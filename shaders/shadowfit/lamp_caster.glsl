@@ -3,7 +3,7 @@
 // slot's clip position is mapped into its rectangle of the whole layer and four clip distances
 // cut it there, so one viewport (the layer) serves every slot; a slot of side 0 (a face fit-atlas
 // gave none), and a cached one while the static casters are drawn, clips every vertex.
-#include "common/lamp_slots.glsl"
+#include "shadowfit/lamp_slots.glsl"
 
 layout(location = 28) uniform int lampCasterSlot;
 // 1 while the static casters are drawn: fit-atlas +cache skips the slots whose static depth came

@@ -1,4 +1,4 @@
-#include "lamps/lamp_metrics.hpp"
+#include "reference/lamp_metrics.hpp"
 
 #include <shadowfit/light_fit.hpp>
 

@@ -1,7 +1,7 @@
 // The lamps (Scene::lights' spot and point lights, src/lamps/): how each lights a surface point,
 // and its shadow test in the slot its view holds (per-light maps or the shared atlas). Written by
 // src/lamps/lamp_shadows.cpp (LampGpu mirrors Lamp, std430).
-#include "common/lamp_slots.glsl"
+#include "shadowfit/lamp_slots.glsl"
 
 struct Lamp {
   vec4 positionReach;  // xyz world position, w the reach (its range, or the scene's extent for range 0)
