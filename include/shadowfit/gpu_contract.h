@@ -48,6 +48,24 @@
 #define SHADOWFIT_DEFAULT_COARSE_MAP_UNIT 19    /**< S', with comparison (OutsideFit::CoarseMap) */
 #define SHADOWFIT_DEFAULT_MOMENTS_UNIT 20       /**< the evsm filter's blurred moments of the set, GL_LINEAR */
 
+/* The lamps (shadowfit/shadow_atlas.hpp, shadowfit/lamps.glsl): many spot and point lights in one
+ * map, their records in storage blocks. */
+/** Lamps a ShadowAtlas shadows at once at most (the reduction's per-tile list; the testbed's
+ * metrics keep one bit per lamp in two words). */
+#define SHADOWFIT_MAX_SHADOWED_LAMPS 64
+#define SHADOWFIT_DEFAULT_LAMP_BINDING 20              /**< the Lamps block (shadowfit/lamps.glsl): each lamp's record */
+#define SHADOWFIT_DEFAULT_LAMP_SLOT_BINDING 21         /**< LampSlotViews (shadowfit/lamp_slots.glsl): each slot's view */
+#define SHADOWFIT_DEFAULT_LAMP_FACE_VIEWS_BINDING 22   /**< fit-atlas's reduction: the faces' whole views */
+#define SHADOWFIT_DEFAULT_LAMP_FACE_BOUNDS_BINDING 23  /**< fit-atlas's reduction: its figures per face */
+#define SHADOWFIT_DEFAULT_LAMP_COUNTERS_BINDING 24     /**< fit-atlas's allocation: slots filled, cache hits */
+#define SHADOWFIT_DEFAULT_LAMP_COARSE_SLOT_BINDING 25  /**< fit-atlas +shadowed: the coarse S' atlas's records */
+#define SHADOWFIT_DEFAULT_LAMP_MAP_UNIT 23             /**< the lamps' map, GL_LINEAR comparison */
+#define SHADOWFIT_DEFAULT_LAMP_CACHE_UNIT 24           /**< the slot cache's copy source, inside the caster passes only */
+/** Uniform locations in the engine's lamp caster programs (shadowfit/lamp_caster.glsl): the slot
+ * record drawn and whether the static casters are. */
+#define SHADOWFIT_DEFAULT_LAMP_CASTER_SLOT_LOCATION 28   /**< int: the slot record the pass draws */
+#define SHADOWFIT_DEFAULT_LAMP_CASTER_STATIC_LOCATION 29 /**< int: 1 while the static casters are drawn */
+
 /* The light block's flags word (ShadowfitLight.flags in shadowfit/light_space.glsl). */
 #define SHADOWFIT_FLAG_LINEAR_DEPTH 1u  /**< the map stores linear light depth (LightDepth::Linear, thesis 3.3) */
 #define SHADOWFIT_FLAG_PERSPECTIVE 2u   /**< the scene fit is a perspective projection (spot, point) */
@@ -72,5 +90,14 @@
 #define SHADOWFIT_LOC_CROP_SETTINGS 0           /**< fit.comp, vec4: resolution, padding, tight depth, min extent */
 #define SHADOWFIT_LOC_PARTITION_LAYOUT 1        /**< fit.comp, int: a SHADOWFIT_LAYOUT_* */
 #define SHADOWFIT_LOC_STABILIZE 2               /**< fit.comp, int: 1 snap, 0 free */
+/* The lamps' compute passes (shadowfit/lamp_reduce.comp, lamp_allocate.comp, lamp_cache_copy.vert). */
+#define SHADOWFIT_LOC_LAMP_WORLD_FROM_CLIP 0  /**< lamp_reduce.comp, mat4: the camera's clip -> world */
+#define SHADOWFIT_LOC_LAMP_IMAGE_SIZE 1       /**< lamp_reduce.comp, ivec2: the camera depth's size */
+#define SHADOWFIT_LOC_LAMP_EYE 2              /**< lamp_reduce.comp, vec3: the camera's position */
+#define SHADOWFIT_LOC_LAMP_ONLY 3             /**< lamp_reduce.comp, int: -1 every lamp, k lamp k alone */
+#define SHADOWFIT_LOC_LAMP_ATLAS_SIDE 0       /**< lamp_allocate.comp, int */
+#define SHADOWFIT_LOC_LAMP_CACHE_ON 1         /**< lamp_allocate.comp, int: mark the slots the cache holds */
+#define SHADOWFIT_LOC_LAMP_HOLD_STILL 2       /**< lamp_allocate.comp, int: snapped crops, hysteresis */
+#define SHADOWFIT_LOC_LAMP_CACHE_STORING 0    /**< lamp_cache_copy.vert, int: 0 restore, 1 store */
 
 #endif

@@ -120,6 +120,18 @@ struct GpuBindings {
   unsigned shadowLinearUnit = SHADOWFIT_DEFAULT_SHADOW_LINEAR_UNIT; ///< the set, GL_LINEAR comparison (Castano)
   unsigned coarseMapUnit = SHADOWFIT_DEFAULT_COARSE_MAP_UNIT;       ///< S', with comparison (OutsideFit::CoarseMap)
   unsigned momentsUnit = SHADOWFIT_DEFAULT_MOMENTS_UNIT;            ///< the evsm filter's moments (and their blur's input)
+  /// The lamps' (ShadowAtlas, shadowfit/lamps.glsl): storage blocks, textures, and the uniform
+  /// locations of the engine's lamp caster programs.
+  unsigned lampBlock = SHADOWFIT_DEFAULT_LAMP_BINDING;                        ///< storage: the lamps' records
+  unsigned lampSlotBlock = SHADOWFIT_DEFAULT_LAMP_SLOT_BINDING;               ///< storage: the slots' views
+  unsigned lampFaceViewsBlock = SHADOWFIT_DEFAULT_LAMP_FACE_VIEWS_BINDING;    ///< storage: fit-atlas's face views
+  unsigned lampFaceBoundsBlock = SHADOWFIT_DEFAULT_LAMP_FACE_BOUNDS_BINDING;  ///< storage: fit-atlas's figures
+  unsigned lampCountersBlock = SHADOWFIT_DEFAULT_LAMP_COUNTERS_BINDING;       ///< storage: fit-atlas's counters
+  unsigned lampCoarseSlotBlock = SHADOWFIT_DEFAULT_LAMP_COARSE_SLOT_BINDING;  ///< storage: +shadowed's S' records
+  unsigned lampMapUnit = SHADOWFIT_DEFAULT_LAMP_MAP_UNIT;                     ///< texture: the lamps' map
+  unsigned lampCacheUnit = SHADOWFIT_DEFAULT_LAMP_CACHE_UNIT;                 ///< texture: the cache copy's source
+  unsigned lampCasterSlotLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_SLOT_LOCATION;      ///< int uniform
+  unsigned lampCasterStaticLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_STATIC_LOCATION;  ///< int uniform
 };
 
 /// The lookup's bias (shadowfit/lookup.glsl), in units of the fitted texel's world size at the

@@ -15,11 +15,11 @@ layout(local_size_x = 256) in;
 #include "shadowfit/lamps.glsl"
 #include "shadowfit/lamp_faces.glsl"
 
-layout(location = 0) uniform int atlasSide;
-layout(location = 1) uniform int cacheOn;    // +cache: mark the slots whose static depth is last frame's
-layout(location = 2) uniform int holdStill;  // +still (and +cache): snap, hysteresis
+layout(location = SHADOWFIT_LOC_LAMP_ATLAS_SIDE) uniform int atlasSide;
+layout(location = SHADOWFIT_LOC_LAMP_CACHE_ON) uniform int cacheOn;    // +cache: mark the slots whose static depth is last frame's
+layout(location = SHADOWFIT_LOC_LAMP_HOLD_STILL) uniform int holdStill;  // +still (and +cache): snap, hysteresis
 // What bench's hit rate counts (since construction): slots written, and of them those from the cache.
-layout(std430, binding = 24) buffer LampCacheCounters { uint slotsFilled; uint cacheHits; };
+layout(std430, binding = SHADOWFIT_LAMP_COUNTERS_BINDING) buffer LampCacheCounters { uint slotsFilled; uint cacheHits; };
 
 #define MAX_FACES 384  // 6 faces of kMaxShadedLamps lamps
 #define DEMAND_PERCENT 95u  // kFitAtlasDemandPercent

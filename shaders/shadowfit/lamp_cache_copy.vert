@@ -5,7 +5,7 @@
 // slots whose static depth was just drawn. Other records make no fragments.
 #include "shadowfit/lamp_slots.glsl"
 
-layout(location = 0) uniform int storing;  // 0 restore, 1 store
+layout(location = SHADOWFIT_LOC_LAMP_CACHE_STORING) uniform int storing;  // 0 restore, 1 store
 
 void main() {
   int record = gl_VertexID / 6;

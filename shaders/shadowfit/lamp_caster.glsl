@@ -5,10 +5,10 @@
 // gave none), and a cached one while the static casters are drawn, clips every vertex.
 #include "shadowfit/lamp_slots.glsl"
 
-layout(location = 28) uniform int lampCasterSlot;
+layout(location = SHADOWFIT_LAMP_CASTER_SLOT_LOCATION) uniform int lampCasterSlot;
 // 1 while the static casters are drawn: fit-atlas +cache skips the slots whose static depth came
 // from the cache (state.y).
-layout(location = 29) uniform int lampCasterStatic;
+layout(location = SHADOWFIT_LAMP_CASTER_STATIC_LOCATION) uniform int lampCasterStatic;
 
 // The slot's clip position of a world point.
 vec4 lampCasterClip(vec3 wsPosition) { return lampSlots[lampCasterSlot].clipFromWorld * vec4(wsPosition, 1.0); }

@@ -3,7 +3,8 @@
 // into slots. Mirrored by src/lamps/lamp_slot_gpu.hpp (FaceBoundsGpu, std430).
 #define LAMP_DEMAND_BINS 24  // log2(side) from 4 to 16 in half octaves; mirrors kLampDemandBins
 // The faces' whole views, unpadded: depth 0..1 over the reach (lampFaceView).
-layout(std430, binding = 22) readonly buffer LampFaceViews { mat4 lampFaceViews[]; };
+#include "shadowfit/bindings.glsl"
+layout(std430, binding = SHADOWFIT_LAMP_FACE_VIEWS_BINDING) readonly buffer LampFaceViews { mat4 lampFaceViews[]; };
 struct LampFaceBounds {
   uint minBits[2];  // the kept pixels' box in the face's whole view, as ordered bits
   uint maxBits[2];
@@ -15,7 +16,7 @@ struct LampFaceBounds {
 #ifndef LAMP_FACES_ACCESS
 #define LAMP_FACES_ACCESS readonly
 #endif
-layout(std430, binding = 23) LAMP_FACES_ACCESS buffer LampFaceBoundsBuffer { LampFaceBounds faceBounds[]; };
+layout(std430, binding = SHADOWFIT_LAMP_FACE_BOUNDS_BINDING) LAMP_FACES_ACCESS buffer LampFaceBoundsBuffer { LampFaceBounds faceBounds[]; };
 
 // The bounds' float-as-ordered-uint atomics: the library's (shadowfitOrderedBits,
 // shadowfitFloatFromOrderedBits), as the sun's reduction uses them.

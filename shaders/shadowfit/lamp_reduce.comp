@@ -9,22 +9,23 @@
 // does not say it is clearly lit (thesis §3.2).
 layout(local_size_x = 16, local_size_y = 16) in;
 
+#include "shadowfit/bindings.glsl"
 #ifdef KEEP_SHADOWED
 // fit-atlas +shadowed: the lamp records and the map lamps.glsl reads are the coarse S' atlas's
-// (every face whole, src/lamps/lamp_coarse.cpp), bound at 25 and unit 9 for this dispatch.
-#define LAMP_SLOTS_BINDING 25
+// (every face whole, src/lamps/lamp_coarse.cpp), bound in the slots' and the map's place for this dispatch.
+#define LAMP_SLOTS_BINDING SHADOWFIT_LAMP_COARSE_SLOT_BINDING
 #endif
 #include "shadowfit/lamps.glsl"
 #define LAMP_FACES_ACCESS  // written here
 #include "shadowfit/lamp_faces.glsl"
 
-layout(binding = 11) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, read by texelFetch
-layout(location = 0) uniform mat4 worldFromClip;          // the camera's inverse
-layout(location = 1) uniform ivec2 imageSize_;
-layout(location = 2) uniform vec3 wsEye;
-layout(location = 3) uniform int onlyLamp;  // -1: every lamp (the one reduction); k: lamp k alone (+split)
+layout(binding = SHADOWFIT_INPUT_UNIT) uniform sampler2D cameraDepth;      // DEPTH_COMPONENT32F, read by texelFetch
+layout(location = SHADOWFIT_LOC_LAMP_WORLD_FROM_CLIP) uniform mat4 worldFromClip;          // the camera's inverse
+layout(location = SHADOWFIT_LOC_LAMP_IMAGE_SIZE) uniform ivec2 imageSize_;
+layout(location = SHADOWFIT_LOC_LAMP_EYE) uniform vec3 wsEye;
+layout(location = SHADOWFIT_LOC_LAMP_ONLY) uniform int onlyLamp;  // -1: every lamp (the one reduction); k: lamp k alone (+split)
 shared uint tileMin[3], tileMax[3];
-shared uint tileLamps[64];
+shared uint tileLamps[SHADOWFIT_MAX_SHADOWED_LAMPS];
 shared uint tileLampCount;
 
 // The world position at pixel p, or w = 0 for sky and outside the image.

@@ -14,7 +14,8 @@ struct LampSlotView {
 #ifndef LAMP_SLOTS_ACCESS
 #define LAMP_SLOTS_ACCESS readonly
 #endif
-#ifndef LAMP_SLOTS_BINDING
-#define LAMP_SLOTS_BINDING 21  // the map's; fit-atlas +shadowed's reduction reads the coarse S' records at 25
+#include "shadowfit/bindings.glsl"
+#ifndef LAMP_SLOTS_BINDING  // the map's; fit-atlas +shadowed's reduction reads the coarse S' atlas's records instead
+#define LAMP_SLOTS_BINDING SHADOWFIT_LAMP_SLOT_BINDING
 #endif
 layout(std430, binding = LAMP_SLOTS_BINDING) LAMP_SLOTS_ACCESS buffer LampSlotViews { LampSlotView lampSlots[]; };

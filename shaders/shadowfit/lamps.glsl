@@ -11,11 +11,11 @@ struct Lamp {
   ivec4 faceSlotsA;    // the slot record of faces 0..3 (a spot: x), -1 for none (unshadowed there)
   ivec4 faceSlotsB;    // faces 4 and 5
 };
-layout(std430, binding = 20) readonly buffer Lamps {
+layout(std430, binding = SHADOWFIT_LAMP_BINDING) readonly buffer Lamps {
   ivec4 lampCount;  // x
   Lamp lamps[];
 };
-layout(binding = 9) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison: 2x2 PCF
+layout(binding = SHADOWFIT_LAMP_MAP_UNIT) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison: 2x2 PCF
 
 struct LampSample {
   vec3 wsToLight;

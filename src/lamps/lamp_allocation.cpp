@@ -1,20 +1,14 @@
 #include "lamps/lamp_allocation.hpp"
 
 #include "lamps/lamp_slot_gpu.hpp"
+#include "shadow/glsl_defines.hpp"
 
 #include <cmath>
 #include <cstdint>
 
 namespace shadowfit {
-namespace {
-
-constexpr GLint kAtlasSideLocation = 0, kCacheOnLocation = 1, kHoldStillLocation = 2;  // shaders/shadowfit/lamp_allocate.comp
-constexpr GLuint kCountersBinding = 24;                       // shaders/shadowfit/lamp_allocate.comp
-
-}  // namespace
-
-LampAllocation::LampAllocation(const gl::ShaderLibrary& shaders) {
-  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_allocate.comp"}});
+LampAllocation::LampAllocation(const gl::ShaderLibrary& shaders, const GpuBindings& bindings) : bindings_(bindings) {
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_allocate.comp"}}, bindingDefines(bindings));
   counters_ = gl::createStorageBuffer(2 * sizeof(std::uint32_t), GL_DYNAMIC_STORAGE_BIT);
   setCounters(0, 0);
 }
@@ -33,10 +27,10 @@ void LampAllocation::setCounters(long long filled, long long hits) {
 
 void LampAllocation::run(int atlasSide, bool holdStill, bool cached) {
   glUseProgram(program_.id());
-  glProgramUniform1i(program_.id(), kAtlasSideLocation, atlasSide);
-  glProgramUniform1i(program_.id(), kCacheOnLocation, cached ? 1 : 0);
-  glProgramUniform1i(program_.id(), kHoldStillLocation, holdStill ? 1 : 0);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCountersBinding, counters_.id());
+  glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_ATLAS_SIDE, atlasSide);
+  glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_CACHE_ON, cached ? 1 : 0);
+  glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_HOLD_STILL, holdStill ? 1 : 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings_.lampCountersBlock, counters_.id());
   glDispatchCompute(1, 1, 1);
   // The caster draws read the records as vertex-stage storage, the lookups as fragment-stage.
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

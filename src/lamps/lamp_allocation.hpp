@@ -18,8 +18,8 @@ namespace shadowfit {
 
 class LampAllocation {
  public:
-  // Needs a current context; `shaders` holds lamp_allocate.comp (the testbed's library).
-  explicit LampAllocation(const gl::ShaderLibrary& shaders);
+  // Needs a current context; `shaders` holds lamp_allocate.comp (the core's library).
+  LampAllocation(const gl::ShaderLibrary& shaders, const GpuBindings& bindings);
   // With the lamp buffer, the reduction's views and figures (LampReduction::run leaves them
   // bound) and `slotBuffer` (6 records per lamp, last frame's until this run) bound where the
   // shader reads and writes them. `holdStill`: snap and hysteresis (fitAtlasLayout's); `cached`:
@@ -41,6 +41,7 @@ class LampAllocation {
   static Read readLayout(GLuint slotBuffer, std::span<const Light> lamps, std::span<const int> faceCounts, int atlasSide);
 
  private:
+  GpuBindings bindings_;
   gl::Program program_;
   gl::Buffer counters_;
 };

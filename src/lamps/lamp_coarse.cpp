@@ -8,9 +8,6 @@
 namespace shadowfit {
 namespace {
 
-constexpr GLuint kCasterRecordsBinding = 21;     // shaders/shadowfit/lamp_slots.glsl
-constexpr GLuint kReductionRecordsBinding = 25;  // shaders/shadowfit/lamp_reduce.comp (KEEP_SHADOWED)
-
 int columnsFor(std::size_t lampCount) {
   return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max<std::size_t>(6 * lampCount, 1)))));
 }
@@ -19,7 +16,7 @@ int columnsFor(std::size_t lampCount) {
 
 int lampCoarseSide(std::size_t lampCount) { return columnsFor(lampCount) * kLampCoarseFaceSide; }
 
-LampCoarseAtlas::LampCoarseAtlas(std::size_t lampCount) {
+LampCoarseAtlas::LampCoarseAtlas(const GpuBindings& bindings, std::size_t lampCount) : bindings_(bindings) {
   const std::size_t records = std::max<std::size_t>(6 * lampCount, 1);
   columns_ = columnsFor(lampCount);
   side_ = lampCoarseSide(lampCount);
@@ -49,7 +46,7 @@ void LampCoarseAtlas::update(std::span<const Light> lamps, std::span<const float
 void LampCoarseAtlas::render(std::span<const std::pair<int, int>> faces, const DrawCasters& drawStatic,
                              const DrawCasters& drawMoving) const {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCasterRecordsBinding, records_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings_.lampSlotBlock, records_.id());
   glViewport(0, 0, side_, side_);
   const float far = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &far);
@@ -59,10 +56,10 @@ void LampCoarseAtlas::render(std::span<const std::pair<int, int>> faces, const D
   }
 }
 
-void LampCoarseAtlas::bindForReduction(GLuint unit, GLuint compareSampler) const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kReductionRecordsBinding, records_.id());
-  glBindTextureUnit(unit, depth_.id());
-  glBindSampler(unit, compareSampler);
+void LampCoarseAtlas::bindForReduction(GLuint compareSampler) const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings_.lampCoarseSlotBlock, records_.id());
+  glBindTextureUnit(bindings_.lampMapUnit, depth_.id());
+  glBindSampler(bindings_.lampMapUnit, compareSampler);
 }
 
 }  // namespace shadowfit

@@ -8,6 +8,8 @@
 #include "gl/gl_handles.hpp"
 #include "lamps/lamp_layout.hpp"
 
+#include <shadowfit/light_fit_settings.hpp>
+
 #include <functional>
 #include <span>
 #include <utility>
@@ -22,20 +24,21 @@ int lampCoarseSide(std::size_t lampCount);
 class LampCoarseAtlas {
  public:
   // Needs a current context; room for the faces of `lampCount` lamps.
-  explicit LampCoarseAtlas(std::size_t lampCount);
+  LampCoarseAtlas(const GpuBindings& bindings, std::size_t lampCount);
   // This frame's views (the lamps' reach may change with the scene's bounds).
   void update(std::span<const Light> lamps, std::span<const float> reach);
   // Draws the casters of `faces` ((lamp, record) pairs) into their cells, with the records bound
-  // where the casters read them (binding 21) and the state LampShadows::render sets.
+  // where the casters read them (the slots' binding) and the state LampShadows::render sets.
   using DrawCasters = std::function<void(int lamp, int record)>;
   void render(std::span<const std::pair<int, int>> faces, const DrawCasters& drawStatic, const DrawCasters& drawMoving) const;
-  // The records at binding 25 and the map at `unit` with `compareSampler`, where the reduction's
-  // keep test reads them.
-  void bindForReduction(GLuint unit, GLuint compareSampler) const;
+  // The records at the coarse slots' binding and the map on the lamps' map unit with
+  // `compareSampler`, where the reduction's keep test reads them.
+  void bindForReduction(GLuint compareSampler) const;
   int side() const { return side_; }
   GLuint depthTexture() const { return depth_.id(); }
 
  private:
+  GpuBindings bindings_;
   int columns_ = 1, side_ = kLampCoarseFaceSide;
   gl::Texture depth_;
   gl::Framebuffer framebuffer_;

@@ -92,7 +92,11 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   const LampFlags flags = takeLampFlags(text, entry);
   if (text == "none") {
     if (flags.count > 0) throw refusal(entry, "none shadows nothing and takes no flags");
-    return LampShadowSettings{LampShadowRule::None, 0, false, false};
+    LampShadowSettings none;
+    none.rule = LampShadowRule::None;
+    none.resolution = 0;
+    none.cache = none.cullByReach = false;
+    return none;
   }
   const std::size_t at = text.find('@');
   const std::string side = std::string(head) + (head == "per-light" ? "@RES" : "@SIDE");
@@ -107,7 +111,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   s.keepShadowed = flags.shadowed;
   s.cache = flags.cache.value_or(cachedByDefault(s.rule));
   s.holdStill = flags.still || (s.rule == LampShadowRule::FitAtlas && s.cache);
-  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw refusal(entry, problem);
+  if (const std::optional<SettingsProblem> problem = findProblem(s)) throw refusal(entry, problem->message);
   if (flags.still && s.rule == LampShadowRule::FitAtlas && s.cache) throw refusal(entry, "+still is what +cache implies for fit-atlas; drop it");
   return s;
 }
@@ -121,15 +125,17 @@ std::string toString(const LampShadowSettings& s) {
          (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "") + (s.holdStill && !s.cache ? "+still" : "");
 }
 
-std::string lampShadowProblem(const LampShadowSettings& s) {
-  if (s.rule == LampShadowRule::None) return {};
+std::optional<SettingsProblem> findProblem(const LampShadowSettings& s) {
+  const auto problem = [](const char* field, std::string message) { return SettingsProblem{field, std::move(message)}; };
+  if (s.rule == LampShadowRule::None) return std::nullopt;
   if (!powerOfTwo(s.resolution) || s.resolution < 64 || s.resolution > 16384)
-    return std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
-           " must be a power of two in 64..16384, got " + std::to_string(s.resolution);
-  if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return "+split splits fit-atlas's reduction; " + std::string(toString(s.rule)) + " has none";
-  if (s.holdStill && s.rule != LampShadowRule::FitAtlas) return "+still holds fit-atlas's slots still; " + std::string(toString(s.rule)) + "'s are";
-  if (s.keepShadowed && s.rule != LampShadowRule::FitAtlas) return "+shadowed is fit-atlas's keep test; " + std::string(toString(s.rule)) + " fits nothing";
-  return {};
+    return problem("resolution", std::string(s.rule == LampShadowRule::PerLight ? "per-light map side" : "atlas side") +
+                                     " must be a power of two in 64..16384, got " + std::to_string(s.resolution));
+  const std::string rule = toString(s.rule);
+  if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return problem("splitReduction", "+split splits fit-atlas's reduction; " + rule + " has none");
+  if (s.holdStill && s.rule != LampShadowRule::FitAtlas) return problem("holdStill", "+still holds fit-atlas's slots still; " + rule + "'s are");
+  if (s.keepShadowed && s.rule != LampShadowRule::FitAtlas) return problem("keepShadowed", "+shadowed is fit-atlas's keep test; " + rule + " fits nothing");
+  return std::nullopt;
 }
 
 std::vector<Light> shadedLamps(std::span<const Light> lights) {

@@ -5,6 +5,7 @@
 // A slot is one view: a spot's frustum over its range, or one cube face of a point light.
 #pragma once
 
+#include <shadowfit/lamp_shadow_settings.hpp>
 #include <shadowfit/light.hpp>
 
 #include <glm/glm.hpp>
@@ -20,34 +21,8 @@ namespace shadowfit {
 
 // The lamps a frame shades and shadows at most (the camera pass loops over them per pixel; the
 // metrics keep one bit per lamp in two 32-bit words).
-inline constexpr int kMaxShadedLamps = 64;
+inline constexpr int kMaxShadedLamps = SHADOWFIT_MAX_SHADOWED_LAMPS;
 
-// FitAtlas: the thesis' fit for every lamp at once (lamp_fit_atlas.hpp), slots sized by demand.
-enum class LampShadowRule { None, PerLight, QuadrantAtlas, FitAtlas };
-const char* toString(LampShadowRule rule);  // "none", "per-light", "atlas", "fit-atlas"
-
-struct LampShadowSettings {
-  LampShadowRule rule = LampShadowRule::QuadrantAtlas;
-  // per-light: each map's side; atlas: the atlas' side (a power of two, 64..16384).
-  int resolution = 4096;
-  // "+cache": a slot that holds the same view as last frame starts from a copy of its static
-  // casters' depth and redraws only the moving ones (Godot, Unity HDRP).
-  bool cache = true;
-  // "+cull": each slot draws only the static instances its lamp's reach touches
-  // (render/lamp_casters.hpp); "+nocull" draws every caster into every slot (for measuring it).
-  bool cullByReach = true;
-  // fit-atlas "+split": its one reduction dispatched once per lamp instead, each dispatch over
-  // every pixel for that lamp alone (what N single-light reductions cost, for measuring the one
-  // reduction against them; the figures are the same).
-  bool splitReduction = false;
-  // fit-atlas "+shadowed": the thesis' keep test of §3.2 per face, against a coarse S' atlas
-  // drawn first (lamp_coarse.hpp): a face's slot bounds only the pixels S' does not find clearly
-  // lit, and a pixel outside its face's crop is lit. Default: every visible pixel it reaches.
-  bool keepShadowed = false;
-  // fit-atlas "+still" (implied by +cache): its slots hold still between frames (snapped crops,
-  // hysteresis: lamp_fit_atlas.hpp) so that a cache can hit; alone, to measure what that costs.
-  bool holdStill = false;
-};
 // "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
 // 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
 // fit-atlas also "+split", "+shadowed" and "+still". Nullopt when the entry names no lamp rule (a
@@ -59,8 +34,6 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
 // reshuffles whenever a slot changes size: docs/design/lamps.md, fit-atlas's cost).
 bool cachedByDefault(LampShadowRule rule);
 std::string toString(const LampShadowSettings& settings);  // the same spelling
-// What is wrong with the settings ("atlas side must be a power of two in 64..16384, got 5000"), or empty.
-std::string lampShadowProblem(const LampShadowSettings& settings);
 
 struct LampSlot {
   int lamp = 0;   // index into the shaded lamps

@@ -1,23 +1,17 @@
 #include "lamps/lamp_reduction.hpp"
 
 #include "lamps/lamp_slot_gpu.hpp"
+#include "shadow/glsl_defines.hpp"
 
 #include <shadowfit/light_crop.hpp>
 
 #include <glm/gtc/type_ptr.hpp>
 
 namespace shadowfit {
-namespace {
-
-constexpr GLuint kFaceViewsBinding = 22;   // shaders/shadowfit/lamp_faces.glsl
-constexpr GLuint kFaceBoundsBinding = 23;  // shaders/shadowfit/lamp_faces.glsl
-constexpr GLuint kDepthUnit = 11;          // shaders/shadowfit/lamp_reduce.comp
-constexpr GLint kWorldFromClipLocation = 0, kImageSizeLocation = 1, kEyeLocation = 2, kOnlyLampLocation = 3;
-
-}  // namespace
-
-LampReduction::LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed) : lamps_(lampCount) {
-  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_reduce.comp"}}, keepShadowed ? "#define KEEP_SHADOWED 1\n" : "");
+LampReduction::LampReduction(const gl::ShaderLibrary& shaders, const GpuBindings& bindings, std::size_t lampCount, bool keepShadowed)
+    : bindings_(bindings), lamps_(lampCount) {
+  program_ = shaders.build({{GL_COMPUTE_SHADER, "shadowfit/lamp_reduce.comp"}},
+                           bindingDefines(bindings) + (keepShadowed ? "#define KEEP_SHADOWED 1\n" : ""));
   const std::size_t faces = std::max<std::size_t>(6 * lampCount, 1);
   views_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), GL_DYNAMIC_STORAGE_BIT);
   bounds_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)), GL_DYNAMIC_STORAGE_BIT);
@@ -34,17 +28,17 @@ void LampReduction::run(GLuint depth, int width, int height, const glm::mat4& wo
   glNamedBufferSubData(views_.id(), 0, static_cast<GLsizeiptr>(faces * sizeof(glm::mat4)), faceViews.data());
   glCopyNamedBufferSubData(emptyBounds_.id(), bounds_.id(), 0, 0, static_cast<GLsizeiptr>(faces * sizeof(FaceBoundsGpu)));
   glUseProgram(program_.id());
-  glProgramUniformMatrix4fv(program_.id(), kWorldFromClipLocation, 1, GL_FALSE, glm::value_ptr(worldFromClip));
-  glProgramUniform2i(program_.id(), kImageSizeLocation, width, height);
-  glProgramUniform3f(program_.id(), kEyeLocation, wsEye.x, wsEye.y, wsEye.z);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFaceViewsBinding, views_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFaceBoundsBinding, bounds_.id());
-  glBindTextureUnit(kDepthUnit, depth);
-  glBindSampler(kDepthUnit, 0);
+  glProgramUniformMatrix4fv(program_.id(), SHADOWFIT_LOC_LAMP_WORLD_FROM_CLIP, 1, GL_FALSE, glm::value_ptr(worldFromClip));
+  glProgramUniform2i(program_.id(), SHADOWFIT_LOC_LAMP_IMAGE_SIZE, width, height);
+  glProgramUniform3f(program_.id(), SHADOWFIT_LOC_LAMP_EYE, wsEye.x, wsEye.y, wsEye.z);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings_.lampFaceViewsBlock, views_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, bindings_.lampFaceBoundsBlock, bounds_.id());
+  glBindTextureUnit(bindings_.inputUnit, depth);
+  glBindSampler(bindings_.inputUnit, 0);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
   const GLuint groupsX = static_cast<GLuint>((width + 15) / 16), groupsY = static_cast<GLuint>((height + 15) / 16);
   for (int lamp = split ? 0 : -1; lamp < (split ? static_cast<int>(lamps_) : 0); ++lamp) {
-    glProgramUniform1i(program_.id(), kOnlyLampLocation, lamp);
+    glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_ONLY, lamp);
     glDispatchCompute(groupsX, groupsY, 1);
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);  // lamp_allocate.comp reads the figures next

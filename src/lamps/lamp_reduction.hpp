@@ -18,7 +18,7 @@ class LampReduction {
   // Needs a current context; `shaders` holds lamp_reduce.comp (the testbed's library).
   // `keepShadowed` (fit-atlas +shadowed): a pixel counts only where the coarse S' atlas, bound
   // by LampCoarseAtlas::bindForReduction, does not find it clearly lit.
-  LampReduction(const gl::ShaderLibrary& shaders, std::size_t lampCount, bool keepShadowed = false);
+  LampReduction(const gl::ShaderLibrary& shaders, const GpuBindings& bindings, std::size_t lampCount, bool keepShadowed = false);
   // Over `depth` (DEPTH_COMPONENT32F, width x height, the camera's), with the lamp buffer bound
   // where shadowfit/lamps.glsl reads it and `faceViews` the lamps' whole face views (6 per lamp,
   // lampFaceView). Leaves the views and the figures bound where shadowfit/lamp_faces.glsl reads them.
@@ -30,6 +30,7 @@ class LampReduction {
   std::vector<LampFaceDemand> read() const;
 
  private:
+  GpuBindings bindings_;
   gl::Program program_;
   gl::Buffer views_, bounds_, emptyBounds_;
   std::size_t lamps_ = 0;

@@ -34,9 +34,9 @@ long long lampShadowTexels(std::span<const Light> lamps, const LampShadowSetting
 LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& settings, const gl::ShaderLibrary& shaders)
     : lamps_(std::move(lamps)), settings_(settings) {
   if (settings.rule == LampShadowRule::FitAtlas) {
-    reduction_ = std::make_unique<LampReduction>(shaders, lamps_.size(), settings.keepShadowed);
-    if (settings.keepShadowed) coarse_ = std::make_unique<LampCoarseAtlas>(lamps_.size());
-    allocation_ = std::make_unique<LampAllocation>(shaders);
+    reduction_ = std::make_unique<LampReduction>(shaders, settings.bindings, lamps_.size(), settings.keepShadowed);
+    if (settings.keepShadowed) coarse_ = std::make_unique<LampCoarseAtlas>(settings.bindings, lamps_.size());
+    allocation_ = std::make_unique<LampAllocation>(shaders, settings.bindings);
   }
   if (settings.rule != LampShadowRule::None) {
     side_ = settings.resolution;
@@ -61,7 +61,7 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
                                         GL_DYNAMIC_STORAGE_BIT);
   // Zeros: fit-atlas's "last frame" has no slot anywhere.
   slotBuffer_ = gl::createStorageBuffer(std::vector<LampSlotGpu>(maxSlots, LampSlotGpu{}), GL_DYNAMIC_STORAGE_BIT);
-  if (reduction_ && cache_) slotCache_ = std::make_unique<LampSlotCache>(shaders, cache_.id());
+  if (reduction_ && cache_) slotCache_ = std::make_unique<LampSlotCache>(shaders, settings.bindings, cache_.id());
 }
 
 void LampShadows::uploadLamps() {
@@ -129,7 +129,7 @@ void LampShadows::fit(const LampFrame& frame) {
   // atlas), then the slots from its figures, both on the GPU; the CPU learns the layout only when
   // asked (readBack).
   bind();
-  if (coarse_) coarse_->bindForReduction(kLampShadowUnit, compare_.id());
+  if (coarse_) coarse_->bindForReduction(compare_.id());
   std::vector<glm::mat4> faceViews;
   for (std::size_t k = 0; k < lamps_.size(); ++k)
     for (int f = 0; f < 6; ++f) faceViews.push_back(lampFaceView(lamps_[k], std::min(f, lampFaceCount(lamps_[k]) - 1), reach_[k]));
@@ -204,9 +204,14 @@ void LampShadows::copyRect(GLuint from, GLuint to, const LampSlot& slot) const {
 }
 
 void LampShadows::beginCasterDraws() const {
+  // Every state the slots' depths depend on, whatever the caller left (CasterPass::bind's rule).
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
+  glDepthRange(0.0, 1.0);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_RASTERIZER_DISCARD);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
   for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
@@ -219,7 +224,7 @@ void LampShadows::endCasterDraws() const {
 
 void LampShadows::render(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());  // the casters' records
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, settings_.bindings.lampSlotBlock, slotBuffer_.id());  // the casters' records
   beginCasterDraws();
   // One viewport, the layer: shadowfit/lamp_caster.glsl places each slot in it and clips at its edges.
   glViewport(0, 0, side_, side_);
@@ -274,10 +279,11 @@ void LampShadows::renderPeerSlots(const DrawCasters& drawStatic, const DrawCaste
 }
 
 void LampShadows::bind() const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampBufferBinding, lampBuffer_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kLampSlotBufferBinding, slotBuffer_.id());
-  glBindTextureUnit(kLampShadowUnit, depth_.id());
-  glBindSampler(kLampShadowUnit, compare_.id());
+  const GpuBindings& b = settings_.bindings;
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b.lampBlock, lampBuffer_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b.lampSlotBlock, slotBuffer_.id());
+  glBindTextureUnit(b.lampMapUnit, depth_.id());
+  glBindSampler(b.lampMapUnit, compare_.id());
 }
 
 }  // namespace shadowfit

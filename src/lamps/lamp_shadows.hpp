@@ -21,11 +21,6 @@
 
 namespace shadowfit {
 
-// Where shaders/shadowfit/lamps.glsl reads them.
-inline constexpr GLuint kLampBufferBinding = 20;
-inline constexpr GLuint kLampSlotBufferBinding = 21;
-inline constexpr GLuint kLampShadowUnit = 9;
-
 class LampShadows {
  public:
   // Needs a current OpenGL 4.5 context. `lamps` as shadedLamps() gives them; `shaders` builds

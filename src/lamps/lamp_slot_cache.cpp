@@ -1,17 +1,14 @@
 #include "lamps/lamp_slot_cache.hpp"
 
 #include "gl/depth_framebuffer.hpp"
+#include "shadow/glsl_defines.hpp"
 
 namespace shadowfit {
-namespace {
 
-constexpr GLint kStoringLocation = 0;  // shaders/shadowfit/lamp_cache_copy.vert/.frag
-constexpr GLuint kSourceUnit = 12;     // shaders/shadowfit/lamp_cache_copy.frag
-
-}  // namespace
-
-LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, GLuint cache) : cache_(cache) {
-  program_ = shaders.build({{GL_VERTEX_SHADER, "shadowfit/lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "shadowfit/lamp_cache_copy.frag"}});
+LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, const GpuBindings& bindings, GLuint cache)
+    : cache_(cache), sourceUnit_(bindings.lampCacheUnit) {
+  program_ = shaders.build({{GL_VERTEX_SHADER, "shadowfit/lamp_cache_copy.vert"}, {GL_FRAGMENT_SHADER, "shadowfit/lamp_cache_copy.frag"}},
+                           bindingDefines(bindings));
   cacheFramebuffer_ = gl::createDepthFramebuffer(cache, 0, "lamp cache");
   noAttributes_ = gl::createVertexArray();
 }
@@ -21,9 +18,9 @@ void LampSlotCache::draw(GLuint source, int storing, int records) const {
   glDepthFunc(GL_ALWAYS);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glUseProgram(program_.id());
-  glProgramUniform1i(program_.id(), kStoringLocation, storing);
-  glBindTextureUnit(kSourceUnit, source);
-  glBindSampler(kSourceUnit, 0);
+  glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_CACHE_STORING, storing);
+  glBindTextureUnit(sourceUnit_, source);
+  glBindSampler(sourceUnit_, 0);
   glBindVertexArray(noAttributes_.id());
   glDrawArrays(GL_TRIANGLES, 0, 6 * records);
   glDepthFunc(GL_LESS);

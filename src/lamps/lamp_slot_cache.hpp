@@ -8,12 +8,14 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 
+#include <shadowfit/light_fit_settings.hpp>
+
 namespace shadowfit {
 
 class LampSlotCache {
  public:
   // Needs a current context; `cache` the cache's DEPTH_COMPONENT32F array (one layer used).
-  LampSlotCache(const gl::ShaderLibrary& shaders, GLuint cache);
+  LampSlotCache(const gl::ShaderLibrary& shaders, const GpuBindings& bindings, GLuint cache);
   // Into the map (`mapFramebuffer`, its layer 0 attached and cleared, viewport on the layer): the
   // hits among the `records` records of the slot buffer (bound), from the cache.
   void restore(GLuint mapFramebuffer, int records) const;
@@ -24,6 +26,7 @@ class LampSlotCache {
  private:
   void draw(GLuint source, int storing, int records) const;
   GLuint cache_ = 0;
+  GLuint sourceUnit_ = 0;  // GpuBindings::lampCacheUnit
   gl::Program program_;
   gl::Framebuffer cacheFramebuffer_;
   gl::VertexArray noAttributes_;

@@ -25,8 +25,8 @@ constexpr GLint kInsetSizeLocation = 0;      // shaders/shadow_inset.frag
 constexpr GLint kInsetLayerLocation = 1;     // shaders/shadow_inset.frag
 constexpr GLint kInsetNearOverFarLocation = 2;  // shaders/shadow_inset.frag
 constexpr GLint kCasterLayerLocation = 21;   // shaders/mesh.vert (SHADOW_CASTER)
-constexpr GLint kLampCasterSlotLocation = 28;    // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
-constexpr GLint kLampCasterStaticLocation = 29;  // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterSlotLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_SLOT_LOCATION;    // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
+constexpr GLint kLampCasterStaticLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_STATIC_LOCATION;  // shaders/shadowfit/lamp_caster.glsl (LAMP_CASTER)
 constexpr GLint kCasterLayerCountLocation = 22;  // shaders/mesh.vert (SHADOW_CASTER_LAYERED)
 constexpr GLint kTessLevelLocation = 24;         // shaders/smooth_patch.tesc
 constexpr GLint kTessToleranceLocation = 25;     // shaders/smooth_patch.tesc
@@ -122,7 +122,7 @@ void Renderer::setUpLamps(int maxTexture) {
   std::vector<Light> lamps = shadedLamps(scene_.lights);
   if (lamps.empty()) return;
   const LampShadowSettings& s = settings_.lamps;
-  if (const std::string problem = lampShadowProblem(s); !problem.empty()) throw std::invalid_argument(problem);
+  if (const std::optional<SettingsProblem> problem = findProblem(s)) throw std::invalid_argument(problem->message);
   if (s.resolution > maxTexture)
     throw std::runtime_error("this GPU's textures are at most " + std::to_string(maxTexture) + " texels per side");
   std::vector<float> reach;

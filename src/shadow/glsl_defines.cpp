@@ -15,6 +15,16 @@ std::string bindingDefines(const GpuBindings& b) {
   add("SHADOWFIT_SHADOW_LINEAR_UNIT", b.shadowLinearUnit);
   add("SHADOWFIT_COARSE_MAP_UNIT", b.coarseMapUnit);
   add("SHADOWFIT_MOMENTS_UNIT", b.momentsUnit);
+  add("SHADOWFIT_LAMP_BINDING", b.lampBlock);
+  add("SHADOWFIT_LAMP_SLOT_BINDING", b.lampSlotBlock);
+  add("SHADOWFIT_LAMP_FACE_VIEWS_BINDING", b.lampFaceViewsBlock);
+  add("SHADOWFIT_LAMP_FACE_BOUNDS_BINDING", b.lampFaceBoundsBlock);
+  add("SHADOWFIT_LAMP_COUNTERS_BINDING", b.lampCountersBlock);
+  add("SHADOWFIT_LAMP_COARSE_SLOT_BINDING", b.lampCoarseSlotBlock);
+  add("SHADOWFIT_LAMP_MAP_UNIT", b.lampMapUnit);
+  add("SHADOWFIT_LAMP_CACHE_UNIT", b.lampCacheUnit);
+  add("SHADOWFIT_LAMP_CASTER_SLOT_LOCATION", b.lampCasterSlotLocation);
+  add("SHADOWFIT_LAMP_CASTER_STATIC_LOCATION", b.lampCasterStaticLocation);
   return out;
 }
 

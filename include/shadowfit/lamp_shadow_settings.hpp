@@ -1,0 +1,54 @@
+/// @file
+/// How a ShadowAtlas (shadowfit/shadow_atlas.hpp) shadows many spot and point lights ("lamps"):
+/// the rule that places each lamp's views in the map, its size, caching and the fit's keep test,
+/// and the rules the settings must keep (findProblem, as for LightFitSettings).
+#pragma once
+
+#include <shadowfit/light_fit_settings.hpp>
+
+#include <optional>
+
+namespace shadowfit {
+
+/// Where each lamp's shadow lives.
+enum class LampShadowRule {
+  None,           ///< no lamp shadows
+  PerLight,       ///< the peers' per-light maps: every lamp its faces at a fixed size, a layer each
+  QuadrantAtlas,  ///< Godot's shadow atlas: slots handed out by screen coverage from four quadrants
+  /// the thesis' fit for every lamp at once: one reduction over the camera depth sizes each face's
+  /// slot by what the view demands of it, cropped to the pixels it reaches (docs/design/lamps.md)
+  FitAtlas,
+};
+/// "none", "per-light", "atlas", "fit-atlas".
+const char* toString(LampShadowRule rule);
+
+/// The lamps' shadow settings (the testbed's `--lamp-shadows` entries spell them
+/// "fit-atlas@8192+shadowed": docs/guide/commands.md).
+struct LampShadowSettings {
+  LampShadowRule rule = LampShadowRule::QuadrantAtlas;  ///< where each lamp's shadow lives
+  /// per-light: each map's side; the atlases: the atlas' side (a power of two, 64..16384).
+  int resolution = 4096;
+  /// A slot that holds the same view as last frame starts from a copy of its static casters'
+  /// depth and redraws only the moving ones (Godot, Unity HDRP).
+  bool cache = true;
+  /// The caller's: each slot draws only the static casters its lamp's reach touches (the testbed
+  /// culls so; ShadowAtlas hands every pass its lamp and reach and draws what the caller draws).
+  bool cullByReach = true;
+  /// fit-atlas, for measuring: its one reduction dispatched once per lamp instead (what N
+  /// single-light reductions cost; the figures are the same).
+  bool splitReduction = false;
+  /// fit-atlas: the thesis' keep test of §3.2 per face, against a coarse S' atlas drawn first: a
+  /// face's slot bounds only the pixels S' does not find clearly lit.
+  bool keepShadowed = false;
+  /// fit-atlas (implied by cache): its slots hold still between frames (snapped crops,
+  /// hysteresis) so that a cache can hit.
+  bool holdStill = false;
+  /// Where the lamps' blocks, textures and caster uniforms live (the lamp fields of GpuBindings).
+  GpuBindings bindings;
+};
+
+/// What is wrong with the settings, naming the field ("resolution": "atlas side must be a power
+/// of two in 64..16384, got 5000"), or std::nullopt.
+std::optional<SettingsProblem> findProblem(const LampShadowSettings& settings);
+
+}  // namespace shadowfit
