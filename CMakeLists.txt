@@ -60,6 +60,7 @@ add_library(shadowfit_core STATIC
   src/shadow/layer_readback.cpp
   src/shadow/depth_samplers.cpp
   src/shadow/glsl_defines.cpp
+  src/shadow/engine_source.cpp
   src/shadow/gl_binding_guard.cpp
   src/shadow/names.cpp
   src/shadow/partitions.cpp
@@ -72,6 +73,7 @@ add_library(shadowfit_core STATIC
   src/lamps/lamp_allocation.cpp
   src/lamps/lamp_slot_cache.cpp
   src/lamps/lamp_coarse.cpp
+  src/lamps/shadow_atlas.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/core_shaders.cpp)
 add_library(shadowfit::core ALIAS shadowfit_core)
 set_target_properties(shadowfit_core PROPERTIES OUTPUT_NAME shadowfit EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -29,6 +29,7 @@ add_executable(shadowfit_tests
   scene_test.cpp
   scene_lights_test.cpp
   lamps_test.cpp
+  shadow_atlas_test.cpp
   box_shadow_test.cpp
   render_determinism_test.cpp
   cli_test.cpp

@@ -26,4 +26,8 @@ vec4 lampCasterPosition(vec4 clip) {
   vec2 offset = 2.0 * view.rect.xy + view.rect.zw - 1.0;
   return vec4(view.rect.zw * clip.xy + offset * clip.w, clip.zw);
 }
+
+// The engine's caster vertex stage (ShadowAtlas::drawCasters): gl_Position of a world point in
+// the pass's slot, its clip distances 0..3 written.
+vec4 shadowfitLampCasterPosition(vec3 wsPosition) { return lampCasterPosition(lampCasterClip(wsPosition)); }
 #endif

@@ -1,6 +1,7 @@
-// The lamps (Scene::lights' spot and point lights, src/lamps/): how each lights a surface point,
-// and its shadow test in the slot its view holds (per-light maps or the shared atlas). Written by
-// src/lamps/lamp_shadows.cpp (LampGpu mirrors Lamp, std430).
+// The lamps (ShadowAtlas, include/shadowfit/shadow_atlas.hpp; the testbed's Scene::lights' spot
+// and point lights): how each lights a surface point, and its shadow test in the slot its view
+// holds (per-light maps or the shared atlas). Written by src/lamps/lamp_shadows.cpp (LampGpu
+// mirrors Lamp, std430). An engine calls shadowfitLampShadow() and lights the lamps its own way.
 #include "shadowfit/lamp_slots.glsl"
 
 struct Lamp {
@@ -80,6 +81,14 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   vec3 ndc;
   if (!lampLookupAt(view, p, N, NdotL, ndc)) return 1.0;
   return lampCompare(view, ndc, vec2(0.0));
+}
+
+// The engine's lookup: 1 lit, 0 shadowed for the lamp at `lamp` (ShadowAtlas::shaderIndex; -1, a
+// lamp not shadowed this frame, is lit) at world point p with unit normal N.
+float shadowfitLampShadow(int lamp, vec3 p, vec3 N) {
+  if (lamp < 0 || lamp >= lampCount.x) return 1.0;
+  vec3 toLight = normalize(lamps[lamp].positionReach.xyz - p);
+  return lampVisibility(lamp, p, N, max(dot(N, toLight), 0.0));
 }
 
 // Every lamp's light at p (a loop over all of them: see docs/design/lamps.md on clustered lists).

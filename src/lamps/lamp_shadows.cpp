@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace shadowfit {
 namespace {
@@ -62,6 +63,13 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   // Zeros: fit-atlas's "last frame" has no slot anywhere.
   slotBuffer_ = gl::createStorageBuffer(std::vector<LampSlotGpu>(maxSlots, LampSlotGpu{}), GL_DYNAMIC_STORAGE_BIT);
   if (reduction_ && cache_) slotCache_ = std::make_unique<LampSlotCache>(shaders, settings.bindings, cache_.id());
+}
+
+void LampShadows::setLamps(std::vector<Light> lamps) {
+  if (lamps.size() != lamps_.size()) throw std::logic_error("LampShadows::setLamps: the lamps' count changed");
+  for (std::size_t k = 0; k < lamps.size(); ++k)
+    if (lampFaceCount(lamps[k]) != lampFaceCount(lamps_[k])) throw std::logic_error("LampShadows::setLamps: a lamp's type changed");
+  lamps_ = std::move(lamps);
 }
 
 void LampShadows::uploadLamps() {

@@ -60,6 +60,9 @@ class LampShadows {
   // Binds the buffers and the map (with its comparison sampler) where lamps.glsl reads them.
   void bind() const;
 
+  // The same lamps moved or changed (position, direction, cone, range, colour), each keeping its
+  // type: what the next update() reads. A moved lamp's slots miss the cache by their views.
+  void setLamps(std::vector<Light> lamps);
   const std::vector<Light>& lamps() const { return lamps_; }
   const LampShadowSettings& settings() const { return settings_; }
   // The layout and its views (one per slot). fit-atlas: read back from the GPU on the first ask

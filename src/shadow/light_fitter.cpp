@@ -5,6 +5,7 @@
 #include <shadowfit/light_fitter.hpp>
 
 #include "gl/embedded_shaders.hpp"
+#include "shadow/engine_source.hpp"
 #include "gl/shader_library.hpp"
 #include "shadow/gl_binding_guard.hpp"
 #include "shadow/glsl_defines.hpp"
@@ -14,7 +15,6 @@
 #include <shadowfit/lispsm.hpp>
 
 #include <algorithm>
-#include <map>
 #include <stdexcept>
 
 namespace shadowfit {
@@ -142,20 +142,7 @@ std::optional<std::vector<LightLayer>> LightFitter::recentLayers() { return impl
 std::string LightFitter::glslDefines() const { return lookupDefines(settings_); }
 
 std::string LightFitter::preprocess(std::string_view source, const IncludeResolver& engineIncludes) const {
-  constexpr std::string_view kRoot = "(engine source)";
-  std::map<std::string, std::string, std::less<>> files;
-  for (const gl::EmbeddedShader& shader : gl::coreShaders()) files.emplace(shader.path, shader.source);
-  files.emplace(kRoot, source);
-  // The library's names are its own: one it does not have is a mistake, never the engine's file.
-  auto foreign = [&engineIncludes](std::string_view name) -> std::optional<std::string> {
-    if (name.starts_with("shadowfit/")) throw gl::ShaderError(std::string("no shadowfit GLSL file named ").append(name));
-    return engineIncludes ? engineIncludes(name) : std::nullopt;
-  };
-  try {
-    return gl::ShaderLibrary(std::move(files)).preprocess(kRoot, glslDefines(), foreign).text;
-  } catch (const gl::ShaderError& e) {
-    throw std::invalid_argument(std::string("LightFitter::preprocess: ") + e.what());
-  }
+  return preprocessEngineSource(source, glslDefines(), engineIncludes, "LightFitter::preprocess");
 }
 
 std::string glslSource(std::string_view path) {
