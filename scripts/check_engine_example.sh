@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The core as an engine gets it: installs BUILD's shadowfit::core to a temporary prefix, builds
 # examples/engine out of tree against it with find_package, runs it, and checks its fitted layers
-# against the testbed's `shadowfit render` of the same scene (the built-in "box"), camera and sun;
+# against the testbed's `shadowfit render` of the same scene (the built-in "box"), camera and sun,
+# and its 16 lamps' shadows (ShadowAtlas, under each rule) against its own ray cast;
 # runs its shaders through glslangValidator; then makes the Debian package and lists what it
 # installs.
 #   bash scripts/check_engine_example.sh [BUILD]   # default build/release
@@ -32,6 +33,17 @@ for spec in "fit-visible 1 1e-5" "fit-shadowed 2 1e-2"; do
   "$build/shadowfit" render --scene box --light sun --light-dir 0.35,-1,0.25 --technique "$technique" \
     --partitions "$layers" --filter pcf3 --size 320x180 --shadow-res 512 --out "$work/testbed" >/dev/null
   python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json" "$tolerance"
+done
+
+# The lamps through the installed ShadowAtlas: every rule's shadow test against the example's ray
+# cast on the CPU. 4.2% of the (pixel, lamp) receivers are shadowed: a map that missed its casters
+# would be off by that much; edge pixels leave 0.1-0.2% (measured), so 1% is the bound.
+for rule in fit-atlas atlas per-light; do
+  line=$("$work/example/engine_example" --lamp-rule "$rule" --out "$work" | grep 'engine_example: lamps:')
+  echo "check_engine_example: $rule: ${line#engine_example: lamps: }"
+  mismatch=$(sed -E 's/.*rays ([0-9.]+)% mismatch.*/\1/' <<<"$line")
+  python3 -c "import sys; sys.exit(0 if float('$mismatch') < 1.0 else 1)" ||
+    { echo "check_engine_example: $rule's lamp shadows disagree with rays on $mismatch% of receivers (bound 1%)" >&2; exit 1; }
 done
 
 # The example's shaders as it expanded them, and the library's dispatches it built, through the

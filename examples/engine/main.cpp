@@ -1,17 +1,25 @@
 // A small engine that adopts shadowfit::core: its own headless context, its own procedural scene
-// (a box over a ground plane, the testbed's "box" scene), its own shaders (each with one
-// `#include "shadowfit/..."`, resolved by the fitter's preprocess()), and the frame loop of the
-// docs/guide/engine.md: four fitter calls. Writes the image (PPM) and, as a tool would, the
-// fitted layers read back (JSON, the schema of `shadowfit render`'s layers.json).
-//   engine_example [--technique fit-visible|fit-shadowed] [--partitions K] [--filter NAME] [--out DIR]
+// (a box over a ground plane, the testbed's "box" scene), its own shaders (each including the
+// library's GLSL, resolved by the library's preprocess()), and the frame loop of
+// docs/guide/engine.md: the sun through a LightFitter, 16 lamps (12 point, 4 spot) through one
+// ShadowAtlas, shaded in one pass. Writes the image (PPM) and, as a tool would, the fitted layers
+// read back (JSON, the schema of `shadowfit render`'s layers.json), and checks every lamp's shadow
+// against a ray cast on the CPU (lamp_truth.hpp).
+//   engine_example [--technique fit-visible|fit-shadowed] [--partitions K] [--filter NAME]
+//                  [--lamp-rule fit-atlas|atlas|per-light] [--out DIR]
+#include "lamp_truth.hpp"
+
 #include <shadowfit/light_fitter.hpp>
 #include <shadowfit/light_fitter_probe.hpp>
+#include <shadowfit/shadow_atlas.hpp>
 
 #include <epoxy/egl.h>  // libepoxy, the loader the core links, resolves EGL and GL alike
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -56,10 +64,12 @@ std::string readFile(const std::string& path) {
   return text.str();
 }
 
-GLuint buildProgram(const shadowfit::LightFitter& fitter, const std::string& vertex, const std::string& fragment) {
+// `library` is the fitter or the atlas (whichever's GLSL the program includes: their preprocess()).
+template <typename Library>
+GLuint buildProgram(const Library& library, const std::string& vertex, const std::string& fragment) {
   const GLuint program = glCreateProgram();
   for (auto [type, name] : {std::pair{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}}) {
-    const std::string text = fitter.preprocess(readFile(std::string(EXAMPLE_SHADER_DIR) + "/" + name));
+    const std::string text = library.preprocess(readFile(std::string(EXAMPLE_SHADER_DIR) + "/" + name));
     if (const char* dump = std::getenv("SHADOWFIT_DUMP_SHADERS"))  // for a reference-compiler check
       std::ofstream(std::string(dump) + "/example-" + std::to_string(std::hash<std::string>{}(text)) + "-" + name) << text;
     const GLuint shader = glCreateShader(type);
@@ -137,23 +147,89 @@ void writePpm(const std::string& path) {
   if (!out.flush()) throw std::runtime_error("cannot write " + path);
 }
 
-// --technique fit-visible|fit-shadowed, --partitions K, --filter NAME, --out DIR over the library's
-// defaults (fit-shadowed, pcf3).
-shadowfit::LightFitSettings parseOptions(int argc, char** argv, std::string& out) {
-  shadowfit::LightFitSettings settings;  // the library's defaults, but for what the options say
-  settings.technique = shadowfit::FitTechnique::ShadowedPixels;
-  settings.shadowResolution = kResolution;
-  settings.filter = *shadowfit::ShadowFilter::parse("pcf3");
+// The example's options over the library's defaults (fit-shadowed, pcf3 for the sun; fit-atlas
+// at 4096 for the lamps).
+struct ExampleOptions {
+  shadowfit::LightFitSettings sun;
+  shadowfit::LampShadowSettings lamps;
+  std::string out = ".";
+};
+ExampleOptions parseOptions(int argc, char** argv) {
+  ExampleOptions o;
+  o.sun.technique = shadowfit::FitTechnique::ShadowedPixels;
+  o.sun.shadowResolution = kResolution;
+  o.sun.filter = *shadowfit::ShadowFilter::parse("pcf3");
+  o.lamps.rule = shadowfit::LampShadowRule::FitAtlas;
+  o.lamps.resolution = 4096;
+  o.lamps.cache = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i], value = argv[i + 1];
     if (option == "--technique" && (value == "fit-visible" || value == "fit-shadowed"))
-      settings.technique = value == "fit-visible" ? shadowfit::FitTechnique::VisiblePixels : shadowfit::FitTechnique::ShadowedPixels;
-    else if (option == "--partitions") settings.partitions = std::stoi(value);
-    else if (option == "--filter" && shadowfit::ShadowFilter::parse(value)) settings.filter = *shadowfit::ShadowFilter::parse(value);
-    else if (option == "--out") out = value;
+      o.sun.technique = value == "fit-visible" ? shadowfit::FitTechnique::VisiblePixels : shadowfit::FitTechnique::ShadowedPixels;
+    else if (option == "--partitions") o.sun.partitions = std::stoi(value);
+    else if (option == "--filter" && shadowfit::ShadowFilter::parse(value)) o.sun.filter = *shadowfit::ShadowFilter::parse(value);
+    else if (option == "--lamp-rule" && (value == "fit-atlas" || value == "atlas" || value == "per-light")) {
+      o.lamps.rule = value == "fit-atlas" ? shadowfit::LampShadowRule::FitAtlas
+                     : value == "atlas"   ? shadowfit::LampShadowRule::QuadrantAtlas
+                                          : shadowfit::LampShadowRule::PerLight;
+      o.lamps.resolution = value == "per-light" ? 512 : 4096;
+      o.lamps.cache = value != "fit-atlas";
+    } else if (option == "--out") o.out = value;
     else throw std::invalid_argument("unknown option " + option + " " + value);
   }
-  return settings;
+  return o;
+}
+
+// 16 lamps around the box: 12 point lights in a ring at two heights and 4 spots from the corners
+// aimed at the box.
+std::vector<ExampleLamp> makeLamps() {
+  std::vector<ExampleLamp> lamps;
+  for (int i = 0; i < 12; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / 12.0f;
+    lamps.push_back({glm::vec3(3.2f * std::cos(a), i % 2 ? 3.0f : 2.2f, 3.2f * std::sin(a)), 6.0f});
+  }
+  for (float x : {-3.5f, 3.5f})
+    for (float z : {-3.5f, 3.5f}) {
+      const glm::vec3 at(x, 5.0f, z);
+      lamps.push_back({at, 10.0f, glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - at), std::cos(0.61f)});
+    }
+  return lamps;
+}
+
+shadowfit::Light toLight(const ExampleLamp& l) {
+  shadowfit::Light light;
+  light.type = l.cosOuter < -1.0f ? shadowfit::LightType::Point : shadowfit::LightType::Spot;
+  light.wsPosition = l.position;
+  light.wsDirection = l.direction;
+  light.range = l.range;
+  light.outerHalfAngle = l.cosOuter < -1.0f ? 0.55f : std::acos(l.cosOuter);
+  light.innerHalfAngle = light.outerHalfAngle * 0.8f;
+  return light;
+}
+
+// The shading program's lamp uniforms: where each lamp is and its index in the atlas's lookup.
+void setLampUniforms(GLuint program, const std::vector<ExampleLamp>& lamps, const shadowfit::ShadowAtlas& atlas,
+                     const std::vector<shadowfit::LampId>& ids) {
+  for (std::size_t k = 0; k < lamps.size(); ++k) {
+    const GLint i = static_cast<GLint>(k);
+    glProgramUniform4f(program, 3 + i, lamps[k].position.x, lamps[k].position.y, lamps[k].position.z, lamps[k].range);
+    glProgramUniform4f(program, 19 + i, lamps[k].direction.x, lamps[k].direction.y, lamps[k].direction.z, lamps[k].cosOuter);
+    glProgramUniform1i(program, 35 + i, atlas.shaderIndex(ids[k]));
+  }
+}
+
+// Every lamp's shadow, as the shading pass wrote it, against rays; prints the agreement.
+bool checkLamps(GLuint cameraDepth, GLuint lampBits, const glm::mat4& clipFromWorld, const std::vector<ExampleLamp>& lamps) {
+  std::vector<float> depth(static_cast<std::size_t>(kWidth * kHeight));
+  std::vector<std::uint32_t> bits(depth.size());
+  glGetTextureImage(cameraDepth, 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * sizeof(float)), depth.data());
+  glGetTextureImage(lampBits, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(bits.size() * 4), bits.data());
+  const LampAgreement a = checkLampShadows(depth, bits, kWidth, kHeight, clipFromWorld, lamps, glm::vec3(-0.5f, 1.0f, -0.5f),
+                                           glm::vec3(0.5f, 2.0f, 0.5f));
+  std::printf("engine_example: lamps: %zu lamps, %lld (pixel, lamp) receivers (%lld shadowed by rays), shadow test against "
+              "rays %.3f%% mismatch (%lld pairs), receivers disagreeing %lld\n",
+              lamps.size(), a.receivers, a.shadowed, 100.0 * a.mismatch(), a.disagreements, a.receiverMismatch);
+  return a.receivers > 0 && a.shadowed > 0;
 }
 
 // The scene's vertices in a buffer, bound as the vertex array every pass draws.
@@ -171,9 +247,10 @@ void uploadScene(const std::vector<Vertex>& scene) {
   glBindVertexArray(vao);
 }
 
-// The camera's depth (the pre-pass writes it, fit() reads it, shading tests against it) and colour.
+// The camera's depth (the pre-pass writes it, fit() reads it, shading tests against it), colour,
+// and the shading pass's lamp bits (shade.frag).
 struct CameraTargets {
-  GLuint depth = 0, color = 0, depthFramebuffer = 0, colorFramebuffer = 0;
+  GLuint depth = 0, color = 0, lampBits = 0, depthFramebuffer = 0, colorFramebuffer = 0;
 };
 CameraTargets makeCameraTargets() {
   CameraTargets t;
@@ -185,18 +262,88 @@ CameraTargets makeCameraTargets() {
   glCreateFramebuffers(1, &t.colorFramebuffer);
   glNamedFramebufferTexture(t.colorFramebuffer, GL_COLOR_ATTACHMENT0, t.color, 0);
   glNamedFramebufferTexture(t.colorFramebuffer, GL_DEPTH_ATTACHMENT, t.depth, 0);
+  glCreateTextures(GL_TEXTURE_2D, 1, &t.lampBits);
+  glTextureStorage2D(t.lampBits, 1, GL_R32UI, kWidth, kHeight);
+  glNamedFramebufferTexture(t.colorFramebuffer, GL_COLOR_ATTACHMENT1, t.lampBits, 0);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glNamedFramebufferDrawBuffers(t.colorFramebuffer, 2, buffers);
   return t;
 }
 
 }  // namespace
 
+// The engine's programs: its camera depth, the sun's casters, the lamps' casters, shading.
+struct Programs {
+  GLuint depth = 0, caster = 0, lampCaster = 0, shade = 0;
+};
+
+// ---- one frame, as an engine runs it every frame: the sun's fitter calls, then the atlas's ----
+void renderFrame(shadowfit::LightFitter& fitter, shadowfit::ShadowAtlas& atlas, const Programs& programs,
+                 const CameraTargets& camera, const shadowfit::LightTransform& sunFit, const shadowfit::ShadowAtlas::Frame& view,
+                 const std::vector<ExampleLamp>& lamps, const std::vector<shadowfit::LampId>& ids, const std::function<void()>& draw) {
+  const auto drawCasters = [&](int layer) {
+    glUseProgram(programs.caster);
+    glProgramUniform1i(programs.caster, 1, layer);
+    draw();
+  };
+  // Every caster of the example is static: each lamp pass draws them all on its Static call.
+  const auto drawLampCasters = [&](const shadowfit::LampCasterPass& pass) {
+    glUseProgram(programs.lampCaster);
+    pass.bind();
+    if (pass.casters == shadowfit::LampCasterPass::Casters::Static) draw();
+  };
+  // 1. The scene fit of the sun and the camera; the lamps' reach and coverage.
+  fitter.beginFrame(sunFit, view.cameraClipFromWorld);
+  atlas.beginFrame(view);
+  setLampUniforms(programs.shade, lamps, atlas, ids);  // which lamps are shadowed this frame, and where in the lookup
+  // 2. S' (fit-shadowed, fit-atlas +shadowed; no passes otherwise).
+  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Coarse)) {
+    pass.bind();
+    drawCasters(pass.layer);
+  }
+  atlas.drawCasters(shadowfit::CasterStage::Coarse, drawLampCasters);
+  // 3. The camera's depth, then the reductions and the crops on the GPU (nothing read back).
+  glBindFramebuffer(GL_FRAMEBUFFER, camera.depthFramebuffer);
+  glViewport(0, 0, kWidth, kHeight);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(programs.depth);
+  glProgramUniformMatrix4fv(programs.depth, 0, 1, GL_FALSE, glm::value_ptr(view.cameraClipFromWorld));
+  draw();
+  fitter.fit(camera.depth, kWidth, kHeight);
+  atlas.fit(camera.depth, kWidth, kHeight);
+  // 4. The shadow passes: every layer of the sun's set through its crop, every lamp face's slot.
+  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Shadow)) {
+    pass.bind();
+    drawCasters(pass.layer);
+  }
+  atlas.drawCasters(shadowfit::CasterStage::Shadow, drawLampCasters);
+  glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  for (GLenum d = 0; d < 4; ++d) glDisable(GL_CLIP_DISTANCE0 + d);
+  // 5. Shading: both lookups bound, shadowfitVisibility() and shadowfitLampShadow() in one shader.
+  glBindFramebuffer(GL_FRAMEBUFFER, camera.colorFramebuffer);
+  glViewport(0, 0, kWidth, kHeight);
+  const float sky[4] = {0.5f, 0.62f, 0.8f, 1.0f};
+  const GLuint none[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, sky);
+  glClearBufferuiv(GL_COLOR, 1, none);
+  glDepthFunc(GL_LEQUAL);
+  fitter.bindLookup();
+  atlas.bindLookup();
+  glUseProgram(programs.shade);
+  glProgramUniformMatrix4fv(programs.shade, 0, 1, GL_FALSE, glm::value_ptr(view.cameraClipFromWorld));
+  draw();
+}
+
 int main(int argc, char** argv) try {
-  std::string out = ".";
-  const shadowfit::LightFitSettings settings = parseOptions(argc, argv, out);
+  const ExampleOptions options = parseOptions(argc, argv);
+  const std::string& out = options.out;
   makeContext();
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // the library's clip-space convention
 
-  // Scene, camera and sun. The camera's far plane reaches the farthest corner of the scene.
+  // Scene, camera, sun and lamps. The camera's far plane reaches the farthest corner of the scene.
   const std::vector<Vertex> scene = makeScene();
   shadowfit::Aabb bounds;
   for (const Vertex& v : scene) bounds.extend(v.position);
@@ -208,66 +355,34 @@ int main(int argc, char** argv) try {
                                   glm::lookAtRH(eye, eye + glm::normalize(-eye), glm::vec3(0, 1, 0));  // at the origin
   shadowfit::Light sun;
   sun.wsDirection = glm::normalize(glm::vec3(0.35f, -1.0f, 0.25f));
+  const std::vector<ExampleLamp> lamps = makeLamps();
 
   uploadScene(scene);
   const auto draw = [&] { glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.size())); };
 
-  // The library: one fitter, which owns the shadow-map set, S' and the lookup's samplers; the
-  // engine owns its programs and the camera targets.
-  shadowfit::LightFitter fitter(settings);
-  const GLuint depthProgram = buildProgram(fitter, "depth.vert", "depth.frag");
-  const GLuint casterProgram = buildProgram(fitter, "caster.vert", "caster.frag");
-  const GLuint shadeProgram = buildProgram(fitter, "shade.vert", "shade.frag");
+  // The library: one fitter for the sun (its set, S' and the lookup's samplers) and one atlas for
+  // every lamp (its map and records); the engine owns its programs and the camera targets.
+  shadowfit::LightFitter fitter(options.sun);
+  shadowfit::ShadowAtlas atlas(options.lamps);
+  std::vector<shadowfit::LampId> ids;
+  for (const ExampleLamp& lamp : lamps) ids.push_back(atlas.addLamp(toLight(lamp)));
+  const Programs programs{buildProgram(fitter, "depth.vert", "depth.frag"), buildProgram(fitter, "caster.vert", "caster.frag"),
+                          buildProgram(atlas, "lamp_caster.vert", "depth.frag"), buildProgram(fitter, "shade.vert", "shade.frag")};
   const CameraTargets camera = makeCameraTargets();
-  const auto drawCasters = [&](int layer) {
-    glUseProgram(casterProgram);
-    glProgramUniform1i(casterProgram, 1, layer);
-    draw();
-  };
+  glProgramUniform3fv(programs.shade, 2, 1, glm::value_ptr(-sun.wsDirection));
 
-  // ---- one frame, as an engine runs it every frame: four fitter calls ----
-  // 1. The scene fit of the light and the camera.
-  fitter.beginFrame(shadowfit::fitToSceneBounds(sun, bounds, kResolution), clipFromWorld);
-  // 2. S' (fit-shadowed only; no passes otherwise): the casters from the scene fit, coarser.
-  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Coarse)) {
-    pass.bind();
-    drawCasters(pass.layer);
-  }
-  // 3. The camera's depth, then the reduction and the crop on the GPU (nothing read back).
-  glBindFramebuffer(GL_FRAMEBUFFER, camera.depthFramebuffer);
-  glViewport(0, 0, kWidth, kHeight);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glClear(GL_DEPTH_BUFFER_BIT);
-  glUseProgram(depthProgram);
-  glProgramUniformMatrix4fv(depthProgram, 0, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-  draw();
-  fitter.fit(camera.depth, kWidth, kHeight);
-  // 4. The shadow pass: every layer of the set through its crop.
-  for (const shadowfit::CasterPass& pass : fitter.casterPasses(shadowfit::CasterStage::Shadow)) {
-    pass.bind();
-    drawCasters(pass.layer);
-  }
-  glDisable(GL_DEPTH_CLAMP);
-  // 5. Shading: the lookup's state bound, shadowfitVisibility() in the fragment shader.
-  glBindFramebuffer(GL_FRAMEBUFFER, camera.colorFramebuffer);
-  glViewport(0, 0, kWidth, kHeight);
-  const float sky[4] = {0.5f, 0.62f, 0.8f, 1.0f};
-  glClearBufferfv(GL_COLOR, 0, sky);
-  glDepthFunc(GL_LEQUAL);
-  fitter.bindLookup();
-  glUseProgram(shadeProgram);
-  glProgramUniformMatrix4fv(shadeProgram, 0, 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-  glProgramUniform3fv(shadeProgram, 2, 1, glm::value_ptr(-sun.wsDirection));
-  draw();
+  renderFrame(fitter, atlas, programs, camera, shadowfit::fitToSceneBounds(sun, bounds, kResolution), {clipFromWorld, eye, bounds},
+              lamps, ids, draw);
 
   writePpm(out + "/engine_example.ppm");
   writeLayers(out + "/layers.json", shadowfit::probe::readLayers(fitter));  // a tool's read-back, not the frame loop's
-  std::printf("engine_example: %s with %d layer(s) of %d^2, layer 0 crop scale (%.3f, %.3f); wrote %s/engine_example.ppm "
-              "and %s/layers.json\n",
-              shadowfit::toString(settings.technique), fitter.layerCount(), kResolution, shadowfit::probe::readCrop(fitter, 0).scale.x,
-              shadowfit::probe::readCrop(fitter, 0).scale.y, out.c_str(), out.c_str());
-  return glGetError() == GL_NO_ERROR ? 0 : 1;
+  std::printf("engine_example: %s with %d layer(s) of %d^2, layer 0 crop scale (%.3f, %.3f); %s for %zu lamps; wrote "
+              "%s/engine_example.ppm and %s/layers.json\n",
+              shadowfit::toString(options.sun.technique), fitter.layerCount(), kResolution,
+              shadowfit::probe::readCrop(fitter, 0).scale.x, shadowfit::probe::readCrop(fitter, 0).scale.y,
+              shadowfit::toString(options.lamps.rule), lamps.size(), out.c_str(), out.c_str());
+  const bool lampsSeen = checkLamps(camera.depth, camera.lampBits, clipFromWorld, lamps);
+  return glGetError() == GL_NO_ERROR && lampsSeen ? 0 : 1;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "engine_example: error: %s\n", e.what());
   return 1;
