@@ -47,12 +47,13 @@ TEST(Contract, TheFrameBlockAndTheLampsRecordsHaveTheirMirrorsOffsets) {
                             {"spotCosines", offsetof(F, spotCosines)}, {"ambient", offsetof(F, ambient)}});
   glDeleteProgram(frame);
 
-  // The lamps (the records after Lamps' ivec4 count) and the slot views, as the lookups read them.
+  // The lamps (the records after Lamps' head: the count, the filter and the bias) and the slot
+  // views, as the lookups read them.
   const GLuint lamps = testbedProgram("#include \"shadowfit/lamps.glsl\"\n",
-                                      "  outValue = lamps[0].radiance + lampSlots[0].rect + vec4(lampCount);\n");
+                                      "  outValue = lamps[0].radiance + lampSlots[0].rect + vec4(lampCount) + lampBias;\n");
   ASSERT_NE(lamps, 0u);
-  std::vector<test::MemberOffset> lamp = lampMembers("lamps[0].", 16);
-  lamp.insert(lamp.begin(), {"lampCount", 0});
+  std::vector<test::MemberOffset> lamp = lampMembers("lamps[0].", sizeof(LampsHeaderGpu));
+  lamp.insert(lamp.begin(), {{"lampCount", offsetof(LampsHeaderGpu, countFilter)}, {"lampBias", offsetof(LampsHeaderGpu, bias)}});
   test::expectBlockMatches(lamps, GL_SHADER_STORAGE_BLOCK, GL_BUFFER_VARIABLE, "Lamps", test::MemberNames::Bare, 0, lamp);
   test::expectArrayStride(lamps, "lamps[0].positionReach", sizeof(LampGpu));
   using S = LampSlotGpu;

@@ -191,7 +191,15 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   for (const char* bad : {"atlas@5000", "atlas@", "atlas@32", "atlas@32768", "atlas@1e3"})
     EXPECT_NE(problem(bad).find("a power of two in 64..16384"), std::string::npos) << bad << ": " << problem(bad);
   EXPECT_EQ(problem("per-light"), "'per-light': per-light@RES takes a power of two in 64..16384");
-  EXPECT_EQ(problem("atlas@1024/pcf5"), "'atlas@1024/pcf5': the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
+  // The lamps filter as the sun does, but for the filters that need one light's own map.
+  EXPECT_EQ(parseLampShadows("atlas@1024/pcf5")->filter.name(), "pcf5");
+  EXPECT_EQ(toString(*parseLampShadows("fit-atlas@1024/castano5+shadowed")), "fit-atlas@1024/castano5+shadowed");
+  EXPECT_EQ(toString(*parseLampShadows("atlas@1024/pcf3")), "atlas@1024");  // the default, unsaid
+  EXPECT_EQ(toString(*parseLampShadows("atlas@1024/bilinear")), "atlas@1024/bilinear");
+  EXPECT_EQ(problem("atlas@1024/pcss"), "'atlas@1024/pcss': the lamps' lookup filters with point, bilinear, pcf, gauss or castano; pcss "
+                                        "serves the sun's LightFitter");
+  EXPECT_EQ(problem("atlas@1024/box9"), "'atlas@1024/box9': unknown filter 'box9'");
+  EXPECT_EQ(problem("none/pcf3"), "'none/pcf3': none shadows nothing and takes no /FILTER");
   EXPECT_EQ(problem("atlas@1024+nocache+cache"), "'atlas@1024+nocache+cache': +nocache contradicts +cache");
   EXPECT_EQ(problem("atlas@1024+cull+nocull"), "'atlas@1024+cull+nocull': +cull contradicts +nocull");
   EXPECT_EQ(problem("atlas@1024+nocull+nocull"), "'atlas@1024+nocull+nocull': +nocull is given twice");

@@ -61,6 +61,7 @@
 #define SHADOWFIT_DEFAULT_LAMP_COARSE_SLOT_BINDING 25  /**< fit-atlas +shadowed: the coarse S' atlas's records */
 #define SHADOWFIT_DEFAULT_LAMP_MAP_UNIT 23             /**< the lamps' map, GL_LINEAR comparison */
 #define SHADOWFIT_DEFAULT_LAMP_CACHE_UNIT 24           /**< the slot cache's copy source, inside the caster passes only */
+#define SHADOWFIT_DEFAULT_LAMP_DEPTH_UNIT 25           /**< the lamps' map, raw and nearest (the filters) */
 /** Uniform locations in the engine's lamp caster programs (shadowfit/lamp_caster.glsl): the slot
  * record drawn and whether the static casters are. */
 #define SHADOWFIT_DEFAULT_LAMP_CASTER_SLOT_LOCATION 28   /**< int: the slot record the pass draws */

@@ -22,6 +22,11 @@ enum class LampShadowRule {
 /// "none", "per-light", "atlas", "fit-atlas".
 const char* toString(LampShadowRule rule);
 
+/// The lamps' lookup filter by default: pcf3, the best measured at 16 lamps of point, bilinear,
+/// pcf3 and pcf5 under every rule (gauss5 ties it at twice the gathers, castano5 loses:
+/// docs/design/lamps.md).
+inline const ShadowFilter kDefaultLampFilter{ShadowFilter::Kind::Pcf, 3};
+
 /// The lamps' shadow settings (the testbed's `--lamp-shadows` entries spell them
 /// "fit-atlas@8192+shadowed": docs/guide/commands.md).
 struct LampShadowSettings {
@@ -43,6 +48,11 @@ struct LampShadowSettings {
   /// fit-atlas (implied by cache): its slots hold still between frames (snapped crops,
   /// hysteresis) so that a cache can hit.
   bool holdStill = false;
+  /// The lookup's filter (shadowfitLampShadow in shadowfit/lamps.glsl): point, bilinear, pcf,
+  /// gauss or castano, over the slot's texels along the receiver's plane, as the sun's.
+  ShadowFilter filter = kDefaultLampFilter;
+  /// The lookup's bias in the slot's texel at the receiver, as the sun's (ShadowBias).
+  ShadowBias bias;
   /// Where the lamps' blocks, textures and caster uniforms live (the lamp fields of GpuBindings).
   GpuBindings bindings;
 };

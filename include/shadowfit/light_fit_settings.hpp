@@ -130,6 +130,7 @@ struct GpuBindings {
   unsigned lampCoarseSlotBlock = SHADOWFIT_DEFAULT_LAMP_COARSE_SLOT_BINDING;  ///< storage: +shadowed's S' records
   unsigned lampMapUnit = SHADOWFIT_DEFAULT_LAMP_MAP_UNIT;                     ///< texture: the lamps' map
   unsigned lampCacheUnit = SHADOWFIT_DEFAULT_LAMP_CACHE_UNIT;                 ///< texture: the cache copy's source
+  unsigned lampDepthUnit = SHADOWFIT_DEFAULT_LAMP_DEPTH_UNIT;                 ///< texture: the lamps' map, raw (filters)
   unsigned lampCasterSlotLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_SLOT_LOCATION;      ///< int uniform
   unsigned lampCasterStaticLocation = SHADOWFIT_DEFAULT_LAMP_CASTER_STATIC_LOCATION;  ///< int uniform
 };

@@ -96,8 +96,8 @@ class ShadowAtlas {
   using DrawCasters = std::function<void(const LampCasterPass& pass)>;
   /// The stage's caster draws (see the file's description): Coarse before fit() (fit-atlas
   /// +shadowed's S' atlas, every face the camera may see whole; none otherwise), Shadow after it.
-  /// Sets every depth state the slots depend on (as CasterPass::bind does), clip distances 0..3
-  /// on and a slope-scaled polygon offset; leaves the map's framebuffer bound.
+  /// Sets every depth state the slots depend on (as CasterPass::bind does: no polygon offset, the
+  /// bias is the lookup's), clip distances 0..3 on; leaves the map's framebuffer bound.
   void drawCasters(CasterStage stage, const DrawCasters& draw);
   /// fit-atlas: the one reduction over the camera depth (a GL_TEXTURE_2D depth texture of the
   /// camera given to beginFrame(), depth 1 sky) and the slots' allocation, on the GPU. Nothing for

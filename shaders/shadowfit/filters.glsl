@@ -12,8 +12,17 @@
 // against the receiver's plane continued past the edge drew dotted false shadows along layer
 // edges on lit ground; reading a border as lit would instead lighten shadows that reach the edge.
 
-// 1 for a texel index inside 0..size-1, else 0.
-float shadowfitInside(float texel, float size) { return texel >= 0.0 && texel < size ? 1.0 : 0.0; }
+// d depth / d texel along a receiver's plane from two tangent steps `a` and `b` in the map's NDC
+// (xy) and depth (z), `texelsPerNdc` the map's texels per NDC unit; 0 where the plane is edge-on.
+vec2 shadowfitDepthPerTexel(vec3 a, vec3 b, float texelsPerNdc) {
+  vec2 au = a.xy * texelsPerNdc, bu = b.xy * texelsPerNdc;
+  float det = au.x * bu.y - au.y * bu.x;
+  if (abs(det) < 1e-6) return vec2(0.0);
+  return vec2(a.z * bu.y - b.z * au.y, b.z * au.x - a.z * bu.x) / det;
+}
+
+// 1 for a texel index inside lo..hi-1, else 0.
+float shadowfitInside(float texel, float lo, float hi) { return texel >= lo && texel < hi ? 1.0 : 0.0; }
 
 // Weight of footprint column k (texel base + k) for a sample at fraction f past texel `base`.
 // Box: N bilinear taps at offsets -r..r give (1 - f), 1, ..., 1, f. Gaussian: exp(-d^2 / 2s^2)
@@ -37,7 +46,10 @@ float shadowfitPasses(float stored, float reference, vec2 depthPerTexel, vec2 of
 
 // The filtered fraction of the footprint that passes the depth test (1 lit, 0 shadowed) for
 // `n` odd: 1 is bilinear, 3..9 PCF. `uv.xy` in [0, 1], `reference` the receiver's depth at uv.
-float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference, vec2 depthPerTexel, int n, bool gaussian) {
+// Only the texels of `rect` (lo.xy, hi.xy in texels of the layer: a whole layer, or a lamp's slot
+// in an atlas) carry weight.
+float shadowfitFilteredShadowIn(sampler2DArray depthMap, vec3 uv, vec4 rect, float reference, vec2 depthPerTexel, int n,
+                                bool gaussian) {
   vec2 size = vec2(textureSize(depthMap, 0).xy);
   vec2 t = uv.xy * size - 0.5;  // in texel-centre coordinates
   vec2 base = floor(t);
@@ -46,11 +58,11 @@ float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference,
   float sigma = float(n) / 4.0;
   float blocked = 0.0, total = 0.0;
   for (int j = -r; j <= r; j += 2) {
-    float wy0 = shadowfitFilterWeight(j, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j), size.y);
-    float wy1 = shadowfitFilterWeight(j + 1, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j + 1), size.y);
+    float wy0 = shadowfitFilterWeight(j, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j), rect.y, rect.w);
+    float wy1 = shadowfitFilterWeight(j + 1, f.y, r, gaussian, sigma) * shadowfitInside(base.y + float(j + 1), rect.y, rect.w);
     for (int i = -r; i <= r; i += 2) {
-      float wx0 = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i), size.x);
-      float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i + 1), size.x);
+      float wx0 = shadowfitFilterWeight(i, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i), rect.x, rect.z);
+      float wx1 = shadowfitFilterWeight(i + 1, f.x, r, gaussian, sigma) * shadowfitInside(base.x + float(i + 1), rect.x, rect.z);
       // Sampled at the shared corner of texels (base + (i, j)) .. (base + (i + 1, j + 1)); the
       // components are (i, j+1), (i+1, j+1), (i+1, j), (i, j).
       vec4 d = textureGather(depthMap, vec3((base + vec2(i, j) + 1.0) / size, uv.z), 0);
@@ -63,6 +75,12 @@ float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference,
     }
   }
   return total > 0.0 ? 1.0 - blocked / total : 1.0;
+}
+
+// Over the whole layer.
+float shadowfitFilteredShadow(sampler2DArray depthMap, vec3 uv, float reference, vec2 depthPerTexel, int n, bool gaussian) {
+  return shadowfitFilteredShadowIn(depthMap, uv, vec4(vec2(0.0), vec2(textureSize(depthMap, 0).xy)), reference, depthPerTexel, n,
+                                   gaussian);
 }
 
 // The same filter from one texelFetch per footprint texel: the reference the tests hold the
@@ -95,14 +113,15 @@ float shadowfitFilteredShadowByFetch(sampler2DArray depthMap, vec3 uv, float ref
 // so the bilinear weights add up to the kernel. Each tap compares against the receiver plane at
 // the tap's centre. `n` is 5 or 7.
 float shadowfitCastanoTap(sampler2DArrayShadow linearMap, vec2 baseTexel, vec2 offset, vec2 sampleTexel, float layer,
-                          float reference, vec2 depthPerTexel, vec2 size) {
-  // In texel units, centres at +0.5; kept where the bilinear tap reads only the layer's texels.
-  vec2 texel = clamp(baseTexel + offset, vec2(0.5), size - 0.5);
+                          float reference, vec2 depthPerTexel, vec2 size, vec4 rect) {
+  // In texel units, centres at +0.5; kept where the bilinear tap reads only the rect's texels.
+  vec2 texel = clamp(baseTexel + offset, rect.xy + 0.5, rect.zw - 0.5);
   float planeReference = reference + dot(depthPerTexel, texel - sampleTexel);
   return texture(linearMap, vec4(texel / size, layer, planeReference));
 }
 
-float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float reference, vec2 depthPerTexel, int n) {
+// Within `rect` (texels of the layer, as shadowfitFilteredShadowIn).
+float shadowfitCastanoShadowIn(sampler2DArrayShadow linearMap, vec3 uv, vec4 rect, float reference, vec2 depthPerTexel, int n) {
   vec2 size = vec2(textureSize(linearMap, 0).xy);
   vec2 sampleTexel = uv.xy * size;
   vec2 base = floor(sampleTexel + 0.5);
@@ -120,7 +139,7 @@ float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float refe
       for (int i = 0; i < 3; ++i)
         blocked += w[0][i] * w[1][j] *
                    (1.0 - shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference,
-                                              depthPerTexel, size));
+                                              depthPerTexel, size, rect));
     return 1.0 - blocked / 144.0;
   }
   vec4 w[2], o[2];
@@ -134,6 +153,11 @@ float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float refe
     for (int i = 0; i < 4; ++i)
       blocked += w[0][i] * w[1][j] *
                  (1.0 - shadowfitCastanoTap(linearMap, base, vec2(o[0][i], o[1][j]), sampleTexel, uv.z, reference,
-                                            depthPerTexel, size));
+                                            depthPerTexel, size, rect));
   return 1.0 - blocked / 2704.0;
+}
+
+// Over the whole layer.
+float shadowfitCastanoShadow(sampler2DArrayShadow linearMap, vec3 uv, float reference, vec2 depthPerTexel, int n) {
+  return shadowfitCastanoShadowIn(linearMap, uv, vec4(vec2(0.0), vec2(textureSize(linearMap, 0).xy)), reference, depthPerTexel, n);
 }

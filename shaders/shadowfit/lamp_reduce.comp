@@ -43,17 +43,29 @@ vec4 worldAt(ivec2 p) {
 bool sameSurface(vec4 n, vec3 p, vec3 eye) { return n.w > 0.0 && distance(n.xyz, p) < 0.1 * distance(p, eye) + 1e-4; }
 
 #ifdef KEEP_SHADOWED
+// The coarse atlas's 2x2 hardware comparison at `ndc` moved by `shift` texels, clamped half a
+// texel inside the cell: 1 lit, 0 shadowed.
+float coarseCompare(LampSlotView view, vec3 ndc, vec2 shift) {
+  float inset = 0.5 / view.params.z;
+  vec2 uv = clamp(ndc.xy * 0.5 + 0.5 + shift / view.params.z, vec2(inset), vec2(1.0 - inset));
+  return texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0)));
+}
+
 // Thesis §3.2's keep test against S': false when the coarse map says p is clearly lit, its 2x2
 // comparison lit at p and one and a half coarse texels to each side (what S' misses by its
-// coarseness stays kept). The receiver moves along N as lampVisibility moves it (lampLookupAt).
+// coarseness stays kept). The receiver moves as lampVisibility moves it (lampBiasedPosition, in
+// the coarse texel).
 bool mayBeShadowed(int k, int face, vec3 p, vec3 N) {
   LampSlotView view = lampSlots[6 * k + face];
-  float NdotL = clamp(dot(N, normalize(lamps[k].positionReach.xyz - p)), 0.0, 1.0);
-  vec3 ndc;
-  if (!lampLookupAt(view, p, N, NdotL, ndc)) return true;
+  vec3 toLight = normalize(lamps[k].positionReach.xyz - p);
+  float NdotL = clamp(dot(N, toLight), 0.0, 1.0);
+  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  vec4 clip = view.clipFromWorld * vec4(lampBiasedPosition(p, N, toLight, NdotL, texel), 1.0);
+  if (clip.w <= 0.0) return true;
+  vec3 ndc = clip.xyz / clip.w;
   const vec2 taps[5] = vec2[5](vec2(0.0), vec2(1.0, 0.0), vec2(-1.0, 0.0), vec2(0.0, 1.0), vec2(0.0, -1.0));
   for (int t = 0; t < 5; ++t)
-    if (lampCompare(view, ndc, 1.5 * taps[t]) < 1.0) return true;
+    if (coarseCompare(view, ndc, 1.5 * taps[t]) < 1.0) return true;
   return false;
 }
 #endif

@@ -3,6 +3,7 @@
 // holds (per-light maps or the shared atlas). Written by src/lamps/lamp_shadows.cpp (LampGpu
 // mirrors Lamp, std430). An engine calls shadowfitLampShadow() and lights the lamps its own way.
 #include "shadowfit/lamp_slots.glsl"
+#include "shadowfit/filters.glsl"
 
 struct Lamp {
   vec4 positionReach;  // xyz world position, w the reach (its range, or the scene's extent for range 0)
@@ -13,10 +14,12 @@ struct Lamp {
   ivec4 faceSlotsB;    // faces 4 and 5
 };
 layout(std430, binding = SHADOWFIT_LAMP_BINDING) readonly buffer Lamps {
-  ivec4 lampCount;  // x
+  ivec4 lampCount;  // x the lamps; the lookup's ShadowFilter: y its size (0 point, 1 bilinear, 3..9), z 0 box, 1 Gaussian, 2 Castano
+  vec4 lampBias;    // the lookup's ShadowBias, in the slot's texels: x constant, y slope, z normal offset
   Lamp lamps[];
 };
-layout(binding = SHADOWFIT_LAMP_MAP_UNIT) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison: 2x2 PCF
+layout(binding = SHADOWFIT_LAMP_MAP_UNIT) uniform sampler2DArrayShadow lampShadowMap;  // GL_LINEAR comparison (Castano's taps)
+layout(binding = SHADOWFIT_LAMP_DEPTH_UNIT) uniform sampler2DArray lampShadowDepth;    // raw, nearest (the filters)
 
 struct LampSample {
   vec3 wsToLight;
@@ -48,26 +51,36 @@ int lampCubeFace(vec3 d) {
   return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
 }
 
-// Where the receiver at p looks its slot `view` up, in the view's NDC: moved along its normal by
-// half a texel plus 1.5 texels times sin(angle to the light), the texel being the slot's at that
-// depth (the caster pass adds a slope-scaled polygon offset); false behind the view.
-bool lampLookupAt(LampSlotView view, vec3 p, vec3 N, float NdotL, out vec3 ndc) {
-  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
-  vec3 q = p + N * texel * (0.5 + 1.5 * sqrt(max(1.0 - NdotL * NdotL, 0.0)));
-  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
-  ndc = clip.xyz / clip.w;
-  return clip.w > 0.0;
+// The receiver moved to where it is compared (shadowfitBiasedPosition's rule, lookup.glsl): along
+// its normal by normalOffset * (1 - N.L) texels, then toward the lamp by constant + slope *
+// tan(theta) texels, the texel being the slot's at the receiver's depth.
+vec3 lampBiasedPosition(vec3 p, vec3 N, vec3 toLight, float NdotL, float texel) {
+  float tanTheta = min(sqrt(max(1.0 - NdotL * NdotL, 0.0)) / max(NdotL, 1e-3), 10.0);
+  return p + N * (texel * lampBias.z * (1.0 - NdotL)) + toLight * (texel * (lampBias.x + lampBias.y * tanTheta));
 }
 
-// The 2x2 comparison at `ndc` moved by `shift` texels, clamped half a texel inside the slot so
-// that the footprint never reads a neighbour's texels: 1 lit, 0 shadowed.
-float lampCompare(LampSlotView view, vec3 ndc, vec2 shift) {
-  float inset = 0.5 / view.params.z;
-  vec2 uv = clamp(ndc.xy * 0.5 + 0.5 + shift / view.params.z, vec2(inset), vec2(1.0 - inset));
-  return texture(lampShadowMap, vec4(view.rect.xy + uv * view.rect.zw, view.params.x, clamp(ndc.z, 0.0, 1.0)));
+// The slot's comparison at `ndc` (the biased receiver q's, in the slot's view) under the lamps'
+// ShadowFilter, over the slot's texels only (the filters of filters.glsl, along the receiver's
+// plane): 1 lit, 0 shadowed.
+float lampCompare(LampSlotView view, vec3 ndc, vec3 q, vec3 N, float texel) {
+  vec2 size = vec2(textureSize(lampShadowDepth, 0).xy);
+  vec4 rect = vec4(view.rect.xy * size, (view.rect.xy + view.rect.zw) * size);
+  vec3 uv = vec3(view.rect.xy + (ndc.xy * 0.5 + 0.5) * view.rect.zw, view.params.x);
+  float reference = clamp(ndc.z, 0.0, 1.0);
+  if (lampCount.y == 0) {  // point: the nearest texel inside the slot
+    ivec2 t = ivec2(clamp(floor(uv.xy * size), rect.xy, rect.zw - 1.0));
+    return reference <= texelFetch(lampShadowDepth, ivec3(t, int(uv.z)), 0).r ? 1.0 : 0.0;
+  }
+  vec3 t1 = normalize(cross(N, abs(N.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+  vec3 t2 = cross(N, t1);
+  vec4 c1 = view.clipFromWorld * vec4(q + t1 * texel, 1.0), c2 = view.clipFromWorld * vec4(q + t2 * texel, 1.0);
+  vec2 gradient = c1.w > 0.0 && c2.w > 0.0 ? shadowfitDepthPerTexel(c1.xyz / c1.w - ndc, c2.xyz / c2.w - ndc, 0.5 * view.params.z)
+                                           : vec2(0.0);
+  if (lampCount.z == 2) return shadowfitCastanoShadowIn(lampShadowMap, uv, rect, reference, gradient, lampCount.y);
+  return shadowfitFilteredShadowIn(lampShadowDepth, uv, rect, reference, gradient, lampCount.y, lampCount.z == 1);
 }
 
-// 1 lit, 0 shadowed (2x2 PCF in between); 1 for a lamp without a slot.
+// 1 lit, 0 shadowed (filtered in between); 1 for a lamp without a slot.
 float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   int face = lamps[k].directionKind.w > 1.5 ? lampCubeFace(p - lamps[k].positionReach.xyz) : 0;
   int slot = face < 4 ? lamps[k].faceSlotsA[face] : lamps[k].faceSlotsB[face - 4];
@@ -78,9 +91,11 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   // every other receiver of a face lies inside its view).
   vec4 at = view.clipFromWorld * vec4(p, 1.0);
   if (at.w <= 0.0 || any(greaterThan(abs(at.xy), vec2(at.w)))) return 1.0;
-  vec3 ndc;
-  if (!lampLookupAt(view, p, N, NdotL, ndc)) return 1.0;
-  return lampCompare(view, ndc, vec2(0.0));
+  float texel = view.params.y * at.w;
+  vec3 q = lampBiasedPosition(p, N, normalize(lamps[k].positionReach.xyz - p), NdotL, texel);
+  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
+  if (clip.w <= 0.0) return 1.0;
+  return lampCompare(view, clip.xyz / clip.w, q, N, texel);
 }
 
 // The engine's lookup: 1 lit, 0 shadowed for the lamp at `lamp` (ShadowAtlas::shaderIndex; -1, a

@@ -64,10 +64,7 @@ vec2 shadowfitReceiverDepthGradient(vec3 wsPosition, vec3 wsNormal, float texelS
   float halfResolution = 0.5 * float(textureSize(shadowfitShadowMapDepth, 0).x);
   vec3 a = shadowfitFittedCoords(shadowfitBaseLightForLayer(wsPosition + t1 * texelSize, layer).coords, layer) - fittedAtPosition;
   vec3 b = shadowfitFittedCoords(shadowfitBaseLightForLayer(wsPosition + t2 * texelSize, layer).coords, layer) - fittedAtPosition;
-  vec2 au = a.xy * halfResolution, bu = b.xy * halfResolution;
-  float det = au.x * bu.y - au.y * bu.x;
-  if (abs(det) < 1e-6) return vec2(0.0);
-  return vec2(a.z * bu.y - b.z * au.y, b.z * au.x - a.z * bu.x) / det;
+  return shadowfitDepthPerTexel(a, b, halfResolution);
 }
 
 // The comparison at uv (u, v, layer) of the fitted set: point-sampled, or filtered along the

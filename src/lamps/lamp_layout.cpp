@@ -87,10 +87,15 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   const std::string_view head = text.substr(0, text.find_first_of("@+/"));
   if (head != "per-light" && head != "atlas" && head != "fit-atlas" && head != "none") return std::nullopt;
   const std::string entry(text);
-  if (text.find('/') != std::string_view::npos)
-    throw refusal(entry, "the lamps' peers take no /FILTER (their lookup is a fixed 2x2 PCF)");
   const LampFlags flags = takeLampFlags(text, entry);
+  std::optional<ShadowFilter> filter;
+  if (const std::size_t slash = text.find('/'); slash != std::string_view::npos) {
+    filter = ShadowFilter::parse(std::string(text.substr(slash + 1)));
+    if (!filter) throw refusal(entry, "unknown filter '" + std::string(text.substr(slash + 1)) + "'");
+    text = text.substr(0, slash);
+  }
   if (text == "none") {
+    if (filter) throw refusal(entry, "none shadows nothing and takes no /FILTER");
     if (flags.count > 0) throw refusal(entry, "none shadows nothing and takes no flags");
     LampShadowSettings none;
     none.rule = LampShadowRule::None;
@@ -111,6 +116,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   s.keepShadowed = flags.shadowed;
   s.cache = flags.cache.value_or(cachedByDefault(s.rule));
   s.holdStill = flags.still || (s.rule == LampShadowRule::FitAtlas && s.cache);
+  s.filter = filter.value_or(kDefaultLampFilter);
   if (const std::optional<SettingsProblem> problem = findProblem(s)) throw refusal(entry, problem->message);
   if (flags.still && s.rule == LampShadowRule::FitAtlas && s.cache) throw refusal(entry, "+still is what +cache implies for fit-atlas; drop it");
   return s;
@@ -121,7 +127,8 @@ bool cachedByDefault(LampShadowRule rule) { return rule == LampShadowRule::PerLi
 std::string toString(const LampShadowSettings& s) {
   if (s.rule == LampShadowRule::None) return "none";
   const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
-  return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + cache + (s.cullByReach ? "" : "+nocull") +
+  const std::string filter = s.filter.name() == kDefaultLampFilter.name() ? "" : std::string("/").append(s.filter.name());
+  return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + filter + cache + (s.cullByReach ? "" : "+nocull") +
          (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "") + (s.holdStill && !s.cache ? "+still" : "");
 }
 
@@ -135,6 +142,11 @@ std::optional<SettingsProblem> findProblem(const LampShadowSettings& s) {
   if (s.splitReduction && s.rule != LampShadowRule::FitAtlas) return problem("splitReduction", "+split splits fit-atlas's reduction; " + rule + " has none");
   if (s.holdStill && s.rule != LampShadowRule::FitAtlas) return problem("holdStill", "+still holds fit-atlas's slots still; " + rule + "'s are");
   if (s.keepShadowed && s.rule != LampShadowRule::FitAtlas) return problem("keepShadowed", "+shadowed is fit-atlas's keep test; " + rule + " fits nothing");
+  if (s.filter.kind == ShadowFilter::Kind::Pcss || s.filter.kind == ShadowFilter::Kind::Evsm)
+    return problem("filter", "the lamps' lookup filters with point, bilinear, pcf, gauss or castano; " + s.filter.name() +
+                                 " serves the sun's LightFitter");
+  if (!std::isfinite(s.bias.constantTexels) || !std::isfinite(s.bias.slopeTexels) || !std::isfinite(s.bias.normalOffsetTexels))
+    return problem("bias", "every bias must be a finite number of texels");
   return std::nullopt;
 }
 

@@ -10,9 +10,12 @@
 namespace shadowfit {
 namespace {
 
-// The slope-scaled offset of every caster draw (factor, units), with the receiver's normal offset
-// of lampVisibility in shaders/shadowfit/lamps.glsl.
-constexpr float kPolygonOffsetFactor = 1.5f, kPolygonOffsetUnits = 2.0f;
+// The slope-scaled offset of the coarse S' atlas's caster draws (factor, units): its keep test
+// (lamp_reduce.comp) compares at a 128-texel face's coarseness, where the lookup's bias alone
+// leaves acne that keeps lit pixels (without it, fit-atlas@8192+shadowed's slots sampled 74% of
+// the pairs instead of 31%, 0.052% mismatch instead of 0.043%). The slots themselves take none:
+// their bias is the lookup's ShadowBias, as the sun's.
+constexpr float kCoarsePolygonOffsetFactor = 1.5f, kCoarsePolygonOffsetUnits = 2.0f;
 
 int faceCount(std::span<const Light> lamps) {
   int faces = 0;
@@ -56,9 +59,12 @@ LampShadows::LampShadows(std::vector<Light> lamps, const LampShadowSettings& set
   glSamplerParameteri(compare_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glSamplerParameteri(compare_.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  raw_ = gl::createSampler();
+  for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glSamplerParameteri(raw_.id(), p, GL_NEAREST);
+  for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glSamplerParameteri(raw_.id(), p, GL_CLAMP_TO_EDGE);
   framebuffer_ = gl::createDepthFramebuffer(depth_.id(), 0, "lamp shadows");
   const std::size_t maxSlots = std::max<std::size_t>(6 * lamps_.size(), 1);  // fit-atlas: a record per lamp and face
-  lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(glm::ivec4) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
+  lampBuffer_ = gl::createStorageBuffer(static_cast<GLsizeiptr>(sizeof(LampsHeaderGpu) + std::max<std::size_t>(lamps_.size(), 1) * sizeof(LampGpu)),
                                         GL_DYNAMIC_STORAGE_BIT);
   // Zeros: fit-atlas's "last frame" has no slot anywhere.
   slotBuffer_ = gl::createStorageBuffer(std::vector<LampSlotGpu>(maxSlots, LampSlotGpu{}), GL_DYNAMIC_STORAGE_BIT);
@@ -87,10 +93,15 @@ void LampShadows::uploadLamps() {
                      glm::vec4(std::cos(l.innerHalfAngle), std::cos(l.outerHalfAngle), lampFaceTanHalf(l), 0.0f),
                      glm::ivec4(f[0], f[1], f[2], f[3]), glm::ivec4(f[4], f[5], -1, -1)});
   }
-  const glm::ivec4 count(static_cast<int>(lamps.size()), 0, 0, 0);
-  glNamedBufferSubData(lampBuffer_.id(), 0, sizeof(count), &count);
+  const ShadowFilter& f = settings_.filter;
+  const int size = f.kind == ShadowFilter::Kind::Point ? 0 : f.kind == ShadowFilter::Kind::Bilinear ? 1 : f.size;
+  const int kind = f.kind == ShadowFilter::Kind::Gaussian ? 1 : f.kind == ShadowFilter::Kind::Castano ? 2 : 0;
+  const ShadowBias& b = settings_.bias;
+  const LampsHeaderGpu head{glm::ivec4(static_cast<int>(lamps.size()), size, kind, 0),
+                            glm::vec4(b.constantTexels, b.slopeTexels, b.normalOffsetTexels, 0.0f)};
+  glNamedBufferSubData(lampBuffer_.id(), 0, sizeof(head), &head);
   if (!lamps.empty())
-    glNamedBufferSubData(lampBuffer_.id(), sizeof(count), static_cast<GLsizeiptr>(lamps.size() * sizeof(LampGpu)), lamps.data());
+    glNamedBufferSubData(lampBuffer_.id(), sizeof(head), static_cast<GLsizeiptr>(lamps.size() * sizeof(LampGpu)), lamps.data());
 }
 
 void LampShadows::update(const LampFrame& frame) {
@@ -127,6 +138,8 @@ void LampShadows::update(const LampFrame& frame) {
 void LampShadows::renderCoarse(const DrawCasters& drawStatic, const DrawCasters& drawMoving) {
   if (!coarse_) return;
   beginCasterDraws();
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(kCoarsePolygonOffsetFactor, kCoarsePolygonOffsetUnits);
   coarse_->render(facesSeen_, drawStatic, drawMoving);
   endCasterDraws();
 }
@@ -220,8 +233,7 @@ void LampShadows::beginCasterDraws() const {
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_RASTERIZER_DISCARD);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(kPolygonOffsetFactor, kPolygonOffsetUnits);
+  glDisable(GL_POLYGON_OFFSET_FILL);
   for (GLenum d = 0; d < 4; ++d) glEnable(GL_CLIP_DISTANCE0 + d);
 }
 
@@ -292,6 +304,8 @@ void LampShadows::bind() const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b.lampSlotBlock, slotBuffer_.id());
   glBindTextureUnit(b.lampMapUnit, depth_.id());
   glBindSampler(b.lampMapUnit, compare_.id());
+  glBindTextureUnit(b.lampDepthUnit, depth_.id());
+  glBindSampler(b.lampDepthUnit, raw_.id());
 }
 
 }  // namespace shadowfit

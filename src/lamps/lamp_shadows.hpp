@@ -49,7 +49,7 @@ class LampShadows {
   // Fills every slot: `drawStatic(lamp, record)` then `drawMoving(lamp, record)`, `record` the
   // slot buffer's record the caster programs (LAMP_CASTER, shadowfit/lamp_caster.glsl) place and clip
   // the slot by, with the slot's layer attached, the viewport on the whole layer, clip distances
-  // 0..3, depth test on and a slope-scaled polygon offset. fit-atlas draws every face the camera
+  // 0..3, depth test on and no polygon offset (the lookup's ShadowBias is the bias). fit-atlas draws every face the camera
   // may see (lampFaceMayBeSeen) into its record (a face without a slot clips all), the static
   // casters of every face first, then the moving ones; cached, the static draws skip the slots
   // the GPU found holding last frame's view (LampSlotCache). Cached peers (settings.cache): a slot
@@ -118,7 +118,7 @@ class LampShadows {
   void readBack() const;
   void uploadLamps();
   void renderPeerSlots(const DrawCasters& drawStatic, const DrawCasters& drawMoving);
-  void beginCasterDraws() const;  // depth test, polygon offset, clip distances 0..3
+  void beginCasterDraws() const;  // depth test, no polygon offset, clip distances 0..3
   void endCasterDraws() const;
   bool cached(const LampSlot& slot, const glm::mat4& clipFromWorld) const;
   void copyRect(GLuint from, GLuint to, const LampSlot& slot) const;
@@ -126,7 +126,7 @@ class LampShadows {
   std::vector<CachedSlot> cachedSlots_;  // what the cache holds: the last frame's slots
   long long slotsFilled_ = 0, cacheHits_ = 0;
   gl::Texture depth_, cache_;  // cache_: the static casters' depth of each cached slot
-  gl::Sampler compare_;
+  gl::Sampler compare_, raw_;  // GL_LINEAR comparison (Castano, the coarse keep test); raw nearest (the filters)
   gl::Framebuffer framebuffer_;
   gl::Buffer lampBuffer_, slotBuffer_;
 };

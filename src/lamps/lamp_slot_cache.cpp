@@ -14,9 +14,8 @@ LampSlotCache::LampSlotCache(const gl::ShaderLibrary& shaders, const GpuBindings
 }
 
 void LampSlotCache::draw(GLuint source, int storing, int records) const {
-  // Every fragment takes the copied depth: no test, no offset.
+  // Every fragment takes the copied depth: no test (the slots' passes draw with no offset).
   glDepthFunc(GL_ALWAYS);
-  glDisable(GL_POLYGON_OFFSET_FILL);
   glUseProgram(program_.id());
   glProgramUniform1i(program_.id(), SHADOWFIT_LOC_LAMP_CACHE_STORING, storing);
   glBindTextureUnit(sourceUnit_, source);
@@ -24,7 +23,6 @@ void LampSlotCache::draw(GLuint source, int storing, int records) const {
   glBindVertexArray(noAttributes_.id());
   glDrawArrays(GL_TRIANGLES, 0, 6 * records);
   glDepthFunc(GL_LESS);
-  glEnable(GL_POLYGON_OFFSET_FILL);
 }
 
 void LampSlotCache::restore(GLuint mapFramebuffer, int records) const {

@@ -12,6 +12,13 @@
 
 namespace shadowfit {
 
+// The Lamps block's head, before the records.
+struct LampsHeaderGpu {
+  glm::ivec4 countFilter;  // the lamps; the filter's size (0 point, 1 bilinear, 3..9) and kind (0 box, 1 Gaussian, 2 Castano)
+  glm::vec4 bias;          // ShadowBias: constant, slope, normal offset (slot texels)
+};
+static_assert(sizeof(LampsHeaderGpu) == 32);
+
 struct LampGpu {
   glm::vec4 positionReach;
   glm::vec4 directionKind;

@@ -23,6 +23,7 @@ std::string bindingDefines(const GpuBindings& b) {
   add("SHADOWFIT_LAMP_COARSE_SLOT_BINDING", b.lampCoarseSlotBlock);
   add("SHADOWFIT_LAMP_MAP_UNIT", b.lampMapUnit);
   add("SHADOWFIT_LAMP_CACHE_UNIT", b.lampCacheUnit);
+  add("SHADOWFIT_LAMP_DEPTH_UNIT", b.lampDepthUnit);
   add("SHADOWFIT_LAMP_CASTER_SLOT_LOCATION", b.lampCasterSlotLocation);
   add("SHADOWFIT_LAMP_CASTER_STATIC_LOCATION", b.lampCasterStaticLocation);
   return out;
