@@ -208,9 +208,11 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
   EXPECT_EQ(sweep.exitCode, 2);
   EXPECT_NE(sweep.err.find("lights sets --lights itself"), std::string::npos) << sweep.err;
   // Lamp entries get the lamps' messages; an evsm entry uses --evsm-bleed (no note).
-  const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--techniques", "atlas@1024/pcf5", "--out", out});
+  const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--techniques", "atlas@1024/pcss", "--out", out});
   EXPECT_EQ(filter.exitCode, 2);
-  EXPECT_NE(filter.err.find("the lamps' peers take no /FILTER"), std::string::npos) << filter.err;
+  EXPECT_NE(filter.err.find("the lamps' lookup filters with point, bilinear, pcf, gauss or castano; pcss serves the sun's LightFitter"),
+            std::string::npos)
+      << filter.err;
   const test::CommandResult stray = test::runShadowfit({"compare", "--lights", "2", "--techniques", ",atlas@1024", "--out", out});
   EXPECT_NE(stray.err.find("an empty entry"), std::string::npos) << stray.err;
   // Messages: the apostrophe in "the lamps' peers" cuts nothing; an empty "--camera=" takes no
