@@ -2,7 +2,8 @@
 # The standard benchmark from the bundle (make bundle), headless through EGL: the thesis' Tables
 # 3-1 and 4-1 with the reduction efficiency, at 1920x1080 with 2048^2 and 4096^2 maps, then the
 # shadow-map sets at equal memory (the warp among them), the cut-out screen, the three caster
-# passes, the keep test's planes, a point light's K layers a face, the lamps' peers and fit-atlas over 1..64 lamps,
+# passes, the keep test's planes, a point light's K layers a face, the lamps' peers and fit-atlas over 1..64 lamps
+# and the lamps' lookup filters,
 # and the soft shadow filters (pcss, evsm).
 # Writes the
 # JSON files and gpu.log under $OUT (default out/gpu). Runs on a GPU machine and here on llvmpipe.
@@ -73,6 +74,13 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
     --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
     --json "$out/sweep_fit_atlas.json"
+  # The lamps' lookup is the sun's (ShadowFilter, ShadowBias): what its filters cost in the shading pass
+  # at 16 lamps (on llvmpipe pcf3 doubled the shading pass against the old fixed 2x2).
+  echo
+  echo "## The lamps' lookup filters, 16 lamps, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --lights 16 --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques atlas@8192/point,atlas@8192/bilinear,atlas@8192,atlas@8192/pcf5,fit-atlas@8192,fit-atlas@8192/gauss5 \
+    --json "$out/lamp_filters.json"
   # Soft shadows (docs/design/soft-shadows.md): pcss's blocker search and variable PCF, and evsm's moment
   # pass (the set warped and blurred per layer), against the fixed filters, under a 0.5-degree sun.
   echo
