@@ -68,7 +68,9 @@ struct LampCasterPass {
 class ShadowAtlas {
  public:
   /// Needs a current OpenGL 4.5 context; throws std::invalid_argument naming the field for
-  /// settings findProblem() refuses.
+  /// settings findProblem() refuses, and for bindings the context lacks or two passes would share
+  /// (the default storage blocks 20..25 need GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS above 25,
+  /// which GL 4.5 does not promise: its minimum is 8).
   explicit ShadowAtlas(const LampShadowSettings& settings);
   ~ShadowAtlas();
   ShadowAtlas(const ShadowAtlas&) = delete;
