@@ -6,6 +6,7 @@
 
 #include "gl/shader_library.hpp"
 #include "lamps/lamp_shadows.hpp"
+#include "lamps/shadow_atlas_access.hpp"
 #include "shadow/engine_source.hpp"
 #include "shadow/glsl_defines.hpp"
 
@@ -33,6 +34,10 @@ struct ShadowAtlas::Impl {
   std::vector<int> shadowedTypes;  // their face counts, when `shadows` was made
   std::unique_ptr<LampShadows> shadows;
   LampShadows::LampFrame frame;
+
+  // `shadows` over the lamps `ids` (remade when the set or a lamp's type changed, else given the
+  // lamps' new values).
+  void prepare(const std::vector<LampId>& ids, const LampShadowSettings& settings);
 
   std::vector<Entry>::iterator find(LampId id) {
     const auto it = std::lower_bound(lamps.begin(), lamps.end(), id, [](const Entry& e, LampId v) { return e.id < v; });
@@ -124,22 +129,25 @@ void ShadowAtlas::removeLamp(LampId id) { impl_->lamps.erase(impl_->find(id)); }
 
 std::size_t ShadowAtlas::lampCount() const { return impl_->lamps.size(); }
 
-void ShadowAtlas::beginFrame(const Frame& frame) {
-  Impl& m = *impl_;
-  const std::vector<LampId> ids = m.choose(frame);
+void ShadowAtlas::Impl::prepare(const std::vector<LampId>& ids, const LampShadowSettings& settings) {
   std::vector<Light> lights;
   std::vector<int> types;
   for (LampId id : ids) {
-    lights.push_back(m.find(id)->light);
+    lights.push_back(find(id)->light);
     types.push_back(lampFaceCount(lights.back()));
   }
-  if (!m.shadows || ids != m.shadowed || types != m.shadowedTypes) {
-    m.shadows = std::make_unique<LampShadows>(std::move(lights), settings_, gl::ShaderLibrary());
-    m.shadowed = ids;
-    m.shadowedTypes = types;
+  if (!shadows || ids != shadowed || types != shadowedTypes) {
+    shadows = std::make_unique<LampShadows>(std::move(lights), settings, gl::ShaderLibrary());
+    shadowed = ids;
+    shadowedTypes = types;
   } else {
-    m.shadows->setLamps(std::move(lights));
+    shadows->setLamps(std::move(lights));
   }
+}
+
+void ShadowAtlas::beginFrame(const Frame& frame) {
+  Impl& m = *impl_;
+  m.prepare(m.choose(frame), settings_);
   const auto [lo, hi] = boundsOrEye(frame);
   m.frame = LampShadows::LampFrame{frame.cameraClipFromWorld, frame.wsEye, lo, hi, 0, 0, 0};
   m.shadows->update(m.frame);
@@ -201,7 +209,21 @@ unsigned ShadowAtlas::shadowMap() const { return impl_->shadows ? impl_->shadows
 
 struct ShadowAtlasAccess {
   static const ShadowAtlas::Impl& of(const ShadowAtlas& atlas) { return *atlas.impl_; }
+  static LampShadows& shadows(ShadowAtlas& atlas) {
+    ShadowAtlas::Impl& m = *atlas.impl_;
+    if (!m.shadows) {
+      // No frame yet: the first lamps by id (the frame's choice when there are at most 64).
+      std::vector<LampId> ids;
+      for (std::size_t i = 0; i < m.lamps.size() && i < SHADOWFIT_MAX_SHADOWED_LAMPS; ++i) ids.push_back(m.lamps[i].id);
+      m.prepare(ids, atlas.settings_);
+    }
+    return *m.shadows;
+  }
 };
+
+LampShadows& lampShadowsOf(ShadowAtlas& atlas) { return ShadowAtlasAccess::shadows(atlas); }
+
+const LampShadows* lampShadowsOf(const ShadowAtlas& atlas) { return ShadowAtlasAccess::of(atlas).shadows.get(); }
 
 std::vector<probe::LampSlotRead> probe::readLampSlots(const ShadowAtlas& atlas) {
   const auto& m = ShadowAtlasAccess::of(atlas);

@@ -128,7 +128,9 @@ void Renderer::setUpLamps(int maxTexture) {
   std::vector<float> reach;
   for (const Light& lamp : lamps) reach.push_back(lampReach(lamp, scene_.staticBounds().min, scene_.staticBounds().max));
   lampCasterLists_ = std::make_unique<LampCasterLists>(scene_, lamps, reach);
-  lamps_ = std::make_unique<LampShadows>(std::move(lamps), s, gl::testbedShaderLibrary());
+  lamps_ = std::make_unique<ShadowAtlas>(s);
+  for (const Light& lamp : lamps) lamps_->addLamp(lamp);  // ids 0..n-1: lamp k is id k
+  lampShadowsOf(*lamps_);  // made now, for what reads it before the first frame
   lampCasters_ = buildMeshPrograms("depth_only.frag", "#define CULLED_CASTERS 1\n#define LAMP_CASTER 1\n");
   if (!s.cullByReach) lampCastersAll_ = buildMeshPrograms("depth_only.frag", "#define LAMP_CASTER 1\n").statics;
   // The static programs draw only static casters (fit-atlas +cache skips the slots from the cache).
@@ -205,22 +207,21 @@ void Renderer::render(double time) {
 void Renderer::lampPasses() {
   // fit-atlas: S' (with +shadowed), the one reduction and the allocation, timed apart from the
   // slots' draws.
-  const LampShadows::LampFrame frame{camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds.min, frame_.wsBounds.max,
-                                     depthTarget_.id(), settings_.width, settings_.height};
-  const auto [drawStatic, drawMoving] = lampCasterDraws();
-  lamps_->update(frame);
+  // The library's calls, as an engine makes them (shadowfit/shadow_atlas.hpp).
+  const ShadowAtlas::DrawCasters draw = lampCasterDraws();
+  lamps_->beginFrame({camera_.clipFromWorld, camera_.wsEye, frame_.wsBounds});
   if (settings_.lamps.keepShadowed) {
     timers_.begin(Pass::LampCoarse);
-    lamps_->renderCoarse(drawStatic, drawMoving);
+    lamps_->drawCasters(CasterStage::Coarse, draw);
     timers_.end(Pass::LampCoarse);
   }
   if (settings_.lamps.rule == LampShadowRule::FitAtlas) {
     timers_.begin(Pass::LampReduce);
-    lamps_->fit(frame);
+    lamps_->fit(depthTarget_.id(), settings_.width, settings_.height);
     timers_.end(Pass::LampReduce);
   }
   timers_.begin(Pass::Lamps);
-  lamps_->render(drawStatic, drawMoving);
+  lamps_->drawCasters(CasterStage::Shadow, draw);
   timers_.end(Pass::Lamps);
 }
 
@@ -301,7 +302,7 @@ void Renderer::shadowPass() {
   if (shadowSamples_) glEndQuery(GL_SAMPLES_PASSED);
 }
 
-std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> Renderer::lampCasterDraws() {
+ShadowAtlas::DrawCasters Renderer::lampCasterDraws() {
   // Each slot (or coarse cell) with the static instances within its lamp's reach, then the moving
   // casters; the programs read the slot's view from its record.
   drawing_ = Pass::Lamps;
@@ -328,7 +329,11 @@ std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> Renderer::lampCast
       drawPatches(lampCasters_.smooth.id(), Pass::Lamps, 1);
     }
   };
-  return {drawStatic, drawMoving};
+  // The static programs carry the static flag (set once), so the record is all a pass sets.
+  return [drawStatic, drawMoving](const LampCasterPass& pass) {
+    if (pass.casters == LampCasterPass::Casters::Static) drawStatic(static_cast<int>(pass.lamp), pass.record);
+    else drawMoving(static_cast<int>(pass.lamp), pass.record);
+  };
 }
 
 void Renderer::drawCasters(int layer, int copies) const {
@@ -394,7 +399,7 @@ void Renderer::drawScene(const MeshPrograms& programs, const glm::mat4& clipFrom
 void Renderer::bindShadowLookup() const {
   glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformsBinding, frameUniforms_.id());
   fitter_->bindLookup();
-  if (lamps_) lamps_->bind();
+  if (lamps_) lamps_->bindLookup();
 }
 
 void Renderer::cameraPass() {
@@ -445,7 +450,7 @@ void Renderer::insetPass() {
 // The lamps' map above the sun's layers at the right edge: the atlas as one square, or per-light
 // maps side by side (as many as fit), depth linearised.
 void Renderer::insetLamps(int bottom) {
-  const LampShadows& lamps = *lamps_;
+  const LampShadows& lamps = *lampShadows();
   const int layers = lamps.settings().rule == LampShadowRule::PerLight ? lamps.layers() : 1;
   const int room = std::max(16, std::min(settings_.width, settings_.height - bottom) / 2);
   const int side = layers == 1 ? room : std::max(16, std::min(room / 2, settings_.width / std::max(layers, 1)));

@@ -9,7 +9,7 @@
 #include "gl/gl_handles.hpp"
 #include "gl/shader_library.hpp"
 #include "render/lamp_casters.hpp"
-#include "lamps/lamp_shadows.hpp"
+#include "lamps/shadow_atlas_access.hpp"
 #include "render/camera.hpp"
 #include "render/caster_pass.hpp"
 #include "render/caster_culling.hpp"
@@ -24,6 +24,7 @@
 #include <shadowfit/light_fitter_probe.hpp>  // the testbed reads its crops back for tools
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace shadowfit {
@@ -103,9 +104,11 @@ class Renderer {
   const CameraMatrices& camera() const { return camera_; }
   // The shadow-map set: a GL_TEXTURE_2D_ARRAY of fitter().layerCount() layers.
   GLuint shadowMapTexture() const { return fitter_->shadowMap(); }
-  // The lamps' shadows (null when the scene has no lamps).
-  const LampShadows* lampShadows() const { return lamps_.get(); }
-  LampShadows* lampShadows() { return lamps_.get(); }
+  // The lamps' shadows (null when the scene has no lamps): the library's ShadowAtlas, which the
+  // frame drives through its public calls, and for the metrics its LampShadows.
+  const ShadowAtlas* lampAtlas() const { return lamps_.get(); }
+  const LampShadows* lampShadows() const { return lamps_ ? lampShadowsOf(std::as_const(*lamps_)) : nullptr; }
+  LampShadows* lampShadows() { return lamps_ ? &lampShadowsOf(*lamps_) : nullptr; }
   const LampCasterLists* lampCasterLists() const { return lampCasterLists_.get(); }
   // The finished frame (sRGB colour): blit it to show it (the viewer does).
   GLuint colorFramebuffer() const { return cameraFramebuffer_.id(); }
@@ -117,8 +120,9 @@ class Renderer {
   // The lamps' shadows: their S' (fit-atlas +shadowed), the one reduction and allocation, the slots.
   void lampPasses();
   void setUpLamps(int maxTexture);
-  // The lamps' caster draws (static, moving) for LampShadows' passes.
-  std::pair<LampShadows::DrawCasters, LampShadows::DrawCasters> lampCasterDraws();
+  // The lamps' caster draws for the atlas's passes: a static pass draws the static instances within
+  // its lamp's reach, a moving one the characters.
+  ShadowAtlas::DrawCasters lampCasterDraws();
   void drawCasters(int layer, int copies) const;
   void setTessellation(GLuint smoothProgram) const;
   void drawPatches(GLuint program, Pass pass, int copies) const;
@@ -132,7 +136,7 @@ class Renderer {
   std::unique_ptr<LightFitter> fitter_;
   MeshPrograms shadow_, coarse_, pre_, shade_;
   gl::Program inset_;
-  std::unique_ptr<LampShadows> lamps_;
+  std::unique_ptr<ShadowAtlas> lamps_;
   std::unique_ptr<LampCasterLists> lampCasterLists_;  // the static instances within each lamp's reach
   MeshPrograms lampCasters_;  // mesh.vert with the slot's clipFromWorld (statics: CULLED_CASTERS), depth only
   gl::Program lampCastersAll_;  // +nocull: the statics without the lists
