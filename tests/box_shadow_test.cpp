@@ -42,7 +42,7 @@ Census classifyPlane(LightType light, float shadowHalfSize, float litRadius) {
   settings.width = kSize;
   settings.height = kSize;
   settings.fit.shadowResolution = 512;
-  settings.light = light;
+  settings.fit.light = light;
   Renderer renderer(scene, settings);
   renderer.render(0.0);
   const Image image = renderer.readColor();
@@ -109,7 +109,7 @@ TEST(BoxShadow, TheFaceNearestTheLightIsLit) {
     for (const FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::VisiblePixels, FitTechnique::ShadowedPixels}) {
       for (const DepthRange range : {DepthRange::Scene, DepthRange::Tight}) {
         RenderSettings settings = test::smallFrame(technique, 160, 90, 512);
-        settings.light = light;
+        settings.fit.light = light;
         settings.fit.depthRange = range;
         test::TracedRenderer traced(scene, settings);
         const test::TracedFrame frame = traced.frame(0.0);

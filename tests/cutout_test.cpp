@@ -148,7 +148,7 @@ TEST(Cutouts, EveryTechniquesShadowOfTheCheckerboardIsTheTruthsAwayFromTexelEdge
                        Case{LightType::Sun, FitTechnique::Cascades}, Case{LightType::Spot, FitTechnique::ShadowedPixels},
                        Case{LightType::Point, FitTechnique::ShadowedPixels}, Case{LightType::Sun, FitTechnique::SceneBounds, true}}) {
     RenderSettings s = test::smallFrame(c.technique, 480, 270, 1024);
-    s.light = c.light;
+    s.fit.light = c.light;
     s.opaqueCasters = c.opaqueCasters;
     if (c.technique == FitTechnique::Cascades) s.fit.partitions = 2;
     test::TracedRenderer traced(scene, s);

@@ -68,7 +68,7 @@ TEST(LightFitter, GpuBoundsEqualCpuMinMaxBitForBitForEveryReductionAndSource) {
                                  " reduction " + std::to_string(static_cast<int>(reduction));
         RenderSettings textureSettings = fitSettings(technique, ControlSource::ControlTexture, reduction);
         RenderSettings depthSettings = fitSettings(technique, ControlSource::CameraDepth, reduction);
-        textureSettings.light = depthSettings.light = light;
+        textureSettings.fit.light = depthSettings.fit.light = light;
         // The flat keep test: the receiver's plane comes exact from a triangle in the control
         // pass but from neighbour pixels' rounded depths here, and so keeps other pixels (below).
         textureSettings.fit.research.keepPlane = depthSettings.fit.research.keepPlane = KeepPlane::Flat;
@@ -123,7 +123,7 @@ TEST(LightFitter, MinMapKeepTestKeepsEveryPixelTheNineFetchTestKeeps) {
         std::vector<glm::vec4> kept[2];
         for (KeepTest test : {KeepTest::Neighbourhood, KeepTest::MinMap}) {
           RenderSettings settings = fitSettings(FitTechnique::ShadowedPixels, source, Reduction::GpuMultiGroup);
-          settings.light = light;
+          settings.fit.light = light;
           settings.fit.research.keepTest = test;
           settings.fit.research.keepPlane = KeepPlane::Flat;
           Renderer renderer(scene, settings);
@@ -353,7 +353,7 @@ TEST(LightFitter, CasterGridHoldsTheNearestAndFarthestVisibleDepthPerCellAsACpuS
   const Scene scene = makeDefaultScene();
   for (LightType light : {LightType::Sun, LightType::Spot}) {
     RenderSettings settings = fitSettings(FitTechnique::CountedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup);
-    settings.light = light;
+    settings.fit.light = light;
     Renderer renderer(scene, settings);
     probe::setKeepReconstructedControl(renderer.fitter(), true);
     renderer.render(12.0);
@@ -512,7 +512,7 @@ TEST(LightFitter, ReceiverPlaneKeepTestLeavesOutLitGrazingGroundAndMeasuresNoWor
     auto settings = [&](KeepPlane plane, KeepTest test) {
       RenderSettings s = fitSettings(FitTechnique::ShadowedPixels, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 480, 270);
       s.fit.shadowResolution = 512;
-      s.light = light;
+      s.fit.light = light;
       s.fit.research.keepPlane = plane;
       s.fit.research.keepTest = test;
       return s;
@@ -538,7 +538,7 @@ TEST(LightFitter, FitsImproveQualityOnTheDefaultSceneAsTheThesisClaims) {
     auto settings = [&](FitTechnique technique) {
       RenderSettings s = fitSettings(technique, ControlSource::CameraDepth, Reduction::GpuMultiGroup, 480, 270);
       s.fit.shadowResolution = 2048;
-      s.light = light;
+      s.fit.light = light;
       return s;
     };
     const Quality basic = measure(scene, settings(FitTechnique::SceneBounds), times);

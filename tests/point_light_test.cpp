@@ -25,7 +25,7 @@ namespace {
 
 RenderSettings pointSettings(FitTechnique technique, int width = 320, int height = 180, int perFace = 1) {
   RenderSettings s = test::smallFrame(technique, width, height, 512);
-  s.light = LightType::Point;  // the renderer makes it six faces of `perFace` layers
+  s.fit.light = LightType::Point;  // the renderer makes it six faces of `perFace` layers
   s.fit.partitions = perFace;
   return s;
 }

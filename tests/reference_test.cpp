@@ -29,7 +29,7 @@ FrameData renderAndTrace(const Scene& scene, LightType light, int width, int hei
   settings.width = width;
   settings.height = height;
   settings.fit.shadowResolution = shadowRes;
-  settings.light = light;
+  settings.fit.light = light;
   test::TracedRenderer traced(scene, settings);
   test::TracedFrame f = traced.frame(t);
   return FrameData{std::move(f.samples), std::move(f.truth), traced.renderer().camera().wsEye};

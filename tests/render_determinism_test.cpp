@@ -14,7 +14,7 @@ std::vector<char> renderPng(const Scene& scene, LightType light, double t, const
   settings.width = 256;
   settings.height = 144;
   settings.fit.shadowResolution = 512;
-  settings.light = light;
+  settings.fit.light = light;
   settings.inset = true;
   Renderer renderer(scene, settings);
   renderer.render(t);

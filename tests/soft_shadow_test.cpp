@@ -180,7 +180,7 @@ TEST(SoftShadows, PcssUnderASpotFollowsTheTruthsPenumbra) {
   for (const char* filter : {"pcss", "pcf5"})
     for (FitTechnique technique : {FitTechnique::SceneBounds, FitTechnique::ShadowedPixels}) {
       RenderSettings settings = test::smallFrame(technique, 320, 180, 1024);
-      settings.light = LightType::Spot;
+      settings.fit.light = LightType::Spot;
       settings.fit.filter = *ShadowFilter::parse(filter);
       test::TracedRenderer traced(scene, settings);
       const test::TracedFrame f = traced.frame(0.0);

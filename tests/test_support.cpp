@@ -32,7 +32,7 @@ TracedFrame TracedRenderer::frame(double t) {
   TracedFrame f;
   f.samples = metrics_.run();
   rays_.update(renderer_.frame());
-  f.truth = rays_.traceShadows(f.samples, scene_.light(renderer_.settings().light));
+  f.truth = rays_.traceShadows(f.samples, scene_.light(renderer_.settings().fit.light));
   return f;
 }
 

@@ -80,10 +80,9 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   RenderSettings s;
   s.width = width;
   s.height = height;
-  s.light = lightType();
   s.fit = fit;
+  s.fit.light = lightType();  // a point light's six faces of K follow from it (LightFitSettings::layerCount)
   s.fit.technique = technique;
-  s.fit.light = s.light;  // a point light's six faces of K follow from it (LightFitSettings::layerCount)
   s.fit.partitions = partitions;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;

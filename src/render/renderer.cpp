@@ -54,8 +54,7 @@ gl::Sampler makeInsetSampler() {
 
 Renderer::Renderer(const Scene& scene, const RenderSettings& settings)
     : scene_(scene), settings_(settings), sceneGpu_(scene, settings.tessellation.patches()) {
-  settings_.fit.light = settings.light;  // a point light's set is six faces of K (LightFitSettings::layerCount)
-  if (const std::string problem = casterDrawingProblem(settings.light, settings_.casterPass); !problem.empty())
+  if (const std::string problem = casterDrawingProblem(settings.fit.light, settings_.casterPass); !problem.empty())
     throw std::invalid_argument("caster pass: " + problem);
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
@@ -146,7 +145,7 @@ void Renderer::render(double time) {
   frame_ = scene_.evaluate(time);
   sceneGpu_.uploadSkinning(frame_);
   timers_.end(Pass::Animate);
-  const Light& light = scene_.light(settings_.light);
+  const Light& light = scene_.light(settings_.fit.light);
   camera_ = cameraMatrices(frame_.camera, static_cast<float>(settings_.width) / static_cast<float>(settings_.height),
                            frame_.wsBounds);
   lightFit_ = fitToSceneBounds(light, frame_.wsBounds, settings_.fit.shadowResolution);

@@ -33,11 +33,9 @@ namespace shadowfit {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  // The light that casts the shadow (the renderer copies it into fit.light: a point light's set
-  // is always its six cube faces).
-  LightType light = LightType::Sun;
   bool inset = false;  // draw the shadow map in the lower-left corner
-  // Technique and everything the library owns: shadow resolution, filter, bias, layers.
+  // The light that casts the shadow (fit.light: a point light's set is always its six cube faces),
+  // the technique and everything the library owns: shadow resolution, filter, bias, layers.
   LightFitSettings fit;
   CasterDrawing casterPass = CasterDrawing::PerLayer;
   // Research: the light passes (S', the layers, the lamps' slots) draw cut-outs (Material::cutsOut)

@@ -144,8 +144,8 @@ void Viewer::onKey(int key, int action, int mods) {
       break;
     }
     case GLFW_KEY_L:
-      state_.setLight(state_.settings.light == LightType::Sun    ? LightType::Spot
-                      : state_.settings.light == LightType::Spot ? LightType::Point
+      state_.setLight(state_.settings.fit.light == LightType::Sun    ? LightType::Spot
+                      : state_.settings.fit.light == LightType::Spot ? LightType::Point
                                                                  : LightType::Sun);
       break;
     case GLFW_KEY_M: state_.cycleTessellation(); break;
@@ -189,7 +189,7 @@ void Viewer::onCursor(const glm::vec2& position) {
   const glm::vec2 delta = position - cursor_;
   cursor_ = position;
   if (leftDown_) state_.camera.drag(delta);
-  if (rightDown_ && state_.settings.light == LightType::Point) {
+  if (rightDown_ && state_.settings.fit.light == LightType::Point) {
     // The lamp: horizontal drag moves it along the view's right, vertical drag raises or lowers it.
     const CameraPose pose = state_.camera.pose();
     const glm::vec3 forward = pose.wsTarget - pose.wsEye;
@@ -237,7 +237,7 @@ void Viewer::rebuildIfNeeded(int width, int height) {
   // The panel's choices go through the core's rules before a fitter is made: one it cannot serve
   // is taken back (with the reason in the log) and the running renderer kept.
   LightFitSettings fit = state_.settings.fit;
-  fit.light = state_.settings.light;
+  fit.light = state_.settings.fit.light;
   if (const std::optional<SettingsProblem> problem = findProblem(fit); problem && renderer_) {
     log::warn("viewer: " + problem->field + ": " + problem->message + "; keeping the previous settings");
     state_.settings = renderer_->settings();
@@ -270,7 +270,7 @@ void Viewer::updateOverlay() {
   // Ray-traced truth for this frame and for the one a step before (the temporal flips, on the
   // same camera path): it costs far more than the frame. The renderer ends on this frame again.
   if (!rays_) rays_ = std::make_unique<RayScene>(scene_);
-  const Light& light = scene_.light(state_.settings.light);
+  const Light& light = scene_.light(state_.settings.fit.light);
   auto traced = [&](double t) {
     renderer_->render(t);
     PixelSamples samples = metrics_->run();

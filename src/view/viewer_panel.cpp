@@ -72,7 +72,7 @@ void ViewerPanel::drawLightView(const ViewerState& state) {
   // rectangle (crop T) outlined in it. A point light's six faces are six squares, 3 across and 2
   // down as in its S' atlas (face k at column k % 3, row k / 3 from the bottom), each with its
   // face's rectangles.
-  const bool cube = state.settings.light == LightType::Point;
+  const bool cube = state.settings.fit.light == LightType::Point;
   const float side = cube ? 60.0f : 120.0f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 extent(origin.x + (cube ? 3.0f : 1.0f) * side, origin.y + (cube ? 2.0f : 1.0f) * side);
@@ -166,7 +166,7 @@ void drawMainChoices(ViewerState& state) {
   const char* resolutions[] = {"256", "512", "1024", "2048", "4096"};
   if (ImGui::Combo("shadow map (R)", &resolution, resolutions, 5))
     state.settings.fit.shadowResolution = kViewerShadowResolutions[static_cast<std::size_t>(resolution)], state.dirty = true;
-  int light = static_cast<int>(state.settings.light);
+  int light = static_cast<int>(state.settings.fit.light);
   const char* lights[] = {"sun", "spot", "point"};
   if (ImGui::Combo("light (L)", &light, lights, 3)) state.setLight(static_cast<LightType>(light));
 }
@@ -297,7 +297,7 @@ void ViewerPanel::prepare(Renderer& renderer, const ViewerState& state) {
   // basic's own map; fit-visible and csm render none.
   const bool coarse = needsCoarsePass(renderer.fitter().settings());
   // (A point light's basic draws six faces: no one map to show behind them.)
-  const bool basicMap = state.settings.fit.technique == FitTechnique::SceneBounds && state.settings.light != LightType::Point;
+  const bool basicMap = state.settings.fit.technique == FitTechnique::SceneBounds && state.settings.fit.light != LightType::Point;
   if (coarse || basicMap) {
     if (!thumbnail_) thumbnail_ = std::make_unique<DepthThumbnail>();
     thumbnail_->draw(coarse ? probe::coarseMap(renderer.fitter()) : renderer.shadowMapTexture(), coarse);

@@ -74,14 +74,14 @@ struct ViewerState {
     dirty = true;
   }
   void setLight(LightType light) {
-    if (settings.light != light) settings.light = light, dirty = true;
+    if (settings.fit.light != light) settings.fit.light = light, dirty = true;
     servePointLight();
   }
   // A point light's six faces serve basic, fit-visible and fit-shadowed, reduced from the camera
   // depth on the GPU, cast per layer, with at most kMaxLayersPerFace layers a face (the renderer
   // makes the set six faces of them): other choices move to fit-shadowed.
   void servePointLight() {
-    if (settings.light != LightType::Point) return;
+    if (settings.fit.light != LightType::Point) return;
     LightFitSettings& f = settings.fit;
     if (f.technique == FitTechnique::Cascades || f.technique == FitTechnique::CountedPixels)
       f.technique = FitTechnique::ShadowedPixels;
@@ -93,7 +93,7 @@ struct ViewerState {
   }
   void setLayers(int count) {
     // A point light's per face: past kMaxLayersPerFace the cycle wraps (to 1 going up, 4 going down).
-    if (settings.light == LightType::Point && count > kMaxLayersPerFace)
+    if (settings.fit.light == LightType::Point && count > kMaxLayersPerFace)
       count = settings.fit.partitions == kMaxLayersPerFace ? 1 : kMaxLayersPerFace;
     if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
     if (settings.fit.partitions != count) settings.fit.partitions = count, dirty = true;
