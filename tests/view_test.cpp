@@ -3,7 +3,9 @@
 // that switches technique and moves the camera yields screenshots that show the scene and the
 // panel and change with the technique.
 #include "test_support.hpp"
+#include "lamps/lamp_layout.hpp"
 #include "view/camera_controller.hpp"
+#include "view/viewer_state.hpp"
 #include "view/input_script.hpp"
 
 #include <gtest/gtest.h>
@@ -116,6 +118,34 @@ TEST(ViewCamera, OrbitKeepsItsDistanceAndFlyMovesAlongTheView) {
   EXPECT_NEAR(p.wsEye.x, 0.0f, 1e-5f);
   EXPECT_NEAR(p.wsEye.y, 1.0f, 1e-5f);
   EXPECT_NEAR(p.wsEye.z, 5.0f - fly.flySpeed(), 1e-4f);
+}
+
+// The lamps' switch (G, and the panel's section): the rules in turn at their usual sizes, the
+// filter kept, and nothing the lamps' rules refuse.
+TEST(ViewState, TheLampKeyCyclesTheRulesAndBadLampSettingsAreRefused) {
+  ViewerState state;
+  state.settings.lamps = *parseLampShadows("atlas@4096/pcf5");
+  std::vector<std::string> seen;
+  for (int i = 0; i < 5; ++i) {
+    state.dirty = false;
+    state.cycleLampRule();
+    EXPECT_TRUE(state.dirty);
+    seen.push_back(toString(state.settings.lamps));
+  }
+  EXPECT_EQ(seen, (std::vector<std::string>{"fit-atlas@8192/pcf5", "fit-atlas@8192/pcf5+shadowed", "none", "per-light@1024/pcf5",
+                                             "atlas@8192/pcf5"}));
+  LampShadowSettings bad = state.settings.lamps;
+  bad.resolution = 5000;
+  state.dirty = false;
+  EXPECT_FALSE(state.setLampShadows(bad));
+  bad = state.settings.lamps;
+  bad.filter = *ShadowFilter::parse("evsm");
+  EXPECT_FALSE(state.setLampShadows(bad));
+  bad = state.settings.lamps;
+  bad.keepShadowed = true;  // the atlas fits nothing
+  EXPECT_FALSE(state.setLampShadows(bad));
+  EXPECT_FALSE(state.dirty);
+  EXPECT_EQ(toString(state.settings.lamps), "atlas@8192/pcf5");
 }
 
 TEST(View, WithoutADisplaySaysWhatToDo) {

@@ -149,6 +149,7 @@ void Viewer::onKey(int key, int action, int mods) {
                                                                  : LightType::Sun);
       break;
     case GLFW_KEY_M: state_.cycleTessellation(); break;
+    case GLFW_KEY_G: state_.cycleLampRule(); break;
     case GLFW_KEY_I: state_.settings.inset = !state_.settings.inset, state_.dirty = true; break;
     case GLFW_KEY_H: state_.overlay = state_.overlay == OverlayMode::TexelDensity ? OverlayMode::None : OverlayMode::TexelDensity; break;
     case GLFW_KEY_E:

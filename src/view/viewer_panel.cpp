@@ -171,6 +171,37 @@ void drawMainChoices(ViewerState& state) {
   if (ImGui::Combo("light (L)", &light, lights, 3)) state.setLight(static_cast<LightType>(light));
 }
 
+// The lamps' shadows (collapsed): the rule, its size, the lookup's filter, the keep test and the
+// cache, each taken only when the lamps' findProblem() allows it.
+void drawLampOptions(ViewerState& state) {
+  if (!ImGui::CollapsingHeader("lamps' shadows (G)")) return;
+  LampShadowSettings lamps = state.settings.lamps;
+  int rule = static_cast<int>(lamps.rule);
+  const char* rules[] = {"none", "per-light", "atlas", "fit-atlas"};
+  if (ImGui::Combo("lamp rule", &rule, rules, 4)) {
+    lamps.rule = static_cast<LampShadowRule>(rule);
+    lamps.keepShadowed = lamps.keepShadowed && lamps.rule == LampShadowRule::FitAtlas;
+    lamps.holdStill = lamps.rule == LampShadowRule::FitAtlas && lamps.cache;
+  }
+  const int sides[] = {512, 1024, 2048, 4096, 8192, 16384};
+  const char* sideNames[] = {"512", "1024", "2048", "4096", "8192", "16384"};
+  int side = static_cast<int>(std::find(std::begin(sides), std::end(sides), lamps.resolution) - std::begin(sides));
+  if (ImGui::Combo("lamp map side", &side, sideNames, 6)) lamps.resolution = sides[side % 6];
+  std::vector<std::string> filters;
+  for (const std::string& name : ShadowFilter::names())
+    if (name != "pcss" && name != "evsm") filters.push_back(name);  // the sun's own (LightFitter)
+  int filter = static_cast<int>(std::find(filters.begin(), filters.end(), lamps.filter.name()) - filters.begin());
+  if (ImGui::Combo("lamp filter", &filter, [](void* data, int i, const char** out) {
+        *out = (*static_cast<const std::vector<std::string>*>(data))[static_cast<std::size_t>(i)].c_str();
+        return true;
+      }, &filters, static_cast<int>(filters.size())))
+    lamps.filter = *ShadowFilter::parse(filters[static_cast<std::size_t>(filter)]);
+  if (lamps.rule == LampShadowRule::FitAtlas) ImGui::Checkbox("+shadowed (keep test)", &lamps.keepShadowed);
+  if (ImGui::Checkbox("+cache", &lamps.cache)) lamps.holdStill = lamps.rule == LampShadowRule::FitAtlas && lamps.cache;
+  if (toString(lamps) != toString(state.settings.lamps)) state.setLampShadows(lamps);
+  ImGui::Text("%s", toString(state.settings.lamps).c_str());
+}
+
 // The fitting options and the bias (collapsed).
 void drawFittingOptions(ViewerState& state) {
   if (ImGui::CollapsingHeader("fitting options and bias")) {
@@ -277,6 +308,7 @@ void ViewerPanel::draw(ViewerState& state, const Scene& scene, const CameraPath&
   ImGui::Begin("shadowfit", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
   drawFrameStats(state, scene, rendererSize);
   drawMainChoices(state);
+  drawLampOptions(state);
   drawFittingOptions(state);
   drawAnimationOptions(state, scenePath);
   drawPassTimes(state);

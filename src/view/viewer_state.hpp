@@ -98,6 +98,31 @@ struct ViewerState {
     if (settings.fit.technique == FitTechnique::SceneBounds) count = 1;
     if (settings.fit.partitions != count) settings.fit.partitions = count, dirty = true;
   }
+  // The lamps' shadows (--lights N of the default scene, a scene file's lamps): taken when
+  // findProblem() finds nothing wrong with them, else left as they are (false).
+  bool setLampShadows(const LampShadowSettings& lamps) {
+    if (findProblem(lamps)) return false;
+    settings.lamps = lamps, dirty = true;
+    return true;
+  }
+  // The lamps' rule: none -> per-light -> atlas -> fit-atlas -> fit-atlas +shadowed -> none, each
+  // at its usual size (per-light 1024, the atlases 8192) and cache (cachedByDefault), the filter kept.
+  void cycleLampRule() {
+    LampShadowSettings next = settings.lamps;
+    const bool fitted = next.rule == LampShadowRule::FitAtlas;
+    if (fitted && !next.keepShadowed) {
+      next.keepShadowed = true;
+    } else {
+      next.keepShadowed = false;
+      next.rule = fitted ? LampShadowRule::None
+                  : next.rule == LampShadowRule::None ? LampShadowRule::PerLight
+                  : next.rule == LampShadowRule::PerLight ? LampShadowRule::QuadrantAtlas : LampShadowRule::FitAtlas;
+      next.resolution = next.rule == LampShadowRule::PerLight ? 1024 : 8192;
+      next.cache = cachedByDefault(next.rule);
+    }
+    next.holdStill = next.rule == LampShadowRule::FitAtlas && next.cache;
+    setLampShadows(next);
+  }
   // The way the sun's light travels, from its azimuth and elevation.
   glm::vec3 sunDirection() const {
     const glm::vec3 toSun(std::cos(sunElevation) * std::sin(sunAzimuth), std::sin(sunElevation),
