@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace shadowfit {
@@ -111,6 +112,14 @@ TEST(ShadowAtlas, LampsKeepTheirIdsAndTheLampsCoveringTheMostAreShadowed) {
   EXPECT_THROW(atlas.addLamp(sun), std::invalid_argument);
   EXPECT_THROW(atlas.updateLamp(ahead[1], sun), std::invalid_argument);
   EXPECT_THROW(atlas.removeLamp(ahead[0]), std::invalid_argument);  // gone already
+  Light broken = pointLamp({0.0f, std::nanf(""), 0.0f}, 1.0f);
+  EXPECT_THROW(atlas.addLamp(broken), std::invalid_argument);
+  broken = pointLamp({0.0f, 0.0f, 0.0f}, -1.0f);
+  EXPECT_THROW(atlas.updateLamp(ahead[1], broken), std::invalid_argument);
+  broken.type = LightType::Spot;
+  broken.range = 5.0f;
+  broken.wsDirection = glm::vec3(0.0f);
+  EXPECT_THROW(atlas.addLamp(broken), std::invalid_argument);
   LampShadowSettings bad = *parseLampShadows("atlas@2048");
   bad.resolution = 5000;
   EXPECT_THROW(ShadowAtlas{bad}, std::invalid_argument);

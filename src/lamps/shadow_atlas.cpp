@@ -13,6 +13,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -49,8 +50,18 @@ struct ShadowAtlas::Impl {
 
 namespace {
 
+// A spot or point light whose shadow's views are finite (else std::invalid_argument naming the field).
 void requireLamp(const Light& lamp) {
-  if (lamp.type == LightType::Sun) throw std::invalid_argument("ShadowAtlas: a sun is not a lamp (LightFitter serves it)");
+  auto refuse = [](const char* why) { throw std::invalid_argument(std::string("ShadowAtlas: ").append(why)); };
+  if (lamp.type == LightType::Sun) refuse("a sun is not a lamp (LightFitter serves it)");
+  const glm::vec3 p = lamp.wsPosition, d = lamp.wsDirection;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) refuse("Light::wsPosition must be finite");
+  if (!std::isfinite(lamp.range) || lamp.range < 0.0f) refuse("Light::range must be 0 (unbounded) or a finite distance");
+  if (lamp.type == LightType::Spot) {
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || glm::dot(d, d) < 1e-12f)
+      refuse("a spot's Light::wsDirection must be a finite, non-zero vector");
+    if (!(lamp.outerHalfAngle > 0.0f && lamp.outerHalfAngle < 1.5708f)) refuse("a spot's Light::outerHalfAngle must be in (0, pi/2)");
+  }
 }
 
 // The scene's bounds, or the eye's point when the engine gave none (an unbounded lamp then
