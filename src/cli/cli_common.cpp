@@ -538,7 +538,8 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
           "The lamps' shadows (--lights, a file's lights): atlas@SIDE (default atlas@4096: one atlas, slots by "
           "Godot's quadrant rule), fit-atlas@SIDE (one atlas, each face's slot cropped to its visible pixels and sized by "
           "their demand: the thesis' fit for every lamp), per-light@RES (each lamp its own maps, a point light's six "
-          "faces) or none; +cache/+nocache, +cull/+nocull; fit-atlas also +shadowed (thesis 3.2's keep test against a coarse S' atlas), "
+          "faces) or none; /FILTER the lookup's (pcf3 by default; point, bilinear, pcf3..9, gauss3..9, castano5, castano7), then "
+          "+cache/+nocache, +cull/+nocull; fit-atlas also +shadowed (thesis 3.2's keep test against a coarse S' atlas), "
           "+still (slots held still) and +split (its reduction once per lamp)")
       ->check([](const std::string& v) {
         try {
