@@ -441,6 +441,34 @@ TEST(FitAtlas, SlotsMeetTheDemandsWhenThereIsRoom) {
   EXPECT_FLOAT_EQ(spot.crop.w, 14.0f / 64.0f);
 }
 
+// Held still, a face that keeps its size keeps its place when another changes (so its cache can
+// hit), where a fresh packing would move it; no slot overlaps.
+TEST(FitAtlas, SlotsThatKeepTheirSizeKeepTheirPlace) {
+  std::vector<Light> lamps(4);
+  for (Light& l : lamps) l.type = LightType::Spot;
+  std::vector<LampFaceDemand> faces(24);
+  for (int k = 0; k < 4; ++k) faces[static_cast<std::size_t>(6 * k)] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 400 - 50 * k, 1024.0f);
+  const LampLayout first = fitAtlasLayout(lamps, faces, 1024, true);  // four slots of 512, the cap
+  expectSoundLayout(first, lamps, false);
+  ASSERT_EQ(first.slots.size(), 4u);
+  // Lamp 0's face now needs less: a fresh packing puts the three others first, each a quadrant on.
+  std::vector<LampFaceDemand> shrunk = faces;
+  shrunk[0] = demandOf({-1.0f, -1.0f}, {1.0f, 1.0f}, 400, 128.0f);
+  const LampLayout fresh = fitAtlasLayout(lamps, shrunk, 1024, true);
+  const LampLayout kept = fitAtlasLayout(lamps, shrunk, 1024, true, &first);
+  expectSoundLayout(kept, lamps, false);
+  ASSERT_EQ(kept.slots.size(), 4u);
+  EXPECT_LT(kept.slots[0].size, first.slots[0].size);
+  int movedFresh = 0;
+  for (std::size_t k = 1; k < 4; ++k) {
+    const LampSlot &a = first.slots[k], &b = kept.slots[k];
+    ASSERT_EQ(a.size, b.size) << k;
+    EXPECT_EQ(glm::ivec2(a.x, a.y), glm::ivec2(b.x, b.y)) << k;
+    movedFresh += glm::ivec2(a.x, a.y) != glm::ivec2(fresh.slots[k].x, fresh.slots[k].y) ? 1 : 0;
+  }
+  EXPECT_EQ(movedFresh, 3) << "a fresh packing moves all three: what keeping the place saves";
+}
+
 // Too little room: every face gives up resolution alike (one halving), none is dropped, and what
 // room is left goes to the faces with the most kept pixels.
 TEST(FitAtlas, SlotsShrinkAlikeWhenTheAtlasIsTooSmall) {

@@ -52,6 +52,16 @@ int compact(uint v) {
   return int(v);
 }
 
+// The Z-order interleave: v's bits spread to every second bit.
+uint spread(uint v) {
+  v &= 0x0000FFFFu;
+  v = (v | (v << 8)) & 0x00FF00FFu;
+  v = (v | (v << 4)) & 0x0F0F0F0Fu;
+  v = (v | (v << 2)) & 0x33333333u;
+  v = (v | (v << 1)) & 0x55555555u;
+  return v;
+}
+
 // LampFaceDemand::sideFor: the whole face's side that gives DEMAND_PERCENT of the demanded pixels a texel.
 float sideFor(int i) {
   uint demanded = faceBounds[i].demanded;
@@ -102,6 +112,52 @@ void askForSlot(int i) {
   slotCrop[i] = crop;
 }
 
+// Holding still, a face keeps last frame's corner when it keeps last frame's size (its record is
+// still in the buffer).
+bool pinnedFace(int i, bool pin) { return pin && slotSize[i] > 0 && lampSlots[i].params.z == float(slotSize[i]); }
+
+// placeAround of lamp_fit_atlas.cpp: largest first along the Z-order curve (face order within a
+// size) around the pinned slots, each at the first cell of its size past the cursor that no pinned
+// slot's run of the curve overlaps. Past the edge: with pins, false (nothing dropped); without,
+// that slot and every later one get no slot.
+bool placeAround(int faces, int largest, double room, bool pin) {
+  for (int i = 0; i < faces; ++i)
+    if (pinnedFace(i, pin)) slotCorner[i] = ivec2(lampSlots[i].rect.xy * float(atlasSide) + 0.5);
+  double cursor = 0.0;
+  bool full = false;
+  for (int size = largest; size >= 1; size /= 2)
+    for (int i = 0; i < faces; ++i) {
+      if (slotSize[i] != size || pinnedFace(i, pin)) continue;
+      double cell = double(size) * double(size);
+      for (;;) {
+        double start = ceil(cursor / cell) * cell;
+        if (full || start + cell > room) {
+          if (pin) return false;
+          full = true;
+          slotSize[i] = 0;
+          break;
+        }
+        double jump = 0.0;
+        for (int j = 0; j < faces; ++j) {
+          if (!pinnedFace(j, pin)) continue;
+          double s2 = double(slotSize[j]) * double(slotSize[j]);
+          uvec2 at = uvec2(slotCorner[j] / slotSize[j]);
+          double a = double(spread(at.x) | (spread(at.y) << 1)) * s2;
+          if (a < start + cell && start < a + s2) jump = max(jump, a + s2);
+        }
+        if (jump > 0.0) {
+          cursor = jump;
+          continue;
+        }
+        uint index = uint(start / cell);
+        slotCorner[i] = ivec2(compact(index), compact(index >> 1)) * size;
+        cursor = start + cell;
+        break;
+      }
+    }
+  return true;
+}
+
 // Thread 0: the sizes against the room, then the places (doubles: the areas are exact integers).
 void fitAndPlace(int faces) {
   double room = double(atlasSide) * double(atlasSide);
@@ -138,22 +194,9 @@ void fitAndPlace(int faces) {
       area += 3.0 * cell;
     }
   }
-  // Largest first (face order within a size) along the Z-order curve; past the edge, no slot.
-  double cursor = 0.0;
-  bool full = false;
-  for (int size = largest; size >= 1; size /= 2)
-    for (int i = 0; i < faces; ++i) {
-      if (slotSize[i] != size) continue;
-      double cell = double(size) * double(size);
-      if (full || cursor + cell > room) {
-        full = true;
-        slotSize[i] = 0;
-        continue;
-      }
-      uint index = uint(cursor / cell);
-      slotCorner[i] = ivec2(compact(index), compact(index >> 1)) * size;
-      cursor += cell;
-    }
+  // A face that keeps last frame's size keeps its place; the others go around them, or, when that
+  // leaves one without room, every slot is placed anew (fitAtlasLayout's rule).
+  if (!placeAround(faces, largest, room, holdStill != 0)) placeAround(faces, largest, room, false);
 }
 
 // The slot's record: the crop T of the face's whole view (thesis §3.1), its sides on the face's

@@ -24,6 +24,23 @@ int compact(unsigned v) {
   return static_cast<int>(v);
 }
 
+// The Z-order interleave: v's bits spread to every second bit.
+unsigned spread(unsigned v) {
+  v &= 0x0000FFFFu;
+  v = (v | (v << 8)) & 0x00FF00FFu;
+  v = (v | (v << 4)) & 0x0F0F0F0Fu;
+  v = (v | (v << 2)) & 0x33333333u;
+  v = (v | (v << 1)) & 0x55555555u;
+  return v;
+}
+
+// Where an aligned square of `size` at (x, y) starts on the Z-order curve, in texels: every
+// aligned square is one run of the curve, so two overlap exactly when their runs do.
+long long zStart(int x, int y, int size) {
+  const unsigned index = spread(static_cast<unsigned>(x / size)) | (spread(static_cast<unsigned>(y / size)) << 1);
+  return static_cast<long long>(index) * size * size;
+}
+
 }  // namespace
 
 float demandBinSide(int bin) { return std::exp2(4.0f + 0.5f * static_cast<float>(bin + 1)); }
@@ -118,6 +135,54 @@ void fitToRoom(std::vector<LampSlot>& slots, std::span<const int> pixels, int si
 
 }  // namespace
 
+namespace {
+
+// Largest first along the Z-order curve (face order within a size) around the pinned slots, which
+// keep their corners: each goes to the first cell of its size past the cursor that no pinned slot
+// overlaps. Past the edge: with pins, false (nothing dropped); without, that slot and every later
+// one get size 0. lamp_allocate.comp's placeAround is the same rule.
+bool placeAround(std::vector<LampSlot>& slots, const std::vector<bool>& pinned, int side) {
+  const long long room = static_cast<long long>(side) * side;
+  const bool pins = std::find(pinned.begin(), pinned.end(), true) != pinned.end();
+  std::vector<std::size_t> order(slots.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return slots[a].size > slots[b].size; });
+  long long cursor = 0;
+  bool full = false;
+  for (const std::size_t i : order) {
+    LampSlot& s = slots[i];
+    if (pinned[i]) continue;
+    const long long cell = static_cast<long long>(s.size) * s.size;
+    for (;;) {
+      const long long start = (cursor + cell - 1) / cell * cell;
+      if (full || start + cell > room) {
+        if (pins) return false;
+        full = true;
+        s.size = 0;
+        break;
+      }
+      long long jump = 0;
+      for (std::size_t j = 0; j < slots.size(); ++j) {
+        if (!pinned[j]) continue;
+        const long long a = zStart(slots[j].x, slots[j].y, slots[j].size), b = a + static_cast<long long>(slots[j].size) * slots[j].size;
+        if (a < start + cell && start < b) jump = std::max(jump, b);
+      }
+      if (jump > 0) {
+        cursor = jump;
+        continue;
+      }
+      const unsigned index = static_cast<unsigned>(start / cell);
+      s.x = compact(index) * s.size;
+      s.y = compact(index >> 1) * s.size;
+      cursor = start + cell;
+      break;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFaceDemand> faces, int side, bool holdStill,
                           const LampLayout* previous) {
   LampLayout layout;
@@ -140,21 +205,16 @@ LampLayout fitAtlasLayout(std::span<const Light> lamps, std::span<const LampFace
     layout.inView += seen ? 1 : 0;
   }
   fitToRoom(slots, pixels, side);
-  // Largest first along the Z-order curve (face order within a size); past the edge, no slot.
-  std::stable_sort(slots.begin(), slots.end(), [](const LampSlot& a, const LampSlot& b) { return a.size > b.size; });
-  const long long room = static_cast<long long>(side) * side;
-  long long cursor = 0;
-  std::size_t placed = 0;
-  for (LampSlot& s : slots) {
-    const long long cell = static_cast<long long>(s.size) * s.size;
-    if (cursor + cell > room) break;
-    const unsigned index = static_cast<unsigned>(cursor / cell);
-    s.x = compact(index) * s.size;
-    s.y = compact(index >> 1) * s.size;
-    cursor += cell;
-    ++placed;
+  // A face that keeps last frame's size keeps its place (its cache can then hit); the others go
+  // around them, or, when that leaves one without room, every slot is placed anew.
+  std::vector<bool> pinned(slots.size(), false);
+  for (std::size_t i = 0; i < slots.size() && continues; ++i) {
+    const int was = previous->faceSlots[static_cast<std::size_t>(slots[i].lamp)][static_cast<std::size_t>(slots[i].face)];
+    const LampSlot* p = was >= 0 ? &previous->slots[static_cast<std::size_t>(was)] : nullptr;
+    if (p != nullptr && p->size == slots[i].size) pinned[i] = true, slots[i].x = p->x, slots[i].y = p->y;
   }
-  slots.resize(placed);
+  if (!placeAround(slots, pinned, side)) placeAround(slots, std::vector<bool>(slots.size(), false), side);
+  std::erase_if(slots, [](const LampSlot& s) { return s.size == 0; });
   // Lamp order, faces in order within each (the slot index per face is what lookups use).
   std::stable_sort(slots.begin(), slots.end(), [](const LampSlot& a, const LampSlot& b) {
     return a.lamp != b.lamp ? a.lamp < b.lamp : a.face < b.face;
