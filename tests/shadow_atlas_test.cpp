@@ -76,11 +76,12 @@ Light pointLamp(glm::vec3 at, float range) {
 TEST(ShadowAtlas, LampsKeepTheirIdsAndTheLampsCoveringTheMostAreShadowed) {
   test::glContext();
   ShadowAtlas atlas(*parseLampShadows("atlas@2048"));
-  // 80 lamps along the view axis, the nearest covering the most; 16 more behind the camera.
+  // 280 lamps along the view axis, the nearest covering the most (those past the far plane none);
+  // 16 more behind the camera: 296 in all.
   std::vector<LampId> ahead, behind;
-  for (int i = 0; i < 80; ++i) ahead.push_back(atlas.addLamp(pointLamp({0.0f, 0.0f, -2.0f - 0.5f * static_cast<float>(i)}, 1.0f)));
+  for (int i = 0; i < 280; ++i) ahead.push_back(atlas.addLamp(pointLamp({0.0f, 0.0f, -2.0f - 0.5f * static_cast<float>(i)}, 1.0f)));
   for (int i = 0; i < 16; ++i) behind.push_back(atlas.addLamp(pointLamp({0.0f, 0.0f, 10.0f + static_cast<float>(i)}, 1.0f)));
-  EXPECT_EQ(atlas.lampCount(), 96u);
+  EXPECT_EQ(atlas.lampCount(), 296u);
   Aabb bounds;
   bounds.extend(glm::vec3(-50.0f));
   bounds.extend(glm::vec3(50.0f));
