@@ -37,7 +37,8 @@ done
 
 # The lamps through the installed ShadowAtlas: every rule's shadow test against the example's ray
 # cast on the CPU. 4.2% of the (pixel, lamp) receivers are shadowed: a map that missed its casters
-# would be off by that much; edge pixels leave 0.1-0.2% (measured), so 1% is the bound.
+# would be off by that much (95.8% with the lamps' shadow pass left out); edge pixels leave
+# 0.015-0.065% (measured, pcf3), so 1% is the bound.
 for rule in fit-atlas atlas per-light; do
   line=$("$work/example/engine_example" --lamp-rule "$rule" --out "$work" | grep 'engine_example: lamps:')
   echo "check_engine_example: $rule: ${line#engine_example: lamps: }"
