@@ -221,6 +221,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/cli_compare.cpp
   src/cli/compare_lamps.cpp
   src/cli/results_folder.cpp
+  src/cli/settings_file.cpp
   src/cli/compare_suite.cpp
   src/cli/cli_bench.cpp
   src/cli/cli_export.cpp
@@ -228,7 +229,7 @@ add_library(shadowfit_cli_lib STATIC
   src/cli/technique_list.cpp
   src/cli/option_use.cpp)
 target_include_directories(shadowfit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit_testbed shadowfit_view CLI11::CLI11)
+target_link_libraries(shadowfit_cli_lib PUBLIC shadowfit_testbed shadowfit_view CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(shadowfit_cli_lib PRIVATE ${SHADOWFIT_WARNINGS})
 
 add_executable(shadowfit_cli src/cli/main.cpp)

@@ -192,6 +192,32 @@ TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
 // The default scene's own options (--lights, --copies, --cutout) follow one rule: refused on any
 // other scene, built-in or file (a suite passes them to its default-scene views only). Options
 // that some command combination cannot honour are refused by name, not ignored.
+// A study as a file: --settings FILE.json gives any of the command's options by name, the
+// command line wins, and a key the command lacks, a file that is no JSON object or is missing
+// are refused by name (exit 2).
+TEST(Cli, ASettingsFileGivesTheCommandsOptionsAndTheCommandLineWins) {
+  const std::string dir = test::makeTempFolder("settings");
+  const std::string study = dir + "/study.json", bad = dir + "/bad.json", list = dir + "/list.json";
+  std::ofstream(study) << R"({"technique": "fit-shadowed", "partitions": 2, "shadow-res": 256, "filter": "pcf3", "size": "64x36",
+                             "inset": true, "quiet": false})";
+  std::ofstream(bad) << R"({"techniqe": "basic"})";
+  std::ofstream(list) << R"([1, 2])";
+  const test::CommandResult r = test::runShadowfit({"render", "--settings", study, "--filter", "point", "--out", dir + "/out"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("fit-shadowed x2/point, sun light, 64x36, shadow map 256^2"), std::string::npos) << r.out;
+  const test::CommandResult unknown = test::runShadowfit({"render", "--settings=" + bad, "--out", dir + "/out"});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_NE(unknown.err.find("settings file '" + bad + "': render has no option --techniqe (see 'shadowfit render --help')"),
+            std::string::npos)
+      << unknown.err;
+  const test::CommandResult notObject = test::runShadowfit({"render", "--settings", list});
+  EXPECT_EQ(notObject.exitCode, 2);
+  EXPECT_NE(notObject.err.find("must be one JSON object of option names and values"), std::string::npos) << notObject.err;
+  const test::CommandResult missing = test::runShadowfit({"info", "--settings", dir + "/none.json"});
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("cannot be read"), std::string::npos) << missing.err;
+}
+
 TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
   const std::string out = test::makeTempFolder("refused");
   for (const char* own : {"--lights", "--copies", "--cutout"}) {

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/help_format.hpp"
 #include "cli/memory_budget.hpp"
+#include "cli/settings_file.hpp"
 #include "util/log.hpp"
 
 #include "gl/shader_library.hpp"
@@ -36,6 +37,26 @@ std::string argumentProblem(int argc, const char* const* argv) {
   return {};
 }
 
+// CLI11 reports a mistyped command only as "a subcommand is required": name it instead. With
+// --settings FILE.json, expands the file's options into `arguments` (after the command name; the
+// command line's win). The problem in one line, or empty.
+std::string commandProblem(CLI::App& app, const std::map<std::string, CommandRunner>& runners, std::vector<std::string>& arguments) {
+  if (arguments.empty() || arguments[0].empty() || arguments[0][0] == '-') return {};
+  if (runners.count(arguments[0]) == 0) {
+    std::string known;
+    for (const auto& [name, runner] : runners) known += (known.empty() ? "" : ", ") + name;
+    return "unknown command '" + arguments[0] + "' (commands: " + known + "; see 'shadowfit --help')";
+  }
+  try {
+    arguments = expandSettingsFile(arguments, [command = app.get_subcommand(arguments[0])](const std::string& name) {
+      return command->get_option_no_throw("--" + name) != nullptr;
+    });
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
 }  // namespace
 
 int runMain(int argc, const char* const* argv) {
@@ -53,16 +74,19 @@ int runMain(int argc, const char* const* argv) {
   for (CLI::App* command : app.get_subcommands({})) {
     command->add_flag_callback("--quiet", [] { log::setThreshold(log::Level::Error); },
                                "Print errors only: no warnings or notes (SHADOWFIT_LOG=info|debug shows more)");
+    addSettingsOption(*command);
     groupOptions(*command);
   }
 
-  // CLI11 reports a mistyped command only as "a subcommand is required"; name it instead.
-  if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {
-    std::string known;
-    for (const auto& [name, runner] : runners) known += (known.empty() ? "" : ", ") + name;
-    printError(std::string("unknown command '") + argv[1] + "' (commands: " + known + "; see 'shadowfit --help')");
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (const std::string problem = commandProblem(app, runners, arguments); !problem.empty()) {
+    printError(problem);
     return kExitUsage;
   }
+  std::vector<const char*> expanded{argv[0]};
+  for (const std::string& a : arguments) expanded.push_back(a.c_str());
+  argc = static_cast<int>(expanded.size());
+  argv = expanded.data();
   if (const std::string problem = argumentProblem(argc, argv); !problem.empty()) {
     printError(problem);
     return kExitUsage;
