@@ -19,7 +19,7 @@ const std::vector<std::string> kOrder = {kScene, kTechniques, kMeasuring, kOutpu
 // Each option's group, in the order the groups list them.
 const std::vector<std::pair<std::string, const char*>>& groupByName() {
   static const std::vector<std::pair<std::string, const char*>> groups = {
-      {"--scene", kScene}, {"--animation", kScene}, {"--ground", kScene}, {"--allow-outside-paths", kScene},
+      {"--settings", kScene}, {"--scene", kScene}, {"--animation", kScene}, {"--ground", kScene}, {"--allow-outside-paths", kScene},
       {"--light", kScene}, {"--size", kScene}, {"--frames", kScene}, {"--fps", kScene}, {"--time", kScene},
       {"--camera", kScene}, {"--light-dir", kScene}, {"--light-pos", kScene}, {"--light-size", kScene},
       {"--copies", kScene}, {"--cutout", kScene}, {"--lights", kScene}, {"--what", kScene}, {"--seconds", kScene},
