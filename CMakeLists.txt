@@ -61,6 +61,7 @@ add_library(shadowfit_core STATIC
   src/shadow/depth_samplers.cpp
   src/shadow/glsl_defines.cpp
   src/shadow/engine_source.cpp
+  src/shadow/binding_checks.cpp
   src/shadow/gl_binding_guard.cpp
   src/shadow/names.cpp
   src/shadow/partitions.cpp

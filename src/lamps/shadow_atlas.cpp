@@ -7,6 +7,7 @@
 #include "gl/shader_library.hpp"
 #include "lamps/lamp_shadows.hpp"
 #include "lamps/shadow_atlas_access.hpp"
+#include "shadow/binding_checks.hpp"
 #include "shadow/engine_source.hpp"
 #include "shadow/glsl_defines.hpp"
 
@@ -69,31 +70,6 @@ void requireLamp(const Light& lamp) {
 std::pair<glm::vec3, glm::vec3> boundsOrEye(const ShadowAtlas::Frame& f) {
   if (f.sceneBounds.empty()) return {f.wsEye, f.wsEye};
   return {f.sceneBounds.min, f.sceneBounds.max};
-}
-
-// Throws std::invalid_argument for lamp bindings this context does not have, or that two of the
-// lamps' own passes would share.
-void checkLampBindings(const GpuBindings& b) {
-  auto limit = [](GLenum what) {
-    GLint value = 0;
-    glGetIntegerv(what, &value);
-    return static_cast<unsigned>(std::max(value, 0));
-  };
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("LampShadowSettings::bindings: " + what);
-  };
-  const unsigned blocks = limit(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS), units = limit(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
-  const unsigned storage[] = {b.lampBlock, b.lampSlotBlock, b.lampFaceViewsBlock, b.lampFaceBoundsBlock, b.lampCountersBlock,
-                              b.lampCoarseSlotBlock};
-  for (unsigned i = 0; i < std::size(storage); ++i) {
-    require(storage[i] < blocks, "storage block bindings must be below " + std::to_string(blocks) + ", got " + std::to_string(storage[i]));
-    for (unsigned j = 0; j < i; ++j) require(storage[i] != storage[j], "the lamps' six storage blocks need six bindings");
-  }
-  for (unsigned unit : {b.lampMapUnit, b.lampDepthUnit, b.lampCacheUnit, b.inputUnit})
-    require(unit < units, "texture units must be below " + std::to_string(units));
-  require(b.lampMapUnit != b.lampDepthUnit && b.lampMapUnit != b.inputUnit && b.lampDepthUnit != b.inputUnit,
-          "the lamps' map (compared and raw) and the reduction's input need three texture units");
-  require(b.lampCasterSlotLocation != b.lampCasterStaticLocation, "the caster's two uniforms need two locations");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <shadowfit/light_fitter.hpp>
 
 #include "gl/embedded_shaders.hpp"
+#include "shadow/binding_checks.hpp"
 #include "shadow/engine_source.hpp"
 #include "gl/shader_library.hpp"
 #include "shadow/gl_binding_guard.hpp"
@@ -19,27 +20,6 @@
 
 namespace shadowfit {
 namespace {
-
-// Throws std::invalid_argument for bindings this context does not have, or that two of the
-// library's own dispatches would share.
-void checkBindings(const GpuBindings& b) {
-  auto limit = [](GLenum what) {
-    GLint value = 0;
-    glGetIntegerv(what, &value);
-    return static_cast<unsigned>(std::max(value, 0));
-  };
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("LightFitSettings::bindings: " + what);
-  };
-  const unsigned blocks = std::min(limit(GL_MAX_UNIFORM_BUFFER_BINDINGS), limit(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS));
-  const unsigned units = limit(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
-  require(b.lightBlock < blocks && b.boundsBlock < blocks, "buffer bindings must be below " + std::to_string(blocks));
-  require(b.lightBlock != b.boundsBlock, "the light and bounds blocks need different bindings (the fit pass reads both)");
-  for (unsigned unit : {b.inputUnit, b.coarseDepthUnit, b.shadowMapUnit, b.shadowDepthUnit, b.shadowLinearUnit, b.coarseMapUnit})
-    require(unit < units, "texture units must be below " + std::to_string(units));
-  require(b.inputUnit != b.coarseDepthUnit, "the reduction's input and S' need different texture units");
-  require(b.controlImageUnit < limit(GL_MAX_IMAGE_UNITS), "the control image unit is beyond GL_MAX_IMAGE_UNITS");
-}
 
 // The library's clip space: x, y as GL's, depth 0..1 (better float depth precision). Another
 // convention silently removes every shadow and garbles the crops, so it is refused by name.
@@ -76,7 +56,7 @@ LightFitter::Impl::Impl(const LightFitSettings& settings)
 
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings) {
   validate(settings_);
-  checkBindings(settings_.bindings);
+  checkFitBindings(settings_.bindings);
   impl_ = std::make_unique<Impl>(settings_);
 }
 
