@@ -53,16 +53,15 @@ float coarseCompare(LampSlotView view, vec3 ndc, vec2 shift) {
 
 // Thesis §3.2's keep test against S': false when the coarse map says p is clearly lit, its 2x2
 // comparison lit at p and one and a half coarse texels to each side (what S' misses by its
-// coarseness stays kept). The receiver moves as lampVisibility moves it (lampBiasedPosition, in
+// coarseness stays kept). The receiver moves as lampVisibility moves it (lampBiasedLookup, in
 // the coarse texel).
 bool mayBeShadowed(int k, int face, vec3 p, vec3 N) {
   LampSlotView view = lampSlots[6 * k + face];
   vec3 toLight = normalize(lamps[k].positionReach.xyz - p);
   float NdotL = clamp(dot(N, toLight), 0.0, 1.0);
-  float texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
-  vec4 clip = view.clipFromWorld * vec4(lampBiasedPosition(p, N, toLight, NdotL, texel), 1.0);
-  if (clip.w <= 0.0) return true;
-  vec3 ndc = clip.xyz / clip.w;
+  vec3 q, ndc;
+  float texel;
+  if (!lampBiasedLookup(view, p, N, toLight, NdotL, q, ndc, texel)) return true;
   const vec2 taps[5] = vec2[5](vec2(0.0), vec2(1.0, 0.0), vec2(-1.0, 0.0), vec2(0.0, 1.0), vec2(0.0, -1.0));
   for (int t = 0; t < 5; ++t)
     if (coarseCompare(view, ndc, 1.5 * taps[t]) < 1.0) return true;

@@ -59,6 +59,16 @@ vec3 lampBiasedPosition(vec3 p, vec3 N, vec3 toLight, float NdotL, float texel) 
   return p + N * (texel * lampBias.z * (1.0 - NdotL)) + toLight * (texel * (lampBias.x + lampBias.y * tanTheta));
 }
 
+// The biased receiver q (lampBiasedPosition, in the slot's texel at p's depth `texel`) and its
+// NDC in the slot's view; false behind the view.
+bool lampBiasedLookup(LampSlotView view, vec3 p, vec3 N, vec3 toLight, float NdotL, out vec3 q, out vec3 ndc, out float texel) {
+  texel = view.params.y * max((view.clipFromWorld * vec4(p, 1.0)).w, 0.0);
+  q = lampBiasedPosition(p, N, toLight, NdotL, texel);
+  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
+  ndc = clip.xyz / max(clip.w, 1e-30);
+  return clip.w > 0.0;
+}
+
 // The slot's comparison at `ndc` (the biased receiver q's, in the slot's view) under the lamps'
 // ShadowFilter, over the slot's texels only (the filters of filters.glsl, along the receiver's
 // plane): 1 lit, 0 shadowed.
@@ -91,11 +101,10 @@ float lampVisibility(int k, vec3 p, vec3 N, float NdotL) {
   // every other receiver of a face lies inside its view).
   vec4 at = view.clipFromWorld * vec4(p, 1.0);
   if (at.w <= 0.0 || any(greaterThan(abs(at.xy), vec2(at.w)))) return 1.0;
-  float texel = view.params.y * at.w;
-  vec3 q = lampBiasedPosition(p, N, normalize(lamps[k].positionReach.xyz - p), NdotL, texel);
-  vec4 clip = view.clipFromWorld * vec4(q, 1.0);
-  if (clip.w <= 0.0) return 1.0;
-  return lampCompare(view, clip.xyz / clip.w, q, N, texel);
+  vec3 q, ndc;
+  float texel;
+  if (!lampBiasedLookup(view, p, N, normalize(lamps[k].positionReach.xyz - p), NdotL, q, ndc, texel)) return 1.0;
+  return lampCompare(view, ndc, q, N, texel);
 }
 
 // The engine's lookup: 1 lit, 0 shadowed for the lamp at `lamp` (ShadowAtlas::shaderIndex; -1, a
