@@ -64,6 +64,7 @@ add_library(shadowfit_core STATIC
   src/shadow/binding_checks.cpp
   src/shadow/gl_binding_guard.cpp
   src/shadow/names.cpp
+  src/shadow/technique_entry.cpp
   src/shadow/partitions.cpp
   src/shadow/lispsm.cpp
   src/shadow/shadow_filter.cpp
@@ -190,6 +191,7 @@ add_library(shadowfit_testbed STATIC
   src/report/compare_table.cpp
   src/report/lamp_report.cpp
   src/report/suite_report.cpp
+  src/report/frame_report.cpp
   src/report/svg_plot.cpp
   src/report/webp_animation.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/testbed_shaders.cpp)

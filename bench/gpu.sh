@@ -65,22 +65,28 @@ mkdir -p "$out"
   echo
   echo "## Lamps' peers over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
-    --techniques per-light@1024+nocache,per-light@1024,atlas@8192+nocache,atlas@8192 \
+    --lamp-techniques per-light@1024,per-light@1024+cache,atlas@8192,atlas@8192+cache \
     --json "$out/sweep_lights.json"
   # fit-atlas (docs/design/lamps.md, fit-atlas's cost): fit-visible and fit-shadowed, the one reduction against N single-lamp ones (+split),
   # and its GPU cache, at the scene's frame rate (the hysteresis holds slots between close frames).
   echo
   echo "## fit-atlas over 1, 4, 16, 64 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --sweep lights --size 1920x1080 --frames "$frames" --warmup 5 \
-    --techniques atlas@8192,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
+    --lamp-techniques atlas@8192+cache,fit-atlas@8192,fit-atlas@8192+shadowed,fit-atlas@8192+cache,fit-atlas@8192+split \
     --json "$out/sweep_fit_atlas.json"
   # The lamps' lookup is the sun's (ShadowFilter, ShadowBias): what its filters cost in the shading pass
   # at 16 lamps (on llvmpipe pcf3 doubled the shading pass against the old fixed 2x2).
   echo
   echo "## The lamps' lookup filters, 16 lamps, 1920x1080, $frames frames after 5 warm-up"
   "$bundle/shadowfit" bench --lights 16 --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
-    --techniques atlas@8192/point,atlas@8192/bilinear,atlas@8192,atlas@8192/pcf5,fit-atlas@8192,fit-atlas@8192/gauss5 \
+    --lamp-techniques atlas@8192/point,atlas@8192/bilinear,atlas@8192,atlas@8192/pcf5,fit-atlas@8192,fit-atlas@8192/gauss5 \
     --json "$out/lamp_filters.json"
+  # The frame whole: the sun's technique and the lamps' together, every pairing one configuration.
+  echo
+  echo "## The frame whole, sun and 16 lamps, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --lights 16 --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques basic@2048,fit-shadowed@4x1024 --lamp-techniques atlas@8192+cache,fit-atlas@8192,fit-atlas@8192+shadowed \
+    --json "$out/frame_whole.json"
   # Soft shadows (docs/design/soft-shadows.md): pcss's blocker search and variable PCF, and evsm's moment
   # pass (the set warped and blurred per layer), against the fixed filters, under a 0.5-degree sun.
   echo

@@ -25,13 +25,12 @@ mkdir -p "$work/glsl"
 # fit-shadowed's keep test takes the receiver's plane from neighbouring pixels' depths, which the
 # example's own box meshes round a little differently from the testbed's: a few pixels at a crop's
 # edge go the other way (a crop's bias by 0.26% in the one case seen), so its crops agree within 1%.
-for spec in "fit-visible 1 1e-5" "fit-shadowed 2 1e-2"; do
-  read -r technique layers tolerance <<<"$spec"
-  SHADOWFIT_DUMP_SHADERS="$work/glsl" \
-    "$work/example/engine_example" --technique "$technique" --partitions "$layers" --filter pcf3 --out "$work"
+for spec in "fit-visible@512/pcf3 1e-5" "fit-shadowed@2x512/pcf3 1e-2"; do
+  read -r technique tolerance <<<"$spec"
+  SHADOWFIT_DUMP_SHADERS="$work/glsl" "$work/example/engine_example" --technique "$technique" --out "$work"
   mkdir -p "$work/testbed"
   "$build/shadowfit" render --scene box --light sun --light-dir 0.35,-1,0.25 --technique "$technique" \
-    --partitions "$layers" --filter pcf3 --size 320x180 --shadow-res 512 --out "$work/testbed" >/dev/null
+    --size 320x180 --out "$work/testbed" >/dev/null
   python3 scripts/compare_layers.py "$work/layers.json" "$work/testbed/layers.json" "$tolerance"
 done
 
@@ -39,8 +38,8 @@ done
 # cast on the CPU. 4.2% of the (pixel, lamp) receivers are shadowed: a map that missed its casters
 # would be off by that much (95.8% with the lamps' shadow pass left out); edge pixels leave
 # 0.015-0.065% (measured, pcf3), so 1% is the bound.
-for rule in fit-atlas atlas per-light; do
-  line=$("$work/example/engine_example" --lamp-rule "$rule" --out "$work" | grep 'engine_example: lamps:')
+for rule in fit-atlas@4096 atlas@4096+cache per-light@512+cache; do
+  line=$("$work/example/engine_example" --lamp-technique "$rule" --out "$work" | grep 'engine_example: lamps:')
   echo "check_engine_example: $rule: ${line#engine_example: lamps: }"
   mismatch=$(sed -E 's/.*rays ([0-9.]+)% mismatch.*/\1/' <<<"$line")
   python3 -c "import sys; sys.exit(0 if float('$mismatch') < 1.0 else 1)" ||

@@ -3,7 +3,7 @@
 # and 1000, measured at t = 0, 5 and 10 s of its path. Prints one row per scale and time:
 #   SCALE T TECHNIQUE=MISMATCH%/RECEIVERS ...
 # Environment: SHADOWFIT (the binary), SIZE (default 480x270), TECHNIQUES, EXTRA (more compare
-# options, e.g. "--stabilize off"), SCALES, OUT (work folder).
+# options, e.g. "--keep-test nine"), SCALES, OUT (work folder).
 set -euo pipefail
 SHADOWFIT=${SHADOWFIT:-build/release/shadowfit}
 SIZE=${SIZE:-480x270}

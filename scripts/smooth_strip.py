@@ -4,7 +4,7 @@ cage, with fixed factors and with pixel factors, under the sun (top row) and the
 
   python3 scripts/smooth_strip.py [SHADOWFIT] [OUT.png]
 
-Renders `shadowfit render --scene smooth --time 8 --technique fit-shadowed` (the camera's close-up
+Renders `shadowfit render --scene smooth --time 8 --technique fit-shadowed@2048` (the camera's close-up
 of the head's shadow) once per light and --tess mode, and lays the frames side by side. Standard
 library only: PNGs are read and written with zlib.
 """
@@ -75,7 +75,7 @@ def main():
             row = []
             for mode in MODES:
                 target = os.path.join(folder, f"{light}_{mode}")
-                subprocess.run([shadowfit, "render", "--scene", "smooth", "--time", "8", "--technique", "fit-shadowed",
+                subprocess.run([shadowfit, "render", "--scene", "smooth", "--time", "8", "--technique", "fit-shadowed@2048",
                                 "--light", light, "--tess", mode, "--size", f"{SIZE[0]}x{SIZE[1]}", "--out", target],
                                check=True, stdout=subprocess.DEVNULL)
                 row.append(read_png(os.path.join(target, "frame_0000.png"))[2])

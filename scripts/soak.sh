@@ -36,7 +36,7 @@ soak() {
 }
 
 launched=$(date +%s)
-soak render "$build/shadowfit" render --size 96x54 --shadow-res 512 --technique fit-shadowed --frames "$frames" \
+soak render "$build/shadowfit" render --size 96x54 --technique fit-shadowed@512 --frames "$frames" \
   --fps 30 --out "$out/render"
 launched=$(date +%s)
 soak compare "$build/shadowfit" compare --size 96x54 --frames "$frames" --fps 30 \

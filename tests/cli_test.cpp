@@ -28,7 +28,7 @@ TEST(Cli, HelpAndVersionExitZero) {
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
   }
   const test::CommandResult help = test::runShadowfit({"render", "--help"});
-  for (const char* option : {"--scene", "--light", "--size", "--shadow-res", "--frames", "--fps", "--time", "--inset", "--out"})
+  for (const char* option : {"--scene", "--light", "--size", "--technique", "--lamp-technique", "--frames", "--fps", "--time", "--inset", "--out"})
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
   const test::CommandResult version = test::runShadowfit({"--version"});
   EXPECT_EQ(version.exitCode, 0);
@@ -43,8 +43,9 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
   std::vector<Case> cases = {
       {{"render", "--size", "0x5"}, "--size"},
       {{"render", "--size", "wide"}, "--size"},
-      {{"render", "--shadow-res", "7"}, "--shadow-res"},
-      {{"render", "--shadow-res", "1000"}, "--shadow-res"},
+      {{"render", "--technique", "basic@7"}, "'basic@7': the resolution must be a power of two in 64..16384, got '7'"},
+      {{"render", "--technique", "basic@1000"}, "--technique"},
+      {{"render", "--technique", "fit-shadowed"}, "'fit-shadowed': names no resolution: write fit-shadowed@2048"},
       {{"render", "--frames", "-1"}, "--frames"},
       {{"render", "--frames", "0"}, "--frames"},
       {{"render", "--fps", "0"}, "--fps"},
@@ -55,41 +56,40 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"render", "--camera", "1,1,1:1,1,1"}, "--camera"},
       {{"render", "--light-dir", "0,0,0"}, "--light-dir"},
       {{"render", "--light-dir", "1,nan,0"}, "--light-dir"},
-      {{"render", "--filter", "pcf4"}, "--filter"},
-      {{"render", "--technique", "fit-all"}, "--technique"},
+      {{"render", "--technique", "basic@2048/pcf4"}, "unknown filter 'pcf4'"},
+      {{"render", "--technique", "fit-all@2048"}, "unknown technique 'fit-all'"},
       {{"render", "--reduce", "gpu2"}, "--reduce"},
-      {{"render", "--partitions", "9"}, "--partitions"},
-      {{"render", "--technique", "basic", "--partitions", "4"}, "--partitions"},
-      {{"render", "--technique", "fit-visible", "--partitions", "2", "--reduce", "cpu"}, "--partitions"},
+      {{"render", "--technique", "csm@9x1024"}, "the layer count K must be 1..8, got '9'"},
+      {{"render", "--technique", "basic@4x1024"}, "--technique: 'basic@4x1024'"},
+      {{"render", "--technique", "fit-visible@2x1024", "--reduce", "cpu"}, "--technique: 'fit-visible@2x1024'"},
       {{"compare", "--techniques", "basic@4x1024"}, "basic@4x1024"},
       {{"compare", "--techniques", "csm@9x1024"}, "csm@9x1024"},
       {{"compare", "--techniques", "csm@x1024"}, "csm@x1024"},
       {{"bench", "--reduce", "cpu", "--techniques", "fit-shadowed@4x512"}, "fit-shadowed@4x512"},
-      {{"render", "--caster-pass", "sideways"}, "--caster-pass"},
+      {{"render", "--technique", "csm@4x1024+sideways"}, "unknown flag '+sideways' (flags: +snap, +nosnap, +warp, +per-layer, +layered, +culled)"},
       {{"render", "--split-lambda", "2"}, "--split-lambda"},
       {{"bench", "--table", "5-1"}, "--table"},
       {{"bench", "--sweep", "colour"}, "--sweep"},
       {{"frobnicate"}, "frobnicate"},
       {{}, "subcommand"},
-      {{"render", "--stabilize", "wobble"}, "--stabilize"},
+      {{"render", "--technique", "fit-visible@1024+snap+nosnap"}, "+snap and +nosnap contradict each other"},
       {{"render", "--size", "99999999x2"}, "too large"},
       {{"render", "--size", "16385x2"}, "too large"},
       {{"render", "--frames", "2.5"}, "expected an integer"},
-      {{"render", "--partitions", "2.5"}, "expected an integer"},
+      {{"render", "--technique", "csm@2.5x1024"}, "the layer count K must be 1..8, got '2.5'"},
       {{"render", "--tess", "0"}, "--tess"},
       {{"render", "--tess", "65"}, "--tess"},
       {{"render", "--tess", "pixel:9"}, "--tess"},
       {{"render", "--tess", "pixel:nan"}, "--tess"},
       {{"view", "--tess", "smooth"}, "--tess"},
       // A point light's faces are not culled, and look up nothing outside themselves.
-      {{"render", "--light", "point", "--caster-pass", "culled"}, "--caster-pass"},
+      {{"render", "--light", "point", "--technique", "basic@512+culled"}, "--technique: 'basic@512+culled': +culled"},
       {{"compare", "--light", "point", "--techniques", "basic@512+culled"}, "'basic@512+culled': +culled"},
-      {{"compare", "--light", "point", "--caster-pass", "culled"}, "--caster-pass"},
-      {{"render", "--light", "point", "--technique", "fit-shadowed", "--outside", "coarse"}, "outside its faces"},
+      {{"render", "--light", "point", "--technique", "fit-shadowed@1024", "--outside", "coarse"}, "outside its faces"},
       {{"render", "--camera", "1e30,0,0:0,0,0"}, "within +-1e6"},
       {{"render", "--frames", "1", "--frames", "2"}, "--frames: given more than once"},
       // A point light's partitions are per cube face: 1..4, and one for basic.
-      {{"render", "--light", "point", "--technique", "fit-shadowed", "--partitions", "6"}, "--partitions: a point light takes 1..4 partitions per cube face, got 6"},
+      {{"render", "--light", "point", "--technique", "fit-shadowed@6x512"}, "'fit-shadowed@6x512': a point light takes 1..4 partitions per cube face, got 6"},
       {{"compare", "--light", "point", "--techniques", "basic@2x512"}, "'basic@2x512': basic (the scene fit) has one layer per cube face"},
       // An empty path names nothing to write.
       {{"render", "--out", ""}, "--out"},
@@ -198,13 +198,19 @@ TEST(Cli, AFullDiskFailsTheWriteAndKeepsTheOldFile) {
 TEST(Cli, ASettingsFileGivesTheCommandsOptionsAndTheCommandLineWins) {
   const std::string dir = test::makeTempFolder("settings");
   const std::string study = dir + "/study.json", bad = dir + "/bad.json", list = dir + "/list.json";
-  std::ofstream(study) << R"({"technique": "fit-shadowed", "partitions": 2, "shadow-res": 256, "filter": "pcf3", "size": "64x36",
-                             "inset": true, "quiet": false})";
+  std::ofstream(study) << R"({"technique": "fit-shadowed@2x256/pcf3", "size": "64x36", "inset": true, "quiet": false})";
+  const std::string old = dir + "/old.json";
+  std::ofstream(old) << R"({"partitions": 2})";
   std::ofstream(bad) << R"({"techniqe": "basic"})";
   std::ofstream(list) << R"([1, 2])";
-  const test::CommandResult r = test::runShadowfit({"render", "--settings", study, "--filter", "point", "--out", dir + "/out"});
+  const test::CommandResult r =
+      test::runShadowfit({"render", "--settings", study, "--technique", "fit-shadowed@2x256", "--out", dir + "/out"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("fit-shadowed x2/point, sun light, 64x36, shadow map 256^2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(fit-shadowed@2x256, sun light, 64x36, shadow map 256^2"), std::string::npos) << r.out;
+  // An option that moved into the technique entry is refused by its new spelling, from a file too.
+  const test::CommandResult moved = test::runShadowfit({"render", "--settings", old, "--out", dir + "/out"});
+  EXPECT_EQ(moved.exitCode, 2);
+  EXPECT_NE(moved.err.find("--partitions moved into the --technique entry: write the layer count K"), std::string::npos) << moved.err;
   const test::CommandResult unknown = test::runShadowfit({"render", "--settings=" + bad, "--out", dir + "/out"});
   EXPECT_EQ(unknown.exitCode, 2);
   EXPECT_NE(unknown.err.find("settings file '" + bad + "': render has no option --techniqe (see 'shadowfit render --help')"),
@@ -227,30 +233,47 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
     EXPECT_EQ(r.exitCode, 1) << own;
     EXPECT_NE(r.err.find(std::string(own) + " applies to the built-in default scene, not to 'box'"), std::string::npos) << r.err;
   }
-  const test::CommandResult region = test::runShadowfit({"compare", "--lights", "2", "--cutout-region", "--techniques", "atlas@1024", "--out", out});
+  const test::CommandResult region = test::runShadowfit({"compare", "--lights", "2", "--cutout-region", "--lamp-techniques", "atlas@1024", "--out", out});
   EXPECT_EQ(region.exitCode, 2);
   EXPECT_NE(region.err.find("--cutout-region"), std::string::npos) << region.err;
   const test::CommandResult sweep = test::runShadowfit({"bench", "--sweep", "lights", "--lights", "4"});
   EXPECT_EQ(sweep.exitCode, 2);
   EXPECT_NE(sweep.err.find("lights sets --lights itself"), std::string::npos) << sweep.err;
   // Lamp entries get the lamps' messages; an evsm entry uses --evsm-bleed (no note).
-  const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--techniques", "atlas@1024/pcss", "--out", out});
+  const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--lamp-techniques", "atlas@1024/pcss", "--out", out});
   EXPECT_EQ(filter.exitCode, 2);
   EXPECT_NE(filter.err.find("the lamps' lookup filters with point, bilinear, pcf, gauss or castano; pcss serves the sun's LightFitter"),
             std::string::npos)
       << filter.err;
-  const test::CommandResult stray = test::runShadowfit({"compare", "--lights", "2", "--techniques", ",atlas@1024", "--out", out});
+  const test::CommandResult stray = test::runShadowfit({"compare", "--lights", "2", "--lamp-techniques", ",atlas@1024", "--out", out});
   EXPECT_NE(stray.err.find("an empty entry"), std::string::npos) << stray.err;
   // Messages: the apostrophe in "the lamps' peers" cuts nothing; an empty "--camera=" takes no
-  // option as its value; compare's resolutions are in its entries; "1e3" is no integer.
-  const test::CommandResult mixed = test::runShadowfit({"compare", "--lights", "2", "--techniques", "per-light@1024,basic@256", "--out", out});
-  EXPECT_NE(mixed.err.find("(per-light@RES, atlas@SIDE, fit-atlas@SIDE, none)"), std::string::npos) << mixed.err;
+  // option as its value; compare's resolutions are in its entries; "1e3" is no integer; each list
+  // takes its own kind and names the other.
+  const test::CommandResult mixed = test::runShadowfit({"compare", "--lights", "2", "--lamp-techniques", "per-light@1024,basic@256", "--out", out});
+  EXPECT_NE(mixed.err.find("'basic@256' is no lamps' technique (RULE@SIDE[/FILTER][+FLAG...]: per-light, atlas, fit-atlas, none); the main "
+                           "light's go in --techniques"),
+            std::string::npos)
+      << mixed.err;
+  const test::CommandResult lampInLight = test::runShadowfit({"compare", "--lights", "2", "--techniques", "atlas@1024", "--out", out});
+  EXPECT_NE(lampInLight.err.find("'atlas@1024' is a lamps' technique"), std::string::npos) << lampInLight.err;
   const test::CommandResult camera = test::runShadowfit({"render", "--camera=", "--size", "64x36", "--out", out});
   EXPECT_EQ(camera.exitCode, 2);
   EXPECT_NE(camera.err.find("--camera= gives an empty value"), std::string::npos) << camera.err;
   const test::CommandResult res = test::runShadowfit({"compare", "--shadow-res", "256", "--out", out});
   EXPECT_EQ(res.exitCode, 2);
-  EXPECT_NE(res.err.find("compare names each technique's resolution"), std::string::npos) << res.err;
+  EXPECT_NE(res.err.find("--shadow-res moved into each --techniques entry: write the resolution RES"), std::string::npos) << res.err;
+  for (const auto& [args, named] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"render", "--filter", "pcf5"}, "--filter moved into the --technique entry"},
+           {{"view", "--warp"}, "--warp moved into the --technique entry: write the flag +warp"},
+           {{"compare", "--stabilize", "off"}, "--stabilize moved into each --techniques entry: write the flag +snap or +nosnap"},
+           {{"bench", "--caster-pass", "culled"}, "--caster-pass moved into each --techniques entry"},
+           {{"render", "--lamp-shadows", "atlas@4096"}, "--lamp-shadows is now --lamp-technique"},
+           {{"compare", "--technique", "basic@2048"}, "compare takes a list: --techniques"}}) {
+    const test::CommandResult r = test::runShadowfit(args);
+    EXPECT_EQ(r.exitCode, 2) << named;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+  }
   const test::CommandResult rays = test::runShadowfit({"compare", "--truth-rays", "1e3", "--out", out});
   EXPECT_EQ(rays.exitCode, 2);
   EXPECT_NE(rays.err.find("expected an integer, got '1e3'"), std::string::npos) << rays.err;
@@ -261,13 +284,14 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
 }
 
 // --help in groups, in one order (scene and light, techniques, measuring, output, then the
-// research switches last), every option of a command in a named group (only -h left in "Options").
+// research and tuning switches last), every option of a command in a named group (only -h left in
+// "Options"), and what comes before the research group fits a screen (50 lines).
 TEST(Cli, HelpListsItsGroupsInOrderWithTheResearchSwitchesLast) {
   for (const char* command : {"render", "compare", "bench", "view", "export"}) {
     const test::CommandResult r = test::runShadowfit({command, "--help"});
     ASSERT_EQ(r.exitCode, 0) << command;
     std::size_t last = 0;
-    for (const char* group : {"Scene and light:", "Techniques:", "Measuring:", "Output:", "Options:", "Research switches"}) {
+    for (const char* group : {"Scene and light:", "Techniques:", "Measuring:", "Output:", "Options:", "Research and tuning switches"}) {
       const std::size_t at = r.out.find(std::string("\n") + group);
       if (at == std::string::npos) continue;  // export has no techniques
       EXPECT_GT(at, last) << command << ": " << group << " out of order";
@@ -278,9 +302,11 @@ TEST(Cli, HelpListsItsGroupsInOrderWithTheResearchSwitchesLast) {
     const std::string ungrouped = r.out.substr(options, r.out.find("\n\n", options + 1) - options);
     EXPECT_EQ(std::count(ungrouped.begin(), ungrouped.end(), '\n'), 2) << command << " has options in no group:" << ungrouped;
     if (std::string(command) == "export") continue;
-    const std::size_t research = r.out.find("\nResearch switches");
+    const std::size_t research = r.out.find("\nResearch and tuning switches");
     ASSERT_NE(research, std::string::npos) << command;
-    for (const char* option : {"--control", "--reduce", "--keep-test", "--keep-plane", "--outside", "--light-depth", "--opaque-casters"})
+    EXPECT_LE(std::count(r.out.begin(), r.out.begin() + static_cast<std::ptrdiff_t>(research), '\n'), 50) << command << ":\n" << r.out;
+    for (const char* option : {"--control", "--reduce", "--keep-test", "--keep-plane", "--outside", "--light-depth", "--opaque-casters",
+                               "--bias-slope", "--split-lambda"})
       EXPECT_GT(r.out.find(std::string("  ") + option + " "), research) << command << ": " << option;
   }
 }
@@ -321,7 +347,7 @@ TEST(Cli, OptionsTheTechniquesDoNotUseAreNamed) {
   EXPECT_EQ(r.err.find("--split-lambda"), std::string::npos) << "csm uses it: " << r.err;
   // Used: nothing said.
   const test::CommandResult used = test::runShadowfit({"render", "--scene", "box", "--size", "64x36", "--technique",
-                                                       "fit-shadowed", "--keep-test", "nine", "--out", out});
+                                                       "fit-shadowed@2048", "--keep-test", "nine", "--out", out});
   EXPECT_EQ(used.exitCode, 0) << used.err;
   EXPECT_EQ(used.err.find("warning"), std::string::npos) << used.err;
 }
@@ -459,7 +485,7 @@ TEST(Cli, InfoNamesRendererAndPlatform) {
 TEST(Cli, RenderWritesThreeDifferentFramesAndOneSummaryLine) {
   const std::string folder = test::makeTempFolder("cli-render");
   const test::CommandResult r = test::runShadowfit(
-      {"render", "--size", "192x108", "--shadow-res", "512", "--frames", "3", "--fps", "4", "--inset", "--out", folder});
+      {"render", "--size", "192x108", "--technique", "basic@512", "--frames", "3", "--fps", "4", "--inset", "--out", folder});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(lineCount(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("3 frames"), std::string::npos) << r.out;
@@ -483,8 +509,8 @@ TEST(Cli, RenderCountsShadowSamplesPerTexelAndWritesLayers) {
   const std::string folder = test::makeTempFolder("cli-samples");
   double perTexel[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
-    const test::CommandResult r = test::runShadowfit({"render", "--size", "192x108", "--shadow-res", "512", "--time", "12",
-                                                      "--technique", k == 0 ? "basic" : "fit-shadowed",
+    const test::CommandResult r = test::runShadowfit({"render", "--size", "192x108", "--time", "12",
+                                                      "--technique", k == 0 ? "basic@512" : "fit-shadowed@512",
                                                       "--shadow-samples", "--out", folder});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::size_t at = r.out.find("shadow pass: ");

@@ -152,7 +152,7 @@ TEST(Compare, MeasuresFlipsOnAMovingCameraAndAnimatesTheStretch) {
   const std::string out = test::makeTempFolder("compare-flips");
   const test::CommandResult r = test::runShadowfit({"compare", "--size", "256x144", "--frames", "4", "--fps", "30",
                                                     "--time", "4", "--techniques",
-                                                    "basic@1024,fit-visible@1024+off,fit-visible@1024+snap", "--out", out});
+                                                    "basic@1024,fit-visible@1024+nosnap,fit-visible@1024+snap", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -184,7 +184,7 @@ TEST_P(GltfBadFile, IsRefusedWithOneLineNamingFileAndProblem) {
   const std::string path = folder + "/" + bad.name;
   test::writeBytes(path, bad.make(folder));
   const test::CommandResult r = test::runShadowfit(
-      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+      {"render", "--scene", path, "--size", "32x32", "--technique", "basic@64", "--out", folder + "/out"});
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
@@ -206,7 +206,7 @@ TEST(GltfPaths, OutsideTheAssetsFolderAreRefusedUnlessAllowed) {
   const GltfBuilder strip = test::skinnedStrip();
   strip.writeGltf(root + "/above.gltf", "above.bin");  // above.bin sits in root, outside `folder`
   auto render = [&](const std::string& scene, bool allow) {
-    std::vector<std::string> args = {"render", "--scene", scene, "--size", "32x32", "--shadow-res", "64", "--out", root + "/out"};
+    std::vector<std::string> args = {"render", "--scene", scene, "--size", "32x32", "--technique", "basic@64", "--out", root + "/out"};
     if (allow) args.push_back("--allow-outside-paths");
     return test::runShadowfit(args);
   };
@@ -251,7 +251,7 @@ TEST(GltfBadImage, UnusedDamagedImageWarnsAndTheModelLoads) {
   const std::string path = folder + "/emissive.glb";
   test::writeBytes(path, b.glb());
   const test::CommandResult r = test::runShadowfit(
-      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+      {"render", "--scene", path, "--size", "32x32", "--technique", "basic@64", "--out", folder + "/out"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("image 1 not an image stb_image can read"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("ignored unless a material uses it"), std::string::npos) << r.err;
@@ -259,7 +259,7 @@ TEST(GltfBadImage, UnusedDamagedImageWarnsAndTheModelLoads) {
   b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 1}};
   test::writeBytes(path, b.glb());
   const test::CommandResult used = test::runShadowfit(
-      {"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+      {"render", "--scene", path, "--size", "32x32", "--technique", "basic@64", "--out", folder + "/out"});
   EXPECT_EQ(used.exitCode, 1) << used.err;
   EXPECT_NE(used.err.find("image 1 could not be loaded (not an image stb_image can read"), std::string::npos) << used.err;
 }

@@ -215,7 +215,7 @@ TEST(Gltf, TexturedQuadRendersItsFourColours) {
   // Looking straight at the quad, the sun behind the camera: each quadrant shows its texel.
   const test::CommandResult r = test::runShadowfit({"render", "--scene", folder + "/quad.glb", "--ground", "off",
                                                     "--camera", "0,0,2.2:0,0,0", "--light-dir", "0,-0.2,-1",
-                                                    "--size", "96x96", "--shadow-res", "256", "--out", folder});
+                                                    "--size", "96x96", "--technique", "basic@256", "--out", folder});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::string png;
   for (const auto& entry : std::filesystem::directory_iterator(folder))
@@ -241,8 +241,8 @@ TEST(Gltf, LoadedSkinnedModelRendersAndComparesAgainstTruth) {
   const std::string folder = test::makeTempFolder("gltf-cli");
   test::skinnedStrip().writeGlb(folder + "/strip.glb");
   const test::CommandResult render = test::runShadowfit({"render", "--scene", folder + "/strip.glb", "--frames", "2",
-                                                         "--fps", "2", "--size", "160x90", "--shadow-res", "256",
-                                                         "--technique", "fit-shadowed", "--out", folder + "/render"});
+                                                         "--fps", "2", "--size", "160x90",
+                                                         "--technique", "fit-shadowed@256", "--out", folder + "/render"});
   ASSERT_EQ(render.exitCode, 0) << render.err;
   EXPECT_TRUE(std::filesystem::exists(folder + "/render/frame_0001.png")) << render.out;
   const test::CommandResult compare = test::runShadowfit({"compare", "--scene", folder + "/strip.glb", "--frames", "2",
@@ -420,7 +420,7 @@ TEST(SceneFile, AFarSceneMeasuresAsTheSameSceneAtTheOrigin) {
 // A scene scaled by 0.01 or 100 measures as at scale 1 (the close-up at t = 10 s, where the camera's
 // near plane used to clip a scene 0.01 the size: 10.2% mismatch against 2.7%): the camera's near
 // plane and the truth's ray offset are relative to the scene's size, the bias and keep tolerances to
-// the fitted texel. Free crops (--stabilize off): snap's texel ladder is anchored at 1 world unit,
+// the fitted texel. Free crops (+nosnap): snap's texel ladder is anchored at 1 world unit,
 // so its grid's phase, and with it the figure, differs from scale to scale (docs/reference/scene-files.md, "Scale").
 TEST(SceneFile, AScaledSceneMeasuresAsAtScaleOne) {
   const std::string folder = test::makeTempFolder("scene-scaled");
@@ -430,7 +430,7 @@ TEST(SceneFile, AScaledSceneMeasuresAsAtScaleOne) {
     const std::string out = folder + "/out" + scale;
     const test::CommandResult r =
         test::runShadowfit({"compare", "--scene", folder + "/s" + scale + ".json", "--size", "192x108", "--time", "10",
-                            "--stabilize", "off", "--techniques", "basic@512,fit-visible@512", "--out", out});
+                            "--techniques", "basic@512+nosnap,fit-visible@512+nosnap", "--out", out});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(out + "/metrics.json");
     return nlohmann::json::parse(in);

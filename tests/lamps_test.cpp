@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -213,9 +215,9 @@ TEST(LampLayout, ParsesTheRulesAndRefusesBadSides) {
   ASSERT_TRUE(both);
   EXPECT_FALSE(both->cache);
   EXPECT_FALSE(both->cullByReach);
-  EXPECT_EQ(toString(*both), "atlas@1024+nocache+nocull");
+  EXPECT_EQ(toString(*both), "atlas@1024+nocull");  // uncached is every rule's default, unsaid
   EXPECT_TRUE(parseLampShadows("atlas@1024+cache")->cache);
-  EXPECT_FALSE(parseLampShadows("fit-atlas@1024")->cache);
+  for (const char* rule : {"atlas@1024", "per-light@1024", "fit-atlas@1024"}) EXPECT_FALSE(parseLampShadows(rule)->cache) << rule;
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+cache")), "fit-atlas@2048+cache");
   EXPECT_EQ(toString(*parseLampShadows("fit-atlas@2048+split")), "fit-atlas@2048+split");
   EXPECT_TRUE(parseLampShadows("fit-atlas@2048+cache")->holdStill);
@@ -308,7 +310,7 @@ std::vector<float> slotDepth(const Renderer& renderer) {
 TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves) {
   test::glContext();
   const Scene scene = defaultSceneWithLamps(6);
-  for (const char* rule : {"atlas@2048", "per-light@256", "fit-atlas@2048+cache"}) {
+  for (const char* rule : {"atlas@2048+cache", "per-light@256+cache", "fit-atlas@2048+cache"}) {
     SCOPED_TRACE(rule);
     const RenderSettings cachedSettings = lampFrame(192, 108, rule);
     ASSERT_TRUE(cachedSettings.lamps.cache);
@@ -335,10 +337,10 @@ TEST(LampShadows, CachedSlotsAreBitEqualToRedrawingAndRedrawTheWalkerWhenItMoves
   }
 }
 
-TEST(CompareLamps, WritesPerLampMetricsAndRefusesMixedListsAndScenesWithoutLamps) {
+TEST(CompareLamps, WritesPerLampMetricsMeasuresTheFrameWholeAndRefusesScenesWithoutLamps) {
   const std::string out = test::makeTempFolder("compare-lamps");
   const test::CommandResult r = test::runShadowfit({"compare", "--lights", "4", "--size", "160x90", "--frames", "2", "--fps", "1",
-                                                    "--techniques", "per-light@256,atlas@1024", "--out", out});
+                                                    "--lamp-techniques", "per-light@256,atlas@1024", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(out + "/metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -353,13 +355,31 @@ TEST(CompareLamps, WritesPerLampMetricsAndRefusesMixedListsAndScenesWithoutLamps
   EXPECT_EQ(j.at("techniques")[1].at("texels").get<long long>(), 1024LL * 1024);
   EXPECT_NE(r.out.find("per lamp"), std::string::npos);
   // A rerun into the same folder clears its own files and writes them again.
-  EXPECT_EQ(test::runShadowfit({"compare", "--lights", "1", "--size", "64x36", "--techniques", "atlas@256", "--out", out}).exitCode, 0);
+  EXPECT_EQ(test::runShadowfit({"compare", "--lights", "1", "--size", "64x36", "--lamp-techniques", "atlas@256", "--out", out}).exitCode, 0);
 
-  const test::CommandResult mixed =
-      test::runShadowfit({"compare", "--lights", "4", "--techniques", "basic@1024,atlas@1024", "--out", out});
-  EXPECT_EQ(mixed.exitCode, 2);
-  EXPECT_NE(mixed.err.find("mixes the lamps' peers"), std::string::npos) << mixed.err;
-  const test::CommandResult none = test::runShadowfit({"compare", "--scene", "box", "--techniques", "atlas@1024", "--out", out});
+  // Both lists: the sun's run, the lamps' in lamps/, and every pairing's frame, whose mismatch is
+  // the two runs' errors over their receivers together (between the sun's and the lamps').
+  const test::CommandResult frame = test::runShadowfit({"compare", "--lights", "4", "--size", "160x90", "--techniques", "basic@512",
+                                                        "--lamp-techniques", "atlas@1024,per-light@256", "--out", out});
+  ASSERT_EQ(frame.exitCode, 0) << frame.err;
+  EXPECT_NE(frame.out.find("the frame whole"), std::string::npos) << frame.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "/metrics.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/lamps/metrics.json"));
+  std::ifstream frameIn(out + "/frame.json");
+  const nlohmann::json pairings = nlohmann::json::parse(frameIn).at("pairings");
+  ASSERT_EQ(pairings.size(), 2u);
+  for (const nlohmann::json& p : pairings) {
+    EXPECT_EQ(p.at("light").get<std::string>(), "basic@512");
+    EXPECT_GT(p.at("light_receivers").get<long long>(), 1000);
+    EXPECT_GT(p.at("lamp_pairs").get<long long>(), 1000);
+    const double light = p.at("light_mismatch").get<double>(), lamps = p.at("lamps_mismatch").get<double>();
+    const double whole = p.at("frame_mismatch").get<double>();
+    EXPECT_GE(whole, std::min(light, lamps) - 1e-12) << p.dump();
+    EXPECT_LE(whole, std::max(light, lamps) + 1e-12) << p.dump();
+  }
+  EXPECT_NE(pairings[0].at("lamps_mismatch"), pairings[1].at("lamps_mismatch"));
+  EXPECT_EQ(pairings[0].at("light_mismatch"), pairings[1].at("light_mismatch"));
+  const test::CommandResult none = test::runShadowfit({"compare", "--scene", "box", "--lamp-techniques", "atlas@1024", "--out", out});
   EXPECT_EQ(none.exitCode, 1);
   EXPECT_NE(none.err.find("has none"), std::string::npos) << none.err;
 }
@@ -375,8 +395,8 @@ namespace {
 TEST(BenchLamps, TimesTheLampPassAndCountsTheCacheHits) {
   const std::string out = test::makeTempFolder("bench-lamps");
   const test::CommandResult r =
-      test::runShadowfit({"bench", "--lights", "3", "--size", "96x54", "--frames", "2", "--warmup", "1", "--techniques",
-                          "atlas@512,atlas@512+nocache", "--json", out + "/bench.json"});
+      test::runShadowfit({"bench", "--lights", "3", "--size", "96x54", "--frames", "2", "--warmup", "1", "--lamp-techniques",
+                          "atlas@512+cache,atlas@512", "--json", out + "/bench.json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream in(out + "/bench.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -389,6 +409,19 @@ TEST(BenchLamps, TimesTheLampPassAndCountsTheCacheHits) {
   EXPECT_EQ(cached.at("lamp_cache_hit_rate").get<double>(), 1.0);
   EXPECT_FALSE(redrawn.contains("lamp_cache_hit_rate"));
   EXPECT_NE(r.out.find("lamp hits"), std::string::npos);
+  // Both lists: every pairing is a configuration, its frame the sun's passes and the lamps'.
+  const test::CommandResult pairs =
+      test::runShadowfit({"bench", "--lights", "3", "--size", "96x54", "--frames", "2", "--warmup", "1", "--techniques", "basic@256,csm@2x256",
+                          "--lamp-techniques", "atlas@512", "--json", out + "/pairs.json"});
+  ASSERT_EQ(pairs.exitCode, 0) << pairs.err;
+  std::ifstream pairsIn(out + "/pairs.json");
+  const nlohmann::json configs = nlohmann::json::parse(pairsIn).at("configs");
+  ASSERT_EQ(configs.size(), 2u);
+  EXPECT_EQ(configs[1].at("name").get<std::string>(), "csm@2x256 + atlas@512");
+  for (const nlohmann::json& c : configs) {
+    EXPECT_TRUE(c.at("passes").contains("lamps")) << c.dump();
+    EXPECT_TRUE(c.at("passes").contains("shadow")) << c.dump();
+  }
   const test::CommandResult wrongScene = test::runShadowfit({"bench", "--scene", "box", "--sweep", "lights"});
   EXPECT_EQ(wrongScene.exitCode, 2);
 }

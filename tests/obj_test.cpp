@@ -121,7 +121,7 @@ TEST(ObjCage, BrokenFilesAreRefusedWithOneLineNamingFileAndProblem) {
     const std::string path = folder + "/" + name;
     std::ofstream(path, std::ios::binary) << text;
     const test::CommandResult r =
-        test::runShadowfit({"render", "--scene", path, "--size", "32x32", "--shadow-res", "64", "--out", folder + "/out"});
+        test::runShadowfit({"render", "--scene", path, "--size", "32x32", "--technique", "basic@64", "--out", folder + "/out"});
     EXPECT_EQ(r.exitCode, 1) << name << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(path + ": "), std::string::npos) << r.err;

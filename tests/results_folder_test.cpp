@@ -55,7 +55,7 @@ TEST(ResultsFolder, ALinkedFolderInsideOutIsReplacedNeverFollowed) {
   expectUntouched(sunVictim, sun, "fit-shadowed-256");
 
   const std::string lampVictim = linkVictim(root, lamps, "atlas-256");
-  r = test::runShadowfit({"compare", "--lights", "1", "--size", "64x36", "--techniques", "atlas@256", "--out", lamps});
+  r = test::runShadowfit({"compare", "--lights", "1", "--size", "64x36", "--lamp-techniques", "atlas@256", "--out", lamps});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   expectUntouched(lampVictim, lamps, "atlas-256");
 

@@ -28,7 +28,7 @@ TEST(ShadowAtlas, AnEngineGetsTheTestbedsSlotsOnTheSameFrame) {
   BuiltinSceneOptions options;
   options.lamps = 16;
   const Scene scene = makeDefaultScene(options);
-  for (const char* rule : {"fit-atlas@4096", "fit-atlas@1024+cache", "atlas@4096", "per-light@256"}) {
+  for (const char* rule : {"fit-atlas@4096", "fit-atlas@1024+cache", "atlas@4096+cache", "per-light@256"}) {
     SCOPED_TRACE(rule);
     RenderSettings settings = test::smallFrame(FitTechnique::SceneBounds, 320, 180, 256);
     settings.lamps = *parseLampShadows(rule);

@@ -210,7 +210,7 @@ TEST(View, ScriptedSessionUnderXvfbShowsSceneAndPanelAndFollowsTheTechnique) {
                                            "10 mouse-up left 160 210\n"
                                            "12 quit\n";
   const test::CommandResult r =
-      viewUnderXvfb(folder, {"--size", "640x360", "--time", "12", "--shadow-res", "512", "--screenshot", folder + "/last.png"});
+      viewUnderXvfb(folder, {"--size", "640x360", "--time", "12", "--technique", "fit-shadowed@512", "--screenshot", folder + "/last.png"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("viewed 13 frames"), std::string::npos) << r.out;
   const test::RgbImage basic = test::readRgb(folder + "/basic.png"), fit = test::readRgb(folder + "/fit.png"),
@@ -233,7 +233,7 @@ TEST(View, LayerKeysShowCascadesColouredByTheLayerThatServesEachPixel) {
   // csm (key 4) starts at four layers; P colours each receiver by its layer (MJP's cascade view).
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 4\n2 key p\n4 screenshot " << folder
                                         << "/layers.png\n5 quit\n";
-  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--shadow-res", "256"});
+  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--technique", "fit-shadowed@256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/layers.png");
   ASSERT_EQ(image.width, 480);
@@ -249,7 +249,7 @@ TEST(View, LightKeyReachesThePointLightWhoseFacesServeTheView) {
   const std::string folder = test::makeTempFolder("view-point");
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n1 key l\n2 key l\n3 key p\n5 screenshot "
                                         << folder << "/faces.png\n6 quit\n";
-  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "3", "--shadow-res", "256"});
+  const test::CommandResult r = viewUnderXvfb(folder, {"--size", "480x270", "--time", "3", "--technique", "fit-shadowed@256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/faces.png");
   ASSERT_EQ(image.width, 480);
@@ -269,7 +269,7 @@ TEST(View, RightDragMovesThePointLightsLamp) {
                                            "5 mouse-up right 200 200\n7 screenshot "
                                         << folder << "/after.png\n8 quit\n";
   const test::CommandResult r =
-      viewUnderXvfb(folder, {"--light", "point", "--size", "320x180", "--time", "3", "--shadow-res", "256"});
+      viewUnderXvfb(folder, {"--light", "point", "--size", "320x180", "--time", "3", "--technique", "fit-shadowed@256"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage before = test::readRgb(folder + "/before.png"), after = test::readRgb(folder + "/after.png");
   ASSERT_EQ(before.width, 320);
@@ -291,7 +291,7 @@ TEST(View, TessellationKeyTurnsTheFlatCageIntoPatches) {
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n2 screenshot " << folder << "/flat.png\n3 key m\n5 screenshot "
                                         << folder << "/patches.png\n6 quit\n";
   const test::CommandResult r = viewUnderXvfb(
-      folder, {"--scene", "smooth", "--tess", "flat", "--size", "320x180", "--time", "8", "--shadow-res", "1024"});
+      folder, {"--scene", "smooth", "--tess", "flat", "--size", "320x180", "--time", "8", "--technique", "fit-shadowed@1024"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage flat = test::readRgb(folder + "/flat.png"), patches = test::readRgb(folder + "/patches.png");
   ASSERT_EQ(flat.width, 320);
@@ -302,12 +302,12 @@ TEST(View, TessellationKeyTurnsTheFlatCageIntoPatches) {
 TEST(View, ErrorOverlayMarksTheReceiversThatFlippedSinceTheStepBefore) {
   ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing (Debian xvfb, installed by the test set-up)";
   const std::string folder = test::makeTempFolder("view-flips");
-  // On the path at t = 4 the camera sweeps in: fit-visible's free crop (key 2, --stabilize off)
+  // On the path at t = 4 the camera sweeps in: fit-visible's free crop (key 2, +nosnap)
   // shimmers.
   std::ofstream(folder + "/script.txt") << "0 key space\n0 key tab\n0 key 2\n2 key e\n4 screenshot " << folder
                                         << "/flips.png\n5 quit\n";
   const test::CommandResult r =
-      viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--shadow-res", "1024", "--stabilize", "off"});
+      viewUnderXvfb(folder, {"--size", "480x270", "--time", "4", "--technique", "fit-shadowed@1024+nosnap"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const test::RgbImage image = test::readRgb(folder + "/flips.png");
   ASSERT_EQ(image.width, 480);

@@ -5,12 +5,13 @@
 // ShadowAtlas, shaded in one pass. Writes the image (PPM) and, as a tool would, the fitted layers
 // read back (JSON, the schema of `shadowfit render`'s layers.json), and checks every lamp's shadow
 // against a ray cast on the CPU (lamp_truth.hpp).
-//   engine_example [--technique fit-visible|fit-shadowed] [--partitions K] [--filter NAME]
-//                  [--lamp-rule fit-atlas|atlas|per-light] [--out DIR]
+//   engine_example [--technique TECH@[Kx]RES[/FILTER][+FLAG...]] [--lamp-technique RULE@SIDE[/FILTER][+FLAG...]] [--out DIR]
+// the library's own grammar (shadowfit/names.hpp), as an engine's config file might spell them.
 #include "lamp_truth.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 #include <shadowfit/light_fitter_probe.hpp>
+#include <shadowfit/names.hpp>
 #include <shadowfit/shadow_atlas.hpp>
 
 #include <epoxy/egl.h>  // libepoxy, the loader the core links, resolves EGL and GL alike
@@ -32,7 +33,7 @@
 
 namespace {
 
-constexpr int kWidth = 320, kHeight = 180, kResolution = 512;
+constexpr int kWidth = 320, kHeight = 180;
 
 // ---- context: Mesa's surfaceless EGL platform (llvmpipe or a GPU), else the default display ----
 void makeContext() {
@@ -156,26 +157,21 @@ struct ExampleOptions {
 };
 ExampleOptions parseOptions(int argc, char** argv) {
   ExampleOptions o;
-  o.sun.technique = shadowfit::FitTechnique::ShadowedPixels;
-  o.sun.shadowResolution = kResolution;
-  o.sun.filter = *shadowfit::ShadowFilter::parse("pcf3");
-  o.lamps.rule = shadowfit::LampShadowRule::FitAtlas;
-  o.lamps.resolution = 4096;
-  o.lamps.cache = false;
+  o.sun = shadowfit::parseTechniqueEntry("fit-shadowed@512/pcf3").appliedTo(o.sun);
+  o.lamps = *shadowfit::parseLampShadows("fit-atlas@4096");
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i], value = argv[i + 1];
-    if (option == "--technique" && (value == "fit-visible" || value == "fit-shadowed"))
-      o.sun.technique = value == "fit-visible" ? shadowfit::FitTechnique::VisiblePixels : shadowfit::FitTechnique::ShadowedPixels;
-    else if (option == "--partitions") o.sun.partitions = std::stoi(value);
-    else if (option == "--filter" && shadowfit::ShadowFilter::parse(value)) o.sun.filter = *shadowfit::ShadowFilter::parse(value);
-    else if (option == "--lamp-rule" && (value == "fit-atlas" || value == "atlas" || value == "per-light")) {
-      o.lamps.rule = value == "fit-atlas" ? shadowfit::LampShadowRule::FitAtlas
-                     : value == "atlas"   ? shadowfit::LampShadowRule::QuadrantAtlas
-                                          : shadowfit::LampShadowRule::PerLight;
-      o.lamps.resolution = value == "per-light" ? 512 : 4096;
-      o.lamps.cache = value != "fit-atlas";
-    } else if (option == "--out") o.out = value;
-    else throw std::invalid_argument("unknown option " + option + " " + value);
+    if (option == "--technique") {
+      o.sun = shadowfit::parseTechniqueEntry(value).appliedTo(o.sun);  // throws, naming the entry
+    } else if (option == "--lamp-technique") {
+      const std::optional<shadowfit::LampShadowSettings> lamps = shadowfit::parseLampShadows(value);
+      if (!lamps) throw std::invalid_argument("'" + value + "' is no lamps' technique (per-light, atlas, fit-atlas, none)");
+      o.lamps = *lamps;
+    } else if (option == "--out") {
+      o.out = value;
+    } else {
+      throw std::invalid_argument("unknown option " + option + " " + value);
+    }
   }
   return o;
 }
@@ -371,14 +367,14 @@ int main(int argc, char** argv) try {
   const CameraTargets camera = makeCameraTargets();
   glProgramUniform3fv(programs.shade, 2, 1, glm::value_ptr(-sun.wsDirection));
 
-  renderFrame(fitter, atlas, programs, camera, shadowfit::fitToSceneBounds(sun, bounds, kResolution), {clipFromWorld, eye, bounds},
+  renderFrame(fitter, atlas, programs, camera, shadowfit::fitToSceneBounds(sun, bounds, options.sun.shadowResolution), {clipFromWorld, eye, bounds},
               lamps, ids, draw);
 
   writePpm(out + "/engine_example.ppm");
   writeLayers(out + "/layers.json", shadowfit::probe::readLayers(fitter));  // a tool's read-back, not the frame loop's
   std::printf("engine_example: %s with %d layer(s) of %d^2, layer 0 crop scale (%.3f, %.3f); %s for %zu lamps; wrote "
               "%s/engine_example.ppm and %s/layers.json\n",
-              shadowfit::toString(options.sun.technique), fitter.layerCount(), kResolution,
+              shadowfit::toString(options.sun.technique), fitter.layerCount(), options.sun.shadowResolution,
               shadowfit::probe::readCrop(fitter, 0).scale.x, shadowfit::probe::readCrop(fitter, 0).scale.y,
               shadowfit::toString(options.lamps.rule), lamps.size(), out.c_str(), out.c_str());
   const bool lampsSeen = checkLamps(camera.depth, camera.lampBits, clipFromWorld, lamps);

@@ -7,6 +7,8 @@
 #include <shadowfit/light_fit_settings.hpp>
 
 #include <optional>
+#include <string>
+#include <string_view>
 
 namespace shadowfit {
 
@@ -27,15 +29,16 @@ const char* toString(LampShadowRule rule);
 /// docs/design/lamps.md).
 inline const ShadowFilter kDefaultLampFilter{ShadowFilter::Kind::Pcf, 3};
 
-/// The lamps' shadow settings (the testbed's `--lamp-shadows` entries spell them
-/// "fit-atlas@8192+shadowed": docs/guide/commands.md).
+/// The lamps' shadow settings (the testbed's `--lamp-technique` entries spell them
+/// "fit-atlas\@8192/pcf3+shadowed": docs/reference/techniques.md).
 struct LampShadowSettings {
   LampShadowRule rule = LampShadowRule::QuadrantAtlas;  ///< where each lamp's shadow lives
   /// per-light: each map's side; the atlases: the atlas' side (a power of two, 64..16384).
   int resolution = 4096;
   /// A slot that holds the same view as last frame starts from a copy of its static casters'
-  /// depth and redraws only the moving ones (Godot, Unity HDRP).
-  bool cache = true;
+  /// depth and redraws only the moving ones (Godot, Unity HDRP). Off by default under every rule
+  /// (the figures are the same; what it saves depends on the rule: docs/design/lamps.md).
+  bool cache = false;
   /// The caller's: each slot draws only the static casters its lamp's reach touches (the testbed
   /// culls so; ShadowAtlas hands every pass its lamp and reach and draws what the caller draws).
   bool cullByReach = true;
@@ -60,5 +63,16 @@ struct LampShadowSettings {
 /// What is wrong with the settings, naming the field ("resolution": "atlas side must be a power
 /// of two in 64..16384, got 5000"), or std::nullopt.
 std::optional<SettingsProblem> findProblem(const LampShadowSettings& settings);
+
+/// A lamps' technique written as one entry of the light's grammar (shadowfit/names.hpp),
+/// RULE\@SIDE[/FILTER][+FLAG...]: "per-light\@RES", "atlas\@SIDE", "fit-atlas\@SIDE" or "none" (RES,
+/// SIDE: powers of two in 64..16384), the lookup's /FILTER (kDefaultLampFilter when left out),
+/// then "+cache" (every rule uncached without it), "+nocull", and for fit-atlas "+shadowed",
+/// "+still" and "+split". std::nullopt when the entry names no lamp rule (a light's technique,
+/// say); throws std::invalid_argument naming the entry and the reason when it names one badly (a
+/// size, an unknown, repeated or contradicting flag, a filter).
+std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
+/// The settings' rule, side, filter and flags in the spelling parseLampShadows reads (defaults unsaid).
+std::string toString(const LampShadowSettings& settings);
 
 }  // namespace shadowfit

@@ -14,7 +14,9 @@
 ///   Stabilize        off, snap
 ///   LightType        sun, spot, point (toString declared with the enum, in light.hpp)
 ///
-/// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse().
+/// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse(). A light's whole technique
+/// is one entry, TECH\@[Kx]RES[/FILTER][+FLAG...] (parseTechniqueEntry); the lamps' are entries of
+/// the same grammar (parseLampShadows, shadowfit/lamp_shadow_settings.hpp).
 #pragma once
 
 #include <shadowfit/light_fit_settings.hpp>
@@ -53,5 +55,32 @@ std::optional<Enum> fromString(std::string_view name);
 /// Every name of Enum, in the enum's order.
 template <typename Enum>
 std::vector<std::string> namesOf();
+
+/// One light's technique written as one entry, TECH\@[Kx]RES[/FILTER][+FLAG...]: e.g. "basic\@2048",
+/// "fit-shadowed\@4x1024/pcf5", "fit-shadowed\@2048+warp" (docs/reference/techniques.md).
+struct TechniqueEntry {
+  FitTechnique technique = FitTechnique::SceneBounds;  ///< TECH: one of namesOf<FitTechnique>()
+  int partitions = 1;            ///< K (1..kMaxPartitions; 1 when left out): a point light's per cube face
+  int shadowResolution = 2048;   ///< RES: a power of two in 64..16384, per layer
+  ShadowFilter filter;           ///< /FILTER (ShadowFilter::names(); point when left out)
+  std::optional<Stabilize> stabilize;  ///< +snap or +nosnap; nullopt: LightFitSettings' default
+  bool warp = false;                   ///< +warp: the fit inside LiSPSM's warp (LightFitSettings::warp)
+  /// The flags this grammar leaves to the caller, without their '+', in order (the testbed's
+  /// caster passes: +per-layer, +layered, +culled).
+  std::vector<std::string> callerFlags;
+
+  /// `settings` with the entry's fields written into it (technique, partitions, resolution, filter,
+  /// and stabilize and warp where the entry names them).
+  LightFitSettings appliedTo(LightFitSettings settings) const;
+  /// The canonical spelling: K only above 1, the filter only when not point, the named flags in
+  /// the order stabilize, warp, then the caller's.
+  std::string text() const;
+};
+
+/// The entry `text` parsed; a flag in `callerFlags` (without '+') is the caller's to read.
+/// Throws std::invalid_argument with one line naming the entry and what is wrong with it (an
+/// unknown technique, filter or flag, a resolution that is no power of two in 64..16384, a layer
+/// count outside 1..kMaxPartitions, a repeated or contradicting flag).
+TechniqueEntry parseTechniqueEntry(std::string_view text, const std::vector<std::string>& callerFlags = {});
 
 }  // namespace shadowfit

@@ -34,6 +34,8 @@ struct BenchCommandOptions : SceneOptions {
   int shadowResolution = 2048;
   std::string json;
   std::string sweep;  // triangles | size | shadow-res | lights
+  std::vector<LampTechnique> lampSpecs;  // --lamp-techniques
+  bool lightTechniquesGiven = false;     // --techniques written (with --lamp-techniques: every pairing)
 };
 
 struct Config {
@@ -87,13 +89,21 @@ std::vector<Config> makeConfigs(const BenchCommandOptions& o) {
     add("rectangle on CPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::Cpu);
     add("rectangle on GPU (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuMultiGroup);
     add("GPU, single group (fit-visible)", FitTechnique::VisiblePixels, {}, o.shadowResolution, Reduction::GpuSingleGroup);
-  } else if (const std::optional<std::vector<LampTechnique>> lamps = parseLampTechniqueList(o.techniques)) {
-    // The lamps' peers: the sun's basic set is the same in each, the lamps' pass is what differs.
-    for (const LampTechnique& t : *lamps) {
+  } else if (!o.lampSpecs.empty() && !o.lightTechniquesGiven) {
+    // The lamps alone: the sun's basic set is the same in each, the lamps' pass is what differs.
+    for (const LampTechnique& t : o.lampSpecs) {
       Config c{t.name, o.renderSettings(1024, FitTechnique::SceneBounds)};
       c.settings.lamps = t.settings;
       configs.push_back(c);
     }
+  } else if (!o.lampSpecs.empty()) {
+    // The frame whole: every light technique with every lamp technique.
+    for (const TechniqueSpec& spec : parseTechniqueList(o.techniques))
+      for (const LampTechnique& t : o.lampSpecs) {
+        Config c{spec.name + " + " + t.name, o.renderSettings(spec)};
+        c.settings.lamps = t.settings;
+        configs.push_back(c);
+      }
   } else {
     for (const TechniqueSpec& spec : parseTechniqueList(o.techniques)) configs.push_back({spec.name, o.renderSettings(spec)});
   }
@@ -493,21 +503,21 @@ CommandRunner addBenchCommand(CLI::App& app) {
   options->frames = 24;  // the whole camera path at one frame per second
   options->fps = 1.0;
   addSceneOptions(*command, *options);
-  command->add_option("--techniques", options->techniques,
-                      "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (as compare), or the lamps' peers alone: "
-                      "per-light@RES, atlas@SIDE, fit-atlas@SIDE, none, each +cache (the peers' default) or +nocache, +cull (default) or +nocull; fit-atlas also +shadowed, +still, +split (its reduction once per lamp)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
+  command
+      ->add_option_function<std::string>(
+          "--techniques",
+          [options](const std::string& value) {
             try {
-              if (parseLampTechniqueList(v)) return std::string();
-              parseTechniqueList(v);
+              parseTechniqueList(value);
             } catch (const std::invalid_argument& e) {
-              return std::string(e.what());
+              throw CLI::ValidationError("--techniques", e.what());
             }
-            return std::string();
+            options->techniques = value;
+            options->lightTechniquesGiven = true;
           },
-          "LIST"))
-      ->capture_default_str();
+          "The main light's techniques, comma-separated TECH@[Kx]RES[/FILTER][+FLAG...] (as compare)")
+      ->default_str(options->techniques);
+  addLampTechniquesOption(*command, options->lampSpecs);
   command->add_option("--table", options->table, "A preset: 3-1 (basic, fit-visible, fit-shadowed, fit-shadowed with the nine-fetch keep test, fit-counted) or 4-1 (rectangle off, CPU, GPU)")
       ->check(CLI::IsMember({"3-1", "4-1"}));
   addShadowResOption(*command, options->shadowResolution)->description("Shadow map size for the --table presets");
@@ -521,7 +531,9 @@ CommandRunner addBenchCommand(CLI::App& app) {
                       "SVG plot per configuration")
       ->check(CLI::IsMember({"triangles", "size", "shadow-res", "lights"}));
   command->parse_complete_callback([options]() {
-    const bool lampPeers = options->table.empty() && parseLampTechniqueList(options->techniques).has_value();
+    const bool lampPeers = options->table.empty() && !options->lampSpecs.empty() && !options->lightTechniquesGiven;
+    if (!options->table.empty() && !options->lampSpecs.empty())
+      throw CLI::ValidationError("--table", "the thesis' tables time the main light; drop --lamp-techniques");
     if (options->sweep == "lights" && options->lamps != 0)
       throw CLI::ValidationError("--sweep", "lights sets --lights itself (1, 4, 16, 64); drop --lights");
     if (options->sweep == "lights" && options->scene != "default")
@@ -530,8 +542,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
       throw CLI::ValidationError("--sweep", "shadow-res scales the sun's techniques; the lamps' peers name their own sizes");
     if (lampPeers) return;
     if (options->table.empty())
-      checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType(),
-                          options->casterPass);
+      checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType());
   });
   return [options]() { return runBench(*options); };
 }

@@ -3,6 +3,7 @@
 #include "asset/asset_error.hpp"
 #include "asset/scene_file.hpp"
 #include "cli/option_use.hpp"
+#include "cli/technique_list.hpp"
 #include "util/atomic_file.hpp"
 #include "util/log.hpp"
 
@@ -86,7 +87,6 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
   s.fit.partitions = partitions;
   s.fit.shadowResolution = shadowResolution;
   s.fit.filter = filter;
-  s.casterPass = casterPass;
   s.opaqueCasters = opaqueCasters;
   s.tessellation = tessellation;
   s.lamps = lampShadows;
@@ -95,9 +95,8 @@ RenderSettings SceneOptions::renderSettings(int shadowResolution, FitTechnique t
 
 RenderSettings SceneOptions::renderSettings(const TechniqueSpec& spec) const {
   RenderSettings s = renderSettings(spec.shadowResolution, spec.technique, spec.filter, spec.partitions);
+  s.fit = spec.appliedTo(s.fit);
   if (spec.casterPass) s.casterPass = *spec.casterPass;
-  if (spec.stabilize) s.fit.stabilize = *spec.stabilize;
-  if (spec.warp) s.fit.warp = true;
   return s;
 }
 
@@ -113,13 +112,13 @@ std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique t
   if (!problem) return std::nullopt;
   // The option that sets the field (a point light's rules are the light's).
   static const std::pair<const char*, const char*> kOptions[] = {
-      {"partitions", "--partitions"},       {"light", "--light"},           {"research.source", "--control"},
-      {"research.reduction", "--reduce"},   {"research.outside", "--outside"}, {"layerBlend", "--partition-blend"}, {"evsmBleed", "--evsm-bleed"},
-      {"splitLambda", "--split-lambda"},    {"shadowResolution", "--shadow-res"}, {"bias", "--bias-constant"}};
-  std::string option = "--technique";
+      {"light", "--light"},           {"research.source", "--control"},    {"research.reduction", "--reduce"},
+      {"research.outside", "--outside"}, {"layerBlend", "--partition-blend"}, {"evsmBleed", "--evsm-bleed"},
+      {"splitLambda", "--split-lambda"}, {"bias", "--bias-constant"}};
+  std::string option = "--technique";  // the entry: technique, layers, resolution, filter, flags
   for (const auto& [field, name] : kOptions)
     if (problem->field == field) option = name;
-  if (light == LightType::Point && option != "--technique" && option != "--partitions") option = "--light";
+  if (light == LightType::Point && option != "--technique") option = "--light";
   return OptionProblem{option, problem->message};
 }
 
@@ -181,40 +180,26 @@ Scene SceneOptions::makeScene() const {
   return std::move(*built);
 }
 
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial) {
-  technique = initial;
+void addTechniqueOption(CLI::App& command, TechniqueSpec& spec, SceneOptions& options, const std::string& initial) {
+  spec = parseTechniqueSpec(initial);
   command
       .add_option_function<std::string>(
-          "--technique", [&technique](const std::string& v) { technique = *fromString<FitTechnique>(v); },
-          "basic (scene fit, thesis Ch. 2), fit-visible (thesis 3.1; SDSM with --partitions), fit-shadowed (thesis "
-          "3.2), csm (stable cascades), fit-counted (thesis 3.2's counting buffer: no S' pass) or lispsm (light-space "
-          "perspective warp of the sun's map)")
-      ->check(CLI::IsMember(namesOf<FitTechnique>()))
-      ->default_str(toString(initial));
-  command
-      .add_option("--partitions", options.fit.partitions,
-                  "Layers of the shadow-map set, 1..8: depth partitions (fit-visible, fit-shadowed) or cascades (csm); "
-                  "a point light's per cube face, 1..4")
-      ->check(integerRange(1, kMaxPartitions))
-      ->each([&options](const std::string&) { options.given.insert("--partitions"); })
-      ->capture_default_str();
-  command.parse_complete_callback([&technique, &options]() {
-    if (const std::optional<OptionProblem> p = servingProblem(options.fit, technique, options.fit.partitions,
-                                                              options.lightType()))
-      throw CLI::ValidationError(p->option, p->message);
-    if (const std::string p = casterDrawingProblem(options.lightType(), options.casterPass); !p.empty())
-      throw CLI::ValidationError("--caster-pass", p);
-  });
-}
-
-void addFilterOption(CLI::App& command, ShadowFilter& filter) {
-  command
-      .add_option_function<std::string>(
-          "--filter", [&filter](const std::string& v) { filter = *ShadowFilter::parse(v); },
-          "Shadow post-filter (thesis 4.3): point, bilinear, pcf3..pcf9, gauss3..gauss9, castano5, castano7; soft "
-          "shadows: pcss (sized by --light-size), evsm (a prefiltered map; --evsm-bleed)")
-      ->check(CLI::IsMember(ShadowFilter::names()))
-      ->default_str("point");
+          "--technique", [&spec](const std::string& v) { spec = parseTechniqueSpec(v); },
+          "The light's technique, TECH@[Kx]RES[/FILTER][+FLAG...] (docs/reference/techniques.md): basic, fit-visible, "
+          "fit-shadowed, csm, fit-counted or lispsm; K layers of RES^2; /point, /bilinear, /pcf3../pcf9, /gauss3../gauss9, "
+          "/castano5, /castano7, /pcss, /evsm; +nosnap, +warp, +layered, +culled; e.g. fit-shadowed@4x1024/pcf5")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            try {
+              parseTechniqueSpec(v);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::string();
+          },
+          "ENTRY"))
+      ->default_str(initial);
+  command.parse_complete_callback([&spec, &options]() { checkLayersServable({spec}, options.fit, options.lightType(), "--technique"); });
 }
 
 std::string checkShadowResolution(const std::string& text) {
@@ -443,24 +428,10 @@ void addFitOptions(CLI::App& command, SceneOptions& o) {
       ->check(finiteRange(0.0, 0.95))
       ->each(noteGiven("--evsm-bleed"))
       ->capture_default_str();
-  command.add_flag_function(
-      "--warp",
-      [&o](std::int64_t) {
-        o.fit.warp = true;
-        o.given.insert("--warp");
-      },
-      "fit-visible / fit-shadowed of the sun with one layer: fit inside LiSPSM's perspective warp (crops not "
-      "snapped; the same as +warp on a --techniques entry)");
 }
 
 // How the casters are drawn: the shadow pass over the layers, the smooth characters' tessellation.
 void addCasterOptions(CLI::App& command, SceneOptions& o) {
-  command
-      .add_option_function<std::string>(
-          "--caster-pass", [&o](const std::string& v) { o.casterPass = *parseCasterPass(v); },
-          "Shadow pass over K layers: per-layer (K passes; default), layered (one pass, gl_Layer) or culled (K "
-          "passes of the instances a GPU cull kept per layer)")
-      ->check(CLI::IsMember(casterPassNames()));
   command
       .add_option_function<std::string>(
           "--tess",
@@ -489,10 +460,6 @@ void addKeepAndLookupOptions(CLI::App& command, SceneOptions& o) {
          "fit-shadowed's keep test compares S' against: receiver (default: the receiver's plane continued under "
          "each S' texel, one texel of tolerance) or flat (the receiver's depth, two texels: the thesis' test)",
          o.fit.research.keepPlane);
-  choice("--stabilize",
-         "Fitted crops between frames: snap (default: texel size on a 2^(1/16) ladder with hysteresis, corner on "
-         "whole texels: the grid holds still or jumps by whole texels) or off (the thesis' crop, recomputed freely)",
-         o.fit.stabilize);
   command.add_option("--bias-constant", o.fit.bias.constantTexels, "Depth bias toward the light, in fitted texels")
       ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
@@ -525,22 +492,22 @@ void addSceneOptions(CLI::App& command, SceneOptions& o) {
                    "holes the sun throws across the plaza");
   command.add_option("--lights", o.lamps,
                      "Lamps of the default scene, 0..64: points and spots with a range, on a grid over the plaza, "
-                     "at dusk (each shaded with its shadow: --lamp-shadows)")
+                     "at dusk (each shaded with its shadow: --lamp-technique, compare's and bench's --lamp-techniques)")
       ->check(integerRange(0, kMaxDefaultSceneLamps))
       ->capture_default_str();
+}
+
+void addLampTechniqueOption(CLI::App& command, SceneOptions& o) {
   command
       .add_option_function<std::string>(
-          "--lamp-shadows",
+          "--lamp-technique",
           [&o](const std::string& v) {
             o.lampShadows = *parseLampShadows(v);
-            o.given.insert("--lamp-shadows");
+            o.given.insert("--lamp-technique");
           },
-          "The lamps' shadows (--lights, a file's lights): atlas@SIDE (default atlas@4096: one atlas, slots by "
-          "Godot's quadrant rule), fit-atlas@SIDE (one atlas, each face's slot cropped to its visible pixels and sized by "
-          "their demand: the thesis' fit for every lamp), per-light@RES (each lamp its own maps, a point light's six "
-          "faces) or none; /FILTER the lookup's (pcf3 by default; point, bilinear, pcf3..9, gauss3..9, castano5, castano7), then "
-          "+cache/+nocache, +cull/+nocull; fit-atlas also +shadowed (thesis 3.2's keep test against a coarse S' atlas), "
-          "+still (slots held still) and +split (its reduction once per lamp)")
+          "The lamps' technique (--lights, a file's lights), RULE@SIDE[/FILTER][+FLAG...]: atlas (Godot's quadrant "
+          "rule), fit-atlas (the thesis' fit for every lamp) or per-light (each lamp its maps of SIDE^2), or none; "
+          "/pcf3 by default; +cache, +nocull, fit-atlas also +shadowed, +still, +split (docs/reference/techniques.md)")
       ->check([](const std::string& v) {
         try {
           if (parseLampShadows(v)) return std::string();

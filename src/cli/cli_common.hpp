@@ -42,7 +42,7 @@ struct SceneOptions {
   int copies = 1;
   int lamps = 0;  // --lights N: the default scene's lamps
   bool cutout = false;  // --cutout: the default scene's lattice screen
-  LampShadowSettings lampShadows;  // --lamp-shadows: the peer that shadows them
+  LampShadowSettings lampShadows;  // --lamp-technique (compare, bench: the first of --lamp-techniques)
   // Loaded scenes (.gltf, .glb, .json): --animation NAME|INDEX|none and --ground on|off.
   std::string animation;
   std::optional<bool> ground;
@@ -60,7 +60,6 @@ struct SceneOptions {
   // The fitting options, the bias and the layer blend (technique, layers, resolution and filter
   // are set per command or per technique entry).
   LightFitSettings fit;
-  CasterDrawing casterPass = CasterDrawing::PerLayer;
   bool opaqueCasters = false;  // --opaque-casters
   Tessellation tessellation;  // smooth characters: --tess flat|N|pixel
   // The fitting and tessellation options written on the command line (e.g. "--keep-test"), so that
@@ -73,7 +72,7 @@ struct SceneOptions {
   // RenderSettings with this size, light and fitting options, for a set of `partitions` layers.
   RenderSettings renderSettings(int shadowResolution, FitTechnique technique, const ShadowFilter& filter = ShadowFilter{},
                                 int partitions = 1) const;
-  // ... for one entry of a technique list (its caster pass, if it names one, over --caster-pass).
+  // ... for one technique entry (its flags and caster pass included).
   RenderSettings renderSettings(const TechniqueSpec& spec) const;
   // The built-in scene or the scene file, with --camera and --light-dir applied; a bad file throws
   // CommandError naming it. A loaded file's notes (unsupported features) go to stderr once.
@@ -82,14 +81,14 @@ struct SceneOptions {
 
 // Adds --scene, --light, --size, --frames, --fps, --time, --copies, --animation, --ground,
 // --camera, --light-dir and the
-// fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, --caster-pass, and the bias
+// fitting options --control, --reduce, --depth-range, --light-depth, --outside, --split-lambda, and the bias
 // --bias-constant, --bias-slope, --normal-offset.
 void addSceneOptions(CLI::App& command, SceneOptions& options);
 // The core's rule (shadowfit::findProblem, the one the fitter's constructor applies) for
 // `technique` with `partitions` layers of `light` under the command's fitting settings `fit`:
 // the option to change and why, or nullopt when it can be served.
 struct OptionProblem {
-  std::string option;  // e.g. "--partitions", "--reduce"
+  std::string option;  // e.g. "--technique", "--reduce"
   std::string message;
 };
 // Refuses an empty path ("") with a message naming the option.
@@ -99,14 +98,14 @@ CLI::Validator nonEmptyPath();
 LightFitSettings entrySettings(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
 // Why `fit` cannot serve `technique` with `partitions` (a point light's per cube face) under `light`.
 std::optional<OptionProblem> servingProblem(LightFitSettings fit, FitTechnique technique, int partitions, LightType light);
-// Adds --technique (basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm) and --partitions K (1..8), checked
-// together with the scene options' --reduce when the command line is parsed.
-void addTechniqueOption(CLI::App& command, FitTechnique& technique, SceneOptions& options, FitTechnique initial);
-// Adds --filter (ShadowFilter::names()).
-void addFilterOption(CLI::App& command, ShadowFilter& filter);
+// Adds --technique ENTRY (TECH@[Kx]RES[/FILTER][+FLAG...], cli/technique_list.hpp), starting at
+// `initial` and checked with the scene options' fitting settings when the command line is parsed.
+void addTechniqueOption(CLI::App& command, TechniqueSpec& spec, SceneOptions& options, const std::string& initial);
+// Adds --lamp-technique RULE@SIDE[/FILTER][+FLAG...] (render, view): the lamps' technique.
+void addLampTechniqueOption(CLI::App& command, SceneOptions& options);
 // Adds --out with the given default.
 void addOutOption(CLI::App& command, std::string& out);
-// Adds --shadow-res (a power of two in 64..16384).
+// Adds --shadow-res (a power of two in 64..16384): bench's --table presets.
 CLI::Option* addShadowResOption(CLI::App& command, int& resolution);
 // "must be a power of two in 64..16384, got N", or empty when `text` is one.
 std::string checkShadowResolution(const std::string& text);

@@ -15,6 +15,7 @@
 #include "reference/shadow_metrics.hpp"
 #include "render/metrics_pass.hpp"
 #include "report/compare_report.hpp"
+#include "report/frame_report.hpp"
 #include "report/metric_images.hpp"
 #include "report/suite_report.hpp"
 #include "report/webp_animation.hpp"
@@ -36,7 +37,8 @@ struct CompareCommandOptions : SceneOptions {
   bool inset = false;
   std::string techniques = "basic@1024,basic@2048,basic@4096";
   std::vector<TechniqueSpec> specs;
-  std::vector<LampTechnique> lampSpecs;  // per-light@RES, atlas@SIDE: the lamps are measured
+  std::vector<LampTechnique> lampSpecs;  // --lamp-techniques: the lamps are measured
+  bool lightTechniquesGiven = false;     // --techniques written (with --lamp-techniques: both runs)
   std::string out = "out/compare";
   bool suite = false;  // --suite: the fixed views of cli/compare_suite.hpp, each its own run
   int suiteFramesCap = 0;  // --suite with --frames N: at most N frames a view
@@ -315,7 +317,7 @@ void writeImages(const std::string& out, const CompareMeasurement& m) {
 // One view's run, written into `folder` (a fresh one); `options.out` is where its results will be
 // once moved into place (the paths printed). `kept`: where its results go (the suite's summary).
 int runView(const CompareCommandOptions& options, const std::string& folder, CompareResults* kept = nullptr) {
-  if (!options.lampSpecs.empty()) return runLampCompare(options, options.lampSpecs, folder, options.out);
+  if (options.specs.empty()) return runLampCompare(options, options.lampSpecs, folder, options.out);
   const Scene scene = options.makeScene();
   requireCompareMemory(options, scene);
   warnIgnoredOptions(options, scene, options.specs);
@@ -368,8 +370,31 @@ int runStaged(const std::string& out, Run run) {
   }
 }
 
+// Both lists: the main light's run, the lamps' run in lamps/ (the lamps shaded in the light's run
+// by the first lamp technique), and the frame's table of every pairing (frame.json).
+int runFrame(const CompareCommandOptions& options, const std::string& folder) {
+  CompareCommandOptions light = options;
+  light.lampShadows = options.lampSpecs.front().settings;
+  CompareResults lightResults;
+  const int lightCode = runView(light, folder, &lightResults);
+  if (lightCode == kExitInterrupted || lightResults.frameTimes.empty()) return lightCode;
+  CompareCommandOptions lamps = options;
+  lamps.specs.clear();
+  LampCompareResults lampResults;
+  const std::string lampsOut = (std::filesystem::path(options.out) / "lamps").string();
+  const int lampCode = runLampCompare(lamps, options.lampSpecs, (std::filesystem::path(folder) / "lamps").string(), lampsOut, &lampResults);
+  if (lampResults.techniques.empty() || lampResults.frameTimes.empty()) return std::max(lightCode, lampCode);
+  const std::vector<FramePairing> pairings = pairFrames(lightResults, lampResults);
+  printFrameTable(stdout, pairings, options.light);
+  writeFrameJson((std::filesystem::path(folder) / "frame.json").string(), pairings, options.light,
+                 std::min(lightResults.frameTimes.size(), lampResults.frameTimes.size()));
+  return std::max(lightCode, lampCode);
+}
+
 int runCompare(const CompareCommandOptions& options) {
-  return runStaged(options.out, [&](const std::string& folder) { return runView(options, folder); });
+  return runStaged(options.out, [&](const std::string& folder) {
+    return !options.specs.empty() && !options.lampSpecs.empty() ? runFrame(options, folder) : runView(options, folder);
+  });
 }
 
 // The view's options: its scene, camera and light, and the techniques its light can serve (the
@@ -386,7 +411,7 @@ CompareCommandOptions suiteViewOptions(const CompareCommandOptions& options, con
   o.specs.clear();
   for (const TechniqueSpec& spec : parseTechniqueList(options.techniques)) {
     try {
-      checkLayersServable({spec}, o.fit, o.lightType(), o.casterPass);
+      checkLayersServable({spec}, o.fit, o.lightType());
       o.specs.push_back(spec);
     } catch (const CLI::ValidationError& e) {
       std::fflush(stdout);  // in order with the tables
@@ -440,24 +465,17 @@ CommandRunner addCompareCommand(CLI::App& app) {
           "--techniques",
           [options](const std::string& value) {
             try {
-              if (std::optional<std::vector<LampTechnique>> lamps = parseLampTechniqueList(value)) {
-                options->lampSpecs = std::move(*lamps);
-                options->techniques = value;
-                return;
-              }
               options->specs = parseTechniqueList(value);
             } catch (const std::invalid_argument& e) {
               throw CLI::ValidationError("--techniques", e.what());
             }
             options->techniques = value;
+            options->lightTechniquesGiven = true;
           },
-          "Comma-separated TECHNIQUE@[Kx]RES[/FILTER][+OPTION...] (K layers of RES^2; OPTION: this entry's "
-          "--caster-pass or --stabilize, e.g. +culled, +snap, or +warp: the fit inside LiSPSM's warp); "
-          "techniques: basic, fit-visible, fit-shadowed, csm, fit-counted, lispsm (the sun); filters: point, bilinear, pcf3..pcf9, gauss3..gauss9, "
-          "castano5, castano7, pcss, evsm; or the lamps' peers alone (--lights N): per-light@RES (each lamp its maps of RES^2), "
-          "atlas@SIDE (one atlas, Godot's quadrant rule), fit-atlas@SIDE (one atlas, slots cropped and sized by the "
-          "thesis' reduction), none")
+          "The main light's techniques, comma-separated TECH@[Kx]RES[/FILTER][+FLAG...] (as render's --technique; "
+          "docs/reference/techniques.md), e.g. basic@2048,fit-shadowed@4x1024/pcf5")
       ->default_str(options->techniques);
+  addLampTechniquesOption(*command, options->lampSpecs);
   command->add_option("--truth-rays", options->truthRays,
                       "Shadow rays per receiver for an area light's truth (--light-size above 0), 1..4096")
       ->check(integerRange(1, 4096))
@@ -473,7 +491,7 @@ CommandRunner addCompareCommand(CLI::App& app) {
     if (options->suite) {
       for (const char* fixed : kSuiteFixedOptions)
         if (command->count(fixed) > 0) throw CLI::ValidationError("--suite", std::string("sets each view's own ") + fixed + "; drop it");
-      if (!options->lampSpecs.empty()) throw CLI::ValidationError("--suite", "measures the sun, spot and point light, not the lamps' peers");
+      if (!options->lampSpecs.empty()) throw CLI::ValidationError("--suite", "measures the sun, spot and point light, not --lamp-techniques");
       if (options->lightSize)
         throw CLI::ValidationError("--suite", "mixes the sun (--light-size in degrees) with local lights (in metres); drop --light-size");
       options->suiteFramesCap = command->count("--frames") > 0 ? options->frames : 0;
@@ -481,18 +499,17 @@ CommandRunner addCompareCommand(CLI::App& app) {
     }
     if (command->count("--truth-rays") > 0 && !(options->lightSize.value_or(0.0) > 0.0))
       warnOnce("--truth-rays sets an area light's truth; without --light-size above 0 the truth is hard and it is ignored");
-    if (!options->lampSpecs.empty()) {
-      if (options->cutoutRegion)
-        throw CLI::ValidationError("--cutout-region", "measures the main light's techniques; the lamps' peers are measured over every (pixel, lamp) receiver");
-      return;
-    }
+    if (!options->lampSpecs.empty() && options->cutoutRegion)
+      throw CLI::ValidationError("--cutout-region", "measures the main light's techniques; the lamps' are measured over every (pixel, lamp) receiver");
+    if (!options->lampSpecs.empty() && !options->lightTechniquesGiven) return;  // the lamps alone
     checkLayersServable(options->specs.empty() ? parseTechniqueList(options->techniques) : options->specs,
-                        options->fit, options->lightType(), options->casterPass);
+                        options->fit, options->lightType());
   });
   addOutOption(*command, options->out);
   return [options]() {
     if (options->suite) return runSuite(*options);
-    if (options->specs.empty() && options->lampSpecs.empty()) options->specs = parseTechniqueList(options->techniques);
+    if (options->specs.empty() && (options->lampSpecs.empty() || options->lightTechniquesGiven))
+      options->specs = parseTechniqueList(options->techniques);
     return runCompare(*options);
   };
 }

@@ -19,20 +19,36 @@ namespace shadowfit::cli {
 
 namespace {
 
+// The options that moved into the technique entry (0.5): what each became, for the refusal.
+std::string movedOption(const std::string& option, const std::string& command) {
+  const bool lists = command == "compare" || command == "bench";
+  const std::string entry = lists ? "each --techniques entry" : "the --technique entry";
+  static const std::map<std::string, std::string> kMoved = {
+      {"--partitions", "the layer count K (TECH@KxRES, e.g. fit-shadowed@4x1024)"},
+      {"--shadow-res", "the resolution RES (TECH@RES, e.g. basic@4096)"},
+      {"--filter", "the filter (TECH@RES/FILTER, e.g. fit-shadowed@2048/pcf5)"},
+      {"--warp", "the flag +warp (e.g. fit-shadowed@2048+warp)"},
+      {"--stabilize", "the flag +snap or +nosnap (e.g. fit-shadowed@2048+nosnap)"},
+      {"--caster-pass", "the flag +per-layer, +layered or +culled (e.g. csm@4x1024+culled)"}};
+  if (option == "--shadow-res" && command == "bench") return {};  // bench's --table presets keep it
+  if (const auto moved = kMoved.find(option); moved != kMoved.end())
+    return option + " moved into " + entry + ": write " + moved->second + " (docs/reference/techniques.md)";
+  if (option == "--lamp-shadows")
+    return std::string("--lamp-shadows is now ") + (lists ? "--lamp-techniques (a list)" : "--lamp-technique") + ", in the same grammar";
+  if (option == "--technique" && lists) return command + " takes a list: --techniques TECH@[Kx]RES[/FILTER][+FLAG...],...";
+  if (option == "--techniques" && !lists) return command + " takes one technique: --technique TECH@[Kx]RES[/FILTER][+FLAG...]";
+  return {};
+}
+
 // What CLI11 would misread: "--camera=" with nothing after it takes the next argument as its value;
-// the per-entry options of render and view sent to compare or bench, which name them in each
-// --techniques entry, would only be "not expected".
+// an option that moved into the technique entry would only be "not expected".
 std::string argumentProblem(int argc, const char* const* argv) {
   const std::string command = argc > 1 ? argv[1] : "";
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=')
       return a + " gives an empty value (write " + a.substr(0, a.size() - 1) + " VALUE)";
-    const bool perEntry = a == "--technique" || a == "--partitions" || a == "--filter" || (a == "--shadow-res" && command == "compare") ||
-                          a.rfind("--technique=", 0) == 0 || a.rfind("--partitions=", 0) == 0 || a.rfind("--filter=", 0) == 0;
-    if ((command == "compare" || command == "bench") && perEntry)
-      return command + " names each technique's resolution, layers and filter in its --techniques entry (TECH@[Kx]RES[/FILTER], "
-                       "e.g. fit-shadowed@4x1024/pcf5), not with " + a.substr(0, a.find('=')) + " (render's and view's)";
+    if (const std::string moved = movedOption(a.substr(0, a.find('=')), command); !moved.empty()) return moved;
   }
   return {};
 }
@@ -48,8 +64,9 @@ std::string commandProblem(CLI::App& app, const std::map<std::string, CommandRun
     return "unknown command '" + arguments[0] + "' (commands: " + known + "; see 'shadowfit --help')";
   }
   try {
-    arguments = expandSettingsFile(arguments, [command = app.get_subcommand(arguments[0])](const std::string& name) {
-      return command->get_option_no_throw("--" + name) != nullptr;
+    // A moved option passes, to be refused by its new spelling (argumentProblem).
+    arguments = expandSettingsFile(arguments, [command = app.get_subcommand(arguments[0]), &arguments](const std::string& name) {
+      return command->get_option_no_throw("--" + name) != nullptr || !movedOption("--" + name, arguments[0]).empty();
     });
   } catch (const std::invalid_argument& e) {
     return e.what();

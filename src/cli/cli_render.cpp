@@ -45,12 +45,10 @@ nlohmann::json layersJson(double time, const std::vector<LightLayer>& layers) {
 }
 
 struct RenderCommandOptions : SceneOptions {
-  FitTechnique technique = FitTechnique::SceneBounds;
+  TechniqueSpec technique;  // --technique
   bool gpuTimes = false;
   bool shadowSamples = false;
   bool patchTriangles = false;
-  ShadowFilter filter;
-  int shadowResolution = 2048;
   bool inset = false;
   std::string out = "out/render";
 };
@@ -134,19 +132,16 @@ void printRenderSummary(const RenderTally& tally, const Renderer& renderer, cons
                 toString(renderer.settings().tessellation).c_str(), renderer.patchCount(),
                 perPass.empty() ? "none" : perPass.c_str());
   }
-  const int layers = options.fit.partitions;
-  const std::string technique = std::string(toString(options.technique)) + (layers > 1 ? " x" + std::to_string(layers) : "");
-  std::printf("rendered %zu frame%s of '%s' (%s/%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
+  std::printf("rendered %zu frame%s of '%s' (%s, %s light, %dx%d, shadow map %d^2 per layer, %s triangles) to %s: "
               "mean %.1f ms/frame render%s%s%s, %.1f ms/frame readback + PNG\n",
-              tally.frames, tally.frames == 1 ? "" : "s", scene.name.c_str(), technique.c_str(), options.filter.name().c_str(),
-              options.light.c_str(), options.width, options.height, options.shadowResolution,
+              tally.frames, tally.frames == 1 ? "" : "s", scene.name.c_str(), options.technique.text().c_str(),
+              options.light.c_str(), options.width, options.height, options.technique.shadowResolution,
               withThousands(scene.triangleCount()).c_str(), options.out.c_str(), tally.renderMs / n,
               gpu.empty() ? "" : " (GPU ms after frame 0: ", gpu.c_str(), gpu.empty() ? "" : ")", tally.outputMs / n);
 }
 
 int runRender(const RenderCommandOptions& options) {
-  RenderSettings settings =
-      options.renderSettings(options.shadowResolution, options.technique, options.filter, options.fit.partitions);
+  RenderSettings settings = options.renderSettings(options.technique);
   settings.inset = options.inset;
   const std::uint64_t image = static_cast<std::uint64_t>(settings.width) * static_cast<std::uint64_t>(settings.height) * 4;
   const std::string what = std::to_string(settings.width) + "x" + std::to_string(settings.height) + ", " +
@@ -155,13 +150,7 @@ int runRender(const RenderCommandOptions& options) {
   const Scene scene = options.makeScene();
   // The renderer, the read-back frame, its rows and the PNG, and the scene's buffers.
   requireMemory("render", rendererBytes(settings) + lampShadowBytes(scene, settings) + 3 * image + sceneBytes(scene, 1, false), what + lampWhat(scene, settings) + ", " + sceneWhat(scene));
-  TechniqueSpec spec;
-  spec.technique = options.technique;
-  spec.partitions = settings.fit.partitions;
-  spec.shadowResolution = options.shadowResolution;
-  spec.filter = options.filter;
-  spec.name = spec.text();
-  warnIgnoredOptions(options, scene, {spec});
+  warnIgnoredOptions(options, scene, {options.technique});
   HeadlessContext context;
   requireGpuMemory("render", rendererTextureBytes(settings) + lampShadowBytes(scene, settings), what);
   Renderer renderer(scene, settings);
@@ -180,9 +169,8 @@ CommandRunner addRenderCommand(CLI::App& app) {
       "render", "Render frames of the animation to PNG files (frame_NNNN.png) and each frame's fitted layers to layers.json");
   auto options = std::make_shared<RenderCommandOptions>();
   addSceneOptions(*command, *options);
-  addTechniqueOption(*command, options->technique, *options, FitTechnique::SceneBounds);
-  addFilterOption(*command, options->filter);
-  addShadowResOption(*command, options->shadowResolution);
+  addTechniqueOption(*command, options->technique, *options, "basic@2048");
+  addLampTechniqueOption(*command, *options);
   command->add_flag("--inset", options->inset, "Draw the shadow map's contents in the lower-left corner");
   command->add_flag("--shadow-samples", options->shadowSamples,
                     "Count the shadow pass's samples that pass the depth test, per shadow-map texel (a "

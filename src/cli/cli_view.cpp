@@ -15,18 +15,15 @@ namespace shadowfit::cli {
 CommandRunner addViewCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand("view", "Open an interactive window: switch techniques, filters and options live");
   struct Options : SceneOptions {
-    FitTechnique technique = FitTechnique::ShadowedPixels;
-    ShadowFilter filter;
-    int shadowResolution = 2048;
+    TechniqueSpec technique;
     bool inset = false;
     std::string screenshot;
     std::string script;
   };
   auto o = std::make_shared<Options>();
   addSceneOptions(*command, *o);
-  addTechniqueOption(*command, o->technique, *o, FitTechnique::ShadowedPixels);
-  addFilterOption(*command, o->filter);
-  addShadowResOption(*command, o->shadowResolution);
+  addTechniqueOption(*command, o->technique, *o, "fit-shadowed@2048");
+  addLampTechniqueOption(*command, *o);
   command->add_flag("--inset", o->inset, "Start with the shadow-map inset shown");
   command->add_option("--screenshot", o->screenshot, "Save the last frame, panel included, as this PNG");
   command->add_option("--script", o->script, "Replay timed key and mouse events from this file (docs/guide/viewer.md: view scripts)");
@@ -36,7 +33,7 @@ CommandRunner addViewCommand(CLI::App& app) {
     ViewerOptions options;
     options.width = o->width;
     options.height = o->height;
-    options.render = o->renderSettings(o->shadowResolution, o->technique, o->filter, o->fit.partitions);
+    options.render = o->renderSettings(o->technique);
     options.render.inset = o->inset;
     options.startTime = o->time;
     options.frames = command->count("--frames") ? o->frames : -1;

@@ -128,33 +128,45 @@ std::string folderName(const std::string& name) {
   return out;
 }
 
-std::optional<std::vector<LampTechnique>> parseLampTechniqueList(const std::string& text) {
+std::vector<LampTechnique> parseLampTechniqueList(const std::string& text) {
   std::vector<LampTechnique> out;
   std::set<std::string> seen;
-  int others = 0;
   std::stringstream in(text);
   for (std::string entry; std::getline(in, entry, ',');) {
     if (entry.empty()) throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
-    if (const std::optional<LampShadowSettings> s = parseLampShadows(entry)) {
-      if (!seen.insert(entry).second) throw std::invalid_argument("'" + entry + "' is listed twice");
-      out.push_back({entry, *s});
-    } else {
-      ++others;
-    }
+    const std::optional<LampShadowSettings> s = parseLampShadows(entry);
+    if (!s)
+      throw std::invalid_argument("'" + entry + "' is no lamps' technique (RULE@SIDE[/FILTER][+FLAG...]: per-light, atlas, fit-atlas, "
+                                  "none); the main light's go in --techniques");
+    if (!seen.insert(toString(*s)).second) throw std::invalid_argument("'" + entry + "' is listed twice (as " + toString(*s) + ")");
+    out.push_back({entry, *s});
   }
-  if (out.empty()) return std::nullopt;
-  if (others > 0)
-    throw std::invalid_argument("mixes the lamps' peers (per-light@RES, atlas@SIDE, fit-atlas@SIDE, none) with other entries; the lamps' "
-                                "peers are compared alone (a power of two in 64..16384 each)");
+  if (!text.empty() && text.back() == ',') throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
   return out;
 }
 
+void addLampTechniquesOption(CLI::App& command, std::vector<LampTechnique>& specs) {
+  command
+      .add_option_function<std::string>(
+          "--lamp-techniques",
+          [&specs](const std::string& value) {
+            try {
+              specs = parseLampTechniqueList(value);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError("--lamp-techniques", e.what());
+            }
+          },
+          "The lamps' techniques (--lights N, a file's lights), comma-separated RULE@SIDE[/FILTER][+FLAG...]: per-light, "
+          "atlas (Godot's quadrant rule), fit-atlas (the thesis' fit for every lamp) or none; flags +cache, +nocull, fit-atlas "
+          "also +shadowed, +still, +split (docs/reference/techniques.md). With --techniques: the frame measured whole");
+}
+
 int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>& techniques, const std::string& out,
-                   const std::string& shownOut) {
+                   const std::string& shownOut, LampCompareResults* kept) {
   const Scene scene = options.makeScene();
   const std::vector<Light> lamps = shadedLamps(scene.lights);
   if (lamps.empty())
-    throw CommandError("--techniques " + techniques.front().name + " shadows the scene's lamps, and '" + options.scene +
+    throw CommandError("--lamp-techniques " + techniques.front().name + " shadows the scene's lamps, and '" + options.scene +
                        "' has none (--lights N on the default scene, or a scene file's lights)");
   requireMemory("compare", lampCompareBytes(options, scene, techniques),
                 std::to_string(techniques.size()) + " lamp techniques, " + sceneWhat(scene));
@@ -198,6 +210,7 @@ int runLampCompare(const SceneOptions& options, const std::vector<LampTechnique>
   writeLampMetricsJson((folder / "metrics.json").string(), results);
   writeLampHtmlReport((folder / "report.html").string(), results);
   printLampCompareTable(stdout, results, (std::filesystem::path(shownOut) / "report.html").string());
+  if (kept != nullptr) *kept = results;
   if (results.partial) {
     printError("interrupted: wrote the " + std::to_string(results.frameTimes.size()) +
                " frames measured so far (metrics.json \"partial\": true)");

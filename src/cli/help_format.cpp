@@ -13,7 +13,7 @@ constexpr const char* kScene = "Scene and light";
 constexpr const char* kTechniques = "Techniques";
 constexpr const char* kMeasuring = "Measuring";
 constexpr const char* kOutput = "Output";
-constexpr const char* kResearch = "Research switches (the thesis tables' variants)";
+constexpr const char* kResearch = "Research and tuning switches (the thesis tables' variants, the fit's and the bias's knobs)";
 const std::vector<std::string> kOrder = {kScene, kTechniques, kMeasuring, kOutput, "Options", kResearch};
 
 // Each option's group, in the order the groups list them.
@@ -23,15 +23,15 @@ const std::vector<std::pair<std::string, const char*>>& groupByName() {
       {"--light", kScene}, {"--size", kScene}, {"--frames", kScene}, {"--fps", kScene}, {"--time", kScene},
       {"--camera", kScene}, {"--light-dir", kScene}, {"--light-pos", kScene}, {"--light-size", kScene},
       {"--copies", kScene}, {"--cutout", kScene}, {"--lights", kScene}, {"--what", kScene}, {"--seconds", kScene},
-      {"--techniques", kTechniques}, {"--technique", kTechniques}, {"--partitions", kTechniques}, {"--shadow-res", kTechniques},
-      {"--filter", kTechniques}, {"--lamp-shadows", kTechniques}, {"--table", kTechniques}, {"--split-lambda", kTechniques},
-      {"--partition-blend", kTechniques}, {"--partition-layout", kTechniques}, {"--evsm-bleed", kTechniques},
-      {"--warp", kTechniques}, {"--stabilize", kTechniques}, {"--bias-constant", kTechniques}, {"--bias-slope", kTechniques},
-      {"--normal-offset", kTechniques}, {"--caster-pass", kTechniques}, {"--tess", kTechniques}, {"--depth-range", kTechniques},
+      {"--techniques", kTechniques}, {"--technique", kTechniques}, {"--lamp-techniques", kTechniques},
+      {"--lamp-technique", kTechniques}, {"--table", kTechniques}, {"--shadow-res", kTechniques},
       {"--suite", kMeasuring}, {"--truth-rays", kMeasuring}, {"--cutout-region", kMeasuring}, {"--sweep", kMeasuring},
-      {"--warmup", kMeasuring}, {"--gpu-times", kMeasuring}, {"--shadow-samples", kMeasuring}, {"--patch-triangles", kMeasuring},
+      {"--warmup", kMeasuring}, {"--gpu-times", kMeasuring},
       {"--script", kMeasuring},
       {"--out", kOutput}, {"--json", kOutput}, {"--inset", kOutput}, {"--screenshot", kOutput}, {"--quiet", kOutput},
+      {"--split-lambda", kResearch}, {"--partition-blend", kResearch}, {"--partition-layout", kResearch},
+      {"--evsm-bleed", kResearch}, {"--bias-constant", kResearch}, {"--bias-slope", kResearch}, {"--normal-offset", kResearch},
+      {"--tess", kResearch}, {"--depth-range", kResearch}, {"--shadow-samples", kResearch}, {"--patch-triangles", kResearch},
       {"--control", kResearch}, {"--reduce", kResearch}, {"--keep-test", kResearch}, {"--keep-plane", kResearch},
       {"--outside", kResearch}, {"--light-depth", kResearch}, {"--opaque-casters", kResearch},
   };

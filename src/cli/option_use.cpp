@@ -20,8 +20,8 @@ std::string listed(const std::vector<TechniqueSpec>& techniques) {
 
 std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& scene,
                                             const std::vector<TechniqueSpec>& techniques) {
-  // Whether any technique of the list, with the settings it runs with (its entry's filter, warp and
-  // stabilizer over the command's), uses a setting.
+  // Whether any technique of the list, with the settings it runs with (its entry's filter and
+  // flags), uses a setting.
   auto anyUses = [&](const std::function<bool(const LightFitSettings&)>& uses) {
     return std::any_of(techniques.begin(), techniques.end(), [&](const TechniqueSpec& t) { return uses(o.renderSettings(t).fit); });
   };
@@ -33,13 +33,12 @@ std::vector<std::string> ignoredOptionNotes(const SceneOptions& o, const Scene& 
     if (o.given.count(option) && !used) notes.push_back(std::string(option) + " " + what + "; " + ignorer);
   };
   const bool smooth = std::any_of(scene.characters.begin(), scene.characters.end(), [](const Character& c) { return c.smooth(); });
-  note("--lamp-shadows", !shadedLamps(scene.lights).empty(), "shadows the scene's lamps",
+  note("--lamp-technique", !shadedLamps(scene.lights).empty(), "shadows the scene's lamps",
        "'" + o.scene + "' has none (--lights N on the default scene), so it is ignored");
   note("--tess", smooth, "tessellates smooth characters (Catmull-Clark cages)", "'" + o.scene + "' has none, so it is ignored");
   note("--light-depth", o.lightType() == LightType::Spot, "sets the spot light's depth", "the " + light + " light ignores it");
   note("--partition-layout", anyUses([](const LightFitSettings& s) { return analysesView(s) && s.partitions > 1; }),
        "splits fit-visible, fit-shadowed and fit-counted sets of K > 1 layers (a point light's per face)", them);
-  note("--warp", anyUses(warpsFit), "warps fit-visible and fit-shadowed of the sun with one layer", them);
   note("--keep-test", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--keep-plane", anyUses(needsCoarsePass), "sets fit-shadowed's keep test", them);
   note("--outside", anyUses(needsCoarsePass), "sets fit-shadowed's lookups outside its map", them);

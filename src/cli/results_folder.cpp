@@ -22,7 +22,7 @@ namespace shadowfit::cli {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr const char* kTopFiles[] = {"metrics.json", "report.html", kStripPng, kTruthVisibilityPng, "suite.json"};
+constexpr const char* kTopFiles[] = {"metrics.json", "report.html", kStripPng, kTruthVisibilityPng, "suite.json", "frame.json"};
 constexpr const char* kImageFiles[] = {kFramePng, kCropPng,          kErrorPng,          kTexelsPng,
                                        kLayersPng, kAnimationWebp, kVisibilityErrorPng};
 
@@ -46,8 +46,7 @@ std::vector<std::string> techniqueFolders(const fs::path& folder) {
     const nlohmann::json earlier = nlohmann::json::parse(in);
     for (const nlohmann::json& t : earlier.at("techniques")) {
       const std::string name = t.at("name").get<std::string>();
-      const std::optional<std::vector<LampTechnique>> lamp = parseLampTechniqueList(name);
-      if ((lamp ? lamp->size() : parseTechniqueList(name).size()) != 1) throw std::invalid_argument("not one technique entry");
+      if (!parseLampShadows(name)) parseTechniqueSpec(name);  // one entry of either kind, or thrown
       names.push_back(folderName(name));
     }
   } catch (const std::exception&) {
@@ -150,6 +149,8 @@ EarlierRun findEarlierRun(const std::string& folder) {
     if (present(out / file)) run.files.emplace_back(file);
   if (fs::is_regular_file(fs::symlink_status(out / "metrics.json")))
     for (const std::string& name : techniqueFolders(out)) run.folders.push_back(imageFolder(out, name));
+  if (present(out / "frame.json") && present(out / "lamps"))  // compare with both lists: the lamps' run
+    run.folders.emplace_back("lamps", realFolder(out / "lamps") ? findEarlierRun((out / "lamps").string()) : EarlierRun{});
   if (!present(out / "suite.json")) return run;
   for (const SuiteView& view : suiteViews()) {
     const fs::path viewFolder = out / view.name;

@@ -1,6 +1,7 @@
-// The technique lists of `compare` and `bench`: TECHNIQUE@[Kx]RES[/FILTER],... e.g.
-// "basic@2048,csm@4x1024,fit-shadowed@4x1024/pcf5": K layers of RES^2 (K = 1 when left out), and
-// "+OPTION"s for an entry's own caster pass or stabilisation (csm@4x1024+culled, fit-shadowed@2048+snap).
+// Technique entries of every command, TECH@[Kx]RES[/FILTER][+FLAG...]: render's and view's
+// --technique, compare's and bench's --techniques lists ("basic@2048,csm@4x1024,fit-shadowed@4x1024/pcf5"),
+// the core's grammar (shadowfit::parseTechniqueEntry) with the testbed's caster passes as flags
+// (+per-layer, +layered, +culled).
 #pragma once
 
 #include "render/technique_spec.hpp"
@@ -12,13 +13,15 @@
 
 namespace shadowfit::cli {
 
-// Throws std::invalid_argument with a one-line message naming the bad entry.
+// One entry; throws std::invalid_argument with a one-line message naming it.
+TechniqueSpec parseTechniqueSpec(const std::string& text);
+// Comma-separated entries, none twice; throws std::invalid_argument naming the bad entry.
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text);
 
 // Throws CLI::ValidationError (a usage error) naming the entry when a spec cannot be served
-// under the command's fitting settings `fit` (servingProblem: the core's rules).
-// ... or, with `casterPass` the command's --caster-pass, a spec's caster drawing.
+// under the command's fitting settings `fit` (servingProblem: the core's rules) or its caster pass
+// cannot cast for `light`; `option` names the entry's option (--technique, --techniques).
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light,
-                         CasterDrawing casterPass);
+                         const char* option = "--techniques");
 
 }  // namespace shadowfit::cli

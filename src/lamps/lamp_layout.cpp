@@ -114,7 +114,7 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   s.cullByReach = flags.cull.value_or(true);
   s.splitReduction = flags.split;
   s.keepShadowed = flags.shadowed;
-  s.cache = flags.cache.value_or(cachedByDefault(s.rule));
+  s.cache = flags.cache.value_or(false);  // every rule uncached unless +cache
   s.holdStill = flags.still || (s.rule == LampShadowRule::FitAtlas && s.cache);
   s.filter = filter.value_or(kDefaultLampFilter);
   if (const std::optional<SettingsProblem> problem = findProblem(s)) throw refusal(entry, problem->message);
@@ -122,11 +122,9 @@ std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
   return s;
 }
 
-bool cachedByDefault(LampShadowRule rule) { return rule == LampShadowRule::PerLight || rule == LampShadowRule::QuadrantAtlas; }
-
 std::string toString(const LampShadowSettings& s) {
   if (s.rule == LampShadowRule::None) return "none";
-  const std::string cache = s.cache == cachedByDefault(s.rule) ? "" : s.cache ? "+cache" : "+nocache";
+  const std::string cache = s.cache ? "+cache" : "";
   const std::string filter = s.filter.name() == kDefaultLampFilter.name() ? "" : std::string("/").append(s.filter.name());
   return std::string(toString(s.rule)) + "@" + std::to_string(s.resolution) + filter + cache + (s.cullByReach ? "" : "+nocull") +
          (s.splitReduction ? "+split" : "") + (s.keepShadowed ? "+shadowed" : "") + (s.holdStill && !s.cache ? "+still" : "");

@@ -23,17 +23,6 @@ namespace shadowfit {
 // metrics keep one bit per lamp in two 32-bit words).
 inline constexpr int kMaxShadedLamps = SHADOWFIT_MAX_SHADOWED_LAMPS;
 
-// "per-light@RES", "atlas@SIDE", "fit-atlas@SIDE" or "none" (RES, SIDE: powers of two in
-// 64..16384), each with "+cache" or "+nocache" and "+cull" or "+nocull" (default culled),
-// fit-atlas also "+split", "+shadowed" and "+still". Nullopt when the entry names no lamp rule (a
-// sun entry, say); std::invalid_argument naming the entry and the reason when it names one badly
-// (a size, an unknown, repeated or contradicting flag, a /FILTER).
-std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
-// The peers are cached by default; fit-atlas is not (its slots fill the atlas, so its quad copies
-// of the hits and the misses cost about what drawing the static casters does, and its layout
-// reshuffles whenever a slot changes size: docs/design/lamps.md, fit-atlas's cost).
-bool cachedByDefault(LampShadowRule rule);
-std::string toString(const LampShadowSettings& settings);  // the same spelling
 
 struct LampSlot {
   int lamp = 0;   // index into the shaded lamps

@@ -1,6 +1,7 @@
-// One entry of the technique lists of `compare` and `bench`, TECHNIQUE@[Kx]RES[/FILTER][+OPTION...]
-// with OPTION a caster pass or a stabilisation (e.g. "fit-shadowed@4x1024/pcf5+culled+snap"), parsed once (cli/technique_list.cpp) into typed values
-// that the renderer settings, the reports and the JSON read. GL-free.
+// One technique entry of every command, TECH@[Kx]RES[/FILTER][+FLAG...] (the core's TechniqueEntry)
+// with the testbed's caster passes as flags (e.g. "fit-shadowed@4x1024/pcf5+culled"), parsed once
+// (cli/technique_list.cpp) into typed values that the renderer settings, the reports and the JSON
+// read. GL-free.
 #pragma once
 
 #include "render/caster_pass.hpp"
@@ -13,27 +14,21 @@
 
 namespace shadowfit {
 
-struct TechniqueSpec {
+struct TechniqueSpec : TechniqueEntry {
   std::string name;  // as given (or text() for generated entries): names the images and rows
-  FitTechnique technique = FitTechnique::SceneBounds;
-  int shadowResolution = 2048;          // per layer
-  int partitions = 1;                   // layers of the set (K), a point light's per cube face
-  int faces = 1;                        // the light's: a point light's six cube faces, each of K layers
-  ShadowFilter filter;
-  std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: the command's --caster-pass
-  std::optional<Stabilize> stabilize;    // "+snap" / "+off"; nullopt: the command's --stabilize
-  bool warp = false;                     // "+warp": the fit inside LiSPSM's warp (else the command's --warp)
+  int faces = 1;     // the light's: a point light's six cube faces, each of K layers
+  std::optional<CasterDrawing> casterPass;  // "+PASS" of the entry; nullopt: per-layer
 
   // Layers of the set: K, six faces of K for a point light.
   int layers() const { return faces * partitions; }
   // The texels the set holds: layers x RES^2 (what equal-memory comparisons hold equal).
   long long texelBudget() const { return static_cast<long long>(layers()) * shadowResolution * shadowResolution; }
-  // The entry in its canonical spelling (K and the filter only when not 1 / point).
+  // The entry in its canonical spelling (TechniqueEntry::text, the caster pass its caller flag).
   std::string text() const {
-    return std::string(toString(technique)) + "@" + (partitions > 1 ? std::to_string(partitions) + "x" : "") +
-           std::to_string(shadowResolution) + (filter.kind == ShadowFilter::Kind::Point ? "" : "/" + filter.name()) +
-           (casterPass ? std::string("+") + toString(*casterPass) : "") +
-           (stabilize ? std::string("+") + toString(*stabilize) : "") + (warp ? "+warp" : "");
+    TechniqueEntry entry = *this;
+    entry.callerFlags.clear();
+    if (casterPass) entry.callerFlags.emplace_back(toString(*casterPass));
+    return entry.text();
   }
 };
 

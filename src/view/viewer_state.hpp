@@ -106,7 +106,7 @@ struct ViewerState {
     return true;
   }
   // The lamps' rule: none -> per-light -> atlas -> fit-atlas -> fit-atlas +shadowed -> none, each
-  // at its usual size (per-light 1024, the atlases 8192) and cache (cachedByDefault), the filter kept.
+  // at its usual size (per-light 1024, the atlases 8192), the cache and the filter kept.
   void cycleLampRule() {
     LampShadowSettings next = settings.lamps;
     const bool fitted = next.rule == LampShadowRule::FitAtlas;
@@ -118,7 +118,6 @@ struct ViewerState {
                   : next.rule == LampShadowRule::None ? LampShadowRule::PerLight
                   : next.rule == LampShadowRule::PerLight ? LampShadowRule::QuadrantAtlas : LampShadowRule::FitAtlas;
       next.resolution = next.rule == LampShadowRule::PerLight ? 1024 : 8192;
-      next.cache = cachedByDefault(next.rule);
     }
     next.holdStill = next.rule == LampShadowRule::FitAtlas && next.cache;
     setLampShadows(next);
