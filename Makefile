@@ -27,8 +27,8 @@ build-cli: configure
 # sun light, the thesis' fit to the visible shadowed pixels inside four 1024^2 layers (the memory
 # of one 2048^2 map) with 5x5 PCF, the fitted layers drawn as an inset.
 demo: build-cli
-	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 --shadow-res 1024 \
-	  --technique fit-shadowed --partitions 4 --filter pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
+	$(BUILD)/shadowfit render --scene default --light sun --size 1280x720 \
+	  --technique fit-shadowed@4x1024/pcf5 --frames 10 --fps 0.5 --inset --out $(DEMO_OUT)
 
 # The docs' links, the suite (every shader it compiles is kept for glslangValidator), the API
 # reference (whose documentation errors fail), then the core as an engine gets it: installed with that reference,

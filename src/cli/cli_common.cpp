@@ -270,7 +270,7 @@ void addSceneSourceOptions(CLI::App& command, SceneOptions& o) {
                    "out with ..); refused by default");
   command.add_option("--light", o.light,
                      "Light that casts the shadow: sun (orthographic), spot (perspective) or point (six cube faces, "
-                     "each --partitions layers)")
+                     "each of the entry's K layers)")
       ->check(CLI::IsMember({"sun", "spot", "point"}))
       ->capture_default_str();
 }

@@ -157,7 +157,7 @@ std::vector<TechniqueRun> makeRuns(const Scene& scene, const CompareCommandOptio
     run.result.spec.faces = options.lightType() == LightType::Point ? 6 : 1;
     run.result.imageFolder = folderName(spec.name);
     RenderSettings settings = options.renderSettings(spec);
-    run.result.spec.warp = warpsFit(settings.fit);  // +warp, or the command's --warp where it serves
+    run.result.spec.warp = warpsFit(settings.fit);  // +warp where it serves
     settings.inset = options.inset;  // drawn on the colour image only; the metrics pass is separate
     run.renderer = std::make_unique<Renderer>(scene, settings);
     run.metrics = std::make_unique<MetricsPass>(*run.renderer);

@@ -19,7 +19,7 @@ namespace shadowfit::cli {
 
 namespace {
 
-// The options that moved into the technique entry (0.5): what each became, for the refusal.
+// The options that moved into the technique entry (after 0.4.0): what each became, for the refusal.
 std::string movedOption(const std::string& option, const std::string& command) {
   const bool lists = command == "compare" || command == "bench";
   const std::string entry = lists ? "each --techniques entry" : "the --technique entry";

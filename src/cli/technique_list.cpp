@@ -44,7 +44,7 @@ std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
 void checkLayersServable(const std::vector<TechniqueSpec>& specs, const LightFitSettings& fit, LightType light, const char* option) {
   for (const TechniqueSpec& spec : specs) {
     if (const std::optional<OptionProblem> p = servingProblem(fit, spec.technique, spec.partitions, light))
-      throw CLI::ValidationError(p->option == "--technique" || p->option == "--partitions" ? option : p->option,
+      throw CLI::ValidationError(p->option == "--technique" ? option : p->option,
                                  "'" + spec.name + "': " + p->message);
     LightFitSettings warped = entrySettings(fit, spec.technique, spec.partitions, light);
     warped.warp = true;

@@ -18,7 +18,7 @@ enum class CasterDrawing {
   Culled,    // K passes, each drawing only the static instances a GPU cull pass kept for it
 };
 
-// "per-layer", "layered", "culled" (--caster-pass, the "+PASS" of a technique entry).
+// "per-layer", "layered", "culled" (the "+PASS" flag of a technique entry).
 const char* toString(CasterDrawing pass);
 std::optional<CasterDrawing> parseCasterPass(std::string_view name);
 std::vector<std::string> casterPassNames();
