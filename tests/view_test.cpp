@@ -2,6 +2,7 @@
 // controller moves as dragged, there is a clear error without a display, and under Xvfb a script
 // that switches technique and moves the camera yields screenshots that show the scene and the
 // panel and change with the technique.
+#include "scene/scene_lights.hpp"
 #include "test_support.hpp"
 #include "lamps/lamp_layout.hpp"
 #include "view/camera_controller.hpp"
@@ -122,6 +123,32 @@ TEST(ViewCamera, OrbitKeepsItsDistanceAndFlyMovesAlongTheView) {
 
 // The lamps' switch (G, and the panel's section): the rules in turn at their usual sizes, the
 // filter kept, and nothing the lamps' rules refuse.
+// The panel's lamp count: the first N of the scene's spot and point lights are shaded (the sun
+// always), clamped to what the scene holds; a change rebuilds the renderer.
+TEST(ViewState, TheLampCountKeepsTheFirstLampsAndTheSun) {
+  std::vector<Light> lights = defaultSceneLamps(5);
+  Light sun;
+  lights.insert(lights.begin() + 2, sun);
+  ViewerState state;
+  state.lampsAvailable = 5;
+  EXPECT_EQ(state.shadedLights(lights).size(), 6u) << "all by default";
+  state.dirty = false;
+  state.setLampCount(5);
+  EXPECT_FALSE(state.dirty) << "all of them already";
+  state.setLampCount(2);
+  EXPECT_TRUE(state.dirty);
+  const std::vector<Light> two = state.shadedLights(lights);
+  ASSERT_EQ(two.size(), 3u);
+  EXPECT_EQ(two[0].wsPosition, lights[0].wsPosition);
+  EXPECT_EQ(two[1].wsPosition, lights[1].wsPosition);
+  EXPECT_EQ(two[2].type, LightType::Sun);
+  state.setLampCount(99);
+  EXPECT_EQ(state.lampCount, 5);
+  state.setLampCount(-3);
+  EXPECT_EQ(state.lampCount, 0);
+  EXPECT_EQ(state.shadedLights(lights).size(), 1u);
+}
+
 TEST(ViewState, TheLampKeyCyclesTheRulesAndBadLampSettingsAreRefused) {
   ViewerState state;
   state.settings.lamps = *parseLampShadows("atlas@4096/pcf5");

@@ -71,6 +71,7 @@ class Viewer final : public ViewerInput {
 
   Scene scene_;
   CameraPath scenePath_;  // the scene's own path (scene_'s is replaced by the orbit or fly camera)
+  std::vector<Light> sceneLights_;  // the scene's own lights (scene_'s are the first lampCount lamps of them)
   ViewerOptions options_;
   ViewerState state_;
   // Declared before everything that holds GL objects, so the context outlives them.
@@ -98,6 +99,7 @@ ViewerState initialState(const Scene& scene, const ViewerOptions& options) {
   s.sunAzimuth = std::atan2(d.x, d.z);
   s.sunElevation = std::asin(std::clamp(d.y, -1.0f, 1.0f));
   s.lampPosition = scene.point.wsPosition;
+  s.lampsAvailable = static_cast<int>(std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.type != LightType::Sun; }));
   s.camera.startFrom(scene.cameraPath.evaluate(s.time));
   return s;
 }
@@ -105,6 +107,7 @@ ViewerState initialState(const Scene& scene, const ViewerOptions& options) {
 Viewer::Viewer(Scene scene, const ViewerOptions& options)
     : scene_(std::move(scene)),
       scenePath_(scene_.cameraPath),
+      sceneLights_(scene_.lights),
       options_(options),
       state_(initialState(scene_, options)),
       window_(options.width, options.height, !(options.frames >= 0 || !options.script.empty()), *this) {}
@@ -249,6 +252,7 @@ void Viewer::rebuildIfNeeded(int width, int height) {
   renderer_.reset();
   state_.settings.width = width;
   state_.settings.height = height;
+  scene_.lights = state_.shadedLights(sceneLights_);
   renderer_ = std::make_unique<Renderer>(scene_, state_.settings);
   rendererWidth_ = width;
   rendererHeight_ = height;

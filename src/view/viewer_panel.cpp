@@ -139,6 +139,19 @@ void drawFrameStats(const ViewerState& state, const Scene& scene, glm::ivec2 ren
                    ImVec2(260, 50));  // a fixed width: -1 collapses in an auto-resizing window
 }
 
+// The settings' technique as the command line spells it (docs/reference/techniques.md).
+std::string techniqueEntryOf(const RenderSettings& settings) {
+  TechniqueEntry entry;
+  entry.technique = settings.fit.technique;
+  entry.partitions = settings.fit.partitions;
+  entry.shadowResolution = settings.fit.shadowResolution;
+  entry.filter = settings.fit.filter;
+  if (settings.fit.stabilize == Stabilize::Off) entry.stabilize = Stabilize::Off;
+  entry.warp = settings.fit.warp;
+  if (settings.casterPass != CasterDrawing::PerLayer) entry.callerFlags.emplace_back(toString(settings.casterPass));
+  return entry.text();
+}
+
 // Technique, layers, filter, resolution and light: the keys' choices.
 void drawMainChoices(ViewerState& state) {
   int technique = static_cast<int>(indexOf(kViewerTechniques, state.settings.fit.technique));
@@ -169,12 +182,18 @@ void drawMainChoices(ViewerState& state) {
   int light = static_cast<int>(state.settings.fit.light);
   const char* lights[] = {"sun", "spot", "point"};
   if (ImGui::Combo("light (L)", &light, lights, 3)) state.setLight(static_cast<LightType>(light));
+  ImGui::Text("--technique %s", techniqueEntryOf(state.settings).c_str());
 }
 
 // The lamps' shadows (collapsed): the rule, its size, the lookup's filter, the keep test and the
 // cache, each taken only when the lamps' findProblem() allows it.
 void drawLampOptions(ViewerState& state) {
   if (!ImGui::CollapsingHeader("lamps' shadows (G)")) return;
+  if (state.lampsAvailable > 0) {  // the renderer is rebuilt once the slider is let go (it sets the value from the mouse)
+    int count = state.lampCount < 0 ? state.lampsAvailable : state.lampCount;
+    ImGui::SliderInt("lamps shaded", &count, 0, state.lampsAvailable);
+    if (ImGui::IsItemDeactivatedAfterEdit()) state.setLampCount(count);
+  }
   LampShadowSettings lamps = state.settings.lamps;
   int rule = static_cast<int>(lamps.rule);
   const char* rules[] = {"none", "per-light", "atlas", "fit-atlas"};
@@ -199,7 +218,7 @@ void drawLampOptions(ViewerState& state) {
   if (lamps.rule == LampShadowRule::FitAtlas) ImGui::Checkbox("+shadowed (keep test)", &lamps.keepShadowed);
   if (ImGui::Checkbox("+cache", &lamps.cache)) lamps.holdStill = lamps.rule == LampShadowRule::FitAtlas && lamps.cache;
   if (toString(lamps) != toString(state.settings.lamps)) state.setLampShadows(lamps);
-  ImGui::Text("%s", toString(state.settings.lamps).c_str());
+  ImGui::Text("--lamp-technique %s", toString(state.settings.lamps).c_str());
 }
 
 // The fitting options and the bias (collapsed).

@@ -42,6 +42,8 @@ struct ViewerState {
   CameraController camera;
   float sunAzimuth = 0.0f, sunElevation = 0.5f;  // radians
   glm::vec3 lampPosition{0.0f, 3.0f, 0.0f};        // the point light (right drag, or the panel)
+  int lampCount = -1;       // the scene's spot and point lights shaded: the first N of them (-1: all)
+  int lampsAvailable = 0;   // the scene's spot and point lights
 
   bool panel = true;
   bool gpuTimers = true;
@@ -104,6 +106,20 @@ struct ViewerState {
     if (findProblem(lamps)) return false;
     settings.lamps = lamps, dirty = true;
     return true;
+  }
+  // The first `count` of the scene's lamps shaded (clamped to 0..lampsAvailable).
+  void setLampCount(int count) {
+    const int clamped = std::clamp(count, 0, lampsAvailable);
+    if (clamped != (lampCount < 0 ? lampsAvailable : lampCount)) dirty = true;
+    lampCount = clamped;
+  }
+  // The scene's lights with the first lampCount of its spot and point lights (all for -1).
+  std::vector<Light> shadedLights(const std::vector<Light>& sceneLights) const {
+    std::vector<Light> kept;
+    int lamps = 0;
+    for (const Light& light : sceneLights)
+      if (light.type == LightType::Sun || lampCount < 0 || lamps++ < lampCount) kept.push_back(light);
+    return kept;
   }
   // The lamps' rule: none -> per-light -> atlas -> fit-atlas -> fit-atlas +shadowed -> none, each
   // at its usual size (per-light 1024, the atlases 8192), the cache and the filter kept.
