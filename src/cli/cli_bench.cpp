@@ -375,13 +375,15 @@ std::vector<ConfigStats> summarize(const std::vector<Config>& configs, const Mea
 }
 
 void printTable(const std::vector<ConfigStats>& stats) {
-  std::printf("%-34s %9s %9s %8s %7s", "configuration", "frame p50", "frame p95", "fps", "ratio");
+  int width = 34;  // the name column: the longest name's (a pairing's "LIGHT + LAMPS" is long)
+  for (const ConfigStats& c : stats) width = std::max(width, static_cast<int>(c.config->name.size()));
+  std::printf("%-*s %9s %9s %8s %7s", width, "configuration", "frame p50", "frame p95", "fps", "ratio");
   for (std::size_t pass = 0; pass < kPassCount; ++pass) std::printf(" %10s", toString(static_cast<Pass>(pass)));
   const bool hits = std::any_of(stats.begin(), stats.end(), [](const ConfigStats& c) { return c.lampCacheHitRate.has_value(); });
   if (hits) std::printf(" %10s", "lamp hits");
   std::printf("\n");
   for (const ConfigStats& c : stats) {
-    std::printf("%-34s %8.2fms %8.2fms %8.1f %7.3f", c.config->name.c_str(), c.frameP50, c.frameP95,
+    std::printf("%-*s %8.2fms %8.2fms %8.1f %7.3f", width, c.config->name.c_str(), c.frameP50, c.frameP95,
                 c.frameP50 > 0 ? 1000.0 / c.frameP50 : 0.0, c.ratio);
     for (const auto& pass : c.passes)
       if (pass) std::printf(" %8.3fms", pass->first);
