@@ -69,8 +69,9 @@ float lampScreenCoverage(const glm::vec3& wsPosition, float reach, const glm::ma
 // Every lamp with coverage > 0 its faces at `resolution`, each on its own layer (layer = the
 // lamp's first face over all lamps, in order).
 LampLayout perLightLayout(std::span<const Light> lamps, std::span<const float> coverage, int resolution);
-// Godot 4's quadrant rule on an atlas of `side`: four quadrants split 1, 4, 16 and 64 ways (slots
-// of side/2, /4, /8, /16); lamps by coverage, largest first, each asks for the smallest slot at
+// Godot's quadrant rule on an atlas of `side`, at Godot 3's split: four quadrants split 1, 4, 16
+// and 64 ways (slots of side/2, /4, /8, /16; Godot 4 ships 4, 4, 16, 64 with a point light's two
+// paraboloid halves in two slots: not modelled, docs/design/lamps.md); lamps by coverage, largest first, each asks for the smallest slot at
 // least coverage x side/2 and takes its faces (all six of a point light's in one quadrant) there,
 // or in the next smaller quadrant with room, or else the next larger; a lamp that finds none
 // stays unshadowed and is counted. With `previous` (the last frame's layout of the same lamps and
