@@ -160,6 +160,7 @@ add_library(shadowfit_testbed STATIC
   src/gl/gl_context_egl.cpp
   src/gl/gl_debug.cpp
   src/scene/default_scene.cpp
+  src/scene/atrium_scene.cpp
   src/scene/builtin_scenes.cpp
   src/scene/walker_character.cpp
   src/scene/serpent_character.cpp

@@ -34,6 +34,7 @@ add_executable(shadowfit_tests
   render_determinism_test.cpp
   cli_test.cpp
   cutout_test.cpp
+  atrium_test.cpp
   soft_shadow_test.cpp
   reference_test.cpp
   compare_test.cpp

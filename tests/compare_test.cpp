@@ -307,10 +307,10 @@ TEST(CompareSuite, RunsEveryViewIntoItsFolderAndSummarisesThem) {
       {"compare", "--suite", "--size", "96x54", "--frames", "1", "--techniques", "basic@256,csm@2x256", "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("point leaves out csm@2x256"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("suite summary over 6 views"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("suite summary over 8 views"), std::string::npos) << r.out;
   std::ifstream in(out + "/suite.json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  const std::vector<std::string> views = {"path", "walker", "box", "smooth", "point", "spot"};
+  const std::vector<std::string> views = {"path", "walker", "box", "smooth", "point", "spot", "atrium-deep", "atrium-gallery"};
   ASSERT_EQ(j.at("views").size(), views.size());
   for (std::size_t v = 0; v < views.size(); ++v) {
     const nlohmann::json& view = j["views"][v];
@@ -327,6 +327,7 @@ TEST(CompareSuite, RunsEveryViewIntoItsFolderAndSummarisesThem) {
   }
   EXPECT_EQ(j["views"][4].at("light"), "point");
   EXPECT_EQ(j["views"][3].at("scene"), "smooth");
+  EXPECT_EQ(j["views"][6].at("scene"), "atrium");
   for (const auto& [fixed, value] : {std::pair{"--scene", "box"}, std::pair{"--light", "spot"}, std::pair{"--time", "1"}}) {
     const test::CommandResult refused = test::runShadowfit({"compare", "--suite", fixed, value, "--out", out});
     EXPECT_EQ(refused.exitCode, 2) << fixed;

@@ -8,7 +8,8 @@ const std::vector<SuiteView>& suiteViews() {
   // The default path 20 s at one frame a second (wide view, the walker's close-up, wide again);
   // the walker held in a fixed close view for a third of a second at 30 fps (edges crawling under
   // a moving caster); the box on its plane; the serpent at t = 2..8 s (the last its head's shadow
-  // on the wall); and the default path under the point light and the spot.
+  // on the wall); the default path under the point light and the spot; and indoors, the atrium's
+  // deep view down its east arcade and its upper gallery (where nearly every pixel receives shadow).
   static const std::vector<SuiteView> views = {
       {"path", "default path, sun", "default", "sun", 0.0, 1.0, 20, std::nullopt},
       {"walker", "walker close-up, sun, 30 fps", "default", "sun", 10.0, 30.0, 10,
@@ -17,6 +18,9 @@ const std::vector<SuiteView>& suiteViews() {
       {"smooth", "smooth serpent, sun", "smooth", "sun", 2.0, 0.5, 4, std::nullopt},
       {"point", "default path, point light", "default", "point", 0.0, 1.0, 20, std::nullopt},
       {"spot", "default path, spot", "default", "spot", 0.0, 1.0, 20, std::nullopt},
+      {"atrium-deep", "atrium, deep view down the east arcade, sun", "atrium", "sun", 0.0, 1.0, 4, std::nullopt},
+      {"atrium-gallery", "atrium, the upper gallery over the courtyard, sun, 16 lamps lit", "atrium", "sun", 14.0, 1.0, 4,
+       std::nullopt},
   };
   return views;
 }

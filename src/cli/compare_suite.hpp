@@ -1,6 +1,7 @@
 // `compare --suite`: one fixed set of views that every layout threshold and rule is checked on,
 // so that a change is measured beyond one path: the default path under the sun, the walker
-// close-up, the box scene, the smooth serpent, the point light and the spot. Each view is a
+// close-up, the box scene, the smooth serpent, the point light, the spot, and the atrium's deep
+// view and upper gallery. Each view is a
 // compare run of its own (scene, light, camera, frames); the suite prints one table per view and
 // a summary, and writes suite.json beside the views' folders.
 #pragma once

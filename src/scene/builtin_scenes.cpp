@@ -30,12 +30,13 @@ Scene makeBoxOverPlaneScene() {
   return scene;
 }
 
-std::vector<std::string> builtinSceneNames() { return {"default", "box", "smooth"}; }
+std::vector<std::string> builtinSceneNames() { return {"default", "box", "smooth", "atrium"}; }
 
 std::optional<Scene> makeBuiltinScene(std::string_view name, const BuiltinSceneOptions& options) {
   if (name == "default") return makeDefaultScene(options);
   if (name == "box") return makeBoxOverPlaneScene();
   if (name == "smooth") return makeSmoothScene();
+  if (name == "atrium") return makeAtriumScene();
   return std::nullopt;
 }
 

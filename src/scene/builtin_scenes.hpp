@@ -35,6 +35,13 @@ Scene makeBoxOverPlaneScene();
 // throwing its outline onto the wall, the camera closing in on the shadow of its head.
 Scene makeSmoothScene();
 
+// Indoors (issue 43): an enclosed two-storey arcade around a courtyard open to the sky (10 x 30 m,
+// galleries 4 m deep), a long axis for deep views, cloth banners hung in the arches, alpha-tested
+// ivy and potted plants, sixteen lamps (sconces close to the walls, spots through the arches) and
+// the walker crossing the courtyard; the sun high, the camera from a view down the east arcade to
+// the upper gallery. Nearly every visible pixel receives shadow.
+Scene makeAtriumScene();
+
 std::vector<std::string> builtinSceneNames();
 std::optional<Scene> makeBuiltinScene(std::string_view name, const BuiltinSceneOptions& options = {});
 

@@ -17,16 +17,6 @@ void addTriangle(StaticMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32
   mesh.indices.insert(mesh.indices.end(), {a, b, c});
 }
 
-// A quad a-b-c-d (counter-clockwise seen from the side its normal points to).
-void addQuad(StaticMesh& mesh, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-             const glm::vec3& d, const glm::vec3& albedo) {
-  const glm::vec3 n = glm::normalize(glm::cross(b - a, d - a));
-  const std::uint32_t i0 = addVertex(mesh, a, n, albedo), i1 = addVertex(mesh, b, n, albedo);
-  const std::uint32_t i2 = addVertex(mesh, c, n, albedo), i3 = addVertex(mesh, d, n, albedo);
-  addTriangle(mesh, i0, i1, i2);
-  addTriangle(mesh, i0, i2, i3);
-}
-
 // Any unit vector perpendicular to `axis`.
 glm::vec3 perpendicular(const glm::vec3& axis) {
   const glm::vec3 helper = std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
@@ -50,6 +40,20 @@ void addDisk(StaticMesh& mesh, const glm::vec3& center, const glm::vec3& normal,
 }
 
 }  // namespace
+
+void addQuad(StaticMesh& mesh, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+             const glm::vec3& albedo, const glm::vec4& uv) {
+  const glm::vec3 n = glm::normalize(glm::cross(b - a, d - a));
+  const std::uint32_t i0 = addVertex(mesh, a, n, albedo), i1 = addVertex(mesh, b, n, albedo);
+  const std::uint32_t i2 = addVertex(mesh, c, n, albedo), i3 = addVertex(mesh, d, n, albedo);
+  // a, b, c, d at (u0, v1), (u1, v1), (u1, v0), (u0, v0): v grows downward, as images' rows do.
+  mesh.vertices[i0].texcoord = {uv.x, uv.w};
+  mesh.vertices[i1].texcoord = {uv.z, uv.w};
+  mesh.vertices[i2].texcoord = {uv.z, uv.y};
+  mesh.vertices[i3].texcoord = {uv.x, uv.y};
+  addTriangle(mesh, i0, i1, i2);
+  addTriangle(mesh, i0, i2, i3);
+}
 
 void addBox(StaticMesh& mesh, const glm::mat4& transform, const glm::vec3& size, const glm::vec3& albedo) {
   const glm::vec3 h = 0.5f * size;

@@ -8,6 +8,12 @@
 
 namespace shadowfit::shapes {
 
+// A quad a-b-c-d (counter-clockwise seen from the side its normal points to), its texture
+// coordinates uv = (u0, v0, u1, v1) at d (u0, v0), c (u1, v0), b (u1, v1) and a (u0, v1): a at the
+// bottom left of an upright quad, images' rows top first.
+void addQuad(StaticMesh& mesh, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+             const glm::vec3& albedo, const glm::vec4& uv = glm::vec4(0.0f));
+
 // A box of the given full size centred at the origin of `transform`.
 void addBox(StaticMesh& mesh, const glm::mat4& transform, const glm::vec3& size, const glm::vec3& albedo);
 
