@@ -39,6 +39,7 @@ nlohmann::json layersJson(double time, const std::vector<LightLayer>& layers) {
   for (const LightLayer& layer : layers)
     out["layers"].push_back({{"used", layer.used},
                              {"fitted", layer.crop.fitted},
+                             {"kept", layer.bounds.count},  // the camera pixels its box bounds
                              {"scale", {layer.crop.scale.x, layer.crop.scale.y, layer.crop.scale.z}},
                              {"bias", {layer.crop.bias.x, layer.crop.bias.y, layer.crop.bias.z}}});
   return out;
