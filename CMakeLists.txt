@@ -45,6 +45,7 @@ add_library(shadowfit_core STATIC
   src/version.cpp
   src/gl/shader_library.cpp
   src/gl/depth_framebuffer.cpp
+  src/gl/fenced_readback.cpp
   src/shadow/light_fit.cpp
   src/shadow/light_crop.cpp
   src/shadow/light_fit_settings.cpp
@@ -58,6 +59,7 @@ add_library(shadowfit_core STATIC
   src/shadow/fit_pass.cpp
   src/shadow/shadow_map_set.cpp
   src/shadow/layer_readback.cpp
+  src/shadow/coarse_skip.cpp
   src/shadow/depth_samplers.cpp
   src/shadow/glsl_defines.cpp
   src/shadow/engine_source.cpp

@@ -35,6 +35,7 @@ add_executable(shadowfit_tests
   cli_test.cpp
   cutout_test.cpp
   atrium_test.cpp
+  coarse_skip_test.cpp
   soft_shadow_test.cpp
   reference_test.cpp
   compare_test.cpp

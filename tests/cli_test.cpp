@@ -66,7 +66,7 @@ TEST(Cli, BadOptionsExitTwoWithOneLineNamingThem) {
       {{"compare", "--techniques", "csm@9x1024"}, "csm@9x1024"},
       {{"compare", "--techniques", "csm@x1024"}, "csm@x1024"},
       {{"bench", "--reduce", "cpu", "--techniques", "fit-shadowed@4x512"}, "fit-shadowed@4x512"},
-      {{"render", "--technique", "csm@4x1024+sideways"}, "unknown flag '+sideways' (flags: +snap, +nosnap, +warp, +per-layer, +layered, +culled)"},
+      {{"render", "--technique", "csm@4x1024+sideways"}, "unknown flag '+sideways' (flags: +snap, +nosnap, +warp, +coarse-auto, +coarse-always, +per-layer, +layered, +culled)"},
       {{"render", "--split-lambda", "2"}, "--split-lambda"},
       {{"bench", "--table", "5-1"}, "--table"},
       {{"bench", "--sweep", "colour"}, "--sweep"},

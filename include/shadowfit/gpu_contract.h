@@ -88,6 +88,7 @@
 #define SHADOWFIT_LOC_TILE_PIXELS 1             /**< ivec2: pixels per invocation (reduce.comp) */
 #define SHADOWFIT_LOC_LIGHT_CLIP_FROM_WORLD 2   /**< mat4: the scene fit's clip <- world */
 #define SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW 3        /**< vec4: the scene fit's view z row */
+#define SHADOWFIT_LOC_KEEP_ALL 4                /**< reduce.comp, int: 1 keeps every visible pixel (fit-shadowed with S' skipped) */
 #define SHADOWFIT_LOC_CROP_SETTINGS 0           /**< fit.comp, vec4: resolution, padding, tight depth, min extent */
 #define SHADOWFIT_LOC_PARTITION_LAYOUT 1        /**< fit.comp, int: a SHADOWFIT_LAYOUT_* */
 #define SHADOWFIT_LOC_STABILIZE 2               /**< fit.comp, int: 1 snap, 0 free */

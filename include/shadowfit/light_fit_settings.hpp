@@ -66,6 +66,16 @@ enum class Reduction {
   GpuSingleGroup,  ///< the thesis' single 1024-thread group (§4.2)
   Cpu,             ///< read back, min/max on the CPU, upload (Table 4-1's CPU column): stalls
 };
+/// When fit-shadowed draws S' (thesis §3.2).
+enum class CoarsePass {
+  Always,  ///< every frame
+  /// Not while its keep test keeps nearly every visible pixel (indoors): from a measured keep
+  /// share of 85% on, S' is drawn one frame in eight to measure it again and the reduction keeps
+  /// every visible pixel the light reaches in the others, until a share under 75% (camera-depth
+  /// reductions with lookups outside the map lit only; docs/design/indoors.md).
+  Auto,
+};
+
 /// What fit-shadowed's keep test compares S' against (thesis §3.2; shaders/shadowfit/keep_pixel.glsl):
 /// a pixel is kept when some S' texel of the 3 x 3 around it holds something in front of it.
 enum class KeepPlane {
@@ -156,6 +166,7 @@ struct ResearchSettings {
   KeepTest keepTest = KeepTest::MinMap;  ///< ignored unless fit-shadowed
   KeepPlane keepPlane = KeepPlane::Receiver;  ///< ignored unless fit-shadowed
   OutsideFit outside = OutsideFit::Lit;  ///< ignored unless fit-shadowed (sun and spot)
+  CoarsePass coarsePass = CoarsePass::Always;  ///< ignored unless fit-shadowed
   /// Ignored unless fit-visible, fit-shadowed or fit-counted with partitions > 1 (sun and spot).
   PartitionLayout layout = PartitionLayout::Auto;
   /// Ignored unless fit-shadowed or fit-counted: S' (and the counting grid) is

@@ -12,6 +12,7 @@
 ///   KeepPlane        receiver, flat
 ///   PartitionLayout  depth, tiles, adaptive, auto
 ///   Stabilize        off, snap
+///   CoarsePass       always, auto
 ///   LightType        sun, spot, point (toString declared with the enum, in light.hpp)
 ///
 /// Filters have theirs in ShadowFilter::name() / ShadowFilter::parse(). A light's whole technique
@@ -46,6 +47,8 @@ const char* toString(KeepTest value);
 const char* toString(KeepPlane value);
 /// The name of a value.
 const char* toString(Stabilize value);
+/// The name of a value.
+const char* toString(CoarsePass value);
 
 /// The value named `name` (one of namesOf<Enum>()); nullopt for anything else. Enum is one of
 /// the enums listed above.
@@ -64,16 +67,18 @@ struct TechniqueEntry {
   int shadowResolution = 2048;   ///< RES: a power of two in 64..16384, per layer
   ShadowFilter filter;           ///< /FILTER (ShadowFilter::names(); point when left out)
   std::optional<Stabilize> stabilize;  ///< +snap or +nosnap; nullopt: LightFitSettings' default
+  /// fit-shadowed's +coarse-auto or +coarse-always (ResearchSettings::coarsePass); nullopt: the settings'
+  std::optional<CoarsePass> coarsePass;
   bool warp = false;                   ///< +warp: the fit inside LiSPSM's warp (LightFitSettings::warp)
   /// The flags this grammar leaves to the caller, without their '+', in order (the testbed's
   /// caster passes: +per-layer, +layered, +culled).
   std::vector<std::string> callerFlags;
 
   /// `settings` with the entry's fields written into it (technique, partitions, resolution, filter,
-  /// and stabilize and warp where the entry names them).
+  /// and stabilize, warp and the coarse pass where the entry names them).
   LightFitSettings appliedTo(LightFitSettings settings) const;
   /// The canonical spelling: K only above 1, the filter only when not point, the named flags in
-  /// the order stabilize, warp, then the caller's.
+  /// the order stabilize, warp, coarse pass, then the caller's.
   std::string text() const;
 };
 

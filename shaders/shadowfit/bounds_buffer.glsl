@@ -7,7 +7,8 @@ struct ShadowfitBox {
   uint minBits[4];
   uint maxBits[4];
   uint count;
-  uint unused[3];
+  uint seen;  // kept[0] only: the visible (geometry) pixels the reduction looked at (fit-shadowed's keep share)
+  uint unused[2];
 };
 
 layout(std430, binding = SHADOWFIT_BOUNDS_BINDING) buffer ShadowfitBounds {

@@ -111,6 +111,14 @@ void main() {
   ShadowfitBox box = tiles ? bounds.tiles[k] : bounds.layers[k];
   uint anyKept = 0u;
   for (int i = 0; i < count; ++i) anyKept += bounds.layers[i].count;
+  if (k == 0) {  // the kept pixels (each in one layer, or with K > 1 in its face's range box) over the visible ones
+    uint kept = anyKept;
+    if (perFace > 1) {
+      kept = 0u;
+      for (int f = 0; f < count / perFace; ++f) kept += bounds.kept[f].count;
+    }
+    shadowfitLight.keepShare = bounds.kept[0].seen > 0u ? float(kept) / float(bounds.kept[0].seen) : -1.0;
+  }
   vec4 lo, hi;
   ShadowfitCrop crop = cropOf(box, lo, hi);
   bool used = box.count > 0u || (k == 0 && anyKept == 0u);

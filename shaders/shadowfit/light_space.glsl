@@ -49,7 +49,7 @@ layout(std140, binding = SHADOWFIT_LIGHT_BINDING) uniform ShadowfitLight {
   float depthCoverage;         // fit pass, K > 1: how many times the depth partitions cover the kept box
   float lightSize;             // pcss: the sun's tan of half its angular diameter, a local light's radius (LightTransform::lightSize)
   float evsmBleed;             // evsm: the bleed reduction (LightFitSettings::evsmBleed)
-  float unused2;
+  float keepShare;             // fit pass, fit-shadowed: the visible pixels its keep test kept, a share (-1: none looked at)
   vec4 faceCrops[6];           // a point light's crop of each face to the scene: clip.xy * xy + zw * clip.w
   ShadowfitLayer layers[SHADOWFIT_MAX_LAYERS];
   ShadowfitSnap snap[SHADOWFIT_MAX_LAYERS];  // written by the fit pass only; last, so the CPU's upload leaves it

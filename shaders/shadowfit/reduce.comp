@@ -40,6 +40,11 @@ layout(location = SHADOWFIT_LOC_WORLD_FROM_CAMERA_CLIP) uniform mat4 worldFromCa
 layout(location = SHADOWFIT_LOC_LIGHT_CLIP_FROM_WORLD) uniform mat4 lightClipFromWorld;
 layout(location = SHADOWFIT_LOC_LIGHT_VIEW_Z_ROW) uniform vec4 lightViewZRow;
 layout(location = SHADOWFIT_LOC_TILE_PIXELS) uniform ivec2 tilePixels;
+#ifdef SHADOWFIT_FIT_SHADOWED
+// fit-shadowed this frame without S' (src/shadow/coarse_skip.hpp: its keep test kept nearly every
+// visible pixel): every visible pixel the light reaches is kept, as fit-visible keeps them.
+layout(location = SHADOWFIT_LOC_KEEP_ALL) uniform int keepAll;
+#endif
 #ifdef SHADOWFIT_WRITE_CONTROL
 layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2D shadowfitControlOut;
 #endif
@@ -63,6 +68,7 @@ layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2
 shared uint sharedMin[BOXES * 4];
 shared uint sharedMax[BOXES * 4];
 shared uint sharedCount[BOXES];
+shared uint sharedSeen;  // the group's visible pixels (the keep share's denominator)
 
 #if defined(SHADOWFIT_SOURCE_DEPTH) && defined(SHADOWFIT_KEEP_RECEIVER_PLANE)
 // The receiver's surface seen at camera pixel `pixel` (at `wsPosition`, scene-fit coordinates `b`)
@@ -89,17 +95,22 @@ vec4 neighbourAlongSurface(ivec2 pixel, ivec2 toward, ivec2 size, vec3 wsPositio
 #endif
 
 // The pixel's control texel: scene-fit coordinates and shadowfitControlW's view depth (0: not kept),
-// and for a point light the cube face whose coordinates those are. Fit-shadowed's keep test takes
-// the receiver's plane from the neighbouring pixels' positions.
-vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
+// and for a point light the cube face whose coordinates those are; `seen` whether it shows
+// geometry. Fit-shadowed's keep test takes the receiver's plane from the neighbouring pixels' positions.
+vec4 pixelControl(ivec2 pixel, ivec2 size, out int face, out bool seen) {
   face = 0;
+  seen = false;
 #ifdef SHADOWFIT_SOURCE_DEPTH
   float depth = texelFetch(shadowfitInput, pixel, 0).r;
   if (depth >= 1.0) return vec4(0.0);  // sky
+  seen = true;
   vec3 wsPosition;
   ShadowfitBaseLight b = shadowfitBaseLightOfCameraPixel(pixel, size, depth, worldFromCameraClip, lightClipFromWorld,
                                                          lightViewZRow, wsPosition);
   face = b.face;
+#ifdef SHADOWFIT_FIT_SHADOWED
+  if (keepAll != 0) return vec4(b.coords, shadowfitLightReaches(b) ? shadowfitViewDepth(wsPosition) : 0.0);
+#endif
   vec3 plane = vec3(0.0);
 #ifdef SHADOWFIT_KEEP_RECEIVER_PLANE
   if (shadowfitMayKeepAgainstAPlane(b)) {  // else kept by no plane: skip the neighbours
@@ -114,7 +125,9 @@ vec4 pixelControl(ivec2 pixel, ivec2 size, out int face) {
 #endif
   return vec4(b.coords, shadowfitControlW(b, plane, shadowfitViewDepth(wsPosition)));
 #else
-  return texelFetch(shadowfitInput, pixel, 0);
+  vec4 control = texelFetch(shadowfitInput, pixel, 0);
+  seen = control.w > 0.0;
+  return control;
 #endif
 }
 
@@ -126,6 +139,7 @@ void clearSharedBoxes() {
     sharedMax[i] = 0u;
   }
   for (int k = 0; k < BOXES; ++k) sharedCount[k] = 0u;
+  sharedSeen = 0u;
 }
 
 // One invocation's boxes into the group's.
@@ -144,6 +158,9 @@ void shareBoxes(uvec4 lo[BOXES], uvec4 hi[BOXES], uint n[BOXES]) {
 // after a barrier): the view-depth range into `kept`, else the layers' and the tiles' boxes.
 void publishSharedBoxes() {
   if (gl_LocalInvocationIndex != 0u) return;
+#if defined(SHADOWFIT_REDUCE_RANGE) || PER_FACE == 1
+  atomicAdd(bounds.kept[0].seen, sharedSeen);  // once a frame: the range dispatch, or the only one
+#endif
   for (int k = 0; k < BOXES; ++k) {
     if (sharedCount[k] == 0u) continue;
     for (int c = 0; c < 4; ++c) {
@@ -190,6 +207,7 @@ void main() {
   ivec2 origin = ivec2(gl_WorkGroupID.xy) * groupSize * tilePixels + ivec2(gl_LocalInvocationID.xy);
   uvec4 lo[BOXES], hi[BOXES];
   uint n[BOXES];
+  uint seenHere = 0u;
   for (int k = 0; k < BOXES; ++k) {
     lo[k] = uvec4(0xFFFFFFFFu);
     hi[k] = uvec4(0u);
@@ -200,7 +218,9 @@ void main() {
       ivec2 pixel = origin + ivec2(i, j) * groupSize;
       if (any(greaterThanEqual(pixel, size))) continue;
       int face;
-      vec4 control = pixelControl(pixel, size, face);
+      bool seen;
+      vec4 control = pixelControl(pixel, size, face, seen);
+      seenHere += seen ? 1u : 0u;
 #ifdef SHADOWFIT_WRITE_CONTROL
       imageStore(shadowfitControlOut, pixel, control);
 #endif
@@ -228,6 +248,7 @@ void main() {
     }
   }
   shareBoxes(lo, hi, n);
+  atomicAdd(sharedSeen, seenHere);
   barrier();
   publishSharedBoxes();
 }

@@ -1,13 +1,11 @@
-// LightFitter::recentLayers(): a ring of copies of the light buffer, each with the fence of the
-// frame that wrote it, read once the GPU has finished it: a display learns the crops a frame or
-// two late without ever waiting.
+// LightFitter::recentLayers(): copies of the light buffer (gl::FencedReadback), read once the GPU
+// has finished them: a display learns the crops a frame or two late without ever waiting.
 #pragma once
 
-#include "gl/gl_handles.hpp"
+#include "gl/fenced_readback.hpp"
 
 #include <shadowfit/light_fitter.hpp>
 
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -15,21 +13,13 @@ namespace shadowfit {
 
 class LayerReadback {
  public:
-  LayerReadback() = default;
-  ~LayerReadback();
-  LayerReadback(const LayerReadback&) = delete;
-  LayerReadback& operator=(const LayerReadback&) = delete;
+  LayerReadback();
 
   // Takes every finished copy (newest last), queues a copy of `lightBuffer`, returns the newest.
   std::optional<std::vector<LightLayer>> next(GLuint lightBuffer);
 
  private:
-  struct Copy {
-    gl::Buffer buffer;
-    GLsync fence = nullptr;
-  };
-  std::array<Copy, 3> copies_;
-  std::size_t next_ = 0;
+  gl::FencedReadback copies_;
   std::optional<std::vector<LightLayer>> latest_;
 };
 

@@ -45,7 +45,7 @@ struct FittedLightGpu {
   float depthCoverage = 0.0f;
   float lightSize = 0.0f;  // LightTransform::lightSize (the pcss filter's)
   float evsmBleed = 0.0f;  // LightFitSettings::evsmBleed
-  float unused = 0.0f;
+  float keepShare = -1.0f;  // the fit pass's: fit-shadowed's kept pixels over the visible ones (-1: none)
   glm::vec4 faceCrops[6];  // a point light's face crops (LightTransform::faceCrops); identity otherwise
   LayerGpu layers[kMaxLayers];
   SnapGpu snap[kMaxLayers];  // written by the fit pass only; last, so beginFrame() leaves it

@@ -52,7 +52,8 @@ LightFitter::Impl::Impl(const LightFitSettings& settings)
       grid(settings.technique == FitTechnique::CountedPixels ? std::make_unique<CasterGrid>(settings, rawNearest.id()) : nullptr),
       reduction(settings, keepTestDefines(settings), rawNearest.id()),
       fitPass(settings),
-      set(settings, light.id()) {}
+      set(settings, light.id()),
+      coarseSkip(settings) {}
 
 LightFitter::LightFitter(const LightFitSettings& settings) : settings_(settings) {
   validate(settings_);
@@ -93,10 +94,12 @@ void LightFitter::beginFrame(const LightTransform& sceneFit, const glm::mat4& ca
   glNamedBufferSubData(s.light.id(), 0, kCpuWrittenLightBytes, &g);
   s.keepTest.beginFrame(frameFit, cameraClipFromWorld);
   s.view = viewTransforms(frameFit, cameraClipFromWorld);
+  s.reduction.setKeepAll(s.coarseSkip.beginFrame());
 }
 
 std::span<const CasterPass> LightFitter::casterPasses(CasterStage stage) {
   requireClipConvention();
+  if (stage == CasterStage::Coarse && impl_->coarseSkip.skipping()) return {};  // S' left out this frame
   return stage == CasterStage::Coarse ? impl_->keepTest.coarsePasses() : impl_->set.passes();
 }
 
@@ -106,10 +109,11 @@ void LightFitter::fit(unsigned cameraDepth, int width, int height) {
   const GlBindingGuard restore(settings_.bindings);
   // The keep test's map: fit-counted's spread grid (bound by build()), or S''s minimum.
   if (s.grid) s.grid->build(cameraDepth, width, height, s.view, s.light.id());
-  else s.keepTest.prepare();
+  else if (!s.coarseSkip.skipping()) s.keepTest.prepare();
   s.keepTest.bind(s.light.id());  // the light block, and for fit-shadowed S' or its minimum
   s.reduction.run(cameraDepth, width, height, s.view);
   s.fitPass.run(s.reduction.boundsBuffer(), s.light.id());
+  s.coarseSkip.record(s.light.id());
 }
 
 void LightFitter::bindLookup() const { impl_->set.bindLookup(impl_->light.id(), impl_->keepTest.coarseMap()); }

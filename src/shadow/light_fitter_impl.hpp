@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shadow/caster_grid.hpp"
+#include "shadow/coarse_skip.hpp"
 #include "shadow/depth_samplers.hpp"
 #include "shadow/fit_pass.hpp"
 #include "shadow/keep_test.hpp"
@@ -27,6 +28,7 @@ struct LightFitter::Impl {
   FitPass fitPass;                     // §3.1, §3.4
   ShadowMapSet set;                    // the layers, their passes and the lookup's samplers
   LayerReadback readback;              // recentLayers()
+  CoarseSkip coarseSkip;               // CoarsePass::Auto: S' left out while it keeps everything
   ViewTransforms view;                 // this frame's camera -> light reconstruction
 };
 

@@ -28,6 +28,7 @@ constexpr Named<LightDepth> kLightDepths[] = {{LightDepth::Projective, "projecti
 constexpr Named<OutsideFit> kOutside[] = {{OutsideFit::Lit, "lit"}, {OutsideFit::CoarseMap, "coarse"}};
 constexpr Named<KeepTest> kKeepTests[] = {{KeepTest::Neighbourhood, "nine"}, {KeepTest::MinMap, "min-map"}};
 constexpr Named<KeepPlane> kKeepPlanes[] = {{KeepPlane::Receiver, "receiver"}, {KeepPlane::Flat, "flat"}};
+constexpr Named<CoarsePass> kCoarsePasses[] = {{CoarsePass::Always, "always"}, {CoarsePass::Auto, "auto"}};
 constexpr Named<Stabilize> kStabilize[] = {{Stabilize::Off, "off"}, {Stabilize::Snap, "snap"}};
 constexpr Named<LightType> kLights[] = {{LightType::Sun, "sun"}, {LightType::Spot, "spot"}, {LightType::Point, "point"}};
 constexpr Named<PartitionLayout> kLayouts[] = {{PartitionLayout::Depth, "depth"},
@@ -45,6 +46,7 @@ std::span<const Named<PartitionLayout>> table(PartitionLayout) { return kLayouts
 std::span<const Named<KeepTest>> table(KeepTest) { return kKeepTests; }
 std::span<const Named<KeepPlane>> table(KeepPlane) { return kKeepPlanes; }
 std::span<const Named<Stabilize>> table(Stabilize) { return kStabilize; }
+std::span<const Named<CoarsePass>> table(CoarsePass) { return kCoarsePasses; }
 std::span<const Named<LightType>> table(LightType) { return kLights; }
 
 template <typename Enum>
@@ -66,6 +68,7 @@ const char* toString(PartitionLayout value) { return nameOf(value); }
 const char* toString(KeepTest value) { return nameOf(value); }
 const char* toString(KeepPlane value) { return nameOf(value); }
 const char* toString(Stabilize value) { return nameOf(value); }
+const char* toString(CoarsePass value) { return nameOf(value); }
 const char* toString(LightType value) { return nameOf(value); }
 
 template <typename Enum>
@@ -95,6 +98,7 @@ SHADOWFIT_NAMED_ENUM(PartitionLayout)
 SHADOWFIT_NAMED_ENUM(KeepTest)
 SHADOWFIT_NAMED_ENUM(KeepPlane)
 SHADOWFIT_NAMED_ENUM(Stabilize)
+SHADOWFIT_NAMED_ENUM(CoarsePass)
 SHADOWFIT_NAMED_ENUM(LightType)
 #undef SHADOWFIT_NAMED_ENUM
 

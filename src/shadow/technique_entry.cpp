@@ -46,12 +46,15 @@ void takeFlags(std::string_view entry, std::string_view flags, const std::vector
       out.stabilize = flag == "snap" ? Stabilize::Snap : Stabilize::Off;
     } else if (flag == "warp") {
       out.warp = true;
+    } else if (flag == "coarse-auto" || flag == "coarse-always") {
+      if (out.coarsePass) throw refusal(entry, "+coarse-auto and +coarse-always contradict each other");
+      out.coarsePass = flag == "coarse-auto" ? CoarsePass::Auto : CoarsePass::Always;
     } else if (std::find(callerFlags.begin(), callerFlags.end(), flag) != callerFlags.end()) {
       out.callerFlags.push_back(flag);
     } else if (flag == "off") {
       throw refusal(entry, "+off is spelled +nosnap (the crop left free between frames)");
     } else {
-      std::vector<std::string> known = {"snap", "nosnap", "warp"};
+      std::vector<std::string> known = {"snap", "nosnap", "warp", "coarse-auto", "coarse-always"};
       known.insert(known.end(), callerFlags.begin(), callerFlags.end());
       throw refusal(entry, "unknown flag '+" + flag + "' (flags: +" + joined(known, ", +") + ")");
     }
@@ -100,6 +103,7 @@ LightFitSettings TechniqueEntry::appliedTo(LightFitSettings settings) const {
   settings.filter = filter;
   if (stabilize) settings.stabilize = *stabilize;
   if (warp) settings.warp = true;
+  if (coarsePass) settings.research.coarsePass = *coarsePass;
   return settings;
 }
 
@@ -110,6 +114,7 @@ std::string TechniqueEntry::text() const {
   if (filter.kind != ShadowFilter::Kind::Point) out.append("/").append(filter.name());
   if (stabilize) out += *stabilize == Stabilize::Snap ? "+snap" : "+nosnap";
   if (warp) out += "+warp";
+  if (coarsePass) out += *coarsePass == CoarsePass::Auto ? "+coarse-auto" : "+coarse-always";
   for (const std::string& flag : callerFlags) out.append("+").append(flag);
   return out;
 }

@@ -85,6 +85,8 @@ void ViewReduction::dispatch(GLuint program, int width, int height, const ViewTr
   glUseProgram(program);
   setViewUniforms(program, view);
   glProgramUniform2i(program, SHADOWFIT_LOC_TILE_PIXELS, tile.x, tile.y);
+  if (settings_.technique == FitTechnique::ShadowedPixels && settings_.research.source == ControlSource::CameraDepth)
+    glProgramUniform1i(program, SHADOWFIT_LOC_KEEP_ALL, keepAll_ ? 1 : 0);
   glDispatchCompute(groupsX, groupsY, 1);
 }
 

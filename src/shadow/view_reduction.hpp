@@ -20,7 +20,8 @@ struct BoxGpu {
   std::uint32_t minBits[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
   std::uint32_t maxBits[4] = {0u, 0u, 0u, 0u};
   std::uint32_t count = 0;
-  std::uint32_t unused[3] = {0u, 0u, 0u};
+  std::uint32_t seen = 0;  // kept[0] only: the visible (geometry) pixels the reduction looked at
+  std::uint32_t unused[2] = {0u, 0u};
 };
 struct BoundsGpu {
   BoxGpu kept[6];  // per cube face (sun and spot: kept[0])
@@ -55,6 +56,9 @@ class ViewReduction {
   GLuint boundsBuffer() const { return bounds_.id(); }
   BoundsGpu read() const;  // waits for the GPU
 
+  // fit-shadowed from camera depth: keep every visible pixel the light reaches, S' not read (the
+  // frames CoarseSkip skips S'), from the next run() on.
+  void setKeepAll(bool keepAll) { keepAll_ = keepAll; }
   // The per-pixel control texels of the camera-depth reduction, kept from the next run() on.
   void setKeepControl(bool keep) { keepControl_ = keep; }
   GLuint controlCopy() const { return controlCopy_.id(); }
@@ -70,6 +74,7 @@ class ViewReduction {
   gl::Texture controlCopy_;
   int controlWidth_ = 0, controlHeight_ = 0;
   bool keepControl_ = false;
+  bool keepAll_ = false;
 };
 
 }  // namespace shadowfit

@@ -33,7 +33,7 @@ std::vector<test::MemberOffset> lightBlockMembers(bool withSnap) {
       {"biasSlope", offsetof(L, biasSlope)},                   {"biasNormalOffset", offsetof(L, biasNormalOffset)},
       {"layerBlend", offsetof(L, layerBlend)},                 {"depthCoverage", offsetof(L, depthCoverage)},
       {"lightSize", offsetof(L, lightSize)},                   {"evsmBleed", offsetof(L, evsmBleed)},
-      {"unused2", offsetof(L, unused)},                        {"faceCrops[0]", offsetof(L, faceCrops)},
+      {"keepShare", offsetof(L, keepShare)},                        {"faceCrops[0]", offsetof(L, faceCrops)},
   };
   for (std::size_t k = 0; k < 2; ++k) {
     const std::size_t layer = offsetof(L, layers) + k * sizeof(LayerGpu), snap = offsetof(L, snap) + k * sizeof(SnapGpu);
@@ -56,7 +56,8 @@ std::vector<test::MemberOffset> boundsMembers() {
   std::vector<test::MemberOffset> m;
   auto box = [&m](const std::string& name, std::size_t at) {
     m.insert(m.end(), {{name + ".minBits[0]", at + offsetof(BoxGpu, minBits)}, {name + ".maxBits[0]", at + offsetof(BoxGpu, maxBits)},
-                       {name + ".count", at + offsetof(BoxGpu, count)}, {name + ".unused[0]", at + offsetof(BoxGpu, unused)}});
+                       {name + ".count", at + offsetof(BoxGpu, count)}, {name + ".seen", at + offsetof(BoxGpu, seen)},
+                       {name + ".unused[0]", at + offsetof(BoxGpu, unused)}});
   };
   box("kept[0]", offsetof(BoundsGpu, kept));
   box("layers[0]", offsetof(BoundsGpu, layers));

@@ -53,6 +53,8 @@ TEST(TechniqueEntry, AppliesOnlyWhatItNamesToTheSettings) {
   EXPECT_EQ(applied.bias.constantTexels, 3.0f);
   EXPECT_EQ(parseTechniqueEntry("fit-visible@512+snap+warp").appliedTo(base).stabilize, Stabilize::Snap);
   EXPECT_TRUE(parseTechniqueEntry("fit-visible@512+warp").appliedTo(base).warp);
+  EXPECT_EQ(parseTechniqueEntry("fit-shadowed@512+coarse-auto").appliedTo(base).research.coarsePass, CoarsePass::Auto);
+  EXPECT_EQ(parseTechniqueEntry("fit-shadowed@512+coarse-auto").text(), "fit-shadowed@512+coarse-auto");
   EXPECT_FALSE(findProblem(parseTechniqueEntry("fit-shadowed@4x1024/pcf5").appliedTo(LightFitSettings{})));
 }
 
@@ -66,8 +68,11 @@ TEST(TechniqueEntry, RefusesABadEntryWithOneLineNamingItAndWhy) {
     EXPECT_NE(refusal(bad).find("the layer count K must be 1..8"), std::string::npos) << bad << ": " << refusal(bad);
   EXPECT_EQ(refusal("basic@1024/pcf4").rfind("'basic@1024/pcf4': unknown filter 'pcf4' (filters: point, bilinear, ", 0), 0u);
   EXPECT_EQ(refusal("basic@1024+culled", {"per-layer", "culled"}), "accepted");
-  EXPECT_EQ(refusal("basic@1024+fast", {"culled"}), "'basic@1024+fast': unknown flag '+fast' (flags: +snap, +nosnap, +warp, +culled)");
-  EXPECT_EQ(refusal("basic@1024+culled"), "'basic@1024+culled': unknown flag '+culled' (flags: +snap, +nosnap, +warp)");
+  EXPECT_EQ(refusal("basic@1024+fast", {"culled"}),
+            "'basic@1024+fast': unknown flag '+fast' (flags: +snap, +nosnap, +warp, +coarse-auto, +coarse-always, +culled)");
+  EXPECT_EQ(refusal("basic@1024+culled"), "'basic@1024+culled': unknown flag '+culled' (flags: +snap, +nosnap, +warp, +coarse-auto, +coarse-always)");
+  EXPECT_EQ(refusal("fit-shadowed@1024+coarse-auto+coarse-always"),
+            "'fit-shadowed@1024+coarse-auto+coarse-always': +coarse-auto and +coarse-always contradict each other");
   EXPECT_EQ(refusal("basic@1024+warp+warp"), "'basic@1024+warp+warp': +warp is given twice");
   EXPECT_EQ(refusal("basic@1024+snap+nosnap"), "'basic@1024+snap+nosnap': +snap and +nosnap contradict each other");
   EXPECT_EQ(refusal("basic@1024+off"), "'basic@1024+off': +off is spelled +nosnap (the crop left free between frames)");
