@@ -81,6 +81,13 @@ mkdir -p "$out"
   "$bundle/shadowfit" bench --lights 16 --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
     --lamp-techniques atlas@8192/point,atlas@8192/bilinear,atlas@8192,atlas@8192/pcf5,fit-atlas@8192,fit-atlas@8192/gauss5 \
     --json "$out/lamp_filters.json"
+  # Indoors (docs/design/indoors.md): what S' and the keep test cost where they keep nearly every
+  # pixel, and +coarse-auto leaving S' out (on llvmpipe fit-shadowed's reduction cost 3.7x fit-visible's).
+  echo
+  echo "## Atrium, sun, 1920x1080, $frames frames after 5 warm-up"
+  "$bundle/shadowfit" bench --scene atrium --size 1920x1080 --frames "$frames" --fps 1 --warmup 5 \
+    --techniques basic@2048,fit-visible@4x1024,fit-shadowed@4x1024,fit-shadowed@4x1024+coarse-auto,fit-shadowed@2048,fit-shadowed@2048+coarse-auto \
+    --json "$out/atrium.json"
   # The frame whole: the sun's technique and the lamps' together, every pairing one configuration.
   echo
   echo "## The frame whole, sun and 16 lamps, 1920x1080, $frames frames after 5 warm-up"
