@@ -2,7 +2,7 @@
 // Metrics pass (testbed only): per camera pixel, what the ground-truth comparison needs. Same
 // inputs, receivers and shadow test (bias included) as shading.frag.
 //   outPosition: xyz world position, w = 1 on geometry (0 where the sky was cleared)
-//   outNormal:   xyz camera-facing normal, w = 1 for a receiver (N.L > 0 inside the light)
+//   outNormal:   xyz camera-facing normal, w = 1 + N.L for a receiver (N.L > 0 inside the light), 0 otherwise
 //   outShadow:   x the shadow factor (1 lit, 0 shadowed; filtered in between), y texels per pixel
 //                r = sqrt(|det J|), J = d(fitted shadow-map texel coordinates) / d(screen pixels)
 //                in the layer that served the lookup, z 1 where a layer served it, w that layer
@@ -52,7 +52,7 @@ void main() {
   float cropArea = shadowfitLight.layers[densityLayer].cropScale.x * shadowfitLight.layers[densityLayer].cropScale.y;
   float texelsPerPixel = halfResolution * sqrt(abs(dx.x * dy.y - dx.y * dy.x) * cropArea);
   outPosition = vec4(mesh.wsPosition, 1.0);
-  outNormal = vec4(N, receiver ? 1.0 : 0.0);
+  outNormal = vec4(N, receiver ? 1.0 + light.NdotL : 0.0);
   outShadow = vec4(visibility, texelsPerPixel, layer >= 0 ? 1.0 : 0.0, float(layer));
   outPrevious = vec4(previousWsPosition, 1.0);
 }

@@ -36,6 +36,7 @@ add_executable(shadowfit_tests
   cutout_test.cpp
   atrium_test.cpp
   coarse_skip_test.cpp
+  receiver_plane_test.cpp
   soft_shadow_test.cpp
   reference_test.cpp
   compare_test.cpp

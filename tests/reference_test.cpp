@@ -182,6 +182,20 @@ TEST(Metrics, CountsAndRatesByHand) {
   const ShadowMetrics avg = averageOverFrames(frames);
   EXPECT_EQ(avg.receivers, 6);
   EXPECT_DOUBLE_EQ(avg.mismatch, 2.0 / 3.0);
+  // Split by N.L (w = 1 + N.L): receiver 0 grazed (N.L 0.1, false-lit), 1 and 2 not (N.L 0.9, 1
+  // false-shadow); the written w = 1 reads as N.L 0, grazed.
+  s.normal[0].w = 1.1f;
+  s.normal[1].w = 1.9f;
+  s.normal[2].w = 1.9f;
+  const ShadowMetrics split = measureShadows(s, truth);
+  EXPECT_EQ(split.grazingReceivers, 1);
+  EXPECT_DOUBLE_EQ(split.grazingMismatch, 1.0);
+  EXPECT_DOUBLE_EQ(steepMismatch(split), 0.5);
+  const ShadowMetrics twice[] = {split, m};
+  const ShadowMetrics both = averageOverFrames(twice);
+  EXPECT_EQ(both.grazingReceivers, 4);  // m's three receivers are written w = 1: N.L 0
+  EXPECT_DOUBLE_EQ(both.grazingMismatch, 3.0 / 4.0);
+  EXPECT_DOUBLE_EQ(steepMismatch(both), 0.5);
 }
 
 // Two 4 x 1 frames seen by the same camera, clip = (x, y, 0, 1 + z): a point at z = 0.5 and

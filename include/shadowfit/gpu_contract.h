@@ -73,6 +73,7 @@
 #define SHADOWFIT_FLAG_CUBE_FACES 4u    /**< the layers are a point light's six cube faces */
 #define SHADOWFIT_FLAG_LIGHT_TILES 8u   /**< the fit pass chose light-space tiles this frame (K > 1) */
 #define SHADOWFIT_FLAG_WARPED 16u       /**< lispsm's map: texel sizes vary over it, taken from the matrix */
+#define SHADOWFIT_FLAG_RECEIVER_PLANE 32u  /**< ShadowBias::receiverPlane: compare against the receiver's plane at the texel's centre */
 /* A layer's flags (ShadowfitLayer.flags). */
 #define SHADOWFIT_LAYER_USED 1u    /**< the layer is drawn and looked up */
 #define SHADOWFIT_LAYER_FITTED 2u  /**< its crop is fitted (else the scene fit's identity) */

@@ -152,6 +152,10 @@ struct ShadowBias {
   float constantTexels = 0.5f;      ///< toward the light, in fitted texels
   float slopeTexels = 1.0f;         ///< toward the light, in fitted texels per tan(theta)
   float normalOffsetTexels = 0.0f;  ///< along the normal, in fitted texels times (1 - N.L)
+  /// Adaptive depth bias (Dou et al. 2014): the point filter too compares against the receiver's
+  /// plane at the nearest texel's centre (the filters do so per texel already), and the plane
+  /// replaces the slope term (slopeTexels is not applied). The sun, spot and point light's lookup.
+  bool receiverPlane = false;
 };
 
 /// The thesis' reproduction switches and research variants. Each is ignored unless the technique

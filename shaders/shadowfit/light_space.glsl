@@ -261,6 +261,7 @@ float shadowfitTexelSize(float distance, int layer) {
 }
 
 bool shadowfitWarped() { return (shadowfitLight.flags & SHADOWFIT_FLAG_WARPED) != 0u; }
+bool shadowfitReceiverPlaneBias() { return (shadowfitLight.flags & SHADOWFIT_FLAG_RECEIVER_PLANE) != 0u; }
 
 // The world size of one texel of layer `layer` at `wsPosition`: shadowfitTexelSize, or for a
 // warped map (lispsm) the side of the world square that one texel's area covers across the

@@ -52,7 +52,8 @@ const float kShadowfitFootprintTexels = SHADOWFIT_FILTER_SIZE == 0 ? 1.0 : float
 vec3 shadowfitBiasedPosition(vec3 wsPosition, vec3 wsNormal, vec3 wsToLight, float NdotL, float texelSize) {
   float tanTheta = min(sqrt(max(1.0 - NdotL * NdotL, 0.0)) / max(NdotL, 1e-3), 10.0);
   vec3 offsetNormal = wsNormal * (texelSize * shadowfitLight.biasNormalOffset * (1.0 - NdotL));
-  float towardLight = texelSize * (shadowfitLight.biasConstant + shadowfitLight.biasSlope * tanTheta);
+  float slope = shadowfitReceiverPlaneBias() ? 0.0 : shadowfitLight.biasSlope;  // the plane replaces it
+  float towardLight = texelSize * (shadowfitLight.biasConstant + slope * tanTheta);
   return wsPosition + offsetNormal + wsToLight * towardLight;
 }
 
@@ -76,8 +77,14 @@ float shadowfitCompare(vec3 uv, float reference, vec3 wsBiased, vec3 wsNormal, f
   vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
   return shadowfitPcssShadow(shadowfitShadowMapDepth, shadowfitShadowMapLinear, uv, reference, gradient, wsBiased, distance);
 #elif SHADOWFIT_FILTER_SIZE == 0
-  vec2 halfTexel = 0.5 / vec2(textureSize(shadowfitShadowMap, 0).xy);  // the nearest texel inside the layer
-  return texture(shadowfitShadowMap, vec4(clamp(uv.xy, halfTexel, 1.0 - halfTexel), uv.z, reference));
+  vec2 size = vec2(textureSize(shadowfitShadowMap, 0).xy);
+  vec2 halfTexel = 0.5 / size;  // the nearest texel inside the layer
+  vec2 at = clamp(uv.xy, halfTexel, 1.0 - halfTexel);
+  if (shadowfitReceiverPlaneBias()) {  // Dou et al. 2014: the receiver's plane at the texel's centre
+    vec2 t = at * size - 0.5;
+    reference += dot(shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z)), floor(t + 0.5) - t);
+  }
+  return texture(shadowfitShadowMap, vec4(at, uv.z, reference));
 #else
   vec2 gradient = shadowfitReceiverDepthGradient(wsBiased, wsNormal, texelSize, fitted, int(uv.z));
 #if SHADOWFIT_FILTER_CASTANO

@@ -469,6 +469,9 @@ void addKeepAndLookupOptions(CLI::App& command, SceneOptions& o) {
   command.add_option("--normal-offset", o.fit.bias.normalOffsetTexels, "Normal offset, in fitted texels times (1 - N.L)")
       ->check(finiteRange(0.0, 100.0))
       ->capture_default_str();
+  command.add_flag("--receiver-plane", o.fit.bias.receiverPlane,
+                   "Adaptive depth bias (Dou et al. 2014): the point filter too compares against the receiver's plane at the "
+                   "texel's centre, and the plane replaces the slope bias");
 }
 
 }  // namespace

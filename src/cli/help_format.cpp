@@ -30,7 +30,7 @@ const std::vector<std::pair<std::string, const char*>>& groupByName() {
       {"--script", kMeasuring},
       {"--out", kOutput}, {"--json", kOutput}, {"--inset", kOutput}, {"--screenshot", kOutput}, {"--quiet", kOutput},
       {"--split-lambda", kResearch}, {"--partition-blend", kResearch}, {"--partition-layout", kResearch},
-      {"--evsm-bleed", kResearch}, {"--bias-constant", kResearch}, {"--bias-slope", kResearch}, {"--normal-offset", kResearch},
+      {"--evsm-bleed", kResearch}, {"--bias-constant", kResearch}, {"--bias-slope", kResearch}, {"--normal-offset", kResearch}, {"--receiver-plane", kResearch},
       {"--tess", kResearch}, {"--depth-range", kResearch}, {"--shadow-samples", kResearch}, {"--patch-triangles", kResearch},
       {"--control", kResearch}, {"--reduce", kResearch}, {"--keep-test", kResearch}, {"--keep-plane", kResearch},
       {"--outside", kResearch}, {"--light-depth", kResearch}, {"--opaque-casters", kResearch},

@@ -15,7 +15,7 @@ struct PixelSamples {
   int width = 0;
   int height = 0;
   std::vector<glm::vec4> position;  // xyz world, w = 1 on geometry
-  std::vector<glm::vec4> normal;    // xyz camera-facing normal, w = 1 for a receiver
+  std::vector<glm::vec4> normal;    // xyz camera-facing normal, w = 1 + N.L for a receiver (0 otherwise)
   std::vector<glm::vec4> shadow;    // x point-sampled visibility, y texels per pixel, z 1 if served, w the layer (-1 none)
   // The temporal comparison (shaders/metrics_previous.frag): where each pixel's surface point was
   // in the previous frame (xyz world), and the previous frame's shadow test there (x the factor,
@@ -28,6 +28,8 @@ struct PixelSamples {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
   bool isGeometry(std::size_t i) const { return position[i].w > 0.5f; }
   bool isReceiver(std::size_t i) const { return normal[i].w > 0.5f; }
+  // A receiver's N.L toward the light (the metrics pass's; 0 where written as w = 1).
+  float NdotL(std::size_t i) const { return normal[i].w - 1.0f; }
   bool isServed(std::size_t i) const { return shadow[i].z > 0.5f; }
   int layer(std::size_t i) const { return static_cast<int>(shadow[i].w); }
   bool hasPrevious() const { return !previousShadow.empty(); }

@@ -58,7 +58,7 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   ShadowMetrics m;
   const std::vector<std::uint8_t> nearEdge = nearTruthBoundary(samples, truth, 2);
   double factorError = 0.0, edgeError = 0.0;
-  std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0, served = 0;
+  std::int64_t falseLit = 0, falseShadow = 0, undersampled = 0, served = 0, grazingErrors = 0;
   std::vector<float> texelsPerPixel;
   const std::vector<ShadowError> errors = classifyErrors(samples, truth);
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -72,6 +72,10 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
     }
     falseLit += errors[i] == ShadowError::FalseLit ? 1 : 0;
     falseShadow += errors[i] == ShadowError::FalseShadow ? 1 : 0;
+    if (samples.NdotL(i) < kGrazingNdotL) {
+      ++m.grazingReceivers;
+      grazingErrors += errors[i] != ShadowError::None ? 1 : 0;
+    }
     if (!samples.isServed(i)) continue;
     ++served;
     const float r = samples.shadow[i].y;
@@ -84,6 +88,7 @@ ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Trut
   m.falseLit = static_cast<double>(falseLit) / n;
   m.falseShadow = static_cast<double>(falseShadow) / n;
   m.mismatch = static_cast<double>(falseLit + falseShadow) / n;
+  m.grazingMismatch = m.grazingReceivers > 0 ? static_cast<double>(grazingErrors) / static_cast<double>(m.grazingReceivers) : 0.0;
   m.served = static_cast<double>(served) / n;
   m.factorMae = factorError / n;
   m.edgeMae = m.edgeReceivers > 0 ? edgeError / static_cast<double>(m.edgeReceivers) : 0.0;
@@ -136,6 +141,13 @@ void setTemporalFlips(ShadowMetrics& metrics, const std::vector<TemporalState>& 
       metrics.receivers > 0 ? static_cast<double>(comparable) / static_cast<double>(metrics.receivers) : 0.0;
 }
 
+double steepMismatch(const ShadowMetrics& m) {
+  const std::int64_t steep = m.receivers - m.grazingReceivers;
+  if (steep <= 0) return 0.0;
+  const double errors = m.mismatch * static_cast<double>(m.receivers) - m.grazingMismatch * static_cast<double>(m.grazingReceivers);
+  return std::max(errors, 0.0) / static_cast<double>(steep);
+}
+
 ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   ShadowMetrics sum;
   std::vector<SoftShadowMetrics> soft;
@@ -151,6 +163,8 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
     sum.factorMae += w * f.factorMae;
     sum.edgeMae += static_cast<double>(f.edgeReceivers) * f.edgeMae;
     sum.edgeReceivers += f.edgeReceivers;
+    sum.grazingMismatch += static_cast<double>(f.grazingReceivers) * f.grazingMismatch;
+    sum.grazingReceivers += f.grazingReceivers;
     sum.temporalFlips += static_cast<double>(f.temporalComparable) * f.temporalFlips;
     sum.temporalComparable += f.temporalComparable;
     sum.texelsPerPixelP05 += w * f.texelsPerPixelP05;
@@ -165,6 +179,7 @@ ShadowMetrics averageOverFrames(std::span<const ShadowMetrics> frames) {
   sum.served /= n;
   sum.factorMae /= n;
   sum.edgeMae = sum.edgeReceivers > 0 ? sum.edgeMae / static_cast<double>(sum.edgeReceivers) : 0.0;
+  sum.grazingMismatch = sum.grazingReceivers > 0 ? sum.grazingMismatch / static_cast<double>(sum.grazingReceivers) : 0.0;
   sum.temporalFlips = sum.temporalComparable > 0 ? sum.temporalFlips / static_cast<double>(sum.temporalComparable) : 0.0;
   sum.temporalComparableShare = static_cast<double>(sum.temporalComparable) / n;
   sum.texelsPerPixelP05 /= n;

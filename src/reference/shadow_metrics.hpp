@@ -26,6 +26,10 @@ struct ShadowMetrics {
   double factorMae = 0.0;     // mean |shadow factor - truth| over R (truth 1 lit, 0 shadowed)
   double edgeMae = 0.0;       // the same over the receivers within 2 pixels of a truth shadow boundary
   std::int64_t edgeReceivers = 0;
+  // The receivers the light grazes (N.L < kGrazingNdotL), where the bias rule limits the test,
+  // and the mismatch among them; steepMismatch() is the rest's.
+  std::int64_t grazingReceivers = 0;
+  double grazingMismatch = 0.0;
   // Shimmering (see measureTemporalFlips): the share of the comparable receivers whose shadow
   // test (factor >= 1/2) changed since the previous frame. 0 for a first frame.
   double temporalFlips = 0.0;
@@ -34,6 +38,11 @@ struct ShadowMetrics {
   // Against an area light's truth (compare with --light-size > 0); soft.receivers is 0 otherwise.
   SoftShadowMetrics soft;
 };
+
+// The N.L below which a receiver counts as grazed by the light (ShadowMetrics::grazingReceivers).
+inline constexpr float kGrazingNdotL = 0.2f;
+// The mismatch among the receivers the light does not graze.
+double steepMismatch(const ShadowMetrics& m);
 
 // One frame. Every rate is a fraction in [0, 1]; with no receivers all are 0.
 ShadowMetrics measureShadows(const PixelSamples& samples, const std::vector<Truth>& truth);

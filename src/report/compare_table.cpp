@@ -4,18 +4,18 @@
 namespace shadowfit {
 
 void printCompareTable(std::FILE* out, const CompareResults& results, const std::string& reportPath) {
-  std::fprintf(out, "%-26s %6s %10s %9s %9s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s\n", "technique", "texels",
+  std::fprintf(out, "%-26s %6s %10s %9s %9s %6s %9s %9s %8s %8s %8s %8s %8s %8s %8s %9s\n", "technique", "texels",
                "receivers", "mismatch", "worst", ">0.1%", "false-lit", "false-shd", "r p5", "r p50", "r<1", "served",
-               "fac-mae", "edge-mae", "flips");
+               "fac-mae", "edge-mae", "flips", "N.L<0.2");
   for (const TechniqueResult& t : results.techniques) {
     const ShadowMetrics& m = t.average;
     std::fprintf(out,
                  "%-26s %5lldM %10lld %8.4f%% %8.4f%% %6d %8.4f%% %8.4f%% %8.3f %8.3f %7.2f%% %7.2f%% %8.5f %8.4f "
-                 "%7.4f%%\n",
+                 "%7.4f%% %8.4f%%\n",
                  t.spec.name.c_str(), t.spec.texelBudget() / (1024 * 1024), static_cast<long long>(m.receivers),
                  100.0 * m.mismatch, 100.0 * t.worstFrameMismatch(), t.framesAbove(kBadFrameMismatch), 100.0 * m.falseLit,
                  100.0 * m.falseShadow, m.texelsPerPixelP05, m.texelsPerPixelP50, 100.0 * m.undersampled,
-                 100.0 * m.served, m.factorMae, m.edgeMae, 100.0 * m.temporalFlips);
+                 100.0 * m.served, m.factorMae, m.edgeMae, 100.0 * m.temporalFlips, 100.0 * m.grazingMismatch);
   }
   if (results.soft()) {
     std::fprintf(out, "against the area light's truth (%d rays a receiver):\n%-26s %9s %9s %9s %9s %9s\n", results.truthRays,

@@ -34,6 +34,10 @@ nlohmann::ordered_json metricsFields(const TechniqueSpec& spec, const ShadowMetr
   j["edge_mae"] = m.edgeMae;
   j["temporal_flips"] = m.temporalFlips;
   j["temporal_comparable"] = m.temporalComparableShare;
+  // Split by the receiver's N.L (below kGrazingNdotL: grazed by the light).
+  j["grazing_share"] = m.receivers > 0 ? static_cast<double>(m.grazingReceivers) / static_cast<double>(m.receivers) : 0.0;
+  j["grazing_mismatch"] = m.grazingMismatch;
+  j["steep_mismatch"] = steepMismatch(m);
   if (m.soft.receivers > 0) {  // against an area light's truth
     j["visibility_mae"] = m.soft.visibilityMae;
     j["visibility_rmse"] = m.soft.visibilityRmse;

@@ -34,7 +34,8 @@ FittedLightGpu sceneFitLight(const LightTransform& sceneFit, const glm::mat4& ca
   g.texelSizeAt0 = sceneFit.texelSizeAt0;
   g.texelSizePerDistance = sceneFit.texelSizePerDistance;
   g.flags = (settings.lightDepth == LightDepth::Linear ? SHADOWFIT_FLAG_LINEAR_DEPTH : 0u) |
-            (sceneFit.perspective ? SHADOWFIT_FLAG_PERSPECTIVE : 0u) | (sceneFit.cubeFaces ? SHADOWFIT_FLAG_CUBE_FACES : 0u);
+            (sceneFit.perspective ? SHADOWFIT_FLAG_PERSPECTIVE : 0u) | (sceneFit.cubeFaces ? SHADOWFIT_FLAG_CUBE_FACES : 0u) |
+            (settings.bias.receiverPlane ? SHADOWFIT_FLAG_RECEIVER_PLANE : 0u);
   g.layerCount = layers;
   g.layerResolution = static_cast<float>(resolution);
   g.coarseTexelScale = coarseTexelScale;
