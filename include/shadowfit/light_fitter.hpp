@@ -92,7 +92,8 @@ class LightFitter {
   /// crops (cascades: sets them). Throws std::logic_error without the library's clip convention.
   void beginFrame(const LightTransform& sceneFit, const glm::mat4& cameraClipFromWorld);
   /// The stage's passes, their depth targets cleared (whatever the engine's depth mask, scissor
-  /// test and rasterizer discard are; those are left as found): S' (empty unless fit-shadowed) before fit(),
+  /// test and rasterizer discard are; those are left as found): S' (empty unless fit-shadowed, and in
+/// the frames ResearchSettings::coarsePass = CoarsePass::Auto leaves it out) before fit(),
   /// the set's layers after it. A layer the fit switched off has a crop that throws every caster
   /// off the map. Valid until the fitter is destroyed.
   std::span<const CasterPass> casterPasses(CasterStage stage);
