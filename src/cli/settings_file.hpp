@@ -1,6 +1,6 @@
 // `--settings FILE.json` on every command: a study as a file. The file is one JSON object whose
 // keys are the command's own option names without the dashes ("technique", "size", "lights",
-// "lamp-shadows", ...) and whose values are what the option takes: a string or a number, true for
+// "lamp-technique", ...) and whose values are what the option takes: a string or a number, true for
 // a flag (false leaves it off), an array for a list (joined with commas, as --techniques takes
 // it). Options on the command line win over the file's; a key the command does not have is
 // refused by name.
