@@ -239,6 +239,10 @@ TEST(Cli, OptionsThatCannotApplyAreRefusedByName) {
   const test::CommandResult sweep = test::runShadowfit({"bench", "--sweep", "lights", "--lights", "4"});
   EXPECT_EQ(sweep.exitCode, 2);
   EXPECT_NE(sweep.err.find("lights sets --lights itself"), std::string::npos) << sweep.err;
+  const test::CommandResult resSweep =
+      test::runShadowfit({"bench", "--sweep", "shadow-res", "--techniques", "basic@1024", "--lamp-techniques", "atlas@1024"});
+  EXPECT_EQ(resSweep.exitCode, 2);
+  EXPECT_NE(resSweep.err.find("shadow-res scales the main light's techniques"), std::string::npos) << resSweep.err;
   // Lamp entries get the lamps' messages; an evsm entry uses --evsm-bleed (no note).
   const test::CommandResult filter = test::runShadowfit({"compare", "--lights", "2", "--lamp-techniques", "atlas@1024/pcss", "--out", out});
   EXPECT_EQ(filter.exitCode, 2);

@@ -540,8 +540,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
       throw CLI::ValidationError("--sweep", "lights sets --lights itself (1, 4, 16, 64); drop --lights");
     if (options->sweep == "lights" && options->scene != "default")
       throw CLI::ValidationError("--sweep", "lights sets the default scene's --lights, not " + options->scene + "'s");
-    if (options->sweep == "shadow-res" && lampPeers)
-      throw CLI::ValidationError("--sweep", "shadow-res scales the sun's techniques; the lamps' peers name their own sizes");
+    if (options->sweep == "shadow-res" && !options->lampSpecs.empty())
+      throw CLI::ValidationError("--sweep", "shadow-res scales the main light's techniques; the lamps' entries name their own sizes (drop --lamp-techniques)");
     if (lampPeers) return;
     if (options->table.empty())
       checkLayersServable(parseTechniqueList(options->techniques), options->fit, options->lightType());
