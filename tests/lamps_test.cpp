@@ -734,3 +734,38 @@ TEST(FitAtlas, ALampThatSeesNothingGetsNoSlotAndDegeneratePlacementsStayFinite) 
 
 }  // namespace
 }  // namespace shadowfit
+
+namespace shadowfit {
+namespace {
+
+// The lamps' mismatch split by N.L toward each lamp, by hand: a lamp 1 m above the origin; a
+// receiver under it (N.L 1) and one 10 m away (N.L 0.1, grazed), both mismatched, one more grazed
+// and right; no slots (the test's own lit bits).
+TEST(LampMetrics, SplitsTheMismatchByTheLampsAngleByHand) {
+  Light lamp;
+  lamp.type = LightType::Point;
+  lamp.wsPosition = {0.0f, 1.0f, 0.0f};
+  LampSamples s;
+  s.width = 3;
+  s.height = 1;
+  s.position = {{0.0f, 0.0f, 0.0f, 1.0f}, {10.0f, 0.0f, 0.0f, 1.0f}, {-10.0f, 0.0f, 0.0f, 1.0f}};
+  s.normal.assign(3, glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+  s.receives = {1u, 1u, 1u};
+  s.lit = {1u, 0u, 1u};
+  const std::vector<std::uint64_t> truth = {0u, 1u, 1u};  // 0 false-lit, 1 false-shadow, 2 right
+  LampLayout layout;
+  finishFaceSlots(layout, 1);
+  const std::vector<Light> lamps = {lamp};
+  const LampFrameMetrics m = measureLamps(s, truth, lamps, layout, {});
+  EXPECT_EQ(m.total.receivers, 3);
+  EXPECT_EQ(m.total.grazing, 2);
+  EXPECT_EQ(m.total.grazingErrors, 1);
+  EXPECT_DOUBLE_EQ(m.total.grazingMismatch(), 0.5);
+  EXPECT_DOUBLE_EQ(m.total.steepMismatch(), 1.0);
+  EXPECT_DOUBLE_EQ(m.total.grazingShare(), 2.0 / 3.0);
+  const LampFrameMetrics frames[] = {m, m};
+  EXPECT_EQ(averageLampFrames(frames).total.grazingErrors, 2);
+}
+
+}  // namespace
+}  // namespace shadowfit

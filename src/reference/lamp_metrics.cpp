@@ -1,5 +1,7 @@
 #include "reference/lamp_metrics.hpp"
 
+#include "reference/shadow_metrics.hpp"
+
 #include <shadowfit/light_fit.hpp>
 
 #include <algorithm>
@@ -24,6 +26,8 @@ void addCounts(LampMetrics& sum, const LampMetrics& f) {
   sum.truthShadowed += f.truthShadowed;
   sum.served += f.served;
   sum.undersampled += f.undersampled;
+  sum.grazing += f.grazing;
+  sum.grazingErrors += f.grazingErrors;
 }
 
 // The world point where pixel (x, y)'s centre ray meets the plane through p with normal n.
@@ -79,6 +83,11 @@ LampFrameMetrics measureLamps(const LampSamples& s, std::span<const std::uint64_
         l.truthShadowed += truth ? 0 : 1;
         l.falseLit += testLit && !truth ? 1 : 0;
         l.falseShadow += !testLit && truth ? 1 : 0;
+        const glm::vec3 p(s.position[i]);
+        if (glm::dot(glm::vec3(s.normal[i]), glm::normalize(lamps[k].wsPosition - p)) < kGrazingNdotL) {
+          ++l.grazing;
+          l.grazingErrors += testLit != truth ? 1 : 0;
+        }
         const int face = lamps[k].type == LightType::Point ? cubeFaceOf(glm::vec3(s.position[i]) - lamps[k].wsPosition) : 0;
         const int served = layout.faceSlots[k][static_cast<std::size_t>(face)];
         if (served < 0) continue;

@@ -21,6 +21,8 @@ struct LampMetrics {
   std::int64_t truthShadowed = 0;
   std::int64_t served = 0;        // receivers a slot sampled: the face had one and they lay in its view
   std::int64_t undersampled = 0;  // served receivers with r < 1
+  std::int64_t grazing = 0;        // receivers the lamp grazes (N.L < kGrazingNdotL of shadow_metrics.hpp)
+  std::int64_t grazingErrors = 0;  // of those, mismatched
   double texelsPerPixelP05 = 0.0, texelsPerPixelP50 = 0.0;  // over the served receivers
 
   double mismatch() const { return share(falseLit + falseShadow); }
@@ -28,6 +30,11 @@ struct LampMetrics {
   double falseShadowShare() const { return share(falseShadow); }
   double servedShare() const { return share(served); }
   double undersampledShare() const { return served > 0 ? static_cast<double>(undersampled) / static_cast<double>(served) : 0.0; }
+  double grazingShare() const { return share(grazing); }
+  double grazingMismatch() const { return grazing > 0 ? static_cast<double>(grazingErrors) / static_cast<double>(grazing) : 0.0; }
+  double steepMismatch() const {
+    return receivers > grazing ? static_cast<double>(falseLit + falseShadow - grazingErrors) / static_cast<double>(receivers - grazing) : 0.0;
+  }
 
  private:
   double share(std::int64_t n) const { return receivers > 0 ? static_cast<double>(n) / static_cast<double>(receivers) : 0.0; }

@@ -34,6 +34,9 @@ nlohmann::ordered_json metricsJson(const LampMetrics& m) {
   j["undersampled"] = m.undersampledShare();
   j["texels_per_pixel_p05"] = m.texelsPerPixelP05;
   j["texels_per_pixel_p50"] = m.texelsPerPixelP50;
+  j["grazing_share"] = m.grazingShare();  // N.L < 0.2 toward the lamp
+  j["grazing_mismatch"] = m.grazingMismatch();
+  j["steep_mismatch"] = m.steepMismatch();
   return j;
 }
 
@@ -53,14 +56,14 @@ void printLampCompareTable(std::FILE* out, const LampCompareResults& r, const st
                r.frameTimes.size(), r.frameTimes.size() == 1 ? "" : "s", r.truthMsPerFrame);
   int width = 18;  // the technique column: the longest name
   for (const LampTechniqueResult& t : r.techniques) width = std::max(width, static_cast<int>(t.name.size()));
-  std::fprintf(out, "%-*s %9s %10s %10s %10s %10s %12s %7s %7s %8s %12s\n", width, "technique", "texels", "mismatch", "worst",
-               "false-lit", "false-shad", "undersampled", "r p05", "r p50", "served", "no slot/view");
+  std::fprintf(out, "%-*s %9s %10s %10s %10s %10s %12s %7s %7s %8s %12s %9s\n", width, "technique", "texels", "mismatch", "worst",
+               "false-lit", "false-shad", "undersampled", "r p05", "r p50", "served", "no slot/view", "N.L<0.2");
   for (const LampTechniqueResult& t : r.techniques) {
     const LampMetrics& m = t.average.total;
-    std::fprintf(out, "%-*s %9s %9.3f%% %9.3f%% %9.3f%% %9.3f%% %11.1f%% %7.2f %7.2f %7.1f%% %5.1f/%-6.1f\n", width, t.name.c_str(),
+    std::fprintf(out, "%-*s %9s %9.3f%% %9.3f%% %9.3f%% %9.3f%% %11.1f%% %7.2f %7.2f %7.1f%% %5.1f/%-6.1f %8.3f%%\n", width, t.name.c_str(),
                  megaTexels(t.texels).c_str(), percent(m.mismatch()), percent(t.worstFrameMismatch()), percent(m.falseLitShare()),
                  percent(m.falseShadowShare()), percent(m.undersampledShare()), m.texelsPerPixelP05, m.texelsPerPixelP50,
-                 percent(m.servedShare()), t.unshadowedInViewMean, t.inViewMean);
+                 percent(m.servedShare()), t.unshadowedInViewMean, t.inViewMean, percent(m.grazingMismatch()));
   }
   std::fprintf(out, "per lamp, mismatch (r p50):\n%-18s %10s", "lamp", "receivers");
   for (const LampTechniqueResult& t : r.techniques) std::fprintf(out, " %*s", std::max(width, 20), t.name.c_str());
