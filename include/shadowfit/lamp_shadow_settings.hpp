@@ -72,6 +72,9 @@ std::optional<SettingsProblem> findProblem(const LampShadowSettings& settings);
 /// say); throws std::invalid_argument naming the entry and the reason when it names one badly (a
 /// size, an unknown, repeated or contradicting flag, a filter).
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text);
+/// Whether the entry names a lamp rule (per-light, atlas, fit-atlas, none) before its '\@', '/'
+/// or '+', whether or not the rest is well formed (what parseLampShadows tells from a light's entry).
+bool namesLampRule(std::string_view entry);
 /// The settings' rule, side, filter and flags in the spelling parseLampShadows reads (defaults unsaid).
 std::string toString(const LampShadowSettings& settings);
 

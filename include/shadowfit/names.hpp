@@ -74,6 +74,9 @@ struct TechniqueEntry {
   /// caster passes: +per-layer, +layered, +culled).
   std::vector<std::string> callerFlags;
 
+  /// The entry that writes `settings`' technique, layers, resolution and filter, and their
+  /// stabilizer, warp and coarse pass where not the defaults (appliedTo's inverse).
+  static TechniqueEntry of(const LightFitSettings& settings);
   /// `settings` with the entry's fields written into it (technique, partitions, resolution, filter,
   /// and stabilize, warp and the coarse pass where the entry names them).
   LightFitSettings appliedTo(LightFitSettings settings) const;
@@ -81,6 +84,10 @@ struct TechniqueEntry {
   /// the order stabilize, warp, coarse pass, then the caller's.
   std::string text() const;
 };
+
+/// RES of an entry: a power of two in 64..16384 written in one spelling (digits only, no leading
+/// zero); std::nullopt for anything else.
+std::optional<int> parseShadowResolution(std::string_view text);
 
 /// The entry `text` parsed; a flag in `callerFlags` (without '+') is the caller's to read.
 /// Throws std::invalid_argument with one line naming the entry and what is wrong with it (an

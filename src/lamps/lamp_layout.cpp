@@ -83,9 +83,14 @@ LampFlags takeLampFlags(std::string_view& text, const std::string& entry) {
 
 }  // namespace
 
+bool namesLampRule(std::string_view entry) {
+  const std::string_view head = entry.substr(0, entry.find_first_of("@+/"));
+  return head == "per-light" || head == "atlas" || head == "fit-atlas" || head == "none";
+}
+
 std::optional<LampShadowSettings> parseLampShadows(std::string_view text) {
+  if (!namesLampRule(text)) return std::nullopt;
   const std::string_view head = text.substr(0, text.find_first_of("@+/"));
-  if (head != "per-light" && head != "atlas" && head != "fit-atlas" && head != "none") return std::nullopt;
   const std::string entry(text);
   const LampFlags flags = takeLampFlags(text, entry);
   std::optional<ShadowFilter> filter;

@@ -24,13 +24,6 @@ bool digitsOnly(std::string_view text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// RES: a power of two in 64..16384, in one spelling (no sign, no leading zero).
-int parseResolution(std::string_view entry, std::string_view text) {
-  const int n = digitsOnly(text) && text.size() <= 5 && text.front() != '0' ? std::stoi(std::string(text)) : 0;
-  if (n < 64 || n > 16384 || (n & (n - 1)) != 0)
-    throw refusal(entry, "the resolution must be a power of two in 64..16384, got '" + std::string(text) + "'");
-  return n;
-}
 
 // The flags after the first '+', each once; +snap and +nosnap exclude each other.
 void takeFlags(std::string_view entry, std::string_view flags, const std::vector<std::string>& callerFlags, TechniqueEntry& out) {
@@ -63,6 +56,12 @@ void takeFlags(std::string_view entry, std::string_view flags, const std::vector
 
 }  // namespace
 
+std::optional<int> parseShadowResolution(std::string_view text) {
+  const int n = digitsOnly(text) && text.size() <= 5 && text.front() != '0' ? std::stoi(std::string(text)) : 0;
+  if (n < 64 || n > 16384 || (n & (n - 1)) != 0) return std::nullopt;
+  return n;
+}
+
 TechniqueEntry parseTechniqueEntry(std::string_view text, const std::vector<std::string>& callerFlags) {
   TechniqueEntry out;
   const std::size_t plus = text.find('+');
@@ -85,7 +84,9 @@ TechniqueEntry parseTechniqueEntry(std::string_view text, const std::vector<std:
       throw refusal(text, "the layer count K must be 1.." + std::to_string(kMaxPartitions) + ", got '" + std::string(count) + "'");
     size = size.substr(x + 1);
   }
-  out.shadowResolution = parseResolution(text, size);
+  const std::optional<int> resolution = parseShadowResolution(size);
+  if (!resolution) throw refusal(text, "the resolution must be a power of two in 64..16384, got '" + std::string(size) + "'");
+  out.shadowResolution = *resolution;
   if (slash != std::string_view::npos) {
     const std::string filter(body.substr(slash + 1));
     const std::optional<ShadowFilter> parsed = ShadowFilter::parse(filter);
@@ -94,6 +95,19 @@ TechniqueEntry parseTechniqueEntry(std::string_view text, const std::vector<std:
   }
   if (plus != std::string_view::npos) takeFlags(text, text.substr(plus + 1), callerFlags, out);
   return out;
+}
+
+TechniqueEntry TechniqueEntry::of(const LightFitSettings& settings) {
+  const LightFitSettings defaults;
+  TechniqueEntry entry;
+  entry.technique = settings.technique;
+  entry.partitions = settings.partitions;
+  entry.shadowResolution = settings.shadowResolution;
+  entry.filter = settings.filter;
+  if (settings.stabilize != defaults.stabilize) entry.stabilize = settings.stabilize;
+  entry.warp = settings.warp;
+  if (settings.research.coarsePass != defaults.research.coarsePass) entry.coarsePass = settings.research.coarsePass;
+  return entry;
 }
 
 LightFitSettings TechniqueEntry::appliedTo(LightFitSettings settings) const {

@@ -141,13 +141,7 @@ void drawFrameStats(const ViewerState& state, const Scene& scene, glm::ivec2 ren
 
 // The settings' technique as the command line spells it (docs/reference/techniques.md).
 std::string techniqueEntryOf(const RenderSettings& settings) {
-  TechniqueEntry entry;
-  entry.technique = settings.fit.technique;
-  entry.partitions = settings.fit.partitions;
-  entry.shadowResolution = settings.fit.shadowResolution;
-  entry.filter = settings.fit.filter;
-  if (settings.fit.stabilize == Stabilize::Off) entry.stabilize = Stabilize::Off;
-  entry.warp = settings.fit.warp;
+  TechniqueEntry entry = TechniqueEntry::of(settings.fit);
   if (settings.casterPass != CasterDrawing::PerLayer) entry.callerFlags.emplace_back(toString(settings.casterPass));
   return entry.text();
 }

@@ -56,6 +56,9 @@ TEST(TechniqueEntry, AppliesOnlyWhatItNamesToTheSettings) {
   EXPECT_EQ(parseTechniqueEntry("fit-shadowed@512+coarse-auto").appliedTo(base).research.coarsePass, CoarsePass::Auto);
   EXPECT_EQ(parseTechniqueEntry("fit-shadowed@512+coarse-auto").text(), "fit-shadowed@512+coarse-auto");
   EXPECT_FALSE(findProblem(parseTechniqueEntry("fit-shadowed@4x1024/pcf5").appliedTo(LightFitSettings{})));
+  // of() is appliedTo's inverse: the settings written back as their entry.
+  for (const char* text : {"basic@2048", "fit-shadowed@4x1024/pcf5+nosnap", "fit-visible@1024+warp", "fit-shadowed@512+coarse-auto"})
+    EXPECT_EQ(TechniqueEntry::of(parseTechniqueEntry(text).appliedTo(LightFitSettings{})).text(), text);
 }
 
 TEST(TechniqueEntry, RefusesABadEntryWithOneLineNamingItAndWhy) {
