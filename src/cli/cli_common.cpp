@@ -184,35 +184,24 @@ void addTechniqueOption(CLI::App& command, TechniqueSpec& spec, SceneOptions& op
   spec = parseTechniqueSpec(initial);
   command
       .add_option_function<std::string>(
-          "--technique", [&spec](const std::string& v) { spec = parseTechniqueSpec(v); },
+          "--technique",
+          [&spec](const std::string& v) {
+            try {
+              spec = parseTechniqueSpec(v);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError("--technique", e.what());
+            }
+          },
           "The light's technique, TECH@[Kx]RES[/FILTER][+FLAG...] (docs/reference/techniques.md): basic, fit-visible, "
           "fit-shadowed, csm, fit-counted or lispsm; K layers of RES^2; /point, /bilinear, /pcf3../pcf9, /gauss3../gauss9, "
           "/castano5, /castano7, /pcss, /evsm; +nosnap, +warp, +layered, +culled; e.g. fit-shadowed@4x1024/pcf5")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            try {
-              parseTechniqueSpec(v);
-            } catch (const std::invalid_argument& e) {
-              return std::string(e.what());
-            }
-            return std::string();
-          },
-          "ENTRY"))
+      ->type_name("ENTRY")
       ->default_str(initial);
   command.parse_complete_callback([&spec, &options]() { checkLayersServable({spec}, options.fit, options.lightType(), "--technique"); });
 }
 
 std::string checkShadowResolution(const std::string& text) {
-  long n = 0;
-  try {
-    std::size_t used = 0;
-    n = std::stol(text, &used);
-    if (used != text.size() || text.front() == '0' || text.front() == '+') n = 0;  // one spelling per value
-  } catch (...) {
-    n = 0;
-  }
-  if (n < 64 || n > 16384 || (n & (n - 1)) != 0) return "must be a power of two in 64..16384, got " + text;
-  return {};
+  return parseShadowResolution(text) ? std::string() : "must be a power of two in 64..16384, got " + text;
 }
 
 CLI::Option* addShadowResOption(CLI::App& command, int& resolution) {
@@ -505,21 +494,23 @@ void addLampTechniqueOption(CLI::App& command, SceneOptions& o) {
       .add_option_function<std::string>(
           "--lamp-technique",
           [&o](const std::string& v) {
-            o.lampShadows = *parseLampShadows(v);
+            std::optional<LampShadowSettings> lamps;
+            try {
+              lamps = parseLampShadows(v);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError("--lamp-technique", e.what());
+            }
+            if (!lamps)
+              throw CLI::ValidationError("--lamp-technique", "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in "
+                                                             "64..16384; flags +cache, +nocache, +cull, +nocull, and for fit-atlas "
+                                                             "+split, +shadowed, +still) or none, not '" + v + "'");
+            o.lampShadows = *lamps;
             o.given.insert("--lamp-technique");
           },
           "The lamps' technique (--lights, a file's lights), RULE@SIDE[/FILTER][+FLAG...]: atlas (Godot's quadrant "
           "rule), fit-atlas (the thesis' fit for every lamp) or per-light (each lamp its maps of SIDE^2), or none; "
           "/pcf3 by default; +cache, +nocull, fit-atlas also +shadowed, +still, +split (docs/reference/techniques.md)")
-      ->check([](const std::string& v) {
-        try {
-          if (parseLampShadows(v)) return std::string();
-        } catch (const std::invalid_argument& e) {
-          return std::string(e.what());
-        }
-        return "takes atlas@SIDE, fit-atlas@SIDE or per-light@RES (a power of two in 64..16384; flags +cache, +nocache, +cull, "
-               "+nocull, and for fit-atlas +split, +shadowed, +still) or none, not '" + v + "'";
-      })
+      ->type_name("ENTRY")
       ->default_str(toString(o.lampShadows));
 }
 

@@ -2,6 +2,7 @@
 
 #include "cli/interrupt.hpp"
 #include "cli/memory_budget.hpp"
+#include "cli/technique_list.hpp"
 
 #include "gl/gl_context.hpp"
 #include "render/lamp_metrics_pass.hpp"
@@ -16,7 +17,6 @@
 #include <filesystem>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace shadowfit::cli {
@@ -131,9 +131,7 @@ std::string folderName(const std::string& name) {
 std::vector<LampTechnique> parseLampTechniqueList(const std::string& text) {
   std::vector<LampTechnique> out;
   std::set<std::string> seen;
-  std::stringstream in(text);
-  for (std::string entry; std::getline(in, entry, ',');) {
-    if (entry.empty()) throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
+  for (const std::string& entry : listEntries(text)) {
     const std::optional<LampShadowSettings> s = parseLampShadows(entry);
     if (!s)
       throw std::invalid_argument("'" + entry + "' is no lamps' technique (RULE@SIDE[/FILTER][+FLAG...]: per-light, atlas, fit-atlas, "
@@ -141,7 +139,6 @@ std::vector<LampTechnique> parseLampTechniqueList(const std::string& text) {
     if (!seen.insert(toString(*s)).second) throw std::invalid_argument("'" + entry + "' is listed twice (as " + toString(*s) + ")");
     out.push_back({entry, *s});
   }
-  if (!text.empty() && text.back() == ',') throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
   return out;
 }
 

@@ -8,8 +8,7 @@
 namespace shadowfit::cli {
 
 TechniqueSpec parseTechniqueSpec(const std::string& text) {
-  const std::string_view rule = std::string_view(text).substr(0, text.find_first_of("@/+"));
-  if (rule == "atlas" || rule == "fit-atlas" || rule == "per-light" || rule == "none")
+  if (namesLampRule(text))
     throw std::invalid_argument("'" + text + "' is a lamps' technique: render and view take it in --lamp-technique, compare and "
                                 "bench in --lamp-techniques");
   TechniqueSpec spec;
@@ -24,15 +23,22 @@ TechniqueSpec parseTechniqueSpec(const std::string& text) {
   return spec;
 }
 
+std::vector<std::string> listEntries(const std::string& list) {
+  std::vector<std::string> entries;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    entries.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+    if (entries.back().empty()) throw std::invalid_argument("an empty entry in '" + list + "' (a stray comma?)");
+  }
+  return entries;
+}
+
 std::vector<TechniqueSpec> parseTechniqueList(const std::string& text) {
   std::vector<TechniqueSpec> specs;
   std::set<std::string> seen;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string entry = text.substr(start, comma - start);
-    start = comma + 1;
-    if (entry.empty()) throw std::invalid_argument("an empty entry in '" + text + "' (a stray comma?)");
+  for (const std::string& entry : listEntries(text)) {
     specs.push_back(parseTechniqueSpec(entry));
     // The canonical spelling: basic@1024/point and basic@1024 are one technique.
     if (!seen.insert(specs.back().text()).second)

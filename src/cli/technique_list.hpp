@@ -13,6 +13,9 @@
 
 namespace shadowfit::cli {
 
+// The comma-separated entries of a list (--techniques, --lamp-techniques); throws
+// std::invalid_argument naming the list when an entry is empty (a stray comma).
+std::vector<std::string> listEntries(const std::string& list);
 // One entry; throws std::invalid_argument with a one-line message naming it.
 TechniqueSpec parseTechniqueSpec(const std::string& text);
 // Comma-separated entries, none twice; throws std::invalid_argument naming the bad entry.
