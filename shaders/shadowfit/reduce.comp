@@ -68,7 +68,11 @@ layout(rgba32f, binding = SHADOWFIT_CONTROL_IMAGE_UNIT) uniform writeonly image2
 shared uint sharedMin[BOXES * 4];
 shared uint sharedMax[BOXES * 4];
 shared uint sharedCount[BOXES];
-shared uint sharedSeen;  // the group's visible pixels (the keep share's denominator)
+// The keep share's denominator, counted once a frame: by the range dispatch, or the only one.
+#if defined(SHADOWFIT_REDUCE_RANGE) || PER_FACE == 1
+#define SHADOWFIT_COUNT_SEEN 1
+#endif
+shared uint sharedSeen;  // the group's visible pixels
 
 #if defined(SHADOWFIT_SOURCE_DEPTH) && defined(SHADOWFIT_KEEP_RECEIVER_PLANE)
 // The receiver's surface seen at camera pixel `pixel` (at `wsPosition`, scene-fit coordinates `b`)
@@ -158,8 +162,8 @@ void shareBoxes(uvec4 lo[BOXES], uvec4 hi[BOXES], uint n[BOXES]) {
 // after a barrier): the view-depth range into `kept`, else the layers' and the tiles' boxes.
 void publishSharedBoxes() {
   if (gl_LocalInvocationIndex != 0u) return;
-#if defined(SHADOWFIT_REDUCE_RANGE) || PER_FACE == 1
-  atomicAdd(bounds.kept[0].seen, sharedSeen);  // once a frame: the range dispatch, or the only one
+#ifdef SHADOWFIT_COUNT_SEEN
+  atomicAdd(bounds.kept[0].seen, sharedSeen);
 #endif
   for (int k = 0; k < BOXES; ++k) {
     if (sharedCount[k] == 0u) continue;
@@ -220,7 +224,9 @@ void main() {
       int face;
       bool seen;
       vec4 control = pixelControl(pixel, size, face, seen);
+#ifdef SHADOWFIT_COUNT_SEEN
       seenHere += seen ? 1u : 0u;
+#endif
 #ifdef SHADOWFIT_WRITE_CONTROL
       imageStore(shadowfitControlOut, pixel, control);
 #endif
@@ -248,7 +254,9 @@ void main() {
     }
   }
   shareBoxes(lo, hi, n);
+#ifdef SHADOWFIT_COUNT_SEEN
   atomicAdd(sharedSeen, seenHere);
+#endif
   barrier();
   publishSharedBoxes();
 }
